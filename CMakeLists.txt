@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(aperture VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(APERTURE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(APERTURE_STATIC_RUNTIME "Link libstdc++/libgcc statically so binaries travel to the GPU machine" ON)
+
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+if(APERTURE_STATIC_RUNTIME)
+  add_link_options(-static-libstdc++ -static-libgcc)
+endif()
+
+find_package(VulkanHeaders CONFIG REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_VAL spirv-val REQUIRED)
+
+include(cmake/CompileShaders.cmake)
+
+if(APERTURE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# aperture_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with CTest.
+function(aperture_add_test name)
+  if(NOT APERTURE_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    APERTURE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# add_subdirectory(shaders)  # enabled with the tracer
+add_subdirectory(tracer)

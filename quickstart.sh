@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Aperture's front door on Debian 12.
+#   ./quickstart.sh build    install missing Debian packages, configure and build Release into build/
+#   ./quickstart.sh render   build, then render scenes/sampleScene.txt on the default device into out/
+#   ./quickstart.sh test     build, then run the whole test suite through CTest
+# Environment: APERTURE_JOBS (build parallelism), APERTURE_RENDER_SECONDS (render budget, default 60).
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  glslang-tools spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
+  python3 python3-numpy python3-pytest
+)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  ((${#missing[@]} == 0)) && return 0
+  echo "quickstart: installing ${missing[*]}"
+  local sudo=""
+  ((EUID == 0)) || sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  install_missing
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build --parallel "${APERTURE_JOBS:-$(nproc)}"
+}
+
+case "${1:-}" in
+  build)
+    build ;;
+  render)
+    build
+    mkdir -p out
+    build/tracer/cli/aperture render scenes/sampleScene.txt \
+      --time-limit "${APERTURE_RENDER_SECONDS:-60}" \
+      -o out/sampleScene.exr -o out/sampleScene.png --stats out/sampleScene.json
+    echo "quickstart: wrote out/sampleScene.exr, out/sampleScene.png, out/sampleScene.json" ;;
+  test)
+    build
+    ctest --test-dir build --output-on-failure --timeout 900 -j "${APERTURE_JOBS:-$(nproc)}" ;;
+  *)
+    sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+    exit 2 ;;
+esac

@@ -1,0 +1,2 @@
+aperture_compile_shaders(aperture_shaders
+  path_trace.comp)

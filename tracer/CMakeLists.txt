@@ -1,0 +1,2 @@
+# Libraries, one per layer; every layer sees the project root as include root.
+add_subdirectory(scene)

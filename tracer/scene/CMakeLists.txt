@@ -1,0 +1,9 @@
+add_library(aperture_scene STATIC
+  scene.cpp
+  camera.cpp)
+target_include_directories(aperture_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aperture_scene PUBLIC glm::glm)
+
+aperture_add_test(scene_tests
+  SOURCES camera_test.cpp
+  LIBS aperture_scene)
