@@ -1,2 +1,3 @@
 # Libraries, one per layer; every layer sees the project root as include root.
 add_subdirectory(scene)
+add_subdirectory(io)
