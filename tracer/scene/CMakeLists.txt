@@ -1,6 +1,10 @@
 add_library(aperture_scene STATIC
   scene.cpp
-  camera.cpp)
+  camera.cpp
+  tokenizer.cpp
+  parser.cpp
+  parser_blocks.cpp
+  scene_checks.cpp)
 target_include_directories(aperture_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_scene PUBLIC glm::glm)
 

@@ -1,0 +1,251 @@
+#include "tracer/scene/parser.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tracer/scene/scene_parser.h"
+
+namespace aperture {
+namespace {
+
+// Other forks' names for focal distance and aperture (scenes-upstream/README.md): they get a
+// warning that names the two keys Aperture reads, so a user can rename them.
+constexpr std::string_view kForkDofKeys[] = {"APERTURE", "FOCAL", "FOCALLEN", "FOCALLENGTH",
+                                             "APER",     "APTR",  "FOCL",     "DOFL",
+                                             "DOFR",     "DOF_DIST", "DOF_APER"};
+// Other known fork extensions (path depth, textures, bump maps, motion blur).
+constexpr std::string_view kForkKeys[] = {"DEPTH",   "DIFFCOE", "MAP", "BUMP", "BUMPMATERIAL",
+                                          "TEXTURE", "texture", "MBV"};
+
+template <size_t N>
+bool Contains(const std::string_view (&list)[N], std::string_view key) {
+    for (std::string_view k : list)
+        if (k == key) return true;
+    return false;
+}
+
+std::string Count(int n, std::string_view noun) {
+    return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+SceneParser::SceneParser(std::string_view text, const std::string& fileName,
+                         const std::string& baseDir, const ParseOptions& options)
+    : diag_(fileName, options.strict), baseDir_(baseDir) {
+    lines_ = TokenizeSceneText(text, fileName);
+    scene_.path = fileName;
+}
+
+bool SceneParser::IsBlockHeader(size_t i) const {
+    const std::string_view key = lines_[i].Key().text;
+    if (key == "MATERIAL" || key == "CAMERA" || key == "OBJECT") return true;
+    // pr18's top-level `TEXTURE <id>` block holds a FILE line; pr10 and pr19 use `TEXTURE x` as
+    // a key inside MATERIAL blocks. A block ends only at the next header, so the FILE line that
+    // follows is what tells the two apart.
+    return key == "TEXTURE" && i + 1 < lines_.size() && lines_[i + 1].Key().text == "FILE";
+}
+
+size_t SceneParser::BlockEnd(size_t begin) const {
+    size_t end = begin + 1;
+    while (end < lines_.size() && !IsBlockHeader(end)) ++end;
+    return end;
+}
+
+Scene SceneParser::Parse() {
+    size_t i = 0;
+    // Lines before the first block: the base code ignored them; say so.
+    for (; i < lines_.size() && !IsBlockHeader(i); ++i)
+        diag_.Warn(lines_[i], lines_[i].Key(),
+                   "unexpected line " + Quoted(lines_[i].Key().text) +
+                       " outside any block (expected MATERIAL, CAMERA or OBJECT); ignored");
+    while (i < lines_.size()) {
+        const size_t end = BlockEnd(i);
+        const std::string_view key = lines_[i].Key().text;
+        if (key == "MATERIAL") {
+            ParseMaterial(i, end);
+        } else if (key == "CAMERA") {
+            ParseCamera(i, end);
+        } else if (key == "OBJECT") {
+            ParseObject(i, end);
+        } else {  // TEXTURE block: one warning for the whole block
+            diag_.Warn(lines_[i], lines_[i].Key(),
+                       "TEXTURE blocks (a fork's texture extension) are not supported; block "
+                       "ignored");
+        }
+        i = end;
+    }
+    CheckScene();
+    scene_.warnings = diag_.TakeWarnings();
+    return std::move(scene_);
+}
+
+void SceneParser::CheckScene() {
+    if (lines_.empty()) diag_.Error(1, 1, "empty scene file (no CAMERA block)");
+    if (cameraLine_ == 0) diag_.Error(1, 1, "no CAMERA block in the scene");
+    if (scene_.objects.empty()) diag_.Error(1, 1, "no OBJECT blocks in the scene");
+    const int materialCount = int(scene_.materials.size());
+    const int cameraFrames = int(scene_.camera.frames.size());
+    for (size_t k = 0; k < scene_.objects.size(); ++k) {
+        const Object& object = scene_.objects[k];
+        const ObjectSource& source = objectSources_[k];
+        if (object.material < 0 || object.material >= materialCount)
+            diag_.Error(source.material.line, source.material.valueColumn,
+                        "material " + std::to_string(object.material) +
+                            " does not exist (the scene defines " +
+                            Count(materialCount, "material") +
+                            (materialCount > 0
+                                 ? ", ids 0 to " + std::to_string(materialCount - 1) + ")"
+                                 : ")"));
+        if (int(object.frames.size()) > cameraFrames)
+            diag_.Warn(source.frames[cameraFrames].line, source.frames[cameraFrames].keyColumn,
+                       "OBJECT " + std::to_string(k) + " has " +
+                           Count(int(object.frames.size()), "frame") + " but the camera has " +
+                           std::to_string(cameraFrames) + "; frames from " +
+                           std::to_string(cameraFrames) + " on are never rendered");
+    }
+}
+
+int SceneParser::ReadHeaderId(const Line& header, std::string_view what, int expected) {
+    const std::string key(header.Key().text);
+    if (header.tokens.size() < 2)
+        diag_.Error(header, header.Key(),
+                    "missing id for " + key + " (expected " + key + " " +
+                        std::to_string(expected) + ")");
+    const Token& token = header.tokens[1];
+    const std::optional<int> id = ParseInt(token.text);
+    if (!id)
+        diag_.Error(header, token,
+                    "malformed " + std::string(what) + " " + Quoted(token.text) + " for " + key +
+                        " (expected an integer)");
+    if (*id != expected)
+        diag_.Error(header, token,
+                    key + " " + std::to_string(*id) + " out of order (expected " + key + " " +
+                        std::to_string(expected) + "; ids count 0, 1, 2, ... in file order)");
+    WarnExtraTokens(header, 2);
+    return *id;
+}
+
+std::array<double, 3> SceneParser::ReadReals(const Line& line, int count) {
+    const std::string key(line.Key().text);
+    const std::string expected = "expected " + Count(count, "number");
+    if (int(line.tokens.size()) - 1 < count)
+        diag_.Error(line, line.Key(),
+                    "missing value for " + key + " (" + expected + ", found " +
+                        std::to_string(line.tokens.size() - 1) + ")");
+    std::array<double, 3> values{};
+    for (int k = 0; k < count; ++k) {
+        const Token& token = line.tokens[1 + k];
+        const std::optional<double> v = ParseReal(token.text);
+        if (!v)
+            diag_.Error(line, token,
+                        "malformed number " + Quoted(token.text) + " for " + key + " (" +
+                            expected + ")");
+        values[k] = *v;
+    }
+    WarnExtraTokens(line, 1 + count);
+    return values;
+}
+
+glm::vec3 SceneParser::ReadVec3(const Line& line) {
+    const std::array<double, 3> v = ReadReals(line, 3);
+    return glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+}
+
+float SceneParser::ReadReal(const Line& line) { return float(ReadReals(line, 1)[0]); }
+
+std::array<int, 2> SceneParser::ReadInts(const Line& line, int count, std::string_view expected) {
+    const std::string key(line.Key().text);
+    if (int(line.tokens.size()) - 1 < count)
+        diag_.Error(line, line.Key(),
+                    "missing value for " + key + " (expected " + std::string(expected) + ")");
+    std::array<int, 2> values{};
+    for (int k = 0; k < count; ++k) {
+        const Token& token = line.tokens[1 + k];
+        const std::optional<int> v = ParseInt(token.text);
+        if (!v)
+            diag_.Error(line, token,
+                        "malformed integer " + Quoted(token.text) + " for " + key +
+                            " (expected " + std::string(expected) + ")");
+        values[k] = *v;
+    }
+    WarnExtraTokens(line, 1 + count);
+    return values;
+}
+
+void SceneParser::WarnExtraTokens(const Line& line, size_t used) {
+    if (line.tokens.size() <= used) return;
+    std::string extra;
+    for (size_t k = used; k < line.tokens.size(); ++k) {
+        if (k > used) extra += ' ';
+        extra += line.tokens[k].text;
+    }
+    diag_.Warn(line, line.tokens[used],
+               "extra tokens after " + std::string(line.Key().text) + " ignored: " +
+                   Quoted(extra));
+}
+
+void SceneParser::MarkSeen(KeySet& seen, const Line& line, std::string_view key,
+                           std::string_view block) {
+    const auto it = seen.find(key);
+    if (it != seen.end())
+        diag_.Error(line, line.Key(),
+                    "duplicate " + std::string(line.Key().text) + " in " + std::string(block) +
+                        " (" + std::string(key) + " already given at line " +
+                        std::to_string(it->second.line) + ")");
+    const int valueColumn = line.tokens.size() > 1 ? line.tokens[1].column : line.Key().column;
+    seen.emplace(std::string(key), KeyUse{line.number, line.Key().column, valueColumn});
+}
+
+void SceneParser::RequireKeys(const KeySet& seen, std::initializer_list<const char*> keys,
+                              const Line& header, std::string_view block) {
+    for (const char* key : keys)
+        if (seen.find(std::string_view(key)) == seen.end())
+            diag_.Error(header, header.Key(),
+                        std::string(block) + " is missing " + key);
+}
+
+void SceneParser::IgnoreKey(const Line& line, std::string_view block) {
+    const std::string key(line.Key().text);
+    const std::string where = " in " + std::string(block);
+    if (Contains(kForkDofKeys, key))
+        diag_.Warn(line, line.Key(),
+                   Quoted(key) + where +
+                       " is another fork's depth-of-field key and is ignored; the supported "
+                       "keys are DOF (focal distance) and APERATURE (aperture)");
+    else if (Contains(kForkKeys, key))
+        diag_.Warn(line, line.Key(),
+                   Quoted(key) + where + " (a fork's extension) is not supported and ignored");
+    else
+        diag_.Warn(line, line.Key(), "unknown key " + Quoted(key) + where + "; ignored");
+}
+
+Scene ParseSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir,
+                     const ParseOptions& options) {
+    SceneParser parser(text, fileName, baseDir, options);
+    return parser.Parse();
+}
+
+Scene LoadScene(const std::string& path, const ParseOptions& options) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        const int err = errno;
+        throw SceneError(FormatDiagnostic(path, 1, 1, "error",
+                                          "cannot open scene file " + Quoted(path) + " (" +
+                                              std::strerror(err) + ")"));
+    }
+    if (std::filesystem::is_directory(path))
+        throw SceneError(FormatDiagnostic(path, 1, 1, "error",
+                                          "cannot read scene file " + Quoted(path) +
+                                              " (it is a directory)"));
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    const std::string baseDir = std::filesystem::path(path).parent_path().string();
+    return ParseSceneText(text, path, baseDir, options);
+}
+
+}  // namespace aperture
