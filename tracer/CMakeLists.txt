@@ -1,3 +1,4 @@
 # Libraries, one per layer; every layer sees the project root as include root.
 add_subdirectory(scene)
 add_subdirectory(io)
+add_subdirectory(util)

@@ -1,0 +1,7 @@
+add_library(aperture_util STATIC
+  log.cpp)
+target_include_directories(aperture_util PUBLIC ${PROJECT_SOURCE_DIR})
+
+aperture_add_test(util_tests
+  SOURCES log_test.cpp
+  LIBS aperture_util)
