@@ -1,7 +1,8 @@
 add_library(aperture_util STATIC
-  log.cpp)
+  log.cpp
+  json_writer.cpp)
 target_include_directories(aperture_util PUBLIC ${PROJECT_SOURCE_DIR})
 
 aperture_add_test(util_tests
-  SOURCES log_test.cpp
+  SOURCES log_test.cpp json_writer_test.cpp
   LIBS aperture_util)
