@@ -46,5 +46,5 @@ function(aperture_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# add_subdirectory(shaders)  # enabled with the tracer
+add_subdirectory(shaders)
 add_subdirectory(tracer)

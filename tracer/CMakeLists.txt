@@ -2,3 +2,6 @@
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(util)
+add_subdirectory(vk)
+add_subdirectory(render)
+add_subdirectory(cli)

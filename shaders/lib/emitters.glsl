@@ -1,0 +1,69 @@
+// Sampling points on emissive cubes and spheres by area, and the matching densities.
+// Both shapes are affine images of canonical ones, so a uniform sample of the canonical
+// surface maps to world space with the area Jacobian |det M| |M^-T n| (Nanson's formula).
+// Requires `shapes` and `emitters` buffers declared by the including shader.
+#ifndef APERTURE_EMITTERS_GLSL
+#define APERTURE_EMITTERS_GLSL
+
+#include "lib/intersect.glsl"
+#include "lib/sampling.glsl"
+
+struct EmitterSample {
+    vec3 position;
+    vec3 normal;     // unit, outward
+    float pdfArea;   // density per world area, including the choice of this emitter
+    uint shape;
+};
+
+uint SelectEmitter(float u, uint count) {
+    for (uint i = 0u; i + 1u < count; ++i) {
+        if (u < emitters[i].selectCdf.x) return i;
+    }
+    return count - 1u;
+}
+
+// Density per world area of sampling object-space point pObj on emitter em (without the
+// selection probability).
+float EmitterAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj) {
+    if (em.info.y == kShapeCube) return 1.0 / em.faceCdf1.z;
+    // Uniform on the canonical sphere (area pi), scaled by the Jacobian at this point.
+    float jacobian = em.faceCdf1.z * length(ToWorldNormal(s, 2.0 * pObj));
+    return kInvPi / jacobian;
+}
+
+EmitterSample SampleEmitter(uint e, vec3 u) {
+    GpuEmitter em = emitters[e];
+    GpuShape s = shapes[em.info.x];
+    vec3 pObj;
+    vec3 nObj;
+    if (em.info.y == kShapeCube) {
+        // Pick a face by world area, then a uniform point on it.
+        uint face = 5u;
+        float cdf[6] = float[6](em.faceCdf0.x, em.faceCdf0.y, em.faceCdf0.z, em.faceCdf0.w,
+                                em.faceCdf1.x, em.faceCdf1.y);
+        for (uint f = 0u; f < 5u; ++f) {
+            if (u.x < cdf[f]) {
+                face = f;
+                break;
+            }
+        }
+        uint axis = face >> 1u;
+        float side = (face & 1u) == 1u ? 0.5 : -0.5;
+        vec3 q = vec3(u.y - 0.5, u.z - 0.5, 0.0);
+        pObj = axis == 0u ? vec3(side, q.x, q.y) : (axis == 1u ? vec3(q.x, side, q.y)
+                                                               : vec3(q.x, q.y, side));
+        nObj = vec3(0.0);
+        nObj[axis] = 2.0 * side;
+    } else {
+        nObj = SampleUniformSphere(u.yz);
+        pObj = 0.5 * nObj;
+    }
+    EmitterSample r;
+    r.position = ToWorldPoint(s, pObj);
+    r.normal = normalize(ToWorldNormal(s, nObj));
+    r.pdfArea = em.faceCdf1.w * EmitterAreaPdf(em, s, pObj);
+    r.shape = em.info.x;
+    return r;
+}
+
+#endif

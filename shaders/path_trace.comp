@@ -1,0 +1,230 @@
+#version 460
+// Megakernel path tracer: one thread per pixel runs `samples` complete paths and adds each
+// to the film in sample order, so the sums are the same whatever the batch sizes.
+// Unidirectional path tracing with next-event estimation on emissive shapes and MIS
+// (power heuristic) between light and BSDF sampling; Russian roulette after 3 bounces.
+#extension GL_GOOGLE_include_directive : require
+
+#include "shared/gpu_types.h"
+
+layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
+
+layout(std430, binding = kBindingShapes) readonly buffer Shapes { GpuShape shapes[]; };
+layout(std430, binding = kBindingMaterials) readonly buffer Materials { GpuMaterial materials[]; };
+layout(std430, binding = kBindingEmitters) readonly buffer Emitters { GpuEmitter emitters[]; };
+layout(std430, binding = kBindingFilmSum) buffer FilmSum { vec4 filmSum[]; };
+layout(std430, binding = kBindingFilmSumSq) buffer FilmSumSq { vec4 filmSumSq[]; };
+layout(std430, binding = kBindingCounters) buffer Counters { GpuCounters counters; };
+layout(push_constant) uniform Push { GpuPushConstants pc; };
+
+#include "lib/bsdf.glsl"
+#include "lib/emitters.glsl"
+#include "lib/intersect.glsl"
+#include "lib/rng.glsl"
+#include "lib/sampling.glsl"
+
+shared uint sRays;
+shared uint sNonFinite;
+shared uint sPathLength[kPathLengthBins];
+
+const float kNoHit = 3.0e38;
+
+// Nearest hit along the ray; returns its distance (kNoHit when none) and shape index.
+float Trace(vec3 origin, vec3 dir, out uint hitShape) {
+    float tBest = kNoHit;
+    hitShape = 0u;
+    for (uint i = 0u; i < pc.params.z; ++i) {
+        float t = IntersectShape(shapes[i], origin, dir, 0.0, tBest);
+        if (t < tBest) {
+            tBest = t;
+            hitShape = i;
+        }
+    }
+    return tBest;
+}
+
+bool Occluded(vec3 origin, vec3 dir, float tMax) {
+    for (uint i = 0u; i < pc.params.z; ++i) {
+        if (IntersectShape(shapes[i], origin, dir, 0.0, tMax) < tMax) return true;
+    }
+    return false;
+}
+
+// Moves a surface point off the surface to the side `dir` leaves towards.
+vec3 OffsetOrigin(vec3 p, vec3 ng, vec3 dir) {
+    float scale = 1e-4 * max(1.0, max(abs(p.x), max(abs(p.y), abs(p.z))));
+    return p + (dot(dir, ng) > 0.0 ? scale : -scale) * ng;
+}
+
+bool IsFinite(vec3 v) {
+    // Bit tests: the compiler may assume arithmetic never yields NaN and drop isnan().
+    uvec3 bits = floatBitsToUint(v) & 0x7f800000u;
+    return all(notEqual(bits, uvec3(0x7f800000u)));
+}
+
+vec3 CameraRay(vec4 u, uvec2 pixel, out vec3 origin) {
+    vec2 film = vec2(pixel) + u.xy;
+    float sx = 2.0 * film.x / float(pc.image.x) - 1.0;
+    float sy = 1.0 - 2.0 * film.y / float(pc.image.y);
+    vec3 onPlane = pc.eye.xyz + pc.eye.w * (pc.forward.xyz + pc.right.xyz * (pc.forward.w * sx) +
+                                            pc.up.xyz * (pc.right.w * sy));
+    float lensRadius = pc.up.w;
+    if (lensRadius > 0.0) {
+        vec3 focus = pc.eye.xyz + normalize(onPlane - pc.eye.xyz) * pc.lens.x;
+        vec2 d = SampleConcentricDisk(u.zw);
+        origin = onPlane + lensRadius * (pc.right.xyz * d.x + pc.up.xyz * d.y);
+        return normalize(focus - origin);
+    }
+    origin = pc.eye.xyz;
+    return normalize(onPlane - pc.eye.xyz);
+}
+
+// One camera path; returns its radiance estimate and the number of surfaces it hit.
+vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesHit) {
+    vec3 origin;
+    vec3 dir = CameraRay(NextRand4(rng), pixel, origin);
+    vec3 radiance = vec3(0.0);
+    vec3 throughput = vec3(1.0);
+    float prevPdf = 0.0;       // solid-angle density of the last BSDF sample
+    bool prevSpecular = true;  // camera rays and delta lobes: no MIS on the next emitter hit
+    uint maxDepth = pc.params.y;
+    surfacesHit = 0u;
+    for (uint bounce = 0u;; ++bounce) {
+        uint shapeIndex;
+        float t = Trace(origin, dir, shapeIndex);
+        rays += 1u;
+        if (t == kNoHit) break;
+        surfacesHit = bounce + 1u;
+        GpuShape shape = shapes[shapeIndex];
+        GpuMaterial mat = materials[shape.info.y];
+        vec3 p = origin + t * dir;
+        vec3 pObj = ToObjectPoint(shape, p);
+        vec3 ng = normalize(ToWorldNormal(shape, ObjectNormal(shape.info.x, pObj)));
+
+        // Emitters shine from both sides and end the path.
+        if (shape.info.z != kNoEmitter) {
+            float weight = 1.0;
+            if (!prevSpecular) {
+                GpuEmitter em = emitters[shape.info.z];
+                float cosLight = abs(dot(ng, dir));
+                float lightPdf = em.faceCdf1.w * EmitterAreaPdf(em, shape, pObj) * t * t /
+                                 max(cosLight, 1e-12);
+                weight = PowerHeuristic(prevPdf, lightPdf);
+            }
+            radiance += throughput * mat.emission.rgb * weight;
+            break;
+        }
+        if (bounce >= maxDepth) break;
+
+        vec3 wo = -dir;
+        vec3 n = dot(wo, ng) >= 0.0 ? ng : -ng;  // shading side
+        vec4 u = NextRand4(rng);
+        vec4 uLight = NextRand4(rng);
+        if (u.w < mat.diffuse.a) {
+            // Mirror, tinted by SPECRGB.
+            dir = reflect(dir, n);
+            throughput *= mat.specular.rgb;
+            prevSpecular = true;
+        } else if (u.w < mat.specular.a) {
+            // Smooth dielectric: reflect with the Fresnel probability, else refract.
+            bool entering = dot(wo, ng) > 0.0;
+            float eta = entering ? mat.emission.a : 1.0 / mat.emission.a;
+            float cosI = dot(wo, n);
+            float fresnel = FresnelDielectric(cosI, eta);
+            if (u.x < fresnel) {
+                dir = reflect(dir, n);
+            } else {
+                dir = refract(dir, n, 1.0 / eta);
+                throughput /= eta * eta;  // radiance is compressed into the denser medium
+            }
+            prevSpecular = true;
+        } else {
+            // Next-event estimation towards one emitter.
+            uint emitterCount = pc.params.w;
+            if (emitterCount > 0u) {
+                EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw);
+                vec3 toLight = ls.position - p;
+                float dist2 = dot(toLight, toLight);
+                float dist = sqrt(dist2);
+                vec3 wi = toLight / dist;
+                vec3 f = EvalRemainder(mat, n, wo, wi);
+                float cosLight = abs(dot(ls.normal, wi));
+                if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0) {
+                    vec3 o = OffsetOrigin(p, ng, wi);
+                    rays += 1u;
+                    if (!Occluded(o, wi, length(ls.position - o) * (1.0 - 1e-4))) {
+                        float lightPdf = ls.pdfArea * dist2 / cosLight;
+                        float bsdfPdf = PdfRemainder(mat, n, wo, wi);
+                        vec3 le = materials[shapes[ls.shape].info.y].emission.rgb;
+                        radiance += throughput * f * dot(n, wi) * le *
+                                    (PowerHeuristic(lightPdf, bsdfPdf) / lightPdf);
+                    }
+                }
+            }
+            // Continue the path by sampling the lobe.
+            vec3 wi;
+            if (!SampleRemainder(mat, n, wo, u.xyz, wi)) break;
+            float pdf = PdfRemainder(mat, n, wo, wi);
+            if (pdf <= 0.0) break;
+            throughput *= EvalRemainder(mat, n, wo, wi) * (dot(n, wi) / pdf);
+            dir = wi;
+            prevPdf = pdf;
+            prevSpecular = false;
+        }
+        // Russian roulette: unbiased, keeps deep paths only in proportion to their weight.
+        if (bounce >= 3u) {
+            float survive = min(0.95, max(throughput.x, max(throughput.y, throughput.z)));
+            // uLight.x also chose the light above; the rest of the path never sees it, so the
+            // reuse leaves the estimate unbiased.
+            if (uLight.x >= survive) break;
+            throughput /= survive;
+        }
+        origin = OffsetOrigin(p, ng, dir);
+    }
+    return radiance;
+}
+
+void main() {
+    uint local = gl_LocalInvocationIndex;
+    if (local == 0u) {
+        sRays = 0u;
+        sNonFinite = 0u;
+    }
+    for (uint i = local; i < kPathLengthBins; i += kWorkgroupSize * kWorkgroupSize) {
+        sPathLength[i] = 0u;
+    }
+    barrier();
+
+    uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (pixel.x < pc.image.x && pixel.y < pc.image.y) {
+        uint pixelIndex = pixel.y * pc.image.x + pixel.x;
+        vec4 sum = filmSum[pixelIndex];
+        vec4 sumSq = filmSumSq[pixelIndex];
+        uint rays = 0u;
+        uint nonFinite = 0u;
+        for (uint s = 0u; s < pc.image.w; ++s) {
+            uvec4 rng = uvec4(pixelIndex, pc.image.z + s, pc.params.x, 0u);
+            uint surfacesHit;
+            vec3 l = TracePath(rng, pixel, rays, surfacesHit);
+            atomicAdd(sPathLength[surfacesHit], 1u);
+            if (IsFinite(l)) {
+                sum += vec4(l, 1.0);
+                sumSq += vec4(l * l, 0.0);
+            } else {
+                nonFinite += 1u;
+            }
+        }
+        filmSum[pixelIndex] = sum;
+        filmSumSq[pixelIndex] = sumSq;
+        atomicAdd(sRays, rays);
+        if (nonFinite > 0u) atomicAdd(sNonFinite, nonFinite);
+    }
+    barrier();
+    if (local == 0u) {
+        atomicAdd(counters.rays, sRays);
+        if (sNonFinite > 0u) atomicAdd(counters.nonFiniteSamples, sNonFinite);
+    }
+    for (uint i = local; i < kPathLengthBins; i += kWorkgroupSize * kWorkgroupSize) {
+        if (sPathLength[i] > 0u) atomicAdd(counters.pathLength[i], sPathLength[i]);
+    }
+}

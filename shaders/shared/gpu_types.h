@@ -1,0 +1,91 @@
+// Structs and constants shared by the C++ host and the GLSL shaders. Every struct is made of
+// vec4/uvec4 members only, so std430 (GLSL) and the C++ layout agree without scalar layout;
+// the static_asserts at the bottom check it on the C++ side.
+#ifndef APERTURE_GPU_TYPES_H
+#define APERTURE_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <glm/glm.hpp>
+#include <cstdint>
+namespace aperture::gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using uint = uint32_t;
+#define APERTURE_CONST constexpr uint32_t
+#else
+#define APERTURE_CONST const uint
+#endif
+
+// Descriptor bindings of the path-tracing pipeline (set 0).
+APERTURE_CONST kBindingShapes = 0;
+APERTURE_CONST kBindingMaterials = 1;
+APERTURE_CONST kBindingEmitters = 2;
+APERTURE_CONST kBindingFilmSum = 3;
+APERTURE_CONST kBindingFilmSumSq = 4;
+APERTURE_CONST kBindingCounters = 5;
+
+APERTURE_CONST kWorkgroupSize = 8;  // 8x8 threads per workgroup, one pixel each
+APERTURE_CONST kMaxDepthLimit = 64;       // --max-depth may not exceed this
+APERTURE_CONST kPathLengthBins = kMaxDepthLimit + 2;  // histogram of surfaces hit per path
+
+APERTURE_CONST kShapeCube = 0;
+APERTURE_CONST kShapeSphere = 1;
+APERTURE_CONST kNoEmitter = 0xffffffffu;
+
+// One cube or sphere. Rows of the affine maps (x' = dot(row, vec4(p, 1))).
+struct GpuShape {
+    vec4 toObject[3];  // world -> object
+    vec4 toWorld[3];   // object -> world
+    uvec4 info;        // x: kShape*, y: material index, z: emitter index or kNoEmitter, w: 0
+};
+
+// A material after the host has resolved the format's probabilities and albedos.
+struct GpuMaterial {
+    vec4 diffuse;    // rgb: diffuse albedo (scaled for energy conservation), a: P(mirror)
+    vec4 specular;   // rgb: SPECRGB (mirror tint), a: P(mirror) + P(dielectric)
+    vec4 phong;      // rgb: Phong albedo (scaled), a: Phong exponent (0 = no lobe)
+    vec4 emission;   // rgb: emitted radiance RGB * EMITTANCE, a: REFRIOR
+    vec4 lobe;       // x: P(Phong | remainder lobe), yzw: unused
+};
+
+// An emissive cube or sphere for next-event estimation.
+struct GpuEmitter {
+    uvec4 info;         // x: shape index, y: kShape*, zw: 0
+    vec4 faceCdf0;      // cube: cumulative world areas of faces 0..3 (normalised)
+    vec4 faceCdf1;      // cube: faces 4..5 in xy; z: total world area; w: P(select)
+    vec4 selectCdf;     // x: cumulative selection probability up to and including this one
+};
+
+// Counters written by the shader with atomics, read back by the host after each batch.
+struct GpuCounters {
+    uint rays;               // extension + shadow rays traced
+    uint nonFiniteSamples;   // samples dropped because a channel was NaN or Inf
+    uint pad0;
+    uint pad1;
+    // pathLength[k]: paths that hit k surfaces before they ended (k = 0: the camera ray
+    // escaped). Paths alive at bounce b = sum of pathLength[k] for k > b.
+    uint pathLength[kPathLengthBins];
+};
+
+// Per-dispatch parameters (push constants, 128 bytes at most).
+struct GpuPushConstants {
+    vec4 eye;         // xyz: eye, w: |VIEW|
+    vec4 forward;     // xyz: forward, w: tan(half fov x)
+    vec4 right;       // xyz: right, w: tan(half fov y)
+    vec4 up;          // xyz: up, w: lens radius (0 = pinhole)
+    uvec4 image;      // x: width, y: height, z: first sample index, w: samples this dispatch
+    uvec4 params;     // x: seed, y: max depth, z: shape count, w: emitter count
+    vec4 lens;        // x: focus distance, yzw: unused
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuShape) == 112);
+static_assert(sizeof(GpuMaterial) == 80);
+static_assert(sizeof(GpuEmitter) == 64);
+static_assert(sizeof(GpuPushConstants) == 112);
+static_assert(sizeof(GpuCounters) == 16 + 4 * kPathLengthBins);
+}  // namespace aperture::gpu
+#undef APERTURE_CONST
+#endif
+
+#endif  // APERTURE_GPU_TYPES_H

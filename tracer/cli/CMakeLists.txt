@@ -1,0 +1,18 @@
+add_library(aperture_cli STATIC
+  options.cpp
+  render_command.cpp
+  stats_file.cpp)
+target_include_directories(aperture_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aperture_cli PUBLIC aperture_render aperture_util)
+
+add_executable(aperture main.cpp)
+target_link_libraries(aperture PRIVATE aperture_cli)
+target_compile_definitions(aperture PRIVATE APERTURE_VERSION="${PROJECT_VERSION}")
+
+aperture_add_test(cli_tests
+  SOURCES options_test.cpp render_cli_test.cpp
+  LIBS aperture_cli)
+if(TARGET cli_tests)
+  target_compile_definitions(cli_tests PRIVATE APERTURE_BINARY="$<TARGET_FILE:aperture>")
+  add_dependencies(cli_tests aperture)
+endif()

@@ -1,0 +1,109 @@
+#include "tracer/cli/options.h"
+
+#include <charconv>
+#include <limits>
+
+#include "shaders/shared/gpu_types.h"
+
+namespace aperture {
+
+const char* const kRenderUsage =
+    R"(usage: aperture render SCENE [options]
+  -o, --output FILE      output image, .exr (linear float32 + variance) or .png (sRGB 8-bit);
+                         repeatable; default: the scene's FILE as .exr and .png, with .N
+                         (the camera frame) before the extension
+  --spp N                samples per pixel (default: the scene's ITERATIONS)
+  --time-limit S         stop after S seconds (with --spp: whichever comes first)
+  --seed N               random seed (default 0); same seed + device = identical image
+  --res WxH              output resolution (default: the scene's RES)
+  --max-depth N          scattering events per path, 0..64 (default 8)
+  --frame N              render only camera frame N (default: every frame in turn)
+  --device INDEX|NAME    Vulkan device (default: a discrete GPU, else lavapipe);
+                         also APERTURE_DEVICE; see `aperture list-devices`
+  --stats FILE.json      timings and counters as JSON
+  --strict               warnings about the scene file become errors
+  --validate             enable the Vulkan validation layer
+  --quiet                no progress bar, no info messages
+)";
+
+namespace {
+
+template <typename T>
+T ParseInteger(const std::string& flag, const std::string& text, T min, T max) {
+    T value{};
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
+        throw UsageError(flag + " expects an integer in [" + std::to_string(min) + ", " +
+                         std::to_string(max) + "], got '" + text + "'");
+    }
+    return value;
+}
+
+double ParseSeconds(const std::string& flag, const std::string& text) {
+    size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !(value > 0.0) || value > 1e9) {
+        throw UsageError(flag + " expects a positive number of seconds, got '" + text + "'");
+    }
+    return value;
+}
+
+void ParseResolution(const std::string& text, RenderOptions& o) {
+    const size_t x = text.find('x');
+    if (x == std::string::npos) throw UsageError("--res expects WxH (e.g. 800x600), got '" + text + "'");
+    o.width = ParseInteger<int>("--res", text.substr(0, x), 1, 16384);
+    o.height = ParseInteger<int>("--res", text.substr(x + 1), 1, 16384);
+}
+
+}  // namespace
+
+RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
+    RenderOptions o;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "-o" || a == "--output") {
+            o.outputs.push_back(value());
+        } else if (a == "--spp") {
+            o.spp = ParseInteger<int64_t>(a, value(), 1, int64_t(1) << 31);
+        } else if (a == "--time-limit") {
+            o.timeLimit = ParseSeconds(a, value());
+        } else if (a == "--seed") {
+            o.seed = ParseInteger<uint32_t>(a, value(), 0, std::numeric_limits<uint32_t>::max());
+        } else if (a == "--res") {
+            ParseResolution(value(), o);
+        } else if (a == "--max-depth") {
+            o.maxDepth = ParseInteger<uint32_t>(a, value(), 0, gpu::kMaxDepthLimit);
+        } else if (a == "--frame") {
+            o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());
+        } else if (a == "--device") {
+            o.device = value();
+        } else if (a == "--stats") {
+            o.stats = value();
+        } else if (a == "--strict") {
+            o.strict = true;
+        } else if (a == "--validate") {
+            o.validate = true;
+        } else if (a == "--quiet" || a == "-q") {
+            o.quiet = true;
+        } else if (!a.empty() && a[0] == '-') {
+            throw UsageError("unknown option '" + a + "'");
+        } else if (o.scene.empty()) {
+            o.scene = a;
+        } else {
+            throw UsageError("more than one scene file given ('" + o.scene + "', '" + a + "')");
+        }
+    }
+    if (o.scene.empty()) throw UsageError("no scene file given");
+    return o;
+}
+
+}  // namespace aperture

@@ -1,0 +1,40 @@
+// Command-line options of `aperture render`, parsed by hand (no dependency): every flag's
+// value is checked here so a bad flag fails before any work starts.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace aperture {
+
+struct RenderOptions {
+    std::string scene;
+    std::vector<std::string> outputs;  // -o, repeatable; empty = derived from the scene's FILE
+    std::optional<int64_t> spp;        // default: the scene's ITERATIONS
+    double timeLimit = 0.0;            // seconds, 0 = none
+    uint32_t seed = 0;
+    std::optional<int> width, height;  // --res WxH
+    uint32_t maxDepth = 8;
+    std::optional<int> frame;          // --frame N; default: every camera frame
+    std::string device;                // --device INDEX|NAME (or APERTURE_DEVICE)
+    std::string stats;                 // --stats FILE.json
+    bool strict = false;
+    bool validate = false;
+    bool quiet = false;
+};
+
+/// A usage error: the message says what is wrong; the caller prints usage and exits 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Parses the arguments after "render". Throws UsageError.
+RenderOptions ParseRenderOptions(const std::vector<std::string>& args);
+
+extern const char* const kRenderUsage;
+
+}  // namespace aperture

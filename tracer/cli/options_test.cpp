@@ -1,0 +1,53 @@
+#include "tracer/cli/options.h"
+
+#include <gtest/gtest.h>
+
+namespace aperture {
+namespace {
+
+TEST(RenderOptions, DefaultsAndValues) {
+    const RenderOptions o = ParseRenderOptions({"scene.txt"});
+    EXPECT_EQ(o.scene, "scene.txt");
+    EXPECT_FALSE(o.spp.has_value());
+    EXPECT_EQ(o.maxDepth, 8u);
+    EXPECT_EQ(o.seed, 0u);
+    EXPECT_TRUE(o.outputs.empty());
+
+    const RenderOptions p = ParseRenderOptions({"--spp", "64", "-o", "a.exr", "s.txt", "--output",
+                                                "b.png", "--res", "320x200", "--seed", "9",
+                                                "--time-limit", "2.5", "--frame", "1",
+                                                "--max-depth", "0", "--strict", "--quiet"});
+    EXPECT_EQ(*p.spp, 64);
+    EXPECT_EQ(p.outputs, (std::vector<std::string>{"a.exr", "b.png"}));
+    EXPECT_EQ(*p.width, 320);
+    EXPECT_EQ(*p.height, 200);
+    EXPECT_EQ(p.seed, 9u);
+    EXPECT_DOUBLE_EQ(p.timeLimit, 2.5);
+    EXPECT_EQ(*p.frame, 1);
+    EXPECT_EQ(p.maxDepth, 0u);
+    EXPECT_TRUE(p.strict);
+    EXPECT_TRUE(p.quiet);
+}
+
+TEST(RenderOptions, BadValuesAreUsageErrors) {
+    const std::vector<std::vector<std::string>> bad = {
+        {},                                  // no scene
+        {"a.txt", "b.txt"},                  // two scenes
+        {"s.txt", "--spp"},                  // missing value
+        {"s.txt", "--spp", "0"},             // not positive
+        {"s.txt", "--spp", "12x"},           // trailing junk
+        {"s.txt", "--res", "800"},           // no x
+        {"s.txt", "--res", "0x10"},          // zero width
+        {"s.txt", "--max-depth", "65"},      // over the shader's limit
+        {"s.txt", "--time-limit", "-1"},     // negative
+        {"s.txt", "--time-limit", "soon"},   // not a number
+        {"s.txt", "--seed", "-3"},           // negative seed
+        {"s.txt", "--bogus"},                // unknown flag
+    };
+    for (const auto& args : bad) {
+        EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);
+    }
+}
+
+}  // namespace
+}  // namespace aperture

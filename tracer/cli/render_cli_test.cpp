@@ -1,0 +1,145 @@
+// End-to-end tests of the `aperture` binary: exit codes, messages, and what it writes.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tracer/io/exr_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+    int status = -1;
+    std::string err;
+};
+
+class RenderCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("aperture_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string Write(const std::string& name, const std::string& text) {
+        const fs::path p = dir_ / name;
+        std::ofstream(p, std::ios::binary) << text;
+        return p.string();
+    }
+
+    CliRun Aperture(const std::string& args) {
+        const std::string errPath = (dir_ / "stderr.txt").string();
+        const std::string cmd = "cd '" + dir_.string() + "' && '" APERTURE_BINARY "' " + args +
+                                " > /dev/null 2> '" + errPath + "'";
+        CliRun r;
+        const int raw = std::system(cmd.c_str());
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        std::ifstream in(errPath);
+        std::stringstream s;
+        s << in.rdbuf();
+        r.err = s.str();
+        return r;
+    }
+
+    size_t FileCount() {
+        size_t n = 0;
+        for (const auto& e : fs::directory_iterator(dir_)) n += e.path().filename() != "stderr.txt";
+        return n;
+    }
+
+    fs::path dir_;
+};
+
+const char* kTinyScene =
+    "MATERIAL 0\nRGB 0.5 0.5 0.5\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
+    "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 0\n\n"
+    "MATERIAL 1\nRGB 1 1 1\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
+    "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 5\n\n"
+    "CAMERA\nRES 16 12\nFOVY 30\nITERATIONS 3\nFILE img.bmp\n"
+    "frame 0\nEYE 0 0 6\nVIEW 0 0 -1\nUP 0 1 0\n"
+    "frame 1\nEYE 0 1 6\nVIEW 0 0 -1\nUP 0 1 0\n\n"
+    "OBJECT 0\nsphere\nmaterial 0\nframe 0\nTRANS 0 0 0\nROTAT 0 0 0\nSCALE 3 3 3\n\n"
+    "OBJECT 1\ncube\nmaterial 1\nframe 0\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n";
+
+TEST_F(RenderCli, RendersEveryFrameToTheScenesFileName) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --stats stats.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* f : {"img.0.exr", "img.0.png", "img.1.exr", "img.1.png", "stats.0.json",
+                          "stats.1.json"}) {
+        EXPECT_TRUE(fs::exists(dir_ / f)) << f;
+    }
+    const aperture::ExrImage exr = aperture::ReadExr((dir_ / "img.1.exr").string());
+    EXPECT_EQ(exr.radiance.width, 16);
+    EXPECT_EQ(exr.radiance.height, 12);
+    ASSERT_TRUE(exr.variance.has_value());
+    bool foundSpp = false;
+    for (const auto& [key, value] : exr.metadata) foundSpp |= key == "aperture:spp" && value == "3";
+    EXPECT_TRUE(foundSpp);
+    std::ifstream stats(dir_ / "stats.0.json");
+    std::stringstream s;
+    s << stats.rdbuf();
+    for (const char* key : {"\"seconds\"", "\"spp\": 3", "\"samples_per_second\"", "\"rays_per_second\"",
+                            "\"nonfinite_samples\": 0", "\"paths_alive_per_bounce\"", "\"device\""}) {
+        EXPECT_NE(s.str().find(key), std::string::npos) << key << " in " << s.str();
+    }
+}
+
+TEST_F(RenderCli, ExplicitOutputsAndOneFrame) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --frame 1 --spp 2 --res 8x8 -o out/a.exr -o b.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "out/a.exr"));
+    EXPECT_TRUE(fs::exists(dir_ / "b.png"));
+    EXPECT_EQ(aperture::ReadExr((dir_ / "out/a.exr").string()).radiance.width, 8);
+}
+
+TEST_F(RenderCli, SceneErrorNamesLineAndColumnAndWritesNothing) {
+    std::string text = kTinyScene;
+    text.replace(text.find("TRANS 0 4 0"), 11, "TRANS 0 1.5.5 0");
+    Write("bad.txt", text);
+    const CliRun r = Aperture("render bad.txt -o x.exr");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("bad.txt:51:9: error:"), std::string::npos) << r.err;
+    EXPECT_EQ(FileCount(), 1u);  // only the scene itself
+}
+
+TEST_F(RenderCli, BadOutputExtensionFailsBeforeRendering) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt -o picture.tiff");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(".tiff"), std::string::npos) << r.err;
+    EXPECT_EQ(FileCount(), 1u);
+}
+
+TEST_F(RenderCli, UsageErrorsExitTwo) {
+    EXPECT_EQ(Aperture("render").status, 2);
+    EXPECT_EQ(Aperture("render x.txt --spp zero").status, 2);
+    EXPECT_EQ(Aperture("frobnicate").status, 2);
+}
+
+TEST_F(RenderCli, MissingSceneFileIsAnError) {
+    const CliRun r = Aperture("render nowhere.txt");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("nowhere.txt"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, FrameOutOfRangeIsAnError) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --frame 2");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("2 camera frame"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, ListsDevices) {
+    EXPECT_EQ(Aperture("list-devices").status, 0);
+}
+
+}  // namespace

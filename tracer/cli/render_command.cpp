@@ -1,0 +1,149 @@
+#include "tracer/cli/render_command.h"
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "tracer/cli/stats_file.h"
+#include "tracer/io/exr_io.h"
+#include "tracer/io/output_paths.h"
+#include "tracer/io/png_io.h"
+#include "tracer/render/film.h"
+#include "tracer/render/path_tracer.h"
+#include "tracer/scene/parser.h"
+#include "tracer/scene/scene_checks.h"
+#include "tracer/util/log.h"
+#include "tracer/util/progress.h"
+#include "tracer/vk/context.h"
+
+namespace aperture {
+
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+
+extern "C" void OnInterrupt(int) {
+    gInterrupted.store(true);
+    std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+struct FramePlan {
+    int frame = 0;
+    std::vector<std::string> outputs;
+    std::string stats;
+};
+
+// Output names: -o paths as given for one frame, with .N when several frames render; the
+// default is the scene's FILE with .N (as the 2014 base code named them) as .exr and .png.
+std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
+    const int frameCount = int(scene.camera.frames.size());
+    if (o.frame && *o.frame >= frameCount) {
+        throw std::runtime_error("--frame " + std::to_string(*o.frame) + " is out of range: " +
+                                 scene.path + " has " + std::to_string(frameCount) + " camera frame(s)");
+    }
+    std::vector<FramePlan> plans;
+    const bool several = !o.frame && frameCount > 1;
+    for (int f = o.frame.value_or(0); f < (o.frame ? *o.frame + 1 : frameCount); ++f) {
+        FramePlan p{.frame = f};
+        if (o.outputs.empty()) {
+            const std::string base = InsertFrameNumber(scene.camera.file, f);
+            p.outputs = {ReplaceExtension(base, ".exr"), ReplaceExtension(base, ".png")};
+        } else {
+            for (const std::string& out : o.outputs) p.outputs.push_back(several ? InsertFrameNumber(out, f) : out);
+        }
+        if (!o.stats.empty()) p.stats = several ? InsertFrameNumber(o.stats, f) : o.stats;
+        for (const std::string& out : p.outputs) FormatFromPath(out);  // throws for bad extensions
+        plans.push_back(p);
+    }
+    return plans;
+}
+
+void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata) {
+    const ImageRGB mean = FilmMean(film);
+    for (const std::string& path : plan.outputs) {
+        if (FormatFromPath(path) == ImageFormat::Exr) {
+            const ImageRGB variance = FilmVarianceOfMean(film);
+            WriteExr(path, mean, &variance, metadata);
+        } else {
+            WritePng(path, mean);
+        }
+        Info("wrote " + path);
+    }
+}
+
+}  // namespace
+
+int RunRender(const RenderOptions& o) {
+    SetQuiet(o.quiet);
+    // Everything that can fail on bad input fails here, before any file is written.
+    const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    const std::vector<FramePlan> plans = PlanFrames(scene, o);
+    std::vector<GpuSceneData> gpuScenes;
+    for (const FramePlan& p : plans) gpuScenes.push_back(BuildGpuScene(scene, p.frame));
+
+    std::string device = o.device;
+    if (device.empty()) {
+        if (const char* env = std::getenv("APERTURE_DEVICE")) device = env;
+    }
+    auto ctx = vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.validate});
+    Info("device: " + ctx->Info().Describe());
+
+    gInterrupted.store(false);
+    std::signal(SIGINT, OnInterrupt);
+    const int width = o.width.value_or(scene.camera.width);
+    const int height = o.height.value_or(scene.camera.height);
+    for (size_t i = 0; i < plans.size(); ++i) {
+        const FramePlan& plan = plans[i];
+        for (const std::string& w : EyeInsideObjectWarnings(scene, plan.frame)) {
+            std::fprintf(stderr, "%s\n", w.c_str());
+        }
+        RenderSettings settings{
+            .width = width,
+            .height = height,
+            .spp = o.spp.value_or(scene.camera.iterations),
+            .timeLimit = o.timeLimit,
+            .seed = o.seed,
+            .maxDepth = o.maxDepth,
+        };
+        PathTracer tracer(*ctx, gpuScenes[i]);
+        ProgressReporter progress("frame " + std::to_string(plan.frame), settings.spp,
+                                  settings.timeLimit, stderr, o.quiet);
+        RenderStats stats;
+        const double pixels = double(width) * double(height);
+        const FilmSums film = tracer.Render(
+            settings, ComputeCameraBasis(scene.camera, plan.frame, width, height),
+            [&](int64_t spp, double seconds) {
+                progress.Update(spp, seconds > 0.0 ? double(spp) * pixels / seconds : 0.0);
+            },
+            &gInterrupted, &stats);
+        progress.Done();
+
+        const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
+                          .seed = o.seed, .maxDepth = o.maxDepth, .device = ctx->Info().name,
+                          .interrupted = gInterrupted.load()};
+        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats));
+        if (!plan.stats.empty()) {
+            WriteStatsFile(plan.stats, run, film, stats);
+            Info("wrote " + plan.stats);
+        }
+        if (stats.nonFiniteSamples > 0) {
+            Warning(std::to_string(stats.nonFiniteSamples) +
+                    " non-finite samples were dropped from the film");
+        }
+        if (gInterrupted.load()) {
+            Warning("interrupted: wrote frame " + std::to_string(plan.frame) + " with " +
+                    std::to_string(film.spp) + " spp");
+            return 130;
+        }
+    }
+    if (o.validate && ctx->ValidationErrors() > 0) {
+        std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n", ctx->ValidationErrors());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace aperture

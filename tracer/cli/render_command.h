@@ -1,0 +1,10 @@
+#pragma once
+
+#include "tracer/cli/options.h"
+
+namespace aperture {
+
+/// `aperture render`: returns the process exit status (0 done, 1 error, 130 interrupted).
+int RunRender(const RenderOptions& options);
+
+}  // namespace aperture

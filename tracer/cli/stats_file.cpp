@@ -1,0 +1,70 @@
+#include "tracer/cli/stats_file.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "tracer/io/atomic_file.h"
+#include "tracer/util/json_writer.h"
+
+namespace aperture {
+
+namespace {
+
+double SamplesPerSecond(const FilmSums& film, const RenderStats& stats) {
+    const double samples = double(film.spp) * double(film.width) * double(film.height);
+    return stats.seconds > 0.0 ? samples / stats.seconds : 0.0;
+}
+
+}  // namespace
+
+ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const RenderStats& stats) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof(seconds), "%.3f", stats.seconds);
+    return {
+        {"aperture:scene", run.scene},
+        {"aperture:frame", std::to_string(run.frame)},
+        {"aperture:spp", std::to_string(film.spp)},
+        {"aperture:seed", std::to_string(run.seed)},
+        {"aperture:max_depth", std::to_string(run.maxDepth)},
+        {"aperture:device", run.device},
+        {"aperture:seconds", seconds},
+        {"aperture:interrupted", run.interrupted ? "true" : "false"},
+        {"aperture:variance", "variance.* = per-pixel variance of the mean (s^2 / n)"},
+    };
+}
+
+std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStats& stats) {
+    const double samples = double(film.spp) * double(film.width) * double(film.height);
+    JsonWriter json;
+    json.BeginObject();
+    json.Field("scene", run.scene).Field("frame", run.frame);
+    json.Field("width", run.width).Field("height", run.height);
+    json.Field("device", run.device);
+    json.Field("seed", run.seed).Field("max_depth", run.maxDepth);
+    json.Field("spp", film.spp).Field("seconds", stats.seconds);
+    json.Field("samples_per_second", SamplesPerSecond(film, stats));
+    json.Field("rays", stats.rays);
+    json.Field("rays_per_second", stats.seconds > 0.0 ? double(stats.rays) / stats.seconds : 0.0);
+    json.Field("rays_per_sample", samples > 0.0 ? double(stats.rays) / samples : 0.0);
+    json.Field("nonfinite_samples", stats.nonFiniteSamples);
+    json.Field("batches", stats.batches);
+    json.Field("interrupted", run.interrupted);
+    json.Key("paths_alive_per_bounce").BeginArray();
+    for (uint64_t n : stats.PathsAlivePerBounce()) json.Value(n);
+    json.EndArray();
+    json.EndObject();
+    return json.Text();
+}
+
+void WriteStatsFile(const std::string& path, const RunInfo& run, const FilmSums& film,
+                    const RenderStats& stats) {
+    const std::string text = StatsJson(run, film, stats);
+    WriteFileAtomically(path, [&](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+    });
+}
+
+}  // namespace aperture

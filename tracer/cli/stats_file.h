@@ -1,0 +1,31 @@
+// The render's record: the --stats JSON file and the metadata stored in the EXR header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "tracer/io/exr_io.h"
+#include "tracer/render/path_tracer.h"
+
+namespace aperture {
+
+struct RunInfo {
+    std::string scene;
+    int frame = 0;
+    int width = 0;
+    int height = 0;
+    uint32_t seed = 0;
+    uint32_t maxDepth = 0;
+    std::string device;
+    bool interrupted = false;
+};
+
+ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const RenderStats& stats);
+
+/// JSON with at least seconds, spp, samples_per_second, rays_per_second, nonfinite_samples,
+/// paths_alive_per_bounce and device.
+std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStats& stats);
+void WriteStatsFile(const std::string& path, const RunInfo& run, const FilmSums& film,
+                    const RenderStats& stats);
+
+}  // namespace aperture

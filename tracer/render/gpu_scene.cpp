@@ -1,0 +1,129 @@
+#include "tracer/render/gpu_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace aperture {
+
+namespace {
+
+float Luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+void SetRows(glm::vec4 rows[3], const glm::mat4& m) {
+    for (int r = 0; r < 3; ++r) rows[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+}
+
+// World area of a canonical face of unit area with object normal n under the linear map m:
+// |det m| |m^-T n| (Nanson's formula).
+float MappedArea(const glm::mat3& m, glm::vec3 n) {
+    return std::abs(glm::determinant(m)) * glm::length(glm::transpose(glm::inverse(m)) * n);
+}
+
+// Surface area of the ellipsoid with these semi-axes (Knud Thomsen's approximation, within
+// 1.1%). Only used to weight the choice among emitters, so it need not be exact.
+float EllipsoidArea(glm::vec3 a) {
+    const float p = 1.6075f;
+    const float ab = std::pow(a.x * a.y, p), ac = std::pow(a.x * a.z, p), bc = std::pow(a.y * a.z, p);
+    return 4.0f * 3.14159265f * std::pow((ab + ac + bc) / 3.0f, 1.0f / p);
+}
+
+}  // namespace
+
+gpu::GpuMaterial ResolveMaterial(const Material& m) {
+    glm::vec3 kd = m.rgb;
+    glm::vec3 ks = m.specExponent > 0.0f ? m.specRgb : glm::vec3(0.0f);
+    // Energy conservation: diffuse plus Phong albedo may not exceed 1 in any channel.
+    const glm::vec3 total = kd + ks;
+    const float peak = std::max(total.r, std::max(total.g, total.b));
+    if (peak > 1.0f) {
+        kd /= peak;
+        ks /= peak;
+    }
+    const float lumD = Luminance(kd), lumS = Luminance(ks);
+    const float pPhong = lumS > 0.0f ? lumS / (lumD + lumS) : 0.0f;
+    gpu::GpuMaterial g{};
+    g.diffuse = glm::vec4(kd, m.refl);
+    g.specular = glm::vec4(m.specRgb, m.refl + m.refr);
+    g.phong = glm::vec4(ks, ks == glm::vec3(0.0f) ? 0.0f : m.specExponent);
+    g.emission = glm::vec4(m.rgb * m.emittance, m.ior);
+    g.lobe = glm::vec4(pPhong, 0.0f, 0.0f, 0.0f);
+    return g;
+}
+
+GpuSceneData BuildGpuScene(const Scene& scene, int frame) {
+    GpuSceneData data;
+    for (const Material& m : scene.materials) data.materials.push_back(ResolveMaterial(m));
+
+    std::vector<float> power;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& obj = scene.objects[i];
+        if (obj.type == ShapeType::Mesh) {
+            throw std::runtime_error(obj.loc.file + ":" + std::to_string(obj.loc.line) + ":" +
+                                     std::to_string(obj.loc.column) +
+                                     ": error: OBJ meshes are parsed but not rendered yet");
+        }
+        const glm::mat4 toWorld = ObjectToWorld(obj.FrameAt(frame));
+        const uint32_t type = obj.type == ShapeType::Sphere ? gpu::kShapeSphere : gpu::kShapeCube;
+        gpu::GpuShape shape{};
+        SetRows(shape.toObject, glm::inverse(toWorld));
+        SetRows(shape.toWorld, toWorld);
+        shape.info = glm::uvec4(type, uint32_t(obj.material), gpu::kNoEmitter, 0u);
+
+        const Material& mat = scene.materials[obj.material];
+        if (mat.IsEmitter()) {
+            const glm::mat3 linear(toWorld);
+            gpu::GpuEmitter em{};
+            em.info = glm::uvec4(uint32_t(i), type, 0u, 0u);
+            float area = 0.0f;
+            if (type == gpu::kShapeCube) {
+                float faces[6];
+                for (int f = 0; f < 6; ++f) {
+                    glm::vec3 n(0.0f);
+                    n[f / 2] = (f & 1) ? 1.0f : -1.0f;
+                    faces[f] = MappedArea(linear, n);
+                    area += faces[f];
+                }
+                float cdf[6], running = 0.0f;
+                for (int f = 0; f < 6; ++f) cdf[f] = (running += faces[f]) / area;
+                em.faceCdf0 = glm::vec4(cdf[0], cdf[1], cdf[2], cdf[3]);
+                em.faceCdf1 = glm::vec4(cdf[4], 1.0f, area, 0.0f);
+            } else {
+                // The shader needs |det M| for the point-wise Jacobian; the area weights selection.
+                const glm::vec3 semiAxes(0.5f * glm::length(linear[0]), 0.5f * glm::length(linear[1]),
+                                         0.5f * glm::length(linear[2]));
+                area = EllipsoidArea(semiAxes);
+                em.faceCdf1 = glm::vec4(0.0f, 0.0f, std::abs(glm::determinant(linear)), 0.0f);
+            }
+            shape.info.z = uint32_t(data.emitters.size());
+            power.push_back(area * Luminance(glm::vec3(data.materials[obj.material].emission)));
+            data.emitters.push_back(em);
+        }
+        data.shapes.push_back(shape);
+    }
+
+    // Choose emitters in proportion to their power (uniformly if none has any).
+    float totalPower = 0.0f;
+    for (float p : power) totalPower += p;
+    float running = 0.0f;
+    for (size_t e = 0; e < data.emitters.size(); ++e) {
+        const float p = totalPower > 0.0f ? power[e] / totalPower : 1.0f / float(power.size());
+        running += p;
+        data.emitters[e].faceCdf1.w = p;
+        data.emitters[e].selectCdf = glm::vec4(e + 1 == data.emitters.size() ? 1.0f : running, 0, 0, 0);
+    }
+    return data;
+}
+
+void FillCamera(const CameraBasis& b, int width, int height, gpu::GpuPushConstants& pc) {
+    pc.eye = glm::vec4(b.eye, b.viewLength);
+    pc.forward = glm::vec4(b.forward, b.tanHalfX);
+    pc.right = glm::vec4(b.right, b.tanHalfY);
+    pc.up = glm::vec4(b.up, b.lensRadius);
+    pc.lens = glm::vec4(b.focusDistance, 0.0f, 0.0f, 0.0f);
+    pc.image.x = uint32_t(width);
+    pc.image.y = uint32_t(height);
+}
+
+}  // namespace aperture

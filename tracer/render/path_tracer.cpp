@@ -1,0 +1,149 @@
+#include "tracer/render/path_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "shaders/path_trace_spv.h"
+#include "tracer/vk/vk_check.h"
+
+namespace aperture {
+
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+double Now() {
+    using Clock = std::chrono::steady_clock;
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+// Makes one batch's shader writes visible to the next batch and to transfers.
+void ComputeBarrier(VkCommandBuffer cmd, VkAccessFlags dstAccess, VkPipelineStageFlags dstStage) {
+    const VkMemoryBarrier barrier{
+        .sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
+        .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
+        .dstAccessMask = dstAccess,
+    };
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         dstStage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace
+
+std::vector<uint64_t> RenderStats::PathsAlivePerBounce() const {
+    std::vector<uint64_t> alive;
+    // alive[b] = sum over k > b of histogram[k]; trailing zeros are dropped.
+    uint64_t running = 0;
+    for (size_t k = pathLengthHistogram.size(); k-- > 1;) {
+        running += pathLengthHistogram[k];
+        alive.insert(alive.begin(), running);
+    }
+    while (!alive.empty() && alive.back() == 0) alive.pop_back();
+    return alive;
+}
+
+PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
+    : ctx_(ctx),
+      shapeCount_(uint32_t(scene.shapes.size())),
+      emitterCount_(uint32_t(scene.emitters.size())),
+      shapes_(vk::CreateDeviceBuffer(ctx, scene.shapes.data(),
+                                     scene.shapes.size() * sizeof(gpu::GpuShape), kStorage)),
+      materials_(vk::CreateDeviceBuffer(ctx, scene.materials.data(),
+                                        scene.materials.size() * sizeof(gpu::GpuMaterial), kStorage)),
+      emitters_(vk::CreateDeviceBuffer(ctx, scene.emitters.data(),
+                                       scene.emitters.size() * sizeof(gpu::GpuEmitter), kStorage)),
+      pipeline_(std::make_unique<vk::ComputePipeline>(
+          ctx, std::span<const uint32_t>(kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)),
+          6u, uint32_t(sizeof(gpu::GpuPushConstants)))) {}
+
+FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
+                            const ProgressFn& progress, const std::atomic<bool>* stop,
+                            RenderStats* stats) {
+    const size_t pixels = size_t(s.width) * size_t(s.height);
+    const VkDeviceSize filmBytes = pixels * sizeof(glm::vec4);
+    const VkBufferUsageFlags filmUsage =
+        kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    vk::Buffer sum(ctx_, filmBytes, filmUsage, vk::MemoryKind::Device);
+    vk::Buffer sumSq(ctx_, filmBytes, filmUsage, vk::MemoryKind::Device);
+    vk::Buffer counters(ctx_, sizeof(gpu::GpuCounters), filmUsage, vk::MemoryKind::Device);
+    vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            vk::MemoryKind::Readback);
+    const VkBuffer bindings[6] = {shapes_.Handle(), materials_.Handle(), emitters_.Handle(),
+                                  sum.Handle(), sumSq.Handle(), counters.Handle()};
+    pipeline_->BindBuffers(bindings);
+    ctx_.Submit([&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
+        vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
+    });
+
+    gpu::GpuPushConstants pc{};
+    FillCamera(camera, s.width, s.height, pc);
+    pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
+    const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
+    const uint32_t groupsY = (uint32_t(s.height) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
+
+    RenderStats local;
+    local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
+    // The shader's counters are 32-bit: a batch may trace at most 2^32 rays (each sample
+    // traces at most 2 rays per bounce plus the camera ray).
+    const int64_t maxBatch = std::max<int64_t>(
+        1, int64_t((uint64_t(1) << 32) / (uint64_t(pixels) * (2 * uint64_t(s.maxDepth) + 2))));
+    int64_t done = 0;
+    int64_t batch = 1;
+    const double start = Now();
+    while (done < s.spp && !(stop && stop->load())) {
+        int64_t count = std::min(batch, s.spp - done);
+        if (s.timeLimit > 0.0) {
+            const double elapsed = Now() - start;
+            if (elapsed >= s.timeLimit) break;
+            // Shrink the last batch so the render ends near the time limit.
+            if (done > 0) {
+                const double perSample = elapsed / double(done);
+                count = std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
+            }
+        }
+        pc.image.z = uint32_t(done);
+        pc.image.w = uint32_t(count);
+        const double t0 = Now();
+        ctx_.Submit([&](VkCommandBuffer cmd) {
+            vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
+            ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            pipeline_->Dispatch(cmd, &pc, groupsX, groupsY);
+            ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+            const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
+            vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
+        });
+        const double batchSeconds = Now() - t0;
+        countersHost.Invalidate();
+        gpu::GpuCounters c;
+        std::memcpy(&c, countersHost.Mapped(), sizeof(c));
+        local.rays += c.rays;
+        local.nonFiniteSamples += c.nonFiniteSamples;
+        for (uint32_t i = 0; i < gpu::kPathLengthBins; ++i) local.pathLengthHistogram[i] += c.pathLength[i];
+        local.batches++;
+        done += count;
+        if (progress) progress(done, Now() - start);
+        // Grow or shrink the next batch towards the target submit time; at most 2x growth
+        // keeps a slow first estimate (JIT, caches) from overshooting.
+        const double perSample = batchSeconds / double(count);
+        batch = std::clamp<int64_t>(int64_t(s.targetBatchSeconds / std::max(perSample, 1e-9)), 1,
+                                    std::min(2 * count, maxBatch));
+    }
+    local.seconds = Now() - start;
+
+    FilmSums film;
+    film.width = s.width;
+    film.height = s.height;
+    film.spp = done;
+    film.sum.resize(pixels);
+    film.sumSq.resize(pixels);
+    vk::DownloadBuffer(ctx_, sum, film.sum.data(), filmBytes);
+    vk::DownloadBuffer(ctx_, sumSq, film.sumSq.data(), filmBytes);
+    if (stats) *stats = local;
+    return film;
+}
+
+}  // namespace aperture

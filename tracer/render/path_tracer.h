@@ -1,0 +1,72 @@
+// Runs the megakernel over the film in batches until a sample or time budget is spent, and
+// collects the counters the stats file reports.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tracer/render/gpu_scene.h"
+#include "tracer/scene/camera.h"
+#include "tracer/vk/buffer.h"
+#include "tracer/vk/compute_pipeline.h"
+#include "tracer/vk/context.h"
+
+namespace aperture {
+
+struct RenderSettings {
+    int width = 0;
+    int height = 0;
+    int64_t spp = 1;          // samples per pixel to reach (upper bound with a time limit)
+    double timeLimit = 0.0;   // seconds; 0 = none
+    uint32_t seed = 0;
+    uint32_t maxDepth = 8;    // scattering events per path
+    double targetBatchSeconds = 0.2;  // each submit stays well under a second
+};
+
+/// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
+struct FilmSums {
+    int width = 0;
+    int height = 0;
+    int64_t spp = 0;  // samples taken per pixel (finite or not)
+    std::vector<glm::vec4> sum;
+    std::vector<glm::vec4> sumSq;
+};
+
+struct RenderStats {
+    double seconds = 0.0;  // wall time of the batches, excluding set-up and read-back
+    uint64_t rays = 0;
+    uint64_t nonFiniteSamples = 0;
+    std::vector<uint64_t> pathLengthHistogram;  // see GpuCounters::pathLength
+    int batches = 0;
+
+    /// Paths alive at bounce b: those that hit more than b surfaces.
+    std::vector<uint64_t> PathsAlivePerBounce() const;
+};
+
+/// Called after each batch with the samples per pixel done so far and the elapsed seconds.
+using ProgressFn = std::function<void(int64_t sppDone, double seconds)>;
+
+class PathTracer {
+public:
+    PathTracer(vk::Context& ctx, const GpuSceneData& scene);
+
+    /// Renders one image. Stops early, after the current batch, when *stop becomes true.
+    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
+                    const ProgressFn& progress, const std::atomic<bool>* stop, RenderStats* stats);
+
+private:
+    vk::Context& ctx_;
+    uint32_t shapeCount_;
+    uint32_t emitterCount_;
+    vk::Buffer shapes_;
+    vk::Buffer materials_;
+    vk::Buffer emitters_;
+    std::unique_ptr<vk::ComputePipeline> pipeline_;
+};
+
+}  // namespace aperture

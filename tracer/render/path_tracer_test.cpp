@@ -1,0 +1,178 @@
+// GPU tests of the megakernel on the default Vulkan device (lavapipe in CI). Closed furnace
+// scenes have exact answers: inside a uniform emitter of radiance 1, a convex diffuse object
+// of albedo a reflects exactly a, a mirror of tint t reflects t and clear glass transmits 1,
+// whatever the emitter's shape, so these check sampling, pdfs and MIS weights together.
+#include "tracer/render/path_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "tracer/render/film.h"
+#include "tracer/render/test_scenes.h"
+#include "tracer/scene/parser.h"
+
+namespace aperture {
+namespace {
+
+using testing::CameraBlock;
+using testing::MaterialBlock;
+using testing::ObjectBlock;
+
+vk::Context& SharedContext() {
+    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
+    return *ctx;
+}
+
+struct Result {
+    FilmSums film;
+    RenderStats stats;
+};
+
+Result Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth, uint32_t seed = 1,
+              double batchSeconds = 0.2) {
+    const Scene scene = ParseSceneText(text, "test.txt", ".");
+    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
+                     .targetBatchSeconds = batchSeconds};
+    Result r;
+    r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, res, res), {}, nullptr, &r.stats);
+    return r;
+}
+
+// Mean over all pixels and channels, and its standard error from the variance layer.
+void ImageMean(const FilmSums& film, double* mean, double* standardError) {
+    const ImageRGB m = FilmMean(film);
+    const ImageRGB v = FilmVarianceOfMean(film);
+    double sum = 0.0, var = 0.0;
+    for (size_t i = 0; i < m.rgb.size(); ++i) {
+        sum += m.rgb[i];
+        var += v.rgb[i];
+    }
+    const double n = double(m.rgb.size());
+    *mean = sum / n;
+    *standardError = std::sqrt(var) / n;
+}
+
+// A unit-radiance enclosure (given as an OBJECT type and scale) around an object of material 1
+// that fills the camera's view.
+std::string Furnace(const std::string& objectMaterial, const std::string& enclosure,
+                    const std::string& enclosureScale, const std::string& rotat = "0 0 0") {
+    return MaterialBlock(0, "1 1 1", 0, 0, 0, 1) + objectMaterial +
+           CameraBlock(8, 5.0f, "0 0 3", "0 0 -1") +
+           ObjectBlock(0, enclosure, 0, "0 0.5 0", rotat, enclosureScale) +
+           ObjectBlock(1, "sphere", 1, "0 0 0", "0 0 0", "2 2 2");
+}
+
+void ExpectFurnaceValue(const std::string& text, double expected, uint32_t maxDepth, int64_t spp) {
+    const Result r = Render(text, 8, spp, maxDepth);
+    double mean, se;
+    ImageMean(r.film, &mean, &se);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+    EXPECT_NEAR(mean, expected, 4.0 * se + 1e-4) << "standard error " << se;
+}
+
+TEST(PathTracer, DiffuseInSphericalFurnaceReflectsItsAlbedo) {
+    ExpectFurnaceValue(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"),
+                       0.5, 1, 256);
+}
+
+TEST(PathTracer, DiffuseInEllipsoidalFurnaceReflectsItsAlbedo) {
+    // Non-uniform scale: light sampling must use the point-wise area Jacobian.
+    ExpectFurnaceValue(
+        Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "12 30 20", "20 30 10"), 0.5,
+        1, 256);
+}
+
+TEST(PathTracer, DiffuseInCubeFurnaceReflectsItsAlbedo) {
+    ExpectFurnaceValue(
+        Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "cube", "10 25 15", "10 20 30"), 0.5,
+        1, 256);
+}
+
+TEST(PathTracer, DeepPathsInFurnaceStillReflectTheAlbedo) {
+    // Convex object: after one bounce every path sees the emitter, so depth changes nothing.
+    ExpectFurnaceValue(Furnace(MaterialBlock(1, "0.8 0.8 0.8", 0, 0, 0, 0), "sphere", "20 20 20"),
+                       0.8, 8, 256);
+}
+
+TEST(PathTracer, MirrorInFurnaceReflectsItsTint) {
+    ExpectFurnaceValue(
+        Furnace(MaterialBlock(1, "0 0 0", 1, 0, 0, 0, 0, "0.7 0.7 0.7"), "sphere", "20 20 20"), 0.7,
+        1, 16);
+}
+
+TEST(PathTracer, GlassInFurnaceConservesEnergy) {
+    ExpectFurnaceValue(Furnace(MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0), "sphere", "20 20 20"), 1.0,
+                       64, 1024);
+}
+
+TEST(PathTracer, PhongLobeNeverCreatesEnergy) {
+    // Diffuse 0.5 plus a Phong lobe of albedo 0.5: at most 1, less where the lobe dips below
+    // the horizon.
+    const Result r = Render(
+        Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0, 10.0f, "0.5 0.5 0.5"), "sphere",
+                "20 20 20"),
+        8, 256, 1);
+    double mean, se;
+    ImageMean(r.film, &mean, &se);
+    EXPECT_LT(mean, 1.0 + 4.0 * se);
+    EXPECT_GT(mean, 0.75);
+}
+
+TEST(PathTracer, EmittersShineFromBothSides) {
+    // Camera inside an emissive sphere: every pixel sees its inside.
+    const std::string inside = MaterialBlock(0, "1 0.5 0.25", 0, 0, 0, 4) +
+                               CameraBlock(8, 40.0f, "0 0 0", "0 0 -1") +
+                               ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "10 10 10");
+    const ImageRGB in = FilmMean(Render(inside, 8, 4, 8).film);
+    // Camera outside an emissive cube: the centre pixel sees its outside.
+    const std::string outside = MaterialBlock(0, "1 0.5 0.25", 0, 0, 0, 4) +
+                                CameraBlock(8, 5.0f, "0 0 10", "0 0 -1") +
+                                ObjectBlock(0, "cube", 0, "0 0 0", "0 0 0", "2 2 2");
+    const ImageRGB out = FilmMean(Render(outside, 8, 4, 8).film);
+    for (const ImageRGB* img : {&in, &out}) {
+        const float* p = img->Pixel(4, 4);
+        EXPECT_FLOAT_EQ(p[0], 4.0f);
+        EXPECT_FLOAT_EQ(p[1], 2.0f);
+        EXPECT_FLOAT_EQ(p[2], 1.0f);
+    }
+}
+
+TEST(PathTracer, SameSeedIsBitwiseIdenticalWhateverTheBatches) {
+    const std::string scene = MaterialBlock(0, "0.7 0.7 0.7", 0, 0, 0, 0) +
+                              MaterialBlock(1, "1 1 1", 0, 0, 0, 5) +
+                              CameraBlock(16, 30.0f, "0 0 6", "0 0 -1") +
+                              ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "3 3 3") +
+                              ObjectBlock(1, "cube", 1, "0 4 0", "0 0 0", "2 0.2 2");
+    const Result a = Render(scene, 16, 12, 8, 7, 1e-9);  // batches of 1 spp
+    const Result b = Render(scene, 16, 12, 8, 7, 1e9);   // batches 1, 2, 4, 5
+    const Result c = Render(scene, 16, 12, 8, 8, 1e9);
+    EXPECT_EQ(a.stats.batches, 12);
+    EXPECT_LT(b.stats.batches, 12);
+    ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
+    EXPECT_EQ(std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * 16), 0);
+    EXPECT_EQ(std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(), a.film.sum.size() * 16), 0);
+    EXPECT_NE(std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * 16), 0);
+}
+
+TEST(PathTracer, CountsPathsRaysAndDepth) {
+    // Closed furnace, max depth 2: every camera ray hits the object; half of them (by MIS and
+    // sampling) end at the emitter after one bounce, so all paths are alive at bounce 0 and 1.
+    const Result r = Render(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"),
+                            8, 4, 2);
+    const std::vector<uint64_t> alive = r.stats.PathsAlivePerBounce();
+    ASSERT_GE(alive.size(), 2u);
+    EXPECT_EQ(alive[0], 8u * 8u * 4u);
+    EXPECT_EQ(alive[1], 8u * 8u * 4u);  // the bounce off the object always hits the enclosure
+    EXPECT_EQ(alive.size(), 2u);        // emitters end paths: nothing reaches bounce 2
+    // Per sample: the camera ray, the bounce ray, and a shadow ray unless the light sample
+    // fell behind the surface (about half of the enclosure is below the horizon).
+    const uint64_t samples = 8u * 8u * 4u;
+    EXPECT_GT(r.stats.rays, 2 * samples + samples / 4);
+    EXPECT_LT(r.stats.rays, 3 * samples);
+}
+
+}  // namespace
+}  // namespace aperture

@@ -1,0 +1,11 @@
+# Vulkan through volk: the loader is opened at run time, so the binary links no libvulkan.
+add_library(aperture_vk STATIC
+  vk_check.cpp
+  context.cpp
+  buffer.cpp
+  compute_pipeline.cpp
+  /usr/include/volk.c)
+target_include_directories(aperture_vk PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(aperture_vk PUBLIC VK_NO_PROTOTYPES)
+target_link_libraries(aperture_vk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
+set_source_files_properties(/usr/include/volk.c PROPERTIES COMPILE_OPTIONS "-w")

@@ -1,0 +1,39 @@
+// A compute pipeline whose only resources are storage buffers at bindings 0..N-1 of set 0
+// and one push-constant block: the shape of every Aperture kernel.
+#pragma once
+
+#include <volk.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tracer/vk/context.h"
+
+namespace aperture::vk {
+
+class ComputePipeline {
+public:
+    ComputePipeline(Context& ctx, std::span<const uint32_t> spirv, uint32_t storageBuffers,
+                    uint32_t pushConstantBytes);
+    ~ComputePipeline();
+    ComputePipeline(const ComputePipeline&) = delete;
+    ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+    /// Points binding i at buffers[i] (whole range).
+    void BindBuffers(std::span<const VkBuffer> buffers);
+    /// Binds pipeline and descriptor set, pushes constants and dispatches.
+    void Dispatch(VkCommandBuffer cmd, const void* pushConstants, uint32_t groupsX,
+                  uint32_t groupsY) const;
+
+private:
+    Context& ctx_;
+    uint32_t pushConstantBytes_;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
+};
+
+}  // namespace aperture::vk

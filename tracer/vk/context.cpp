@@ -1,0 +1,285 @@
+#include "tracer/vk/context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <stdexcept>
+
+#include "tracer/vk/vk_check.h"
+
+namespace aperture::vk {
+
+namespace {
+
+void InitLoader() {
+    static const VkResult result = volkInitialize();
+    if (result != VK_SUCCESS) {
+        throw std::runtime_error(
+            "no Vulkan loader found (libvulkan.so.1): install libvulkan1 and a driver, e.g. "
+            "mesa-vulkan-drivers for lavapipe");
+    }
+}
+
+bool HasLayer(const char* name) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+    std::vector<VkLayerProperties> layers(count);
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+    return std::any_of(layers.begin(), layers.end(),
+                       [&](const VkLayerProperties& l) { return std::string(l.layerName) == name; });
+}
+
+VkInstance CreateInstance(bool validation) {
+    InitLoader();
+    const VkApplicationInfo app{
+        .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
+        .pApplicationName = "aperture",
+        .applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0),
+        .pEngineName = "aperture",
+        .apiVersion = VK_API_VERSION_1_2,
+    };
+    std::vector<const char*> layers;
+    std::vector<const char*> extensions;
+    if (validation) {
+        const char* kValidation = "VK_LAYER_KHRONOS_validation";
+        if (!HasLayer(kValidation)) {
+            throw std::runtime_error(
+                "--validate needs VK_LAYER_KHRONOS_validation (Debian: vulkan-validationlayers)");
+        }
+        layers.push_back(kValidation);
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    const VkInstanceCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
+        .pApplicationInfo = &app,
+        .enabledLayerCount = uint32_t(layers.size()),
+        .ppEnabledLayerNames = layers.data(),
+        .enabledExtensionCount = uint32_t(extensions.size()),
+        .ppEnabledExtensionNames = extensions.data(),
+    };
+    VkInstance instance = VK_NULL_HANDLE;
+    const VkResult result = vkCreateInstance(&info, nullptr, &instance);
+    if (result == VK_ERROR_INCOMPATIBLE_DRIVER) {
+        throw std::runtime_error("no Vulkan 1.2 driver found (vkCreateInstance: " +
+                                 std::string(ResultName(result)) + ")");
+    }
+    VK_CHECK(result);
+    volkLoadInstanceOnly(instance);
+    return instance;
+}
+
+std::vector<DeviceInfo> EnumerateDevices(VkInstance instance) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+    std::vector<VkPhysicalDevice> handles(count);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, handles.data()));
+    std::vector<DeviceInfo> devices;
+    for (uint32_t i = 0; i < count; ++i) {
+        VkPhysicalDeviceDriverProperties driver{
+            .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+        VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
+                                          .pNext = &driver};
+        vkGetPhysicalDeviceProperties2(handles[i], &props);
+        devices.push_back(DeviceInfo{
+            .index = i,
+            .name = props.properties.deviceName,
+            .type = props.properties.deviceType,
+            .apiVersion = props.properties.apiVersion,
+            .driver = std::string(driver.driverName) + " " + driver.driverInfo,
+            .handle = handles[i],
+        });
+    }
+    return devices;
+}
+
+int TypeRank(VkPhysicalDeviceType type) {
+    switch (type) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+        default: return 4;
+    }
+}
+
+std::string Lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+const DeviceInfo& PickDevice(const std::vector<DeviceInfo>& devices, const std::string& selector) {
+    if (devices.empty()) {
+        throw std::runtime_error("no Vulkan device found (for the CPU: apt-get install mesa-vulkan-drivers)");
+    }
+    if (selector.empty()) {
+        return *std::min_element(devices.begin(), devices.end(), [](const auto& a, const auto& b) {
+            return TypeRank(a.type) < TypeRank(b.type);
+        });
+    }
+    const bool numeric = std::all_of(selector.begin(), selector.end(), ::isdigit);
+    for (const DeviceInfo& d : devices) {
+        if (numeric ? std::to_string(d.index) == selector
+                    : Lower(d.name).find(Lower(selector)) != std::string::npos) {
+            return d;
+        }
+    }
+    std::string list;
+    for (const DeviceInfo& d : devices) list += "\n  " + d.Describe();
+    throw std::runtime_error("no Vulkan device matches '" + selector + "'; devices:" + list);
+}
+
+uint32_t FindComputeQueueFamily(VkPhysicalDevice device) {
+    uint32_t count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(count);
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
+    for (uint32_t i = 0; i < count; ++i) {
+        if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) return i;
+    }
+    throw std::runtime_error("the Vulkan device has no compute queue");
+}
+
+}  // namespace
+
+VkBool32 VKAPI_CALL OnValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                        VkDebugUtilsMessageTypeFlagsEXT,
+                                        const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                        void* user) {
+    if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
+        static_cast<Context*>(user)->validationErrors_++;
+        std::fprintf(stderr, "vulkan validation error: %s\n", data->pMessage);
+    } else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+        std::fprintf(stderr, "vulkan validation warning: %s\n", data->pMessage);
+    }
+    return VK_FALSE;
+}
+
+std::string DeviceInfo::TypeName() const {
+    switch (type) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
+        default: return "other";
+    }
+}
+
+std::string DeviceInfo::Describe() const {
+    return std::to_string(index) + ": " + name + " (" + TypeName() + ", Vulkan " +
+           std::to_string(VK_API_VERSION_MAJOR(apiVersion)) + "." +
+           std::to_string(VK_API_VERSION_MINOR(apiVersion)) + ", " + driver + ")";
+}
+
+std::vector<DeviceInfo> ListDevices() {
+    VkInstance instance = CreateInstance(false);
+    std::vector<DeviceInfo> devices = EnumerateDevices(instance);
+    vkDestroyInstance(instance, nullptr);
+    for (DeviceInfo& d : devices) d.handle = VK_NULL_HANDLE;
+    return devices;
+}
+
+std::unique_ptr<Context> Context::Create(const ContextOptions& options) {
+    std::unique_ptr<Context> ctx(new Context());
+    ctx->instance_ = CreateInstance(options.validation);
+    if (options.validation) {
+        const VkDebugUtilsMessengerCreateInfoEXT info{
+            .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
+            .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+            .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
+            .pfnUserCallback = OnValidationMessage,
+            .pUserData = ctx.get(),
+        };
+        VK_CHECK(vkCreateDebugUtilsMessengerEXT(ctx->instance_, &info, nullptr, &ctx->messenger_));
+    }
+    const std::vector<DeviceInfo> devices = EnumerateDevices(ctx->instance_);
+    ctx->info_ = PickDevice(devices, options.device);
+    if (ctx->info_.apiVersion < VK_API_VERSION_1_2) {
+        throw std::runtime_error("device '" + ctx->info_.name + "' supports only Vulkan " +
+                                 std::to_string(VK_API_VERSION_MAJOR(ctx->info_.apiVersion)) + "." +
+                                 std::to_string(VK_API_VERSION_MINOR(ctx->info_.apiVersion)) +
+                                 "; Aperture needs 1.2");
+    }
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(ctx->info_.handle, &props);
+    ctx->limits_ = props.limits;
+    vkGetPhysicalDeviceMemoryProperties(ctx->info_.handle, &ctx->memory_);
+
+    ctx->queueFamily_ = FindComputeQueueFamily(ctx->info_.handle);
+    const float priority = 1.0f;
+    const VkDeviceQueueCreateInfo queue{
+        .sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
+        .queueFamilyIndex = ctx->queueFamily_,
+        .queueCount = 1,
+        .pQueuePriorities = &priority,
+    };
+    const VkDeviceCreateInfo deviceInfo{
+        .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+        .queueCreateInfoCount = 1,
+        .pQueueCreateInfos = &queue,
+    };
+    VK_CHECK(vkCreateDevice(ctx->info_.handle, &deviceInfo, nullptr, &ctx->device_));
+    volkLoadDevice(ctx->device_);
+    vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+
+    const VkCommandPoolCreateInfo poolInfo{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
+        .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
+        .queueFamilyIndex = ctx->queueFamily_,
+    };
+    VK_CHECK(vkCreateCommandPool(ctx->device_, &poolInfo, nullptr, &ctx->commandPool_));
+    const VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_CHECK(vkCreateFence(ctx->device_, &fenceInfo, nullptr, &ctx->fence_));
+    return ctx;
+}
+
+Context::~Context() {
+    if (device_ != VK_NULL_HANDLE) {
+        vkDeviceWaitIdle(device_);
+        vkDestroyFence(device_, fence_, nullptr);
+        vkDestroyCommandPool(device_, commandPool_, nullptr);
+        vkDestroyDevice(device_, nullptr);
+    }
+    if (messenger_ != VK_NULL_HANDLE) vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
+    if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+}
+
+int Context::FindMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i) {
+        if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required) {
+            return int(i);
+        }
+    }
+    return -1;
+}
+
+void Context::Submit(const std::function<void(VkCommandBuffer)>& record) {
+    const VkCommandBufferAllocateInfo alloc{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+        .commandPool = commandPool_,
+        .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+        .commandBufferCount = 1,
+    };
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+    const VkCommandBufferBeginInfo begin{
+        .sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+        .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT,
+    };
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    record(cmd);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+    const VkSubmitInfo submit{
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
+        .commandBufferCount = 1,
+        .pCommandBuffers = &cmd,
+    };
+    VK_CHECK(vkResetFences(device_, 1, &fence_));
+    VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence_));
+    VK_CHECK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
+    vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);
+}
+
+}  // namespace aperture::vk
