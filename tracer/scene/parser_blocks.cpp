@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "tracer/scene/scene_parser.h"
@@ -42,6 +43,13 @@ const MaterialKey* FindMaterialKey(std::string_view key) {
 
 std::string FrameName(size_t index, std::string_view block) {
     return "frame " + std::to_string(index) + " of " + std::string(block);
+}
+
+// Shortest form of a sum for messages ("1.1", not std::to_string's "1.100000").
+std::string FormatSum(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
 }
 
 bool EndsWithObj(std::string_view s) {
@@ -107,7 +115,7 @@ void SceneParser::ParseMaterial(size_t begin, size_t end) {
         const KeyUse& refr = seen.at("REFR");
         const KeyUse& later = refl.line > refr.line ? refl : refr;
         diag_.Error(later.line, later.valueColumn,
-                    "REFL + REFR = " + std::to_string(m.refl + m.refr) + " exceeds 1 in " +
+                    "REFL + REFR = " + FormatSum(double(m.refl) + double(m.refr)) + " exceeds 1 in " +
                         block + " (they are probabilities of mirror and glass)");
     }
     if (m.refr > 0.0f && m.ior <= 0.0f) {

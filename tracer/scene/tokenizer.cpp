@@ -145,8 +145,11 @@ std::optional<double> ParseReal(std::string_view token) {
     for (char c : token)
         if (!((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'))
             return std::nullopt;
-    if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-    if (token.empty() || token.front() == '+') return std::nullopt;
+    // from_chars takes no '+'; strip one, but not the sign of "+-1".
+    if (!token.empty() && token.front() == '+') {
+        token.remove_prefix(1);
+        if (token.empty() || token.front() == '+' || token.front() == '-') return std::nullopt;
+    }
     double value = 0.0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
@@ -156,8 +159,10 @@ std::optional<double> ParseReal(std::string_view token) {
 }
 
 std::optional<int> ParseInt(std::string_view token) {
-    if (!token.empty() && token.front() == '+') token.remove_prefix(1);
-    if (token.empty() || token.front() == '+') return std::nullopt;
+    if (!token.empty() && token.front() == '+') {
+        token.remove_prefix(1);
+        if (token.empty() || token.front() == '+' || token.front() == '-') return std::nullopt;
+    }
     int value = 0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
