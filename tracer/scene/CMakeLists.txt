@@ -9,5 +9,6 @@ target_include_directories(aperture_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_scene PUBLIC glm::glm)
 
 aperture_add_test(scene_tests
-  SOURCES camera_test.cpp
+  SOURCES camera_test.cpp parser_test.cpp parser_errors_test.cpp corpus_test.cpp
+          scene_semantics_test.cpp scene_checks_test.cpp
   LIBS aperture_scene)
