@@ -1,0 +1,167 @@
+// The 40 real scene files of ../shared/scenes-upstream/: each loads (with an exact warning
+// count) or fails at an exact line:col. Every outcome below was read and checked against the
+// format rules (shared/DESIGN.md, "Semantics of the scene format"), not just recorded.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tracer/scene/parser.h"
+#include "tracer/scene/scene_checks.h"
+
+namespace aperture {
+namespace {
+
+const std::string kCorpusDir = APERTURE_SHARED_DIR "/scenes-upstream";
+
+struct Outcome {
+    int warnings = -1;    // loads with this many warnings; -1: fails
+    std::string lineCol;  // where it fails
+    std::string phrase;   // part of the error message
+};
+
+Outcome Loads(int warnings) { return {warnings, "", ""}; }
+Outcome Fails(std::string lineCol, std::string phrase) {
+    return {-1, std::move(lineCol), std::move(phrase)};
+}
+
+// REFL 1 + REFR 1 is how many forks wrote "glass" (the README called both flags); the pinned
+// semantics make them probabilities of one choice, so their sum above 1 is an error. Such
+// rows fail at the REFR (or REFL) value, column 13, of the first glass material.
+const char* const kReflRefr = "REFL + REFR = 2 exceeds 1";
+
+const std::map<std::string, Outcome>& ExpectedOutcomes() {
+    static const std::map<std::string, Outcome> table = {
+        {"base-sampleScene.txt", Loads(0)},
+        // A `TEXTURE NULL` / `TEXTURE texture.bmp` key in each of its 10 materials.
+        {"pr10-sampleScene.txt", Loads(10)},
+        {"pr11-sampleScene.txt", Fails("66:13", kReflRefr)},   // MATERIAL 5 "glass"
+        {"pr11-sampleScene2.txt", Fails("66:13", kReflRefr)},  // same material
+        {"pr12-sampleScene.txt", Loads(0)},
+        {"pr13-sampleScene2.txt", Fails("59:13", kReflRefr)},  // MATERIAL 4 "glossy glass"
+        {"pr13-sampleSceneDOF.txt", Fails("59:13", kReflRefr)},
+        // "C:\Users\Zhen Gou\...\mineMine.obj": the last token (after the space in "Visual
+        // Studio 2010") is the path, and the OBJ was never committed.
+        {"pr13-sampleSceneObj.txt",
+         Fails("184:43", "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\mineMine.obj' "
+                         "not found")},
+        // Its Windows OBJ path (line 171) would fail next, like pr13-sampleSceneObj.
+        {"pr13-sampleSceneObj2.txt", Fails("59:13", kReflRefr)},
+        {"pr13-sampleSceneSSS.txt", Fails("59:13", kReflRefr)},
+        // APERTURE and FOCALLENGTH in the camera: other forks' DOF spellings.
+        {"pr14-sampleScene.txt", Loads(2)},
+        // The format author's DOF scene, with its typo `TRANS 2 1.5.5 -3` (atof read 1.5).
+        {"pr15-sampleScene.txt", Fails("185:15", "malformed number '1.5.5' for TRANS")},
+        {"pr16-sampleScene.txt", Loads(0)},  // comments after values and commented-out blocks
+        {"pr17-sampleScene.txt", Loads(0)},
+        {"pr17-sampleScene_-_Copy.txt", Loads(0)},
+        // Three top-level TEXTURE blocks and a `texture N` line in each of its 9 objects.
+        {"pr18-sampleScene_02.txt", Loads(12)},
+        {"pr19-sampleScene.txt", Fails("71:13", kReflRefr)},   // MATERIAL 5 "glass"
+        {"pr19-sampleScene2.txt", Fails("71:13", kReflRefr)},  // then diamond.obj (line 179)
+        {"pr20-sampleScene.txt", Loads(1)},  // DEPTH -10 (a fork's path depth), in frame 0
+        {"pr20-scene1.txt", Loads(1)},       // DEPTH -7.5
+        {"pr20-scene2.txt", Loads(0)},
+        {"pr20-simpleScene.txt", Loads(0)},
+        {"pr21-sampleScene.txt", Loads(0)},  // CRLF line endings
+        {"pr23-sampleScene2.txt", Loads(2)},  // FOCAL and APERTURE
+        {"pr24-sampleScene2.txt", Loads(0)},
+        {"pr25-error.txt", Fails("1:1", "empty scene file")},  // zero bytes
+        {"pr25-sampleScene.txt", Loads(0)},
+        {"pr3-CompareScene.txt", Fails("2:13", "malformed number '0.75,' for RGB")},  // commas
+        {"pr3-FinalScene.txt", Fails("189:1", "OBJ file 'obj/tetra.obj' not found")},
+        // DOFL and DOFR in frame 0, then MBV, MAP and BUMP in each of its 9 objects.
+        {"pr3-FinalScene2.txt", Loads(29)},
+        {"pr3-FinalScene3.txt", Fails("66:13", kReflRefr)},
+        {"pr6-myScene.txt", Fails("42:13", kReflRefr)},  // MATERIAL 3 "blue glass"
+        {"pr6-myScene0.txt", Fails("66:13", kReflRefr)},
+        {"pr6-myScene1.txt", Fails("66:13", kReflRefr)},
+        // `material -1` (line 136) would fail next.
+        {"pr6-myScene1Texture.txt", Fails("66:13", kReflRefr)},
+        // Then MATERIAL 7 (REFR 1, REFRIOR 0) and a Windows path to hexGem.obj would fail.
+        {"pr6-myScene2.txt", Fails("42:13", kReflRefr)},
+        {"pr6-myScene3.txt", Fails("42:13", kReflRefr)},  // likewise, crystal1.obj
+        {"pr6-mySceneTexture.txt", Fails("42:13", kReflRefr)},
+        {"pr6-sampleScene.txt", Loads(2)},  // FOCAL and APERTURE
+        // Also DEPTH, DOF_DIST, DOF_APER and `SPECEX 0 0 0` (extra tokens) further down.
+        {"pr8-sampleScene.txt", Fails("66:13", kReflRefr)},
+    };
+    return table;
+}
+
+std::vector<std::string> ListCorpus() {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(kCorpusDir, ec))
+        if (entry.path().extension() == ".txt") names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// A silently missing or changed corpus must fail, not shrink the parametrized test to nothing.
+TEST(Corpus, HasTheFortyFilesOfTheTable) {
+    const std::vector<std::string> names = ListCorpus();
+    EXPECT_EQ(names.size(), 40u) << "corpus folder: " << kCorpusDir;
+    for (const std::string& name : names)
+        EXPECT_TRUE(ExpectedOutcomes().count(name)) << name << " has no row in the table";
+    for (const auto& [name, outcome] : ExpectedOutcomes())
+        EXPECT_TRUE(std::find(names.begin(), names.end(), name) != names.end())
+            << name << " is missing from " << kCorpusDir;
+}
+
+class CorpusFile : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CorpusFile, HasItsExpectedOutcome) {
+    const std::string path = kCorpusDir + "/" + GetParam();
+    const auto row = ExpectedOutcomes().find(GetParam());
+    ASSERT_NE(row, ExpectedOutcomes().end()) << GetParam();
+    const Outcome& expected = row->second;
+    if (expected.warnings < 0) {
+        try {
+            LoadScene(path);
+            FAIL() << "loaded; expected an error at " << expected.lineCol;
+        } catch (const SceneError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(what.rfind(path + ":" + expected.lineCol + ": error: ", 0), 0u) << what;
+            EXPECT_NE(what.find(expected.phrase), std::string::npos) << what;
+        }
+        return;
+    }
+    const Scene scene = LoadScene(path);
+    EXPECT_EQ(int(scene.warnings.size()), expected.warnings);
+    for (const std::string& w : scene.warnings)
+        EXPECT_EQ(w.rfind(path + ":", 0), 0u) << w;
+    EXPECT_FALSE(scene.materials.empty());
+    EXPECT_FALSE(scene.objects.empty());
+    // All of them are Cornell-box variants viewed from outside the box's contents.
+    EXPECT_TRUE(EyeInsideObjectWarnings(scene, 0).empty());
+    // Strict mode: clean files still load; the others fail at their first warning.
+    if (scene.warnings.empty()) {
+        EXPECT_NO_THROW(LoadScene(path, {.strict = true}));
+    } else {
+        std::string first = scene.warnings.front();
+        first.replace(first.find(": warning: "), 11, ": error: ");
+        try {
+            LoadScene(path, {.strict = true});
+            ADD_FAILURE() << "strict mode loaded a file with warnings";
+        } catch (const SceneError& e) {
+            EXPECT_EQ(std::string(e.what()), first);
+        }
+    }
+}
+
+std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
+    std::string name = info.param;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Upstream, CorpusFile, ::testing::ValuesIn(ListCorpus()), TestName);
+
+}  // namespace
+}  // namespace aperture

@@ -1,0 +1,88 @@
+#include "tracer/scene/scene_checks.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tracer/scene/parser.h"
+#include "tracer/scene/scene_test_util.h"
+
+namespace aperture {
+namespace {
+
+using testing_util::kMinimalScene;
+using testing_util::WithLine;
+
+// The minimal scene (eye at (0, 4.5, 12)) with OBJECT 0 replaced by `type` and `frame`.
+Scene WithObject(const std::string& type, const std::string& trans, const std::string& rotat,
+                 const std::string& scale, const std::string& baseDir = "") {
+    std::string text = WithLine(kMinimalScene, 24, type);
+    text = WithLine(text, 27, "TRANS " + trans);
+    text = WithLine(text, 28, "ROTAT " + rotat);
+    text = WithLine(text, 29, "SCALE " + scale);
+    return ParseSceneText(text, "t.txt", baseDir);
+}
+
+TEST(EyeInsideObject, SphereAroundTheEye) {
+    const Scene s = WithObject("sphere", "0 4.5 12.3", "0 0 0", "1 1 1");
+    const std::vector<std::string> w = EyeInsideObjectWarnings(s, 0);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0], "t.txt:23:1: warning: the camera eye (0, 4.5, 12) of frame 0 is inside "
+                    "OBJECT 0 (sphere); every primary ray starts inside it");
+    // Radius 0.5: 0.6 away is outside, unless the sphere is stretched along z.
+    EXPECT_TRUE(EyeInsideObjectWarnings(WithObject("sphere", "0 4.5 12.6", "0 0 0", "1 1 1"), 0)
+                    .empty());
+    EXPECT_EQ(EyeInsideObjectWarnings(WithObject("sphere", "0 4.5 12.6", "0 0 0", "1 1 1.4"), 0)
+                  .size(),
+              1u);
+}
+
+TEST(EyeInsideObject, ScaledRotatedCube) {
+    // A rod 4 long and 0.2 thick, centred 1.41 from the eye along (1, 1, 0): rotated 45 degrees
+    // about z it runs through the eye; rotated -45 degrees it runs across, missing it.
+    EXPECT_EQ(EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 45", "4 .2 .2"), 0)
+                  .size(),
+              1u);
+    EXPECT_TRUE(EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 -45", "4 .2 .2"), 0)
+                    .empty());
+    // Unrotated, the rod lies along x, 1 below the eye.
+    EXPECT_TRUE(EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 0", "4 .2 .2"), 0)
+                    .empty());
+    // Negative scale (a mirror) still contains the eye.
+    EXPECT_EQ(EyeInsideObjectWarnings(WithObject("cube", "0 4.5 12", "10 20 30", "-1 1 1"), 0)
+                  .size(),
+              1u);
+}
+
+TEST(EyeInsideObject, OutsideEverything) {
+    const Scene s = testing_util::Parse(kMinimalScene);
+    EXPECT_TRUE(EyeInsideObjectWarnings(s, 0).empty());
+    EXPECT_THROW(EyeInsideObjectWarnings(s, 1), std::out_of_range);
+}
+
+TEST(EyeInsideObject, MeshesAreSkipped) {
+    const std::filesystem::path dir =
+        std::filesystem::path(::testing::TempDir()) / "aperture_checks_mesh";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "m.obj") << "v 0 0 0\n";
+    const Scene s = WithObject("m.obj", "0 4.5 12", "0 0 0", "10 10 10", dir.string());
+    ASSERT_EQ(s.objects[0].type, ShapeType::Mesh);
+    EXPECT_TRUE(EyeInsideObjectWarnings(s, 0).empty());
+}
+
+TEST(EyeInsideObject, UsesTheFramesEyeAndTheObjectsHeldFrame) {
+    // Camera frame 1 moves the eye into the (single-frame, so held) cube at (1, 2, 3).
+    std::string text = WithLine(kMinimalScene, 21, "UP 0 1 0\nframe 1\nEYE 1 2 3\nVIEW 0 0 -1\nUP 0 1 0");
+    const Scene s = testing_util::Parse(text);
+    EXPECT_TRUE(EyeInsideObjectWarnings(s, 0).empty());
+    const std::vector<std::string> w = EyeInsideObjectWarnings(s, 1);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("t.txt:27:1: warning: the camera eye (1, 2, 3) of frame 1 is inside "
+                        "OBJECT 0 (cube)"),
+              std::string::npos)
+        << w[0];
+}
+
+}  // namespace
+}  // namespace aperture
