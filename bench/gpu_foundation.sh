@@ -17,5 +17,5 @@ for i in 1 2 3 4 5; do
 done
 $run aperture render scenes/sampleScene.txt --spp 16384 --quiet -o "$out/sample.png" --stats "$tmp/sample_long.json"
 $run aperture render scenes/dofScene.txt --spp 16384 --quiet -o "$out/dof.png" --stats "$tmp/dof.json"
-for f in "$tmp"/*.json; do tr -d '\n ' < "$f"; echo; done > "$out/stats.json"
+for f in "$tmp"/*.json; do tr -d '\n' < "$f" | sed 's/  */ /g'; echo; done > "$out/stats.json"
 grep -o '"scene":"[^"]*"\|"spp":[0-9]*\|"samples_per_second":[0-9.e+]*' "$out/stats.json" | paste - - -

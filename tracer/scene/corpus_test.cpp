@@ -30,28 +30,31 @@ Outcome Fails(std::string lineCol, std::string phrase) {
 }
 
 // REFL 1 + REFR 1 is how many forks wrote "glass" (the README called both flags); the pinned
-// semantics make them probabilities of one choice, so their sum above 1 is an error. Such
-// rows fail at the REFR (or REFL) value, column 13, of the first glass material.
-const char* const kReflRefr = "REFL + REFR = 2 exceeds 1";
+// semantics make them probabilities of one choice, so a sum above 1 is scaled to 1 with one
+// warning (column 13: the later of the two values). Rows marked "+1 REFL+REFR" count it.
 
 const std::map<std::string, Outcome>& ExpectedOutcomes() {
     static const std::map<std::string, Outcome> table = {
         {"base-sampleScene.txt", Loads(0)},
         // A `TEXTURE NULL` / `TEXTURE texture.bmp` key in each of its 10 materials.
         {"pr10-sampleScene.txt", Loads(10)},
-        {"pr11-sampleScene.txt", Fails("66:13", kReflRefr)},   // MATERIAL 5 "glass"
-        {"pr11-sampleScene2.txt", Fails("66:13", kReflRefr)},  // same material
+        {"pr11-sampleScene.txt", Loads(1)},   // +1 REFL+REFR: MATERIAL 5 "glass"
+        {"pr11-sampleScene2.txt", Loads(1)},  // +1 REFL+REFR: same material
         {"pr12-sampleScene.txt", Loads(0)},
-        {"pr13-sampleScene2.txt", Fails("59:13", kReflRefr)},  // MATERIAL 4 "glossy glass"
-        {"pr13-sampleSceneDOF.txt", Fails("59:13", kReflRefr)},
+        // DIFFCOE in each of 9 materials, FOCALLEN and APER; +1 REFL+REFR (MATERIAL 4).
+        {"pr13-sampleScene2.txt", Loads(12)},
+        // DIFFCOE in each of 10 materials, FOCALLEN, APER; +2 REFL+REFR (MATERIALs 4 and 5).
+        {"pr13-sampleSceneDOF.txt", Loads(14)},
         // "C:\Users\Zhen Gou\...\mineMine.obj": the last token (after the space in "Visual
         // Studio 2010") is the path, and the OBJ was never committed.
         {"pr13-sampleSceneObj.txt",
          Fails("184:43", "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\mineMine.obj' "
                          "not found")},
-        // Its Windows OBJ path (line 171) would fail next, like pr13-sampleSceneObj.
-        {"pr13-sampleSceneObj2.txt", Fails("59:13", kReflRefr)},
-        {"pr13-sampleSceneSSS.txt", Fails("59:13", kReflRefr)},
+        // Its Windows OBJ path, like pr13-sampleSceneObj.
+        {"pr13-sampleSceneObj2.txt",
+         Fails("171:43", "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\diamondMZH.obj' "
+                         "not found")},
+        {"pr13-sampleSceneSSS.txt", Loads(12)},  // as pr13-sampleScene2
         // APERTURE and FOCALLENGTH in the camera: other forks' DOF spellings.
         {"pr14-sampleScene.txt", Loads(2)},
         // The format author's DOF scene, with its typo `TRANS 2 1.5.5 -3` (atof read 1.5).
@@ -61,8 +64,9 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         {"pr17-sampleScene_-_Copy.txt", Loads(0)},
         // Three top-level TEXTURE blocks and a `texture N` line in each of its 9 objects.
         {"pr18-sampleScene_02.txt", Loads(12)},
-        {"pr19-sampleScene.txt", Fails("71:13", kReflRefr)},   // MATERIAL 5 "glass"
-        {"pr19-sampleScene2.txt", Fails("71:13", kReflRefr)},  // then diamond.obj (line 179)
+        // TEXTURE in each of 9 materials, FOCL and APTR; +1 REFL+REFR (MATERIAL 5 "glass").
+        {"pr19-sampleScene.txt", Loads(12)},
+        {"pr19-sampleScene2.txt", Fails("179:1", "OBJ file 'diamond.obj' not found")},
         {"pr20-sampleScene.txt", Loads(1)},  // DEPTH -10 (a fork's path depth), in frame 0
         {"pr20-scene1.txt", Loads(1)},       // DEPTH -7.5
         {"pr20-scene2.txt", Loads(0)},
@@ -76,19 +80,19 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         {"pr3-FinalScene.txt", Fails("189:1", "OBJ file 'obj/tetra.obj' not found")},
         // DOFL and DOFR in frame 0, then MBV, MAP and BUMP in each of its 9 objects.
         {"pr3-FinalScene2.txt", Loads(29)},
-        {"pr3-FinalScene3.txt", Fails("66:13", kReflRefr)},
-        {"pr6-myScene.txt", Fails("42:13", kReflRefr)},  // MATERIAL 3 "blue glass"
-        {"pr6-myScene0.txt", Fails("66:13", kReflRefr)},
-        {"pr6-myScene1.txt", Fails("66:13", kReflRefr)},
-        // `material -1` (line 136) would fail next.
-        {"pr6-myScene1Texture.txt", Fails("66:13", kReflRefr)},
-        // Then MATERIAL 7 (REFR 1, REFRIOR 0) and a Windows path to hexGem.obj would fail.
-        {"pr6-myScene2.txt", Fails("42:13", kReflRefr)},
-        {"pr6-myScene3.txt", Fails("42:13", kReflRefr)},  // likewise, crystal1.obj
-        {"pr6-mySceneTexture.txt", Fails("42:13", kReflRefr)},
+        {"pr3-FinalScene3.txt", Loads(30)},  // as pr3-FinalScene2, +1 REFL+REFR
+        // MATERIAL 7: REFR 1 with REFRIOR 0, an index of refraction that means nothing.
+        {"pr6-myScene.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
+        {"pr6-myScene0.txt", Loads(3)},  // FOCAL, APERTURE, +1 REFL+REFR
+        {"pr6-myScene1.txt", Loads(3)},  // likewise
+        {"pr6-myScene1Texture.txt", Fails("136:10", "material -1 does not exist")},
+        // As pr6-myScene; a Windows path to hexGem.obj would fail next.
+        {"pr6-myScene2.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
+        {"pr6-myScene3.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},  // then crystal1.obj
+        {"pr6-mySceneTexture.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
         {"pr6-sampleScene.txt", Loads(2)},  // FOCAL and APERTURE
-        // Also DEPTH, DOF_DIST, DOF_APER and `SPECEX 0 0 0` (extra tokens) further down.
-        {"pr8-sampleScene.txt", Fails("66:13", kReflRefr)},
+        // DEPTH, DOF_DIST, DOF_APER, `SPECEX 0 0 0` (extra tokens), +1 REFL+REFR.
+        {"pr8-sampleScene.txt", Loads(5)},
     };
     return table;
 }

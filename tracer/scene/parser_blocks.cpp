@@ -109,14 +109,20 @@ void SceneParser::ParseMaterial(size_t begin, size_t end) {
                  "RSCTCOEFF", "EMITTANCE"},
                 header, block);
     // REFL and REFR are probabilities of one choice per hit; the small slack keeps float
-    // sums such as .1 + .9 (pr15) legal.
-    if (double(m.refl) + double(m.refr) > 1.0 + 1e-6) {
+    // sums such as .1 + .9 (pr15) legal. Many forks wrote glass as the two flags REFL 1 and
+    // REFR 1 (the 2014 README called them booleans): such sums are scaled to 1 with a warning
+    // rather than rejected, so those scenes still render.
+    const double probabilitySum = double(m.refl) + double(m.refr);
+    if (probabilitySum > 1.0 + 1e-6) {
         const KeyUse& refl = seen.at("REFL");
         const KeyUse& refr = seen.at("REFR");
         const KeyUse& later = refl.line > refr.line ? refl : refr;
-        diag_.Error(later.line, later.valueColumn,
-                    "REFL + REFR = " + FormatSum(double(m.refl) + double(m.refr)) + " exceeds 1 in " +
-                        block + " (they are probabilities of mirror and glass)");
+        m.refl = float(m.refl / probabilitySum);
+        m.refr = 1.0f - m.refl;
+        diag_.Warn(later.line, later.valueColumn,
+                   "REFL + REFR = " + FormatSum(probabilitySum) + " exceeds 1 in " + block +
+                       " (they are probabilities of mirror and glass); scaled to REFL " +
+                       FormatSum(m.refl) + ", REFR " + FormatSum(m.refr));
     }
     if (m.refr > 0.0f && m.ior <= 0.0f) {
         const KeyUse& ior = seen.at("REFRIOR");

@@ -176,11 +176,17 @@ TEST(ParserErrors, MaterialValues) {
                           Case{5, "REFL 1.5", "5:6", "REFL '1.5' out of range in MATERIAL 0"},
                           Case{6, "REFR -0.1", "6:6", "REFR '-0.1' out of range"}})
         EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, c.line, c.text), c.lineCol, c.phrase)) << c.text;
-    // The sum: reported at whichever of the two comes later.
+    // A sum over 1 is scaled to 1 with a warning at whichever of the two comes later; strict
+    // mode makes it an error.
     std::string sum = WithLine(WithLine(kMinimalScene, 5, "REFL .6"), 6, "REFR .5");
-    EXPECT_TRUE(FailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "REFL + REFR = 1.1"));
+    const Scene scaled = Parse(WithLine(sum, 7, "REFRIOR 1.5"));
+    ASSERT_EQ(scaled.warnings.size(), 1u);
+    EXPECT_NE(scaled.warnings[0].find(":6:6: warning: REFL + REFR = 1.1 exceeds 1"), std::string::npos)
+        << scaled.warnings[0];
+    EXPECT_NEAR(scaled.materials[0].refl, 0.6f / 1.1f, 1e-6f);
+    EXPECT_NEAR(scaled.materials[0].refl + scaled.materials[0].refr, 1.0f, 1e-6f);
     sum = WithLine(WithLine(kMinimalScene, 5, "REFR .5"), 6, "REFL .6");
-    EXPECT_TRUE(FailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "exceeds 1"));
+    EXPECT_TRUE(FailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "exceeds 1", ParseOptions{.strict = true}));
     // pr15's .1 + .9 is exactly 1 in decimal and must pass despite float rounding.
     sum = WithLine(WithLine(kMinimalScene, 5, "REFL .1"), 6, "REFR .9");
     EXPECT_NO_THROW(Parse(WithLine(sum, 7, "REFRIOR 1.5")));

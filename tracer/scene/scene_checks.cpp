@@ -8,7 +8,11 @@
 namespace aperture {
 
 std::vector<std::string> EyeInsideObjectWarnings(const Scene& scene, int frame) {
-    const glm::vec3 eye = scene.camera.frames.at(size_t(frame)).eye;
+    const CameraFrame& camera = scene.camera.frames.at(size_t(frame));
+    // Primary rays start at the eye, or with depth of field on the image plane |VIEW| ahead
+    // (DESIGN.md): check the point they start from.
+    const bool thinLens = camera.dof > 0.0f && camera.aperture > 0.0f;
+    const glm::vec3 eye = thinLens ? camera.eye + camera.view : camera.eye;
     std::vector<std::string> warnings;
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         const Object& object = scene.objects[k];
@@ -25,7 +29,8 @@ std::vector<std::string> EyeInsideObjectWarnings(const Scene& scene, int frame) 
         std::snprintf(eyeText, sizeof eyeText, "(%g, %g, %g)", eye.x, eye.y, eye.z);
         warnings.push_back(FormatDiagnostic(
             object.loc.file, object.loc.line, object.loc.column, "warning",
-            "the camera eye " + std::string(eyeText) + " of frame " + std::to_string(frame) +
+            std::string(thinLens ? "the image-plane centre " : "the camera eye ") + eyeText +
+                " of frame " + std::to_string(frame) +
                 " is inside OBJECT " + std::to_string(k) + " (" +
                 (object.type == ShapeType::Cube ? "cube" : "sphere") +
                 "); every primary ray starts inside it"));

@@ -86,3 +86,23 @@ TEST(EyeInsideObject, UsesTheFramesEyeAndTheObjectsHeldFrame) {
 
 }  // namespace
 }  // namespace aperture
+
+namespace aperture {
+namespace {
+
+TEST(EyeInsideObject, WithDepthOfFieldTheImagePlaneCounts) {
+    // pr15's light box around the eye: with DOF the rays start on the image plane, |VIEW|
+    // in front of the eye and outside the box, so nothing is wrong.
+    const Scene dof = LoadScene(APERTURE_SOURCE_DIR "/scenes/dofScene.txt");
+    EXPECT_TRUE(EyeInsideObjectWarnings(dof, 0).empty());
+    Scene pinhole = dof;
+    pinhole.camera.frames[0].dof = 0.0f;
+    const auto warnings = EyeInsideObjectWarnings(pinhole, 0);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("the camera eye (0, 4.5, 12) of frame 0 is inside OBJECT 9"),
+              std::string::npos)
+        << warnings[0];
+}
+
+}  // namespace
+}  // namespace aperture
