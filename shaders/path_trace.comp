@@ -139,7 +139,9 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             }
             prevSpecular = true;
         } else {
-            // Next-event estimation towards one emitter.
+            // Next-event estimation towards one emitter (with full weight in the direct
+            // integrator, which never counts emitters hit by BSDF samples after this vertex).
+            bool directOnly = pc.mode.x == kIntegratorDirect;
             uint emitterCount = pc.params.w;
             if (emitterCount > 0u) {
                 EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw);
@@ -156,11 +158,12 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
                         float lightPdf = ls.pdfArea * dist2 / cosLight;
                         float bsdfPdf = PdfRemainder(mat, n, wo, wi);
                         vec3 le = materials[shapes[ls.shape].info.y].emission.rgb;
-                        radiance += throughput * f * dot(n, wi) * le *
-                                    (PowerHeuristic(lightPdf, bsdfPdf) / lightPdf);
+                        float weight = directOnly ? 1.0 : PowerHeuristic(lightPdf, bsdfPdf);
+                        radiance += throughput * f * dot(n, wi) * le * (weight / lightPdf);
                     }
                 }
             }
+            if (directOnly) break;
             // Continue the path by sampling the lobe.
             vec3 wi;
             if (!SampleRemainder(mat, n, wo, u.xyz, wi)) break;

@@ -32,6 +32,12 @@ APERTURE_CONST kShapeCube = 0;
 APERTURE_CONST kShapeSphere = 1;
 APERTURE_CONST kNoEmitter = 0xffffffffu;
 
+// Integrators. Direct: emitters seen directly or through chains of mirror and glass, plus
+// next-event estimation at the first diffuse or glossy vertex, where the path ends (what
+// POV-Ray computes without radiosity).
+APERTURE_CONST kIntegratorPath = 0;
+APERTURE_CONST kIntegratorDirect = 1;
+
 // One cube or sphere. Rows of the affine maps (x' = dot(row, vec4(p, 1))).
 struct GpuShape {
     vec4 toObject[3];  // world -> object
@@ -76,13 +82,14 @@ struct GpuPushConstants {
     uvec4 image;      // x: width, y: height, z: first sample index, w: samples this dispatch
     uvec4 params;     // x: seed, y: max depth, z: shape count, w: emitter count
     vec4 lens;        // x: focus distance, yzw: unused
+    uvec4 mode;       // x: kIntegrator*, yzw: unused
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuShape) == 112);
 static_assert(sizeof(GpuMaterial) == 80);
 static_assert(sizeof(GpuEmitter) == 64);
-static_assert(sizeof(GpuPushConstants) == 112);
+static_assert(sizeof(GpuPushConstants) == 128);  // the guaranteed push-constant minimum
 static_assert(sizeof(GpuCounters) == 16 + 4 * kPathLengthBins);
 }  // namespace aperture::gpu
 #undef APERTURE_CONST

@@ -17,6 +17,9 @@ const char* const kRenderUsage =
   --seed N               random seed (default 0); same seed + device = identical image
   --res WxH              output resolution (default: the scene's RES)
   --max-depth N          scattering events per path, 0..64 (default 8)
+  --integrator NAME      path (default): full path tracing with NEE and MIS; direct:
+                         emitters seen directly or through mirror/glass chains plus
+                         direct light at the first diffuse or glossy surface
   --frame N              render only camera frame N (default: every frame in turn)
   --device INDEX|NAME    Vulkan device (default: a discrete GPU, else lavapipe);
                          also APERTURE_DEVICE; see `aperture list-devices`
@@ -82,6 +85,11 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             ParseResolution(value(), o);
         } else if (a == "--max-depth") {
             o.maxDepth = ParseInteger<uint32_t>(a, value(), 0, gpu::kMaxDepthLimit);
+        } else if (a == "--integrator") {
+            o.integrator = value();
+            if (o.integrator != "path" && o.integrator != "direct") {
+                throw UsageError("--integrator expects 'path' or 'direct', got '" + o.integrator + "'");
+            }
         } else if (a == "--frame") {
             o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());
         } else if (a == "--device") {

@@ -18,6 +18,7 @@ struct RenderOptions {
     uint32_t seed = 0;
     std::optional<int> width, height;  // --res WxH
     uint32_t maxDepth = 8;
+    std::string integrator = "path";   // path | direct
     std::optional<int> frame;          // --frame N; default: every camera frame
     std::string device;                // --device INDEX|NAME (or APERTURE_DEVICE)
     std::string stats;                 // --stats FILE.json

@@ -16,7 +16,8 @@ TEST(RenderOptions, DefaultsAndValues) {
     const RenderOptions p = ParseRenderOptions({"--spp", "64", "-o", "a.exr", "s.txt", "--output",
                                                 "b.png", "--res", "320x200", "--seed", "9",
                                                 "--time-limit", "2.5", "--frame", "1",
-                                                "--max-depth", "0", "--strict", "--quiet"});
+                                                "--max-depth", "0", "--strict", "--quiet",
+                                                "--integrator", "direct"});
     EXPECT_EQ(*p.spp, 64);
     EXPECT_EQ(p.outputs, (std::vector<std::string>{"a.exr", "b.png"}));
     EXPECT_EQ(*p.width, 320);
@@ -27,6 +28,7 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_EQ(p.maxDepth, 0u);
     EXPECT_TRUE(p.strict);
     EXPECT_TRUE(p.quiet);
+    EXPECT_EQ(p.integrator, "direct");
 }
 
 TEST(RenderOptions, BadValuesAreUsageErrors) {
@@ -43,6 +45,7 @@ TEST(RenderOptions, BadValuesAreUsageErrors) {
         {"s.txt", "--time-limit", "soon"},   // not a number
         {"s.txt", "--seed", "-3"},           // negative seed
         {"s.txt", "--bogus"},                // unknown flag
+        {"s.txt", "--integrator", "bdpt"},   // no such integrator
     };
     for (const auto& args : bad) {
         EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);

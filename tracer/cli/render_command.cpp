@@ -107,6 +107,7 @@ int RunRender(const RenderOptions& o) {
             .timeLimit = o.timeLimit,
             .seed = o.seed,
             .maxDepth = o.maxDepth,
+            .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
         };
         PathTracer tracer(*ctx, gpuScenes[i]);
         ProgressReporter progress("frame " + std::to_string(plan.frame), settings.spp,
@@ -122,7 +123,8 @@ int RunRender(const RenderOptions& o) {
         progress.Done();
 
         const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
-                          .seed = o.seed, .maxDepth = o.maxDepth, .device = ctx->Info().name,
+                          .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
+                          .device = ctx->Info().name,
                           .interrupted = gInterrupted.load()};
         WriteOutputs(plan, film, ExrMetadataFor(run, film, stats));
         if (!plan.stats.empty()) {

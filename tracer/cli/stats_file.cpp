@@ -27,6 +27,7 @@ ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const Rende
         {"aperture:spp", std::to_string(film.spp)},
         {"aperture:seed", std::to_string(run.seed)},
         {"aperture:max_depth", std::to_string(run.maxDepth)},
+        {"aperture:integrator", run.integrator},
         {"aperture:device", run.device},
         {"aperture:seconds", seconds},
         {"aperture:interrupted", run.interrupted ? "true" : "false"},
@@ -42,6 +43,7 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     json.Field("width", run.width).Field("height", run.height);
     json.Field("device", run.device);
     json.Field("seed", run.seed).Field("max_depth", run.maxDepth);
+    json.Field("integrator", run.integrator);
     json.Field("spp", film.spp).Field("seconds", stats.seconds);
     json.Field("samples_per_second", SamplesPerSecond(film, stats));
     json.Field("rays", stats.rays);

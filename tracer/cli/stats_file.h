@@ -16,6 +16,7 @@ struct RunInfo {
     int height = 0;
     uint32_t seed = 0;
     uint32_t maxDepth = 0;
+    std::string integrator;
     std::string device;
     bool interrupted = false;
 };

@@ -81,6 +81,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     gpu::GpuPushConstants pc{};
     FillCamera(camera, s.width, s.height, pc);
     pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
+    pc.mode = glm::uvec4(s.integrator, 0u, 0u, 0u);
     const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
     const uint32_t groupsY = (uint32_t(s.height) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
 

@@ -25,6 +25,7 @@ struct RenderSettings {
     double timeLimit = 0.0;   // seconds; 0 = none
     uint32_t seed = 0;
     uint32_t maxDepth = 8;    // scattering events per path
+    uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;  // each submit stays well under a second
 };
 

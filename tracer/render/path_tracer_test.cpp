@@ -31,11 +31,11 @@ struct Result {
 };
 
 Result Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth, uint32_t seed = 1,
-              double batchSeconds = 0.2) {
+              double batchSeconds = 0.2, uint32_t integrator = gpu::kIntegratorPath) {
     const Scene scene = ParseSceneText(text, "test.txt", ".");
     PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
     RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
-                     .targetBatchSeconds = batchSeconds};
+                     .integrator = integrator, .targetBatchSeconds = batchSeconds};
     Result r;
     r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, res, res), {}, nullptr, &r.stats);
     return r;
@@ -65,8 +65,9 @@ std::string Furnace(const std::string& objectMaterial, const std::string& enclos
            ObjectBlock(1, "sphere", 1, "0 0 0", "0 0 0", "2 2 2");
 }
 
-void ExpectFurnaceValue(const std::string& text, double expected, uint32_t maxDepth, int64_t spp) {
-    const Result r = Render(text, 8, spp, maxDepth);
+void ExpectFurnaceValue(const std::string& text, double expected, uint32_t maxDepth, int64_t spp,
+                        uint32_t integrator = gpu::kIntegratorPath) {
+    const Result r = Render(text, 8, spp, maxDepth, 1, 0.2, integrator);
     double mean, se;
     ImageMean(r.film, &mean, &se);
     EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
@@ -106,6 +107,27 @@ TEST(PathTracer, MirrorInFurnaceReflectsItsTint) {
 TEST(PathTracer, GlassInFurnaceConservesEnergy) {
     ExpectFurnaceValue(Furnace(MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0), "sphere", "20 20 20"), 1.0,
                        64, 1024);
+}
+
+TEST(PathTracer, DirectIntegratorSeesEmittersThroughGlass) {
+    ExpectFurnaceValue(Furnace(MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0), "sphere", "20 20 20"), 1.0,
+                       64, 1024, gpu::kIntegratorDirect);
+}
+
+TEST(PathTracer, DirectIntegratorEqualsOneBounceOnDiffuseScenes) {
+    // Without mirrors or glass, direct lighting is exactly path tracing with one bounce, and
+    // strictly less than the full transport of a closed room.
+    const std::string room = MaterialBlock(0, "0.7 0.7 0.7", 0, 0, 0, 0) +
+                             MaterialBlock(1, "1 1 1", 0, 0, 0, 5) +
+                             CameraBlock(8, 40.0f, "0 0 2", "0 0 -1") +
+                             ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "8 8 8") +
+                             ObjectBlock(1, "cube", 1, "0 2.5 -1", "0 0 0", "1 0.2 1");
+    double direct, directSe, oneBounce, oneBounceSe, full, fullSe;
+    ImageMean(Render(room, 8, 512, 8, 3, 0.2, gpu::kIntegratorDirect).film, &direct, &directSe);
+    ImageMean(Render(room, 8, 512, 1, 4).film, &oneBounce, &oneBounceSe);
+    ImageMean(Render(room, 8, 512, 8, 5).film, &full, &fullSe);
+    EXPECT_NEAR(direct, oneBounce, 4.0 * std::hypot(directSe, oneBounceSe));
+    EXPECT_GT(full, direct + 10.0 * std::hypot(directSe, fullSe));
 }
 
 TEST(PathTracer, PhongLobeNeverCreatesEnergy) {
