@@ -34,10 +34,13 @@ protected:
         return p.string();
     }
 
-    CliRun Aperture(const std::string& args) {
+    CliRun Aperture(const std::string& args) { return Shell("'" APERTURE_BINARY "' " + args); }
+
+    // Runs a command line in the test's folder; stdout is dropped, stderr kept.
+    CliRun Shell(const std::string& commandLine) {
         const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string cmd = "cd '" + dir_.string() + "' && '" APERTURE_BINARY "' " + args +
-                                " > /dev/null 2> '" + errPath + "'";
+        const std::string cmd = "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" +
+                                errPath + "'";
         CliRun r;
         const int raw = std::system(cmd.c_str());
         r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -136,6 +139,33 @@ TEST_F(RenderCli, FrameOutOfRangeIsAnError) {
     const CliRun r = Aperture("render tiny.txt --frame 2");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("2 camera frame"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, RunsCleanUnderTheValidationLayer) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --validate --frame 0 -o v.exr");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
+    Write("tiny.txt", kTinyScene);
+    // SIGINT after 2 s of a render that would take far longer; --preserve-status passes on
+    // aperture's own exit status.
+    const CliRun r = Shell("timeout --preserve-status -s INT 2 '" APERTURE_BINARY
+                           "' render tiny.txt --frame 0 --res 256x256 --spp 1000000 --quiet -o part.exr");
+    EXPECT_EQ(r.status, 130) << r.err;
+    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    const aperture::ExrImage exr = aperture::ReadExr((dir_ / "part.exr").string());
+    long spp = -1;
+    bool flagged = false;
+    for (const auto& [key, value] : exr.metadata) {
+        if (key == "aperture:spp") spp = std::stol(value);
+        flagged |= key == "aperture:interrupted" && value == "true";
+    }
+    EXPECT_GT(spp, 0);
+    EXPECT_LT(spp, 1000000);
+    EXPECT_TRUE(flagged);
 }
 
 TEST_F(RenderCli, ListsDevices) {
