@@ -20,6 +20,7 @@ layout(push_constant) uniform Push { GpuPushConstants pc; };
 #include "lib/bsdf.glsl"
 #include "lib/emitters.glsl"
 #include "lib/intersect.glsl"
+#include "lib/medium.glsl"
 #include "lib/rng.glsl"
 #include "lib/sampling.glsl"
 
@@ -79,7 +80,18 @@ vec3 CameraRay(vec4 u, uvec2 pixel, out vec3 origin) {
     return normalize(onPlane - pc.eye.xyz);
 }
 
-// One camera path; returns its radiance estimate and the number of surfaces it hit.
+// Russian roulette from the fourth bounce: unbiased, keeps deep paths only in proportion
+// to their weight. False when the path ends.
+bool Survives(uint bounce, float u, inout vec3 throughput) {
+    if (bounce < 3u) return true;
+    float survive = min(0.95, max(throughput.x, max(throughput.y, throughput.z)));
+    if (u >= survive) return false;
+    throughput /= survive;
+    return true;
+}
+
+// One camera path; returns its radiance estimate and the number of vertices (surface hits
+// and medium scattering events) it reached.
 vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesHit) {
     vec3 origin;
     vec3 dir = CameraRay(NextRand4(rng), pixel, origin);
@@ -88,11 +100,29 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
     float prevPdf = 0.0;       // solid-angle density of the last BSDF sample
     bool prevSpecular = true;  // camera rays and delta lobes: no MIS on the next emitter hit
     uint maxDepth = pc.params.y;
+    uint medium = kNoMedium;  // material whose interior the path is in (entered by refraction)
     surfacesHit = 0u;
     for (uint bounce = 0u;; ++bounce) {
         uint shapeIndex;
         float t = Trace(origin, dir, shapeIndex);
         rays += 1u;
+        bool scattered = false;
+        if (medium != kNoMedium) {
+            if (t == kNoHit) break;  // slipped out of a closed object: nothing to add
+            vec4 um = NextRand4(rng);
+            scattered = SampleMedium(materials[medium], t, um.xy, throughput, t);
+            if (scattered) {
+                // Isotropic scattering. No light sample here: every emitter lies beyond the
+                // object's smooth (delta) boundary, so only the continued path can reach one.
+                surfacesHit = bounce + 1u;
+                if (bounce >= maxDepth || pc.mode.x == kIntegratorDirect) break;
+                origin += t * dir;
+                dir = SampleUniformSphere(um.zw);
+                prevSpecular = true;
+                if (!Survives(bounce, NextRand4(rng).x, throughput)) break;
+                continue;
+            }
+        }
         if (t == kNoHit) break;
         surfacesHit = bounce + 1u;
         GpuShape shape = shapes[shapeIndex];
@@ -136,6 +166,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             } else {
                 dir = refract(dir, n, 1.0 / eta);
                 throughput /= eta * eta;  // radiance is compressed into the denser medium
+                medium = entering && HasMedium(mat) ? shape.info.y : kNoMedium;
             }
             prevSpecular = true;
         } else {
@@ -174,14 +205,9 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             prevPdf = pdf;
             prevSpecular = false;
         }
-        // Russian roulette: unbiased, keeps deep paths only in proportion to their weight.
-        if (bounce >= 3u) {
-            float survive = min(0.95, max(throughput.x, max(throughput.y, throughput.z)));
-            // uLight.x also chose the light above; the rest of the path never sees it, so the
-            // reuse leaves the estimate unbiased.
-            if (uLight.x >= survive) break;
-            throughput /= survive;
-        }
+        // uLight.x also chose the light above; the rest of the path never sees it, so the
+        // reuse leaves the estimate unbiased.
+        if (!Survives(bounce, uLight.x, throughput)) break;
         origin = OffsetOrigin(p, ng, dir);
     }
     return radiance;

@@ -52,6 +52,8 @@ struct GpuMaterial {
     vec4 phong;      // rgb: Phong albedo (scaled), a: Phong exponent (0 = no lobe)
     vec4 emission;   // rgb: emitted radiance RGB * EMITTANCE, a: REFRIOR
     vec4 lobe;       // x: P(Phong | remainder lobe), yzw: unused
+    vec4 medium;     // inside, entered by refraction: rgb: sigma_a (ABSCOEFF), a: sigma_s
+                     // (RSCTCOEFF when SCATTER = 1, else 0); all 0 = no medium
 };
 
 // An emissive cube or sphere for next-event estimation.
@@ -87,7 +89,7 @@ struct GpuPushConstants {
 
 #ifdef __cplusplus
 static_assert(sizeof(GpuShape) == 112);
-static_assert(sizeof(GpuMaterial) == 80);
+static_assert(sizeof(GpuMaterial) == 96);
 static_assert(sizeof(GpuEmitter) == 64);
 static_assert(sizeof(GpuPushConstants) == 128);  // the guaranteed push-constant minimum
 static_assert(sizeof(GpuCounters) == 16 + 4 * kPathLengthBins);

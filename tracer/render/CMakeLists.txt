@@ -6,5 +6,5 @@ target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders)
 
 aperture_add_test(render_tests
-  SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp test_scenes.cpp
+  SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
   LIBS aperture_render)

@@ -49,6 +49,7 @@ gpu::GpuMaterial ResolveMaterial(const Material& m) {
     g.phong = glm::vec4(ks, ks == glm::vec3(0.0f) ? 0.0f : m.specExponent);
     g.emission = glm::vec4(m.rgb * m.emittance, m.ior);
     g.lobe = glm::vec4(pPhong, 0.0f, 0.0f, 0.0f);
+    g.medium = glm::vec4(m.absCoeff, m.scatter > 0.0f ? m.rsctCoeff : 0.0f);
     return g;
 }
 
