@@ -48,3 +48,4 @@ endfunction()
 
 add_subdirectory(shaders)
 add_subdirectory(tracer)
+add_subdirectory(validation)
