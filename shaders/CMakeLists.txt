@@ -1,2 +1,3 @@
 aperture_compile_shaders(aperture_shaders
   path_trace.comp)
+add_subdirectory(tests)

@@ -10,12 +10,29 @@ add_library(aperture_validation STATIC
 target_include_directories(aperture_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_validation PUBLIC aperture_io glm::glm)
 
+# The GPU side: test kernels (need a Vulkan device at run time).
+add_library(aperture_validation_gpu STATIC
+  glsl_harness.cpp)
+target_include_directories(aperture_validation_gpu PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aperture_validation_gpu PUBLIC aperture_validation aperture_render
+  aperture_test_shaders)
+
 add_executable(aperture-compare compare_main.cpp)
 target_link_libraries(aperture-compare PRIVATE aperture_validation)
 
 aperture_add_test(validation_unit_tests
   SOURCES statistics_test.cpp image_metrics_test.cpp image_compare_test.cpp chi2_test.cpp
   LIBS aperture_validation)
+aperture_add_test(validation_glsl_tests
+  SOURCES sampling_test.cpp bsdf_test.cpp emitter_test.cpp
+          ${PROJECT_SOURCE_DIR}/tracer/render/test_scenes.cpp
+  LIBS aperture_validation_gpu)
+
+foreach(t validation_unit_tests validation_glsl_tests)
+  if(TARGET ${t} AND APERTURE_FULL_VALIDATION)
+    target_compile_definitions(${t} PRIVATE APERTURE_FULL_VALIDATION=1)
+  endif()
+endforeach()
 if(TARGET validation_unit_tests)
   target_compile_definitions(validation_unit_tests PRIVATE
     APERTURE_COMPARE_BINARY="$<TARGET_FILE:aperture-compare>")

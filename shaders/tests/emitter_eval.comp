@@ -1,0 +1,60 @@
+#version 460
+// Runs the tracer's emitter sampling (lib/emitters.glsl) for arrays of random numbers, and
+// the densities the megakernel's MIS uses at BSDF-sampled emitter hits, so the host can
+// check that what SampleEmitter draws is what EmitterAreaPdf reports.
+#extension GL_GOOGLE_include_directive : require
+
+#include "shared/gpu_types.h"
+#include "tests/test_types.h"
+
+layout(local_size_x = kTestWorkgroupSize) in;
+layout(std430, binding = 0) readonly buffer Inputs { vec4 inputs[]; };
+layout(std430, binding = 1) writeonly buffer Outputs { vec4 outputs[]; };
+layout(std430, binding = 2) readonly buffer Shapes { GpuShape shapes[]; };
+layout(std430, binding = 3) readonly buffer Emitters { GpuEmitter emitters[]; };
+layout(push_constant) uniform Push { GpuTestPush pc; };
+
+#include "lib/emitters.glsl"
+#include "lib/intersect.glsl"
+#include "lib/rng.glsl"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= pc.info.x) return;
+    uint count = pc.info.w;
+    uint mode = pc.info.y;
+    if (mode == kModeSampleEmitter) {
+        uvec4 rng = uvec4(i, pc.info.z, floatBitsToUint(pc.params[2].w), 0u);
+        // As the megakernel does: x selects the emitter, yzw pick the point.
+        vec4 u = NextRand4(rng);
+        uint e = SelectEmitter(u.x, count);
+        EmitterSample s = SampleEmitter(e, u.yzw);
+        outputs[2u * i] = vec4(s.position, s.pdfArea);
+        outputs[2u * i + 1u] = vec4(s.normal, float(e));
+    } else if (mode == kModeEmitterHit) {
+        // The nearest emitter along the ray and the terms of the megakernel's light pdf there.
+        vec3 o = pc.params[0].xyz;
+        vec3 d = inputs[i].xyz;
+        float tBest = 3.0e38;
+        uint hit = kNoEmitter;
+        for (uint e = 0u; e < count; ++e) {
+            float t = IntersectShape(shapes[emitters[e].info.x], o, d, 0.0, tBest);
+            if (t < tBest) {
+                tBest = t;
+                hit = e;
+            }
+        }
+        if (hit == kNoEmitter) {
+            outputs[2u * i] = vec4(0.0, 0.0, 0.0, -1.0);
+            outputs[2u * i + 1u] = vec4(0.0);
+            return;
+        }
+        GpuEmitter em = emitters[hit];
+        GpuShape s = shapes[em.info.x];
+        vec3 p = o + tBest * d;
+        vec3 pObj = ToObjectPoint(s, p);
+        vec3 ng = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
+        outputs[2u * i] = vec4(EmitterAreaPdf(em, s, pObj), tBest, abs(dot(ng, d)), float(hit));
+        outputs[2u * i + 1u] = vec4(em.faceCdf1.w, 0.0, 0.0, 0.0);
+    }
+}
