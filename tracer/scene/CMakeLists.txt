@@ -5,12 +5,14 @@ add_library(aperture_scene STATIC
   parser.cpp
   parser_blocks.cpp
   scene_checks.cpp
-  obj_loader.cpp)
+  obj_loader.cpp
+  bvh.cpp
+  mesh_generator.cpp)
 target_include_directories(aperture_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_scene PUBLIC glm::glm)
 
 aperture_add_test(scene_tests
   SOURCES camera_test.cpp parser_test.cpp parser_errors_test.cpp corpus_test.cpp
           scene_semantics_test.cpp scene_checks_test.cpp
-          obj_loader_test.cpp
+          obj_loader_test.cpp bvh_test.cpp
   LIBS aperture_scene)
