@@ -4,6 +4,7 @@ add_library(aperture_vk STATIC
   context.cpp
   buffer.cpp
   compute_pipeline.cpp
+  gpu_timer.cpp
   /usr/include/volk.c)
 target_include_directories(aperture_vk PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aperture_vk PUBLIC VK_NO_PROTOTYPES)

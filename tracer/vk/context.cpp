@@ -128,13 +128,16 @@ const DeviceInfo& PickDevice(const std::vector<DeviceInfo>& devices, const std::
     throw std::runtime_error("no Vulkan device matches '" + selector + "'; devices:" + list);
 }
 
-uint32_t FindComputeQueueFamily(VkPhysicalDevice device) {
+uint32_t FindComputeQueueFamily(VkPhysicalDevice device, uint32_t* timestampValidBits) {
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
     for (uint32_t i = 0; i < count; ++i) {
-        if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) return i;
+        if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
+            *timestampValidBits = families[i].timestampValidBits;
+            return i;
+        }
     }
     throw std::runtime_error("the Vulkan device has no compute queue");
 }
@@ -207,7 +210,7 @@ std::unique_ptr<Context> Context::Create(const ContextOptions& options) {
     ctx->limits_ = props.limits;
     vkGetPhysicalDeviceMemoryProperties(ctx->info_.handle, &ctx->memory_);
 
-    ctx->queueFamily_ = FindComputeQueueFamily(ctx->info_.handle);
+    ctx->queueFamily_ = FindComputeQueueFamily(ctx->info_.handle, &ctx->timestampValidBits_);
     const float priority = 1.0f;
     const VkDeviceQueueCreateInfo queue{
         .sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,

@@ -44,6 +44,8 @@ public:
     const DeviceInfo& Info() const { return info_; }
     const VkPhysicalDeviceLimits& Limits() const { return limits_; }
     VkQueue Queue() const { return queue_; }
+    /// Valid bits of the compute queue's timestamps (0: no timestamps).
+    uint32_t TimestampValidBits() const { return timestampValidBits_; }
 
     /// A memory type index with all `required` property bits among `typeBits`, or -1.
     int FindMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -64,6 +66,7 @@ private:
     VkPhysicalDeviceMemoryProperties memory_{};
     VkDevice device_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
+    uint32_t timestampValidBits_ = 0;
     VkQueue queue_ = VK_NULL_HANDLE;
     VkCommandPool commandPool_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
