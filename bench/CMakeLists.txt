@@ -1,0 +1,15 @@
+# Google Benchmark executables. Not part of the CTest suite: timings belong in benchmark
+# results (bench/results/), never in unit tests.
+find_package(benchmark REQUIRED)
+
+add_executable(aperture_bench megakernel_bench.cpp bench_scenes.cpp)
+target_link_libraries(aperture_bench PRIVATE aperture_render benchmark::benchmark)
+target_compile_definitions(aperture_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A smoke test that the benchmark runs at all (one tiny case, no timing asserted).
+if(APERTURE_BUILD_TESTS)
+  add_test(NAME bench_smoke
+           COMMAND aperture_bench --benchmark_filter=BM_Megakernel/sample_closed/depth:1/
+                   --benchmark_min_time=0.01)
+  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
+endif()

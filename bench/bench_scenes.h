@@ -1,0 +1,21 @@
+// Scenes the benchmarks sweep over, derived from the sample scene so that every variant
+// measures the same objects: closed (the Cornell box) or open (the walls removed).
+#pragma once
+
+#include <string>
+
+#include "tracer/scene/scene.h"
+
+namespace aperture::bench {
+
+/// scenes/sampleScene.txt as shipped.
+Scene SampleClosed();
+
+/// The sample without its five walls: most paths escape after a bounce or two.
+Scene SampleOpen();
+
+/// The sample with each object given its own copy of its material, `copies` times over, so
+/// the material table grows without changing the image.
+Scene SampleWithMaterials(int count);
+
+}  // namespace aperture::bench

@@ -1,0 +1,84 @@
+// Megakernel throughput on the default Vulkan device: samples/s and rays/s over sweeps of
+// depth, open vs closed scenes and material count. Run:
+//   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json \
+//       --benchmark_out_format=json
+// APERTURE_BENCH_RES (default 800) sets the square resolution, APERTURE_BENCH_SPP (default 1)
+// the samples per pixel of one iteration.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "bench/bench_scenes.h"
+#include "tracer/render/path_tracer.h"
+
+namespace aperture::bench {
+namespace {
+
+vk::Context& SharedContext() {
+    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
+    return *ctx;
+}
+
+int EnvInt(const char* name, int fallback) {
+    const char* v = std::getenv(name);
+    return v ? std::atoi(v) : fallback;
+}
+
+void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth) {
+    const int res = EnvInt("APERTURE_BENCH_RES", 800);
+    const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
+    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
+    // One untimed render first: drivers may compile the pipeline on its first dispatch.
+    RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth};
+    tracer.Render(warmUp, camera, {}, nullptr, nullptr);
+    uint64_t rays = 0, samples = 0;
+    uint32_t seed = 0;
+    for (auto _ : state) {
+        RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth};
+        RenderStats stats;
+        tracer.Render(s, camera, {}, nullptr, &stats);
+        state.SetIterationTime(stats.seconds);
+        rays += stats.rays;
+        samples += uint64_t(res) * uint64_t(res) * uint64_t(spp);
+    }
+    state.counters["samples_per_second"] = benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
+    state.counters["rays_per_second"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+    state.counters["rays_per_sample"] = double(rays) / double(samples);
+}
+
+void RegisterAll() {
+    for (uint32_t depth : {1u, 2u, 4u, 8u, 16u, 32u, 64u}) {
+        benchmark::RegisterBenchmark(("BM_Megakernel/sample_closed/depth:" + std::to_string(depth)).c_str(),
+                                     [depth](benchmark::State& s) { RunMegakernel(s, SampleClosed(), depth); })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_Megakernel/sample_open/depth:" + std::to_string(depth)).c_str(),
+                                     [depth](benchmark::State& s) { RunMegakernel(s, SampleOpen(), depth); })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+    }
+    for (int materials : {9, 64, 1024}) {
+        benchmark::RegisterBenchmark(("BM_Megakernel/materials:" + std::to_string(materials)).c_str(),
+                                     [materials](benchmark::State& s) {
+                                         RunMegakernel(s, SampleWithMaterials(materials), 8);
+                                     })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+    }
+}
+
+}  // namespace
+}  // namespace aperture::bench
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    aperture::bench::RegisterAll();
+    benchmark::AddCustomContext("device", aperture::bench::SharedContext().Info().name);
+    benchmark::AddCustomContext("driver", aperture::bench::SharedContext().Info().driver);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
