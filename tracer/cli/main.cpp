@@ -8,6 +8,7 @@
 #include "tracer/cli/options.h"
 #include "tracer/cli/render_command.h"
 #include "tracer/scene/parser.h"
+#include "tracer/viewer/viewer.h"
 #include "tracer/vk/context.h"
 
 namespace {
@@ -16,6 +17,7 @@ const char* const kUsage =
     R"(usage: aperture <command> [options]
 commands:
   render SCENE [options]   render a 2014-format scene (aperture render --help)
+  view SCENE [options]     an interactive window (aperture view --help)
   list-devices             list the Vulkan devices
   version                  print the version
 )";
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
             }
             return aperture::RunRender(aperture::ParseRenderOptions(rest));
         }
+        if (command == "view") return aperture::viewer::ViewMain(rest);
         if (command == "list-devices") return ListDevicesCommand();
         if (command == "version" || command == "--version") {
             std::printf("aperture %s\n", APERTURE_VERSION);

@@ -1,0 +1,371 @@
+#include "tracer/viewer/viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "tracer/cli/stats_file.h"
+#include "tracer/io/atomic_file.h"
+#include "tracer/io/exr_io.h"
+#include "tracer/io/output_paths.h"
+#include "tracer/io/png_io.h"
+#include "tracer/render/film.h"
+#include "tracer/render/gpu_scene.h"
+#include "tracer/render/path_tracer.h"
+#include "tracer/scene/parser.h"
+#include "tracer/util/log.h"
+#include "tracer/viewer/accumulator.h"
+#include "tracer/viewer/input.h"
+#include "tracer/viewer/orbit_camera.h"
+#include "tracer/viewer/presenter.h"
+#include "tracer/viewer/script.h"
+
+namespace aperture::viewer {
+
+namespace {
+
+double Now() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string gGlfwError;
+void OnGlfwError(int, const char* text) { gGlfwError = text ? text : "unknown GLFW error"; }
+
+// The distance to orbit about: the focal sphere when the keyframe has one, else how far
+// along the view the objects' centres lie on average (the sample scene's room centre).
+float PivotDistance(const Scene& scene, int frame, const CameraBasis& basis) {
+    if (basis.focusDistance > 0.0f) return basis.focusDistance;
+    glm::vec3 centre(0.0f);
+    for (const Object& o : scene.objects) centre += o.FrameAt(frame).translate;
+    if (!scene.objects.empty()) centre /= float(scene.objects.size());
+    const float along = glm::dot(centre - basis.eye, basis.forward);
+    return along > 0.1f * basis.viewLength ? along : 10.0f * basis.viewLength;
+}
+
+class Viewer {
+public:
+    Viewer(const ViewOptions& o, const Scene& scene, vk::Context& ctx, const GlfwApi& glfw,
+           GLFWwindow* window, int width, int height)
+        : o_(o), scene_(scene), ctx_(ctx), glfw_(glfw), window_(window), width_(width),
+          height_(height), presenter_(glfw, window, ctx.Info().name),
+          integrator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath),
+          dof_(o.dof), exposure_(o.exposure), player_(ParseScript(o.script)),
+          nextSeed_(o.render.seed), firstSeed_(o.render.seed) {
+        prefix_ = o.savePrefix.empty() ? ReplaceExtension(scene.camera.file, "") + ".view" : o.savePrefix;
+        batchSpp_ = o.batchSpp > 0 ? o.batchSpp : 1;
+        SelectFrame(o.render.frame.value_or(0));
+        glfw_.glfwSetWindowUserPointer(window_, &input_);
+        InstallInputCallbacks(glfw_, window_);
+    }
+
+    void Run() {
+        while (!quit_) {
+            glfw_.glfwPollEvents();
+            if (glfw_.glfwWindowShouldClose(window_)) break;
+            ApplyInput();
+            while (!quit_) {
+                const std::optional<ScriptStep> step = player_.Next(Now(), acc_.Spp());
+                if (!step) break;
+                RunStep(*step);
+            }
+            if (quit_) break;
+            if (restart_) Restart();
+            const bool rendering = !o_.render.spp || acc_.Spp() < *o_.render.spp;
+            if (rendering) RenderBatch();
+            if (rendering || dirty_) {
+                presenter_.Present(ToneMap(acc_.Sums(), exposure_, presenter_.Bgra()), width_, height_);
+                dirty_ = false;
+            } else {
+                // Converged to --spp: refresh now and then (expose, resize) without spinning.
+                glfw_.glfwWaitEventsTimeout(0.05);
+                dirty_ = true;
+            }
+            UpdateTitle();
+        }
+    }
+
+private:
+    /// Keyframe `frame` with its own camera; the tracer is rebuilt only for another frame
+    /// (objects move between keyframes), so R and a one-frame scene's N cost no pipeline.
+    void SelectFrame(int frame) {
+        if (!tracer_ || frame != frame_) {
+            tracer_.reset();  // the old scene's buffers go before the new ones are made
+            tracer_ = std::make_unique<PathTracer>(ctx_, BuildGpuScene(scene_, frame));
+        }
+        frame_ = frame;
+        const CameraBasis basis = ComputeCameraBasis(scene_.camera, frame, width_, height_);
+        camera_.emplace(basis, scene_.camera.frames[frame].up, PivotDistance(scene_, frame, basis));
+        restart_ = true;
+    }
+
+    void Restart() {
+        acc_.Reset(width_, height_);
+        renderSeconds_ = 0.0;
+        nonFinite_ = 0;
+        firstSeed_ = nextSeed_;
+        restart_ = false;
+    }
+
+    void RenderBatch() {
+        int64_t spp = batchSpp_;
+        if (o_.render.spp) spp = std::min(spp, *o_.render.spp - acc_.Spp());
+        const RenderSettings settings{
+            .width = width_,
+            .height = height_,
+            .spp = spp,
+            .seed = nextSeed_++,  // a new seed each batch: batches are independent
+            .maxDepth = o_.render.maxDepth,
+            .integrator = integrator_,
+            .targetBatchSeconds = 0.1,
+        };
+        RenderStats stats;
+        const FilmSums film = tracer_->Render(settings, camera_->Basis(dof_), nullptr, nullptr, &stats);
+        acc_.Add(film);
+        renderSeconds_ += stats.seconds;
+        nonFinite_ += stats.nonFiniteSamples;
+        if (o_.batchSpp == 0 && film.spp > 0 && stats.seconds > 0.0) {
+            // About 0.1 s a batch keeps the window responsive; grow at most 2x at a time.
+            const double perSpp = stats.seconds / double(film.spp);
+            batchSpp_ = std::clamp<int64_t>(int64_t(0.1 / perSpp), 1, std::min<int64_t>(2 * batchSpp_, 256));
+        }
+    }
+
+    void ApplyInput() {
+        if (input_.orbitX != 0.0f || input_.orbitY != 0.0f) camera_->Orbit(input_.orbitX, input_.orbitY);
+        if (input_.panX != 0.0f || input_.panY != 0.0f) camera_->Pan(input_.panX, input_.panY, height_);
+        if (input_.zoom != 0.0f) camera_->Zoom(input_.zoom);
+        if (input_.orbitX || input_.orbitY || input_.panX || input_.panY || input_.zoom) restart_ = true;
+        input_.orbitX = input_.orbitY = input_.panX = input_.panY = input_.zoom = 0.0f;
+        const std::vector<char> keys = std::move(input_.keys);
+        input_.keys.clear();
+        for (char k : keys) Key(k);
+    }
+
+    void Key(char key) {
+        const int frames = int(scene_.camera.frames.size());
+        switch (key) {
+            case 'i':
+                integrator_ = integrator_ == gpu::kIntegratorPath ? gpu::kIntegratorDirect : gpu::kIntegratorPath;
+                restart_ = true;
+                break;
+            case 'f': dof_ = !dof_; restart_ = true; break;
+            case 'n': SelectFrame((frame_ + 1) % frames); break;
+            case 'p': SelectFrame((frame_ + frames - 1) % frames); break;
+            case 'r': SelectFrame(frame_); break;
+            case '+': exposure_ += 0.5f; dirty_ = true; break;
+            case '-': exposure_ -= 0.5f; dirty_ = true; break;
+            case 's': {
+                const std::string base = prefix_ + "." + std::to_string(++saves_);
+                Save(base + ".exr");
+                Save(base + ".png");
+                break;
+            }
+            case 'q': quit_ = true; break;
+            default: Warning(std::string("view: no action for key '") + key + "'");
+        }
+    }
+
+    void RunStep(const ScriptStep& s) {
+        using K = ScriptStep::Kind;
+        switch (s.kind) {
+            case K::Key: Key(s.text[0]); break;
+            case K::Orbit: input_.orbitX += float(s.a); input_.orbitY += float(s.b); ApplyInput(); break;
+            case K::Pan: input_.panX += float(s.a); input_.panY += float(s.b); ApplyInput(); break;
+            case K::Zoom: input_.zoom += float(s.a); ApplyInput(); break;
+            case K::Save: Save(s.text); break;
+            case K::Capture: Capture(s.text); break;
+            case K::Quit: quit_ = true; break;
+            default: break;  // waits are the player's
+        }
+    }
+
+    std::string IntegratorName() const { return integrator_ == gpu::kIntegratorDirect ? "direct" : "path"; }
+
+    void Save(const std::string& path) {
+        if (restart_) Restart();  // a change queued before the save: the file shows the new view
+        const FilmSums& film = acc_.Sums();
+        const ImageRGB mean = FilmMean(film);
+        if (FormatFromPath(path) == ImageFormat::Exr) {
+            const RunInfo run{.scene = o_.render.scene, .frame = frame_, .width = width_,
+                              .height = height_, .seed = firstSeed_, .maxDepth = o_.render.maxDepth,
+                              .integrator = IntegratorName(), .device = ctx_.Info().name};
+            RenderStats stats;
+            stats.seconds = renderSeconds_;
+            ExrMetadata metadata = ExrMetadataFor(run, film, stats);
+            char seeds[64];
+            std::snprintf(seeds, sizeof seeds, "%u..%u (one per batch)", firstSeed_, nextSeed_ - 1);
+            metadata.push_back({"aperture:view_seeds", seeds});
+            metadata.push_back({"aperture:view_camera", camera_->Moved() ? "moved" : "keyframe"});
+            metadata.push_back({"aperture:view_dof", dof_ ? "on" : "off"});
+            const ImageRGB variance = FilmVarianceOfMean(film);
+            WriteExr(path, mean, &variance, metadata);
+        } else {
+            WritePng(path, mean);
+        }
+        Info("view: wrote " + path + " (" + std::to_string(film.spp) + " spp)");
+    }
+
+    void Capture(const std::string& path) {
+        int w = 0, h = 0;
+        const std::vector<uint8_t>& frame = presenter_.LastFrame(&w, &h);
+        if (frame.empty()) {
+            Warning("view: capture " + path + ": nothing has been shown yet");
+            return;
+        }
+        const bool bgra = presenter_.Bgra();
+        WriteFileAtomically(path, [&](const std::string& tmp) {
+            std::ofstream out(tmp, std::ios::binary);
+            out << "P6\n" << w << " " << h << "\n255\n";
+            for (size_t i = 0; i < size_t(w) * size_t(h); ++i) {
+                const uint8_t* p = &frame[4 * i];
+                const char rgb[3] = {char(bgra ? p[2] : p[0]), char(p[1]), char(bgra ? p[0] : p[2])};
+                out.write(rgb, 3);
+            }
+            if (!out) throw std::runtime_error("cannot write " + tmp);
+        });
+        Info("view: captured " + path);
+    }
+
+    void UpdateTitle() {
+        const double samples = double(acc_.Spp()) * double(width_) * double(height_);
+        const double rate = renderSeconds_ > 0.0 ? samples / renderSeconds_ : 0.0;
+        char title[256];
+        std::snprintf(title, sizeof title,
+                      "aperture view - %s - %lld spp - %.2f M samples/s - %s - frame %d/%d - DOF %s - "
+                      "exposure %+.1f",
+                      scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6, IntegratorName().c_str(),
+                      frame_, int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
+        if (title_ != title) {
+            title_ = title;
+            glfw_.glfwSetWindowTitle(window_, title);
+        }
+    }
+
+    const ViewOptions& o_;
+    const Scene& scene_;
+    vk::Context& ctx_;
+    const GlfwApi& glfw_;
+    GLFWwindow* window_;
+    int width_, height_;
+    Presenter presenter_;
+    Input input_;
+    std::unique_ptr<PathTracer> tracer_;
+    std::optional<OrbitCamera> camera_;
+    Accumulator acc_;
+    uint32_t integrator_;
+    bool dof_;
+    float exposure_;
+    ScriptPlayer player_;
+    std::string prefix_, title_;
+    int frame_ = 0, saves_ = 0;
+    int64_t batchSpp_ = 1;
+    uint32_t nextSeed_, firstSeed_;
+    double renderSeconds_ = 0.0;
+    uint64_t nonFinite_ = 0;
+    bool restart_ = true, dirty_ = true, quit_ = false;
+};
+
+// Halves a CPU device's default resolution until its longer side is at most 400 pixels:
+// lavapipe on two cores traces about 0.5 M samples/s, so 800x800 would take a second per
+// sample per pixel and the window would answer that slowly.
+void DefaultResolution(const Scene& scene, const vk::Context& ctx, int* width, int* height) {
+    *width = scene.camera.width;
+    *height = scene.camera.height;
+    if (ctx.Info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) return;
+    while (std::max(*width, *height) > 400 && std::min(*width, *height) >= 2) {
+        *width /= 2;
+        *height /= 2;
+    }
+}
+
+}  // namespace
+
+int RunView(const ViewOptions& o) {
+    SetQuiet(o.render.quiet);
+    const Scene scene = LoadScene(o.render.scene, ParseOptions{.strict = o.render.strict});
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    const int frames = int(scene.camera.frames.size());
+    if (o.render.frame && *o.render.frame >= frames) {
+        throw std::runtime_error("--frame " + std::to_string(*o.render.frame) + " is out of range: " +
+                                 scene.path + " has " + std::to_string(frames) + " camera frame(s)");
+    }
+    ParseScript(o.script);  // a bad script fails before any window opens
+
+    const GlfwApi& glfw = LoadGlfw();
+    glfw.glfwSetErrorCallback(OnGlfwError);
+    if (!glfw.glfwInit()) {
+        std::fprintf(stderr,
+                     "aperture: error: no display to open a window on (%s); aperture view needs X11 "
+                     "(DISPLAY), e.g. under Xvfb: xvfb-run aperture view SCENE\n",
+                     gGlfwError.c_str());
+        return 1;
+    }
+    struct GlfwSession {
+        const GlfwApi& glfw;
+        ~GlfwSession() { glfw.glfwTerminate(); }
+    } session{glfw};
+    if (!glfw.glfwVulkanSupported()) {
+        std::fprintf(stderr, "aperture: error: GLFW finds no Vulkan loader for windows (%s)\n", gGlfwError.c_str());
+        return 1;
+    }
+
+    std::string device = o.render.device;
+    if (device.empty()) {
+        if (const char* env = std::getenv("APERTURE_DEVICE")) device = env;
+    }
+    auto ctx = vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.render.validate});
+    int width = 0, height = 0;
+    DefaultResolution(scene, *ctx, &width, &height);
+    if (o.render.width) {
+        width = *o.render.width;
+        height = *o.render.height;
+    }
+    Info("device: " + ctx->Info().Describe() + "; image " + std::to_string(width) + "x" +
+         std::to_string(height));
+
+    glfw.glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    GLFWwindow* window = glfw.glfwCreateWindow(width, height, "aperture view", nullptr, nullptr);
+    if (!window) {
+        std::fprintf(stderr, "aperture: error: cannot open a window (%s)\n", gGlfwError.c_str());
+        return 1;
+    }
+    struct WindowGuard {
+        const GlfwApi& glfw;
+        GLFWwindow* window;
+        ~WindowGuard() { glfw.glfwDestroyWindow(window); }
+    } windowGuard{glfw, window};
+    {
+        Viewer viewer(o, scene, *ctx, glfw, window, width, height);
+        viewer.Run();
+    }
+    if (o.render.validate && ctx->ValidationErrors() > 0) {
+        std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n", ctx->ValidationErrors());
+        return 1;
+    }
+    return 0;
+}
+
+int ViewMain(const std::vector<std::string>& args) {
+    for (const std::string& a : args) {
+        if (a == "-h" || a == "--help") {
+            std::fputs(kViewUsage, stdout);
+            return 0;
+        }
+    }
+    ViewOptions options;
+    try {
+        options = ParseViewOptions(args);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "aperture: error: %s\n%s", e.what(), kViewUsage);
+        return 2;
+    }
+    return RunView(options);
+}
+
+}  // namespace aperture::viewer
