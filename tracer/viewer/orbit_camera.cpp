@@ -29,9 +29,10 @@ glm::vec3 OrbitCamera::Forward() const {
 
 void OrbitCamera::Orbit(float dxPixels, float dyPixels) {
     if (dxPixels == 0.0f && dyPixels == 0.0f) return;
-    // Dragging right swings the eye to the right around the pivot, so the view turns left;
-    // dragging up raises the eye, so the view looks down.
-    yaw_ -= dxPixels * kRadiansPerPixel;
+    // The scene follows the hand, as in most model viewers: dragging right turns it to the
+    // right (the eye swings left around the pivot); dragging down tips its top towards the
+    // viewer (the eye rises and looks down).
+    yaw_ += dxPixels * kRadiansPerPixel;
     pitch_ = std::clamp(pitch_ - dyPixels * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
     moved_ = true;
 }

@@ -14,7 +14,8 @@ public:
     /// the pivot that far along the view direction.
     OrbitCamera(const CameraBasis& initial, glm::vec3 worldUp, float pivotDistance);
 
-    /// Mouse drag in pixels: 0.25 degrees per pixel; the elevation stays within +-89 degrees.
+    /// Mouse drag in pixels, the scene following the hand: 0.25 degrees per pixel; the
+    /// elevation stays within +-89 degrees.
     void Orbit(float dxPixels, float dyPixels);
     /// Moves eye and pivot so the pivot's plane follows the cursor of an image `imageHeight`
     /// pixels tall.

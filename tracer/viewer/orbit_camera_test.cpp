@@ -34,15 +34,16 @@ TEST(OrbitCamera, UnmovedIsExactlyTheKeyframe) {
 
 TEST(OrbitCamera, OrbitKeepsThePivotCentredAndTheDistance) {
     OrbitCamera cam(SampleBasis(), {0, 1, 0}, 12.0f);
-    cam.Orbit(360.0f, 0.0f);  // 90 degrees: dragging right moves the eye to the right (+x)
+    cam.Orbit(360.0f, 0.0f);  // 90 degrees: dragging right turns the scene right, the eye to -x
     const CameraBasis b = cam.Basis(false);
-    ExpectNear(b.eye, {12, 4.5f, 0});
-    ExpectNear(b.forward, {-1, 0, 0});
+    ExpectNear(b.eye, {-12, 4.5f, 0});
+    ExpectNear(b.forward, {1, 0, 0});
     ExpectNear(b.up, {0, 1, 0});
     ExpectNear(b.eye + b.forward * 12.0f, cam.Pivot());
-    cam.Orbit(0.0f, 1e6f);  // elevation clamps short of the pole: the basis stays finite
+    cam.Orbit(0.0f, 1e6f);  // dragging down raises the eye; it stops short of the pole
     const CameraBasis top = cam.Basis(false);
     EXPECT_LT(top.forward.y, -0.99f);
+    EXPECT_GT(top.eye.y, 4.5f + 11.9f);
     EXPECT_TRUE(std::isfinite(top.right.x));
     EXPECT_NEAR(glm::length(top.eye - cam.Pivot()), 12.0f, 1e-3f);
 }
