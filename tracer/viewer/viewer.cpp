@@ -75,7 +75,6 @@ public:
                 RunStep(*step);
             }
             if (quit_) break;
-            if (restart_) Restart();
             const bool rendering = !o_.render.spp || acc_.Spp() < *o_.render.spp;
             if (rendering) RenderBatch();
             if (rendering || dirty_) {
@@ -101,15 +100,16 @@ private:
         frame_ = frame;
         const CameraBasis basis = ComputeCameraBasis(scene_.camera, frame, width_, height_);
         camera_.emplace(basis, scene_.camera.frames[frame].up, PivotDistance(scene_, frame, basis));
-        restart_ = true;
+        Restart();
     }
 
+    // Any change of what is rendered drops the samples at once (rendering is synchronous, so
+    // no batch of the old view is in flight), and a script's wait-spp then counts new ones.
     void Restart() {
         acc_.Reset(width_, height_);
         renderSeconds_ = 0.0;
         nonFinite_ = 0;
         firstSeed_ = nextSeed_;
-        restart_ = false;
     }
 
     void RenderBatch() {
@@ -140,7 +140,7 @@ private:
         if (input_.orbitX != 0.0f || input_.orbitY != 0.0f) camera_->Orbit(input_.orbitX, input_.orbitY);
         if (input_.panX != 0.0f || input_.panY != 0.0f) camera_->Pan(input_.panX, input_.panY, height_);
         if (input_.zoom != 0.0f) camera_->Zoom(input_.zoom);
-        if (input_.orbitX || input_.orbitY || input_.panX || input_.panY || input_.zoom) restart_ = true;
+        if (input_.orbitX || input_.orbitY || input_.panX || input_.panY || input_.zoom) Restart();
         input_.orbitX = input_.orbitY = input_.panX = input_.panY = input_.zoom = 0.0f;
         const std::vector<char> keys = std::move(input_.keys);
         input_.keys.clear();
@@ -152,9 +152,9 @@ private:
         switch (key) {
             case 'i':
                 integrator_ = integrator_ == gpu::kIntegratorPath ? gpu::kIntegratorDirect : gpu::kIntegratorPath;
-                restart_ = true;
+                Restart();
                 break;
-            case 'f': dof_ = !dof_; restart_ = true; break;
+            case 'f': dof_ = !dof_; Restart(); break;
             case 'n': SelectFrame((frame_ + 1) % frames); break;
             case 'p': SelectFrame((frame_ + frames - 1) % frames); break;
             case 'r': SelectFrame(frame_); break;
@@ -188,7 +188,6 @@ private:
     std::string IntegratorName() const { return integrator_ == gpu::kIntegratorDirect ? "direct" : "path"; }
 
     void Save(const std::string& path) {
-        if (restart_) Restart();  // a change queued before the save: the file shows the new view
         const FilmSums& film = acc_.Sums();
         const ImageRGB mean = FilmMean(film);
         if (FormatFromPath(path) == ImageFormat::Exr) {
@@ -268,7 +267,7 @@ private:
     uint32_t nextSeed_, firstSeed_;
     double renderSeconds_ = 0.0;
     uint64_t nonFinite_ = 0;
-    bool restart_ = true, dirty_ = true, quit_ = false;
+    bool dirty_ = true, quit_ = false;
 };
 
 // Halves a CPU device's default resolution until its longer side is at most 400 pixels:
