@@ -12,6 +12,7 @@ packages=(
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-pytest
+  libglfw3-dev xvfb xdotool x11-apps
 )
 
 install_missing() {

@@ -21,3 +21,14 @@ target_link_libraries(aperture PRIVATE aperture_viewer)
 aperture_add_test(viewer_tests
   SOURCES accumulator_test.cpp orbit_camera_test.cpp script_test.cpp view_options_test.cpp
   LIBS aperture_viewer)
+
+# The viewer for real: Xvfb, scripted and xdotool input, the saved image against
+# `aperture render` of the same camera (statistically), the window's pixels against the
+# viewer's own capture, and the no-display error.
+if(APERTURE_BUILD_TESTS)
+  add_test(NAME viewer_xvfb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_xvfb_test.sh
+                   $<TARGET_FILE:aperture> $<TARGET_FILE:aperture-compare>
+                   ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
+  set_tests_properties(viewer_xvfb PROPERTIES TIMEOUT 120)
+endif()

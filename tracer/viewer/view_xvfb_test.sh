@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# The viewer for real, under Xvfb: usage: view_xvfb_test.sh APERTURE APERTURE_COMPARE SCENE
+#  1. without a display it says so and exits 1;
+#  2. a scripted session (wait for 16 spp, save, capture) then real key presses through
+#     xdotool (S saves, Q quits);
+#  3. the saved EXR against `aperture render` of the same camera and spp with another seed:
+#     the per-pixel Welch test must pass, and must fail against a one-bounce render (so the
+#     test can tell images apart at this sample count);
+#  4. the window's pixels (xwd of the screen) equal the image the viewer says it presented.
+# Xvfb, xdotool and xwd are required (./quickstart.sh installs xvfb, xdotool, x11-apps).
+set -euo pipefail
+aperture=$1 compare=$2 scene=$3
+size=128
+fail() { echo "FAIL: $*" >&2; exit 1; }
+for tool in Xvfb xdotool xwd python3; do
+  command -v "$tool" >/dev/null || fail "$tool not found (Debian: xvfb, xdotool, x11-apps, python3)"
+done
+
+work=$(mktemp -d)
+xvfb_pid="" viewer_pid=""
+cleanup() {
+  [[ -n $viewer_pid ]] && kill "$viewer_pid" 2>/dev/null
+  [[ -n $xvfb_pid ]] && kill "$xvfb_pid" 2>/dev/null
+  wait 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+# Polls up to $1 seconds for file $2 (non-empty), failing if process $3 ended first.
+wait_for() {
+  local deadline=$((SECONDS + $1))
+  until [[ -s $2 ]]; do
+    ((SECONDS < deadline)) || fail "timed out waiting for $2"
+    [[ -z ${3:-} ]] || kill -0 "$3" 2>/dev/null || fail "process $3 ended before writing $2"
+    sleep 0.1
+  done
+}
+
+echo "== no display"
+set +e
+out=$(env -u DISPLAY -u WAYLAND_DISPLAY "$aperture" view "$scene" 2>&1)
+rc=$?
+set -e
+[[ $rc == 1 && $out == *"no display"* ]] || fail "no display: exit $rc, output: $out"
+echo "$out"
+
+echo "== Xvfb"
+# -displayfd: Xvfb picks a free display number and writes it once it accepts clients, so
+# parallel tests never collide and there is no sleep-and-hope.
+Xvfb -displayfd 3 -screen 0 ${size}x${size}x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
+xvfb_pid=$!
+wait_for 20 "$work/display" "$xvfb_pid"
+export DISPLAY=":$(head -n1 "$work/display")"
+echo "DISPLAY=$DISPLAY"
+
+echo "== viewer: scripted, then xdotool keys"
+"$aperture" view "$scene" --res ${size}x${size} --spp 16 --batch-spp 4 --save-prefix "$work/key" \
+  --script "wait-spp 16; save $work/script.exr; capture $work/shown.ppm" &
+viewer_pid=$!
+wait_for 60 "$work/shown.ppm" "$viewer_pid"
+xwd -root -silent > "$work/screen.xwd"
+# No window manager: focus follows the pointer, so put it on the window, then press S.
+xdotool mousemove 5 5 key s
+wait_for 20 "$work/key.1.png" "$viewer_pid"
+xdotool key q
+for _ in $(seq 100); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+kill -0 "$viewer_pid" 2>/dev/null && fail "the viewer did not quit on Q"
+wait "$viewer_pid" || fail "the viewer exited with status $?"
+viewer_pid=""
+cmp "$work/script.exr" "$work/key.1.exr" || fail "the S key's EXR differs from the script's save"
+
+echo "== the saved image against aperture render (16 spp, another seed)"
+"$aperture" render "$scene" --res ${size}x${size} --spp 16 --seed 1000 -o "$work/render.exr" --quiet
+"$compare" "$work/script.exr" "$work/render.exr" --out-dir "$work/cmp" ||
+  fail "the viewer's image is not statistically equal to aperture render's"
+"$aperture" render "$scene" --res ${size}x${size} --spp 16 --max-depth 1 -o "$work/direct.exr" --quiet
+if "$compare" "$work/script.exr" "$work/direct.exr" --out-dir "$work/cmp" >"$work/control.txt"; then
+  cat "$work/control.txt"
+  fail "negative control: a one-bounce render passed the comparison, so the test has no power"
+fi
+echo "negative control (max-depth 1) fails the comparison, as it must"
+
+echo "== the window's pixels"
+python3 - "$work/screen.xwd" "$work/shown.ppm" <<'PY'
+import struct, sys
+
+def read_xwd(path):
+    data = open(path, "rb").read()
+    h = struct.unpack(">25I", data[:100])
+    header_size, width, height, byte_order = h[0], h[4], h[5], h[7]
+    bpp, bytes_per_line, masks, ncolors = h[11], h[12], h[14:17], h[19]
+    if bpp != 32:
+        sys.exit(f"xwd: {bpp} bits per pixel, expected 32")
+    pixels = data[header_size + 12 * ncolors:]
+    fmt = "<I" if byte_order == 0 else ">I"
+    rows = []
+    for y in range(height):
+        row = []
+        for x in range(width):
+            (v,) = struct.unpack_from(fmt, pixels, y * bytes_per_line + 4 * x)
+            row.append(tuple((v & m) >> ((m & -m).bit_length() - 1) for m in masks))
+        rows.append(row)
+    return width, height, rows
+
+def read_ppm(path):
+    data = open(path, "rb").read()
+    magic, w, h, maxval, rest = data.split(maxsplit=4)
+    assert magic == b"P6" and maxval == b"255"
+    w, h = int(w), int(h)
+    return w, h, [[tuple(rest[3 * (y * w + x):3 * (y * w + x) + 3]) for x in range(w)] for y in range(h)]
+
+sw, sh, screen = read_xwd(sys.argv[1])
+pw, ph, shown = read_ppm(sys.argv[2])
+if (sw, sh) != (pw, ph):
+    sys.exit(f"screen {sw}x{sh} but the viewer presented {pw}x{ph}")
+diff = max(abs(a - b) for rs, rp in zip(screen, shown) for ps, pp in zip(rs, rp) for a, b in zip(ps, pp))
+mean = sum(sum(p) for r in screen for p in r) / (3 * sw * sh)
+print(f"window {sw}x{sh}: mean level {mean:.1f}, max difference from the presented image {diff}")
+if mean < 10:
+    sys.exit("the window is black")
+if diff > 1:
+    sys.exit("the window does not show the presented image")
+PY
+echo "PASS"
