@@ -15,9 +15,19 @@ layout(std430, binding = kBindingEmitters) readonly buffer Emitters { GpuEmitter
 layout(std430, binding = kBindingFilmSum) buffer FilmSum { vec4 filmSum[]; };
 layout(std430, binding = kBindingFilmSumSq) buffer FilmSumSq { vec4 filmSumSq[]; };
 layout(std430, binding = kBindingCounters) buffer Counters { GpuCounters counters; };
+layout(std430, binding = kBindingTopNodes) readonly buffer TopNodes { GpuBvhNode topNodes[]; };
+layout(std430, binding = kBindingTopShapes) readonly buffer TopShapes { uint topShapes[]; };
+layout(std430, binding = kBindingMeshNodes) readonly buffer MeshNodes { GpuBvhNode meshNodes[]; };
+layout(std430, binding = kBindingTriangles) readonly buffer Triangles { GpuTriangle triangles[]; };
+layout(std430, binding = kBindingTriangleNormals) readonly buffer TriangleNormals {
+    GpuTriangleNormals triangleNormals[];
+};
+layout(std430, binding = kBindingEmitterCdf) readonly buffer EmitterCdf { float emitterCdf[]; };
 layout(push_constant) uniform Push { GpuPushConstants pc; };
 
+#define APERTURE_MESHES
 #include "lib/bsdf.glsl"
+#include "lib/bvh.glsl"
 #include "lib/emitters.glsl"
 #include "lib/intersect.glsl"
 #include "lib/medium.glsl"
@@ -30,25 +40,16 @@ shared uint sPathLength[kPathLengthBins];
 
 const float kNoHit = 3.0e38;
 
-// Nearest hit along the ray; returns its distance (kNoHit when none) and shape index.
-float Trace(vec3 origin, vec3 dir, out uint hitShape) {
-    float tBest = kNoHit;
-    hitShape = 0u;
-    for (uint i = 0u; i < pc.params.z; ++i) {
-        float t = IntersectShape(shapes[i], origin, dir, 0.0, tBest);
-        if (t < tBest) {
-            tBest = t;
-            hitShape = i;
-        }
-    }
-    return tBest;
+// Nearest hit along the ray through the top-level BVH; returns its distance (kNoHit when
+// none), shape index and, for meshes, the triangle and its barycentrics.
+float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out vec2 hitBary) {
+    return TraceScene(origin, dir, kNoHit, false, hitShape, hitTriangle, hitBary);
 }
 
 bool Occluded(vec3 origin, vec3 dir, float tMax) {
-    for (uint i = 0u; i < pc.params.z; ++i) {
-        if (IntersectShape(shapes[i], origin, dir, 0.0, tMax) < tMax) return true;
-    }
-    return false;
+    uint shape, triangle;
+    vec2 bary;
+    return TraceScene(origin, dir, tMax, true, shape, triangle, bary) < tMax;
 }
 
 // Moves a surface point off the surface to the side `dir` leaves towards.
@@ -103,8 +104,9 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
     uint medium = kNoMedium;  // material whose interior the path is in (entered by refraction)
     surfacesHit = 0u;
     for (uint bounce = 0u;; ++bounce) {
-        uint shapeIndex;
-        float t = Trace(origin, dir, shapeIndex);
+        uint shapeIndex, hitTriangle;
+        vec2 hitBary;
+        float t = Trace(origin, dir, shapeIndex, hitTriangle, hitBary);
         rays += 1u;
         bool scattered = false;
         if (medium != kNoMedium) {
@@ -129,7 +131,8 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         GpuMaterial mat = materials[shape.info.y];
         vec3 p = origin + t * dir;
         vec3 pObj = ToObjectPoint(shape, p);
-        vec3 ng = normalize(ToWorldNormal(shape, ObjectNormal(shape.info.x, pObj)));
+        vec3 ns;  // shading normal, on the side of ng
+        vec3 ng = HitNormals(shape, pObj, hitTriangle, hitBary, ns);
 
         // Emitters shine from both sides and end the path.
         if (shape.info.z != kNoEmitter) {
@@ -137,8 +140,8 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             if (!prevSpecular) {
                 GpuEmitter em = emitters[shape.info.z];
                 float cosLight = abs(dot(ng, dir));
-                float lightPdf = em.faceCdf1.w * EmitterAreaPdf(em, shape, pObj) * t * t /
-                                 max(cosLight, 1e-12);
+                float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle);
+                float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
                 weight = PowerHeuristic(prevPdf, lightPdf);
             }
             radiance += throughput * mat.emission.rgb * weight;
@@ -147,7 +150,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         if (bounce >= maxDepth) break;
 
         vec3 wo = -dir;
-        vec3 n = dot(wo, ng) >= 0.0 ? ng : -ng;  // shading side
+        vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
         vec4 u = NextRand4(rng);
         vec4 uLight = NextRand4(rng);
         if (u.w < mat.diffuse.a) {
@@ -182,7 +185,9 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
                 vec3 wi = toLight / dist;
                 vec3 f = EvalRemainder(mat, n, wo, wi);
                 float cosLight = abs(dot(ls.normal, wi));
-                if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0) {
+                // Shading normals must not let light through the geometric surface.
+                bool sameSide = dot(wi, ng) * dot(wo, ng) > 0.0;
+                if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0 && sameSide) {
                     vec3 o = OffsetOrigin(p, ng, wi);
                     rays += 1u;
                     if (!Occluded(o, wi, length(ls.position - o) * (1.0 - 1e-4))) {
@@ -198,6 +203,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             // Continue the path by sampling the lobe.
             vec3 wi;
             if (!SampleRemainder(mat, n, wo, u.xyz, wi)) break;
+            if (dot(wi, ng) * dot(wo, ng) <= 0.0) break;  // below the geometric surface
             float pdf = PdfRemainder(mat, n, wo, wi);
             if (pdf <= 0.0) break;
             throughput *= EvalRemainder(mat, n, wo, wi) * (dot(n, wi) / pdf);

@@ -1,6 +1,10 @@
 // Sampling points on emissive cubes and spheres by area, and the matching densities.
 // Both shapes are affine images of canonical ones, so a uniform sample of the canonical
 // surface maps to world space with the area Jacobian |det M| |M^-T n| (Nanson's formula).
+// Emissive meshes (with APERTURE_MESHES defined, and the `triangles` and `emitterCdf` buffers
+// declared) pick a triangle from a CDF over the triangles' world areas, then a uniform point
+// on it; the density is the triangle's probability over its world area, which the host made
+// proportional to the area, and which MIS recomputes the same way at BSDF hits.
 // Requires `shapes` and `emitters` buffers declared by the including shader.
 #ifndef APERTURE_EMITTERS_GLSL
 #define APERTURE_EMITTERS_GLSL
@@ -31,9 +35,59 @@ float EmitterAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj) {
     return kInvPi / jacobian;
 }
 
+#ifdef APERTURE_MESHES
+#include "lib/triangle.glsl"
+
+// Probability that a mesh emitter's sampling picks its triangle `triangle` (a global index).
+float MeshTriangleProbability(GpuEmitter em, uint triangle) {
+    uint k = floatBitsToUint(em.faceCdf0.x) + (triangle - em.info.z);
+    float below = triangle == em.info.z ? 0.0 : emitterCdf[k - 1u];
+    return emitterCdf[k] - below;
+}
+
+float TriangleWorldArea(GpuShape s, GpuTriangle tri) {
+    vec3 p0 = ToWorldPoint(s, tri.v0.xyz);
+    return 0.5 * length(cross(ToWorldPoint(s, tri.v1.xyz) - p0, ToWorldPoint(s, tri.v2.xyz) - p0));
+}
+
+// Density per world area (without the selection probability) of sampling the hit point
+// pObj (on `triangle` for meshes) on emitter em: what MIS needs at a BSDF-sampled hit.
+float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle) {
+    if (em.info.y != kShapeMesh) return EmitterAreaPdf(em, s, pObj);
+    return MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, triangles[triangle]);
+}
+
+EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
+    // Smallest k with u.x < cdf[k]: the CDF's last entry is 1, so k < count.
+    uint first = floatBitsToUint(em.faceCdf0.x);
+    uint lo = 0u, hi = em.info.w - 1u;
+    while (lo < hi) {
+        uint mid = (lo + hi) >> 1u;
+        if (u.x < emitterCdf[first + mid]) {
+            hi = mid;
+        } else {
+            lo = mid + 1u;
+        }
+    }
+    uint triangle = em.info.z + lo;
+    GpuTriangle tri = triangles[triangle];
+    vec2 b = SampleTriangleBarycentrics(u.yz);
+    vec3 pObj = (1.0 - b.x - b.y) * tri.v0.xyz + b.x * tri.v1.xyz + b.y * tri.v2.xyz;
+    EmitterSample r;
+    r.position = ToWorldPoint(s, pObj);
+    r.normal = normalize(ToWorldNormal(s, cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz)));
+    r.pdfArea = em.faceCdf1.w * MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, tri);
+    r.shape = em.info.x;
+    return r;
+}
+#endif
+
 EmitterSample SampleEmitter(uint e, vec3 u) {
     GpuEmitter em = emitters[e];
     GpuShape s = shapes[em.info.x];
+#ifdef APERTURE_MESHES
+    if (em.info.y == kShapeMesh) return SampleMeshEmitter(em, s, u);
+#endif
     vec3 pObj;
     vec3 nObj;
     if (em.info.y == kShapeCube) {

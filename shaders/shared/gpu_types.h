@@ -23,6 +23,15 @@ APERTURE_CONST kBindingEmitters = 2;
 APERTURE_CONST kBindingFilmSum = 3;
 APERTURE_CONST kBindingFilmSumSq = 4;
 APERTURE_CONST kBindingCounters = 5;
+// Triangle meshes and the top-level BVH (tracer/render/mesh_upload.h, shaders/lib/bvh.glsl).
+APERTURE_CONST kBindingTopNodes = 6;       // GpuBvhNode: the frame's BVH over all shapes
+APERTURE_CONST kBindingTopShapes = 7;      // uint: shape index of each top-level leaf slot
+APERTURE_CONST kBindingMeshNodes = 8;      // GpuBvhNode: every mesh's BVH, object space
+APERTURE_CONST kBindingTriangles = 9;      // GpuTriangle, in mesh-BVH leaf order
+APERTURE_CONST kBindingTriangleNormals = 10;  // GpuTriangleNormals, indexed by GpuTriangle
+APERTURE_CONST kBindingEmitterCdf = 11;    // float: per emissive mesh, CDF over its triangles
+APERTURE_CONST kBindingCount = 12;
+APERTURE_CONST kBvhStackSize = 40;  // traversal stack entries; the builder's depth cap (kBvhMaxDepth)
 
 APERTURE_CONST kWorkgroupSize = 8;  // 8x8 threads per workgroup, one pixel each
 APERTURE_CONST kMaxDepthLimit = 64;       // --max-depth may not exceed this
@@ -30,6 +39,7 @@ APERTURE_CONST kPathLengthBins = kMaxDepthLimit + 2;  // histogram of surfaces h
 
 APERTURE_CONST kShapeCube = 0;
 APERTURE_CONST kShapeSphere = 1;
+APERTURE_CONST kShapeMesh = 2;  // a mesh instance: transforms as cubes and spheres do
 APERTURE_CONST kNoEmitter = 0xffffffffu;
 
 // Integrators. Direct: emitters seen directly or through chains of mirror and glass, plus
@@ -42,7 +52,31 @@ APERTURE_CONST kIntegratorDirect = 1;
 struct GpuShape {
     vec4 toObject[3];  // world -> object
     vec4 toWorld[3];   // object -> world
-    uvec4 info;        // x: kShape*, y: material index, z: emitter index or kNoEmitter, w: 0
+    uvec4 info;        // x: kShape*, y: material index, z: emitter index or kNoEmitter,
+                       // w: mesh: root of its BVH in the mesh nodes, else 0
+};
+
+// A BVH node (tracer/scene/bvh.h). Integer fields travel as float bits (floatBitsToUint),
+// which keeps the node at 32 bytes; they stay below 2^31, so no bit pattern is a NaN.
+// count == 0: interior, children at offset and offset + 1; else a leaf of `count`
+// primitives from `offset` (top level: into the top-level shape list; mesh: triangles).
+struct GpuBvhNode {
+    vec4 lo;  // xyz: bounds minimum, w: offset (uint bits)
+    vec4 hi;  // xyz: bounds maximum, w: count (uint bits)
+};
+
+// One triangle in its mesh's object space.
+struct GpuTriangle {
+    vec4 v0;  // xyz, w: 1 + index into the triangle normals (uint bits), 0 = geometric normal
+    vec4 v1;  // xyz, w: 0
+    vec4 v2;  // xyz, w: 0
+};
+
+// Shading normals of one triangle's corners (object space, from the OBJ file's vn lines).
+struct GpuTriangleNormals {
+    vec4 n0;
+    vec4 n1;
+    vec4 n2;
 };
 
 // A material after the host has resolved the format's probabilities and albedos.
@@ -56,10 +90,11 @@ struct GpuMaterial {
                      // (RSCTCOEFF when SCATTER = 1, else 0); all 0 = no medium
 };
 
-// An emissive cube or sphere for next-event estimation.
+// An emissive shape for next-event estimation.
 struct GpuEmitter {
-    uvec4 info;         // x: shape index, y: kShape*, zw: 0
-    vec4 faceCdf0;      // cube: cumulative world areas of faces 0..3 (normalised)
+    uvec4 info;         // x: shape index, y: kShape*, mesh: z first triangle, w triangle count
+    vec4 faceCdf0;      // cube: cumulative world areas of faces 0..3 (normalised);
+                        // mesh: x = first entry of its triangle CDF (uint bits)
     vec4 faceCdf1;      // cube: faces 4..5 in xy; z: total world area; w: P(select)
     vec4 selectCdf;     // x: cumulative selection probability up to and including this one
 };
@@ -91,6 +126,9 @@ struct GpuPushConstants {
 static_assert(sizeof(GpuShape) == 112);
 static_assert(sizeof(GpuMaterial) == 96);
 static_assert(sizeof(GpuEmitter) == 64);
+static_assert(sizeof(GpuBvhNode) == 32);
+static_assert(sizeof(GpuTriangle) == 48);
+static_assert(sizeof(GpuTriangleNormals) == 48);
 static_assert(sizeof(GpuPushConstants) == 128);  // the guaranteed push-constant minimum
 static_assert(sizeof(GpuCounters) == 16 + 4 * kPathLengthBins);
 }  // namespace aperture::gpu

@@ -1,0 +1,164 @@
+// Two-level BVH traversal: the frame's top-level BVH over every shape's world bounds, and for
+// mesh instances their object-space triangle BVH, entered with the ray mapped by the
+// instance's inverse transform (not renormalised, so t stays a world distance). Nearer child
+// first, with a short fixed stack: the host builder caps the depth at kBvhStackSize.
+// Requires the including shader's buffers shapes, topNodes, topShapes, meshNodes, triangles
+// and triangleNormals (shared/gpu_types.h names their bindings).
+#ifndef APERTURE_BVH_GLSL
+#define APERTURE_BVH_GLSL
+
+#include "lib/intersect.glsl"
+#include "lib/triangle.glsl"
+
+// Slab test for t in [0, tMax), widened by 1 + 2 gamma(3) (Ize 2013) so rounding never loses
+// a triangle that lies on a box face. invDir has no infinities (SafeInverse).
+bool IntersectBox(vec4 lo, vec4 hi, vec3 o, vec3 invDir, float tMax, out float tEnter) {
+    vec3 t0 = (lo.xyz - o) * invDir;
+    vec3 t1 = (hi.xyz - o) * invDir;
+    vec3 tNear = min(t0, t1);
+    vec3 tFar = max(t0, t1);
+    tEnter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0));
+    float tExit = min(min(tFar.x, tFar.y), tFar.z) * 1.0000004;
+    return tEnter <= tExit && tEnter < tMax;
+}
+
+// 1 / d with zero components replaced by a tiny value of the same sign: no 0 * inf = NaN.
+vec3 SafeInverse(vec3 d) {
+    vec3 tiny = mix(vec3(-1e-30), vec3(1e-30), greaterThanEqual(d, vec3(0.0)));
+    return 1.0 / mix(d, tiny, lessThanEqual(abs(d), vec3(1e-30)));
+}
+
+// Nearest (or, with anyHit, any) triangle hit in (0, tMax) of the mesh BVH rooted at `root`.
+// Returns true and shrinks tMax when one is found.
+bool TraceMesh(uint root, vec3 o, vec3 d, bool anyHit, inout float tMax, inout uint hitTriangle,
+               inout vec2 hitBary) {
+    vec3 invDir = SafeInverse(d);
+    TriangleRay ray = MakeTriangleRay(o, d);
+    float tEnter;
+    GpuBvhNode node = meshNodes[root];
+    if (!IntersectBox(node.lo, node.hi, o, invDir, tMax, tEnter)) return false;
+    uint stack[kBvhStackSize];
+    uint top = 0u;
+    bool found = false;
+    for (;;) {
+        uint offset = floatBitsToUint(node.lo.w);
+        uint count = floatBitsToUint(node.hi.w);
+        if (count > 0u) {
+            for (uint i = offset; i < offset + count; ++i) {
+                GpuTriangle tri = triangles[i];
+                float t;
+                vec2 bary;
+                if (IntersectTriangle(ray, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, tMax, t, bary)) {
+                    tMax = t;
+                    hitTriangle = i;
+                    hitBary = bary;
+                    found = true;
+                    if (anyHit) return true;
+                }
+            }
+        } else {
+            GpuBvhNode left = meshNodes[offset];
+            GpuBvhNode right = meshNodes[offset + 1u];
+            float tLeft, tRight;
+            bool hitLeft = IntersectBox(left.lo, left.hi, o, invDir, tMax, tLeft);
+            bool hitRight = IntersectBox(right.lo, right.hi, o, invDir, tMax, tRight);
+            if (hitLeft && hitRight) {
+                bool leftFirst = tLeft <= tRight;
+                stack[top++] = leftFirst ? offset + 1u : offset;
+                node = leftFirst ? left : right;
+                continue;
+            }
+            if (hitLeft || hitRight) {
+                node = hitLeft ? left : right;
+                continue;
+            }
+        }
+        if (top == 0u) break;
+        node = meshNodes[stack[--top]];
+    }
+    return found;
+}
+
+// Nearest (or any) hit in (0, tMax) among all shapes; returns its distance, tMax when none.
+// hitTriangle and hitBary are set for mesh hits.
+float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitShape,
+                 out uint hitTriangle, out vec2 hitBary) {
+    hitShape = 0u;
+    hitTriangle = 0u;
+    hitBary = vec2(0.0);
+    vec3 invDir = SafeInverse(dir);
+    float tEnter;
+    GpuBvhNode node = topNodes[0];
+    if (!IntersectBox(node.lo, node.hi, origin, invDir, tMax, tEnter)) return tMax;
+    uint stack[kBvhStackSize];
+    uint top = 0u;
+    for (;;) {
+        uint offset = floatBitsToUint(node.lo.w);
+        uint count = floatBitsToUint(node.hi.w);
+        if (count > 0u) {
+            for (uint i = offset; i < offset + count; ++i) {
+                uint shapeIndex = topShapes[i];
+                GpuShape s = shapes[shapeIndex];
+                bool hit;
+                if (s.info.x == kShapeMesh) {
+                    hit = TraceMesh(s.info.w, ToObjectPoint(s, origin), ToObjectVector(s, dir), anyHit,
+                                    tMax, hitTriangle, hitBary);
+                } else {
+                    float t = IntersectShape(s, origin, dir, 0.0, tMax);
+                    hit = t < tMax;
+                    if (hit) tMax = t;
+                }
+                if (hit) {
+                    hitShape = shapeIndex;
+                    if (anyHit) return tMax;
+                }
+            }
+        } else {
+            GpuBvhNode left = topNodes[offset];
+            GpuBvhNode right = topNodes[offset + 1u];
+            float tLeft, tRight;
+            bool hitLeft = IntersectBox(left.lo, left.hi, origin, invDir, tMax, tLeft);
+            bool hitRight = IntersectBox(right.lo, right.hi, origin, invDir, tMax, tRight);
+            if (hitLeft && hitRight) {
+                bool leftFirst = tLeft <= tRight;
+                stack[top++] = leftFirst ? offset + 1u : offset;
+                node = leftFirst ? left : right;
+                continue;
+            }
+            if (hitLeft || hitRight) {
+                node = hitLeft ? left : right;
+                continue;
+            }
+        }
+        if (top == 0u) break;
+        node = topNodes[stack[--top]];
+    }
+    return tMax;
+}
+
+// Geometric normal (unit, world) at a hit, and the shading normal ns on its side: the OBJ
+// file's normals interpolated where it has them, else the geometric one. A mesh's geometric
+// normal follows its winding, or the file's normals where present (they say which side is out).
+vec3 HitNormals(GpuShape s, vec3 pObj, uint triangle, vec2 bary, out vec3 ns) {
+    if (s.info.x != kShapeMesh) {
+        ns = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
+        return ns;
+    }
+    GpuTriangle tri = triangles[triangle];
+    vec3 ng = normalize(ToWorldNormal(s, cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz)));
+    ns = ng;
+    uint normals = floatBitsToUint(tri.v0.w);
+    if (normals != 0u) {
+        GpuTriangleNormals n = triangleNormals[normals - 1u];
+        vec3 interpolated = ToWorldNormal(
+            s, (1.0 - bary.x - bary.y) * n.n0.xyz + bary.x * n.n1.xyz + bary.y * n.n2.xyz);
+        float len2 = dot(interpolated, interpolated);
+        if (len2 > 0.0) {
+            ns = interpolated * inversesqrt(len2);
+            if (dot(ns, ng) < 0.0) ng = -ng;
+        }
+    }
+    return ng;
+}
+
+#endif
