@@ -81,8 +81,18 @@ int RunRender(const RenderOptions& o) {
     const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
     const std::vector<FramePlan> plans = PlanFrames(scene, o);
+    // OBJ files load once for all frames; their errors name the OBJECT that referenced them.
+    const auto meshes = LoadSceneMeshes(scene, ObjLoadOptions{.strict = o.strict});
+    for (const std::string& w : meshes->warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (!meshes->meshes.empty()) {
+        char line[160];
+        std::snprintf(line, sizeof line, "meshes: %zu file(s), %zu triangles, load %.2f s, BVH %.2f s",
+                      meshes->meshes.size(), meshes->triangles.size(), meshes->loadSeconds,
+                      meshes->buildSeconds);
+        Info(line);
+    }
     std::vector<GpuSceneData> gpuScenes;
-    for (const FramePlan& p : plans) gpuScenes.push_back(BuildGpuScene(scene, p.frame));
+    for (const FramePlan& p : plans) gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes));
 
     std::string device = o.device;
     if (device.empty()) {

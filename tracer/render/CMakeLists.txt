@@ -1,5 +1,6 @@
 add_library(aperture_render STATIC
   gpu_scene.cpp
+  mesh_upload.cpp
   path_tracer.cpp
   film.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
@@ -8,3 +9,9 @@ target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture
 aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
   LIBS aperture_render)
+
+# The mesh traversal test runs lib/bvh.glsl through its own small kernel.
+aperture_compile_shaders(aperture_mesh_test_shaders mesh_trace_test.comp)
+aperture_add_test(mesh_render_tests
+  SOURCES mesh_upload_test.cpp mesh_trace_test.cpp mesh_render_test.cpp test_scenes.cpp
+  LIBS aperture_render aperture_mesh_test_shaders)

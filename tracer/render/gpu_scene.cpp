@@ -1,9 +1,12 @@
 #include "tracer/render/gpu_scene.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include <glm/gtc/matrix_access.hpp>
 
 namespace aperture {
 
@@ -29,7 +32,56 @@ float EllipsoidArea(glm::vec3 a) {
     return 4.0f * 3.14159265f * std::pow((ab + ac + bc) / 3.0f, 1.0f / p);
 }
 
+// World bounds of a shape: exact for the ellipsoid (half extent along axis i is 0.5 |row i|
+// of the linear map), the transformed box for cubes and meshes.
+Bounds3 ShapeWorldBounds(const Object& obj, const glm::mat4& toWorld, const MeshGeometry& meshes, int mesh) {
+    if (obj.type == ShapeType::Sphere) {
+        const glm::mat3 m(toWorld);
+        const glm::vec3 c(toWorld[3]);
+        const glm::vec3 half = 0.5f * glm::vec3(glm::length(glm::row(m, 0)), glm::length(glm::row(m, 1)),
+                                                glm::length(glm::row(m, 2)));
+        Bounds3 b;
+        b.Extend(c - half);
+        b.Extend(c + half);
+        return b;
+    }
+    Bounds3 object;
+    if (obj.type == ShapeType::Mesh) {
+        object = meshes.meshes[size_t(mesh)].bounds;
+    } else {
+        object.Extend(glm::vec3(-0.5f));
+        object.Extend(glm::vec3(0.5f));
+    }
+    return TransformBounds(object, toWorld);
+}
+
+// CDF over the mesh's triangles by world area (this frame's transform) for light sampling;
+// returns the total world area.
+float AppendTriangleCdf(const MeshGeometry& meshes, int mesh, const glm::mat4& toWorld, std::vector<float>& cdf) {
+    const MeshGeometry::Mesh& m = meshes.meshes[size_t(mesh)];
+    const glm::dmat3 linear{glm::mat3(toWorld)};
+    std::vector<double> running(m.triangleCount);
+    double total = 0.0;
+    for (uint32_t i = 0; i < m.triangleCount; ++i) {
+        const gpu::GpuTriangle& t = meshes.triangles[m.firstTriangle + i];
+        const glm::dvec3 e1 = linear * glm::dvec3(t.v1 - t.v0), e2 = linear * glm::dvec3(t.v2 - t.v0);
+        total += 0.5 * glm::length(glm::cross(e1, e2));
+        running[i] = total;
+    }
+    for (uint32_t i = 0; i < m.triangleCount; ++i) {
+        cdf.push_back(i + 1 == m.triangleCount ? 1.0f : float(running[i] / total));
+    }
+    return float(total);
+}
+
 }  // namespace
+
+size_t GpuSceneData::Bytes() const {
+    return shapes.size() * sizeof(gpu::GpuShape) + materials.size() * sizeof(gpu::GpuMaterial) +
+           emitters.size() * sizeof(gpu::GpuEmitter) + topNodes.size() * sizeof(gpu::GpuBvhNode) +
+           topShapes.size() * sizeof(uint32_t) + emitterCdf.size() * sizeof(float) +
+           (meshes ? meshes->Bytes() : 0);
+}
 
 gpu::GpuMaterial ResolveMaterial(const Material& m) {
     glm::vec3 kd = m.rgb;
@@ -54,23 +106,28 @@ gpu::GpuMaterial ResolveMaterial(const Material& m) {
 }
 
 GpuSceneData BuildGpuScene(const Scene& scene, int frame) {
+    return BuildGpuScene(scene, frame, LoadSceneMeshes(scene));
+}
+
+GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes) {
     GpuSceneData data;
+    data.meshes = std::move(meshes);
     for (const Material& m : scene.materials) data.materials.push_back(ResolveMaterial(m));
 
     std::vector<float> power;
+    std::vector<Bounds3> worldBounds;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& obj = scene.objects[i];
-        if (obj.type == ShapeType::Mesh) {
-            throw std::runtime_error(obj.loc.file + ":" + std::to_string(obj.loc.line) + ":" +
-                                     std::to_string(obj.loc.column) +
-                                     ": error: OBJ meshes are parsed but not rendered yet");
-        }
+        const int mesh = obj.type == ShapeType::Mesh ? data.meshes->objectMesh.at(i) : -1;
         const glm::mat4 toWorld = ObjectToWorld(obj.FrameAt(frame));
-        const uint32_t type = obj.type == ShapeType::Sphere ? gpu::kShapeSphere : gpu::kShapeCube;
+        const uint32_t type = mesh >= 0 ? gpu::kShapeMesh
+                                        : (obj.type == ShapeType::Sphere ? gpu::kShapeSphere : gpu::kShapeCube);
         gpu::GpuShape shape{};
         SetRows(shape.toObject, glm::inverse(toWorld));
         SetRows(shape.toWorld, toWorld);
-        shape.info = glm::uvec4(type, uint32_t(obj.material), gpu::kNoEmitter, 0u);
+        const uint32_t root = mesh >= 0 ? data.meshes->meshes[size_t(mesh)].rootNode : 0u;
+        shape.info = glm::uvec4(type, uint32_t(obj.material), gpu::kNoEmitter, root);
+        worldBounds.push_back(ShapeWorldBounds(obj, toWorld, *data.meshes, mesh));
 
         const Material& mat = scene.materials[obj.material];
         if (mat.IsEmitter()) {
@@ -78,7 +135,13 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame) {
             gpu::GpuEmitter em{};
             em.info = glm::uvec4(uint32_t(i), type, 0u, 0u);
             float area = 0.0f;
-            if (type == gpu::kShapeCube) {
+            if (type == gpu::kShapeMesh) {
+                const MeshGeometry::Mesh& m = data.meshes->meshes[size_t(mesh)];
+                em.info = glm::uvec4(uint32_t(i), type, m.firstTriangle, m.triangleCount);
+                em.faceCdf0.x = std::bit_cast<float>(uint32_t(data.emitterCdf.size()));
+                area = AppendTriangleCdf(*data.meshes, mesh, toWorld, data.emitterCdf);
+                em.faceCdf1.z = area;
+            } else if (type == gpu::kShapeCube) {
                 float faces[6];
                 for (int f = 0; f < 6; ++f) {
                     glm::vec3 n(0.0f);
@@ -114,6 +177,11 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame) {
         data.emitters[e].faceCdf1.w = p;
         data.emitters[e].selectCdf = glm::vec4(e + 1 == data.emitters.size() ? 1.0f : running, 0, 0, 0);
     }
+
+    // Top level: the shapes' world bounds, so a ray visits only the shapes near it.
+    const Bvh top = BuildBvh(worldBounds);
+    AppendGpuNodes(top, 0, 0, data.topNodes);
+    data.topShapes = top.primitives;
     return data;
 }
 

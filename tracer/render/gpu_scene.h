@@ -1,11 +1,14 @@
 // Turns the host scene into the flat arrays the shaders read (shaders/shared/gpu_types.h):
-// per-frame shape transforms, materials with the format's probabilities resolved, and the
-// table of emitters for next-event estimation. Pure host code, tested without a GPU.
+// per-frame shape transforms and top-level BVH, materials with the format's probabilities
+// resolved, and the table of emitters for next-event estimation; the meshes' triangles and
+// BVHs are shared by all frames (mesh_upload.h). Pure host code, tested without a GPU.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "shaders/shared/gpu_types.h"
+#include "tracer/render/mesh_upload.h"
 #include "tracer/scene/camera.h"
 #include "tracer/scene/scene.h"
 
@@ -15,13 +18,21 @@ struct GpuSceneData {
     std::vector<gpu::GpuShape> shapes;
     std::vector<gpu::GpuMaterial> materials;
     std::vector<gpu::GpuEmitter> emitters;
+    std::vector<gpu::GpuBvhNode> topNodes;  // BVH over the shapes' world bounds
+    std::vector<uint32_t> topShapes;        // shape index of each top-level leaf slot
+    std::vector<float> emitterCdf;          // per emissive mesh, CDF over its triangles' world areas
+    std::shared_ptr<const MeshGeometry> meshes;  // never null
+
+    /// Bytes of every array the GPU holds for this scene (the film not included).
+    size_t Bytes() const;
 };
 
 /// The format's material folded into the shader's mixture model (see README "Materials").
 gpu::GpuMaterial ResolveMaterial(const Material& material);
 
-/// Shapes and emitters at camera frame `frame`. Throws std::runtime_error naming the object
-/// for what the tracer cannot draw yet (OBJ meshes).
+/// Shapes and emitters at camera frame `frame`, with `meshes` from LoadSceneMeshes(scene).
+GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes);
+/// The same, loading the scene's OBJ files first (throws SceneError for a bad one).
 GpuSceneData BuildGpuScene(const Scene& scene, int frame);
 
 /// Camera part of the push constants.

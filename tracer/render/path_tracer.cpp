@@ -14,6 +14,11 @@ namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
+template <typename T>
+vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
+    return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
+}
+
 double Now() {
     using Clock = std::chrono::steady_clock;
     return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
@@ -54,9 +59,15 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
                                         scene.materials.size() * sizeof(gpu::GpuMaterial), kStorage)),
       emitters_(vk::CreateDeviceBuffer(ctx, scene.emitters.data(),
                                        scene.emitters.size() * sizeof(gpu::GpuEmitter), kStorage)),
+      topNodes_(Upload(ctx, scene.topNodes)),
+      topShapes_(Upload(ctx, scene.topShapes)),
+      meshNodes_(Upload(ctx, scene.meshes->nodes)),
+      triangles_(Upload(ctx, scene.meshes->triangles)),
+      triangleNormals_(Upload(ctx, scene.meshes->normals)),
+      emitterCdf_(Upload(ctx, scene.emitterCdf)),
       pipeline_(std::make_unique<vk::ComputePipeline>(
           ctx, std::span<const uint32_t>(kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)),
-          6u, uint32_t(sizeof(gpu::GpuPushConstants)))) {}
+          gpu::kBindingCount, uint32_t(sizeof(gpu::GpuPushConstants)))) {}
 
 FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                             const ProgressFn& progress, const std::atomic<bool>* stop,
@@ -70,8 +81,10 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     vk::Buffer counters(ctx_, sizeof(gpu::GpuCounters), filmUsage, vk::MemoryKind::Device);
     vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             vk::MemoryKind::Readback);
-    const VkBuffer bindings[6] = {shapes_.Handle(), materials_.Handle(), emitters_.Handle(),
-                                  sum.Handle(), sumSq.Handle(), counters.Handle()};
+    const VkBuffer bindings[gpu::kBindingCount] = {
+        shapes_.Handle(),   materials_.Handle(), emitters_.Handle(),  sum.Handle(),
+        sumSq.Handle(),     counters.Handle(),   topNodes_.Handle(),  topShapes_.Handle(),
+        meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle()};
     pipeline_->BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);

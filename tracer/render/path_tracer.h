@@ -67,6 +67,12 @@ private:
     vk::Buffer shapes_;
     vk::Buffer materials_;
     vk::Buffer emitters_;
+    vk::Buffer topNodes_;
+    vk::Buffer topShapes_;
+    vk::Buffer meshNodes_;
+    vk::Buffer triangles_;
+    vk::Buffer triangleNormals_;
+    vk::Buffer emitterCdf_;
     std::unique_ptr<vk::ComputePipeline> pipeline_;
 };
 
