@@ -10,9 +10,11 @@ add_library(aperture_validation STATIC
 target_include_directories(aperture_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_validation PUBLIC aperture_io glm::glm)
 
-# The GPU side: test kernels (need a Vulkan device at run time).
+# The GPU side: test kernels and render helpers (need a Vulkan device at run time).
 add_library(aperture_validation_gpu STATIC
-  glsl_harness.cpp)
+  glsl_harness.cpp
+  render_harness.cpp
+  analytic_scene.cpp)
 target_include_directories(aperture_validation_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_validation_gpu PUBLIC aperture_validation aperture_render
   aperture_test_shaders)
@@ -27,8 +29,11 @@ aperture_add_test(validation_glsl_tests
   SOURCES sampling_test.cpp bsdf_test.cpp emitter_test.cpp
           ${PROJECT_SOURCE_DIR}/tracer/render/test_scenes.cpp
   LIBS aperture_validation_gpu)
+aperture_add_test(validation_render_tests
+  SOURCES analytic_scenes_test.cpp determinism_test.cpp convergence_test.cpp
+  LIBS aperture_validation_gpu)
 
-foreach(t validation_unit_tests validation_glsl_tests)
+foreach(t validation_unit_tests validation_glsl_tests validation_render_tests)
   if(TARGET ${t} AND APERTURE_FULL_VALIDATION)
     target_compile_definitions(${t} PRIVATE APERTURE_FULL_VALIDATION=1)
   endif()
