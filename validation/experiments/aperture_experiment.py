@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""aperture experiment: run experiments (scenes x variants x budgets x seeds against
+references) and report their convergence and error.
+
+  aperture experiment run FILE [--jobs N] [--out DIR] [--aperture BIN] [--dry-run] [--no-report]
+  aperture experiment report FILE [--out DIR] [--embed] [--exposure E]
+  aperture experiment list FILE [--out DIR]      the jobs and whether each is finished
+  aperture experiment compare TEST.exr REF.exr   the metrics and pixel test of two EXRs, as JSON
+
+FILE is TOML (or JSON); its schema is in validation/experiments/README.md. `run` renders what
+is not finished yet (a finished job has jobs/NAME/result.json), then writes results.csv,
+results.json and report/index.html under the output folder. Exit status: 0 done, 1 some job
+failed or an error, 2 bad usage or a bad experiment file, 130 interrupted."""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import expfile  # noqa: E402
+import runner  # noqa: E402
+
+
+def _layout(args, experiment):
+    return runner.Layout(args.out or experiment.output)
+
+
+def cmd_run(args):
+    experiment = expfile.load(args.file)
+    layout = _layout(args, experiment)
+    aperture = runner.find_aperture(args.aperture, experiment)
+    jobs = args.jobs or experiment.jobs
+    finished, failed = runner.run_experiment(experiment, layout, aperture, jobs, dry_run=args.dry_run,
+                                             quiet=args.quiet, timeout=args.job_timeout)
+    if args.dry_run:
+        return 0
+    status = _results_and_report(args, experiment, layout, report=not args.no_report)
+    if failed:
+        print("aperture experiment: %d jobs failed; rerun to retry them" % failed, file=sys.stderr)
+        return 1
+    return status
+
+
+def _results_and_report(args, experiment, layout, report=True):
+    import results
+    rows = results.collect(experiment, layout)
+    csv_path, json_path = results.write(rows, layout)
+    if not args.quiet:
+        print("wrote %s and %s" % (csv_path, json_path), file=sys.stderr)
+    if report:
+        import report as report_mod
+        path = report_mod.write_report(experiment, layout, rows, embed=getattr(args, "embed", False),
+                                       exposure=getattr(args, "exposure", 1.0))
+        if not args.quiet:
+            print("wrote %s" % path, file=sys.stderr)
+    return 0
+
+
+def cmd_report(args):
+    experiment = expfile.load(args.file)
+    layout = _layout(args, experiment)
+    if not os.path.isdir(layout.out):
+        print("aperture experiment: no results in %s (run the experiment first)" % layout.out, file=sys.stderr)
+        return 1
+    return _results_and_report(args, experiment, layout, report=True)
+
+
+def cmd_list(args):
+    experiment = expfile.load(args.file)
+    layout = _layout(args, experiment)
+    all_jobs = experiment.reference_jobs() + experiment.jobs_list()
+    done = 0
+    for job in all_jobs:
+        r = runner.load_result(layout, job)
+        failed = os.path.exists(os.path.join(layout.job_dir(job), "failed.json"))
+        state = "done" if r else "FAILED" if failed else "todo"
+        done += bool(r)
+        print("%-6s %-48s %s" % (state, job.describe(), " ".join(job.render_args)))
+    print("%d of %d jobs finished; results in %s" % (done, len(all_jobs), layout.out))
+    return 0
+
+
+def cmd_compare(args):
+    import exr
+    import metrics
+    m = metrics.compare(exr.read_exr(args.test), exr.read_exr(args.reference))
+    print(json.dumps(m, indent=2, sort_keys=True))
+    return 0 if m["pixel_test_passed"] else 1
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="aperture experiment", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("run", help="run the jobs that are not finished, then write results and the report")
+    p.add_argument("file")
+    p.add_argument("--jobs", "-j", type=int, default=None,
+                   help="renders at once (default: the file's `jobs`, else 1: lavapipe uses every core)")
+    p.add_argument("--out", help="output folder (default: the file's `output`)")
+    p.add_argument("--aperture", help="the aperture binary (default: the one that ran this, else build/)")
+    p.add_argument("--dry-run", action="store_true", help="list what would run")
+    p.add_argument("--no-report", action="store_true", help="write results.csv/json but no HTML")
+    p.add_argument("--job-timeout", type=float, default=None, help="seconds before a render is killed")
+    p.add_argument("--embed", action="store_true", help="inline every image into index.html")
+    p.add_argument("--exposure", type=float, default=1.0, help="scale before the sRGB previews")
+    p.add_argument("--quiet", "-q", action="store_true")
+    p.set_defaults(func=cmd_run)
+    p = sub.add_parser("report", help="(re)write results.csv/json and report/index.html from finished jobs")
+    p.add_argument("file")
+    p.add_argument("--out")
+    p.add_argument("--embed", action="store_true", help="inline every image into index.html")
+    p.add_argument("--exposure", type=float, default=1.0)
+    p.add_argument("--quiet", "-q", action="store_true")
+    p.set_defaults(func=cmd_report)
+    p = sub.add_parser("list", help="the jobs and their state")
+    p.add_argument("file")
+    p.add_argument("--out")
+    p.set_defaults(func=cmd_list)
+    p = sub.add_parser("compare", help="metrics and pixel test of TEST.exr against REF.exr (JSON)")
+    p.add_argument("test")
+    p.add_argument("reference")
+    p.set_defaults(func=cmd_compare)
+    args = ap.parse_args(argv)
+    if getattr(args, "jobs", None) is not None and args.jobs < 1:
+        ap.error("--jobs must be at least 1")
+    try:
+        return args.func(args)
+    except expfile.ExperimentError as e:
+        print("aperture experiment: error: %s" % e, file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("aperture experiment: interrupted; finished jobs are kept, rerun to continue", file=sys.stderr)
+        return 130
+    except (RuntimeError, OSError, ValueError) as e:
+        print("aperture experiment: error: %s" % e, file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,107 @@
+"""Reading Aperture's EXR files (and any RGB EXR, e.g. a POV-Ray reference) with OpenImageIO,
+and writing the report's PNGs. Validation-side only: the renderer never links OpenImageIO."""
+import numpy as np
+
+try:
+    import OpenImageIO as oiio
+except ImportError:  # pragma: no cover - reported by the caller
+    oiio = None
+
+
+class Image:
+    """A linear RGB image (H, W, 3) float64, optional variance of the per-pixel mean (same
+    shape; None = exact), samples per pixel (0 = unknown) and the file's string attributes."""
+
+    def __init__(self, rgb, variance=None, spp=0.0, attributes=None):
+        self.rgb = np.asarray(rgb, dtype=np.float64)
+        self.variance = None if variance is None else np.asarray(variance, dtype=np.float64)
+        self.spp = float(spp)
+        self.attributes = dict(attributes or {})
+
+    @property
+    def width(self):
+        return self.rgb.shape[1]
+
+    @property
+    def height(self):
+        return self.rgb.shape[0]
+
+
+def _require():
+    if oiio is None:
+        raise RuntimeError("python3-openimageio is not installed (apt-get install python3-openimageio)")
+
+
+def read_exr(path):
+    _require()
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        raise RuntimeError("cannot open %s: %s" % (path, oiio.geterror()))
+    try:
+        spec = inp.spec()
+        pixels = inp.read_image(format="float")
+    finally:
+        inp.close()
+    if pixels is None:
+        raise RuntimeError("cannot read %s" % path)
+    pixels = np.asarray(pixels, dtype=np.float64).reshape(spec.height, spec.width, spec.nchannels)
+    names = list(spec.channelnames)
+    attributes = {a.name: a.value for a in spec.extra_attribs}
+
+    def channels(prefix):
+        idx = []
+        for c in "RGB":
+            if prefix + c not in names:
+                return None
+            idx.append(names.index(prefix + c))
+        return pixels[:, :, idx]
+
+    rgb = channels("")
+    if rgb is None:
+        if spec.nchannels >= 3:
+            rgb = pixels[:, :, :3]
+        else:  # grey
+            rgb = np.repeat(pixels[:, :, :1], 3, axis=2)
+    variance = channels("variance.")
+    try:
+        spp = float(attributes.get("aperture:spp", 0) or 0)
+    except (TypeError, ValueError):
+        spp = 0.0
+    return Image(rgb, variance, spp, attributes)
+
+
+def write_exr(path, rgb, variance=None, attributes=None):
+    """For tests and synthetic references: R,G,B (+ variance.R/G/B) float32."""
+    _require()
+    rgb = np.asarray(rgb, dtype=np.float32)
+    h, w, _ = rgb.shape
+    names = ["R", "G", "B"]
+    data = rgb
+    if variance is not None:
+        names += ["variance.R", "variance.G", "variance.B"]
+        data = np.concatenate([rgb, np.asarray(variance, dtype=np.float32)], axis=2)
+    spec = oiio.ImageSpec(w, h, len(names), "float")
+    spec.channelnames = tuple(names)
+    for k, v in (attributes or {}).items():
+        spec.attribute(k, str(v))
+    out = oiio.ImageOutput.create(str(path))
+    if out is None or not out.open(str(path), spec):
+        raise RuntimeError("cannot write %s: %s" % (path, oiio.geterror()))
+    out.write_image(np.ascontiguousarray(data))
+    out.close()
+
+
+def srgb8(rgb, exposure=1.0):
+    """Linear RGB -> sRGB-encoded uint8, clamped (as the renderer's PNG preview)."""
+    x = np.nan_to_num(np.asarray(rgb, dtype=np.float64) * exposure, nan=0.0, posinf=1.0, neginf=0.0)
+    x = np.clip(x, 0.0, 1.0)
+    s = np.where(x <= 0.0031308, 12.92 * x, 1.055 * np.power(x, 1.0 / 2.4) - 0.055)
+    return np.round(s * 255.0).astype(np.uint8)
+
+
+def write_png(path, rgb8):
+    """Writes an (H, W, 3) uint8 array as PNG (matplotlib's writer, Agg)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.image as mpimg
+    mpimg.imsave(str(path), np.asarray(rgb8, dtype=np.uint8))

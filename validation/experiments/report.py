@@ -1,0 +1,474 @@
+"""The experiment report: one static HTML page (report/index.html, no server, every image and
+plot referenced relatively or, with embed=True, inlined), log-log convergence plots as PNG and
+SVG (matplotlib, Agg), equal-time and equal-error tables, and per scene the images side by side
+with a slider / flip comparison against the reference and relative-error heat maps."""
+import base64
+import html
+import math
+import os
+import time
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import colormaps  # noqa: E402
+
+import exr  # noqa: E402
+import metrics  # noqa: E402
+from results import reference_path  # noqa: E402
+from runner import atomic_write_text, load_result  # noqa: E402
+
+METRICS = [("rel_mse", "relMSE"), ("mse", "MSE"), ("smape", "SMAPE")]
+MAIN_METRIC = "rel_mse"
+HEAT_RANGE = (-4.0, 1.0)  # log10 of the per-pixel relative squared error
+
+
+# -- aggregation -------------------------------------------------------------------------------
+def _num(v):
+    try:
+        f = float(v)
+    except (TypeError, ValueError):
+        return None
+    return f if math.isfinite(f) else None
+
+
+def aggregate(rows):
+    """Mean over seeds per (scene, variant, budget_kind, budget): a list of dicts with the
+    mean and standard error of each metric, mean spp, mean seconds and the seed count."""
+    groups = {}
+    for r in rows:
+        if r.get("status") != "ok" or _num(r.get(MAIN_METRIC)) is None:
+            continue
+        groups.setdefault((r["scene"], r["variant"], r["budget_kind"], float(r["budget"])), []).append(r)
+    out = []
+    for (scene, variant, kind, budget), rs in groups.items():
+        g = {"scene": scene, "variant": variant, "budget_kind": kind, "budget": budget, "seeds": len(rs),
+             "spp": float(np.mean([float(r["spp"]) for r in rs])),
+             "seconds": float(np.mean([float(r["seconds"]) for r in rs])),
+             "pass_fraction": float(np.mean([float(r["pixel_pass_fraction"]) for r in rs])),
+             "passed": sum(1 for r in rs if r["pixel_test_passed"] in (True, "True", "true")),
+             "non_finite": sum(int(r["nonfinite_samples"] or 0) for r in rs)}
+        for m, _ in METRICS:
+            vals = np.array([float(r[m]) for r in rs])
+            g[m] = float(vals.mean())
+            g[m + "_se"] = float(vals.std(ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else 0.0
+        out.append(g)
+    out.sort(key=lambda g: (g["scene"], g["variant"], g["budget_kind"], g["budget"]))
+    return out
+
+
+def series(agg, scene, variant, x, metric, kinds=("spp", "seconds")):
+    """Sorted (x, y, yerr) arrays of one variant's curve; x is 'spp' or 'seconds'."""
+    pts = [g for g in agg if g["scene"] == scene and g["variant"] == variant and g["budget_kind"] in kinds
+           and g[metric] > 0 and g[x] > 0]
+    pts.sort(key=lambda g: g[x])
+    return (np.array([g[x] for g in pts]), np.array([g[metric] for g in pts]),
+            np.array([g.get(metric + "_se", 0.0) for g in pts]))
+
+
+def loglog_interp(xs, ys, x):
+    """log-log linear interpolation of y at x inside [xs[0], xs[-1]]; None outside."""
+    if len(xs) == 0 or x < xs[0] * (1 - 1e-9) or x > xs[-1] * (1 + 1e-9):
+        return None
+    if len(xs) == 1:
+        return float(ys[0])
+    return float(np.exp(np.interp(np.log(x), np.log(xs), np.log(ys))))
+
+
+def first_crossing(xs, ys, target):
+    """(x, exact): the smallest x (log-log interpolated) where the curve first reaches
+    y <= target, exact False when the first point is already below it (x is then an upper
+    bound); None if it never does inside the measured range."""
+    for i in range(len(xs)):
+        if ys[i] <= target:
+            if i == 0:
+                return float(xs[0]), bool(ys[0] == target)
+            lx0, lx1 = math.log(xs[i - 1]), math.log(xs[i])
+            ly0, ly1 = math.log(ys[i - 1]), math.log(ys[i])
+            f = (math.log(target) - ly0) / (ly1 - ly0) if ly1 != ly0 else 1.0
+            return float(math.exp(lx0 + f * (lx1 - lx0))), True
+    return None
+
+
+def equal_time_table(agg, scene, variants, baseline, metric=MAIN_METRIC, time_budgets=()):
+    """Rows of (seconds, {variant: (error, spp or None)}, source). From time-budget jobs where
+    there are any; otherwise log-log interpolated on every job's measured seconds at three
+    times inside the range all variants cover."""
+    rows = []
+    if time_budgets:
+        for t in time_budgets:
+            cells = {}
+            for v in variants:
+                g = [a for a in agg if a["scene"] == scene and a["variant"] == v and a["budget_kind"] == "seconds"
+                     and a["budget"] == float(t)]
+                cells[v] = (g[0][metric], g[0]["spp"]) if g else (None, None)
+            rows.append((float(t), cells, "time budget"))
+        return rows
+    curves = {v: series(agg, scene, v, "seconds", metric) for v in variants}
+    if any(len(c[0]) == 0 for c in curves.values()):
+        return rows
+    lo = max(c[0][0] for c in curves.values())
+    hi = min(c[0][-1] for c in curves.values())
+    if lo > hi:
+        return rows
+    times = [lo] if hi <= lo * 1.0001 else list(np.geomspace(lo, hi, 3))
+    for t in times:
+        cells = {}
+        for v, (xs, ys, _) in curves.items():
+            e = loglog_interp(xs, ys, t)
+            sxs, sys_, _ = series(agg, scene, v, "seconds", "spp")
+            cells[v] = (e, loglog_interp(sxs, sys_, t) if len(sxs) else None)
+        rows.append((float(t), cells, "interpolated"))
+    return rows
+
+
+def equal_error_table(agg, scene, variants, baseline, metric=MAIN_METRIC):
+    """Rows of (target error, {variant: (seconds, spp)}): the targets are the errors the
+    baseline reaches at its spp budgets; seconds and spp are first_crossing() results, where
+    each variant's curve first reaches the target (None: not inside its measured range)."""
+    bx, by, _ = series(agg, scene, baseline, "spp", metric, kinds=("spp",))
+    rows = []
+    for target in by:
+        cells = {}
+        for v in variants:
+            txs, tys, _ = series(agg, scene, v, "seconds", metric)
+            sxs, sys_, _ = series(agg, scene, v, "spp", metric, kinds=("spp",))
+            cells[v] = (first_crossing(txs, tys, target), first_crossing(sxs, sys_, target))
+        rows.append((float(target), cells))
+    return rows
+
+
+# -- plots -------------------------------------------------------------------------------------
+def convergence_plot(agg, scene, variants, metric, label, x, path_base):
+    """One log-log plot of `metric` against x ('spp' or 'seconds'), one line per variant;
+    written as path_base.png and path_base.svg. Returns False when there is nothing to plot."""
+    fig, ax = plt.subplots(figsize=(5.0, 3.6), dpi=100)
+    plotted = False
+    xmin, xmax, y_at_min = None, None, None
+    for i, v in enumerate(variants):
+        kinds = ("spp",) if x == "spp" else ("spp", "seconds")
+        xs, ys, es = series(agg, scene, v, x, metric, kinds=kinds)
+        if len(xs) == 0:
+            continue
+        plotted = True
+        ax.errorbar(xs, ys, yerr=es if np.any(es > 0) else None, marker="o", markersize=4, linewidth=1.5,
+                    capsize=2, label=v, color="C%d" % (i % 10))
+        if xmin is None or xs[0] < xmin:
+            xmin, y_at_min = xs[0], ys[0]
+        xmax = xs[-1] if xmax is None else max(xmax, xs[-1])
+    if not plotted:
+        plt.close(fig)
+        return False
+    if metric in ("mse", "rel_mse") and xmax > xmin:
+        # The Monte Carlo rate: error proportional to 1 / samples (or time).
+        ax.plot([xmin, xmax], [y_at_min, y_at_min * xmin / xmax], linestyle="--", color="0.6", linewidth=1,
+                label="slope -1")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("samples per pixel" if x == "spp" else "render seconds")
+    ax.set_ylabel(label)
+    ax.set_title("%s: %s vs %s" % (scene, label, "spp" if x == "spp" else "time"), fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path_base + ".png", dpi=150)
+    fig.savefig(path_base + ".svg")
+    plt.close(fig)
+    return True
+
+
+def heat_colorbar(path):
+    fig, ax = plt.subplots(figsize=(4.0, 0.9), dpi=100)
+    grad = np.linspace(0, 1, 256)[None, :]
+    ax.imshow(grad, aspect="auto", cmap="inferno", extent=[HEAT_RANGE[0], HEAT_RANGE[1], 0, 1])
+    ax.set_yticks([])
+    ax.set_xticks(np.arange(HEAT_RANGE[0], HEAT_RANGE[1] + 1))
+    ax.set_xticklabels(["1e%d" % int(v) for v in np.arange(HEAT_RANGE[0], HEAT_RANGE[1] + 1)], fontsize=7)
+    ax.set_title("per-pixel relative squared error", fontsize=8)
+    fig.subplots_adjust(left=0.04, right=0.96, bottom=0.35, top=0.72)
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def heat_map(test_rgb, ref_rgb):
+    e = metrics.per_pixel_rel_se(test_rgb, ref_rgb)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        le = np.log10(np.where(np.isfinite(e), np.maximum(e, 1e-30), np.nan))
+    t = np.clip((le - HEAT_RANGE[0]) / (HEAT_RANGE[1] - HEAT_RANGE[0]), 0.0, 1.0)
+    rgba = colormaps["inferno"](np.nan_to_num(t, nan=1.0))
+    rgb = (rgba[:, :, :3] * 255).round().astype(np.uint8)
+    rgb[~np.isfinite(e)] = (0, 255, 0)  # non-finite pixels in green
+    return rgb
+
+
+# -- HTML --------------------------------------------------------------------------------------
+CSS = """
+body{font-family:system-ui,sans-serif;margin:1.5em auto;max-width:1200px;padding:0 1em;color:#222}
+h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
+table{border-collapse:collapse;margin:.6em 0;font-size:.9em}
+th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}th{background:#f3f3f3}
+td.l,th.l{text-align:left}.muted{color:#777}.good{color:#070}.bad{color:#a00}
+.plots{display:flex;flex-wrap:wrap;gap:8px}.plots img{width:480px;max-width:100%;border:1px solid #ddd}
+.images{display:flex;flex-wrap:wrap;gap:14px}
+figure{margin:0}figcaption{font-size:.8em;text-align:center;max-width:256px}
+.px{image-rendering:pixelated;width:256px;display:block;border:1px solid #ddd}
+.cmp{width:256px;user-select:none}.stack{position:relative;width:256px}
+.cmp .top{position:absolute;left:0;top:0;overflow:hidden;height:100%;border-right:2px solid #fff}
+.cmp .top img{max-width:none}
+.cmp input{width:256px}
+button{font-size:.8em}
+code{background:#f3f3f3;padding:0 .2em}
+"""
+
+JS = """
+function slide(el){var c=el.closest('.cmp');c.querySelector('.top').style.width=(el.value*2.56)+'px';}
+function flip(btn){var c=btn.closest('figure');var imgs=c.querySelectorAll('img.flip');
+  var on=c.dataset.showing!=='ref';c.dataset.showing=on?'ref':'test';
+  imgs[0].style.display=on?'none':'block';imgs[1].style.display=on?'block':'none';
+  c.querySelector('.flipname').textContent=on?c.dataset.refname:c.dataset.testname;}
+window.addEventListener('load',function(){
+  var imgs=Array.prototype.slice.call(document.images);
+  var ok=imgs.filter(function(i){return i.complete&&i.naturalWidth>0;}).length;
+  document.body.dataset.images=imgs.length;document.body.dataset.imagesLoaded=ok;
+  document.body.dataset.ready='1';});
+"""
+
+
+class Assets:
+    """Files under report/ (images/, plots/), referenced relatively or inlined."""
+
+    def __init__(self, report_dir, embed):
+        self.dir = report_dir
+        self.embed = embed
+
+    def src(self, rel):
+        if not self.embed:
+            return html.escape(rel)
+        ext = rel.rsplit(".", 1)[-1]
+        mime = {"png": "image/png", "svg": "image/svg+xml"}[ext]
+        with open(os.path.join(self.dir, rel), "rb") as f:
+            return "data:%s;base64,%s" % (mime, base64.b64encode(f.read()).decode())
+
+
+def _fmt(v, digits=3):
+    if v is None:
+        return "&ndash;"
+    if v == 0:
+        return "0"
+    a = abs(v)
+    return ("%.*e" % (digits - 1, v)) if (a < 1e-3 or a >= 1e5) else ("%.*g" % (digits, v))
+
+
+def _ratio_cell(base, val, prefix=""):
+    if base is None or val is None or val == 0 or base == 0:
+        return "<td>&ndash;</td>"
+    r = base / val
+    cls = "good" if r > 1.05 else "bad" if r < 0.95 else ""
+    return '<td class="%s">%s%.2fx</td>' % (cls, prefix, r)
+
+
+def _bound(crossing):
+    """A first_crossing() result: '&le; x' when x is an upper bound."""
+    if crossing is None:
+        return "&ndash;"
+    return ("" if crossing[1] else "&le; ") + _fmt(crossing[0])
+
+
+def _pick_image_job(experiment, layout, scene, variant):
+    """The job shown in the image row: the largest spp budget (else the longest time budget)
+    of the first seed that has finished."""
+    cands = [j for j in experiment.jobs_list() if j.scene.name == scene.name and j.variant == variant]
+    cands.sort(key=lambda j: (j.budget_kind == "spp", j.spp or 0, j.seconds or 0, -experiment.seeds.index(j.seed)))
+    for j in reversed(cands):
+        if load_result(layout, j) is not None:
+            return j
+    return None
+
+
+def scene_images(experiment, layout, scene, assets, exposure):
+    """HTML of a scene's image row, writing the PNGs it needs."""
+    img_dir = os.path.join(layout.report, "images")
+    os.makedirs(img_dir, exist_ok=True)
+    parts = []
+    ref_written = {}
+
+    def ref_png(variant):
+        path, label = reference_path(experiment, layout, scene, variant)
+        if path is None:
+            return None, None, label
+        if path not in ref_written:
+            ref = exr.read_exr(path)
+            rel = "images/%s__reference%s.png" % (scene.name, "__" + variant if scene.reference.per_variant else "")
+            exr.write_png(os.path.join(layout.report, rel), exr.srgb8(ref.rgb, exposure))
+            ref_written[path] = (rel, ref)
+        rel, ref = ref_written[path]
+        return rel, ref, label
+
+    if scene.reference is not None and not scene.reference.per_variant:
+        rel, _, label = ref_png(None)
+        if rel:
+            parts.append('<figure><img class="px" src="%s" alt="reference"><figcaption>reference: %s'
+                         '</figcaption></figure>' % (assets.src(rel), html.escape(label)))
+    for v in experiment.variants:
+        job = _pick_image_job(experiment, layout, scene, v)
+        if job is None:
+            continue
+        img = exr.read_exr(layout.image_path(job))
+        rel = "images/%s.png" % job.name
+        exr.write_png(os.path.join(layout.report, rel), exr.srgb8(img.rgb, exposure))
+        st = load_result(layout, job)["stats"]
+        caption = "%s, %s spp, %.2f s" % (v, st.get("spp"), st.get("seconds", 0.0))
+        ref_rel, ref, label = ref_png(v) if scene.reference is not None else (None, None, "")
+        if ref_rel is None or ref.rgb.shape != img.rgb.shape:
+            parts.append('<figure><img class="px" src="%s" alt="%s"><figcaption>%s</figcaption></figure>' % (
+                assets.src(rel), html.escape(v), html.escape(caption)))
+            continue
+        heat_rel = "images/%s__relse.png" % job.name
+        exr.write_png(os.path.join(layout.report, heat_rel), heat_map(img.rgb, ref.rgb))
+        m = metrics.error_metrics(img.rgb, ref.rgb)
+        # Slider: the render over the reference, clipped at the slider; flip: one or the other.
+        parts.append(
+            '<figure class="cmpfig"><div class="cmp"><div class="stack"><img class="px" src="%(ref)s" '
+            'alt="reference"><div class="top" style="width:128px"><img class="px" src="%(test)s" alt="%(v)s">'
+            '</div></div><input type="range" min="0" max="100" value="50" oninput="slide(this)" '
+            'aria-label="slider"></div>'
+            '<figcaption>slider: %(v)s (left) | reference (right)<br>%(cap)s</figcaption></figure>'
+            '<figure class="flipfig" data-testname="%(v)s" data-refname="reference" data-showing="test">'
+            '<img class="px flip" src="%(test)s" alt="%(v)s"><img class="px flip" src="%(ref)s" alt="reference" '
+            'style="display:none"><figcaption><button type="button" onclick="flip(this)">flip</button> '
+            'showing <span class="flipname">%(v)s</span></figcaption></figure>'
+            '<figure><img class="px" src="%(heat)s" alt="error of %(v)s"><figcaption>relative squared error of '
+            '%(v)s<br>relMSE %(rel)s, SMAPE %(smape)s</figcaption></figure>' % {
+                "ref": assets.src(ref_rel), "test": assets.src(rel), "heat": assets.src(heat_rel),
+                "v": html.escape(v), "cap": html.escape(caption), "rel": _fmt(m["rel_mse"]),
+                "smape": _fmt(m["smape"])})
+    return '<div class="images">%s</div>' % "".join(parts)
+
+
+def write_report(experiment, layout, rows, embed=False, exposure=1.0):
+    """Writes report/index.html, report/plots/*.{png,svg}, report/images/*.png. Returns the
+    HTML path."""
+    os.makedirs(os.path.join(layout.report, "plots"), exist_ok=True)
+    os.makedirs(os.path.join(layout.report, "images"), exist_ok=True)
+    assets = Assets(layout.report, embed)
+    agg = aggregate(rows)
+    variants = list(experiment.variants)
+    baseline = experiment.baseline
+    heat_colorbar(os.path.join(layout.report, "images", "relse_colorbar.png"))
+
+    counts = {}
+    for r in rows:
+        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    devices = sorted({str(r["device"]) for r in rows if r.get("device")})
+    concurrency = sorted({str(r["concurrency"]) for r in rows if r.get("concurrency") not in ("", None)})
+    out = ["<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">",
+           "<title>Aperture experiment: %s</title>" % html.escape(experiment.name),
+           "<style>%s</style></head><body>" % CSS,
+           "<h1>Aperture experiment: %s</h1>" % html.escape(experiment.name)]
+    if experiment.description:
+        out.append("<p>%s</p>" % html.escape(experiment.description))
+    out.append("<p class=\"muted\">%d jobs: %s. Device: %s. Jobs at once: %s. Variants: %s (baseline <b>%s</b>). "
+               "Seeds: %s. Errors are means over seeds against each scene's reference; relMSE uses "
+               "eps = %g, SMAPE eps = %g. Written %s. Data: <a href=\"../results.csv\">results.csv</a>, "
+               "<a href=\"../results.json\">results.json</a>.</p>" % (
+                   len(rows), ", ".join("%d %s" % (n, s) for s, n in sorted(counts.items())),
+                   html.escape(", ".join(devices) or "?"), html.escape(", ".join(concurrency) or "?"),
+                   html.escape(", ".join(variants)), html.escape(baseline),
+                   html.escape(", ".join(str(s) for s in experiment.seeds)), metrics.REL_MSE_EPSILON,
+                   metrics.PERCENTAGE_EPSILON, time.strftime("%Y-%m-%d %H:%M")))
+    out.append("<table><tr><th class=\"l\">variant</th><th class=\"l\">flags</th></tr>%s</table>" % "".join(
+        "<tr><td class=\"l\">%s</td><td class=\"l\"><code>%s</code></td></tr>" % (
+            html.escape(v), html.escape(" ".join(
+                "--%s%s" % (f, "" if val is None else " " + val) for f, val in experiment.variants[v]) or "(none)"))
+        for v in variants))
+
+    for scene in experiment.scenes:
+        out.append("<h2 id=\"scene-%s\">Scene %s</h2>" % (html.escape(scene.name), html.escape(scene.name)))
+        ref_label = scene.reference.label if scene.reference else "none"
+        out.append("<p class=\"muted\"><code>%s</code>; reference: %s</p>" % (
+            html.escape(os.path.relpath(scene.file, experiment.base_dir)), html.escape(ref_label)))
+        # Plots.
+        plot_html = []
+        for x in ("spp", "seconds"):
+            for metric, label in METRICS:
+                base = "plots/%s_%s_vs_%s" % (scene.name, metric, x)
+                if convergence_plot(agg, scene.name, variants, metric, label, x, os.path.join(layout.report, base)):
+                    plot_html.append((metric, '<a href="%s.png"><img src="%s" alt="%s against %s"></a>' % (
+                        html.escape(base), assets.src(base + ".svg"), label, x)))
+        main = [h for m, h in plot_html if m == MAIN_METRIC]
+        other = [h for m, h in plot_html if m != MAIN_METRIC]
+        if main:
+            out.append('<div class="plots">%s</div>' % "".join(main))
+        if other:
+            out.append('<details><summary>MSE and SMAPE plots</summary><div class="plots">%s</div></details>'
+                       % "".join(other))
+        if not plot_html:
+            out.append("<p class=\"muted\">No finished jobs with a reference yet.</p>")
+
+        # Equal-time table.
+        et = equal_time_table(agg, scene.name, variants, baseline, time_budgets=experiment.seconds)
+        if et:
+            out.append("<h3>Equal time</h3><p class=\"muted\">relMSE at the same render time (%s); "
+                       "the ratio is the baseline's error over the variant's (above 1: the variant is "
+                       "better).</p>" % ("time-budget jobs" if experiment.seconds else
+                                         "log-log interpolated between the spp budgets"))
+            head = "".join("<th>%s relMSE</th><th>spp</th><th>vs %s</th>" % (html.escape(v), html.escape(baseline))
+                           for v in variants)
+            body = []
+            for t, cells, _ in et:
+                tds = []
+                for v in variants:
+                    e, spp = cells[v]
+                    tds.append("<td>%s</td><td>%s</td>%s" % (_fmt(e), _fmt(spp) if spp else "&ndash;",
+                                                              _ratio_cell(cells[baseline][0], e)))
+                body.append("<tr><td>%.3g s</td>%s</tr>" % (t, "".join(tds)))
+            out.append("<table class=\"et\"><tr><th>seconds</th>%s</tr>%s</table>" % (head, "".join(body)))
+
+        # Equal-error table.
+        ee = equal_error_table(agg, scene.name, variants, baseline)
+        if ee:
+            out.append("<h3>Equal error</h3><p class=\"muted\">Render time and spp each variant needs to reach "
+                       "the relMSE the baseline reaches at its spp budgets (log-log interpolated; &le;: reached "
+                       "at the variant's smallest budget already; &ndash;: not reached within the measured "
+                       "budgets); the ratio is the baseline's time over the "
+                       "variant's (the speed-up).</p>")
+            head = "".join("<th>%s seconds</th><th>spp</th><th>speed-up</th>" % html.escape(v) for v in variants)
+            body = []
+            for target, cells in ee:
+                tds = []
+                for v in variants:
+                    sec, spp = cells[v]
+                    base = cells[baseline][0]
+                    tds.append("<td>%s</td><td>%s</td>%s" % (
+                        _bound(sec), _bound(spp),
+                        _ratio_cell(base[0] if base else None, sec[0] if sec else None,
+                                    prefix="" if (sec is None or sec[1]) else "&ge;")))
+                body.append("<tr><td>%s</td>%s</tr>" % (_fmt(target), "".join(tds)))
+            out.append("<table class=\"ee\"><tr><th>relMSE</th>%s</tr>%s</table>" % (head, "".join(body)))
+
+        # Per-budget summary.
+        sg = [g for g in agg if g["scene"] == scene.name]
+        if sg:
+            out.append("<details><summary>All budgets (means over seeds)</summary><table><tr>"
+                       "<th class=\"l\">variant</th><th>budget</th><th>spp</th><th>seconds</th><th>relMSE</th>"
+                       "<th>MSE</th><th>SMAPE</th><th>pixel test pass fraction</th><th>seeds passing</th>"
+                       "<th>non-finite samples</th></tr>%s</table></details>" % "".join(
+                           "<tr><td class=\"l\">%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td>"
+                           "<td>%s</td><td>%.4f</td><td>%d/%d</td><td>%d</td></tr>" % (
+                               html.escape(g["variant"]),
+                               ("%d spp" % g["budget"]) if g["budget_kind"] == "spp" else ("%g s" % g["budget"]),
+                               _fmt(g["spp"]), _fmt(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
+                               _fmt(g["smape"]), g["pass_fraction"], g["passed"], g["seeds"], g["non_finite"])
+                           for g in sg))
+        out.append("<h3>Images</h3>")
+        out.append(scene_images(experiment, layout, scene, assets, exposure))
+        out.append('<p><img src="%s" alt="heat-map colour scale" style="width:320px"></p>'
+                   % assets.src("images/relse_colorbar.png"))
+    out.append("<p class=\"muted\">Generated by <code>aperture experiment report</code> "
+               "(validation/experiments/aperture_experiment.py).</p>")
+    out.append("<script>%s</script></body></html>" % JS)
+    path = os.path.join(layout.report, "index.html")
+    atomic_write_text(path, "\n".join(out) + "\n")
+    return path
