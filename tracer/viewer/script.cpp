@@ -43,6 +43,9 @@ ScriptStep ParseStep(const std::string& step) {
     } else if (verb == "wait-spp") {
         expect(1, "wait-spp N");
         s = {K::WaitSpp, Number(words[1], step)};
+    } else if (verb == "wait-size") {
+        expect(2, "wait-size W H");
+        s = {K::WaitSize, Number(words[1], step), Number(words[2], step)};
     } else if (verb == "key") {
         expect(1, "key CHAR");
         if (words[1].size() != 1) {
@@ -63,7 +66,7 @@ ScriptStep ParseStep(const std::string& step) {
         s = {K::Quit};
     } else {
         throw std::runtime_error("script step '" + step + "': unknown command '" + verb +
-                                 "' (wait, wait-spp, key, orbit, pan, zoom, save, capture, quit)");
+                                 "' (wait, wait-spp, wait-size, key, orbit, pan, zoom, save, capture, quit)");
     }
     return s;
 }
@@ -93,13 +96,16 @@ std::vector<ScriptStep> ParseScript(const std::string& text) {
     return steps;
 }
 
-std::optional<ScriptStep> ScriptPlayer::Next(double now, int64_t spp) {
+std::optional<ScriptStep> ScriptPlayer::Next(double now, int64_t spp, int shownWidth, int shownHeight) {
     while (next_ < steps_.size()) {
         const ScriptStep& s = steps_[next_];
         if (s.kind == ScriptStep::Kind::Wait) {
             if (!waitStart_) waitStart_ = now;
             if (now - *waitStart_ < s.a) return std::nullopt;
             waitStart_.reset();
+            ++next_;
+        } else if (s.kind == ScriptStep::Kind::WaitSize) {
+            if (shownWidth != int(s.a) || shownHeight != int(s.b)) return std::nullopt;
             ++next_;
         } else if (s.kind == ScriptStep::Kind::WaitSpp) {
             if (double(spp) < s.a) return std::nullopt;

@@ -25,7 +25,7 @@ TEST(Script, ParsesStepsCommentsAndSeparators) {
 }
 
 TEST(Script, ErrorsNameTheStep) {
-    for (const char* bad : {"jump", "wait", "wait x", "key sq", "orbit 1", "save", "quit now", "wait -1"}) {
+    for (const char* bad : {"jump", "wait", "wait x", "key sq", "orbit 1", "save", "quit now", "wait -1", "wait-size 3"}) {
         try {
             ParseScript(std::string("wait 0; ") + bad);
             ADD_FAILURE() << bad;
@@ -33,6 +33,15 @@ TEST(Script, ErrorsNameTheStep) {
             EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
         }
     }
+}
+
+TEST(ScriptPlayer, WaitsForTheShownSize) {
+    ScriptPlayer p(ParseScript("wait-size 200 100; quit"));
+    EXPECT_FALSE(p.Next(0.0, 0, 128, 128));
+    EXPECT_FALSE(p.Next(0.0, 0, 200, 128));
+    const auto s = p.Next(0.0, 0, 200, 100);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->kind, K::Quit);
 }
 
 TEST(ScriptPlayer, WaitsForTimeAndSamples) {

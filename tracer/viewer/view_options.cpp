@@ -22,8 +22,8 @@ A window that shows the image converging; any camera change restarts the accumul
   --save-prefix P        the S key writes P.1.exr and P.1.png, then P.2.*, ...
                          (default: the scene's FILE without extension, plus .view)
   --script TEXT          scripted input, steps split by ';': wait SECONDS, wait-spp N,
-                         key CHAR, orbit DX DY, pan DX DY, zoom STEPS, save FILE.exr|png,
-                         capture FILE.ppm (the window's 8-bit image), quit
+                         wait-size W H, key CHAR, orbit DX DY, pan DX DY, zoom STEPS,
+                         save FILE.exr|png, capture FILE.ppm (the window's 8-bit image), quit
   --script-file FILE     the same, read from FILE (one step a line, # comments)
 keys: left drag orbit, right or middle drag (or shift+left) pan, wheel zoom,
   I integrator path/direct, F depth of field, N/P (or ]/[) next/previous camera frame,

@@ -6,7 +6,8 @@
 #  3. the saved EXR against `aperture render` of the same camera and spp with another seed:
 #     the per-pixel Welch test must pass, and must fail against a one-bounce render (so the
 #     test can tell images apart at this sample count);
-#  4. the window's pixels (xwd of the screen) equal the image the viewer says it presented.
+#  4. the window's pixels (xwd of the screen) equal the image the viewer says it presented;
+#  5. a window resized from outside (xdotool) gets a new swapchain and a letterboxed image.
 # Xvfb, xdotool and xwd are required (./quickstart.sh installs xvfb, xdotool, x11-apps).
 set -euo pipefail
 aperture=$1 compare=$2 scene=$3
@@ -47,7 +48,7 @@ echo "$out"
 echo "== Xvfb"
 # -displayfd: Xvfb picks a free display number and writes it once it accepts clients, so
 # parallel tests never collide and there is no sleep-and-hope.
-Xvfb -displayfd 3 -screen 0 ${size}x${size}x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
+Xvfb -displayfd 3 -screen 0 256x256x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
 xvfb_pid=$!
 wait_for 20 "$work/display" "$xvfb_pid"
 export DISPLAY=":$(head -n1 "$work/display")"
@@ -89,15 +90,17 @@ def read_xwd(path):
     h = struct.unpack(">25I", data[:100])
     header_size, width, height, byte_order = h[0], h[4], h[5], h[7]
     bpp, bytes_per_line, masks, ncolors = h[11], h[12], h[14:17], h[19]
-    if bpp != 32:
-        sys.exit(f"xwd: {bpp} bits per pixel, expected 32")
+    if bpp not in (24, 32):
+        sys.exit(f"xwd: {bpp} bits per pixel, expected 24 or 32")
     pixels = data[header_size + 12 * ncolors:]
-    fmt = "<I" if byte_order == 0 else ">I"
+    step = bpp // 8
+    order = "little" if byte_order == 0 else "big"
     rows = []
     for y in range(height):
         row = []
         for x in range(width):
-            (v,) = struct.unpack_from(fmt, pixels, y * bytes_per_line + 4 * x)
+            at = y * bytes_per_line + step * x
+            v = int.from_bytes(pixels[at:at + step], order)
             row.append(tuple((v & m) >> ((m & -m).bit_length() - 1) for m in masks))
         rows.append(row)
     return width, height, rows
@@ -111,8 +114,10 @@ def read_ppm(path):
 
 sw, sh, screen = read_xwd(sys.argv[1])
 pw, ph, shown = read_ppm(sys.argv[2])
-if (sw, sh) != (pw, ph):
-    sys.exit(f"screen {sw}x{sh} but the viewer presented {pw}x{ph}")
+if sw < pw or sh < ph:
+    sys.exit(f"screen {sw}x{sh} is smaller than the presented {pw}x{ph}")
+# Without a window manager the window sits at the screen's top-left corner.
+sw, sh, screen = pw, ph, [row[:pw] for row in screen[:ph]]
 diff = max(abs(a - b) for rs, rp in zip(screen, shown) for ps, pp in zip(rs, rp) for a, b in zip(ps, pp))
 mean = sum(sum(p) for r in screen for p in r) / (3 * sw * sh)
 print(f"window {sw}x{sh}: mean level {mean:.1f}, max difference from the presented image {diff}")
@@ -120,5 +125,28 @@ if mean < 10:
     sys.exit("the window is black")
 if diff > 1:
     sys.exit("the window does not show the presented image")
+PY
+echo "== resize from outside"
+"$aperture" view "$scene" --res ${size}x${size} --spp 4 --batch-spp 4 --quiet \
+  --script "wait-size 200 100; capture $work/resized.ppm; quit" &
+viewer_pid=$!
+xdotool search --sync --name 'aperture view' windowsize %@ 200 100
+for _ in $(seq 300); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+wait "$viewer_pid" || fail "the resized viewer exited with status $?"
+viewer_pid=""
+python3 - "$work/resized.ppm" <<'PY'
+import sys
+data = open(sys.argv[1], "rb").read()
+magic, w, h, maxval, rest = data.split(maxsplit=4)
+w, h = int(w), int(h)
+if (w, h) != (200, 100):
+    sys.exit(f"resized frame is {w}x{h}, expected 200x100")
+def column_mean(x):
+    return sum(sum(rest[3 * (y * w + x):3 * (y * w + x) + 3]) for y in range(h)) / (3 * h)
+# 128x128 fitted into 200x100 is 100x100 at x = 50: black bars on both sides.
+bars, image = column_mean(10) + column_mean(189), column_mean(100)
+print(f"resized 200x100: bar level {bars:.1f}, image column level {image:.1f}")
+if bars != 0 or image < 10:
+    sys.exit("the resized window is not letterboxed")
 PY
 echo "PASS"

@@ -70,7 +70,9 @@ public:
             if (glfw_.glfwWindowShouldClose(window_)) break;
             ApplyInput();
             while (!quit_) {
-                const std::optional<ScriptStep> step = player_.Next(Now(), acc_.Spp());
+                int shownWidth = 0, shownHeight = 0;
+                presenter_.LastFrame(&shownWidth, &shownHeight);
+                const std::optional<ScriptStep> step = player_.Next(Now(), acc_.Spp(), shownWidth, shownHeight);
                 if (!step) break;
                 RunStep(*step);
             }
