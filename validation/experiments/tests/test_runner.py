@@ -181,6 +181,31 @@ def test_time_budgets_and_exr_reference(tmp_path):
     assert r.returncode == 1 and "does not exist" in r.stderr
 
 
+def test_command_reference_runs_once(tmp_path):
+    from conftest import write_experiment
+    log = str(tmp_path / "calls.jsonl")
+    exp = write_experiment(str(tmp_path), """
+        output = "out"
+        [[scene]]
+        name = "s"
+        file = "scene.txt"
+        reference = { command = ["{python}", "%s", "render", "{scene}", "--spp", "5000", "--stats",
+                                 "{dir}/stats.json", "-o", "{output}"], label = "external" }
+        [variant.path]
+        integrator = "path"
+        [budget]
+        spp = [4]
+    """ % FAKE)
+    for _ in range(2):
+        r = run_cli(exp, env_extra={"FAKE_LOG": log})
+        assert r.returncode == 0, r.stderr
+    argvs = [c["argv"] for c in calls(log)]
+    assert len(argvs) == 2 and "5000" in argvs[0] and "5000" not in argvs[1]  # the command ran once
+    e = expfile.load(exp)
+    row = results.collect(e, runner.Layout(e.output))[0]
+    assert row["status"] == "ok" and row["reference"] == "external" and row["pixel_test_passed"]
+
+
 def test_bad_file_exits_2(tmp_path):
     from conftest import write_experiment
     exp = write_experiment(str(tmp_path), "[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1]\nx=1\n")
