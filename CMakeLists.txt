@@ -48,5 +48,6 @@ endfunction()
 
 add_subdirectory(shaders)
 add_subdirectory(tracer)
+add_subdirectory(converters)
 add_subdirectory(validation)
 add_subdirectory(bench)

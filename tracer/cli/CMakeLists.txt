@@ -1,9 +1,10 @@
 add_library(aperture_cli STATIC
+  convert_command.cpp
   options.cpp
   render_command.cpp
   stats_file.cpp)
 target_include_directories(aperture_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_cli PUBLIC aperture_render aperture_util)
+target_link_libraries(aperture_cli PUBLIC aperture_render aperture_util aperture_converters)
 
 add_executable(aperture main.cpp)
 target_link_libraries(aperture PRIVATE aperture_cli)

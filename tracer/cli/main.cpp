@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/cli/convert_command.h"
 #include "tracer/cli/options.h"
 #include "tracer/cli/render_command.h"
 #include "tracer/scene/parser.h"
@@ -17,6 +18,7 @@ const char* const kUsage =
     R"(usage: aperture <command> [options]
 commands:
   render SCENE [options]   render a 2014-format scene (aperture render --help)
+  convert SCENE --to pov|mitsuba -o OUT   convert for POV-Ray or Mitsuba (aperture convert --help)
   view SCENE [options]     an interactive window (aperture view --help)
   list-devices             list the Vulkan devices
   version                  print the version
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
             }
             return aperture::RunRender(aperture::ParseRenderOptions(rest));
         }
+        if (command == "convert") return aperture::ConvertMain(rest);
         if (command == "view") return aperture::viewer::ViewMain(rest);
         if (command == "list-devices") return ListDevicesCommand();
         if (command == "version" || command == "--version") {

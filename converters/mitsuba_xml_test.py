@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""The Mitsuba 3 XML that `aperture convert --to mitsuba` writes for every shipped scene (and for
+a scene using every material feature) is well formed and uses only plugin and parameter names
+that exist in Mitsuba 3.
+
+Source of the names: the `.. pluginparameters::` tables at the top of each plugin's source in
+mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/src/generated/):
+  src/integrators/path.cpp, volpath.cpp        max_depth (integer)
+  src/sensors/perspective.cpp, thinlens.cpp    fov, fov_axis, to_world; thinlens adds
+                                               aperture_radius, focus_distance
+  src/samplers/independent.cpp                 sample_count
+  src/films/hdrfilm.cpp                        width, height, pixel_format; nested rfilter
+  src/rfilters/box.cpp                         (no parameters)
+  src/bsdfs/diffuse.cpp                        reflectance
+  src/bsdfs/conductor.cpp                      material ("none" = 100% reflecting), specular_reflectance
+  src/bsdfs/roughconductor.cpp                 material, distribution, alpha, specular_reflectance
+  src/bsdfs/dielectric.cpp                     int_ior, ext_ior
+  src/bsdfs/blendbsdf.cpp                      weight; two nested BSDFs
+  src/bsdfs/twosided.cpp                       one nested BSDF
+  src/shapes/cube.cpp                          to_world
+  src/shapes/sphere.cpp                        center, radius, to_world
+  src/shapes/obj.cpp                           filename, face_normals, to_world
+  src/emitters/area.cpp                        radiance
+  src/media/homogeneous.cpp                    sigma_t, albedo, scale (phase: isotropic by default)
+  shapes take <ref name="interior"> for a medium (docs "Participating media").
+"""
+import glob
+import os
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PLUGINS = {
+    "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}},
+    "sensor": {"perspective": {"fov", "fov_axis", "to_world"},
+               "thinlens": {"fov", "fov_axis", "to_world", "aperture_radius", "focus_distance"}},
+    "sampler": {"independent": {"sample_count"}},
+    "film": {"hdrfilm": {"width", "height", "pixel_format"}},
+    "rfilter": {"box": set()},
+    "bsdf": {"diffuse": {"reflectance"}, "conductor": {"material", "specular_reflectance"},
+             "roughconductor": {"material", "distribution", "alpha", "specular_reflectance"},
+             "dielectric": {"int_ior", "ext_ior"}, "blendbsdf": {"weight"}, "twosided": set()},
+    "shape": {"cube": {"to_world"}, "sphere": {"center", "radius", "to_world"},
+              "obj": {"filename", "face_normals", "to_world"}},
+    "emitter": {"area": {"radiance"}},
+    "medium": {"homogeneous": {"sigma_t", "albedo", "scale"}},
+}
+VALUE_TAGS = {"integer", "float", "string", "boolean", "rgb", "point", "transform"}
+
+failures = []
+
+
+def check(cond, msg):
+    if not cond:
+        failures.append(msg)
+        print("FAIL", msg)
+
+
+def walk(elem, where):
+    for child in elem:
+        tag = child.tag
+        if tag in PLUGINS:
+            kind = child.get("type")
+            check(kind in PLUGINS[tag], "%s: unknown %s plugin '%s'" % (where, tag, kind))
+            allowed = PLUGINS[tag].get(kind, set())
+            for p in child:
+                if p.tag in VALUE_TAGS:
+                    check(p.get("name") in allowed, "%s: %s '%s' has no parameter '%s'" % (where, tag, kind, p.get("name")))
+                elif p.tag == "ref":
+                    check(p.get("name") in (None, "interior", "exterior"), "%s: bad ref %s" % (where, p.attrib))
+            if tag == "bsdf" and kind == "blendbsdf":
+                check(len(child.findall("bsdf")) == 2, "%s: blendbsdf needs two nested BSDFs" % where)
+                w = float(child.find("float[@name='weight']").get("value"))
+                check(0.0 <= w <= 1.0, "%s: blend weight %g outside [0, 1]" % (where, w))
+            if tag == "bsdf" and kind == "twosided":
+                check(len(child.findall("bsdf")) == 1, "%s: twosided needs one nested BSDF" % where)
+            walk(child, where)
+        elif tag in VALUE_TAGS or tag in ("ref", "lookat", "matrix"):
+            continue
+        else:
+            check(False, "%s: unexpected element <%s>" % (where, tag))
+
+
+FEATURES = """MATERIAL 0
+RGB .3 .3 .3
+SPECEX 20
+SPECRGB .3 .3 .3
+REFL .2
+REFR .3
+REFRIOR 1.5
+SCATTER 1
+ABSCOEFF .1 .2 .3
+RSCTCOEFF 2
+EMITTANCE 0
+
+MATERIAL 1
+RGB 1 1 1
+SPECEX 0
+SPECRGB 1 1 1
+REFL 0
+REFR 0
+REFRIOR 0
+SCATTER 0
+ABSCOEFF 0 0 0
+RSCTCOEFF 0
+EMITTANCE 5
+
+CAMERA
+RES 32 24
+FOVY 30
+ITERATIONS 4
+FILE f.png
+frame 0
+EYE 0 0 8
+VIEW 0 0 -1
+UP 0 1 0
+DOF 8
+APERATURE 30
+
+OBJECT 0
+sphere
+material 0
+frame 0
+TRANS 0 0 0
+ROTAT 0 0 0
+SCALE 2 1 1
+
+OBJECT 1
+cube
+material 1
+frame 0
+TRANS 0 3 0
+ROTAT 0 30 0
+SCALE 1 .1 1
+"""
+
+aperture = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build-conv/tracer/cli/aperture")
+with tempfile.TemporaryDirectory() as tmp:
+    features = os.path.join(tmp, "features.txt")
+    open(features, "w").write(FEATURES)
+    scenes = sorted(glob.glob(os.path.join(ROOT, "scenes", "*.txt")) +
+                    glob.glob(os.path.join(ROOT, "scenes", "validation", "*.txt"))) + [features]
+    for scene in scenes:
+        out = os.path.join(tmp, os.path.basename(scene) + ".xml")
+        r = subprocess.run([aperture, "convert", scene, "--to", "mitsuba", "-o", out, "--quiet"],
+                           capture_output=True, text=True)
+        check(r.returncode == 0, "%s: convert failed: %s" % (scene, r.stderr))
+        if r.returncode != 0:
+            continue
+        try:
+            root = ET.parse(out).getroot()
+        except ET.ParseError as e:
+            check(False, "%s: not well formed: %s" % (out, e))
+            continue
+        check(root.tag == "scene" and root.get("version", "").startswith("3."), "%s: <scene version=3.x>" % out)
+        walk(root, os.path.basename(scene))
+        ids = {e.get("id") for e in root.iter() if e.get("id")}
+        for ref in root.iter("ref"):
+            check(ref.get("id") in ids, "%s: dangling ref %s" % (out, ref.get("id")))
+        print("ok  ", os.path.basename(scene), "->", len(list(root.iter())), "elements")
+    feature_xml = open(os.path.join(tmp, "features.txt.xml")).read()
+    for needle in ("thinlens", "volpath", "roughconductor", "homogeneous", "dielectric", "conductor"):
+        check(needle in feature_xml, "features scene uses %s" % needle)
+print("%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)

@@ -1,0 +1,156 @@
+#include "tracer/cli/convert_command.h"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+#include "converters/mitsuba.h"
+#include "converters/povray.h"
+#include "shaders/shared/gpu_types.h"
+#include "tracer/cli/options.h"
+#include "tracer/io/atomic_file.h"
+#include "tracer/scene/parser.h"
+#include "tracer/util/log.h"
+
+namespace aperture {
+
+const char* const kConvertUsage =
+    R"(usage: aperture convert SCENE --to pov|mitsuba -o OUT [options]
+  --to pov|mitsuba       POV-Ray 3.7 scene (.pov) or Mitsuba 3 XML (.xml)
+  -o, --output FILE      the file to write (written whole or not at all)
+  --frame N              camera frame (default 0)
+  --res WxH              output resolution (default: the scene's RES)
+  --spp N                samples per pixel (Mitsuba's sampler, POV-Ray's focal blur;
+                         default: the scene's ITERATIONS)
+  --max-depth N          Aperture's scattering events per path (default 8): Mitsuba
+                         max_depth N+1, POV-Ray max_trace_level N+1, radiosity levels N-1
+  --mode direct|gi       POV-Ray only: direct = light_source equivalents, no radiosity
+                         (compare with `aperture render --integrator direct`);
+                         gi (default) = the same plus radiosity for indirect light
+  --light-samples N      POV-Ray only: light_source grid per emitter edge (default 12)
+  --radiosity Q          POV-Ray gi only: COUNT,ERROR_BOUND,PRETRACE_END (default
+                         1600,0.15,0.005: the validation notes' reference quality)
+  --strict               warnings about the scene file become errors
+  --quiet                no info messages
+)";
+
+namespace {
+
+int ParseInt(const std::string& flag, const std::string& text, int min, int max) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
+        throw UsageError(flag + " expects an integer in [" + std::to_string(min) + ", " +
+                         std::to_string(max) + "], got '" + text + "'");
+    }
+    return value;
+}
+
+}  // namespace
+
+ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) {
+    ConvertCommandOptions o;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--to") {
+            o.to = value();
+            if (o.to != "pov" && o.to != "mitsuba") {
+                throw UsageError("--to expects 'pov' or 'mitsuba', got '" + o.to + "'");
+            }
+        } else if (a == "-o" || a == "--output") {
+            o.output = value();
+        } else if (a == "--frame") {
+            o.convert.frame = ParseInt(a, value(), 0, std::numeric_limits<int>::max());
+        } else if (a == "--res") {
+            const std::string& text = value();
+            const size_t x = text.find('x');
+            if (x == std::string::npos) throw UsageError("--res expects WxH (e.g. 800x600), got '" + text + "'");
+            o.convert.width = ParseInt(a, text.substr(0, x), 1, 16384);
+            o.convert.height = ParseInt(a, text.substr(x + 1), 1, 16384);
+        } else if (a == "--spp") {
+            o.convert.spp = ParseInt(a, value(), 1, std::numeric_limits<int>::max());
+        } else if (a == "--max-depth") {
+            o.convert.maxDepth = uint32_t(ParseInt(a, value(), 0, int(gpu::kMaxDepthLimit)));
+        } else if (a == "--mode") {
+            const std::string& mode = value();
+            if (mode != "direct" && mode != "gi") {
+                throw UsageError("--mode expects 'direct' or 'gi', got '" + mode + "'");
+            }
+            o.convert.povMode = mode == "direct" ? PovMode::Direct : PovMode::Gi;
+            o.modeGiven = true;
+        } else if (a == "--light-samples") {
+            o.convert.lightSamples = ParseInt(a, value(), 1, 64);
+        } else if (a == "--radiosity") {
+            const std::string& text = value();
+            double count = 0.0, error = 0.0, pretrace = 0.0;
+            char extra = 0;
+            if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &count, &error, &pretrace, &extra) != 3 ||
+                count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) || pretrace > 1.0) {
+                throw UsageError("--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (e.g. 1600,0.15,0.005), got '" +
+                                 text + "'");
+            }
+            o.convert.radiosityCount = int(count);
+            o.convert.radiosityErrorBound = error;
+            o.convert.radiosityPretraceEnd = pretrace;
+        } else if (a == "--strict") {
+            o.strict = true;
+        } else if (a == "--quiet" || a == "-q") {
+            o.quiet = true;
+        } else if (!a.empty() && a[0] == '-') {
+            throw UsageError("unknown option '" + a + "'");
+        } else if (o.scene.empty()) {
+            o.scene = a;
+        } else {
+            throw UsageError("more than one scene file given ('" + o.scene + "', '" + a + "')");
+        }
+    }
+    if (o.scene.empty()) throw UsageError("no scene file given");
+    if (o.to.empty()) throw UsageError("--to pov|mitsuba is required");
+    if (o.output.empty()) throw UsageError("-o FILE is required");
+    if (o.to == "mitsuba" && o.modeGiven) {
+        throw UsageError("--mode applies to --to pov only (Mitsuba's path integrator has no "
+                         "direct-plus-specular mode)");
+    }
+    return o;
+}
+
+int RunConvert(const ConvertCommandOptions& o) {
+    SetQuiet(o.quiet);
+    const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
+    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    // Convert fully in memory first: a failure leaves no file behind.
+    const std::string text = o.to == "pov" ? ToPovray(scene, o.convert) : ToMitsuba(scene, o.convert);
+    WriteFileAtomically(o.output, [&](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) throw std::runtime_error("cannot write " + o.output);
+    });
+    Info("wrote " + o.output);
+    return 0;
+}
+
+int ConvertMain(const std::vector<std::string>& args) {
+    for (const std::string& a : args) {
+        if (a == "-h" || a == "--help") {
+            std::fputs(kConvertUsage, stdout);
+            return 0;
+        }
+    }
+    ConvertCommandOptions options;
+    try {
+        options = ParseConvertOptions(args);
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "aperture: error: %s\n%s", e.what(), kConvertUsage);
+        return 2;
+    }
+    return RunConvert(options);
+}
+
+}  // namespace aperture

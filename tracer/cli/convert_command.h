@@ -1,0 +1,34 @@
+// `aperture convert`: a scene to POV-Ray 3.7 or Mitsuba 3, through the converters library.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "converters/convert_options.h"
+
+namespace aperture {
+
+struct ConvertCommandOptions {
+    std::string scene;
+    std::string to;      // "pov" | "mitsuba"
+    std::string output;  // -o
+    ConvertOptions convert;
+    bool modeGiven = false;
+    bool strict = false;
+    bool quiet = false;
+};
+
+/// Parses the arguments after "convert". Throws UsageError.
+ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args);
+
+/// Loads, converts and writes atomically; returns the exit status. Scene errors propagate
+/// as SceneError (FILE:LINE:COL), other failures as std::runtime_error; nothing is written then.
+int RunConvert(const ConvertCommandOptions& options);
+
+/// The whole subcommand: --help, usage errors (message + usage, exit 2), then RunConvert.
+/// Scene and other errors propagate to main's handlers (message, exit 1).
+int ConvertMain(const std::vector<std::string>& args);
+
+extern const char* const kConvertUsage;
+
+}  // namespace aperture

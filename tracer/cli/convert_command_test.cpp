@@ -1,0 +1,108 @@
+// `aperture convert` end to end: options, exit codes, parser errors, atomic output.
+#include "tracer/cli/convert_command.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tracer/cli/options.h"
+
+namespace fs = std::filesystem;
+
+namespace aperture {
+namespace {
+
+TEST(ConvertOptions, ParsesEveryFlag) {
+    const ConvertCommandOptions o = ParseConvertOptions(
+        {"s.txt", "--to", "pov", "-o", "s.pov", "--frame", "2", "--res", "64x32", "--spp", "9", "--max-depth", "3",
+         "--mode", "direct", "--light-samples", "5", "--radiosity", "200,0.5,0.05"});
+    EXPECT_EQ(o.scene, "s.txt");
+    EXPECT_EQ(o.to, "pov");
+    EXPECT_EQ(o.convert.frame, 2);
+    EXPECT_EQ(*o.convert.width, 64);
+    EXPECT_EQ(*o.convert.height, 32);
+    EXPECT_EQ(*o.convert.spp, 9);
+    EXPECT_EQ(o.convert.maxDepth, 3u);
+    EXPECT_EQ(o.convert.povMode, PovMode::Direct);
+    EXPECT_EQ(o.convert.lightSamples, 5);
+    EXPECT_EQ(o.convert.radiosityCount, 200);
+    EXPECT_DOUBLE_EQ(o.convert.radiosityPretraceEnd, 0.05);
+}
+
+TEST(ConvertOptions, RejectsWhatMakesNoSense) {
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "-o", "x"}), UsageError);                   // no --to
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pbrt", "-o", "x"}), UsageError);   // unknown target
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov"}), UsageError);               // no -o
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "mitsuba", "-o", "x", "--mode", "gi"}), UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--res", "64"}), UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--radiosity", "1,2"}), UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--max-depth", "65"}), UsageError);
+}
+
+class ConvertCli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("aperture_convert_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    int Run(const std::string& args, std::string* err = nullptr) {
+        const std::string errPath = (dir_ / "stderr.txt").string();
+        const std::string cmd = "cd '" + dir_.string() + "' && '" APERTURE_BINARY "' convert " + args +
+                                " > /dev/null 2> '" + errPath + "'";
+        const int raw = std::system(cmd.c_str());
+        if (err) {
+            std::stringstream s;
+            s << std::ifstream(errPath).rdbuf();
+            *err = s.str();
+        }
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+
+    fs::path dir_;
+};
+
+const std::string kSample = std::string(APERTURE_SOURCE_DIR) + "/scenes/sampleScene.txt";
+
+TEST_F(ConvertCli, WritesPovAndMitsuba) {
+    EXPECT_EQ(Run("'" + kSample + "' --to pov -o out/s.pov --res 40x30 --quiet"), 0);
+    std::stringstream pov;
+    pov << std::ifstream(dir_ / "out/s.pov").rdbuf();
+    EXPECT_NE(pov.str().find("#version 3.7;"), std::string::npos);
+    EXPECT_NE(pov.str().find("+W40 +H30"), std::string::npos);
+    EXPECT_EQ(Run("'" + kSample + "' --to mitsuba -o s.xml --spp 7 --quiet"), 0);
+    std::stringstream xml;
+    xml << std::ifstream(dir_ / "s.xml").rdbuf();
+    EXPECT_NE(xml.str().find("<integer name=\"sample_count\" value=\"7\"/>"), std::string::npos);
+}
+
+TEST_F(ConvertCli, SceneErrorsNameLineAndColumnAndWriteNothing) {
+    std::ofstream(dir_ / "bad.txt") << "MATERIAL 0\nRGB 1 1.5.5 1\n";
+    std::string err;
+    EXPECT_EQ(Run("bad.txt --to pov -o bad.pov", &err), 1);
+    EXPECT_NE(err.find("bad.txt:2:7: error:"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad.pov"));
+}
+
+TEST_F(ConvertCli, FrameOutOfRangeFailsAndWritesNothing) {
+    std::string err;
+    EXPECT_EQ(Run("'" + kSample + "' --to pov -o s.pov --frame 3", &err), 1);
+    EXPECT_NE(err.find("--frame 3 is out of range"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir_ / "s.pov"));
+}
+
+TEST_F(ConvertCli, UsageErrorsExitTwo) {
+    std::string err;
+    EXPECT_EQ(Run("'" + kSample + "' --to mitsuba -o s.xml --mode direct", &err), 2);
+    EXPECT_NE(err.find("usage: aperture convert"), std::string::npos);
+    EXPECT_EQ(Run("--help"), 0);
+}
+
+}  // namespace
+}  // namespace aperture
