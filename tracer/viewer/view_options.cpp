@@ -17,7 +17,7 @@ A window that shows the image converging; any camera change restarts the accumul
   --max-depth N, --integrator path|direct, --frame N, --device INDEX|NAME,
   --strict, --validate, --quiet      as for `aperture render`
   --exposure STOPS       display exposure (default 0); saved files stay linear
-  --no-dof               start with depth of field off
+  --no-dof               start without the keyframes' depth of field (F toggles it)
   --batch-spp N          samples per batch (default: adapted to about 0.1 s)
   --save-prefix P        the S key writes P.1.exr and P.1.png, then P.2.*, ...
                          (default: the scene's FILE without extension, plus .view)
@@ -26,7 +26,8 @@ A window that shows the image converging; any camera change restarts the accumul
                          save FILE.exr|png, capture FILE.ppm (the window's 8-bit image), quit
   --script-file FILE     the same, read from FILE (one step a line, # comments)
 keys: left drag orbit, right or middle drag (or shift+left) pan, wheel zoom,
-  I integrator path/direct, F depth of field, N/P (or ]/[) next/previous camera frame,
+  I integrator path/direct, F depth of field (the keyframe's lens, or else one focused
+  on the orbit's pivot), N/P (or ]/[) next/previous camera frame (and reset the camera),
   S save EXR+PNG, +/- exposure by half a stop, R reset the camera, Q or Esc quit
 )";
 

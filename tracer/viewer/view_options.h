@@ -16,7 +16,7 @@ struct ViewOptions {
     std::string script;         // --script TEXT, or the contents of --script-file FILE
     int64_t batchSpp = 0;       // --batch-spp N: samples per Render call; 0 = adapt to ~0.1 s
     std::string savePrefix;     // --save-prefix P: the S key writes P.N.exr and P.N.png
-    bool dof = true;            // --no-dof starts with depth of field off
+    bool dof = true;            // --no-dof: start without the keyframe's lens
 };
 
 /// Throws UsageError for a bad or render-only flag (-o, --time-limit, --stats).

@@ -7,7 +7,9 @@
 #     the per-pixel Welch test must pass, and must fail against a one-bounce render (so the
 #     test can tell images apart at this sample count);
 #  4. the window's pixels (xwd of the screen) equal the image the viewer says it presented;
-#  5. a window resized from outside (xdotool) gets a new swapchain and a letterboxed image.
+#  5. a window resized from outside (xdotool) gets a new swapchain and a letterboxed image;
+#  6. one batch of 4 spp with seed 0 is bitwise the image of `aperture render --spp 4
+#     --seed 0` (the counter-based RNG makes that exact): the same camera, lens included.
 # Xvfb, xdotool and xwd are required (./quickstart.sh installs xvfb, xdotool, x11-apps).
 set -euo pipefail
 aperture=$1 compare=$2 scene=$3
@@ -128,7 +130,7 @@ if diff > 1:
 PY
 echo "== resize from outside"
 "$aperture" view "$scene" --res ${size}x${size} --spp 4 --batch-spp 4 --quiet \
-  --script "wait-size 200 100; capture $work/resized.ppm; quit" &
+  --script "wait-spp 4; save $work/one.exr; wait-size 200 100; capture $work/resized.ppm; quit" &
 viewer_pid=$!
 xdotool search --sync --name 'aperture view' windowsize %@ 200 100
 for _ in $(seq 300); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
@@ -149,4 +151,9 @@ print(f"resized 200x100: bar level {bars:.1f}, image column level {image:.1f}")
 if bars != 0 or image < 10:
     sys.exit("the resized window is not letterboxed")
 PY
+echo "== one batch against aperture render with its seed: exactly equal"
+"$aperture" render "$scene" --res ${size}x${size} --spp 4 --seed 0 -o "$work/render4.exr" --quiet
+"$compare" "$work/one.exr" "$work/render4.exr" --out-dir "$work/cmp" >"$work/exact.txt" || true
+grep -qx 'MSE 0' "$work/exact.txt" || { cat "$work/exact.txt"; fail "one batch differs from aperture render --seed 0"; }
+echo "MSE 0"
 echo "PASS"

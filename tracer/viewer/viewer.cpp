@@ -55,7 +55,7 @@ public:
         : o_(o), scene_(scene), ctx_(ctx), glfw_(glfw), window_(window), width_(width),
           height_(height), presenter_(glfw, window, ctx.Info().name),
           integrator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath),
-          dof_(o.dof), exposure_(o.exposure), player_(ParseScript(o.script)),
+          exposure_(o.exposure), player_(ParseScript(o.script)),
           nextSeed_(o.render.seed), firstSeed_(o.render.seed) {
         prefix_ = o.savePrefix.empty() ? ReplaceExtension(scene.camera.file, "") + ".view" : o.savePrefix;
         batchSpp_ = o.batchSpp > 0 ? o.batchSpp : 1;
@@ -89,6 +89,7 @@ public:
             }
             UpdateTitle();
         }
+        Info("view: " + title_.substr(title_.find(" - ") + 3));  // the last image's numbers
     }
 
 private:
@@ -102,6 +103,9 @@ private:
         frame_ = frame;
         const CameraBasis basis = ComputeCameraBasis(scene_.camera, frame, width_, height_);
         camera_.emplace(basis, scene_.camera.frames[frame].up, PivotDistance(scene_, frame, basis));
+        // The keyframe as the file has it (a lens only where it defines one), so an unmoved
+        // view renders what `aperture render` does; F then toggles a lens on or off.
+        dof_ = o_.dof && basis.lensRadius > 0.0f;
         Restart();
     }
 
@@ -242,9 +246,11 @@ private:
                       "exposure %+.1f",
                       scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6, IntegratorName().c_str(),
                       frame_, int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
-        if (title_ != title) {
-            title_ = title;
-            glfw_.glfwSetWindowTitle(window_, title);
+        std::string text = title;
+        if (nonFinite_ > 0) text += " - " + std::to_string(nonFinite_) + " non-finite samples dropped";
+        if (title_ != text) {
+            title_ = text;
+            glfw_.glfwSetWindowTitle(window_, text.c_str());
         }
     }
 
@@ -260,7 +266,7 @@ private:
     std::optional<OrbitCamera> camera_;
     Accumulator acc_;
     uint32_t integrator_;
-    bool dof_;
+    bool dof_ = false;
     float exposure_;
     ScriptPlayer player_;
     std::string prefix_, title_;
