@@ -25,7 +25,8 @@ layout(std430, binding = kBindingTriangleNormals) readonly buffer TriangleNormal
 layout(std430, binding = kBindingEmitterCdf) readonly buffer EmitterCdf { float emitterCdf[]; };
 layout(push_constant) uniform Push { GpuPushConstants pc; };
 
-#define APERTURE_MESHES
+// Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
+// and spheres carry no triangle code (on lavapipe its mere presence costs about 40%).
 #include "lib/bsdf.glsl"
 #include "lib/bvh.glsl"
 #include "lib/emitters.glsl"
@@ -190,7 +191,11 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
                 if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0 && sameSide) {
                     vec3 o = OffsetOrigin(p, ng, wi);
                     rays += 1u;
-                    if (!Occluded(o, wi, length(ls.position - o) * (1.0 - 1e-4))) {
+                    // Aim from the offset origin: the direction from p, moved sideways by the
+                    // offset, would graze past the sample and hit the light's own surface.
+                    vec3 toSample = ls.position - o;
+                    float sampleDistance = length(toSample);
+                    if (!Occluded(o, toSample / sampleDistance, sampleDistance * (1.0 - 1e-4))) {
                         float lightPdf = ls.pdfArea * dist2 / cosLight;
                         float bsdfPdf = PdfRemainder(mat, n, wo, wi);
                         vec3 le = materials[shapes[ls.shape].info.y].emission.rgb;

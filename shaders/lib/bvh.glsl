@@ -2,8 +2,9 @@
 // mesh instances their object-space triangle BVH, entered with the ray mapped by the
 // instance's inverse transform (not renormalised, so t stays a world distance). Nearer child
 // first, with a short fixed stack: the host builder caps the depth at kBvhStackSize.
-// Requires the including shader's buffers shapes, topNodes, topShapes, meshNodes, triangles
-// and triangleNormals (shared/gpu_types.h names their bindings).
+// Requires the including shader's buffers shapes, topNodes and topShapes, and with
+// APERTURE_MESHES defined meshNodes, triangles and triangleNormals (shared/gpu_types.h names
+// their bindings); without it, mesh code is compiled out.
 #ifndef APERTURE_BVH_GLSL
 #define APERTURE_BVH_GLSL
 
@@ -28,6 +29,7 @@ vec3 SafeInverse(vec3 d) {
     return 1.0 / mix(d, tiny, lessThanEqual(abs(d), vec3(1e-30)));
 }
 
+#ifdef APERTURE_MESHES
 // Nearest (or, with anyHit, any) triangle hit in (0, tMax) of the mesh BVH rooted at `root`.
 // Returns true and shrinks tMax when one is found.
 bool TraceMesh(uint root, vec3 o, vec3 d, bool anyHit, inout float tMax, inout uint hitTriangle,
@@ -78,6 +80,7 @@ bool TraceMesh(uint root, vec3 o, vec3 d, bool anyHit, inout float tMax, inout u
     }
     return found;
 }
+#endif
 
 // Nearest (or any) hit in (0, tMax) among all shapes; returns its distance, tMax when none.
 // hitTriangle and hitBary are set for mesh hits.
@@ -100,10 +103,13 @@ float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitSha
                 uint shapeIndex = topShapes[i];
                 GpuShape s = shapes[shapeIndex];
                 bool hit;
+#ifdef APERTURE_MESHES
                 if (s.info.x == kShapeMesh) {
                     hit = TraceMesh(s.info.w, ToObjectPoint(s, origin), ToObjectVector(s, dir), anyHit,
                                     tMax, hitTriangle, hitBary);
-                } else {
+                } else
+#endif
+                {
                     float t = IntersectShape(s, origin, dir, 0.0, tMax);
                     hit = t < tMax;
                     if (hit) tMax = t;
@@ -140,10 +146,14 @@ float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitSha
 // file's normals interpolated where it has them, else the geometric one. A mesh's geometric
 // normal follows its winding, or the file's normals where present (they say which side is out).
 vec3 HitNormals(GpuShape s, vec3 pObj, uint triangle, vec2 bary, out vec3 ns) {
-    if (s.info.x != kShapeMesh) {
+#ifdef APERTURE_MESHES
+    if (s.info.x != kShapeMesh)
+#endif
+    {
         ns = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
         return ns;
     }
+#ifdef APERTURE_MESHES
     GpuTriangle tri = triangles[triangle];
     vec3 ng = normalize(ToWorldNormal(s, cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz)));
     ns = ng;
@@ -159,6 +169,7 @@ vec3 HitNormals(GpuShape s, vec3 pObj, uint triangle, vec2 bary, out vec3 ns) {
         }
     }
     return ng;
+#endif
 }
 
 #endif

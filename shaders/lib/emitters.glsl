@@ -80,6 +80,10 @@ EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
     r.shape = em.info.x;
     return r;
 }
+#else
+float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle) {
+    return EmitterAreaPdf(em, s, pObj);
+}
 #endif
 
 EmitterSample SampleEmitter(uint e, vec3 u) {

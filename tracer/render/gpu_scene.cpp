@@ -178,8 +178,10 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
         data.emitters[e].selectCdf = glm::vec4(e + 1 == data.emitters.size() ? 1.0f : running, 0, 0, 0);
     }
 
-    // Top level: the shapes' world bounds, so a ray visits only the shapes near it.
-    const Bvh top = BuildBvh(worldBounds);
+    // Top level: the shapes' world bounds, so a ray visits only the shapes near it. A node
+    // visit (two boxes, the stack) costs about four shape tests on lavapipe, so scenes of a
+    // dozen shapes like the sample become one leaf: as fast as the plain loop over shapes.
+    const Bvh top = BuildBvh(worldBounds, {.maxLeafSize = 16, .traversalCost = 4.0f});
     AppendGpuNodes(top, 0, 0, data.topNodes);
     data.topShapes = top.primitives;
     return data;

@@ -19,6 +19,7 @@ layout(push_constant) uniform Push {
     vec4 limits; // x: tMax
 } pc;
 
+#define APERTURE_MESHES
 #include "lib/bvh.glsl"
 
 void main() {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
 #include "tracer/vk/vk_check.h"
 
@@ -13,6 +14,12 @@ namespace aperture {
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+// The kernel without triangle code for scenes of cubes and spheres only.
+std::span<const uint32_t> KernelFor(const GpuSceneData& scene) {
+    if (scene.meshes->triangles.empty()) return {kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)};
+    return {kPathTraceMeshesSpv, sizeof(kPathTraceMeshesSpv) / sizeof(uint32_t)};
+}
 
 template <typename T>
 vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
@@ -66,8 +73,7 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       triangleNormals_(Upload(ctx, scene.meshes->normals)),
       emitterCdf_(Upload(ctx, scene.emitterCdf)),
       pipeline_(std::make_unique<vk::ComputePipeline>(
-          ctx, std::span<const uint32_t>(kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)),
-          gpu::kBindingCount, uint32_t(sizeof(gpu::GpuPushConstants)))) {}
+          ctx, KernelFor(scene), gpu::kBindingCount, uint32_t(sizeof(gpu::GpuPushConstants)))) {}
 
 FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                             const ProgressFn& progress, const std::atomic<bool>* stop,
