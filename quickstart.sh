@@ -11,7 +11,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
-  python3 python3-numpy python3-pytest
+  python3 python3-numpy python3-pytest povray
   libglfw3-dev xvfb xdotool x11-apps
 )
 

@@ -91,8 +91,8 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
             double count = 0.0, error = 0.0, pretrace = 0.0;
             char extra = 0;
             if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &count, &error, &pretrace, &extra) != 3 ||
-                count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) || pretrace > 1.0) {
-                throw UsageError("--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (e.g. 1600,0.15,0.005), got '" +
+                count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) || pretrace > 0.08) {
+                throw UsageError("--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (PRETRACE_END <= 0.08, POV-Ray's pretrace_start; e.g. 1600,0.15,0.005), got '" +
                                  text + "'");
             }
             o.convert.radiosityCount = int(count);

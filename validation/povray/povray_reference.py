@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""POV-Ray 3.7 as a reference for Aperture: convert, render both, compare per 8x8 block.
+
+  povray_reference.py SCENE --mode direct|gi --out DIR [--res WxH] [--spp N] [--max-depth N]
+                      [--supersample K] [--threads T] [--light-samples N]
+                      [--radiosity COUNT,ERR,PRETRACE_END] [--image FILE.png]
+
+mode direct: POV-Ray without radiosity, emitters replaced by light_source equivalents,
+             against `aperture render --integrator direct` (direct light + specular chains).
+             Pass: every 8x8 block and channel within 4 sigma + 1e-3 L (sigma from the
+             tracer's variance layer, L the POV-Ray block value).
+mode gi:     the same plus POV-Ray radiosity with recursion_limit = max depth - 1, against
+             `aperture render --integrator path` at the same max depth. Reports relative
+             block errors; the tolerance is stated in converters/README.md.
+
+POV-Ray renders K times larger with no antialiasing and no jitter (-A, deterministic with
++HR) and is box-downsampled: the tracer's jittered box filter, exactly. Writes DIR/summary.json.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import imageio  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def default_binary(name):
+    for build in ("build-conv", "build"):
+        for sub in ("tracer/cli", "converters"):
+            p = os.path.join(ROOT, build, sub, name)
+            if os.path.exists(p):
+                return p
+    return name
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
+    if r.returncode != 0:
+        raise RuntimeError("command failed (%d): %s\n%s" % (r.returncode, " ".join(cmd), r.stdout[-4000:]))
+    return r.stdout
+
+
+def render_povray(pov, exr, width, height, threads):
+    """Runs povray headless; returns (seconds of wall time, POV-Ray's own log)."""
+    cmd = ["povray", "+I" + pov, "+O" + exr, "+W%d" % width, "+H%d" % height, "-A", "-J", "+FE",
+           "+HR", "-D", "-P", "+V", "Work_Threads=%d" % threads, "+Q9"]
+    start = time.monotonic()
+    log = run(cmd)
+    seconds = time.monotonic() - start
+    if re.search(r"Parse Error|Possible Parse Error|Fatal error", log):
+        raise RuntimeError("povray reported an error:\n" + log[-4000:])
+    return seconds, log
+
+
+def block_means(image, size=8):
+    h, w, c = image.shape
+    hb, wb = h // size, w // size
+    return image[:hb * size, :wb * size].reshape(hb, size, wb, size, c).mean(axis=(1, 3))
+
+
+def compare(aperture, variance, pov, mode, size=8):
+    a, p = block_means(aperture, size), block_means(pov, size)
+    h, w, c = aperture.shape
+    hb, wb = h // size, w // size
+    # Variance of a block mean of independent pixel means: sum of variances / n^2.
+    sigma = np.sqrt(variance[:hb * size, :wb * size].reshape(hb, size, wb, size, c).sum(axis=(1, 3))) / (size * size)
+    diff = np.abs(a - p)
+    tol = 4.0 * sigma + 1e-3 * np.abs(p)
+    rel = diff / np.maximum(np.abs(p), 1e-2 * max(float(p.mean()), 1e-6))
+    summary = {
+        "blocks": int(a.shape[0] * a.shape[1]),
+        "block_size": size,
+        "mean_aperture": float(aperture.mean()),
+        "mean_povray": float(pov.mean()),
+        "image_mean_rel_diff": float((aperture.mean() - pov.mean()) / max(pov.mean(), 1e-12)),
+        # Signed median of (Aperture - POV-Ray) / POV-Ray over blocks: the overall bias, robust
+        # to the few blocks where an emitter's edge (radiance 15 next to 0) dominates the mean.
+        "block_rel_diff_median": float(np.median((a - p) / np.maximum(np.abs(p), 1e-2 * max(float(p.mean()), 1e-6)))),
+        "block_rel_err_mean": float(rel.mean()),
+        "block_rel_err_p50": float(np.percentile(rel, 50)),
+        "block_rel_err_p95": float(np.percentile(rel, 95)),
+        "block_rel_err_max": float(rel.max()),
+        "z_max": float((diff / np.maximum(sigma, 1e-12)).max()),
+        "blocks_within_4sigma_1e-3": float((diff <= tol).mean()),
+    }
+    if mode == "direct":
+        summary["pass"] = bool((diff <= tol).all())
+    return summary, a, p
+
+
+def comparison_image(aperture, pov, path, scale=4.0):
+    """Aperture | POV-Ray | |difference| x scale, sRGB, side by side."""
+    err = np.abs(aperture - pov).mean(axis=2, keepdims=True).repeat(3, axis=2) * scale
+    gap = np.ones((aperture.shape[0], 4, 3), dtype=np.float32)
+    imageio.write_png(path, imageio.srgb8(np.concatenate([aperture, gap, pov, gap, err], axis=1)))
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene")
+    ap.add_argument("--mode", choices=["direct", "gi"], required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--res", default=None, help="WxH (default: the scene's RES)")
+    ap.add_argument("--spp", type=int, default=256)
+    ap.add_argument("--max-depth", type=int, default=8)
+    ap.add_argument("--supersample", type=int, default=4)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--light-samples", type=int, default=12)
+    ap.add_argument("--radiosity", default=None, help="COUNT,ERROR_BOUND,PRETRACE_END")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--image", default=None, help="write Aperture | POV-Ray | error x4 as PNG")
+    ap.add_argument("--aperture", default=default_binary("aperture"))
+    ap.add_argument("--exr2pfm", default=default_binary("aperture-exr2pfm"))
+    args = ap.parse_args(argv)
+
+    os.makedirs(args.out, exist_ok=True)
+    if args.res:
+        width, height = map(int, args.res.split("x"))
+    else:
+        m = re.search(r"^\s*RES\s+(\d+)\s+(\d+)", open(args.scene).read(), re.M)
+        width, height = int(m.group(1)), int(m.group(2))
+    k = args.supersample
+    pov = os.path.join(args.out, "scene.pov")
+    convert = [args.aperture, "convert", args.scene, "--to", "pov", "-o", pov, "--mode", args.mode,
+               "--res", "%dx%d" % (width * k, height * k), "--max-depth", str(args.max_depth),
+               "--spp", str(args.spp), "--light-samples", str(args.light_samples), "--quiet"]
+    if args.radiosity:
+        convert += ["--radiosity", args.radiosity]
+    run(convert)
+    pov_exr = os.path.join(args.out, "povray.exr")
+    pov_seconds, pov_log = render_povray(pov, pov_exr, width * k, height * k, args.threads)
+    with open(os.path.join(args.out, "povray.log"), "w") as f:
+        f.write(pov_log)
+    pov_img = imageio.box_downsample(imageio.read_exr(pov_exr, args.exr2pfm)[0], k)
+
+    ap_exr = os.path.join(args.out, "aperture.exr")
+    stats = os.path.join(args.out, "aperture.json")
+    start = time.monotonic()
+    run([args.aperture, "render", args.scene, "--integrator", "direct" if args.mode == "direct" else "path",
+         "--res", "%dx%d" % (width, height), "--spp", str(args.spp), "--max-depth", str(args.max_depth),
+         "--seed", str(args.seed), "-o", ap_exr, "--stats", stats, "--quiet"])
+    ap_seconds = time.monotonic() - start
+    ap_img, ap_var = imageio.read_exr(ap_exr, args.exr2pfm, variance=True)
+
+    summary, _, _ = compare(ap_img, ap_var, pov_img, args.mode)
+    device = json.load(open(stats)).get("device", "?") if os.path.exists(stats) else "?"
+    summary.update({
+        "scene": args.scene, "mode": args.mode, "width": width, "height": height, "spp": args.spp,
+        "max_depth": args.max_depth, "supersample": k, "light_samples": args.light_samples,
+        "radiosity": args.radiosity or "1600,0.15,0.005", "povray_threads": args.threads,
+        "povray_seconds": round(pov_seconds, 3), "aperture_seconds": round(ap_seconds, 3),
+        "aperture_device": device, "date": time.strftime("%Y-%m-%d"),
+    })
+    if args.image:
+        comparison_image(ap_img, pov_img, args.image)
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print(json.dumps(summary, indent=2))
+    return 0 if summary.get("pass", True) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
