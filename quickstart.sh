@@ -13,6 +13,7 @@ packages=(
   glslang-tools spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-pytest povray
   libglfw3-dev xvfb xdotool x11-apps
+  python3-matplotlib python3-openimageio chromium
 )
 
 install_missing() {

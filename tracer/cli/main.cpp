@@ -1,7 +1,13 @@
 // aperture: command-line entry point. Dispatches to the subcommands; user errors (bad scene,
 // bad flag) print one message and exit 1 (2 for usage), never a stack trace.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,6 +26,7 @@ commands:
   render SCENE [options]   render a 2014-format scene (aperture render --help)
   convert SCENE --to pov|mitsuba -o OUT   convert for POV-Ray or Mitsuba (aperture convert --help)
   view SCENE [options]     an interactive window (aperture view --help)
+  experiment run|report|list FILE   experiments and convergence reports (aperture experiment --help)
   list-devices             list the Vulkan devices
   version                  print the version
 )";
@@ -53,6 +60,33 @@ int main(int argc, char** argv) {
         }
         if (command == "convert") return aperture::ConvertMain(rest);
         if (command == "view") return aperture::viewer::ViewMain(rest);
+        if (command == "experiment") {
+            // The experiment runner is Python (validation/experiments/aperture_experiment.py):
+            // $APERTURE_EXPERIMENT_SCRIPT, else the source path compiled in by
+            // validation/experiments/CMakeLists.txt, else ../../../validation/experiments/ from
+            // this binary (a build tree at the repository root). It renders with this binary.
+            std::error_code ec;
+            const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+            std::string script;
+            if (const char* env = std::getenv("APERTURE_EXPERIMENT_SCRIPT")) script = env;
+#ifdef APERTURE_EXPERIMENT_SCRIPT
+            if (script.empty() && std::filesystem::exists(APERTURE_EXPERIMENT_SCRIPT))
+                script = APERTURE_EXPERIMENT_SCRIPT;
+#endif
+            if (script.empty())
+                script = (self.parent_path() / "../../../validation/experiments/aperture_experiment.py")
+                             .lexically_normal()
+                             .string();
+            if (!ec) setenv("APERTURE_BINARY", self.c_str(), 1);
+            std::vector<char*> argvPy = {const_cast<char*>("/usr/bin/python3"), script.data()};
+            for (const std::string& a : rest) argvPy.push_back(const_cast<char*>(a.c_str()));
+            argvPy.push_back(nullptr);
+            std::fflush(nullptr);
+            execv("/usr/bin/python3", argvPy.data());
+            std::fprintf(stderr, "aperture: error: cannot run /usr/bin/python3 %s: %s\n", script.c_str(),
+                         std::strerror(errno));
+            return 1;
+        }
         if (command == "list-devices") return ListDevicesCommand();
         if (command == "version" || command == "--version") {
             std::printf("aperture %s\n", APERTURE_VERSION);
