@@ -218,6 +218,15 @@ def check_page(path, screenshot=None, width=1280, height=900, full_page=False, i
         b.call("Runtime.evaluate", expression="new Promise(function(r){setTimeout(r, 200);})", awaitPromise=True)
         summary = json.loads(b.call("Runtime.evaluate", expression=IMAGE_CHECK,
                                     returnByValue=True)["result"]["value"])
+        if screenshot:
+            params = {"format": "png"}
+            if full_page:
+                params["captureBeyondViewport"] = True
+                params["clip"] = {"x": 0, "y": 0, "width": width, "height": summary["height"], "scale": 1}
+            data = b.call("Page.captureScreenshot", **params)["data"]
+            with open(screenshot, "wb") as f:
+                f.write(base64.b64decode(data))
+            summary["screenshot"] = screenshot
         if interact:
             # Drive the comparison widgets once, so that their handlers run in the test.
             r = b.call("Runtime.evaluate", expression="""(function(){
@@ -248,15 +257,6 @@ def check_page(path, screenshot=None, width=1280, height=900, full_page=False, i
             elif m == "Network.loadingFailed":
                 errors.append("load failed: %s %s" % (p.get("errorText", ""), p.get("requestId", "")))
         summary["errors"] = errors
-        if screenshot:
-            params = {"format": "png"}
-            if full_page:
-                params["captureBeyondViewport"] = True
-                params["clip"] = {"x": 0, "y": 0, "width": width, "height": summary["height"], "scale": 1}
-            data = b.call("Page.captureScreenshot", **params)["data"]
-            with open(screenshot, "wb") as f:
-                f.write(base64.b64decode(data))
-            summary["screenshot"] = screenshot
         summary["ok"] = (not errors and summary["images"] > 0 and summary["decoded"] == summary["images"]
                          and summary["ready"] == "1")
         return summary
