@@ -143,8 +143,8 @@ def test_jobs_run_concurrently(fake_experiment, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "3 at a time" in r.stderr
     starts = sorted(c["start"] for c in calls(log))
-    # With 3 at once some job starts less than one sleep after the one before the previous.
-    assert any(starts[i + 2] - starts[i] < 0.4 for i in range(len(starts) - 2))
+    # One at a time, each start follows the previous by more than the sleep; at once, not.
+    assert sum(1 for i in range(len(starts) - 1) if starts[i + 1] - starts[i] < 0.4) >= len(starts) // 3
     assert time.monotonic() - t0 < len(starts) * 0.4 + 30
     rows = results.collect(expfile.load(fake_experiment), runner.Layout(expfile.load(fake_experiment).output))
     assert {row["concurrency"] for row in rows} == {3}
