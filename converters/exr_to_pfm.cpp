@@ -13,12 +13,14 @@ namespace {
 // PFM stores rows bottom-up; ImageRGB is top-down.
 void WritePfm(const std::string& path, const aperture::ImageRGB& image) {
     std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + path);
+    if (!f)
+        throw std::runtime_error("cannot write " + path);
     std::fprintf(f, "PF\n%d %d\n-1.0\n", image.width, image.height);
     for (int y = image.height - 1; y >= 0; --y) {
         std::fwrite(image.Pixel(0, y), sizeof(float), size_t(image.width) * 3, f);
     }
-    if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
+    if (std::fclose(f) != 0)
+        throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace
@@ -32,7 +34,8 @@ int main(int argc, char** argv) {
         const aperture::ExrImage exr = aperture::ReadExr(argv[1]);
         WritePfm(argv[2], exr.radiance);
         if (argc == 4) {
-            if (!exr.variance) throw std::runtime_error(std::string(argv[1]) + " has no variance layer");
+            if (!exr.variance)
+                throw std::runtime_error(std::string(argv[1]) + " has no variance layer");
             WritePfm(argv[3], *exr.variance);
         }
     } catch (const std::exception& e) {

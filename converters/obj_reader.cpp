@@ -32,8 +32,9 @@ int ParseVertexRef(const std::string& token, int vertexCount, const std::string&
     }
     const int zeroBased = index > 0 ? index - 1 : vertexCount + index;
     if (zeroBased < 0 || zeroBased >= vertexCount) {
-        Fail(name, line, "vertex reference '" + token + "' is out of range (" +
-                             std::to_string(vertexCount) + " vertices so far)");
+        Fail(name, line,
+             "vertex reference '" + token + "' is out of range (" + std::to_string(vertexCount) +
+                 " vertices so far)");
     }
     return zeroBased;
 }
@@ -46,15 +47,18 @@ ObjMesh ParseObj(const std::string& text, const std::string& name) {
     int lineNumber = 0;
     for (std::string line; std::getline(in, line);) {
         ++lineNumber;
-        if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+        if (const size_t hash = line.find('#'); hash != std::string::npos)
+            line.resize(hash);
         std::istringstream tokens(line);
         std::string keyword;
-        if (!(tokens >> keyword)) continue;
+        if (!(tokens >> keyword))
+            continue;
         if (keyword == "v") {
             glm::vec3 p;
             for (int i = 0; i < 3; ++i) {
                 std::string t;
-                if (!(tokens >> t)) Fail(name, lineNumber, "a vertex needs three coordinates");
+                if (!(tokens >> t))
+                    Fail(name, lineNumber, "a vertex needs three coordinates");
                 p[i] = ParseFloat(t, name, lineNumber);
             }
             mesh.positions.push_back(p);
@@ -63,20 +67,23 @@ ObjMesh ParseObj(const std::string& text, const std::string& name) {
             for (std::string t; tokens >> t;) {
                 face.push_back(ParseVertexRef(t, int(mesh.positions.size()), name, lineNumber));
             }
-            if (face.size() < 3) Fail(name, lineNumber, "a face needs at least three vertices");
+            if (face.size() < 3)
+                Fail(name, lineNumber, "a face needs at least three vertices");
             for (size_t i = 1; i + 1 < face.size(); ++i) {
                 mesh.triangles.push_back({face[0], face[i], face[i + 1]});
             }
         }
         // vn, vt, g, o, s, usemtl, mtllib, l, p: nothing the converters need.
     }
-    if (mesh.triangles.empty()) Fail(name, lineNumber, "no faces");
+    if (mesh.triangles.empty())
+        Fail(name, lineNumber, "no faces");
     return mesh;
 }
 
 ObjMesh ReadObj(const std::string& path) {
     std::ifstream file(path, std::ios::binary);
-    if (!file) throw std::runtime_error(path + ": error: cannot read the OBJ file");
+    if (!file)
+        throw std::runtime_error(path + ": error: cannot read the OBJ file");
     std::ostringstream text;
     text << file.rdbuf();
     return ParseObj(text.str(), path);

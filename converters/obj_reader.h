@@ -4,10 +4,9 @@
 #pragma once
 
 #include <array>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace aperture {
 

@@ -12,7 +12,9 @@ namespace aperture {
 
 namespace {
 
-std::string Rgb(glm::vec3 c) { return "rgb " + PovVec(c); }
+std::string Rgb(glm::vec3 c) {
+    return "rgb " + PovVec(c);
+}
 
 // POV-Ray's `matrix` takes the images of the x, y, z axes and the translation, row after row
 // (x' = m00 x + m10 y + m20 z + m30): glm's columns.
@@ -20,26 +22,33 @@ std::string PovMatrix(const glm::mat4& m) {
     std::ostringstream out;
     out << "matrix <";
     for (int c = 0; c < 4; ++c) {
-        for (int r = 0; r < 3; ++r) out << Num(m[c][r]) << (c == 3 && r == 2 ? ">" : ", ");
+        for (int r = 0; r < 3; ++r)
+            out << Num(m[c][r]) << (c == 3 && r == 2 ? ">" : ", ");
     }
     return out.str();
 }
 
 std::string Shape(const Object& obj, NoteList& notes) {
     switch (obj.type) {
-        case ShapeType::Cube: return "box { <-0.5, -0.5, -0.5>, <0.5, 0.5, 0.5>";
-        case ShapeType::Sphere: return "sphere { <0, 0, 0>, 0.5";
-        case ShapeType::Mesh: break;
+        case ShapeType::Cube:
+            return "box { <-0.5, -0.5, -0.5>, <0.5, 0.5, 0.5>";
+        case ShapeType::Sphere:
+            return "sphere { <0, 0, 0>, 0.5";
+        case ShapeType::Mesh:
+            break;
     }
     // The tracer does not draw meshes yet; the mesh2 uses the OBJ's coordinates as they are,
     // under the object's matrix, shaded flat.
-    notes.Add("OBJ meshes: vertices as written in the file, flat-shaded, under the object's matrix");
+    notes.Add(
+        "OBJ meshes: vertices as written in the file, flat-shaded, under the object's matrix");
     const ObjMesh mesh = ReadObj(obj.meshPath);
     std::ostringstream out;
     out << "mesh2 {\n  vertex_vectors { " << mesh.positions.size();
-    for (const glm::vec3& p : mesh.positions) out << ", " << PovVec(p);
+    for (const glm::vec3& p : mesh.positions)
+        out << ", " << PovVec(p);
     out << " }\n  face_indices { " << mesh.triangles.size();
-    for (const auto& t : mesh.triangles) out << ", <" << t[0] << ", " << t[1] << ", " << t[2] << ">";
+    for (const auto& t : mesh.triangles)
+        out << ", <" << t[0] << ", " << t[1] << ", " << t[2] << ">";
     out << " }\n";
     return out.str();
 }
@@ -50,7 +59,8 @@ std::string Surface(const MappedMaterial& m, NoteList& notes) {
     std::ostringstream out;
     const float transmit = m.pGlass;
     // POV-Ray scales diffuse by the pigment's opacity (1 - transmit); undo it.
-    const glm::vec3 pigment = transmit < 1.0f ? m.pRemainder * m.diffuse / (1.0f - transmit) : glm::vec3(0.0f);
+    const glm::vec3 pigment =
+        transmit < 1.0f ? m.pRemainder * m.diffuse / (1.0f - transmit) : glm::vec3(0.0f);
     out << "  texture {\n    pigment { rgbt <" << Num(pigment.r) << ", " << Num(pigment.g) << ", "
         << Num(pigment.b) << ", " << Num(transmit) << "> }\n"
         << "    finish { ambient 0 emission 0 diffuse 1 brilliance 1 specular 0";
@@ -60,7 +70,9 @@ std::string Surface(const MappedMaterial& m, NoteList& notes) {
         const float albedo = 0.2126f * m.phong.r + 0.7152f * m.phong.g + 0.0722f * m.phong.b;
         out << " phong " << Num(m.pRemainder * albedo * (m.phongExponent + 2.0f) / 2.0f)
             << " phong_size " << Num(m.phongExponent);
-        notes.Add("Phong lobe (SPECEX): POV phong highlight of the same exponent, amount (n+2)/2 * albedo, from light_sources only, grey");
+        notes.Add(
+            "Phong lobe (SPECEX): POV phong highlight of the same exponent, amount (n+2)/2 * "
+            "albedo, from light_sources only, grey");
     } else {
         out << " phong 0";
     }
@@ -70,14 +82,18 @@ std::string Surface(const MappedMaterial& m, NoteList& notes) {
         out << "\n      reflection { " << Rgb(mirror) << ", " << Rgb(mirror + glm::vec3(m.pGlass))
             << " fresnel on } conserve_energy";
         if (m.pGlass < 1.0f) {
-            notes.Add("glass mixed with other lobes: POV conserve_energy scales transmission by 1 - (pM SPECRGB + pG F), not pG (1 - F)");
+            notes.Add(
+                "glass mixed with other lobes: POV conserve_energy scales transmission by 1 - (pM "
+                "SPECRGB + pG F), not pG (1 - F)");
         }
     } else if (m.pMirror > 0.0f) {
         out << "\n      reflection { " << Rgb(mirror) << " }";
     }
     out << " }\n  }\n";
     if (m.pGlass > 0.0f) {
-        notes.Add("shadow rays through glass: POV-Ray filters them in a straight line, the tracer's are blocked (caustics come only from paths)");
+        notes.Add(
+            "shadow rays through glass: POV-Ray filters them in a straight line, the tracer's are "
+            "blocked (caustics come only from paths)");
         out << "  interior { ior " << Num(m.ior);
         if (m.sigmaA != glm::vec3(0.0f) && m.sigmaS == 0.0f) {
             // fade_power >= 1000 is exact Beer-Lambert: exp(-(1 - fade_color) d / fade_distance).
@@ -88,7 +104,9 @@ std::string Surface(const MappedMaterial& m, NoteList& notes) {
             const glm::vec3 sigmaS(m.sigmaS);
             out << "\n    media { method 3 absorption " << Rgb(m.sigmaA) << " scattering { 1, "
                 << Rgb(sigmaS) << " } }";
-            notes.Add("scattering media (SCATTER 1): POV media, single scattering from light_sources only (the tracer's random walk is multiple scattering)");
+            notes.Add(
+                "scattering media (SCATTER 1): POV media, single scattering from light_sources "
+                "only (the tracer's random walk is multiple scattering)");
         }
         out << " }\n";
     }
@@ -96,7 +114,8 @@ std::string Surface(const MappedMaterial& m, NoteList& notes) {
 }
 
 std::string EmitterSurface(const MappedMaterial& m) {
-    return "  texture { pigment { rgb 1 } finish { ambient 0 diffuse 0 specular 0 phong 0 emission " +
+    return "  texture { pigment { rgb 1 } finish { ambient 0 diffuse 0 specular 0 phong 0 "
+           "emission " +
            Rgb(m.emission) + " } }\n";
 }
 
@@ -108,10 +127,12 @@ void WriteHeader(std::ostringstream& out, const Scene& scene, const ConvertOptio
         << "// Render: povray +W" << cam.width << " +H" << cam.height
         << " -A +FE +HR -D Work_Threads=N +I<this file>\n"
         << "// Right-handed scene in left-handed POV-Ray: the camera's right vector is\n"
-        << "// cross(VIEW, UP) (POV's own would be cross(UP, VIEW)), so world -x stays on the left.\n";
+        << "// cross(VIEW, UP) (POV's own would be cross(UP, VIEW)), so world -x stays on the "
+           "left.\n";
     if (!notes.Notes().empty()) {
         out << "// Approximations (no exact POV-Ray counterpart):\n";
-        for (const std::string& n : notes.Notes()) out << "//   - " << n << "\n";
+        for (const std::string& n : notes.Notes())
+            out << "//   - " << n << "\n";
     }
     out << "#version 3.7;\n";
 }
@@ -125,14 +146,19 @@ void WriteGlobals(std::ostringstream& out, const ConvertOptions& o, NoteList& no
         // Direct light comes from the light_sources; each radiosity level adds one diffuse
         // bounce, so depth D keeps D - 1 levels (POV's maximum is 20).
         const int levels = std::min<int>(20, int(o.maxDepth) - 1);
-        if (int(o.maxDepth) - 1 > 20) notes.Add("radiosity recursion_limit capped at 20 (max depth 21)");
-        out << "  radiosity {\n    count " << o.radiosityCount << ", 20000\n    recursion_limit " << levels
-            << "\n    error_bound " << Num(o.radiosityErrorBound)
+        if (int(o.maxDepth) - 1 > 20)
+            notes.Add("radiosity recursion_limit capped at 20 (max depth 21)");
+        out << "  radiosity {\n    count " << o.radiosityCount << ", 20000\n    recursion_limit "
+            << levels << "\n    error_bound " << Num(o.radiosityErrorBound)
             << "\n    low_error_factor 0.5\n    minimum_reuse 0.003\n"
                "    maximum_reuse 0.1\n    nearest_count 20, 10\n    pretrace_start 0.08\n"
-               "    pretrace_end " << Num(o.radiosityPretraceEnd) << "\n    always_sample off\n    brightness 1.0\n"
+               "    pretrace_end "
+            << Num(o.radiosityPretraceEnd)
+            << "\n    always_sample off\n    brightness 1.0\n"
                "    gray_threshold 0\n    max_sample -1\n    adc_bailout 1e-5\n  }\n";
-        notes.Add("indirect light by radiosity (irradiance caching): biased, no specular-to-diffuse paths (caustics)");
+        notes.Add(
+            "indirect light by radiosity (irradiance caching): biased, no specular-to-diffuse "
+            "paths (caustics)");
     }
     out << "}\nbackground { rgb 0 }\n";
 }
@@ -150,7 +176,10 @@ void WriteCamera(std::ostringstream& out, const MappedCamera& cam, NoteList& not
         out << "  aperture " << Num(4.0f * cam.lensRadius) << "\n  blur_samples " << samples << ", "
             << samples << "\n  confidence 0.9999\n  variance 1e-7\n  focal_point "
             << PovVec(b.eye + b.forward * cam.focusDistance) << "\n";
-        notes.Add("depth of field: thin lens at the eye focused on the plane at DOF, radius matched on the axis, instead of the focal sphere and image-plane lens (nothing nearer than |VIEW| is clipped)");
+        notes.Add(
+            "depth of field: thin lens at the eye focused on the plane at DOF, radius matched on "
+            "the axis, instead of the focal sphere and image-plane lens (nothing nearer than "
+            "|VIEW| is clipped)");
     }
     out << "}\n";
 }
@@ -176,23 +205,29 @@ std::string ToPovray(const Scene& scene, const ConvertOptions& o) {
         const MappedMaterial m = MapMaterial(material);
         const glm::mat4 toWorld = ObjectToWorld(obj.FrameAt(o.frame));
         const std::string shape = Shape(obj, notes);
-        body << "\n// OBJECT " << i << " (" << Where(obj.loc) << "), MATERIAL " << obj.material << "\n";
+        body << "\n// OBJECT " << i << " (" << Where(obj.loc) << "), MATERIAL " << obj.material
+             << "\n";
         if (!m.emitter) {
             body << shape << "\n" << Surface(m, notes) << "  " << PovMatrix(toWorld) << "\n}\n";
             continue;
         }
         if (obj.type == ShapeType::Mesh) {
-            throw std::runtime_error(Where(obj.loc) + ": error: emissive OBJ meshes have no POV-Ray light equivalent yet");
+            throw std::runtime_error(
+                Where(obj.loc) +
+                ": error: emissive OBJ meshes have no POV-Ray light equivalent yet");
         }
         // The emitter's look (radiance Le for camera and mirror rays); its light on other
         // surfaces comes from the light_source equivalent, so it must not shadow that light.
-        body << shape << "\n" << EmitterSurface(m) << "  " << PovMatrix(toWorld) << "\n  no_shadow"
+        body << shape << "\n"
+             << EmitterSurface(m) << "  " << PovMatrix(toWorld) << "\n  no_shadow"
              << (o.povMode == PovMode::Gi ? " no_radiosity" : "") << "\n}\n";
         if (o.povMode == PovMode::Gi) {
             // What radiosity rays see in the emitter's place: black, as the tracer's NEE
             // already counts its light (no double counting, and nothing behind shows through).
-            body << shape << "\n  texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 emission 0 } }\n  "
-                 << PovMatrix(toWorld) << "\n  no_image no_reflection no_shadow\n}\n";
+            body
+                << shape
+                << "\n  texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 emission 0 } }\n  "
+                << PovMatrix(toWorld) << "\n  no_image no_reflection no_shadow\n}\n";
         }
         body << PovLightEquivalent(obj.type, toWorld, m.emission, o.lightSamples, occluders, notes);
     }

@@ -17,22 +17,28 @@ glm::dvec3 PovColourForIntensity(glm::dvec3 intensity) {
     return intensity / (2.0 * kPi * kPovFadeDistance * kPovFadeDistance);
 }
 
-std::string Rgb(glm::dvec3 c) { return "rgb " + PovVec(glm::vec3(c)); }
+std::string Rgb(glm::dvec3 c) {
+    return "rgb " + PovVec(glm::vec3(c));
+}
 
 bool Buried(glm::vec3 p, const std::vector<PovOccluder>& occluders) {
     for (const PovOccluder& o : occluders) {
         const glm::vec3 q(o.toObject * glm::vec4(p, 1.0f));
-        const bool inside = o.shape == ShapeType::Sphere
-                                ? glm::dot(q, q) < 0.25f
-                                : std::abs(q.x) < 0.5f && std::abs(q.y) < 0.5f && std::abs(q.z) < 0.5f;
-        if (inside) return true;
+        const bool inside =
+            o.shape == ShapeType::Sphere
+                ? glm::dot(q, q) < 0.25f
+                : std::abs(q.x) < 0.5f && std::abs(q.y) < 0.5f && std::abs(q.z) < 0.5f;
+        if (inside)
+            return true;
     }
     return false;
 }
 
 }  // namespace
 
-std::string PovVec(glm::vec3 v) { return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">"; }
+std::string PovVec(glm::vec3 v) {
+    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+}
 
 std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::vec3 emission,
                                int samples, const std::vector<PovOccluder>& occluders,
@@ -48,21 +54,25 @@ std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::v
                              glm::length(glm::vec3(toWorld[2])));
         double radius = 0.5 * std::cbrt(double(axes.x) * axes.y * axes.z);
         if (std::max({axes.x, axes.y, axes.z}) > 1.0001f * std::min({axes.x, axes.y, axes.z})) {
-            notes.Add("ellipsoidal emitters light as spheres of the same volume (POV-Ray lights are isotropic)");
+            notes.Add(
+                "ellipsoidal emitters light as spheres of the same volume (POV-Ray lights are "
+                "isotropic)");
         }
         const glm::dvec3 intensity = kPi * radius * radius * glm::dvec3(emission);
         const int n = std::max(3, samples | 1);  // odd: one sub-light on the centre
         out << "light_source { " << PovVec(centre) << ", " << Rgb(PovColourForIntensity(intensity))
             << "\n  area_light " << PovVec({float(2 * radius), 0, 0}) << ", "
-            << PovVec({0, float(2 * radius), 0}) << ", " << n << ", " << n
-            << " circular orient" << fade << " }\n";
+            << PovVec({0, float(2 * radius), 0}) << ", " << n << ", " << n << " circular orient"
+            << fade << " }\n";
         return out.str();
     }
     // Cube: each face is a Lambertian parallelogram. A cell of area A and radiance Le is, seen
     // from far, a point of intensity Le A cos(theta) about the face normal: a POV spotlight
     // with radius = falloff = 90 degrees and tightness 1 has exactly that cos(theta) profile.
     // The midpoint rule on an n x m grid converges as (cell / distance)^2.
-    notes.Add("cube emitters light through a grid of cos-weighted spotlights per face (midpoint quadrature of the Lambertian face)");
+    notes.Add(
+        "cube emitters light through a grid of cos-weighted spotlights per face (midpoint "
+        "quadrature of the Lambertian face)");
     for (int axis = 0; axis < 3; ++axis) {
         for (int side = -1; side <= 1; side += 2) {
             const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
@@ -72,11 +82,13 @@ std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::v
             ev[va] = 1.0f;
             const glm::mat3 linear(toWorld);
             const glm::vec3 wu = linear * eu, wv = linear * ev;
-            const glm::vec3 normalDir = glm::transpose(glm::inverse(linear)) * (float(side) * glm::vec3(axis == 0, axis == 1, axis == 2));
+            const glm::vec3 normalDir = glm::transpose(glm::inverse(linear)) *
+                                        (float(side) * glm::vec3(axis == 0, axis == 1, axis == 2));
             const glm::vec3 normal = glm::normalize(normalDir);
             const double lu = glm::length(wu), lv = glm::length(wv);
             const double area = glm::length(glm::cross(wu, wv));
-            if (area <= 0.0) continue;
+            if (area <= 0.0)
+                continue;
             const double longest = std::max(lu, lv);
             const int nu = std::max(2, int(std::ceil(samples * lu / longest - 1e-6)));
             const int nv = std::max(2, int(std::ceil(samples * lv / longest - 1e-6)));
@@ -90,9 +102,11 @@ std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::v
                     p[ua] = float((i + 0.5) / nu - 0.5);
                     p[va] = float((j + 0.5) / nv - 0.5);
                     const glm::vec3 w = glm::vec3(toWorld * glm::vec4(p, 1.0f));
-                    if (Buried(w, occluders)) continue;
-                    out << "light_source { " << PovVec(w) << ", " << colour << " spotlight point_at "
-                        << PovVec(w + normal) << " radius 90 falloff 90 tightness 1" << fade << " }\n";
+                    if (Buried(w, occluders))
+                        continue;
+                    out << "light_source { " << PovVec(w) << ", " << colour
+                        << " spotlight point_at " << PovVec(w + normal)
+                        << " radius 90 falloff 90 tightness 1" << fade << " }\n";
                 }
             }
         }

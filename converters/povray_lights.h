@@ -3,10 +3,9 @@
 // lights its surfaces analytically only from light_sources (validation notes 4.4 and 4.9).
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "converters/scene_mapping.h"
 

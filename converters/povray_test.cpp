@@ -15,7 +15,9 @@ namespace {
 
 using namespace converter_test;
 
-std::string SampleScene() { return std::string(APERTURE_SOURCE_DIR) + "/scenes/sampleScene.txt"; }
+std::string SampleScene() {
+    return std::string(APERTURE_SOURCE_DIR) + "/scenes/sampleScene.txt";
+}
 
 // The first "keyword <x, y, z>" after `from`, as numbers.
 glm::vec3 VectorAfter(const std::string& text, const std::string& keyword, size_t from = 0) {
@@ -55,7 +57,8 @@ TEST(Povray, ResolutionChangesTheHorizontalExtentOnly) {
 TEST(Povray, ObjectMatricesAreTheTracersTransform) {
     const Scene scene = LoadScene(SampleScene());
     const std::string pov = ToPovray(scene, {});
-    EXPECT_EQ(Count(pov, "box { <-0.5, -0.5, -0.5>, <0.5, 0.5, 0.5>"), 6 + 1);  // + the emitter's radiosity twin
+    EXPECT_EQ(Count(pov, "box { <-0.5, -0.5, -0.5>, <0.5, 0.5, 0.5>"),
+              6 + 1);  // + the emitter's radiosity twin
     EXPECT_EQ(Count(pov, "sphere { <0, 0, 0>, 0.5"), 3);
     // OBJECT 3: the red wall, TRANS -5 5 0, SCALE .01 10 10, no rotation.
     const size_t at = pov.find("// OBJECT 3 ");
@@ -72,20 +75,24 @@ TEST(Povray, ObjectMatricesAreTheTracersTransform) {
 }
 
 TEST(Povray, MaterialMixtureMapsTermByTerm) {
-    const std::string text = MaterialBlock(0, ".5 .6 .7", 0.25f, 0.5f, 1.5f, 0.0f) + CameraBlock(kFrame0) +
+    const std::string text = MaterialBlock(0, ".5 .6 .7", 0.25f, 0.5f, 1.5f, 0.0f) +
+                             CameraBlock(kFrame0) +
                              ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "1 1 1");
     const std::string pov = ToPovray(ParseText(text), {});
-    // Remainder weight 0.25; POV-Ray dims diffuse by (1 - transmit) = 0.5, so the pigment is doubled.
+    // Remainder weight 0.25; POV-Ray dims diffuse by (1 - transmit) = 0.5, so the pigment is
+    // doubled.
     EXPECT_NE(pov.find("rgbt <0.25, 0.3, 0.35, 0.5>"), std::string::npos) << pov;
-    EXPECT_NE(pov.find("reflection { rgb <0.25, 0.25, 0.25>, rgb <0.75, 0.75, 0.75> fresnel on } conserve_energy"),
+    EXPECT_NE(pov.find("reflection { rgb <0.25, 0.25, 0.25>, rgb <0.75, 0.75, 0.75> fresnel on } "
+                       "conserve_energy"),
               std::string::npos);
     EXPECT_NE(pov.find("interior { ior 1.5"), std::string::npos);
     EXPECT_NE(pov.find("glass mixed with other lobes"), std::string::npos);  // noted as approximate
 }
 
 TEST(Povray, PureGlassAndAbsorptionAreExact) {
-    const std::string text = MaterialBlock(0, "0 0 0", 0.0f, 1.0f, 2.2f, 0.0f, 0.0f, "1 1 1", ".02 5.1 5.7") +
-                             CameraBlock(kFrame0) + ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "1 1 1");
+    const std::string text =
+        MaterialBlock(0, "0 0 0", 0.0f, 1.0f, 2.2f, 0.0f, 0.0f, "1 1 1", ".02 5.1 5.7") +
+        CameraBlock(kFrame0) + ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "1 1 1");
     const std::string pov = ToPovray(ParseText(text), {});
     EXPECT_NE(pov.find("rgbt <0, 0, 0, 1>"), std::string::npos);
     // exp(-(1 - c) d / D) with D = 1 / 5.7 gives sigma = (1 - c) * 5.7.
@@ -106,7 +113,8 @@ TEST(Povray, SphereEmitterIsAPointOfIntensityPiR2Le) {
     EXPECT_EQ(VectorAfter(pov, "light_source \\{", light), glm::vec3(1, 2, 3));
     // I = pi R^2 Le with R = 0.1; POV colour = I / (2 pi fd^2).
     const glm::vec3 colour = VectorAfter(pov, "rgb", light);
-    const double expected = 3.14159265 * 0.01 * 4.0 / (2.0 * 3.14159265 * kPovFadeDistance * kPovFadeDistance);
+    const double expected =
+        3.14159265 * 0.01 * 4.0 / (2.0 * 3.14159265 * kPovFadeDistance * kPovFadeDistance);
     EXPECT_NEAR(colour.r, expected, 1e-5 * expected);
     EXPECT_NEAR(colour.g, 0.5 * expected, 1e-5 * expected);
     EXPECT_NE(pov.find("circular orient"), std::string::npos);
@@ -126,7 +134,8 @@ TEST(Povray, CubeEmitterSpotlightsCarryTheFacesPower) {
     // Sum of peak intensities 2 pi fd^2 C over all spotlights = Le * total area.
     double sum = 0.0;
     const std::regex re("light_source \\{ <[^>]+>, rgb <([^,]+),");
-    for (auto it = std::sregex_iterator(pov.begin(), pov.end(), re); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(pov.begin(), pov.end(), re); it != std::sregex_iterator();
+         ++it) {
         sum += std::stod((*it)[1]) * 2.0 * 3.14159265358979 * kPovFadeDistance * kPovFadeDistance;
     }
     const double area = 2 * (0.5 * 1.5 + 1.5 * 3 + 3 * 0.5);
@@ -137,15 +146,17 @@ TEST(Povray, CubeEmitterSpotlightsCarryTheFacesPower) {
 TEST(Povray, EmitterCellsInsideOpaqueObjectsAreLeftOut) {
     // A unit emitter cube half sunk into a slab (y <= 0): its bottom face and the lower row of
     // each side face lie inside the slab and can never light anything outside it.
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) + MaterialBlock(1, "1 1 1", 0, 0, 0, 3.0f) +
-                             CameraBlock(kFrame0) + ObjectBlock(0, "cube", 0, "0 -1 0", "0 0 0", "4 2 4") +
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) +
+                             MaterialBlock(1, "1 1 1", 0, 0, 0, 3.0f) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, "cube", 0, "0 -1 0", "0 0 0", "4 2 4") +
                              ObjectBlock(1, "cube", 1, "0 0 0", "0 0 0", "1 1 1");
     ConvertOptions o{.povMode = PovMode::Direct};
     o.lightSamples = 2;
     const std::string pov = ToPovray(ParseText(text), o);
     EXPECT_EQ(Count(pov, "spotlight point_at"), 6 * 4 - 4 - 4 * 2);
     const std::regex re("light_source \\{ <[^,]+, ([^,]+),");
-    for (auto it = std::sregex_iterator(pov.begin(), pov.end(), re); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(pov.begin(), pov.end(), re); it != std::sregex_iterator();
+         ++it) {
         EXPECT_GT(std::stof((*it)[1]), 0.0f);
     }
 }
@@ -157,7 +168,8 @@ TEST(Povray, GiModeMatchesTheDiffuseDepth) {
     const std::string pov = ToPovray(scene, o);
     EXPECT_NE(pov.find("recursion_limit 4"), std::string::npos);  // direct light is event 1
     EXPECT_NE(pov.find("max_trace_level 6"), std::string::npos);
-    EXPECT_NE(pov.find("no_image no_reflection no_shadow"), std::string::npos);  // emitter's radiosity twin
+    EXPECT_NE(pov.find("no_image no_reflection no_shadow"),
+              std::string::npos);  // emitter's radiosity twin
     o.maxDepth = 1;
     EXPECT_EQ(ToPovray(scene, o).find("radiosity {"), std::string::npos);
 }
@@ -183,7 +195,8 @@ TEST(Povray, FrameOutOfRangeThrows) {
 }
 
 TEST(Povray, MeshesBecomeMesh2) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "aperture-povray-mesh";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "aperture-povray-mesh";
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "quad.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) + CameraBlock(kFrame0) +

@@ -11,8 +11,9 @@ namespace aperture {
 MappedCamera MapCamera(const Scene& scene, const ConvertOptions& o) {
     const int frames = int(scene.camera.frames.size());
     if (o.frame < 0 || o.frame >= frames) {
-        throw std::runtime_error("--frame " + std::to_string(o.frame) + " is out of range: " +
-                                 scene.path + " has " + std::to_string(frames) + " camera frame(s)");
+        throw std::runtime_error("--frame " + std::to_string(o.frame) +
+                                 " is out of range: " + scene.path + " has " +
+                                 std::to_string(frames) + " camera frame(s)");
     }
     MappedCamera c;
     c.width = o.width.value_or(scene.camera.width);
@@ -27,8 +28,8 @@ MappedCamera MapCamera(const Scene& scene, const ConvertOptions& o) {
         c.thinLens = true;
         c.focusDistance = c.basis.focusDistance;
         const float gap = c.basis.focusDistance - c.basis.viewLength;
-        c.lensRadius = gap > 0.0f ? c.basis.lensRadius * c.basis.focusDistance / gap
-                                  : c.basis.lensRadius;
+        c.lensRadius =
+            gap > 0.0f ? c.basis.lensRadius * c.basis.focusDistance / gap : c.basis.lensRadius;
     }
     return c;
 }
@@ -54,20 +55,25 @@ MappedMaterial MapMaterial(const Material& m) {
     return r;
 }
 
-std::string Where(const SourceLoc& loc) { return loc.file + ":" + std::to_string(loc.line); }
+std::string Where(const SourceLoc& loc) {
+    return loc.file + ":" + std::to_string(loc.line);
+}
 
 std::string Num(double v) {
-    if (v == 0.0) return "0";  // also turns -0 into 0
+    if (v == 0.0)
+        return "0";  // also turns -0 into 0
     char buf[32];
     for (int precision = 6; precision <= 9; ++precision) {
         std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-        if (float(std::strtod(buf, nullptr)) == float(v)) break;
+        if (float(std::strtod(buf, nullptr)) == float(v))
+            break;
     }
     return buf;
 }
 
 void NoteList::Add(const std::string& note) {
-    if (std::find(notes_.begin(), notes_.end(), note) == notes_.end()) notes_.push_back(note);
+    if (std::find(notes_.begin(), notes_.end(), note) == notes_.end())
+        notes_.push_back(note);
 }
 
 }  // namespace aperture

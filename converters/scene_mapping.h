@@ -4,10 +4,9 @@
 // code (ComputeCameraBasis, ResolveMaterial), so the converters follow it when it changes.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "converters/convert_options.h"
 #include "tracer/scene/camera.h"
@@ -55,11 +54,11 @@ std::string Num(double v);
 
 /// Collects the approximations a converted file needs, once each, for its header comment.
 class NoteList {
-  public:
+public:
     void Add(const std::string& note);
     const std::vector<std::string>& Notes() const { return notes_; }
 
-  private:
+private:
     std::vector<std::string> notes_;
 };
 

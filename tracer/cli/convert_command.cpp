@@ -55,7 +55,8 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            if (i + 1 >= args.size())
+                throw UsageError(a + " needs a value");
             return args[++i];
         };
         if (a == "--to") {
@@ -70,7 +71,8 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
         } else if (a == "--res") {
             const std::string& text = value();
             const size_t x = text.find('x');
-            if (x == std::string::npos) throw UsageError("--res expects WxH (e.g. 800x600), got '" + text + "'");
+            if (x == std::string::npos)
+                throw UsageError("--res expects WxH (e.g. 800x600), got '" + text + "'");
             o.convert.width = ParseInt(a, text.substr(0, x), 1, 16384);
             o.convert.height = ParseInt(a, text.substr(x + 1), 1, 16384);
         } else if (a == "--spp") {
@@ -90,10 +92,14 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
             const std::string& text = value();
             double count = 0.0, error = 0.0, pretrace = 0.0;
             char extra = 0;
-            if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &count, &error, &pretrace, &extra) != 3 ||
-                count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) || pretrace > 0.08) {
-                throw UsageError("--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (PRETRACE_END <= 0.08, POV-Ray's pretrace_start; e.g. 1600,0.15,0.005), got '" +
-                                 text + "'");
+            if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &count, &error, &pretrace, &extra) !=
+                    3 ||
+                count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) ||
+                pretrace > 0.08) {
+                throw UsageError(
+                    "--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (PRETRACE_END <= 0.08, "
+                    "POV-Ray's pretrace_start; e.g. 1600,0.15,0.005), got '" +
+                    text + "'");
             }
             o.convert.radiosityCount = int(count);
             o.convert.radiosityErrorBound = error;
@@ -110,12 +116,16 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
             throw UsageError("more than one scene file given ('" + o.scene + "', '" + a + "')");
         }
     }
-    if (o.scene.empty()) throw UsageError("no scene file given");
-    if (o.to.empty()) throw UsageError("--to pov|mitsuba is required");
-    if (o.output.empty()) throw UsageError("-o FILE is required");
+    if (o.scene.empty())
+        throw UsageError("no scene file given");
+    if (o.to.empty())
+        throw UsageError("--to pov|mitsuba is required");
+    if (o.output.empty())
+        throw UsageError("-o FILE is required");
     if (o.to == "mitsuba" && o.modeGiven) {
-        throw UsageError("--mode applies to --to pov only (Mitsuba's path integrator has no "
-                         "direct-plus-specular mode)");
+        throw UsageError(
+            "--mode applies to --to pov only (Mitsuba's path integrator has no "
+            "direct-plus-specular mode)");
     }
     return o;
 }
@@ -123,14 +133,17 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
 int RunConvert(const ConvertCommandOptions& o) {
     SetQuiet(o.quiet);
     const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
-    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "%s\n", w.c_str());
     // Convert fully in memory first: a failure leaves no file behind.
-    const std::string text = o.to == "pov" ? ToPovray(scene, o.convert) : ToMitsuba(scene, o.convert);
+    const std::string text =
+        o.to == "pov" ? ToPovray(scene, o.convert) : ToMitsuba(scene, o.convert);
     WriteFileAtomically(o.output, [&](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
         out << text;
         out.close();
-        if (!out) throw std::runtime_error("cannot write " + o.output);
+        if (!out)
+            throw std::runtime_error("cannot write " + o.output);
     });
     Info("wrote " + o.output);
     return 0;

@@ -16,9 +16,10 @@ namespace aperture {
 namespace {
 
 TEST(ConvertOptions, ParsesEveryFlag) {
-    const ConvertCommandOptions o = ParseConvertOptions(
-        {"s.txt", "--to", "pov", "-o", "s.pov", "--frame", "2", "--res", "64x32", "--spp", "9", "--max-depth", "3",
-         "--mode", "direct", "--light-samples", "5", "--radiosity", "200,0.5,0.05"});
+    const ConvertCommandOptions o =
+        ParseConvertOptions({"s.txt", "--to", "pov", "-o", "s.pov", "--frame", "2", "--res",
+                             "64x32", "--spp", "9", "--max-depth", "3", "--mode", "direct",
+                             "--light-samples", "5", "--radiosity", "200,0.5,0.05"});
     EXPECT_EQ(o.scene, "s.txt");
     EXPECT_EQ(o.to, "pov");
     EXPECT_EQ(o.convert.frame, 2);
@@ -33,20 +34,26 @@ TEST(ConvertOptions, ParsesEveryFlag) {
 }
 
 TEST(ConvertOptions, RejectsWhatMakesNoSense) {
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "-o", "x"}), UsageError);                   // no --to
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pbrt", "-o", "x"}), UsageError);   // unknown target
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov"}), UsageError);               // no -o
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "mitsuba", "-o", "x", "--mode", "gi"}), UsageError);
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--res", "64"}), UsageError);
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--radiosity", "1,2"}), UsageError);
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--max-depth", "65"}), UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "-o", "x"}), UsageError);  // no --to
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pbrt", "-o", "x"}),
+                 UsageError);                                                 // unknown target
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov"}), UsageError);  // no -o
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "mitsuba", "-o", "x", "--mode", "gi"}),
+                 UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--res", "64"}),
+                 UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--radiosity", "1,2"}),
+                 UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--max-depth", "65"}),
+                 UsageError);
 }
 
 class ConvertCli : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("aperture_convert_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("aperture_convert_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -54,8 +61,8 @@ class ConvertCli : public ::testing::Test {
 
     int Run(const std::string& args, std::string* err = nullptr) {
         const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string cmd = "cd '" + dir_.string() + "' && '" APERTURE_BINARY "' convert " + args +
-                                " > /dev/null 2> '" + errPath + "'";
+        const std::string cmd = "cd '" + dir_.string() + "' && '" APERTURE_BINARY "' convert " +
+                                args + " > /dev/null 2> '" + errPath + "'";
         const int raw = std::system(cmd.c_str());
         if (err) {
             std::stringstream s;
