@@ -13,3 +13,12 @@ if(APERTURE_BUILD_TESTS)
                    --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
 endif()
+
+# Mesh scale: load, BVH build, GPU memory and rays/s for 1k..1M triangles (a plain timing
+# executable; bench/mesh_bench.sh runs it and keeps the results).
+add_executable(aperture_mesh_bench mesh_bench.cpp)
+target_link_libraries(aperture_mesh_bench PRIVATE aperture_render)
+target_compile_definitions(aperture_mesh_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(APERTURE_BUILD_TESTS)
+  add_test(NAME mesh_bench_smoke COMMAND aperture_mesh_bench --sizes 1000 --res 16 --spp 1)
+endif()
