@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "tracer/viewer/script.h"
+
 namespace aperture::viewer {
 
 const char* const kViewUsage =
@@ -78,6 +80,19 @@ ViewOptions ParseViewOptions(const std::vector<std::string>& args) {
     if (!o.render.outputs.empty()) throw UsageError("view writes files with S or a script's save, not -o");
     if (o.render.timeLimit > 0.0) throw UsageError("--time-limit is a render option; view stops at --spp");
     if (!o.render.stats.empty()) throw UsageError("--stats is a render option");
+    // A bad script fails before any window opens, and so does a wait that could never end.
+    std::vector<ScriptStep> steps;
+    try {
+        steps = ParseScript(o.script);
+    } catch (const std::runtime_error& e) {
+        throw UsageError(e.what());
+    }
+    for (const ScriptStep& step : steps) {
+        if (step.kind == ScriptStep::Kind::WaitSpp && o.render.spp && step.a > double(*o.render.spp)) {
+            throw UsageError("script step 'wait-spp " + std::to_string(int64_t(step.a)) +
+                             "' would never end: --spp is " + std::to_string(*o.render.spp));
+        }
+    }
     return o;
 }
 

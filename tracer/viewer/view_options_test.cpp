@@ -25,7 +25,9 @@ TEST(ViewOptions, RejectsRenderOnlyAndBadFlags) {
     for (const Args& bad : {Args{"s.txt", "-o", "x.exr"}, Args{"s.txt", "--time-limit", "3"},
                             Args{"s.txt", "--stats", "a.json"}, Args{"s.txt", "--exposure", "bright"},
                             Args{"s.txt", "--batch-spp", "0"}, Args{"s.txt", "--script-file", "/no/such"},
-                            Args{"--exposure", "1"}, Args{"s.txt", "--frobnicate"}}) {
+                            Args{"--exposure", "1"}, Args{"s.txt", "--frobnicate"},
+                            Args{"s.txt", "--script", "jump"},
+                            Args{"s.txt", "--spp", "8", "--script", "wait-spp 9"}}) {
         EXPECT_THROW(ParseViewOptions(bad), UsageError) << bad.back();
     }
 }

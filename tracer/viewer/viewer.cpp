@@ -302,7 +302,6 @@ int RunView(const ViewOptions& o) {
         throw std::runtime_error("--frame " + std::to_string(*o.render.frame) + " is out of range: " +
                                  scene.path + " has " + std::to_string(frames) + " camera frame(s)");
     }
-    ParseScript(o.script);  // a bad script fails before any window opens
 
     const GlfwApi& glfw = LoadGlfw();
     glfw.glfwSetErrorCallback(OnGlfwError);
