@@ -53,11 +53,6 @@ bool Occluded(vec3 origin, vec3 dir, float tMax) {
     return TraceScene(origin, dir, tMax, true, shape, triangle, bary) < tMax;
 }
 
-// Moves a surface point off the surface to the side `dir` leaves towards.
-vec3 OffsetOrigin(vec3 p, vec3 ng, vec3 dir) {
-    float scale = 1e-4 * max(1.0, max(abs(p.x), max(abs(p.y), abs(p.z))));
-    return p + (dot(dir, ng) > 0.0 ? scale : -scale) * ng;
-}
 
 bool IsFinite(vec3 v) {
     // Bit tests: the compiler may assume arithmetic never yields NaN and drop isnan().
@@ -130,8 +125,16 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         surfacesHit = bounce + 1u;
         GpuShape shape = shapes[shapeIndex];
         GpuMaterial mat = materials[shape.info.y];
-        vec3 p = origin + t * dir;
-        vec3 pObj = ToObjectPoint(shape, p);
+        vec3 pObj, pError;
+        vec3 p;
+        if (shape.info.x == kShapeMesh) {
+            // Triangles: o + t d from the watertight test, whose t is good to a few ulps.
+            p = origin + t * dir;
+            pObj = ToObjectPoint(shape, p);
+            pError = Gamma(16.0) * (abs(origin) + t * abs(dir));
+        } else {
+            p = AnalyticHitPoint(shape, origin, dir, t, pObj, pError);
+        }
         vec3 ns;  // shading normal, on the side of ng
         vec3 ng = HitNormals(shape, pObj, hitTriangle, hitBary, ns);
 
@@ -189,7 +192,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
                 // Shading normals must not let light through the geometric surface.
                 bool sameSide = dot(wi, ng) * dot(wo, ng) > 0.0;
                 if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0 && sameSide) {
-                    vec3 o = OffsetOrigin(p, ng, wi);
+                    vec3 o = OffsetOrigin(p, pError, ng, wi);
                     rays += 1u;
                     // Aim from the offset origin: the direction from p, moved sideways by the
                     // offset, would graze past the sample and hit the light's own surface.
@@ -219,7 +222,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         // uLight.x also chose the light above; the rest of the path never sees it, so the
         // reuse leaves the estimate unbiased.
         if (!Survives(bounce, uLight.x, throughput)) break;
-        origin = OffsetOrigin(p, ng, dir);
+        origin = OffsetOrigin(p, pError, ng, dir);
     }
     return radiance;
 }

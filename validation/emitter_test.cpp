@@ -167,8 +167,10 @@ TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
 // Solid-angle density from a point inside the emitter, where each direction meets the
 // surface once: SampleEmitter's directions against sel * EmitterAreaPdf * t^2 / cos, the
 // megakernel's MIS density at a BSDF-sampled hit.
-void ExpectSolidAngleFromInside(const std::string& type, glm::vec3 inside) {
+void ExpectSolidAngleFromInside(const std::string& type, glm::vec3 insideInFile) {
     const GpuSceneData scene = BuildScene(OneShape(type));
+    // The GPU scene's world is shifted to put the camera at (0, 0, 0), as are its samples.
+    const glm::vec3 inside(glm::dvec3(insideInFile) - scene.origin);
     const uint32_t count = TierValue(1u << 20, 1u << 22);
     const EmitterSamples s = Sample(scene, count);
     // The box's MIS density jumps across its edges; fine nodes keep those cells accurate.

@@ -22,7 +22,11 @@ vec3 ToWorldNormal(GpuShape s, vec3 n) {
 
 // Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
 float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
-    vec3 inv = 1.0 / d;
+    // Axis-parallel rays: a zero component would give 0 * inf = NaN for an origin on a slab
+    // plane; a tiny one gives huge but ordered slab distances instead.
+    const float kTiny = 1e-30;
+    vec3 tinySigned = mix(vec3(kTiny), vec3(-kTiny), lessThan(d, vec3(0.0)));
+    vec3 inv = 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
     vec3 t0 = (vec3(-0.5) - o) * inv;
     vec3 t1 = (vec3(0.5) - o) * inv;
     vec3 tNear = min(t0, t1);
@@ -60,6 +64,52 @@ float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) 
     vec3 d = ToObjectVector(s, dir);
     return s.info.x == kShapeSphere ? IntersectSphere(o, d, tMin, tMax)
                                     : IntersectCube(o, d, tMin, tMax);
+}
+
+// Machine epsilon of float32 (half an ulp of 1) and pbrt's gamma(n) = n eps / (1 - n eps),
+// the bound on the relative error of n chained float operations.
+const float kMachineEpsilon = 5.9604645e-8;
+float Gamma(float n) { return n * kMachineEpsilon / (1.0 - n * kMachineEpsilon); }
+
+// The hit point of a cube or sphere at distance t, reprojected onto the surface in object
+// space (which removes the error of o + t d along the normal), and a bound on the error of
+// each world coordinate (pbrt-v4's bounds for an affine transform of a reprojected point).
+vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
+                      out vec3 pError) {
+    pObj = ToObjectPoint(s, origin) + t * ToObjectVector(s, dir);
+    if (s.info.x == kShapeSphere) {
+        pObj *= 0.5 / length(pObj);
+    } else {
+        vec3 a = abs(pObj);
+        int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+        pObj[axis] = pObj[axis] >= 0.0 ? 0.5 : -0.5;
+    }
+    vec4 h = vec4(abs(pObj), 1.0);
+    pError = Gamma(9.0) * vec3(dot(abs(s.toWorld[0]), h), dot(abs(s.toWorld[1]), h),
+                               dot(abs(s.toWorld[2]), h));
+    return ToWorldPoint(s, pObj);
+}
+
+// The next float after v towards +inf (dir > 0) or -inf (dir < 0); v itself for dir = 0.
+float NextFloat(float v, float dir) {
+    if (dir == 0.0 || isinf(v)) return v;
+    if (v == 0.0) return dir > 0.0 ? uintBitsToFloat(1u) : -uintBitsToFloat(1u);
+    uint bits = floatBitsToUint(v);
+    // Away from zero the magnitude's bits grow by one, towards zero they shrink by one.
+    return uintBitsToFloat((v > 0.0) == (dir > 0.0) ? bits + 1u : bits - 1u);
+}
+
+// Spawns a ray from a surface point p with per-coordinate error bound pError: moves it
+// along the geometric normal, to the side `dir` leaves towards, by the error's projection
+// on the normal, then rounds each coordinate one float further away (pbrt-v4's
+// OffsetRayOrigin), so the new ray cannot start behind the surface it leaves.
+vec3 OffsetOrigin(vec3 p, vec3 pError, vec3 ng, vec3 dir) {
+    float d = dot(abs(ng), pError);
+    vec3 offset = d * ng;
+    if (dot(dir, ng) < 0.0) offset = -offset;
+    vec3 po = p + offset;
+    for (int i = 0; i < 3; ++i) po[i] = NextFloat(po[i], offset[i]);
+    return po;
 }
 
 // Outward object-space normal at an object-space point on the shape.

@@ -1,5 +1,7 @@
 #include "tracer/render/gpu_scene.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -109,8 +111,19 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame) {
     return BuildGpuScene(scene, frame, LoadSceneMeshes(scene));
 }
 
+glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& f, const glm::dvec3& origin) {
+    // T * Rx * Ry * Rz * S as in ObjectToWorld, in double, with the shift folded into T so
+    // that a scene far from the origin loses no precision before it reaches float.
+    glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(f.translate) - origin);
+    m = glm::rotate(m, glm::radians(double(f.rotateDeg.x)), glm::dvec3(1, 0, 0));
+    m = glm::rotate(m, glm::radians(double(f.rotateDeg.y)), glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(double(f.rotateDeg.z)), glm::dvec3(0, 0, 1));
+    return glm::scale(m, glm::dvec3(f.scale));
+}
+
 GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes) {
     GpuSceneData data;
+    data.origin = glm::dvec3(scene.camera.frames.at(size_t(frame)).eye);
     data.meshes = std::move(meshes);
     for (const Material& m : scene.materials) data.materials.push_back(ResolveMaterial(m));
 
@@ -119,11 +132,12 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& obj = scene.objects[i];
         const int mesh = obj.type == ShapeType::Mesh ? data.meshes->objectMesh.at(i) : -1;
-        const glm::mat4 toWorld = ObjectToWorld(obj.FrameAt(frame));
+        const glm::dmat4 toWorldExact = ShiftedObjectToWorld(obj.FrameAt(frame), data.origin);
+        const glm::mat4 toWorld(toWorldExact);
         const uint32_t type = mesh >= 0 ? gpu::kShapeMesh
                                         : (obj.type == ShapeType::Sphere ? gpu::kShapeSphere : gpu::kShapeCube);
         gpu::GpuShape shape{};
-        SetRows(shape.toObject, glm::inverse(toWorld));
+        SetRows(shape.toObject, glm::mat4(glm::inverse(toWorldExact)));
         SetRows(shape.toWorld, toWorld);
         const uint32_t root = mesh >= 0 ? data.meshes->meshes[size_t(mesh)].rootNode : 0u;
         shape.info = glm::uvec4(type, uint32_t(obj.material), gpu::kNoEmitter, root);

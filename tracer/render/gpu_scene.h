@@ -15,6 +15,10 @@
 namespace aperture {
 
 struct GpuSceneData {
+    // World space on the GPU is shifted so that this point, the camera eye of the frame the
+    // scene was built for, is its origin: float coordinates stay precise near the camera
+    // however far the scene sits from (0, 0, 0). PathTracer shifts cameras to match.
+    glm::dvec3 origin{0.0};
     std::vector<gpu::GpuShape> shapes;
     std::vector<gpu::GpuMaterial> materials;
     std::vector<gpu::GpuEmitter> emitters;
@@ -26,6 +30,9 @@ struct GpuSceneData {
     /// Bytes of every array the GPU holds for this scene (the film not included).
     size_t Bytes() const;
 };
+
+/// Object-to-world of a keyframe in double precision, with `origin` moved to (0, 0, 0).
+glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& frame, const glm::dvec3& origin);
 
 /// The format's material folded into the shader's mixture model (see README "Materials").
 gpu::GpuMaterial ResolveMaterial(const Material& material);

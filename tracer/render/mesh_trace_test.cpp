@@ -44,9 +44,14 @@ std::vector<GpuHit> TraceOnGpu(const GpuSceneData& scene, const std::vector<glm:
     vk::ComputePipeline pipeline(Ctx(), std::span<const uint32_t>(kMeshTraceTestSpv, sizeof(kMeshTraceTestSpv) / 4),
                                  8u, 32u);
     const uint32_t count = uint32_t(rays.size() / 2);
+    // The GPU scene's world is shifted to put the camera at (0, 0, 0): shift the origins too.
+    std::vector<glm::vec4> shifted = rays;
+    for (uint32_t i = 0; i < count; ++i) {
+        shifted[2 * i] = glm::vec4(glm::vec3(glm::dvec3(rays[2 * i]) - scene.origin), rays[2 * i].w);
+    }
     vk::Buffer b[8] = {Upload(scene.shapes), Upload(scene.topNodes), Upload(scene.topShapes),
                        Upload(scene.meshes->nodes), Upload(scene.meshes->triangles), Upload(scene.meshes->normals),
-                       Upload(rays),
+                       Upload(shifted),
                        vk::Buffer(Ctx(), count * 48, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryKind::Device)};
     VkBuffer handles[8];
     for (int i = 0; i < 8; ++i) handles[i] = b[i].Handle();

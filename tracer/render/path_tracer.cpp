@@ -58,6 +58,7 @@ std::vector<uint64_t> RenderStats::PathsAlivePerBounce() const {
 
 PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
+      origin_(scene.origin),
       shapeCount_(uint32_t(scene.shapes.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
       shapes_(vk::CreateDeviceBuffer(ctx, scene.shapes.data(),
@@ -99,6 +100,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
 
     gpu::GpuPushConstants pc{};
     FillCamera(camera, s.width, s.height, pc);
+    pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
     pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
     pc.mode = glm::uvec4(s.integrator, 0u, 0u, 0u);
     const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
