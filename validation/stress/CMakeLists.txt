@@ -1,0 +1,5 @@
+# Numerical stress tests: the scenes of scenes/stress/ must render finite, leak no light and,
+# when only scaled or moved, match the unscaled sample statistically.
+aperture_add_test(validation_stress_tests
+  SOURCES stress_test.cpp
+  LIBS aperture_validation_gpu aperture_validation)
