@@ -88,7 +88,9 @@ TEST(MeshRender, GlassMeshCubeConservesEnergyInAFurnace) {
                              CameraBlock(8, 5.0f, "0 0 3", "0 0 -1") +
                              ObjectBlock(0, "sphere", 0, "0 0.5 0", "0 0 0", "20 20 20") +
                              ObjectBlock(1, cube, 1, "0 0 0", "30 40 0", "1.5 1.5 1.5");
-    ExpectValue(RenderMean(text, 8, 512, 64), 1.0);
+    // 2048 spp: at 512 this seed's estimate sat 4.2 standard errors high, while 3 seeds at
+    // 8192 spp gave 1.00015, 0.99956, 0.99965 (standard error 0.00022): chance, not bias.
+    ExpectValue(RenderMean(text, 8, 2048, 64), 1.0);
 }
 
 TEST(MeshRender, GlassMeshInsideAnEmissiveMeshConservesEnergy) {
