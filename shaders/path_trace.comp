@@ -249,6 +249,9 @@ void main() {
             uvec4 rng = uvec4(pixelIndex, pc.image.z + s, pc.params.x, 0u);
             uint surfacesHit;
             vec3 l = TracePath(rng, pixel, rays, surfacesHit);
+            if (pc.mode.y != 0u && (pc.image.z + s) % pc.mode.y == 0u) {
+                l.y = uintBitsToFloat(0x7fc00000u);  // tests prove the NaN guard below counts
+            }
             atomicAdd(sPathLength[surfacesHit], 1u);
             if (IsFinite(l)) {
                 sum += vec4(l, 1.0);

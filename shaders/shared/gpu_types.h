@@ -119,7 +119,8 @@ struct GpuPushConstants {
     uvec4 image;      // x: width, y: height, z: first sample index, w: samples this dispatch
     uvec4 params;     // x: seed, y: max depth, z: shape count, w: emitter count
     vec4 lens;        // x: focus distance, yzw: unused
-    uvec4 mode;       // x: kIntegrator*, yzw: unused
+    uvec4 mode;       // x: kIntegrator*, y: test hook: every y-th sample index is made
+                      // NaN (0 = never), zw: unused
 };
 
 #ifdef __cplusplus

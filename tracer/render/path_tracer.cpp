@@ -102,7 +102,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     FillCamera(camera, s.width, s.height, pc);
     pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
     pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
-    pc.mode = glm::uvec4(s.integrator, 0u, 0u, 0u);
+    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, 0u, 0u);
     const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
     const uint32_t groupsY = (uint32_t(s.height) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
 

@@ -27,6 +27,7 @@ struct RenderSettings {
     uint32_t maxDepth = 8;    // scattering events per path
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;  // each submit stays well under a second
+    uint32_t injectNanEvery = 0;      // tests only: make every n-th sample index NaN
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.

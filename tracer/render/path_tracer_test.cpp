@@ -179,6 +179,26 @@ TEST(PathTracer, SameSeedIsBitwiseIdenticalWhateverTheBatches) {
     EXPECT_NE(std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * 16), 0);
 }
 
+TEST(PathTracer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
+    // Every 4th sample index is made NaN inside the shader, after the path is traced.
+    const std::string text = Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20");
+    const Scene scene = ParseSceneText(text, "test.txt", ".");
+    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    RenderSettings s{.width = 8, .height = 8, .spp = 16, .seed = 1, .maxDepth = 1,
+                     .targetBatchSeconds = 1e-9, .injectNanEvery = 4};
+    RenderStats stats;
+    const FilmSums film =
+        tracer.Render(s, ComputeCameraBasis(scene.camera, 0, 8, 8), {}, nullptr, &stats);
+    EXPECT_EQ(stats.nonFiniteSamples, 8u * 8u * 4u);  // indices 0, 4, 8, 12 of each pixel
+    for (size_t i = 0; i < film.sum.size(); ++i) {
+        EXPECT_EQ(film.sum[i].a, 12.0f);  // finite samples only
+        for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(film.sum[i][c]));
+    }
+    double mean, se;
+    ImageMean(film, &mean, &se);
+    EXPECT_NEAR(mean, 0.5, 4.0 * se + 1e-4);
+}
+
 TEST(PathTracer, CountsPathsRaysAndDepth) {
     // Closed furnace, max depth 2: every camera ray hits the object; half of them (by MIS and
     // sampling) end at the emitter after one bounce, so all paths are alive at bounce 0 and 1.
