@@ -16,11 +16,6 @@
 namespace aperture::bench {
 namespace {
 
-vk::Context& SharedContext() {
-    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
-    return *ctx;
-}
-
 int EnvInt(const char* name, int fallback) {
     const char* v = std::getenv(name);
     return v ? std::atoi(v) : fallback;
@@ -29,7 +24,7 @@ int EnvInt(const char* name, int fallback) {
 void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
     const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
-    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // One untimed render first: drivers may compile the pipeline on its first dispatch.
     RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth};
@@ -76,8 +71,8 @@ void RegisterAll() {
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     aperture::bench::RegisterAll();
-    benchmark::AddCustomContext("device", aperture::bench::SharedContext().Info().name);
-    benchmark::AddCustomContext("driver", aperture::bench::SharedContext().Info().driver);
+    benchmark::AddCustomContext("device", aperture::vk::DefaultContext().Info().name);
+    benchmark::AddCustomContext("driver", aperture::vk::DefaultContext().Info().driver);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

@@ -15,11 +15,6 @@ namespace {
 using testing::CameraBlock;
 using testing::ObjectBlock;
 
-vk::Context& SharedContext() {
-    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
-    return *ctx;
-}
-
 // A MATERIAL block for glass with a medium.
 std::string MediumMaterial(int id, float ior, const std::string& absorb, float scatter,
                            float sigmaS) {
@@ -48,7 +43,7 @@ void ChannelMeans(const FilmSums& film, glm::dvec3* mean, glm::dvec3* se) {
 
 FilmSums Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth) {
     const Scene scene = ParseSceneText(text, "medium.txt", ".");
-    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderSettings s{.width = res, .height = res, .spp = spp, .seed = 11, .maxDepth = maxDepth};
     return tracer.Render(s, ComputeCameraBasis(scene.camera, 0, res, res), {}, nullptr, nullptr);
 }
@@ -135,7 +130,7 @@ TEST(Medium, Pr13SubsurfaceSceneRenders) {
     // SCATTER 1, RSCTCOEFF 2 inside glass of index 2.2.
     const Scene scene = LoadScene(APERTURE_SHARED_DIR "/scenes-upstream/pr13-sampleSceneSSS.txt");
     ASSERT_GT(scene.materials[4].scatter, 0.0f);
-    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderStats stats;
     RenderSettings s{.width = 16, .height = 16, .spp = 8, .seed = 3, .maxDepth = 16};
     const FilmSums film =

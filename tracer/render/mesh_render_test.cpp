@@ -18,11 +18,6 @@ using testing::CameraBlock;
 using testing::MaterialBlock;
 using testing::ObjectBlock;
 
-vk::Context& Ctx() {
-    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
-    return *ctx;
-}
-
 struct Mean {
     double value = 0.0;
     double standardError = 0.0;
@@ -32,7 +27,7 @@ struct Mean {
 Mean RenderMean(const std::string& text, int res, int64_t spp, uint32_t maxDepth, int frame = 0,
                 uint32_t integrator = gpu::kIntegratorPath, uint32_t seed = 1) {
     const Scene scene = testing::ParseMeshScene(text);
-    PathTracer tracer(Ctx(), BuildGpuScene(scene, frame));
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, frame));
     RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
                      .integrator = integrator};
     RenderStats stats;

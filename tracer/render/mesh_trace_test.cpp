@@ -21,11 +21,6 @@ using testing::ObjectBlock;
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-vk::Context& Ctx() {
-    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
-    return *ctx;
-}
-
 struct GpuHit {
     float t;
     uint32_t shape;
@@ -35,13 +30,13 @@ struct GpuHit {
 
 template <typename T>
 vk::Buffer Upload(const std::vector<T>& v) {
-    return vk::CreateDeviceBuffer(Ctx(), v.data(), v.size() * sizeof(T), kStorage);
+    return vk::CreateDeviceBuffer(vk::DefaultContext(), v.data(), v.size() * sizeof(T), kStorage);
 }
 
 // Traces rays (origin, direction pairs) through `scene` with the shipped GLSL.
 std::vector<GpuHit> TraceOnGpu(const GpuSceneData& scene, const std::vector<glm::vec4>& rays, bool anyHit,
                                float tMax = 3e38f) {
-    vk::ComputePipeline pipeline(Ctx(), std::span<const uint32_t>(kMeshTraceTestSpv, sizeof(kMeshTraceTestSpv) / 4),
+    vk::ComputePipeline pipeline(vk::DefaultContext(), std::span<const uint32_t>(kMeshTraceTestSpv, sizeof(kMeshTraceTestSpv) / 4),
                                  8u, 32u);
     const uint32_t count = uint32_t(rays.size() / 2);
     // The GPU scene's world is shifted to put the camera at (0, 0, 0): shift the origins too.
@@ -52,7 +47,7 @@ std::vector<GpuHit> TraceOnGpu(const GpuSceneData& scene, const std::vector<glm:
     vk::Buffer b[8] = {Upload(scene.shapes), Upload(scene.topNodes), Upload(scene.topShapes),
                        Upload(scene.meshes->nodes), Upload(scene.meshes->triangles), Upload(scene.meshes->normals),
                        Upload(shifted),
-                       vk::Buffer(Ctx(), count * 48, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryKind::Device)};
+                       vk::Buffer(vk::DefaultContext(), count * 48, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryKind::Device)};
     VkBuffer handles[8];
     for (int i = 0; i < 8; ++i) handles[i] = b[i].Handle();
     pipeline.BindBuffers(handles);
@@ -60,9 +55,9 @@ std::vector<GpuHit> TraceOnGpu(const GpuSceneData& scene, const std::vector<glm:
         glm::uvec4 info;
         glm::vec4 limits;
     } pc{glm::uvec4(count, anyHit ? 1u : 0u, 0u, 0u), glm::vec4(tMax, 0, 0, 0)};
-    Ctx().Submit([&](VkCommandBuffer cmd) { pipeline.Dispatch(cmd, &pc, (count + 63) / 64, 1); });
+    vk::DefaultContext().Submit([&](VkCommandBuffer cmd) { pipeline.Dispatch(cmd, &pc, (count + 63) / 64, 1); });
     std::vector<glm::vec4> out(size_t(count) * 3);
-    vk::DownloadBuffer(Ctx(), b[7], out.data(), out.size() * 16);
+    vk::DownloadBuffer(vk::DefaultContext(), b[7], out.data(), out.size() * 16);
     std::vector<GpuHit> hits;
     for (uint32_t i = 0; i < count; ++i) {
         hits.push_back({out[3 * i].x, uint32_t(out[3 * i].y), uint32_t(out[3 * i].z), glm::vec3(out[3 * i + 1]),

@@ -20,11 +20,6 @@ using testing::CameraBlock;
 using testing::MaterialBlock;
 using testing::ObjectBlock;
 
-vk::Context& SharedContext() {
-    static std::unique_ptr<vk::Context> ctx = vk::Context::Create({});
-    return *ctx;
-}
-
 struct Result {
     FilmSums film;
     RenderStats stats;
@@ -33,7 +28,7 @@ struct Result {
 Result Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth, uint32_t seed = 1,
               double batchSeconds = 0.2, uint32_t integrator = gpu::kIntegratorPath) {
     const Scene scene = ParseSceneText(text, "test.txt", ".");
-    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
                      .integrator = integrator, .targetBatchSeconds = batchSeconds};
     Result r;
@@ -183,7 +178,7 @@ TEST(PathTracer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
     // Every 4th sample index is made NaN inside the shader, after the path is traced.
     const std::string text = Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20");
     const Scene scene = ParseSceneText(text, "test.txt", ".");
-    PathTracer tracer(SharedContext(), BuildGpuScene(scene, 0));
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderSettings s{.width = 8, .height = 8, .spp = 16, .seed = 1, .maxDepth = 1,
                      .targetBatchSeconds = 1e-9, .injectNanEvery = 4};
     RenderStats stats;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "tracer/vk/vk_check.h"
@@ -171,6 +172,14 @@ std::string DeviceInfo::Describe() const {
     return std::to_string(index) + ": " + name + " (" + TypeName() + ", Vulkan " +
            std::to_string(VK_API_VERSION_MAJOR(apiVersion)) + "." +
            std::to_string(VK_API_VERSION_MINOR(apiVersion)) + ", " + driver + ")";
+}
+
+Context& DefaultContext() {
+    static const std::unique_ptr<Context> ctx = [] {
+        const char* device = std::getenv("APERTURE_DEVICE");
+        return Context::Create(ContextOptions{.device = device ? device : ""});
+    }();
+    return *ctx;
 }
 
 std::vector<DeviceInfo> ListDevices() {

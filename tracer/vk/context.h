@@ -78,6 +78,10 @@ private:
                                                    void*);
 };
 
+/// One process-wide context on the default device (APERTURE_DEVICE selects another), made on
+/// first use: for tests and benchmarks, which share it instead of opening a device each.
+Context& DefaultContext();
+
 /// Every Vulkan device the loader sees, in enumeration order.
 std::vector<DeviceInfo> ListDevices();
 
