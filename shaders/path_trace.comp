@@ -24,6 +24,8 @@ layout(std430, binding = kBindingTriangleNormals) readonly buffer TriangleNormal
 };
 layout(std430, binding = kBindingEmitterCdf) readonly buffer EmitterCdf { float emitterCdf[]; };
 layout(push_constant) uniform Push { GpuPushConstants pc; };
+// Specialization constant 0: the top-level BVH is one leaf (set by PathTracer).
+layout(constant_id = 0) const bool kTopIsLeaf = false;
 
 // Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
 // and spheres carry no triangle code (on lavapipe its mere presence costs about 40%).
@@ -43,11 +45,38 @@ const float kNoHit = 3.0e38;
 
 // Nearest hit along the ray through the top-level BVH; returns its distance (kNoHit when
 // none), shape index and, for meshes, the triangle and its barycentrics.
+// When the top level is a single leaf (small scenes, see BuildGpuScene), a plain loop over
+// the shapes: it skips the node and the shape-index indirection, which cost the sample scene
+// 13% of its instructions on lavapipe (bench/NOTES.md).
 float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out vec2 hitBary) {
+#ifndef APERTURE_MESHES
+    if (kTopIsLeaf) {
+        hitTriangle = 0u;
+        hitBary = vec2(0.0);
+        float tBest = kNoHit;
+        hitShape = 0u;
+        for (uint i = 0u; i < pc.params.z; ++i) {
+            float t = IntersectShape(shapes[i], origin, dir, 0.0, tBest);
+            if (t < tBest) {
+                tBest = t;
+                hitShape = i;
+            }
+        }
+        return tBest;
+    }
+#endif
     return TraceScene(origin, dir, kNoHit, false, hitShape, hitTriangle, hitBary);
 }
 
 bool Occluded(vec3 origin, vec3 dir, float tMax) {
+#ifndef APERTURE_MESHES
+    if (kTopIsLeaf) {
+        for (uint i = 0u; i < pc.params.z; ++i) {
+            if (IntersectShape(shapes[i], origin, dir, 0.0, tMax) < tMax) return true;
+        }
+        return false;
+    }
+#endif
     uint shape, triangle;
     vec2 bary;
     return TraceScene(origin, dir, tMax, true, shape, triangle, bary) < tMax;

@@ -59,6 +59,7 @@ std::vector<uint64_t> RenderStats::PathsAlivePerBounce() const {
 PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
       origin_(scene.origin),
+      topIsLeafConstant_(scene.topNodes.size() == 1 ? 1u : 0u),
       shapeCount_(uint32_t(scene.shapes.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
       shapes_(vk::CreateDeviceBuffer(ctx, scene.shapes.data(),
@@ -74,7 +75,8 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       triangleNormals_(Upload(ctx, scene.meshes->normals)),
       emitterCdf_(Upload(ctx, scene.emitterCdf)),
       pipeline_(std::make_unique<vk::ComputePipeline>(
-          ctx, KernelFor(scene), gpu::kBindingCount, uint32_t(sizeof(gpu::GpuPushConstants)))) {}
+          ctx, KernelFor(scene), gpu::kBindingCount, uint32_t(sizeof(gpu::GpuPushConstants)),
+          std::span<const uint32_t>(&topIsLeafConstant_, 1))) {}
 
 FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                             const ProgressFn& progress, const std::atomic<bool>* stop,

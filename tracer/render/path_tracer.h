@@ -64,6 +64,7 @@ public:
 private:
     vk::Context& ctx_;
     glm::dvec3 origin_;  // GpuSceneData::origin: cameras are shifted by it
+    uint32_t topIsLeafConstant_;  // specialization: the top level is one leaf, so loop
     uint32_t shapeCount_;
     uint32_t emitterCount_;
     vk::Buffer shapes_;

@@ -5,7 +5,8 @@
 namespace aperture::vk {
 
 ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
-                                 uint32_t storageBuffers, uint32_t pushConstantBytes)
+                                 uint32_t storageBuffers, uint32_t pushConstantBytes,
+                                 std::span<const uint32_t> specialization)
     : ctx_(ctx), pushConstantBytes_(pushConstantBytes) {
     VkDevice device = ctx.Device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
@@ -45,12 +46,25 @@ ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
     };
     VkShaderModule module = VK_NULL_HANDLE;
     VK_CHECK(vkCreateShaderModule(device, &moduleInfo, nullptr, &module));
+    // Specialization constants: the driver compiles the values in, so code they switch off
+    // is removed, not branched around.
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < specialization.size(); ++i) {
+        entries.push_back({.constantID = i, .offset = 4 * i, .size = 4});
+    }
+    const VkSpecializationInfo specInfo{
+        .mapEntryCount = uint32_t(entries.size()),
+        .pMapEntries = entries.data(),
+        .dataSize = specialization.size_bytes(),
+        .pData = specialization.data(),
+    };
     const VkComputePipelineCreateInfo pipelineInfo{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
         .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                   .stage = VK_SHADER_STAGE_COMPUTE_BIT,
                   .module = module,
-                  .pName = "main"},
+                  .pName = "main",
+                  .pSpecializationInfo = specialization.empty() ? nullptr : &specInfo},
         .layout = layout_,
     };
     VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline_));

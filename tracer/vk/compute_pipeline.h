@@ -14,8 +14,9 @@ namespace aperture::vk {
 
 class ComputePipeline {
 public:
+    /// specialization: values of the shader's constant_id 0, 1, ... (32-bit each).
     ComputePipeline(Context& ctx, std::span<const uint32_t> spirv, uint32_t storageBuffers,
-                    uint32_t pushConstantBytes);
+                    uint32_t pushConstantBytes, std::span<const uint32_t> specialization = {});
     ~ComputePipeline();
     ComputePipeline(const ComputePipeline&) = delete;
     ComputePipeline& operator=(const ComputePipeline&) = delete;
