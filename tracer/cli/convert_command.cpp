@@ -39,13 +39,7 @@ const char* const kConvertUsage =
 namespace {
 
 int ParseInt(const std::string& flag, const std::string& text, int min, int max) {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
-        throw UsageError(flag + " expects an integer in [" + std::to_string(min) + ", " +
-                         std::to_string(max) + "], got '" + text + "'");
-    }
-    return value;
+    return int(ParseIntegerFlag(flag, text, min, max));
 }
 
 }  // namespace
@@ -69,12 +63,10 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
         } else if (a == "--frame") {
             o.convert.frame = ParseInt(a, value(), 0, std::numeric_limits<int>::max());
         } else if (a == "--res") {
-            const std::string& text = value();
-            const size_t x = text.find('x');
-            if (x == std::string::npos)
-                throw UsageError("--res expects WxH (e.g. 800x600), got '" + text + "'");
-            o.convert.width = ParseInt(a, text.substr(0, x), 1, 16384);
-            o.convert.height = ParseInt(a, text.substr(x + 1), 1, 16384);
+            int w = 0, h = 0;
+            ParseResolutionFlag(a, value(), &w, &h);
+            o.convert.width = w;
+            o.convert.height = h;
         } else if (a == "--spp") {
             o.convert.spp = ParseInt(a, value(), 1, std::numeric_limits<int>::max());
         } else if (a == "--max-depth") {

@@ -33,13 +33,7 @@ namespace {
 
 template <typename T>
 T ParseInteger(const std::string& flag, const std::string& text, T min, T max) {
-    T value{};
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
-        throw UsageError(flag + " expects an integer in [" + std::to_string(min) + ", " +
-                         std::to_string(max) + "], got '" + text + "'");
-    }
-    return value;
+    return T(ParseIntegerFlag(flag, text, int64_t(min), int64_t(max)));
 }
 
 double ParseSeconds(const std::string& flag, const std::string& text) {
@@ -56,14 +50,26 @@ double ParseSeconds(const std::string& flag, const std::string& text) {
     return value;
 }
 
-void ParseResolution(const std::string& text, RenderOptions& o) {
-    const size_t x = text.find('x');
-    if (x == std::string::npos) throw UsageError("--res expects WxH (e.g. 800x600), got '" + text + "'");
-    o.width = ParseInteger<int>("--res", text.substr(0, x), 1, 16384);
-    o.height = ParseInteger<int>("--res", text.substr(x + 1), 1, 16384);
+}  // namespace
+
+int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64_t min, int64_t max) {
+    int64_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
+        throw UsageError(flag + " expects an integer in [" + std::to_string(min) + ", " +
+                         std::to_string(max) + "], got '" + text + "'");
+    }
+    return value;
 }
 
-}  // namespace
+void ParseResolutionFlag(const std::string& flag, const std::string& text, int* width, int* height) {
+    const size_t x = text.find('x');
+    if (x == std::string::npos) {
+        throw UsageError(flag + " expects WxH (e.g. 800x600), got '" + text + "'");
+    }
+    *width = int(ParseIntegerFlag(flag, text.substr(0, x), 1, 16384));
+    *height = int(ParseIntegerFlag(flag, text.substr(x + 1), 1, 16384));
+}
 
 RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
     RenderOptions o;
@@ -82,7 +88,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         } else if (a == "--seed") {
             o.seed = ParseInteger<uint32_t>(a, value(), 0, std::numeric_limits<uint32_t>::max());
         } else if (a == "--res") {
-            ParseResolution(value(), o);
+            int w = 0, h = 0;
+            ParseResolutionFlag(a, value(), &w, &h);
+            o.width = w;
+            o.height = h;
         } else if (a == "--max-depth") {
             o.maxDepth = ParseInteger<uint32_t>(a, value(), 0, gpu::kMaxDepthLimit);
         } else if (a == "--integrator") {

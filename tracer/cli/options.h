@@ -33,6 +33,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The whole of `text` as an integer in [min, max], else a UsageError naming `flag`.
+int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64_t min, int64_t max);
+
+/// "WxH" (each 1..16384), else a UsageError naming `flag`.
+void ParseResolutionFlag(const std::string& flag, const std::string& text, int* width, int* height);
+
 /// Parses the arguments after "render". Throws UsageError.
 RenderOptions ParseRenderOptions(const std::vector<std::string>& args);
 
