@@ -26,6 +26,14 @@ layout(std430, binding = kBindingEmitterCdf) readonly buffer EmitterCdf { float 
 layout(push_constant) uniform Push { GpuPushConstants pc; };
 // Specialization constant 0: the top-level BVH is one leaf (set by PathTracer).
 layout(constant_id = 0) const bool kTopIsLeaf = false;
+// 1-5: the scene's features (tracer/render/kernel_features.h). Each defaults to on, the generic
+// kernel; off, the driver removes that material's or the lens's code from the pipeline.
+layout(constant_id = 1) const bool kHasMirror = true;
+layout(constant_id = 2) const bool kHasDielectric = true;
+layout(constant_id = 3) const bool kHasPhong = true;
+layout(constant_id = 4) const bool kHasMedium = true;
+layout(constant_id = 5) const bool kHasThinLens = true;
+#define APERTURE_HAS_PHONG kHasPhong
 
 // Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
 // and spheres carry no triangle code (on lavapipe its mere presence costs about 40%).
@@ -96,7 +104,7 @@ vec3 CameraRay(vec4 u, uvec2 pixel, out vec3 origin) {
     vec3 onPlane = pc.eye.xyz + pc.eye.w * (pc.forward.xyz + pc.right.xyz * (pc.forward.w * sx) +
                                             pc.up.xyz * (pc.right.w * sy));
     float lensRadius = pc.up.w;
-    if (lensRadius > 0.0) {
+    if (kHasThinLens && lensRadius > 0.0) {
         vec3 focus = pc.eye.xyz + normalize(onPlane - pc.eye.xyz) * pc.lens.x;
         vec2 d = SampleConcentricDisk(u.zw);
         origin = onPlane + lensRadius * (pc.right.xyz * d.x + pc.up.xyz * d.y);
@@ -134,7 +142,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         float t = Trace(origin, dir, shapeIndex, hitTriangle, hitBary);
         rays += 1u;
         bool scattered = false;
-        if (medium != kNoMedium) {
+        if (kHasMedium && medium != kNoMedium) {
             if (t == kNoHit) break;  // slipped out of a closed object: nothing to add
             vec4 um = NextRand4(rng);
             scattered = SampleMedium(materials[medium], t, um.xy, throughput, t);
@@ -186,12 +194,12 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
         vec4 u = NextRand4(rng);
         vec4 uLight = NextRand4(rng);
-        if (u.w < mat.diffuse.a) {
+        if (kHasMirror && u.w < mat.diffuse.a) {
             // Mirror, tinted by SPECRGB.
             dir = reflect(dir, n);
             throughput *= mat.specular.rgb;
             prevSpecular = true;
-        } else if (u.w < mat.specular.a) {
+        } else if (kHasDielectric && u.w < mat.specular.a) {
             // Smooth dielectric: reflect with the Fresnel probability, else refract.
             bool entering = dot(wo, ng) > 0.0;
             float eta = entering ? mat.emission.a : 1.0 / mat.emission.a;
@@ -202,7 +210,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             } else {
                 dir = refract(dir, n, 1.0 / eta);
                 throughput /= eta * eta;  // radiance is compressed into the denser medium
-                medium = entering && HasMedium(mat) ? shape.info.y : kNoMedium;
+                medium = kHasMedium && entering && HasMedium(mat) ? shape.info.y : kNoMedium;
             }
             prevSpecular = true;
         } else {

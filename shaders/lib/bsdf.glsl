@@ -7,6 +7,12 @@
 
 #include "lib/sampling.glsl"
 
+// The megakernel defines this as a specialization constant, false when no material of the
+// scene has a Phong lobe; elsewhere (test kernels) the lobe is always compiled in.
+#ifndef APERTURE_HAS_PHONG
+#define APERTURE_HAS_PHONG true
+#endif
+
 // Unpolarised Fresnel reflectance of a smooth dielectric; eta = n_transmitted / n_incident,
 // cosI in [0, 1]. Returns 1 under total internal reflection.
 float FresnelDielectric(float cosI, float eta) {
@@ -23,7 +29,7 @@ vec3 EvalRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     if (dot(n, wi) <= 0.0) return vec3(0.0);
     vec3 f = m.diffuse.rgb * kInvPi;
     float e = m.phong.a;
-    if (e > 0.0) {
+    if (APERTURE_HAS_PHONG && e > 0.0) {
         float c = max(0.0, dot(reflect(-wo, n), wi));
         f += m.phong.rgb * ((e + 2.0) / (2.0 * kPi)) * pow(c, e);
     }
@@ -35,7 +41,7 @@ float PdfRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     if (cosI <= 0.0) return 0.0;
     float pPhong = m.lobe.x;
     float pdf = (1.0 - pPhong) * cosI * kInvPi;
-    if (pPhong > 0.0) {
+    if (APERTURE_HAS_PHONG && pPhong > 0.0) {
         float e = m.phong.a;
         float c = max(0.0, dot(reflect(-wo, n), wi));
         pdf += pPhong * ((e + 1.0) / (2.0 * kPi)) * pow(c, e);
@@ -46,7 +52,7 @@ float PdfRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
 // Picks the Phong lobe with probability lobe.x, else the cosine lobe. False when the sampled
 // direction falls below the surface (the sample then carries no energy).
 bool SampleRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 u, out vec3 wi) {
-    if (u.x < m.lobe.x) {
+    if (APERTURE_HAS_PHONG && u.x < m.lobe.x) {
         wi = FrameFromNormal(reflect(-wo, n)) * SamplePhongLobe(u.yz, m.phong.a);
     } else {
         wi = FrameFromNormal(n) * SampleCosineHemisphere(u.yz);

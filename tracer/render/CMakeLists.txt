@@ -2,12 +2,14 @@ add_library(aperture_render STATIC
   gpu_scene.cpp
   mesh_upload.cpp
   path_tracer.cpp
+  kernel_features.cpp
   film.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders)
 
 aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
+    kernel_features_test.cpp
   LIBS aperture_render)
 
 # The mesh traversal test runs lib/bvh.glsl through its own small kernel.

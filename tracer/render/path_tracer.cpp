@@ -74,9 +74,28 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       triangles_(Upload(ctx, scene.meshes->triangles)),
       triangleNormals_(Upload(ctx, scene.meshes->normals)),
       emitterCdf_(Upload(ctx, scene.emitterCdf)),
-      pipeline_(std::make_unique<vk::ComputePipeline>(
-          ctx, KernelFor(scene), gpu::kBindingCount, uint32_t(sizeof(gpu::GpuPushConstants)),
-          std::span<const uint32_t>(&topIsLeafConstant_, 1))) {}
+      kernel_(KernelFor(scene)),
+      sceneFeatures_(FeaturesOf(scene)) {}
+
+KernelFeatures PathTracer::FeaturesFor(const RenderSettings& s, const CameraBasis& camera) const {
+    if (!s.specialize) return KernelFeatures::All();
+    KernelFeatures f = sceneFeatures_;
+    f.thinLens = camera.lensRadius > 0.0f;
+    return f;
+}
+
+vk::ComputePipeline& PathTracer::PipelineFor(const KernelFeatures& features) {
+    for (auto& [f, pipeline] : pipelines_) {
+        if (f == features) return *pipeline;
+    }
+    SpecializationValues values{};
+    values[kSpecTopIsLeaf] = topIsLeafConstant_;
+    SetFeatureConstants(features, values);
+    pipelines_.emplace_back(features, std::make_unique<vk::ComputePipeline>(
+                                          ctx_, kernel_, gpu::kBindingCount,
+                                          uint32_t(sizeof(gpu::GpuPushConstants)), values));
+    return *pipelines_.back().second;
+}
 
 FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                             const ProgressFn& progress, const std::atomic<bool>* stop,
@@ -94,7 +113,8 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
         shapes_.Handle(),   materials_.Handle(), emitters_.Handle(),  sum.Handle(),
         sumSq.Handle(),     counters.Handle(),   topNodes_.Handle(),  topShapes_.Handle(),
         meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle()};
-    pipeline_->BindBuffers(bindings);
+    vk::ComputePipeline& pipeline = PipelineFor(FeaturesFor(s, camera));
+    pipeline.BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
@@ -128,14 +148,14 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                 count = std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
             }
         }
-        pc.image.z = uint32_t(done);
+        pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
         pc.image.w = uint32_t(count);
         const double t0 = Now();
         ctx_.Submit([&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
             ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                            VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-            pipeline_->Dispatch(cmd, &pc, groupsX, groupsY);
+            pipeline.Dispatch(cmd, &pc, groupsX, groupsY);
             ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
             const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
             vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);

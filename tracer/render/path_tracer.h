@@ -6,11 +6,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "tracer/render/gpu_scene.h"
+#include "tracer/render/kernel_features.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
@@ -22,12 +25,15 @@ struct RenderSettings {
     int width = 0;
     int height = 0;
     int64_t spp = 1;          // samples per pixel to reach (upper bound with a time limit)
+    int64_t firstSample = 0;  // sample indices [firstSample, firstSample + spp): a chunk of a
+                              // larger render (multi-device); the RNG stream is the index
     double timeLimit = 0.0;   // seconds; 0 = none
     uint32_t seed = 0;
     uint32_t maxDepth = 8;    // scattering events per path
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;  // each submit stays well under a second
     uint32_t injectNanEvery = 0;      // tests only: make every n-th sample index NaN
+    bool specialize = true;  // compile out the features the scene does not use (false: generic)
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
@@ -58,10 +64,15 @@ public:
     PathTracer(vk::Context& ctx, const GpuSceneData& scene);
 
     /// Renders one image. Stops early, after the current batch, when *stop becomes true.
+    /// Features of the pipeline Render uses for these settings and this camera.
+    KernelFeatures FeaturesFor(const RenderSettings& settings, const CameraBasis& camera) const;
+
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop, RenderStats* stats);
 
 private:
+    vk::ComputePipeline& PipelineFor(const KernelFeatures& features);
+
     vk::Context& ctx_;
     glm::dvec3 origin_;  // GpuSceneData::origin: cameras are shifted by it
     uint32_t topIsLeafConstant_;  // specialization: the top level is one leaf, so loop
@@ -76,7 +87,10 @@ private:
     vk::Buffer triangles_;
     vk::Buffer triangleNormals_;
     vk::Buffer emitterCdf_;
-    std::unique_ptr<vk::ComputePipeline> pipeline_;
+    std::span<const uint32_t> kernel_;
+    KernelFeatures sceneFeatures_;
+    // Built on first use: a render with and one without a lens need different pipelines.
+    std::vector<std::pair<KernelFeatures, std::unique_ptr<vk::ComputePipeline>>> pipelines_;
 };
 
 }  // namespace aperture

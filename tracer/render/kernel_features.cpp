@@ -1,0 +1,45 @@
+#include "tracer/render/kernel_features.h"
+
+namespace aperture {
+
+std::string KernelFeatures::Name() const {
+    std::string name;
+    auto add = [&](bool on, const char* part) {
+        if (!on) return;
+        if (!name.empty()) name += "+";
+        name += part;
+    };
+    add(mirror, "mirror");
+    add(dielectric, "glass");
+    add(phong, "phong");
+    add(medium, "medium");
+    add(thinLens, "lens");
+    return name.empty() ? "none" : name;
+}
+
+KernelFeatures FeaturesOf(const GpuSceneData& scene) {
+    KernelFeatures f{.mirror = false, .dielectric = false, .phong = false, .medium = false,
+                     .thinLens = true};
+    for (const gpu::GpuMaterial& m : scene.materials) {
+        // See ResolveMaterial: diffuse.a = P(mirror), specular.a = P(mirror) + P(glass),
+        // phong.a = exponent (0 = no lobe), lobe.x = P(Phong | remainder).
+        const bool glass = m.specular.a > m.diffuse.a;
+        f.mirror |= m.diffuse.a > 0.0f;
+        f.dielectric |= glass;
+        f.phong |= m.phong.a > 0.0f || m.lobe.x > 0.0f;
+        const bool medium = m.medium.r > 0.0f || m.medium.g > 0.0f || m.medium.b > 0.0f ||
+                            m.medium.a > 0.0f;
+        f.medium |= glass && medium;
+    }
+    return f;
+}
+
+void SetFeatureConstants(const KernelFeatures& features, SpecializationValues& values) {
+    values[kSpecFeatureFirst + 0] = features.mirror ? 1u : 0u;
+    values[kSpecFeatureFirst + 1] = features.dielectric ? 1u : 0u;
+    values[kSpecFeatureFirst + 2] = features.phong ? 1u : 0u;
+    values[kSpecFeatureFirst + 3] = features.medium ? 1u : 0u;
+    values[kSpecFeatureFirst + 4] = features.thinLens ? 1u : 0u;
+}
+
+}  // namespace aperture

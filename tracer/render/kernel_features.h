@@ -1,0 +1,42 @@
+// Which parts of the megakernel a scene needs. The pipeline is built with these as
+// specialization constants, so the driver compiles out the code of every feature the scene
+// does not use (a scene with no glass runs no glass code), instead of branching around it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "tracer/render/gpu_scene.h"
+
+namespace aperture {
+
+struct KernelFeatures {
+    bool mirror = true;      // some material has P(mirror) > 0
+    bool dielectric = true;  // some material has P(Fresnel glass) > 0
+    bool phong = true;       // some remainder lobe has a Phong part
+    bool medium = true;      // some dielectric encloses absorption or scattering
+    bool thinLens = true;    // the camera has a lens (DOF with APERATURE > 0)
+
+    /// Every feature on: the generic pipeline, which renders any scene.
+    static KernelFeatures All() { return {}; }
+    /// "mirror+glass+medium", "none", ...: for logs, stats and benchmark names.
+    std::string Name() const;
+    bool operator==(const KernelFeatures&) const = default;
+};
+
+/// The features the scene's materials use; thinLens is left on (it depends on the camera).
+KernelFeatures FeaturesOf(const GpuSceneData& scene);
+
+// Specialization constant ids of shaders/path_trace.comp: 0 top level is one leaf; 1-5 the
+// features in declaration order; 10 motion blur (shaders/lib/motion.glsl).
+inline constexpr uint32_t kSpecTopIsLeaf = 0;
+inline constexpr uint32_t kSpecFeatureFirst = 1;
+inline constexpr uint32_t kSpecMotionBlur = 10;
+inline constexpr uint32_t kSpecCount = 11;
+using SpecializationValues = std::array<uint32_t, kSpecCount>;
+
+/// Writes the feature flags into their slots of `values` (the others are left as they are).
+void SetFeatureConstants(const KernelFeatures& features, SpecializationValues& values);
+
+}  // namespace aperture
