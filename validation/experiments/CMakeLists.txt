@@ -9,7 +9,7 @@ if(APERTURE_BUILD_TESTS)
     "APERTURE_BINARY=$<TARGET_FILE:aperture>"
     "APERTURE_COMPARE=$<TARGET_FILE:aperture-compare>"
     "PYTHONDONTWRITEBYTECODE=1")
-  foreach(t expfile metrics runner report end_to_end headless)
+  foreach(t expfile metrics runner report end_to_end headless slurm)
     add_test(NAME experiments_${t}
       COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${t}.py
@@ -17,5 +17,6 @@ if(APERTURE_BUILD_TESTS)
     set_tests_properties(experiments_${t} PROPERTIES ENVIRONMENT "${_exp_env}" TIMEOUT 300)
   endforeach()
   # The renders share the device: one GPU test at a time keeps their timings honest.
-  set_tests_properties(experiments_end_to_end experiments_headless PROPERTIES RESOURCE_LOCK lavapipe_experiments)
+  set_tests_properties(experiments_end_to_end experiments_headless experiments_slurm
+                       PROPERTIES RESOURCE_LOCK lavapipe_experiments)
 endif()

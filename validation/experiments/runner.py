@@ -190,22 +190,31 @@ def run_render(aperture, layout, job, concurrency, timeout=None):
     return True, record
 
 
-def command_reference(experiment, layout, scene, dry_run=False):
-    """Runs a scene's reference command once (skipped when its done marker exists); returns
-    the EXR path."""
+def _command_reference_paths(experiment, layout, scene):
     d = layout.command_ref_dir(scene)
     output = os.path.join(d, "reference.exr")
-    marker = os.path.join(d, "result.json")
     res = dict(experiment.base_flags(scene, None)).get("res", "")
     subs = {"scene": scene.file, "output": output, "dir": d, "root": ROOT, "res": res or "",
             "python": sys.executable}
-    argv = [c.format(**subs) for c in scene.reference.command]
+    return d, output, os.path.join(d, "result.json"), [c.format(**subs) for c in scene.reference.command]
+
+
+def command_reference_done(experiment, layout, scene):
+    """Whether scene's reference command has run with its current argv (its marker says so)."""
+    _, output, marker, argv = _command_reference_paths(experiment, layout, scene)
     try:
         with open(marker) as f:
-            if json.load(f).get("argv") == argv and os.path.exists(output):
-                return output, False, None
+            return json.load(f).get("argv") == argv and os.path.exists(output)
     except (OSError, ValueError):
-        pass
+        return False
+
+
+def command_reference(experiment, layout, scene, dry_run=False):
+    """Runs a scene's reference command once (skipped when its done marker exists); returns
+    the EXR path."""
+    d, output, marker, argv = _command_reference_paths(experiment, layout, scene)
+    if command_reference_done(experiment, layout, scene):
+        return output, False, None
     if dry_run:
         return output, True, argv
     os.makedirs(d, exist_ok=True)
@@ -221,14 +230,22 @@ def command_reference(experiment, layout, scene, dry_run=False):
     return output, True, argv
 
 
+def command_reference_key(scene):
+    """A command reference's name as a work item (its folder's name)."""
+    return scene.name + "__command"
+
+
 def run_experiment(experiment, layout, aperture, jobs_at_once=1, dry_run=False, quiet=False,
-                   stream=None, timeout=None):
-    """Runs what is not finished. Returns (finished, failed) job counts of this call."""
+                   stream=None, timeout=None, selected=None):
+    """Runs what is not finished. Returns (finished, failed) job counts of this call.
+    selected: None for everything, else the set of work items to run (a job's name, or
+    command_reference_key(scene)): a Slurm array task's slice."""
     stream = stream or sys.stderr
     os.makedirs(layout.out, exist_ok=True)
     # Command references (POV-Ray and the like) run one at a time, before the renders.
     for scene in experiment.scenes:
-        if scene.reference is not None and scene.reference.kind == "command":
+        if scene.reference is not None and scene.reference.kind == "command" and \
+                (selected is None or command_reference_key(scene) in selected):
             path, ran, argv = command_reference(experiment, layout, scene, dry_run)
             if ran and not quiet:
                 print("%s reference %s: %s" % ("would run" if dry_run else "ran", scene.name, " ".join(argv)),
@@ -236,7 +253,8 @@ def run_experiment(experiment, layout, aperture, jobs_at_once=1, dry_run=False, 
         if scene.reference is not None and scene.reference.kind == "exr" and not os.path.exists(scene.reference.path):
             raise RuntimeError("scene %s: reference EXR %s does not exist" % (scene.name, scene.reference.path))
 
-    all_jobs = experiment.reference_jobs() + experiment.jobs_list()
+    all_jobs = [j for j in experiment.reference_jobs() + experiment.jobs_list()
+                if selected is None or j.name in selected]
     model = CostModel()
     todo = []
     for job in all_jobs:
