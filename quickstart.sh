@@ -14,6 +14,7 @@ packages=(
   python3 python3-numpy python3-pytest povray
   libglfw3-dev xvfb xdotool x11-apps
   python3-matplotlib python3-openimageio chromium
+  slurm-wlm munge
 )
 
 install_missing() {
