@@ -3,4 +3,5 @@
 aperture_compile_shaders(aperture_test_shaders
   sampling_eval.comp
   bsdf_eval.comp
-  emitter_eval.comp)
+  emitter_eval.comp
+  reintersect_fuzz.comp)

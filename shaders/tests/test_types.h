@@ -33,6 +33,13 @@ APERTURE_TEST_CONST kModeFresnel = 2;          // inputs[i].xy: (cosI, eta); out
 APERTURE_TEST_CONST kModeSampleEmitter = 0;  // outputs (position, pdfArea), (normal, emitter)
 APERTURE_TEST_CONST kModeEmitterHit = 1;     // inputs[i].xyz: direction; outputs (pdfArea, t, cos, emitter or -1), (selection prob, 0, 0, 0)
 
+// Modes of reintersect_fuzz.comp (cubes and spheres from binding 2, or triangles from
+// binding 3); each item writes kReintersectOutputs vec4s. info.w = 1: the negative control
+// (spawn from the unmoved hit point), which must self-hit.
+APERTURE_TEST_CONST kModeReintersectShape = 0;
+APERTURE_TEST_CONST kModeReintersectTriangle = 1;
+APERTURE_TEST_CONST kReintersectOutputs = 5;
+
 struct GpuTestPush {
 #ifdef __cplusplus
     glm::uvec4 info;

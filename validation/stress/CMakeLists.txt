@@ -3,3 +3,7 @@
 aperture_add_test(validation_stress_tests
   SOURCES stress_test.cpp
   LIBS aperture_validation_gpu aperture_validation)
+# Re-intersection fuzzing of the shipped ray-spawning code in the shader (T7), a few seconds.
+aperture_add_test(validation_reintersect_tests
+  SOURCES reintersect_fuzz_test.cpp
+  LIBS aperture_validation_gpu)
