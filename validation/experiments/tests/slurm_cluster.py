@@ -145,6 +145,9 @@ class Cluster:
         if missing:
             raise RuntimeError("Slurm test cluster: missing %s; install them with ./quickstart.sh build "
                                "(or apt-get install slurm-wlm munge)" % ", ".join(missing))
+        if os.geteuid() != 0:
+            raise RuntimeError("Slurm test cluster: slurmd must run as root to start job steps as their user "
+                               "(SlurmUser=root); run this test as root, as CI does")
         for d in ("munge", "state", "spool"):
             os.makedirs(os.path.join(self.dir, d), mode=0o700, exist_ok=True)
         # munged refuses group- or world-accessible directories on the socket's path.

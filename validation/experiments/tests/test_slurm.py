@@ -40,6 +40,14 @@ def test_slices_partition_the_work(fake_experiment):
             slurm.parse_indices(bad)
 
 
+def test_missing_slurm_is_an_error_that_names_the_package(monkeypatch, tmp_path):
+    real = slurm_cluster.find
+    monkeypatch.setattr(slurm_cluster, "find", lambda name: None if name == "slurmd" else real(name))
+    assert slurm_cluster.missing_binaries() == ["slurmd (Debian package slurmd)"]
+    with pytest.raises(RuntimeError, match=r"missing slurmd \(Debian package slurmd\).*quickstart"):
+        slurm_cluster.Cluster(str(tmp_path)).start()
+
+
 def _fake_slurm_bin(d, sbatch_log):
     """sbatch that records its argv and answers job id 77; squeue that knows no jobs; no sacct."""
     os.makedirs(d)
@@ -209,9 +217,9 @@ def test_job_array_on_one_node_slurm_equals_local_run(tmp_path):
             assert len(f.readlines()) == 10  # only the failed job ran again
     finally:
         cluster.stop()
-    for pid in started:  # everything it started has ended (and was reaped)
-        assert not os.path.exists("/proc/%d" % pid) or open("/proc/%d/stat" % pid).read().split()[2] == "Z"
-    shutil.rmtree(cluster_dir, ignore_errors=True)
+        shutil.rmtree(cluster_dir, ignore_errors=True)
+    for pid in started:  # everything it started has ended and was reaped
+        assert not os.path.exists("/proc/%d" % pid), pid
 
     # Same seeds, same renderer: the merged Slurm results are the local run's, number for number.
     ours, theirs = _rows(shared), _rows(local)
