@@ -27,6 +27,7 @@ commands:
   convert SCENE --to pov|mitsuba -o OUT   convert for POV-Ray or Mitsuba (aperture convert --help)
   view SCENE [options]     an interactive window (aperture view --help)
   experiment run|report|list FILE   experiments and convergence reports (aperture experiment --help)
+  experiment submit FILE --slurm    the same as a Slurm job array; report merges, resubmit retries
   list-devices             list the Vulkan devices
   version                  print the version
 )";
