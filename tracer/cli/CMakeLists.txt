@@ -17,3 +17,12 @@ if(TARGET cli_tests)
   target_compile_definitions(cli_tests PRIVATE APERTURE_BINARY="$<TARGET_FILE:aperture>")
   add_dependencies(cli_tests aperture)
 endif()
+
+# `render --devices` end to end on two logical devices of the default device.
+aperture_add_test(multi_device_cli_tests
+  SOURCES multi_device_cli_test.cpp
+  LIBS aperture_io)
+if(TARGET multi_device_cli_tests)
+  target_compile_definitions(multi_device_cli_tests PRIVATE APERTURE_BINARY="$<TARGET_FILE:aperture>")
+  add_dependencies(multi_device_cli_tests aperture)
+endif()

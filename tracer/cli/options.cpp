@@ -1,5 +1,6 @@
 #include "tracer/cli/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <limits>
 
@@ -23,6 +24,12 @@ const char* const kRenderUsage =
   --frame N              render only camera frame N (default: every frame in turn)
   --device INDEX|NAME    Vulkan device (default: a discrete GPU, else lavapipe);
                          also APERTURE_DEVICE; see `aperture list-devices`
+  --devices all|LIST     render on several devices at once, one thread each: all GPUs, or
+                         comma-separated indices from `aperture list-devices` (0,0 opens
+                         device 0 twice); chunks of samples go to each by measured speed
+  --deterministic        with --devices: a fixed grid of chunks merged in order, so seed and
+                         spp give the same bits on any number of identical devices
+  --chunk-spp N          with --deterministic: samples per chunk (default: spp / 32)
   --stats FILE.json      timings and counters as JSON
   --strict               warnings about the scene file become errors
   --validate             enable the Vulkan validation layer
@@ -103,6 +110,24 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());
         } else if (a == "--device") {
             o.device = value();
+        } else if (a == "--devices") {
+            o.devices = value();
+            // The syntax here; the indices are checked against the devices when they open.
+            bool ok = o.devices == "all";
+            for (size_t b = 0; !ok;) {
+                const size_t e = std::min(o.devices.find(',', b), o.devices.size());
+                if (e == b || o.devices.find_first_not_of("0123456789", b) < e) break;
+                if (e == o.devices.size()) ok = true;
+                b = e + 1;
+            }
+            if (!ok) {
+                throw UsageError("--devices expects 'all' or comma-separated device indices such as 0,1, got '" +
+                                 o.devices + "'");
+            }
+        } else if (a == "--deterministic") {
+            o.deterministic = true;
+        } else if (a == "--chunk-spp") {
+            o.chunkSpp = ParseInteger<int64_t>(a, value(), 1, int64_t(1) << 31);
         } else if (a == "--stats") {
             o.stats = value();
         } else if (a == "--strict") {
@@ -120,6 +145,14 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         }
     }
     if (o.scene.empty()) throw UsageError("no scene file given");
+    if (!o.devices.empty() && !o.device.empty()) throw UsageError("--device and --devices exclude each other");
+    if (o.devices.empty() && (o.deterministic || o.chunkSpp > 0)) {
+        throw UsageError("--deterministic and --chunk-spp apply to --devices renders "
+                         "(a one-device render is always deterministic)");
+    }
+    if (o.chunkSpp > 0 && !o.deterministic) {
+        throw UsageError("--chunk-spp needs --deterministic (otherwise chunks are sized by measured speed)");
+    }
     return o;
 }
 

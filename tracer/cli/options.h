@@ -21,6 +21,9 @@ struct RenderOptions {
     std::string integrator = "path";   // path | direct
     std::optional<int> frame;          // --frame N; default: every camera frame
     std::string device;                // --device INDEX|NAME (or APERTURE_DEVICE)
+    std::string devices;               // --devices all|LIST: several devices (multi_device_render.h)
+    bool deterministic = false;        // --deterministic: with --devices, a fixed chunk grid
+    int64_t chunkSpp = 0;              // --chunk-spp N: that grid's chunk; 0 = spp / 32
     std::string stats;                 // --stats FILE.json
     bool strict = false;
     bool validate = false;

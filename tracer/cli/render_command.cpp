@@ -11,6 +11,7 @@
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
+#include "tracer/render/multi_device_render.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
@@ -94,12 +95,26 @@ int RunRender(const RenderOptions& o) {
     std::vector<GpuSceneData> gpuScenes;
     for (const FramePlan& p : plans) gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes));
 
-    std::string device = o.device;
-    if (device.empty()) {
-        if (const char* env = std::getenv("APERTURE_DEVICE")) device = env;
+    // --devices: one context per entry, each driving its own PathTracer on its own thread
+    // (multi_device_render.h); otherwise the one --device.
+    std::vector<std::unique_ptr<vk::Context>> contexts;
+    if (!o.devices.empty()) {
+        contexts = CreateDeviceContexts(ResolveDeviceList(o.devices, vk::ListDevices()), o.validate);
+    } else {
+        std::string device = o.device;
+        if (device.empty()) {
+            if (const char* env = std::getenv("APERTURE_DEVICE")) device = env;
+        }
+        contexts.push_back(vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.validate}));
     }
-    auto ctx = vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.validate});
-    Info("device: " + ctx->Info().Describe());
+    std::vector<vk::Context*> contextList;
+    std::string deviceNames;
+    for (const auto& c : contexts) {
+        Info("device: " + c->Info().Describe());
+        contextList.push_back(c.get());
+        deviceNames += (deviceNames.empty() ? "" : ", ") + c->Info().name;
+    }
+    vk::Context* ctx = contexts[0].get();
 
     gInterrupted.store(false);
     std::signal(SIGINT, OnInterrupt);
@@ -119,23 +134,46 @@ int RunRender(const RenderOptions& o) {
             .maxDepth = o.maxDepth,
             .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
         };
-        PathTracer tracer(*ctx, gpuScenes[i]);
+        std::unique_ptr<PathTracer> tracer;
+        std::unique_ptr<MultiDeviceRenderer> multi;
+        if (o.devices.empty()) {
+            tracer = std::make_unique<PathTracer>(*ctx, gpuScenes[i]);
+        } else {
+            multi = std::make_unique<MultiDeviceRenderer>(contextList, gpuScenes[i]);
+        }
         ProgressReporter progress("frame " + std::to_string(plan.frame), settings.spp,
                                   settings.timeLimit, stderr, o.quiet);
         RenderStats stats;
         const double pixels = double(width) * double(height);
-        const FilmSums film = tracer.Render(
-            settings, ComputeCameraBasis(scene.camera, plan.frame, width, height),
-            [&](int64_t spp, double seconds) {
-                progress.Update(spp, seconds > 0.0 ? double(spp) * pixels / seconds : 0.0);
-            },
-            &gInterrupted, &stats);
+        const CameraBasis camera = ComputeCameraBasis(scene.camera, plan.frame, width, height);
+        const ProgressFn onProgress = [&](int64_t spp, double seconds) {
+            progress.Update(spp, seconds > 0.0 ? double(spp) * pixels / seconds : 0.0);
+        };
+        MultiDeviceResult shared;
+        if (multi) {
+            shared = multi->Render(settings, {.deterministic = o.deterministic, .chunkSpp = o.chunkSpp},
+                                   camera, onProgress, &gInterrupted);
+            stats = shared.stats;
+        }
+        const FilmSums film = multi ? std::move(shared.film)
+                                    : tracer->Render(settings, camera, onProgress, &gInterrupted, &stats);
         progress.Done();
+        for (const DeviceShare& d : shared.devices) {
+            char line[256];
+            std::snprintf(line, sizeof line, "device %u (%s): %lld spp (%.1f%%) in %d chunk(s), %.2f s, %s",
+                          d.index, d.name.c_str(), (long long)d.spp,
+                          film.spp > 0 ? 100.0 * double(d.spp) / double(film.spp) : 0.0, d.chunks, d.seconds,
+                          FormatSampleRate(d.samplesPerSecond).c_str());
+            Info(line);
+        }
+
 
         const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
                           .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
-                          .device = ctx->Info().name,
-                          .interrupted = gInterrupted.load()};
+                          .device = deviceNames,
+                          .interrupted = gInterrupted.load(),
+                          .devices = shared.devices, .schedule = shared.schedule,
+                          .chunkSpp = shared.chunkSpp};
         WriteOutputs(plan, film, ExrMetadataFor(run, film, stats));
         if (!plan.stats.empty()) {
             WriteStatsFile(plan.stats, run, film, stats);
@@ -151,8 +189,10 @@ int RunRender(const RenderOptions& o) {
             return 130;
         }
     }
-    if (o.validate && ctx->ValidationErrors() > 0) {
-        std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n", ctx->ValidationErrors());
+    uint32_t validationErrors = 0;
+    for (const auto& c : contexts) validationErrors += c->ValidationErrors();
+    if (o.validate && validationErrors > 0) {
+        std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n", validationErrors);
         return 1;
     }
     return 0;

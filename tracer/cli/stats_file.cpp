@@ -52,6 +52,22 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     json.Field("nonfinite_samples", stats.nonFiniteSamples);
     json.Field("batches", stats.batches);
     json.Field("interrupted", run.interrupted);
+    if (!run.devices.empty()) {
+        // --devices: each device's share; its samples/s is over its own busy time.
+        json.Field("schedule", run.schedule);
+        if (run.chunkSpp > 0) json.Field("chunk_spp", run.chunkSpp);
+        json.Key("devices").BeginArray();
+        for (const DeviceShare& d : run.devices) {
+            json.BeginObject();
+            json.Field("index", d.index).Field("name", d.name);
+            json.Field("spp", d.spp).Field("samples", uint64_t(d.spp) * uint64_t(film.width) * uint64_t(film.height));
+            json.Field("share", film.spp > 0 ? double(d.spp) / double(film.spp) : 0.0);
+            json.Field("chunks", d.chunks).Field("seconds", d.seconds);
+            json.Field("samples_per_second", d.samplesPerSecond).Field("rays", d.rays);
+            json.EndObject();
+        }
+        json.EndArray();
+    }
     json.Key("paths_alive_per_bounce").BeginArray();
     for (uint64_t n : stats.PathsAlivePerBounce()) json.Value(n);
     json.EndArray();

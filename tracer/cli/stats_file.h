@@ -3,8 +3,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tracer/io/exr_io.h"
+#include "tracer/render/multi_device_render.h"
 #include "tracer/render/path_tracer.h"
 
 namespace aperture {
@@ -19,6 +21,10 @@ struct RunInfo {
     std::string integrator;
     std::string device;
     bool interrupted = false;
+    // --devices: what each device rendered, the schedule and its chunk (empty: one device).
+    std::vector<DeviceShare> devices;
+    std::string schedule;
+    int64_t chunkSpp = 0;
 };
 
 ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const RenderStats& stats);

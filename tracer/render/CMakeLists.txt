@@ -2,6 +2,7 @@ add_library(aperture_render STATIC
   gpu_scene.cpp
   mesh_upload.cpp
   path_tracer.cpp
+  multi_device_render.cpp
   kernel_features.cpp
   film.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
@@ -17,3 +18,8 @@ aperture_compile_shaders(aperture_mesh_test_shaders mesh_trace_test.comp)
 aperture_add_test(mesh_render_tests
   SOURCES mesh_upload_test.cpp mesh_trace_test.cpp mesh_render_test.cpp test_scenes.cpp
   LIBS aperture_render aperture_mesh_test_shaders)
+
+# Two logical devices on the one default physical device (lavapipe in CI), one thread each.
+aperture_add_test(multi_device_tests
+  SOURCES multi_device_render_test.cpp test_scenes.cpp
+  LIBS aperture_render aperture_validation)
