@@ -50,6 +50,14 @@ struct Accumulator {
         }
         spp += film.spp;
     }
+
+    void Add(const Accumulator& other) {
+        for (size_t i = 0; i < sum.size(); ++i) {
+            sum[i] += other.sum[i];
+            sumSq[i] += other.sumSq[i];
+        }
+        spp += other.spp;
+    }
 };
 
 void AddStats(RenderStats& into, const RenderStats& s) {
@@ -70,10 +78,11 @@ bool SameModel(const vk::DeviceInfo& a, const vk::DeviceInfo& b) {
 // per-device measurements the dynamic schedule sizes chunks by.
 class Scheduler {
 public:
-    Scheduler(const RenderSettings& s, int64_t chunkSpp, bool deterministic, bool staticAssignment,
-              int devices, size_t pixels, const std::atomic<bool>* stop, const ProgressFn& progress)
+    Scheduler(const RenderSettings& s, double chunkSeconds, int64_t chunkSpp, bool deterministic,
+              bool staticAssignment, int devices, size_t pixels, const std::atomic<bool>* stop,
+              const ProgressFn& progress)
         : total_(s.spp),
-          target_(std::max(s.targetBatchSeconds, 1e-3)),
+          target_(std::max(chunkSeconds, 1e-4)),
           chunkSpp_(chunkSpp),
           deterministic_(deterministic),
           static_(staticAssignment),
@@ -87,6 +96,8 @@ public:
           lastCount_(devices, 0),
           nextStatic_(devices, 0),
           inFlight_(devices, 0),
+          perDevice_(devices),
+          pixels_(pixels),
           acc_(pixels) {}
 
     double Start() const { return start_; }
@@ -129,12 +140,17 @@ public:
             inFlight_[d] = 0;
             completedSpp_ += film.spp;
         }
-        std::lock_guard lock(mergeMutex_);
-        AddStats(acc_.stats, stats);
         if (!deterministic_) {
-            acc_.Add(film);
+            // Each device sums into its own accumulator (only thread d touches perDevice_[d]),
+            // so no device waits on another's merge.
+            if (!perDevice_[d]) perDevice_[d] = std::make_unique<Accumulator>(pixels_);
+            perDevice_[d]->Add(film);
+            std::lock_guard lock(mergeMutex_);
+            AddStats(acc_.stats, stats);
             return;
         }
+        std::lock_guard lock(mergeMutex_);
+        AddStats(acc_.stats, stats);
         pending_.emplace(chunk.index, std::move(film));
         int64_t merged = mergedChunks_;  // only this thread (under mergeMutex_) advances it
         for (auto it = pending_.begin(); it != pending_.end() && it->first == merged; it = pending_.erase(it)) {
@@ -173,6 +189,10 @@ public:
     Accumulator& Result() {
         for (auto& [k, film] : pending_) acc_.Add(film);
         pending_.clear();
+        for (std::unique_ptr<Accumulator>& a : perDevice_) {
+            if (a) acc_.Add(*a);
+            a.reset();
+        }
         return acc_;
     }
 
@@ -228,8 +248,11 @@ private:
     std::vector<int64_t> inFlight_;
     int64_t completedSpp_ = 0;
 
+    std::vector<std::unique_ptr<Accumulator>> perDevice_;  // dynamic: each device's sums
+
     std::mutex mergeMutex_;
     std::map<int64_t, FilmSums> pending_;  // deterministic: finished, not yet merged in order
+    const size_t pixels_;
     Accumulator acc_;
 };
 
@@ -332,7 +355,9 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings, co
         warm.timeLimit = 0.0;
         tracers_[d]->Render(warm, camera, {}, nullptr, nullptr);
     });
-    Scheduler scheduler(settings, chunkSpp, multi.deterministic, staticAssignment, n, pixels, stop, progress);
+    const double chunkSeconds = multi.chunkSeconds > 0.0 ? multi.chunkSeconds : 4.0 * settings.targetBatchSeconds;
+    Scheduler scheduler(settings, chunkSeconds, chunkSpp, multi.deterministic, staticAssignment, n, pixels, stop,
+                        progress);
 
     std::vector<DeviceShare> shares(n);
     std::vector<std::thread> threads;

@@ -6,7 +6,7 @@
 //
 // Two schedules:
 //  - dynamic (default): each chunk is sized from its device's measured throughput to last
-//    about RenderSettings::targetBatchSeconds (shrinking near the end so the devices finish
+//    about MultiDeviceSettings::chunkSeconds (shrinking near the end so the devices finish
 //    together), so the balance follows the measured speed as the render goes. Chunk
 //    boundaries depend on timing, so two runs agree statistically, not bitwise.
 //  - deterministic: a fixed grid of chunks of chunkSpp samples, still taken dynamically by
@@ -52,6 +52,10 @@ struct MultiDeviceSettings {
     // deterministic: chunk k to device k mod N even when the devices are identical (it is
     // automatic when they differ); for tests, and to compare the two assignments.
     bool staticAssignment = false;
+    // dynamic: how long a chunk should last; 0 = 4 x RenderSettings::targetBatchSeconds (0.8 s),
+    // long enough that a chunk's read-back and merge cost little, while the share cap still
+    // shrinks the last chunks so the devices end together.
+    double chunkSeconds = 0.0;
 };
 
 /// The deterministic grid's default chunk: ceil(spp / 32), so up to 32 chunks to share.
