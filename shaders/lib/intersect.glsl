@@ -90,6 +90,27 @@ vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
     return ToWorldPoint(s, pObj);
 }
 
+// The hit point of a mesh triangle (object-space vertices of instance s) from the watertight
+// test's barycentrics, and a bound on the error of each world coordinate. Not o + t d: on a
+// sliver, t = T / det divides sums whose rounding is of the order of det itself, and o + t d
+// missed 1e6:1 slivers by up to 1e-3 of their size, far past a bound from t (measured by
+// validation/stress/reintersect_fuzz_test.cpp and sliver_bvh_test.cpp). Any weights give a
+// point in the triangle's plane to a few ulps of the vertices: pbrt-v4's gamma(7) bound on the
+// absolute sum, then the affine map's bound as in AnalyticHitPoint.
+vec3 TriangleHitPoint(GpuShape s, vec3 v0, vec3 v1, vec3 v2, vec2 bary, out vec3 pObj,
+                      out vec3 pError) {
+    float b0 = 1.0 - bary.x - bary.y;
+    pObj = b0 * v0 + bary.x * v1 + bary.y * v2;
+    vec3 objError = Gamma(7.0) * (abs(b0 * v0) + abs(bary.x * v1) + abs(bary.y * v2));
+    vec4 h = vec4(abs(pObj), 1.0);
+    pError = (1.0 + Gamma(3.0)) * vec3(dot(abs(s.toWorld[0].xyz), objError),
+                                       dot(abs(s.toWorld[1].xyz), objError),
+                                       dot(abs(s.toWorld[2].xyz), objError)) +
+             Gamma(9.0) * vec3(dot(abs(s.toWorld[0]), h), dot(abs(s.toWorld[1]), h),
+                               dot(abs(s.toWorld[2]), h));
+    return ToWorldPoint(s, pObj);
+}
+
 // The next float after v towards +inf (dir > 0) or -inf (dir < 0); v itself for dir = 0.
 float NextFloat(float v, float dir) {
     if (dir == 0.0 || isinf(v)) return v;

@@ -32,6 +32,12 @@ TriangleRay MakeTriangleRay(vec3 o, vec3 d) {
     return r;
 }
 
+// pbrt's gamma(n) = n eps / (1 - n eps) (intersect.glsl's Gamma; this file stands alone).
+float TriangleGamma(float n) {
+    const float kEpsilon = 5.9604645e-8;  // half an ulp of 1
+    return n * kEpsilon / (1.0 - n * kEpsilon);
+}
+
 // Both sides, t in (0, tMax). bary: weights of v1 and v2.
 bool IntersectTriangle(TriangleRay r, vec3 v0, vec3 v1, vec3 v2, float tMax, out float t,
                        out vec2 bary) {
@@ -52,11 +58,29 @@ bool IntersectTriangle(TriangleRay r, vec3 v0, vec3 v1, vec3 v2, float tMax, out
     if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
     precise float det = u + v + w;
     if (det == 0.0) return false;
-    precise float T = u * (r.shear.z * a[r.k.z]) + v * (r.shear.z * b[r.k.z]) + w * (r.shear.z * c[r.k.z]);
+    precise float az = r.shear.z * a[r.k.z];
+    precise float bz = r.shear.z * b[r.k.z];
+    precise float cz = r.shear.z * c[r.k.z];
+    precise float T = u * az + v * bz + w * cz;
     float s = det < 0.0 ? -1.0 : 1.0;
     if (T * s <= 0.0 || T * s >= tMax * abs(det)) return false;
     float invDet = 1.0 / det;
     t = T * invDet;
+    // pbrt-v4's conservative bound on the rounding error of t (PBR 4th ed., 6.8.7): a hit
+    // nearer than it may lie behind the origin. On a 1e6:1 sliver det is as small as the
+    // rounding of u, v, w, so T's sign is noise: without this test, rays spawned correctly
+    // off a sliver and heading away hit it again at t ~ 1e-7 of its size
+    // (validation/stress/reintersect_fuzz_test.cpp). The host mirror in bvh.cpp lacks it.
+    float maxXt = max(max(abs(ax), abs(bx)), abs(cx));
+    float maxYt = max(max(abs(ay), abs(by)), abs(cy));
+    float maxZt = max(max(abs(az), abs(bz)), abs(cz));
+    float maxE = max(max(abs(u), abs(v)), abs(w));
+    float deltaX = TriangleGamma(5.0) * (maxXt + maxZt);
+    float deltaY = TriangleGamma(5.0) * (maxYt + maxZt);
+    float deltaZ = TriangleGamma(3.0) * maxZt;
+    float deltaE = 2.0 * (TriangleGamma(2.0) * maxXt * maxYt + deltaY * maxXt + deltaX * maxYt);
+    float deltaT = 3.0 * (TriangleGamma(3.0) * maxE * maxZt + deltaE * maxZt + deltaZ * maxE) * abs(invDet);
+    if (t <= deltaT) return false;
     bary = vec2(v, w) * invDet;
     return t < tMax;
 }

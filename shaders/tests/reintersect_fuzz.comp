@@ -13,6 +13,7 @@
 
 layout(local_size_x = kTestWorkgroupSize) in;
 // Per item: (origin, shape or triangle index as uint bits), (direction, 0), (random unit vector, 0).
+// Triangle i is in the object space of shapes[i], its instance.
 layout(std430, binding = 0) readonly buffer Inputs { vec4 inputs[]; };
 // Per item kReintersectOutputs vec4s, see main().
 layout(std430, binding = 1) writeonly buffer Outputs { vec4 outputs[]; };
@@ -25,6 +26,7 @@ layout(push_constant) uniform Push { GpuTestPush pc; };
 
 const float kFar = 3.0e38;  // "no hit" (the megakernel's kNoHit is the same order)
 
+// Object-space ray; t stays a world distance (the direction is not renormalised).
 float TraceTriangle(GpuTriangle tri, vec3 o, vec3 d) {
     float t;
     vec2 bary;
@@ -43,15 +45,25 @@ void main() {
 
     vec3 p, pError, ng;
     float t;
+    GpuShape s = shapes[index];  // triangles: the instance, as the megakernel maps meshes
     if (triangle) {
         GpuTriangle tri = triangles[index];
-        t = TraceTriangle(tri, o, d);
-        // The hit point and its bound exactly as path_trace.comp computes them for mesh hits.
-        p = o + t * d;
-        pError = Gamma(16.0) * (abs(o) + t * abs(d));
-        ng = normalize(cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz));
+        float tObj;
+        vec2 bary;
+        bool hit = IntersectTriangle(MakeTriangleRay(ToObjectPoint(s, o), ToObjectVector(s, d)),
+                                     tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, kFar, tObj, bary);
+        t = hit ? tObj : kFar;
+        vec3 pObj;
+        if (pc.info.z == kHitPointRay) {
+            // The ray-parametric point, bounded from t: path_trace.comp's mesh hits up to
+            // 2026-12-14, kept as the negative control that slivers break.
+            p = o + t * d;
+            pError = Gamma(16.0) * (abs(o) + t * abs(d));
+        } else {
+            p = TriangleHitPoint(s, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, bary, pObj, pError);
+        }
+        ng = normalize(ToWorldNormal(s, cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz)));
     } else {
-        GpuShape s = shapes[index];
         t = IntersectShape(s, o, d, 0.0, kFar);
         vec3 pObj;
         p = AnalyticHitPoint(s, o, d, t, pObj, pError);
@@ -73,15 +85,15 @@ void main() {
     vec3 oIn = OffsetOrigin(p, pError, ng, wIn);
     // The megakernel spawns from one offset origin per side, whatever the direction.
     float tMirror, tOut, tIn;
+    vec3 oOut2 = OffsetOrigin(p, pError, ng, wOut);
     if (triangle) {
         GpuTriangle tri = triangles[index];
-        tMirror = TraceTriangle(tri, oOut, wMirror);
-        tOut = TraceTriangle(tri, OffsetOrigin(p, pError, ng, wOut), wOut);
-        tIn = TraceTriangle(tri, oIn, wIn);
+        tMirror = TraceTriangle(tri, ToObjectPoint(s, oOut), ToObjectVector(s, wMirror));
+        tOut = TraceTriangle(tri, ToObjectPoint(s, oOut2), ToObjectVector(s, wOut));
+        tIn = TraceTriangle(tri, ToObjectPoint(s, oIn), ToObjectVector(s, wIn));
     } else {
-        GpuShape s = shapes[index];
         tMirror = IntersectShape(s, oOut, wMirror, 0.0, kFar);
-        tOut = IntersectShape(s, OffsetOrigin(p, pError, ng, wOut), wOut, 0.0, kFar);
+        tOut = IntersectShape(s, oOut2, wOut, 0.0, kFar);
         tIn = IntersectShape(s, oIn, wIn, 0.0, kFar);
     }
     outputs[base + 0u] = vec4(p, t);

@@ -39,6 +39,9 @@ APERTURE_TEST_CONST kModeEmitterHit = 1;     // inputs[i].xyz: direction; output
 APERTURE_TEST_CONST kModeReintersectShape = 0;
 APERTURE_TEST_CONST kModeReintersectTriangle = 1;
 APERTURE_TEST_CONST kReintersectOutputs = 5;
+// info.z of kModeReintersectTriangle: which hit point the spawned rays start from.
+APERTURE_TEST_CONST kHitPointBarycentric = 0;  // TriangleHitPoint (lib/intersect.glsl)
+APERTURE_TEST_CONST kHitPointRay = 1;          // o + t d, bounded from t: fails on slivers
 
 struct GpuTestPush {
 #ifdef __cplusplus

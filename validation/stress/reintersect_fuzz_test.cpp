@@ -39,7 +39,8 @@ constexpr int kRaysPerTriangle = 4;
 constexpr double kResolvableChord = 8.0;
 
 std::vector<glm::vec4> RunFuzz(uint32_t mode, bool control, uint32_t items, const std::vector<glm::vec4>& inputs,
-                               std::span<const std::byte> shapes, std::span<const std::byte> triangles) {
+                               std::span<const std::byte> shapes, std::span<const std::byte> triangles,
+                               uint32_t hitPoint = gpu::kHitPointBarycentric) {
     vk::Context& ctx = TestContext();
     static vk::ComputePipeline pipeline(ctx, std::span<const uint32_t>(kReintersectFuzzSpv),
                                         gpu::kTestBindings, uint32_t(sizeof(gpu::GpuTestPush)));
@@ -55,7 +56,7 @@ std::vector<glm::vec4> RunFuzz(uint32_t mode, bool control, uint32_t items, cons
     const VkBuffer bindings[gpu::kTestBindings] = {in.Handle(), out.Handle(), b2.Handle(), b3.Handle()};
     pipeline.BindBuffers(bindings);
     gpu::GpuTestPush pc{};
-    pc.info = glm::uvec4(items, mode, 0u, control ? 1u : 0u);
+    pc.info = glm::uvec4(items, mode, hitPoint, control ? 1u : 0u);
     const uint32_t groups = (items + gpu::kTestWorkgroupSize - 1) / gpu::kTestWorkgroupSize;
     ctx.Submit([&](VkCommandBuffer cmd) { pipeline.Dispatch(cmd, &pc, groups, 1); });
     std::vector<glm::vec4> result(size_t(items) * gpu::kReintersectOutputs);
@@ -305,27 +306,55 @@ TEST(ReintersectFuzz, RaysSpawnedFromTheUnmovedHitPointDoHitAgain) {
 }
 
 struct TriangleCounts {
-    int rays = 0, hits = 0, spawned = 0, selfHits = 0, wrongSide = 0, towardsPlane = 0;
+    int rays = 0, hits = 0, spawned = 0, selfHits = 0, wrongSide = 0, towardsPlane = 0, unreachable = 0;
+    int regularRays = 0, regularHits = 0;
 };
 
 struct TriangleFuzzResult {
-    std::vector<TriangleCounts> counts;
+    std::vector<TriangleCounts> counts;  // per decade
+    TriangleCounts slivers;              // the 1e6:1 slivers among them, all decades
     int droppedTriangles = 0;
 };
 
-TriangleFuzzResult RunTriangleFuzz(bool control) {
+// Four kinds in turn: world-space vertices spread around the decade's centre (the pbrt test),
+// the same as a 1e6:1 sliver, and both again in object space under a random instance
+// transform placed at the centre (as meshes are: T R S, anisotropy up to 100:1).
+TriangleFuzzResult RunTriangleFuzz(bool control, uint32_t hitPoint) {
     Rng rng{std::mt19937_64(11)};
     std::vector<gpu::GpuTriangle> tris;
+    std::vector<FuzzShape> instances;
+    std::vector<bool> sliver;
     std::vector<glm::vec4> inputs;
     std::vector<int> decadeOfItem;
     int droppedTriangles = 0;
     for (int decade = kFirstDecade; decade <= kLastDecade; ++decade) {
         for (int k = 0; k < kTrianglesPerDecade; ++k) {
-            const glm::dvec3 c = rng.Centre(decade);
-            const double size = rng.LogUniform(1e-4, 1e4);
+            const bool isSliver = k % 2 == 1, instanced = k % 4 >= 2;
+            glm::dmat4 toWorld(1.0);
+            FuzzShape instance;
+            glm::dvec3 c(0.0);
+            double size = 1.0;
+            if (instanced) {
+                instance = MakeShape(rng, decade, toWorld);
+            } else {
+                c = rng.Centre(decade);
+                size = rng.LogUniform(1e-4, 1e4);
+                instance.a = glm::dmat3(1.0);
+                instance.b = glm::dvec3(0.0);
+                SetRows(instance.gpu.toWorld, toWorld);
+                SetRows(instance.gpu.toObject, toWorld);
+            }
+            instance.gpu.info = glm::uvec4(gpu::kShapeMesh, 0u, gpu::kNoEmitter, 0u);
+            glm::dvec3 dv[3];
+            for (glm::dvec3& vi : dv) vi = c + size * glm::dvec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+            if (isSliver) {
+                // The third vertex 1e-6 of the long edge's length off a point of that edge.
+                const glm::dvec3 e = dv[1] - dv[0];
+                const glm::dvec3 side = glm::normalize(glm::cross(glm::cross(e, dv[2] - dv[0]), e));
+                dv[2] = dv[0] + rng.Uniform(0.1, 0.9) * e + 1e-6 * glm::length(e) * side;
+            }
             glm::vec3 v[3];
-            for (glm::vec3& vi : v)
-                vi = glm::vec3(c + size * glm::dvec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)));
+            for (int j = 0; j < 3; ++j) v[j] = glm::vec3(dv[j]);
             // The OBJ loader drops triangles of zero area in double (obj_loader.cpp), so the
             // GPU never sees them; at 1e7 a 1e-4 triangle often rounds to one.
             const glm::dvec3 e1 = D(v[1]) - D(v[0]), e2 = D(v[2]) - D(v[0]);
@@ -335,85 +364,129 @@ TriangleFuzzResult RunTriangleFuzz(bool control) {
                 continue;
             }
             tris.push_back({glm::vec4(v[0], 0.0f), glm::vec4(v[1], 0.0f), glm::vec4(v[2], 0.0f)});
+            instances.push_back(instance);
+            sliver.push_back(isSliver);
             for (int r = 0; r < kRaysPerTriangle; ++r) {
-                const glm::dvec3 o = c + size * rng.Uniform(1.0, 4.0) * rng.UnitVector();
+                // From a few sizes away, in object space, towards a point of the triangle.
+                const glm::dvec3 from = c + size * rng.Uniform(1.0, 4.0) * rng.UnitVector();
                 const double b1 = rng.Uniform(), b2 = rng.Uniform() * (1.0 - b1);
                 const glm::dvec3 to = D(v[0]) + b1 * (D(v[1]) - D(v[0])) + b2 * (D(v[2]) - D(v[0]));
+                const glm::dvec3 o = glm::dvec3(toWorld * glm::dvec4(from, 1.0));
+                const glm::dvec3 target = glm::dvec3(toWorld * glm::dvec4(to, 1.0));
                 inputs.push_back(WithIndex(glm::vec3(o), uint32_t(tris.size() - 1)));
-                inputs.push_back(glm::vec4(glm::vec3(glm::normalize(to - o)), 0.0f));
+                inputs.push_back(glm::vec4(glm::vec3(glm::normalize(target - o)), 0.0f));
                 inputs.push_back(glm::vec4(glm::vec3(rng.UnitVector()), 0.0f));
                 decadeOfItem.push_back(decade);
             }
         }
     }
-    const auto out = RunFuzz(gpu::kModeReintersectTriangle, control, uint32_t(decadeOfItem.size()), inputs, {},
-                             Bytes(tris));
-    std::vector<TriangleCounts> counts(kLastDecade - kFirstDecade + 1);
-    int reported = control ? 10 : 0;
+    std::vector<gpu::GpuShape> gpuInstances;
+    for (const FuzzShape& f : instances) gpuInstances.push_back(f.gpu);
+    const auto out = RunFuzz(gpu::kModeReintersectTriangle, control, uint32_t(decadeOfItem.size()), inputs,
+                             Bytes(gpuInstances), Bytes(tris), hitPoint);
+    TriangleFuzzResult result;
+    result.counts.resize(kLastDecade - kFirstDecade + 1);
+    result.droppedTriangles = droppedTriangles;
+    int reported = control || hitPoint != gpu::kHitPointBarycentric ? 10 : 0;
     for (size_t i = 0; i < decadeOfItem.size(); ++i) {
-        TriangleCounts& c = counts[size_t(decadeOfItem[i] - kFirstDecade)];
-        const gpu::GpuTriangle& t = tris[std::bit_cast<uint32_t>(inputs[3 * i].w)];
+        const uint32_t index = std::bit_cast<uint32_t>(inputs[3 * i].w);
+        TriangleCounts& c = result.counts[size_t(decadeOfItem[i] - kFirstDecade)];
+        TriangleCounts none, &s = sliver[index] ? result.slivers : none;
+        const gpu::GpuTriangle& t = tris[index];
+        const FuzzShape& inst = instances[index];
         const glm::vec4* o = &out[i * gpu::kReintersectOutputs];
-        ++c.rays;
+        ++c.rays, ++s.rays;
+        c.regularRays += !sliver[index];
         if (o[0].w < 0.0f) continue;
-        ++c.hits;
-        // The plane of the float vertices, in double: the side a point is on.
+        ++c.hits, ++s.hits;
+        c.regularHits += !sliver[index];
+        // The plane of the float vertices in the object space the float instance rows define,
+        // in double: the side a world point is on, and where a world direction heads.
         const glm::dvec3 v0 = D(glm::vec3(t.v0));
         const glm::dvec3 n = glm::normalize(glm::cross(D(glm::vec3(t.v1)) - v0, D(glm::vec3(t.v2)) - v0));
-        const auto side = [&](glm::dvec3 p) { return glm::dot(n, p - v0); };
+        const auto side = [&](glm::dvec3 p) { return glm::dot(n, inst.Object(p) - v0); };
+        const auto heading = [&](glm::dvec3 w) { return glm::dot(n, inst.a * w); };
         const double from = side(D(glm::vec3(inputs[3 * i])));
+        if (!(heading(D(glm::vec3(inputs[3 * i + 1]))) * from < 0.0)) {
+            // The exact ray never reaches the plane: the GPU's object-space ray was off by more
+            // than the triangle's size (a triangle below the float spacing of its position).
+            ++c.unreachable, ++s.unreachable;
+            continue;
+        }
         const glm::dvec3 oOut = D(glm::vec3(o[1])), oIn = D(glm::vec3(o[2]));
-        c.wrongSide += !(side(oOut) * from > 0.0) + !(side(oIn) * from < 0.0);
+        const int wrong = !(side(oOut) * from > 0.0) + !(side(oIn) * from < 0.0);
+        c.wrongSide += wrong, s.wrongSide += wrong;
         // A ray that starts on the right side and moves away from the plane cannot meet the
         // triangle; one the float normal's error tilts towards the plane is left out.
         const glm::dvec3 wIn = D(glm::vec3(o[3])), wMirror = D(glm::vec3(o[4]));
         const glm::dvec3 origins[3] = {oOut, oOut, oIn};
-        const glm::dvec3 dirs[3] = {wMirror, -wIn, wIn};    // mirror, random same side, through
+        const glm::dvec3 dirs[3] = {wMirror, -wIn, wIn};  // mirror, random same side, through
         const float ts[3] = {o[1].w, o[3].w, o[2].w};
         for (int k = 0; k < 3; ++k) {
-            if (!(glm::dot(dirs[k], n) * side(origins[k]) > 0.0)) {
-                ++c.towardsPlane;
+            if (!(heading(dirs[k]) * side(origins[k]) > 0.0)) {
+                ++c.towardsPlane, ++s.towardsPlane;
                 continue;
             }
-            ++c.spawned;
-            c.selfHits += ts[k] < kFar;
+            ++c.spawned, ++s.spawned;
+            c.selfHits += ts[k] < kFar, s.selfHits += ts[k] < kFar;
         }
-        if ((!(side(oOut) * from > 0.0) || !(side(oIn) * from < 0.0)) && ++reported <= 10)
-            std::printf("origin on the wrong side: v0 %.9g %.9g %.9g v1 %.9g %.9g %.9g v2 %.9g %.9g %.9g o %.9g %.9g %.9g d %.9g %.9g %.9g t %.9g offset %g sideOut %g sideIn %g from %g\n",
-                        t.v0.x, t.v0.y, t.v0.z, t.v1.x, t.v1.y, t.v1.z, t.v2.x, t.v2.y, t.v2.z, inputs[3*i].x, inputs[3*i].y, inputs[3*i].z,
-                        inputs[3*i+1].x, inputs[3*i+1].y, inputs[3*i+1].z, o[0].w, o[4].w, side(oOut), side(oIn), from);
+        if (wrong && ++reported <= 10)
+            std::printf("origin on the wrong side: triangle %u (%s) v0 %.9g %.9g %.9g v1 %.9g %.9g %.9g v2 %.9g %.9g "
+                        "%.9g o %.9g %.9g %.9g d %.9g %.9g %.9g t %.9g offset %g\n",
+                        index, sliver[index] ? "sliver" : "regular", t.v0.x, t.v0.y, t.v0.z, t.v1.x, t.v1.y, t.v1.z,
+                        t.v2.x, t.v2.y, t.v2.z, inputs[3 * i].x, inputs[3 * i].y, inputs[3 * i].z, inputs[3 * i + 1].x,
+                        inputs[3 * i + 1].y, inputs[3 * i + 1].z, o[0].w, o[4].w);
     }
-    return {counts, droppedTriangles};
+    return result;
 }
 
 TEST(ReintersectFuzz, TrianglesLeftToEitherSideAreNeverHitAgain) {
-    const auto [counts, droppedTriangles] = RunTriangleFuzz(false);
-    std::printf("Triangles, sizes 1e-4..1e4:\n| centre | rays | hits | spawned rays | self-hits | origin on the wrong side "
-                "| towards the plane (left out) |\n|---|---|---|---|---|---|---|\n");
-    int hits = 0, rays = 0;
-    for (size_t d = 0; d < counts.size(); ++d) {
-        const TriangleCounts& c = counts[d];
-        std::printf("| 1e%+d | %d | %d | %d | %d | %d | %d |\n", kFirstDecade + int(d), c.rays, c.hits, c.spawned,
-                    c.selfHits, c.wrongSide, c.towardsPlane);
-        EXPECT_EQ(c.selfHits, 0) << "centres 1e" << kFirstDecade + int(d);
-        EXPECT_EQ(c.wrongSide, 0) << "centres 1e" << kFirstDecade + int(d);
-        hits += c.hits;
-        rays += c.rays;
+    const TriangleFuzzResult r = RunTriangleFuzz(false, gpu::kHitPointBarycentric);
+    std::printf("Triangles (TriangleHitPoint), sizes 1e-4..1e4, half 1e6:1 slivers, half instanced:\n"
+                "| centre | rays | hits | spawned rays | self-hits | origin on the wrong side "
+                "| towards the plane (left out) | hit unreachable in exact arithmetic (left out) |\n"
+                "|---|---|---|---|---|---|---|---|\n");
+    for (size_t d = 0; d < r.counts.size(); ++d) {
+        const TriangleCounts& c = r.counts[d];
+        const int decade = kFirstDecade + int(d);
+        std::printf("| 1e%+d | %d | %d | %d | %d | %d | %d | %d |\n", decade, c.rays, c.hits, c.spawned, c.selfHits,
+                    c.wrongSide, c.towardsPlane, c.unreachable);
+        EXPECT_EQ(c.selfHits, 0) << "centres 1e" << decade;
+        EXPECT_EQ(c.wrongSide, 0) << "centres 1e" << decade;
+        // Exercised: regular triangles are hit (except tiny ones far out), few hits are left out.
+        EXPECT_GT(c.regularHits, c.regularRays / (decade < 3 ? 1.5 : 5.0)) << "centres 1e" << decade;
+        EXPECT_LT(c.unreachable + c.towardsPlane, decade < 3 ? c.hits / 100 + 2 : c.hits / 2) << "centres 1e" << decade;
     }
-    std::printf("(%d triangles of zero area in float left out, as the OBJ loader drops them)\n", droppedTriangles);
+    const TriangleCounts& s = r.slivers;
+    std::printf("| slivers | %d | %d | %d | %d | %d | %d | %d |\n", s.rays, s.hits, s.spawned, s.selfHits, s.wrongSide,
+                s.towardsPlane, s.unreachable);
+    std::printf("(%d triangles of zero area in float left out, as the OBJ loader drops them)\n", r.droppedTriangles);
     std::fflush(stdout);
-    EXPECT_GT(hits, rays / 2);
+    // A ray at a random point of a 1e6:1 sliver mostly misses it; enough hit to judge.
+    EXPECT_GT(s.spawned, 2000);
 }
 
 TEST(ReintersectFuzz, TriangleRaysSpawnedFromTheUnmovedHitPointDoHitAgain) {
     int selfHits = 0, wrongSide = 0;
-    for (const TriangleCounts& c : RunTriangleFuzz(true).counts) {
+    for (const TriangleCounts& c : RunTriangleFuzz(true, gpu::kHitPointBarycentric).counts) {
         selfHits += c.selfHits;
         wrongSide += c.wrongSide;
     }
     std::printf("triangle control (no offset): %d self-hits, %d origins on the wrong side\n", selfHits, wrongSide);
     EXPECT_GT(selfHits, 100);
     EXPECT_GT(wrongSide, 100);
+}
+
+TEST(ReintersectFuzz, TheRayParametricHitPointFailsOnSlivers) {
+    // Why TriangleHitPoint exists: o + t d with a bound from t puts spawned origins on the
+    // wrong side of 1e6:1 slivers (and not of regular triangles, which the table above shares).
+    const TriangleFuzzResult r = RunTriangleFuzz(false, gpu::kHitPointRay);
+    int wrongSide = 0;
+    for (const TriangleCounts& c : r.counts) wrongSide += c.wrongSide;
+    std::printf("o + t d: %d origins on the wrong side, %d of them at slivers (%d sliver hits), %d self-hits at slivers\n",
+                wrongSide, r.slivers.wrongSide, r.slivers.hits, r.slivers.selfHits);
+    EXPECT_GT(r.slivers.wrongSide, r.slivers.hits / 10);
+    EXPECT_EQ(wrongSide, r.slivers.wrongSide);
 }
 
 }  // namespace
