@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tracer/render/film.h"
+#include "tracer/scene/obj_loader.h"
 #include "tracer/scene/parser.h"
 #include "validation/image_compare.h"
 #include "validation/render_harness.h"
@@ -29,7 +30,7 @@ std::vector<std::string> StressScenes() {
 
 TEST(StressScenes, TheGeneratedSetIsComplete) {
     // A scene silently missing would shrink the parametrized tests below.
-    EXPECT_EQ(StressScenes().size(), 11u);
+    EXPECT_EQ(StressScenes().size(), 14u);
 }
 
 class StressScene : public ::testing::TestWithParam<std::string> {};
@@ -81,6 +82,54 @@ TEST(StressScenes, AWallOneMillionthThickLeaksNoLight) {
         lit += v > 0.0f;
     }
     EXPECT_EQ(lit, 0u) << "mean " << sum / double(out.estimate.mean.rgb.size());
+}
+
+TEST(StressScenes, ALightInsideAClosedBoxOfSliversLeaksNoLight) {
+    // 192 slivers of aspect 1e6 close the box (make_stress_scenes.py): a ray that slips
+    // between two of them, or an offset that lands inside, lights a pixel.
+    const RenderOutput out = RenderScene(LoadScene(kStressDir + "/leak_sliver_box.txt"), 32, 32, 3, 8);
+    double sum = 0.0;
+    size_t lit = 0;
+    for (float v : out.estimate.mean.rgb) {
+        sum += v;
+        lit += v > 0.0f;
+    }
+    EXPECT_EQ(out.stats.nonFiniteSamples, 0u);
+    EXPECT_EQ(lit, 0u) << "mean " << sum / double(out.estimate.mean.rgb.size());
+    // The control: without the box the camera does see the light's effect.
+    Scene open = LoadScene(kStressDir + "/leak_sliver_box.txt");
+    std::erase_if(open.objects, [](const Object& o) { return o.type == ShapeType::Mesh; });
+    ASSERT_EQ(open.objects.size(), 2u);
+    const RenderOutput control = RenderScene(open, 16, 4, 3, 8);
+    size_t litOpen = 0;
+    for (float v : control.estimate.mean.rgb) litOpen += v > 0.0f;
+    EXPECT_GT(litOpen, control.estimate.mean.rgb.size() / 2);
+}
+
+// The counts make_stress_scenes.py writes into sliver_box_degenerate.obj's first line.
+constexpr size_t kZeroAreaTriangles = 72;     // repeated vertices, collinear grid points
+constexpr size_t kCollinearInDecimal = 24;    // off the line in float by ~1e-8: kept
+
+TEST(SliverMeshes, TheLoaderDropsTheZeroAreaTrianglesAndKeepsTheRest) {
+    std::vector<std::string> cleanWarnings, warnings;
+    const TriangleMesh clean = LoadObj(kStressDir + "/meshes/sliver_box.obj", &cleanWarnings);
+    const TriangleMesh mixed = LoadObj(kStressDir + "/meshes/sliver_box_degenerate.obj", &warnings);
+    EXPECT_TRUE(cleanWarnings.empty());
+    EXPECT_EQ(clean.triangles.size(), 576u);  // every sliver kept: dropping one opens a hole
+    EXPECT_EQ(mixed.triangles.size(), clean.triangles.size() + kCollinearInDecimal);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find(std::to_string(kZeroAreaTriangles) + " degenerate triangles"), std::string::npos)
+        << warnings[0];
+}
+
+TEST(SliverMeshes, DegenerateTrianglesMixedInRenderTheSameImage) {
+    // Both boxes (white glossy and glass) with and without the degenerate triangles, other
+    // seeds: equal in distribution, per pixel and in the image mean.
+    const RenderOutput clean = RenderScene(LoadScene(kStressDir + "/sliver_box.txt"), 32, 64, 1, 8);
+    const RenderOutput mixed = RenderScene(LoadScene(kStressDir + "/sliver_box_degenerate.txt"), 32, 64, 2, 8);
+    EXPECT_EQ(mixed.stats.nonFiniteSamples, 0u);
+    const PixelTestResult r = PixelTest(clean.estimate, mixed.estimate);
+    EXPECT_TRUE(r.passed) << Describe(r);
 }
 
 }  // namespace
