@@ -22,3 +22,14 @@ target_compile_definitions(aperture_mesh_bench PRIVATE APERTURE_SOURCE_DIR="${PR
 if(APERTURE_BUILD_TESTS)
   add_test(NAME mesh_bench_smoke COMMAND aperture_mesh_bench --sizes 1000 --res 16 --spp 1)
 endif()
+
+# Wavefront integrator per compaction variant, with the megakernel alongside for the ratio.
+add_executable(aperture_wavefront_bench wavefront_bench.cpp bench_scenes.cpp)
+target_link_libraries(aperture_wavefront_bench PRIVATE aperture_render benchmark::benchmark)
+target_compile_definitions(aperture_wavefront_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(APERTURE_BUILD_TESTS)
+  add_test(NAME wavefront_bench_smoke
+           COMMAND aperture_wavefront_bench --benchmark_filter=BM_Wavefront/scan/sample_closed/depth:1$
+                   --benchmark_min_time=0.01)
+  set_tests_properties(wavefront_bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
+endif()

@@ -2,3 +2,15 @@ aperture_compile_shaders(aperture_shaders
   path_trace.comp
   path_trace.comp:MESHES)
 add_subdirectory(tests)
+
+# Wavefront integrator (tracer/render/wavefront_tracer.cpp): one kernel per stage.
+aperture_compile_shaders(aperture_wavefront_shaders
+  wavefront/wf_setup.comp
+  wavefront/wf_generate.comp
+  wavefront/wf_extend.comp
+  wavefront/wf_extend.comp:MESHES
+  wavefront/wf_shade.comp
+  wavefront/wf_shade.comp:MESHES
+  wavefront/wf_compact.comp
+  wavefront/wf_compact_scan.comp
+  wavefront/wf_accumulate.comp)

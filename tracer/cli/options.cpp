@@ -21,6 +21,10 @@ const char* const kRenderUsage =
   --integrator NAME      path (default): full path tracing with NEE and MIS; direct:
                          emitters seen directly or through mirror/glass chains plus
                          direct light at the first diffuse or glossy surface
+  --integrator-impl NAME megakernel (default): one thread runs whole paths; wavefront:
+                         one kernel per stage over queues of paths (extend, shade, ...)
+  --compaction NAME      wavefront only: none, atomic, subgroup (default) or scan: how
+                         the queue of live paths is rebuilt after each bounce
   --frame N              render only camera frame N (default: every frame in turn)
   --device INDEX|NAME    Vulkan device (default: a discrete GPU, else lavapipe);
                          also APERTURE_DEVICE; see `aperture list-devices`
@@ -105,6 +109,19 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.integrator = value();
             if (o.integrator != "path" && o.integrator != "direct") {
                 throw UsageError("--integrator expects 'path' or 'direct', got '" + o.integrator + "'");
+            }
+        } else if (a == "--integrator-impl") {
+            o.integratorImpl = value();
+            if (o.integratorImpl != "megakernel" && o.integratorImpl != "wavefront") {
+                throw UsageError("--integrator-impl expects 'megakernel' or 'wavefront', got '" +
+                                 o.integratorImpl + "'");
+            }
+        } else if (a == "--compaction") {
+            o.compaction = value();
+            if (o.compaction != "none" && o.compaction != "atomic" && o.compaction != "subgroup" &&
+                o.compaction != "scan") {
+                throw UsageError("--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got '" +
+                                 o.compaction + "'");
             }
         } else if (a == "--frame") {
             o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());

@@ -19,6 +19,8 @@ struct RenderOptions {
     std::optional<int> width, height;  // --res WxH
     uint32_t maxDepth = 8;
     std::string integrator = "path";   // path | direct
+    std::string integratorImpl = "megakernel";  // megakernel | wavefront
+    std::string compaction = "subgroup";        // wavefront: none | atomic | subgroup | scan
     std::optional<int> frame;          // --frame N; default: every camera frame
     std::string device;                // --device INDEX|NAME (or APERTURE_DEVICE)
     std::string devices;               // --devices all|LIST: several devices (multi_device_render.h)

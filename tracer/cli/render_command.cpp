@@ -13,6 +13,7 @@
 #include "tracer/render/film.h"
 #include "tracer/render/multi_device_render.h"
 #include "tracer/render/path_tracer.h"
+#include "tracer/render/wavefront_tracer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
 #include "tracer/util/log.h"
@@ -136,7 +137,13 @@ int RunRender(const RenderOptions& o) {
         };
         std::unique_ptr<PathTracer> tracer;
         std::unique_ptr<MultiDeviceRenderer> multi;
-        if (o.devices.empty()) {
+        // --integrator-impl wavefront: the kernel-per-stage integrator, one device.
+        std::unique_ptr<WavefrontTracer> wavefront;
+        if (o.integratorImpl == "wavefront") {
+            if (!o.devices.empty()) throw std::runtime_error("--integrator-impl wavefront renders on one device");
+            ParseCompaction(o.compaction, &settings.compaction);
+            wavefront = std::make_unique<WavefrontTracer>(*ctx, gpuScenes[i]);
+        } else if (o.devices.empty()) {
             tracer = std::make_unique<PathTracer>(*ctx, gpuScenes[i]);
         } else {
             multi = std::make_unique<MultiDeviceRenderer>(contextList, gpuScenes[i]);
@@ -155,9 +162,11 @@ int RunRender(const RenderOptions& o) {
                                    camera, onProgress, &gInterrupted);
             stats = shared.stats;
         }
-        const FilmSums film = multi ? std::move(shared.film)
-                                    : tracer->Render(settings, camera, onProgress, &gInterrupted, &stats);
+        const FilmSums film = multi       ? std::move(shared.film)
+                              : wavefront ? wavefront->Render(settings, camera, onProgress, &gInterrupted, &stats)
+                                          : tracer->Render(settings, camera, onProgress, &gInterrupted, &stats);
         progress.Done();
+        if (wavefront) Info(DescribeWavefrontStats(settings, stats));
         for (const DeviceShare& d : shared.devices) {
             char line[256];
             std::snprintf(line, sizeof line, "device %u (%s): %lld spp (%.1f%%) in %d chunk(s), %.2f s, %s",

@@ -2,11 +2,13 @@ add_library(aperture_render STATIC
   gpu_scene.cpp
   mesh_upload.cpp
   path_tracer.cpp
+  wavefront_tracer.cpp
   multi_device_render.cpp
   kernel_features.cpp
   film.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders)
+target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders
+  aperture_wavefront_shaders)
 
 aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
@@ -22,4 +24,9 @@ aperture_add_test(mesh_render_tests
 # Two logical devices on the one default physical device (lavapipe in CI), one thread each.
 aperture_add_test(multi_device_tests
   SOURCES multi_device_render_test.cpp test_scenes.cpp
+  LIBS aperture_render aperture_validation)
+
+# The wavefront integrator against the megakernel (statistical equality, determinism, spp).
+aperture_add_test(wavefront_tests
+  SOURCES wavefront_tracer_test.cpp test_scenes.cpp
   LIBS aperture_render aperture_validation)

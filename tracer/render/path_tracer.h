@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <span>
 #include <utility>
 #include <vector>
@@ -33,6 +34,10 @@ struct RenderSettings {
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;  // each submit stays well under a second
     uint32_t injectNanEvery = 0;      // tests only: make every n-th sample index NaN
+    // Wavefront integrator only (tracer/render/wavefront_tracer.h):
+    uint32_t compaction = 2;      // gpu::kCompaction* (wavefront/wf_types.h): 0 none,
+                                  // 1 atomic, 2 subgroup (default), 3 scan
+    uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
     bool specialize = true;  // compile out the features the scene does not use (false: generic)
 };
 
@@ -51,6 +56,12 @@ struct RenderStats {
     uint64_t nonFiniteSamples = 0;
     std::vector<uint64_t> pathLengthHistogram;  // see GpuCounters::pathLength
     int batches = 0;
+    // Wavefront integrator only: GPU seconds per stage from timestamp queries, in kernel
+    // order (generate, extend, shade, compact, accumulate), their sum, and the paths
+    // extended in each iteration of a batch (summed over batches).
+    std::vector<std::pair<std::string, double>> stageSeconds;
+    double gpuSeconds = 0.0;
+    std::vector<uint64_t> pathsPerIteration;
 
     /// Paths alive at bounce b: those that hit more than b surfaces.
     std::vector<uint64_t> PathsAlivePerBounce() const;

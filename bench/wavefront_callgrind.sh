@@ -1,0 +1,35 @@
+#!/bin/sh
+# Instructions per sample of the wavefront variants and the megakernel on lavapipe, by the
+# method of bench/NOTES.md: callgrind with LP_NUM_THREADS=0 (lavapipe runs on the calling
+# thread), two spp values, the difference divided by the extra samples (set-up and LLVM
+# compilation cancel). Usage: bench/wavefront_callgrind.sh [BUILD_DIR] [RES] [SPP_LO] [SPP_HI]
+set -eu
+build=${1:-build-conv}
+res=${2:-64}
+lo=${3:-4}
+hi=${4:-12}
+bin="$build/tracer/cli/aperture"
+scene=${SCENE:-scenes/sampleScene.txt}
+out=$(mktemp -d)
+count() {  # spp, name, extra arguments...
+    spp=$1; name=$2; shift 2
+    LP_NUM_THREADS=0 valgrind --tool=callgrind --callgrind-out-file="$out/$name.$spp" \
+        "$bin" render "$scene" --res "${res}x${res}" --spp "$spp" -o "$out/$name.$spp.exr" --quiet "$@" \
+        2>"$out/$name.$spp.log"
+    grep -E '^summary:|^totals:' "$out/$name.$spp" | head -1 | awk '{print $2}'
+}
+samples=$(( res * res * (hi - lo) ))
+for variant in "megakernel:--kernel specialized" "megakernel_generic:--kernel generic" \
+               "wavefront_none:--integrator-impl wavefront --compaction none" \
+               "wavefront_atomic:--integrator-impl wavefront --compaction atomic" \
+               "wavefront_subgroup:--integrator-impl wavefront --compaction subgroup" \
+               "wavefront_scan:--integrator-impl wavefront --compaction scan"; do
+    name=${variant%%:*}
+    args=${variant#*:}
+    # Warm Mesa's shader cache first, so neither counted run compiles a pipeline.
+    "$bin" render "$scene" --res "${res}x${res}" --spp 1 -o "$out/warm.exr" --quiet $args
+    a=$(count "$lo" "$name" $args)
+    b=$(count "$hi" "$name" $args)
+    echo "$name $a $b $(( (b - a) / samples ))"
+done
+rm -rf "$out"

@@ -1,0 +1,64 @@
+// Wavefront integrator: descriptor bindings after the scene's (shared/gpu_types.h), the
+// control block the kernels keep their queue counts in, and the compaction variants. Shared
+// by the C++ host (tracer/render/wavefront_tracer.cpp) and the GLSL kernels in this folder.
+// Include shared/gpu_types.h first.
+#ifndef APERTURE_WF_TYPES_H
+#define APERTURE_WF_TYPES_H
+
+#ifdef __cplusplus
+namespace aperture::gpu {
+#define APERTURE_CONST constexpr uint32_t
+#else
+#define APERTURE_CONST const uint
+#endif
+
+// Bindings 0..11 are the megakernel's (scene, film sums, counters); the path state follows.
+// Path state, structure of arrays, one entry per path slot:
+APERTURE_CONST kWfBindingOrigin = 12;      // vec4: ray origin xyz, w: pdf of the last BSDF sample
+APERTURE_CONST kWfBindingDirection = 13;   // vec4: ray direction xyz, w: nearest hit t (extend)
+APERTURE_CONST kWfBindingThroughput = 14;  // vec4: rgb, w: packed bits (see wf_common.glsl)
+APERTURE_CONST kWfBindingInfo = 15;        // uvec4: sample id, medium, hit shape, hit triangle
+APERTURE_CONST kWfBindingBary = 16;        // vec2: hit barycentrics (meshes)
+// Queues and bookkeeping:
+APERTURE_CONST kWfBindingFlags = 17;       // uint per dispatch index: 1 = path alive after shade
+APERTURE_CONST kWfBindingQueues = 18;      // uint[2 * pool]: two queues of slot indices, ping-pong
+APERTURE_CONST kWfBindingFree = 19;        // uint[pool]: free slots (dead paths) for regeneration
+APERTURE_CONST kWfBindingControl = 20;     // GpuWfControl
+APERTURE_CONST kWfBindingSamples = 21;     // vec4 per sample of the batch: rgb radiance, a: bits
+                                           // of the number of surfaces hit
+APERTURE_CONST kWfBindingBlockSums = 22;   // uint per scan block (scan compaction)
+APERTURE_CONST kWfBindingCount = 23;
+
+APERTURE_CONST kWfGroupSize = 64;      // threads per workgroup of the 1D kernels
+APERTURE_CONST kWfScanGroupSize = 256; // elements per block of the scan compaction
+APERTURE_CONST kWfTrackedIterations = 256;  // iterations whose queue length is recorded
+
+// Compaction variants (RenderSettings::compaction).
+APERTURE_CONST kCompactionNone = 0;      // one thread per slot every stage; dead lanes idle
+APERTURE_CONST kCompactionAtomic = 1;    // one atomicAdd per surviving / dead path
+APERTURE_CONST kCompactionSubgroup = 2;  // ballot + one atomicAdd per subgroup
+APERTURE_CONST kCompactionScan = 3;      // prefix sum of the alive flags, then scatter
+APERTURE_CONST kCompactionCount = 4;
+
+// Queue counts and indirect dispatch arguments, all on the GPU; the host reads the block
+// only between submits, to see whether the batch is done.
+struct GpuWfControl {
+    uvec4 generateArgs;  // xyz: VkDispatchIndirectCommand of the generate kernel, w: unused
+    uvec4 pathArgs;      // xyz: extend / shade / compact over the current queue, w: unused
+    uvec4 scanArgs;      // xyz: scan blocks over the current queue, w: unused
+    uvec4 queue;         // x, y: lengths of queues 0 and 1, z: free slots, w: pool size
+    uvec4 samples;       // x: next sample id, y: samples in the batch, z: first sample id
+                         // generated this iteration, w: its queue position
+    uvec4 iteration;     // x: iterations run, y: generated this iteration, zw: unused
+    uint alive[kWfTrackedIterations];  // paths extended in iteration i (the first ones)
+};
+
+#ifdef __cplusplus
+static_assert(sizeof(GpuWfControl) == 96 + 4 * kWfTrackedIterations);
+}  // namespace aperture::gpu
+#undef APERTURE_CONST
+#else
+#undef APERTURE_CONST
+#endif
+
+#endif  // APERTURE_WF_TYPES_H

@@ -1,0 +1,474 @@
+#include "tracer/render/wavefront_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+#include "shaders/shared/gpu_types.h"
+#include "shaders/wavefront/wf_types.h"
+#include "shaders/wf_accumulate_spv.h"
+#include "shaders/wf_compact_scan_spv.h"
+#include "shaders/wf_compact_spv.h"
+#include "shaders/wf_extend_meshes_spv.h"
+#include "shaders/wf_extend_spv.h"
+#include "shaders/wf_generate_spv.h"
+#include "shaders/wf_setup_spv.h"
+#include "shaders/wf_shade_meshes_spv.h"
+#include "shaders/wf_shade_spv.h"
+#include "tracer/vk/gpu_timer.h"
+#include "tracer/vk/vk_check.h"
+
+namespace aperture {
+
+namespace {
+
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+// Samples whose radiance one batch keeps (16 bytes each): 64 MiB.
+constexpr uint64_t kMaxBatchSamples = uint64_t(1) << 22;
+constexpr uint32_t kDefaultPathSlots = uint32_t(1) << 20;
+
+enum Stage { kGenerate, kExtend, kShade, kCompact, kAccumulate, kStages };
+
+template <size_t N>
+std::span<const uint32_t> Spirv(const uint32_t (&code)[N]) {
+    return {code, N};
+}
+
+template <typename T>
+vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
+    return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
+}
+
+double Now() {
+    using Clock = std::chrono::steady_clock;
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+// Every write so far is visible to every later read: shader, transfer and indirect
+// arguments alike. Between all stages: they are few and each depends on the last.
+void FullBarrier(VkCommandBuffer cmd) {
+    const VkMemoryBarrier barrier{
+        .sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
+        .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
+        .dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                         VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                         VK_ACCESS_TRANSFER_WRITE_BIT,
+    };
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
+                             VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+uint32_t Groups(uint64_t n, uint32_t size) { return uint32_t((n + size - 1) / size); }
+
+// Timestamps after each stage of one submit; the differences go to the stage that ended.
+class StageTimer {
+public:
+    StageTimer(vk::Context& ctx, uint32_t capacity) : ctx_(ctx), capacity_(capacity) {
+        supported_ = ctx.TimestampValidBits() > 0 && ctx.Limits().timestampPeriod > 0.0f;
+        if (!supported_) return;
+        period_ = ctx.Limits().timestampPeriod * 1e-9;
+        const uint32_t bits = ctx.TimestampValidBits();
+        mask_ = bits >= 64 ? ~uint64_t(0) : ((uint64_t(1) << bits) - 1);
+        const VkQueryPoolCreateInfo info{
+            .sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
+            .queryType = VK_QUERY_TYPE_TIMESTAMP,
+            .queryCount = capacity,
+        };
+        VK_CHECK(vkCreateQueryPool(ctx.Device(), &info, nullptr, &pool_));
+    }
+    ~StageTimer() {
+        if (pool_ != VK_NULL_HANDLE) vkDestroyQueryPool(ctx_.Device(), pool_, nullptr);
+    }
+    StageTimer(const StageTimer&) = delete;
+    StageTimer& operator=(const StageTimer&) = delete;
+
+    void Begin(VkCommandBuffer cmd) {
+        stages_.clear();
+        if (!supported_) return;
+        vkCmdResetQueryPool(cmd, pool_, 0, capacity_);
+        Write(cmd, kStages);
+    }
+    // After the barrier that ends `stage`.
+    void Mark(VkCommandBuffer cmd, int stage) {
+        if (supported_) Write(cmd, stage);
+    }
+    void Collect(double seconds[kStages]) const {
+        if (!supported_ || stages_.size() < 2) return;
+        std::vector<uint64_t> ticks(stages_.size());
+        VK_CHECK(vkGetQueryPoolResults(ctx_.Device(), pool_, 0, uint32_t(ticks.size()),
+                                       ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
+                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+        for (size_t q = 1; q < ticks.size(); ++q) {
+            seconds[stages_[q]] += double((ticks[q] - ticks[q - 1]) & mask_) * period_;
+        }
+    }
+
+private:
+    void Write(VkCommandBuffer cmd, int stage) {
+        if (stages_.size() >= capacity_) throw std::logic_error("StageTimer: too many timestamps");
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool_, uint32_t(stages_.size()));
+        stages_.push_back(stage);
+    }
+
+    vk::Context& ctx_;
+    uint32_t capacity_;
+    bool supported_ = false;
+    double period_ = 0.0;
+    uint64_t mask_ = 0;
+    VkQueryPool pool_ = VK_NULL_HANDLE;
+    std::vector<int> stages_;
+};
+
+}  // namespace
+
+bool ParseCompaction(const std::string& name, uint32_t* compaction) {
+    for (uint32_t c = 0; c < gpu::kCompactionCount; ++c) {
+        if (name == CompactionName(c)) {
+            *compaction = c;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char* CompactionName(uint32_t compaction) {
+    switch (compaction) {
+        case gpu::kCompactionNone: return "none";
+        case gpu::kCompactionAtomic: return "atomic";
+        case gpu::kCompactionSubgroup: return "subgroup";
+        case gpu::kCompactionScan: return "scan";
+        default: return "?";
+    }
+}
+
+std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderStats& stats) {
+    std::string line = "wavefront, ";
+    line += CompactionName(settings.compaction);
+    line += " compaction: ";
+    char buf[96];
+    if (stats.gpuSeconds <= 0.0) {
+        line += "no GPU timestamps";
+    } else {
+        std::snprintf(buf, sizeof buf, "GPU %.3f s", stats.gpuSeconds);
+        line += buf;
+        for (const auto& [name, seconds] : stats.stageSeconds) {
+            std::snprintf(buf, sizeof buf, ", %s %.1f%%", name.c_str(), 100.0 * seconds / stats.gpuSeconds);
+            line += buf;
+        }
+    }
+    line += "; paths per iteration:";
+    for (size_t i = 0; i < std::min<size_t>(stats.pathsPerIteration.size(), 12); ++i) {
+        line += ' ';
+        line += std::to_string(stats.pathsPerIteration[i]);
+    }
+    if (stats.pathsPerIteration.size() > 12) line += " ...";
+    return line;
+}
+
+// The kernels of one compaction variant, specialised for the scene.
+struct WavefrontTracer::Pipelines {
+    std::unique_ptr<vk::ComputePipeline> setup, generate, extend, shade, compact, accumulate;
+    std::unique_ptr<vk::ComputePipeline> scan[3];  // scan compaction only
+
+    std::vector<vk::ComputePipeline*> All() {
+        std::vector<vk::ComputePipeline*> all = {setup.get(), generate.get(), extend.get(), shade.get(),
+                                                 accumulate.get()};
+        if (compact) all.push_back(compact.get());
+        for (auto& s : scan) {
+            if (s) all.push_back(s.get());
+        }
+        return all;
+    }
+};
+
+WavefrontTracer::WavefrontTracer(vk::Context& ctx, const GpuSceneData& scene)
+    : ctx_(ctx),
+      origin_(scene.origin),
+      meshes_(!scene.meshes->triangles.empty()),
+      topIsLeaf_(scene.topNodes.size() == 1 ? 1u : 0u),
+      shapeCount_(uint32_t(scene.shapes.size())),
+      emitterCount_(uint32_t(scene.emitters.size())),
+      shapes_(Upload(ctx, scene.shapes)),
+      materials_(Upload(ctx, scene.materials)),
+      emitters_(Upload(ctx, scene.emitters)),
+      topNodes_(Upload(ctx, scene.topNodes)),
+      topShapes_(Upload(ctx, scene.topShapes)),
+      meshNodes_(Upload(ctx, scene.meshes->nodes)),
+      triangles_(Upload(ctx, scene.meshes->triangles)),
+      triangleNormals_(Upload(ctx, scene.meshes->normals)),
+      emitterCdf_(Upload(ctx, scene.emitterCdf)) {}
+
+WavefrontTracer::~WavefrontTracer() = default;
+
+WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction) {
+    if (compaction >= gpu::kCompactionCount) {
+        throw std::invalid_argument("unknown compaction variant " + std::to_string(compaction));
+    }
+    auto& slot = pipelines_[compaction];
+    if (slot) return *slot;
+    auto p = std::make_unique<Pipelines>();
+    const uint32_t none = compaction == gpu::kCompactionNone ? 1u : 0u;
+    const uint32_t push = uint32_t(sizeof(gpu::GpuPushConstants));
+    auto make = [&](std::span<const uint32_t> spirv, std::vector<uint32_t> spec) {
+        return std::make_unique<vk::ComputePipeline>(ctx_, spirv, gpu::kWfBindingCount, push,
+                                                     std::span<const uint32_t>(spec));
+    };
+    p->setup = make(Spirv(kWfSetupSpv), {none});
+    p->generate = make(Spirv(kWfGenerateSpv), {none});
+    p->extend = make(meshes_ ? Spirv(kWfExtendMeshesSpv) : Spirv(kWfExtendSpv), {topIsLeaf_, none});
+    p->shade = make(meshes_ ? Spirv(kWfShadeMeshesSpv) : Spirv(kWfShadeSpv), {topIsLeaf_, none});
+    p->accumulate = make(Spirv(kWfAccumulateSpv), {});
+    if (compaction == gpu::kCompactionScan) {
+        for (uint32_t phase = 0; phase < 3; ++phase) p->scan[phase] = make(Spirv(kWfCompactScanSpv), {phase});
+    } else {
+        // wf_compact.comp's mode: 0 counts only, 1 atomic, 2 subgroup.
+        p->compact = make(Spirv(kWfCompactSpv), {compaction});
+    }
+    slot = std::move(p);
+    return *slot;
+}
+
+FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,
+                                 const ProgressFn& progress, const std::atomic<bool>* stop,
+                                 RenderStats* stats) {
+    Pipelines& pipes = PipelinesFor(s.compaction);
+    const bool compacted = s.compaction != gpu::kCompactionNone;
+    const uint64_t pixels = uint64_t(s.width) * uint64_t(s.height);
+    // Samples of one batch: their radiance is kept until accumulate; the 32-bit ray counter
+    // must not wrap (at most 2 rays per bounce plus the camera ray per sample).
+    const int64_t maxBatch = std::clamp<int64_t>(
+        int64_t(std::min(kMaxBatchSamples / pixels,
+                         ((uint64_t(1) << 32) - 1) / (pixels * (2 * uint64_t(s.maxDepth) + 2)))),
+        1, std::max<int64_t>(s.spp, 1));
+    const uint64_t maxSamples = pixels * uint64_t(maxBatch);
+    const uint32_t pool = uint32_t(std::min<uint64_t>(
+        s.wavefrontPaths > 0 ? s.wavefrontPaths : kDefaultPathSlots, maxSamples));
+
+    const VkBufferUsageFlags rw = kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    auto device = [&](VkDeviceSize bytes, VkBufferUsageFlags extra = 0) {
+        return vk::Buffer(ctx_, std::max<VkDeviceSize>(bytes, 16), rw | extra, vk::MemoryKind::Device);
+    };
+    const VkDeviceSize filmBytes = pixels * sizeof(glm::vec4);
+    vk::Buffer sum = device(filmBytes), sumSq = device(filmBytes);
+    vk::Buffer counters = device(sizeof(gpu::GpuCounters));
+    vk::Buffer origin = device(VkDeviceSize(pool) * 16), direction = device(VkDeviceSize(pool) * 16);
+    vk::Buffer throughput = device(VkDeviceSize(pool) * 16), info = device(VkDeviceSize(pool) * 16);
+    vk::Buffer bary = device(VkDeviceSize(pool) * 8), flags = device(VkDeviceSize(pool) * 4);
+    vk::Buffer queues = device(VkDeviceSize(pool) * 8), freeSlots = device(VkDeviceSize(pool) * 4);
+    vk::Buffer control = device(sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    vk::Buffer samples = device(maxSamples * sizeof(glm::vec4));
+    vk::Buffer blockSums = device(VkDeviceSize(Groups(pool, gpu::kWfScanGroupSize)) * 4);
+    std::vector<uint32_t> identity(pool);
+    std::iota(identity.begin(), identity.end(), 0u);
+    vk::Buffer allSlots = vk::CreateDeviceBuffer(ctx_, identity.data(), identity.size() * 4,
+                                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            vk::MemoryKind::Readback);
+    vk::Buffer controlHost(ctx_, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryKind::Readback);
+
+    const VkBuffer bindings[gpu::kWfBindingCount] = {
+        shapes_.Handle(), materials_.Handle(), emitters_.Handle(), sum.Handle(), sumSq.Handle(),
+        counters.Handle(), topNodes_.Handle(), topShapes_.Handle(), meshNodes_.Handle(),
+        triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
+        origin.Handle(), direction.Handle(), throughput.Handle(), info.Handle(), bary.Handle(),
+        flags.Handle(), queues.Handle(), freeSlots.Handle(), control.Handle(), samples.Handle(),
+        blockSums.Handle()};
+    for (vk::ComputePipeline* p : pipes.All()) p->BindBuffers(bindings);
+    ctx_.Submit([&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
+        vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
+    });
+
+    gpu::GpuPushConstants pc{};
+    FillCamera(camera, s.width, s.height, pc);
+    pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
+    pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
+    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, 0u, 0u);
+
+    // Indirect dispatches: ComputePipeline::Dispatch with no workgroups binds the pipeline,
+    // its descriptor set and the push constants; the indirect dispatch then uses them.
+    auto indirect = [&](VkCommandBuffer cmd, const vk::ComputePipeline& p, VkDeviceSize offset) {
+        p.Dispatch(cmd, &pc, 0, 0);
+        vkCmdDispatchIndirect(cmd, control.Handle(), offset);
+    };
+    uint32_t slotGroups = Groups(pool, gpu::kWfGroupSize);  // per batch, below
+    const VkDeviceSize generateArgs = offsetof(gpu::GpuWfControl, generateArgs);
+    const VkDeviceSize pathArgs = offsetof(gpu::GpuWfControl, pathArgs);
+    const VkDeviceSize scanArgs = offsetof(gpu::GpuWfControl, scanArgs);
+    auto recordIteration = [&](VkCommandBuffer cmd, StageTimer& timer, uint32_t iteration) {
+        pc.mode.z = iteration & 1u;
+        pipes.setup->Dispatch(cmd, &pc, 1, 1);
+        FullBarrier(cmd);
+        if (compacted) {
+            indirect(cmd, *pipes.generate, generateArgs);
+        } else {
+            pipes.generate->Dispatch(cmd, &pc, slotGroups, 1);
+        }
+        FullBarrier(cmd);
+        timer.Mark(cmd, kGenerate);
+        if (compacted) {
+            indirect(cmd, *pipes.extend, pathArgs);
+        } else {
+            pipes.extend->Dispatch(cmd, &pc, slotGroups, 1);
+        }
+        FullBarrier(cmd);
+        timer.Mark(cmd, kExtend);
+        if (compacted) {
+            indirect(cmd, *pipes.shade, pathArgs);
+        } else {
+            pipes.shade->Dispatch(cmd, &pc, slotGroups, 1);
+        }
+        FullBarrier(cmd);
+        timer.Mark(cmd, kShade);
+        if (s.compaction == gpu::kCompactionScan) {
+            indirect(cmd, *pipes.scan[0], scanArgs);
+            FullBarrier(cmd);
+            pipes.scan[1]->Dispatch(cmd, &pc, 1, 1);
+            FullBarrier(cmd);
+            indirect(cmd, *pipes.scan[2], scanArgs);
+        } else if (compacted) {
+            indirect(cmd, *pipes.compact, pathArgs);
+        } else {
+            pipes.compact->Dispatch(cmd, &pc, slotGroups, 1);
+        }
+        FullBarrier(cmd);
+        timer.Mark(cmd, kCompact);
+    };
+
+    RenderStats local;
+    local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
+    local.pathsPerIteration.assign(gpu::kWfTrackedIterations, 0);
+    double stageSeconds[kStages] = {0, 0, 0, 0, 0};
+    const uint32_t firstIterations = s.maxDepth + 1;  // every path ends within maxDepth + 1
+    StageTimer timer(ctx_, 8 + 4 * 64 + 16 * std::max<uint32_t>(firstIterations, 64));
+    vk::GpuTimer batchTimer(ctx_);
+    int64_t done = 0;
+    int64_t batch = 1;
+    const double start = Now();
+    while (done < s.spp && !(stop && stop->load())) {
+        int64_t count = std::min(batch, s.spp - done);
+        if (s.timeLimit > 0.0) {
+            const double elapsed = Now() - start;
+            if (elapsed >= s.timeLimit) break;
+            if (done > 0) {
+                const double perSample = elapsed / double(done);
+                count = std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
+            }
+        }
+        count = std::min(count, maxBatch);
+        pc.image.z = uint32_t(done);
+        pc.image.w = uint32_t(count);
+        const uint32_t total = uint32_t(pixels * uint64_t(count));
+        // Slots this batch uses: no more than it has samples (the no-compaction variant
+        // runs every kernel over all of them).
+        const uint32_t slots = std::min(pool, total);
+        slotGroups = Groups(slots, gpu::kWfGroupSize);
+        gpu::GpuWfControl init{};
+        init.queue = glm::uvec4(0u, 0u, compacted ? slots : 0u, slots);
+        init.samples = glm::uvec4(0u, total, 0u, 0u);
+        // All paths fit at once: they all start in the first iteration and end within
+        // maxDepth + 1, so the batch is one submit, accumulation included.
+        const bool oneWave = total <= slots;
+        const double t0 = Now();
+        uint32_t iteration = 0;
+        bool finished = false;
+        gpu::GpuWfControl c{};
+        for (int submit = 0; !finished; ++submit) {
+            // The rest of the batch may take up to maxDepth + 1 iterations per path started.
+            const uint32_t iterations = std::min<uint32_t>(
+                submit == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1) : firstIterations,
+                std::max<uint32_t>(firstIterations, 64));
+            ctx_.Submit([&](VkCommandBuffer cmd) {
+                if (submit == 0) {
+                    vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
+                    vkCmdUpdateBuffer(cmd, control.Handle(), 0, sizeof(init), &init);
+                    if (compacted) {
+                        const VkBufferCopy all{.size = VkDeviceSize(slots) * 4};
+                        vkCmdCopyBuffer(cmd, allSlots.Handle(), freeSlots.Handle(), 1, &all);
+                    } else {
+                        vkCmdFillBuffer(cmd, flags.Handle(), 0, VK_WHOLE_SIZE, 0);
+                    }
+                }
+                FullBarrier(cmd);
+                batchTimer.Begin(cmd);
+                timer.Begin(cmd);
+                for (uint32_t k = 0; k < iterations; ++k) recordIteration(cmd, timer, iteration + k);
+                if (oneWave) {
+                    pipes.accumulate->Dispatch(cmd, &pc, Groups(uint32_t(s.width), gpu::kWorkgroupSize),
+                                               Groups(uint32_t(s.height), gpu::kWorkgroupSize));
+                    FullBarrier(cmd);
+                    timer.Mark(cmd, kAccumulate);
+                }
+                batchTimer.End(cmd);
+                const VkBufferCopy region{.size = sizeof(gpu::GpuWfControl)};
+                vkCmdCopyBuffer(cmd, control.Handle(), controlHost.Handle(), 1, &region);
+            });
+            iteration += iterations;
+            timer.Collect(stageSeconds);
+            if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
+            controlHost.Invalidate();
+            std::memcpy(&c, controlHost.Mapped(), sizeof(c));
+            // Survivors of the last iteration are in the queue the next one would read.
+            finished = c.samples.x >= c.samples.y && c.queue[iteration & 1u] == 0;
+            if (oneWave && !finished) {
+                throw std::logic_error("wavefront: paths still alive after maxDepth + 1 iterations");
+            }
+        }
+        ctx_.Submit([&](VkCommandBuffer cmd) {
+            batchTimer.Begin(cmd);
+            timer.Begin(cmd);
+            if (!oneWave) {
+                pipes.accumulate->Dispatch(cmd, &pc, Groups(uint32_t(s.width), gpu::kWorkgroupSize),
+                                           Groups(uint32_t(s.height), gpu::kWorkgroupSize));
+                FullBarrier(cmd);
+                timer.Mark(cmd, kAccumulate);
+            }
+            batchTimer.End(cmd);
+            const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
+            vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
+        });
+        if (!oneWave) {
+            timer.Collect(stageSeconds);
+            if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
+        }
+        const double batchSeconds = Now() - t0;
+        countersHost.Invalidate();
+        gpu::GpuCounters counts;
+        std::memcpy(&counts, countersHost.Mapped(), sizeof(counts));
+        local.rays += counts.rays;
+        local.nonFiniteSamples += counts.nonFiniteSamples;
+        for (uint32_t i = 0; i < gpu::kPathLengthBins; ++i) local.pathLengthHistogram[i] += counts.pathLength[i];
+        for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i) local.pathsPerIteration[i] += c.alive[i];
+        local.batches++;
+        done += count;
+        if (progress) progress(done, Now() - start);
+        const double perSample = batchSeconds / double(count);
+        batch = std::clamp<int64_t>(int64_t(s.targetBatchSeconds / std::max(perSample, 1e-9)), 1,
+                                    std::min(2 * count, maxBatch));
+    }
+    local.seconds = Now() - start;
+    while (!local.pathsPerIteration.empty() && local.pathsPerIteration.back() == 0) {
+        local.pathsPerIteration.pop_back();
+    }
+    for (int i = 0; i < kStages; ++i) local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
+
+    FilmSums film;
+    film.width = s.width;
+    film.height = s.height;
+    film.spp = done;
+    film.sum.resize(pixels);
+    film.sumSq.resize(pixels);
+    vk::DownloadBuffer(ctx_, sum, film.sum.data(), filmBytes);
+    vk::DownloadBuffer(ctx_, sumSq, film.sumSq.data(), filmBytes);
+    if (stats) *stats = local;
+    return film;
+}
+
+}  // namespace aperture

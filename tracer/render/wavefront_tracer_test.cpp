@@ -1,0 +1,222 @@
+// The wavefront integrator against the megakernel on the default Vulkan device (lavapipe in
+// CI, subgroup size 8): every compaction variant must give an image statistically equal to
+// the megakernel's (per-pixel Welch test plus image-mean z, validation/image_compare.h), with
+// independent seeds, on the sample scene and on a scene of glass, an absorbing medium, a
+// scattering medium and a mirror. Small path pools force regeneration into free slots.
+#include "tracer/render/wavefront_tracer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <numeric>
+
+#include "shaders/shared/gpu_types.h"
+#include "shaders/wavefront/wf_types.h"
+#include "tracer/render/film.h"
+#include "tracer/render/test_scenes.h"
+#include "tracer/scene/parser.h"
+#include "validation/image_compare.h"
+
+namespace aperture {
+namespace {
+
+using testing::CameraBlock;
+using testing::MaterialBlock;
+using testing::ObjectBlock;
+
+struct Result {
+    FilmSums film;
+    RenderStats stats;
+};
+
+Scene SampleScene() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"); }
+
+// Glass sphere, a glass cube with Beer-Lambert absorption, a scattering sphere and a mirror
+// in a closed box with a ceiling light.
+Scene GlassAndMediaScene() {
+    const std::string medium =
+        "MATERIAL 5\nRGB 0 0 0\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 1\nREFRIOR 1.33\n"
+        "SCATTER 1\nABSCOEFF 0.2 0.5 1.0\nRSCTCOEFF 1.5\nEMITTANCE 0\n\n";
+    const std::string absorbing =
+        "MATERIAL 6\nRGB 0 0 0\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 1\nREFRIOR 1.5\n"
+        "SCATTER 0\nABSCOEFF 1.5 0.3 0.1\nRSCTCOEFF 0\nEMITTANCE 0\n\n";
+    const std::string text =
+        MaterialBlock(0, "1 1 1", 0, 0, 0, 8) + MaterialBlock(1, "0.75 0.75 0.75", 0, 0, 0, 0) +
+        MaterialBlock(2, "0.7 0.2 0.2", 0, 0, 0, 0) + MaterialBlock(3, "1 1 1", 0, 1, 1.5, 0) +
+        MaterialBlock(4, "0.2 0.2 0.2", 0.8, 0, 0, 0, 20, "0.9 0.9 0.9") + medium + absorbing +
+        CameraBlock(16, 40.0f, "0 4.5 11", "0 0 -1") +
+        ObjectBlock(0, "cube", 0, "0 9.9 0", "0 0 0", "3 0.2 3") +
+        ObjectBlock(1, "cube", 1, "0 0 0", "0 0 0", "10 0.01 10") +
+        ObjectBlock(2, "cube", 1, "0 5 -5", "0 0 90", "0.01 10 10") +
+        ObjectBlock(3, "cube", 1, "0 10 0", "0 0 90", "0.01 10 10") +
+        ObjectBlock(4, "cube", 2, "-5 5 0", "0 0 0", "0.01 10 10") +
+        ObjectBlock(5, "cube", 1, "5 5 0", "0 0 0", "0.01 10 10") +
+        ObjectBlock(6, "sphere", 3, "-2.5 2 0", "0 0 0", "3 3 3") +
+        ObjectBlock(7, "sphere", 5, "2.5 2 1", "0 0 0", "3 3 3") +
+        ObjectBlock(8, "cube", 6, "0 1.5 -2.5", "0 30 0", "2 3 2") +
+        ObjectBlock(9, "sphere", 4, "0 6 -3", "0 0 0", "2 2 2");
+    return ParseSceneText(text, "glass_media.txt", ".");
+}
+
+RenderSettings Settings(int res, int64_t spp, uint32_t seed, uint32_t compaction, uint32_t paths = 0) {
+    RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = 8};
+    s.compaction = compaction;
+    s.wavefrontPaths = paths;
+    return s;
+}
+
+Result RenderWavefront(const Scene& scene, const RenderSettings& s) {
+    WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    Result r;
+    r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, s.width, s.height), {}, nullptr,
+                           &r.stats);
+    return r;
+}
+
+Result RenderMegakernel(const Scene& scene, const RenderSettings& s) {
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    Result r;
+    r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, s.width, s.height), {}, nullptr,
+                           &r.stats);
+    return r;
+}
+
+validation::Estimate ToEstimate(const FilmSums& film) {
+    return {FilmMean(film), FilmVarianceOfMean(film), double(film.spp)};
+}
+
+void ExpectStatisticallyEqual(const Result& wavefront, const Result& megakernel) {
+    const validation::PixelTestResult t =
+        validation::PixelTest(ToEstimate(wavefront.film), ToEstimate(megakernel.film));
+    EXPECT_TRUE(t.passed) << validation::Describe(t);
+    EXPECT_EQ(wavefront.stats.nonFiniteSamples, 0u);
+}
+
+// Per-pixel sample counts: sum.a counts the finite samples of each pixel.
+void ExpectExactSpp(const FilmSums& film, int64_t spp) {
+    EXPECT_EQ(film.spp, spp);
+    for (const glm::vec4& v : film.sum) ASSERT_EQ(v.a, float(spp));
+}
+
+class WavefrontVariant : public ::testing::TestWithParam<uint32_t> {};
+
+TEST_P(WavefrontVariant, SampleSceneMatchesTheMegakernel) {
+    const Scene scene = SampleScene();
+    // 32x32 at 48 spp: 49k samples through a pool of 4096 slots, so most paths run in slots
+    // that finished paths freed.
+    const Result w = RenderWavefront(scene, Settings(32, 48, 7, GetParam(), 4096));
+    const Result m = RenderMegakernel(scene, Settings(32, 48, 1001, GetParam()));
+    ExpectStatisticallyEqual(w, m);
+    ExpectExactSpp(w.film, 48);
+    // Same histogram total and a comparable number of rays per sample.
+    const uint64_t paths = std::accumulate(w.stats.pathLengthHistogram.begin(),
+                                           w.stats.pathLengthHistogram.end(), uint64_t(0));
+    EXPECT_EQ(paths, 32u * 32u * 48u);
+    EXPECT_NEAR(double(w.stats.rays) / double(m.stats.rays), 1.0, 0.02);
+    // Paths extended per iteration sum to the extension rays; the stages were timed.
+    ASSERT_FALSE(w.stats.pathsPerIteration.empty());
+    EXPECT_LE(w.stats.pathsPerIteration[0], 4096u * uint64_t(w.stats.batches));
+    ASSERT_EQ(w.stats.stageSeconds.size(), 5u);
+    if (vk::DefaultContext().TimestampValidBits() > 0) {
+        EXPECT_GT(w.stats.gpuSeconds, 0.0);
+    }
+}
+
+TEST_P(WavefrontVariant, GlassAndMediaMatchTheMegakernel) {
+    const Scene scene = GlassAndMediaScene();
+    const Result w = RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000));
+    const Result m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
+    ExpectStatisticallyEqual(w, m);
+    ExpectExactSpp(w.film, 64);
+}
+
+TEST_P(WavefrontVariant, SameSeedDrawsTheMegakernelsSamples) {
+    // Both integrators draw the same random numbers per (pixel, sample, seed), so apart from
+    // a few paths that rounding differences send another way, pixels agree closely.
+    const Scene scene = SampleScene();
+    const Result w = RenderWavefront(scene, Settings(16, 8, 5, GetParam(), 500));
+    const Result m = RenderMegakernel(scene, Settings(16, 8, 5, GetParam()));
+    size_t close = 0;
+    for (size_t i = 0; i < w.film.sum.size(); ++i) {
+        const glm::vec4 a = w.film.sum[i], b = m.film.sum[i];
+        const float scale = std::max(1e-3f, std::max(a.r + a.g + a.b, b.r + b.g + b.b));
+        if (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) <= 1e-3f * scale) ++close;
+    }
+    EXPECT_GE(double(close), 0.95 * double(w.film.sum.size()));
+}
+
+TEST_P(WavefrontVariant, FixedSeedIsDeterministic) {
+    const Scene scene = SampleScene();
+    // Several batches (the first holds one sample per pixel) and heavy regeneration.
+    RenderSettings s = Settings(16, 6, 9, GetParam(), 300);
+    s.targetBatchSeconds = 1e-6;
+    const Result a = RenderWavefront(scene, s);
+    const Result b = RenderWavefront(scene, s);
+    EXPECT_GT(a.stats.batches, 1);
+    ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0, std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(),
+                             a.film.sumSq.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(a.stats.rays, b.stats.rays);
+    ExpectExactSpp(a.film, 6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Compaction, WavefrontVariant,
+                         ::testing::Values(gpu::kCompactionNone, gpu::kCompactionAtomic,
+                                           gpu::kCompactionSubgroup, gpu::kCompactionScan),
+                         [](const ::testing::TestParamInfo<uint32_t>& info) {
+                             return std::string(CompactionName(info.param));
+                         });
+
+TEST(Wavefront, TheComparisonSeesADifferentEstimator) {
+    // Negative control: one bounce fewer is a visibly darker image and must fail the test
+    // the variants pass, at the same resolution and sample count.
+    const Scene scene = SampleScene();
+    RenderSettings s = Settings(32, 48, 7, gpu::kCompactionSubgroup, 4096);
+    s.maxDepth = 2;
+    const Result w = RenderWavefront(scene, s);
+    s.maxDepth = 3;
+    s.seed = 1001;
+    const Result m = RenderMegakernel(scene, s);
+    EXPECT_FALSE(validation::PixelTest(ToEstimate(w.film), ToEstimate(m.film)).passed);
+}
+
+TEST(Wavefront, ExactSppAcrossBatchesAndAOddPool) {
+    // 13 spp in growing batches through 97 slots: every pixel gets exactly 13 samples.
+    const Scene scene = SampleScene();
+    RenderSettings s = Settings(12, 13, 4, gpu::kCompactionSubgroup, 97);
+    s.targetBatchSeconds = 1e-6;
+    const Result r = RenderWavefront(scene, s);
+    ExpectExactSpp(r.film, 13);
+    EXPECT_GT(r.stats.batches, 2);
+}
+
+TEST(Wavefront, CountsNonFiniteSamplesLikeTheMegakernel) {
+    const Scene scene = SampleScene();
+    RenderSettings s = Settings(8, 12, 4, gpu::kCompactionScan);
+    s.injectNanEvery = 4;  // sample indices 0, 4, 8 of every pixel
+    const Result r = RenderWavefront(scene, s);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 8u * 8u * 3u);
+    for (const glm::vec4& v : r.film.sum) ASSERT_EQ(v.a, 9.0f);
+}
+
+TEST(Wavefront, DirectIntegratorMatchesTheMegakernel) {
+    const Scene scene = GlassAndMediaScene();
+    RenderSettings s = Settings(16, 32, 8, gpu::kCompactionAtomic, 1000);
+    s.integrator = gpu::kIntegratorDirect;
+    RenderSettings sm = s;
+    sm.seed = 9;
+    ExpectStatisticallyEqual(RenderWavefront(scene, s), RenderMegakernel(scene, sm));
+}
+
+TEST(Wavefront, RejectsAnUnknownCompaction) {
+    RenderSettings s = Settings(4, 1, 0, 17);
+    EXPECT_THROW(RenderWavefront(SampleScene(), s), std::invalid_argument);
+    uint32_t c = 0;
+    EXPECT_TRUE(ParseCompaction("scan", &c));
+    EXPECT_EQ(c, gpu::kCompactionScan);
+    EXPECT_FALSE(ParseCompaction("sort", &c));
+}
+
+}  // namespace
+}  // namespace aperture
