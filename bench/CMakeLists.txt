@@ -29,7 +29,7 @@ target_link_libraries(aperture_wavefront_bench PRIVATE aperture_render benchmark
 target_compile_definitions(aperture_wavefront_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(APERTURE_BUILD_TESTS)
   add_test(NAME wavefront_bench_smoke
-           COMMAND aperture_wavefront_bench --benchmark_filter=BM_Wavefront/scan/sample_closed/depth:1$
+           COMMAND aperture_wavefront_bench --benchmark_filter=BM_Wavefront/scan/sample_closed/depth:1/
                    --benchmark_min_time=0.01)
   set_tests_properties(wavefront_bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
 endif()

@@ -363,7 +363,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
             }
         }
         count = std::min(count, maxBatch);
-        pc.image.z = uint32_t(done);
+        pc.image.z = uint32_t(s.firstSample + done);  // the sample index of the RNG stream
         pc.image.w = uint32_t(count);
         const uint32_t total = uint32_t(pixels * uint64_t(count));
         // Slots this batch uses: no more than it has samples (the no-compaction variant

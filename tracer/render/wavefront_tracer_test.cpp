@@ -191,6 +191,25 @@ TEST(Wavefront, ExactSppAcrossBatchesAndAOddPool) {
     EXPECT_GT(r.stats.batches, 2);
 }
 
+TEST(Wavefront, ChunksOfSampleIndicesAddUpToTheWholeRender) {
+    // firstSample selects the random stream (multi-device chunks): samples [0, 4) and [4, 10)
+    // together give the sums of [0, 10) up to float rounding of the two partial sums.
+    const Scene scene = SampleScene();
+    RenderSettings whole = Settings(8, 10, 3, gpu::kCompactionSubgroup, 64);
+    RenderSettings first = whole, second = whole;
+    first.spp = 4;
+    second.spp = 6;
+    second.firstSample = 4;
+    const Result a = RenderWavefront(scene, first), b = RenderWavefront(scene, second);
+    const Result w = RenderWavefront(scene, whole);
+    for (size_t i = 0; i < w.film.sum.size(); ++i) {
+        const glm::vec4 parts = a.film.sum[i] + b.film.sum[i];
+        for (int c = 0; c < 4; ++c) {
+            ASSERT_NEAR(parts[c], w.film.sum[i][c], 1e-4f * std::max(1.0f, w.film.sum[i][c])) << i;
+        }
+    }
+}
+
 TEST(Wavefront, CountsNonFiniteSamplesLikeTheMegakernel) {
     const Scene scene = SampleScene();
     RenderSettings s = Settings(8, 12, 4, gpu::kCompactionScan);
