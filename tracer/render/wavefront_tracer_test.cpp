@@ -13,6 +13,7 @@
 #include "shaders/shared/gpu_types.h"
 #include "shaders/wavefront/wf_types.h"
 #include "tracer/render/film.h"
+#include "tracer/render/mesh_test_util.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 #include "validation/image_compare.h"
@@ -159,6 +160,34 @@ TEST_P(WavefrontVariant, FixedSeedIsDeterministic) {
                              a.film.sumSq.size() * sizeof(glm::vec4)));
     EXPECT_EQ(a.stats.rays, b.stats.rays);
     ExpectExactSpp(a.film, 6);
+}
+
+TEST_P(WavefrontVariant, MeshesMatchTheMegakernel) {
+    // The triangle kernels: an emissive OBJ cube (light sampling by the triangle CDF), a
+    // bumpy sphere with shading normals, a glass OBJ cube and analytic walls in a BVH.
+    BumpySphereOptions bumpy;
+    bumpy.normals = true;
+    const std::string sphere = testing::WriteBumpySphereObj("wf_bumpy.obj", bumpy);
+    const std::string cube = testing::WriteCubeObj("wf_cube.obj");
+    const std::string text =
+        MaterialBlock(0, "1 1 1", 0, 0, 0, 6) + MaterialBlock(1, "0.7 0.7 0.7", 0, 0, 0, 0) +
+        MaterialBlock(2, "0.2 0.6 0.3", 0, 0, 0, 0, 10, "0.5 0.5 0.5") +
+        MaterialBlock(3, "1 1 1", 0, 1, 1.5, 0) + CameraBlock(16, 35.0f, "0 4 10", "0 0 -1") +
+        ObjectBlock(0, cube, 0, "0 8 0", "0 0 0", "3 0.2 3") +
+        ObjectBlock(1, "cube", 1, "0 0 0", "0 0 0", "12 0.02 12") +
+        ObjectBlock(2, "cube", 1, "0 4 -4", "0 0 0", "12 10 0.02") +
+        ObjectBlock(3, sphere, 2, "-1.5 1.5 0", "0 30 0", "3 3 3") +
+        ObjectBlock(4, cube, 3, "1.8 1 0.5", "0 30 10", "1.5 2 1.5");
+    const Scene scene = testing::ParseMeshScene(text);
+    ASSERT_FALSE(BuildGpuScene(scene, 0).meshes->triangles.empty());
+    const Result w = RenderWavefront(scene, Settings(24, 48, 5, GetParam(), 2000));
+    const Result m = RenderMegakernel(scene, Settings(24, 48, 3003, GetParam()));
+    ExpectStatisticallyEqual(w, m);
+    ExpectExactSpp(w.film, 48);
+    const ImageRGB mean = FilmMean(w.film);
+    double total = 0.0;
+    for (float v : mean.rgb) total += v;
+    EXPECT_GT(total / double(mean.rgb.size()), 0.05);  // lit, not a black image
 }
 
 INSTANTIATE_TEST_SUITE_P(Compaction, WavefrontVariant,
