@@ -37,6 +37,7 @@ layout(constant_id = 5) const bool kHasThinLens = true;
 
 // Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
 // and spheres carry no triangle code (on lavapipe its mere presence costs about 40%).
+#include "lib/motion.glsl"  // first: it supplies SceneShape and SceneEmitter to the others
 #include "lib/bsdf.glsl"
 #include "lib/bvh.glsl"
 #include "lib/emitters.glsl"
@@ -64,7 +65,7 @@ float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out 
         float tBest = kNoHit;
         hitShape = 0u;
         for (uint i = 0u; i < pc.params.z; ++i) {
-            float t = IntersectShape(shapes[i], origin, dir, 0.0, tBest);
+            float t = IntersectShape(SceneShape(i), origin, dir, 0.0, tBest);
             if (t < tBest) {
                 tBest = t;
                 hitShape = i;
@@ -80,7 +81,7 @@ bool Occluded(vec3 origin, vec3 dir, float tMax) {
 #ifndef APERTURE_MESHES
     if (kTopIsLeaf) {
         for (uint i = 0u; i < pc.params.z; ++i) {
-            if (IntersectShape(shapes[i], origin, dir, 0.0, tMax) < tMax) return true;
+            if (IntersectShape(SceneShape(i), origin, dir, 0.0, tMax) < tMax) return true;
         }
         return false;
     }
@@ -98,20 +99,21 @@ bool IsFinite(vec3 v) {
 }
 
 vec3 CameraRay(vec4 u, uvec2 pixel, out vec3 origin) {
+    CameraState cam = CameraAt();  // the push constants' camera unless it moves (motion.glsl)
     vec2 film = vec2(pixel) + u.xy;
     float sx = 2.0 * film.x / float(pc.image.x) - 1.0;
     float sy = 1.0 - 2.0 * film.y / float(pc.image.y);
-    vec3 onPlane = pc.eye.xyz + pc.eye.w * (pc.forward.xyz + pc.right.xyz * (pc.forward.w * sx) +
-                                            pc.up.xyz * (pc.right.w * sy));
-    float lensRadius = pc.up.w;
+    vec3 onPlane = cam.eye.xyz + cam.eye.w * (cam.forward.xyz + cam.right.xyz * (cam.forward.w * sx) +
+                                              cam.up.xyz * (cam.right.w * sy));
+    float lensRadius = cam.up.w;
     if (kHasThinLens && lensRadius > 0.0) {
-        vec3 focus = pc.eye.xyz + normalize(onPlane - pc.eye.xyz) * pc.lens.x;
+        vec3 focus = cam.eye.xyz + normalize(onPlane - cam.eye.xyz) * cam.focus;
         vec2 d = SampleConcentricDisk(u.zw);
-        origin = onPlane + lensRadius * (pc.right.xyz * d.x + pc.up.xyz * d.y);
+        origin = onPlane + lensRadius * (cam.right.xyz * d.x + cam.up.xyz * d.y);
         return normalize(focus - origin);
     }
-    origin = pc.eye.xyz;
-    return normalize(onPlane - pc.eye.xyz);
+    origin = cam.eye.xyz;
+    return normalize(onPlane - cam.eye.xyz);
 }
 
 // Russian roulette from the fourth bounce: unbiased, keeps deep paths only in proportion
@@ -127,6 +129,7 @@ bool Survives(uint bounce, float u, inout vec3 throughput) {
 // One camera path; returns its radiance estimate and the number of vertices (surface hits
 // and medium scattering events) it reached.
 vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesHit) {
+    if (kMotionBlur) gShutterTime = ShutterTime(rng);
     vec3 origin;
     vec3 dir = CameraRay(NextRand4(rng), pixel, origin);
     vec3 radiance = vec3(0.0);
@@ -160,7 +163,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         }
         if (t == kNoHit) break;
         surfacesHit = bounce + 1u;
-        GpuShape shape = shapes[shapeIndex];
+        GpuShape shape = SceneShape(shapeIndex);  // at the shutter time with motion blur
         GpuMaterial mat = materials[shape.info.y];
         vec3 pObj, pError;
         vec3 p;
@@ -179,7 +182,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         if (shape.info.z != kNoEmitter) {
             float weight = 1.0;
             if (!prevSpecular) {
-                GpuEmitter em = emitters[shape.info.z];
+                GpuEmitter em = SceneEmitter(shape.info.z);
                 float cosLight = abs(dot(ng, dir));
                 float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle);
                 float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);

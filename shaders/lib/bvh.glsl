@@ -101,7 +101,7 @@ float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitSha
         if (count > 0u) {
             for (uint i = offset; i < offset + count; ++i) {
                 uint shapeIndex = topShapes[i];
-                GpuShape s = shapes[shapeIndex];
+                GpuShape s = SceneShape(shapeIndex);
                 bool hit;
 #ifdef APERTURE_MESHES
                 if (s.info.x == kShapeMesh) {

@@ -12,6 +12,12 @@
 #include "lib/intersect.glsl"
 #include "lib/sampling.glsl"
 
+// Emitter e as sampling sees it (lib/motion.glsl supplies it at the shutter time).
+#ifndef APERTURE_SCENE_EMITTER
+#define APERTURE_SCENE_EMITTER
+GpuEmitter SceneEmitter(uint e) { return emitters[e]; }
+#endif
+
 struct EmitterSample {
     vec3 position;
     vec3 normal;     // unit, outward
@@ -87,8 +93,8 @@ float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle) {
 #endif
 
 EmitterSample SampleEmitter(uint e, vec3 u) {
-    GpuEmitter em = emitters[e];
-    GpuShape s = shapes[em.info.x];
+    GpuEmitter em = SceneEmitter(e);
+    GpuShape s = SceneShape(em.info.x);
 #ifdef APERTURE_MESHES
     if (em.info.y == kShapeMesh) return SampleMeshEmitter(em, s, u);
 #endif

@@ -4,6 +4,13 @@
 #ifndef APERTURE_INTERSECT_GLSL
 #define APERTURE_INTERSECT_GLSL
 
+// Shape i as the traversal and light sampling see it: the frame's record, unless
+// lib/motion.glsl (included first) supplies the shape at the sample's shutter time.
+#ifndef APERTURE_SCENE_SHAPE
+#define APERTURE_SCENE_SHAPE
+GpuShape SceneShape(uint i) { return shapes[i]; }
+#endif
+
 vec3 ToObjectPoint(GpuShape s, vec3 p) {
     vec4 h = vec4(p, 1.0);
     return vec3(dot(s.toObject[0], h), dot(s.toObject[1], h), dot(s.toObject[2], h));

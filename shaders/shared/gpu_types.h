@@ -30,7 +30,10 @@ APERTURE_CONST kBindingMeshNodes = 8;      // GpuBvhNode: every mesh's BVH, obje
 APERTURE_CONST kBindingTriangles = 9;      // GpuTriangle, in mesh-BVH leaf order
 APERTURE_CONST kBindingTriangleNormals = 10;  // GpuTriangleNormals, indexed by GpuTriangle
 APERTURE_CONST kBindingEmitterCdf = 11;    // float: per emissive mesh, CDF over its triangles
-APERTURE_CONST kBindingCount = 12;
+// Motion blur (shaders/lib/motion.glsl): read only by the kernel specialised with kMotionBlur.
+APERTURE_CONST kBindingShapeMotion = 12;   // GpuShapeMotion, one per shape (a dummy when off)
+APERTURE_CONST kBindingCameraMotion = 13;  // GpuCameraMotion (a dummy when off)
+APERTURE_CONST kBindingCount = 14;
 APERTURE_CONST kBvhStackSize = 40;  // traversal stack entries; the builder's depth cap (kBvhMaxDepth)
 
 APERTURE_CONST kWorkgroupSize = 8;  // 8x8 threads per workgroup, one pixel each
@@ -54,6 +57,21 @@ struct GpuShape {
     vec4 toWorld[3];   // object -> world
     uvec4 info;        // x: kShape*, y: material index, z: emitter index or kNoEmitter,
                        // w: mesh: root of its BVH in the mesh nodes, else 0
+};
+
+// Motion blur: a shape's TRS at shutter open (index 0, frame F) and close (1, frame F + 1),
+// each component interpolated linearly and composed as T * Rx * Ry * Rz * S in the shader.
+struct GpuShapeMotion {
+    vec4 translate[2];  // xyz: TRANSLATE minus GpuSceneData::origin; [0].w: 1 = moves, 0 = use GpuShape
+    vec4 rotate[2];     // xyz: ROTAT in radians; [0].w: 1 = it changes, 0 = GpuShape's rows hold it
+    vec4 scale[2];      // xyz: SCALE
+};
+
+// Motion blur: the camera keyframes at shutter open and close (eye shifted by the origin).
+struct GpuCameraMotion {
+    vec4 eye[2];   // xyz: EYE, w: focus distance (DOF, 0 = pinhole)
+    vec4 view[2];  // xyz: VIEW (its length places the image plane), w: lens radius
+    vec4 up[2];    // xyz: UP, [0].w: 1 = the camera moves, 0 = use the push constants
 };
 
 // A BVH node (tracer/scene/bvh.h). Integer fields travel as float bits (floatBitsToUint),
@@ -126,6 +144,8 @@ struct GpuPushConstants {
 #ifdef __cplusplus
 static_assert(sizeof(GpuShape) == 112);
 static_assert(sizeof(GpuMaterial) == 96);
+static_assert(sizeof(GpuShapeMotion) == 96);
+static_assert(sizeof(GpuCameraMotion) == 96);
 static_assert(sizeof(GpuEmitter) == 64);
 static_assert(sizeof(GpuBvhNode) == 32);
 static_assert(sizeof(GpuTriangle) == 48);

@@ -57,6 +57,66 @@ Bounds3 ShapeWorldBounds(const Object& obj, const glm::mat4& toWorld, const Mesh
     return TransformBounds(object, toWorld);
 }
 
+// Motion blur: a box around everything the shape covers while its TRS moves linearly from
+// `a` to `b`: the translation stays in the box of the two, rotation keeps distances to the
+// object origin, and no scale component exceeds the largest at either end, so the shape stays
+// within the object's bounding radius times that scale of the translation (conservative).
+Bounds3 SweptBounds(const Object& obj, const ObjectFrame& a, const ObjectFrame& b, const glm::dvec3& origin,
+                    const MeshGeometry& meshes, int mesh) {
+    float radius = obj.type == ShapeType::Sphere ? 0.5f : std::sqrt(0.75f);
+    if (obj.type == ShapeType::Mesh) {
+        const Bounds3& box = meshes.meshes[size_t(mesh)].bounds;
+        radius = glm::length(glm::max(glm::abs(box.lo), glm::abs(box.hi)));
+    }
+    const glm::vec3 sa = glm::abs(a.scale), sb = glm::abs(b.scale);
+    const float scale = std::max({sa.x, sa.y, sa.z, sb.x, sb.y, sb.z});
+    const glm::vec3 ta(glm::dvec3(a.translate) - origin), tb(glm::dvec3(b.translate) - origin);
+    // Widened by a few ulps of its extent: the shader composes the transform in float.
+    const glm::vec3 reach = glm::vec3(radius * scale) * 1.0001f +
+                            1e-6f * glm::max(glm::abs(ta), glm::abs(tb));
+    Bounds3 bounds;
+    bounds.Extend(glm::min(ta, tb) - reach);
+    bounds.Extend(glm::max(ta, tb) + reach);
+    return bounds;
+}
+
+bool SameFrame(const ObjectFrame& a, const ObjectFrame& b) {
+    return a.translate == b.translate && a.rotateDeg == b.rotateDeg && a.scale == b.scale;
+}
+
+gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b, const glm::dvec3& origin,
+                                bool always) {
+    gpu::GpuShapeMotion m{};
+    const ObjectFrame* frames[2] = {&a, &b};
+    for (int i = 0; i < 2; ++i) {
+        m.translate[i] = glm::vec4(glm::vec3(glm::dvec3(frames[i]->translate) - origin), 0.0f);
+        m.rotate[i] = glm::vec4(glm::radians(frames[i]->rotateDeg), 0.0f);
+        m.scale[i] = glm::vec4(frames[i]->scale, 0.0f);
+    }
+    m.translate[0].w = 1.0f;
+    // The shader composes the rotation only when it changes (MotionBlur::Always: every time).
+    m.rotate[0].w = always || a.rotateDeg != b.rotateDeg ? 1.0f : 0.0f;
+    return m;
+}
+
+// The camera's keyframes `open` and `close` for the shader (lens sizes as ComputeCameraBasis);
+// up[0].w = 1 when they differ.
+gpu::GpuCameraMotion CameraMotion(const Camera& camera, int open, int close, const glm::dvec3& origin,
+                                  bool always) {
+    gpu::GpuCameraMotion m{};
+    const int frames[2] = {open, close};
+    for (int i = 0; i < 2; ++i) {
+        const CameraFrame& f = camera.frames[size_t(frames[i])];
+        const CameraBasis b = ComputeCameraBasis(camera, frames[i], camera.width, camera.height);
+        m.eye[i] = glm::vec4(glm::vec3(glm::dvec3(f.eye) - origin), b.focusDistance);
+        m.view[i] = glm::vec4(f.view, b.lensRadius);
+        m.up[i] = glm::vec4(f.up, 0.0f);
+    }
+    const bool moves = m.eye[0] != m.eye[1] || m.view[0] != m.view[1] || m.up[0] != m.up[1];
+    m.up[0].w = moves || always ? 1.0f : 0.0f;
+    return m;
+}
+
 // CDF over the mesh's triangles by world area (this frame's transform) for light sampling;
 // returns the total world area.
 float AppendTriangleCdf(const MeshGeometry& meshes, int mesh, const glm::mat4& toWorld, std::vector<float>& cdf) {
@@ -82,6 +142,7 @@ size_t GpuSceneData::Bytes() const {
     return shapes.size() * sizeof(gpu::GpuShape) + materials.size() * sizeof(gpu::GpuMaterial) +
            emitters.size() * sizeof(gpu::GpuEmitter) + topNodes.size() * sizeof(gpu::GpuBvhNode) +
            topShapes.size() * sizeof(uint32_t) + emitterCdf.size() * sizeof(float) +
+           shapeMotion.size() * sizeof(gpu::GpuShapeMotion) + (HasMotion() ? sizeof(cameraMotion) : 0) +
            (meshes ? meshes->Bytes() : 0);
 }
 
@@ -107,8 +168,8 @@ gpu::GpuMaterial ResolveMaterial(const Material& m) {
     return g;
 }
 
-GpuSceneData BuildGpuScene(const Scene& scene, int frame) {
-    return BuildGpuScene(scene, frame, LoadSceneMeshes(scene));
+GpuSceneData BuildGpuScene(const Scene& scene, int frame, MotionBlur motion) {
+    return BuildGpuScene(scene, frame, LoadSceneMeshes(scene), motion);
 }
 
 glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& f, const glm::dvec3& origin) {
@@ -121,8 +182,14 @@ glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& f, const glm::dvec3& origin) 
     return glm::scale(m, glm::dvec3(f.scale));
 }
 
-GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes) {
+GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes,
+                           MotionBlur motion) {
     GpuSceneData data;
+    // The shutter closes at the next camera frame; the last frame has none and stays sharp.
+    const int close = frame + 1 < int(scene.camera.frames.size()) ? frame + 1 : frame;
+    const bool always = motion == MotionBlur::Always;
+    std::vector<gpu::GpuShapeMotion> shapeMotion;
+    bool anyMoves = false;
     data.origin = glm::dvec3(scene.camera.frames.at(size_t(frame)).eye);
     data.meshes = std::move(meshes);
     for (const Material& m : scene.materials) data.materials.push_back(ResolveMaterial(m));
@@ -142,6 +209,17 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
         const uint32_t root = mesh >= 0 ? data.meshes->meshes[size_t(mesh)].rootNode : 0u;
         shape.info = glm::uvec4(type, uint32_t(obj.material), gpu::kNoEmitter, root);
         worldBounds.push_back(ShapeWorldBounds(obj, toWorld, *data.meshes, mesh));
+        if (motion != MotionBlur::Off) {
+            const ObjectFrame& a = obj.FrameAt(frame);
+            const ObjectFrame& b = obj.FrameAt(close);
+            gpu::GpuShapeMotion m{};
+            if (always || !SameFrame(a, b)) {
+                m = ShapeMotion(a, b, data.origin, always);
+                worldBounds.back() = SweptBounds(obj, a, b, data.origin, *data.meshes, mesh);
+                anyMoves = true;
+            }
+            shapeMotion.push_back(m);
+        }
 
         const Material& mat = scene.materials[obj.material];
         if (mat.IsEmitter()) {
@@ -179,6 +257,11 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
             data.emitters.push_back(em);
         }
         data.shapes.push_back(shape);
+    }
+
+    if (motion != MotionBlur::Off) {
+        data.cameraMotion = CameraMotion(scene.camera, frame, close, data.origin, always);
+        if (anyMoves || data.cameraMotion.up[0].w != 0.0f) data.shapeMotion = std::move(shapeMotion);
     }
 
     // Choose emitters in proportion to their power (uniformly if none has any).

@@ -14,6 +14,14 @@
 
 namespace aperture {
 
+/// Motion blur for BuildGpuScene: the shutter opens at frame F and closes at frame F + 1.
+enum class MotionBlur {
+    Off,
+    On,      // when something moves between F and F + 1 (a last frame has no F + 1: static)
+    Always,  // tests only: the motion kernel even when nothing moves, every shape composed
+             // from its TRS (as a rotating one is)
+};
+
 struct GpuSceneData {
     // World space on the GPU is shifted so that this point, the camera eye of the frame the
     // scene was built for, is its origin: float coordinates stay precise near the camera
@@ -26,6 +34,12 @@ struct GpuSceneData {
     std::vector<uint32_t> topShapes;        // shape index of each top-level leaf slot
     std::vector<float> emitterCdf;          // per emissive mesh, CDF over its triangles' world areas
     std::shared_ptr<const MeshGeometry> meshes;  // never null
+    // Motion blur: empty unless it is on and something moves, else one record per shape (its
+    // TRS at both frames; topNodes then bound the shapes' swept volumes) and the camera.
+    std::vector<gpu::GpuShapeMotion> shapeMotion;
+    gpu::GpuCameraMotion cameraMotion{};
+
+    bool HasMotion() const { return !shapeMotion.empty(); }
 
     /// Bytes of every array the GPU holds for this scene (the film not included).
     size_t Bytes() const;
@@ -38,9 +52,11 @@ glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& frame, const glm::dvec3& orig
 gpu::GpuMaterial ResolveMaterial(const Material& material);
 
 /// Shapes and emitters at camera frame `frame`, with `meshes` from LoadSceneMeshes(scene).
-GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes);
+/// With motion blur, lights keep frame F's choice probabilities (the densities follow the shapes).
+GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes,
+                           MotionBlur motion = MotionBlur::Off);
 /// The same, loading the scene's OBJ files first (throws SceneError for a bad one).
-GpuSceneData BuildGpuScene(const Scene& scene, int frame);
+GpuSceneData BuildGpuScene(const Scene& scene, int frame, MotionBlur motion = MotionBlur::Off);
 
 /// Camera part of the push constants.
 void FillCamera(const CameraBasis& basis, int width, int height, gpu::GpuPushConstants& pc);

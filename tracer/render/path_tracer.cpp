@@ -60,6 +60,7 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
       origin_(scene.origin),
       topIsLeafConstant_(scene.topNodes.size() == 1 ? 1u : 0u),
+      motionBlurConstant_(scene.HasMotion() ? 1u : 0u),
       shapeCount_(uint32_t(scene.shapes.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
       shapes_(vk::CreateDeviceBuffer(ctx, scene.shapes.data(),
@@ -74,6 +75,9 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       triangles_(Upload(ctx, scene.meshes->triangles)),
       triangleNormals_(Upload(ctx, scene.meshes->normals)),
       emitterCdf_(Upload(ctx, scene.emitterCdf)),
+      shapeMotion_(Upload(ctx, scene.shapeMotion)),
+      cameraMotion_(vk::CreateDeviceBuffer(ctx, &scene.cameraMotion,
+                                           scene.HasMotion() ? sizeof(scene.cameraMotion) : 0, kStorage)),
       kernel_(KernelFor(scene)),
       sceneFeatures_(FeaturesOf(scene)) {}
 
@@ -90,6 +94,7 @@ vk::ComputePipeline& PathTracer::PipelineFor(const KernelFeatures& features) {
     }
     SpecializationValues values{};
     values[kSpecTopIsLeaf] = topIsLeafConstant_;
+    values[kSpecMotionBlur] = motionBlurConstant_;
     SetFeatureConstants(features, values);
     pipelines_.emplace_back(features, std::make_unique<vk::ComputePipeline>(
                                           ctx_, kernel_, gpu::kBindingCount,
@@ -112,7 +117,8 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     const VkBuffer bindings[gpu::kBindingCount] = {
         shapes_.Handle(),   materials_.Handle(), emitters_.Handle(),  sum.Handle(),
         sumSq.Handle(),     counters.Handle(),   topNodes_.Handle(),  topShapes_.Handle(),
-        meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle()};
+        meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
+        shapeMotion_.Handle(), cameraMotion_.Handle()};
     vk::ComputePipeline& pipeline = PipelineFor(FeaturesFor(s, camera));
     pipeline.BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
