@@ -26,6 +26,9 @@ const char* const kRenderUsage =
   --compaction NAME      wavefront only: none, atomic, subgroup (default) or scan: how
                          the queue of live paths is rebuilt after each bounce
   --frame N              render only camera frame N (default: every frame in turn)
+  --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
+                         TRS and the camera move linearly in between (the last frame, with
+                         no N + 1, stays sharp)
   --device INDEX|NAME    Vulkan device (default: a discrete GPU, else lavapipe);
                          also APERTURE_DEVICE; see `aperture list-devices`
   --devices all|LIST     render on several devices at once, one thread each: all GPUs, or
@@ -125,6 +128,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             }
         } else if (a == "--frame") {
             o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());
+        } else if (a == "--motion-blur") {
+            o.motionBlur = true;
         } else if (a == "--device") {
             o.device = value();
         } else if (a == "--devices") {

@@ -22,6 +22,7 @@ struct RenderOptions {
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
     std::string compaction = "subgroup";        // wavefront: none | atomic | subgroup | scan
     std::optional<int> frame;          // --frame N; default: every camera frame
+    bool motionBlur = false;           // --motion-blur: shutter from frame N to N + 1
     std::string device;                // --device INDEX|NAME (or APERTURE_DEVICE)
     std::string devices;               // --devices all|LIST: several devices (multi_device_render.h)
     bool deterministic = false;        // --deterministic: with --devices, a fixed chunk grid

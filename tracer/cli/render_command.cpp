@@ -94,7 +94,13 @@ int RunRender(const RenderOptions& o) {
         Info(line);
     }
     std::vector<GpuSceneData> gpuScenes;
-    for (const FramePlan& p : plans) gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes));
+    const MotionBlur motion = o.motionBlur ? MotionBlur::On : MotionBlur::Off;
+    for (const FramePlan& p : plans) {
+        gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes, motion));
+        if (o.motionBlur && !gpuScenes.back().HasMotion()) {
+            Info("frame " + std::to_string(p.frame) + ": nothing moves before the next frame; no motion blur");
+        }
+    }
 
     // --devices: one context per entry, each driving its own PathTracer on its own thread
     // (multi_device_render.h); otherwise the one --device.

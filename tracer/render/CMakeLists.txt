@@ -12,6 +12,7 @@ target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture
 
 aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
+    motion_blur_test.cpp
     kernel_features_test.cpp
   LIBS aperture_render)
 

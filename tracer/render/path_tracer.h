@@ -87,6 +87,7 @@ private:
     vk::Context& ctx_;
     glm::dvec3 origin_;  // GpuSceneData::origin: cameras are shifted by it
     uint32_t topIsLeafConstant_;  // specialization: the top level is one leaf, so loop
+    uint32_t motionBlurConstant_;  // specialization: something moves during the shutter
     uint32_t shapeCount_;
     uint32_t emitterCount_;
     vk::Buffer shapes_;
@@ -98,6 +99,8 @@ private:
     vk::Buffer triangles_;
     vk::Buffer triangleNormals_;
     vk::Buffer emitterCdf_;
+    vk::Buffer shapeMotion_;   // GpuShapeMotion per shape; a dummy without motion blur
+    vk::Buffer cameraMotion_;  // GpuCameraMotion; a dummy without motion blur
     std::span<const uint32_t> kernel_;
     KernelFeatures sceneFeatures_;
     // Built on first use: a render with and one without a lens need different pipelines.
