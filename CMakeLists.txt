@@ -25,6 +25,8 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
 include(cmake/CompileShaders.cmake)
+include(cmake/EmbedText.cmake)
+find_package(glslang CONFIG REQUIRED)  # run-time compilation of baked kernels
 
 if(APERTURE_BUILD_TESTS)
   enable_testing()

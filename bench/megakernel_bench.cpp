@@ -1,5 +1,6 @@
 // Megakernel throughput on the default Vulkan device: samples/s and rays/s over sweeps of
-// depth, open vs closed scenes and material count. Run:
+// depth, open vs closed scenes and material count, for each way of building the kernel
+// (generic, specialized to the scene's features, scene baked in; kernel_features.h). Run:
 //   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json \
 //       --benchmark_out_format=json
 // APERTURE_BENCH_RES (default 800) sets the square resolution, APERTURE_BENCH_SPP (default 1)
@@ -21,18 +22,20 @@ int EnvInt(const char* name, int fallback) {
     return v ? std::atoi(v) : fallback;
 }
 
-void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth) {
+void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth, KernelChoice kernel) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
     const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // One untimed render first: drivers may compile the pipeline on its first dispatch.
-    RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth};
+    RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth,
+                          .kernel = kernel};
     tracer.Render(warmUp, camera, {}, nullptr, nullptr);
     uint64_t rays = 0, samples = 0;
     uint32_t seed = 0;
     for (auto _ : state) {
-        RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth};
+        RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth,
+                         .kernel = kernel};
         RenderStats stats;
         tracer.Render(s, camera, {}, nullptr, &stats);
         state.SetIterationTime(stats.seconds);
@@ -44,24 +47,31 @@ void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDept
     state.counters["rays_per_sample"] = double(rays) / double(samples);
 }
 
+void Register(const std::string& name, KernelChoice kernel, Scene (*scene)(), uint32_t depth) {
+    benchmark::RegisterBenchmark(
+        ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/" + name).c_str(),
+        [=](benchmark::State& s) { RunMegakernel(s, scene(), depth, kernel); })
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+}
+
 void RegisterAll() {
-    for (uint32_t depth : {1u, 2u, 4u, 8u, 16u, 32u, 64u}) {
-        benchmark::RegisterBenchmark(("BM_Megakernel/sample_closed/depth:" + std::to_string(depth)).c_str(),
-                                     [depth](benchmark::State& s) { RunMegakernel(s, SampleClosed(), depth); })
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_Megakernel/sample_open/depth:" + std::to_string(depth)).c_str(),
-                                     [depth](benchmark::State& s) { RunMegakernel(s, SampleOpen(), depth); })
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
+    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
+        for (uint32_t depth : {1u, 2u, 4u, 8u, 16u, 32u, 64u}) {
+            Register("sample_closed/depth:" + std::to_string(depth), kernel, SampleClosed, depth);
+            Register("sample_open/depth:" + std::to_string(depth), kernel, SampleOpen, depth);
+        }
     }
-    for (int materials : {9, 64, 1024}) {
-        benchmark::RegisterBenchmark(("BM_Megakernel/materials:" + std::to_string(materials)).c_str(),
-                                     [materials](benchmark::State& s) {
-                                         RunMegakernel(s, SampleWithMaterials(materials), 8);
-                                     })
-            ->UseManualTime()
-            ->Unit(benchmark::kMillisecond);
+    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Baked}) {
+        for (int materials : {9, 64, 1024}) {
+            benchmark::RegisterBenchmark(
+                ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/materials:" +
+                 std::to_string(materials))
+                    .c_str(),
+                [=](benchmark::State& s) { RunMegakernel(s, SampleWithMaterials(materials), 8, kernel); })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+        }
     }
 }
 

@@ -46,6 +46,18 @@ layout(constant_id = 5) const bool kHasThinLens = true;
 #include "lib/rng.glsl"
 #include "lib/sampling.glsl"
 
+#ifdef APERTURE_BAKED
+// A small scene compiled in (tracer/render/baked_kernel.cpp): BakedNearest and BakedOccluded
+// test each shape in turn, written out with the shape as a constant, so each transform folds
+// into the code. Only these loops are baked: lookups by a computed index (the hit shape, its
+// material) still read the buffers, since a constant array indexed at run time would be
+// copied into every invocation's private memory.
+#include "baked_scene.glsl"
+#define APERTURE_EMITTER_COUNT kBakedEmitterCount
+#else
+#define APERTURE_EMITTER_COUNT pc.params.w
+#endif
+
 shared uint sRays;
 shared uint sNonFinite;
 shared uint sPathLength[kPathLengthBins];
@@ -64,6 +76,9 @@ float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out 
         hitBary = vec2(0.0);
         float tBest = kNoHit;
         hitShape = 0u;
+#ifdef APERTURE_BAKED
+        BakedNearest(origin, dir, tBest, hitShape);
+#else
         for (uint i = 0u; i < pc.params.z; ++i) {
             float t = IntersectShape(SceneShape(i), origin, dir, 0.0, tBest);
             if (t < tBest) {
@@ -71,6 +86,7 @@ float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out 
                 hitShape = i;
             }
         }
+#endif
         return tBest;
     }
 #endif
@@ -80,10 +96,14 @@ float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out 
 bool Occluded(vec3 origin, vec3 dir, float tMax) {
 #ifndef APERTURE_MESHES
     if (kTopIsLeaf) {
+#ifdef APERTURE_BAKED
+        return BakedOccluded(origin, dir, tMax);
+#else
         for (uint i = 0u; i < pc.params.z; ++i) {
             if (IntersectShape(SceneShape(i), origin, dir, 0.0, tMax) < tMax) return true;
         }
         return false;
+#endif
     }
 #endif
     uint shape, triangle;
@@ -168,10 +188,10 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         vec3 pObj, pError;
         vec3 p;
         if (shape.info.x == kShapeMesh) {
-            // Triangles: o + t d from the watertight test, whose t is good to a few ulps.
-            p = origin + t * dir;
-            pObj = ToObjectPoint(shape, p);
-            pError = Gamma(16.0) * (abs(origin) + t * abs(dir));
+            // Triangles: from the barycentrics, not o + t d: on slivers t is off by up to
+            // 0.4% and o + t d can land on the wrong side (validation/stress, re-intersection).
+            GpuTriangle tri = triangles[hitTriangle];
+            p = TriangleHitPoint(shape, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, hitBary, pObj, pError);
         } else {
             p = AnalyticHitPoint(shape, origin, dir, t, pObj, pError);
         }
@@ -220,7 +240,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             // Next-event estimation towards one emitter (with full weight in the direct
             // integrator, which never counts emitters hit by BSDF samples after this vertex).
             bool directOnly = pc.mode.x == kIntegratorDirect;
-            uint emitterCount = pc.params.w;
+            uint emitterCount = APERTURE_EMITTER_COUNT;
             if (emitterCount > 0u) {
                 EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw);
                 vec3 toLight = ls.position - p;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "shaders/shared/gpu_types.h"
+#include "tracer/render/kernel_features.h"
 
 namespace aperture {
 
@@ -25,6 +26,10 @@ const char* const kRenderUsage =
                          one kernel per stage over queues of paths (extend, shade, ...)
   --compaction NAME      wavefront only: none, atomic, subgroup (default) or scan: how
                          the queue of live paths is rebuilt after each bounce
+  --kernel KIND          how the megakernel is built: auto (default: baked when the scene
+                         allows it, else specialized), generic (every material's and the
+                         lens's code), specialized (only what the scene uses), baked
+                         (specialized, with a small mesh-free scene compiled in as constants)
   --frame N              render only camera frame N (default: every frame in turn)
   --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
                          TRS and the camera move linearly in between (the last frame, with
@@ -112,6 +117,13 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.integrator = value();
             if (o.integrator != "path" && o.integrator != "direct") {
                 throw UsageError("--integrator expects 'path' or 'direct', got '" + o.integrator + "'");
+            }
+        } else if (a == "--kernel") {
+            o.kernel = value();
+            try {
+                ParseKernelChoice(o.kernel);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--kernel: ") + e.what());
             }
         } else if (a == "--integrator-impl") {
             o.integratorImpl = value();

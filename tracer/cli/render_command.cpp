@@ -140,6 +140,7 @@ int RunRender(const RenderOptions& o) {
             .seed = o.seed,
             .maxDepth = o.maxDepth,
             .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
+            .kernel = ParseKernelChoice(o.kernel),
         };
         std::unique_ptr<PathTracer> tracer;
         std::unique_ptr<MultiDeviceRenderer> multi;
@@ -182,9 +183,11 @@ int RunRender(const RenderOptions& o) {
             Info(line);
         }
 
-
         const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
                           .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
+                          .kernel = multi    ? multi->VariantFor(settings, camera).Name()
+                                    : tracer ? tracer->VariantFor(settings, camera).Name()
+                                             : std::string("wavefront"),
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
                           .devices = shared.devices, .schedule = shared.schedule,

@@ -19,6 +19,7 @@ struct RunInfo {
     uint32_t seed = 0;
     uint32_t maxDepth = 0;
     std::string integrator;
+    std::string kernel;  // KernelFeatures::Name() of the pipeline that rendered
     std::string device;
     bool interrupted = false;
     // --devices: what each device rendered, the schedule and its chunk (empty: one device).

@@ -5,15 +5,17 @@ add_library(aperture_render STATIC
   wavefront_tracer.cpp
   multi_device_render.cpp
   kernel_features.cpp
+  baked_kernel.cpp
   film.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders
   aperture_wavefront_shaders)
+target_link_libraries(aperture_render PRIVATE aperture_glsl aperture_glsl_sources)
 
 aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
     motion_blur_test.cpp
-    kernel_features_test.cpp
+    kernel_features_test.cpp baked_kernel_test.cpp
   LIBS aperture_render)
 
 # The mesh traversal test runs lib/bvh.glsl through its own small kernel.

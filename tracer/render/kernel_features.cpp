@@ -1,5 +1,7 @@
 #include "tracer/render/kernel_features.h"
 
+#include <stdexcept>
+
 namespace aperture {
 
 std::string KernelFeatures::Name() const {
@@ -17,10 +19,40 @@ std::string KernelFeatures::Name() const {
     return name.empty() ? "none" : name;
 }
 
+const char* KernelChoiceName(KernelChoice choice) {
+    switch (choice) {
+        case KernelChoice::Auto: return "auto";
+        case KernelChoice::Generic: return "generic";
+        case KernelChoice::Specialized: return "specialized";
+        case KernelChoice::Baked: return "baked";
+    }
+    return "?";
+}
+
+KernelChoice ParseKernelChoice(const std::string& text) {
+    for (KernelChoice c : {KernelChoice::Auto, KernelChoice::Generic, KernelChoice::Specialized,
+                           KernelChoice::Baked}) {
+        if (text == KernelChoiceName(c)) return c;
+    }
+    throw std::invalid_argument("expected auto, generic, specialized or baked, got '" + text + "'");
+}
+
+std::string KernelVariant::Name() const {
+    if (kind == KernelChoice::Generic) return "generic";
+    return std::string(KernelChoiceName(kind)) + " " + features.Name();
+}
+
 KernelFeatures FeaturesOf(const GpuSceneData& scene) {
     KernelFeatures f{.mirror = false, .dielectric = false, .phong = false, .medium = false,
                      .thinLens = true};
-    for (const gpu::GpuMaterial& m : scene.materials) {
+    // Only materials some shape uses: the sample scene defines a glass it never applies.
+    std::vector<bool> used(scene.materials.size(), false);
+    for (const gpu::GpuShape& s : scene.shapes) {
+        if (s.info.y < used.size()) used[s.info.y] = true;
+    }
+    for (size_t i = 0; i < scene.materials.size(); ++i) {
+        if (!used[i]) continue;
+        const gpu::GpuMaterial& m = scene.materials[i];
         // See ResolveMaterial: diffuse.a = P(mirror), specular.a = P(mirror) + P(glass),
         // phong.a = exponent (0 = no lobe), lobe.x = P(Phong | remainder).
         const bool glass = m.specular.a > m.diffuse.a;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tracer/render/gpu_scene.h"
 
@@ -25,7 +26,26 @@ struct KernelFeatures {
     bool operator==(const KernelFeatures&) const = default;
 };
 
-/// The features the scene's materials use; thinLens is left on (it depends on the camera).
+/// How the megakernel is built. Generic: one pipeline for every scene. Specialized: the
+/// features the scene does not use compiled out. Baked: specialized, and the scene's shapes,
+/// materials and emitters compiled in as constants (small scenes without meshes, see
+/// baked_kernel.h). Auto: baked when the scene allows it, else specialized.
+enum class KernelChoice { Auto, Generic, Specialized, Baked };
+
+/// "auto", "generic", "specialized", "baked"; ParseKernelChoice throws std::invalid_argument.
+const char* KernelChoiceName(KernelChoice choice);
+KernelChoice ParseKernelChoice(const std::string& text);
+
+/// The pipeline a render runs: how it is built and with which features.
+struct KernelVariant {
+    KernelChoice kind = KernelChoice::Generic;  // never Auto
+    KernelFeatures features;
+    /// "generic", "specialized glass+medium", "baked glass+medium".
+    std::string Name() const;
+    bool operator==(const KernelVariant&) const = default;
+};
+
+/// The features of the materials the scene's shapes use; thinLens is left on (it depends on the camera).
 KernelFeatures FeaturesOf(const GpuSceneData& scene);
 
 // Specialization constant ids of shaders/path_trace.comp: 0 top level is one leaf; 1-5 the

@@ -39,27 +39,39 @@ TEST(KernelFeatures, EachMaterialKindTurnsOnItsCode) {
     EXPECT_TRUE(Features(MaterialBlock(0, "0.5 0.5 0.5", 0, 0, 0, 0, 20.0f)).phong);
 }
 
-TEST(KernelFeatures, SampleSceneHasGlassWithAMediumButNoMirrorOrPhong) {
+TEST(KernelFeatures, UnusedMaterialsDoNotCount) {
+    // Material 1 is glass, but the only object is made of material 0.
+    const KernelFeatures f = Features(MaterialBlock(0, "0.5 0.5 0.5", 0, 0, 0, 0) +
+                                      MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0));
+    EXPECT_FALSE(f.dielectric);
+}
+
+// The sample scene defines a glass with an absorbing medium (material 5) that no object uses.
+TEST(KernelFeatures, SampleSceneIsDiffuseOnly) {
     const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
     const KernelFeatures f = FeaturesOf(BuildGpuScene(scene, 0));
     EXPECT_FALSE(f.mirror);
-    EXPECT_TRUE(f.dielectric);
+    EXPECT_FALSE(f.dielectric);
     EXPECT_FALSE(f.phong);
-    EXPECT_TRUE(f.medium);
+    EXPECT_FALSE(f.medium);
 }
 
-// The specialized pipeline drops mirror, Phong and lens code for the sample scene; what is left
-// computes the same estimator from the same random numbers, so the films agree to rounding.
-TEST(KernelFeatures, SpecializedPipelineRendersWhatTheGenericOneRenders) {
-    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+// The specialized pipeline drops the code of every unused feature; what is left computes the
+// same estimator from the same random numbers, so the films agree to rounding.
+class SpecializedVsGeneric : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SpecializedVsGeneric, RendersTheSameFilm) {
+    const Scene scene = LoadScene(std::string(APERTURE_SOURCE_DIR "/scenes/") + GetParam());
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const int res = 24;
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
-    RenderSettings s{.width = res, .height = res, .spp = 8, .seed = 3};
-    EXPECT_EQ(tracer.FeaturesFor(s, camera).Name(), "glass+medium");
+    RenderSettings s{.width = res, .height = res, .spp = 8, .seed = 3,
+                     .kernel = KernelChoice::Specialized};
+    const KernelVariant variant = tracer.VariantFor(s, camera);
+    EXPECT_NE(variant.features, KernelFeatures::All()) << variant.Name();
     const FilmSums specialized = tracer.Render(s, camera, {}, nullptr, nullptr);
-    s.specialize = false;
-    EXPECT_EQ(tracer.FeaturesFor(s, camera), KernelFeatures::All());
+    s.kernel = KernelChoice::Generic;
+    EXPECT_EQ(tracer.VariantFor(s, camera).features, KernelFeatures::All());
     const FilmSums generic = tracer.Render(s, camera, {}, nullptr, nullptr);
     ASSERT_EQ(specialized.sum.size(), generic.sum.size());
     double total = 0.0;
@@ -72,6 +84,10 @@ TEST(KernelFeatures, SpecializedPipelineRendersWhatTheGenericOneRenders) {
     }
     EXPECT_GT(total, 0.0);
 }
+
+// Diffuse only (none), and glass in glass with an absorbing medium (glass+medium).
+INSTANTIATE_TEST_SUITE_P(Scenes, SpecializedVsGeneric,
+                         ::testing::Values("sampleScene.txt", "stress/nested_glass.txt"));
 
 }  // namespace
 }  // namespace aperture

@@ -99,6 +99,9 @@ public:
     KernelFeatures FeaturesFor(const RenderSettings& settings, const CameraBasis& camera) const {
         return tracers_[0]->FeaturesFor(settings, camera);
     }
+    KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const {
+        return tracers_[0]->VariantFor(settings, camera);
+    }
 
 private:
     std::vector<vk::Context*> contexts_;

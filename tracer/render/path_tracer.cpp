@@ -7,6 +7,7 @@
 
 #include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
+#include "tracer/render/baked_kernel.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -79,26 +80,41 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       cameraMotion_(vk::CreateDeviceBuffer(ctx, &scene.cameraMotion,
                                            scene.HasMotion() ? sizeof(scene.cameraMotion) : 0, kStorage)),
       kernel_(KernelFor(scene)),
-      sceneFeatures_(FeaturesOf(scene)) {}
-
-KernelFeatures PathTracer::FeaturesFor(const RenderSettings& s, const CameraBasis& camera) const {
-    if (!s.specialize) return KernelFeatures::All();
-    KernelFeatures f = sceneFeatures_;
-    f.thinLens = camera.lensRadius > 0.0f;
-    return f;
+      sceneFeatures_(FeaturesOf(scene)) {
+    if (scene.HasMotion()) {
+        cannotBake_ = "objects or the camera move during the shutter";
+    } else if (!CanBake(scene, &cannotBake_)) {
+        // cannotBake_ holds the reason
+    } else {
+        bakeScene_ = std::make_unique<GpuSceneData>(scene);
+    }
 }
 
-vk::ComputePipeline& PathTracer::PipelineFor(const KernelFeatures& features) {
-    for (auto& [f, pipeline] : pipelines_) {
-        if (f == features) return *pipeline;
+KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
+    if (s.kernel == KernelChoice::Generic) return {.kind = KernelChoice::Generic};
+    if (s.kernel == KernelChoice::Baked && !bakeScene_) {
+        throw std::runtime_error("--kernel baked: cannot bake this scene: " + cannotBake_);
+    }
+    KernelVariant v{.kind = s.kernel, .features = sceneFeatures_};
+    if (s.kernel == KernelChoice::Auto) v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
+    v.features.thinLens = camera.lensRadius > 0.0f;
+    return v;
+}
+
+vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
+    for (auto& [v, pipeline] : pipelines_) {
+        if (v == variant) return *pipeline;
     }
     SpecializationValues values{};
     values[kSpecTopIsLeaf] = topIsLeafConstant_;
     values[kSpecMotionBlur] = motionBlurConstant_;
-    SetFeatureConstants(features, values);
-    pipelines_.emplace_back(features, std::make_unique<vk::ComputePipeline>(
-                                          ctx_, kernel_, gpu::kBindingCount,
-                                          uint32_t(sizeof(gpu::GpuPushConstants)), values));
+    SetFeatureConstants(variant.features, values);
+    std::vector<uint32_t> baked;
+    if (variant.kind == KernelChoice::Baked) baked = BakedKernel(*bakeScene_);
+    const std::span<const uint32_t> spirv = baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
+    pipelines_.emplace_back(variant, std::make_unique<vk::ComputePipeline>(
+                                         ctx_, spirv, gpu::kBindingCount,
+                                         uint32_t(sizeof(gpu::GpuPushConstants)), values));
     return *pipelines_.back().second;
 }
 
@@ -119,7 +135,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
         sumSq.Handle(),     counters.Handle(),   topNodes_.Handle(),  topShapes_.Handle(),
         meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
         shapeMotion_.Handle(), cameraMotion_.Handle()};
-    vk::ComputePipeline& pipeline = PipelineFor(FeaturesFor(s, camera));
+    vk::ComputePipeline& pipeline = PipelineFor(VariantFor(s, camera));
     pipeline.BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);

@@ -38,7 +38,7 @@ struct RenderSettings {
     uint32_t compaction = 2;      // gpu::kCompaction* (wavefront/wf_types.h): 0 none,
                                   // 1 atomic, 2 subgroup (default), 3 scan
     uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
-    bool specialize = true;  // compile out the features the scene does not use (false: generic)
+    KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
@@ -74,15 +74,19 @@ class PathTracer {
 public:
     PathTracer(vk::Context& ctx, const GpuSceneData& scene);
 
-    /// Renders one image. Stops early, after the current batch, when *stop becomes true.
-    /// Features of the pipeline Render uses for these settings and this camera.
-    KernelFeatures FeaturesFor(const RenderSettings& settings, const CameraBasis& camera) const;
+    /// The pipeline Render uses for these settings and this camera. Throws std::runtime_error
+    /// when settings.kernel is Baked and the scene cannot be baked (CanBake says why).
+    KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
+    KernelFeatures FeaturesFor(const RenderSettings& settings, const CameraBasis& camera) const {
+        return VariantFor(settings, camera).features;
+    }
 
+    /// Renders one image. Stops early, after the current batch, when *stop becomes true.
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop, RenderStats* stats);
 
 private:
-    vk::ComputePipeline& PipelineFor(const KernelFeatures& features);
+    vk::ComputePipeline& PipelineFor(const KernelVariant& variant);
 
     vk::Context& ctx_;
     glm::dvec3 origin_;  // GpuSceneData::origin: cameras are shifted by it
@@ -103,8 +107,10 @@ private:
     vk::Buffer cameraMotion_;  // GpuCameraMotion; a dummy without motion blur
     std::span<const uint32_t> kernel_;
     KernelFeatures sceneFeatures_;
+    std::string cannotBake_;  // empty: the scene can be baked (baked_kernel.h)
+    std::unique_ptr<GpuSceneData> bakeScene_;  // kept for the baked kernel, compiled on first use
     // Built on first use: a render with and one without a lens need different pipelines.
-    std::vector<std::pair<KernelFeatures, std::unique_ptr<vk::ComputePipeline>>> pipelines_;
+    std::vector<std::pair<KernelVariant, std::unique_ptr<vk::ComputePipeline>>> pipelines_;
 };
 
 }  // namespace aperture

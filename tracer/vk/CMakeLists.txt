@@ -10,3 +10,9 @@ target_include_directories(aperture_vk PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aperture_vk PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(aperture_vk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
 set_source_files_properties(/usr/include/volk.c PROPERTIES COMPILE_OPTIONS "-w")
+
+# Run-time GLSL -> SPIR-V (static glslang) for kernels with the scene baked in.
+add_library(aperture_glsl STATIC glsl_compiler.cpp)
+target_include_directories(aperture_glsl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aperture_glsl PRIVATE glslang::glslang glslang::SPIRV
+                      glslang::glslang-default-resource-limits)

@@ -1,0 +1,32 @@
+// Kernels with a small scene compiled in. A loop over shapes read from a buffer ran 4-8 times
+// slower on lavapipe and 1.5-1.8 times on the H100 than the same scene written into the
+// shader (../shared/reference/performance-anchors.md section 5): with the scene as constants,
+// the compiler unrolls the shape loops and folds each transform into the code. So, as
+// Mitsuba 3's JIT does, the megakernel's own GLSL (embedded in the binary) is compiled again at
+// run time with the scene's arrays as constants, and cached by a hash of the generated source.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tracer/render/gpu_scene.h"
+
+namespace aperture {
+
+/// Largest scene baked in: beyond it the BVH kernel is the better choice, and compile time
+/// grows with the unrolled loops.
+inline constexpr size_t kMaxBakedShapes = 64;
+
+/// Whether the scene can be baked; if not, `why` says what prevents it.
+bool CanBake(const GpuSceneData& scene, std::string* why = nullptr);
+
+/// The GLSL that declares the scene's constants (the generated "baked_scene.glsl").
+std::string BakedSceneGlsl(const GpuSceneData& scene);
+
+/// SPIR-V of the megakernel with the scene baked in. Cached in memory and on disk under
+/// $APERTURE_CACHE_DIR (default $XDG_CACHE_HOME/aperture, else ~/.cache/aperture) by a hash
+/// of the generated source; `compileSeconds` gets 0 for a cache hit.
+std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeconds = nullptr);
+
+}  // namespace aperture
