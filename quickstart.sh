@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  glslang-tools spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
+  glslang-tools glslang-dev spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-pytest povray
   libglfw3-dev xvfb xdotool x11-apps
   python3-matplotlib python3-openimageio chromium
