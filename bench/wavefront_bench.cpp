@@ -3,8 +3,8 @@
 // timestamp queries (sum of its stages); the megakernel's is its batches' wall time
 // (RenderStats::seconds, as in megakernel_bench.cpp); both also report wall_seconds, the same
 // definition for both, which is what bench/NOTES.md compares. Run:
-//   build/bench/aperture_wavefront_bench --benchmark_out=bench/results/DEVICE_DATE_wavefront.json \
-//       --benchmark_out_format=json
+//   build/bench/aperture_wavefront_bench --benchmark_out_format=json
+//       --benchmark_out=bench/results/DEVICE_DATE_wavefront.json
 // APERTURE_BENCH_RES (default 800), APERTURE_BENCH_SPP (default 1) as in megakernel_bench;
 // APERTURE_BENCH_PATHS: wavefront path slots (default 0 = min(samples of a batch, 2^20)).
 #include <benchmark/benchmark.h>
