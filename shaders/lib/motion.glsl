@@ -34,7 +34,9 @@ float ShutterTime(uvec4 rng) {
     return NextRand4(rng).x;
 }
 
-// Shape i at the current shutter time (its frame-F record when it does not move).
+// Shape i at the current shutter time (its frame-F record when it does not move). On lavapipe
+// both sides of these per-shape branches run (masked), so a trigonometry-free path for shapes
+// whose ROTAT stays put made every shape test dearer (bench/NOTES.md): there is one path.
 #define APERTURE_SCENE_SHAPE
 GpuShape SceneShape(uint i) {
     if (!kMotionBlur) return shapes[i];
@@ -43,18 +45,6 @@ GpuShape SceneShape(uint i) {
     float u = gShutterTime;
     vec3 t = mix(m.translate[0].xyz, m.translate[1].xyz, u);
     vec3 s = mix(m.scale[0].xyz, m.scale[1].xyz, u);
-    GpuShape shape = shapes[i];
-    if (m.rotate[0].w == 0.0) {
-        // ROTAT is the same at both frames: frame F's rows already hold R diag(s0) and
-        // diag(1/s0) R^T, so only the scale ratio and the translation change (no trigonometry).
-        vec3 ratio = s / m.scale[0].xyz;
-        for (int k = 0; k < 3; ++k) {
-            shape.toWorld[k] = vec4(shape.toWorld[k].xyz * ratio, t[k]);
-            vec3 objectRow = shape.toObject[k].xyz / ratio[k];
-            shape.toObject[k] = vec4(objectRow, -dot(objectRow, t));
-        }
-        return shape;
-    }
     vec3 a = mix(m.rotate[0].xyz, m.rotate[1].xyz, u);
     vec3 c = cos(a), n = sin(a);
     // Column-major: Rx, Ry, Rz as glm::rotate builds them (right-handed, angle about the axis).
@@ -62,6 +52,7 @@ GpuShape SceneShape(uint i) {
     mat3 ry = mat3(c.y, 0.0, -n.y, 0.0, 1.0, 0.0, n.y, 0.0, c.y);
     mat3 rz = mat3(c.z, n.z, 0.0, -n.z, c.z, 0.0, 0.0, 0.0, 1.0);
     mat3 r = rx * ry * rz;
+    GpuShape shape = shapes[i];
     // toWorld = [R diag(s) | t]; toObject = [diag(1/s) R^T | -diag(1/s) R^T t].
     for (int k = 0; k < 3; ++k) {
         vec3 worldRow = vec3(r[0][k] * s.x, r[1][k] * s.y, r[2][k] * s.z);

@@ -63,7 +63,7 @@ struct GpuShape {
 // each component interpolated linearly and composed as T * Rx * Ry * Rz * S in the shader.
 struct GpuShapeMotion {
     vec4 translate[2];  // xyz: TRANSLATE minus GpuSceneData::origin; [0].w: 1 = moves, 0 = use GpuShape
-    vec4 rotate[2];     // xyz: ROTAT in radians; [0].w: 1 = it changes, 0 = GpuShape's rows hold it
+    vec4 rotate[2];     // xyz: ROTAT in radians
     vec4 scale[2];      // xyz: SCALE
 };
 

@@ -84,8 +84,7 @@ bool SameFrame(const ObjectFrame& a, const ObjectFrame& b) {
     return a.translate == b.translate && a.rotateDeg == b.rotateDeg && a.scale == b.scale;
 }
 
-gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b, const glm::dvec3& origin,
-                                bool always) {
+gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b, const glm::dvec3& origin) {
     gpu::GpuShapeMotion m{};
     const ObjectFrame* frames[2] = {&a, &b};
     for (int i = 0; i < 2; ++i) {
@@ -94,8 +93,6 @@ gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b, cons
         m.scale[i] = glm::vec4(frames[i]->scale, 0.0f);
     }
     m.translate[0].w = 1.0f;
-    // The shader composes the rotation only when it changes (MotionBlur::Always: every time).
-    m.rotate[0].w = always || a.rotateDeg != b.rotateDeg ? 1.0f : 0.0f;
     return m;
 }
 
@@ -214,7 +211,7 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
             const ObjectFrame& b = obj.FrameAt(close);
             gpu::GpuShapeMotion m{};
             if (always || !SameFrame(a, b)) {
-                m = ShapeMotion(a, b, data.origin, always);
+                m = ShapeMotion(a, b, data.origin);
                 worldBounds.back() = SweptBounds(obj, a, b, data.origin, *data.meshes, mesh);
                 anyMoves = true;
             }

@@ -18,8 +18,7 @@ namespace aperture {
 enum class MotionBlur {
     Off,
     On,      // when something moves between F and F + 1 (a last frame has no F + 1: static)
-    Always,  // tests only: the motion kernel even when nothing moves, every shape composed
-             // from its TRS (as a rotating one is)
+    Always,  // tests only: the motion kernel even when nothing moves, every shape interpolated
 };
 
 struct GpuSceneData {

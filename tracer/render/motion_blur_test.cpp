@@ -183,8 +183,7 @@ TEST(MotionBlur, MovingSphereThroughTheTopLevelBvhSweptBounds) {
 }
 
 TEST(MotionBlur, GrowingSphereWithOrWithoutTurning) {
-    // SCALE 1.6 -> 2.6: the radius grows linearly, 0.8 -> 1.3. Turned at a fixed ROTAT, the
-    // shader scales frame 0's rows; turning as well, it composes T Rx Ry Rz S itself.
+    // SCALE 1.6 -> 2.6: the radius grows linearly, 0.8 -> 1.3, at a fixed ROTAT or turning.
     for (const Keyframe& rotat : {Keyframe{"20 30 40", "20 30 40"}, Keyframe{"20 30 40", "-50 80 10"}}) {
         const Scene scene = ParseSceneText(
             Materials() + CameraText({"0 0 10", "0 0 10"}) +
@@ -193,7 +192,6 @@ TEST(MotionBlur, GrowingSphereWithOrWithoutTurning) {
         GpuSceneData data;
         const FilmSums film = Render(scene, MotionBlur::On, 256, 9, &data);
         ASSERT_TRUE(data.HasMotion());
-        EXPECT_EQ(data.shapeMotion[0].rotate[0].w, rotat.a == rotat.b ? 0.0f : 1.0f);
         ExpectCoverage(film, ExpectedCoverage(scene, {-1.2, 0, 0}, {1.2, 0.3, 0}, 0.8, 1.3));
     }
 }
