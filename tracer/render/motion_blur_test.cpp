@@ -16,6 +16,7 @@
 
 #include "tracer/render/film.h"
 #include "tracer/render/gpu_scene.h"
+#include "tracer/render/mesh_test_util.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
@@ -300,6 +301,30 @@ void ExpectMovingFurnace(const std::string& enclosure) {
 
 TEST(MotionBlur, DiffuseInAMovingCubeFurnaceReflectsItsAlbedo) { ExpectMovingFurnace("cube"); }
 TEST(MotionBlur, DiffuseInAMovingEllipsoidFurnaceReflectsItsAlbedo) { ExpectMovingFurnace("sphere"); }
+
+TEST(MotionBlur, MovingMeshBlursAsTheSameAnalyticCube) {
+    // The mesh kernel: an OBJ of the format's cube moving and turning through the shutter blurs
+    // as the analytic cube does (the same random numbers; rounding differs only at edges).
+    const std::string obj = testing::WriteCubeObj("motion_cube.obj");
+    const auto scene = [&](const std::string& type) {
+        return testing::ParseMeshScene(Materials() + CameraText({"0 0 10", "0 0 10"}) +
+                                       ObjectText(0, type, 0, {"-1.5 0.2 0", "1.5 -0.3 0"}, {"10 20 30", "40 -30 90"},
+                                                  {"1.5 1.2 1", "1 1.5 1.2"}));
+    };
+    GpuSceneData meshData;
+    const FilmSums mesh = Render(scene(obj), MotionBlur::On, 128, 10, &meshData);
+    ASSERT_FALSE(meshData.meshes->triangles.empty());
+    const FilmSums cube = Render(scene("cube"), MotionBlur::On, 128, 10);
+    const ImageRGB a = FilmMean(mesh), b = FilmMean(cube);
+    int differing = 0, blurred = 0;
+    for (size_t i = 0; i < a.rgb.size(); i += 3) {
+        const double p = 0.5 * (a.rgb[i] + b.rgb[i]);
+        if (p > 0.05 && p < 0.95) ++blurred;
+        if (std::abs(a.rgb[i] - b.rgb[i]) > 4.0 * std::sqrt(std::max(p * (1.0 - p), 0.01) * 2.0 / 128.0)) ++differing;
+    }
+    EXPECT_GT(blurred, 200);
+    EXPECT_LE(differing, 2) << "of " << a.rgb.size() / 3 << " pixels";
+}
 
 TEST(MotionBlur, TopLevelBoundsHoldEveryShapeThroughTheShutter) {
     // Rotating, scaling and translating cubes: at sampled shutter times, every corner of each
