@@ -87,9 +87,9 @@ bool ShadePath(uint slot, inout uint shadowRays) {
         vec3 pObj, pError;
         vec3 p;
         if (shape.info.x == kShapeMesh) {
-            p = origin + t * dir;
-            pObj = ToObjectPoint(shape, p);
-            pError = Gamma(16.0) * (abs(origin) + t * abs(dir));
+            // From the barycentrics, as the megakernel does (o + t d fails on slivers).
+            GpuTriangle tri = triangles[hitTriangle];
+            p = TriangleHitPoint(shape, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, hitBary, pObj, pError);
         } else {
             p = AnalyticHitPoint(shape, origin, dir, t, pObj, pError);
         }
