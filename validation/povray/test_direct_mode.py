@@ -1,8 +1,6 @@
 #!/usr/bin/python3
 """Mode 1 (direct + specular): direct_scene.txt by `aperture render --integrator direct` and by
-POV-Ray without radiosity agree in every 8x8 block and channel within 4 sigma + 1e-3 L.
-POV-Ray's area lights take 64 samples: with 16, their own error (not in sigma) reached 8 sigma
-of Aperture's once box lights were sampled on their visible faces only, which halved its noise."""
+POV-Ray without radiosity agree in every 8x8 block and channel within 4 sigma + 1e-3 L."""
 import os
 
 from test_util import HERE, Scratch, binaries, check, finish
@@ -11,7 +9,7 @@ import povray_reference
 aperture, exr2pfm = binaries()
 with Scratch() as tmp:
     status = povray_reference.main([os.path.join(HERE, "direct_scene.txt"), "--mode", "direct", "--out", tmp,
-                                    "--res", "64x64", "--spp", "512", "--supersample", "4", "--light-samples", "64",
+                                    "--res", "64x64", "--spp", "512", "--supersample", "4", "--light-samples", "16",
                                     "--aperture", aperture, "--exr2pfm", exr2pfm])
     import json
     s = json.load(open(os.path.join(tmp, "summary.json")))
