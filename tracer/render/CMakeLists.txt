@@ -6,6 +6,7 @@ add_library(aperture_render STATIC
   multi_device_render.cpp
   kernel_features.cpp
   baked_kernel.cpp
+  batching.cpp
   film.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders

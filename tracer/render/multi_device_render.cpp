@@ -14,14 +14,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "tracer/render/batching.h"
+
 namespace aperture {
 
 namespace {
-
-double Now() {
-    using Clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
 
 std::string DeviceListText(const std::vector<vk::DeviceInfo>& devices) {
     std::string list;
@@ -90,7 +87,7 @@ public:
           window_(4 * int64_t(devices)),
           stop_(stop),
           progress_(progress),
-          start_(Now()),
+          start_(NowSeconds()),
           deadline_(s.timeLimit > 0.0 ? start_ + s.timeLimit : 0.0),
           rate_(devices, 0.0),
           lastCount_(devices, 0),
@@ -107,7 +104,7 @@ public:
         std::unique_lock lock(mutex_);
         for (;;) {
             if (failed_ || (stop_ && stop_->load())) return std::nullopt;
-            const double now = Now();
+            const double now = NowSeconds();
             if (deadline_ > 0.0 && now >= deadline_) return std::nullopt;
             if (deterministic_) {
                 const int64_t k = static_ ? d + int64_t(devices_) * nextStatic_[d] : nextGrid_;
@@ -171,7 +168,7 @@ public:
         if (!progress_) return;
         int64_t done = completedSpp_;
         for (int64_t n : inFlight_) done += n;
-        progress_(done, Now() - start_);
+        progress_(done, NowSeconds() - start_);
     }
 
     void Fail(std::exception_ptr error) {
@@ -371,12 +368,12 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings, co
                     s.firstSample = chunk->first;
                     s.spp = chunk->count;
                     s.timeLimit = 0.0;
-                    if (scheduler.Deadline() > 0.0) s.timeLimit = std::max(scheduler.Deadline() - Now(), 1e-6);
+                    if (scheduler.Deadline() > 0.0) s.timeLimit = std::max(scheduler.Deadline() - NowSeconds(), 1e-6);
                     RenderStats stats;
-                    const double t0 = Now();
+                    const double t0 = NowSeconds();
                     FilmSums film = tracers_[d]->Render(
                         s, camera, [&](int64_t done, double) { scheduler.ChunkProgress(d, done); }, stop, &stats);
-                    shares[d].seconds += Now() - t0;
+                    shares[d].seconds += NowSeconds() - t0;
                     shares[d].spp += film.spp;
                     shares[d].chunks++;
                     shares[d].rays += stats.rays;
@@ -389,7 +386,7 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings, co
     }
     for (std::thread& t : threads) t.join();
     if (scheduler.Error()) std::rethrow_exception(scheduler.Error());
-    const double seconds = Now() - scheduler.Start();
+    const double seconds = NowSeconds() - scheduler.Start();
 
     Accumulator& acc = scheduler.Result();
     MultiDeviceResult r;

@@ -8,6 +8,7 @@
 #include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/baked_kernel.h"
+#include "tracer/render/batching.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -27,10 +28,6 @@ vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
     return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
 }
 
-double Now() {
-    using Clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
 
 // Makes one batch's shader writes visible to the next batch and to transfers.
 void ComputeBarrier(VkCommandBuffer cmd, VkAccessFlags dstAccess, VkPipelineStageFlags dstStage) {
@@ -152,17 +149,14 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
 
     RenderStats local;
     local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
-    // The shader's counters are 32-bit: a batch may trace at most 2^32 rays (each sample
-    // traces at most 2 rays per bounce plus the camera ray).
-    const int64_t maxBatch = std::max<int64_t>(
-        1, int64_t((uint64_t(1) << 32) / (uint64_t(pixels) * (2 * uint64_t(s.maxDepth) + 2))));
+    const int64_t maxBatch = MaxBatchForRayCounter(pixels, s.maxDepth);
     int64_t done = 0;
     int64_t batch = 1;
-    const double start = Now();
+    const double start = NowSeconds();
     while (done < s.spp && !(stop && stop->load())) {
         int64_t count = std::min(batch, s.spp - done);
         if (s.timeLimit > 0.0) {
-            const double elapsed = Now() - start;
+            const double elapsed = NowSeconds() - start;
             if (elapsed >= s.timeLimit) break;
             // Shrink the last batch so the render ends near the time limit.
             if (done > 0) {
@@ -172,7 +166,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
         }
         pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
         pc.image.w = uint32_t(count);
-        const double t0 = Now();
+        const double t0 = NowSeconds();
         ctx_.Submit([&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
             ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
@@ -182,23 +176,16 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
             const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
             vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
         });
-        const double batchSeconds = Now() - t0;
+        const double batchSeconds = NowSeconds() - t0;
         countersHost.Invalidate();
         gpu::GpuCounters c;
         std::memcpy(&c, countersHost.Mapped(), sizeof(c));
-        local.rays += c.rays;
-        local.nonFiniteSamples += c.nonFiniteSamples;
-        for (uint32_t i = 0; i < gpu::kPathLengthBins; ++i) local.pathLengthHistogram[i] += c.pathLength[i];
-        local.batches++;
+        AddBatchCounters(c, local);
         done += count;
-        if (progress) progress(done, Now() - start);
-        // Grow or shrink the next batch towards the target submit time; at most 2x growth
-        // keeps a slow first estimate (JIT, caches) from overshooting.
-        const double perSample = batchSeconds / double(count);
-        batch = std::clamp<int64_t>(int64_t(s.targetBatchSeconds / std::max(perSample, 1e-9)), 1,
-                                    std::min(2 * count, maxBatch));
+        if (progress) progress(done, NowSeconds() - start);
+        batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
     }
-    local.seconds = Now() - start;
+    local.seconds = NowSeconds() - start;
 
     FilmSums film;
     film.width = s.width;

@@ -10,6 +10,7 @@
 
 #include "shaders/shared/gpu_types.h"
 #include "shaders/wavefront/wf_types.h"
+#include "tracer/render/batching.h"
 #include "shaders/wf_accumulate_spv.h"
 #include "shaders/wf_compact_scan_spv.h"
 #include "shaders/wf_compact_spv.h"
@@ -43,10 +44,6 @@ vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
     return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
 }
 
-double Now() {
-    using Clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
 
 // Every write so far is visible to every later read: shader, transfer and indirect
 // arguments alike. Between all stages: they are few and each depends on the last.
@@ -243,8 +240,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     // Samples of one batch: their radiance is kept until accumulate; the 32-bit ray counter
     // must not wrap (at most 2 rays per bounce plus the camera ray per sample).
     const int64_t maxBatch = std::clamp<int64_t>(
-        int64_t(std::min(kMaxBatchSamples / pixels,
-                         ((uint64_t(1) << 32) - 1) / (pixels * (2 * uint64_t(s.maxDepth) + 2)))),
+        std::min(int64_t(kMaxBatchSamples / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)),
         1, std::max<int64_t>(s.spp, 1));
     const uint64_t maxSamples = pixels * uint64_t(maxBatch);
     const uint32_t pool = uint32_t(std::min<uint64_t>(
@@ -351,11 +347,11 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     vk::GpuTimer batchTimer(ctx_);
     int64_t done = 0;
     int64_t batch = 1;
-    const double start = Now();
+    const double start = NowSeconds();
     while (done < s.spp && !(stop && stop->load())) {
         int64_t count = std::min(batch, s.spp - done);
         if (s.timeLimit > 0.0) {
-            const double elapsed = Now() - start;
+            const double elapsed = NowSeconds() - start;
             if (elapsed >= s.timeLimit) break;
             if (done > 0) {
                 const double perSample = elapsed / double(done);
@@ -376,7 +372,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         // All paths fit at once: they all start in the first iteration and end within
         // maxDepth + 1, so the batch is one submit, accumulation included.
         const bool oneWave = total <= slots;
-        const double t0 = Now();
+        const double t0 = NowSeconds();
         uint32_t iteration = 0;
         bool finished = false;
         gpu::GpuWfControl c{};
@@ -438,22 +434,17 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
             timer.Collect(stageSeconds);
             if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
         }
-        const double batchSeconds = Now() - t0;
+        const double batchSeconds = NowSeconds() - t0;
         countersHost.Invalidate();
         gpu::GpuCounters counts;
         std::memcpy(&counts, countersHost.Mapped(), sizeof(counts));
-        local.rays += counts.rays;
-        local.nonFiniteSamples += counts.nonFiniteSamples;
-        for (uint32_t i = 0; i < gpu::kPathLengthBins; ++i) local.pathLengthHistogram[i] += counts.pathLength[i];
+        AddBatchCounters(counts, local);
         for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i) local.pathsPerIteration[i] += c.alive[i];
-        local.batches++;
         done += count;
-        if (progress) progress(done, Now() - start);
-        const double perSample = batchSeconds / double(count);
-        batch = std::clamp<int64_t>(int64_t(s.targetBatchSeconds / std::max(perSample, 1e-9)), 1,
-                                    std::min(2 * count, maxBatch));
+        if (progress) progress(done, NowSeconds() - start);
+        batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
     }
-    local.seconds = Now() - start;
+    local.seconds = NowSeconds() - start;
     while (!local.pathsPerIteration.empty() && local.pathsPerIteration.back() == 0) {
         local.pathsPerIteration.pop_back();
     }

@@ -1,0 +1,29 @@
+// What every renderer's batch loop shares (PathTracer, WavefrontTracer, MultiDeviceRenderer):
+// the clock, the batch cap the shaders' 32-bit counters impose, the adaptive batch size and the
+// accumulation of the per-batch GPU counters into RenderStats.
+#pragma once
+
+#include <cstdint>
+
+#include "shaders/shared/gpu_types.h"
+#include "tracer/render/path_tracer.h"
+
+namespace aperture {
+
+/// Seconds on a monotonic clock.
+double NowSeconds();
+
+/// Most samples per pixel one batch may take so that its rays (at most 2 per bounce plus the
+/// camera ray per sample) stay below 2^32, the range of the shaders' ray counter.
+int64_t MaxBatchForRayCounter(uint64_t pixels, uint32_t maxDepth);
+
+/// The next batch's samples per pixel: towards targetSeconds per submit at the speed the last
+/// batch (`count` spp in `batchSeconds`) ran, at most twice the last, so that a slow first
+/// estimate (JIT, caches) cannot overshoot; in [1, maxBatch].
+int64_t NextBatchSize(double targetSeconds, double batchSeconds, int64_t count, int64_t maxBatch);
+
+/// Adds one batch's counters (rays, dropped samples, path lengths) to `stats`, whose
+/// pathLengthHistogram has gpu::kPathLengthBins entries.
+void AddBatchCounters(const gpu::GpuCounters& counters, RenderStats& stats);
+
+}  // namespace aperture
