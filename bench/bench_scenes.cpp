@@ -1,8 +1,15 @@
 #include "bench/bench_scenes.h"
 
+#include <cstdlib>
+
 #include "tracer/scene/parser.h"
 
 namespace aperture::bench {
+
+int EnvInt(const char* name, int fallback) {
+    const char* v = std::getenv(name);
+    return v ? std::atoi(v) : fallback;
+}
 
 Scene SampleClosed() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"); }
 

@@ -11,6 +11,9 @@ namespace aperture::bench {
 /// scenes/sampleScene.txt as shipped.
 Scene SampleClosed();
 
+/// The integer in environment variable `name` (benchmark sizes), else `fallback`.
+int EnvInt(const char* name, int fallback);
+
 /// The sample without its five walls: most paths escape after a bounce or two.
 Scene SampleOpen();
 

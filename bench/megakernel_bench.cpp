@@ -17,11 +17,6 @@
 namespace aperture::bench {
 namespace {
 
-int EnvInt(const char* name, int fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::atoi(v) : fallback;
-}
-
 void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth, KernelChoice kernel) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
     const int spp = EnvInt("APERTURE_BENCH_SPP", 1);

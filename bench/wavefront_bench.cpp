@@ -21,11 +21,6 @@
 namespace aperture::bench {
 namespace {
 
-int EnvInt(const char* name, int fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::atoi(v) : fallback;
-}
-
 // compaction < 0: the megakernel.
 void Run(benchmark::State& state, const Scene& scene, int compaction, uint32_t maxDepth) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);

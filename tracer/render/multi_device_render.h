@@ -95,10 +95,7 @@ public:
                              const CameraBasis& camera, const ProgressFn& progress,
                              const std::atomic<bool>* stop);
 
-    /// Features of the pipeline the devices use for these settings (PathTracer::FeaturesFor).
-    KernelFeatures FeaturesFor(const RenderSettings& settings, const CameraBasis& camera) const {
-        return tracers_[0]->FeaturesFor(settings, camera);
-    }
+    /// The pipeline the devices use for these settings (PathTracer::VariantFor).
     KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const {
         return tracers_[0]->VariantFor(settings, camera);
     }

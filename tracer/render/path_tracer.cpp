@@ -80,9 +80,7 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       sceneFeatures_(FeaturesOf(scene)) {
     if (scene.HasMotion()) {
         cannotBake_ = "objects or the camera move during the shutter";
-    } else if (!CanBake(scene, &cannotBake_)) {
-        // cannotBake_ holds the reason
-    } else {
+    } else if (CanBake(scene, &cannotBake_)) {
         bakeScene_ = std::make_unique<GpuSceneData>(scene);
     }
 }

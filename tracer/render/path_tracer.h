@@ -77,9 +77,6 @@ public:
     /// The pipeline Render uses for these settings and this camera. Throws std::runtime_error
     /// when settings.kernel is Baked and the scene cannot be baked (CanBake says why).
     KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
-    KernelFeatures FeaturesFor(const RenderSettings& settings, const CameraBasis& camera) const {
-        return VariantFor(settings, camera).features;
-    }
 
     /// Renders one image. Stops early, after the current batch, when *stop becomes true.
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
