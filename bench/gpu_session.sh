@@ -71,8 +71,10 @@ echo "== tests"
 grep -E "^== |PASSED|FAILED" "$out/tests.txt"
 
 echo "== benchmarks"
-APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=4 timeout 200 $run aperture_bench \
-  --benchmark_out="$out/megakernel.json" --benchmark_out_format=json --benchmark_min_time=0.2 \
+# 64 spp per iteration: at 4 the H100 finishes the work in ~2 ms and the rows measured the
+# per-render set-up instead (bench/results/h100_2026-12-14/README.md).
+APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=64 timeout 200 $run aperture_bench \
+  --benchmark_out="$out/megakernel.json" --benchmark_out_format=json --benchmark_min_time=0.1 \
   2>&1 | grep "^BM_" | awk '{print $1, $2, $3, $NF}'
 APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=4 timeout 100 $run aperture_wavefront_bench \
   --benchmark_out="$out/wavefront.json" --benchmark_out_format=json --benchmark_repetitions=3 \
