@@ -29,6 +29,20 @@ vec3 SafeInverse(vec3 d) {
     return 1.0 / mix(d, tiny, lessThanEqual(abs(d), vec3(1e-30)));
 }
 
+// The children of an interior node (at offset and offset + 1) that the ray meets before tMax:
+// returns how many; `next` is the nearer one met, `far` the index of the other when both are.
+// One step of both traversals below (top level and meshes).
+uint VisitChildren(GpuBvhNode left, GpuBvhNode right, uint offset, vec3 o, vec3 invDir, float tMax,
+                   out GpuBvhNode next, out uint far) {
+    float tLeft, tRight;
+    bool hitLeft = IntersectBox(left.lo, left.hi, o, invDir, tMax, tLeft);
+    bool hitRight = IntersectBox(right.lo, right.hi, o, invDir, tMax, tRight);
+    bool leftFirst = hitLeft && (!hitRight || tLeft <= tRight);
+    next = leftFirst ? left : right;
+    far = leftFirst ? offset + 1u : offset;
+    return uint(hitLeft) + uint(hitRight);
+}
+
 #ifdef APERTURE_MESHES
 // Nearest (or, with anyHit, any) triangle hit in (0, tMax) of the mesh BVH rooted at `root`.
 // Returns true and shrinks tMax when one is found.
@@ -59,19 +73,12 @@ bool TraceMesh(uint root, vec3 o, vec3 d, bool anyHit, inout float tMax, inout u
                 }
             }
         } else {
-            GpuBvhNode left = meshNodes[offset];
-            GpuBvhNode right = meshNodes[offset + 1u];
-            float tLeft, tRight;
-            bool hitLeft = IntersectBox(left.lo, left.hi, o, invDir, tMax, tLeft);
-            bool hitRight = IntersectBox(right.lo, right.hi, o, invDir, tMax, tRight);
-            if (hitLeft && hitRight) {
-                bool leftFirst = tLeft <= tRight;
-                stack[top++] = leftFirst ? offset + 1u : offset;
-                node = leftFirst ? left : right;
-                continue;
-            }
-            if (hitLeft || hitRight) {
-                node = hitLeft ? left : right;
+            GpuBvhNode next;
+            uint far;
+            uint hits = VisitChildren(meshNodes[offset], meshNodes[offset + 1u], offset, o, invDir, tMax, next, far);
+            if (hits == 2u) stack[top++] = far;
+            if (hits > 0u) {
+                node = next;
                 continue;
             }
         }
@@ -120,19 +127,12 @@ float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitSha
                 }
             }
         } else {
-            GpuBvhNode left = topNodes[offset];
-            GpuBvhNode right = topNodes[offset + 1u];
-            float tLeft, tRight;
-            bool hitLeft = IntersectBox(left.lo, left.hi, origin, invDir, tMax, tLeft);
-            bool hitRight = IntersectBox(right.lo, right.hi, origin, invDir, tMax, tRight);
-            if (hitLeft && hitRight) {
-                bool leftFirst = tLeft <= tRight;
-                stack[top++] = leftFirst ? offset + 1u : offset;
-                node = leftFirst ? left : right;
-                continue;
-            }
-            if (hitLeft || hitRight) {
-                node = hitLeft ? left : right;
+            GpuBvhNode next;
+            uint far;
+            uint hits = VisitChildren(topNodes[offset], topNodes[offset + 1u], offset, origin, invDir, tMax, next, far);
+            if (hits == 2u) stack[top++] = far;
+            if (hits > 0u) {
+                node = next;
                 continue;
             }
         }
