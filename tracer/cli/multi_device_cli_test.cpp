@@ -106,8 +106,13 @@ TEST_F(MultiDeviceCli, DeterministicBitsAreTheSameOnOneAndTwoDevicesAndStatsList
 
 TEST_F(MultiDeviceCli, CtrlCStopsEveryDeviceAndWritesTheTrueSpp) {
     const std::string d = DeviceIndex();
-    const CliRun r = Shell("timeout --preserve-status -s INT 2.5 '" APERTURE_BINARY "' render tiny.txt --res 128x128 "
-                           "--spp 1000000 --quiet -o part.exr --stats part.json --devices " + d + "," + d);
+    // SIGINT once the first progress line is out (a fixed delay can fall in start-up on a loaded
+    // machine); the shell exits with aperture's status.
+    const CliRun r = Shell("( '" APERTURE_BINARY "' render tiny.txt --res 128x128 --spp 1000000 -o part.exr"
+                           " --stats part.json --devices " + d + "," + d +
+                           " 2> log.txt & pid=$!; for i in $(seq 600); do grep -q 'spp' log.txt && break;"
+                           " sleep 0.1; done; kill -INT $pid; wait $pid; status=$?; cat log.txt >&2;"
+                           " exit $status )");
     EXPECT_EQ(r.status, 130) << r.err;
     const aperture::ExrImage exr = aperture::ReadExr((dir_ / "part.exr").string());
     long spp = -1;

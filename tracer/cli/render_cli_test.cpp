@@ -150,10 +150,13 @@ TEST_F(RenderCli, RunsCleanUnderTheValidationLayer) {
 
 TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
     Write("tiny.txt", kTinyScene);
-    // SIGINT after 2 s of a render that would take far longer; --preserve-status passes on
-    // aperture's own exit status.
-    const CliRun r = Shell("timeout --preserve-status -s INT 2 '" APERTURE_BINARY
-                           "' render tiny.txt --frame 0 --res 256x256 --spp 1000000 --quiet -o part.exr");
+    // SIGINT once the first batch has been reported (not after a fixed delay, which a loaded
+    // machine can spend in start-up) of a render that would take far longer; the shell exits
+    // with aperture's own status and passes its stderr on.
+    const CliRun r = Shell("( '" APERTURE_BINARY "' render tiny.txt --frame 0 --res 256x256 --spp 1000000"
+                           " -o part.exr 2> log.txt & pid=$!; for i in $(seq 600); do"
+                           " grep -q 'spp' log.txt && break; sleep 0.1; done; kill -INT $pid;"
+                           " wait $pid; status=$?; cat log.txt >&2; exit $status )");
     EXPECT_EQ(r.status, 130) << r.err;
     EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
     const aperture::ExrImage exr = aperture::ReadExr((dir_ / "part.exr").string());
