@@ -583,10 +583,10 @@ def line_chart(title, subtitle, xlabel, ylabel, series, xlog=True, ylog=True, xb
         marker = MARKERS[i % len(MARKERS)]
         pix = [(xaxis(x), yaxis(y)) for x, y in pts]
         svg.polyline(pix, color, width=1.8, dash=dash)
-        for x, y in pix:
-            svg.marker(x, y, marker, color)
         for x, y in (scatter or {}).get(label, []):
             svg.marker(xaxis(x), yaxis(y), marker, color, r=2.5, filled=False)
+        for x, y in pix:
+            svg.marker(x, y, marker, color)
         legend.append((label, color, marker, dash))
     _legend(svg, right + 20, top + 8, legend)
     return svg.render()
@@ -795,7 +795,7 @@ def analyse_time_error(run, path, rows, baseline_variant, targets=(1e-2, 1e-3)):
     md_detail = md_table(detail_header, detail) + f"\n*Source: `{path}`, medians over seeds.*\n"
     chart_name = f"{run.id}-time_error.svg"
     svg = line_chart(f"relMSE vs render time - {_short_device(run)}, {run.date()[0]}",
-                     f"median over seeds per spp (hollow: each render)\nsource: {path}",
+                     f"filled: median over seeds per spp; hollow: each render\nsource: {path}",
                      "render time (s, log)", "relMSE (log)", series, scatter=scatter)
     return [("time_error", "Time to error per variant", md, {chart_name: svg}),
             ("time_error_detail", "Time to error, every spp", md_detail, {})]
