@@ -1131,8 +1131,17 @@ def build(runs, baseline_kernel, baseline_variant):
                 frs = analyse_pairs(run, path, parsed)
             for local_id, title, md, chart_map in frs:
                 fid = f"{run.id}/{local_id}"
-                if fid in fragments:
-                    raise InputError(f"{path}: a second {local_id} table in run {run.id}")
+                stem = os.path.basename(path).rsplit(".", 1)[0]
+                canonical = {"render": "throughput", "mesh": "mesh", "time_error": "time_error"}.get(kind)
+                odd_name = canonical is not None and stem != canonical and run.path != path
+                if odd_name or fid in fragments or any(name in charts for name in chart_map):
+                    # Not the file name bench/gpu_session.sh writes, or a second file of the
+                    # same kind in one run: name it by its file too.
+                    fid = f"{run.id}/{stem}/{local_id}"
+                    chart_map = {name.replace(f"{run.id}-", f"{run.id}-{stem}-", 1): svg
+                                 for name, svg in chart_map.items()}
+                    if fid in fragments:
+                        raise InputError(f"{path}: a second {local_id} table in run {run.id}")
                 for name in chart_map:
                     md += f"\n![{title}](CHART:{name})\n"
                 fragments[fid] = (run, title, md)

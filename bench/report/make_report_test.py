@@ -159,6 +159,15 @@ class BadInput(unittest.TestCase):
             f.write(text[:cut] + "@@" + text[cut:])
         self.expect_error("wavefront.json", r"wavefront\.json:\d+:\d+: not valid Google Benchmark JSON")
 
+    def test_two_files_of_one_kind_in_a_run_keep_their_own_ids(self):
+        shutil.copy(os.path.join(self.run_dir, "throughput.jsonl"), os.path.join(self.run_dir, "again.jsonl"))
+        result = run_script(self.tmp, "-o", os.path.join(self.tmp, "out"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        report = read(os.path.join(self.tmp, "out", "report.md"))
+        self.assertIn("[gpu_2027-01-01/throughput]", report)
+        self.assertIn("[gpu_2027-01-01/again/throughput]", report)
+        self.assertTrue(os.path.isfile(os.path.join(self.tmp, "out", "gpu_2027-01-01-again-throughput.svg")))
+
     def test_json_that_is_not_google_benchmark(self):
         with open(os.path.join(self.run_dir, "stats.json"), "w", encoding="utf-8") as f:
             f.write('{"samples_per_second": 1}\n')
