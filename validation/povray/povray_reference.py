@@ -2,19 +2,22 @@
 """POV-Ray 3.7 as a reference for Aperture: convert, render both, compare per 8x8 block.
 
   povray_reference.py SCENE --mode direct|gi --out DIR [--res WxH] [--spp N] [--max-depth N]
-                      [--supersample K] [--threads T] [--light-samples N]
-                      [--radiosity COUNT,ERR,PRETRACE_END] [--image FILE.png]
+                      [--supersample K] [--supersample-check K2] [--threads T]
+                      [--light-samples N] [--radiosity COUNT,ERR,PRETRACE_END] [--image FILE.png]
 
 mode direct: POV-Ray without radiosity, emitters replaced by light_source equivalents,
              against `aperture render --integrator direct` (direct light + specular chains).
-             Pass: every 8x8 block and channel within 4 sigma + 1e-3 L (sigma from the
-             tracer's variance layer, L the POV-Ray block value).
+             Pass: every 8x8 block and channel within 4 sigma + 1e-3 L + G (sigma from the
+             tracer's variance layer, L the POV-Ray block value, G the block's difference
+             between POV-Ray on the K and the K2 grid, 0 without --supersample-check).
 mode gi:     the same plus POV-Ray radiosity with recursion_limit = max depth - 1, against
              `aperture render --integrator path` at the same max depth. Reports relative
              block errors; the tolerance is stated in converters/README.md.
 
 POV-Ray renders K times larger with no antialiasing and no jitter (-A, deterministic with
-+HR) and is box-downsampled: the tracer's jittered box filter, exactly. Writes DIR/summary.json.
++HR) and is box-downsampled: the tracer's jittered box filter, up to where the K x K grid of
+pixel centres falls on geometric edges (an edge's coverage off by up to 1/(2K) pixel; G
+estimates it). Writes DIR/summary.json.
 """
 import argparse
 import json
@@ -67,14 +70,19 @@ def block_means(image, size=8):
     return image[:hb * size, :wb * size].reshape(hb, size, wb, size, c).mean(axis=(1, 3))
 
 
-def compare(aperture, variance, pov, mode, size=8):
+def compare(aperture, variance, pov, mode, size=8, pov_check=None):
+    """pov_check: POV-Ray drawn on a second supersampling grid. Its block differences from pov
+    estimate the reference's own error at geometric edges (a K x K grid of pixel centres puts an
+    edge's coverage off by up to 1/(2K) of a pixel, whatever the light quality) and are added to
+    the tolerance; without it the tolerance assumes an exact reference."""
     a, p = block_means(aperture, size), block_means(pov, size)
     h, w, c = aperture.shape
     hb, wb = h // size, w // size
     # Variance of a block mean of independent pixel means: sum of variances / n^2.
     sigma = np.sqrt(variance[:hb * size, :wb * size].reshape(hb, size, wb, size, c).sum(axis=(1, 3))) / (size * size)
     diff = np.abs(a - p)
-    tol = 4.0 * sigma + 1e-3 * np.abs(p)
+    grid = np.zeros_like(p) if pov_check is None else np.abs(block_means(pov_check, size) - p)
+    tol = 4.0 * sigma + 1e-3 * np.abs(p) + grid
     rel = diff / np.maximum(np.abs(p), 1e-2 * max(float(p.mean()), 1e-6))
     summary = {
         "blocks": int(a.shape[0] * a.shape[1]),
@@ -91,6 +99,10 @@ def compare(aperture, variance, pov, mode, size=8):
         "block_rel_err_max": float(rel.max()),
         "z_max": float((diff / np.maximum(sigma, 1e-12)).max()),
         "blocks_within_4sigma_1e-3": float((diff <= tol).mean()),
+        "blocks_within_4sigma_1e-3_exact_reference": float((diff <= tol - grid).mean()),
+        "reference_grid_error_max": float(grid.max()),
+        "image_mean_grid_rel_diff": 0.0 if pov_check is None else
+            float(abs(pov_check.mean() - pov.mean()) / max(pov.mean(), 1e-12)),
     }
     if mode == "direct":
         summary["pass"] = bool((diff <= tol).all())
@@ -113,6 +125,9 @@ def main(argv=None):
     ap.add_argument("--spp", type=int, default=256)
     ap.add_argument("--max-depth", type=int, default=8)
     ap.add_argument("--supersample", type=int, default=4)
+    ap.add_argument("--supersample-check", type=int, default=0,
+                    help="also render POV-Ray on a K2 x K2 grid; the difference bounds the "
+                         "reference's edge error and widens the direct-mode tolerance (0: off)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--light-samples", type=int, default=12)
     ap.add_argument("--radiosity", default=None, help="COUNT,ERROR_BOUND,PRETRACE_END")
@@ -128,19 +143,29 @@ def main(argv=None):
     else:
         m = re.search(r"^\s*RES\s+(\d+)\s+(\d+)", open(args.scene).read(), re.M)
         width, height = int(m.group(1)), int(m.group(2))
-    k = args.supersample
-    pov = os.path.join(args.out, "scene.pov")
-    convert = [args.aperture, "convert", args.scene, "--to", "pov", "-o", pov, "--mode", args.mode,
-               "--res", "%dx%d" % (width * k, height * k), "--max-depth", str(args.max_depth),
-               "--spp", str(args.spp), "--light-samples", str(args.light_samples), "--quiet"]
-    if args.radiosity:
-        convert += ["--radiosity", args.radiosity]
-    run(convert)
-    pov_exr = os.path.join(args.out, "povray.exr")
-    pov_seconds, pov_log = render_povray(pov, pov_exr, width * k, height * k, args.threads)
-    with open(os.path.join(args.out, "povray.log"), "w") as f:
-        f.write(pov_log)
-    pov_img = imageio.box_downsample(imageio.read_exr(pov_exr, args.exr2pfm)[0], k)
+    def render_reference(k, name):
+        """Converts for a k x k grid per pixel, renders with POV-Ray, box-downsamples."""
+        pov = os.path.join(args.out, name + ".pov")
+        convert = [args.aperture, "convert", args.scene, "--to", "pov", "-o", pov, "--mode", args.mode,
+                   "--res", "%dx%d" % (width * k, height * k), "--max-depth", str(args.max_depth),
+                   "--spp", str(args.spp), "--light-samples", str(args.light_samples), "--quiet"]
+        if args.radiosity:
+            convert += ["--radiosity", args.radiosity]
+        run(convert)
+        exr = os.path.join(args.out, name + ".exr")
+        seconds, log = render_povray(pov, exr, width * k, height * k, args.threads)
+        with open(os.path.join(args.out, name + ".log"), "w") as f:
+            f.write(log)
+        return seconds, imageio.box_downsample(imageio.read_exr(exr, args.exr2pfm)[0], k)
+
+    k, k2 = args.supersample, args.supersample_check
+    if k2 == k:
+        raise SystemExit("--supersample-check must differ from --supersample (%d)" % k)
+    pov_seconds, pov_img = render_reference(k, "povray")
+    pov_check = None
+    if k2:
+        check_seconds, pov_check = render_reference(k2, "povray_check")
+        pov_seconds += check_seconds
 
     ap_exr = os.path.join(args.out, "aperture.exr")
     stats = os.path.join(args.out, "aperture.json")
@@ -151,11 +176,11 @@ def main(argv=None):
     ap_seconds = time.monotonic() - start
     ap_img, ap_var = imageio.read_exr(ap_exr, args.exr2pfm, variance=True)
 
-    summary, _, _ = compare(ap_img, ap_var, pov_img, args.mode)
+    summary, _, _ = compare(ap_img, ap_var, pov_img, args.mode, pov_check=pov_check)
     device = json.load(open(stats)).get("device", "?") if os.path.exists(stats) else "?"
     summary.update({
         "scene": args.scene, "mode": args.mode, "width": width, "height": height, "spp": args.spp,
-        "max_depth": args.max_depth, "supersample": k, "light_samples": args.light_samples,
+        "max_depth": args.max_depth, "supersample": k, "supersample_check": k2, "light_samples": args.light_samples,
         "radiosity": args.radiosity or "1600,0.15,0.005", "povray_threads": args.threads,
         "povray_seconds": round(pov_seconds, 3), "aperture_seconds": round(ap_seconds, 3),
         "aperture_device": device, "date": time.strftime("%Y-%m-%d"),
