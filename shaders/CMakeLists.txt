@@ -16,4 +16,5 @@ aperture_compile_shaders(aperture_wavefront_shaders
   wavefront/wf_shade.comp:MESHES
   wavefront/wf_compact.comp
   wavefront/wf_compact_scan.comp
+  wavefront/wf_sort.comp
   wavefront/wf_accumulate.comp)

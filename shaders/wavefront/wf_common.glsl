@@ -41,6 +41,8 @@ layout(std430, binding = kWfBindingFree) buffer FreeSlots { uint freeSlots[]; };
 layout(std430, binding = kWfBindingControl) coherent buffer Control { GpuWfControl control; };
 layout(std430, binding = kWfBindingSamples) buffer Samples { vec4 sampleRadiance[]; };
 layout(std430, binding = kWfBindingBlockSums) buffer BlockSums { uint blockSums[]; };
+layout(std430, binding = kWfBindingSortKeys) buffer SortKeys { uint sortKeys[]; };
+layout(std430, binding = kWfBindingSorted) buffer SortedQueue { uint sortedQueue[]; };
 
 layout(push_constant) uniform Push { GpuPushConstants pc; };
 // pc as in the megakernel; mode.z: index (0 or 1) of the queue this iteration reads.

@@ -18,6 +18,9 @@
 layout(local_size_x = kWfGroupSize) in;
 
 layout(constant_id = 0) const uint kMode = 1u;
+// 1: kMaterialSort*: with the sort, shade ran over sortedQueue, so its entries are the ones
+// the flags describe.
+layout(constant_id = 1) const uint kMaterialSort = 0u;
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -32,7 +35,8 @@ void main() {
     bool valid = i < control.queue[cur];
     bool alive = valid && flags[i] != 0u;
     bool dead = valid && !alive;
-    uint slot = valid ? queues[cur * pool + i] : 0u;
+    uint slot = 0u;
+    if (valid) slot = kMaterialSort != kMaterialSortOff ? sortedQueue[i] : queues[cur * pool + i];
     if (kMode == 1u) {
         if (alive) queues[next * pool + atomicAdd(control.queue[next], 1u)] = slot;
         if (dead) freeSlots[atomicAdd(control.queue.z, 1u)] = slot;

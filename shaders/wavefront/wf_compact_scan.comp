@@ -18,6 +18,8 @@
 layout(local_size_x = kWfScanGroupSize) in;
 
 layout(constant_id = 0) const uint kPhase = 0u;
+// 1: kMaterialSort*: with the sort, the flags describe sortedQueue's entries (wf_shade.comp).
+layout(constant_id = 1) const uint kMaterialSort = 0u;
 
 shared uint sSubgroupTotals[kWfScanGroupSize];
 shared uint sBlockTotal;
@@ -74,7 +76,7 @@ void main() {
         return;
     }
     if (!valid) return;
-    uint slot = queues[cur * pool + i];
+    uint slot = kMaterialSort != kMaterialSortOff ? sortedQueue[i] : queues[cur * pool + i];
     uint aliveBefore = blockSums[gl_WorkGroupID.x] + rank;
     if (alive != 0u) {
         queues[next * pool + aliveBefore] = slot;

@@ -23,6 +23,9 @@ layout(local_size_x = kWfGroupSize) in;
 
 // Constant 0 is kTopIsLeaf (wf_trace.glsl); 1: no compaction.
 layout(constant_id = 1) const uint kNoCompaction = 0u;
+// 2: kMaterialSort*: with the sort, the queue is sortedQueue (wf_sort.comp); flags[i] then
+// belongs to entry i of it, which is where compaction looks.
+layout(constant_id = 2) const uint kMaterialSort = 0u;
 
 // Russian roulette from the fourth bounce, as in the megakernel.
 bool Survives(uint bounce, float u, inout vec3 throughput) {
@@ -199,7 +202,9 @@ void main() {
         inFlight = i < PoolSize() && flags[i] != 0u;
     } else {
         inFlight = i < control.queue[CurrentQueue()];
-        if (inFlight) slot = queues[CurrentQueue() * PoolSize() + i];
+        if (inFlight) {
+            slot = kMaterialSort != kMaterialSortOff ? sortedQueue[i] : queues[CurrentQueue() * PoolSize() + i];
+        }
     }
     uint shadowRays = 0u;
     if (inFlight) flags[i] = ShadePath(slot, shadowRays) ? 1u : 0u;

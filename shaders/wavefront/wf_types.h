@@ -27,7 +27,12 @@ APERTURE_CONST kWfBindingControl = 20;     // GpuWfControl
 APERTURE_CONST kWfBindingSamples = 21;     // vec4 per sample of the batch: rgb radiance, a: bits
                                            // of the number of surfaces hit
 APERTURE_CONST kWfBindingBlockSums = 22;   // uint per scan block (scan compaction)
-APERTURE_CONST kWfBindingCount = 23;
+// Material sort (kMaterialSortBin): extend writes each queue entry's bin, the sort kernel
+// scatters the queue's slots into the sorted queue, grouped by bin; shade and compaction read
+// the sorted queue instead of the current one.
+APERTURE_CONST kWfBindingSortKeys = 23;    // uint per queue position: bin of its hit (kWfBin*)
+APERTURE_CONST kWfBindingSorted = 24;      // uint[pool]: the current queue's slots, by bin
+APERTURE_CONST kWfBindingCount = 25;
 
 APERTURE_CONST kWfGroupSize = 64;      // threads per workgroup of the 1D kernels
 APERTURE_CONST kWfScanGroupSize = 256; // elements per block of the scan compaction
@@ -40,6 +45,27 @@ APERTURE_CONST kCompactionSubgroup = 2;  // ballot + one atomicAdd per subgroup
 APERTURE_CONST kCompactionScan = 3;      // prefix sum of the alive flags, then scatter
 APERTURE_CONST kCompactionCount = 4;
 
+// Material sort before shade (WavefrontTracer::SetMaterialSort); needs a queue, so not with
+// kCompactionNone.
+APERTURE_CONST kMaterialSortOff = 0;  // shade reads the queue in the order compaction left
+APERTURE_CONST kMaterialSortBin = 1;  // counting sort of the queue by material class
+APERTURE_CONST kMaterialSortCount = 2;
+
+// Bins of the material sort: the branch of shade's code the path takes at its hit, decided
+// from the hit and the material's lobe probabilities (wf_sort.glsl, MaterialBin). Material
+// classes rather than material ids: the code path is what diverges in a subgroup (two
+// diffuse materials of different colours run the same instructions), and a fixed, small
+// number of bins keeps the scan trivial for any size of material table.
+APERTURE_CONST kWfBinMiss = 0;     // no hit outside a medium: the path ends at once
+APERTURE_CONST kWfBinEmitter = 1;  // emission with MIS, then the path ends
+APERTURE_CONST kWfBinMedium = 2;   // inside a medium: free-flight sampling first
+APERTURE_CONST kWfBinDiffuse = 3;  // remainder lobe only, Lambertian: NEE + cosine sampling
+APERTURE_CONST kWfBinPhong = 4;    // remainder lobe only, with a Phong lobe
+APERTURE_CONST kWfBinMirror = 5;   // REFL = 1
+APERTURE_CONST kWfBinGlass = 6;    // REFR = 1 (dielectric only)
+APERTURE_CONST kWfBinMixed = 7;    // several lobes: each path picks one at random
+APERTURE_CONST kWfSortBins = 8;
+
 // Queue counts and indirect dispatch arguments, all on the GPU; the host reads the block
 // only between submits, to see whether the batch is done.
 struct GpuWfControl {
@@ -50,11 +76,17 @@ struct GpuWfControl {
     uvec4 samples;       // x: next sample id, y: samples in the batch, z: first sample id
                          // generated this iteration, w: its queue position
     uvec4 iteration;     // x: iterations run, y: generated this iteration, zw: unused
+    // Material sort: paths per bin this iteration (extend), paths scattered per bin so far
+    // (sort kernel), and the batch's paths per bin before this iteration (setup adds the
+    // counts and clears both; the batch's total is sortTotal + sortCount at its end).
+    uint sortCount[kWfSortBins];
+    uint sortCursor[kWfSortBins];
+    uint sortTotal[kWfSortBins];
     uint alive[kWfTrackedIterations];  // paths extended in iteration i (the first ones)
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(GpuWfControl) == 96 + 4 * kWfTrackedIterations);
+static_assert(sizeof(GpuWfControl) == 96 + 3 * 4 * kWfSortBins + 4 * kWfTrackedIterations);
 }  // namespace aperture::gpu
 #undef APERTURE_CONST
 #else

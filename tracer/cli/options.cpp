@@ -26,6 +26,8 @@ const char* const kRenderUsage =
                          one kernel per stage over queues of paths (extend, shade, ...)
   --compaction NAME      wavefront only: none, atomic, subgroup (default) or scan: how
                          the queue of live paths is rebuilt after each bounce
+  --material-sort MODE   wavefront only: off (default) or bin: group the live paths by
+                         material class before shading (not with --compaction none)
   --kernel KIND          how the megakernel is built: auto (default: baked when the scene
                          allows it, else specialized), generic (every material's and the
                          lens's code), specialized (only what the scene uses), baked
@@ -138,6 +140,11 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
                 throw UsageError("--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got '" +
                                  o.compaction + "'");
             }
+        } else if (a == "--material-sort") {
+            o.materialSort = value();
+            if (o.materialSort != "off" && o.materialSort != "bin") {
+                throw UsageError("--material-sort expects 'off' or 'bin', got '" + o.materialSort + "'");
+            }
         } else if (a == "--frame") {
             o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());
         } else if (a == "--motion-blur") {
@@ -183,6 +190,14 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
     if (o.devices.empty() && (o.deterministic || o.chunkSpp > 0)) {
         throw UsageError("--deterministic and --chunk-spp apply to --devices renders "
                          "(a one-device render is always deterministic)");
+    }
+    if (o.materialSort != "off" && o.integratorImpl != "wavefront") {
+        throw UsageError("--material-sort applies to --integrator-impl wavefront");
+    }
+    if (o.materialSort != "off" && o.compaction == "none") {
+        throw UsageError("--material-sort " + o.materialSort +
+                         " sorts the queue of live paths, which --compaction none does not build: use "
+                         "atomic, subgroup or scan");
     }
     if (o.chunkSpp > 0 && !o.deterministic) {
         throw UsageError("--chunk-spp needs --deterministic (otherwise chunks are sized by measured speed)");

@@ -21,6 +21,7 @@ struct RenderOptions {
     std::string integrator = "path";   // path | direct
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
     std::string compaction = "subgroup";        // wavefront: none | atomic | subgroup | scan
+    std::string materialSort = "off";           // wavefront: off | bin (--material-sort)
     std::string kernel = "auto";       // --kernel auto|generic|specialized|baked
     std::optional<int> frame;          // --frame N; default: every camera frame
     bool motionBlur = false;           // --motion-blur: shutter from frame N to N + 1

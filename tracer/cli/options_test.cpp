@@ -52,5 +52,19 @@ TEST(RenderOptions, BadValuesAreUsageErrors) {
     }
 }
 
+TEST(RenderOptions, MaterialSortFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).materialSort, "off");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--material-sort", "bin"}).materialSort,
+              "bin");
+    const std::vector<std::vector<std::string>> bad = {
+        {"s.txt", "--integrator-impl", "wavefront", "--material-sort", "sort"},
+        {"s.txt", "--material-sort", "bin"},  // the megakernel has no queue to sort
+        {"s.txt", "--integrator-impl", "wavefront", "--compaction", "none", "--material-sort", "bin"},
+    };
+    for (const auto& args : bad) {
+        EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);
+    }
+}
+
 }  // namespace
 }  // namespace aperture

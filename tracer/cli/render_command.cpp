@@ -150,6 +150,9 @@ int RunRender(const RenderOptions& o) {
             if (!o.devices.empty()) throw std::runtime_error("--integrator-impl wavefront renders on one device");
             ParseCompaction(o.compaction, &settings.compaction);
             wavefront = std::make_unique<WavefrontTracer>(*ctx, gpuScenes[i]);
+            uint32_t sort = 0;
+            ParseMaterialSort(o.materialSort, &sort);
+            wavefront->SetMaterialSort(sort);
         } else if (o.devices.empty()) {
             tracer = std::make_unique<PathTracer>(*ctx, gpuScenes[i]);
         } else {
@@ -174,6 +177,9 @@ int RunRender(const RenderOptions& o) {
                                           : tracer->Render(settings, camera, onProgress, &gInterrupted, &stats);
         progress.Done();
         if (wavefront) Info(DescribeWavefrontStats(settings, stats));
+        if (wavefront && o.materialSort != "off") {
+            Info(DescribeBinTotals(wavefront->BinTotals()));
+        }
         for (const DeviceShare& d : shared.devices) {
             char line[256];
             std::snprintf(line, sizeof line, "device %u (%s): %lld spp (%.1f%%) in %d chunk(s), %.2f s, %s",

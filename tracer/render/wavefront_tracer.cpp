@@ -18,6 +18,7 @@
 #include "shaders/wf_extend_spv.h"
 #include "shaders/wf_generate_spv.h"
 #include "shaders/wf_setup_spv.h"
+#include "shaders/wf_sort_spv.h"
 #include "shaders/wf_shade_meshes_spv.h"
 #include "shaders/wf_shade_spv.h"
 #include "tracer/vk/gpu_timer.h"
@@ -32,7 +33,9 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 constexpr uint64_t kMaxBatchSamples = uint64_t(1) << 22;
 constexpr uint32_t kDefaultPathSlots = uint32_t(1) << 20;
 
-enum Stage { kGenerate, kExtend, kShade, kCompact, kAccumulate, kStages };
+enum Stage { kGenerate, kExtend, kSort, kShade, kCompact, kAccumulate, kStages };
+static_assert(WavefrontTracer::kStageNames.size() == kStages);
+static_assert(WavefrontTracer::kSortBins == gpu::kWfSortBins);
 
 template <size_t N>
 std::span<const uint32_t> Spirv(const uint32_t (&code)[N]) {
@@ -134,6 +137,30 @@ bool ParseCompaction(const std::string& name, uint32_t* compaction) {
     return false;
 }
 
+bool ParseMaterialSort(const std::string& name, uint32_t* sort) {
+    for (uint32_t m = 0; m < gpu::kMaterialSortCount; ++m) {
+        if (name == MaterialSortName(m)) {
+            *sort = m;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char* MaterialSortName(uint32_t sort) {
+    switch (sort) {
+        case gpu::kMaterialSortOff: return "off";
+        case gpu::kMaterialSortBin: return "bin";
+        default: return "?";
+    }
+}
+
+const char* MaterialBinName(uint32_t bin) {
+    static const char* const names[gpu::kWfSortBins] = {"miss",  "emitter", "medium", "diffuse",
+                                                        "phong", "mirror",  "glass",  "mixed"};
+    return bin < gpu::kWfSortBins ? names[bin] : "?";
+}
+
 const char* CompactionName(uint32_t compaction) {
     switch (compaction) {
         case gpu::kCompactionNone: return "none";
@@ -155,6 +182,7 @@ std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderS
         std::snprintf(buf, sizeof buf, "GPU %.3f s", stats.gpuSeconds);
         line += buf;
         for (const auto& [name, seconds] : stats.stageSeconds) {
+            if (name == std::string("sort") && seconds == 0.0) continue;  // no material sort
             std::snprintf(buf, sizeof buf, ", %s %.1f%%", name.c_str(), 100.0 * seconds / stats.gpuSeconds);
             line += buf;
         }
@@ -168,15 +196,30 @@ std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderS
     return line;
 }
 
+std::string DescribeBinTotals(const std::array<uint64_t, 8>& totals) {
+    uint64_t all = 0;
+    for (uint64_t t : totals) all += t;
+    std::string line = "material sort: path vertices per bin:";
+    char buf[64];
+    for (uint32_t b = 0; b < totals.size(); ++b) {
+        if (totals[b] == 0) continue;
+        std::snprintf(buf, sizeof buf, " %s %.1f%%", MaterialBinName(b), 100.0 * double(totals[b]) / double(all));
+        line += buf;
+    }
+    return line;
+}
+
 // The kernels of one compaction variant, specialised for the scene.
 struct WavefrontTracer::Pipelines {
     std::unique_ptr<vk::ComputePipeline> setup, generate, extend, shade, compact, accumulate;
     std::unique_ptr<vk::ComputePipeline> scan[3];  // scan compaction only
+    std::unique_ptr<vk::ComputePipeline> sort;     // material sort only
 
     std::vector<vk::ComputePipeline*> All() {
         std::vector<vk::ComputePipeline*> all = {setup.get(), generate.get(), extend.get(), shade.get(),
                                                  accumulate.get()};
         if (compact) all.push_back(compact.get());
+        if (sort) all.push_back(sort.get());
         for (auto& s : scan) {
             if (s) all.push_back(s.get());
         }
@@ -203,11 +246,25 @@ WavefrontTracer::WavefrontTracer(vk::Context& ctx, const GpuSceneData& scene)
 
 WavefrontTracer::~WavefrontTracer() = default;
 
-WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction) {
+void WavefrontTracer::SetMaterialSort(uint32_t sort) {
+    if (sort >= gpu::kMaterialSortCount) {
+        throw std::invalid_argument("unknown material sort " + std::to_string(sort));
+    }
+    materialSort_ = sort;
+}
+
+WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction, uint32_t sort) {
     if (compaction >= gpu::kCompactionCount) {
         throw std::invalid_argument("unknown compaction variant " + std::to_string(compaction));
     }
-    auto& slot = pipelines_[compaction];
+    if (sort != gpu::kMaterialSortOff && compaction == gpu::kCompactionNone) {
+        // Without compaction there is no queue: every kernel runs over all slots, and a list
+        // of the live slots grouped by bin would be a compaction of its own.
+        throw std::invalid_argument(std::string("material sort '") + MaterialSortName(sort) +
+                                    "' needs a queue of live paths: use it with compaction atomic, "
+                                    "subgroup or scan, not none");
+    }
+    auto& slot = pipelines_[compaction * gpu::kMaterialSortCount + sort];
     if (slot) return *slot;
     auto p = std::make_unique<Pipelines>();
     const uint32_t none = compaction == gpu::kCompactionNone ? 1u : 0u;
@@ -216,17 +273,20 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction) {
         return std::make_unique<vk::ComputePipeline>(ctx_, spirv, gpu::kWfBindingCount, push,
                                                      std::span<const uint32_t>(spec));
     };
-    p->setup = make(Spirv(kWfSetupSpv), {none});
+    p->setup = make(Spirv(kWfSetupSpv), {none, sort});
     p->generate = make(Spirv(kWfGenerateSpv), {none});
-    p->extend = make(meshes_ ? Spirv(kWfExtendMeshesSpv) : Spirv(kWfExtendSpv), {topIsLeaf_, none});
-    p->shade = make(meshes_ ? Spirv(kWfShadeMeshesSpv) : Spirv(kWfShadeSpv), {topIsLeaf_, none});
+    p->extend = make(meshes_ ? Spirv(kWfExtendMeshesSpv) : Spirv(kWfExtendSpv), {topIsLeaf_, none, sort});
+    p->shade = make(meshes_ ? Spirv(kWfShadeMeshesSpv) : Spirv(kWfShadeSpv), {topIsLeaf_, none, sort});
     p->accumulate = make(Spirv(kWfAccumulateSpv), {});
     if (compaction == gpu::kCompactionScan) {
-        for (uint32_t phase = 0; phase < 3; ++phase) p->scan[phase] = make(Spirv(kWfCompactScanSpv), {phase});
+        for (uint32_t phase = 0; phase < 3; ++phase) {
+            p->scan[phase] = make(Spirv(kWfCompactScanSpv), {phase, sort});
+        }
     } else {
         // wf_compact.comp's mode: 0 counts only, 1 atomic, 2 subgroup.
-        p->compact = make(Spirv(kWfCompactSpv), {compaction});
+        p->compact = make(Spirv(kWfCompactSpv), {compaction, sort});
     }
+    if (sort != gpu::kMaterialSortOff) p->sort = make(Spirv(kWfSortSpv), {});
     slot = std::move(p);
     return *slot;
 }
@@ -234,8 +294,10 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction) {
 FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                                  const ProgressFn& progress, const std::atomic<bool>* stop,
                                  RenderStats* stats) {
-    Pipelines& pipes = PipelinesFor(s.compaction);
+    Pipelines& pipes = PipelinesFor(s.compaction, materialSort_);
     const bool compacted = s.compaction != gpu::kCompactionNone;
+    const bool sorted = materialSort_ != gpu::kMaterialSortOff;
+    binTotals_.fill(0);
     const uint64_t pixels = uint64_t(s.width) * uint64_t(s.height);
     // Samples of one batch: their radiance is kept until accumulate; the 32-bit ray counter
     // must not wrap (at most 2 rays per bounce plus the camera ray per sample).
@@ -260,7 +322,18 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     vk::Buffer control = device(sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::Buffer samples = device(maxSamples * sizeof(glm::vec4));
     vk::Buffer blockSums = device(VkDeviceSize(Groups(pool, gpu::kWfScanGroupSize)) * 4);
-    std::vector<uint32_t> identity(pool);
+    vk::Buffer sortKeys = device(sorted ? VkDeviceSize(pool) * 4 : 0);
+    vk::Buffer sortedQueue = device(sorted ? VkDeviceSize(pool) * 4 : 0);
+    // The test hook's copies of the queues, the bins and the control block.
+    SortCapture* capture = sorted ? capture_ : nullptr;
+    capture_ = nullptr;
+    std::unique_ptr<vk::Buffer> captureHost;
+    const VkDeviceSize captureQueues = VkDeviceSize(pool) * 8, captureControl = 3 * captureQueues;
+    if (capture) {
+        *capture = SortCapture{.iteration = capture->iteration};
+        captureHost = std::make_unique<vk::Buffer>(ctx_, captureControl + sizeof(gpu::GpuWfControl),
+                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryKind::Readback);
+    }    std::vector<uint32_t> identity(pool);
     std::iota(identity.begin(), identity.end(), 0u);
     vk::Buffer allSlots = vk::CreateDeviceBuffer(ctx_, identity.data(), identity.size() * 4,
                                                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -275,7 +348,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
         origin.Handle(), direction.Handle(), throughput.Handle(), info.Handle(), bary.Handle(),
         flags.Handle(), queues.Handle(), freeSlots.Handle(), control.Handle(), samples.Handle(),
-        blockSums.Handle()};
+        blockSums.Handle(), sortKeys.Handle(), sortedQueue.Handle()};
     for (vk::ComputePipeline* p : pipes.All()) p->BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
@@ -298,6 +371,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     const VkDeviceSize generateArgs = offsetof(gpu::GpuWfControl, generateArgs);
     const VkDeviceSize pathArgs = offsetof(gpu::GpuWfControl, pathArgs);
     const VkDeviceSize scanArgs = offsetof(gpu::GpuWfControl, scanArgs);
+    bool captureFirstBatch = capture != nullptr;
     auto recordIteration = [&](VkCommandBuffer cmd, StageTimer& timer, uint32_t iteration) {
         pc.mode.z = iteration & 1u;
         pipes.setup->Dispatch(cmd, &pc, 1, 1);
@@ -316,6 +390,22 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         }
         FullBarrier(cmd);
         timer.Mark(cmd, kExtend);
+        if (sorted) {
+            indirect(cmd, *pipes.sort, pathArgs);
+            FullBarrier(cmd);
+            timer.Mark(cmd, kSort);
+            if (captureFirstBatch && iteration == capture->iteration) {
+                const VkBufferCopy q{.size = captureQueues}, k{.dstOffset = captureQueues, .size = captureQueues / 2};
+                const VkBufferCopy o{.dstOffset = captureQueues + captureQueues / 2, .size = captureQueues / 2};
+                const VkBufferCopy c{.dstOffset = captureControl, .size = sizeof(gpu::GpuWfControl)};
+                vkCmdCopyBuffer(cmd, queues.Handle(), captureHost->Handle(), 1, &q);
+                vkCmdCopyBuffer(cmd, sortKeys.Handle(), captureHost->Handle(), 1, &k);
+                vkCmdCopyBuffer(cmd, sortedQueue.Handle(), captureHost->Handle(), 1, &o);
+                vkCmdCopyBuffer(cmd, control.Handle(), captureHost->Handle(), 1, &c);
+                FullBarrier(cmd);
+                capture->captured = true;
+            }
+        }
         if (compacted) {
             indirect(cmd, *pipes.shade, pathArgs);
         } else {
@@ -341,7 +431,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     RenderStats local;
     local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
     local.pathsPerIteration.assign(gpu::kWfTrackedIterations, 0);
-    double stageSeconds[kStages] = {0, 0, 0, 0, 0};
+    double stageSeconds[kStages] = {};
     const uint32_t firstIterations = s.maxDepth + 1;  // every path ends within maxDepth + 1
     StageTimer timer(ctx_, 8 + 4 * 64 + 16 * std::max<uint32_t>(firstIterations, 64));
     vk::GpuTimer batchTimer(ctx_);
@@ -440,6 +530,23 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         std::memcpy(&counts, countersHost.Mapped(), sizeof(counts));
         AddBatchCounters(counts, local);
         for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i) local.pathsPerIteration[i] += c.alive[i];
+        for (uint32_t b = 0; b < gpu::kWfSortBins; ++b) binTotals_[b] += uint64_t(c.sortTotal[b]) + c.sortCount[b];
+        if (captureFirstBatch) {
+            captureFirstBatch = false;
+            if (capture->captured) {
+                captureHost->Invalidate();
+                const auto* bytes = static_cast<const uint8_t*>(captureHost->Mapped());
+                gpu::GpuWfControl cc;
+                std::memcpy(&cc, bytes + captureControl, sizeof(cc));
+                // The kernels' pool size is the batch's slots (queue.w), which may be below pool.
+                const uint32_t cur = capture->iteration & 1u, length = cc.queue[cur], stride = cc.queue.w;
+                const auto* words = reinterpret_cast<const uint32_t*>(bytes);
+                capture->queue.assign(words + size_t(cur) * stride, words + size_t(cur) * stride + length);
+                capture->keys.assign(words + 2 * size_t(pool), words + 2 * size_t(pool) + length);
+                capture->sorted.assign(words + 3 * size_t(pool), words + 3 * size_t(pool) + length);
+                std::copy(std::begin(cc.sortCount), std::end(cc.sortCount), capture->counts.begin());
+            }
+        }
         done += count;
         if (progress) progress(done, NowSeconds() - start);
         batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);

@@ -7,6 +7,8 @@
 // radiance into the film sums in sample order, so the sums have the megakernel's shape and
 // do not depend on the order paths finish in). Path state is structure-of-arrays in storage
 // buffers (kBytesPerPath). Motion blur is not supported: the scene's frame-F shapes are used.
+// Optionally (SetMaterialSort) the queue is sorted by material class between extend and
+// shade, a counting sort on the GPU: extend counts the bins, one more kernel scatters.
 #pragma once
 
 #include <array>
@@ -14,6 +16,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tracer/render/gpu_scene.h"
 #include "tracer/render/path_tracer.h"
@@ -28,9 +31,18 @@ namespace aperture {
 bool ParseCompaction(const std::string& name, uint32_t* compaction);
 const char* CompactionName(uint32_t compaction);
 
+/// "off", "bin" to gpu::kMaterialSort*; false for an unknown name.
+bool ParseMaterialSort(const std::string& name, uint32_t* sort);
+const char* MaterialSortName(uint32_t sort);
+/// Name of material-sort bin gpu::kWfBin* ("miss", "emitter", "medium", "diffuse", ...).
+const char* MaterialBinName(uint32_t bin);
+
 /// One line for the log: GPU time, each stage's share of it (compaction's among them) and
 /// the paths in flight of the first iterations.
 std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderStats& stats);
+
+/// One line for the log: the share of shaded path vertices per material-sort bin.
+std::string DescribeBinTotals(const std::array<uint64_t, 8>& totals);
 
 class WavefrontTracer {
 public:
@@ -38,9 +50,23 @@ public:
     /// two queue entries and a free-list entry.
     static constexpr uint32_t kStateBytesPerPath = 72;
     static constexpr uint32_t kBytesPerPath = kStateBytesPerPath + 16;
-    /// Stage names, in the order of RenderStats::stageSeconds.
-    static constexpr std::array<const char*, 5> kStageNames = {"generate", "extend", "shade", "compact",
-                                                               "accumulate"};
+    /// With the material sort: a bin and a sorted-queue entry per slot on top.
+    static constexpr uint32_t kSortBytesPerPath = 8;
+    static constexpr uint32_t kSortBins = 8;  // gpu::kWfSortBins
+    /// Stage names, in the order of RenderStats::stageSeconds ("sort": the scatter kernel
+    /// of the material sort, 0 without it; its counting runs inside extend).
+    static constexpr std::array<const char*, 6> kStageNames = {"generate", "extend", "sort", "shade",
+                                                               "compact", "accumulate"};
+
+    /// A test hook: the queues as the sort of one iteration of the first batch left them.
+    struct SortCapture {
+        uint32_t iteration = 0;          // which iteration to capture (0 = the first)
+        bool captured = false;           // false if the first batch ended before it
+        std::vector<uint32_t> queue;     // the current queue's slots, in queue order
+        std::vector<uint32_t> keys;      // the bin of each queue entry (extend)
+        std::vector<uint32_t> sorted;    // the sorted queue shade reads
+        std::array<uint32_t, kSortBins> counts{};  // paths per bin (extend's counts)
+    };
 
     WavefrontTracer(vk::Context& ctx, const GpuSceneData& scene);
     ~WavefrontTracer();
@@ -50,9 +76,20 @@ public:
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop, RenderStats* stats);
 
+    /// gpu::kMaterialSortOff (default) or kMaterialSortBin for the following renders. A
+    /// setting of this integrator rather than a RenderSettings field, since only it has it.
+    /// Render throws std::invalid_argument for the sort with kCompactionNone (no queue to
+    /// sort); this throws it for an unknown mode.
+    void SetMaterialSort(uint32_t sort);
+    uint32_t MaterialSort() const { return materialSort_; }
+    /// Path vertices shaded per bin (gpu::kWfBin*) in the last Render; zeros without the sort.
+    const std::array<uint64_t, kSortBins>& BinTotals() const { return binTotals_; }
+    /// Test hook: the next Render fills *capture (until then it must stay alive); null: off.
+    void CaptureSort(SortCapture* capture) { capture_ = capture; }
+
 private:
     struct Pipelines;
-    Pipelines& PipelinesFor(uint32_t compaction);
+    Pipelines& PipelinesFor(uint32_t compaction, uint32_t sort);
 
     vk::Context& ctx_;
     glm::dvec3 origin_;
@@ -69,7 +106,11 @@ private:
     vk::Buffer triangles_;
     vk::Buffer triangleNormals_;
     vk::Buffer emitterCdf_;
-    std::array<std::unique_ptr<Pipelines>, 4> pipelines_;  // by compaction, made on first use
+    // By compaction and material sort (compaction * 2 + sort), made on first use.
+    std::array<std::unique_ptr<Pipelines>, 8> pipelines_;
+    uint32_t materialSort_ = 0;
+    std::array<uint64_t, kSortBins> binTotals_{};
+    SortCapture* capture_ = nullptr;
 };
 
 }  // namespace aperture

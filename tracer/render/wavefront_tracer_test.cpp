@@ -3,11 +3,15 @@
 // the megakernel's (per-pixel Welch test plus image-mean z, validation/image_compare.h), with
 // independent seeds, on the sample scene and on a scene of glass, an absorbing medium, a
 // scattering medium and a mirror. Small path pools force regeneration into free slots.
+// The material sort (MaterialSort tests below) must leave every bit of the image unchanged,
+// and its sorted queue must be the live queue grouped by bin.
 #include "tracer/render/wavefront_tracer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <map>
 #include <numeric>
 
 #include "shaders/shared/gpu_types.h"
@@ -66,11 +70,16 @@ RenderSettings Settings(int res, int64_t spp, uint32_t seed, uint32_t compaction
     return s;
 }
 
-Result RenderWavefront(const Scene& scene, const RenderSettings& s) {
+Result RenderWavefront(const Scene& scene, const RenderSettings& s, uint32_t sort = gpu::kMaterialSortOff,
+                       WavefrontTracer::SortCapture* capture = nullptr,
+                       std::array<uint64_t, WavefrontTracer::kSortBins>* bins = nullptr) {
     WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    tracer.SetMaterialSort(sort);
+    tracer.CaptureSort(capture);
     Result r;
     r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, s.width, s.height), {}, nullptr,
                            &r.stats);
+    if (bins) *bins = tracer.BinTotals();
     return r;
 }
 
@@ -117,7 +126,7 @@ TEST_P(WavefrontVariant, SampleSceneMatchesTheMegakernel) {
     // Paths extended per iteration sum to the extension rays; the stages were timed.
     ASSERT_FALSE(w.stats.pathsPerIteration.empty());
     EXPECT_LE(w.stats.pathsPerIteration[0], 4096u * uint64_t(w.stats.batches));
-    ASSERT_EQ(w.stats.stageSeconds.size(), 5u);
+    ASSERT_EQ(w.stats.stageSeconds.size(), 6u);
     if (vk::DefaultContext().TimestampValidBits() > 0) {
         EXPECT_GT(w.stats.gpuSeconds, 0.0);
     }
@@ -264,6 +273,135 @@ TEST(Wavefront, RejectsAnUnknownCompaction) {
     EXPECT_TRUE(ParseCompaction("scan", &c));
     EXPECT_EQ(c, gpu::kCompactionScan);
     EXPECT_FALSE(ParseCompaction("sort", &c));
+}
+
+// The sample scene's box with diffuse, Phong, mirror, clear and absorbing glass, a mixed
+// diffuse + mirror material and two emitters: every bin of the material sort.
+Scene MaterialsScene() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/materials.txt"); }
+
+void ExpectBitwiseEqual(const Result& a, const Result& b) {
+    ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0, std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(),
+                             a.film.sumSq.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(a.stats.rays, b.stats.rays);
+    EXPECT_EQ(a.stats.pathLengthHistogram, b.stats.pathLengthHistogram);
+    EXPECT_EQ(a.stats.nonFiniteSamples, b.stats.nonFiniteSamples);
+}
+
+// The subgroup size the kernels run at (8 on lavapipe, 32 on NVIDIA), for the log.
+uint32_t SubgroupSize() {
+    VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &subgroup};
+    vkGetPhysicalDeviceProperties2(vk::DefaultContext().PhysicalDevice(), &props);
+    return subgroup.subgroupSize;
+}
+
+class MaterialSort : public ::testing::TestWithParam<uint32_t> {};
+
+TEST_P(MaterialSort, ImagesAreBitForBitTheUnsortedOnes) {
+    // Each path's step reads only its own state and the film is summed in sample order, so
+    // the order shade sees the paths in cannot change a bit: several batches, heavy
+    // regeneration through 300 slots (not a multiple of any subgroup size), two scenes.
+    std::printf("subgroup size %u\n", SubgroupSize());
+    for (const Scene& scene : {SampleScene(), MaterialsScene()}) {
+        RenderSettings s = Settings(16, 6, 9, GetParam(), 300);
+        s.targetBatchSeconds = 1e-6;
+        const Result off = RenderWavefront(scene, s, gpu::kMaterialSortOff);
+        const Result bin = RenderWavefront(scene, s, gpu::kMaterialSortBin);
+        EXPECT_GT(bin.stats.batches, 1);
+        ExpectBitwiseEqual(off, bin);
+        ExpectExactSpp(bin.film, 6);
+    }
+}
+
+TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
+    // Iteration 0 (camera paths), 2 and 5 (survivors plus regenerated paths), read back after
+    // the sort kernel, with 2304 samples (the first batch) through an odd pool of 1000 slots.
+    const Scene scene = MaterialsScene();
+    std::array<uint32_t, WavefrontTracer::kSortBins> binsSeen{};
+    for (uint32_t iteration : {0u, 2u, 5u}) {
+        WavefrontTracer::SortCapture capture{.iteration = iteration};
+        RenderWavefront(scene, Settings(48, 1, 2, GetParam(), 1000), gpu::kMaterialSortBin, &capture);
+        ASSERT_TRUE(capture.captured) << iteration;
+        const size_t n = capture.queue.size();
+        ASSERT_GT(n, 0u) << iteration;
+        ASSERT_EQ(capture.keys.size(), n);
+        ASSERT_EQ(capture.sorted.size(), n);
+        // Extend's counts are the keys' histogram.
+        std::array<uint32_t, WavefrontTracer::kSortBins> histogram{};
+        std::map<uint32_t, uint32_t> keyOfSlot;
+        for (size_t j = 0; j < n; ++j) {
+            ASSERT_LT(capture.keys[j], WavefrontTracer::kSortBins);
+            ++histogram[capture.keys[j]];
+            ASSERT_TRUE(keyOfSlot.emplace(capture.queue[j], capture.keys[j]).second) << "slot twice in the queue: iteration " << iteration << ", entry " << j << " of " << n;
+        }
+        EXPECT_EQ(histogram, capture.counts) << iteration;
+        // A permutation of the queue ...
+        std::vector<uint32_t> a = capture.queue, b = capture.sorted;
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        ASSERT_EQ(a, b) << iteration;
+        // ... whose bins are contiguous, in bin order, each as long as its count.
+        uint32_t start = 0;
+        for (uint32_t bin = 0; bin < WavefrontTracer::kSortBins; ++bin) {
+            for (uint32_t j = start; j < start + histogram[bin]; ++j) {
+                ASSERT_EQ(keyOfSlot.at(capture.sorted[j]), bin) << "iteration " << iteration << ", entry " << j;
+            }
+            start += histogram[bin];
+        }
+        for (uint32_t bin = 0; bin < WavefrontTracer::kSortBins; ++bin) binsSeen[bin] += histogram[bin];
+    }
+    // The captures between them sorted most of the bins (the scene has them all).
+    EXPECT_GE(std::count_if(binsSeen.begin(), binsSeen.end(), [](uint32_t c) { return c > 0; }), 6);
+}
+
+TEST_P(MaterialSort, ManyMaterialsMatchTheMegakernel) {
+    const Scene scene = MaterialsScene();
+    const Result w = RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000), gpu::kMaterialSortBin);
+    const Result m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
+    ExpectStatisticallyEqual(w, m);
+    ExpectExactSpp(w.film, 64);
+}
+
+INSTANTIATE_TEST_SUITE_P(Compaction, MaterialSort,
+                         ::testing::Values(gpu::kCompactionAtomic, gpu::kCompactionSubgroup,
+                                           gpu::kCompactionScan),
+                         [](const ::testing::TestParamInfo<uint32_t>& info) {
+                             return std::string(CompactionName(info.param));
+                         });
+
+TEST(MaterialSortBins, EveryBinSeesPathsAndTheyAddUpToThePathsExtended) {
+    // One wave (every sample in flight at once), so pathsPerIteration covers every iteration.
+    std::array<uint64_t, WavefrontTracer::kSortBins> bins{};
+    const Result r = RenderWavefront(MaterialsScene(), Settings(32, 8, 4, gpu::kCompactionSubgroup),
+                                     gpu::kMaterialSortBin, nullptr, &bins);
+    for (uint32_t b = 0; b < WavefrontTracer::kSortBins; ++b) EXPECT_GT(bins[b], 0u) << MaterialBinName(b);
+    EXPECT_EQ(std::accumulate(bins.begin(), bins.end(), uint64_t(0)),
+              std::accumulate(r.stats.pathsPerIteration.begin(), r.stats.pathsPerIteration.end(), uint64_t(0)));
+    // The sort's scatter was timed as its own stage.
+    if (vk::DefaultContext().TimestampValidBits() > 0) {
+        EXPECT_EQ(r.stats.stageSeconds[2].first, "sort");
+        EXPECT_GT(r.stats.stageSeconds[2].second, 0.0);
+    }
+    // Without the sort the totals stay zero.
+    std::array<uint64_t, WavefrontTracer::kSortBins> none{};
+    RenderWavefront(MaterialsScene(), Settings(8, 1, 4, gpu::kCompactionSubgroup), gpu::kMaterialSortOff,
+                    nullptr, &none);
+    EXPECT_EQ(std::accumulate(none.begin(), none.end(), uint64_t(0)), 0u);
+}
+
+TEST(MaterialSortBins, RefusesCompactionNoneAndUnknownModes) {
+    EXPECT_THROW(RenderWavefront(SampleScene(), Settings(4, 1, 0, gpu::kCompactionNone), gpu::kMaterialSortBin),
+                 std::invalid_argument);
+    WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(SampleScene(), 0));
+    EXPECT_THROW(tracer.SetMaterialSort(gpu::kMaterialSortCount), std::invalid_argument);
+    uint32_t m = 7;
+    EXPECT_TRUE(ParseMaterialSort("bin", &m));
+    EXPECT_EQ(m, gpu::kMaterialSortBin);
+    EXPECT_TRUE(ParseMaterialSort("off", &m));
+    EXPECT_EQ(m, gpu::kMaterialSortOff);
+    EXPECT_FALSE(ParseMaterialSort("thrust", &m));
 }
 
 }  // namespace
