@@ -7,7 +7,8 @@
 #   time_error.csv    variant, spp, seconds, relMSE against a 65536-spp reference (800x800)
 #   tests.txt         the numeric and render test suites on the real GPU
 #   megakernel.json   Google Benchmark sweeps (kernel builds x depth x closed/open, materials)
-#   wavefront.json    wavefront vs megakernel benchmark
+#   wavefront.json    wavefront vs megakernel benchmark; with the material sort (sort:bin) at
+#                     depth 8 for subgroup and scan on the sample and scenes/materials.txt
 #   mesh.jsonl        mesh scale (1k..1M triangles)
 #   log.txt           everything printed
 set -uo pipefail
@@ -76,7 +77,11 @@ echo "== benchmarks"
 APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=64 timeout 200 $run aperture_bench \
   --benchmark_out="$out/megakernel.json" --benchmark_out_format=json --benchmark_min_time=0.1 \
   2>&1 | grep "^BM_" | awk '{print $1, $2, $3, $NF}'
-APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=4 timeout 100 $run aperture_wavefront_bench \
+# The sweep as before plus 6 rows of the material sort (about 20 s more; the sort's rows
+# are named .../sort:bin/..., the many-material scene's .../materials/...).
+wf_rows='^BM_(MegakernelRef|Wavefront/(none|atomic|subgroup|scan))/sample_(closed|open)/depth'
+wf_rows+='|/(subgroup|scan)/(sort:bin/)?(sample_closed|materials)/depth:8'
+APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=4 timeout 130 $run aperture_wavefront_bench --benchmark_filter="$wf_rows" \
   --benchmark_out="$out/wavefront.json" --benchmark_out_format=json --benchmark_repetitions=3 \
   --benchmark_min_time=0.2 2>&1 | grep -E "median" | awk '{print $1, $2, $3, $NF}'
 timeout 120 $run aperture_mesh_bench --sizes 1000,10000,100000,1000000 --res 800 --spp 64 \

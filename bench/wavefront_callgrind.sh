@@ -3,6 +3,7 @@
 # method of bench/NOTES.md: callgrind with LP_NUM_THREADS=0 (lavapipe runs on the calling
 # thread), two spp values, the difference divided by the extra samples (set-up and LLVM
 # compilation cancel). Usage: bench/wavefront_callgrind.sh [BUILD_DIR] [RES] [SPP_LO] [SPP_HI]
+# SCENE=FILE picks the scene (default the sample), ONLY=REGEX the variants by name (grep -E).
 set -eu
 build=${1:-build-conv}
 res=${2:-64}
@@ -23,11 +24,16 @@ for variant in "megakernel:--kernel specialized" "megakernel_generic:--kernel ge
                "wavefront_none:--integrator-impl wavefront --compaction none" \
                "wavefront_atomic:--integrator-impl wavefront --compaction atomic" \
                "wavefront_subgroup:--integrator-impl wavefront --compaction subgroup" \
-               "wavefront_scan:--integrator-impl wavefront --compaction scan"; do
+               "wavefront_scan:--integrator-impl wavefront --compaction scan" \
+               "wavefront_atomic_bin:--integrator-impl wavefront --compaction atomic --material-sort bin" \
+               "wavefront_subgroup_bin:--integrator-impl wavefront --compaction subgroup --material-sort bin" \
+               "wavefront_scan_bin:--integrator-impl wavefront --compaction scan --material-sort bin"; do
     name=${variant%%:*}
     args=${variant#*:}
-    # Warm Mesa's shader cache first, so neither counted run compiles a pipeline.
-    "$bin" render "$scene" --res "${res}x${res}" --spp 1 -o "$out/warm.exr" --quiet $args
+    if [ -n "${ONLY:-}" ] && ! echo "$name" | grep -Eq "$ONLY"; then continue; fi
+    # Warm Mesa's shader cache first, so neither counted run compiles a pipeline (twice: one
+    # run was seen to leave the cache cold for the next; and with LP_NUM_THREADS=0, as counted).
+    for w in 1 2; do LP_NUM_THREADS=0 "$bin" render "$scene" --res "${res}x${res}" --spp 1 -o "$out/warm.exr" --quiet $args; done
     a=$(count "$lo" "$name" $args)
     b=$(count "$hi" "$name" $args)
     echo "$name $a $b $(( (b - a) / samples ))"
