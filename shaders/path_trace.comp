@@ -33,11 +33,14 @@ layout(constant_id = 2) const bool kHasDielectric = true;
 layout(constant_id = 3) const bool kHasPhong = true;
 layout(constant_id = 4) const bool kHasMedium = true;
 layout(constant_id = 5) const bool kHasThinLens = true;
+// 10: motion blur (lib/motion.glsl); 11-13: where shapes and materials are read from
+// (lib/placement.glsl).
 #define APERTURE_HAS_PHONG kHasPhong
 
 // Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
 // and spheres carry no triangle code (on lavapipe its mere presence costs about 40%).
-#include "lib/motion.glsl"  // first: it supplies SceneShape and SceneEmitter to the others
+#include "lib/placement.glsl"  // PlacedShape, PlacedMaterial: --geometry
+#include "lib/motion.glsl"  // next: it supplies SceneShape and SceneEmitter to the others
 #include "lib/bsdf.glsl"
 #include "lib/bvh.glsl"
 #include "lib/emitters.glsl"
@@ -168,7 +171,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         if (kHasMedium && medium != kNoMedium) {
             if (t == kNoHit) break;  // slipped out of a closed object: nothing to add
             vec4 um = NextRand4(rng);
-            scattered = SampleMedium(materials[medium], t, um.xy, throughput, t);
+            scattered = SampleMedium(PlacedMaterial(medium), t, um.xy, throughput, t);
             if (scattered) {
                 // Isotropic scattering. No light sample here: every emitter lies beyond the
                 // object's smooth (delta) boundary, so only the continued path can reach one.
@@ -184,7 +187,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
         if (t == kNoHit) break;
         surfacesHit = bounce + 1u;
         GpuShape shape = SceneShape(shapeIndex);  // at the shutter time with motion blur
-        GpuMaterial mat = materials[shape.info.y];
+        GpuMaterial mat = PlacedMaterial(shape.info.y);
         vec3 pObj, pError;
         vec3 p;
         if (shape.info.x == kShapeMesh) {
@@ -261,7 +264,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
                     if (!Occluded(o, toSample / sampleDistance, sampleDistance * (1.0 - 1e-4))) {
                         float lightPdf = ls.pdfArea * dist2 / cosLight;
                         float bsdfPdf = PdfRemainder(mat, n, wo, wi);
-                        vec3 le = materials[shapes[ls.shape].info.y].emission.rgb;
+                        vec3 le = PlacedMaterial(PlacedShape(ls.shape).info.y).emission.rgb;
                         float weight = directOnly ? 1.0 : PowerHeuristic(lightPdf, bsdfPdf);
                         radiance += throughput * f * dot(n, wi) * le * (weight / lightPdf);
                     }
@@ -296,6 +299,7 @@ void main() {
     for (uint i = local; i < kPathLengthBins; i += kWorkgroupSize * kWorkgroupSize) {
         sPathLength[i] = 0u;
     }
+    StageGeometry(local);  // --geometry shared; the barrier below covers it
     barrier();
 
     uvec2 pixel = gl_GlobalInvocationID.xy;

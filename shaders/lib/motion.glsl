@@ -8,8 +8,9 @@
 // SceneShape / SceneEmitter / CameraAt fold to plain buffer and push-constant reads.
 //
 // Include before lib/intersect.glsl, lib/bvh.glsl and lib/emitters.glsl: it supplies their
-// SceneShape (APERTURE_SCENE_SHAPE) and SceneEmitter (APERTURE_SCENE_EMITTER). Requires the
-// including shader's `shapes` and `emitters` buffers and `pc` push constants.
+// SceneShape (APERTURE_SCENE_SHAPE) and SceneEmitter (APERTURE_SCENE_EMITTER). Requires
+// lib/placement.glsl (PlacedShape), the including shader's `emitters` buffer and `pc` push
+// constants.
 #ifndef APERTURE_MOTION_GLSL
 #define APERTURE_MOTION_GLSL
 
@@ -39,9 +40,9 @@ float ShutterTime(uvec4 rng) {
 // whose ROTAT stays put made every shape test dearer (bench/NOTES.md): there is one path.
 #define APERTURE_SCENE_SHAPE
 GpuShape SceneShape(uint i) {
-    if (!kMotionBlur) return shapes[i];
+    if (!kMotionBlur) return PlacedShape(i);
     GpuShapeMotion m = shapeMotion[i];
-    if (m.translate[0].w == 0.0) return shapes[i];
+    if (m.translate[0].w == 0.0) return PlacedShape(i);
     float u = gShutterTime;
     vec3 t = mix(m.translate[0].xyz, m.translate[1].xyz, u);
     vec3 s = mix(m.scale[0].xyz, m.scale[1].xyz, u);
@@ -52,7 +53,7 @@ GpuShape SceneShape(uint i) {
     mat3 ry = mat3(c.y, 0.0, -n.y, 0.0, 1.0, 0.0, n.y, 0.0, c.y);
     mat3 rz = mat3(c.z, n.z, 0.0, -n.z, c.z, 0.0, 0.0, 0.0, 1.0);
     mat3 r = rx * ry * rz;
-    GpuShape shape = shapes[i];
+    GpuShape shape = PlacedShape(i);
     // toWorld = [R diag(s) | t]; toObject = [diag(1/s) R^T | -diag(1/s) R^T t].
     for (int k = 0; k < 3; ++k) {
         vec3 worldRow = vec3(r[0][k] * s.x, r[1][k] * s.y, r[2][k] * s.z);

@@ -33,12 +33,26 @@ APERTURE_CONST kBindingEmitterCdf = 11;    // float: per emissive mesh, CDF over
 // Motion blur (shaders/lib/motion.glsl): read only by the kernel specialised with kMotionBlur.
 APERTURE_CONST kBindingShapeMotion = 12;   // GpuShapeMotion, one per shape (a dummy when off)
 APERTURE_CONST kBindingCameraMotion = 13;  // GpuCameraMotion (a dummy when off)
-APERTURE_CONST kBindingCount = 14;
+APERTURE_CONST kBindingCount = 14;         // storage buffers 0..13
+// --geometry uniform (shaders/lib/placement.glsl): uniform buffers after the storage ones.
+APERTURE_CONST kBindingShapesUniform = 14;     // GpuShape[kMaxUniformShapes]
+APERTURE_CONST kBindingMaterialsUniform = 15;  // GpuMaterial[kMaxUniformMaterials]
+APERTURE_CONST kUniformBindingCount = 2;
 APERTURE_CONST kBvhStackSize = 40;  // traversal stack entries; the builder's depth cap (kBvhMaxDepth)
 
 APERTURE_CONST kWorkgroupSize = 8;  // 8x8 threads per workgroup, one pixel each
 APERTURE_CONST kMaxDepthLimit = 64;       // --max-depth may not exceed this
 APERTURE_CONST kPathLengthBins = kMaxDepthLimit + 2;  // histogram of surfaces hit per path
+
+// Where the megakernel reads shape records and materials (specialization constant 11,
+// tracer/render/geometry_placement.h). The uniform arrays have fixed sizes (a block's array
+// needs one); each must fit the 64 KiB that maxUniformBufferRange usually is (checked at run
+// time): 512 x 112 B = 56 KiB, 512 x 96 B = 48 KiB.
+APERTURE_CONST kPlacementStorage = 0;
+APERTURE_CONST kPlacementUniform = 1;
+APERTURE_CONST kPlacementShared = 2;
+APERTURE_CONST kMaxUniformShapes = 512;
+APERTURE_CONST kMaxUniformMaterials = 512;
 
 APERTURE_CONST kShapeCube = 0;
 APERTURE_CONST kShapeSphere = 1;
@@ -152,6 +166,8 @@ static_assert(sizeof(GpuTriangle) == 48);
 static_assert(sizeof(GpuTriangleNormals) == 48);
 static_assert(sizeof(GpuPushConstants) == 128);  // the guaranteed push-constant minimum
 static_assert(sizeof(GpuCounters) == 16 + 4 * kPathLengthBins);
+static_assert(kMaxUniformShapes * sizeof(GpuShape) <= 65536);
+static_assert(kMaxUniformMaterials * sizeof(GpuMaterial) <= 65536);
 }  // namespace aperture::gpu
 #undef APERTURE_CONST
 #endif

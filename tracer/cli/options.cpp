@@ -32,6 +32,9 @@ const char* const kRenderUsage =
                          allows it, else specialized), generic (every material's and the
                          lens's code), specialized (only what the scene uses), baked
                          (specialized, with a small mesh-free scene compiled in as constants)
+  --geometry WHERE       megakernel only: where shapes and materials are read from: storage
+                         (default) or uniform buffers, or shared memory staged per workgroup;
+                         a scene that does not fit runs with storage (a notice says why)
   --frame N              render only camera frame N (default: every frame in turn)
   --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
                          TRS and the camera move linearly in between (the last frame, with
@@ -127,6 +130,13 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             } catch (const std::invalid_argument& e) {
                 throw UsageError(std::string("--kernel: ") + e.what());
             }
+        } else if (a == "--geometry") {
+            o.geometry = value();
+            try {
+                ParseGeometryPlacement(o.geometry);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--geometry: ") + e.what());
+            }
         } else if (a == "--integrator-impl") {
             o.integratorImpl = value();
             if (o.integratorImpl != "megakernel" && o.integratorImpl != "wavefront") {
@@ -186,6 +196,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         }
     }
     if (o.scene.empty()) throw UsageError("no scene file given");
+    if (o.integratorImpl == "wavefront" && o.geometry != "storage") {
+        throw UsageError("--geometry " + o.geometry +
+                         " applies to the megakernel; the wavefront kernels read storage buffers");
+    }
     if (!o.devices.empty() && !o.device.empty()) throw UsageError("--device and --devices exclude each other");
     if (o.devices.empty() && (o.deterministic || o.chunkSpp > 0)) {
         throw UsageError("--deterministic and --chunk-spp apply to --devices renders "

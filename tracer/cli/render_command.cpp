@@ -141,6 +141,7 @@ int RunRender(const RenderOptions& o) {
             .maxDepth = o.maxDepth,
             .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
             .kernel = ParseKernelChoice(o.kernel),
+            .geometry = ParseGeometryPlacement(o.geometry),
         };
         std::unique_ptr<PathTracer> tracer;
         std::unique_ptr<MultiDeviceRenderer> multi;
@@ -157,6 +158,15 @@ int RunRender(const RenderOptions& o) {
             tracer = std::make_unique<PathTracer>(*ctx, gpuScenes[i]);
         } else {
             multi = std::make_unique<MultiDeviceRenderer>(contextList, gpuScenes[i]);
+        }
+        if (!wavefront) {
+            // The same test PathTracer::VariantFor makes (on the first device, with --devices).
+            const std::string misfit = PlacementMisfit(settings.geometry, gpuScenes[i].shapes.size(),
+                                                       gpuScenes[i].materials.size(), ctx->Limits());
+            if (!misfit.empty()) {
+                Warning("--geometry " + o.geometry + ": " + misfit +
+                        "; reading shapes and materials from storage buffers instead");
+            }
         }
         ProgressReporter progress("frame " + std::to_string(plan.frame), settings.spp,
                                   settings.timeLimit, stderr, o.quiet);
@@ -189,11 +199,14 @@ int RunRender(const RenderOptions& o) {
             Info(line);
         }
 
+        const KernelVariant variant = multi    ? multi->VariantFor(settings, camera)
+                                      : tracer ? tracer->VariantFor(settings, camera)
+                                               : KernelVariant{};
         const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
                           .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
-                          .kernel = multi    ? multi->VariantFor(settings, camera).Name()
-                                    : tracer ? tracer->VariantFor(settings, camera).Name()
-                                             : std::string("wavefront"),
+                          .kernel = wavefront ? std::string("wavefront") : variant.Name(),
+                          .geometry = GeometryPlacementName(variant.geometry),
+                          .geometryRequested = o.geometry,
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
                           .devices = shared.devices, .schedule = shared.schedule,

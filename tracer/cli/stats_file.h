@@ -20,6 +20,8 @@ struct RunInfo {
     uint32_t maxDepth = 0;
     std::string integrator;
     std::string kernel;  // KernelFeatures::Name() of the pipeline that rendered
+    std::string geometry;           // the placement that ran (after any fallback to storage)
+    std::string geometryRequested;  // --geometry as given
     std::string device;
     bool interrupted = false;
     // --devices: what each device rendered, the schedule and its chunk (empty: one device).

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/render/geometry_placement.h"
 #include "tracer/render/gpu_scene.h"
 
 namespace aperture {
@@ -40,7 +41,9 @@ KernelChoice ParseKernelChoice(const std::string& text);
 struct KernelVariant {
     KernelChoice kind = KernelChoice::Generic;  // never Auto
     KernelFeatures features;
-    /// "generic", "specialized glass+medium", "baked glass+medium".
+    /// Where shapes and materials are read: the one that runs, after any fallback to storage.
+    GeometryPlacement geometry = GeometryPlacement::Storage;
+    /// "generic", "specialized glass+medium", "baked glass+medium" (without the placement).
     std::string Name() const;
     bool operator==(const KernelVariant&) const = default;
 };
@@ -49,11 +52,15 @@ struct KernelVariant {
 KernelFeatures FeaturesOf(const GpuSceneData& scene);
 
 // Specialization constant ids of shaders/path_trace.comp: 0 top level is one leaf; 1-5 the
-// features in declaration order; 10 motion blur (shaders/lib/motion.glsl).
+// features in declaration order; 10 motion blur (shaders/lib/motion.glsl); 11 the geometry
+// placement, 12 and 13 the shared placement's array lengths (shaders/lib/placement.glsl).
 inline constexpr uint32_t kSpecTopIsLeaf = 0;
 inline constexpr uint32_t kSpecFeatureFirst = 1;
 inline constexpr uint32_t kSpecMotionBlur = 10;
-inline constexpr uint32_t kSpecCount = 11;
+inline constexpr uint32_t kSpecGeometry = 11;
+inline constexpr uint32_t kSpecSharedShapes = 12;
+inline constexpr uint32_t kSpecSharedMaterials = 13;
+inline constexpr uint32_t kSpecCount = 14;
 using SpecializationValues = std::array<uint32_t, kSpecCount>;
 
 /// Writes the feature flags into their slots of `values` (the others are left as they are).

@@ -28,6 +28,15 @@ vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
     return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
 }
 
+// A uniform block's whole fixed-length array, the scene's records first and zeros after (the
+// device may check that a bound range covers the block the shader declares).
+template <typename T>
+vk::Buffer UploadUniform(vk::Context& ctx, const std::vector<T>& v, size_t length) {
+    std::vector<T> padded(length, T{});
+    std::copy_n(v.begin(), std::min(v.size(), length), padded.begin());
+    return vk::CreateDeviceBuffer(ctx, padded.data(), length * sizeof(T), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+}
+
 
 // Makes one batch's shader writes visible to the next batch and to transfers.
 void ComputeBarrier(VkCommandBuffer cmd, VkAccessFlags dstAccess, VkPipelineStageFlags dstStage) {
@@ -60,11 +69,14 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       topIsLeafConstant_(scene.topNodes.size() == 1 ? 1u : 0u),
       motionBlurConstant_(scene.HasMotion() ? 1u : 0u),
       shapeCount_(uint32_t(scene.shapes.size())),
+      materialCount_(uint32_t(scene.materials.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
       shapes_(vk::CreateDeviceBuffer(ctx, scene.shapes.data(),
                                      scene.shapes.size() * sizeof(gpu::GpuShape), kStorage)),
       materials_(vk::CreateDeviceBuffer(ctx, scene.materials.data(),
                                         scene.materials.size() * sizeof(gpu::GpuMaterial), kStorage)),
+      uniformShapes_(UploadUniform(ctx, scene.shapes, gpu::kMaxUniformShapes)),
+      uniformMaterials_(UploadUniform(ctx, scene.materials, gpu::kMaxUniformMaterials)),
       emitters_(vk::CreateDeviceBuffer(ctx, scene.emitters.data(),
                                        scene.emitters.size() * sizeof(gpu::GpuEmitter), kStorage)),
       topNodes_(Upload(ctx, scene.topNodes)),
@@ -85,12 +97,17 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
     }
 }
 
+std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
+    return PlacementMisfit(placement, shapeCount_, materialCount_, ctx_.Limits());
+}
+
 KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
-    if (s.kernel == KernelChoice::Generic) return {.kind = KernelChoice::Generic};
+    const GeometryPlacement geometry = GeometryMisfit(s.geometry).empty() ? s.geometry : GeometryPlacement::Storage;
+    if (s.kernel == KernelChoice::Generic) return {.kind = KernelChoice::Generic, .geometry = geometry};
     if (s.kernel == KernelChoice::Baked && !bakeScene_) {
         throw std::runtime_error("--kernel baked: cannot bake this scene: " + cannotBake_);
     }
-    KernelVariant v{.kind = s.kernel, .features = sceneFeatures_};
+    KernelVariant v{.kind = s.kernel, .features = sceneFeatures_, .geometry = geometry};
     if (s.kernel == KernelChoice::Auto) v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
     v.features.thinLens = camera.lensRadius > 0.0f;
     return v;
@@ -103,13 +120,18 @@ vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     SpecializationValues values{};
     values[kSpecTopIsLeaf] = topIsLeafConstant_;
     values[kSpecMotionBlur] = motionBlurConstant_;
+    const bool shared = variant.geometry == GeometryPlacement::Shared;
+    values[kSpecGeometry] = uint32_t(variant.geometry);
+    values[kSpecSharedShapes] = shared ? std::max(shapeCount_, 1u) : 1u;  // arrays of length >= 1
+    values[kSpecSharedMaterials] = shared ? std::max(materialCount_, 1u) : 1u;
     SetFeatureConstants(variant.features, values);
     std::vector<uint32_t> baked;
     if (variant.kind == KernelChoice::Baked) baked = BakedKernel(*bakeScene_);
     const std::span<const uint32_t> spirv = baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
     pipelines_.emplace_back(variant, std::make_unique<vk::ComputePipeline>(
                                          ctx_, spirv, gpu::kBindingCount,
-                                         uint32_t(sizeof(gpu::GpuPushConstants)), values));
+                                         uint32_t(sizeof(gpu::GpuPushConstants)), values,
+                                         gpu::kUniformBindingCount));
     return *pipelines_.back().second;
 }
 
@@ -125,11 +147,11 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     vk::Buffer counters(ctx_, sizeof(gpu::GpuCounters), filmUsage, vk::MemoryKind::Device);
     vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             vk::MemoryKind::Readback);
-    const VkBuffer bindings[gpu::kBindingCount] = {
+    const VkBuffer bindings[gpu::kBindingCount + gpu::kUniformBindingCount] = {
         shapes_.Handle(),   materials_.Handle(), emitters_.Handle(),  sum.Handle(),
         sumSq.Handle(),     counters.Handle(),   topNodes_.Handle(),  topShapes_.Handle(),
         meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
-        shapeMotion_.Handle(), cameraMotion_.Handle()};
+        shapeMotion_.Handle(), cameraMotion_.Handle(), uniformShapes_.Handle(), uniformMaterials_.Handle()};
     vk::ComputePipeline& pipeline = PipelineFor(VariantFor(s, camera));
     pipeline.BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {

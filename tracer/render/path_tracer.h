@@ -39,6 +39,9 @@ struct RenderSettings {
                                   // 1 atomic, 2 subgroup (default), 3 scan
     uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
     KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
+    // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that
+    // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
+    GeometryPlacement geometry = GeometryPlacement::Storage;
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
@@ -78,6 +81,9 @@ public:
     /// when settings.kernel is Baked and the scene cannot be baked (CanBake says why).
     KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
 
+    /// Why this scene cannot use `placement` on this device (empty: it can).
+    std::string GeometryMisfit(GeometryPlacement placement) const;
+
     /// Renders one image. Stops early, after the current batch, when *stop becomes true.
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop, RenderStats* stats);
@@ -90,9 +96,13 @@ private:
     uint32_t topIsLeafConstant_;  // specialization: the top level is one leaf, so loop
     uint32_t motionBlurConstant_;  // specialization: something moves during the shutter
     uint32_t shapeCount_;
+    uint32_t materialCount_;
     uint32_t emitterCount_;
     vk::Buffer shapes_;
     vk::Buffer materials_;
+    // Always bound (the kernel declares them); filled when the scene fits the arrays.
+    vk::Buffer uniformShapes_;
+    vk::Buffer uniformMaterials_;
     vk::Buffer emitters_;
     vk::Buffer topNodes_;
     vk::Buffer topShapes_;

@@ -6,14 +6,15 @@ namespace aperture::vk {
 
 ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
                                  uint32_t storageBuffers, uint32_t pushConstantBytes,
-                                 std::span<const uint32_t> specialization)
-    : ctx_(ctx), pushConstantBytes_(pushConstantBytes) {
+                                 std::span<const uint32_t> specialization, uint32_t uniformBuffers)
+    : ctx_(ctx), pushConstantBytes_(pushConstantBytes), storageBuffers_(storageBuffers) {
     VkDevice device = ctx.Device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
-    for (uint32_t i = 0; i < storageBuffers; ++i) {
+    for (uint32_t i = 0; i < storageBuffers + uniformBuffers; ++i) {
         bindings.push_back({
             .binding = i,
-            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+            .descriptorType = i < storageBuffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                                 : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
             .descriptorCount = 1,
             .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT,
         });
@@ -70,15 +71,15 @@ ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
     VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline_));
     vkDestroyShaderModule(device, module, nullptr);
 
-    const VkDescriptorPoolSize poolSize{
-        .type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-        .descriptorCount = storageBuffers,
+    const VkDescriptorPoolSize poolSizes[] = {
+        {.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = storageBuffers},
+        {.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .descriptorCount = uniformBuffers},
     };
     const VkDescriptorPoolCreateInfo poolInfo{
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 1,
-        .poolSizeCount = 1,
-        .pPoolSizes = &poolSize,
+        .poolSizeCount = uniformBuffers > 0 ? 2u : 1u,
+        .pPoolSizes = poolSizes,
     };
     VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool_));
     const VkDescriptorSetAllocateInfo allocInfo{
@@ -109,7 +110,8 @@ void ComputePipeline::BindBuffers(std::span<const VkBuffer> buffers) {
             .dstSet = set_,
             .dstBinding = i,
             .descriptorCount = 1,
-            .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+            .descriptorType = i < storageBuffers_ ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
+                                                  : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
             .pBufferInfo = &infos.back(),
         });
     }

@@ -1,5 +1,6 @@
-// A compute pipeline whose only resources are storage buffers at bindings 0..N-1 of set 0
-// and one push-constant block: the shape of every Aperture kernel.
+// A compute pipeline whose only resources are storage buffers at bindings 0..N-1 of set 0,
+// optionally uniform buffers at N..N+U-1, and one push-constant block: the shape of every
+// Aperture kernel.
 #pragma once
 
 #include <volk.h>
@@ -15,13 +16,15 @@ namespace aperture::vk {
 class ComputePipeline {
 public:
     /// specialization: values of the shader's constant_id 0, 1, ... (32-bit each).
+    /// uniformBuffers: bindings storageBuffers.. are uniform buffers.
     ComputePipeline(Context& ctx, std::span<const uint32_t> spirv, uint32_t storageBuffers,
-                    uint32_t pushConstantBytes, std::span<const uint32_t> specialization = {});
+                    uint32_t pushConstantBytes, std::span<const uint32_t> specialization = {},
+                    uint32_t uniformBuffers = 0);
     ~ComputePipeline();
     ComputePipeline(const ComputePipeline&) = delete;
     ComputePipeline& operator=(const ComputePipeline&) = delete;
 
-    /// Points binding i at buffers[i] (whole range).
+    /// Points binding i at buffers[i] (whole range), storage then uniform buffers.
     void BindBuffers(std::span<const VkBuffer> buffers);
     /// Binds pipeline and descriptor set, pushes constants and dispatches.
     void Dispatch(VkCommandBuffer cmd, const void* pushConstants, uint32_t groupsX,
@@ -30,6 +33,7 @@ public:
 private:
     Context& ctx_;
     uint32_t pushConstantBytes_;
+    uint32_t storageBuffers_;
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;

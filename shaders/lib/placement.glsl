@@ -1,0 +1,53 @@
+// Geometry placement (`aperture render --geometry storage|uniform|shared`): where the
+// megakernel reads shape records and materials from. Specialization constant 11 picks one, so
+// the driver compiles the other two out; PathTracer falls back to storage when the scene does
+// not fit (tracer/render/geometry_placement.h). Triangles, BVH nodes and emitters always stay
+// in storage buffers: only the small per-shape and per-material records move.
+//
+// Why: llvmpipe loads a storage (or shared) value lane by lane, a uniform one with one vector
+// gather: uniform halves the kernel's instructions there (bench/NOTES.md). On a GPU, uniform
+// and shared memory take other paths (constant cache, on-chip memory) than storage loads.
+//
+// Include before lib/motion.glsl. Requires the including shader's `shapes` and `materials`
+// storage buffers.
+#ifndef APERTURE_PLACEMENT_GLSL
+#define APERTURE_PLACEMENT_GLSL
+
+layout(constant_id = 11) const uint kGeometryPlacement = kPlacementStorage;  // = kSpecGeometry
+// The shared arrays' lengths: the scene's counts, so a small scene takes little shared memory
+// (on a GPU, less shared memory per workgroup leaves room for more workgroups per SM).
+layout(constant_id = 12) const uint kSharedShapes = 1u;     // = kSpecSharedShapes
+layout(constant_id = 13) const uint kSharedMaterials = 1u;  // = kSpecSharedMaterials
+
+// std140, whose layout equals std430's here: every member is a vec4 or an array of vec4.
+layout(std140, binding = kBindingShapesUniform) uniform ShapesUniform {
+    GpuShape uniformShapes[kMaxUniformShapes];
+};
+layout(std140, binding = kBindingMaterialsUniform) uniform MaterialsUniform {
+    GpuMaterial uniformMaterials[kMaxUniformMaterials];
+};
+shared GpuShape sharedShapes[kSharedShapes];
+shared GpuMaterial sharedMaterials[kSharedMaterials];
+
+GpuShape PlacedShape(uint i) {
+    if (kGeometryPlacement == kPlacementUniform) return uniformShapes[i];
+    if (kGeometryPlacement == kPlacementShared) return sharedShapes[i];
+    return shapes[i];
+}
+
+GpuMaterial PlacedMaterial(uint i) {
+    if (kGeometryPlacement == kPlacementUniform) return uniformMaterials[i];
+    if (kGeometryPlacement == kPlacementShared) return sharedMaterials[i];
+    return materials[i];
+}
+
+// Shared placement: the workgroup's invocations copy the records between them. The caller's
+// barrier() must follow before any read.
+void StageGeometry(uint local) {
+    if (kGeometryPlacement != kPlacementShared) return;
+    const uint threads = kWorkgroupSize * kWorkgroupSize;
+    for (uint i = local; i < kSharedShapes; i += threads) sharedShapes[i] = shapes[i];
+    for (uint i = local; i < kSharedMaterials; i += threads) sharedMaterials[i] = materials[i];
+}
+
+#endif

@@ -1,0 +1,41 @@
+// Where the megakernel reads shape records and materials from (`--geometry`): storage buffers
+// (the default), uniform buffers (fixed-size arrays in std140 blocks) or workgroup shared
+// memory staged at the start of every workgroup. A specialization constant selects one, so the
+// others compile out (shaders/lib/placement.glsl). A scene that does not fit the chosen
+// placement runs with storage instead, and says so: the image never depends on the choice.
+#pragma once
+
+#include <volk.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "shaders/shared/gpu_types.h"
+
+namespace aperture {
+
+enum class GeometryPlacement : uint32_t {
+    Storage = gpu::kPlacementStorage,
+    Uniform = gpu::kPlacementUniform,
+    Shared = gpu::kPlacementShared,
+};
+
+/// "storage", "uniform", "shared"; ParseGeometryPlacement throws std::invalid_argument.
+const char* GeometryPlacementName(GeometryPlacement placement);
+GeometryPlacement ParseGeometryPlacement(const std::string& text);
+
+/// Shared memory the megakernel uses besides the placed records: its ray, non-finite and
+/// path-length counters (path_trace.comp), plus room for the driver's alignment.
+inline constexpr size_t kKernelSharedBytes = 4 * (2 + gpu::kPathLengthBins) + 256;
+
+/// Bytes of shared memory the shared placement needs for these counts (each array at least 1).
+size_t SharedPlacementBytes(size_t shapes, size_t materials);
+
+/// Why a scene of `shapes` shape records and `materials` materials cannot use `placement` on
+/// a device with these limits (one line, for the fallback notice); empty when it can.
+/// Storage always fits.
+std::string PlacementMisfit(GeometryPlacement placement, size_t shapes, size_t materials,
+                            const VkPhysicalDeviceLimits& limits);
+
+}  // namespace aperture
