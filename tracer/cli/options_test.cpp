@@ -31,6 +31,28 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_EQ(p.integrator, "direct");
 }
 
+TEST(RenderOptions, GeometryPlacementFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).geometry, "storage");
+    for (const char* g : {"storage", "uniform", "shared"}) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", g}).geometry, g);
+    }
+    auto message = [](const std::vector<std::string>& args) -> std::string {
+        try {
+            ParseRenderOptions(args);
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "(no error)";
+    };
+    EXPECT_EQ(message({"s.txt", "--geometry", "global"}),
+              "--geometry: expected storage, uniform or shared, got 'global'");
+    EXPECT_EQ(message({"s.txt", "--geometry"}), "--geometry needs a value");
+    EXPECT_EQ(message({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
+              "--geometry shared applies to the megakernel; the wavefront kernels read storage buffers");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", "storage", "--integrator-impl", "wavefront"}).geometry,
+              "storage");
+}
+
 TEST(RenderOptions, BadValuesAreUsageErrors) {
     const std::vector<std::vector<std::string>> bad = {
         {},                                  // no scene

@@ -1,6 +1,7 @@
 // End-to-end tests of the `aperture` binary: exit codes, messages, and what it writes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -146,6 +147,41 @@ TEST_F(RenderCli, RunsCleanUnderTheValidationLayer) {
     const CliRun r = Aperture("render tiny.txt --quiet --validate --frame 0 -o v.exr");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, GeometryPlacementRunsCleanAndIsRecorded) {
+    Write("tiny.txt", kTinyScene);
+    for (const std::string g : {"uniform", "shared"}) {
+        const CliRun r = Aperture("render tiny.txt --quiet --validate --frame 0 -o g.exr --stats g.json --geometry " + g);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "") << g;  // no validation message, no fallback notice
+        std::stringstream json;
+        json << std::ifstream(dir_ / "g.json").rdbuf();
+        EXPECT_NE(json.str().find("\"geometry\": \"" + g + "\""), std::string::npos) << json.str();
+    }
+}
+
+TEST_F(RenderCli, GeometryFallbackIsNoticedAndRecorded) {
+    // 600 spheres: more than the 512 uniform records and than 64 KiB of shared memory holds.
+    std::string scene = kTinyScene;
+    for (int i = 0; i < 600; ++i) {
+        scene += "\nOBJECT " + std::to_string(2 + i) + "\nsphere\nmaterial 0\nframe 0\nTRANS " +
+                 std::to_string(-3 + 0.25 * (i % 25)) + " " + std::to_string(-3 + 0.25 * (i / 25)) +
+                 " -4\nROTAT 0 0 0\nSCALE 0.2 0.2 0.2\n";
+    }
+    Write("many.txt", scene);
+    for (const std::string g : {"uniform", "shared"}) {
+        const CliRun r = Aperture("render many.txt --quiet --frame 0 --spp 1 -o m.exr --stats m.json --geometry " + g);
+        ASSERT_EQ(r.status, 0) << r.err;
+        // One line, even with --quiet: what was asked, why not, what ran instead.
+        EXPECT_NE(r.err.find("--geometry " + g + ": 602 shapes and 2 materials"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("reading shapes and materials from storage buffers instead\n"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        std::stringstream json;
+        json << std::ifstream(dir_ / "m.json").rdbuf();
+        EXPECT_NE(json.str().find("\"geometry\": \"storage\""), std::string::npos) << json.str();
+        EXPECT_NE(json.str().find("\"geometry_requested\": \"" + g + "\""), std::string::npos) << json.str();
+    }
 }
 
 TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
