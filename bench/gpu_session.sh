@@ -3,7 +3,8 @@
 #   bench/pack_gpu.sh build        # here: strips, packs and compresses the binaries into .gpu
 #   bash bench/gpu_session.sh      # there, carrying .gpu
 # Results in $OUT (at most 8 files come back):
-#   throughput.jsonl  sample scene 800x800 depth 8, 5 x 2048 spp per kernel build
+#   throughput.jsonl  sample scene 800x800 depth 8, 5 x 2048 spp per kernel build, then
+#                     3 interleaved rounds x 1024 spp of generic/specialized x --geometry
 #   time_error.csv    variant, spp, seconds, relMSE against a 65536-spp reference (800x800)
 #   tests.txt         the numeric and render test suites on the real GPU
 #   megakernel.json   Google Benchmark sweeps (kernel builds x depth x closed/open, materials)
@@ -34,7 +35,18 @@ for kernel in generic specialized baked; do
     tr -d '\n' < "$tmp/s.json" | sed 's/  */ /g' >> "$out/throughput.jsonl"; echo >> "$out/throughput.jsonl"
   done
 done
-grep -o '"kernel_features": "[^"]*"\|"samples_per_second": [0-9.e+]*' "$out/throughput.jsonl" | paste - - 
+# Where shapes and materials are read (storage, uniform, shared): about 40 s in all.
+for i in 1 2 3; do
+  for kernel in generic specialized; do
+    for geometry in storage uniform shared; do
+      timeout 30 $run aperture render $scene --spp 1024 --seed $((100 + i)) --kernel $kernel \
+        --geometry $geometry --quiet -o "$tmp/g.exr" --stats "$tmp/g.json" || echo "render failed: $kernel $geometry"
+      tr -d '\n' < "$tmp/g.json" | sed 's/  */ /g' >> "$out/throughput.jsonl"; echo >> "$out/throughput.jsonl"
+    done
+  done
+done
+grep -o '"kernel_features": "[^"]*"\|"geometry": "[^"]*"\|"samples_per_second": [0-9.e+]*' "$out/throughput.jsonl" |
+  paste - - -
 
 echo "== reference and time to error"
 timeout 120 $run aperture render $scene --spp 65536 --seed 1000003 --kernel baked --quiet \

@@ -1,6 +1,8 @@
 // Megakernel throughput on the default Vulkan device: samples/s and rays/s over sweeps of
 // depth, open vs closed scenes and material count, for each way of building the kernel
-// (generic, specialized to the scene's features, scene baked in; kernel_features.h). Run:
+// (generic, specialized to the scene's features, scene baked in; kernel_features.h), and where
+// the generic and specialized kernels read shapes and materials from (storage, uniform or
+// shared memory; geometry_placement.h; the label says which ran). Run:
 //   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json \
 //       --benchmark_out_format=json
 // APERTURE_BENCH_RES (default 800) sets the square resolution, APERTURE_BENCH_SPP (default 1)
@@ -17,20 +19,22 @@
 namespace aperture::bench {
 namespace {
 
-void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth, KernelChoice kernel) {
+void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth, KernelChoice kernel,
+                   GeometryPlacement geometry = GeometryPlacement::Storage) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
     const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // One untimed render first: drivers may compile the pipeline on its first dispatch.
     RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth,
-                          .kernel = kernel};
+                          .kernel = kernel, .geometry = geometry};
     tracer.Render(warmUp, camera, {}, nullptr, nullptr);
+    state.SetLabel(std::string("geometry:") + GeometryPlacementName(tracer.VariantFor(warmUp, camera).geometry));
     uint64_t rays = 0, samples = 0;
     uint32_t seed = 0;
     for (auto _ : state) {
         RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth,
-                         .kernel = kernel};
+                         .kernel = kernel, .geometry = geometry};
         RenderStats stats;
         tracer.Render(s, camera, {}, nullptr, &stats);
         state.SetIterationTime(stats.seconds);
@@ -55,6 +59,20 @@ void RegisterAll() {
         for (uint32_t depth : {1u, 2u, 4u, 8u, 16u, 32u, 64u}) {
             Register("sample_closed/depth:" + std::to_string(depth), kernel, SampleClosed, depth);
             Register("sample_open/depth:" + std::to_string(depth), kernel, SampleOpen, depth);
+        }
+    }
+    // Geometry placement on the closed box at depth 8, storage again so that
+    // --benchmark_filter=geometry: runs the three side by side.
+    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Specialized}) {
+        for (GeometryPlacement geometry :
+             {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
+            benchmark::RegisterBenchmark(
+                ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/geometry:" +
+                 GeometryPlacementName(geometry) + "/sample_closed/depth:8")
+                    .c_str(),
+                [=](benchmark::State& s) { RunMegakernel(s, SampleClosed(), 8, kernel, geometry); })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
         }
     }
     for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Baked}) {
