@@ -158,6 +158,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
     vec3 radiance = vec3(0.0);
     vec3 throughput = vec3(1.0);
     float prevPdf = 0.0;       // solid-angle density of the last BSDF sample
+    vec3 prevPoint = vec3(0.0);  // where that sample was drawn: light pdfs depend on it
     bool prevSpecular = true;  // camera rays and delta lobes: no MIS on the next emitter hit
     uint maxDepth = pc.params.y;
     uint medium = kNoMedium;  // material whose interior the path is in (entered by refraction)
@@ -207,7 +208,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             if (!prevSpecular) {
                 GpuEmitter em = SceneEmitter(shape.info.z);
                 float cosLight = abs(dot(ng, dir));
-                float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle);
+                float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, prevPoint);
                 float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
                 weight = PowerHeuristic(prevPdf, lightPdf);
             }
@@ -245,7 +246,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             bool directOnly = pc.mode.x == kIntegratorDirect;
             uint emitterCount = APERTURE_EMITTER_COUNT;
             if (emitterCount > 0u) {
-                EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw);
+                EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw, p);
                 vec3 toLight = ls.position - p;
                 float dist2 = dot(toLight, toLight);
                 float dist = sqrt(dist2);
@@ -280,6 +281,7 @@ vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesH
             throughput *= EvalRemainder(mat, n, wo, wi) * (dot(n, wi) / pdf);
             dir = wi;
             prevPdf = pdf;
+            prevPoint = p;
             prevSpecular = false;
         }
         // uLight.x also chose the light above; the rest of the path never sees it, so the

@@ -47,9 +47,11 @@ struct EmitterSamples {
     std::vector<glm::vec4> raw;  // (position, pdfArea), (normal, emitter)
 };
 
-EmitterSamples Sample(const GpuSceneData& scene, uint32_t count) {
+// Samples as NEE draws them for a shading point at `from` (a cube: only the faces it sees).
+EmitterSamples Sample(const GpuSceneData& scene, uint32_t count, glm::vec3 from) {
     KernelCall call;
     call.mode = gpu::kModeSampleEmitter;
+    call.params[0] = glm::vec4(from, 0.0f);
     call.count = count;
     call.outputsPerItem = 2;
     call.selector = uint32_t(scene.emitters.size());
@@ -97,7 +99,7 @@ TEST(GlslEmitters, EllipsoidAreaSamplingMatchesEmitterAreaPdf) {
     const GpuSceneData scene = BuildScene(OneShape(kEllipsoid));
     const Affine a = ShapeTransform(scene.shapes[0]);
     const uint32_t count = TierValue(1u << 20, 1u << 22);
-    const EmitterSamples s = Sample(scene, count);
+    const EmitterSamples s = Sample(scene, count, glm::vec3(0.0f));  // a sphere: any point
     // Bin the canonical unit normal of each sample: a uniform sphere sample maps to it.
     Chi2Grid grid = Chi2Grid::Spherical(101, 51);
     double worst = 0.0;
@@ -124,11 +126,15 @@ TEST(GlslEmitters, EllipsoidAreaSamplingMatchesEmitterAreaPdf) {
     std::printf("ellipsoid by area: %s\n", r.Describe().c_str());
 }
 
-TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
+// Points NEE draws on a box for a shading point at `from` (GPU world), in the domain of its
+// faces: uniform by area over the faces `from` sees (all six from inside), none elsewhere,
+// and the density the MIS side reports at each point (rays from `from`) must agree.
+void ExpectBoxArea(glm::vec3 from, const char* where) {
     const GpuSceneData scene = BuildScene(OneShape("cube"));
     const Affine a = ShapeTransform(scene.shapes[0]);
+    const glm::dvec3 fromObj = a.inverse * (glm::dvec3(from) - a.offset);
     const uint32_t count = TierValue(1u << 20, 1u << 22);
-    const EmitterSamples s = Sample(scene, count);
+    const EmitterSamples s = Sample(scene, count, from);
     // Domain: x in [0, 6) = face index + first in-face coordinate, y = second coordinate.
     const int perFace = 12;
     Chi2Grid grid({0.0, 0.0}, {6.0, 1.0}, 6 * perFace, perFace);
@@ -143,8 +149,10 @@ TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
         const glm::dvec2 uv = faceCoords(a.inverse * (glm::dvec3(s.raw[2 * i]) - a.offset), &face);
         grid.Add({face + std::clamp(uv.x, 0.0, 1.0 - 1e-12), uv.y});
     }
+    const bool inside = glm::all(glm::lessThanEqual(glm::abs(fromObj), glm::dvec3(0.5)));
     std::vector<glm::vec4> dirs;
     std::vector<double> faceArea;
+    std::vector<bool> seen;
     for (const glm::dvec2& p : grid.Nodes()) {
         const int face = std::min(5, int(p.x)), axis = face / 2;
         glm::dvec3 q(0.0);
@@ -153,59 +161,76 @@ TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
         q[(axis + 2) % 3] = p.y - 0.5;
         glm::dvec3 n(0.0);
         n[axis] = (face & 1) ? 1.0 : -1.0;
-        dirs.push_back(glm::vec4(glm::vec3(a.linear * q), 0.0f));
+        dirs.push_back(glm::vec4(glm::vec3(a.linear * q + a.offset - glm::dvec3(from)), 0.0f));
         faceArea.push_back(Jacobian(a, n));
+        seen.push_back(inside || fromObj[axis] * n[axis] > 0.5);
     }
-    const std::vector<glm::vec4> h = Hits(scene, glm::vec3(a.offset), dirs);
+    const std::vector<glm::vec4> h = Hits(scene, from, dirs);
     std::vector<double> density;
-    for (size_t k = 0; k < dirs.size(); ++k) density.push_back(h[2 * k + 1].x * h[2 * k].x * faceArea[k]);
+    for (size_t k = 0; k < dirs.size(); ++k) {
+        density.push_back(seen[k] ? h[2 * k + 1].x * h[2 * k].x * faceArea[k] : 0.0);
+    }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("box by area: %s\n", r.Describe().c_str());
+    std::printf("box by area from %s: %s\n", where, r.Describe().c_str());
+}
+
+TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
+    const Affine a = ShapeTransform(BuildScene(OneShape("cube")).shapes[0]);
+    ExpectBoxArea(glm::vec3(a.offset), "inside");
+}
+
+// From outside only the faces the point sees are sampled (here three of the six).
+TEST(GlslEmitters, BoxAreaSamplingFromOutsideKeepsToTheVisibleFaces) {
+    const GpuSceneData scene = BuildScene(OneShape("cube"));
+    ExpectBoxArea(glm::vec3(glm::dvec3(4.0, 1.0, 5.0) - scene.origin), "outside");
 }
 
 // Solid-angle density from a point inside the emitter, where each direction meets the
-// surface once: SampleEmitter's directions against sel * EmitterAreaPdf * t^2 / cos, the
-// megakernel's MIS density at a BSDF-sampled hit.
-void ExpectSolidAngleFromInside(const std::string& type, glm::vec3 insideInFile) {
+// surface once, or outside a box, where the directions to its visible faces meet them once
+// and NEE samples no other face: SampleEmitter's directions against sel * EmitterAreaPdf *
+// t^2 / cos, the megakernel's MIS density at a BSDF-sampled hit (0 for directions that miss).
+void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool inside) {
     const GpuSceneData scene = BuildScene(OneShape(type));
     // The GPU scene's world is shifted to put the camera at (0, 0, 0), as are its samples.
-    const glm::vec3 inside(glm::dvec3(insideInFile) - scene.origin);
+    const glm::vec3 from(glm::dvec3(pointInFile) - scene.origin);
     const uint32_t count = TierValue(1u << 20, 1u << 22);
-    const EmitterSamples s = Sample(scene, count);
+    const EmitterSamples s = Sample(scene, count, from);
     // The box's MIS density jumps across its edges; fine nodes keep those cells accurate.
     Chi2Grid grid = Chi2Grid::Spherical(101, 51, type == "cube" ? 15 : 5);
-    for (uint32_t i = 0; i < count; ++i) grid.AddDirection(glm::dvec3(s.raw[2 * i]) - glm::dvec3(inside));
+    for (uint32_t i = 0; i < count; ++i) grid.AddDirection(glm::dvec3(s.raw[2 * i]) - glm::dvec3(from));
     std::vector<glm::vec4> dirs;
     for (const glm::dvec2& p : grid.Nodes()) dirs.push_back(glm::vec4(glm::vec3(FromSpherical(p)), 0.0f));
-    const std::vector<glm::vec4> h = Hits(scene, inside, dirs);
+    const std::vector<glm::vec4> h = Hits(scene, from, dirs);
     std::vector<double> density;
     for (size_t k = 0; k < dirs.size(); ++k) {
         const glm::vec4 hit = h[2 * k];
-        ASSERT_EQ(hit.w, 0.0f) << "a direction from inside missed the emitter";
-        density.push_back(h[2 * k + 1].x * double(hit.x) * hit.y * hit.y / hit.z);
+        if (inside) ASSERT_EQ(hit.w, 0.0f) << "a direction from inside missed the emitter";
+        density.push_back(hit.w < 0.0f ? 0.0 : h[2 * k + 1].x * double(hit.x) * hit.y * hit.y / hit.z);
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("%s solid angle from inside: %s\n", type.c_str(), r.Describe().c_str());
+    std::printf("%s solid angle from %s: %s\n", type.c_str(), inside ? "inside" : "outside",
+                r.Describe().c_str());
 }
 
 TEST(GlslEmitters, EllipsoidSolidAngleFromInsideMatchesMisDensity) {
-    ExpectSolidAngleFromInside("sphere", {0.9f, -0.3f, 2.1f});
+    ExpectSolidAngle("sphere", {0.9f, -0.3f, 2.1f}, true);
 }
 
 TEST(GlslEmitters, BoxSolidAngleFromInsideMatchesMisDensity) {
-    ExpectSolidAngleFromInside("cube", {0.6f, -0.2f, 2.0f});
+    ExpectSolidAngle("cube", {0.6f, -0.2f, 2.0f}, true);
 }
 
 TEST(GlslEmitters, VisibleSolidAngleDensityIntegratesToTheVisibleFraction) {
-    // From outside, NEE draws points on the far side too (their shadow rays are blocked).
-    // The MIS density over directions must integrate to the fraction of front-facing samples.
+    // From outside, NEE draws points on a sphere's far side too (their shadow rays are
+    // blocked), on a box only on the faces the point sees. The MIS density over directions
+    // must integrate to the fraction of front-facing samples (1 for the box).
     for (const std::string type : {"sphere", "cube"}) {
         const GpuSceneData scene = BuildScene(OneShape(type));
         const glm::vec3 x(4.0f, 1.0f, 5.0f);
         const uint32_t count = 1u << 20;
-        const EmitterSamples s = Sample(scene, count);
+        const EmitterSamples s = Sample(scene, count, x);
         double visible = 0.0;
         for (uint32_t i = 0; i < count; ++i) {
             if (glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])) > 0.0f) visible += 1.0;
@@ -246,7 +271,7 @@ TEST(GlslEmitters, SelectionFollowsPowerTable) {
     const double total = power[0] + power[1] + power[2];
     for (int e = 0; e < 3; ++e) EXPECT_NEAR(scene.emitters[e].faceCdf1.w, power[e] / total, 2e-5) << e;
     const uint32_t count = 1u << 20;
-    const EmitterSamples s = Sample(scene, count);
+    const EmitterSamples s = Sample(scene, count, glm::vec3(0.0f));
     std::vector<double> observed(3, 0.0), expected(3);
     for (uint32_t i = 0; i < count; ++i) observed[size_t(s.raw[2 * i + 1].w)] += 1.0;
     for (int e = 0; e < 3; ++e) expected[e] = count * scene.emitters[e].faceCdf1.w;

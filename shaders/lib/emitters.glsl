@@ -1,4 +1,7 @@
 // Sampling points on emissive cubes and spheres by area, and the matching densities.
+// A cube is sampled only on the faces whose outer side the shading point sees (all six from
+// inside): the others can only send their light through the cube itself, so their samples were
+// wasted shadow rays (half of them on the sample scene's light, whose top is in the ceiling).
 // Both shapes are affine images of canonical ones, so a uniform sample of the canonical
 // surface maps to world space with the area Jacobian |det M| |M^-T n| (Nanson's formula).
 // Emissive meshes (with APERTURE_MESHES defined, and the `triangles` and `emitterCdf` buffers
@@ -32,10 +35,31 @@ uint SelectEmitter(float u, uint count) {
     return count - 1u;
 }
 
+// World areas of the cube's faces (2 axis + side, side 1 = +0.5) that object-space point
+// rObj sees from outside, 0 for the others; all six when rObj is inside. Returns their sum.
+float VisibleFaceAreas(GpuEmitter em, vec3 rObj, out float area[6]) {
+    float cdf[6] = float[6](em.faceCdf0.x, em.faceCdf0.y, em.faceCdf0.z, em.faceCdf0.w,
+                            em.faceCdf1.x, em.faceCdf1.y);
+    bool inside = all(lessThanEqual(abs(rObj), vec3(0.5)));
+    float sum = 0.0;
+    float below = 0.0;
+    for (uint f = 0u; f < 6u; ++f) {
+        uint axis = f >> 1u;
+        bool seen = inside || ((f & 1u) == 1u ? rObj[axis] > 0.5 : rObj[axis] < -0.5);
+        area[f] = seen ? (cdf[f] - below) * em.faceCdf1.z : 0.0;
+        below = cdf[f];
+        sum += area[f];
+    }
+    return sum;
+}
+
 // Density per world area of sampling object-space point pObj on emitter em (without the
-// selection probability).
-float EmitterAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj) {
-    if (em.info.y == kShapeCube) return 1.0 / em.faceCdf1.z;
+// selection probability), for a shading point at world position ref.
+float EmitterAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, vec3 ref) {
+    if (em.info.y == kShapeCube) {
+        float area[6];
+        return 1.0 / VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
+    }
     // Uniform on the canonical sphere (area pi), scaled by the Jacobian at this point.
     float jacobian = em.faceCdf1.z * length(ToWorldNormal(s, 2.0 * pObj));
     return kInvPi / jacobian;
@@ -57,9 +81,10 @@ float TriangleWorldArea(GpuShape s, GpuTriangle tri) {
 }
 
 // Density per world area (without the selection probability) of sampling the hit point
-// pObj (on `triangle` for meshes) on emitter em: what MIS needs at a BSDF-sampled hit.
-float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle) {
-    if (em.info.y != kShapeMesh) return EmitterAreaPdf(em, s, pObj);
+// pObj (on `triangle` for meshes) on emitter em from shading point ref: what MIS needs at a
+// BSDF-sampled hit.
+float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec3 ref) {
+    if (em.info.y != kShapeMesh) return EmitterAreaPdf(em, s, pObj, ref);
     return MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, triangles[triangle]);
 }
 
@@ -87,12 +112,13 @@ EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
     return r;
 }
 #else
-float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle) {
-    return EmitterAreaPdf(em, s, pObj);
+float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec3 ref) {
+    return EmitterAreaPdf(em, s, pObj, ref);
 }
 #endif
 
-EmitterSample SampleEmitter(uint e, vec3 u) {
+// A point on emitter e for light arriving at world position ref.
+EmitterSample SampleEmitter(uint e, vec3 u, vec3 ref) {
     GpuEmitter em = SceneEmitter(e);
     GpuShape s = SceneShape(em.info.x);
 #ifdef APERTURE_MESHES
@@ -100,17 +126,23 @@ EmitterSample SampleEmitter(uint e, vec3 u) {
 #endif
     vec3 pObj;
     vec3 nObj;
+    float pdfArea;
     if (em.info.y == kShapeCube) {
-        // Pick a face by world area, then a uniform point on it.
+        // Pick a visible face by world area, then a uniform point on it.
+        float area[6];
+        float visible = VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
+        float target = u.x * visible;
         uint face = 5u;
-        float cdf[6] = float[6](em.faceCdf0.x, em.faceCdf0.y, em.faceCdf0.z, em.faceCdf0.w,
-                                em.faceCdf1.x, em.faceCdf1.y);
-        for (uint f = 0u; f < 5u; ++f) {
-            if (u.x < cdf[f]) {
+        float running = 0.0;
+        for (uint f = 0u; f < 6u; ++f) {
+            running += area[f];
+            if (area[f] > 0.0 && target < running) {
                 face = f;
                 break;
             }
+            if (area[f] > 0.0) face = f;  // rounding: the last visible face
         }
+        pdfArea = 1.0 / visible;
         uint axis = face >> 1u;
         float side = (face & 1u) == 1u ? 0.5 : -0.5;
         vec3 q = vec3(u.y - 0.5, u.z - 0.5, 0.0);
@@ -121,11 +153,12 @@ EmitterSample SampleEmitter(uint e, vec3 u) {
     } else {
         nObj = SampleUniformSphere(u.yz);
         pObj = 0.5 * nObj;
+        pdfArea = EmitterAreaPdf(em, s, pObj, ref);
     }
     EmitterSample r;
     r.position = ToWorldPoint(s, pObj);
     r.normal = normalize(ToWorldNormal(s, nObj));
-    r.pdfArea = em.faceCdf1.w * EmitterAreaPdf(em, s, pObj);
+    r.pdfArea = em.faceCdf1.w * pdfArea;
     r.shape = em.info.x;
     return r;
 }

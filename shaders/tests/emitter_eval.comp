@@ -25,10 +25,11 @@ void main() {
     uint mode = pc.info.y;
     if (mode == kModeSampleEmitter) {
         uvec4 rng = uvec4(i, pc.info.z, floatBitsToUint(pc.params[2].w), 0u);
-        // As the megakernel does: x selects the emitter, yzw pick the point.
+        // As the megakernel does: x selects the emitter, yzw pick the point, seen from
+        // params[0].xyz.
         vec4 u = NextRand4(rng);
         uint e = SelectEmitter(u.x, count);
-        EmitterSample s = SampleEmitter(e, u.yzw);
+        EmitterSample s = SampleEmitter(e, u.yzw, pc.params[0].xyz);
         outputs[2u * i] = vec4(s.position, s.pdfArea);
         outputs[2u * i + 1u] = vec4(s.normal, float(e));
     } else if (mode == kModeEmitterHit) {
@@ -54,7 +55,7 @@ void main() {
         vec3 p = o + tBest * d;
         vec3 pObj = ToObjectPoint(s, p);
         vec3 ng = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
-        outputs[2u * i] = vec4(EmitterAreaPdf(em, s, pObj), tBest, abs(dot(ng, d)), float(hit));
+        outputs[2u * i] = vec4(EmitterAreaPdf(em, s, pObj, o), tBest, abs(dot(ng, d)), float(hit));
         outputs[2u * i + 1u] = vec4(em.faceCdf1.w, 0.0, 0.0, 0.0);
     }
 }

@@ -105,7 +105,10 @@ bool ShadePath(uint slot, inout uint shadowRays) {
             if (!prevSpecular) {
                 GpuEmitter em = emitters[shape.info.z];
                 float cosLight = abs(dot(ng, dir));
-                float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle);
+                // The ray's origin stands in for the last vertex (the path state keeps no
+                // more): it differs from it only within the offset, which changes which faces
+                // of a box light count as visible only for points on a face's plane.
+                float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, origin);
                 float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
                 weight = PowerHeuristic(prevPdf, lightPdf);
             }
@@ -140,7 +143,7 @@ bool ShadePath(uint slot, inout uint shadowRays) {
             bool directOnly = pc.mode.x == kIntegratorDirect;
             uint emitterCount = pc.params.w;
             if (emitterCount > 0u) {
-                EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw);
+                EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw, p);
                 vec3 toLight = ls.position - p;
                 float dist2 = dot(toLight, toLight);
                 float dist = sqrt(dist2);
