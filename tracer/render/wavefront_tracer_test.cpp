@@ -293,7 +293,9 @@ void ExpectBitwiseEqual(const Result& a, const Result& b) {
 uint32_t SubgroupSize() {
     VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &subgroup};
-    vkGetPhysicalDeviceProperties2(vk::DefaultContext().PhysicalDevice(), &props);
+    // The context first: it loads the Vulkan entry points (volk), this one among them.
+    const VkPhysicalDevice device = vk::DefaultContext().PhysicalDevice();
+    vkGetPhysicalDeviceProperties2(device, &props);
     return subgroup.subgroupSize;
 }
 
