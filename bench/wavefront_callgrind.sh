@@ -31,9 +31,12 @@ for variant in "megakernel:--kernel specialized" "megakernel_generic:--kernel ge
     name=${variant%%:*}
     args=${variant#*:}
     if [ -n "${ONLY:-}" ] && ! echo "$name" | grep -Eq "$ONLY"; then continue; fi
-    # Warm Mesa's shader cache first, so neither counted run compiles a pipeline (twice: one
-    # run was seen to leave the cache cold for the next; and with LP_NUM_THREADS=0, as counted).
-    for w in 1 2; do LP_NUM_THREADS=0 "$bin" render "$scene" --res "${res}x${res}" --spp 1 -o "$out/warm.exr" --quiet $args; done
+    # Warm Mesa's shader cache first, so neither counted run compiles a pipeline. Under
+    # valgrind (--tool=none is quick): apparently llvmpipe's cache key holds the CPU features, and
+    # valgrind's emulated CPU has other ones, so a warm-up outside it does not count (seen:
+    # 3.9 G instead of 0.42 G instructions for the first counted run of a new variant).
+    LP_NUM_THREADS=0 valgrind --tool=none "$bin" render "$scene" --res "${res}x${res}" --spp 1 \
+        -o "$out/warm.exr" --quiet $args 2>/dev/null
     a=$(count "$lo" "$name" $args)
     b=$(count "$hi" "$name" $args)
     echo "$name $a $b $(( (b - a) / samples ))"
