@@ -2,7 +2,8 @@
 // depth, open vs closed scenes and material count, for each way of building the kernel
 // (generic, specialized to the scene's features, scene baked in; kernel_features.h), and where
 // the generic and specialized kernels read shapes and materials from (storage, uniform or
-// shared memory; geometry_placement.h; the label says which ran). Run:
+// shared memory; geometry_placement.h; the label says which ran), and with path regeneration
+// on and off (RegenerateChoice; auto picks on for GPUs). Run:
 //   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json \
 //       --benchmark_out_format=json
 // APERTURE_BENCH_RES (default 800) sets the square resolution, APERTURE_BENCH_SPP (default 1)
@@ -20,21 +21,24 @@ namespace aperture::bench {
 namespace {
 
 void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth, KernelChoice kernel,
-                   GeometryPlacement geometry = GeometryPlacement::Storage) {
+                   GeometryPlacement geometry = GeometryPlacement::Storage,
+                   RegenerateChoice regenerate = RegenerateChoice::Auto) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
     const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // One untimed render first: drivers may compile the pipeline on its first dispatch.
     RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth,
-                          .kernel = kernel, .geometry = geometry};
+                          .kernel = kernel, .geometry = geometry, .regenerate = regenerate};
     tracer.Render(warmUp, camera, {}, nullptr, nullptr);
-    state.SetLabel(std::string("geometry:") + GeometryPlacementName(tracer.VariantFor(warmUp, camera).geometry));
+    const KernelVariant variant = tracer.VariantFor(warmUp, camera);
+    state.SetLabel(std::string("geometry:") + GeometryPlacementName(variant.geometry) +
+                   " regenerate:" + (variant.regeneratePaths ? "on" : "off"));
     uint64_t rays = 0, samples = 0;
     uint32_t seed = 0;
     for (auto _ : state) {
         RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth,
-                         .kernel = kernel, .geometry = geometry};
+                         .kernel = kernel, .geometry = geometry, .regenerate = regenerate};
         RenderStats stats;
         tracer.Render(s, camera, {}, nullptr, &stats);
         state.SetIterationTime(stats.seconds);
@@ -73,6 +77,23 @@ void RegisterAll() {
                 [=](benchmark::State& s) { RunMegakernel(s, SampleClosed(), 8, kernel, geometry); })
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
+        }
+    }
+    // Path regeneration on and off, closed and open box at depth 8: --benchmark_filter=regenerate:
+    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
+        for (RegenerateChoice regenerate : {RegenerateChoice::Off, RegenerateChoice::On}) {
+            for (bool closed : {true, false}) {
+                benchmark::RegisterBenchmark(
+                    ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/regenerate:" +
+                     RegenerateChoiceName(regenerate) + (closed ? "/sample_closed" : "/sample_open") + "/depth:8")
+                        .c_str(),
+                    [=](benchmark::State& s) {
+                        RunMegakernel(s, closed ? SampleClosed() : SampleOpen(), 8, kernel,
+                                      GeometryPlacement::Storage, regenerate);
+                    })
+                    ->UseManualTime()
+                    ->Unit(benchmark::kMillisecond);
+            }
         }
     }
     for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Baked}) {

@@ -35,6 +35,10 @@ layout(constant_id = 4) const bool kHasMedium = true;
 layout(constant_id = 5) const bool kHasThinLens = true;
 // 10: motion blur (lib/motion.glsl); 11-13: where shapes and materials are read from
 // (lib/placement.glsl).
+// 14: path regeneration (PathState): on where idle SIMD lanes cost time (GPUs); off on
+// lavapipe, which runs every branch under a mask and so would pay the restart code in every
+// iteration (bench/NOTES.md).
+layout(constant_id = 14) const bool kRegeneratePaths = false;
 #define APERTURE_HAS_PHONG kHasPhong
 
 // Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
@@ -149,147 +153,185 @@ bool Survives(uint bounce, float u, inout vec3 throughput) {
     return true;
 }
 
-// One camera path; returns its radiance estimate and the number of vertices (surface hits
-// and medium scattering events) it reached.
-vec3 TracePath(inout uvec4 rng, uvec2 pixel, inout uint rays, out uint surfacesHit) {
-    if (kMotionBlur) gShutterTime = ShutterTime(rng);
+// A camera path in flight. Bounce advances it by one vertex; main() either runs each sample's
+// path to its end before the next (the default) or, with path regeneration, starts a lane's
+// next sample as soon as its path ends, so that a subgroup runs for about the mean of its
+// lanes' path lengths instead of the longest one's (Russian roulette makes these far apart).
+struct PathState {
     vec3 origin;
-    vec3 dir = CameraRay(NextRand4(rng), pixel, origin);
-    vec3 radiance = vec3(0.0);
-    vec3 throughput = vec3(1.0);
-    float prevPdf = 0.0;       // solid-angle density of the last BSDF sample
-    vec3 prevPoint = vec3(0.0);  // where that sample was drawn: light pdfs depend on it
-    bool prevSpecular = true;  // camera rays and delta lobes: no MIS on the next emitter hit
-    uint maxDepth = pc.params.y;
-    uint medium = kNoMedium;  // material whose interior the path is in (entered by refraction)
-    surfacesHit = 0u;
-    for (uint bounce = 0u;; ++bounce) {
-        uint shapeIndex, hitTriangle;
-        vec2 hitBary;
-        float t = Trace(origin, dir, shapeIndex, hitTriangle, hitBary);
-        rays += 1u;
-        bool scattered = false;
-        if (kHasMedium && medium != kNoMedium) {
-            if (t == kNoHit) break;  // slipped out of a closed object: nothing to add
-            vec4 um = NextRand4(rng);
-            scattered = SampleMedium(PlacedMaterial(medium), t, um.xy, throughput, t);
-            if (scattered) {
-                // Isotropic scattering. No light sample here: every emitter lies beyond the
-                // object's smooth (delta) boundary, so only the continued path can reach one.
-                surfacesHit = bounce + 1u;
-                if (bounce >= maxDepth || pc.mode.x == kIntegratorDirect) break;
-                origin += t * dir;
-                dir = SampleUniformSphere(um.zw);
-                prevSpecular = true;
-                if (!Survives(bounce, NextRand4(rng).x, throughput)) break;
-                continue;
-            }
-        }
-        if (t == kNoHit) break;
-        surfacesHit = bounce + 1u;
-        GpuShape shape = SceneShape(shapeIndex);  // at the shutter time with motion blur
-        GpuMaterial mat = PlacedMaterial(shape.info.y);
-        vec3 pObj, pError;
-        vec3 p;
-        if (shape.info.x == kShapeMesh) {
-            // Triangles: from the barycentrics, not o + t d: on slivers t is off by up to
-            // 0.4% and o + t d can land on the wrong side (validation/stress, re-intersection).
-            GpuTriangle tri = triangles[hitTriangle];
-            p = TriangleHitPoint(shape, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, hitBary, pObj, pError);
-        } else {
-            p = AnalyticHitPoint(shape, origin, dir, t, pObj, pError);
-        }
-        vec3 ns;  // shading normal, on the side of ng
-        vec3 ng = HitNormals(shape, pObj, hitTriangle, hitBary, ns);
+    vec3 dir;
+    vec3 radiance;
+    vec3 throughput;
+    float prevPdf;      // solid-angle density of the last BSDF sample
+    vec3 prevPoint;     // where that sample was drawn: light pdfs depend on it
+    bool prevSpecular;  // camera rays and delta lobes: no MIS on the next emitter hit
+    uint medium;        // material whose interior the path is in (entered by refraction)
+    uint bounce;
+    uint surfacesHit;   // vertices reached: surface hits and medium scattering events
+    uvec4 rng;
+};
 
-        // Emitters shine from both sides and end the path.
-        if (shape.info.z != kNoEmitter) {
-            float weight = 1.0;
-            if (!prevSpecular) {
-                GpuEmitter em = SceneEmitter(shape.info.z);
-                float cosLight = abs(dot(ng, dir));
-                float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, prevPoint);
-                float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
-                weight = PowerHeuristic(prevPdf, lightPdf);
-            }
-            radiance += throughput * mat.emission.rgb * weight;
-            break;
-        }
-        if (bounce >= maxDepth) break;
+PathState StartPath(uvec4 rng, uvec2 pixel) {
+    PathState st;
+    if (kMotionBlur) gShutterTime = ShutterTime(rng);
+    st.dir = CameraRay(NextRand4(rng), pixel, st.origin);
+    st.radiance = vec3(0.0);
+    st.throughput = vec3(1.0);
+    st.prevPdf = 0.0;
+    st.prevPoint = vec3(0.0);
+    st.prevSpecular = true;
+    st.medium = kNoMedium;
+    st.bounce = 0u;
+    st.surfacesHit = 0u;
+    st.rng = rng;
+    return st;
+}
 
-        vec3 wo = -dir;
-        vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
-        vec4 u = NextRand4(rng);
-        vec4 uLight = NextRand4(rng);
-        if (kHasMirror && u.w < mat.diffuse.a) {
-            // Mirror, tinted by SPECRGB.
-            dir = reflect(dir, n);
-            throughput *= mat.specular.rgb;
-            prevSpecular = true;
-        } else if (kHasDielectric && u.w < mat.specular.a) {
-            // Smooth dielectric: reflect with the Fresnel probability, else refract.
-            bool entering = dot(wo, ng) > 0.0;
-            float eta = entering ? mat.emission.a : 1.0 / mat.emission.a;
-            float cosI = dot(wo, n);
-            float fresnel = FresnelDielectric(cosI, eta);
-            if (u.x < fresnel) {
-                dir = reflect(dir, n);
-            } else {
-                dir = refract(dir, n, 1.0 / eta);
-                throughput /= eta * eta;  // radiance is compressed into the denser medium
-                medium = kHasMedium && entering && HasMedium(mat) ? shape.info.y : kNoMedium;
-            }
-            prevSpecular = true;
+// One vertex of the path; false when the path has ended (its estimate is then st.radiance).
+bool Bounce(inout PathState st, inout uint rays) {
+    uint shapeIndex, hitTriangle;
+    vec2 hitBary;
+    float t = Trace(st.origin, st.dir, shapeIndex, hitTriangle, hitBary);
+    rays += 1u;
+    bool scattered = false;
+    if (kHasMedium && st.medium != kNoMedium) {
+        if (t == kNoHit) return false;  // slipped out of a closed object: nothing to add
+        vec4 um = NextRand4(st.rng);
+        scattered = SampleMedium(PlacedMaterial(st.medium), t, um.xy, st.throughput, t);
+        if (scattered) {
+            // Isotropic scattering. No light sample here: every emitter lies beyond the
+            // object's smooth (delta) boundary, so only the continued path can reach one.
+            st.surfacesHit = st.bounce + 1u;
+            if (st.bounce >= pc.params.y || pc.mode.x == kIntegratorDirect) return false;
+            st.origin += t * st.dir;
+            st.dir = SampleUniformSphere(um.zw);
+            st.prevSpecular = true;
+            if (!Survives(st.bounce, NextRand4(st.rng).x, st.throughput)) return false;
+            ++st.bounce;
+            return true;
+        }
+    }
+    if (t == kNoHit) return false;
+    st.surfacesHit = st.bounce + 1u;
+    GpuShape shape = SceneShape(shapeIndex);  // at the shutter time with motion blur
+    GpuMaterial mat = PlacedMaterial(shape.info.y);
+    vec3 pObj, pError;
+    vec3 p;
+    if (shape.info.x == kShapeMesh) {
+        // Triangles: from the barycentrics, not o + t d: on slivers t is off by up to
+        // 0.4% and o + t d can land on the wrong side (validation/stress, re-intersection).
+        GpuTriangle tri = triangles[hitTriangle];
+        p = TriangleHitPoint(shape, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, hitBary, pObj, pError);
+    } else {
+        p = AnalyticHitPoint(shape, st.origin, st.dir, t, pObj, pError);
+    }
+    vec3 ns;  // shading normal, on the side of ng
+    vec3 ng = HitNormals(shape, pObj, hitTriangle, hitBary, ns);
+
+    // Emitters shine from both sides and end the path.
+    if (shape.info.z != kNoEmitter) {
+        float weight = 1.0;
+        if (!st.prevSpecular) {
+            GpuEmitter em = SceneEmitter(shape.info.z);
+            float cosLight = abs(dot(ng, st.dir));
+            float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, st.prevPoint);
+            float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
+            weight = PowerHeuristic(st.prevPdf, lightPdf);
+        }
+        st.radiance += st.throughput * mat.emission.rgb * weight;
+        return false;
+    }
+    if (st.bounce >= pc.params.y) return false;
+
+    vec3 wo = -st.dir;
+    vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
+    vec4 u = NextRand4(st.rng);
+    vec4 uLight = NextRand4(st.rng);
+    if (kHasMirror && u.w < mat.diffuse.a) {
+        // Mirror, tinted by SPECRGB.
+        st.dir = reflect(st.dir, n);
+        st.throughput *= mat.specular.rgb;
+        st.prevSpecular = true;
+    } else if (kHasDielectric && u.w < mat.specular.a) {
+        // Smooth dielectric: reflect with the Fresnel probability, else refract.
+        bool entering = dot(wo, ng) > 0.0;
+        float eta = entering ? mat.emission.a : 1.0 / mat.emission.a;
+        float cosI = dot(wo, n);
+        float fresnel = FresnelDielectric(cosI, eta);
+        if (u.x < fresnel) {
+            st.dir = reflect(st.dir, n);
         } else {
-            // Next-event estimation towards one emitter (with full weight in the direct
-            // integrator, which never counts emitters hit by BSDF samples after this vertex).
-            bool directOnly = pc.mode.x == kIntegratorDirect;
-            uint emitterCount = APERTURE_EMITTER_COUNT;
-            if (emitterCount > 0u) {
-                EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw, p);
-                vec3 toLight = ls.position - p;
-                float dist2 = dot(toLight, toLight);
-                float dist = sqrt(dist2);
-                vec3 wi = toLight / dist;
-                vec3 f = EvalRemainder(mat, n, wo, wi);
-                float cosLight = abs(dot(ls.normal, wi));
-                // Shading normals must not let light through the geometric surface.
-                bool sameSide = dot(wi, ng) * dot(wo, ng) > 0.0;
-                if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0 && sameSide) {
-                    vec3 o = OffsetOrigin(p, pError, ng, wi);
-                    rays += 1u;
-                    // Aim from the offset origin: the direction from p, moved sideways by the
-                    // offset, would graze past the sample and hit the light's own surface.
-                    vec3 toSample = ls.position - o;
-                    float sampleDistance = length(toSample);
-                    if (!Occluded(o, toSample / sampleDistance, sampleDistance * (1.0 - 1e-4))) {
-                        float lightPdf = ls.pdfArea * dist2 / cosLight;
-                        float bsdfPdf = PdfRemainder(mat, n, wo, wi);
-                        vec3 le = PlacedMaterial(PlacedShape(ls.shape).info.y).emission.rgb;
-                        float weight = directOnly ? 1.0 : PowerHeuristic(lightPdf, bsdfPdf);
-                        radiance += throughput * f * dot(n, wi) * le * (weight / lightPdf);
-                    }
+            st.dir = refract(st.dir, n, 1.0 / eta);
+            st.throughput /= eta * eta;  // radiance is compressed into the denser medium
+            st.medium = kHasMedium && entering && HasMedium(mat) ? shape.info.y : kNoMedium;
+        }
+        st.prevSpecular = true;
+    } else {
+        // Next-event estimation towards one emitter (with full weight in the direct
+        // integrator, which never counts emitters hit by BSDF samples after this vertex).
+        bool directOnly = pc.mode.x == kIntegratorDirect;
+        uint emitterCount = APERTURE_EMITTER_COUNT;
+        if (emitterCount > 0u) {
+            EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw, p);
+            vec3 toLight = ls.position - p;
+            float dist2 = dot(toLight, toLight);
+            float dist = sqrt(dist2);
+            vec3 wi = toLight / dist;
+            vec3 f = EvalRemainder(mat, n, wo, wi);
+            float cosLight = abs(dot(ls.normal, wi));
+            // Shading normals must not let light through the geometric surface.
+            bool sameSide = dot(wi, ng) * dot(wo, ng) > 0.0;
+            if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0 && sameSide) {
+                vec3 o = OffsetOrigin(p, pError, ng, wi);
+                rays += 1u;
+                // Aim from the offset origin: the direction from p, moved sideways by the
+                // offset, would graze past the sample and hit the light's own surface.
+                vec3 toSample = ls.position - o;
+                float sampleDistance = length(toSample);
+                if (!Occluded(o, toSample / sampleDistance, sampleDistance * (1.0 - 1e-4))) {
+                    float lightPdf = ls.pdfArea * dist2 / cosLight;
+                    float bsdfPdf = PdfRemainder(mat, n, wo, wi);
+                    vec3 le = PlacedMaterial(PlacedShape(ls.shape).info.y).emission.rgb;
+                    float weight = directOnly ? 1.0 : PowerHeuristic(lightPdf, bsdfPdf);
+                    st.radiance += st.throughput * f * dot(n, wi) * le * (weight / lightPdf);
                 }
             }
-            if (directOnly) break;
-            // Continue the path by sampling the lobe.
-            vec3 wi;
-            if (!SampleRemainder(mat, n, wo, u.xyz, wi)) break;
-            if (dot(wi, ng) * dot(wo, ng) <= 0.0) break;  // below the geometric surface
-            float pdf = PdfRemainder(mat, n, wo, wi);
-            if (pdf <= 0.0) break;
-            throughput *= EvalRemainder(mat, n, wo, wi) * (dot(n, wi) / pdf);
-            dir = wi;
-            prevPdf = pdf;
-            prevPoint = p;
-            prevSpecular = false;
         }
-        // uLight.x also chose the light above; the rest of the path never sees it, so the
-        // reuse leaves the estimate unbiased.
-        if (!Survives(bounce, uLight.x, throughput)) break;
-        origin = OffsetOrigin(p, pError, ng, dir);
+        if (directOnly) return false;
+        // Continue the path by sampling the lobe.
+        vec3 wi;
+        if (!SampleRemainder(mat, n, wo, u.xyz, wi)) return false;
+        if (dot(wi, ng) * dot(wo, ng) <= 0.0) return false;  // below the geometric surface
+        float pdf = PdfRemainder(mat, n, wo, wi);
+        if (pdf <= 0.0) return false;
+        st.throughput *= EvalRemainder(mat, n, wo, wi) * (dot(n, wi) / pdf);
+        st.dir = wi;
+        st.prevPdf = pdf;
+        st.prevPoint = p;
+        st.prevSpecular = false;
     }
-    return radiance;
+    // uLight.x also chose the light above; the rest of the path never sees it, so the
+    // reuse leaves the estimate unbiased.
+    if (!Survives(st.bounce, uLight.x, st.throughput)) return false;
+    st.origin = OffsetOrigin(p, pError, ng, st.dir);
+    ++st.bounce;
+    return true;
+}
+
+// Adds a finished path, sample `sampleIndex` of the pixel, to the pixel's sums. Samples reach
+// here in index order either way, so the sums do not depend on regeneration or batch sizes.
+void AddSample(PathState st, uint sampleIndex, inout vec4 sum, inout vec4 sumSq, inout uint nonFinite) {
+    vec3 l = st.radiance;
+    if (pc.mode.y != 0u && sampleIndex % pc.mode.y == 0u) {
+        l.y = uintBitsToFloat(0x7fc00000u);  // tests prove the NaN guard below counts
+    }
+    atomicAdd(sPathLength[st.surfacesHit], 1u);
+    if (IsFinite(l)) {
+        sum += vec4(l, 1.0);
+        sumSq += vec4(l * l, 0.0);
+    } else {
+        nonFinite += 1u;
+    }
 }
 
 void main() {
@@ -311,19 +353,22 @@ void main() {
         vec4 sumSq = filmSumSq[pixelIndex];
         uint rays = 0u;
         uint nonFinite = 0u;
-        for (uint s = 0u; s < pc.image.w; ++s) {
-            uvec4 rng = uvec4(pixelIndex, pc.image.z + s, pc.params.x, 0u);
-            uint surfacesHit;
-            vec3 l = TracePath(rng, pixel, rays, surfacesHit);
-            if (pc.mode.y != 0u && (pc.image.z + s) % pc.mode.y == 0u) {
-                l.y = uintBitsToFloat(0x7fc00000u);  // tests prove the NaN guard below counts
+        uvec4 first = uvec4(pixelIndex, pc.image.z, pc.params.x, 0u);  // sample s: + (0, s, 0, 0)
+        if (kRegeneratePaths) {
+            uint s = 0u;
+            PathState st;
+            if (pc.image.w > 0u) st = StartPath(first, pixel);
+            while (s < pc.image.w) {
+                if (Bounce(st, rays)) continue;
+                AddSample(st, pc.image.z + s, sum, sumSq, nonFinite);
+                if (++s < pc.image.w) st = StartPath(first + uvec4(0u, s, 0u, 0u), pixel);
             }
-            atomicAdd(sPathLength[surfacesHit], 1u);
-            if (IsFinite(l)) {
-                sum += vec4(l, 1.0);
-                sumSq += vec4(l * l, 0.0);
-            } else {
-                nonFinite += 1u;
+        } else {
+            for (uint s = 0u; s < pc.image.w; ++s) {
+                PathState st = StartPath(first + uvec4(0u, s, 0u, 0u), pixel);
+                while (Bounce(st, rays)) {
+                }
+                AddSample(st, pc.image.z + s, sum, sumSq, nonFinite);
             }
         }
         filmSum[pixelIndex] = sum;

@@ -35,6 +35,9 @@ const char* const kRenderUsage =
   --geometry WHERE       megakernel only: where shapes and materials are read from: storage
                          (default) or uniform buffers, or shared memory staged per workgroup;
                          a scene that does not fit runs with storage (a notice says why)
+  --regenerate WHEN      megakernel only: a lane whose path ends starts its pixel's next
+                         sample at once: auto (default: on for GPUs, off for CPU devices such
+                         as lavapipe, where it costs more than it saves), on or off
   --frame N              render only camera frame N (default: every frame in turn)
   --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
                          TRS and the camera move linearly in between (the last frame, with
@@ -137,6 +140,13 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             } catch (const std::invalid_argument& e) {
                 throw UsageError(std::string("--geometry: ") + e.what());
             }
+        } else if (a == "--regenerate") {
+            o.regenerate = value();
+            try {
+                ParseRegenerateChoice(o.regenerate);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--regenerate: ") + e.what());
+            }
         } else if (a == "--integrator-impl") {
             o.integratorImpl = value();
             if (o.integratorImpl != "megakernel" && o.integratorImpl != "wavefront") {
@@ -199,6 +209,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
     if (o.integratorImpl == "wavefront" && o.geometry != "storage") {
         throw UsageError("--geometry " + o.geometry +
                          " applies to the megakernel; the wavefront kernels read storage buffers");
+    }
+    if (o.integratorImpl == "wavefront" && o.regenerate != "auto") {
+        throw UsageError("--regenerate " + o.regenerate +
+                         " applies to the megakernel; the wavefront integrator always refills free slots");
     }
     if (!o.devices.empty() && !o.device.empty()) throw UsageError("--device and --devices exclude each other");
     if (o.devices.empty() && (o.deterministic || o.chunkSpp > 0)) {

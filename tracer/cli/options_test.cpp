@@ -53,6 +53,25 @@ TEST(RenderOptions, GeometryPlacementFlag) {
               "storage");
 }
 
+TEST(RenderOptions, RegenerateFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).regenerate, "auto");
+    for (const char* r : {"auto", "on", "off"}) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--regenerate", r}).regenerate, r);
+    }
+    auto message = [](const std::vector<std::string>& args) -> std::string {
+        try {
+            ParseRenderOptions(args);
+        } catch (const UsageError& e) {
+            return e.what();
+        }
+        return "(no error)";
+    };
+    EXPECT_EQ(message({"s.txt", "--regenerate", "yes"}), "--regenerate: expected auto, on or off, got 'yes'");
+    EXPECT_EQ(message({"s.txt", "--regenerate"}), "--regenerate needs a value");
+    EXPECT_EQ(message({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
+              "--regenerate on applies to the megakernel; the wavefront integrator always refills free slots");
+}
+
 TEST(RenderOptions, BadValuesAreUsageErrors) {
     const std::vector<std::vector<std::string>> bad = {
         {},                                  // no scene

@@ -142,6 +142,7 @@ int RunRender(const RenderOptions& o) {
             .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
             .kernel = ParseKernelChoice(o.kernel),
             .geometry = ParseGeometryPlacement(o.geometry),
+            .regenerate = ParseRegenerateChoice(o.regenerate),
         };
         std::unique_ptr<PathTracer> tracer;
         std::unique_ptr<MultiDeviceRenderer> multi;
@@ -207,6 +208,7 @@ int RunRender(const RenderOptions& o) {
                           .kernel = wavefront ? std::string("wavefront") : variant.Name(),
                           .geometry = GeometryPlacementName(variant.geometry),
                           .geometryRequested = o.geometry,
+                          .regeneratePaths = !wavefront && variant.regeneratePaths,
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
                           .devices = shared.devices, .schedule = shared.schedule,

@@ -45,6 +45,7 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     json.Field("seed", run.seed).Field("max_depth", run.maxDepth);
     json.Field("integrator", run.integrator).Field("kernel_features", run.kernel);
     json.Field("geometry", run.geometry).Field("geometry_requested", run.geometryRequested);
+    json.Field("regenerate_paths", run.regeneratePaths);
     json.Field("spp", film.spp).Field("seconds", stats.seconds);
     json.Field("samples_per_second", SamplesPerSecond(film, stats));
     json.Field("rays", stats.rays);

@@ -22,6 +22,7 @@ struct RunInfo {
     std::string kernel;  // KernelFeatures::Name() of the pipeline that rendered
     std::string geometry;           // the placement that ran (after any fallback to storage)
     std::string geometryRequested;  // --geometry as given
+    bool regeneratePaths = false;   // the megakernel ran with path regeneration
     std::string device;
     bool interrupted = false;
     // --devices: what each device rendered, the schedule and its chunk (empty: one device).

@@ -37,6 +37,22 @@ KernelChoice ParseKernelChoice(const std::string& text) {
     throw std::invalid_argument("expected auto, generic, specialized or baked, got '" + text + "'");
 }
 
+const char* RegenerateChoiceName(RegenerateChoice choice) {
+    switch (choice) {
+        case RegenerateChoice::Auto: return "auto";
+        case RegenerateChoice::On: return "on";
+        case RegenerateChoice::Off: return "off";
+    }
+    return "?";
+}
+
+RegenerateChoice ParseRegenerateChoice(const std::string& text) {
+    for (RegenerateChoice c : {RegenerateChoice::Auto, RegenerateChoice::On, RegenerateChoice::Off}) {
+        if (text == RegenerateChoiceName(c)) return c;
+    }
+    throw std::invalid_argument("expected auto, on or off, got '" + text + "'");
+}
+
 std::string KernelVariant::Name() const {
     if (kind == KernelChoice::Generic) return "generic";
     return std::string(KernelChoiceName(kind)) + " " + features.Name();

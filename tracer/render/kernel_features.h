@@ -37,12 +37,23 @@ enum class KernelChoice { Auto, Generic, Specialized, Baked };
 const char* KernelChoiceName(KernelChoice choice);
 KernelChoice ParseKernelChoice(const std::string& text);
 
+/// Path regeneration in the megakernel (shaders/path_trace.comp, PathState): a lane whose path
+/// ends starts its pixel's next sample at once. Auto: on for GPUs, where a subgroup otherwise
+/// idles until its longest path ends; off for CPU devices (lavapipe), which execute every branch
+/// under a mask and so pay the restart code in every iteration (bench/NOTES.md).
+enum class RegenerateChoice { Auto, On, Off };
+
+/// "auto", "on", "off"; ParseRegenerateChoice throws std::invalid_argument.
+const char* RegenerateChoiceName(RegenerateChoice choice);
+RegenerateChoice ParseRegenerateChoice(const std::string& text);
+
 /// The pipeline a render runs: how it is built and with which features.
 struct KernelVariant {
     KernelChoice kind = KernelChoice::Generic;  // never Auto
     KernelFeatures features;
     /// Where shapes and materials are read: the one that runs, after any fallback to storage.
     GeometryPlacement geometry = GeometryPlacement::Storage;
+    bool regeneratePaths = false;  // RegenerateChoice resolved for the device
     /// "generic", "specialized glass+medium", "baked glass+medium" (without the placement).
     std::string Name() const;
     bool operator==(const KernelVariant&) const = default;
@@ -53,14 +64,16 @@ KernelFeatures FeaturesOf(const GpuSceneData& scene);
 
 // Specialization constant ids of shaders/path_trace.comp: 0 top level is one leaf; 1-5 the
 // features in declaration order; 10 motion blur (shaders/lib/motion.glsl); 11 the geometry
-// placement, 12 and 13 the shared placement's array lengths (shaders/lib/placement.glsl).
+// placement, 12 and 13 the shared placement's array lengths (shaders/lib/placement.glsl);
+// 14 path regeneration.
 inline constexpr uint32_t kSpecTopIsLeaf = 0;
 inline constexpr uint32_t kSpecFeatureFirst = 1;
 inline constexpr uint32_t kSpecMotionBlur = 10;
 inline constexpr uint32_t kSpecGeometry = 11;
 inline constexpr uint32_t kSpecSharedShapes = 12;
 inline constexpr uint32_t kSpecSharedMaterials = 13;
-inline constexpr uint32_t kSpecCount = 14;
+inline constexpr uint32_t kSpecRegeneratePaths = 14;
+inline constexpr uint32_t kSpecCount = 15;
 using SpecializationValues = std::array<uint32_t, kSpecCount>;
 
 /// Writes the feature flags into their slots of `values` (the others are left as they are).

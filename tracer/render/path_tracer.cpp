@@ -103,11 +103,17 @@ std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
 
 KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
     const GeometryPlacement geometry = GeometryMisfit(s.geometry).empty() ? s.geometry : GeometryPlacement::Storage;
-    if (s.kernel == KernelChoice::Generic) return {.kind = KernelChoice::Generic, .geometry = geometry};
+    const bool regenerate = s.regenerate == RegenerateChoice::On ||
+                            (s.regenerate == RegenerateChoice::Auto &&
+                             ctx_.Info().type != VK_PHYSICAL_DEVICE_TYPE_CPU);
+    if (s.kernel == KernelChoice::Generic) {
+        return {.kind = KernelChoice::Generic, .geometry = geometry, .regeneratePaths = regenerate};
+    }
     if (s.kernel == KernelChoice::Baked && !bakeScene_) {
         throw std::runtime_error("--kernel baked: cannot bake this scene: " + cannotBake_);
     }
-    KernelVariant v{.kind = s.kernel, .features = sceneFeatures_, .geometry = geometry};
+    KernelVariant v{.kind = s.kernel, .features = sceneFeatures_, .geometry = geometry,
+                    .regeneratePaths = regenerate};
     if (s.kernel == KernelChoice::Auto) v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
     v.features.thinLens = camera.lensRadius > 0.0f;
     return v;
@@ -120,6 +126,7 @@ vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     SpecializationValues values{};
     values[kSpecTopIsLeaf] = topIsLeafConstant_;
     values[kSpecMotionBlur] = motionBlurConstant_;
+    values[kSpecRegeneratePaths] = variant.regeneratePaths ? 1u : 0u;
     const bool shared = variant.geometry == GeometryPlacement::Shared;
     values[kSpecGeometry] = uint32_t(variant.geometry);
     values[kSpecSharedShapes] = shared ? std::max(shapeCount_, 1u) : 1u;  // arrays of length >= 1

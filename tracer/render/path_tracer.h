@@ -42,6 +42,7 @@ struct RenderSettings {
     // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that
     // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
     GeometryPlacement geometry = GeometryPlacement::Storage;
+    RegenerateChoice regenerate = RegenerateChoice::Auto;  // megakernel path regeneration
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
