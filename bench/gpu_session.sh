@@ -35,7 +35,8 @@ for kernel in generic specialized baked; do
     tr -d '\n' < "$tmp/s.json" | sed 's/  */ /g' >> "$out/throughput.jsonl"; echo >> "$out/throughput.jsonl"
   done
 done
-# Where shapes and materials are read (storage, uniform, shared): about 40 s in all.
+# Where shapes and materials are read (storage, uniform, shared): about 40 s in all (estimated
+# from the H100 rates above and process start-up; not yet timed there).
 for i in 1 2 3; do
   for kernel in generic specialized; do
     for geometry in storage uniform shared; do
