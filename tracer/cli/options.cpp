@@ -32,12 +32,14 @@ const char* const kRenderUsage =
                          allows it, else specialized), generic (every material's and the
                          lens's code), specialized (only what the scene uses), baked
                          (specialized, with a small mesh-free scene compiled in as constants)
-  --geometry WHERE       megakernel only: where shapes and materials are read from: storage
-                         (default) or uniform buffers, or shared memory staged per workgroup;
-                         a scene that does not fit runs with storage (a notice says why)
+  --geometry WHERE       megakernel only: where shapes and materials are read from: auto
+                         (default: uniform buffers on CPU devices when the scene fits, else
+                         storage), storage or uniform buffers, or shared memory staged per
+                         workgroup; a scene that does not fit runs with storage (a notice says why)
   --regenerate WHEN      megakernel only: a lane whose path ends starts its pixel's next
-                         sample at once: auto (default: on for GPUs, off for CPU devices such
-                         as lavapipe, where it costs more than it saves), on or off
+                         sample at once: auto (default: on for GPUs at --max-depth >= 4, off
+                         for CPU devices such as lavapipe, where it costs more than it saves),
+                         on or off
   --frame N              render only camera frame N (default: every frame in turn)
   --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
                          TRS and the camera move linearly in between (the last frame, with
@@ -136,9 +138,9 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         } else if (a == "--geometry") {
             o.geometry = value();
             try {
-                ParseGeometryPlacement(o.geometry);
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(std::string("--geometry: ") + e.what());
+                if (o.geometry != "auto") ParseGeometryPlacement(o.geometry);
+            } catch (const std::invalid_argument&) {
+                throw UsageError("--geometry: expected auto, storage, uniform or shared, got '" + o.geometry + "'");
             }
         } else if (a == "--regenerate") {
             o.regenerate = value();
@@ -206,7 +208,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         }
     }
     if (o.scene.empty()) throw UsageError("no scene file given");
-    if (o.integratorImpl == "wavefront" && o.geometry != "storage") {
+    if (o.integratorImpl == "wavefront" && o.geometry != "storage" && o.geometry != "auto") {
         throw UsageError("--geometry " + o.geometry +
                          " applies to the megakernel; the wavefront kernels read storage buffers");
     }

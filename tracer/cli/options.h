@@ -23,7 +23,7 @@ struct RenderOptions {
     std::string compaction = "subgroup";        // wavefront: none | atomic | subgroup | scan
     std::string materialSort = "off";           // wavefront: off | bin (--material-sort)
     std::string kernel = "auto";       // --kernel auto|generic|specialized|baked
-    std::string geometry = "storage";  // --geometry storage|uniform|shared (megakernel)
+    std::string geometry = "auto";     // --geometry auto|storage|uniform|shared (megakernel)
     std::string regenerate = "auto";   // --regenerate auto|on|off (megakernel)
     std::optional<int> frame;          // --frame N; default: every camera frame
     bool motionBlur = false;           // --motion-blur: shutter from frame N to N + 1

@@ -32,8 +32,8 @@ TEST(RenderOptions, DefaultsAndValues) {
 }
 
 TEST(RenderOptions, GeometryPlacementFlag) {
-    EXPECT_EQ(ParseRenderOptions({"s.txt"}).geometry, "storage");
-    for (const char* g : {"storage", "uniform", "shared"}) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).geometry, "auto");
+    for (const char* g : {"auto", "storage", "uniform", "shared"}) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", g}).geometry, g);
     }
     auto message = [](const std::vector<std::string>& args) -> std::string {
@@ -45,12 +45,13 @@ TEST(RenderOptions, GeometryPlacementFlag) {
         return "(no error)";
     };
     EXPECT_EQ(message({"s.txt", "--geometry", "global"}),
-              "--geometry: expected storage, uniform or shared, got 'global'");
+              "--geometry: expected auto, storage, uniform or shared, got 'global'");
     EXPECT_EQ(message({"s.txt", "--geometry"}), "--geometry needs a value");
     EXPECT_EQ(message({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
               "--geometry shared applies to the megakernel; the wavefront kernels read storage buffers");
     EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", "storage", "--integrator-impl", "wavefront"}).geometry,
               "storage");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry, "auto");
 }
 
 TEST(RenderOptions, RegenerateFlag) {

@@ -184,6 +184,21 @@ TEST_F(RenderCli, GeometryFallbackIsNoticedAndRecorded) {
     }
 }
 
+TEST_F(RenderCli, GeometryAutoIsSilentAndRecordsWhatRan) {
+    // The default: uniform on a CPU device (lavapipe here) for a small scene, storage on a GPU
+    // or when the scene does not fit; never a notice, since nothing was asked for.
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --frame 0 --spp 1 -o a.exr --stats a.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    std::stringstream json;
+    json << std::ifstream(dir_ / "a.json").rdbuf();
+    const bool cpu = json.str().find("llvmpipe") != std::string::npos;
+    EXPECT_NE(json.str().find(std::string("\"geometry\": \"") + (cpu ? "uniform" : "storage") + "\""),
+              std::string::npos) << json.str();
+    EXPECT_NE(json.str().find("\"geometry_requested\": \"auto\""), std::string::npos) << json.str();
+}
+
 TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
     Write("tiny.txt", kTinyScene);
     // SIGINT once the first batch has been reported (not after a fixed delay, which a loaded

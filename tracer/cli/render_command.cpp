@@ -141,7 +141,10 @@ int RunRender(const RenderOptions& o) {
             .maxDepth = o.maxDepth,
             .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
             .kernel = ParseKernelChoice(o.kernel),
-            .geometry = ParseGeometryPlacement(o.geometry),
+            .geometry = o.geometry == "auto"
+                            ? AutoPlacement(ctx->Info().type, gpuScenes[i].shapes.size(),
+                                            gpuScenes[i].materials.size(), ctx->Limits())
+                            : ParseGeometryPlacement(o.geometry),
             .regenerate = ParseRegenerateChoice(o.regenerate),
         };
         std::unique_ptr<PathTracer> tracer;
@@ -160,7 +163,7 @@ int RunRender(const RenderOptions& o) {
         } else {
             multi = std::make_unique<MultiDeviceRenderer>(contextList, gpuScenes[i]);
         }
-        if (!wavefront) {
+        if (!wavefront && o.geometry != "auto") {
             // The same test PathTracer::VariantFor makes (on the first device, with --devices).
             const std::string misfit = PlacementMisfit(settings.geometry, gpuScenes[i].shapes.size(),
                                                        gpuScenes[i].materials.size(), ctx->Limits());

@@ -22,6 +22,13 @@ GeometryPlacement ParseGeometryPlacement(const std::string& text) {
     throw std::invalid_argument("expected storage, uniform or shared, got '" + text + "'");
 }
 
+GeometryPlacement AutoPlacement(VkPhysicalDeviceType type, size_t shapes, size_t materials,
+                                const VkPhysicalDeviceLimits& limits) {
+    const bool uniformFits = PlacementMisfit(GeometryPlacement::Uniform, shapes, materials, limits).empty();
+    return type == VK_PHYSICAL_DEVICE_TYPE_CPU && uniformFits ? GeometryPlacement::Uniform
+                                                               : GeometryPlacement::Storage;
+}
+
 size_t SharedPlacementBytes(size_t shapes, size_t materials) {
     return std::max<size_t>(shapes, 1) * sizeof(gpu::GpuShape) +
            std::max<size_t>(materials, 1) * sizeof(gpu::GpuMaterial);

@@ -38,4 +38,11 @@ size_t SharedPlacementBytes(size_t shapes, size_t materials);
 std::string PlacementMisfit(GeometryPlacement placement, size_t shapes, size_t materials,
                             const VkPhysicalDeviceLimits& limits);
 
+/// `--geometry auto` (the default): uniform buffers on CPU devices when the scene fits them,
+/// else storage. On lavapipe storage and shared loads run lane by lane while a uniform load is
+/// one gather: same images, 0.49-0.61x the instructions, 1.28x the samples/s of the baked
+/// kernel at 800x800 (bench/NOTES.md). GPUs keep storage until measured there.
+GeometryPlacement AutoPlacement(VkPhysicalDeviceType type, size_t shapes, size_t materials,
+                                const VkPhysicalDeviceLimits& limits);
+
 }  // namespace aperture

@@ -115,6 +115,19 @@ TEST(GeometryPlacement, MisfitFollowsTheArraysAndTheDeviceLimits) {
     EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits).find("shared memory"), std::string::npos);
 }
 
+TEST(GeometryPlacement, AutoPicksUniformOnCpuDevicesWhenTheSceneFits) {
+    VkPhysicalDeviceLimits limits{};
+    limits.maxUniformBufferRange = 65536;
+    limits.maxComputeSharedMemorySize = 32768;
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, 9, 9, limits), GeometryPlacement::Uniform);
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, gpu::kMaxUniformShapes + 1, 9, limits),
+              GeometryPlacement::Storage);
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 9, 9, limits), GeometryPlacement::Storage);
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 9, 9, limits), GeometryPlacement::Storage);
+    limits.maxUniformBufferRange = 16384;
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, 9, 9, limits), GeometryPlacement::Storage);
+}
+
 class PlacementOnSampleScene : public ::testing::TestWithParam<KernelChoice> {};
 
 TEST_P(PlacementOnSampleScene, SameSeedGivesTheSameBitsAsStorage) {
