@@ -53,6 +53,11 @@ RegenerateChoice ParseRegenerateChoice(const std::string& text) {
     throw std::invalid_argument("expected auto, on or off, got '" + text + "'");
 }
 
+bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth) {
+    if (choice != RegenerateChoice::Auto) return choice == RegenerateChoice::On;
+    return device != VK_PHYSICAL_DEVICE_TYPE_CPU && maxDepth >= 4;
+}
+
 std::string KernelVariant::Name() const {
     if (kind == KernelChoice::Generic) return "generic";
     return std::string(KernelChoiceName(kind)) + " " + features.Name();

@@ -38,14 +38,20 @@ const char* KernelChoiceName(KernelChoice choice);
 KernelChoice ParseKernelChoice(const std::string& text);
 
 /// Path regeneration in the megakernel (shaders/path_trace.comp, PathState): a lane whose path
-/// ends starts its pixel's next sample at once. Auto: on for GPUs, where a subgroup otherwise
-/// idles until its longest path ends; off for CPU devices (lavapipe), which execute every branch
-/// under a mask and so pay the restart code in every iteration (bench/NOTES.md).
+/// ends starts its pixel's next sample at once. Auto: on for GPUs at max depth >= 4, where
+/// Russian roulette (from bounce 3) spreads path lengths and a subgroup would idle until its
+/// longest path ends (H100, sample scene: +53% samples/s at depth 8, +74% at 16, a tie at 4, but
+/// -24% at depth 2, where every path has the same few vertices); off for CPU devices (lavapipe),
+/// which execute every branch under a mask and so pay the restart code in every iteration
+/// (bench/NOTES.md).
 enum class RegenerateChoice { Auto, On, Off };
 
 /// "auto", "on", "off"; ParseRegenerateChoice throws std::invalid_argument.
 const char* RegenerateChoiceName(RegenerateChoice choice);
 RegenerateChoice ParseRegenerateChoice(const std::string& text);
+
+/// Whether `choice` turns regeneration on for a device of this type at this max depth.
+bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth);
 
 /// The pipeline a render runs: how it is built and with which features.
 struct KernelVariant {

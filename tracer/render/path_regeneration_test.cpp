@@ -89,7 +89,16 @@ TEST(PathRegeneration, NamesRoundTripAndBadNamesAreNamed) {
     }
 }
 
-TEST(PathRegeneration, AutoIsOnForGpusAndOffForCpuDevices) {
+TEST(PathRegeneration, AutoIsOnForGpusFromDepthFourAndNeverForCpuDevices) {
+    EXPECT_TRUE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 8));
+    EXPECT_TRUE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 4));
+    EXPECT_FALSE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 2));
+    EXPECT_FALSE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_CPU, 64));
+    EXPECT_TRUE(RegeneratesPaths(RegenerateChoice::On, VK_PHYSICAL_DEVICE_TYPE_CPU, 1));
+    EXPECT_FALSE(RegeneratesPaths(RegenerateChoice::Off, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64));
+}
+
+TEST(PathRegeneration, AutoFollowsTheDevice) {
     const bool cpu = vk::DefaultContext().Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
     EXPECT_EQ(RenderWith(EveryMaterial(), RegenerateChoice::Auto, KernelChoice::Generic).variant.regeneratePaths, !cpu);
     EXPECT_EQ(RenderWith(EveryMaterial(), RegenerateChoice::Auto, KernelChoice::Baked).variant.regeneratePaths, !cpu);

@@ -103,9 +103,7 @@ std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
 
 KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
     const GeometryPlacement geometry = GeometryMisfit(s.geometry).empty() ? s.geometry : GeometryPlacement::Storage;
-    const bool regenerate = s.regenerate == RegenerateChoice::On ||
-                            (s.regenerate == RegenerateChoice::Auto &&
-                             ctx_.Info().type != VK_PHYSICAL_DEVICE_TYPE_CPU);
+    const bool regenerate = RegeneratesPaths(s.regenerate, ctx_.Info().type, s.maxDepth);
     if (s.kernel == KernelChoice::Generic) {
         return {.kind = KernelChoice::Generic, .geometry = geometry, .regeneratePaths = regenerate};
     }
