@@ -660,9 +660,22 @@ def _short_device(run):
 
 # ---- render stats (throughput.jsonl)
 
+def _kernel_label(r):
+    """The kernel build plus what else picks the pipeline, when the stats record it: a geometry
+    placement other than storage ("+uniform", "+shared") and path regeneration ("+regen")."""
+    label = r.get("kernel_features")
+    if label is None:
+        return None
+    if r.get("geometry") not in (None, "storage"):
+        label += " +" + r["geometry"]
+    if r.get("regenerate_paths") is True:
+        label += " +regen"
+    return label
+
+
 def _render_group_key(r):
     return (r.get("scene", "?"), f"{r.get('width', '?')}x{r.get('height', '?')}",
-            r.get("max_depth", "?"), r.get("integrator", "path"), r.get("kernel_features"), r.get("spp", "?"))
+            r.get("max_depth", "?"), r.get("integrator", "path"), _kernel_label(r), r.get("spp", "?"))
 
 
 def analyse_render(run, path, records, baseline_kernel):
@@ -676,7 +689,7 @@ def analyse_render(run, path, records, baseline_kernel):
     base_sps = {}
     for key, rs in groups.items():
         features = key[4] or ""
-        if features.split(" ")[0] == baseline_kernel:
+        if features.split(" ")[0] == baseline_kernel and "+" not in features:
             base_sps[key[:4] + key[5:]] = median([r["samples_per_second"] for r in rs])
     order = sorted(groups, key=lambda k: (str(k[0]), str(k[1]), str(k[2]), str(k[3]), str(k[5]),
                                           median([r["samples_per_second"] for r in groups[k]])))
