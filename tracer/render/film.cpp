@@ -45,4 +45,15 @@ ImageRGB FilmVarianceOfMean(const FilmSums& film) {
     return image;
 }
 
+FilmSums DownloadFilmSums(vk::Context& ctx, const vk::Buffer& sum, const vk::Buffer& sumSq, int width,
+                          int height, int64_t spp) {
+    const size_t pixels = size_t(width) * size_t(height);
+    FilmSums film{.width = width, .height = height, .spp = spp};
+    film.sum.resize(pixels);
+    film.sumSq.resize(pixels);
+    vk::DownloadBuffer(ctx, sum, film.sum.data(), pixels * sizeof(glm::vec4));
+    vk::DownloadBuffer(ctx, sumSq, film.sumSq.data(), pixels * sizeof(glm::vec4));
+    return film;
+}
+
 }  // namespace aperture

@@ -12,4 +12,9 @@ ImageRGB FilmMean(const FilmSums& film);
 /// Unbiased variance of the per-pixel mean, s^2 / n; +inf where fewer than 2 samples.
 ImageRGB FilmVarianceOfMean(const FilmSums& film);
 
+/// Reads back the per-pixel sums a render accumulated on the device (width x height vec4 in
+/// each buffer), for the film of `spp` samples per pixel.
+FilmSums DownloadFilmSums(vk::Context& ctx, const vk::Buffer& sum, const vk::Buffer& sumSq, int width,
+                          int height, int64_t spp);
+
 }  // namespace aperture

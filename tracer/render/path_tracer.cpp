@@ -9,6 +9,7 @@
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/baked_kernel.h"
 #include "tracer/render/batching.h"
+#include "tracer/render/film.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -212,16 +213,8 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     }
     local.seconds = NowSeconds() - start;
 
-    FilmSums film;
-    film.width = s.width;
-    film.height = s.height;
-    film.spp = done;
-    film.sum.resize(pixels);
-    film.sumSq.resize(pixels);
-    vk::DownloadBuffer(ctx_, sum, film.sum.data(), filmBytes);
-    vk::DownloadBuffer(ctx_, sumSq, film.sumSq.data(), filmBytes);
     if (stats) *stats = local;
-    return film;
+    return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
 }
 
 }  // namespace aperture

@@ -11,6 +11,7 @@
 #include "shaders/shared/gpu_types.h"
 #include "shaders/wavefront/wf_types.h"
 #include "tracer/render/batching.h"
+#include "tracer/render/film.h"
 #include "shaders/wf_accumulate_spv.h"
 #include "shaders/wf_compact_scan_spv.h"
 #include "shaders/wf_compact_spv.h"
@@ -557,16 +558,8 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     }
     for (int i = 0; i < kStages; ++i) local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
 
-    FilmSums film;
-    film.width = s.width;
-    film.height = s.height;
-    film.spp = done;
-    film.sum.resize(pixels);
-    film.sumSq.resize(pixels);
-    vk::DownloadBuffer(ctx_, sum, film.sum.data(), filmBytes);
-    vk::DownloadBuffer(ctx_, sumSq, film.sumSq.data(), filmBytes);
     if (stats) *stats = local;
-    return film;
+    return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
 }
 
 }  // namespace aperture
