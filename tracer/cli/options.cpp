@@ -79,6 +79,18 @@ double ParseSeconds(const std::string& flag, const std::string& text) {
     return value;
 }
 
+// `text` when `parse` (ParseKernelChoice, ParseRegenerateChoice, ...) accepts it; otherwise a
+// usage error with the flag and the parser's own list of the choices.
+template <typename Parse>
+std::string CheckedChoice(const std::string& flag, const std::string& text, Parse parse) {
+    try {
+        parse(text);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(flag + ": " + e.what());
+    }
+    return text;
+}
+
 }  // namespace
 
 int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64_t min, int64_t max) {
@@ -129,12 +141,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
                 throw UsageError("--integrator expects 'path' or 'direct', got '" + o.integrator + "'");
             }
         } else if (a == "--kernel") {
-            o.kernel = value();
-            try {
-                ParseKernelChoice(o.kernel);
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(std::string("--kernel: ") + e.what());
-            }
+            o.kernel = CheckedChoice(a, value(), ParseKernelChoice);
         } else if (a == "--geometry") {
             o.geometry = value();
             try {
@@ -143,12 +150,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
                 throw UsageError("--geometry: expected auto, storage, uniform or shared, got '" + o.geometry + "'");
             }
         } else if (a == "--regenerate") {
-            o.regenerate = value();
-            try {
-                ParseRegenerateChoice(o.regenerate);
-            } catch (const std::invalid_argument& e) {
-                throw UsageError(std::string("--regenerate: ") + e.what());
-            }
+            o.regenerate = CheckedChoice(a, value(), ParseRegenerateChoice);
         } else if (a == "--integrator-impl") {
             o.integratorImpl = value();
             if (o.integratorImpl != "megakernel" && o.integratorImpl != "wavefront") {

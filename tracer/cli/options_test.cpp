@@ -5,6 +5,16 @@
 namespace aperture {
 namespace {
 
+// The usage error ParseRenderOptions throws for args, or "(no error)".
+std::string UsageMessage(const std::vector<std::string>& args) {
+    try {
+        ParseRenderOptions(args);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
 TEST(RenderOptions, DefaultsAndValues) {
     const RenderOptions o = ParseRenderOptions({"scene.txt"});
     EXPECT_EQ(o.scene, "scene.txt");
@@ -36,18 +46,10 @@ TEST(RenderOptions, GeometryPlacementFlag) {
     for (const char* g : {"auto", "storage", "uniform", "shared"}) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", g}).geometry, g);
     }
-    auto message = [](const std::vector<std::string>& args) -> std::string {
-        try {
-            ParseRenderOptions(args);
-        } catch (const UsageError& e) {
-            return e.what();
-        }
-        return "(no error)";
-    };
-    EXPECT_EQ(message({"s.txt", "--geometry", "global"}),
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "global"}),
               "--geometry: expected auto, storage, uniform or shared, got 'global'");
-    EXPECT_EQ(message({"s.txt", "--geometry"}), "--geometry needs a value");
-    EXPECT_EQ(message({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value");
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
               "--geometry shared applies to the megakernel; the wavefront kernels read storage buffers");
     EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", "storage", "--integrator-impl", "wavefront"}).geometry,
               "storage");
@@ -59,17 +61,9 @@ TEST(RenderOptions, RegenerateFlag) {
     for (const char* r : {"auto", "on", "off"}) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--regenerate", r}).regenerate, r);
     }
-    auto message = [](const std::vector<std::string>& args) -> std::string {
-        try {
-            ParseRenderOptions(args);
-        } catch (const UsageError& e) {
-            return e.what();
-        }
-        return "(no error)";
-    };
-    EXPECT_EQ(message({"s.txt", "--regenerate", "yes"}), "--regenerate: expected auto, on or off, got 'yes'");
-    EXPECT_EQ(message({"s.txt", "--regenerate"}), "--regenerate needs a value");
-    EXPECT_EQ(message({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "yes"}), "--regenerate: expected auto, on or off, got 'yes'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
               "--regenerate on applies to the megakernel; the wavefront integrator always refills free slots");
 }
 
