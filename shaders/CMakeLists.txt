@@ -1,9 +1,13 @@
 aperture_compile_shaders(aperture_shaders
   path_trace.comp
   path_trace.comp:MESHES)
-# The megakernel's sources, compiled again at run time with a small scene baked in.
-file(GLOB glsl_libs RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS lib/*.glsl)
-aperture_embed_glsl(aperture_glsl_sources path_trace.comp shared/gpu_types.h ${glsl_libs})
+# The sources of the kernels that trace the scene (the megakernel, the wavefront's extend and
+# shade), compiled again at run time with a small scene baked in (tracer/render/baked_kernel.h).
+file(GLOB glsl_libs RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS lib/*.glsl
+  wavefront/*.glsl)
+aperture_embed_glsl(aperture_glsl_sources path_trace.comp wavefront/wf_extend.comp
+  wavefront/wf_shade.comp shared/gpu_types.h shared/spec_constants.h wavefront/wf_types.h
+  ${glsl_libs})
 add_subdirectory(tests)
 
 # Wavefront integrator (tracer/render/wavefront_tracer.cpp): one kernel per stage.

@@ -16,7 +16,9 @@
 
 #include "lib/rng.glsl"
 
-layout(constant_id = 10) const bool kMotionBlur = false;  // = kSpecMotionBlur
+#include "shared/spec_constants.h"
+
+layout(constant_id = kSpecMotionBlur) const bool kMotionBlur = false;
 
 layout(std430, binding = kBindingShapeMotion) readonly buffer ShapeMotions {
     GpuShapeMotion shapeMotion[];

@@ -1,5 +1,5 @@
 // Geometry placement (`aperture render --geometry storage|uniform|shared`): where the
-// megakernel reads shape records and materials from. Specialization constant 11 picks one, so
+// kernels read shape records and materials from. Specialization constant kSpecGeometry picks one, so
 // the driver compiles the other two out; PathTracer falls back to storage when the scene does
 // not fit (tracer/render/geometry_placement.h). Triangles, BVH nodes and emitters always stay
 // in storage buffers: only the small per-shape and per-material records move.
@@ -13,11 +13,13 @@
 #ifndef APERTURE_PLACEMENT_GLSL
 #define APERTURE_PLACEMENT_GLSL
 
-layout(constant_id = 11) const uint kGeometryPlacement = kPlacementStorage;  // = kSpecGeometry
+#include "shared/spec_constants.h"
+
+layout(constant_id = kSpecGeometry) const uint kGeometryPlacement = kPlacementStorage;
 // The shared arrays' lengths: the scene's counts, so a small scene takes little shared memory
 // (on a GPU, less shared memory per workgroup leaves room for more workgroups per SM).
-layout(constant_id = 12) const uint kSharedShapes = 1u;     // = kSpecSharedShapes
-layout(constant_id = 13) const uint kSharedMaterials = 1u;  // = kSpecSharedMaterials
+layout(constant_id = kSpecSharedShapes) const uint kSharedShapes = 1u;
+layout(constant_id = kSpecSharedMaterials) const uint kSharedMaterials = 1u;
 
 // std140, whose layout equals std430's here: every member is a vec4 or an array of vec4.
 layout(std140, binding = kBindingShapesUniform) uniform ShapesUniform {
@@ -45,7 +47,7 @@ GpuMaterial PlacedMaterial(uint i) {
 // barrier() must follow before any read.
 void StageGeometry(uint local) {
     if (kGeometryPlacement != kPlacementShared) return;
-    const uint threads = kWorkgroupSize * kWorkgroupSize;
+    const uint threads = gl_WorkGroupSize.x * gl_WorkGroupSize.y;
     for (uint i = local; i < kSharedShapes; i += threads) sharedShapes[i] = shapes[i];
     for (uint i = local; i < kSharedMaterials; i += threads) sharedMaterials[i] = materials[i];
 }

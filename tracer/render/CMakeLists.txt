@@ -5,6 +5,7 @@ add_library(aperture_render STATIC
   wavefront_tracer.cpp
   multi_device_render.cpp
   kernel_features.cpp
+  kernel_specialization.cpp
   geometry_placement.cpp
   baked_kernel.cpp
   batching.cpp

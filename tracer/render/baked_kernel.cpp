@@ -135,14 +135,19 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
 }
 
 std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeconds) {
+    return BakedKernel(scene, "path_trace.comp", compileSeconds);
+}
+
+std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& source,
+                                  double* compileSeconds) {
     std::string why;
     if (!CanBake(scene, &why)) throw std::runtime_error("cannot bake the scene into the kernel: " + why);
     const std::string baked = BakedSceneGlsl(scene);
-    const std::optional<std::string> main = EmbeddedSource("path_trace.comp");
-    if (!main) throw std::logic_error("path_trace.comp is not embedded");
+    const std::optional<std::string> main = EmbeddedSource(source);
+    if (!main) throw std::logic_error(source + " is not embedded");
     // The key covers the generated constants and every embedded source, so a new build with
     // changed shaders never picks up an old kernel.
-    std::string keyText = baked;
+    std::string keyText = source + "\n" + baked;
     for (const shaders::EmbeddedFile& f : shaders::kGlslSources) keyText += f.text;
     char key[17];
     std::snprintf(key, sizeof(key), "%016llx", static_cast<unsigned long long>(Hash(keyText)));
@@ -161,7 +166,7 @@ std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeco
     }
     const auto start = std::chrono::steady_clock::now();
     std::vector<uint32_t> spirv = vk::CompileGlslCompute(
-        *main, "path_trace.comp (baked)", "#define APERTURE_BAKED 1\n",
+        *main, source + " (baked)", "#define APERTURE_BAKED 1\n",
         [&](const std::string& name) -> std::optional<std::string> {
             if (name == "baked_scene.glsl") return baked;
             return EmbeddedSource(name);

@@ -29,4 +29,9 @@ std::string BakedSceneGlsl(const GpuSceneData& scene);
 /// of the generated source; `compileSeconds` gets 0 for a cache hit.
 std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeconds = nullptr);
 
+/// The same for another embedded kernel that includes shaders/lib/trace.glsl: the wavefront's
+/// extend and shade stages ("wavefront/wf_extend.comp", "wavefront/wf_shade.comp").
+std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& source,
+                                  double* compileSeconds = nullptr);
+
 }  // namespace aperture

@@ -88,11 +88,11 @@ KernelFeatures FeaturesOf(const GpuSceneData& scene) {
 }
 
 void SetFeatureConstants(const KernelFeatures& features, SpecializationValues& values) {
-    values[kSpecFeatureFirst + 0] = features.mirror ? 1u : 0u;
-    values[kSpecFeatureFirst + 1] = features.dielectric ? 1u : 0u;
-    values[kSpecFeatureFirst + 2] = features.phong ? 1u : 0u;
-    values[kSpecFeatureFirst + 3] = features.medium ? 1u : 0u;
-    values[kSpecFeatureFirst + 4] = features.thinLens ? 1u : 0u;
+    values[gpu::kSpecHasMirror] = features.mirror ? 1u : 0u;
+    values[gpu::kSpecHasDielectric] = features.dielectric ? 1u : 0u;
+    values[gpu::kSpecHasPhong] = features.phong ? 1u : 0u;
+    values[gpu::kSpecHasMedium] = features.medium ? 1u : 0u;
+    values[gpu::kSpecHasThinLens] = features.thinLens ? 1u : 0u;
 }
 
 }  // namespace aperture

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tracer/render/geometry_placement.h"
+#include "shaders/shared/spec_constants.h"
 #include "tracer/render/gpu_scene.h"
 
 namespace aperture {
@@ -68,19 +69,8 @@ struct KernelVariant {
 /// The features of the materials the scene's shapes use; thinLens is left on (it depends on the camera).
 KernelFeatures FeaturesOf(const GpuSceneData& scene);
 
-// Specialization constant ids of shaders/path_trace.comp: 0 top level is one leaf; 1-5 the
-// features in declaration order; 10 motion blur (shaders/lib/motion.glsl); 11 the geometry
-// placement, 12 and 13 the shared placement's array lengths (shaders/lib/placement.glsl);
-// 14 path regeneration.
-inline constexpr uint32_t kSpecTopIsLeaf = 0;
-inline constexpr uint32_t kSpecFeatureFirst = 1;
-inline constexpr uint32_t kSpecMotionBlur = 10;
-inline constexpr uint32_t kSpecGeometry = 11;
-inline constexpr uint32_t kSpecSharedShapes = 12;
-inline constexpr uint32_t kSpecSharedMaterials = 13;
-inline constexpr uint32_t kSpecRegeneratePaths = 14;
-inline constexpr uint32_t kSpecCount = 15;
-using SpecializationValues = std::array<uint32_t, kSpecCount>;
+// Values of the specialization constants, indexed by id (shaders/shared/spec_constants.h).
+using SpecializationValues = std::array<uint32_t, gpu::kSpecCount>;
 
 /// Writes the feature flags into their slots of `values` (the others are left as they are).
 void SetFeatureConstants(const KernelFeatures& features, SpecializationValues& values);

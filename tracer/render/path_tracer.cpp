@@ -7,7 +7,6 @@
 
 #include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
-#include "tracer/render/baked_kernel.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/vk/vk_check.h"
@@ -67,8 +66,7 @@ std::vector<uint64_t> RenderStats::PathsAlivePerBounce() const {
 PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
       origin_(scene.origin),
-      topIsLeafConstant_(scene.topNodes.size() == 1 ? 1u : 0u),
-      motionBlurConstant_(scene.HasMotion() ? 1u : 0u),
+      kernels_(scene),
       shapeCount_(uint32_t(scene.shapes.size())),
       materialCount_(uint32_t(scene.materials.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
@@ -89,50 +87,24 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       shapeMotion_(Upload(ctx, scene.shapeMotion)),
       cameraMotion_(vk::CreateDeviceBuffer(ctx, &scene.cameraMotion,
                                            scene.HasMotion() ? sizeof(scene.cameraMotion) : 0, kStorage)),
-      kernel_(KernelFor(scene)),
-      sceneFeatures_(FeaturesOf(scene)) {
-    if (scene.HasMotion()) {
-        cannotBake_ = "objects or the camera move during the shutter";
-    } else if (CanBake(scene, &cannotBake_)) {
-        bakeScene_ = std::make_unique<GpuSceneData>(scene);
-    }
-}
+      kernel_(KernelFor(scene)) {}
 
 std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
-    return PlacementMisfit(placement, shapeCount_, materialCount_, ctx_.Limits());
+    return kernels_.GeometryMisfit(placement, ctx_.Limits());
 }
 
 KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
-    const GeometryPlacement geometry = GeometryMisfit(s.geometry).empty() ? s.geometry : GeometryPlacement::Storage;
     const bool regenerate = RegeneratesPaths(s.regenerate, ctx_.Info().type, s.maxDepth);
-    if (s.kernel == KernelChoice::Generic) {
-        return {.kind = KernelChoice::Generic, .geometry = geometry, .regeneratePaths = regenerate};
-    }
-    if (s.kernel == KernelChoice::Baked && !bakeScene_) {
-        throw std::runtime_error("--kernel baked: cannot bake this scene: " + cannotBake_);
-    }
-    KernelVariant v{.kind = s.kernel, .features = sceneFeatures_, .geometry = geometry,
-                    .regeneratePaths = regenerate};
-    if (s.kernel == KernelChoice::Auto) v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
-    v.features.thinLens = camera.lensRadius > 0.0f;
-    return v;
+    return kernels_.VariantFor(s.kernel, s.geometry, regenerate, camera, ctx_.Limits());
 }
 
 vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     for (auto& [v, pipeline] : pipelines_) {
         if (v == variant) return *pipeline;
     }
-    SpecializationValues values{};
-    values[kSpecTopIsLeaf] = topIsLeafConstant_;
-    values[kSpecMotionBlur] = motionBlurConstant_;
-    values[kSpecRegeneratePaths] = variant.regeneratePaths ? 1u : 0u;
-    const bool shared = variant.geometry == GeometryPlacement::Shared;
-    values[kSpecGeometry] = uint32_t(variant.geometry);
-    values[kSpecSharedShapes] = shared ? std::max(shapeCount_, 1u) : 1u;  // arrays of length >= 1
-    values[kSpecSharedMaterials] = shared ? std::max(materialCount_, 1u) : 1u;
-    SetFeatureConstants(variant.features, values);
+    const SpecializationValues values = kernels_.Values(variant);
     std::vector<uint32_t> baked;
-    if (variant.kind == KernelChoice::Baked) baked = BakedKernel(*bakeScene_);
+    if (variant.kind == KernelChoice::Baked) baked = kernels_.BakedSpirv("path_trace.comp");
     const std::span<const uint32_t> spirv = baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
     pipelines_.emplace_back(variant, std::make_unique<vk::ComputePipeline>(
                                          ctx_, spirv, gpu::kBindingCount,

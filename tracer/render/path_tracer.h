@@ -15,6 +15,7 @@
 
 #include "tracer/render/gpu_scene.h"
 #include "tracer/render/kernel_features.h"
+#include "tracer/render/kernel_specialization.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
@@ -60,11 +61,12 @@ struct RenderStats {
     uint64_t nonFiniteSamples = 0;
     std::vector<uint64_t> pathLengthHistogram;  // see GpuCounters::pathLength
     int batches = 0;
-    // Wavefront integrator only: GPU seconds per stage from timestamp queries, in kernel
-    // order (generate, extend, shade, compact, accumulate), their sum, and the paths
-    // extended in each iteration of a batch (summed over batches).
-    std::vector<std::pair<std::string, double>> stageSeconds;
+    // GPU seconds of the batches from timestamp queries (0 where the device has none), the
+    // clock both integrators are compared by. Wavefront integrator only: GPU seconds per
+    // stage, in kernel order (generate, extend, sort, shade, compact, accumulate), and the
+    // paths extended in each iteration of a batch (summed over batches).
     double gpuSeconds = 0.0;
+    std::vector<std::pair<std::string, double>> stageSeconds;
     std::vector<uint64_t> pathsPerIteration;
 
     /// Paths alive at bounce b: those that hit more than b surfaces.
@@ -94,8 +96,7 @@ private:
 
     vk::Context& ctx_;
     glm::dvec3 origin_;  // GpuSceneData::origin: cameras are shifted by it
-    uint32_t topIsLeafConstant_;  // specialization: the top level is one leaf, so loop
-    uint32_t motionBlurConstant_;  // specialization: something moves during the shutter
+    KernelSpecialization kernels_;
     uint32_t shapeCount_;
     uint32_t materialCount_;
     uint32_t emitterCount_;
@@ -114,9 +115,6 @@ private:
     vk::Buffer shapeMotion_;   // GpuShapeMotion per shape; a dummy without motion blur
     vk::Buffer cameraMotion_;  // GpuCameraMotion; a dummy without motion blur
     std::span<const uint32_t> kernel_;
-    KernelFeatures sceneFeatures_;
-    std::string cannotBake_;  // empty: the scene can be baked (baked_kernel.h)
-    std::unique_ptr<GpuSceneData> bakeScene_;  // kept for the baked kernel, compiled on first use
     // Built on first use: a render with and one without a lens need different pipelines.
     std::vector<std::pair<KernelVariant, std::unique_ptr<vk::ComputePipeline>>> pipelines_;
 };

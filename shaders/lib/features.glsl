@@ -1,0 +1,16 @@
+// The scene's features as specialization constants (tracer/render/kernel_features.h). Each
+// defaults to on, the generic kernel; off, the driver removes that material's or the lens's
+// code from the pipeline. Include before lib/bsdf.glsl (its Phong lobe follows kHasPhong).
+#ifndef APERTURE_FEATURES_GLSL
+#define APERTURE_FEATURES_GLSL
+
+#include "shared/spec_constants.h"
+
+layout(constant_id = kSpecHasMirror) const bool kHasMirror = true;
+layout(constant_id = kSpecHasDielectric) const bool kHasDielectric = true;
+layout(constant_id = kSpecHasPhong) const bool kHasPhong = true;
+layout(constant_id = kSpecHasMedium) const bool kHasMedium = true;
+layout(constant_id = kSpecHasThinLens) const bool kHasThinLens = true;
+#define APERTURE_HAS_PHONG kHasPhong
+
+#endif
