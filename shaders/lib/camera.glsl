@@ -1,9 +1,10 @@
 // The camera ray of a film position: pinhole, or a thin lens (DOF, kHasThinLens) sampled by
 // the concentric disk, with the camera at the sample's shutter time (lib/motion.glsl).
-// Include after lib/scene.glsl and lib/features.glsl.
+// Include after lib/scene.glsl.
 #ifndef APERTURE_CAMERA_GLSL
 #define APERTURE_CAMERA_GLSL
 
+#include "lib/features.glsl"
 #include "lib/sampling.glsl"
 
 vec3 CameraRay(vec4 u, uvec2 pixel, out vec3 origin) {

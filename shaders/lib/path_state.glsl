@@ -1,10 +1,12 @@
 // A camera path in flight, as both integrators keep it: the megakernel in registers, the
 // wavefront in structure-of-arrays buffers between its kernels (wavefront/wf_path_state.glsl).
 // PathVertex (lib/path_vertex.glsl) advances it by one vertex.
-// Include after lib/scene.glsl, lib/features.glsl and lib/camera.glsl.
+// Include after lib/scene.glsl.
 #ifndef APERTURE_PATH_STATE_GLSL
 #define APERTURE_PATH_STATE_GLSL
 
+#include "lib/camera.glsl"
+#include "lib/features.glsl"
 #include "lib/medium.glsl"
 #include "lib/rng.glsl"
 

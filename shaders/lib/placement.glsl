@@ -44,7 +44,8 @@ GpuMaterial PlacedMaterial(uint i) {
 }
 
 // Shared placement: the workgroup's invocations copy the records between them. The caller's
-// barrier() must follow before any read.
+// barrier() must follow before any read, and its local size be declared before this file
+// (gl_WorkGroupSize is (1, 1, 1) until then).
 void StageGeometry(uint local) {
     if (kGeometryPlacement != kPlacementShared) return;
     const uint threads = gl_WorkGroupSize.x * gl_WorkGroupSize.y;

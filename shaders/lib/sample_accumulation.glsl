@@ -2,7 +2,8 @@
 // the wavefront's accumulate kernel: the NaN test hook, the non-finite guard and the
 // workgroup's path-length histogram and non-finite count, added to the counters once per
 // workgroup. Samples of a pixel are added in sample-index order by both, so the sums do not
-// depend on batch sizes, regeneration or the order paths finish in.
+// depend on batch sizes, regeneration or the order paths finish in. Declare the kernel's
+// local size before including this file (gl_WorkGroupSize is (1, 1, 1) until then).
 #ifndef APERTURE_SAMPLE_ACCUMULATION_GLSL
 #define APERTURE_SAMPLE_ACCUMULATION_GLSL
 

@@ -2,10 +2,11 @@
 // Stream compaction after shade: the surviving paths' slots go to the next queue, the dead
 // ones to the free list that generate refills. Order is not kept (neither variant needs
 // it: a sample's result does not depend on where its path sits in a queue).
-//   mode 0 (no compaction): only counts the survivors (subgroupAdd, one atomic per
+// By kCompaction (wf_common.glsl):
+//   kCompactionNone: only counts the survivors (subgroupAdd, one atomic per
 //          subgroup), so the host can tell when the batch is done;
-//   mode 1: one atomicAdd per path on the queue or free-list counter;
-//   mode 2: subgroupBallot, one atomicAdd per subgroup for each list and the lane's slot
+//   kCompactionAtomic: one atomicAdd per path on the queue or free-list counter;
+//   kCompactionSubgroup: subgroupBallot, one atomicAdd per subgroup for each list and the lane's slot
 //          from subgroupBallotExclusiveBitCount; any subgroup size (8 on lavapipe, 32 on
 //          NVIDIA), full or not.
 #extension GL_GOOGLE_include_directive : require
@@ -17,17 +18,14 @@
 
 layout(local_size_x = kWfGroupSize) in;
 
-layout(constant_id = 0) const uint kMode = 1u;
-// 1: kMaterialSort*: with the sort, shade ran over sortedQueue, so its entries are the ones
-// the flags describe.
-layout(constant_id = 1) const uint kMaterialSort = 0u;
-
+// With the material sort, shade ran over sortedQueue, so its entries are the ones the flags
+// describe.
 void main() {
     uint i = gl_GlobalInvocationID.x;
     uint cur = CurrentQueue();
     uint next = NextQueue();
     uint pool = PoolSize();
-    if (kMode == 0u) {
+    if (kNoCompaction) {
         uint alive = subgroupAdd(i < pool && flags[i] != 0u ? 1u : 0u);
         if (alive > 0u && subgroupElect()) atomicAdd(control.queue[next], alive);
         return;
@@ -37,7 +35,7 @@ void main() {
     bool dead = valid && !alive;
     uint slot = 0u;
     if (valid) slot = kMaterialSort != kMaterialSortOff ? sortedQueue[i] : queues[cur * pool + i];
-    if (kMode == 1u) {
+    if (kCompaction == kCompactionAtomic) {
         if (alive) queues[next * pool + atomicAdd(control.queue[next], 1u)] = slot;
         if (dead) freeSlots[atomicAdd(control.queue.z, 1u)] = slot;
         return;

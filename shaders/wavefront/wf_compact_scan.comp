@@ -17,9 +17,8 @@
 
 layout(local_size_x = kWfScanGroupSize) in;
 
-layout(constant_id = 0) const uint kPhase = 0u;
-// 1: kMaterialSort*: with the sort, the flags describe sortedQueue's entries (wf_shade.comp).
-layout(constant_id = 1) const uint kMaterialSort = 0u;
+layout(constant_id = kSpecScanPhase) const uint kPhase = 0u;
+// With the material sort, the flags describe sortedQueue's entries (wf_shade.comp).
 
 shared uint sSubgroupTotals[kWfScanGroupSize];
 shared uint sBlockTotal;

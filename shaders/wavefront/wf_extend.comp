@@ -1,29 +1,35 @@
 #version 460
 // Extension rays: the nearest hit of every path in the queue (or, without compaction, of
-// every live slot), stored in the path state for shade. Counts the rays and the paths in
-// flight of this iteration (one atomic each per subgroup).
+// every live slot), traced by lib/trace.glsl as the megakernel traces (the one-leaf loop,
+// the BVH, or the baked scene's loop) at the sample's shutter time, and stored in the path
+// state for shade. Counts the rays and the paths in flight of this iteration (one atomic
+// each per subgroup).
 // With the material sort, also each entry's bin and the bins' counts (wf_sort.glsl).
-// Built twice, like the megakernel: with APERTURE_MESHES and without.
+// Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
+// time with APERTURE_BAKED for the baked kernel (tracer/render/baked_kernel.h).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
 #include "wavefront/wf_common.glsl"
-#include "wavefront/wf_trace.glsl"
-#include "wavefront/wf_sort.glsl"
 
+// Before the libraries: they read gl_WorkGroupSize.
 layout(local_size_x = kWfGroupSize) in;
 
-// Constant 0 is kTopIsLeaf (wf_trace.glsl); 1: no compaction.
-layout(constant_id = 1) const uint kNoCompaction = 0u;
-// 2: kMaterialSort* (wf_types.h).
-layout(constant_id = 2) const uint kMaterialSort = 0u;
+#include "lib/scene.glsl"
+#include "lib/trace.glsl"
+#include "lib/path_state.glsl"
+#include "wavefront/wf_material_bin.glsl"
+#include "wavefront/wf_path_state.glsl"
+#include "wavefront/wf_sort.glsl"
 
 void main() {
+    StageGeometry(gl_LocalInvocationIndex);  // --geometry shared
+    barrier();
     uint i = gl_GlobalInvocationID.x;
     bool inFlight;
     uint slot = i;
-    if (kNoCompaction != 0u) {
+    if (kNoCompaction) {
         inFlight = i < PoolSize() && flags[i] != 0u;
     } else {
         inFlight = i < control.queue[CurrentQueue()];
@@ -31,18 +37,15 @@ void main() {
     }
     uint bin = 0u;
     if (inFlight) {
-        vec4 o = pathOrigin[slot];
-        vec4 d = pathDirection[slot];
-        uint shape, triangle;
-        vec2 bary;
-        float t = TraceNearest(o.xyz, d.xyz, shape, triangle, bary);
-        pathDirection[slot].w = t;
-        pathInfo[slot].zw = uvec2(shape, triangle);
+        ResumeShutterTime(slot);
+        SceneHit hit = TraceNearest(pathOrigin[slot].xyz, pathDirection[slot].xyz);
+        pathDirection[slot].w = hit.t;
+        pathInfo[slot].zw = uvec2(hit.shape, hit.triangle);
 #ifdef APERTURE_MESHES
-        pathBary[slot] = bary;
+        pathBary[slot] = hit.bary;
 #endif
         if (kMaterialSort != kMaterialSortOff) {
-            bin = MaterialBin(t, shape, pathInfo[slot].y);
+            bin = MaterialBin(hit.t, hit.shape, pathInfo[slot].y);
             sortKeys[i] = bin;
         }
     }

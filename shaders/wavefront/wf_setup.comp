@@ -9,12 +9,6 @@
 
 layout(local_size_x = 1) in;
 
-// 0: the queue variants; 1: no compaction (every kernel runs over all slots).
-layout(constant_id = 0) const uint kNoCompaction = 0u;
-// 1: kMaterialSort*: this iteration's bin counts start from zero; last iteration's go to
-// the batch's totals.
-layout(constant_id = 1) const uint kMaterialSort = 0u;
-
 uint Groups(uint n, uint size) { return (n + size - 1u) / size; }
 
 void main() {
@@ -22,13 +16,14 @@ void main() {
     uint pool = PoolSize();
     uint iter = control.iteration.x;
     if (kMaterialSort != kMaterialSortOff) {
+        // This iteration's bin counts start from zero; last iteration's go to the totals.
         for (uint b = 0u; b < kWfSortBins; ++b) {
             control.sortTotal[b] += control.sortCount[b];
             control.sortCount[b] = 0u;
             control.sortCursor[b] = 0u;
         }
     }
-    if (kNoCompaction != 0u) {
+    if (kNoCompaction) {
         // Generate and count over every slot; the count kernel left the survivors in
         // queue[cur]. Samples are claimed by atomics in generate.
         control.queue[1u - cur] = 0u;

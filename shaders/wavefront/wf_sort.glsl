@@ -1,6 +1,7 @@
 // Material sort of the wavefront queue (kMaterialSortBin), a counting sort in two places:
-// extend computes each queue entry's bin (MaterialBin) and counts the bins; the sort kernel
-// (wf_sort.comp) turns the counts into bin offsets and scatters the slots into sortedQueue.
+// extend computes each queue entry's bin (MaterialBin, wf_material_bin.glsl) and counts the
+// bins; the sort kernel (wf_sort.comp) turns the counts into bin offsets and scatters the
+// slots into sortedQueue.
 // Both add to the per-bin counters with one atomic per bin present in a subgroup
 // (AddToBins): a loop over the kWfSortBins bins in subgroup-uniform control flow, a ballot
 // each, so it is correct for any subgroup size (8 on lavapipe, 32 on NVIDIA) and for
@@ -10,24 +11,6 @@
 
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_ballot : require
-
-#include "lib/medium.glsl"
-
-// The branch shade takes for a path at distance t of `shape` (kNoHit: a miss) with the
-// medium it travels in (kNoMedium: none). Mirrors the order of shade's tests: medium first,
-// then miss, emitter, and the material's lobes (diffuse.a = P(mirror), specular.a =
-// P(mirror) + P(dielectric), phong.a = exponent, lobe.x = P(Phong | remainder)).
-uint MaterialBin(float t, uint shape, uint medium) {
-    if (medium != kNoMedium) return kWfBinMedium;
-    if (t == kNoHit) return kWfBinMiss;
-    uvec4 info = shapes[shape].info;
-    if (info.z != kNoEmitter) return kWfBinEmitter;
-    GpuMaterial m = materials[info.y];
-    if (m.specular.a <= 0.0) return m.phong.a > 0.0 && m.lobe.x > 0.0 ? kWfBinPhong : kWfBinDiffuse;
-    if (m.diffuse.a >= 1.0) return kWfBinMirror;
-    if (m.diffuse.a <= 0.0 && m.specular.a >= 1.0) return kWfBinGlass;
-    return kWfBinMixed;
-}
 
 // Call from every invocation of the subgroup (uniform control flow). Lanes with `counted`
 // add 1 to bin `bin` of control.sortCount (cursor false) or control.sortCursor (cursor true).

@@ -12,41 +12,45 @@ namespace aperture::gpu {
 #define APERTURE_CONST const uint
 #endif
 
-// Bindings 0..11 are the megakernel's (scene, film sums, counters); the path state follows.
-// Path state, structure of arrays, one entry per path slot:
-APERTURE_CONST kWfBindingOrigin = 12;      // vec4: ray origin xyz, w: pdf of the last BSDF sample
-APERTURE_CONST kWfBindingDirection = 13;   // vec4: ray direction xyz, w: nearest hit t (extend)
-APERTURE_CONST kWfBindingThroughput = 14;  // vec4: rgb, w: packed bits (see wf_common.glsl)
-APERTURE_CONST kWfBindingInfo = 15;        // uvec4: sample id, medium, hit shape, hit triangle
-APERTURE_CONST kWfBindingBary = 16;        // vec2: hit barycentrics (meshes)
+// Bindings 0..15 are the megakernel's (scene, film sums, counters, motion, the uniform
+// placement's blocks: shared/gpu_types.h); the wavefront's storage buffers follow.
+// Path state, structure of arrays, one entry per path slot (wavefront/wf_path_state.glsl):
+APERTURE_CONST kWfBindingFirst = kBindingCount + kUniformBindingCount;
+APERTURE_CONST kWfBindingOrigin = kWfBindingFirst + 0;      // vec4: ray origin xyz, w: pdf of the last BSDF sample
+APERTURE_CONST kWfBindingDirection = kWfBindingFirst + 1;   // vec4: ray direction xyz, w: nearest hit t (extend)
+APERTURE_CONST kWfBindingThroughput = kWfBindingFirst + 2;  // vec4: rgb, w: packed bits (wf_path_state.glsl)
+APERTURE_CONST kWfBindingInfo = kWfBindingFirst + 3;        // uvec4: sample id, medium, hit shape, hit triangle
+APERTURE_CONST kWfBindingBary = kWfBindingFirst + 4;        // vec2: hit barycentrics (meshes)
+APERTURE_CONST kWfBindingPrevPoint = kWfBindingFirst + 5;   // vec4: xyz: the last BSDF sample's vertex
+                                                            // (MIS), w: the sample's shutter time
 // Queues and bookkeeping:
-APERTURE_CONST kWfBindingFlags = 17;       // uint per dispatch index: 1 = path alive after shade
-APERTURE_CONST kWfBindingQueues = 18;      // uint[2 * pool]: two queues of slot indices, ping-pong
-APERTURE_CONST kWfBindingFree = 19;        // uint[pool]: free slots (dead paths) for regeneration
-APERTURE_CONST kWfBindingControl = 20;     // GpuWfControl
-APERTURE_CONST kWfBindingSamples = 21;     // vec4 per sample of the batch: rgb radiance, a: bits
-                                           // of the number of surfaces hit
-APERTURE_CONST kWfBindingBlockSums = 22;   // uint per scan block (scan compaction)
+APERTURE_CONST kWfBindingFlags = kWfBindingFirst + 6;       // uint per dispatch index: 1 = path alive after shade
+APERTURE_CONST kWfBindingQueues = kWfBindingFirst + 7;      // uint[2 * pool]: two queues of slot indices, ping-pong
+APERTURE_CONST kWfBindingFree = kWfBindingFirst + 8;        // uint[pool]: free slots (dead paths) for regeneration
+APERTURE_CONST kWfBindingControl = kWfBindingFirst + 9;     // GpuWfControl
+APERTURE_CONST kWfBindingSamples = kWfBindingFirst + 10;    // vec4 per sample of the batch: rgb radiance, a: bits
+                                                            // of the number of surfaces hit
+APERTURE_CONST kWfBindingBlockSums = kWfBindingFirst + 11;  // uint per scan block (scan compaction)
 // Material sort (kMaterialSortBin): extend writes each queue entry's bin, the sort kernel
 // scatters the queue's slots into the sorted queue, grouped by bin; shade and compaction read
 // the sorted queue instead of the current one.
-APERTURE_CONST kWfBindingSortKeys = 23;    // uint per queue position: bin of its hit (kWfBin*)
-APERTURE_CONST kWfBindingSorted = 24;      // uint[pool]: the current queue's slots, by bin
-APERTURE_CONST kWfBindingCount = 25;
+APERTURE_CONST kWfBindingSortKeys = kWfBindingFirst + 12;   // uint per queue position: bin of its hit (kWfBin*)
+APERTURE_CONST kWfBindingSorted = kWfBindingFirst + 13;     // uint[pool]: the current queue's slots, by bin
+APERTURE_CONST kWfBindingCount = kWfBindingFirst + 14;
 
 APERTURE_CONST kWfGroupSize = 64;      // threads per workgroup of the 1D kernels
 APERTURE_CONST kWfScanGroupSize = 256; // elements per block of the scan compaction
 APERTURE_CONST kWfTrackedIterations = 256;  // iterations whose queue length is recorded
 
-// Compaction variants (RenderSettings::compaction).
+// Compaction variants (RenderSettings::compaction; specialization constant kSpecCompaction).
 APERTURE_CONST kCompactionNone = 0;      // one thread per slot every stage; dead lanes idle
 APERTURE_CONST kCompactionAtomic = 1;    // one atomicAdd per surviving / dead path
 APERTURE_CONST kCompactionSubgroup = 2;  // ballot + one atomicAdd per subgroup
 APERTURE_CONST kCompactionScan = 3;      // prefix sum of the alive flags, then scatter
 APERTURE_CONST kCompactionCount = 4;
 
-// Material sort before shade (WavefrontTracer::SetMaterialSort); needs a queue, so not with
-// kCompactionNone.
+// Material sort before shade (WavefrontTracer::SetMaterialSort; kSpecMaterialSort); needs a
+// queue, so not with kCompactionNone.
 APERTURE_CONST kMaterialSortOff = 0;  // shade reads the queue in the order compaction left
 APERTURE_CONST kMaterialSortBin = 1;  // counting sort of the queue by material class
 APERTURE_CONST kMaterialSortCount = 2;

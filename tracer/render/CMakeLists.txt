@@ -6,6 +6,7 @@ add_library(aperture_render STATIC
   multi_device_render.cpp
   kernel_features.cpp
   kernel_specialization.cpp
+  scene_buffers.cpp
   geometry_placement.cpp
   baked_kernel.cpp
   batching.cpp

@@ -9,6 +9,7 @@
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
+#include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -22,21 +23,6 @@ std::span<const uint32_t> KernelFor(const GpuSceneData& scene) {
     if (scene.meshes->triangles.empty()) return {kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)};
     return {kPathTraceMeshesSpv, sizeof(kPathTraceMeshesSpv) / sizeof(uint32_t)};
 }
-
-template <typename T>
-vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
-    return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
-}
-
-// A uniform block's whole fixed-length array, the scene's records first and zeros after (the
-// device may check that a bound range covers the block the shader declares).
-template <typename T>
-vk::Buffer UploadUniform(vk::Context& ctx, const std::vector<T>& v, size_t length) {
-    std::vector<T> padded(length, T{});
-    std::copy_n(v.begin(), std::min(v.size(), length), padded.begin());
-    return vk::CreateDeviceBuffer(ctx, padded.data(), length * sizeof(T), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-}
-
 
 // Makes one batch's shader writes visible to the next batch and to transfers.
 void ComputeBarrier(VkCommandBuffer cmd, VkAccessFlags dstAccess, VkPipelineStageFlags dstStage) {
@@ -70,23 +56,7 @@ PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
       shapeCount_(uint32_t(scene.shapes.size())),
       materialCount_(uint32_t(scene.materials.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
-      shapes_(vk::CreateDeviceBuffer(ctx, scene.shapes.data(),
-                                     scene.shapes.size() * sizeof(gpu::GpuShape), kStorage)),
-      materials_(vk::CreateDeviceBuffer(ctx, scene.materials.data(),
-                                        scene.materials.size() * sizeof(gpu::GpuMaterial), kStorage)),
-      uniformShapes_(UploadUniform(ctx, scene.shapes, gpu::kMaxUniformShapes)),
-      uniformMaterials_(UploadUniform(ctx, scene.materials, gpu::kMaxUniformMaterials)),
-      emitters_(vk::CreateDeviceBuffer(ctx, scene.emitters.data(),
-                                       scene.emitters.size() * sizeof(gpu::GpuEmitter), kStorage)),
-      topNodes_(Upload(ctx, scene.topNodes)),
-      topShapes_(Upload(ctx, scene.topShapes)),
-      meshNodes_(Upload(ctx, scene.meshes->nodes)),
-      triangles_(Upload(ctx, scene.meshes->triangles)),
-      triangleNormals_(Upload(ctx, scene.meshes->normals)),
-      emitterCdf_(Upload(ctx, scene.emitterCdf)),
-      shapeMotion_(Upload(ctx, scene.shapeMotion)),
-      cameraMotion_(vk::CreateDeviceBuffer(ctx, &scene.cameraMotion,
-                                           scene.HasMotion() ? sizeof(scene.cameraMotion) : 0, kStorage)),
+      buffers_(ctx, scene),
       kernel_(KernelFor(scene)) {}
 
 std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
@@ -125,13 +95,8 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     vk::Buffer counters(ctx_, sizeof(gpu::GpuCounters), filmUsage, vk::MemoryKind::Device);
     vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             vk::MemoryKind::Readback);
-    const VkBuffer bindings[gpu::kBindingCount + gpu::kUniformBindingCount] = {
-        shapes_.Handle(),   materials_.Handle(), emitters_.Handle(),  sum.Handle(),
-        sumSq.Handle(),     counters.Handle(),   topNodes_.Handle(),  topShapes_.Handle(),
-        meshNodes_.Handle(), triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
-        shapeMotion_.Handle(), cameraMotion_.Handle(), uniformShapes_.Handle(), uniformMaterials_.Handle()};
     vk::ComputePipeline& pipeline = PipelineFor(VariantFor(s, camera));
-    pipeline.BindBuffers(bindings);
+    pipeline.BindBuffers(buffers_.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle()));
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
@@ -148,6 +113,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     RenderStats local;
     local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
     const int64_t maxBatch = MaxBatchForRayCounter(pixels, s.maxDepth);
+    vk::GpuTimer batchTimer(ctx_);  // the GPU clock the wavefront's stats use too
     int64_t done = 0;
     int64_t batch = 1;
     const double start = NowSeconds();
@@ -169,12 +135,15 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
             vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
             ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
                            VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            batchTimer.Begin(cmd);
             pipeline.Dispatch(cmd, &pc, groupsX, groupsY);
+            batchTimer.End(cmd);
             ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
             const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
             vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
         });
         const double batchSeconds = NowSeconds() - t0;
+        if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
         countersHost.Invalidate();
         gpu::GpuCounters c;
         std::memcpy(&c, countersHost.Mapped(), sizeof(c));

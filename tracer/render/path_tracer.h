@@ -16,6 +16,7 @@
 #include "tracer/render/gpu_scene.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/render/kernel_specialization.h"
+#include "tracer/render/scene_buffers.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
@@ -100,20 +101,7 @@ private:
     uint32_t shapeCount_;
     uint32_t materialCount_;
     uint32_t emitterCount_;
-    vk::Buffer shapes_;
-    vk::Buffer materials_;
-    // Always bound (the kernel declares them); filled when the scene fits the arrays.
-    vk::Buffer uniformShapes_;
-    vk::Buffer uniformMaterials_;
-    vk::Buffer emitters_;
-    vk::Buffer topNodes_;
-    vk::Buffer topShapes_;
-    vk::Buffer meshNodes_;
-    vk::Buffer triangles_;
-    vk::Buffer triangleNormals_;
-    vk::Buffer emitterCdf_;
-    vk::Buffer shapeMotion_;   // GpuShapeMotion per shape; a dummy without motion blur
-    vk::Buffer cameraMotion_;  // GpuCameraMotion; a dummy without motion blur
+    SceneBuffers buffers_;
     std::span<const uint32_t> kernel_;
     // Built on first use: a render with and one without a lens need different pipelines.
     std::vector<std::pair<KernelVariant, std::unique_ptr<vk::ComputePipeline>>> pipelines_;

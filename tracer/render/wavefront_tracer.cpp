@@ -43,12 +43,6 @@ std::span<const uint32_t> Spirv(const uint32_t (&code)[N]) {
     return {code, N};
 }
 
-template <typename T>
-vk::Buffer Upload(vk::Context& ctx, const std::vector<T>& v) {
-    return vk::CreateDeviceBuffer(ctx, v.data(), v.size() * sizeof(T), kStorage);
-}
-
-
 // Every write so far is visible to every later read: shader, transfer and indirect
 // arguments alike. Between all stages: they are few and each depends on the last.
 void FullBarrier(VkCommandBuffer cmd) {
@@ -231,19 +225,10 @@ struct WavefrontTracer::Pipelines {
 WavefrontTracer::WavefrontTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
       origin_(scene.origin),
-      meshes_(!scene.meshes->triangles.empty()),
-      topIsLeaf_(scene.topNodes.size() == 1 ? 1u : 0u),
+      kernels_(scene),
       shapeCount_(uint32_t(scene.shapes.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
-      shapes_(Upload(ctx, scene.shapes)),
-      materials_(Upload(ctx, scene.materials)),
-      emitters_(Upload(ctx, scene.emitters)),
-      topNodes_(Upload(ctx, scene.topNodes)),
-      topShapes_(Upload(ctx, scene.topShapes)),
-      meshNodes_(Upload(ctx, scene.meshes->nodes)),
-      triangles_(Upload(ctx, scene.meshes->triangles)),
-      triangleNormals_(Upload(ctx, scene.meshes->normals)),
-      emitterCdf_(Upload(ctx, scene.emitterCdf)) {}
+      buffers_(ctx, scene) {}
 
 WavefrontTracer::~WavefrontTracer() = default;
 
@@ -254,7 +239,12 @@ void WavefrontTracer::SetMaterialSort(uint32_t sort) {
     materialSort_ = sort;
 }
 
-WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction, uint32_t sort) {
+KernelVariant WavefrontTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
+    return kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits());
+}
+
+WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key) {
+    const uint32_t compaction = key.compaction, sort = key.sort;
     if (compaction >= gpu::kCompactionCount) {
         throw std::invalid_argument("unknown compaction variant " + std::to_string(compaction));
     }
@@ -265,37 +255,53 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(uint32_t compaction, u
                                     "' needs a queue of live paths: use it with compaction atomic, "
                                     "subgroup or scan, not none");
     }
-    auto& slot = pipelines_[compaction * gpu::kMaterialSortCount + sort];
-    if (slot) return *slot;
+    for (auto& [k, pipes] : pipelines_) {
+        if (k == key) return *pipes;
+    }
     auto p = std::make_unique<Pipelines>();
-    const uint32_t none = compaction == gpu::kCompactionNone ? 1u : 0u;
+    // The megakernel's constants (KernelSpecialization), then the wavefront's own.
+    SpecializationValues values = kernels_.Values(key.variant);
+    values[gpu::kSpecCompaction] = compaction;
+    values[gpu::kSpecMaterialSort] = sort;
     const uint32_t push = uint32_t(sizeof(gpu::GpuPushConstants));
-    auto make = [&](std::span<const uint32_t> spirv, std::vector<uint32_t> spec) {
-        return std::make_unique<vk::ComputePipeline>(ctx_, spirv, gpu::kWfBindingCount, push,
-                                                     std::span<const uint32_t>(spec));
+    auto make = [&](std::span<const uint32_t> spirv) {
+        return std::make_unique<vk::ComputePipeline>(
+            ctx_, spirv, gpu::kBindingCount, push, std::span<const uint32_t>(values),
+            gpu::kUniformBindingCount, gpu::kWfBindingCount - gpu::kWfBindingFirst);
     };
-    p->setup = make(Spirv(kWfSetupSpv), {none, sort});
-    p->generate = make(Spirv(kWfGenerateSpv), {none});
-    p->extend = make(meshes_ ? Spirv(kWfExtendMeshesSpv) : Spirv(kWfExtendSpv), {topIsLeaf_, none, sort});
-    p->shade = make(meshes_ ? Spirv(kWfShadeMeshesSpv) : Spirv(kWfShadeSpv), {topIsLeaf_, none, sort});
-    p->accumulate = make(Spirv(kWfAccumulateSpv), {});
+    const bool meshes = kernels_.HasMeshes();
+    const bool baked = key.variant.kind == KernelChoice::Baked;
+    p->setup = make(Spirv(kWfSetupSpv));
+    p->generate = make(Spirv(kWfGenerateSpv));
+    // The baked scene's loops replace the one-leaf loop in extend and in shade's shadow ray.
+    const std::vector<uint32_t> extend = baked ? kernels_.BakedSpirv("wavefront/wf_extend.comp")
+                                               : std::vector<uint32_t>{};
+    const std::vector<uint32_t> shade = baked ? kernels_.BakedSpirv("wavefront/wf_shade.comp")
+                                              : std::vector<uint32_t>{};
+    p->extend = make(baked ? std::span<const uint32_t>(extend)
+                           : meshes ? Spirv(kWfExtendMeshesSpv) : Spirv(kWfExtendSpv));
+    p->shade = make(baked ? std::span<const uint32_t>(shade)
+                          : meshes ? Spirv(kWfShadeMeshesSpv) : Spirv(kWfShadeSpv));
+    p->accumulate = make(Spirv(kWfAccumulateSpv));
     if (compaction == gpu::kCompactionScan) {
         for (uint32_t phase = 0; phase < 3; ++phase) {
-            p->scan[phase] = make(Spirv(kWfCompactScanSpv), {phase, sort});
+            values[gpu::kSpecScanPhase] = phase;
+            p->scan[phase] = make(Spirv(kWfCompactScanSpv));
         }
+        values[gpu::kSpecScanPhase] = 0;
     } else {
-        // wf_compact.comp's mode: 0 counts only, 1 atomic, 2 subgroup.
-        p->compact = make(Spirv(kWfCompactSpv), {compaction, sort});
+        p->compact = make(Spirv(kWfCompactSpv));
     }
-    if (sort != gpu::kMaterialSortOff) p->sort = make(Spirv(kWfSortSpv), {});
-    slot = std::move(p);
-    return *slot;
+    if (sort != gpu::kMaterialSortOff) p->sort = make(Spirv(kWfSortSpv));
+    pipelines_.emplace_back(key, std::move(p));
+    return *pipelines_.back().second;
 }
 
 FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                                  const ProgressFn& progress, const std::atomic<bool>* stop,
                                  RenderStats* stats) {
-    Pipelines& pipes = PipelinesFor(s.compaction, materialSort_);
+    Pipelines& pipes = PipelinesFor({.variant = VariantFor(s, camera), .compaction = s.compaction,
+                                     .sort = materialSort_});
     const bool compacted = s.compaction != gpu::kCompactionNone;
     const bool sorted = materialSort_ != gpu::kMaterialSortOff;
     binTotals_.fill(0);
@@ -318,7 +324,8 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     vk::Buffer counters = device(sizeof(gpu::GpuCounters));
     vk::Buffer origin = device(VkDeviceSize(pool) * 16), direction = device(VkDeviceSize(pool) * 16);
     vk::Buffer throughput = device(VkDeviceSize(pool) * 16), info = device(VkDeviceSize(pool) * 16);
-    vk::Buffer bary = device(VkDeviceSize(pool) * 8), flags = device(VkDeviceSize(pool) * 4);
+    vk::Buffer bary = device(VkDeviceSize(pool) * 8), prevPoint = device(VkDeviceSize(pool) * 16);
+    vk::Buffer flags = device(VkDeviceSize(pool) * 4);
     vk::Buffer queues = device(VkDeviceSize(pool) * 8), freeSlots = device(VkDeviceSize(pool) * 4);
     vk::Buffer control = device(sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     vk::Buffer samples = device(maxSamples * sizeof(glm::vec4));
@@ -343,13 +350,15 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     vk::Buffer controlHost(ctx_, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            vk::MemoryKind::Readback);
 
-    const VkBuffer bindings[gpu::kWfBindingCount] = {
-        shapes_.Handle(), materials_.Handle(), emitters_.Handle(), sum.Handle(), sumSq.Handle(),
-        counters.Handle(), topNodes_.Handle(), topShapes_.Handle(), meshNodes_.Handle(),
-        triangles_.Handle(), triangleNormals_.Handle(), emitterCdf_.Handle(),
-        origin.Handle(), direction.Handle(), throughput.Handle(), info.Handle(), bary.Handle(),
-        flags.Handle(), queues.Handle(), freeSlots.Handle(), control.Handle(), samples.Handle(),
-        blockSums.Handle(), sortKeys.Handle(), sortedQueue.Handle()};
+    const auto scene = buffers_.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle());
+    VkBuffer bindings[gpu::kWfBindingCount];
+    std::copy(scene.begin(), scene.end(), bindings);
+    static_assert(std::tuple_size_v<decltype(scene)> == gpu::kWfBindingFirst);
+    const vk::Buffer* wavefront[] = {&origin, &direction, &throughput, &info, &bary, &prevPoint,
+                                     &flags, &queues, &freeSlots, &control, &samples, &blockSums,
+                                     &sortKeys, &sortedQueue};
+    static_assert(std::size(wavefront) == gpu::kWfBindingCount - gpu::kWfBindingFirst);
+    for (size_t b = 0; b < std::size(wavefront); ++b) bindings[gpu::kWfBindingFirst + b] = wavefront[b]->Handle();
     for (vk::ComputePipeline* p : pipes.All()) p->BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);

@@ -1,12 +1,15 @@
 // The wavefront integrator (issue 6): the megakernel's estimator split into kernels that each
 // run over a queue of paths: setup (queue sizes and indirect dispatch arguments, on the GPU),
 // generate (camera paths into free slots, regenerating finished ones until the batch's
-// samples are all started), extend (nearest hit), shade (emission with MIS, next-event
-// estimation with an inline shadow ray, BSDF sampling, Russian roulette, media), compact
-// (four variants, RenderSettings::compaction) and, once per batch, accumulate (per-sample
-// radiance into the film sums in sample order, so the sums have the megakernel's shape and
-// do not depend on the order paths finish in). Path state is structure-of-arrays in storage
-// buffers (kBytesPerPath). Motion blur is not supported: the scene's frame-F shapes are used.
+// samples are all started), extend (nearest hit), shade (the megakernel's path vertex,
+// shaders/lib/path_vertex.glsl: emission with MIS, next-event estimation with an inline
+// shadow ray, BSDF sampling, Russian roulette, media), compact (four variants,
+// RenderSettings::compaction) and, once per batch, accumulate (per-sample radiance into the
+// film sums in sample order, so the sums have the megakernel's shape and do not depend on
+// the order paths finish in). Path state is structure-of-arrays in storage buffers
+// (kBytesPerPath). The kernels are built as the megakernel is (KernelSpecialization): the
+// same --kernel (generic, specialized, baked) and --geometry variants, motion blur included;
+// only the megakernel's path regeneration has no meaning here.
 // Optionally (SetMaterialSort) the queue is sorted by material class between extend and
 // shade, a counting sort on the GPU: extend counts the bins, one more kernel scatters.
 #pragma once
@@ -19,6 +22,8 @@
 #include <vector>
 
 #include "tracer/render/gpu_scene.h"
+#include "tracer/render/kernel_specialization.h"
+#include "tracer/render/scene_buffers.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
@@ -48,7 +53,7 @@ class WavefrontTracer {
 public:
     /// Path state per slot (origin, direction, throughput, info, barycentrics) plus flag,
     /// two queue entries and a free-list entry.
-    static constexpr uint32_t kStateBytesPerPath = 72;
+    static constexpr uint32_t kStateBytesPerPath = 88;
     static constexpr uint32_t kBytesPerPath = kStateBytesPerPath + 16;
     /// With the material sort: a bin and a sorted-queue entry per slot on top.
     static constexpr uint32_t kSortBytesPerPath = 8;
@@ -71,6 +76,11 @@ public:
     WavefrontTracer(vk::Context& ctx, const GpuSceneData& scene);
     ~WavefrontTracer();
 
+    /// The build of the kernels Render uses for these settings and this camera (as
+    /// PathTracer::VariantFor, without path regeneration). Throws std::runtime_error when
+    /// settings.kernel is Baked and the scene cannot be baked.
+    KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
+
     /// Same contract as PathTracer::Render; also fills stats->stageSeconds, gpuSeconds and
     /// pathsPerIteration. Throws std::invalid_argument for an unknown compaction.
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
@@ -89,25 +99,22 @@ public:
 
 private:
     struct Pipelines;
-    Pipelines& PipelinesFor(uint32_t compaction, uint32_t sort);
+    struct PipelineKey {
+        KernelVariant variant;
+        uint32_t compaction = 0;
+        uint32_t sort = 0;
+        bool operator==(const PipelineKey&) const = default;
+    };
+    Pipelines& PipelinesFor(const PipelineKey& key);
 
     vk::Context& ctx_;
     glm::dvec3 origin_;
-    bool meshes_;
-    uint32_t topIsLeaf_;
+    KernelSpecialization kernels_;
     uint32_t shapeCount_;
     uint32_t emitterCount_;
-    vk::Buffer shapes_;
-    vk::Buffer materials_;
-    vk::Buffer emitters_;
-    vk::Buffer topNodes_;
-    vk::Buffer topShapes_;
-    vk::Buffer meshNodes_;
-    vk::Buffer triangles_;
-    vk::Buffer triangleNormals_;
-    vk::Buffer emitterCdf_;
-    // By compaction and material sort (compaction * 2 + sort), made on first use.
-    std::array<std::unique_ptr<Pipelines>, 8> pipelines_;
+    SceneBuffers buffers_;
+    // By variant, compaction and material sort, made on first use.
+    std::vector<std::pair<PipelineKey, std::unique_ptr<Pipelines>>> pipelines_;
     uint32_t materialSort_ = 0;
     std::array<uint64_t, kSortBins> binTotals_{};
     SortCapture* capture_ = nullptr;

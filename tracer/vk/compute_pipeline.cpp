@@ -6,15 +6,16 @@ namespace aperture::vk {
 
 ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
                                  uint32_t storageBuffers, uint32_t pushConstantBytes,
-                                 std::span<const uint32_t> specialization, uint32_t uniformBuffers)
-    : ctx_(ctx), pushConstantBytes_(pushConstantBytes), storageBuffers_(storageBuffers) {
+                                 std::span<const uint32_t> specialization, uint32_t uniformBuffers,
+                                 uint32_t trailingStorageBuffers)
+    : ctx_(ctx), pushConstantBytes_(pushConstantBytes), storageBuffers_(storageBuffers),
+      uniformBuffers_(uniformBuffers) {
     VkDevice device = ctx.Device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
-    for (uint32_t i = 0; i < storageBuffers + uniformBuffers; ++i) {
+    for (uint32_t i = 0; i < storageBuffers + uniformBuffers + trailingStorageBuffers; ++i) {
         bindings.push_back({
             .binding = i,
-            .descriptorType = i < storageBuffers ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
-                                                 : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+            .descriptorType = DescriptorType(i),
             .descriptorCount = 1,
             .stageFlags = VK_SHADER_STAGE_COMPUTE_BIT,
         });
@@ -72,7 +73,7 @@ ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
     vkDestroyShaderModule(device, module, nullptr);
 
     const VkDescriptorPoolSize poolSizes[] = {
-        {.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = storageBuffers},
+        {.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = storageBuffers + trailingStorageBuffers},
         {.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .descriptorCount = uniformBuffers},
     };
     const VkDescriptorPoolCreateInfo poolInfo{
@@ -99,6 +100,11 @@ ComputePipeline::~ComputePipeline() {
     vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
 }
 
+VkDescriptorType ComputePipeline::DescriptorType(uint32_t binding) const {
+    const bool uniform = binding >= storageBuffers_ && binding < storageBuffers_ + uniformBuffers_;
+    return uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
 void ComputePipeline::BindBuffers(std::span<const VkBuffer> buffers) {
     std::vector<VkDescriptorBufferInfo> infos;
     std::vector<VkWriteDescriptorSet> writes;
@@ -110,8 +116,7 @@ void ComputePipeline::BindBuffers(std::span<const VkBuffer> buffers) {
             .dstSet = set_,
             .dstBinding = i,
             .descriptorCount = 1,
-            .descriptorType = i < storageBuffers_ ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
-                                                  : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+            .descriptorType = DescriptorType(i),
             .pBufferInfo = &infos.back(),
         });
     }

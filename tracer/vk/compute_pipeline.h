@@ -1,6 +1,6 @@
 // A compute pipeline whose only resources are storage buffers at bindings 0..N-1 of set 0,
-// optionally uniform buffers at N..N+U-1, and one push-constant block: the shape of every
-// Aperture kernel.
+// optionally uniform buffers at N..N+U-1 and more storage buffers after them, and one
+// push-constant block: the shape of every Aperture kernel.
 #pragma once
 
 #include <volk.h>
@@ -16,10 +16,11 @@ namespace aperture::vk {
 class ComputePipeline {
 public:
     /// specialization: values of the shader's constant_id 0, 1, ... (32-bit each).
-    /// uniformBuffers: bindings storageBuffers.. are uniform buffers.
+    /// uniformBuffers: bindings storageBuffers.. are uniform buffers; trailingStorageBuffers:
+    /// storage buffers after those (the wavefront's, after the megakernel's bindings).
     ComputePipeline(Context& ctx, std::span<const uint32_t> spirv, uint32_t storageBuffers,
                     uint32_t pushConstantBytes, std::span<const uint32_t> specialization = {},
-                    uint32_t uniformBuffers = 0);
+                    uint32_t uniformBuffers = 0, uint32_t trailingStorageBuffers = 0);
     ~ComputePipeline();
     ComputePipeline(const ComputePipeline&) = delete;
     ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -31,9 +32,12 @@ public:
                   uint32_t groupsY) const;
 
 private:
+    VkDescriptorType DescriptorType(uint32_t binding) const;
+
     Context& ctx_;
     uint32_t pushConstantBytes_;
     uint32_t storageBuffers_;
+    uint32_t uniformBuffers_;
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
