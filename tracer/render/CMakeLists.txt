@@ -36,5 +36,5 @@ aperture_add_test(multi_device_tests
 
 # The wavefront integrator against the megakernel (statistical equality, determinism, spp).
 aperture_add_test(wavefront_tests
-  SOURCES wavefront_tracer_test.cpp test_scenes.cpp
+  SOURCES wavefront_tracer_test.cpp wavefront_equality_test.cpp test_scenes.cpp
   LIBS aperture_render aperture_validation)
