@@ -12,6 +12,12 @@
 #   wavefront.json    wavefront vs megakernel; the material sort (sort:bin) at depth 8 for
 #                     subgroup and scan on the sample and scenes/materials.txt
 #   mesh.jsonl        mesh scale (1k..1M triangles)
+#   fold.json         (section "fold", not in the default list) every row of
+#                     aperture_wavefront_bench: both integrators by GPU timestamps, compaction
+#                     none|atomic|subgroup|scan x material sort, geometry storage|uniform|
+#                     shared, kernel generic|specialized|baked, the sample scene closed and
+#                     open at depth 1/8/32, scenes/materials.txt and a 100k-triangle mesh scene
+#                     at depth 8:  SECTIONS="fold" bash bench/gpu_session.sh
 #   log.txt           everything printed
 set -uo pipefail
 out=${OUT:-out/gpu}
@@ -107,6 +113,13 @@ if on bench; then
   wf_rows+='|/(subgroup|scan)/(sort:bin/)?(sample_closed|materials)/depth:8'
   APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=16 timeout 100 $run aperture_wavefront_bench --benchmark_filter="$wf_rows" \
     --benchmark_out="$out/wavefront.json" --benchmark_out_format=json --benchmark_repetitions=3 \
+    --benchmark_min_time=0.1 2>&1 | grep -E "median" | awk '{print $1, $2, $3, $NF}'
+fi
+
+if on fold; then
+  stamp "fold: wavefront and megakernel, one path step, GPU time"
+  APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=16 timeout 500 $run aperture_wavefront_bench \
+    --benchmark_out="$out/fold.json" --benchmark_out_format=json --benchmark_repetitions=3 \
     --benchmark_min_time=0.1 2>&1 | grep -E "median" | awk '{print $1, $2, $3, $NF}'
 fi
 

@@ -3,8 +3,10 @@
 // (generic, specialized to the scene's features, scene baked in; kernel_features.h), and where
 // the generic and specialized kernels read shapes and materials from (storage, uniform or
 // shared memory; geometry_placement.h; the label says which ran), and with path regeneration
-// on and off (RegenerateChoice; auto picks on for GPUs). Run:
-//   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json \
+// on and off (RegenerateChoice; auto picks on for GPUs). Manual time: the GPU time of the
+// batches from timestamp queries (RenderStats::gpuSeconds, the clock of wavefront_bench.cpp
+// too), their wall time on a device without timestamps; wall_seconds beside it. Run:
+//   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json
 //       --benchmark_out_format=json
 // APERTURE_BENCH_RES (default 800) sets the square resolution, APERTURE_BENCH_SPP (default 1)
 // the samples per pixel of one iteration.
@@ -35,19 +37,26 @@ void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDept
     state.SetLabel(std::string("geometry:") + GeometryPlacementName(variant.geometry) +
                    " regenerate:" + (variant.regeneratePaths ? "on" : "off"));
     uint64_t rays = 0, samples = 0;
+    double wall = 0.0, gpu = 0.0;
     uint32_t seed = 0;
     for (auto _ : state) {
         RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth,
                          .kernel = kernel, .geometry = geometry, .regenerate = regenerate};
         RenderStats stats;
         tracer.Render(s, camera, {}, nullptr, &stats);
-        state.SetIterationTime(stats.seconds);
+        // GPU timestamps, the wavefront bench's clock too; the batches' wall time where the
+        // device has none.
+        state.SetIterationTime(stats.gpuSeconds > 0.0 ? stats.gpuSeconds : stats.seconds);
+        wall += stats.seconds;
+        gpu += stats.gpuSeconds;
         rays += stats.rays;
         samples += uint64_t(res) * uint64_t(res) * uint64_t(spp);
     }
     state.counters["samples_per_second"] = benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
     state.counters["rays_per_second"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
     state.counters["rays_per_sample"] = double(rays) / double(samples);
+    state.counters["gpu_seconds"] = gpu / double(state.iterations());  // 0: no timestamps
+    state.counters["wall_seconds"] = wall / double(state.iterations());
 }
 
 void Register(const std::string& name, KernelChoice kernel, Scene (*scene)(), uint32_t depth) {

@@ -28,7 +28,7 @@ float FresnelDielectric(float cosI, float eta) {
 vec3 EvalRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     if (dot(n, wi) <= 0.0) return vec3(0.0);
     vec3 f = m.diffuse.rgb * kInvPi;
-    float e = m.phong.a;
+    float e = PhongExponent(m);
     if (APERTURE_HAS_PHONG && e > 0.0) {
         float c = max(0.0, dot(reflect(-wo, n), wi));
         f += m.phong.rgb * ((e + 2.0) / (2.0 * kPi)) * pow(c, e);
@@ -39,21 +39,21 @@ vec3 EvalRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
 float PdfRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 wi) {
     float cosI = dot(n, wi);
     if (cosI <= 0.0) return 0.0;
-    float pPhong = m.lobe.x;
+    float pPhong = PhongLobeProbability(m);
     float pdf = (1.0 - pPhong) * cosI * kInvPi;
     if (APERTURE_HAS_PHONG && pPhong > 0.0) {
-        float e = m.phong.a;
+        float e = PhongExponent(m);
         float c = max(0.0, dot(reflect(-wo, n), wi));
         pdf += pPhong * ((e + 1.0) / (2.0 * kPi)) * pow(c, e);
     }
     return pdf;
 }
 
-// Picks the Phong lobe with probability lobe.x, else the cosine lobe. False when the sampled
+// Picks the Phong lobe with probability PhongLobeProbability, else the cosine lobe. False when the sampled
 // direction falls below the surface (the sample then carries no energy).
 bool SampleRemainder(GpuMaterial m, vec3 n, vec3 wo, vec3 u, out vec3 wi) {
-    if (APERTURE_HAS_PHONG && u.x < m.lobe.x) {
-        wi = FrameFromNormal(reflect(-wo, n)) * SamplePhongLobe(u.yz, m.phong.a);
+    if (APERTURE_HAS_PHONG && u.x < PhongLobeProbability(m)) {
+        wi = FrameFromNormal(reflect(-wo, n)) * SamplePhongLobe(u.yz, PhongExponent(m));
     } else {
         wi = FrameFromNormal(n) * SampleCosineHemisphere(u.yz);
     }

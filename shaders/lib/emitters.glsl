@@ -107,7 +107,7 @@ EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
     EmitterSample r;
     r.position = ToWorldPoint(s, pObj);
     r.normal = normalize(ToWorldNormal(s, cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz)));
-    r.pdfArea = em.faceCdf1.w * MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, tri);
+    r.pdfArea = SelectionProbability(em) * MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, tri);
     r.shape = em.info.x;
     return r;
 }
@@ -158,7 +158,7 @@ EmitterSample SampleEmitter(uint e, vec3 u, vec3 ref) {
     EmitterSample r;
     r.position = ToWorldPoint(s, pObj);
     r.normal = normalize(ToWorldNormal(s, nObj));
-    r.pdfArea = em.faceCdf1.w * pdfArea;
+    r.pdfArea = SelectionProbability(em) * pdfArea;
     r.shape = em.info.x;
     return r;
 }

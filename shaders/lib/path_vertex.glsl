@@ -76,7 +76,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
             GpuEmitter em = SceneEmitter(shape.info.z);
             float cosLight = abs(dot(ng, st.dir));
             float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, st.prevPoint);
-            float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
+            float lightPdf = SelectionProbability(em) * areaPdf * t * t / max(cosLight, 1e-12);
             weight = PowerHeuristic(st.prevPdf, lightPdf);
         }
         st.radiance += st.throughput * mat.emission.rgb * weight;
@@ -88,15 +88,15 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
     vec4 u = NextRand4(st.rng);
     vec4 uLight = NextRand4(st.rng);
-    if (kHasMirror && u.w < mat.diffuse.a) {
+    if (kHasMirror && u.w < MirrorProbability(mat)) {
         // Mirror, tinted by SPECRGB.
         st.dir = reflect(st.dir, n);
         st.throughput *= mat.specular.rgb;
         st.prevSpecular = true;
-    } else if (kHasDielectric && u.w < mat.specular.a) {
+    } else if (kHasDielectric && u.w < MirrorOrDielectricProbability(mat)) {
         // Smooth dielectric: reflect with the Fresnel probability, else refract.
         bool entering = dot(wo, ng) > 0.0;
-        float eta = entering ? mat.emission.a : 1.0 / mat.emission.a;
+        float eta = entering ? IndexOfRefraction(mat) : 1.0 / IndexOfRefraction(mat);
         float cosI = dot(wo, n);
         float fresnel = FresnelDielectric(cosI, eta);
         if (u.x < fresnel) {

@@ -131,6 +131,25 @@ struct GpuEmitter {
     vec4 selectCdf;     // x: cumulative selection probability up to and including this one
 };
 
+// Named reads of the packed fields above, for the shaders and the host alike (a field that
+// carries a probability under a colour's name is read by what it means, never by .a or .w).
+#ifdef __cplusplus
+#define APERTURE_IN(T) const T&
+#define APERTURE_FN inline
+#else
+#define APERTURE_IN(T) T
+#define APERTURE_FN
+#endif
+APERTURE_FN float MirrorProbability(APERTURE_IN(GpuMaterial) m) { return m.diffuse.a; }
+// P(mirror) + P(dielectric): u < this and not below P(mirror) picks the dielectric.
+APERTURE_FN float MirrorOrDielectricProbability(APERTURE_IN(GpuMaterial) m) { return m.specular.a; }
+APERTURE_FN float IndexOfRefraction(APERTURE_IN(GpuMaterial) m) { return m.emission.a; }
+APERTURE_FN float PhongExponent(APERTURE_IN(GpuMaterial) m) { return m.phong.a; }  // 0: no lobe
+APERTURE_FN float PhongLobeProbability(APERTURE_IN(GpuMaterial) m) { return m.lobe.x; }  // of the remainder
+APERTURE_FN float SelectionProbability(APERTURE_IN(GpuEmitter) em) { return em.faceCdf1.w; }
+#undef APERTURE_IN
+#undef APERTURE_FN
+
 // Counters written by the shader with atomics, read back by the host after each batch.
 struct GpuCounters {
     uint rays;               // extension + shadow rays traced

@@ -56,6 +56,6 @@ void main() {
         vec3 pObj = ToObjectPoint(s, p);
         vec3 ng = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
         outputs[2u * i] = vec4(EmitterAreaPdf(em, s, pObj, o), tBest, abs(dot(ng, d)), float(hit));
-        outputs[2u * i + 1u] = vec4(em.faceCdf1.w, 0.0, 0.0, 0.0);
+        outputs[2u * i + 1u] = vec4(SelectionProbability(em), 0.0, 0.0, 0.0);
     }
 }

@@ -42,6 +42,17 @@ uint PoolSize() { return control.queue.w; }
 uint CurrentQueue() { return pc.mode.z; }
 uint NextQueue() { return 1u - pc.mode.z; }
 
+// The path slot that dispatch index i of extend or shade works on: without compaction slot
+// i, if its path is alive; with it, entry i of the current queue, or of the sorted queue
+// once the material sort has run (`sorted`). False when i has no path this iteration.
+bool SlotInFlight(uint i, bool sorted, out uint slot) {
+    slot = i;
+    if (kNoCompaction) return i < PoolSize() && flags[i] != 0u;
+    if (i >= control.queue[CurrentQueue()]) return false;
+    slot = sorted ? sortedQueue[i] : queues[CurrentQueue() * PoolSize() + i];
+    return true;
+}
+
 // Sample id k of a batch: pixel k mod pixels, sample index (within the batch) k / pixels, so
 // the first wave covers the image once, in pixel order.
 uint PixelOfSample(uint k) { return k % (pc.image.x * pc.image.y); }

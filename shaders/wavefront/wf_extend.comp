@@ -27,14 +27,8 @@ void main() {
     StageGeometry(gl_LocalInvocationIndex);  // --geometry shared
     barrier();
     uint i = gl_GlobalInvocationID.x;
-    bool inFlight;
-    uint slot = i;
-    if (kNoCompaction) {
-        inFlight = i < PoolSize() && flags[i] != 0u;
-    } else {
-        inFlight = i < control.queue[CurrentQueue()];
-        if (inFlight) slot = queues[CurrentQueue() * PoolSize() + i];
-    }
+    uint slot;
+    bool inFlight = SlotInFlight(i, false, slot);
     uint bin = 0u;
     if (inFlight) {
         ResumeShutterTime(slot);

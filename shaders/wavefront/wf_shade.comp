@@ -35,16 +35,8 @@ void main() {
     StageGeometry(gl_LocalInvocationIndex);  // --geometry shared
     barrier();
     uint i = gl_GlobalInvocationID.x;
-    bool inFlight;
-    uint slot = i;
-    if (kNoCompaction) {
-        inFlight = i < PoolSize() && flags[i] != 0u;
-    } else {
-        inFlight = i < control.queue[CurrentQueue()];
-        if (inFlight) {
-            slot = kMaterialSort != kMaterialSortOff ? sortedQueue[i] : queues[CurrentQueue() * PoolSize() + i];
-        }
-    }
+    uint slot;
+    bool inFlight = SlotInFlight(i, kMaterialSort != kMaterialSortOff, slot);
     uint shadowRays = 0u;
     if (inFlight) flags[i] = ShadePath(slot, shadowRays) ? 1u : 0u;
     uint n = subgroupAdd(shadowRays);

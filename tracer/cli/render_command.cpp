@@ -163,8 +163,8 @@ int RunRender(const RenderOptions& o) {
         } else {
             multi = std::make_unique<MultiDeviceRenderer>(contextList, gpuScenes[i]);
         }
-        if (!wavefront && o.geometry != "auto") {
-            // The same test PathTracer::VariantFor makes (on the first device, with --devices).
+        if (o.geometry != "auto") {
+            // The same test both integrators' VariantFor make (on the first device, with --devices).
             const std::string misfit = PlacementMisfit(settings.geometry, gpuScenes[i].shapes.size(),
                                                        gpuScenes[i].materials.size(), ctx->Limits());
             if (!misfit.empty()) {
@@ -205,10 +205,10 @@ int RunRender(const RenderOptions& o) {
 
         const KernelVariant variant = multi    ? multi->VariantFor(settings, camera)
                                       : tracer ? tracer->VariantFor(settings, camera)
-                                               : KernelVariant{};
+                                               : wavefront->VariantFor(settings, camera);
         const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
                           .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
-                          .kernel = wavefront ? std::string("wavefront") : variant.Name(),
+                          .kernel = wavefront ? "wavefront " + variant.Name() : variant.Name(),
                           .geometry = GeometryPlacementName(variant.geometry),
                           .geometryRequested = o.geometry,
                           .regeneratePaths = !wavefront && variant.regeneratePaths,

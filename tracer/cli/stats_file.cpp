@@ -47,6 +47,8 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     json.Field("geometry", run.geometry).Field("geometry_requested", run.geometryRequested);
     json.Field("regenerate_paths", run.regeneratePaths);
     json.Field("spp", film.spp).Field("seconds", stats.seconds);
+    // The batches' GPU time from timestamp queries, both integrators (0: not measured).
+    json.Field("gpu_seconds", stats.gpuSeconds);
     json.Field("samples_per_second", SamplesPerSecond(film, stats));
     json.Field("rays", stats.rays);
     json.Field("rays_per_second", stats.seconds > 0.0 ? double(stats.rays) / stats.seconds : 0.0);

@@ -74,12 +74,10 @@ KernelFeatures FeaturesOf(const GpuSceneData& scene) {
     for (size_t i = 0; i < scene.materials.size(); ++i) {
         if (!used[i]) continue;
         const gpu::GpuMaterial& m = scene.materials[i];
-        // See ResolveMaterial: diffuse.a = P(mirror), specular.a = P(mirror) + P(glass),
-        // phong.a = exponent (0 = no lobe), lobe.x = P(Phong | remainder).
-        const bool glass = m.specular.a > m.diffuse.a;
-        f.mirror |= m.diffuse.a > 0.0f;
+        const bool glass = gpu::MirrorOrDielectricProbability(m) > gpu::MirrorProbability(m);
+        f.mirror |= gpu::MirrorProbability(m) > 0.0f;
         f.dielectric |= glass;
-        f.phong |= m.phong.a > 0.0f || m.lobe.x > 0.0f;
+        f.phong |= gpu::PhongExponent(m) > 0.0f || gpu::PhongLobeProbability(m) > 0.0f;
         const bool medium = m.medium.r > 0.0f || m.medium.g > 0.0f || m.medium.b > 0.0f ||
                             m.medium.a > 0.0f;
         f.medium |= glass && medium;
