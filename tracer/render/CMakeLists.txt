@@ -19,7 +19,8 @@ target_link_libraries(aperture_render PRIVATE aperture_glsl aperture_glsl_source
 aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
     motion_blur_test.cpp
-    kernel_features_test.cpp baked_kernel_test.cpp geometry_placement_test.cpp
+    kernel_features_test.cpp kernel_specialization_test.cpp baked_kernel_test.cpp
+    geometry_placement_test.cpp
     path_regeneration_test.cpp
   LIBS aperture_render aperture_validation)
 
