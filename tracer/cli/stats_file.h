@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "tracer/io/exr_io.h"
+#include "tracer/render/film_sums.h"
 #include "tracer/render/multi_device_render.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/render/render_stats.h"
 
 namespace aperture {
 

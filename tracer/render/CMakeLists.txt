@@ -8,7 +8,8 @@ add_library(aperture_render STATIC
   geometry_placement.cpp
   baked_kernel.cpp
   batching.cpp
-  film.cpp)
+  film.cpp
+  render_stats.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders
   aperture_wavefront_shaders)

@@ -4,11 +4,15 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "shaders/shared/gpu_types.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/render/render_stats.h"
 
 namespace aperture {
+
+/// Called after each batch with the samples per pixel done so far and the elapsed seconds.
+using ProgressFn = std::function<void(int64_t sppDone, double seconds)>;
 
 /// Seconds on a monotonic clock.
 double NowSeconds();

@@ -2,7 +2,9 @@
 #pragma once
 
 #include "tracer/io/image.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/render/film_sums.h"
+#include "tracer/vk/buffer.h"
+#include "tracer/vk/context.h"
 
 namespace aperture {
 

@@ -52,18 +52,6 @@ void ComputeBarrier(VkCommandBuffer cmd, VkAccessFlags dstAccess, VkPipelineStag
 
 }  // namespace
 
-std::vector<uint64_t> RenderStats::PathsAlivePerBounce() const {
-    std::vector<uint64_t> alive;
-    // alive[b] = sum over k > b of histogram[k]; trailing zeros are dropped.
-    uint64_t running = 0;
-    for (size_t k = pathLengthHistogram.size(); k-- > 1;) {
-        running += pathLengthHistogram[k];
-        alive.insert(alive.begin(), running);
-    }
-    while (!alive.empty() && alive.back() == 0) alive.pop_back();
-    return alive;
-}
-
 PathTracer::PathTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
       origin_(scene.origin),

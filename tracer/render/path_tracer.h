@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <span>
@@ -13,66 +12,18 @@
 
 #include <glm/glm.hpp>
 
+#include "tracer/render/batching.h"
+#include "tracer/render/film_sums.h"
 #include "tracer/render/gpu_scene.h"
 #include "tracer/render/kernel_features.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/render/render_stats.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
 #include "tracer/vk/context.h"
 
 namespace aperture {
-
-struct RenderSettings {
-    int width = 0;
-    int height = 0;
-    int64_t spp = 1;          // samples per pixel to reach (upper bound with a time limit)
-    int64_t firstSample = 0;  // sample indices [firstSample, firstSample + spp): a chunk of a
-                              // larger render (multi-device); the RNG stream is the index
-    double timeLimit = 0.0;   // seconds; 0 = none
-    uint32_t seed = 0;
-    uint32_t maxDepth = 8;    // scattering events per path
-    uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
-    double targetBatchSeconds = 0.2;  // each submit stays well under a second
-    uint32_t injectNanEvery = 0;      // tests only: make every n-th sample index NaN
-    // Wavefront integrator only (tracer/render/wavefront_tracer.h):
-    uint32_t compaction = 2;      // gpu::kCompaction* (wavefront/wf_types.h): 0 none,
-                                  // 1 atomic, 2 subgroup (default), 3 scan
-    uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
-    KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
-    // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that
-    // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
-    GeometryPlacement geometry = GeometryPlacement::Storage;
-    RegenerateChoice regenerate = RegenerateChoice::Auto;  // megakernel path regeneration
-};
-
-/// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
-struct FilmSums {
-    int width = 0;
-    int height = 0;
-    int64_t spp = 0;  // samples taken per pixel (finite or not)
-    std::vector<glm::vec4> sum;
-    std::vector<glm::vec4> sumSq;
-};
-
-struct RenderStats {
-    double seconds = 0.0;  // wall time of the batches, excluding set-up and read-back
-    uint64_t rays = 0;
-    uint64_t nonFiniteSamples = 0;
-    std::vector<uint64_t> pathLengthHistogram;  // see GpuCounters::pathLength
-    int batches = 0;
-    // Wavefront integrator only: GPU seconds per stage from timestamp queries, in kernel
-    // order (generate, extend, shade, compact, accumulate), their sum, and the paths
-    // extended in each iteration of a batch (summed over batches).
-    std::vector<std::pair<std::string, double>> stageSeconds;
-    double gpuSeconds = 0.0;
-    std::vector<uint64_t> pathsPerIteration;
-
-    /// Paths alive at bounce b: those that hit more than b surfaces.
-    std::vector<uint64_t> PathsAlivePerBounce() const;
-};
-
-/// Called after each batch with the samples per pixel done so far and the elapsed seconds.
-using ProgressFn = std::function<void(int64_t sppDone, double seconds)>;
 
 class PathTracer {
 public:

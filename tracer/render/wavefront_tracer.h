@@ -19,7 +19,10 @@
 #include <vector>
 
 #include "tracer/render/gpu_scene.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/render/batching.h"
+#include "tracer/render/film_sums.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/render/render_stats.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"

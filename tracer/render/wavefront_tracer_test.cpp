@@ -5,6 +5,7 @@
 // scattering medium and a mirror. Small path pools force regeneration into free slots.
 // The material sort (MaterialSort tests below) must leave every bit of the image unchanged,
 // and its sorted queue must be the live queue grouped by bin.
+#include "tracer/render/path_tracer.h"
 #include "tracer/render/wavefront_tracer.h"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "tracer/render/path_tracer.h"
+#include "tracer/render/film_sums.h"
 
 namespace aperture::viewer {
 

@@ -1,0 +1,37 @@
+// What one render asks of an integrator: image size, the sample range and budget, the seed,
+// the path depth, and the variant choices (kernel build, geometry placement, regeneration,
+// compaction). Integrator::Support (integrator.h) says which of the choices each one honours.
+#pragma once
+
+#include <cstdint>
+
+#include "shaders/shared/gpu_types.h"
+#include "tracer/render/geometry_placement.h"
+#include "tracer/render/kernel_features.h"
+
+namespace aperture {
+
+struct RenderSettings {
+    int width = 0;
+    int height = 0;
+    int64_t spp = 1;          // samples per pixel to reach (upper bound with a time limit)
+    int64_t firstSample = 0;  // sample indices [firstSample, firstSample + spp): a chunk of a
+                              // larger render (multi-device); the RNG stream is the index
+    double timeLimit = 0.0;   // seconds; 0 = none
+    uint32_t seed = 0;
+    uint32_t maxDepth = 8;    // scattering events per path
+    uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
+    double targetBatchSeconds = 0.2;  // each submit stays well under a second
+    uint32_t injectNanEvery = 0;      // tests only: make every n-th sample index NaN
+    // Wavefront integrator only (tracer/render/wavefront_tracer.h):
+    uint32_t compaction = 2;      // gpu::kCompaction* (wavefront/wf_types.h): 0 none,
+                                  // 1 atomic, 2 subgroup (default), 3 scan
+    uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
+    KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
+    // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that
+    // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
+    GeometryPlacement geometry = GeometryPlacement::Storage;
+    RegenerateChoice regenerate = RegenerateChoice::Auto;  // megakernel path regeneration
+};
+
+}  // namespace aperture
