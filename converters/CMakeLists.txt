@@ -1,19 +1,19 @@
-# Scene converters (POV-Ray 3.7, Mitsuba 3) on the tracer's own parser and material folding.
+# Scene converters (POV-Ray 3.7, Mitsuba 3) on the tracer's own parser, OBJ loader and material
+# model: the scene and model libraries only, no Vulkan.
 add_library(aperture_converters STATIC
   scene_mapping.cpp
   povray.cpp
   povray_lights.cpp
-  mitsuba.cpp
-  obj_reader.cpp)
+  mitsuba.cpp)
 target_include_directories(aperture_converters PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_render)
+target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_model)
 
 # EXR -> PFM for the Python reference runner in validation/povray (numpy reads PFM).
 add_executable(aperture-exr2pfm exr_to_pfm.cpp)
 target_link_libraries(aperture-exr2pfm PRIVATE aperture_io)
 
 aperture_add_test(converters_tests
-  SOURCES povray_test.cpp mitsuba_test.cpp obj_reader_test.cpp
+  SOURCES povray_test.cpp mitsuba_test.cpp
   LIBS aperture_converters)
 
 # `aperture convert`'s own tests sit beside it in tracer/cli; registered here with the converters.

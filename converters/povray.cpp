@@ -4,9 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "converters/obj_reader.h"
 #include "converters/povray_lights.h"
 #include "converters/scene_mapping.h"
+#include "tracer/scene/obj_loader.h"
 
 namespace aperture {
 
@@ -37,18 +37,34 @@ std::string Shape(const Object& obj, NoteList& notes) {
         case ShapeType::Mesh:
             break;
     }
-    // The tracer does not draw meshes yet; the mesh2 uses the OBJ's coordinates as they are,
-    // under the object's matrix, shaded flat.
-    notes.Add(
-        "OBJ meshes: vertices as written in the file, flat-shaded, under the object's matrix");
-    const ObjMesh mesh = ReadObj(obj.meshPath);
+    // The tracer's own OBJ loader (ear-clipped n-gons, `vn` normals), so POV-Ray gets the
+    // triangles Aperture renders, under the object's matrix; its warnings become notes.
+    std::vector<std::string> warnings;
+    const TriangleMesh mesh = LoadObj(obj.meshPath, &warnings);
+    for (const std::string& w : warnings) notes.Add(w);
+    bool smooth = mesh.HasNormals();
+    for (size_t i = 0; smooth && i < mesh.triangles.size(); ++i) smooth = mesh.TriangleHasNormals(i);
+    notes.Add(smooth ? "OBJ meshes: the file's triangles and vn normals (smooth shading, as the tracer), "
+                       "under the object's matrix"
+                     : "OBJ meshes: the file's triangles, flat-shaded where a face has no vn normals "
+                       "(POV-Ray's mesh2 takes normals for all faces or none), under the object's matrix");
     std::ostringstream out;
     out << "mesh2 {\n  vertex_vectors { " << mesh.positions.size();
     for (const glm::vec3& p : mesh.positions)
         out << ", " << PovVec(p);
+    if (smooth) {
+        out << " }\n  normal_vectors { " << mesh.normals.size();
+        for (const glm::vec3& n : mesh.normals)
+            out << ", " << PovVec(n);
+    }
     out << " }\n  face_indices { " << mesh.triangles.size();
-    for (const auto& t : mesh.triangles)
-        out << ", <" << t[0] << ", " << t[1] << ", " << t[2] << ">";
+    for (const glm::uvec3& t : mesh.triangles)
+        out << ", <" << t.x << ", " << t.y << ", " << t.z << ">";
+    if (smooth) {
+        out << " }\n  normal_indices { " << mesh.triangleNormals.size();
+        for (const glm::ivec3& t : mesh.triangleNormals)
+            out << ", <" << t.x << ", " << t.y << ", " << t.z << ">";
+    }
     out << " }\n";
     return out.str();
 }

@@ -203,8 +203,33 @@ TEST(Povray, MeshesBecomeMesh2) {
                              ObjectBlock(0, "quad.obj", 0, "0 0 0", "0 0 0", "1 1 1");
     const Scene scene = ParseSceneText(text, "t.txt", dir.string());
     const std::string pov = ToPovray(scene, {});
-    EXPECT_NE(pov.find("face_indices { 2, <0, 1, 2>, <0, 2, 3> }"), std::string::npos) << pov;
+    // The tracer's ear clipping (TriangulatePolygon): the first corner whose triangle is
+    // counter-clockwise and empty is the ear at vertex 0, clipped as (3, 0, 1); (1, 2, 3) remains.
+    EXPECT_NE(pov.find("face_indices { 2, <3, 0, 1>, <1, 2, 3> }"), std::string::npos) << pov;
     EXPECT_NE(pov.find("vertex_vectors { 4, <0, 0, 0>"), std::string::npos);
+    EXPECT_EQ(pov.find("normal_vectors"), std::string::npos);  // no vn: flat, as the tracer
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Povray, MeshNormalsAreTheTracersVnNormals) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "aperture-povray-mesh-vn";
+    std::filesystem::create_directories(dir);
+    // A concave pentagon, a square with a notch at vertex 1, numbered so that vertex 0 cannot
+    // see vertex 2: a fan from vertex 0 would start with (0, 1, 2), the notch itself. The
+    // tracer's ear clipping (TriangulatePolygon) clips the first corner whose triangle is
+    // counter-clockwise and holds no other vertex: (4, 0, 1), then (4, 1, 2); (2, 3, 4)
+    // remains. Each corner keeps its own vn; vn 0 0 2 is normalised.
+    std::ofstream(dir / "notch.obj") << "v 2 2 0\nv 1 1.5 0\nv 0 2 0\nv 0 0 0\nv 2 0 0\n"
+                                        "vn 0 0 2\nvn 0 1 0\n"
+                                        "f 1//1 2//1 3//2 4//1 5//2\n";
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, "notch.obj", 0, "0 0 0", "0 0 0", "1 1 1");
+    const Scene scene = ParseSceneText(text, "t.txt", dir.string());
+    const std::string pov = ToPovray(scene, {});
+    EXPECT_NE(pov.find("normal_vectors { 2, <0, 0, 1>, <0, 1, 0> }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("face_indices { 3, <4, 0, 1>, <4, 1, 2>, <2, 3, 4> }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("normal_indices { 3, <1, 0, 0>, <1, 0, 1>, <1, 0, 1> }"), std::string::npos) << pov;
     std::filesystem::remove_all(dir);
 }
 

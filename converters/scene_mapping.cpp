@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/material.h"
 
 namespace aperture {
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "validation/chi2.h"
 #include "validation/glsl_harness.h"
 #include "validation/tier.h"

@@ -9,7 +9,7 @@
 #include <numbers>
 #include <random>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 #include "validation/chi2.h"

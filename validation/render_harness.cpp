@@ -1,7 +1,7 @@
 #include "validation/render_harness.h"
 
 #include "tracer/render/film.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/scene/camera.h"
 #include "validation/glsl_harness.h"
 

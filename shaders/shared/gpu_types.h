@@ -23,7 +23,7 @@ APERTURE_CONST kBindingEmitters = 2;
 APERTURE_CONST kBindingFilmSum = 3;
 APERTURE_CONST kBindingFilmSumSq = 4;
 APERTURE_CONST kBindingCounters = 5;
-// Triangle meshes and the top-level BVH (tracer/render/mesh_upload.h, shaders/lib/bvh.glsl).
+// Triangle meshes and the top-level BVH (tracer/model/mesh_upload.h, shaders/lib/bvh.glsl).
 APERTURE_CONST kBindingTopNodes = 6;       // GpuBvhNode: the frame's BVH over all shapes
 APERTURE_CONST kBindingTopShapes = 7;      // uint: shape index of each top-level leaf slot
 APERTURE_CONST kBindingMeshNodes = 8;      // GpuBvhNode: every mesh's BVH, object space

@@ -1,6 +1,4 @@
 add_library(aperture_render STATIC
-  gpu_scene.cpp
-  mesh_upload.cpp
   path_tracer.cpp
   wavefront_tracer.cpp
   multi_device_render.cpp
@@ -11,12 +9,12 @@ add_library(aperture_render STATIC
   film.cpp
   render_stats.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders
+target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_shaders
   aperture_wavefront_shaders)
 target_link_libraries(aperture_render PRIVATE aperture_glsl aperture_glsl_sources)
 
 aperture_add_test(render_tests
-  SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
+  SOURCES film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
     motion_blur_test.cpp
     kernel_features_test.cpp baked_kernel_test.cpp geometry_placement_test.cpp
     path_regeneration_test.cpp

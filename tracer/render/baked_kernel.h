@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 
 namespace aperture {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "tracer/render/geometry_placement.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 
 namespace aperture {
 

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "shaders/mesh_trace_test_spv.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/mesh_test_util.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/vk/buffer.h"

@@ -1,12 +1,12 @@
 // Host side of meshes on the GPU: instance shapes, the top-level BVH over all shapes, the
 // emitter CDF over triangles, shared files, and OBJ errors that name their OBJECT.
-#include "tracer/render/mesh_upload.h"
+#include "tracer/model/mesh_upload.h"
 
 #include <gtest/gtest.h>
 
 #include <bit>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/mesh_test_util.h"
 #include "tracer/render/test_scenes.h"
 

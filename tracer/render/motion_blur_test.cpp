@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "tracer/render/film.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/mesh_test_util.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/context.h"

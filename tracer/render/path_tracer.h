@@ -14,7 +14,7 @@
 
 #include "tracer/render/batching.h"
 #include "tracer/render/film_sums.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/render_stats.h"

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film_sums.h"
 #include "tracer/render/render_settings.h"

@@ -15,7 +15,7 @@
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/util/log.h"

@@ -1,4 +1,6 @@
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
+
+#include "tracer/model/material.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -13,8 +15,6 @@
 namespace aperture {
 
 namespace {
-
-float Luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 void SetRows(glm::vec4 rows[3], const glm::mat4& m) {
     for (int r = 0; r < 3; ++r) rows[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
@@ -141,28 +141,6 @@ size_t GpuSceneData::Bytes() const {
            topShapes.size() * sizeof(uint32_t) + emitterCdf.size() * sizeof(float) +
            shapeMotion.size() * sizeof(gpu::GpuShapeMotion) + (HasMotion() ? sizeof(cameraMotion) : 0) +
            (meshes ? meshes->Bytes() : 0);
-}
-
-gpu::GpuMaterial ResolveMaterial(const Material& m) {
-    glm::vec3 kd = m.rgb;
-    glm::vec3 ks = m.specExponent > 0.0f ? m.specRgb : glm::vec3(0.0f);
-    // Energy conservation: diffuse plus Phong albedo may not exceed 1 in any channel.
-    const glm::vec3 total = kd + ks;
-    const float peak = std::max(total.r, std::max(total.g, total.b));
-    if (peak > 1.0f) {
-        kd /= peak;
-        ks /= peak;
-    }
-    const float lumD = Luminance(kd), lumS = Luminance(ks);
-    const float pPhong = lumS > 0.0f ? lumS / (lumD + lumS) : 0.0f;
-    gpu::GpuMaterial g{};
-    g.diffuse = glm::vec4(kd, m.refl);
-    g.specular = glm::vec4(m.specRgb, m.refl + m.refr);
-    g.phong = glm::vec4(ks, ks == glm::vec3(0.0f) ? 0.0f : m.specExponent);
-    g.emission = glm::vec4(m.rgb * m.emittance, m.ior);
-    g.lobe = glm::vec4(pPhong, 0.0f, 0.0f, 0.0f);
-    g.medium = glm::vec4(m.absCoeff, m.scatter > 0.0f ? m.rsctCoeff : 0.0f);
-    return g;
 }
 
 GpuSceneData BuildGpuScene(const Scene& scene, int frame, MotionBlur motion) {

@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "shaders/shared/gpu_types.h"
-#include "tracer/render/mesh_upload.h"
+#include "tracer/model/material.h"
+#include "tracer/model/mesh_upload.h"
 #include "tracer/scene/camera.h"
 #include "tracer/scene/scene.h"
 
@@ -46,9 +47,6 @@ struct GpuSceneData {
 
 /// Object-to-world of a keyframe in double precision, with `origin` moved to (0, 0, 0).
 glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& frame, const glm::dvec3& origin);
-
-/// The format's material folded into the shader's mixture model (see README "Materials").
-gpu::GpuMaterial ResolveMaterial(const Material& material);
 
 /// Shapes and emitters at camera frame `frame`, with `meshes` from LoadSceneMeshes(scene).
 /// With motion blur, lights keep frame F's choice probabilities (the densities follow the shapes).

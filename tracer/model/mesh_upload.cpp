@@ -1,4 +1,4 @@
-#include "tracer/render/mesh_upload.h"
+#include "tracer/model/mesh_upload.h"
 
 #include <bit>
 #include <chrono>
