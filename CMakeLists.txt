@@ -52,4 +52,8 @@ add_subdirectory(shaders)
 add_subdirectory(tracer)
 add_subdirectory(converters)
 add_subdirectory(validation)
+# The POV-Ray reference tests (validation/CMakeLists.txt belongs to the validation tools; this
+# keeps them out of each other's way).
+add_subdirectory(validation/povray ${PROJECT_BINARY_DIR}/validation-povray)
 add_subdirectory(bench)
+add_subdirectory(apps)  # last: the binary and its subcommands sit on top of every library

@@ -16,19 +16,6 @@ aperture_add_test(converters_tests
   SOURCES povray_test.cpp mitsuba_test.cpp
   LIBS aperture_converters)
 
-# `aperture convert`'s own tests sit beside it in tracer/cli; registered here with the converters.
-aperture_add_test(convert_cli_tests
-  SOURCES ${PROJECT_SOURCE_DIR}/tracer/cli/convert_command_test.cpp
-  LIBS aperture_cli)
-if(TARGET convert_cli_tests)
-  target_compile_definitions(convert_cli_tests PRIVATE APERTURE_BINARY="$<TARGET_FILE:aperture>")
-  add_dependencies(convert_cli_tests aperture)
-endif()
-
-# The POV-Ray reference tests live in validation/povray (validation/CMakeLists.txt belongs to
-# the validation tools; this keeps them out of each other's way).
-add_subdirectory(${PROJECT_SOURCE_DIR}/validation/povray ${PROJECT_BINARY_DIR}/validation-povray)
-
 if(APERTURE_BUILD_TESTS)
   add_test(NAME mitsuba_xml COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba_xml_test.py
            $<TARGET_FILE:aperture>)

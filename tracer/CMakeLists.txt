@@ -1,9 +1,9 @@
-# Libraries, one per layer; every layer sees the project root as include root.
+# Libraries, one per layer; every layer sees the project root as include root. The `aperture`
+# binary and its subcommands are in apps/, above everything here.
 add_subdirectory(scene)
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(util)
 add_subdirectory(vk)
 add_subdirectory(render)
-add_subdirectory(cli)
 add_subdirectory(viewer)

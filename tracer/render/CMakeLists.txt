@@ -7,9 +7,13 @@ add_library(aperture_render STATIC
   baked_kernel.cpp
   batching.cpp
   film.cpp
-  render_stats.cpp)
+  render_stats.cpp
+  integrator.cpp
+  megakernel_integrator.cpp
+  wavefront_integrator.cpp
+  multi_device_integrator.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_shaders
+target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_util aperture_shaders
   aperture_wavefront_shaders)
 target_link_libraries(aperture_render PRIVATE aperture_glsl aperture_glsl_sources)
 
@@ -17,7 +21,7 @@ aperture_add_test(render_tests
   SOURCES film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
     motion_blur_test.cpp
     kernel_features_test.cpp baked_kernel_test.cpp geometry_placement_test.cpp
-    path_regeneration_test.cpp
+    path_regeneration_test.cpp integrator_test.cpp
   LIBS aperture_render aperture_validation)
 
 # The mesh traversal test runs lib/bvh.glsl through its own small kernel.

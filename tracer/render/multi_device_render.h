@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/multi_device_settings.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/context.h"
@@ -46,31 +47,8 @@ std::vector<uint32_t> ResolveDeviceList(const std::string& spec, const std::vect
 std::vector<std::unique_ptr<vk::Context>> CreateDeviceContexts(const std::vector<uint32_t>& indices,
                                                                bool validation);
 
-struct MultiDeviceSettings {
-    bool deterministic = false;
-    int64_t chunkSpp = 0;  // deterministic: samples per chunk; 0 = DefaultChunkSpp(spp)
-    // deterministic: chunk k to device k mod N even when the devices are identical (it is
-    // automatic when they differ); for tests, and to compare the two assignments.
-    bool staticAssignment = false;
-    // dynamic: how long a chunk should last; 0 = 4 x RenderSettings::targetBatchSeconds (0.8 s),
-    // long enough that a chunk's read-back and merge cost little, while the share cap still
-    // shrinks the last chunks so the devices end together.
-    double chunkSeconds = 0.0;
-};
-
 /// The deterministic grid's default chunk: ceil(spp / 32), so up to 32 chunks to share.
 int64_t DefaultChunkSpp(int64_t spp);
-
-/// What one device contributed.
-struct DeviceShare {
-    uint32_t index = 0;       // as listed by `aperture list-devices`
-    std::string name;
-    int64_t spp = 0;          // samples per pixel it rendered
-    int chunks = 0;
-    double seconds = 0.0;     // busy time: its chunks' wall time, read-back included
-    double samplesPerSecond = 0.0;  // spp * pixels / seconds
-    uint64_t rays = 0;
-};
 
 struct MultiDeviceResult {
     FilmSums film;             // film.spp = the exact total over all devices

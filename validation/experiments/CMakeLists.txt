@@ -1,8 +1,7 @@
 # The experiment runner and its reports (Python, /usr/bin/python3 with Debian's numpy,
 # matplotlib, OpenImageIO and pytest; see README.md here). `aperture experiment ...` execs
-# aperture_experiment.py: its source path is compiled into the aperture binary.
-target_compile_definitions(aperture PRIVATE
-  APERTURE_EXPERIMENT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/aperture_experiment.py")
+# aperture_experiment.py: apps/CMakeLists.txt compiles this source path into the aperture binary.
+set_property(GLOBAL PROPERTY APERTURE_EXPERIMENT_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/aperture_experiment.py")
 
 if(APERTURE_BUILD_TESTS)
   set(_exp_env

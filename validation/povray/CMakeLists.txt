@@ -1,5 +1,5 @@
-# POV-Ray reference tests (Python 3 with numpy, povray on PATH). Included from
-# converters/CMakeLists.txt; each gets the aperture binary and the EXR->PFM helper.
+# POV-Ray reference tests (Python 3 with numpy, povray on PATH). Included from the top
+# CMakeLists.txt; each gets the aperture binary and the EXR->PFM helper.
 if(NOT APERTURE_BUILD_TESTS)
   return()
 endif()

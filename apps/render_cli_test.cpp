@@ -105,6 +105,53 @@ TEST_F(RenderCli, ExplicitOutputsAndOneFrame) {
     EXPECT_EQ(aperture::ReadExr((dir_ / "out/a.exr").string()).radiance.width, 8);
 }
 
+// --dry-run: what the experiment runner calls up front. It checks what a render checks before
+// it opens a device (a device that does not exist proves none is opened) and writes nothing.
+TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun ok = Shell("(APERTURE_DEVICE=no-such-device '" APERTURE_BINARY
+                            "' render tiny.txt --dry-run --stats s.json --integrator-impl wavefront "
+                            "--compaction scan > listing.txt)");
+    ASSERT_EQ(ok.status, 0) << ok.err;
+    std::ifstream listing(dir_ / "listing.txt");
+    std::stringstream text;
+    text << listing.rdbuf();
+    EXPECT_EQ(text.str(),
+              "would write img.0.exr\nwould write img.0.png\nwould write s.0.json\n"
+              "would write img.1.exr\nwould write img.1.png\nwould write s.1.json\n");
+    EXPECT_EQ(FileCount(), 2u);  // tiny.txt and the listing
+
+    const CliRun combination = Aperture("render tiny.txt --dry-run --kernel baked --integrator-impl wavefront");
+    EXPECT_EQ(combination.status, 2);
+    EXPECT_NE(combination.err.find("--kernel baked does not work with --integrator-impl wavefront"),
+              std::string::npos)
+        << combination.err;
+    const CliRun frame = Aperture("render tiny.txt --dry-run --frame 7");
+    EXPECT_EQ(frame.status, 1);
+    EXPECT_NE(frame.err.find("--frame 7 is out of range"), std::string::npos) << frame.err;
+    const CliRun missingObj = Aperture("render " + Write("mesh.txt", std::string(kTinyScene) +
+                                                                         "\nOBJECT 2\nnone.obj\nmaterial 0\nframe 0\n"
+                                                                         "TRANS 0 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n") +
+                                       " --dry-run");
+    EXPECT_EQ(missingObj.status, 1);
+    EXPECT_NE(missingObj.err.find("none.obj"), std::string::npos) << missingObj.err;
+    EXPECT_EQ(FileCount(), 3u);  // and mesh.txt: nothing written
+}
+
+// The viewer's dry run needs no display: the flags, the scene and its OBJ files, --frame.
+TEST_F(RenderCli, ViewDryRunNeedsNoDisplay) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun ok = Shell("env -u DISPLAY '" APERTURE_BINARY
+                            "' view tiny.txt --dry-run --integrator-impl wavefront --material-sort bin");
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    const CliRun bad = Shell("env -u DISPLAY '" APERTURE_BINARY "' view tiny.txt --dry-run --compaction scan");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--compaction scan does not work with --integrator-impl megakernel (the default)"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_NE(bad.err.find("usage: aperture view"), std::string::npos) << bad.err;
+}
+
 TEST_F(RenderCli, SceneErrorNamesLineAndColumnAndWritesNothing) {
     std::string text = kTinyScene;
     text.replace(text.find("TRANS 0 4 0"), 11, "TRANS 0 1.5.5 0");

@@ -20,7 +20,7 @@ struct RenderOptions {
     uint32_t maxDepth = 8;
     std::string integrator = "path";   // path | direct
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
-    std::string compaction = "subgroup";        // wavefront: none | atomic | subgroup | scan
+    std::optional<std::string> compaction;      // wavefront: none | atomic | subgroup (default) | scan
     std::string materialSort = "off";           // wavefront: off | bin (--material-sort)
     std::string kernel = "auto";       // --kernel auto|generic|specialized|baked
     std::string geometry = "auto";     // --geometry auto|storage|uniform|shared (megakernel)
@@ -35,6 +35,7 @@ struct RenderOptions {
     bool strict = false;
     bool validate = false;
     bool quiet = false;
+    bool dryRun = false;               // --dry-run: check scene and flags, render nothing
 };
 
 /// A usage error: the message says what is wrong; the caller prints usage and exits 2.
@@ -49,7 +50,8 @@ int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64
 /// "WxH" (each 1..16384), else a UsageError naming `flag`.
 void ParseResolutionFlag(const std::string& flag, const std::string& text, int* width, int* height);
 
-/// Parses the arguments after "render". Throws UsageError.
+/// Parses the arguments after "render" and checks their combinations (CheckFlagCombinations,
+/// flag_checks.h). Throws UsageError.
 RenderOptions ParseRenderOptions(const std::vector<std::string>& args);
 
 extern const char* const kRenderUsage;

@@ -1,4 +1,4 @@
-#include "tracer/cli/options.h"
+#include "apps/options.h"
 
 #include <gtest/gtest.h>
 
@@ -49,10 +49,10 @@ TEST(RenderOptions, GeometryPlacementFlag) {
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "global"}),
               "--geometry: expected auto, storage, uniform or shared, got 'global'");
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value");
+    // With the wavefront, every value but auto is an error (flag_checks_test.cpp has them all).
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
-              "--geometry shared applies to the megakernel; the wavefront kernels read storage buffers");
-    EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", "storage", "--integrator-impl", "wavefront"}).geometry,
-              "storage");
+              "--geometry shared does not work with --integrator-impl wavefront: the wavefront integrator "
+              "does not support it");
     EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry, "auto");
 }
 
@@ -64,7 +64,8 @@ TEST(RenderOptions, RegenerateFlag) {
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "yes"}), "--regenerate: expected auto, on or off, got 'yes'");
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value");
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
-              "--regenerate on applies to the megakernel; the wavefront integrator always refills free slots");
+              "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator "
+              "does not support it");
 }
 
 TEST(RenderOptions, BadValuesAreUsageErrors) {
@@ -86,6 +87,14 @@ TEST(RenderOptions, BadValuesAreUsageErrors) {
     for (const auto& args : bad) {
         EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);
     }
+}
+
+TEST(RenderOptions, CompactionIsUnsetUnlessGiven) {
+    EXPECT_FALSE(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).compaction.has_value());
+    EXPECT_EQ(*ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--compaction", "scan"}).compaction,
+              "scan");
+    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--compaction", "sorted"}),
+              "--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got 'sorted'");
 }
 
 TEST(RenderOptions, MaterialSortFlag) {

@@ -1,4 +1,4 @@
-#include "tracer/cli/render_command.h"
+#include "apps/render_command.h"
 
 #include <atomic>
 #include <csignal>
@@ -6,14 +6,14 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "tracer/cli/stats_file.h"
+#include "apps/render_setup.h"
+#include "apps/stats_file.h"
 #include "tracer/io/exr_io.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
+#include "tracer/render/integrator.h"
 #include "tracer/render/multi_device_render.h"
-#include "tracer/render/path_tracer.h"
-#include "tracer/render/wavefront_tracer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
 #include "tracer/util/log.h"
@@ -94,12 +94,19 @@ int RunRender(const RenderOptions& o) {
         Info(line);
     }
     std::vector<GpuSceneData> gpuScenes;
-    const MotionBlur motion = o.motionBlur ? MotionBlur::On : MotionBlur::Off;
     for (const FramePlan& p : plans) {
-        gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes, motion));
+        gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes, MotionBlurFor(o)));
         if (o.motionBlur && !gpuScenes.back().HasMotion()) {
             Info("frame " + std::to_string(p.frame) + ": nothing moves before the next frame; no motion blur");
         }
+    }
+    if (o.dryRun) {
+        // Everything above is what a render checks before it opens a device.
+        for (const FramePlan& p : plans) {
+            for (const std::string& out : p.outputs) std::printf("would write %s\n", out.c_str());
+            if (!p.stats.empty()) std::printf("would write %s\n", p.stats.c_str());
+        }
+        return 0;
     }
 
     // --devices: one context per entry, each driving its own PathTracer on its own thread
@@ -121,56 +128,24 @@ int RunRender(const RenderOptions& o) {
         contextList.push_back(c.get());
         deviceNames += (deviceNames.empty() ? "" : ", ") + c->Info().name;
     }
-    vk::Context* ctx = contexts[0].get();
+    const vk::Context& ctx = *contexts[0];
 
     gInterrupted.store(false);
     std::signal(SIGINT, OnInterrupt);
     const int width = o.width.value_or(scene.camera.width);
     const int height = o.height.value_or(scene.camera.height);
+    const IntegratorConfig config = IntegratorConfigFor(o);
     for (size_t i = 0; i < plans.size(); ++i) {
         const FramePlan& plan = plans[i];
         for (const std::string& w : EyeInsideObjectWarnings(scene, plan.frame)) {
             std::fprintf(stderr, "%s\n", w.c_str());
         }
-        RenderSettings settings{
-            .width = width,
-            .height = height,
-            .spp = o.spp.value_or(scene.camera.iterations),
-            .timeLimit = o.timeLimit,
-            .seed = o.seed,
-            .maxDepth = o.maxDepth,
-            .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
-            .kernel = ParseKernelChoice(o.kernel),
-            .geometry = o.geometry == "auto"
-                            ? AutoPlacement(ctx->Info().type, gpuScenes[i].shapes.size(),
-                                            gpuScenes[i].materials.size(), ctx->Limits())
-                            : ParseGeometryPlacement(o.geometry),
-            .regenerate = ParseRegenerateChoice(o.regenerate),
-        };
-        std::unique_ptr<PathTracer> tracer;
-        std::unique_ptr<MultiDeviceRenderer> multi;
-        // --integrator-impl wavefront: the kernel-per-stage integrator, one device.
-        std::unique_ptr<WavefrontTracer> wavefront;
-        if (o.integratorImpl == "wavefront") {
-            if (!o.devices.empty()) throw std::runtime_error("--integrator-impl wavefront renders on one device");
-            ParseCompaction(o.compaction, &settings.compaction);
-            wavefront = std::make_unique<WavefrontTracer>(*ctx, gpuScenes[i]);
-            uint32_t sort = 0;
-            ParseMaterialSort(o.materialSort, &sort);
-            wavefront->SetMaterialSort(sort);
-        } else if (o.devices.empty()) {
-            tracer = std::make_unique<PathTracer>(*ctx, gpuScenes[i]);
-        } else {
-            multi = std::make_unique<MultiDeviceRenderer>(contextList, gpuScenes[i]);
-        }
-        if (!wavefront && o.geometry != "auto") {
-            // The same test PathTracer::VariantFor makes (on the first device, with --devices).
-            const std::string misfit = PlacementMisfit(settings.geometry, gpuScenes[i].shapes.size(),
-                                                       gpuScenes[i].materials.size(), ctx->Limits());
-            if (!misfit.empty()) {
-                Warning("--geometry " + o.geometry + ": " + misfit +
-                        "; reading shapes and materials from storage buffers instead");
-            }
+        const RenderSettings settings =
+            RenderSettingsFor(o, ctx, gpuScenes[i], width, height, o.spp.value_or(scene.camera.iterations));
+        const std::unique_ptr<Integrator> integrator = MakeIntegrator(config, contextList, gpuScenes[i]);
+        if (integrator->Support().geometryPlacement) {
+            const std::string notice = GeometryFallbackNotice(o, ctx, gpuScenes[i], settings);
+            if (!notice.empty()) Warning(notice);
         }
         ProgressReporter progress("frame " + std::to_string(plan.frame), settings.spp,
                                   settings.timeLimit, stderr, o.quiet);
@@ -180,42 +155,21 @@ int RunRender(const RenderOptions& o) {
         const ProgressFn onProgress = [&](int64_t spp, double seconds) {
             progress.Update(spp, seconds > 0.0 ? double(spp) * pixels / seconds : 0.0);
         };
-        MultiDeviceResult shared;
-        if (multi) {
-            shared = multi->Render(settings, {.deterministic = o.deterministic, .chunkSpp = o.chunkSpp},
-                                   camera, onProgress, &gInterrupted);
-            stats = shared.stats;
-        }
-        const FilmSums film = multi       ? std::move(shared.film)
-                              : wavefront ? wavefront->Render(settings, camera, onProgress, &gInterrupted, &stats)
-                                          : tracer->Render(settings, camera, onProgress, &gInterrupted, &stats);
+        const FilmSums film = integrator->Render(settings, camera, onProgress, &gInterrupted, &stats);
         progress.Done();
-        if (wavefront) Info(DescribeWavefrontStats(settings, stats));
-        if (wavefront && o.materialSort != "off") {
-            Info(DescribeBinTotals(wavefront->BinTotals()));
-        }
-        for (const DeviceShare& d : shared.devices) {
-            char line[256];
-            std::snprintf(line, sizeof line, "device %u (%s): %lld spp (%.1f%%) in %d chunk(s), %.2f s, %s",
-                          d.index, d.name.c_str(), (long long)d.spp,
-                          film.spp > 0 ? 100.0 * double(d.spp) / double(film.spp) : 0.0, d.chunks, d.seconds,
-                          FormatSampleRate(d.samplesPerSecond).c_str());
-            Info(line);
-        }
+        const IntegratorReport report = integrator->Report(settings, camera, stats);
+        for (const std::string& line : report.notes) Info(line);
 
-        const KernelVariant variant = multi    ? multi->VariantFor(settings, camera)
-                                      : tracer ? tracer->VariantFor(settings, camera)
-                                               : KernelVariant{};
         const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
                           .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
-                          .kernel = wavefront ? std::string("wavefront") : variant.Name(),
-                          .geometry = GeometryPlacementName(variant.geometry),
+                          .kernel = report.kernel,
+                          .geometry = GeometryPlacementName(report.geometry),
                           .geometryRequested = o.geometry,
-                          .regeneratePaths = !wavefront && variant.regeneratePaths,
+                          .regeneratePaths = report.regeneratePaths,
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
-                          .devices = shared.devices, .schedule = shared.schedule,
-                          .chunkSpp = shared.chunkSpp};
+                          .devices = report.devices, .schedule = report.schedule,
+                          .chunkSpp = report.chunkSpp};
         WriteOutputs(plan, film, ExrMetadataFor(run, film, stats));
         if (!plan.stats.empty()) {
             WriteStatsFile(plan.stats, run, film, stats);

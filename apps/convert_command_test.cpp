@@ -1,5 +1,5 @@
 // `aperture convert` end to end: options, exit codes, parser errors, atomic output.
-#include "tracer/cli/convert_command.h"
+#include "apps/convert_command.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "tracer/cli/options.h"
+#include "apps/options.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,6 @@
-#include "tracer/cli/options.h"
+#include "apps/options.h"
+
+#include "apps/flag_checks.h"
 
 #include <algorithm>
 #include <charconv>
@@ -28,7 +30,7 @@ const char* const kRenderUsage =
                          the queue of live paths is rebuilt after each bounce
   --material-sort MODE   wavefront only: off (default) or bin: group the live paths by
                          material class before shading (not with --compaction none)
-  --kernel KIND          how the megakernel is built: auto (default: baked when the scene
+  --kernel KIND          megakernel only: how it is built: auto (default: baked when the scene
                          allows it, else specialized), generic (every material's and the
                          lens's code), specialized (only what the scene uses), baked
                          (specialized, with a small mesh-free scene compiled in as constants)
@@ -43,7 +45,7 @@ const char* const kRenderUsage =
   --frame N              render only camera frame N (default: every frame in turn)
   --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
                          TRS and the camera move linearly in between (the last frame, with
-                         no N + 1, stays sharp)
+                         no N + 1, stays sharp); megakernel only
   --device INDEX|NAME    Vulkan device (default: a discrete GPU, else lavapipe);
                          also APERTURE_DEVICE; see `aperture list-devices`
   --devices all|LIST     render on several devices at once, one thread each: all GPUs, or
@@ -56,6 +58,12 @@ const char* const kRenderUsage =
   --strict               warnings about the scene file become errors
   --validate             enable the Vulkan validation layer
   --quiet                no progress bar, no info messages
+  --dry-run              check everything a render would, without a device: the flags and
+                         their combinations, the scene and its OBJ files, --frame and the
+                         output names; print the files it would write, render nothing, exit 0
+                         (or 1 for a bad scene, 2 for bad flags, as a render would)
+Flags that an integrator does not support are errors naming both flags (for example
+--compaction with the megakernel, --kernel with --integrator-impl wavefront).
 )";
 
 namespace {
@@ -159,10 +167,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             }
         } else if (a == "--compaction") {
             o.compaction = value();
-            if (o.compaction != "none" && o.compaction != "atomic" && o.compaction != "subgroup" &&
-                o.compaction != "scan") {
+            if (*o.compaction != "none" && *o.compaction != "atomic" && *o.compaction != "subgroup" &&
+                *o.compaction != "scan") {
                 throw UsageError("--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got '" +
-                                 o.compaction + "'");
+                                 *o.compaction + "'");
             }
         } else if (a == "--material-sort") {
             o.materialSort = value();
@@ -201,6 +209,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.validate = true;
         } else if (a == "--quiet" || a == "-q") {
             o.quiet = true;
+        } else if (a == "--dry-run") {
+            o.dryRun = true;
         } else if (!a.empty() && a[0] == '-') {
             throw UsageError("unknown option '" + a + "'");
         } else if (o.scene.empty()) {
@@ -210,30 +220,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         }
     }
     if (o.scene.empty()) throw UsageError("no scene file given");
-    if (o.integratorImpl == "wavefront" && o.geometry != "storage" && o.geometry != "auto") {
-        throw UsageError("--geometry " + o.geometry +
-                         " applies to the megakernel; the wavefront kernels read storage buffers");
-    }
-    if (o.integratorImpl == "wavefront" && o.regenerate != "auto") {
-        throw UsageError("--regenerate " + o.regenerate +
-                         " applies to the megakernel; the wavefront integrator always refills free slots");
-    }
-    if (!o.devices.empty() && !o.device.empty()) throw UsageError("--device and --devices exclude each other");
-    if (o.devices.empty() && (o.deterministic || o.chunkSpp > 0)) {
-        throw UsageError("--deterministic and --chunk-spp apply to --devices renders "
-                         "(a one-device render is always deterministic)");
-    }
-    if (o.materialSort != "off" && o.integratorImpl != "wavefront") {
-        throw UsageError("--material-sort applies to --integrator-impl wavefront");
-    }
-    if (o.materialSort != "off" && o.compaction == "none") {
-        throw UsageError("--material-sort " + o.materialSort +
-                         " sorts the queue of live paths, which --compaction none does not build: use "
-                         "atomic, subgroup or scan");
-    }
-    if (o.chunkSpp > 0 && !o.deterministic) {
-        throw UsageError("--chunk-spp needs --deterministic (otherwise chunks are sized by measured speed)");
-    }
+    CheckFlagCombinations(o);
     return o;
 }
 

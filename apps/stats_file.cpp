@@ -1,4 +1,4 @@
-#include "tracer/cli/stats_file.h"
+#include "apps/stats_file.h"
 
 #include <cstdio>
 #include <fstream>

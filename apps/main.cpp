@@ -1,21 +1,16 @@
 // aperture: command-line entry point. Dispatches to the subcommands; user errors (bad scene,
 // bad flag) print one message and exit 1 (2 for usage), never a stack trace.
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <exception>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "tracer/cli/convert_command.h"
-#include "tracer/cli/options.h"
-#include "tracer/cli/render_command.h"
+#include "apps/convert_command.h"
+#include "apps/experiment_command.h"
+#include "apps/options.h"
+#include "apps/render_command.h"
 #include "tracer/scene/parser.h"
-#include "tracer/viewer/viewer.h"
+#include "apps/view_command.h"
 #include "tracer/vk/context.h"
 
 namespace {
@@ -61,33 +56,7 @@ int main(int argc, char** argv) {
         }
         if (command == "convert") return aperture::ConvertMain(rest);
         if (command == "view") return aperture::viewer::ViewMain(rest);
-        if (command == "experiment") {
-            // The experiment runner is Python (validation/experiments/aperture_experiment.py):
-            // $APERTURE_EXPERIMENT_SCRIPT, else the source path compiled in by
-            // validation/experiments/CMakeLists.txt, else ../../../validation/experiments/ from
-            // this binary (a build tree at the repository root). It renders with this binary.
-            std::error_code ec;
-            const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-            std::string script;
-            if (const char* env = std::getenv("APERTURE_EXPERIMENT_SCRIPT")) script = env;
-#ifdef APERTURE_EXPERIMENT_SCRIPT
-            if (script.empty() && std::filesystem::exists(APERTURE_EXPERIMENT_SCRIPT))
-                script = APERTURE_EXPERIMENT_SCRIPT;
-#endif
-            if (script.empty())
-                script = (self.parent_path() / "../../../validation/experiments/aperture_experiment.py")
-                             .lexically_normal()
-                             .string();
-            if (!ec) setenv("APERTURE_BINARY", self.c_str(), 1);
-            std::vector<char*> argvPy = {const_cast<char*>("/usr/bin/python3"), script.data()};
-            for (const std::string& a : rest) argvPy.push_back(const_cast<char*>(a.c_str()));
-            argvPy.push_back(nullptr);
-            std::fflush(nullptr);
-            execv("/usr/bin/python3", argvPy.data());
-            std::fprintf(stderr, "aperture: error: cannot run /usr/bin/python3 %s: %s\n", script.c_str(),
-                         std::strerror(errno));
-            return 1;
-        }
+        if (command == "experiment") return aperture::ExperimentMain(rest);
         if (command == "list-devices") return ListDevicesCommand();
         if (command == "version" || command == "--version") {
             std::printf("aperture %s\n", APERTURE_VERSION);

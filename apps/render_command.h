@@ -1,6 +1,6 @@
 #pragma once
 
-#include "tracer/cli/options.h"
+#include "apps/options.h"
 
 namespace aperture {
 

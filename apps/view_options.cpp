@@ -1,4 +1,4 @@
-#include "tracer/viewer/view_options.h"
+#include "apps/view_options.h"
 
 #include <charconv>
 #include <cmath>
@@ -17,7 +17,10 @@ A window that shows the image converging; any camera change restarts the accumul
                          halved until the longer side is at most 400)
   --seed N               first batch's seed (default 0); batch k uses N + k
   --max-depth N, --integrator path|direct, --frame N, --device INDEX|NAME,
-  --strict, --validate, --quiet      as for `aperture render`
+  --integrator-impl, --kernel, --geometry, --regenerate, --compaction,
+  --material-sort, --motion-blur, --strict, --validate, --quiet, --dry-run
+                         as for `aperture render`, with the same checks of their
+                         combinations (--devices is render's only)
   --exposure STOPS       display exposure (default 0); saved files stay linear
   --no-dof               start without the keyframes' depth of field (F toggles it)
   --batch-spp N          samples per batch (default: adapted to about 0.1 s)
@@ -80,6 +83,11 @@ ViewOptions ParseViewOptions(const std::vector<std::string>& args) {
     if (!o.render.outputs.empty()) throw UsageError("view writes files with S or a script's save, not -o");
     if (o.render.timeLimit > 0.0) throw UsageError("--time-limit is a render option; view stops at --spp");
     if (!o.render.stats.empty()) throw UsageError("--stats is a render option");
+    // The window presents on one device; --deterministic and --chunk-spp need --devices.
+    if (!o.render.devices.empty()) {
+        throw UsageError("--devices does not work with aperture view: it renders on the device it presents "
+                         "on (--device)");
+    }
     // A bad script fails before any window opens, and so does a wait that could never end.
     std::vector<ScriptStep> steps;
     try {

@@ -7,7 +7,7 @@
 
 #include "tracer/io/exr_io.h"
 #include "tracer/render/film_sums.h"
-#include "tracer/render/multi_device_render.h"
+#include "tracer/render/multi_device_settings.h"
 #include "tracer/render/render_stats.h"
 
 namespace aperture {

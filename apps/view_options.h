@@ -1,12 +1,12 @@
 // Command-line options of `aperture view`: the render flags it shares with `aperture render`
-// are parsed by ParseRenderOptions (same checks, same meaning), the viewer's own first.
+// are parsed by ParseRenderOptions (same checks, same meaning, flag_checks.h), the viewer's own first.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "tracer/cli/options.h"
+#include "apps/options.h"
 
 namespace aperture::viewer {
 

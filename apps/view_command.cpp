@@ -1,4 +1,4 @@
-#include "tracer/viewer/viewer.h"
+#include "apps/view_command.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,14 +9,15 @@
 #include <optional>
 #include <stdexcept>
 
-#include "tracer/cli/stats_file.h"
+#include "apps/render_setup.h"
+#include "apps/stats_file.h"
 #include "tracer/io/atomic_file.h"
 #include "tracer/io/exr_io.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
-#include "tracer/render/film.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/render/film.h"
+#include "tracer/render/integrator.h"
 #include "tracer/scene/parser.h"
 #include "tracer/util/log.h"
 #include "tracer/viewer/accumulator.h"
@@ -50,13 +51,14 @@ float PivotDistance(const Scene& scene, int frame, const CameraBasis& basis) {
 
 class Viewer {
 public:
-    Viewer(const ViewOptions& o, const Scene& scene, vk::Context& ctx, const GlfwApi& glfw,
-           GLFWwindow* window, int width, int height)
+    Viewer(const ViewOptions& o, const Scene& scene, std::shared_ptr<const MeshGeometry> meshes,
+           vk::Context& ctx, const GlfwApi& glfw, GLFWwindow* window, int width, int height)
         : o_(o), scene_(scene), ctx_(ctx), glfw_(glfw), window_(window), width_(width),
           height_(height), presenter_(glfw, window, ctx.Info().name),
-          integrator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath),
+          estimator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath),
           exposure_(o.exposure), player_(ParseScript(o.script)),
           nextSeed_(o.render.seed), firstSeed_(o.render.seed) {
+        meshes_ = std::move(meshes);
         prefix_ = o.savePrefix.empty() ? ReplaceExtension(scene.camera.file, "") + ".view" : o.savePrefix;
         batchSpp_ = o.batchSpp > 0 ? o.batchSpp : 1;
         SelectFrame(o.render.frame.value_or(0));
@@ -96,9 +98,15 @@ private:
     /// Keyframe `frame` with its own camera; the tracer is rebuilt only for another frame
     /// (objects move between keyframes), so R and a one-frame scene's N cost no pipeline.
     void SelectFrame(int frame) {
-        if (!tracer_ || frame != frame_) {
-            tracer_.reset();  // the old scene's buffers go before the new ones are made
-            tracer_ = std::make_unique<PathTracer>(ctx_, BuildGpuScene(scene_, frame));
+        if (!integrator_ || frame != frame_) {
+            integrator_.reset();  // the old scene's buffers go before the new ones are made
+            gpuScene_ = BuildGpuScene(scene_, frame, meshes_, MotionBlurFor(o_.render));
+            integrator_ = MakeIntegrator(IntegratorConfigFor(o_.render), {&ctx_}, gpuScene_);
+            if (integrator_->Support().geometryPlacement) {
+                const std::string notice = GeometryFallbackNotice(
+                    o_.render, ctx_, gpuScene_, RenderSettingsFor(o_.render, ctx_, gpuScene_, width_, height_, 1));
+                if (!notice.empty()) Warning(notice);
+            }
         }
         frame_ = frame;
         const CameraBasis basis = ComputeCameraBasis(scene_.camera, frame, width_, height_);
@@ -121,17 +129,14 @@ private:
     void RenderBatch() {
         int64_t spp = batchSpp_;
         if (o_.render.spp) spp = std::min(spp, *o_.render.spp - acc_.Spp());
-        const RenderSettings settings{
-            .width = width_,
-            .height = height_,
-            .spp = spp,
-            .seed = nextSeed_++,  // a new seed each batch: batches are independent
-            .maxDepth = o_.render.maxDepth,
-            .integrator = integrator_,
-            .targetBatchSeconds = 0.1,
-        };
+        // The flags' settings (variant choices included), this batch's samples and seed.
+        RenderSettings settings = RenderSettingsFor(o_.render, ctx_, gpuScene_, width_, height_, spp);
+        settings.seed = nextSeed_++;  // a new seed each batch: batches are independent
+        settings.integrator = estimator_;
+        settings.targetBatchSeconds = 0.1;
         RenderStats stats;
-        const FilmSums film = tracer_->Render(settings, camera_->Basis(dof_), nullptr, nullptr, &stats);
+        const FilmSums film = integrator_->Render(settings, camera_->Basis(dof_), nullptr, nullptr, &stats);
+        lastSettings_ = settings;
         acc_.Add(film);
         renderSeconds_ += stats.seconds;
         nonFinite_ += stats.nonFiniteSamples;
@@ -157,7 +162,7 @@ private:
         const int frames = int(scene_.camera.frames.size());
         switch (key) {
             case 'i':
-                integrator_ = integrator_ == gpu::kIntegratorPath ? gpu::kIntegratorDirect : gpu::kIntegratorPath;
+                estimator_ = estimator_ == gpu::kIntegratorPath ? gpu::kIntegratorDirect : gpu::kIntegratorPath;
                 Restart();
                 break;
             case 'f': dof_ = !dof_; Restart(); break;
@@ -191,17 +196,24 @@ private:
         }
     }
 
-    std::string IntegratorName() const { return integrator_ == gpu::kIntegratorDirect ? "direct" : "path"; }
+    std::string IntegratorName() const { return estimator_ == gpu::kIntegratorDirect ? "direct" : "path"; }
 
     void Save(const std::string& path) {
         const FilmSums& film = acc_.Sums();
         const ImageRGB mean = FilmMean(film);
         if (FormatFromPath(path) == ImageFormat::Exr) {
-            const RunInfo run{.scene = o_.render.scene, .frame = frame_, .width = width_,
+            RunInfo run{.scene = o_.render.scene, .frame = frame_, .width = width_,
                               .height = height_, .seed = firstSeed_, .maxDepth = o_.render.maxDepth,
                               .integrator = IntegratorName(), .device = ctx_.Info().name};
             RenderStats stats;
             stats.seconds = renderSeconds_;
+            if (film.spp > 0) {
+                const IntegratorReport report = integrator_->Report(lastSettings_, camera_->Basis(dof_), stats);
+                run.kernel = report.kernel;
+                run.geometry = GeometryPlacementName(report.geometry);
+                run.geometryRequested = o_.render.geometry;
+                run.regeneratePaths = report.regeneratePaths;
+            }
             ExrMetadata metadata = ExrMetadataFor(run, film, stats);
             char seeds[64];
             std::snprintf(seeds, sizeof seeds, "%u..%u (one per batch)", firstSeed_, nextSeed_ - 1);
@@ -262,10 +274,13 @@ private:
     int width_, height_;
     Presenter presenter_;
     Input input_;
-    std::unique_ptr<PathTracer> tracer_;
+    std::shared_ptr<const MeshGeometry> meshes_;  // the OBJ files, loaded once for every frame
+    GpuSceneData gpuScene_;                       // of frame_
+    std::unique_ptr<Integrator> integrator_;      // the flags' integrator for gpuScene_
+    RenderSettings lastSettings_;
     std::optional<OrbitCamera> camera_;
     Accumulator acc_;
-    uint32_t integrator_;
+    uint32_t estimator_;  // gpu::kIntegratorPath or kIntegratorDirect (the I key)
     bool dof_ = false;
     float exposure_;
     ScriptPlayer player_;
@@ -301,6 +316,15 @@ int RunView(const ViewOptions& o) {
     if (o.render.frame && *o.render.frame >= frames) {
         throw std::runtime_error("--frame " + std::to_string(*o.render.frame) + " is out of range: " +
                                  scene.path + " has " + std::to_string(frames) + " camera frame(s)");
+    }
+
+    // OBJ files load once for all frames; their errors name the OBJECT that referenced them.
+    const auto meshes = LoadSceneMeshes(scene, ObjLoadOptions{.strict = o.render.strict});
+    for (const std::string& w : meshes->warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    if (o.render.dryRun) {
+        // What a view checks before it opens a window: flags, scene, OBJ files, --frame.
+        BuildGpuScene(scene, o.render.frame.value_or(0), meshes, MotionBlurFor(o.render));
+        return 0;
     }
 
     const GlfwApi& glfw = LoadGlfw();
@@ -347,7 +371,7 @@ int RunView(const ViewOptions& o) {
         ~WindowGuard() { glfw.glfwDestroyWindow(window); }
     } windowGuard{glfw, window};
     {
-        Viewer viewer(o, scene, *ctx, glfw, window, width, height);
+        Viewer viewer(o, scene, meshes, *ctx, glfw, window, width, height);
         viewer.Run();
     }
     if (o.render.validate && ctx->ValidationErrors() > 0) {

@@ -1,4 +1,4 @@
-#include "tracer/cli/convert_command.h"
+#include "apps/convert_command.h"
 
 #include <charconv>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "converters/mitsuba.h"
 #include "converters/povray.h"
 #include "shaders/shared/gpu_types.h"
-#include "tracer/cli/options.h"
+#include "apps/options.h"
 #include "tracer/io/atomic_file.h"
 #include "tracer/scene/parser.h"
 #include "tracer/util/log.h"

@@ -1,0 +1,32 @@
+// From the flags to what an integrator takes, the same for `aperture render` and `aperture
+// view`: the RenderSettings of a frame and the IntegratorConfig that MakeIntegrator builds.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "apps/options.h"
+#include "tracer/model/gpu_scene.h"
+#include "tracer/render/integrator.h"
+#include "tracer/vk/context.h"
+
+namespace aperture {
+
+/// --integrator-impl, --devices, --material-sort, --deterministic and --chunk-spp.
+IntegratorConfig IntegratorConfigFor(const RenderOptions& o);
+
+/// --motion-blur.
+MotionBlur MotionBlurFor(const RenderOptions& o);
+
+/// A frame's settings: `spp` samples at width x height, --time-limit, --seed, --max-depth,
+/// --integrator, and the variant flags of the integrator the flags select (--geometry auto
+/// resolved for this device and scene where the integrator places geometry at all).
+RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx, const GpuSceneData& scene,
+                                 int width, int height, int64_t spp);
+
+/// The notice for an explicit --geometry the scene does not fit on this device (it then reads
+/// storage buffers, as PathTracer::VariantFor does); empty when it fits or was not asked for.
+std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx, const GpuSceneData& scene,
+                                   const RenderSettings& settings);
+
+}  // namespace aperture

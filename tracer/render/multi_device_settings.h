@@ -1,0 +1,34 @@
+// The multi-device renderer's schedule and what each device contributed (multi_device_render.h
+// explains both schedules), apart from the renderer so the integrator interface and the stats
+// file need not include it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace aperture {
+
+struct MultiDeviceSettings {
+    bool deterministic = false;
+    int64_t chunkSpp = 0;  // deterministic: samples per chunk; 0 = DefaultChunkSpp(spp)
+    // deterministic: chunk k to device k mod N even when the devices are identical (it is
+    // automatic when they differ); for tests, and to compare the two assignments.
+    bool staticAssignment = false;
+    // dynamic: how long a chunk should last; 0 = 4 x RenderSettings::targetBatchSeconds (0.8 s),
+    // long enough that a chunk's read-back and merge cost little, while the share cap still
+    // shrinks the last chunks so the devices end together.
+    double chunkSeconds = 0.0;
+};
+
+/// What one device contributed.
+struct DeviceShare {
+    uint32_t index = 0;       // as listed by `aperture list-devices`
+    std::string name;
+    int64_t spp = 0;          // samples per pixel it rendered
+    int chunks = 0;
+    double seconds = 0.0;     // busy time: its chunks' wall time, read-back included
+    double samplesPerSecond = 0.0;  // spp * pixels / seconds
+    uint64_t rays = 0;
+};
+
+}  // namespace aperture

@@ -1,0 +1,63 @@
+// The wavefront integrator (WavefrontTracer) behind the Integrator interface.
+#include <stdexcept>
+
+#include "shaders/shared/gpu_types.h"
+#include "shaders/wavefront/wf_types.h"
+#include "tracer/render/integrator.h"
+#include "tracer/render/wavefront_tracer.h"
+
+namespace aperture {
+
+// What the wavefront honours. When its kernels learn a megakernel feature, flip its line:
+// the CLI's flag checks (apps/flag_checks.cpp) and the viewer follow this table.
+IntegratorSupport WavefrontSupport() {
+    return {
+        .kernelChoice = false,       // --kernel: one set of stage kernels, not specialized or baked
+        .geometryPlacement = false,  // --geometry: the stage kernels read storage buffers
+        .regenerate = false,         // --regenerate: generate always refills free slots
+        .compaction = true,
+        .materialSort = true,
+        .motionBlur = false,         // --motion-blur: the kernels read the frame's static shapes
+    };
+}
+
+namespace {
+
+class WavefrontIntegrator final : public Integrator {
+public:
+    WavefrontIntegrator(vk::Context& ctx, const GpuSceneData& scene, uint32_t materialSort)
+        : tracer_(ctx, scene) {
+        tracer_.SetMaterialSort(materialSort);
+    }
+
+    IntegratorKind Kind() const override { return IntegratorKind::Wavefront; }
+
+    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera, const ProgressFn& progress,
+                    const std::atomic<bool>* stop, RenderStats* stats) override {
+        const std::string unsupported = UnsupportedSetting(Kind(), settings, false);
+        if (!unsupported.empty()) throw std::invalid_argument(unsupported);
+        return tracer_.Render(settings, camera, progress, stop, stats);
+    }
+
+    IntegratorReport Report(const RenderSettings& settings, const CameraBasis&,
+                            const RenderStats& stats) const override {
+        IntegratorReport report{.kernel = "wavefront", .geometry = GeometryPlacement::Storage};
+        report.notes.push_back(DescribeWavefrontStats(settings, stats));
+        if (tracer_.MaterialSort() != gpu::kMaterialSortOff) {
+            report.notes.push_back(DescribeBinTotals(tracer_.BinTotals()));
+        }
+        return report;
+    }
+
+private:
+    WavefrontTracer tracer_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> MakeWavefrontIntegrator(vk::Context& ctx, const GpuSceneData& scene,
+                                                    uint32_t materialSort) {
+    return std::make_unique<WavefrontIntegrator>(ctx, scene, materialSort);
+}
+
+}  // namespace aperture
