@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "apps/flag_checks.h"
 #include "apps/render_setup.h"
 #include "apps/stats_file.h"
 #include "tracer/io/atomic_file.h"
@@ -53,7 +54,7 @@ class Viewer {
 public:
     Viewer(const ViewOptions& o, const Scene& scene, std::shared_ptr<const MeshGeometry> meshes,
            vk::Context& ctx, const GlfwApi& glfw, GLFWwindow* window, int width, int height)
-        : o_(o), scene_(scene), ctx_(ctx), glfw_(glfw), window_(window), width_(width),
+        : o_(o), flags_(o.render), scene_(scene), ctx_(ctx), glfw_(glfw), window_(window), width_(width),
           height_(height), presenter_(glfw, window, ctx.Info().name),
           estimator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath),
           exposure_(o.exposure), player_(ParseScript(o.script)),
@@ -100,11 +101,11 @@ private:
     void SelectFrame(int frame) {
         if (!integrator_ || frame != frame_) {
             integrator_.reset();  // the old scene's buffers go before the new ones are made
-            gpuScene_ = BuildGpuScene(scene_, frame, meshes_, MotionBlurFor(o_.render));
-            integrator_ = MakeIntegrator(IntegratorConfigFor(o_.render), {&ctx_}, gpuScene_);
+            gpuScene_ = BuildGpuScene(scene_, frame, meshes_, MotionBlurFor(flags_));
+            integrator_ = MakeIntegrator(IntegratorConfigFor(flags_), {&ctx_}, gpuScene_);
             if (integrator_->Support().geometryPlacement) {
                 const std::string notice = GeometryFallbackNotice(
-                    o_.render, ctx_, gpuScene_, RenderSettingsFor(o_.render, ctx_, gpuScene_, width_, height_, 1));
+                    flags_, ctx_, gpuScene_, RenderSettingsFor(flags_, ctx_, gpuScene_, width_, height_, 1));
                 if (!notice.empty()) Warning(notice);
             }
         }
@@ -130,7 +131,7 @@ private:
         int64_t spp = batchSpp_;
         if (o_.render.spp) spp = std::min(spp, *o_.render.spp - acc_.Spp());
         // The flags' settings (variant choices included), this batch's samples and seed.
-        RenderSettings settings = RenderSettingsFor(o_.render, ctx_, gpuScene_, width_, height_, spp);
+        RenderSettings settings = RenderSettingsFor(flags_, ctx_, gpuScene_, width_, height_, spp);
         settings.seed = nextSeed_++;  // a new seed each batch: batches are independent
         settings.integrator = estimator_;
         settings.targetBatchSeconds = 0.1;
@@ -166,6 +167,7 @@ private:
                 Restart();
                 break;
             case 'f': dof_ = !dof_; Restart(); break;
+            case 'w': SwitchIntegrator(); break;
             case 'n': SelectFrame((frame_ + 1) % frames); break;
             case 'p': SelectFrame((frame_ + frames - 1) % frames); break;
             case 'r': SelectFrame(frame_); break;
@@ -180,6 +182,23 @@ private:
             case 'q': quit_ = true; break;
             default: Warning(std::string("view: no action for key '") + key + "'");
         }
+    }
+
+    // The W key: megakernel <-> wavefront, when the other flags allow it (the same checks as
+    // the command line, so the view never runs a variant with a flag silently dropped).
+    void SwitchIntegrator() {
+        RenderOptions next = flags_;
+        next.integratorImpl = flags_.integratorImpl == "wavefront" ? "megakernel" : "wavefront";
+        try {
+            CheckFlagCombinations(next);
+        } catch (const UsageError& e) {
+            Warning(std::string("view: W: ") + e.what());
+            return;
+        }
+        flags_ = next;
+        integrator_.reset();
+        SelectFrame(frame_);
+        Info("view: integrator " + flags_.integratorImpl);
     }
 
     void RunStep(const ScriptStep& s) {
@@ -211,7 +230,7 @@ private:
                 const IntegratorReport report = integrator_->Report(lastSettings_, camera_->Basis(dof_), stats);
                 run.kernel = report.kernel;
                 run.geometry = GeometryPlacementName(report.geometry);
-                run.geometryRequested = o_.render.geometry;
+                run.geometryRequested = flags_.geometry;
                 run.regeneratePaths = report.regeneratePaths;
             }
             ExrMetadata metadata = ExrMetadataFor(run, film, stats);
@@ -256,7 +275,8 @@ private:
         std::snprintf(title, sizeof title,
                       "aperture view - %s - %lld spp - %.2f M samples/s - %s - frame %d/%d - DOF %s - "
                       "exposure %+.1f",
-                      scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6, IntegratorName().c_str(),
+                      scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6,
+                      (IntegratorName() + " " + flags_.integratorImpl).c_str(),
                       frame_, int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
         std::string text = title;
         if (nonFinite_ > 0) text += " - " + std::to_string(nonFinite_) + " non-finite samples dropped";
@@ -267,6 +287,7 @@ private:
     }
 
     const ViewOptions& o_;
+    RenderOptions flags_;  // o_.render, with --integrator-impl as the W key last left it
     const Scene& scene_;
     vk::Context& ctx_;
     const GlfwApi& glfw_;

@@ -31,8 +31,9 @@ A window that shows the image converging; any camera change restarts the accumul
                          save FILE.exr|png, capture FILE.ppm (the window's 8-bit image), quit
   --script-file FILE     the same, read from FILE (one step a line, # comments)
 keys: left drag orbit, right or middle drag (or shift+left) pan, wheel zoom,
-  I integrator path/direct, F depth of field (the keyframe's lens, or else one focused
-  on the orbit's pivot), N/P (or ]/[) next/previous camera frame (and reset the camera),
+  I integrator path/direct, W megakernel/wavefront (when the other flags allow it),
+  F depth of field (the keyframe's lens, or else one focused on the orbit's pivot),
+  N/P (or ]/[) next/previous camera frame (and reset the camera),
   S save EXR+PNG, +/- exposure by half a stop, R reset the camera, Q or Esc quit
 )";
 

@@ -46,6 +46,7 @@ char KeyCharacter(int glfwKey) {
     switch (glfwKey) {
         case GLFW_KEY_I: return 'i';
         case GLFW_KEY_F: return 'f';
+        case GLFW_KEY_W: return 'w';
         case GLFW_KEY_N: case GLFW_KEY_RIGHT_BRACKET: return 'n';
         case GLFW_KEY_P: case GLFW_KEY_LEFT_BRACKET: return 'p';
         case GLFW_KEY_R: return 'r';
