@@ -44,7 +44,7 @@ const std::vector<Selector>& Selectors() {
 }
 
 // Variant flags with a value that asks for something, and which kinds accept them:
-// M megakernel, W wavefront, D multi-device.
+// M megakernel, W wavefront, D multi-device (IntegratorSupport in tracer/render/*_integrator.cpp).
 const std::vector<std::pair<Args, std::string>>& Variants() {
     static const std::vector<std::pair<Args, std::string>> variants = {
         {{"--kernel", "generic"}, "MD"},       {{"--kernel", "specialized"}, "MD"},
@@ -86,20 +86,6 @@ TEST(FlagChecks, DefaultValuesAskForNothingAndWorkEverywhere) {
                                                          "auto", "--material-sort", "off"});
         EXPECT_EQ(Error(args), "") << ::testing::PrintToString(args);
         EXPECT_EQ(IntegratorKindFor(ParseRenderOptions(args)), s.kind);
-    }
-}
-
-TEST(FlagChecks, TheTableIsTheIntegratorsOwn) {
-    // The CLI asks the integrators (tracer/render/*_integrator.cpp) what they support.
-    for (const Selector& s : Selectors()) {
-        const IntegratorSupport support = SupportOf(s.kind);
-        const bool megakernel = s.kind != IntegratorKind::Wavefront;
-        EXPECT_EQ(support.kernelChoice, megakernel);
-        EXPECT_EQ(support.geometryPlacement, megakernel);
-        EXPECT_EQ(support.regenerate, megakernel);
-        EXPECT_EQ(support.motionBlur, megakernel);
-        EXPECT_EQ(support.compaction, !megakernel);
-        EXPECT_EQ(support.materialSort, !megakernel);
     }
 }
 

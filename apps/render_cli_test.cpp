@@ -121,9 +121,9 @@ TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
               "would write img.1.exr\nwould write img.1.png\nwould write s.1.json\n");
     EXPECT_EQ(FileCount(), 2u);  // tiny.txt and the listing
 
-    const CliRun combination = Aperture("render tiny.txt --dry-run --kernel baked --integrator-impl wavefront");
+    const CliRun combination = Aperture("render tiny.txt --dry-run --regenerate off --integrator-impl wavefront");
     EXPECT_EQ(combination.status, 2);
-    EXPECT_NE(combination.err.find("--kernel baked does not work with --integrator-impl wavefront"),
+    EXPECT_NE(combination.err.find("--regenerate off does not work with --integrator-impl wavefront"),
               std::string::npos)
         << combination.err;
     const CliRun frame = Aperture("render tiny.txt --dry-run --frame 7");

@@ -60,12 +60,12 @@ TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
     EXPECT_EQ(error({"s.txt", "--compaction", "atomic"}),
               "--compaction atomic does not work with --integrator-impl megakernel (the default): the megakernel "
               "integrator does not support it");
-    EXPECT_EQ(error({"s.txt", "--integrator-impl", "wavefront", "--motion-blur"}),
-              "--motion-blur does not work with --integrator-impl wavefront: the wavefront integrator does not "
+    EXPECT_EQ(error({"s.txt", "--integrator-impl", "wavefront", "--regenerate", "on"}),
+              "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator does not "
               "support it");
-    EXPECT_EQ(error({"s.txt", "--integrator-impl", "wavefront", "--kernel", "baked"}),
-              "--kernel baked does not work with --integrator-impl wavefront: the wavefront integrator does not "
-              "support it");
+    EXPECT_EQ(error({"s.txt", "--material-sort", "bin"}),
+              "--material-sort bin does not work with --integrator-impl megakernel (the default): the megakernel "
+              "integrator does not support it");
     EXPECT_EQ(error({"s.txt", "--devices", "0,0"}),
               "--devices does not work with aperture view: it renders on the device it presents on (--device)");
     EXPECT_EQ(error({"s.txt", "--deterministic"}),

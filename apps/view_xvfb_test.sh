@@ -91,10 +91,10 @@ grep -q "view: integrator wavefront" "$work/wavefront.log" || fail "W did not sw
 "$compare" "$work/wavefront.exr" "$work/render.exr" --out-dir "$work/cmp" ||
   fail "the viewer's wavefront image is not statistically equal to aperture render's"
 # W is refused, with a warning naming both flags, where the other flags need the megakernel.
-"$aperture" view "$scene" --res 16x16 --spp 1 --kernel generic \
+"$aperture" view "$scene" --res 16x16 --spp 1 --regenerate on \
   --script "key w; wait-spp 1; quit" 2>"$work/refused.log" || fail "the refused W ended the viewer"
-grep -q "W: --kernel generic does not work with --integrator-impl wavefront" "$work/refused.log" ||
-  fail "W with --kernel generic: $(cat "$work/refused.log")"
+grep -q "W: --regenerate on does not work with --integrator-impl wavefront" "$work/refused.log" ||
+  fail "W with --regenerate on: $(cat "$work/refused.log")"
 
 echo "== the window's pixels"
 python3 - "$work/screen.xwd" "$work/shown.ppm" <<'PY'
