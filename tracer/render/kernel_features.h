@@ -10,7 +10,7 @@
 
 #include "tracer/render/geometry_placement.h"
 #include "shaders/shared/spec_constants.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 
 namespace aperture {
 

@@ -21,10 +21,13 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
+#include "tracer/render/batching.h"
+#include "tracer/render/film_sums.h"
 #include "tracer/render/kernel_specialization.h"
+#include "tracer/render/render_settings.h"
+#include "tracer/render/render_stats.h"
 #include "tracer/render/scene_buffers.h"
-#include "tracer/render/path_tracer.h"
 #include "tracer/scene/camera.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"

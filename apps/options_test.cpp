@@ -1,0 +1,115 @@
+#include "apps/options.h"
+
+#include <gtest/gtest.h>
+
+namespace aperture {
+namespace {
+
+// The usage error ParseRenderOptions throws for args, or "(no error)".
+std::string UsageMessage(const std::vector<std::string>& args) {
+    try {
+        ParseRenderOptions(args);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(RenderOptions, DefaultsAndValues) {
+    const RenderOptions o = ParseRenderOptions({"scene.txt"});
+    EXPECT_EQ(o.scene, "scene.txt");
+    EXPECT_FALSE(o.spp.has_value());
+    EXPECT_EQ(o.maxDepth, 8u);
+    EXPECT_EQ(o.seed, 0u);
+    EXPECT_TRUE(o.outputs.empty());
+
+    const RenderOptions p = ParseRenderOptions({"--spp", "64", "-o", "a.exr", "s.txt", "--output",
+                                                "b.png", "--res", "320x200", "--seed", "9",
+                                                "--time-limit", "2.5", "--frame", "1",
+                                                "--max-depth", "0", "--strict", "--quiet",
+                                                "--integrator", "direct"});
+    EXPECT_EQ(*p.spp, 64);
+    EXPECT_EQ(p.outputs, (std::vector<std::string>{"a.exr", "b.png"}));
+    EXPECT_EQ(*p.width, 320);
+    EXPECT_EQ(*p.height, 200);
+    EXPECT_EQ(p.seed, 9u);
+    EXPECT_DOUBLE_EQ(p.timeLimit, 2.5);
+    EXPECT_EQ(*p.frame, 1);
+    EXPECT_EQ(p.maxDepth, 0u);
+    EXPECT_TRUE(p.strict);
+    EXPECT_TRUE(p.quiet);
+    EXPECT_EQ(p.integrator, "direct");
+}
+
+TEST(RenderOptions, GeometryPlacementFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).geometry, "auto");
+    for (const char* g : {"auto", "storage", "uniform", "shared"}) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", g}).geometry, g);
+    }
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "global"}),
+              "--geometry: expected auto, storage, uniform or shared, got 'global'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value");
+    // With the wavefront, every value but auto is an error (flag_checks_test.cpp has them all).
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
+              "--geometry shared does not work with --integrator-impl wavefront: the wavefront integrator "
+              "does not support it");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry, "auto");
+}
+
+TEST(RenderOptions, RegenerateFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).regenerate, "auto");
+    for (const char* r : {"auto", "on", "off"}) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--regenerate", r}).regenerate, r);
+    }
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "yes"}), "--regenerate: expected auto, on or off, got 'yes'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
+              "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator "
+              "does not support it");
+}
+
+TEST(RenderOptions, BadValuesAreUsageErrors) {
+    const std::vector<std::vector<std::string>> bad = {
+        {},                                  // no scene
+        {"a.txt", "b.txt"},                  // two scenes
+        {"s.txt", "--spp"},                  // missing value
+        {"s.txt", "--spp", "0"},             // not positive
+        {"s.txt", "--spp", "12x"},           // trailing junk
+        {"s.txt", "--res", "800"},           // no x
+        {"s.txt", "--res", "0x10"},          // zero width
+        {"s.txt", "--max-depth", "65"},      // over the shader's limit
+        {"s.txt", "--time-limit", "-1"},     // negative
+        {"s.txt", "--time-limit", "soon"},   // not a number
+        {"s.txt", "--seed", "-3"},           // negative seed
+        {"s.txt", "--bogus"},                // unknown flag
+        {"s.txt", "--integrator", "bdpt"},   // no such integrator
+    };
+    for (const auto& args : bad) {
+        EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);
+    }
+}
+
+TEST(RenderOptions, CompactionIsUnsetUnlessGiven) {
+    EXPECT_FALSE(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).compaction.has_value());
+    EXPECT_EQ(*ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--compaction", "scan"}).compaction,
+              "scan");
+    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--compaction", "sorted"}),
+              "--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got 'sorted'");
+}
+
+TEST(RenderOptions, MaterialSortFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).materialSort, "off");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--material-sort", "bin"}).materialSort,
+              "bin");
+    const std::vector<std::vector<std::string>> bad = {
+        {"s.txt", "--integrator-impl", "wavefront", "--material-sort", "sort"},
+        {"s.txt", "--material-sort", "bin"},  // the megakernel has no queue to sort
+        {"s.txt", "--integrator-impl", "wavefront", "--compaction", "none", "--material-sort", "bin"},
+    };
+    for (const auto& args : bad) {
+        EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);
+    }
+}
+
+}  // namespace
+}  // namespace aperture

@@ -1,0 +1,276 @@
+// End-to-end tests of the `aperture` binary: exit codes, messages, and what it writes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tracer/io/exr_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+    int status = -1;
+    std::string err;
+};
+
+class RenderCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("aperture_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string Write(const std::string& name, const std::string& text) {
+        const fs::path p = dir_ / name;
+        std::ofstream(p, std::ios::binary) << text;
+        return p.string();
+    }
+
+    CliRun Aperture(const std::string& args) { return Shell("'" APERTURE_BINARY "' " + args); }
+
+    // Runs a command line in the test's folder; stdout is dropped, stderr kept.
+    CliRun Shell(const std::string& commandLine) {
+        const std::string errPath = (dir_ / "stderr.txt").string();
+        const std::string cmd = "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" +
+                                errPath + "'";
+        CliRun r;
+        const int raw = std::system(cmd.c_str());
+        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        std::ifstream in(errPath);
+        std::stringstream s;
+        s << in.rdbuf();
+        r.err = s.str();
+        return r;
+    }
+
+    size_t FileCount() {
+        size_t n = 0;
+        for (const auto& e : fs::directory_iterator(dir_)) n += e.path().filename() != "stderr.txt";
+        return n;
+    }
+
+    fs::path dir_;
+};
+
+const char* kTinyScene =
+    "MATERIAL 0\nRGB 0.5 0.5 0.5\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
+    "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 0\n\n"
+    "MATERIAL 1\nRGB 1 1 1\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
+    "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 5\n\n"
+    "CAMERA\nRES 16 12\nFOVY 30\nITERATIONS 3\nFILE img.bmp\n"
+    "frame 0\nEYE 0 0 6\nVIEW 0 0 -1\nUP 0 1 0\n"
+    "frame 1\nEYE 0 1 6\nVIEW 0 0 -1\nUP 0 1 0\n\n"
+    "OBJECT 0\nsphere\nmaterial 0\nframe 0\nTRANS 0 0 0\nROTAT 0 0 0\nSCALE 3 3 3\n\n"
+    "OBJECT 1\ncube\nmaterial 1\nframe 0\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n";
+
+TEST_F(RenderCli, RendersEveryFrameToTheScenesFileName) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --stats stats.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* f : {"img.0.exr", "img.0.png", "img.1.exr", "img.1.png", "stats.0.json",
+                          "stats.1.json"}) {
+        EXPECT_TRUE(fs::exists(dir_ / f)) << f;
+    }
+    const aperture::ExrImage exr = aperture::ReadExr((dir_ / "img.1.exr").string());
+    EXPECT_EQ(exr.radiance.width, 16);
+    EXPECT_EQ(exr.radiance.height, 12);
+    ASSERT_TRUE(exr.variance.has_value());
+    bool foundSpp = false;
+    for (const auto& [key, value] : exr.metadata) foundSpp |= key == "aperture:spp" && value == "3";
+    EXPECT_TRUE(foundSpp);
+    std::ifstream stats(dir_ / "stats.0.json");
+    std::stringstream s;
+    s << stats.rdbuf();
+    for (const char* key : {"\"seconds\"", "\"spp\": 3", "\"samples_per_second\"", "\"rays_per_second\"",
+                            "\"nonfinite_samples\": 0", "\"paths_alive_per_bounce\"", "\"device\""}) {
+        EXPECT_NE(s.str().find(key), std::string::npos) << key << " in " << s.str();
+    }
+}
+
+TEST_F(RenderCli, ExplicitOutputsAndOneFrame) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --frame 1 --spp 2 --res 8x8 -o out/a.exr -o b.png");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "out/a.exr"));
+    EXPECT_TRUE(fs::exists(dir_ / "b.png"));
+    EXPECT_EQ(aperture::ReadExr((dir_ / "out/a.exr").string()).radiance.width, 8);
+}
+
+// --dry-run: what the experiment runner calls up front. It checks what a render checks before
+// it opens a device (a device that does not exist proves none is opened) and writes nothing.
+TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun ok = Shell("(APERTURE_DEVICE=no-such-device '" APERTURE_BINARY
+                            "' render tiny.txt --dry-run --stats s.json --integrator-impl wavefront "
+                            "--compaction scan > listing.txt)");
+    ASSERT_EQ(ok.status, 0) << ok.err;
+    std::ifstream listing(dir_ / "listing.txt");
+    std::stringstream text;
+    text << listing.rdbuf();
+    EXPECT_EQ(text.str(),
+              "would write img.0.exr\nwould write img.0.png\nwould write s.0.json\n"
+              "would write img.1.exr\nwould write img.1.png\nwould write s.1.json\n");
+    EXPECT_EQ(FileCount(), 2u);  // tiny.txt and the listing
+
+    const CliRun combination = Aperture("render tiny.txt --dry-run --regenerate off --integrator-impl wavefront");
+    EXPECT_EQ(combination.status, 2);
+    EXPECT_NE(combination.err.find("--regenerate off does not work with --integrator-impl wavefront"),
+              std::string::npos)
+        << combination.err;
+    const CliRun frame = Aperture("render tiny.txt --dry-run --frame 7");
+    EXPECT_EQ(frame.status, 1);
+    EXPECT_NE(frame.err.find("--frame 7 is out of range"), std::string::npos) << frame.err;
+    const CliRun missingObj = Aperture("render " + Write("mesh.txt", std::string(kTinyScene) +
+                                                                         "\nOBJECT 2\nnone.obj\nmaterial 0\nframe 0\n"
+                                                                         "TRANS 0 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n") +
+                                       " --dry-run");
+    EXPECT_EQ(missingObj.status, 1);
+    EXPECT_NE(missingObj.err.find("none.obj"), std::string::npos) << missingObj.err;
+    EXPECT_EQ(FileCount(), 3u);  // and mesh.txt: nothing written
+}
+
+// The viewer's dry run needs no display: the flags, the scene and its OBJ files, --frame.
+TEST_F(RenderCli, ViewDryRunNeedsNoDisplay) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun ok = Shell("env -u DISPLAY '" APERTURE_BINARY
+                            "' view tiny.txt --dry-run --integrator-impl wavefront --material-sort bin");
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    const CliRun bad = Shell("env -u DISPLAY '" APERTURE_BINARY "' view tiny.txt --dry-run --compaction scan");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--compaction scan does not work with --integrator-impl megakernel (the default)"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_NE(bad.err.find("usage: aperture view"), std::string::npos) << bad.err;
+}
+
+TEST_F(RenderCli, SceneErrorNamesLineAndColumnAndWritesNothing) {
+    std::string text = kTinyScene;
+    text.replace(text.find("TRANS 0 4 0"), 11, "TRANS 0 1.5.5 0");
+    Write("bad.txt", text);
+    const CliRun r = Aperture("render bad.txt -o x.exr");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("bad.txt:51:9: error:"), std::string::npos) << r.err;
+    EXPECT_EQ(FileCount(), 1u);  // only the scene itself
+}
+
+TEST_F(RenderCli, BadOutputExtensionFailsBeforeRendering) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt -o picture.tiff");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find(".tiff"), std::string::npos) << r.err;
+    EXPECT_EQ(FileCount(), 1u);
+}
+
+TEST_F(RenderCli, UsageErrorsExitTwo) {
+    EXPECT_EQ(Aperture("render").status, 2);
+    EXPECT_EQ(Aperture("render x.txt --spp zero").status, 2);
+    EXPECT_EQ(Aperture("frobnicate").status, 2);
+}
+
+TEST_F(RenderCli, MissingSceneFileIsAnError) {
+    const CliRun r = Aperture("render nowhere.txt");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("nowhere.txt"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, FrameOutOfRangeIsAnError) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --frame 2");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("2 camera frame"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, RunsCleanUnderTheValidationLayer) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --validate --frame 0 -o v.exr");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, GeometryPlacementRunsCleanAndIsRecorded) {
+    Write("tiny.txt", kTinyScene);
+    for (const std::string g : {"uniform", "shared"}) {
+        const CliRun r = Aperture("render tiny.txt --quiet --validate --frame 0 -o g.exr --stats g.json --geometry " + g);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(r.err, "") << g;  // no validation message, no fallback notice
+        std::stringstream json;
+        json << std::ifstream(dir_ / "g.json").rdbuf();
+        EXPECT_NE(json.str().find("\"geometry\": \"" + g + "\""), std::string::npos) << json.str();
+    }
+}
+
+TEST_F(RenderCli, GeometryFallbackIsNoticedAndRecorded) {
+    // 600 spheres: more than the 512 uniform records and than 64 KiB of shared memory holds.
+    std::string scene = kTinyScene;
+    for (int i = 0; i < 600; ++i) {
+        scene += "\nOBJECT " + std::to_string(2 + i) + "\nsphere\nmaterial 0\nframe 0\nTRANS " +
+                 std::to_string(-3 + 0.25 * (i % 25)) + " " + std::to_string(-3 + 0.25 * (i / 25)) +
+                 " -4\nROTAT 0 0 0\nSCALE 0.2 0.2 0.2\n";
+    }
+    Write("many.txt", scene);
+    for (const std::string g : {"uniform", "shared"}) {
+        const CliRun r = Aperture("render many.txt --quiet --frame 0 --spp 1 -o m.exr --stats m.json --geometry " + g);
+        ASSERT_EQ(r.status, 0) << r.err;
+        // One line, even with --quiet: what was asked, why not, what ran instead.
+        EXPECT_NE(r.err.find("--geometry " + g + ": 602 shapes and 2 materials"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("reading shapes and materials from storage buffers instead\n"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        std::stringstream json;
+        json << std::ifstream(dir_ / "m.json").rdbuf();
+        EXPECT_NE(json.str().find("\"geometry\": \"storage\""), std::string::npos) << json.str();
+        EXPECT_NE(json.str().find("\"geometry_requested\": \"" + g + "\""), std::string::npos) << json.str();
+    }
+}
+
+TEST_F(RenderCli, GeometryAutoIsSilentAndRecordsWhatRan) {
+    // The default: uniform on a CPU device (lavapipe here) for a small scene, storage on a GPU
+    // or when the scene does not fit; never a notice, since nothing was asked for.
+    Write("tiny.txt", kTinyScene);
+    const CliRun r = Aperture("render tiny.txt --quiet --frame 0 --spp 1 -o a.exr --stats a.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    std::stringstream json;
+    json << std::ifstream(dir_ / "a.json").rdbuf();
+    const bool cpu = json.str().find("llvmpipe") != std::string::npos;
+    EXPECT_NE(json.str().find(std::string("\"geometry\": \"") + (cpu ? "uniform" : "storage") + "\""),
+              std::string::npos) << json.str();
+    EXPECT_NE(json.str().find("\"geometry_requested\": \"auto\""), std::string::npos) << json.str();
+}
+
+TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
+    Write("tiny.txt", kTinyScene);
+    // SIGINT once the first batch has been reported (not after a fixed delay, which a loaded
+    // machine can spend in start-up) of a render that would take far longer; the shell exits
+    // with aperture's own status and passes its stderr on.
+    const CliRun r = Shell("( '" APERTURE_BINARY "' render tiny.txt --frame 0 --res 256x256 --spp 1000000"
+                           " -o part.exr 2> log.txt & pid=$!; for i in $(seq 600); do"
+                           " grep -q 'spp' log.txt && break; sleep 0.1; done; kill -INT $pid;"
+                           " wait $pid; status=$?; cat log.txt >&2; exit $status )");
+    EXPECT_EQ(r.status, 130) << r.err;
+    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    const aperture::ExrImage exr = aperture::ReadExr((dir_ / "part.exr").string());
+    long spp = -1;
+    bool flagged = false;
+    for (const auto& [key, value] : exr.metadata) {
+        if (key == "aperture:spp") spp = std::stol(value);
+        flagged |= key == "aperture:interrupted" && value == "true";
+    }
+    EXPECT_GT(spp, 0);
+    EXPECT_LT(spp, 1000000);
+    EXPECT_TRUE(flagged);
+}
+
+TEST_F(RenderCli, ListsDevices) {
+    EXPECT_EQ(Aperture("list-devices").status, 0);
+}
+
+}  // namespace

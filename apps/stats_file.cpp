@@ -1,0 +1,92 @@
+#include "apps/stats_file.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "tracer/io/atomic_file.h"
+#include "tracer/util/json_writer.h"
+
+namespace aperture {
+
+namespace {
+
+double SamplesPerSecond(const FilmSums& film, const RenderStats& stats) {
+    const double samples = double(film.spp) * double(film.width) * double(film.height);
+    return stats.seconds > 0.0 ? samples / stats.seconds : 0.0;
+}
+
+}  // namespace
+
+ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const RenderStats& stats) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof(seconds), "%.3f", stats.seconds);
+    return {
+        {"aperture:scene", run.scene},
+        {"aperture:frame", std::to_string(run.frame)},
+        {"aperture:spp", std::to_string(film.spp)},
+        {"aperture:seed", std::to_string(run.seed)},
+        {"aperture:max_depth", std::to_string(run.maxDepth)},
+        {"aperture:integrator", run.integrator},
+        {"aperture:device", run.device},
+        {"aperture:seconds", seconds},
+        {"aperture:interrupted", run.interrupted ? "true" : "false"},
+        {"aperture:variance", "variance.* = per-pixel variance of the mean (s^2 / n)"},
+    };
+}
+
+std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStats& stats) {
+    const double samples = double(film.spp) * double(film.width) * double(film.height);
+    JsonWriter json;
+    json.BeginObject();
+    json.Field("scene", run.scene).Field("frame", run.frame);
+    json.Field("width", run.width).Field("height", run.height);
+    json.Field("device", run.device);
+    json.Field("seed", run.seed).Field("max_depth", run.maxDepth);
+    json.Field("integrator", run.integrator).Field("kernel_features", run.kernel);
+    json.Field("geometry", run.geometry).Field("geometry_requested", run.geometryRequested);
+    json.Field("regenerate_paths", run.regeneratePaths);
+    json.Field("spp", film.spp).Field("seconds", stats.seconds);
+    // The batches' GPU time from timestamp queries, both integrators (0: not measured).
+    json.Field("gpu_seconds", stats.gpuSeconds);
+    json.Field("samples_per_second", SamplesPerSecond(film, stats));
+    json.Field("rays", stats.rays);
+    json.Field("rays_per_second", stats.seconds > 0.0 ? double(stats.rays) / stats.seconds : 0.0);
+    json.Field("rays_per_sample", samples > 0.0 ? double(stats.rays) / samples : 0.0);
+    json.Field("nonfinite_samples", stats.nonFiniteSamples);
+    json.Field("batches", stats.batches);
+    json.Field("interrupted", run.interrupted);
+    if (!run.devices.empty()) {
+        // --devices: each device's share; its samples/s is over its own busy time.
+        json.Field("schedule", run.schedule);
+        if (run.chunkSpp > 0) json.Field("chunk_spp", run.chunkSpp);
+        json.Key("devices").BeginArray();
+        for (const DeviceShare& d : run.devices) {
+            json.BeginObject();
+            json.Field("index", d.index).Field("name", d.name);
+            json.Field("spp", d.spp).Field("samples", uint64_t(d.spp) * uint64_t(film.width) * uint64_t(film.height));
+            json.Field("share", film.spp > 0 ? double(d.spp) / double(film.spp) : 0.0);
+            json.Field("chunks", d.chunks).Field("seconds", d.seconds);
+            json.Field("samples_per_second", d.samplesPerSecond).Field("rays", d.rays);
+            json.EndObject();
+        }
+        json.EndArray();
+    }
+    json.Key("paths_alive_per_bounce").BeginArray();
+    for (uint64_t n : stats.PathsAlivePerBounce()) json.Value(n);
+    json.EndArray();
+    json.EndObject();
+    return json.Text();
+}
+
+void WriteStatsFile(const std::string& path, const RunInfo& run, const FilmSums& film,
+                    const RenderStats& stats) {
+    const std::string text = StatsJson(run, film, stats);
+    WriteFileAtomically(path, [&](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+    });
+}
+
+}  // namespace aperture

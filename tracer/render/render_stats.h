@@ -1,0 +1,29 @@
+// The counters a render collects for the log, the stats file and the EXR header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace aperture {
+
+struct RenderStats {
+    double seconds = 0.0;  // wall time of the batches, excluding set-up and read-back
+    uint64_t rays = 0;
+    uint64_t nonFiniteSamples = 0;
+    std::vector<uint64_t> pathLengthHistogram;  // see GpuCounters::pathLength
+    int batches = 0;
+    // GPU seconds of the batches from timestamp queries (0 where the device has none), the
+    // clock both integrators are compared by. Wavefront integrator only: GPU seconds per
+    // stage, in kernel order (generate, extend, sort, shade, compact, accumulate), and the
+    // paths extended in each iteration of a batch (summed over batches).
+    double gpuSeconds = 0.0;
+    std::vector<std::pair<std::string, double>> stageSeconds;
+    std::vector<uint64_t> pathsPerIteration;
+
+    /// Paths alive at bounce b: those that hit more than b surfaces.
+    std::vector<uint64_t> PathsAlivePerBounce() const;
+};
+
+}  // namespace aperture
