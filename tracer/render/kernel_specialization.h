@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "tracer/render/geometry_placement.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/scene/camera.h"
 

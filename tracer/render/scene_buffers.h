@@ -5,7 +5,7 @@
 #include <array>
 
 #include "shaders/shared/gpu_types.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/context.h"
 
