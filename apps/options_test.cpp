@@ -49,10 +49,9 @@ TEST(RenderOptions, GeometryPlacementFlag) {
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "global"}),
               "--geometry: expected auto, storage, uniform or shared, got 'global'");
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value");
-    // With the wavefront, every value but auto is an error (flag_checks_test.cpp has them all).
-    EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}),
-              "--geometry shared does not work with --integrator-impl wavefront: the wavefront integrator "
-              "does not support it");
+    // The wavefront's kernels are built as the megakernel's, placement included.
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}).geometry,
+              "shared");
     EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry, "auto");
 }
 

@@ -113,7 +113,8 @@ TEST(MakeIntegrator, RendersWhatTheIntegratorRendersDirectly) {
         EXPECT_EQ(stats.rays, directStats.rays);
         const IntegratorReport report = integrator->Report(settings, camera, stats);
         if (kind == IntegratorKind::Wavefront) {
-            EXPECT_EQ(report.kernel, "wavefront");
+            WavefrontTracer tracer(ctx, data);
+            EXPECT_EQ(report.kernel, "wavefront " + tracer.VariantFor(settings, camera).Name());
             ASSERT_FALSE(report.notes.empty());
             EXPECT_EQ(report.notes[0].rfind("wavefront, subgroup compaction", 0), 0u) << report.notes[0];
         } else {
