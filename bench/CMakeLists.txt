@@ -33,9 +33,3 @@ if(APERTURE_BUILD_TESTS)
                    --benchmark_min_time=0.01)
   set_tests_properties(wavefront_bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
 endif()
-
-# bench/report/make_report.py on the stored bench/results: tables, charts, a value derived from
-# the input, determinism and errors on malformed files (no GPU; python3 standard library only).
-if(APERTURE_BUILD_TESTS)
-  add_test(NAME bench_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/make_report_test.py)
-endif()

@@ -25,10 +25,6 @@ if(TARGET convert_cli_tests)
   add_dependencies(convert_cli_tests aperture)
 endif()
 
-# The POV-Ray reference tests live in validation/povray (validation/CMakeLists.txt belongs to
-# the validation tools; this keeps them out of each other's way).
-add_subdirectory(${PROJECT_SOURCE_DIR}/validation/povray ${PROJECT_BINARY_DIR}/validation-povray)
-
 if(APERTURE_BUILD_TESTS)
   add_test(NAME mitsuba_xml COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba_xml_test.py
            $<TARGET_FILE:aperture>)

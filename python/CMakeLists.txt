@@ -1,22 +1,40 @@
-# POV-Ray reference tests (Python 3 with numpy, povray on PATH). Included from
-# converters/CMakeLists.txt; each gets the aperture binary and the EXR->PFM helper.
+# The Python side, one package: python/aperture_tools (python/README.md). Runs with Debian's
+# /usr/bin/python3 and the packages quickstart.sh installs (numpy, scipy, matplotlib,
+# OpenImageIO, pytest, websocket); nothing here is built. `aperture experiment ...` runs
+# `python3 -m aperture_tools.experiments` with this folder on PYTHONPATH, compiled in here.
+target_compile_definitions(aperture PRIVATE APERTURE_PYTHON_PATH="${CMAKE_CURRENT_SOURCE_DIR}")
+
 if(NOT APERTURE_BUILD_TESTS)
   return()
 endif()
-find_program(POVRAY_EXECUTABLE povray)
-set(APERTURE_PYTHON /usr/bin/python3)
 
-function(aperture_povray_test name script timeout)
+# One CTest entry per pytest file. A test whose tool (povray, chromium, Slurm) is missing is
+# skipped by pytest with its reason; -rs prints the reason and the entry shows as Skipped in
+# CTest (never a silent pass). Without the package's dependencies pytest fails at import.
+set(_pytest_env
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "APERTURE_BINARY=$<TARGET_FILE:aperture>"
+  "APERTURE_COMPARE=$<TARGET_FILE:aperture-compare>"
+  "PYTHONDONTWRITEBYTECODE=1")
+
+function(aperture_pytest name file timeout)
   add_test(NAME ${name}
-    COMMAND ${APERTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
-            $<TARGET_FILE:aperture> $<TARGET_FILE:aperture-exr2pfm>)
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS povray)
-  if(NOT POVRAY_EXECUTABLE)
-    set_tests_properties(${name} PROPERTIES DISABLED TRUE)
-  endif()
+    COMMAND /usr/bin/python3 -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/${file}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${_pytest_env}" TIMEOUT ${timeout}
+                       SKIP_REGULAR_EXPRESSION "SKIPPED \\[" ${ARGN})
 endfunction()
 
-aperture_povray_test(povray_convert_all test_convert_all.py 300)
-aperture_povray_test(povray_markers test_markers.py 300)
-aperture_povray_test(povray_direct_mode test_direct_mode.py 300)
-aperture_povray_test(povray_gi_mode test_gi_mode.py 600)
+aperture_pytest(python_images test_images.py 120)
+foreach(t expfile metrics runner report)
+  aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
+endforeach()
+# The renders share the device: one GPU test at a time keeps their timings honest.
+foreach(t end_to_end headless slurm)
+  aperture_pytest(experiments_${t} experiments/test_${t}.py 300 RESOURCE_LOCK lavapipe_experiments)
+endforeach()
+aperture_pytest(povray_convert_all povray_reference/test_convert_all.py 300 LABELS povray)
+aperture_pytest(povray_markers povray_reference/test_markers.py 300 LABELS povray)
+aperture_pytest(povray_direct_mode povray_reference/test_direct_mode.py 300 LABELS povray)
+aperture_pytest(povray_gi_mode povray_reference/test_gi_mode.py 600 LABELS povray)
+aperture_pytest(bench_report bench_report/ 300)

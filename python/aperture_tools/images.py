@@ -1,5 +1,9 @@
-"""Reading Aperture's EXR files (and any RGB EXR, e.g. a POV-Ray reference) with OpenImageIO,
-and writing the report's PNGs. Validation-side only: the renderer never links OpenImageIO."""
+"""Every image the Python side reads or writes, through OpenImageIO (python3-openimageio):
+Aperture's EXR files (float32 radiance + variance of the mean) and any RGB EXR (POV-Ray's half
+float `+FE` output, a reference), the sRGB PNGs of the reports. Validation-side only: the
+renderer never links OpenImageIO."""
+import os
+
 import numpy as np
 
 try:
@@ -100,8 +104,43 @@ def srgb8(rgb, exposure=1.0):
 
 
 def write_png(path, rgb8):
-    """Writes an (H, W, 3) uint8 array as PNG (matplotlib's writer, Agg)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.image as mpimg
-    mpimg.imsave(str(path), np.asarray(rgb8, dtype=np.uint8))
+    """Writes an (H, W, 3) uint8 array as an 8-bit sRGB PNG, under a temporary name first so a
+    reader never sees half a file."""
+    _require()
+    rgb8 = np.ascontiguousarray(rgb8, dtype=np.uint8)
+    h, w, c = rgb8.shape
+    path = str(path)
+    tmp = "%s.tmp-%d.png" % (path, os.getpid())
+    out = oiio.ImageOutput.create(tmp)
+    spec = oiio.ImageSpec(w, h, c, "uint8")
+    spec.attribute("oiio:ColorSpace", "sRGB")
+    if out is None or not out.open(tmp, spec):
+        raise RuntimeError("cannot write %s: %s" % (path, oiio.geterror()))
+    ok = out.write_image(rgb8)
+    out.close()
+    if not ok:
+        raise RuntimeError("cannot write %s: %s" % (path, out.geterror()))
+    os.replace(tmp, path)
+
+
+def read_png(path):
+    """An 8-bit image as an (H, W, C) uint8 array (for tests of the writers)."""
+    _require()
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        raise RuntimeError("cannot open %s: %s" % (path, oiio.geterror()))
+    try:
+        spec = inp.spec()
+        pixels = inp.read_image(format="uint8")
+    finally:
+        inp.close()
+    return np.asarray(pixels, dtype=np.uint8).reshape(spec.height, spec.width, spec.nchannels)
+
+
+def box_downsample(image, factor):
+    """Mean over factor x factor pixel boxes: POV-Ray rendered k times larger without AA
+    becomes the same pixel box filter as the tracer's jittered samples."""
+    if factor == 1:
+        return image
+    h, w, c = image.shape
+    return image.reshape(h // factor, factor, w // factor, factor, c).mean(axis=(1, 3))

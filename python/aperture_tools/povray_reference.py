@@ -1,7 +1,6 @@
-#!/usr/bin/python3
 """POV-Ray 3.7 as a reference for Aperture: convert, render both, compare per 8x8 block.
 
-  povray_reference.py SCENE --mode direct|gi --out DIR [--res WxH] [--spp N] [--max-depth N]
+  python3 -m aperture_tools.povray_reference SCENE --mode direct|gi --out DIR [--res WxH] [--spp N] [--max-depth N]
                       [--supersample K] [--supersample-check K2] [--threads T]
                       [--light-samples N] [--radiosity COUNT,ERR,PRETRACE_END] [--image FILE.png]
 
@@ -29,11 +28,8 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import imageio  # noqa: E402
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+from . import REPOSITORY_ROOT as ROOT
+from . import images
 
 
 def default_binary(name):
@@ -113,7 +109,7 @@ def comparison_image(aperture, pov, path, scale=4.0):
     """Aperture | POV-Ray | |difference| x scale, sRGB, side by side."""
     err = np.abs(aperture - pov).mean(axis=2, keepdims=True).repeat(3, axis=2) * scale
     gap = np.ones((aperture.shape[0], 4, 3), dtype=np.float32)
-    imageio.write_png(path, imageio.srgb8(np.concatenate([aperture, gap, pov, gap, err], axis=1)))
+    images.write_png(path, images.srgb8(np.concatenate([aperture, gap, pov, gap, err], axis=1)))
 
 
 def main(argv=None):
@@ -134,7 +130,6 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--image", default=None, help="write Aperture | POV-Ray | error x4 as PNG")
     ap.add_argument("--aperture", default=default_binary("aperture"))
-    ap.add_argument("--exr2pfm", default=default_binary("aperture-exr2pfm"))
     args = ap.parse_args(argv)
 
     os.makedirs(args.out, exist_ok=True)
@@ -156,7 +151,7 @@ def main(argv=None):
         seconds, log = render_povray(pov, exr, width * k, height * k, args.threads)
         with open(os.path.join(args.out, name + ".log"), "w") as f:
             f.write(log)
-        return seconds, imageio.box_downsample(imageio.read_exr(exr, args.exr2pfm)[0], k)
+        return seconds, images.box_downsample(images.read_exr(exr).rgb, k)
 
     k, k2 = args.supersample, args.supersample_check
     if k2 == k:
@@ -174,7 +169,8 @@ def main(argv=None):
          "--res", "%dx%d" % (width, height), "--spp", str(args.spp), "--max-depth", str(args.max_depth),
          "--seed", str(args.seed), "-o", ap_exr, "--stats", stats, "--quiet"])
     ap_seconds = time.monotonic() - start
-    ap_img, ap_var = imageio.read_exr(ap_exr, args.exr2pfm, variance=True)
+    rendered = images.read_exr(ap_exr)
+    ap_img, ap_var = rendered.rgb, rendered.variance
 
     summary, _, _ = compare(ap_img, ap_var, pov_img, args.mode, pov_check=pov_check)
     device = json.load(open(stats)).get("device", "?") if os.path.exists(stats) else "?"
@@ -193,5 +189,5 @@ def main(argv=None):
     return 0 if summary.get("pass", True) else 1
 
 
-if __name__ == "__main__":
+if __name__ == "__main__":  # python3 -m aperture_tools.povray_reference
     sys.exit(main())

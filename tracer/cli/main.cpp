@@ -62,29 +62,31 @@ int main(int argc, char** argv) {
         if (command == "convert") return aperture::ConvertMain(rest);
         if (command == "view") return aperture::viewer::ViewMain(rest);
         if (command == "experiment") {
-            // The experiment runner is Python (validation/experiments/aperture_experiment.py):
-            // $APERTURE_EXPERIMENT_SCRIPT, else the source path compiled in by
-            // validation/experiments/CMakeLists.txt, else ../../../validation/experiments/ from
-            // this binary (a build tree at the repository root). It renders with this binary.
+            // The experiment runner is Python: `python3 -m aperture_tools.experiments` with python/
+            // on PYTHONPATH: $APERTURE_PYTHON_PATH, else the source path compiled in by
+            // python/CMakeLists.txt, else ../../../python from this binary (a build tree at the
+            // repository root). It renders with this binary.
             std::error_code ec;
             const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-            std::string script;
-            if (const char* env = std::getenv("APERTURE_EXPERIMENT_SCRIPT")) script = env;
-#ifdef APERTURE_EXPERIMENT_SCRIPT
-            if (script.empty() && std::filesystem::exists(APERTURE_EXPERIMENT_SCRIPT))
-                script = APERTURE_EXPERIMENT_SCRIPT;
+            std::string pythonPath;
+            if (const char* env = std::getenv("APERTURE_PYTHON_PATH")) pythonPath = env;
+#ifdef APERTURE_PYTHON_PATH
+            if (pythonPath.empty() && std::filesystem::exists(APERTURE_PYTHON_PATH "/aperture_tools"))
+                pythonPath = APERTURE_PYTHON_PATH;
 #endif
-            if (script.empty())
-                script = (self.parent_path() / "../../../validation/experiments/aperture_experiment.py")
-                             .lexically_normal()
-                             .string();
+            if (pythonPath.empty())
+                pythonPath = (self.parent_path() / "../../../python").lexically_normal().string();
+            if (const char* inherited = std::getenv("PYTHONPATH"); inherited && *inherited)
+                pythonPath += std::string(":") + inherited;
+            setenv("PYTHONPATH", pythonPath.c_str(), 1);
             if (!ec) setenv("APERTURE_BINARY", self.c_str(), 1);
-            std::vector<char*> argvPy = {const_cast<char*>("/usr/bin/python3"), script.data()};
+            std::vector<char*> argvPy = {const_cast<char*>("/usr/bin/python3"), const_cast<char*>("-m"),
+                                         const_cast<char*>("aperture_tools.experiments")};
             for (const std::string& a : rest) argvPy.push_back(const_cast<char*>(a.c_str()));
             argvPy.push_back(nullptr);
             std::fflush(nullptr);
             execv("/usr/bin/python3", argvPy.data());
-            std::fprintf(stderr, "aperture: error: cannot run /usr/bin/python3 %s: %s\n", script.c_str(),
+            std::fprintf(stderr, "aperture: error: cannot run /usr/bin/python3 -m aperture_tools.experiments: %s\n",
                          std::strerror(errno));
             return 1;
         }

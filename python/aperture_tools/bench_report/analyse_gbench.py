@@ -1,4 +1,4 @@
-"""Analysis of Google Benchmark JSON for make_report.py: one row per benchmark (the median
+"""Analysis of Google Benchmark JSON for the bench report: one row per benchmark (the median
 aggregate, else the median of its repetitions), then the megakernel depth sweep, the material-count
 comparison, the wavefront variants against the megakernel, and whatever else as a plain table.
 Returns a list of fragments (id, title, markdown, charts {name: svg})."""
@@ -6,9 +6,9 @@ Returns a list of fragments (id, title, markdown, charts {name: svg})."""
 import math
 import os
 
-from charts import bar_chart, line_chart
-from discovery import _short_device
-from formatting import fmt_pct, fmt_ratio, fmt_si, fmt_sig, md_table, median
+from .charts import bar_chart, line_chart
+from .discovery import _short_device
+from .formatting import fmt_pct, fmt_ratio, fmt_si, fmt_sig, md_table, median
 
 
 SUFFIXES = ("manual_time", "real_time", "process_time")

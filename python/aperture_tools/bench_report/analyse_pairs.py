@@ -1,8 +1,8 @@
-"""Analysis of interleaved CLI rounds (*pairs*.txt) for make_report.py. Returns a list of
+"""Analysis of interleaved CLI rounds (*pairs*.txt) for the bench report. Returns a list of
 fragments (id, title, markdown, charts {name: svg})."""
 
-from charts import bar_chart
-from formatting import fmt_ratio, fmt_si, md_table, median
+from .charts import bar_chart
+from .formatting import fmt_ratio, fmt_si, md_table, median
 
 
 def analyse_pairs(run, path, parsed, baseline="mega"):

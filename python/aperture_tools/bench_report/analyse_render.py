@@ -1,12 +1,12 @@
-"""Analyses of jsonl records for make_report.py: render stats (throughput.jsonl, `aperture render
+"""Analyses of jsonl records for the bench report: render stats (throughput.jsonl, `aperture render
 --stats`) and mesh-scale records (bench/mesh_bench.cpp). Each analysis returns a list of fragments
 (id, title, markdown, charts {name: svg})."""
 
 import os
 
-from charts import bar_chart
-from discovery import _short_device
-from formatting import fmt_ratio, fmt_si, fmt_sig, md_table, median
+from .charts import bar_chart
+from .discovery import _short_device
+from .formatting import fmt_ratio, fmt_si, fmt_sig, md_table, median
 
 
 def _kernel_label(r):

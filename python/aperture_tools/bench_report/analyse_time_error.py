@@ -1,12 +1,12 @@
-"""Analysis of time to error (time_error.csv, bench/gpu_session.sh) for make_report.py: seconds
+"""Analysis of time to error (time_error.csv, bench/gpu_session.sh) for the bench report: seconds
 to reach a relMSE per variant, interpolated in log-log between the bracketing spp. Returns a list of
 fragments (id, title, markdown, charts {name: svg})."""
 
 import math
 
-from charts import line_chart
-from discovery import _short_device
-from formatting import fmt_ratio, fmt_sig, md_table, median
+from .charts import line_chart
+from .discovery import _short_device
+from .formatting import fmt_ratio, fmt_sig, md_table, median
 
 
 def _interpolate_time(points, target):

@@ -1,9 +1,9 @@
-"""The two chart layouts of make_report.py, drawn with svg.py: a line chart (log-log by default,
+"""The two chart layouts of the bench report, drawn with svg.py: a line chart (log-log by default,
 optionally with unjoined scatter points) and a grouped bar chart (optional whiskers and a dashed
 reference line)."""
 
-from formatting import fmt_si
-from svg import MARKERS, PALETTE, Axis, Svg, _tick_label
+from .formatting import fmt_si
+from .svg import MARKERS, PALETTE, Axis, Svg, _tick_label
 
 
 def _frame(svg, left, top, right, bottom, xaxis, yaxis, xlabel, ylabel, title, subtitle,

@@ -1,7 +1,6 @@
-#!/usr/bin/env python3
-"""Benchmark results -> Markdown tables and SVG charts (Python 3 standard library only).
+"""Benchmark results -> Markdown tables and SVG charts (matplotlib).
 
-    python3 bench/report/make_report.py bench/results -o docs/charts --doc docs/performance.md
+    PYTHONPATH=python python3 -m aperture_tools.bench_report bench/results -o docs/charts --doc docs/performance.md
 
 Reads, from the files and directories given (directories are walked, sorted by name):
 
@@ -27,27 +26,22 @@ Exit status: 0 on success, 1 on bad input (the message names the file, and the l
 csv and txt), 2 on bad usage.
 """
 
-# The work lives in the sibling modules (found because Python puts this script's directory first
-# on sys.path): formatting (errors, numbers, tables), parsers (one per input format), discovery
-# (files -> runs), svg and charts (hand-written SVG), analyse_* (tables and charts per input kind),
-# build_report (fragment ids, report.md) and refill_doc (--doc). The names below that are not used
-# here are re-exported for make_report_test.py.
+# The work lives in the sibling modules: formatting (errors, numbers, tables), parsers (one per
+# input format), discovery (files -> runs), charts (matplotlib), analyse_* (tables and charts per
+# input kind), build_report (fragment ids, report.md) and refill_doc (--doc).
 
 import argparse
 import os
 import sys
 
-from analyse_gbench import gbench_rows  # noqa: F401
-from analyse_time_error import _interpolate_time  # noqa: F401
-from build_report import build, write_report
-from discovery import discover, run_id_for  # noqa: F401
-from formatting import InputError, display_path, fmt_ratio, fmt_si  # noqa: F401
-from parsers import parse_gbench, parse_jsonl, parse_pairs_txt, parse_time_error_csv  # noqa: F401
-from refill_doc import update_doc
+from .build_report import build, write_report
+from .discovery import discover
+from .formatting import InputError, display_path
+from .refill_doc import update_doc
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+    parser = argparse.ArgumentParser(prog="python3 -m aperture_tools.bench_report", description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("inputs", nargs="+", help="result files or directories (walked recursively)")
     parser.add_argument("-o", "--out", required=True, help="output directory (report.md and the SVGs)")
@@ -69,7 +63,7 @@ def main(argv=None):
         write_report(args.out, args.inputs, order, fragments)
         filled = update_doc(args.doc, args.out, fragments) if args.doc else None
     except InputError as e:
-        print(f"make_report.py: error: {e}", file=sys.stderr)
+        print(f"bench_report: error: {e}", file=sys.stderr)
         return 1
     for run in runs:
         for kind, path, parsed in run.files:
@@ -79,6 +73,3 @@ def main(argv=None):
           + (f"; {filled} blocks refilled in {display_path(args.doc)}" if args.doc else ""))
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,12 +1,12 @@
-"""Discovery for make_report.py: walk the inputs, group the files into runs (a directory whose
+"""Discovery for the bench report: walk the inputs, group the files into runs (a directory whose
 name holds a date, or a file on its own), parse each by its name, and say what a run was measured
 on and when."""
 
 import os
 import re
 
-from formatting import DATE_RE, InputError, display_path
-from parsers import parse_gbench, parse_jsonl, parse_pairs_txt, parse_time_error_csv, read_text
+from .formatting import DATE_RE, InputError, display_path
+from .parsers import parse_gbench, parse_jsonl, parse_pairs_txt, parse_time_error_csv, read_text
 
 
 class Run:

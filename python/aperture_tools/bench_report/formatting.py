@@ -1,5 +1,5 @@
 """Errors and number/table formatting shared by the parsers, analyses and charts of
-make_report.py. Every number in the report and the charts goes through these, so the same input
+the bench report. Every number in the report and the charts goes through these, so the same input
 gives the same bytes."""
 
 import math

@@ -1,4 +1,4 @@
-"""Input parsers for make_report.py: Google Benchmark JSON (also when cut off), jsonl render stats
+"""Input parsers for the bench report: Google Benchmark JSON (also when cut off), jsonl render stats
 or mesh records, time_error.csv and interleaved pairs txt. Each takes the display path (for the
 messages) and the text, and raises InputError naming the file (and the line) on bad input."""
 
@@ -8,7 +8,7 @@ import json
 import math
 import re
 
-from formatting import InputError
+from .formatting import InputError
 
 
 def _line_col(text, pos):

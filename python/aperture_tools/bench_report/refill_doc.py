@@ -1,12 +1,12 @@
-"""--doc for make_report.py: replace the text between `<!-- BEGIN report:ID -->` and
+"""--doc for the bench report: replace the text between `<!-- BEGIN report:ID -->` and
 `<!-- END report -->` by fragment ID, so the prose around generated tables survives
 regeneration."""
 
 import os
 import re
 
-from build_report import render_fragment
-from formatting import InputError
+from .build_report import render_fragment
+from .formatting import InputError
 
 
 BEGIN_RE = re.compile(r"<!-- BEGIN report:(\S+) -->\n")

@@ -1,11 +1,11 @@
-"""Hand-written SVG for make_report.py's charts (no plotting library): the drawing primitives,
+"""Hand-written SVG for the bench report's charts (no plotting library): the drawing primitives,
 a palette and markers safe for colour-blind readers, and linear or log axes with their ticks.
 Coordinates are written with one decimal so the output is stable."""
 
 import math
 from xml.sax.saxutils import escape
 
-from formatting import fmt_si, fmt_sig
+from .formatting import fmt_si, fmt_sig
 
 
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000",

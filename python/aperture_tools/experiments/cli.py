@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """aperture experiment: run experiments (scenes x variants x budgets x seeds against
 references) and report their convergence and error.
 
@@ -21,23 +20,22 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-import expfile  # noqa: E402
-import runner  # noqa: E402
-import slurm  # noqa: E402
+from . import experiment_file
+from . import job_runner
+from . import slurm
 
 
 def _layout(args, experiment):
-    return runner.Layout(args.out or experiment.output)
+    return job_runner.Layout(args.out or experiment.output)
 
 
 def cmd_run(args):
-    experiment = expfile.load(args.file)
+    experiment = experiment_file.load(args.file)
     layout = _layout(args, experiment)
-    aperture = runner.find_aperture(args.aperture, experiment)
+    aperture = job_runner.find_aperture(args.aperture, experiment)
     jobs = args.jobs or experiment.jobs
-    finished, failed = runner.run_experiment(experiment, layout, aperture, jobs, dry_run=args.dry_run,
+    finished, failed = job_runner.run_experiment(experiment, layout, aperture, jobs, dry_run=args.dry_run,
                                              quiet=args.quiet, timeout=args.job_timeout)
     if args.dry_run:
         return 0
@@ -49,14 +47,14 @@ def cmd_run(args):
 
 
 def _results_and_report(args, experiment, layout, report=True):
-    import results
-    rows = results.collect(experiment, layout)
-    csv_path, json_path = results.write(rows, layout)
+    from . import results_table
+    rows = results_table.collect(experiment, layout)
+    csv_path, json_path = results_table.write(rows, layout)
     if not args.quiet:
         print("wrote %s and %s" % (csv_path, json_path), file=sys.stderr)
     if report:
-        import report as report_mod
-        path = report_mod.write_report(experiment, layout, rows, embed=getattr(args, "embed", False),
+        from . import convergence_report
+        path = convergence_report.write_report(experiment, layout, rows, embed=getattr(args, "embed", False),
                                        exposure=getattr(args, "exposure", 1.0))
         if not args.quiet:
             print("wrote %s" % path, file=sys.stderr)
@@ -64,7 +62,7 @@ def _results_and_report(args, experiment, layout, report=True):
 
 
 def cmd_report(args):
-    experiment = expfile.load(args.file)
+    experiment = experiment_file.load(args.file)
     layout = _layout(args, experiment)
     if not os.path.isdir(layout.out):
         print("aperture experiment: no results in %s (run the experiment first)" % layout.out, file=sys.stderr)
@@ -82,9 +80,9 @@ def cmd_submit(args):
     if not args.slurm:
         print("aperture experiment submit: pass --slurm (Slurm is the one scheduler it submits to)", file=sys.stderr)
         return 2
-    experiment = expfile.load(args.file)
+    experiment = experiment_file.load(args.file)
     layout = _layout(args, experiment)
-    aperture = runner.find_aperture(args.aperture, experiment)
+    aperture = job_runner.find_aperture(args.aperture, experiment)
     only = slurm.parse_indices(args.only_tasks) if args.only_tasks else None
     slurm.submit(experiment, layout, _slurm_options(args), aperture, ntasks=args.tasks, only=only,
                  dry_run=args.dry_run)
@@ -93,7 +91,7 @@ def cmd_submit(args):
 
 def cmd_resubmit(args):
     """The tasks that failed, with the last submission's options (those given here override)."""
-    experiment = expfile.load(args.file)
+    experiment = experiment_file.load(args.file)
     layout = _layout(args, experiment)
     manifest = slurm.load_manifest(layout)
     if manifest is None or not manifest["submissions"]:
@@ -112,20 +110,20 @@ def cmd_resubmit(args):
 
 
 def cmd_task(args):
-    experiment = expfile.load(args.file)
+    experiment = experiment_file.load(args.file)
     layout = _layout(args, experiment)
-    aperture = runner.find_aperture(args.aperture, experiment)
+    aperture = job_runner.find_aperture(args.aperture, experiment)
     return slurm.run_task(experiment, layout, aperture, args.tasks, args.index,
                           jobs_at_once=args.jobs or experiment.jobs, timeout=args.job_timeout)
 
 
 def cmd_list(args):
-    experiment = expfile.load(args.file)
+    experiment = experiment_file.load(args.file)
     layout = _layout(args, experiment)
     all_jobs = experiment.reference_jobs() + experiment.jobs_list()
     done = 0
     for job in all_jobs:
-        r = runner.load_result(layout, job)
+        r = job_runner.load_result(layout, job)
         failed = os.path.exists(os.path.join(layout.job_dir(job), "failed.json"))
         state = "done" if r else "FAILED" if failed else "todo"
         done += bool(r)
@@ -164,9 +162,8 @@ def _add_slurm_options(p, resubmit=False):
 
 
 def cmd_compare(args):
-    import exr
-    import metrics
-    m = metrics.compare(exr.read_exr(args.test), exr.read_exr(args.reference))
+    from .. import image_metrics, images
+    m = image_metrics.compare(images.read_exr(args.test), images.read_exr(args.reference))
     print(json.dumps(m, indent=2, sort_keys=True))
     return 0 if m["pixel_test_passed"] else 1
 
@@ -224,7 +221,7 @@ def main(argv=None):
             ap.error("--%s must be at least 1" % name.replace("_", "-"))
     try:
         return args.func(args)
-    except expfile.ExperimentError as e:
+    except experiment_file.ExperimentError as e:
         print("aperture experiment: error: %s" % e, file=sys.stderr)
         return 2
     except KeyboardInterrupt:

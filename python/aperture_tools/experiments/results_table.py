@@ -1,13 +1,12 @@
 """Turns finished jobs into the tidy table: one row per job, with its render statistics and
-its error against the scene's reference (metrics.py). Writes results.csv and results.json."""
+its error against the scene's reference (image_metrics.py). Writes results.csv and results.json."""
 import csv
 import io
 import json
 import os
 
-import exr
-import metrics
-from runner import atomic_write_json, atomic_write_text, load_result
+from .. import image_metrics, images
+from .job_runner import atomic_write_json, atomic_write_text, load_result
 
 COLUMNS = [
     "experiment", "scene", "variant", "budget_kind", "budget", "seed", "status",
@@ -47,7 +46,7 @@ def _read_cached(path):
     key = tuple(_file_key(path))
     if key not in _ref_cache:
         _ref_cache.clear() if len(_ref_cache) > 8 else None
-        _ref_cache[key] = exr.read_exr(path)
+        _ref_cache[key] = images.read_exr(path)
     return _ref_cache[key]
 
 
@@ -64,12 +63,12 @@ def job_metrics(layout, job, ref_path):
             return c["metrics"]
     except (OSError, ValueError, KeyError):
         pass
-    test = exr.read_exr(image)
+    test = images.read_exr(image)
     ref = _read_cached(ref_path)
     if test.rgb.shape != ref.rgb.shape:
         raise RuntimeError("%s is %dx%d but its reference %s is %dx%d" % (
             image, test.width, test.height, ref_path, ref.width, ref.height))
-    m = metrics.compare(test, ref)
+    m = image_metrics.compare(test, ref)
     atomic_write_json(cache, {"key": key, "metrics": m})
     return m
 

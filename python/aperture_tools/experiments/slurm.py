@@ -14,10 +14,9 @@ import subprocess
 import sys
 import time
 
-import runner
+from . import job_runner
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "aperture_experiment.py")
+from .. import PYTHON_ROOT
 # Task states that mean Slurm still has the task (squeue's long names).
 ACTIVE = {"PENDING", "CONFIGURING", "RUNNING", "COMPLETING", "SUSPENDED", "REQUEUED", "RESIZING",
           "STAGE_OUT", "SIGNALING", "REQUEUE_HOLD", "REQUEUE_FED"}
@@ -31,7 +30,7 @@ class SlurmError(RuntimeError):
 def work_items(experiment):
     """[(key, what)] in run order: ('SCENE__command', scene) for command references, then
     (job.name, job) for reference renders and measured jobs."""
-    items = [(runner.command_reference_key(s), s) for s in experiment.scenes
+    items = [(job_runner.command_reference_key(s), s) for s in experiment.scenes
              if s.reference is not None and s.reference.kind == "command"]
     return items + [(j.name, j) for j in experiment.reference_jobs() + experiment.jobs_list()]
 
@@ -44,8 +43,8 @@ def task_items(experiment, ntasks, index):
 
 def item_done(experiment, layout, what):
     if hasattr(what, "render_args"):
-        return runner.load_result(layout, what) is not None
-    return runner.command_reference_done(experiment, layout, what)
+        return job_runner.load_result(layout, what) is not None
+    return job_runner.command_reference_done(experiment, layout, what)
 
 
 def parse_indices(text):
@@ -135,8 +134,10 @@ def write_script(experiment, layout, ntasks, opts, aperture):
         lines.append("#SBATCH %s" % arg)
     # -e: a failing setup line stops the task; not -u, which breaks many module and conda scripts.
     lines += ["set -e", 'echo "aperture experiment task ${SLURM_ARRAY_TASK_ID} of %d on $(hostname)"' % ntasks]
+    # The runner is the aperture_tools package of this checkout (the nodes share its path).
+    lines.append("export PYTHONPATH=%s${PYTHONPATH:+:$PYTHONPATH}" % shlex.quote(PYTHON_ROOT))
     lines += list(opts.get("setup") or [])
-    cmd = shlex.split(opts.get("launcher") or "") + [opts.get("python") or sys.executable, SCRIPT, "task",
+    cmd = shlex.split(opts.get("launcher") or "") + [opts.get("python") or sys.executable, "-m", "aperture_tools.experiments", "task",
                                                       experiment.path, "--out", layout.out, "--tasks", str(ntasks),
                                                       "--index", "${SLURM_ARRAY_TASK_ID}", "--aperture", aperture]
     if opts.get("jobs"):
@@ -146,7 +147,7 @@ def write_script(experiment, layout, ntasks, opts, aperture):
     quoted = [('"%s"' % c) if c == "${SLURM_ARRAY_TASK_ID}" else shlex.quote(c) for c in cmd]
     lines.append("exec " + " ".join(quoted))
     path = os.path.join(slurm_dir(layout), "submit.sh")
-    runner.atomic_write_text(path, "\n".join(lines) + "\n")
+    job_runner.atomic_write_text(path, "\n".join(lines) + "\n")
     os.chmod(path, 0o755)
     return path
 
@@ -206,7 +207,7 @@ def submit(experiment, layout, opts, aperture, ntasks=None, only=None, dry_run=F
         shutil.rmtree(os.path.join(slurm_dir(layout), "tasks"), ignore_errors=True)
         os.makedirs(os.path.join(slurm_dir(layout), "tasks"), exist_ok=True)
     # Written before sbatch: a task that starts at once checks its task count against it.
-    runner.atomic_write_json(manifest_path(layout), manifest)
+    job_runner.atomic_write_json(manifest_path(layout), manifest)
     for i in indices:  # a stale marker of an earlier attempt must not describe the new one
         try:
             os.remove(marker_path(layout, i))
@@ -219,7 +220,7 @@ def submit(experiment, layout, opts, aperture, ntasks=None, only=None, dry_run=F
     manifest["submissions"].append({"array_job_id": job_id, "indices": indices, "script": script,
                                     "options": opts, "aperture": aperture, "sbatch": argv,
                                     "submitted": time.strftime("%Y-%m-%dT%H:%M:%S%z")})
-    runner.atomic_write_json(manifest_path(layout), manifest)
+    job_runner.atomic_write_json(manifest_path(layout), manifest)
     print("submitted array job %s; logs in %s; `aperture experiment report %s` merges what has finished" % (
         job_id, os.path.join(slurm_dir(layout), "logs"), experiment.path), file=stream)
     return job_id
@@ -240,10 +241,10 @@ def run_task(experiment, layout, aperture, ntasks, index, jobs_at_once=1, timeou
               "slurm_job_id": os.environ.get("SLURM_JOB_ID"), "array_job_id": os.environ.get("SLURM_ARRAY_JOB_ID"),
               "items": len(keys), "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
     os.makedirs(os.path.dirname(marker_path(layout, index)), exist_ok=True)
-    runner.atomic_write_json(marker_path(layout, index), marker)
+    job_runner.atomic_write_json(marker_path(layout, index), marker)
     status, error = 0, None
     try:
-        finished, failed = runner.run_experiment(experiment, layout, aperture, jobs_at_once, timeout=timeout,
+        finished, failed = job_runner.run_experiment(experiment, layout, aperture, jobs_at_once, timeout=timeout,
                                                  selected=keys)
         status = 1 if failed else 0
     except (RuntimeError, OSError) as e:
@@ -251,7 +252,7 @@ def run_task(experiment, layout, aperture, ntasks, index, jobs_at_once=1, timeou
         print("aperture experiment task %d: error: %s" % (index, e), file=sys.stderr)
     marker.update(state="finished", exit_status=status, rendered=finished, failed=failed, error=error,
                   finished=time.strftime("%Y-%m-%dT%H:%M:%S%z"))
-    runner.atomic_write_json(marker_path(layout, index), marker)
+    job_runner.atomic_write_json(marker_path(layout, index), marker)
     return status
 
 
@@ -316,7 +317,7 @@ def task_states(experiment, layout, manifest=None):
         items = task_items(experiment, ntasks, index)
         done = sum(1 for _, what in items if item_done(experiment, layout, what))
         failed_jobs = [what.describe() for _, what in items if hasattr(what, "render_args") and
-                       runner.load_result(layout, what) is None and
+                       job_runner.load_result(layout, what) is None and
                        os.path.exists(os.path.join(layout.job_dir(what), "failed.json"))]
         job_id = owner.get(index)
         s = {"index": index, "array_job_id": job_id, "items": len(items), "done": done,

@@ -17,17 +17,29 @@ import tempfile
 import unittest
 from contextlib import redirect_stderr
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+from aperture_tools import REPOSITORY_ROOT as ROOT
+from aperture_tools.bench_report import analyse_gbench, analyse_time_error, discovery, formatting, parsers
+
 RESULTS = os.path.join(ROOT, "bench", "results")
 H100 = os.path.join(RESULTS, "h100_2026-12-14")
-SCRIPT = os.path.join(HERE, "make_report.py")
-sys.path.insert(0, HERE)
-import make_report  # noqa: E402
+
+
+class make_report:  # noqa: N801 - the names the tests below were written against
+    parse_gbench = staticmethod(parsers.parse_gbench)
+    parse_jsonl = staticmethod(parsers.parse_jsonl)
+    parse_pairs_txt = staticmethod(parsers.parse_pairs_txt)
+    parse_time_error_csv = staticmethod(parsers.parse_time_error_csv)
+    gbench_rows = staticmethod(analyse_gbench.gbench_rows)
+    _interpolate_time = staticmethod(analyse_time_error._interpolate_time)
+    run_id_for = staticmethod(discovery.run_id_for)
+    InputError = formatting.InputError
+    fmt_si = staticmethod(formatting.fmt_si)
+    fmt_ratio = staticmethod(formatting.fmt_ratio)
 
 
 def run_script(*args, cwd=None):
-    return subprocess.run([sys.executable, SCRIPT, *args], cwd=cwd or ROOT, capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "aperture_tools.bench_report", *args], cwd=cwd or ROOT,
+                          capture_output=True, text=True)
 
 
 def read(path):

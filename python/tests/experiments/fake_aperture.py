@@ -1,7 +1,6 @@
 #!/usr/bin/python3
-"""A stand-in for `aperture render` in the runner's tests (standard library only, so it starts
-fast): writes an EXR (a fixed gradient image, 8x8 unless --res, plus Gaussian noise of variance
-0.04/spp; 20% darker with --integrator direct, a biased variant) and a stats JSON with the
+"""A stand-in for `aperture render` in the runner's tests: writes an EXR (a fixed gradient
+image, 8x8 unless --res, plus Gaussian noise of variance 0.04/spp; 20% darker with --integrator direct, a biased variant) and a stats JSON with the
 renderer's keys. Environment: FAKE_LOG (append one JSON line per call), FAKE_FAIL_SEED (exit 1
 for that seed), FAKE_SLEEP (seconds to sleep before writing)."""
 import json
@@ -11,8 +10,9 @@ import random
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import tiny_exr  # noqa: E402
+import numpy as np
+
+from aperture_tools import images
 
 
 def main(argv):
@@ -54,11 +54,11 @@ def main(argv):
             truth = (0.2 + 0.6 * x / w, 0.3 + 0.5 * y / h, 0.5)
             for c, t in zip("RGB", truth):
                 ch[c].append(t * scale + rng.gauss(0.0, sigma))
-    for c in "RGB":
-        ch["variance." + c] = [0.04 / spp] * (w * h)
+    rgb = np.stack([np.reshape(ch[c], (h, w)) for c in "RGB"], axis=2)
     for out in opts["-o"]:
-        tiny_exr.write(out + ".tmp", w, h, ch, {"aperture:spp": spp, "aperture:seed": seed})
-        os.replace(out + ".tmp", out)
+        tmp = out + ".tmp.exr"
+        images.write_exr(tmp, rgb, np.full(rgb.shape, 0.04 / spp), {"aperture:spp": spp, "aperture:seed": seed})
+        os.replace(tmp, out)
     seconds = spp / 400.0 * (2.0 if opts.get("--integrator", "path") == "path" else 1.0)
     stats = {"scene": scene, "frame": 0, "width": w, "height": h, "device": "fake device", "seed": seed,
              "max_depth": int(opts.get("--max-depth", 8)), "integrator": opts.get("--integrator", "path"),

@@ -6,10 +6,7 @@ import subprocess
 
 import pytest
 
-from conftest import ROOT, aperture_binary, write_experiment
-
-BINARY = aperture_binary()
-pytestmark = pytest.mark.skipif(BINARY is None, reason="no aperture binary (CTest sets APERTURE_BINARY)")
+from .experiment_helpers import ROOT, write_experiment
 
 TINY = """
     name = "tiny"
@@ -30,22 +27,22 @@ TINY = """
 """
 
 
-def test_dispatch_usage():
-    r = subprocess.run([BINARY, "experiment", "--help"], capture_output=True, text=True)
+def test_dispatch_usage(aperture_binary):
+    r = subprocess.run([aperture_binary, "experiment", "--help"], capture_output=True, text=True)
     assert r.returncode == 0 and "aperture experiment run FILE" in r.stdout
-    r = subprocess.run([BINARY, "experiment"], capture_output=True, text=True)
+    r = subprocess.run([aperture_binary, "experiment"], capture_output=True, text=True)
     assert r.returncode == 2 and "run" in r.stderr
-    r = subprocess.run([BINARY, "--help"], capture_output=True, text=True)
+    r = subprocess.run([aperture_binary, "--help"], capture_output=True, text=True)
     assert "experiment" in r.stdout
 
 
-def test_tiny_experiment(tmp_path):
+def test_tiny_experiment(aperture_binary, tmp_path):
     exp = write_experiment(str(tmp_path), TINY % os.path.join(ROOT, "scenes", "sampleScene.txt"))
     env = dict(os.environ)
     env.pop("APERTURE_BINARY", None)  # the dispatch sets it to the binary itself
-    r = subprocess.run([BINARY, "experiment", "run", exp], capture_output=True, text=True, timeout=240, env=env)
+    r = subprocess.run([aperture_binary, "experiment", "run", exp], capture_output=True, text=True, timeout=240, env=env)
     assert r.returncode == 0, r.stderr
-    assert "aperture = %s" % os.path.realpath(BINARY) in r.stderr
+    assert "aperture = %s" % os.path.realpath(aperture_binary) in r.stderr
     assert "7 to run" in r.stderr and "ETA done" in r.stderr
     out = str(tmp_path / "out")
     with open(os.path.join(out, "results.json")) as f:
@@ -65,8 +62,8 @@ def test_tiny_experiment(tmp_path):
     assert os.path.getsize(os.path.join(out, "report", "plots", "sample_rel_mse_vs_spp.svg")) > 1000
     assert os.path.exists(os.path.join(out, "report", "index.html"))
     # Resumed: nothing to do.
-    r = subprocess.run([BINARY, "experiment", "run", exp, "--no-report"], capture_output=True, text=True,
+    r = subprocess.run([aperture_binary, "experiment", "run", exp, "--no-report"], capture_output=True, text=True,
                        timeout=120, env=env)
     assert r.returncode == 0 and "7 finished before, 0 to run" in r.stderr
-    r = subprocess.run([BINARY, "experiment", "list", exp], capture_output=True, text=True, timeout=60, env=env)
+    r = subprocess.run([aperture_binary, "experiment", "list", exp], capture_output=True, text=True, timeout=60, env=env)
     assert r.returncode == 0 and "7 of 7 jobs finished" in r.stdout

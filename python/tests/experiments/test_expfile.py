@@ -4,16 +4,16 @@ import os
 
 import pytest
 
-from conftest import EXP, write_experiment
-import expfile
+from .experiment_helpers import EXAMPLES, write_experiment
+from aperture_tools.experiments import experiment_file
 
 
 def test_shipped_examples_parse():
-    examples = os.path.join(EXP, "examples")
+    examples = EXAMPLES
     names = sorted(n for n in os.listdir(examples) if n.endswith((".toml", ".json")))
     assert names, "no examples shipped"
     for n in names:
-        e = expfile.load(os.path.join(examples, n))
+        e = experiment_file.load(os.path.join(examples, n))
         assert e.jobs_list()
         for s in e.scenes:
             if s.reference is not None and s.reference.kind == "exr":
@@ -45,7 +45,7 @@ def test_expansion_counts_and_flags(tmp_path):
         seconds = [0.5]
         seeds = 3
     """)
-    e = expfile.load(path)
+    e = experiment_file.load(path)
     jobs = e.jobs_list()
     assert len(jobs) == 2 * 2 * 3 * 3  # scenes x variants x budgets x seeds
     assert [s.name for s in e.scenes] == ["scene", "other"]
@@ -55,7 +55,7 @@ def test_expansion_counts_and_flags(tmp_path):
     assert b.render_args == ["--res", "16x16", "--max-depth", "4", "--integrator", "direct", "--validate",
                              "--spp", "8", "--seed", "2"]
     t = next(j for j in jobs if j.seconds == 0.5 and j.variant == "a" and j.scene.name == "other")
-    assert t.render_args[-6:] == ["--spp", str(expfile.MAX_SPP), "--time-limit", "0.5", "--seed", "0"]
+    assert t.render_args[-6:] == ["--spp", str(experiment_file.MAX_SPP), "--time-limit", "0.5", "--seed", "0"]
     # Cheapest first within a seed; all of seed 0 before seed 1.
     assert [j.seed for j in jobs] == sorted(j.seed for j in jobs)
     refs = e.reference_jobs()
@@ -75,9 +75,9 @@ def test_job_identity_follows_render_arguments(tmp_path):
         [budget]
         spp = [4]
     """
-    a = expfile.load(write_experiment(str(tmp_path), body % 3)).jobs_list()[0]
-    a2 = expfile.load(write_experiment(str(tmp_path), body % 3)).jobs_list()[0]
-    b = expfile.load(write_experiment(str(tmp_path), body % 5)).jobs_list()[0]
+    a = experiment_file.load(write_experiment(str(tmp_path), body % 3)).jobs_list()[0]
+    a2 = experiment_file.load(write_experiment(str(tmp_path), body % 3)).jobs_list()[0]
+    b = experiment_file.load(write_experiment(str(tmp_path), body % 5)).jobs_list()[0]
     assert a.name == a2.name and a.hash == a2.hash
     assert a.hash != b.hash and a.name != b.name
 
@@ -99,14 +99,14 @@ def test_json_is_the_same_schema(tmp_path):
     json_path = os.path.join(str(tmp_path), "exp.json")
     with open(json_path, "w") as f:
         json.dump(data, f)
-    a, b = expfile.load(toml_path), expfile.load(json_path)
+    a, b = experiment_file.load(toml_path), experiment_file.load(json_path)
     assert [j.name for j in a.jobs_list()] == [j.name for j in b.jobs_list()]
     assert a.scenes[0].reference.kind == "exr"
     assert a.scenes[0].reference.path == os.path.join(str(tmp_path), "ref.exr")
 
 
 def test_per_variant_and_command_references(tmp_path):
-    e = expfile.load(write_experiment(str(tmp_path), """
+    e = experiment_file.load(write_experiment(str(tmp_path), """
         [[scene]]
         name = "s1"
         file = "scene.txt"
@@ -146,6 +146,6 @@ def test_per_variant_and_command_references(tmp_path):
 ])
 def test_errors_name_the_problem(tmp_path, body, message):
     path = write_experiment(str(tmp_path), body)
-    with pytest.raises(expfile.ExperimentError) as e:
-        expfile.load(path)
+    with pytest.raises(experiment_file.ExperimentError) as e:
+        experiment_file.load(path)
     assert message in str(e.value)

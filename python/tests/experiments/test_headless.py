@@ -1,5 +1,5 @@
 """The report in headless Chromium (Debian's chromium, driven over the DevTools protocol by
-headless.py): it loads without console errors or failed loads, every image and plot decodes,
+browser.py): it loads without console errors or failed loads, every image and plot decodes,
 and the slider and flip widgets work. A broken copy of the page proves the check can fail."""
 import os
 import shutil
@@ -8,26 +8,27 @@ import sys
 
 import pytest
 
-from conftest import FAKE, SCRIPT
-import expfile
-import headless
+from .experiment_helpers import CLI, FAKE, FAKE_EXPERIMENT, write_experiment
+from aperture_tools.experiments import experiment_file
+from aperture_tools import browser
 
-pytestmark = pytest.mark.skipif(headless.find_chromium() is None, reason="chromium is not installed")
+pytestmark = pytest.mark.skipif(browser.find_chromium() is None, 
+                                reason="chromium is not installed (apt-get install chromium; ./quickstart.sh test "
+                                       "installs it)")
 
 
 @pytest.fixture(scope="module")
 def report_page(tmp_path_factory):
-    from conftest import FAKE_EXPERIMENT, write_experiment
     d = str(tmp_path_factory.mktemp("headless"))
     exp = write_experiment(d, FAKE_EXPERIMENT)
-    r = subprocess.run([sys.executable, SCRIPT, "run", exp, "--aperture", FAKE, "-q"], capture_output=True,
+    r = subprocess.run(CLI + ["run", exp, "--aperture", FAKE, "-q"], capture_output=True,
                        text=True, timeout=300)
     assert r.returncode == 0, r.stderr
-    return os.path.join(expfile.load(exp).output, "report", "index.html")
+    return os.path.join(experiment_file.load(exp).output, "report", "index.html")
 
 
 def test_report_loads_clean_with_images_and_plots(report_page):
-    s = headless.check_page(report_page, screenshot=report_page + ".png")
+    s = browser.check_page(report_page, screenshot=report_page + ".png")
     assert s["errors"] == []
     assert s["ready"] == "1"
     assert s["images"] >= 10 and s["decoded"] == s["images"], s["broken"]
@@ -49,7 +50,7 @@ def test_check_detects_errors_and_broken_images(report_page, tmp_path):
     text = text.replace("</body>", "<script>console.error('boom'); undefinedFunction();</script></body>")
     with open(page, "w") as f:
         f.write(text)
-    s = headless.check_page(page)
+    s = browser.check_page(page)
     assert not s["ok"]
     assert s["decoded"] == s["images"] - 1 and any("missing.svg" in b for b in s["broken"])
     assert any("boom" in e for e in s["errors"])

@@ -7,8 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
-import exr
-import metrics
+from aperture_tools import images
+from aperture_tools import image_metrics
 
 
 def test_error_metrics_by_hand():
@@ -17,7 +17,7 @@ def test_error_metrics_by_hand():
     test = ref + rng.normal(0.0, 0.1, ref.shape)
     test[1, 2, 0] = np.nan
     test[3, 3, 2] = np.inf
-    m = metrics.error_metrics(test, ref)
+    m = image_metrics.error_metrics(test, ref)
     keep = np.isfinite(test)
     x, r = test[keep], ref[keep]
     assert m["values"] == x.size == 5 * 7 * 3 - 2
@@ -31,41 +31,41 @@ def test_error_metrics_by_hand():
 
 def test_error_metrics_hand_numbers():
     # One pixel: test (1, 2, 0), reference (0, 2, 1).
-    m = metrics.error_metrics(np.array([[[1.0, 2.0, 0.0]]]), np.array([[[0.0, 2.0, 1.0]]]))
+    m = image_metrics.error_metrics(np.array([[[1.0, 2.0, 0.0]]]), np.array([[[0.0, 2.0, 1.0]]]))
     assert m["mse"] == pytest.approx(2.0 / 3.0)
     assert m["rel_mse"] == pytest.approx((1.0 / 0.01 + 0.0 + 1.0 / 1.01) / 3.0)
     assert m["smape"] == pytest.approx((1.0 / 1.01 + 0.0 + 1.0 / 1.01) / 3.0)
-    assert metrics.error_metrics(np.ones((2, 2, 3)), np.ones((2, 2, 3)))["mse"] == 0.0
+    assert image_metrics.error_metrics(np.ones((2, 2, 3)), np.ones((2, 2, 3)))["mse"] == 0.0
     with pytest.raises(ValueError):
-        metrics.error_metrics(np.ones((2, 2, 3)), np.ones((2, 3, 3)))
+        image_metrics.error_metrics(np.ones((2, 2, 3)), np.ones((2, 3, 3)))
 
 
 def test_distribution_functions():
     # I_0.5(2, 3) = 11/16; I_x(1, 1) = x; I_x(a, b) = 1 - I_{1-x}(b, a).
-    assert metrics.regularized_beta(2.0, 3.0, 0.5) == pytest.approx(11.0 / 16.0, abs=1e-12)
+    assert image_metrics.regularized_beta(2.0, 3.0, 0.5) == pytest.approx(11.0 / 16.0, abs=1e-12)
     x = np.linspace(0.0, 1.0, 11)
-    assert np.allclose(metrics.regularized_beta(1.0, 1.0, x), x, atol=1e-12)
-    assert np.allclose(metrics.regularized_beta(2.5, 0.5, 0.3), 1.0 - metrics.regularized_beta(0.5, 2.5, 0.7))
+    assert np.allclose(image_metrics.regularized_beta(1.0, 1.0, x), x, atol=1e-12)
+    assert np.allclose(image_metrics.regularized_beta(2.5, 0.5, 0.3), 1.0 - image_metrics.regularized_beta(0.5, 2.5, 0.7))
     # Student's t critical values: P(|T| >= 2.228139) = 0.05 for 10 dof; 12.7062 for 1 dof.
-    assert metrics.student_two_sided_p(2.228139, 10.0)[()] == pytest.approx(0.05, rel=1e-5)
-    assert metrics.student_two_sided_p(12.7062047, 1.0)[()] == pytest.approx(0.05, rel=1e-5)
-    assert metrics.student_two_sided_p(1.959964, np.inf)[()] == pytest.approx(0.05, rel=1e-5)
-    assert metrics.student_two_sided_p(0.0, 5.0)[()] == pytest.approx(1.0)
-    assert metrics.student_two_sided_p(np.inf, 5.0)[()] == 0.0
-    assert metrics.sidak_alpha(0.01, 1) == pytest.approx(0.01)
-    assert metrics.sidak_alpha(0.01, 100) == pytest.approx(1 - 0.99 ** 0.01, rel=1e-12)
+    assert image_metrics.student_two_sided_p(2.228139, 10.0)[()] == pytest.approx(0.05, rel=1e-5)
+    assert image_metrics.student_two_sided_p(12.7062047, 1.0)[()] == pytest.approx(0.05, rel=1e-5)
+    assert image_metrics.student_two_sided_p(1.959964, np.inf)[()] == pytest.approx(0.05, rel=1e-5)
+    assert image_metrics.student_two_sided_p(0.0, 5.0)[()] == pytest.approx(1.0)
+    assert image_metrics.student_two_sided_p(np.inf, 5.0)[()] == 0.0
+    assert image_metrics.sidak_alpha(0.01, 1) == pytest.approx(0.01)
+    assert image_metrics.sidak_alpha(0.01, 100) == pytest.approx(1 - 0.99 ** 0.01, rel=1e-12)
 
 
 def _estimate(rng, truth, spp, sigma2=0.04, bias=0.0):
     mean = truth + bias + rng.normal(0.0, math.sqrt(sigma2 / spp), truth.shape)
-    return exr.Image(mean, np.full(truth.shape, sigma2 / spp), spp)
+    return images.Image(mean, np.full(truth.shape, sigma2 / spp), spp)
 
 
 def test_pixel_test_accepts_agreement_and_rejects_bias():
     rng = np.random.default_rng(2)
     truth = rng.uniform(0.1, 1.0, (32, 32, 3))
     a, b = _estimate(rng, truth, 64), _estimate(rng, truth, 1024)
-    r = metrics.pixel_test(a, b)
+    r = image_metrics.pixel_test(a, b)
     assert r["tested"] == 32 * 32 * 3 and r["passed"]
     assert r["pass_fraction"] >= 0.9975 and r["family_p"] > 0.01
     # By hand for one pixel-channel: Welch t and its two-sided p.
@@ -73,37 +73,35 @@ def test_pixel_test_accepts_agreement_and_rejects_bias():
     t = (a.rgb[0, 0, 0] - b.rgb[0, 0, 0]) / math.sqrt(va + vb + (1e-5 * max(a.rgb[0, 0, 0], b.rgb[0, 0, 0])) ** 2)
     dof = (va + vb) ** 2 / (va ** 2 / 63 + vb ** 2 / 1023)
     assert r["z_scores"][0, 0, 0] == pytest.approx(t, rel=1e-9)
-    assert r["p_values"][0, 0, 0] == pytest.approx(metrics.student_two_sided_p(t, dof)[()], rel=1e-9)
+    assert r["p_values"][0, 0, 0] == pytest.approx(image_metrics.student_two_sided_p(t, dof)[()], rel=1e-9)
     # A 10% bias of the whole image fails both parts of the test.
     c = _estimate(rng, truth * 1.1, 1024)
-    r2 = metrics.pixel_test(a, c)
+    r2 = image_metrics.pixel_test(a, c)
     assert not r2["passed"] and max(abs(z) for z in r2["mean_z"]) > 4.0
     # An exact reference (no variance) works, and an exact mismatch fails.
-    exact = exr.Image(truth, None, 0)
-    assert metrics.pixel_test(_estimate(rng, truth, 256), exact)["passed"]
-    assert not metrics.pixel_test(exr.Image(truth + 0.01, None, 0), exact)["passed"]
+    exact = images.Image(truth, None, 0)
+    assert image_metrics.pixel_test(_estimate(rng, truth, 256), exact)["passed"]
+    assert not image_metrics.pixel_test(images.Image(truth + 0.01, None, 0), exact)["passed"]
     # NaN pixels fail their test.
     bad = _estimate(rng, truth, 64)
     bad.rgb[0:4, :, :] = np.nan
-    assert metrics.pixel_test(bad, b)["passing"] <= r["tested"] - 4 * 32 * 3
+    assert image_metrics.pixel_test(bad, b)["passing"] <= r["tested"] - 4 * 32 * 3
 
 
-def test_python_agrees_with_aperture_compare(tmp_path):
+def test_python_agrees_with_aperture_compare(aperture_compare_binary, tmp_path):
     """The same two EXRs through the C++ tool and through metrics.py give the same numbers."""
-    tool = os.environ.get("APERTURE_COMPARE")
-    if not tool or not os.path.exists(tool):
-        pytest.skip("APERTURE_COMPARE not set (CTest sets it)")
+    tool = aperture_compare_binary
     rng = np.random.default_rng(3)
     truth = rng.uniform(0.05, 1.5, (16, 12, 3))
     a, b = _estimate(rng, truth, 16), _estimate(rng, truth, 256, bias=0.02)
     pa, pb = str(tmp_path / "a.exr"), str(tmp_path / "b.exr")
-    exr.write_exr(pa, a.rgb, a.variance, {"aperture:spp": 16})
-    exr.write_exr(pb, b.rgb, b.variance, {"aperture:spp": 256})
+    images.write_exr(pa, a.rgb, a.variance, {"aperture:spp": 16})
+    images.write_exr(pb, b.rgb, b.variance, {"aperture:spp": 256})
     out = subprocess.run([tool, pa, pb, "--out-dir", str(tmp_path / "cmp")], capture_output=True, text=True).stdout
     # Compare with what was written (float32), as the tool reads it.
-    A, B = exr.read_exr(pa), exr.read_exr(pb)
-    m = metrics.error_metrics(A.rgb, B.rgb)
-    r = metrics.pixel_test(A, B)
+    A, B = images.read_exr(pa), images.read_exr(pb)
+    m = image_metrics.error_metrics(A.rgb, B.rgb)
+    r = image_metrics.pixel_test(A, B)
     assert float(re.search(r"^MSE ([0-9.eE+-]+)", out, re.M).group(1)) == pytest.approx(m["mse"], rel=1e-5)
     assert float(re.search(r"^relMSE\S* ([0-9.eE+-]+)", out, re.M).group(1)) == pytest.approx(m["rel_mse"], rel=1e-5)
     assert float(re.search(r"^SMAPE\S* ([0-9.eE+-]+)", out, re.M).group(1)) == pytest.approx(m["smape"], rel=1e-5)

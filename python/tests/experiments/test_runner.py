@@ -7,17 +7,17 @@ import subprocess
 import sys
 import time
 
-from conftest import FAKE, SCRIPT
-import expfile
-import results
-import runner
+from .experiment_helpers import CLI, FAKE
+from aperture_tools.experiments import experiment_file
+from aperture_tools.experiments import results_table
+from aperture_tools.experiments import job_runner
 
 
 def run_cli(exp, *extra, env_extra=None, timeout=120):
     env = dict(os.environ)
     env.pop("APERTURE_BINARY", None)
     env.update(env_extra or {})
-    return subprocess.run([sys.executable, SCRIPT, "run", exp, "--aperture", FAKE, "--no-report"] + list(extra),
+    return subprocess.run(CLI + ["run", exp, "--aperture", FAKE, "--no-report"] + list(extra),
                           capture_output=True, text=True, env=env, timeout=timeout)
 
 
@@ -32,7 +32,7 @@ def test_runs_every_job_once_then_skips(fake_experiment, tmp_path):
     log = str(tmp_path / "calls.jsonl")
     r = run_cli(fake_experiment, env_extra={"FAKE_LOG": log})
     assert r.returncode == 0, r.stderr
-    e = expfile.load(fake_experiment)
+    e = experiment_file.load(fake_experiment)
     n = len(e.jobs_list()) + len(e.reference_jobs())
     assert n == 2 * 4 * 2 + 1
     assert len(calls(log)) == n
@@ -96,8 +96,8 @@ def test_failed_jobs_are_reported_and_retried(fake_experiment, tmp_path):
     r = run_cli(fake_experiment, env_extra={"FAKE_LOG": log, "FAKE_FAIL_SEED": "1"})
     assert r.returncode == 1
     assert "8 jobs failed" in r.stderr and "FAILED" in r.stderr
-    e = expfile.load(fake_experiment)
-    rows = results.collect(e, runner.Layout(e.output))
+    e = experiment_file.load(fake_experiment)
+    rows = results_table.collect(e, job_runner.Layout(e.output))
     assert sorted({row["status"] for row in rows}) == ["failed", "ok"]
     assert all(row["status"] == "failed" for row in rows if row["seed"] == 1)
     first = len(calls(log))
@@ -112,18 +112,18 @@ def test_crash_loses_only_the_jobs_in_flight(fake_experiment, tmp_path):
     log = str(tmp_path / "calls.jsonl")
     env = dict(os.environ, FAKE_LOG=log, FAKE_SLEEP="0.3")
     env.pop("APERTURE_BINARY", None)
-    p = subprocess.Popen([sys.executable, SCRIPT, "run", fake_experiment, "--aperture", FAKE, "--no-report", "-q"],
+    p = subprocess.Popen(CLI + ["run", fake_experiment, "--aperture", FAKE, "--no-report", "-q"],
                          env=env, start_new_session=True)
-    e = expfile.load(fake_experiment)
-    layout = runner.Layout(e.output)
+    e = experiment_file.load(fake_experiment)
+    layout = job_runner.Layout(e.output)
     all_jobs = e.reference_jobs() + e.jobs_list()
     deadline = time.monotonic() + 60
-    while sum(runner.load_result(layout, j) is not None for j in all_jobs) < 4:
+    while sum(job_runner.load_result(layout, j) is not None for j in all_jobs) < 4:
         assert time.monotonic() < deadline and p.poll() is None
         time.sleep(0.05)
     os.killpg(p.pid, signal.SIGKILL)
     p.wait()
-    done = [j for j in all_jobs if runner.load_result(layout, j) is not None]
+    done = [j for j in all_jobs if job_runner.load_result(layout, j) is not None]
     assert 4 <= len(done) < len(all_jobs)
     for j in done:  # every result that exists is complete
         with open(layout.result_path(j)) as f:
@@ -133,7 +133,7 @@ def test_crash_loses_only_the_jobs_in_flight(fake_experiment, tmp_path):
     r = run_cli(fake_experiment, env_extra={"FAKE_LOG": log})
     assert r.returncode == 0, r.stderr
     assert len(calls(log)) - started == len(all_jobs) - len(done)
-    assert all(runner.load_result(layout, j) is not None for j in all_jobs)
+    assert all(job_runner.load_result(layout, j) is not None for j in all_jobs)
 
 
 def test_jobs_run_concurrently(fake_experiment, tmp_path):
@@ -146,17 +146,17 @@ def test_jobs_run_concurrently(fake_experiment, tmp_path):
     # One at a time, each start follows the previous by more than the sleep; at once, not.
     assert sum(1 for i in range(len(starts) - 1) if starts[i + 1] - starts[i] < 0.4) >= len(starts) // 3
     assert time.monotonic() - t0 < len(starts) * 0.4 + 30
-    rows = results.collect(expfile.load(fake_experiment), runner.Layout(expfile.load(fake_experiment).output))
+    rows = results_table.collect(experiment_file.load(fake_experiment), job_runner.Layout(experiment_file.load(fake_experiment).output))
     assert {row["concurrency"] for row in rows} == {3}
 
 
 def test_time_budgets_and_exr_reference(tmp_path):
-    from conftest import write_experiment
-    import exr
+    from .experiment_helpers import write_experiment
+    from aperture_tools import images
     import numpy as np
     yy, xx = np.mgrid[0:8, 0:8]
     truth = np.stack([0.2 + 0.6 * xx / 8, 0.3 + 0.5 * yy / 8, 0.5 + 0.0 * xx], axis=2)
-    exr.write_exr(str(tmp_path / "pov.exr"), truth)  # an exact reference, as from POV-Ray
+    images.write_exr(str(tmp_path / "pov.exr"), truth)  # an exact reference, as from POV-Ray
     exp = write_experiment(str(tmp_path), """
         output = "out"
         [[scene]]
@@ -170,8 +170,8 @@ def test_time_budgets_and_exr_reference(tmp_path):
     """)
     r = run_cli(exp)
     assert r.returncode == 0, r.stderr
-    e = expfile.load(exp)
-    rows = results.collect(e, runner.Layout(e.output))
+    e = experiment_file.load(exp)
+    rows = results_table.collect(e, job_runner.Layout(e.output))
     assert [row["budget_kind"] for row in rows] == ["seconds", "seconds"]
     assert rows[0]["spp"] == 4 and rows[1]["spp"] == 40  # the fake's 400 spp per second
     assert rows[0]["reference"] == "POV-Ray" and rows[1]["rel_mse"] < rows[0]["rel_mse"]
@@ -182,7 +182,7 @@ def test_time_budgets_and_exr_reference(tmp_path):
 
 
 def test_command_reference_runs_once(tmp_path):
-    from conftest import write_experiment
+    from .experiment_helpers import write_experiment
     log = str(tmp_path / "calls.jsonl")
     exp = write_experiment(str(tmp_path), """
         output = "out"
@@ -201,21 +201,21 @@ def test_command_reference_runs_once(tmp_path):
         assert r.returncode == 0, r.stderr
     argvs = [c["argv"] for c in calls(log)]
     assert len(argvs) == 2 and "5000" in argvs[0] and "5000" not in argvs[1]  # the command ran once
-    e = expfile.load(exp)
-    row = results.collect(e, runner.Layout(e.output))[0]
+    e = experiment_file.load(exp)
+    row = results_table.collect(e, job_runner.Layout(e.output))[0]
     assert row["status"] == "ok" and row["reference"] == "external" and row["pixel_test_passed"]
 
 
 def test_bad_file_exits_2(tmp_path):
-    from conftest import write_experiment
+    from .experiment_helpers import write_experiment
     exp = write_experiment(str(tmp_path), "[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1]\nx=1\n")
     r = run_cli(exp)
     assert r.returncode == 2 and "unknown key 'x'" in r.stderr
 
 
 def test_cost_model_predicts_from_finished_jobs(fake_experiment):
-    e = expfile.load(fake_experiment)
-    m = runner.CostModel()
+    e = experiment_file.load(fake_experiment)
+    m = job_runner.CostModel()
     jobs = e.jobs_list()
     assert m.predict(jobs[0]) is None
     j16 = next(j for j in jobs if j.spp == 16 and j.variant == "path")

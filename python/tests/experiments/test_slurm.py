@@ -14,23 +14,23 @@ import time
 
 import pytest
 
-from conftest import FAKE, ROOT, SCRIPT, aperture_binary, write_experiment
-import exr
-import expfile
-import slurm
-import slurm_cluster
+from .experiment_helpers import CLI, FAKE, ROOT, write_experiment
+from aperture_tools import images
+from aperture_tools.experiments import experiment_file
+from aperture_tools.experiments import slurm
+from . import slurm_cluster
 
 TIMING = {"seconds", "wall_seconds", "samples_per_second", "concurrency"}
 
 
 def test_slices_partition_the_work(fake_experiment):
-    e = expfile.load(fake_experiment)
+    e = experiment_file.load(fake_experiment)
     keys = [k for k, _ in slurm.work_items(e)]
     assert len(keys) == 17 and len(set(keys)) == 17
     for n in (1, 2, 3, 5, 17):
         slices = [[k for k, _ in slurm.task_items(e, n, i)] for i in range(n)]
         assert sorted(sum(slices, [])) == sorted(keys)          # every item once
-        assert slices == [[k for k, _ in slurm.task_items(expfile.load(fake_experiment), n, i)]
+        assert slices == [[k for k, _ in slurm.task_items(experiment_file.load(fake_experiment), n, i)]
                           for i in range(n)]                     # the same from a fresh parse
     assert slurm.array_spec([0, 1, 2, 5, 7, 8]) == "0-2,5,7-8"
     assert slurm.array_spec([3], max_running=2) == "3%2"
@@ -65,7 +65,7 @@ def test_bookkeeping_with_stand_in_slurm(fake_experiment, tmp_path):
     out = str(tmp_path / "shared")
 
     def cli(*a):
-        return subprocess.run([sys.executable, SCRIPT] + list(a), capture_output=True, text=True, env=env,
+        return subprocess.run(CLI + list(a), capture_output=True, text=True, env=env,
                               timeout=120)
 
     r = cli("submit", fake_experiment, "--slurm", "--tasks", "4", "--results", out, "--aperture", FAKE,
@@ -92,7 +92,7 @@ def test_bookkeeping_with_stand_in_slurm(fake_experiment, tmp_path):
     assert "task 3 FAILED: it never started" in r.stderr and "--only-tasks 2,3" in r.stderr
     with open(os.path.join(out, "results.json")) as f:
         rows = json.load(f)["rows"]
-    done = {k for i in (0, 1) for k, _ in slurm.task_items(expfile.load(fake_experiment), 4, i)}
+    done = {k for i in (0, 1) for k, _ in slurm.task_items(experiment_file.load(fake_experiment), 4, i)}
     assert all((row["status"] == "ok") == (row["job"] in done) for row in rows)
     # A task count that disagrees with the manifest is refused (a stale array).
     r = cli("task", fake_experiment, "--results", out, "--aperture", FAKE, "--tasks", "3", "--index", "0")
@@ -160,13 +160,11 @@ def _rows(out):
         return {row["job"]: row for row in json.load(f)["rows"]}
 
 
-def test_job_array_on_one_node_slurm_equals_local_run(tmp_path):
+def test_job_array_on_one_node_slurm_equals_local_run(aperture_binary, tmp_path):
     missing = slurm_cluster.missing_binaries()
     if missing:
-        pytest.fail("the Slurm test needs %s: ./quickstart.sh build installs them" % ", ".join(missing))
-    binary = aperture_binary()
-    if binary is None:
-        pytest.fail("no aperture binary: build it, or run through CTest (which sets APERTURE_BINARY)")
+        pytest.skip("the Slurm test needs %s (./quickstart.sh test installs them)" % ", ".join(missing))
+    binary = aperture_binary
     exp = write_experiment(str(tmp_path), TINY % os.path.join(ROOT, "scenes", "sampleScene.txt"))
     env = dict(os.environ)
     env.pop("APERTURE_BINARY", None)  # the dispatch sets it to the binary itself
@@ -228,6 +226,6 @@ def test_job_array_on_one_node_slurm_equals_local_run(tmp_path):
         assert row["status"] == "ok"
         assert {k: v for k, v in row.items() if k not in TIMING} == \
             {k: v for k, v in theirs[job].items() if k not in TIMING}, job
-        a = exr.read_exr(os.path.join(shared, row["image"]))
-        b = exr.read_exr(os.path.join(local, row["image"]))
+        a = images.read_exr(os.path.join(shared, row["image"]))
+        b = images.read_exr(os.path.join(local, row["image"]))
         assert (a.rgb == b.rgb).all(), job
