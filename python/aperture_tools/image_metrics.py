@@ -1,9 +1,10 @@
-"""Error metrics and the per-pixel Welch test, in numpy, with the same definitions as the C++
-validation library (validation/image_metrics.h, validation/image_compare.h): every metric is
+"""Error metrics and the per-pixel Welch test, in numpy and scipy (the Student t tail), with
+the same definitions as the C++ validation library (validation/image_metrics.h, validation/image_compare.h): every metric is
 per pixel-channel in linear radiance, non-finite values are excluded and counted."""
 import math
 
 import numpy as np
+from scipy import special
 
 REL_MSE_EPSILON = 0.01     # relMSE = mean (x - r)^2 / (r^2 + eps)
 PERCENTAGE_EPSILON = 0.01  # SMAPE = mean |x - r| / (|x| + |r| + eps)
@@ -49,75 +50,17 @@ def per_pixel_rel_se(test, reference):
     return np.mean(e, axis=2)
 
 
-_lgamma = np.vectorize(math.lgamma, otypes=[np.float64])
-_erfc = np.vectorize(math.erfc, otypes=[np.float64])
-
-
-def _betacf(a, b, x, iterations=400):
-    """Continued fraction of the incomplete beta (Lentz, Numerical Recipes' betacf), vectorized."""
-    tiny = 1e-300
-    qab, qap, qam = a + b, a + 1.0, a - 1.0
-    c = np.ones_like(x)
-    d = 1.0 - qab * x / qap
-    d = np.where(np.abs(d) < tiny, tiny, d)
-    d = 1.0 / d
-    h = d.copy()
-    done = np.zeros(x.shape, dtype=bool)
-    for m in range(1, iterations + 1):
-        m2 = 2.0 * m
-        aa = m * (b - m) * x / ((qam + m2) * (a + m2))
-        d = 1.0 + aa * d
-        d = np.where(np.abs(d) < tiny, tiny, d)
-        c = 1.0 + aa / c
-        c = np.where(np.abs(c) < tiny, tiny, c)
-        d = 1.0 / d
-        h = np.where(done, h, h * d * c)
-        aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2))
-        d = 1.0 + aa * d
-        d = np.where(np.abs(d) < tiny, tiny, d)
-        c = 1.0 + aa / c
-        c = np.where(np.abs(c) < tiny, tiny, c)
-        d = 1.0 / d
-        delta = d * c
-        h = np.where(done, h, h * delta)
-        done |= np.abs(delta - 1.0) < 1e-15
-        if done.all():
-            break
-    return h
-
-
-def regularized_beta(a, b, x):
-    """I_x(a, b) for arrays (broadcast), x in [0, 1]."""
-    a, b, x = np.broadcast_arrays(np.asarray(a, np.float64), np.asarray(b, np.float64),
-                                  np.asarray(x, np.float64))
-    a, b, x = a.copy(), b.copy(), x.copy()
-    out = np.where(x <= 0.0, 0.0, 1.0)
-    inner = (x > 0.0) & (x < 1.0)
-    if not inner.any():
-        return out
-    ai, bi, xi = a[inner], b[inner], x[inner]
-    lfront = _lgamma(ai + bi) - _lgamma(ai) - _lgamma(bi) + ai * np.log(xi) + bi * np.log1p(-xi)
-    swap = xi > (ai + 1.0) / (ai + bi + 2.0)
-    aa, bb, xx = np.where(swap, bi, ai), np.where(swap, ai, bi), np.where(swap, 1.0 - xi, xi)
-    cf = _betacf(aa, bb, xx)
-    val = np.exp(lfront) * cf / aa
-    out[inner] = np.where(swap, 1.0 - val, val)
-    return out
-
-
 def student_two_sided_p(t, dof):
-    """P(|T| >= |t|) for Student's t (normal where dof is infinite or > 1e7); 0 for
-    non-finite t."""
+    """P(|T| >= |t|) for Student's t (normal where dof is infinite or > 1e7, as the C++ does);
+    0 for non-finite t. scipy's regularized incomplete beta: I_{nu/(nu+t^2)}(nu/2, 1/2)."""
     t, dof = np.broadcast_arrays(np.asarray(t, np.float64), np.asarray(dof, np.float64))
     p = np.zeros(t.shape)
     finite_t = np.isfinite(t)
     normal = finite_t & (~np.isfinite(dof) | (dof > 1e7))
-    if normal.any():
-        p[normal] = _erfc(np.abs(t[normal]) / math.sqrt(2.0))
+    p[normal] = special.erfc(np.abs(t[normal]) / math.sqrt(2.0))
     student = finite_t & ~normal
-    if student.any():
-        tt, nu = t[student], dof[student]
-        p[student] = regularized_beta(0.5 * nu, 0.5, nu / (nu + tt * tt))
+    tt, nu = t[student], dof[student]
+    p[student] = special.betainc(0.5 * nu, 0.5, nu / (nu + tt * tt))
     return p
 
 

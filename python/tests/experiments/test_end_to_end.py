@@ -4,8 +4,6 @@ import json
 import os
 import subprocess
 
-import pytest
-
 from .experiment_helpers import ROOT, write_experiment
 
 TINY = """

@@ -4,7 +4,6 @@ and the slider and flip widgets work. A broken copy of the page proves the check
 import os
 import shutil
 import subprocess
-import sys
 
 import pytest
 

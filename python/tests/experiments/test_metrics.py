@@ -1,4 +1,5 @@
-"""metrics.py against numpy by hand, known distribution values, and the C++ aperture-compare."""
+"""image_metrics.py against numpy by hand, known distribution values, the C++ constants and the
+C++ aperture-compare."""
 import math
 import os
 import re
@@ -7,8 +8,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from aperture_tools import images
-from aperture_tools import image_metrics
+from aperture_tools import REPOSITORY_ROOT, image_metrics, images
 
 
 def test_error_metrics_by_hand():
@@ -41,17 +41,20 @@ def test_error_metrics_hand_numbers():
 
 
 def test_distribution_functions():
-    # I_0.5(2, 3) = 11/16; I_x(1, 1) = x; I_x(a, b) = 1 - I_{1-x}(b, a).
-    assert image_metrics.regularized_beta(2.0, 3.0, 0.5) == pytest.approx(11.0 / 16.0, abs=1e-12)
-    x = np.linspace(0.0, 1.0, 11)
-    assert np.allclose(image_metrics.regularized_beta(1.0, 1.0, x), x, atol=1e-12)
-    assert np.allclose(image_metrics.regularized_beta(2.5, 0.5, 0.3), 1.0 - image_metrics.regularized_beta(0.5, 2.5, 0.7))
     # Student's t critical values: P(|T| >= 2.228139) = 0.05 for 10 dof; 12.7062 for 1 dof.
     assert image_metrics.student_two_sided_p(2.228139, 10.0)[()] == pytest.approx(0.05, rel=1e-5)
     assert image_metrics.student_two_sided_p(12.7062047, 1.0)[()] == pytest.approx(0.05, rel=1e-5)
     assert image_metrics.student_two_sided_p(1.959964, np.inf)[()] == pytest.approx(0.05, rel=1e-5)
     assert image_metrics.student_two_sided_p(0.0, 5.0)[()] == pytest.approx(1.0)
     assert image_metrics.student_two_sided_p(np.inf, 5.0)[()] == 0.0
+    # Vectorized over t and dof; past 1e7 dof the normal tail, off by O(1/dof) at the switch.
+    p = image_metrics.student_two_sided_p(np.array([[1.0, 2.0], [3.0, np.nan]]), np.array([[4.0, 1e6], [2e7, 3.0]]))
+    assert p.shape == (2, 2) and p[1, 1] == 0.0
+    # 4 dof in closed form: F(t) = 1/2 + 3/8 x (1 - x^2 / 12) with x = t / sqrt(1 + t^2 / 4).
+    x = 1.0 / math.sqrt(1.25)
+    assert p[0, 0] == pytest.approx(2.0 * (0.5 - 0.375 * x * (1.0 - x * x / 12.0)), rel=1e-12)
+    assert image_metrics.student_two_sided_p(3.0, 1e7)[()] == pytest.approx(
+        image_metrics.student_two_sided_p(3.0, 1e7 + 1)[()], rel=1e-5)
     assert image_metrics.sidak_alpha(0.01, 1) == pytest.approx(0.01)
     assert image_metrics.sidak_alpha(0.01, 100) == pytest.approx(1 - 0.99 ** 0.01, rel=1e-12)
 
@@ -110,3 +113,23 @@ def test_python_agrees_with_aperture_compare(aperture_compare_binary, tmp_path):
     assert int(passing.group(2)) == r["tested"]
     assert abs(int(passing.group(1)) - r["passing"]) <= 1  # float vs double at the threshold
     assert ("result: PASS" in out) == r["passed"]
+
+
+def test_constants_are_the_cpp_ones():
+    """The Python side and validation/image_metrics.h, image_compare.h define the metrics and the
+    pixel test alike: the same epsilons and test options, read from the C++ headers."""
+    def read(name):
+        with open(os.path.join(REPOSITORY_ROOT, "validation", name)) as f:
+            return f.read()
+    metrics_h, compare_h = read("image_metrics.h"), read("image_compare.h")
+
+    def constant(text, pattern):
+        m = re.search(pattern + r"\s*=\s*([0-9.eE+-]+)", text)
+        assert m, pattern
+        return float(m.group(1))
+    assert image_metrics.REL_MSE_EPSILON == constant(metrics_h, r"kRelMseEpsilon")
+    assert image_metrics.PERCENTAGE_EPSILON == constant(metrics_h, r"kPercentageEpsilon")
+    assert image_metrics.ALPHA == constant(compare_h, r"double alpha")
+    assert image_metrics.PASS_FRACTION == constant(compare_h, r"double passFraction")
+    assert image_metrics.MEAN_Z_LIMIT == constant(compare_h, r"double meanZLimit")
+    assert image_metrics.RELATIVE_FLOOR == constant(compare_h, r"double relativeFloor")

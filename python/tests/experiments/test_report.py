@@ -3,7 +3,6 @@ files a report from a fake-renderer run references."""
 import html.parser
 import os
 import subprocess
-import sys
 
 import pytest
 
