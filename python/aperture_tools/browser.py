@@ -1,9 +1,8 @@
-#!/usr/bin/python3
-"""Load a page in headless Chromium through the DevTools protocol (a minimal websocket client,
-Python's standard library only) and report console errors, uncaught exceptions, failed
-resource loads and what the page's images did; optionally save a screenshot.
+"""Load a page in headless Chromium through the DevTools protocol (over python3-websocket, the
+websocket-client library) and report console errors, uncaught exceptions, failed resource loads
+and what the page's images did; optionally save a screenshot.
 
-  headless.py PAGE.html [--screenshot OUT.png] [--width W] [--height H] [--full-page]
+  python3 -m aperture_tools.browser PAGE.html [--screenshot OUT.png] [--width W] [--height H] [--full-page]
 
 Prints a JSON summary; exit status 0 when the page loaded with no console error, no exception,
 no failed request and every <img> decoded, 1 otherwise, 2 when Chromium could not be driven."""
@@ -12,16 +11,19 @@ import base64
 import json
 import os
 import shutil
-import socket
-import struct
 import subprocess
 import sys
 import tempfile
 import time
-import urllib.parse
 import urllib.request
 
-CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+try:
+    import websocket  # python3-websocket
+except ImportError:  # pragma: no cover - reported by Browser()
+    websocket = None
+_WEBSOCKET_ERRORS = (websocket.WebSocketException,) if websocket else ()
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--no-first-run", "--hide-scrollbars",
                   "--mute-audio", "--no-default-browser-check", "--remote-debugging-port=0",
                   "--remote-allow-origins=*"]
@@ -35,87 +37,13 @@ def find_chromium():
     return None
 
 
-class WebSocket:
-    """Just enough of RFC 6455 for the DevTools protocol: client text frames (masked),
-    server text frames, continuation frames, ping/pong and close."""
-
-    def __init__(self, url, timeout=30.0):
-        u = urllib.parse.urlparse(url)
-        self.sock = socket.create_connection((u.hostname, u.port), timeout=timeout)
-        key = base64.b64encode(os.urandom(16)).decode()
-        req = ("GET %s HTTP/1.1\r\nHost: %s:%d\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-               "Sec-WebSocket-Key: %s\r\nSec-WebSocket-Version: 13\r\n\r\n" % (u.path, u.hostname, u.port, key))
-        self.sock.sendall(req.encode())
-        head = b""
-        while b"\r\n\r\n" not in head:
-            chunk = self.sock.recv(4096)
-            if not chunk:
-                raise ConnectionError("websocket handshake: connection closed")
-            head += chunk
-        status = head.split(b"\r\n", 1)[0]
-        if b" 101 " not in status:
-            raise ConnectionError("websocket handshake failed: %r" % status)
-        self.buf = head.split(b"\r\n\r\n", 1)[1]
-
-    def _recv_exact(self, n):
-        while len(self.buf) < n:
-            chunk = self.sock.recv(max(65536, n - len(self.buf)))
-            if not chunk:
-                raise ConnectionError("websocket closed")
-            self.buf += chunk
-        out, self.buf = self.buf[:n], self.buf[n:]
-        return out
-
-    def send(self, text):
-        data = text.encode()
-        header = bytearray([0x81])
-        n = len(data)
-        if n < 126:
-            header.append(0x80 | n)
-        elif n < 65536:
-            header.append(0x80 | 126)
-            header += struct.pack(">H", n)
-        else:
-            header.append(0x80 | 127)
-            header += struct.pack(">Q", n)
-        mask = os.urandom(4)
-        masked = bytes(b ^ mask[i % 4] for i, b in enumerate(data))
-        self.sock.sendall(bytes(header) + mask + masked)
-
-    def recv(self):
-        message = b""
-        while True:
-            b0, b1 = self._recv_exact(2)
-            opcode, n = b0 & 0x0F, b1 & 0x7F
-            if n == 126:
-                n = struct.unpack(">H", self._recv_exact(2))[0]
-            elif n == 127:
-                n = struct.unpack(">Q", self._recv_exact(8))[0]
-            mask = self._recv_exact(4) if b1 & 0x80 else None
-            payload = self._recv_exact(n)
-            if mask:
-                payload = bytes(b ^ mask[i % 4] for i, b in enumerate(payload))
-            if opcode == 0x9:  # ping
-                self.sock.sendall(bytes([0x8A, 0x80 | len(payload)]) + b"\0\0\0\0" + payload)
-                continue
-            if opcode == 0x8:
-                raise ConnectionError("websocket closed by the browser")
-            message += payload
-            if b0 & 0x80:
-                return message.decode("utf-8", "replace")
-
-    def close(self):
-        try:
-            self.sock.close()
-        except OSError:
-            pass
-
-
 class Browser:
     def __init__(self, chromium=None, width=1280, height=900, timeout=60.0):
         self.chromium = chromium or find_chromium()
         if not self.chromium:
             raise RuntimeError("chromium not found (apt-get install chromium)")
+        if websocket is None:
+            raise RuntimeError("python3-websocket is not installed (apt-get install python3-websocket)")
         self.profile = tempfile.mkdtemp(prefix="aperture-chromium-")
         self.proc = subprocess.Popen(
             [self.chromium] + CHROMIUM_FLAGS + ["--user-data-dir=" + self.profile,
@@ -142,7 +70,8 @@ class Browser:
                 if time.monotonic() > deadline:
                     raise RuntimeError("no page target in chromium")
                 time.sleep(0.1)
-        self.ws = WebSocket(page["webSocketDebuggerUrl"], timeout=timeout)
+        self.ws = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=timeout,
+                                              suppress_origin=True)
         self.next_id = 0
         self.events = []
         self.timeout = timeout
@@ -176,7 +105,10 @@ class Browser:
         raise RuntimeError("no %s in %g s" % (method, self.timeout))
 
     def close(self):
-        self.ws.close()
+        try:
+            self.ws.close()
+        except (OSError,) + _WEBSOCKET_ERRORS:
+            pass
         self.proc.terminate()
         try:
             self.proc.wait(timeout=10)
@@ -274,7 +206,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     try:
         s = check_page(args.page, args.screenshot, args.width, args.height, args.full_page)
-    except (RuntimeError, OSError, ConnectionError) as e:
+    except (RuntimeError, OSError, ConnectionError) + _WEBSOCKET_ERRORS as e:
         print("headless: %s" % e, file=sys.stderr)
         return 2
     print(json.dumps(s, indent=2))

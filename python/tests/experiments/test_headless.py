@@ -1,6 +1,6 @@
 """The report in headless Chromium (Debian's chromium, driven over the DevTools protocol by
-browser.py): it loads without console errors or failed loads, every image and plot decodes,
-and the slider and flip widgets work. A broken copy of the page proves the check can fail."""
+aperture_tools.browser): it loads without console errors or failed loads, every image and plot
+decodes, and the slider and flip widgets work. A broken copy of the page proves the check can fail."""
 import os
 import shutil
 import subprocess
@@ -11,7 +11,9 @@ from .experiment_helpers import CLI, FAKE, FAKE_EXPERIMENT, write_experiment
 from aperture_tools.experiments import experiment_file
 from aperture_tools import browser
 
-pytestmark = pytest.mark.skipif(browser.find_chromium() is None, 
+pytest.importorskip("websocket", reason="python3-websocket is not installed (apt-get install python3-websocket; "
+                                       "./quickstart.sh test installs it)")
+pytestmark = pytest.mark.skipif(browser.find_chromium() is None,
                                 reason="chromium is not installed (apt-get install chromium; ./quickstart.sh test "
                                        "installs it)")
 
