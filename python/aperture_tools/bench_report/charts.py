@@ -1,115 +1,180 @@
-"""The two chart layouts of the bench report, drawn with svg.py: a line chart (log-log by default,
-optionally with unjoined scatter points) and a grouped bar chart (optional whiskers and a dashed
-reference line)."""
+"""The two chart layouts of the bench report, drawn with matplotlib (Agg) and returned as SVG text:
+a line chart (log-log by default, optionally with unjoined scatter points) and a grouped bar
+chart (optional whiskers and a dashed reference line). Text stays text in the SVG
+(svg.fonttype none) and the output is byte-stable: no date, a fixed hash salt for the ids."""
 
-from .formatting import fmt_si
-from .svg import MARKERS, PALETTE, Axis, Svg, _tick_label
+import io
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
+
+from .formatting import fmt_si, fmt_sig  # noqa: E402
+
+# Colour-blind-safe (Okabe-Ito) colours and distinct markers, so series differ in print too.
+PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000",
+           "#F0E442", "#999999"]
+MARKERS = ["o", "s", "^", "D"]
+SIZE_INCHES = (8.2, 4.8)  # 820 x 480 SVG pixels
+
+STYLE = {
+    "svg.fonttype": "none",
+    "svg.hashsalt": "aperture-bench-report",
+    "font.family": "DejaVu Sans",
+    "font.size": 9,
+    "axes.titlesize": 8.5,
+    "axes.edgecolor": "#222",
+    "axes.grid": True,
+    "grid.color": "#dddddd",
+    "grid.linewidth": 0.7,
+    "legend.fontsize": 8.5,
+    "legend.frameon": False,
+}
 
 
-def _frame(svg, left, top, right, bottom, xaxis, yaxis, xlabel, ylabel, title, subtitle,
-           xticks=None):
-    svg.text(svg.width / 2, 22, title, size=15, anchor="middle", weight="bold")
-    for k, part in enumerate((subtitle or "").split("\n")):
-        svg.text(svg.width / 2, 40 + 14 * k, part, size=11, anchor="middle", color="#555")
-    for v, label, major in yaxis.ticks():
-        y = yaxis(v)
-        svg.line(left, y, right, y, color="#ddd" if major else "#f0f0f0")
-        if major or True:
-            svg.text(left - 6, y + 4, label, size=10, anchor="end", color="#222" if major else "#777")
-    if xaxis is not None:
-        for v, label, major in (xticks or xaxis.ticks()):
-            x = xaxis(v)
-            svg.line(x, top, x, bottom, color="#ddd" if major else "#f0f0f0")
-            svg.text(x, bottom + 15, label, size=10, anchor="middle", color="#222" if major else "#777")
-    svg.line(left, bottom, right, bottom)
-    svg.line(left, top, left, bottom)
-    svg.text((left + right) / 2, svg.height - 10, xlabel, size=12, anchor="middle")
-    svg.text(16, (top + bottom) / 2, ylabel, size=12, anchor="middle", rotate=-90)
+def tick_label(v):
+    """Axis numbers in the report's own notation: 2.5G, 500M, 0.01, 1e-3."""
+    if v == 0:
+        return "0"
+    if abs(v) >= 1000:
+        number, _, prefix = fmt_si(v, 3).partition(" ")
+        if "." in number:
+            number = number.rstrip("0").rstrip(".")
+        return number + prefix
+    if abs(v) < 0.01:
+        return f"{v:.0e}".replace("e-0", "e-")
+    text = fmt_sig(v, 3)
+    return text.rstrip("0").rstrip(".") if "." in text else text
 
 
-def _legend(svg, x, y, entries):
-    """entries: [(label, color, marker or None, dash or None)]"""
-    for i, (label, color, marker, dash) in enumerate(entries):
-        yy = y + i * 18
-        svg.line(x, yy, x + 22, yy, color=color, width=2, dash=dash)
-        if marker:
-            svg.marker(x + 11, yy, marker, color)
-        svg.text(x + 28, yy + 4, label, size=11)
+def _dashes(svg_dash):
+    """An SVG dash array ("5,3") as a matplotlib line style."""
+    if not svg_dash:
+        return "-"
+    return (0, tuple(float(v) for v in svg_dash.split(",")))
+
+
+def _figure(title, subtitle):
+    fig, ax = plt.subplots(figsize=SIZE_INCHES, dpi=100, layout="constrained")
+    fig.suptitle(title, fontsize=11.5, fontweight="bold")
+    ax.set_title(subtitle or "", color="#555", loc="center")
+    ax.set_axisbelow(True)
+    return fig, ax
+
+
+def _log_axis(axis, base=10, span_decades=None):
+    """Decades labelled; 2 and 5 between them too when the axis spans at most 4 decades."""
+    formatter = ticker.FuncFormatter(lambda v, _: tick_label(v))
+    axis.set_major_locator(ticker.LogLocator(base=base))
+    axis.set_major_formatter(formatter)
+    if base == 10:
+        axis.set_minor_locator(ticker.LogLocator(base=10, subs=(2.0, 5.0)))
+        if span_decades is not None and span_decades <= 4:
+            axis.set_minor_formatter(formatter)
+        else:
+            axis.set_minor_formatter(ticker.NullFormatter())
+
+
+def _decades(values):
+    positive = [v for v in values if v > 0]
+    return math.log10(max(positive)) - math.log10(min(positive)) if positive else 0.0
+
+
+def _svg(fig, title):
+    out = io.StringIO()
+    with plt.rc_context(STYLE):
+        fig.savefig(out, format="svg", metadata={"Date": None, "Title": title})
+    plt.close(fig)
+    return out.getvalue()
 
 
 def line_chart(title, subtitle, xlabel, ylabel, series, xlog=True, ylog=True, xbase=10,
                xticks_at=None, scatter=None):
     """series: [(label, [(x, y)], dash)]; scatter: {label: [(x, y)]} extra unjoined points."""
-    svg = Svg(820, 480)
-    left, top, right, bottom = 78, 70, 590, 430
-    xs = [p[0] for _, pts, _ in series for p in pts] + [p[0] for pts in (scatter or {}).values() for p in pts]
-    ys = [p[1] for _, pts, _ in series for p in pts] + [p[1] for pts in (scatter or {}).values() for p in pts]
-    xaxis = Axis(min(xs), max(xs), left, right, log=xlog, base=xbase)
-    yaxis = Axis(min(ys), max(ys), bottom, top, log=ylog, zero=not ylog)
-    xticks = None
-    if xticks_at:
-        xticks = [(v, _tick_label(v), True) for v in xticks_at]
-    _frame(svg, left, top, right, bottom, xaxis, yaxis, xlabel, ylabel, title, subtitle, xticks)
-    legend = []
-    for i, (label, pts, dash) in enumerate(series):
-        color = PALETTE[i % len(PALETTE)]
-        marker = MARKERS[i % len(MARKERS)]
-        pix = [(xaxis(x), yaxis(y)) for x, y in pts]
-        svg.polyline(pix, color, width=1.8, dash=dash)
-        for x, y in (scatter or {}).get(label, []):
-            svg.marker(xaxis(x), yaxis(y), marker, color, r=2.5, filled=False)
-        for x, y in pix:
-            svg.marker(x, y, marker, color)
-        legend.append((label, color, marker, dash))
-    _legend(svg, right + 20, top + 8, legend)
-    return svg.render()
+    with plt.rc_context(STYLE):
+        fig, ax = _figure(title, subtitle)
+        xs, ys = [], []
+        for i, (label, pts, dash) in enumerate(series):
+            color, marker = PALETTE[i % len(PALETTE)], MARKERS[i % len(MARKERS)]
+            extra = (scatter or {}).get(label, [])
+            if extra:
+                ax.plot([p[0] for p in extra], [p[1] for p in extra], linestyle="none", marker=marker,
+                        markersize=4, markerfacecolor="white", markeredgecolor=color, markeredgewidth=0.9)
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], color=color, linestyle=_dashes(dash),
+                    linewidth=1.6, marker=marker, markersize=5, label=label)
+            xs += [p[0] for p in pts + extra]
+            ys += [p[1] for p in pts + extra]
+        if xlog:
+            ax.set_xscale("log", base=xbase)
+            _log_axis(ax.xaxis, xbase, _decades(xs))
+        if ylog:
+            ax.set_yscale("log")
+            _log_axis(ax.yaxis, 10, _decades(ys))
+        else:
+            ax.set_ylim(bottom=min(0.0, min(ys)))
+            ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: tick_label(v)))
+        if xticks_at:
+            ax.set_xticks(list(xticks_at), [tick_label(v) for v in xticks_at])
+            ax.xaxis.set_minor_locator(ticker.NullLocator())
+        ax.grid(True, which="minor", color="#f0f0f0", linewidth=0.5)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        return _svg(fig, title)
 
 
 def bar_chart(title, subtitle, ylabel, groups, series_names, ylog=False, ref=None, xlabel="",
               value_fmt=fmt_si, legend=True):
     """groups: [(group label, {series name: (value, lo, hi)})]; lo/hi may be None."""
-    svg = Svg(820, 480)
-    left, top, right, bottom = 78, 70, 590, 420
-    values = [v for _, d in groups for (v, lo, hi) in d.values()]
-    values += [hi for _, d in groups for (v, lo, hi) in d.values() if hi is not None]
-    if ref is not None:
-        values.append(ref[0])
-    if ylog:
-        yaxis = Axis(min(values), max(values), bottom, top, log=True)
-    else:
-        yaxis = Axis(0.0, max(values), bottom, top, zero=True)
-    _frame(svg, left, top, right, bottom, None, yaxis, xlabel, ylabel, title, subtitle)
-    n_groups, n_series = len(groups), len(series_names)
-    group_w = (right - left) / n_groups
-    bar_w = min(40.0, group_w * 0.8 / max(1, n_series))
-    base = yaxis(yaxis.base ** yaxis.lo) if ylog else yaxis(0.0)
-    for g, (glabel, data) in enumerate(groups):
-        x0 = left + g * group_w + (group_w - bar_w * n_series) / 2
-        present = [s for s in series_names if s in data]
+    with plt.rc_context(STYLE):
+        fig, ax = _figure(title, subtitle)
+        n_series = len(series_names)
+        width = min(0.8 / max(1, n_series), 0.45)
+        label_values = n_series * len(groups) <= 24
+        top = 0.0
         for s_index, name in enumerate(series_names):
-            if name not in data:
-                continue
-            value, lo, hi = data[name]
             color = PALETTE[s_index % len(PALETTE)]
-            x = x0 + s_index * bar_w
-            y = yaxis(value)
-            svg.rect(x + 1, min(y, base), bar_w - 2, abs(base - y), color)
-            if lo is not None and hi is not None:
-                cx = x + bar_w / 2
-                svg.line(cx, yaxis(lo), cx, yaxis(hi), color="#222")
-                svg.line(cx - 4, yaxis(lo), cx + 4, yaxis(lo), color="#222")
-                svg.line(cx - 4, yaxis(hi), cx + 4, yaxis(hi), color="#222")
-            if n_series * n_groups <= 24:
-                top_y = min(y, base, yaxis(hi) if hi is not None else base)
-                svg.text(x + bar_w / 2, top_y - 4, value_fmt(value), size=9, anchor="middle")
-        del present
-        for k, part in enumerate(glabel.split("\n")):
-            svg.text(left + (g + 0.5) * group_w, bottom + 16 + 13 * k, part, size=11, anchor="middle")
-    if ref is not None:
-        svg.line(left, yaxis(ref[0]), right, yaxis(ref[0]), color="#444", width=1.2, dash="5,4")
-    entries = [(name, PALETTE[i % len(PALETTE)], "square", None) for i, name in enumerate(series_names)]
-    if ref is not None:
-        entries.append((ref[1], "#444", None, "5,4"))
-    if legend:
-        _legend(svg, right + 20, top + 8, entries)
-    return svg.render()
+            xs, values, lows, highs = [], [], [], []
+            for g, (_, data) in enumerate(groups):
+                if name not in data:
+                    continue
+                value, lo, hi = data[name]
+                xs.append(g + (s_index - (n_series - 1) / 2) * width)
+                values.append(value)
+                lows.append(value - lo if lo is not None else 0.0)
+                highs.append(hi - value if hi is not None else 0.0)
+            if not xs:
+                continue
+            whiskers = [lows, highs] if any(lows) or any(highs) else None
+            ax.bar(xs, values, width * 0.92, color=color, label=name, yerr=whiskers, capsize=4,
+                   error_kw={"elinewidth": 1.0, "ecolor": "#222"})
+            for x, value, high in zip(xs, values, highs):
+                top = max(top, value + high)
+                if label_values:  # above the whisker, not under it
+                    ax.annotate(value_fmt(value), (x, value + high), xytext=(0, 2), textcoords="offset points",
+                                ha="center", va="bottom", fontsize=7.5)
+        if ref is not None:
+            ax.axhline(ref[0], color="#444", linewidth=1.2, linestyle=(0, (5, 4)), label=ref[1])
+        labels = [g[0] for g in groups]
+        ax.set_xticks(range(len(groups)), labels)
+        if len(groups) > 6 or max((len(s) for label in labels for s in label.split("\n")), default=0) * len(groups) > 90:
+            plt.setp(ax.get_xticklabels(), rotation=30, ha="right", rotation_mode="anchor")
+        ax.tick_params(axis="x", length=0)
+        ax.grid(False, axis="x")
+        # At least three groups' room, so that one group of bars is not stretched over the axes.
+        spare = max(0.0, 3.0 - len(groups)) / 2
+        ax.set_xlim(-0.6 - spare, len(groups) - 0.4 + spare)
+        if ylog:
+            ax.set_yscale("log")
+            _log_axis(ax.yaxis, 10, None)
+        else:
+            ax.set_ylim(0.0, max(top, ref[0] if ref else 0.0) * 1.1)
+            ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: tick_label(v)))
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        if legend:
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        return _svg(fig, title)
