@@ -82,7 +82,7 @@ def test_charts_are_svg_titled_with_device_and_date(report):
         if not name.endswith(".svg"):
             continue
         root = ET.parse(os.path.join(report["out"], name)).getroot()
-        title = root.find(".//{{http://purl.org/dc/elements/1.1/}}title")
+        title = root.find(".//{http://purl.org/dc/elements/1.1/}title")
         assert title is not None and re.search(r"2027-01-0[12]", title.text), name
         texts = " ".join(t.text or "" for t in root.iter(SVG + "text"))
         assert title.text in texts, name  # the title is drawn as text, not paths
