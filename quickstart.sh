@@ -13,7 +13,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-pytest povray
   libglfw3-dev xvfb xdotool x11-apps
-  python3-matplotlib python3-openimageio chromium
+  python3-matplotlib python3-openimageio python3-scipy python3-websocket chromium
   slurm-wlm munge
 )
 
@@ -48,7 +48,13 @@ case "${1:-}" in
     echo "quickstart: wrote out/sampleScene.exr, out/sampleScene.png, out/sampleScene.json" ;;
   test)
     build
-    ctest --test-dir build --output-on-failure --timeout 900 -j "${APERTURE_JOBS:-$(nproc)}" ;;
+    status=0
+    ctest --test-dir build --output-on-failure --timeout 900 -j "${APERTURE_JOBS:-$(nproc)}" || status=$?
+    # CTest lists a test whose tool is missing as Skipped; pytest wrote the reason to the log.
+    if grep -h '^SKIPPED \[' build/Testing/Temporary/LastTest.log 2>/dev/null | sort -u | sed 's/^/quickstart: /'; then
+      echo "quickstart: the tests above were skipped (CTest lists them as Skipped)"
+    fi
+    exit "$status" ;;
   *)
     sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
     exit 2 ;;

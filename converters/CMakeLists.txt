@@ -8,10 +8,6 @@ add_library(aperture_converters STATIC
 target_include_directories(aperture_converters PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_render)
 
-# EXR -> PFM for the Python reference runner in validation/povray (numpy reads PFM).
-add_executable(aperture-exr2pfm exr_to_pfm.cpp)
-target_link_libraries(aperture-exr2pfm PRIVATE aperture_io)
-
 aperture_add_test(converters_tests
   SOURCES povray_test.cpp mitsuba_test.cpp obj_reader_test.cpp
   LIBS aperture_converters)

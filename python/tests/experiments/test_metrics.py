@@ -92,7 +92,7 @@ def test_pixel_test_accepts_agreement_and_rejects_bias():
 
 
 def test_python_agrees_with_aperture_compare(aperture_compare_binary, tmp_path):
-    """The same two EXRs through the C++ tool and through metrics.py give the same numbers."""
+    """The same two EXRs through the C++ tool and through image_metrics.py give the same numbers."""
     tool = aperture_compare_binary
     rng = np.random.default_rng(3)
     truth = rng.uniform(0.05, 1.5, (16, 12, 3))
