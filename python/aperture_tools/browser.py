@@ -197,7 +197,8 @@ def check_page(path, screenshot=None, width=1280, height=900, full_page=False, i
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="python3 -m aperture_tools.browser", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("page")
     ap.add_argument("--screenshot")
     ap.add_argument("--width", type=int, default=1280)

@@ -113,7 +113,8 @@ def comparison_image(aperture, pov, path, scale=4.0):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="python3 -m aperture_tools.povray_reference", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scene")
     ap.add_argument("--mode", choices=["direct", "gi"], required=True)
     ap.add_argument("--out", required=True)

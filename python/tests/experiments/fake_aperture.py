@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""A stand-in for `aperture render` in the runner's tests: writes an EXR (a fixed gradient
-image, 8x8 unless --res, plus Gaussian noise of variance 0.04/spp; 20% darker with --integrator direct, a biased variant) and a stats JSON with the
-renderer's keys. Environment: FAKE_LOG (append one JSON line per call), FAKE_FAIL_SEED (exit 1
-for that seed), FAKE_SLEEP (seconds to sleep before writing)."""
+"""A stand-in for `aperture render` in the runner's tests: writes an EXR with OpenImageIO (a
+fixed gradient image, 8x8 unless --res, plus Gaussian noise of variance 0.04/spp; 20% darker
+with --integrator direct, a biased variant) and a stats JSON with the renderer's keys.
+Environment: FAKE_LOG (append one JSON line per call), FAKE_FAIL_SEED (exit 1 for that seed),
+FAKE_SLEEP (seconds to sleep before writing)."""
 import json
 import math
 import os
