@@ -26,9 +26,13 @@ function(aperture_pytest name file timeout)
 endfunction()
 
 aperture_pytest(python_images test_images.py 120)
-foreach(t expfile metrics runner report)
+foreach(t expfile metrics report)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()
+# Many runs of the stand-in renderer, each paying OpenImageIO's import: 45 s of CPU (9 s with
+# the former hand-written EXR writer), 181-299 s of wall time on the shared 2-core machine at
+# load 12 (2026-12-16).
+aperture_pytest(experiments_runner experiments/test_runner.py 900)
 # The renders share the device: one GPU test at a time keeps their timings honest.
 foreach(t end_to_end headless slurm)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300 RESOURCE_LOCK lavapipe_experiments)
