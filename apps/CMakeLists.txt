@@ -12,11 +12,9 @@ add_library(aperture_app STATIC
   experiment_command.cpp)
 target_include_directories(aperture_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_app PUBLIC aperture_render aperture_viewer aperture_converters aperture_util)
-get_property(_experiment_script GLOBAL PROPERTY APERTURE_EXPERIMENT_SCRIPT)
-if(_experiment_script)
-  set_source_files_properties(experiment_command.cpp PROPERTIES
-    COMPILE_DEFINITIONS "APERTURE_EXPERIMENT_SCRIPT=\"${_experiment_script}\"")
-endif()
+# `aperture experiment` runs python3 -m aperture_tools.experiments with python/ on PYTHONPATH.
+set_source_files_properties(experiment_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS "APERTURE_PYTHON_PATH=\"${PROJECT_SOURCE_DIR}/python\"")
 
 add_executable(aperture main.cpp)
 target_link_libraries(aperture PRIVATE aperture_app)
