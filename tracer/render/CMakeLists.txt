@@ -7,6 +7,7 @@ add_library(aperture_render STATIC
   kernel_features.cpp
   kernel_specialization.cpp
   scene_buffers.cpp
+  stage_timer.cpp
   geometry_placement.cpp
   baked_kernel.cpp
   batching.cpp

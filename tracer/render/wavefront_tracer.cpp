@@ -22,6 +22,7 @@
 #include "shaders/wf_sort_spv.h"
 #include "shaders/wf_shade_meshes_spv.h"
 #include "shaders/wf_shade_spv.h"
+#include "tracer/render/stage_timer.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
 
@@ -60,65 +61,6 @@ void FullBarrier(VkCommandBuffer cmd) {
 }
 
 uint32_t Groups(uint64_t n, uint32_t size) { return uint32_t((n + size - 1) / size); }
-
-// Timestamps after each stage of one submit; the differences go to the stage that ended.
-class StageTimer {
-public:
-    StageTimer(vk::Context& ctx, uint32_t capacity) : ctx_(ctx), capacity_(capacity) {
-        supported_ = ctx.TimestampValidBits() > 0 && ctx.Limits().timestampPeriod > 0.0f;
-        if (!supported_) return;
-        period_ = ctx.Limits().timestampPeriod * 1e-9;
-        const uint32_t bits = ctx.TimestampValidBits();
-        mask_ = bits >= 64 ? ~uint64_t(0) : ((uint64_t(1) << bits) - 1);
-        const VkQueryPoolCreateInfo info{
-            .sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
-            .queryType = VK_QUERY_TYPE_TIMESTAMP,
-            .queryCount = capacity,
-        };
-        VK_CHECK(vkCreateQueryPool(ctx.Device(), &info, nullptr, &pool_));
-    }
-    ~StageTimer() {
-        if (pool_ != VK_NULL_HANDLE) vkDestroyQueryPool(ctx_.Device(), pool_, nullptr);
-    }
-    StageTimer(const StageTimer&) = delete;
-    StageTimer& operator=(const StageTimer&) = delete;
-
-    void Begin(VkCommandBuffer cmd) {
-        stages_.clear();
-        if (!supported_) return;
-        vkCmdResetQueryPool(cmd, pool_, 0, capacity_);
-        Write(cmd, kStages);
-    }
-    // After the barrier that ends `stage`.
-    void Mark(VkCommandBuffer cmd, int stage) {
-        if (supported_) Write(cmd, stage);
-    }
-    void Collect(double seconds[kStages]) const {
-        if (!supported_ || stages_.size() < 2) return;
-        std::vector<uint64_t> ticks(stages_.size());
-        VK_CHECK(vkGetQueryPoolResults(ctx_.Device(), pool_, 0, uint32_t(ticks.size()),
-                                       ticks.size() * sizeof(uint64_t), ticks.data(), sizeof(uint64_t),
-                                       VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
-        for (size_t q = 1; q < ticks.size(); ++q) {
-            seconds[stages_[q]] += double((ticks[q] - ticks[q - 1]) & mask_) * period_;
-        }
-    }
-
-private:
-    void Write(VkCommandBuffer cmd, int stage) {
-        if (stages_.size() >= capacity_) throw std::logic_error("StageTimer: too many timestamps");
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool_, uint32_t(stages_.size()));
-        stages_.push_back(stage);
-    }
-
-    vk::Context& ctx_;
-    uint32_t capacity_;
-    bool supported_ = false;
-    double period_ = 0.0;
-    uint64_t mask_ = 0;
-    VkQueryPool pool_ = VK_NULL_HANDLE;
-    std::vector<int> stages_;
-};
 
 }  // namespace
 
@@ -204,7 +146,7 @@ std::string DescribeBinTotals(const std::array<uint64_t, 8>& totals) {
     return line;
 }
 
-// The kernels of one compaction variant, specialised for the scene.
+// The kernels of one PipelineKey: the variant's build, a compaction and a material sort.
 struct WavefrontTracer::Pipelines {
     std::unique_ptr<vk::ComputePipeline> setup, generate, extend, shade, compact, accumulate;
     std::unique_ptr<vk::ComputePipeline> scan[3];  // scan compaction only
@@ -443,7 +385,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     local.pathsPerIteration.assign(gpu::kWfTrackedIterations, 0);
     double stageSeconds[kStages] = {};
     const uint32_t firstIterations = s.maxDepth + 1;  // every path ends within maxDepth + 1
-    StageTimer timer(ctx_, 8 + 4 * 64 + 16 * std::max<uint32_t>(firstIterations, 64));
+    StageTimer timer(ctx_, 8 + 4 * 64 + 16 * std::max<uint32_t>(firstIterations, 64), kStages);
     vk::GpuTimer batchTimer(ctx_);
     int64_t done = 0;
     int64_t batch = 1;

@@ -3,6 +3,7 @@
 // the megakernel's (per-pixel Welch test plus image-mean z, validation/image_compare.h), with
 // independent seeds, on the sample scene and on a scene of glass, an absorbing medium, a
 // scattering medium and a mirror. Small path pools force regeneration into free slots.
+// wavefront_equality_test.cpp covers each scene class at 128x128 under each kernel build.
 // The material sort (MaterialSort tests below) must leave every bit of the image unchanged,
 // and its sorted queue must be the live queue grouped by bin.
 #include "tracer/render/wavefront_tracer.h"
@@ -141,8 +142,9 @@ TEST_P(WavefrontVariant, GlassAndMediaMatchTheMegakernel) {
 }
 
 TEST_P(WavefrontVariant, SameSeedDrawsTheMegakernelsSamples) {
-    // Both integrators draw the same random numbers per (pixel, sample, seed), so apart from
-    // a few paths that rounding differences send another way, pixels agree closely.
+    // Both integrators draw the same random numbers per (pixel, sample, seed) and run the same
+    // path code, so pixels agree closely on any device (on lavapipe to the bit, which
+    // wavefront_equality_test.cpp asserts); a GPU may round a few paths another way.
     const Scene scene = SampleScene();
     const Result w = RenderWavefront(scene, Settings(16, 8, 5, GetParam(), 500));
     const Result m = RenderMegakernel(scene, Settings(16, 8, 5, GetParam()));
