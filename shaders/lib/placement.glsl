@@ -53,4 +53,13 @@ void StageGeometry(uint local) {
     for (uint i = local; i < kSharedMaterials; i += threads) sharedMaterials[i] = materials[i];
 }
 
+// The same with its barrier, for kernels that have none of their own (the wavefront's): the
+// barrier only with the shared placement (a constant condition, so the flow stays uniform),
+// since elsewhere it would cost every workgroup a synchronisation for nothing.
+void StageGeometryAndWait(uint local) {
+    if (kGeometryPlacement != kPlacementShared) return;
+    StageGeometry(local);
+    barrier();
+}
+
 #endif

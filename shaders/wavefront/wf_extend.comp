@@ -24,8 +24,7 @@ layout(local_size_x = kWfGroupSize) in;
 #include "wavefront/wf_sort.glsl"
 
 void main() {
-    StageGeometry(gl_LocalInvocationIndex);  // --geometry shared
-    barrier();
+    StageGeometryAndWait(gl_LocalInvocationIndex);  // --geometry shared
     uint i = gl_GlobalInvocationID.x;
     uint slot;
     bool inFlight = SlotInFlight(i, false, slot);

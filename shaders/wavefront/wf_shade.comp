@@ -32,8 +32,7 @@ bool ShadePath(uint slot, inout uint shadowRays) {
 }
 
 void main() {
-    StageGeometry(gl_LocalInvocationIndex);  // --geometry shared
-    barrier();
+    StageGeometryAndWait(gl_LocalInvocationIndex);  // --geometry shared
     uint i = gl_GlobalInvocationID.x;
     uint slot;
     bool inFlight = SlotInFlight(i, kMaterialSort != kMaterialSortOff, slot);
