@@ -7,7 +7,8 @@
 #   cp build/tracer/cli/aperture /tmp/aperture_before    # before the change
 #   validation/bit_identity.sh /tmp/aperture_before build/tracer/cli/aperture
 # EXTRA="--integrator-impl wavefront" renders the second binary's images with the wavefront
-# (on lavapipe it gives the megakernel's bits). Exits 1 when any image differs.
+# (on lavapipe it gives the megakernel's bits; variants its CLI refuses count as missing).
+# Exits 1 when any image differs or is missing.
 set -uo pipefail
 [[ $# -eq 2 ]] || { echo "usage: $0 BINARY_BEFORE BINARY_AFTER" >&2; exit 2; }
 before=$1 after=$2
