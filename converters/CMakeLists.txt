@@ -32,5 +32,6 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/validation/povray ${PROJECT_BINARY_DIR}/v
 if(APERTURE_BUILD_TESTS)
   add_test(NAME mitsuba_xml COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba_xml_test.py
            $<TARGET_FILE:aperture>)
-  set_tests_properties(mitsuba_xml PROPERTIES TIMEOUT 120)
+  # 77: well formed, but Mitsuba 3 was not found to render the files (reported as skipped).
+  set_tests_properties(mitsuba_xml PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()

@@ -42,6 +42,25 @@ std::string TwoSided(const std::string& inner, const std::string& indent) {
     return indent + "<bsdf type=\"twosided\">\n" + inner + indent + "</bsdf>\n";
 }
 
+}  // namespace
+
+// blendbsdf's weight only has to keep both reflectances <= 1 (the sum is what the tracer
+// renders, whatever its lobe probability): w = max(ks) / (max(ks) + max(kd)) does whenever
+// max(kd) + max(ks) <= 1, which the tracer's energy scaling ensures channel by channel.
+PhongSplit SplitPhongRemainder(glm::vec3 kd, glm::vec3 ks) {
+    const float dMax = std::max({kd.r, kd.g, kd.b}), sMax = std::max({ks.r, ks.g, ks.b});
+    PhongSplit split;
+    split.weight = sMax + dMax > 0.0f ? std::clamp(sMax / (sMax + dMax), 1e-6f, 1.0f - 1e-6f) : 0.5f;
+    const glm::vec3 d = kd / (1.0f - split.weight), sp = ks / split.weight;
+    split.diffuse = glm::min(d, glm::vec3(1.0f));
+    split.specular = glm::min(sp, glm::vec3(1.0f));
+    const glm::vec3 lost = (d - split.diffuse) * (1.0f - split.weight) + (sp - split.specular) * split.weight;
+    split.lostEnergy = std::max({lost.r, lost.g, lost.b});
+    return split;
+}
+
+namespace {
+
 std::string Remainder(const MappedMaterial& m, const std::string& in, NoteList& notes) {
     const std::string in2 = in + "    ", in3 = in2 + "    ";
     if (m.phongExponent <= 0.0f || m.phong == glm::vec3(0.0f)) {
@@ -55,9 +74,13 @@ std::string Remainder(const MappedMaterial& m, const std::string& in, NoteList& 
     notes.Add(
         "Phong lobe (SPECEX): Beckmann roughconductor with alpha = sqrt(2 / (n + 2)), blended with "
         "the diffuse part");
-    const float w = std::clamp(m.pPhong, 1e-3f, 1.0f - 1e-3f);
-    const glm::vec3 kd = glm::min(m.diffuse / (1.0f - w), glm::vec3(1.0f));
-    const glm::vec3 ks = glm::min(m.phong / w, glm::vec3(1.0f));
+    const PhongSplit split = SplitPhongRemainder(m.diffuse, m.phong);
+    if (split.lostEnergy > 0.0f) {
+        notes.Add("diffuse + Phong albedo above 1 in some channel (maxima of different "
+                  "channels): reflectances clamped, energy lost");
+    }
+    const float w = split.weight;
+    const glm::vec3 kd = split.diffuse, ks = split.specular;
     const std::string in4 = in3 + "    ";
     std::string s = in + "<bsdf type=\"blendbsdf\">\n" + FloatParam("weight", w, in2);
     s += TwoSided(
@@ -125,8 +148,46 @@ std::string MaterialBsdf(const MappedMaterial& m, int id, NoteList& notes) {
     return bsdf.insert(bsdf.find('>'), " id=\"mat" + std::to_string(id) + "\"");
 }
 
+// A UV sphere of radius 0.5 (the format's sphere) with the exact sphere normals at its
+// vertices; under the object's matrix it is the ellipsoid to the tessellation (chord sagitta
+// 0.5 (1 - cos(pi / kSphereSegments)) = 1.3e-4 at 96 segments).
+constexpr int kSphereSegments = 96;
+
+std::string UnitSphereObj() {
+    constexpr double kPi = 3.14159265358979323846;
+    const int nu = kSphereSegments, nv = kSphereSegments / 2;
+    std::ostringstream out;
+    out << "# sphere of radius 0.5, " << nu << " x " << nv
+        << " segments, written by `aperture convert --to mitsuba`\n";
+    for (int j = 0; j <= nv; ++j) {
+        const double theta = kPi * j / nv;
+        for (int i = 0; i < nu; ++i) {
+            const double phi = 2.0 * kPi * i / nu;
+            const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
+                               std::sin(theta) * std::sin(phi));
+            out << "v " << Num(0.5 * n.x) << " " << Num(0.5 * n.y) << " " << Num(0.5 * n.z) << "\n"
+                << "vn " << Num(n.x) << " " << Num(n.y) << " " << Num(n.z) << "\n";
+        }
+    }
+    auto index = [&](int i, int j) { return std::to_string(j * nu + (i % nu) + 1); };
+    auto vertex = [&](int i, int j) { return index(i, j) + "//" + index(i, j); };
+    for (int j = 0; j < nv; ++j) {
+        for (int i = 0; i < nu; ++i) {
+            // Outward winding; the poles' degenerate halves are left out.
+            if (j > 0)
+                out << "f " << vertex(i, j) << " " << vertex(i + 1, j) << " " << vertex(i, j + 1) << "\n";
+            if (j + 1 < nv) {
+                out << "f " << vertex(i + 1, j) << " " << vertex(i + 1, j + 1) << " "
+                    << vertex(i, j + 1) << "\n";
+            }
+        }
+    }
+    return out.str();
+}
+
 std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toWorld,
-                     const MappedMaterial& m, int mediumId, NoteList& notes) {
+                     const MappedMaterial& m, int mediumId, const std::string& sphereMesh,
+                     bool* usesSphereMesh, glm::vec3 eye, NoteList& notes) {
     const std::string in = "        ";
     std::ostringstream out;
     out << "    <!-- OBJECT from " << Where(obj.loc) << " -->\n";
@@ -142,17 +203,20 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
         const bool orthogonal = std::abs(glm::dot(l[0], l[1])) + std::abs(glm::dot(l[0], l[2])) +
                                     std::abs(glm::dot(l[1], l[2])) <=
                                 1e-5f * hi * hi;
-        out << "    <shape type=\"sphere\">\n";
         if (hi <= 1.0001f * lo && orthogonal) {
-            out << FloatParam("radius", 0.5, in) << MatrixTransform(toWorld, in);
+            out << "    <shape type=\"sphere\">\n"
+                << FloatParam("radius", 0.5, in) << MatrixTransform(toWorld, in);
         } else {
-            // Mitsuba's sphere allows no non-uniform scale: a sphere of the same volume.
-            notes.Add(
-                "ellipsoids (non-uniform sphere SCALE): spheres of the same volume, Mitsuba's "
-                "sphere takes no non-uniform scale");
-            out << in << "<point name=\"center\" value=\"" << Triple(glm::vec3(toWorld[3]))
-                << "\"/>\n"
-                << FloatParam("radius", 0.5 * std::cbrt(std::abs(glm::determinant(l))), in);
+            // Mitsuba's sphere allows no non-uniform scale: a tessellated sphere under the
+            // object's matrix (Mitsuba transforms its normals by the inverse transpose).
+            notes.Add("ellipsoids (non-uniform sphere SCALE): a " + std::to_string(kSphereSegments) +
+                      "-segment tessellated sphere (" + sphereMesh +
+                      ", smooth vertex normals) under the object's matrix");
+            *usesSphereMesh = true;
+            out << "    <shape type=\"obj\">\n"
+                << in << "<string name=\"filename\" value=\"" << sphereMesh << "\"/>\n"
+                << in << "<boolean name=\"face_normals\" value=\"false\"/>\n"
+                << MatrixTransform(toWorld, in);
         }
     } else {
         notes.Add(
@@ -166,6 +230,18 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
             << MatrixTransform(toWorld, in);
     }
     out << in << "<ref id=\"mat" << obj.material << "\"/>\n";
+    if (m.emitter && obj.type != ShapeType::Mesh) {
+        // Mitsuba's area emitters shine on the outward side only, the tracer's on both: an
+        // enclosure around the camera (a furnace) shines inward instead.
+        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(eye, 1.0f));
+        const bool inside = obj.type == ShapeType::Sphere
+                                ? glm::dot(q, q) < 0.25f
+                                : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
+        if (inside) {
+            out << in << "<boolean name=\"flip_normals\" value=\"true\"/>\n";
+            notes.Add("an emitter around the camera shines inward only (flip_normals)");
+        }
+    }
     if (m.emitter) {
         out << in << "<emitter type=\"area\">\n"
             << RgbParam("radiance", m.emission, in + "    ") << in << "</emitter>\n";
@@ -180,6 +256,12 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
 }  // namespace
 
 std::string ToMitsuba(const Scene& scene, const ConvertOptions& o) {
+    return ToMitsubaScene(scene, o, "scene").xml;
+}
+
+MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const std::string& stem) {
+    const std::string sphereMesh = stem + ".unit_sphere.obj";
+    bool usesSphereMesh = false;
     const MappedCamera cam = MapCamera(scene, o);
     NoteList notes;
     std::ostringstream body;
@@ -196,20 +278,33 @@ std::string ToMitsuba(const Scene& scene, const ConvertOptions& o) {
         const MappedMaterial& m = materials[i];
         if (!m.HasMedium())
             continue;
+        // sigma_t = scale * rgb: Mitsuba reads an <rgb> as a reflectance (<= 1), so the
+        // colour is the extinction over its largest channel and scale that channel.
+        // A channel of zero extinction makes Mitsuba's volpath NaN (it samples distances by a
+        // randomly chosen channel); it gets 1e-6 of the largest instead (transmittance off by
+        // 1e-6 per unit of the largest's optical depth).
         const glm::vec3 sigmaT = m.sigmaA + glm::vec3(m.sigmaS);
-        const glm::vec3 albedo = glm::vec3(m.sigmaS) / glm::max(sigmaT, glm::vec3(1e-30f));
+        const float peak = std::max({sigmaT.r, sigmaT.g, sigmaT.b});
+        const glm::vec3 colour = glm::max(sigmaT / peak, glm::vec3(1e-6f));
+        if (glm::any(glm::lessThan(sigmaT, glm::vec3(1e-6f * peak)))) {
+            notes.Add("media with a zero extinction channel: that channel's sigma_t is 1e-6 of the "
+                      "largest (Mitsuba's volpath returns NaN for 0)");
+        }
+        const glm::vec3 albedo = glm::vec3(m.sigmaS) / (colour * peak);
         body << "    <medium type=\"homogeneous\" id=\"medium" << i << "\">\n"
-             << RgbParam("sigma_t", sigmaT, "        ") << RgbParam("albedo", albedo, "        ")
-             << FloatParam("scale", 1.0, "        ") << "    </medium>\n";
+             << RgbParam("sigma_t", colour, "        ") << RgbParam("albedo", albedo, "        ")
+             << FloatParam("scale", peak, "        ") << "    </medium>\n";
     }
     for (const Object& obj : scene.objects) {
         const MappedMaterial& m = materials[obj.material];
         anyEmitter = anyEmitter || m.emitter;
         body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
-                         m.HasMedium() ? obj.material : -1, notes);
+                         m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh,
+                         cam.basis.eye, notes);
     }
     if (anyEmitter)
-        notes.Add("area emitters shine from the front (outward) side only; the tracer's from both");
+        notes.Add("area emitters shine from one side only (outward, or inward around the camera); "
+                  "the tracer's from both");
 
     const CameraBasis& b = cam.basis;
     std::ostringstream out;
@@ -227,7 +322,11 @@ std::string ToMitsuba(const Scene& scene, const ConvertOptions& o) {
         for (const std::string& n : notes.Notes())
             out << "       - " << n << "\n";
     }
+    // The film's format is a parameter (mitsuba -D file_format=pfm) for builds whose EXR
+    // writer cannot be used.
     out << "-->\n<scene version=\"3.0.0\">\n"
+        << "    <default name=\"file_format\" value=\"openexr\"/>\n"
+        << "    <default name=\"seed\" value=\"0\"/>\n"
         << "    <integrator type=\"" << (anyMedium ? "volpath" : "path") << "\">\n"
         << "        <integer name=\"max_depth\" value=\"" << o.maxDepth + 1
         << "\"/>\n    </integrator>\n"
@@ -243,13 +342,18 @@ std::string ToMitsuba(const Scene& scene, const ConvertOptions& o) {
         << "\"/>\n        </transform>\n"
         << "        <sampler type=\"independent\">\n            <integer name=\"sample_count\" "
            "value=\""
-        << cam.spp << "\"/>\n        </sampler>\n        <film type=\"hdrfilm\">\n"
+        << cam.spp << "\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n        <film type=\"hdrfilm\">\n"
         << "            <integer name=\"width\" value=\"" << cam.width << "\"/>\n"
         << "            <integer name=\"height\" value=\"" << cam.height << "\"/>\n"
         << "            <string name=\"pixel_format\" value=\"rgb\"/>\n"
+        << "            <string name=\"file_format\" value=\"$file_format\"/>\n"
+        << "            <string name=\"component_format\" value=\"float32\"/>\n"
         << "            <rfilter type=\"box\"/>\n        </film>\n    </sensor>\n"
         << body.str() << "</scene>\n";
-    return out.str();
+    MitsubaScene result{.xml = out.str()};
+    if (usesSphereMesh)
+        result.sideFiles.push_back({sphereMesh, UnitSphereObj()});
+    return result;
 }
 
 }  // namespace aperture

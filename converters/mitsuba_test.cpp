@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "converters/scene_mapping.h"
 #include "converters/test_util.h"
@@ -57,10 +58,79 @@ TEST(Mitsuba, MediaSwitchToVolpath) {
         CameraBlock(kFrame0) + ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2");
     const std::string xml = ToMitsuba(ParseText(text), {});
     EXPECT_NE(xml.find("<integrator type=\"volpath\">"), std::string::npos);
-    EXPECT_NE(xml.find("<rgb name=\"sigma_t\" value=\"3.5, 4, 5\"/>"), std::string::npos);
+    // sigma_t = scale * rgb, the rgb a reflectance <= 1 for Mitsuba's parser.
+    EXPECT_NE(xml.find("<rgb name=\"sigma_t\" value=\"0.7, 0.8, 1\"/>"), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<float name=\"scale\" value=\"5\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<rgb name=\"albedo\" value=\"0.85714287, 0.75, 0.6\"/>"), std::string::npos)
         << xml;
     EXPECT_NE(xml.find("<ref name=\"interior\" id=\"medium0\"/>"), std::string::npos);
+}
+
+TEST(Mitsuba, ExtinctionAboveOneAndZeroChannelsStayLoadableAndFinite) {
+    // The upstream sample's glass: ABSCOEFF .02 5.1 5.7, and one with a zero channel.
+    const std::string text =
+        MaterialBlock(0, "0 0 0", 0, 1, 2.2f, 0, 0, "1 1 1", ".02 5.1 5.7") +
+        MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0, 0, "1 1 1", "0 1 2") + CameraBlock(kFrame0) +
+        ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2") +
+        ObjectBlock(1, "sphere", 1, "3 0 0", "0 0 0", "2 2 2");
+    const std::string xml = ToMitsuba(ParseText(text), {});
+    EXPECT_NE(xml.find("<rgb name=\"sigma_t\" value=\"" + Num(0.02f / 5.7f) + ", " +
+                       Num(5.1f / 5.7f) + ", 1\"/>"),
+              std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("<float name=\"scale\" value=\"" + Num(5.7f) + "\"/>"), std::string::npos);
+    EXPECT_NE(xml.find("<rgb name=\"sigma_t\" value=\"" + Num(1e-6f) + ", 0.5, 1\"/>"),
+              std::string::npos);
+    EXPECT_NE(xml.find("zero extinction channel"), std::string::npos);
+}
+
+TEST(Mitsuba, PhongSplitKeepsBothAlbedos) {
+    // materials.txt MATERIAL 3 (blue Phong) folded by the tracer: the blend's weight must
+    // leave kd and ks unclamped (the old kd / (1 - pPhong) clamp turned 0.455 into 0.215).
+    const Scene scene = LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/materials.txt");
+    const MappedMaterial m = MapMaterial(scene.materials[3]);
+    ASSERT_GT(m.phongExponent, 0.0f);
+    const PhongSplit split = SplitPhongRemainder(m.diffuse, m.phong);
+    EXPECT_EQ(split.lostEnergy, 0.0f);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR((1.0f - split.weight) * split.diffuse[c], m.diffuse[c], 1e-6f);
+        EXPECT_NEAR(split.weight * split.specular[c], m.phong[c], 1e-6f);
+        EXPECT_LE(split.diffuse[c], 1.0f);
+        EXPECT_LE(split.specular[c], 1.0f);
+    }
+    // Where no weight exists (red diffuse 0.9 with blue Phong 0.5), the loss is reported.
+    const PhongSplit impossible = SplitPhongRemainder({0.9f, 0, 0}, {0, 0, 0.5f});
+    EXPECT_GT(impossible.lostEnergy, 0.0f);
+}
+
+TEST(Mitsuba, EllipsoidsBecomeATessellatedSphereUnderTheMatrix) {
+    const std::string text = MaterialBlock(0, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, "sphere", 0, "1 2 3", "0 0 0", "2 1 0.5");
+    const MitsubaScene out = ToMitsubaScene(ParseText(text), {}, "out");
+    ASSERT_EQ(out.sideFiles.size(), 1u);
+    EXPECT_EQ(out.sideFiles[0].name, "out.unit_sphere.obj");
+    EXPECT_NE(out.xml.find("<string name=\"filename\" value=\"out.unit_sphere.obj\"/>"),
+              std::string::npos);
+    EXPECT_NE(out.xml.find("<matrix value=\"2 0 0 1 0 1 0 2 0 0 0.5 3 0 0 0 1\"/>"),
+              std::string::npos)
+        << out.xml;
+    // Every vertex on the sphere of radius 0.5, every normal of unit length.
+    std::istringstream obj(out.sideFiles[0].text);
+    std::string tag;
+    int vertices = 0;
+    for (std::string line; std::getline(obj, line);) {
+        std::istringstream l(line);
+        double x, y, z;
+        if (l >> tag >> x >> y >> z && (tag == "v" || tag == "vn")) {
+            EXPECT_NEAR(std::sqrt(x * x + y * y + z * z), tag == "v" ? 0.5 : 1.0, 1e-6);
+            vertices += tag == "v";
+        }
+    }
+    EXPECT_EQ(vertices, 96 * 49);
+    // A uniform sphere stays Mitsuba's analytic sphere, with no side file.
+    const std::string round = MaterialBlock(0, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
+                              ObjectBlock(0, "sphere", 0, "1 2 3", "0 0 0", "2 2 2");
+    EXPECT_TRUE(ToMitsubaScene(ParseText(round), {}, "out").sideFiles.empty());
 }
 
 TEST(Mitsuba, PhongBecomesABlendedRoughConductor) {

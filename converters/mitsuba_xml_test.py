@@ -8,8 +8,9 @@ mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/
   src/integrators/path.cpp, volpath.cpp        max_depth (integer)
   src/sensors/perspective.cpp, thinlens.cpp    fov, fov_axis, to_world; thinlens adds
                                                aperture_radius, focus_distance
-  src/samplers/independent.cpp                 sample_count
-  src/films/hdrfilm.cpp                        width, height, pixel_format; nested rfilter
+  src/samplers/independent.cpp                 sample_count, seed
+  src/films/hdrfilm.cpp                        width, height, pixel_format, file_format,
+                                               component_format; nested rfilter
   src/rfilters/box.cpp                         (no parameters)
   src/bsdfs/diffuse.cpp                        reflectance
   src/bsdfs/conductor.cpp                      material ("none" = 100% reflecting), specular_reflectance
@@ -17,12 +18,18 @@ mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/
   src/bsdfs/dielectric.cpp                     int_ior, ext_ior
   src/bsdfs/blendbsdf.cpp                      weight; two nested BSDFs
   src/bsdfs/twosided.cpp                       one nested BSDF
-  src/shapes/cube.cpp                          to_world
+  src/shapes/cube.cpp                          to_world, flip_normals (every shape)
   src/shapes/sphere.cpp                        center, radius, to_world
   src/shapes/obj.cpp                           filename, face_normals, to_world
   src/emitters/area.cpp                        radiance
   src/media/homogeneous.cpp                    sigma_t, albedo, scale (phase: isotropic by default)
-  shapes take <ref name="interior"> for a medium (docs "Participating media").
+  shapes take <ref name="interior"> for a medium (docs "Participating media");
+  <default name= value=> declares a $parameter (docs "Scene file format").
+
+When Mitsuba 3 is found ($APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside
+the checkout), every XML is also rendered at 8x8, 4 spp: it must load, and no pixel may be NaN
+or negative (the upstream sample's medium once failed to load, a zero ABSCOEFF channel once
+gave NaN). Without Mitsuba that part reports SKIPPED.
 """
 import glob
 import os
@@ -36,14 +43,14 @@ PLUGINS = {
     "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}},
     "sensor": {"perspective": {"fov", "fov_axis", "to_world"},
                "thinlens": {"fov", "fov_axis", "to_world", "aperture_radius", "focus_distance"}},
-    "sampler": {"independent": {"sample_count"}},
-    "film": {"hdrfilm": {"width", "height", "pixel_format"}},
+    "sampler": {"independent": {"sample_count", "seed"}},
+    "film": {"hdrfilm": {"width", "height", "pixel_format", "file_format", "component_format"}},
     "rfilter": {"box": set()},
     "bsdf": {"diffuse": {"reflectance"}, "conductor": {"material", "specular_reflectance"},
              "roughconductor": {"material", "distribution", "alpha", "specular_reflectance"},
              "dielectric": {"int_ior", "ext_ior"}, "blendbsdf": {"weight"}, "twosided": set()},
-    "shape": {"cube": {"to_world"}, "sphere": {"center", "radius", "to_world"},
-              "obj": {"filename", "face_normals", "to_world"}},
+    "shape": {"cube": {"to_world", "flip_normals"}, "sphere": {"center", "radius", "to_world", "flip_normals"},
+              "obj": {"filename", "face_normals", "to_world", "flip_normals"}},
     "emitter": {"area": {"radiance"}},
     "medium": {"homogeneous": {"sigma_t", "albedo", "scale"}},
 }
@@ -77,7 +84,7 @@ def walk(elem, where):
             if tag == "bsdf" and kind == "twosided":
                 check(len(child.findall("bsdf")) == 1, "%s: twosided needs one nested BSDF" % where)
             walk(child, where)
-        elif tag in VALUE_TAGS or tag in ("ref", "lookat", "matrix"):
+        elif tag in VALUE_TAGS or tag in ("ref", "lookat", "matrix", "default"):
             continue
         else:
             check(False, "%s: unexpected element <%s>" % (where, tag))
@@ -107,6 +114,18 @@ ABSCOEFF 0 0 0
 RSCTCOEFF 0
 EMITTANCE 5
 
+MATERIAL 2
+RGB 0 0 0
+SPECEX 0
+SPECRGB 1 1 1
+REFL 0
+REFR 1
+REFRIOR 1.5
+SCATTER 0
+ABSCOEFF 0 1 2
+RSCTCOEFF 0
+EMITTANCE 0
+
 CAMERA
 RES 32 24
 FOVY 30
@@ -134,8 +153,57 @@ frame 0
 TRANS 0 3 0
 ROTAT 0 30 0
 SCALE 1 .1 1
+
+OBJECT 2
+sphere
+material 2
+frame 0
+TRANS 1.5 0 1
+ROTAT 0 0 0
+SCALE 1 1 1
 """
 
+def find_mitsuba():
+    env = os.environ.get("APERTURE_MITSUBA")
+    if env:
+        return env if os.path.exists(env) else None
+    p = os.path.join(ROOT, "..", "shared", "tools", "mitsuba3", "mitsuba.sh")
+    return p if os.path.exists(p) else None
+
+
+def read_pfm(path):
+    """(height, width, 3) float rows top to bottom as lists (PFM stores bottom to top)."""
+    import struct
+    data = open(path, "rb").read()
+    header, dims, scale, rest = data.split(b"\n", 3)
+    w, h = map(int, dims.split())
+    fmt = ("<" if float(scale) < 0 else ">") + "%df" % (w * h * 3)
+    values = struct.unpack(fmt, rest[:w * h * 12])
+    return values
+
+
+def render_check(mitsuba, xml, tmp):
+    """Loads and renders xml at 8x8, 4 spp; returns an error message or None."""
+    pfm = xml[:-4] + ".pfm"
+    small = xml[:-4] + ".small.xml"
+    text = open(xml).read()
+    import re
+    text = re.sub(r'(<integer name="(width|height)" value=")\d+', r"\g<1>8", text)
+    text = re.sub(r'(<integer name="sample_count" value=")\d+', r"\g<1>4", text)
+    open(small, "w").write(text)
+    try:
+        r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", small, "-o", pfm],
+                           capture_output=True, text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        return "mitsuba timed out"
+    if r.returncode != 0 or not os.path.exists(pfm):
+        return "mitsuba failed: " + (r.stdout + r.stderr)[-600:]
+    values = read_pfm(pfm)
+    bad = sum(1 for v in values if not (v >= 0.0))  # NaN compares false
+    return None if bad == 0 else "%d of %d values NaN or negative" % (bad, len(values))
+
+
+mitsuba = find_mitsuba()
 aperture = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build-conv/tracer/cli/aperture")
 with tempfile.TemporaryDirectory() as tmp:
     features = os.path.join(tmp, "features.txt")
@@ -160,8 +228,16 @@ with tempfile.TemporaryDirectory() as tmp:
         for ref in root.iter("ref"):
             check(ref.get("id") in ids, "%s: dangling ref %s" % (out, ref.get("id")))
         print("ok  ", os.path.basename(scene), "->", len(list(root.iter())), "elements")
+        if mitsuba:
+            error = render_check(mitsuba, out, tmp)
+            check(error is None, "%s: renders in Mitsuba 3: %s" % (os.path.basename(scene), error))
     feature_xml = open(os.path.join(tmp, "features.txt.xml")).read()
     for needle in ("thinlens", "volpath", "roughconductor", "homogeneous", "dielectric", "conductor"):
         check(needle in feature_xml, "features scene uses %s" % needle)
 print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+if failures:
+    sys.exit(1)
+if not mitsuba:
+    print("SKIPPED: rendering in Mitsuba 3 (set APERTURE_MITSUBA to its mitsuba.sh)")
+    sys.exit(77)
+sys.exit(0)

@@ -123,7 +123,8 @@ void WriteHeader(std::ostringstream& out, const Scene& scene, const ConvertOptio
                  const MappedCamera& cam, const NoteList& notes) {
     out << "// POV-Ray 3.7 scene written by `aperture convert` from " << scene.path << ", frame "
         << o.frame << ", " << cam.width << "x" << cam.height << ", max depth " << o.maxDepth
-        << ", mode " << (o.povMode == PovMode::Direct ? "direct" : "gi") << ".\n"
+        << ", mode " << (o.povMode == PovMode::Direct ? "direct" : "gi") << ", quality "
+        << (o.povQuality == PovQuality::Preview ? "preview" : "reference") << ".\n"
         << "// Render: povray +W" << cam.width << " +H" << cam.height
         << " -A +FE +HR -D Work_Threads=N +I<this file>\n"
         << "// Right-handed scene in left-handed POV-Ray: the camera's right vector is\n"
@@ -163,7 +164,8 @@ void WriteGlobals(std::ostringstream& out, const ConvertOptions& o, NoteList& no
     out << "}\nbackground { rgb 0 }\n";
 }
 
-void WriteCamera(std::ostringstream& out, const MappedCamera& cam, NoteList& notes) {
+void WriteCamera(std::ostringstream& out, const MappedCamera& cam, PovQuality quality,
+                 NoteList& notes) {
     const CameraBasis& b = cam.basis;
     // Explicit vectors: ray = direction + x0 * right + y0 * up with x0, y0 in [-1/2, 1/2] at
     // pixel centres, the tracer's image plane at unit distance.
@@ -172,7 +174,8 @@ void WriteCamera(std::ostringstream& out, const MappedCamera& cam, NoteList& not
         << PovVec(b.up * (2.0f * b.tanHalfY)) << "\n";
     if (cam.thinLens) {
         // POV-Ray's lens radius is aperture / 4 (scene-format notes section 5).
-        const int samples = int(std::clamp<int64_t>(cam.spp, 16, 1024));
+        // The preview stops the adaptive focal blur sooner (its noise is part of its bias).
+        const int samples = int(std::clamp<int64_t>(cam.spp, 16, quality == PovQuality::Preview ? 64 : 1024));
         out << "  aperture " << Num(4.0f * cam.lensRadius) << "\n  blur_samples " << samples << ", "
             << samples << "\n  confidence 0.9999\n  variance 1e-7\n  focal_point "
             << PovVec(b.eye + b.forward * cam.focusDistance) << "\n";
@@ -198,7 +201,7 @@ std::string ToPovray(const Scene& scene, const ConvertOptions& o) {
         }
     }
     WriteGlobals(body, o, notes);
-    WriteCamera(body, cam, notes);
+    WriteCamera(body, cam, o.povQuality, notes);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& obj = scene.objects[i];
         const Material& material = scene.materials[obj.material];
@@ -229,7 +232,8 @@ std::string ToPovray(const Scene& scene, const ConvertOptions& o) {
                 << "\n  texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 emission 0 } }\n  "
                 << PovMatrix(toWorld) << "\n  no_image no_reflection no_shadow\n}\n";
         }
-        body << PovLightEquivalent(obj.type, toWorld, m.emission, o.lightSamples, occluders, notes);
+        body << PovLightEquivalent(obj.type, toWorld, m.emission, o.lightSamples, occluders, notes,
+                                   o.povQuality);
     }
     for (const Object& obj : scene.objects) {
         if (scene.materials[obj.material].IsEmitter()) {

@@ -24,9 +24,12 @@ struct PovOccluder {
 /// light_source text standing in for an emitter of radiance `emission` on a cube or sphere
 /// with object-to-world matrix `toWorld`. `samples` is the grid size along the longest edge
 /// (at least 2 along every edge, so thin faces half-buried in a wall keep a visible row).
+/// `quality` Preview makes each cube face one adaptive area light (one light_source whose
+/// sub-lights sit at the same cell centres) instead of one spotlight per cell: the same
+/// quadrature where POV-Ray samples every sub-light, far fewer shadow rays where it need not.
 std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::vec3 emission,
                                int samples, const std::vector<PovOccluder>& occluders,
-                               NoteList& notes);
+                               NoteList& notes, PovQuality quality = PovQuality::Reference);
 
 /// "<x, y, z>"
 std::string PovVec(glm::vec3 v);

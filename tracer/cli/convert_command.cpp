@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -29,9 +30,15 @@ const char* const kConvertUsage =
   --mode direct|gi       POV-Ray only: direct = light_source equivalents, no radiosity
                          (compare with `aperture render --integrator direct`);
                          gi (default) = the same plus radiosity for indirect light
-  --light-samples N      POV-Ray only: light_source grid per emitter edge (default 12)
-  --radiosity Q          POV-Ray gi only: COUNT,ERROR_BOUND,PRETRACE_END (default
-                         1600,0.15,0.005: the validation notes' reference quality)
+  --quality preview|reference
+                         POV-Ray only: preview (default) renders in seconds (one adaptive
+                         area light per emitter face, 3 sub-lights per edge, radiosity
+                         60,0.5,0.04); reference is the validation setting (a spotlight
+                         per cell, 12 per edge, radiosity 1600,0.15,0.005). Measured bias
+                         of both: converters/README.md
+  --light-samples N      POV-Ray only: light grid per emitter edge (overrides --quality)
+  --radiosity Q          POV-Ray gi only: COUNT,ERROR_BOUND,PRETRACE_END (overrides
+                         --quality)
   --strict               warnings about the scene file become errors
   --quiet                no info messages
 )";
@@ -46,6 +53,23 @@ int ParseInt(const std::string& flag, const std::string& text, int min, int max)
 
 ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) {
     ConvertCommandOptions o;
+    // --quality sets the POV-Ray preset first, so --light-samples and --radiosity override it
+    // wherever they stand on the command line.
+    bool qualityGiven = false;
+    PovQuality quality = PovQuality::Preview;
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] != "--quality")
+            continue;
+        if (i + 1 >= args.size())
+            throw UsageError("--quality needs a value");
+        if (args[i + 1] != "preview" && args[i + 1] != "reference") {
+            throw UsageError("--quality expects 'preview' or 'reference', got '" + args[i + 1] +
+                             "'");
+        }
+        quality = args[i + 1] == "preview" ? PovQuality::Preview : PovQuality::Reference;
+        qualityGiven = true;
+    }
+    ApplyPovQualityPreset(o.convert, quality);
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> const std::string& {
@@ -78,6 +102,8 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
             }
             o.convert.povMode = mode == "direct" ? PovMode::Direct : PovMode::Gi;
             o.modeGiven = true;
+        } else if (a == "--quality") {
+            value();  // applied above
         } else if (a == "--light-samples") {
             o.convert.lightSamples = ParseInt(a, value(), 1, 64);
         } else if (a == "--radiosity") {
@@ -114,6 +140,8 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
         throw UsageError("--to pov|mitsuba is required");
     if (o.output.empty())
         throw UsageError("-o FILE is required");
+    if (o.to == "mitsuba" && qualityGiven)
+        throw UsageError("--quality applies to --to pov only");
     if (o.to == "mitsuba" && o.modeGiven) {
         throw UsageError(
             "--mode applies to --to pov only (Mitsuba's path integrator has no "
@@ -127,16 +155,26 @@ int RunConvert(const ConvertCommandOptions& o) {
     const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
-    // Convert fully in memory first: a failure leaves no file behind.
-    const std::string text =
-        o.to == "pov" ? ToPovray(scene, o.convert) : ToMitsuba(scene, o.convert);
-    WriteFileAtomically(o.output, [&](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out)
-            throw std::runtime_error("cannot write " + o.output);
-    });
+    // Convert fully in memory first: a failure leaves no file behind. Mitsuba's side files
+    // (tessellated ellipsoids) go beside the XML, before it, under names it refers to.
+    const std::filesystem::path output(o.output);
+    MitsubaScene converted;
+    if (o.to == "pov")
+        converted.xml = ToPovray(scene, o.convert);
+    else
+        converted = ToMitsubaScene(scene, o.convert, output.stem().string());
+    auto write = [](const std::string& path, const std::string& text) {
+        WriteFileAtomically(path, [&](const std::string& tmp) {
+            std::ofstream out(tmp, std::ios::binary);
+            out << text;
+            out.close();
+            if (!out)
+                throw std::runtime_error("cannot write " + path);
+        });
+    };
+    for (const MitsubaSideFile& side : converted.sideFiles)
+        write((output.parent_path() / side.name).string(), side.text);
+    write(o.output, converted.xml);
     Info("wrote " + o.output);
     return 0;
 }

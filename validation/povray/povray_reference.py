@@ -129,7 +129,10 @@ def main(argv=None):
                     help="also render POV-Ray on a K2 x K2 grid; the difference bounds the "
                          "reference's edge error and widens the direct-mode tolerance (0: off)")
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--light-samples", type=int, default=12)
+    ap.add_argument("--light-samples", type=int, default=None,
+                    help="light grid per emitter edge (default: the --quality preset's)")
+    ap.add_argument("--quality", choices=["preview", "reference"], default="reference",
+                    help="`aperture convert --quality` (default reference: the validated setting)")
     ap.add_argument("--radiosity", default=None, help="COUNT,ERROR_BOUND,PRETRACE_END")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--image", default=None, help="write Aperture | POV-Ray | error x4 as PNG")
@@ -148,7 +151,9 @@ def main(argv=None):
         pov = os.path.join(args.out, name + ".pov")
         convert = [args.aperture, "convert", args.scene, "--to", "pov", "-o", pov, "--mode", args.mode,
                    "--res", "%dx%d" % (width * k, height * k), "--max-depth", str(args.max_depth),
-                   "--spp", str(args.spp), "--light-samples", str(args.light_samples), "--quiet"]
+                   "--spp", str(args.spp), "--quality", args.quality, "--quiet"]
+        if args.light_samples:
+            convert += ["--light-samples", str(args.light_samples)]
         if args.radiosity:
             convert += ["--radiosity", args.radiosity]
         run(convert)
@@ -180,7 +185,7 @@ def main(argv=None):
     device = json.load(open(stats)).get("device", "?") if os.path.exists(stats) else "?"
     summary.update({
         "scene": args.scene, "mode": args.mode, "width": width, "height": height, "spp": args.spp,
-        "max_depth": args.max_depth, "supersample": k, "supersample_check": k2, "light_samples": args.light_samples,
+        "max_depth": args.max_depth, "supersample": k, "supersample_check": k2, "light_samples": args.light_samples, "quality": args.quality,
         "radiosity": args.radiosity or "1600,0.15,0.005", "povray_threads": args.threads,
         "povray_seconds": round(pov_seconds, 3), "aperture_seconds": round(ap_seconds, 3),
         "aperture_device": device, "date": time.strftime("%Y-%m-%d"),
