@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
@@ -148,6 +149,15 @@ std::string MaterialBsdf(const MappedMaterial& m, int id, NoteList& notes) {
     return bsdf.insert(bsdf.find('>'), " id=\"mat" + std::to_string(id) + "\"");
 }
 
+bool ObjHasVertexNormals(const std::string& path) {
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("vn ", 0) == 0 || line.rfind("vn\t", 0) == 0)
+            return true;
+    }
+    return false;
+}
+
 // A UV sphere of radius 0.5 (the format's sphere) with the exact sphere normals at its
 // vertices; under the object's matrix it is the ellipsoid to the tessellation (chord sagitta
 // 0.5 (1 - cos(pi / kSphereSegments)) = 1.3e-4 at 96 segments).
@@ -187,7 +197,7 @@ std::string UnitSphereObj() {
 
 std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toWorld,
                      const MappedMaterial& m, int mediumId, const std::string& sphereMesh,
-                     bool* usesSphereMesh, glm::vec3 eye, NoteList& notes) {
+                     bool* usesSphereMesh, glm::vec3 rayStart, NoteList& notes) {
     const std::string in = "        ";
     std::ostringstream out;
     out << "    <!-- OBJECT from " << Where(obj.loc) << " -->\n";
@@ -220,20 +230,23 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
         }
     } else {
         notes.Add(
-            "OBJ meshes: Mitsuba's obj plugin reads the file (flat face normals) under the "
-            "object's matrix");
+            "OBJ meshes: Mitsuba's obj plugin reads the file under the object's matrix (its vn "
+            "normals where it has them, else flat; faces with only some corners' vn differ)");
         const std::string file =
             std::filesystem::absolute(obj.meshPath).lexically_normal().generic_string();
+        // The tracer shades with the file's vertex normals where it has them (every corner),
+        // else with the geometric normal; Mitsuba without face_normals would invent smooth ones.
         out << "    <shape type=\"obj\">\n"
             << in << "<string name=\"filename\" value=\"" << file << "\"/>\n"
-            << in << "<boolean name=\"face_normals\" value=\"true\"/>\n"
+            << in << "<boolean name=\"face_normals\" value=\""
+            << (ObjHasVertexNormals(obj.meshPath) ? "false" : "true") << "\"/>\n"
             << MatrixTransform(toWorld, in);
     }
     out << in << "<ref id=\"mat" << obj.material << "\"/>\n";
     if (m.emitter && obj.type != ShapeType::Mesh) {
         // Mitsuba's area emitters shine on the outward side only, the tracer's on both: an
         // enclosure around the camera (a furnace) shines inward instead.
-        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(eye, 1.0f));
+        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(rayStart, 1.0f));
         const bool inside = obj.type == ShapeType::Sphere
                                 ? glm::dot(q, q) < 0.25f
                                 : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
@@ -295,12 +308,15 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
              << RgbParam("sigma_t", colour, "        ") << RgbParam("albedo", albedo, "        ")
              << FloatParam("scale", peak, "        ") << "    </medium>\n";
     }
+    // Where camera rays start: the eye, or the image plane for the thin lens (near_clip).
+    const glm::vec3 rayStart =
+        cam.basis.eye + (cam.thinLens ? cam.basis.viewLength : 0.0f) * cam.basis.forward;
     for (const Object& obj : scene.objects) {
         const MappedMaterial& m = materials[obj.material];
         anyEmitter = anyEmitter || m.emitter;
         body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
                          m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh,
-                         cam.basis.eye, notes);
+                         rayStart, notes);
     }
     if (anyEmitter)
         notes.Add("area emitters shine from one side only (outward, or inward around the camera); "
@@ -334,8 +350,11 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         << "        <string name=\"fov_axis\" value=\"y\"/>\n"
         << FloatParam("fov", 2.0 * double(scene.camera.fovyDeg), "        ");
     if (cam.thinLens) {
+        // The tracer's lens rays start on the image plane at |VIEW| (scenes put emitters
+        // behind it, around the eye): near_clip keeps them out of view.
         out << FloatParam("aperture_radius", cam.lensRadius, "        ")
-            << FloatParam("focus_distance", cam.focusDistance, "        ");
+            << FloatParam("focus_distance", cam.focusDistance, "        ")
+            << FloatParam("near_clip", cam.basis.viewLength, "        ");
     }
     out << "        <transform name=\"to_world\">\n            <lookat origin=\"" << Triple(b.eye)
         << "\" target=\"" << Triple(b.eye + b.forward) << "\" up=\"" << Triple(b.up)

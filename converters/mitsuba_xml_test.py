@@ -7,7 +7,7 @@ Source of the names: the `.. pluginparameters::` tables at the top of each plugi
 mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/src/generated/):
   src/integrators/path.cpp, volpath.cpp        max_depth (integer)
   src/sensors/perspective.cpp, thinlens.cpp    fov, fov_axis, to_world; thinlens adds
-                                               aperture_radius, focus_distance
+                                               aperture_radius, focus_distance, near_clip
   src/samplers/independent.cpp                 sample_count, seed
   src/films/hdrfilm.cpp                        width, height, pixel_format, file_format,
                                                component_format; nested rfilter
@@ -42,7 +42,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGINS = {
     "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}},
     "sensor": {"perspective": {"fov", "fov_axis", "to_world"},
-               "thinlens": {"fov", "fov_axis", "to_world", "aperture_radius", "focus_distance"}},
+               "thinlens": {"fov", "fov_axis", "to_world", "aperture_radius", "focus_distance", "near_clip"}},
     "sampler": {"independent": {"sample_count", "seed"}},
     "film": {"hdrfilm": {"width", "height", "pixel_format", "file_format", "component_format"}},
     "rfilter": {"box": set()},

@@ -45,3 +45,4 @@ if(TARGET validation_unit_tests)
 endif()
 add_subdirectory(experiments)  # the experiment runner and reports (validation/experiments/README.md)
 add_subdirectory(stress)  # numerical stress scenes (scenes/stress/)
+add_subdirectory(references)  # stored Mitsuba 3 references and their CTest

@@ -1,0 +1,16 @@
+# Stored references of independent renderers (validation/references/README.md): the tool that
+# turns independent Mitsuba 3 runs into one EXR with a variance layer, and the CTest that
+# compares Aperture against the stored EXRs.
+add_executable(aperture-stack-runs stack_runs.cpp)
+target_link_libraries(aperture-stack-runs PRIVATE OpenEXR::OpenEXR)
+
+# Aperture against every stored reference of manifest.txt (renders with the aperture binary;
+# about a minute on 2 cores).
+aperture_add_test(stored_references_tests
+  SOURCES stored_references_test.cpp
+  LIBS aperture_validation)
+if(TARGET stored_references_tests)
+  target_compile_definitions(stored_references_tests PRIVATE
+    APERTURE_BINARY="$<TARGET_FILE:aperture>")
+  add_dependencies(stored_references_tests aperture)
+endif()

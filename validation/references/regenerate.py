@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Regenerates the stored references of validation/references/ with Mitsuba 3 and rewrites
+manifest.txt (the CTest `stored_references` reads it).
+
+  regenerate.py [--only NAME,...] [--threads T]
+
+Each reference: `aperture convert --to mitsuba` at the listed size and depth, RUNS independent
+Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (half float: mean and
+the variance of the mean, so the reference's own noise is part of every test's tolerance).
+Mitsuba is $APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside the checkout.
+"""
+import argparse
+import os
+import shutil
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import mitsuba_reference  # noqa: E402
+
+# name, scene (from the repository root), resolution, max depth, what it covers.
+# Aperture's spp in the CTest is CHECK_SPP; the Mitsuba side is SPP x RUNS.
+SPP, RUNS, CHECK_SPP = 128, 16, 512
+REFERENCES = [
+    ("plane_cube_light", "scenes/validation/plane_cube_light.txt", "32x32", 8, "diffuse, box emitter"),
+    ("plane_sphere_light", "scenes/validation/plane_sphere_light.txt", "32x32", 8, "diffuse, sphere emitter"),
+    ("plane_two_lights", "scenes/validation/plane_two_lights.txt", "32x32", 8, "two emitters (light selection)"),
+    ("inside_sphere_light", "scenes/validation/inside_sphere_light.txt", "32x32", 8, "multiple diffuse bounces"),
+    ("furnace_glass", "scenes/validation/furnace_glass.txt", "32x32", 64, "glass, total internal reflection"),
+    ("furnace_mixture", "scenes/validation/furnace_mixture.txt", "32x32", 8,
+     "mirror + glass + diffuse mixture, ellipsoid"),
+    ("sample_scene", "scenes/sampleScene.txt", "48x48", 8, "mirror, glass, absorption (ABSCOEFF), cube emitter"),
+    ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
+    ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
+]
+ROOT = mitsuba_reference.ROOT
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", default="")
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args(argv)
+    only = set(filter(None, args.only.split(",")))
+    manifest = os.path.join(HERE, "manifest.txt")
+    old = {}
+    if os.path.exists(manifest):
+        for line in open(manifest):
+            if line.strip() and not line.startswith("#"):
+                old[line.split("|")[0].strip()] = line.rstrip("\n")
+    lines = []
+    for name, scene, res, depth, covers in REFERENCES:
+        if only and name not in only:
+            if name in old:
+                lines.append(old[name])
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            opts = argparse.Namespace(
+                scene=os.path.join(ROOT, scene), out=tmp, spp=SPP, runs=RUNS, max_depth=depth,
+                threads=args.threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
+            width, height = map(int, res.split("x"))
+            exr, seconds, meta = mitsuba_reference.render_reference(
+                opts, width, height, mitsuba_reference.find_mitsuba(), mitsuba_reference.default_binary("aperture-stack-runs"))
+            shutil.copy(exr, os.path.join(HERE, name + ".exr"))
+        print("%s: %.1f s of Mitsuba" % (name, seconds), flush=True)
+        lines.append(" | ".join([name, scene, res, str(depth), str(CHECK_SPP), "%d x %d" % (SPP, RUNS),
+                                 meta["reference:tool"], meta["reference:command"], meta["reference:date"], covers]))
+    with open(manifest, "w") as f:
+        f.write("# Stored references (validation/references/README.md). Written by regenerate.py.\n"
+                "# name | scene | resolution | max depth | Aperture spp in the CTest | reference spp per run x runs"
+                " | tool and version | command | date | covers\n")
+        f.write("\n".join(lines) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
