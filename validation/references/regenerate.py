@@ -34,7 +34,31 @@ REFERENCES = [
     ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
     ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
 ]
+# Stress scenes (scenes/stress/), checked by validation/stress/stress_test.cpp rather than by
+# the manifest's CTest: stored as stress_NAME.exr, not listed in manifest.txt.
+STRESS = [
+    ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt"),
+    ("stress_tir_trap", "scenes/stress/tir_trap.txt"),
+    ("stress_nested_glass", "scenes/stress/nested_glass.txt"),
+    ("stress_thin_slab_1e-6", "scenes/stress/thin_slab_1e-6.txt"),
+    ("stress_grazing_camera", "scenes/stress/grazing_camera.txt"),
+    ("stress_glass_ior_1.0001", "scenes/stress/glass_ior_1.0001.txt"),
+]
 ROOT = mitsuba_reference.ROOT
+
+
+def render_one(name, scene, res, depth, threads):
+    with tempfile.TemporaryDirectory() as tmp:
+        opts = argparse.Namespace(
+            scene=os.path.join(ROOT, scene), out=tmp, spp=SPP, runs=RUNS, max_depth=depth,
+            threads=threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
+        width, height = map(int, res.split("x"))
+        exr, seconds, meta = mitsuba_reference.render_reference(
+            opts, width, height, mitsuba_reference.find_mitsuba(),
+            mitsuba_reference.default_binary("aperture-stack-runs"))
+        shutil.copy(exr, os.path.join(HERE, name + ".exr"))
+    print("%s: %.1f s of Mitsuba" % (name, seconds), flush=True)
+    return meta
 
 
 def main(argv=None):
@@ -50,20 +74,16 @@ def main(argv=None):
             if line.strip() and not line.startswith("#"):
                 old[line.split("|")[0].strip()] = line.rstrip("\n")
     lines = []
+    for name, scene in STRESS:
+        if only and name not in only:
+            continue
+        render_one(name, scene, "24x24", 8, args.threads)
     for name, scene, res, depth, covers in REFERENCES:
         if only and name not in only:
             if name in old:
                 lines.append(old[name])
             continue
-        with tempfile.TemporaryDirectory() as tmp:
-            opts = argparse.Namespace(
-                scene=os.path.join(ROOT, scene), out=tmp, spp=SPP, runs=RUNS, max_depth=depth,
-                threads=args.threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
-            width, height = map(int, res.split("x"))
-            exr, seconds, meta = mitsuba_reference.render_reference(
-                opts, width, height, mitsuba_reference.find_mitsuba(), mitsuba_reference.default_binary("aperture-stack-runs"))
-            shutil.copy(exr, os.path.join(HERE, name + ".exr"))
-        print("%s: %.1f s of Mitsuba" % (name, seconds), flush=True)
+        meta = render_one(name, scene, res, depth, args.threads)
         lines.append(" | ".join([name, scene, res, str(depth), str(CHECK_SPP), "%d x %d" % (SPP, RUNS),
                                  meta["reference:tool"], meta["reference:command"], meta["reference:date"], covers]))
     with open(manifest, "w") as f:

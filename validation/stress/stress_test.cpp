@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/io/exr_io.h"
 #include "tracer/render/film.h"
 #include "tracer/scene/obj_loader.h"
 #include "tracer/scene/parser.h"
@@ -46,6 +47,38 @@ TEST_P(StressScene, RendersOnlyFiniteNonNegativeValues) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, StressScene, ::testing::ValuesIn(StressScenes()),
+                         [](const auto& info) {
+                             std::string n = info.param;
+                             for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                             return n;
+                         });
+
+// Finite and non-negative says nothing about the value. The glass, TIR, nested-glass,
+// thin-slab and grazing scenes are also compared with Mitsuba 3 renders stored with their
+// variance (validation/references/stress_NAME.exr, 16 runs x 128 spp at 24x24, against 512 spp here; by
+// validation/references/regenerate.py): the per-pixel Welch test and the image-mean z-test,
+// and the same render scaled by 1.02 must fail (the comparison's power).
+class StressReference : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StressReference, AgreesWithItsStoredMitsubaRender) {
+    const std::string name = GetParam();
+    ExrImage exr = ReadExr(APERTURE_SOURCE_DIR "/validation/references/stress_" + name + ".exr");
+    ASSERT_TRUE(exr.variance);
+    Estimate reference{.mean = std::move(exr.radiance), .varianceOfMean = std::move(exr.variance)};
+    for (const auto& [key, value] : exr.metadata)
+        if (key == "aperture:spp") reference.samplesPerPixel = std::atof(value.c_str());
+    const RenderOutput out = RenderScene(LoadScene(kStressDir + "/" + name + ".txt"), 24, 512, 11, 8);
+    const PixelTestResult r = PixelTest(out.estimate, reference);
+    EXPECT_TRUE(r.passed) << name << ": " << Describe(r);
+    Estimate scaled = out.estimate;
+    for (float& v : scaled.mean.rgb) v *= 1.02f;
+    for (float& v : scaled.varianceOfMean->rgb) v *= 1.02f * 1.02f;
+    EXPECT_FALSE(PixelTest(scaled, reference).passed) << name << ": 2% too bright passes";
+}
+
+INSTANTIATE_TEST_SUITE_P(Mitsuba, StressReference,
+                         ::testing::Values("glass_ior_4", "tir_trap", "nested_glass", "thin_slab_1e-6",
+                                           "grazing_camera", "glass_ior_1.0001"),
                          [](const auto& info) {
                              std::string n = info.param;
                              for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
