@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "tracer/io/exr_io.h"
 #include "tracer/render/film.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"
@@ -125,20 +126,39 @@ TEST(Medium, ThickSlabAgreesWithAnIndependentRandomWalk) {
 namespace aperture {
 namespace {
 
-TEST(Medium, Pr13SubsurfaceSceneRenders) {
+TEST(Medium, Pr13SubsurfaceSceneAgreesWithMitsuba) {
     // Zhen Gou's SSS scene (pr13): MATERIAL 4 is REFL 1 REFR 1 (scaled to 0.5 each) with
-    // SCATTER 1, RSCTCOEFF 2 inside glass of index 2.2.
+    // SCATTER 1, RSCTCOEFF 2 inside glass of index 2.2. Its image mean per channel must match
+    // Mitsuba 3's (validation/references/pr13_sss.exr: 16 runs x 512 spp, stored with the
+    // variance of its mean; validation/references/regenerate.py) within 4 combined standard
+    // errors, and a 4% brighter or darker image must not.
     const Scene scene = LoadScene(APERTURE_SHARED_DIR "/scenes-upstream/pr13-sampleSceneSSS.txt");
     ASSERT_GT(scene.materials[4].scatter, 0.0f);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderStats stats;
-    RenderSettings s{.width = 16, .height = 16, .spp = 8, .seed = 3, .maxDepth = 16};
+    RenderSettings s{.width = 16, .height = 16, .spp = 4096, .seed = 3, .maxDepth = 16};
     const FilmSums film =
         tracer.Render(s, ComputeCameraBasis(scene.camera, 0, 16, 16), {}, nullptr, &stats);
     EXPECT_EQ(stats.nonFiniteSamples, 0u);
-    double sum = 0.0;
-    for (float v : FilmMean(film).rgb) sum += v;
-    EXPECT_GT(sum, 0.0);
+    const ExrImage reference = ReadExr(APERTURE_SOURCE_DIR "/validation/references/pr13_sss.exr");
+    ASSERT_TRUE(reference.variance);
+    const ImageRGB mean = FilmMean(film), var = FilmVarianceOfMean(film);
+    ASSERT_EQ(mean.rgb.size(), reference.radiance.rgb.size());
+    const double pixels = double(mean.rgb.size() / 3);
+    for (int c = 0; c < 3; ++c) {
+        double a = 0.0, va = 0.0, b = 0.0, vb = 0.0;
+        for (size_t i = size_t(c); i < mean.rgb.size(); i += 3) {
+            a += mean.rgb[i], va += var.rgb[i];
+            b += reference.radiance.rgb[i], vb += reference.variance->rgb[i];
+        }
+        a /= pixels, b /= pixels;
+        const double sigma = std::sqrt(va + vb) / pixels;
+        EXPECT_NEAR(a, b, 4.0 * sigma) << "channel " << c;
+        // Power: the scattering scene's image mean resolves about 1% (4 sigma ~ 1.8%), so an
+        // image 4% off in either direction must fail.
+        for (const double scale : {1.04, 0.96})
+            EXPECT_GT(std::abs(scale * a - b), 4.0 * sigma) << "channel " << c << " x " << scale;
+    }
 }
 
 }  // namespace

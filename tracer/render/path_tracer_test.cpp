@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <glm/glm.hpp>
 
 #include "tracer/render/film.h"
+#include "tracer/render/gpu_scene.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 
@@ -125,17 +128,45 @@ TEST(PathTracer, DirectIntegratorEqualsOneBounceOnDiffuseScenes) {
     EXPECT_GT(full, direct + 10.0 * std::hypot(directSe, fullSe));
 }
 
-TEST(PathTracer, PhongLobeNeverCreatesEnergy) {
-    // Diffuse 0.5 plus a Phong lobe of albedo 0.5: at most 1, less where the lobe dips below
-    // the horizon.
-    const Result r = Render(
+TEST(PathTracer, PhongLobeInAFurnaceGivesItsClosedForm) {
+    // Diffuse kd plus the normalised Phong lobe ks (n+2)/(2 pi) cos^n(alpha) about the mirror
+    // direction, inside a unit-radiance furnace at max depth 1: a point seen at angle theta_o
+    // reflects kd + ks (n+2)/(2 pi) int cos^n(alpha) cos(theta_i) dw = kd + ks cos(theta_o),
+    // exactly where the lobe stays above the horizon (here theta_o < 22 degrees, n = 10: the
+    // lobe below it is under cos^10(68 deg) = 5e-5 of its peak, its share of the integral far
+    // less, within the 1e-4 allowed). The image mean is kd + ks E[cos theta_o] over the
+    // camera's rays, computed here on the CPU from the same camera rays and sphere.
+    const std::string text =
         Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0, 10.0f, "0.5 0.5 0.5"), "sphere",
-                "20 20 20"),
-        8, 256, 1);
+                "20 20 20");
+    const Scene scene = ParseSceneText(text, "test.txt", ".");
+    const gpu::GpuMaterial m = ResolveMaterial(scene.materials[1]);
+    const CameraBasis basis = ComputeCameraBasis(scene.camera, 0, 8, 8);
+    double cosSum = 0.0, cosMin = 1.0;
+    constexpr int kGrid = 256;  // sub-pixel positions per image axis
+    for (int y = 0; y < kGrid; ++y) {
+        for (int x = 0; x < kGrid; ++x) {
+            const glm::vec2 px(8.0f * (x + 0.5f) / kGrid, 8.0f * (y + 0.5f) / kGrid);
+            const Ray ray = GeneratePrimaryRay(basis, px, glm::vec2(0.0f), 8, 8);
+            // Unit sphere at the origin (radius 1: SCALE 2 of the radius-0.5 sphere).
+            const double b = glm::dot(ray.origin, ray.direction);
+            const double c = glm::dot(ray.origin, ray.origin) - 1.0;
+            const double t = -b - std::sqrt(b * b - c);
+            const glm::dvec3 hit = glm::dvec3(ray.origin) + t * glm::dvec3(ray.direction);
+            const double cosO = -glm::dot(glm::normalize(hit), glm::dvec3(ray.direction));
+            cosSum += cosO;
+            cosMin = std::min(cosMin, cosO);
+        }
+    }
+    const double meanCos = cosSum / double(kGrid * kGrid);
+    ASSERT_GT(cosMin, std::cos(22.0 * 3.14159265358979 / 180.0));  // the premise above
+    const double expected = m.diffuse.r + m.phong.r * meanCos;
+    const Result r = Render(text, 8, 1024, 1);
     double mean, se;
     ImageMean(r.film, &mean, &se);
-    EXPECT_LT(mean, 1.0 + 4.0 * se);
-    EXPECT_GT(mean, 0.75);
+    EXPECT_NEAR(mean, expected, 4.0 * se + 1e-4) << "kd " << m.diffuse.r << " ks " << m.phong.r;
+    // The power of the check: an image 2% off fails it (se is about 1e-3 here).
+    EXPECT_GT(std::abs(1.02 * mean - expected), 4.0 * se + 1e-4);
 }
 
 TEST(PathTracer, EmittersShineFromBothSides) {

@@ -34,23 +34,27 @@ REFERENCES = [
     ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
     ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
 ]
-# Stress scenes (scenes/stress/), checked by validation/stress/stress_test.cpp rather than by
-# the manifest's CTest: stored as stress_NAME.exr, not listed in manifest.txt.
+# References other tests read directly (validation/stress/stress_test.cpp, the scenes of
+# scenes/stress/; tracer/render/medium_test.cpp), not listed in manifest.txt:
+# name, scene, resolution, max depth.
 STRESS = [
-    ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt"),
-    ("stress_tir_trap", "scenes/stress/tir_trap.txt"),
-    ("stress_nested_glass", "scenes/stress/nested_glass.txt"),
-    ("stress_thin_slab_1e-6", "scenes/stress/thin_slab_1e-6.txt"),
-    ("stress_grazing_camera", "scenes/stress/grazing_camera.txt"),
-    ("stress_glass_ior_1.0001", "scenes/stress/glass_ior_1.0001.txt"),
+    # tracer/render/medium_test.cpp's upstream SSS scene (16x16, depth 16).
+    # 4 x the samples: its image mean must resolve 2% (noisy scattering).
+    ("pr13_sss", "../shared/scenes-upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
+    ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt", "24x24", 8),
+    ("stress_tir_trap", "scenes/stress/tir_trap.txt", "24x24", 8),
+    ("stress_nested_glass", "scenes/stress/nested_glass.txt", "24x24", 8),
+    ("stress_thin_slab_1e-6", "scenes/stress/thin_slab_1e-6.txt", "24x24", 8),
+    ("stress_grazing_camera", "scenes/stress/grazing_camera.txt", "24x24", 8),
+    ("stress_glass_ior_1.0001", "scenes/stress/glass_ior_1.0001.txt", "24x24", 8),
 ]
 ROOT = mitsuba_reference.ROOT
 
 
-def render_one(name, scene, res, depth, threads):
+def render_one(name, scene, res, depth, threads, spp=SPP):
     with tempfile.TemporaryDirectory() as tmp:
         opts = argparse.Namespace(
-            scene=os.path.join(ROOT, scene), out=tmp, spp=SPP, runs=RUNS, max_depth=depth,
+            scene=os.path.join(ROOT, scene), out=tmp, spp=spp, runs=RUNS, max_depth=depth,
             threads=threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
         width, height = map(int, res.split("x"))
         exr, seconds, meta = mitsuba_reference.render_reference(
@@ -74,10 +78,10 @@ def main(argv=None):
             if line.strip() and not line.startswith("#"):
                 old[line.split("|")[0].strip()] = line.rstrip("\n")
     lines = []
-    for name, scene in STRESS:
+    for name, scene, res, depth, *spp in STRESS:
         if only and name not in only:
             continue
-        render_one(name, scene, "24x24", 8, args.threads)
+        render_one(name, scene, res, depth, args.threads, spp[0] if spp else SPP)
     for name, scene, res, depth, covers in REFERENCES:
         if only and name not in only:
             if name in old:
