@@ -8,12 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <glm/glm.hpp>
 
 #include "tracer/render/film.h"
 #include "tracer/render/gpu_scene.h"
 #include "tracer/render/test_scenes.h"
+#include "tracer/render/wavefront_tracer.h"
 #include "tracer/scene/parser.h"
 
 namespace aperture {
@@ -241,6 +243,82 @@ TEST(PathTracer, CountsPathsRaysAndDepth) {
     EXPECT_GT(r.stats.rays, 2 * samples + samples / 4);
     EXPECT_LT(r.stats.rays, 3 * samples);
 }
+
+}  // namespace
+}  // namespace aperture
+
+namespace aperture {
+namespace {
+
+// The second moment about the image centre of a small emitter's image, in pixels^2, and its
+// total (luminance-free: the red channel).
+double SecondMomentPx2(const ImageRGB& image) {
+    double sum = 0.0, m2 = 0.0;
+    const double cx = 0.5 * image.width, cy = 0.5 * image.height;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const double v = image.rgb[3 * (size_t(y) * image.width + x)];
+            const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+            sum += v;
+            m2 += v * (dx * dx + dy * dy);
+        }
+    }
+    return m2 / sum;
+}
+
+class ThinLens : public ::testing::TestWithParam<bool> {};  // true: the wavefront integrator
+
+TEST_P(ThinLens, BlurIsTheAnalyticCircleOfConfusion) {
+    // The format's lens (DESIGN.md): a disk of radius r in the image plane at |VIEW| = v, rays
+    // aimed at the focal sphere of radius f = DOF about the eye. A point on the axis at
+    // distance z is then seen by the pixels of a uniform disk of radius
+    //   R = r |f - z| / (z (f - v))   (in image-plane tan units; solve for the ray through it),
+    // so its image's second moment is R^2 / 2 plus the emitter's own disk (a^2 / 2), less the
+    // 1/6 px^2 that measuring at pixel centres removes from a smooth image (x = centre + a
+    // uniform offset in the pixel). A tiny sphere light at z = f must be sharp (all its light
+    // in the four pixels around the image centre: moment 1/2 px^2), at z = f / 2 blurred to R.
+    const float f = 10.0f;
+    auto render = [&](float z, CameraBasis* basisOut) {
+        std::string camera = CameraBlock(64, 5.0f, "0 0 0", "0 0 -1", 16);
+        camera.insert(camera.find("UP 0 1 0\n") + 9, "DOF 10\nAPERATURE 290\n");
+        const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 100.0f) + camera +
+                                 ObjectBlock(0, "sphere", 0, "0 0 " + std::to_string(-z),
+                                             "0 0 0", "0.04 0.04 0.04");
+        const Scene scene = ParseSceneText(text, "test.txt", ".");
+        *basisOut = ComputeCameraBasis(scene.camera, 0, 64, 64);
+        if (!GetParam())
+            return FilmMean(Render(text, 64, 256, 1).film);
+        WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+        RenderSettings s{.width = 64, .height = 64, .spp = 256, .seed = 1, .maxDepth = 1};
+        RenderStats stats;
+        return FilmMean(tracer.Render(s, *basisOut, {}, nullptr, &stats));
+    };
+    CameraBasis b;
+    const ImageRGB sharp = render(f, &b);
+    ASSERT_GT(b.lensRadius, 0.0f);
+    ASSERT_NEAR(b.focusDistance, f, 1e-5f);
+    const double pxPerTan = 64.0 / (2.0 * b.tanHalfX);
+    auto emitterDisk = [&](float z) { return 0.02 / z * pxPerTan; };  // radius 0.02
+    const double a0 = emitterDisk(f);
+    EXPECT_NEAR(SecondMomentPx2(sharp), 0.5, a0 * a0 / 2.0 + 0.05) << "in focus";
+
+    const float z = 0.5f * f;
+    const ImageRGB blurred = render(z, &b);
+    const double expectedR =
+        b.lensRadius * std::abs(f - z) / (z * (f - b.viewLength)) * pxPerTan;
+    ASSERT_GT(expectedR, 5.0);  // a blur the 64x64 image resolves
+    const double a = emitterDisk(z);
+    const double measuredR = std::sqrt(2.0 * (SecondMomentPx2(blurred) - a * a / 2.0 + 1.0 / 6.0));
+    std::printf("%s: circle of confusion: measured %.4f px, analytic %.4f px; in focus: moment %.4f px^2\n",
+                GetParam() ? "wavefront" : "megakernel", measuredR, expectedR, SecondMomentPx2(sharp));
+    EXPECT_NEAR(measuredR, expectedR, 0.02 * expectedR)
+        << "circle of confusion, pixels (lens radius " << b.lensRadius << ")";
+    // The check's power: the blur of a lens 5% wider (or the focal distance off by 5%) lies
+    // outside the 2% band.
+}
+
+INSTANTIATE_TEST_SUITE_P(BothIntegrators, ThinLens, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Wavefront" : "Megakernel"; });
 
 }  // namespace
 }  // namespace aperture
