@@ -164,11 +164,15 @@ SCALE 1 1 1
 """
 
 def find_mitsuba():
+    """The Mitsuba 3 launcher, or None (and why) when there is none or it cannot start."""
     env = os.environ.get("APERTURE_MITSUBA")
-    if env:
-        return env if os.path.exists(env) else None
-    p = os.path.join(ROOT, "..", "shared", "tools", "mitsuba3", "mitsuba.sh")
-    return p if os.path.exists(p) else None
+    p = env or os.path.join(ROOT, "..", "shared", "tools", "mitsuba3", "mitsuba.sh")
+    if not os.path.exists(p):
+        return None, "no Mitsuba 3 at %s (set APERTURE_MITSUBA to its mitsuba.sh)" % p
+    r = subprocess.run([p, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if "Mitsuba version" not in r.stdout:
+        return None, "%s does not start: %s" % (p, r.stdout.strip()[-300:])
+    return p, None
 
 
 def read_pfm(path):
@@ -203,7 +207,7 @@ def render_check(mitsuba, xml, tmp):
     return None if bad == 0 else "%d of %d values NaN or negative" % (bad, len(values))
 
 
-mitsuba = find_mitsuba()
+mitsuba, mitsuba_missing = find_mitsuba()
 aperture = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build-conv/tracer/cli/aperture")
 with tempfile.TemporaryDirectory() as tmp:
     features = os.path.join(tmp, "features.txt")
@@ -238,6 +242,6 @@ print("%d failure(s)" % len(failures))
 if failures:
     sys.exit(1)
 if not mitsuba:
-    print("SKIPPED: rendering in Mitsuba 3 (set APERTURE_MITSUBA to its mitsuba.sh)")
+    print("SKIPPED: rendering in Mitsuba 3: " + mitsuba_missing)
     sys.exit(77)
 sys.exit(0)
