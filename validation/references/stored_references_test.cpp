@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct Reference {
     std::string name, scene, res;
     int maxDepth = 8, spp = 512;
 };
+
+// gtest prints parameters in test names and failures; the name says which.
+void PrintTo(const Reference& r, std::ostream* os) { *os << r.name; }
 
 std::string Trim(const std::string& s) {
     const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t\r");
