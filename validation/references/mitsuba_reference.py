@@ -52,16 +52,6 @@ def mitsuba_version(mitsuba):
     return "Mitsuba " + (m.group(1) if m else "unknown")
 
 
-def parse_compare(text):
-    """The numbers aperture-compare prints."""
-    out = {}
-    for key, pat in (("rel_mse", r"relMSE\(eps=[^)]*\) (\S+)"), ("passing", r"(\d+(?:\.\d+)?)% of"),):
-        m = re.search(pat, text)
-        if m:
-            out[key] = float(m.group(1))
-    return out
-
-
 def render_reference(args, width, height, mitsuba, stack):
     xml = os.path.join(args.out, "scene.xml")
     convert = [args.aperture, "convert", args.scene, "--to", "mitsuba", "-o", xml, "--res",
