@@ -44,3 +44,4 @@ if(TARGET validation_unit_tests)
   add_dependencies(validation_unit_tests aperture-compare)
 endif()
 add_subdirectory(stress)  # numerical stress scenes (scenes/stress/)
+add_subdirectory(references)  # stored Mitsuba 3 references and their CTest

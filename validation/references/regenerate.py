@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Regenerates the stored references of validation/references/ with Mitsuba 3 and rewrites
+manifest.txt (the CTest `stored_references` reads it).
+
+  regenerate.py [--only NAME,...] [--threads T]
+
+Each reference: `aperture convert --to mitsuba` at the listed size and depth, RUNS independent
+Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (half float: mean and
+the variance of the mean, so the reference's own noise is part of every test's tolerance).
+Mitsuba is $APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside the checkout.
+"""
+import argparse
+import os
+import shutil
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import mitsuba_reference  # noqa: E402
+
+# name, scene (from the repository root), resolution, max depth, what it covers.
+# Aperture's spp in the CTest is CHECK_SPP; the Mitsuba side is SPP x RUNS.
+SPP, RUNS, CHECK_SPP = 128, 16, 512
+REFERENCES = [
+    ("plane_cube_light", "scenes/validation/plane_cube_light.txt", "32x32", 8, "diffuse, box emitter"),
+    ("plane_sphere_light", "scenes/validation/plane_sphere_light.txt", "32x32", 8, "diffuse, sphere emitter"),
+    ("plane_two_lights", "scenes/validation/plane_two_lights.txt", "32x32", 8, "two emitters (light selection)"),
+    ("inside_sphere_light", "scenes/validation/inside_sphere_light.txt", "32x32", 8, "multiple diffuse bounces"),
+    ("furnace_glass", "scenes/validation/furnace_glass.txt", "32x32", 64, "glass, total internal reflection"),
+    ("furnace_mixture", "scenes/validation/furnace_mixture.txt", "32x32", 8,
+     "mirror + glass + diffuse mixture, ellipsoid"),
+    ("sample_scene", "scenes/sampleScene.txt", "48x48", 8, "mirror, glass, absorption (ABSCOEFF), cube emitter"),
+    ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
+    ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
+]
+# References other tests read directly (validation/stress/stress_test.cpp, the scenes of
+# scenes/stress/; tracer/render/medium_test.cpp), not listed in manifest.txt:
+# name, scene, resolution, max depth.
+STRESS = [
+    # tracer/render/medium_test.cpp's upstream SSS scene (16x16, depth 16).
+    # 4 x the samples: its image mean must resolve 2% (noisy scattering).
+    ("pr13_sss", "../shared/scenes-upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
+    ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt", "24x24", 8),
+    ("stress_tir_trap", "scenes/stress/tir_trap.txt", "24x24", 8),
+    ("stress_nested_glass", "scenes/stress/nested_glass.txt", "24x24", 8),
+    ("stress_thin_slab_1e-6", "scenes/stress/thin_slab_1e-6.txt", "24x24", 8),
+    ("stress_grazing_camera", "scenes/stress/grazing_camera.txt", "24x24", 8),
+    ("stress_glass_ior_1.0001", "scenes/stress/glass_ior_1.0001.txt", "24x24", 8),
+]
+ROOT = mitsuba_reference.ROOT
+
+
+def render_one(name, scene, res, depth, threads, spp=SPP):
+    with tempfile.TemporaryDirectory() as tmp:
+        opts = argparse.Namespace(
+            scene=os.path.join(ROOT, scene), out=tmp, spp=spp, runs=RUNS, max_depth=depth,
+            threads=threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
+        width, height = map(int, res.split("x"))
+        exr, seconds, meta = mitsuba_reference.render_reference(
+            opts, width, height, mitsuba_reference.find_mitsuba(),
+            mitsuba_reference.default_binary("aperture-stack-runs"))
+        shutil.copy(exr, os.path.join(HERE, name + ".exr"))
+    print("%s: %.1f s of Mitsuba" % (name, seconds), flush=True)
+    return meta
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", default="")
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args(argv)
+    only = set(filter(None, args.only.split(",")))
+    manifest = os.path.join(HERE, "manifest.txt")
+    old = {}
+    if os.path.exists(manifest):
+        for line in open(manifest):
+            if line.strip() and not line.startswith("#"):
+                old[line.split("|")[0].strip()] = line.rstrip("\n")
+    lines = []
+    for name, scene, res, depth, *spp in STRESS:
+        if only and name not in only:
+            continue
+        render_one(name, scene, res, depth, args.threads, spp[0] if spp else SPP)
+    for name, scene, res, depth, covers in REFERENCES:
+        if only and name not in only:
+            if name in old:
+                lines.append(old[name])
+            continue
+        meta = render_one(name, scene, res, depth, args.threads)
+        lines.append(" | ".join([name, scene, res, str(depth), str(CHECK_SPP), "%d x %d" % (SPP, RUNS),
+                                 meta["reference:tool"], meta["reference:command"], meta["reference:date"], covers]))
+    with open(manifest, "w") as f:
+        f.write("# Stored references (validation/references/README.md). Written by regenerate.py.\n"
+                "# name | scene | resolution | max depth | Aperture spp in the CTest | reference spp per run x runs"
+                " | tool and version | command | date | covers\n")
+        f.write("\n".join(lines) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
