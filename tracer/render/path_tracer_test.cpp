@@ -13,7 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "tracer/render/film.h"
-#include "tracer/render/gpu_scene.h"
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/render/wavefront_tracer.h"
 #include "tracer/scene/parser.h"
