@@ -136,9 +136,16 @@ TEST_P(CorpusFile, HasItsExpectedOutcome) {
         return;
     }
     const Scene scene = LoadScene(path);
-    EXPECT_EQ(int(scene.warnings.size()), expected.warnings);
-    for (const std::string& w : scene.warnings)
+    // The table counts every warning; repeats of a kind are shown once, plus notes.
+    int shown = 0, notes = 0;
+    for (const std::string& w : scene.warnings) {
         EXPECT_EQ(w.rfind(path + ":", 0), 0u) << w;
+        if (w.find(": warning: ") != std::string::npos) ++shown;
+        if (w.find(": note: ") != std::string::npos) ++notes;
+    }
+    EXPECT_EQ(shown + notes, int(scene.warnings.size()));
+    EXPECT_EQ(shown + scene.repeatedWarnings, expected.warnings);
+    EXPECT_EQ(notes > 0, scene.repeatedWarnings > 0);
     EXPECT_FALSE(scene.materials.empty());
     EXPECT_FALSE(scene.objects.empty());
     // All of them are Cornell-box variants viewed from outside the box's contents.

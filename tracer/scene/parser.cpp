@@ -27,6 +27,16 @@ bool Contains(const std::string_view (&list)[N], std::string_view key) {
     return false;
 }
 
+// "MATERIAL 3" -> "MATERIAL blocks", "frame 0 of OBJECT 2" -> "OBJECT frames": where a
+// repeated warning occurs, for its note.
+std::string BlockKind(std::string_view block) {
+    const bool frame = block.rfind("frame ", 0) == 0;
+    for (std::string_view kind : {"MATERIAL", "CAMERA", "OBJECT"})
+        if (block.find(kind) != std::string_view::npos)
+            return std::string(kind) + (frame ? " frames" : " blocks");
+    return std::string(block);
+}
+
 std::string Count(int n, std::string_view noun) {
     return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
 }
@@ -61,7 +71,8 @@ Scene SceneParser::Parse() {
     for (; i < lines_.size() && !IsBlockHeader(i); ++i)
         diag_.Warn(lines_[i], lines_[i].Key(),
                    "unexpected line " + Quoted(lines_[i].Key().text) +
-                       " outside any block (expected MATERIAL, CAMERA or OBJECT); ignored");
+                       " outside any block (expected MATERIAL, CAMERA or OBJECT); ignored",
+                   {"outside-block", "lines outside any block ignored"});
     while (i < lines_.size()) {
         const size_t end = BlockEnd(i);
         const std::string_view key = lines_[i].Key().text;
@@ -74,12 +85,13 @@ Scene SceneParser::Parse() {
         } else {  // TEXTURE block: one warning for the whole block
             diag_.Warn(lines_[i], lines_[i].Key(),
                        "TEXTURE blocks (a fork's texture extension) are not supported; block "
-                       "ignored");
+                       "ignored",
+                       {"texture-block", "TEXTURE blocks ignored"});
         }
         i = end;
     }
     CheckScene();
-    scene_.warnings = diag_.TakeWarnings();
+    scene_.warnings = diag_.TakeWarnings(&scene_.repeatedWarnings);
     return std::move(scene_);
 }
 
@@ -183,9 +195,9 @@ void SceneParser::WarnExtraTokens(const Line& line, size_t used) {
         if (k > used) extra += ' ';
         extra += line.tokens[k].text;
     }
-    diag_.Warn(line, line.tokens[used],
-               "extra tokens after " + std::string(line.Key().text) + " ignored: " +
-                   Quoted(extra));
+    const std::string key(line.Key().text);
+    diag_.Warn(line, line.tokens[used], "extra tokens after " + key + " ignored: " + Quoted(extra),
+               {"extra-tokens:" + key, "extra tokens after " + key + " ignored"});
 }
 
 void SceneParser::MarkSeen(KeySet& seen, const Line& line, std::string_view key,
@@ -211,16 +223,21 @@ void SceneParser::RequireKeys(const KeySet& seen, std::initializer_list<const ch
 void SceneParser::IgnoreKey(const Line& line, std::string_view block) {
     const std::string key(line.Key().text);
     const std::string where = " in " + std::string(block);
+    const std::string kind = BlockKind(block);
+    const WarningKind repeats{"ignored:" + key + ":" + kind,
+                              Quoted(key) + " in " + kind + " ignored"};
     if (Contains(kForkDofKeys, key))
         diag_.Warn(line, line.Key(),
                    Quoted(key) + where +
                        " is another fork's depth-of-field key and is ignored; the supported "
-                       "keys are DOF (focal distance) and APERATURE (aperture)");
+                       "keys are DOF (focal distance) and APERATURE (aperture)",
+                   repeats);
     else if (Contains(kForkKeys, key))
         diag_.Warn(line, line.Key(),
-                   Quoted(key) + where + " (a fork's extension) is not supported and ignored");
+                   Quoted(key) + where + " (a fork's extension) is not supported and ignored",
+                   repeats);
     else
-        diag_.Warn(line, line.Key(), "unknown key " + Quoted(key) + where + "; ignored");
+        diag_.Warn(line, line.Key(), "unknown key " + Quoted(key) + where + "; ignored", repeats);
 }
 
 Scene ParseSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir,

@@ -122,7 +122,8 @@ void SceneParser::ParseMaterial(size_t begin, size_t end) {
         diag_.Warn(later.line, later.valueColumn,
                    "REFL + REFR = " + FormatSum(probabilitySum) + " exceeds 1 in " + block +
                        " (they are probabilities of mirror and glass); scaled to REFL " +
-                       FormatSum(m.refl) + ", REFR " + FormatSum(m.refr));
+                       FormatSum(m.refl) + ", REFR " + FormatSum(m.refr),
+                   {"refl-refr-sum", "REFL + REFR above 1 scaled to 1"});
     }
     if (m.refr > 0.0f && m.ior <= 0.0f) {
         const KeyUse& ior = seen.at("REFRIOR");

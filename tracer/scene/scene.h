@@ -80,7 +80,9 @@ struct Scene {
     std::vector<Material> materials;
     Camera camera;
     std::vector<Object> objects;
-    std::vector<std::string> warnings;  // "FILE:LINE:COL: warning: ..." already formatted
+    std::vector<std::string> warnings;  // "FILE:LINE:COL: warning: ..." already formatted; each
+                                        // kind once, then "note:" lines counting the repeats
+    int repeatedWarnings = 0;           // repeats not in `warnings` (counted in its notes)
 };
 
 /// Object-to-world matrix T * Rx * Ry * Rz * S (angles in degrees).

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "tracer/scene/parser.h"
 
@@ -66,18 +67,55 @@ void Diagnostics::Error(int line, int column, std::string_view message) const {
     throw SceneError(FormatDiagnostic(file_, line, column, "error", message));
 }
 
-void Diagnostics::Warn(int line, int column, std::string_view message) {
+void Diagnostics::Warn(int line, int column, std::string_view message, WarningKind kind) {
     if (strict_) Error(line, column, message);
-    warnings_.push_back({line, column, FormatDiagnostic(file_, line, column, "warning", message)});
+    warnings_.push_back(
+        {line, column, FormatDiagnostic(file_, line, column, "warning", message), std::move(kind)});
 }
 
-std::vector<std::string> Diagnostics::TakeWarnings() {
+std::vector<std::string> Diagnostics::TakeWarnings(int* repeats) {
     std::stable_sort(warnings_.begin(), warnings_.end(), [](const Warning& a, const Warning& b) {
         return a.line != b.line ? a.line < b.line : a.column < b.column;
     });
+    struct Group {
+        const Warning* first = nullptr;
+        const Warning* last = nullptr;
+        int count = 0;
+    };
+    std::vector<Group> groups;  // repeated kinds in order of first appearance
+    std::map<std::string, size_t, std::less<>> groupOf;
     std::vector<std::string> texts;
-    for (Warning& w : warnings_) texts.push_back(std::move(w.text));
+    for (const Warning& w : warnings_) {
+        if (w.kind.key.empty()) {
+            texts.push_back(w.text);
+            continue;
+        }
+        const auto [it, isNew] = groupOf.try_emplace(w.kind.key, groups.size());
+        if (isNew) {
+            groups.push_back({&w, &w, 0});
+            texts.push_back(w.text);
+        }
+        Group& g = groups[it->second];
+        g.last = &w;
+        ++g.count;
+    }
+    int suppressed = 0;
+    for (const Group& g : groups) {
+        if (g.count == 1) continue;
+        suppressed += g.count - 1;
+        texts.push_back(FormatDiagnostic(
+            file_, g.first->line, g.first->column, "note",
+            g.first->kind.summary + " " + std::to_string(g.count) + " times, first here; " +
+                std::to_string(g.count - 1) + " repeat" + (g.count == 2 ? "" : "s") +
+                " not shown (last at line " + std::to_string(g.last->line) + ")"));
+    }
+    if (suppressed > 0)
+        texts.push_back(file_ + ": note: " + std::to_string(suppressed) + " repeated warning" +
+                        (suppressed == 1 ? "" : "s") +
+                        " not shown (each kind is listed once above; --strict stops at the "
+                        "first)");
     warnings_.clear();
+    if (repeats) *repeats = suppressed;
     return texts;
 }
 

@@ -37,6 +37,13 @@ std::string FormatDiagnostic(const std::string& file, int line, int column,
 /// `s` in single quotes, for naming tokens and keys in messages.
 std::string Quoted(std::string_view s);
 
+/// What makes warnings repeats of one another: scenes written for other forks repeat the same
+/// ignored key in every block (a 2013 scene gave 57 warnings), so each kind is shown once.
+struct WarningKind {
+    std::string key;      // warnings with the same non-empty key are one kind; "" never groups
+    std::string summary;  // the kind in a few words, for the note: "'MAP' in OBJECT blocks ignored"
+};
+
 /// Collects warnings for one file and raises errors; in strict mode a warning is an error with
 /// the same text.
 class Diagnostics {
@@ -47,17 +54,22 @@ class Diagnostics {
     [[noreturn]] void Error(const Line& line, const Token& token, std::string_view message) const {
         Error(line.number, token.column, message);
     }
-    void Warn(int line, int column, std::string_view message);
-    void Warn(const Line& line, const Token& token, std::string_view message) {
-        Warn(line.number, token.column, message);
+    void Warn(int line, int column, std::string_view message, WarningKind kind = {});
+    void Warn(const Line& line, const Token& token, std::string_view message,
+              WarningKind kind = {}) {
+        Warn(line.number, token.column, message, std::move(kind));
     }
 
     SourceLoc Loc(const Line& line, const Token& token) const {
         return SourceLoc{file_, line.number, token.column};
     }
     const std::string& file() const { return file_; }
-    /// The warnings in file order (some are only found when the whole scene is read).
-    std::vector<std::string> TakeWarnings();
+    /// The warnings in file order (some are only found when the whole scene is read), each kind
+    /// once at its first position; then, per repeated kind, a note "FILE:LINE:COL: note: SUMMARY
+    /// N times, first here; N-1 repeats not shown (last at line L)" at the first one, and a last
+    /// note "FILE: note: K repeated warnings not shown (...)" with the total.
+    /// *repeats (if given) receives K.
+    std::vector<std::string> TakeWarnings(int* repeats = nullptr);
 
   private:
     std::string file_;
@@ -66,6 +78,7 @@ class Diagnostics {
         int line = 0;
         int column = 0;
         std::string text;
+        WarningKind kind;
     };
     std::vector<Warning> warnings_;
 };
