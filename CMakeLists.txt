@@ -10,6 +10,19 @@ endif()
 
 option(APERTURE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APERTURE_STATIC_RUNTIME "Link libstdc++/libgcc statically so binaries travel to the GPU machine" ON)
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (README, "Tests"):
+#   cmake -S . -B build-asan -G Ninja -DAPERTURE_SANITIZE=ON && ctest --test-dir build-asan
+option(APERTURE_SANITIZE "Build with -fsanitize=address,undefined (gcc or clang)" OFF)
+# libFuzzer targets of fuzz/ (clang only); fuzz/ also configures on its own: cmake -S fuzz.
+option(APERTURE_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(APERTURE_SANITIZE)
+  # The sanitizer runtimes are shared libraries; a static libstdc++ beside them hides
+  # allocations from ASan's interceptors.
+  set(APERTURE_STATIC_RUNTIME OFF)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(APERTURE_STATIC_RUNTIME)
@@ -28,8 +41,10 @@ include(cmake/CompileShaders.cmake)
 include(cmake/EmbedText.cmake)
 find_package(glslang CONFIG REQUIRED)  # run-time compilation of baked kernels
 
-if(APERTURE_BUILD_TESTS)
+if(APERTURE_BUILD_TESTS OR APERTURE_FUZZ)
   enable_testing()
+endif()
+if(APERTURE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
@@ -53,3 +68,6 @@ add_subdirectory(tracer)
 add_subdirectory(converters)
 add_subdirectory(validation)
 add_subdirectory(bench)
+if(APERTURE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,34 @@
+// libFuzzer target: the scene tokenizer and parser, tolerant and --strict, on arbitrary bytes.
+// The contract under test: any input either parses or throws SceneError whose text starts
+// with the file name and a position; nothing else may escape, crash, leak or hang. OBJ paths
+// resolve against the tree's scenes/ folder so the seeds' meshes load too.
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "tracer/scene/parser.h"
+
+namespace {
+
+void ParseOnce(std::string_view text, bool strict) {
+    const std::string fileName = "fuzz.txt";
+    try {
+        aperture::ParseSceneText(text, fileName, APERTURE_FUZZ_SCENE_DIR,
+                                 aperture::ParseOptions{.strict = strict});
+    } catch (const aperture::SceneError& e) {
+        // Every error names a position; an error without one is a bug worth stopping for.
+        // OBJ errors name the OBJ file instead of fuzz.txt, so only the shape is checked.
+        const std::string_view what = e.what();
+        if (what.find(": error: ") == std::string_view::npos) std::abort();
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    ParseOnce(text, /*strict=*/false);
+    ParseOnce(text, /*strict=*/true);
+    return 0;
+}
