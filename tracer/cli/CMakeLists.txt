@@ -26,3 +26,12 @@ if(TARGET multi_device_cli_tests)
   target_compile_definitions(multi_device_cli_tests PRIVATE APERTURE_BINARY="$<TARGET_FILE:aperture>")
   add_dependencies(multi_device_cli_tests aperture)
 endif()
+
+# Lost devices, out-of-memory allocations and device limits, injected (tracer/vk/device_fault.h).
+aperture_add_test(device_fault_cli_tests
+  SOURCES device_fault_cli_test.cpp
+  LIBS aperture_io)
+if(TARGET device_fault_cli_tests)
+  target_compile_definitions(device_fault_cli_tests PRIVATE APERTURE_BINARY="$<TARGET_FILE:aperture>")
+  add_dependencies(device_fault_cli_tests aperture)
+endif()

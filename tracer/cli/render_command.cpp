@@ -225,6 +225,13 @@ int RunRender(const RenderOptions& o) {
             Warning(std::to_string(stats.nonFiniteSamples) +
                     " non-finite samples were dropped from the film");
         }
+        if (!stats.deviceFault.empty()) {  // the film is PathTracer's last checkpoint
+            std::fprintf(stderr,
+                         "aperture: error: %s\naperture: error: frame %d stopped; wrote the %lld spp "
+                         "accumulated before the fault\n",
+                         stats.deviceFault.c_str(), plan.frame, (long long)film.spp);
+            return 1;
+        }
         if (gInterrupted.load()) {
             Warning("interrupted: wrote frame " + std::to_string(plan.frame) + " with " +
                     std::to_string(film.spp) + " spp");

@@ -10,6 +10,7 @@
 #include "tracer/render/baked_kernel.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
+#include "tracer/vk/device_fault.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -179,6 +180,12 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     int64_t done = 0;
     int64_t batch = 1;
     const double start = NowSeconds();
+    // The batch loop's error path: a lost device or exhausted memory mid-render returns the
+    // last host checkpoint of the film (taken after the first batch, then every
+    // s.checkpointSeconds), as an interrupted render returns what it has.
+    FilmSums checkpoint;
+    double lastCheckpoint = 0.0;
+    try {
     while (done < s.spp && !(stop && stop->load())) {
         int64_t count = std::min(batch, s.spp - done);
         if (s.timeLimit > 0.0) {
@@ -210,11 +217,21 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
         done += count;
         if (progress) progress(done, NowSeconds() - start);
         batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
+        if (done < s.spp && (checkpoint.spp == 0 || NowSeconds() - lastCheckpoint >= s.checkpointSeconds)) {
+            checkpoint = DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+            lastCheckpoint = NowSeconds();
+        }
     }
     local.seconds = NowSeconds() - start;
-
     if (stats) *stats = local;
     return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+    } catch (const vk::DeviceFault& fault) {
+        if (checkpoint.spp == 0) throw;  // nothing accumulated yet: the render just fails
+        local.seconds = NowSeconds() - start;
+        local.deviceFault = fault.what();
+        if (stats) *stats = local;
+        return checkpoint;
+    }
 }
 
 }  // namespace aperture

@@ -43,6 +43,10 @@ struct RenderSettings {
     // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
     GeometryPlacement geometry = GeometryPlacement::Storage;
     RegenerateChoice regenerate = RegenerateChoice::Auto;  // megakernel path regeneration
+    // Megakernel: the film is copied to the host after the first batch and then at most this
+    // often, so that a lost device (vk::DeviceFault) ends the render with that copy instead of
+    // nothing. 0: after every batch (tests).
+    double checkpointSeconds = 30.0;
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.
@@ -66,6 +70,9 @@ struct RenderStats {
     std::vector<std::pair<std::string, double>> stageSeconds;
     double gpuSeconds = 0.0;
     std::vector<uint64_t> pathsPerIteration;
+    // Set when the device failed mid-render (vk::DeviceFault's message): the film returned is
+    // the last host checkpoint, with its own spp.
+    std::string deviceFault;
 
     /// Paths alive at bounce b: those that hit more than b surfaces.
     std::vector<uint64_t> PathsAlivePerBounce() const;

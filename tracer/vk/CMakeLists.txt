@@ -1,6 +1,7 @@
 # Vulkan through volk: the loader is opened at run time, so the binary links no libvulkan.
 add_library(aperture_vk STATIC
   vk_check.cpp
+  device_fault.cpp
   context.cpp
   buffer.cpp
   compute_pipeline.cpp

@@ -1,16 +1,50 @@
 #include "tracer/vk/buffer.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "tracer/vk/device_fault.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture::vk {
 
+namespace {
+
+std::string MiB(VkDeviceSize bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+    return text;
+}
+
+// Drivers are not required to fail cleanly on a buffer past their limits (some crash or
+// corrupt memory), so the limits are checked here, before anything is created.
+void CheckBufferLimits(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage) {
+    const auto check = [&](uint64_t limit, const char* name) {
+        if (limit > 0 && size > limit)
+            throw DeviceLimitError("a buffer of " + std::to_string(size) + " bytes (" + MiB(size) +
+                                   ") exceeds " + ctx.Info().name + "'s " + name + " of " +
+                                   std::to_string(limit) + " bytes (" + MiB(limit) +
+                                   "); lower the resolution or simplify the scene");
+    };
+    if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)
+        check(InjectedStorageBufferLimit() > 0  // tests only
+                  ? std::min<uint64_t>(ctx.Limits().maxStorageBufferRange, InjectedStorageBufferLimit())
+                  : ctx.Limits().maxStorageBufferRange,
+              "maxStorageBufferRange");
+    if (usage & VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT)
+        check(ctx.Limits().maxUniformBufferRange, "maxUniformBufferRange");
+    check(ctx.MaxMemoryAllocationSize(), "maxMemoryAllocationSize");
+}
+
+}  // namespace
+
 Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryKind kind)
     : ctx_(&ctx), size_(size) {
+    CheckBufferLimits(ctx, size, usage);
     const VkBufferCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
         .size = size,
@@ -48,11 +82,17 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
         .allocationSize = req.size,
         .memoryTypeIndex = uint32_t(type),
     };
-    const VkResult result = vkAllocateMemory(ctx.Device(), &alloc, nullptr, &memory_);
+    VkResult result = InjectedFault(FaultSite::Alloc);  // tests only
+    const bool injected = result != VK_SUCCESS;
+    if (!injected) result = vkAllocateMemory(ctx.Device(), &alloc, nullptr, &memory_);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY) {
         vkDestroyBuffer(ctx.Device(), buffer_, nullptr);
-        throw std::runtime_error("out of memory allocating " + std::to_string(size) +
-                                 " bytes on " + ctx.Info().name);
+        buffer_ = VK_NULL_HANDLE;
+        throw DeviceFault("out of memory allocating " + std::to_string(size) + " bytes (" +
+                              MiB(size) + ") on " + ctx.Info().name + ": vkAllocateMemory returned " +
+                              ResultName(result) +
+                              (injected ? " (injected by APERTURE_INJECT_FAULT)" : ""),
+                          result);
     }
     VK_CHECK(result);
     VK_CHECK(vkBindBufferMemory(ctx.Device(), buffer_, memory_, 0));

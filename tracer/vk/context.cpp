@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "tracer/vk/device_fault.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture::vk {
@@ -214,9 +215,13 @@ std::unique_ptr<Context> Context::Create(const ContextOptions& options) {
                                  std::to_string(VK_API_VERSION_MINOR(ctx->info_.apiVersion)) +
                                  "; Aperture needs 1.2");
     }
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(ctx->info_.handle, &props);
-    ctx->limits_ = props.limits;
+    VkPhysicalDeviceMaintenance3Properties maintenance3{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
+                                      .pNext = &maintenance3};
+    vkGetPhysicalDeviceProperties2(ctx->info_.handle, &props);
+    ctx->limits_ = props.properties.limits;
+    ctx->maxMemoryAllocationSize_ = maintenance3.maxMemoryAllocationSize;
     vkGetPhysicalDeviceMemoryProperties(ctx->info_.handle, &ctx->memory_);
 
     ctx->queueFamily_ = FindComputeQueueFamily(ctx->info_.handle, &ctx->timestampValidBits_);
@@ -290,8 +295,11 @@ void Context::Submit(const std::function<void(VkCommandBuffer)>& record) {
     };
     VK_CHECK(vkResetFences(device_, 1, &fence_));
     VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence_));
-    VK_CHECK(vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
+    const VkResult waited = vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX);
     vkFreeCommandBuffers(device_, commandPool_, 1, &cmd);
+    VK_CHECK(waited);
+    if (const VkResult injected = InjectedFault(FaultSite::Submit); injected != VK_SUCCESS)
+        FailVk("vkWaitForFences (injected by APERTURE_INJECT_FAULT)", injected, __FILE__, __LINE__);
 }
 
 }  // namespace aperture::vk

@@ -43,6 +43,8 @@ public:
     VkPhysicalDevice PhysicalDevice() const { return info_.handle; }
     const DeviceInfo& Info() const { return info_; }
     const VkPhysicalDeviceLimits& Limits() const { return limits_; }
+    /// VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize.
+    VkDeviceSize MaxMemoryAllocationSize() const { return maxMemoryAllocationSize_; }
     VkQueue Queue() const { return queue_; }
     /// Valid bits of the compute queue's timestamps (0: no timestamps).
     uint32_t TimestampValidBits() const { return timestampValidBits_; }
@@ -63,6 +65,7 @@ private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     DeviceInfo info_;
     VkPhysicalDeviceLimits limits_{};
+    VkDeviceSize maxMemoryAllocationSize_ = 0;
     VkPhysicalDeviceMemoryProperties memory_{};
     VkDevice device_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;

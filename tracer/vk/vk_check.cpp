@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include "tracer/vk/device_fault.h"
 
 namespace aperture::vk {
 
@@ -41,6 +44,14 @@ const char* ResultName(VkResult result) {
 }
 
 void FailVk(const char* call, VkResult result, const char* file, int line) {
+    if (IsDeviceFault(result)) {
+        const char* what = result == VK_ERROR_DEVICE_LOST
+                               ? "the Vulkan device was lost (driver reset, hang or removal)"
+                               : "the Vulkan device ran out of memory";
+        throw DeviceFault(std::string(what) + ": " + call + " returned " + ResultName(result) +
+                              " (" + file + ":" + std::to_string(line) + ")",
+                          result);
+    }
     std::fprintf(stderr, "%s:%d: %s failed: %s (%d)\n", file, line, call, ResultName(result),
                  int(result));
     std::abort();

@@ -1,5 +1,7 @@
 // Always-on checking of Vulkan results: a failed call names itself, the source line and the
-// VkResult, then aborts (a GPU error mid-render is not recoverable here).
+// VkResult. A lost device or exhausted memory throws vk::DeviceFault (device_fault.h), which
+// the render command reports after writing what it accumulated; any other failure is a
+// programming error and aborts.
 #pragma once
 
 #include <volk.h>
