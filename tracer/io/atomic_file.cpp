@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -11,7 +12,11 @@ namespace aperture {
 namespace fs = std::filesystem;
 
 std::string TemporaryPathFor(const std::string& path) {
-    return path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
+    // The pid alone let two threads of one process (multi-frame or multi-device writers) write
+    // the same temporary at once and rename a mix of both into place.
+    static std::atomic<unsigned long> counter{0};
+    return path + ".tmp-" + std::to_string(static_cast<long>(::getpid())) + "-" +
+           std::to_string(counter.fetch_add(1));
 }
 
 void WriteFileAtomically(const std::string& path,
