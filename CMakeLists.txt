@@ -71,3 +71,13 @@ add_subdirectory(bench)
 if(APERTURE_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Reliability tests that drive the whole `aperture` binary (tests/reliability/).
+if(APERTURE_BUILD_TESTS)
+  # kill -9 of `aperture experiment run` at random moments, resumed to the same results (~45 s).
+  add_test(NAME experiment_kill9_resume
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/experiment_kill9_test.py
+                   $<TARGET_FILE:aperture> ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
+  set_tests_properties(experiment_kill9_resume PROPERTIES TIMEOUT 600
+                       RESOURCE_LOCK lavapipe_experiments)
+endif()
