@@ -2,8 +2,11 @@
 # Aperture's front door on Debian 12.
 #   ./quickstart.sh build    install missing Debian packages, configure and build Release into build/
 #   ./quickstart.sh render   build, then render scenes/sampleScene.txt on the default device into out/
-#   ./quickstart.sh test     build, then run the whole test suite through CTest
-# Environment: APERTURE_JOBS (build parallelism), APERTURE_RENDER_SECONDS (render budget, default 60).
+#   ./quickstart.sh test     build, then run the whole test suite through CTest, then build the
+#                            libFuzzer targets with clang (build-fuzz/) and run each briefly
+#   ./quickstart.sh fuzz     only the fuzz part of `test` (APERTURE_FUZZ_SECONDS per target)
+# Environment: APERTURE_JOBS (build parallelism), APERTURE_RENDER_SECONDS (render budget, default 60),
+# APERTURE_FUZZ_SECONDS (seconds each fuzz target runs under `test`, default 30).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -15,6 +18,7 @@ packages=(
   libglfw3-dev xvfb xdotool x11-apps
   python3-matplotlib python3-openimageio chromium
   slurm-wlm munge
+  clang libclang-rt-14-dev
 )
 
 install_missing() {
@@ -36,6 +40,15 @@ build() {
   cmake --build build --parallel "${APERTURE_JOBS:-$(nproc)}"
 }
 
+# The fuzz targets (fuzz/README.md): clang, instrumented copies of the parser, OBJ loader and
+# converters only, so this build is small.
+fuzz() {
+  cmake -S fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
+    -DAPERTURE_FUZZ_SECONDS="${APERTURE_FUZZ_SECONDS:-30}" >/dev/null
+  cmake --build build-fuzz --target fuzzers --parallel "${APERTURE_JOBS:-$(nproc)}"
+  ctest --test-dir build-fuzz --output-on-failure -j "${APERTURE_JOBS:-$(nproc)}"
+}
+
 case "${1:-}" in
   build)
     build ;;
@@ -48,8 +61,14 @@ case "${1:-}" in
     echo "quickstart: wrote out/sampleScene.exr, out/sampleScene.png, out/sampleScene.json" ;;
   test)
     build
-    ctest --test-dir build --output-on-failure --timeout 900 -j "${APERTURE_JOBS:-$(nproc)}" ;;
+    status=0
+    ctest --test-dir build --output-on-failure --timeout 900 -j "${APERTURE_JOBS:-$(nproc)}" || status=$?
+    fuzz || status=$?
+    exit "$status" ;;
+  fuzz)
+    install_missing
+    fuzz ;;
   *)
-    sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
     exit 2 ;;
 esac
