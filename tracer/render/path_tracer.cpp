@@ -185,6 +185,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     // s.checkpointSeconds), as an interrupted render returns what it has.
     FilmSums checkpoint;
     double lastCheckpoint = 0.0;
+    double checkpointSeconds = 0.0;  // read-back, not rendering: kept out of local.seconds
     try {
     while (done < s.spp && !(stop && stop->load())) {
         int64_t count = std::min(batch, s.spp - done);
@@ -218,16 +219,18 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
         if (progress) progress(done, NowSeconds() - start);
         batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
         if (done < s.spp && (checkpoint.spp == 0 || NowSeconds() - lastCheckpoint >= s.checkpointSeconds)) {
+            const double t1 = NowSeconds();
             checkpoint = DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
             lastCheckpoint = NowSeconds();
+            checkpointSeconds += lastCheckpoint - t1;
         }
     }
-    local.seconds = NowSeconds() - start;
+    local.seconds = NowSeconds() - start - checkpointSeconds;
     if (stats) *stats = local;
     return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
     } catch (const vk::DeviceFault& fault) {
         if (checkpoint.spp == 0) throw;  // nothing accumulated yet: the render just fails
-        local.seconds = NowSeconds() - start;
+        local.seconds = NowSeconds() - start - checkpointSeconds;
         local.deviceFault = fault.what();
         if (stats) *stats = local;
         return checkpoint;
