@@ -80,4 +80,13 @@ if(APERTURE_BUILD_TESTS)
                    $<TARGET_FILE:aperture> ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
   set_tests_properties(experiment_kill9_resume PROPERTIES TIMEOUT 600
                        RESOURCE_LOCK lavapipe_experiments)
+  # Mutated experiment files through `aperture experiment list`, 30 s; the seeds are the
+  # examples (wherever the experiments package keeps them) and the saved failures.
+  file(GLOB_RECURSE _expfile_seeds ${PROJECT_SOURCE_DIR}/validation/experiments/examples/*
+       ${PROJECT_SOURCE_DIR}/python/*/examples/*.toml ${PROJECT_SOURCE_DIR}/python/*/examples/*.json
+       ${PROJECT_SOURCE_DIR}/fuzz/regressions/experiment_file/*)
+  add_test(NAME experiment_file_fuzz
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/experiment_file_fuzz.py
+                   $<TARGET_FILE:aperture> ${_expfile_seeds} --seconds 30)
+  set_tests_properties(experiment_file_fuzz PROPERTIES TIMEOUT 300 LABELS fuzz)
 endif()

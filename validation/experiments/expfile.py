@@ -35,6 +35,14 @@ def _check_keys(where, table, allowed, required=()):
             _err(where, "missing key '%s'" % k)
 
 
+def _path(where, base_dir, value):
+    """A path key, relative to the experiment file's folder; anything but a non-empty string is
+    an error naming the key (the fuzzer found a list here ending in a TypeError traceback)."""
+    if not isinstance(value, str) or not value or "\0" in value:
+        _err(where, "expected a path (a non-empty string), got %r" % (value,))
+    return os.path.normpath(os.path.join(base_dir, value))
+
+
 def _check_name(where, name):
     if not isinstance(name, str) or not NAME_RE.match(name):
         _err(where, "name %r must be letters, digits, '_', '.', '+', '-' (no spaces or '/')" % (name,))
@@ -113,7 +121,7 @@ class Reference:
             self.kind = "exr"
             if set(table) - {"exr", "label"}:
                 _err(where, "an 'exr' reference takes only 'label'")
-            self.path = os.path.normpath(os.path.join(base_dir, table["exr"]))
+            self.path = _path(where + ".exr", base_dir, table["exr"])
             self.label = self.label or os.path.basename(self.path)
         elif kinds == ["command"]:
             self.kind = "command"
@@ -152,7 +160,7 @@ class Reference:
 class Scene:
     def __init__(self, where, table, base_dir):
         _check_keys(where, table, {"name", "file", "flags", "reference"}, required=("file",))
-        self.file = os.path.normpath(os.path.join(base_dir, table["file"]))
+        self.file = _path(where + ".file", base_dir, table["file"])
         self.name = table.get("name") or os.path.splitext(os.path.basename(self.file))[0]
         _check_name(where + ".name", self.name)
         self.flags = _flags(where + ".flags", table.get("flags"))
@@ -201,9 +209,9 @@ class Experiment:
         self.name = data.get("name") or os.path.splitext(os.path.basename(path))[0]
         _check_name(where + ": name", self.name)
         self.description = data.get("description", "")
-        self.output = os.path.normpath(os.path.join(base, data["output"])) if "output" in data else \
+        self.output = _path(where + ": output", base, data["output"]) if "output" in data else \
             os.path.join(base, self.name + ".results")
-        self.aperture = os.path.normpath(os.path.join(base, data["aperture"])) if data.get("aperture") else None
+        self.aperture = _path(where + ": aperture", base, data["aperture"]) if data.get("aperture") else None
         self.jobs = data.get("jobs", 1)
         if isinstance(self.jobs, bool) or not isinstance(self.jobs, int) or self.jobs < 1:
             _err(where + ": jobs", "must be a positive integer")
