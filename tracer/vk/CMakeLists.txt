@@ -17,3 +17,7 @@ add_library(aperture_glsl STATIC glsl_compiler.cpp)
 target_include_directories(aperture_glsl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_glsl PRIVATE glslang::glslang glslang::SPIRV
                       glslang::glslang-default-resource-limits)
+if(APERTURE_SANITIZE)
+  # Debian's glslang is built without RTTI, so UBSan's vptr check has no typeinfo to link to.
+  set_source_files_properties(glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
