@@ -10,6 +10,19 @@ endif()
 
 option(APERTURE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APERTURE_STATIC_RUNTIME "Link libstdc++/libgcc statically so binaries travel to the GPU machine" ON)
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (README, "Tests"):
+#   cmake -S . -B build-asan -G Ninja -DAPERTURE_SANITIZE=ON && ctest --test-dir build-asan
+option(APERTURE_SANITIZE "Build with -fsanitize=address,undefined (gcc or clang)" OFF)
+# libFuzzer targets of fuzz/ (clang only); fuzz/ also configures on its own: cmake -S fuzz.
+option(APERTURE_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(APERTURE_SANITIZE)
+  # The sanitizer runtimes are shared libraries; a static libstdc++ beside them hides
+  # allocations from ASan's interceptors.
+  set(APERTURE_STATIC_RUNTIME OFF)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 if(APERTURE_STATIC_RUNTIME)
@@ -28,8 +41,10 @@ include(cmake/CompileShaders.cmake)
 include(cmake/EmbedText.cmake)
 find_package(glslang CONFIG REQUIRED)  # run-time compilation of baked kernels
 
-if(APERTURE_BUILD_TESTS)
+if(APERTURE_BUILD_TESTS OR APERTURE_FUZZ)
   enable_testing()
+endif()
+if(APERTURE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
@@ -55,3 +70,25 @@ add_subdirectory(validation)
 add_subdirectory(bench)
 add_subdirectory(apps)  # the binary and its subcommands sit on top of every library
 add_subdirectory(python)  # the Python package and its pytest tests (after the aperture target)
+if(APERTURE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Reliability tests that drive the whole `aperture` binary (tests/reliability/).
+if(APERTURE_BUILD_TESTS)
+  # kill -9 of `aperture experiment run` at random moments, resumed to the same results (~45 s).
+  add_test(NAME experiment_kill9_resume
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/experiment_kill9_test.py
+                   $<TARGET_FILE:aperture> ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
+  set_tests_properties(experiment_kill9_resume PROPERTIES TIMEOUT 600
+                       RESOURCE_LOCK lavapipe_experiments)
+  # Mutated experiment files through `aperture experiment list`, 30 s; the seeds are the
+  # examples (wherever the experiments package keeps them) and the saved failures.
+  file(GLOB_RECURSE _expfile_seeds ${PROJECT_SOURCE_DIR}/validation/experiments/examples/*
+       ${PROJECT_SOURCE_DIR}/python/*/examples/*.toml ${PROJECT_SOURCE_DIR}/python/*/examples/*.json
+       ${PROJECT_SOURCE_DIR}/fuzz/regressions/experiment_file/*)
+  add_test(NAME experiment_file_fuzz
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/experiment_file_fuzz.py
+                   $<TARGET_FILE:aperture> ${_expfile_seeds} --seconds 30)
+  set_tests_properties(experiment_file_fuzz PROPERTIES TIMEOUT 300 LABELS fuzz)
+endif()

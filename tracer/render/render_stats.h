@@ -21,6 +21,9 @@ struct RenderStats {
     double gpuSeconds = 0.0;
     std::vector<std::pair<std::string, double>> stageSeconds;
     std::vector<uint64_t> pathsPerIteration;
+    // Set when the device failed mid-render (vk::DeviceFault's message): the film returned is
+    // the last host checkpoint, with its own spp.
+    std::string deviceFault;
 
     /// Paths alive at bounce b: those that hit more than b surfaces.
     std::vector<uint64_t> PathsAlivePerBounce() const;
