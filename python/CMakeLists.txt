@@ -26,6 +26,8 @@ function(aperture_pytest name file timeout)
 endfunction()
 
 aperture_pytest(python_images test_images.py 120)
+# Stacking of Mitsuba runs into the stored references (validation/references/README.md).
+aperture_pytest(references_stack_runs references/test_stack_runs.py 120)
 foreach(t expfile metrics report)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()

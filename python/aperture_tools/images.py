@@ -74,8 +74,30 @@ def read_exr(path):
     return Image(rgb, variance, spp, attributes)
 
 
-def write_exr(path, rgb, variance=None, attributes=None):
-    """For tests and synthetic references: R,G,B (+ variance.R/G/B) float32."""
+def read_pfm(path):
+    """An RGB PFM (what Mitsuba 3 writes here) as an (H, W, 3) float32 array, rows top to
+    bottom: PFM stores them bottom to top and OpenImageIO flips them on reading (checked in
+    tests/references/test_stack_runs.py against a PFM written byte by byte)."""
+    _require()
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        raise RuntimeError("cannot open %s: %s" % (path, oiio.geterror()))
+    try:
+        spec = inp.spec()
+        if inp.format_name() != "pnm" or spec.nchannels != 3:
+            raise RuntimeError("%s: not an RGB PFM" % path)
+        pixels = inp.read_image(format="float")
+    finally:
+        inp.close()
+    if pixels is None:
+        raise RuntimeError("cannot read %s" % path)
+    return np.asarray(pixels, dtype=np.float32).reshape(spec.height, spec.width, 3)
+
+
+def write_exr(path, rgb, variance=None, attributes=None, half=False):
+    """R,G,B (+ variance.R/G/B), ZIP-compressed, float32 or (half=True) half float; the
+    attributes as strings. Values are rounded to float32 first, then to half (as the C++
+    writers do), so both paths give the same bits."""
     _require()
     rgb = np.asarray(rgb, dtype=np.float32)
     h, w, _ = rgb.shape
@@ -84,8 +106,9 @@ def write_exr(path, rgb, variance=None, attributes=None):
     if variance is not None:
         names += ["variance.R", "variance.G", "variance.B"]
         data = np.concatenate([rgb, np.asarray(variance, dtype=np.float32)], axis=2)
-    spec = oiio.ImageSpec(w, h, len(names), "float")
+    spec = oiio.ImageSpec(w, h, len(names), "half" if half else "float")
     spec.channelnames = tuple(names)
+    spec.attribute("compression", "zip")
     for k, v in (attributes or {}).items():
         spec.attribute(k, str(v))
     out = oiio.ImageOutput.create(str(path))

@@ -130,7 +130,7 @@ TEST(Medium, Pr13SubsurfaceSceneAgreesWithMitsuba) {
     // Zhen Gou's SSS scene (pr13): MATERIAL 4 is REFL 1 REFR 1 (scaled to 0.5 each) with
     // SCATTER 1, RSCTCOEFF 2 inside glass of index 2.2. Its image mean per channel must match
     // Mitsuba 3's (validation/references/pr13_sss.exr: 16 runs x 512 spp, stored with the
-    // variance of its mean; validation/references/regenerate.py) within 4 combined standard
+    // variance of its mean; aperture_tools.references.regenerate) within 4 combined standard
     // errors, and a 4% brighter or darker image must not.
     const Scene scene = LoadScene(APERTURE_SHARED_DIR "/scenes-upstream/pr13-sampleSceneSSS.txt");
     ASSERT_GT(scene.materials[4].scatter, 0.0f);

@@ -1,8 +1,6 @@
-# Stored references of independent renderers (validation/references/README.md): the tool that
-# turns independent Mitsuba 3 runs into one EXR with a variance layer, and the CTest that
-# compares Aperture against the stored EXRs.
-add_executable(aperture-stack-runs stack_runs.cpp)
-target_link_libraries(aperture-stack-runs PRIVATE OpenEXR::OpenEXR)
+# Stored references of independent renderers (validation/references/README.md): the CTest that
+# compares Aperture against the stored EXRs. They are written by the Python package
+# (python -m aperture_tools.references.regenerate).
 
 # Aperture against every stored reference of manifest.txt (renders with the aperture binary;
 # about a minute on 2 cores).

@@ -1,8 +1,8 @@
 // Aperture against the stored references of independent renderers (manifest.txt, written by
-// regenerate.py): each scene is rendered by the `aperture` binary and compared per pixel with
-// the project's Welch test (the reference's variance layer is its own noise, the render's is
-// Aperture's), plus the image-mean z-test. Each comparison also proves its power: the same
-// render scaled by 1.02 must fail.
+// python -m aperture_tools.references.regenerate): each scene is rendered by the `aperture`
+// binary and compared per pixel with the project's Welch test (the reference's variance layer
+// is its own noise, the render's is Aperture's), plus the image-mean z-test. Each comparison
+// also proves its power: the same render scaled by 1.02 must fail.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

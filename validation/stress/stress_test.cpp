@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(All, StressScene, ::testing::ValuesIn(StressScenes()),
 // Finite and non-negative says nothing about the value. The glass, TIR, nested-glass,
 // thin-slab and grazing scenes are also compared with Mitsuba 3 renders stored with their
 // variance (validation/references/stress_NAME.exr, 16 runs x 128 spp at 24x24, against 512 spp here; by
-// validation/references/regenerate.py): the per-pixel Welch test and the image-mean z-test,
+// aperture_tools.references.regenerate in python/): the per-pixel Welch test and the image-mean z-test,
 // and the same render scaled by 1.02 must fail (the comparison's power).
 class StressReference : public ::testing::TestWithParam<std::string> {};
 

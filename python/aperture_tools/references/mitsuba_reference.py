@@ -1,16 +1,15 @@
-#!/usr/bin/python3
 """Mitsuba 3 as an independent reference for Aperture: convert, render R independent Mitsuba
 runs (seeds 0..R-1), stack them into one EXR whose variance layer is the variance of their
 mean, and optionally compare Aperture against it per pixel (Welch test, aperture-compare).
 
-  mitsuba_reference.py SCENE --out DIR [--res WxH] [--spp N] [--runs R] [--max-depth D]
-                       [--threads T] [--half] [--compare] [--aperture-spp N] [--seed S]
+  python3 -m aperture_tools.references.mitsuba_reference SCENE --out DIR [--res WxH] [--spp N] [--runs R] [--max-depth D]
+      [--threads T] [--half] [--compare] [--aperture-spp N] [--seed S]
 
 Writes DIR/scene.xml (the converter's XML), DIR/mitsuba.exr (mean + variance, metadata: tool,
 version, command, spp, runs, date) and, with --compare, DIR/aperture.exr and
 DIR/summary.json. Mitsuba is $APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh
 beside the checkout. Mitsuba writes PFM here (-D file_format=pfm): the EXR writer of the
-shared build hangs (converters/README.md).
+shared build hangs (converters/README.md); stack_runs turns the runs into the EXR.
 """
 import argparse
 import json
@@ -20,12 +19,12 @@ import subprocess
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+from aperture_tools import REPOSITORY_ROOT as ROOT
+from aperture_tools.references import stack_runs
 
 
 def default_binary(name):
-    for sub in ("tracer/cli", "validation", "validation/references", "converters"):
+    for sub in ("tracer/cli", "apps/cli", "apps", "validation", "converters"):
         p = os.path.join(ROOT, "build", sub, name)
         if os.path.exists(p):
             return p
@@ -52,7 +51,7 @@ def mitsuba_version(mitsuba):
     return "Mitsuba " + (m.group(1) if m else "unknown")
 
 
-def render_reference(args, width, height, mitsuba, stack):
+def render_reference(args, width, height, mitsuba):
     xml = os.path.join(args.out, "scene.xml")
     convert = [args.aperture, "convert", args.scene, "--to", "mitsuba", "-o", xml, "--res",
                "%dx%d" % (width, height), "--spp", str(args.spp), "--max-depth", str(args.max_depth), "--quiet"]
@@ -75,17 +74,14 @@ def render_reference(args, width, height, mitsuba, stack):
             "reference:scene": os.path.relpath(os.path.abspath(args.scene), ROOT),
             "reference:spp_per_run": str(args.spp), "reference:max_depth": str(args.max_depth),
             "reference:date": time.strftime("%Y-%m-%d")}
-    cmd = [stack, exr] + (["--half"] if args.half else [])
-    for k, v in meta.items():
-        cmd += ["--meta", "%s=%s" % (k, v)]
-    run(cmd + runs)
+    stack_runs.stack_files(exr, runs, args.half, meta)
     for r in runs:
         os.remove(r)
     return exr, seconds, meta
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="python3 -m aperture_tools.references.mitsuba_reference", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scene")
     ap.add_argument("--out", required=True)
     ap.add_argument("--res", default="64x64")
@@ -99,12 +95,11 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--aperture", default=default_binary("aperture"))
     ap.add_argument("--compare-binary", default=default_binary("aperture-compare"))
-    ap.add_argument("--stack", default=default_binary("aperture-stack-runs"))
     ap.add_argument("--mitsuba", default=find_mitsuba())
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     width, height = map(int, args.res.split("x"))
-    exr, mitsuba_seconds, meta = render_reference(args, width, height, args.mitsuba, args.stack)
+    exr, mitsuba_seconds, meta = render_reference(args, width, height, args.mitsuba)
     summary = {"scene": args.scene, "res": args.res, "mitsuba_spp_per_run": args.spp, "runs": args.runs,
                "max_depth": args.max_depth, "mitsuba_seconds": round(mitsuba_seconds, 2), **meta}
     status = 0

@@ -1,8 +1,7 @@
-#!/usr/bin/python3
 """Regenerates the stored references of validation/references/ with Mitsuba 3 and rewrites
 manifest.txt (the CTest `stored_references` reads it).
 
-  regenerate.py [--only NAME,...] [--threads T]
+  PYTHONPATH=python python3 -m aperture_tools.references.regenerate [--only NAME,...] [--threads T]
 
 Each reference: `aperture convert --to mitsuba` at the listed size and depth, RUNS independent
 Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (half float: mean and
@@ -15,9 +14,11 @@ import shutil
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import mitsuba_reference  # noqa: E402
+from aperture_tools import REPOSITORY_ROOT as ROOT
+from aperture_tools.references import mitsuba_reference
+
+# The stored EXRs, manifest.txt and the CTest stay with the validation sources.
+REFERENCES_DIR = os.path.join(ROOT, "validation", "references")
 
 # name, scene (from the repository root), resolution, max depth, what it covers.
 # Aperture's spp in the CTest is CHECK_SPP; the Mitsuba side is SPP x RUNS.
@@ -48,7 +49,6 @@ STRESS = [
     ("stress_grazing_camera", "scenes/stress/grazing_camera.txt", "24x24", 8),
     ("stress_glass_ior_1.0001", "scenes/stress/glass_ior_1.0001.txt", "24x24", 8),
 ]
-ROOT = mitsuba_reference.ROOT
 
 
 def render_one(name, scene, res, depth, threads, spp=SPP):
@@ -58,20 +58,19 @@ def render_one(name, scene, res, depth, threads, spp=SPP):
             threads=threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
         width, height = map(int, res.split("x"))
         exr, seconds, meta = mitsuba_reference.render_reference(
-            opts, width, height, mitsuba_reference.find_mitsuba(),
-            mitsuba_reference.default_binary("aperture-stack-runs"))
-        shutil.copy(exr, os.path.join(HERE, name + ".exr"))
+            opts, width, height, mitsuba_reference.find_mitsuba())
+        shutil.copy(exr, os.path.join(REFERENCES_DIR, name + ".exr"))
     print("%s: %.1f s of Mitsuba" % (name, seconds), flush=True)
     return meta
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="python3 -m aperture_tools.references.regenerate", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="")
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
     only = set(filter(None, args.only.split(",")))
-    manifest = os.path.join(HERE, "manifest.txt")
+    manifest = os.path.join(REFERENCES_DIR, "manifest.txt")
     old = {}
     if os.path.exists(manifest):
         for line in open(manifest):
@@ -91,7 +90,7 @@ def main(argv=None):
         lines.append(" | ".join([name, scene, res, str(depth), str(CHECK_SPP), "%d x %d" % (SPP, RUNS),
                                  meta["reference:tool"], meta["reference:command"], meta["reference:date"], covers]))
     with open(manifest, "w") as f:
-        f.write("# Stored references (validation/references/README.md). Written by regenerate.py.\n"
+        f.write("# Stored references (validation/references/README.md). Written by aperture_tools.references.regenerate.\n"
                 "# name | scene | resolution | max depth | Aperture spp in the CTest | reference spp per run x runs"
                 " | tool and version | command | date | covers\n")
         f.write("\n".join(lines) + "\n")

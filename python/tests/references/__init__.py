@@ -1,0 +1,1 @@
+"""Tests of aperture_tools.references."""
