@@ -2,9 +2,28 @@
 # results (bench/results/), never in unit tests.
 find_package(benchmark REQUIRED)
 
-add_executable(aperture_bench megakernel_bench.cpp bench_scenes.cpp)
+add_executable(aperture_bench megakernel_bench.cpp ceiling_bench.cpp bench_scenes.cpp)
 target_link_libraries(aperture_bench PRIVATE aperture_render benchmark::benchmark)
 target_compile_definitions(aperture_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The hard-coded ceiling kernel (issue 20) for BM_CeilingRatio: reference material outside the
+# project, compiled from ../shared/reference/ceiling/ when that is present (never copied in);
+# without it the rows are skipped with a message, or APERTURE_CEILING_SPV names a SPIR-V file.
+set(APERTURE_CEILING_SOURCE "${PROJECT_SOURCE_DIR}/../shared/reference/ceiling/pt.comp"
+    CACHE FILEPATH "The ceiling kernel's GLSL (reference material, not part of the project)")
+find_program(GLSLANG_VALIDATOR glslangValidator)
+if(EXISTS "${APERTURE_CEILING_SOURCE}" AND GLSLANG_VALIDATOR)
+  set(ceiling_spv "${CMAKE_CURRENT_BINARY_DIR}/ceiling_pt.spv")
+  add_custom_command(OUTPUT "${ceiling_spv}"
+                     COMMAND "${GLSLANG_VALIDATOR}" -V "${APERTURE_CEILING_SOURCE}" -o "${ceiling_spv}"
+                     DEPENDS "${APERTURE_CEILING_SOURCE}" VERBATIM)
+  add_custom_target(aperture_ceiling_spv DEPENDS "${ceiling_spv}")
+  add_dependencies(aperture_bench aperture_ceiling_spv)
+  target_compile_definitions(aperture_bench PRIVATE APERTURE_CEILING_SPV="${ceiling_spv}")
+else()
+  message(STATUS "ceiling kernel not found (${APERTURE_CEILING_SOURCE}) or no glslangValidator: "
+                 "BM_CeilingRatio will be skipped unless APERTURE_CEILING_SPV is set")
+endif()
 
 # A smoke test that the benchmark runs at all (one tiny case, no timing asserted).
 if(APERTURE_BUILD_TESTS)

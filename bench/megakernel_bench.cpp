@@ -17,6 +17,7 @@
 #include <string>
 
 #include "bench/bench_scenes.h"
+#include "bench/ceiling_bench.h"
 #include "tracer/render/path_tracer.h"
 
 namespace aperture::bench {
@@ -124,6 +125,7 @@ void RegisterAll() {
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     aperture::bench::RegisterAll();
+    aperture::bench::RegisterCeilingBenchmarks();
     benchmark::AddCustomContext("device", aperture::vk::DefaultContext().Info().name);
     benchmark::AddCustomContext("driver", aperture::vk::DefaultContext().Info().driver);
     benchmark::RunSpecifiedBenchmarks();
