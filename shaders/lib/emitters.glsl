@@ -14,6 +14,9 @@
 
 #include "lib/intersect.glsl"
 #include "lib/sampling.glsl"
+#ifdef APERTURE_BAKED
+#include "baked_emitters.glsl"  // APERTURE_BAKED_ONE_EMITTER (tracer/render/baked_kernel.cpp)
+#endif
 
 // Emitter e as sampling sees it (lib/motion.glsl supplies it at the shutter time).
 #ifndef APERTURE_SCENE_EMITTER
@@ -113,14 +116,25 @@ EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
 }
 #else
 float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec3 ref) {
+#ifdef APERTURE_BAKED_ONE_EMITTER
+    // The hit emitter is the only one: constants fold its transforms (perf, bench/NOTES.md).
+    if (!kMotionBlur) return EmitterAreaPdf(kBakedEmitter, kBakedEmitterShape, pObj, ref);
+#endif
     return EmitterAreaPdf(em, s, pObj, ref);
 }
 #endif
 
 // A point on emitter e for light arriving at world position ref.
 EmitterSample SampleEmitter(uint e, vec3 u, vec3 ref) {
+#ifdef APERTURE_BAKED_ONE_EMITTER
+    // A baked kernel's only emitter (e is 0): its record and its shape's are constants, so
+    // the transforms below fold into the code; a moving one is read at the shutter time.
+    GpuEmitter em = kMotionBlur ? SceneEmitter(e) : kBakedEmitter;
+    GpuShape s = kMotionBlur ? SceneShape(em.info.x) : kBakedEmitterShape;
+#else
     GpuEmitter em = SceneEmitter(e);
     GpuShape s = SceneShape(em.info.x);
+#endif
 #ifdef APERTURE_MESHES
     if (em.info.y == kShapeMesh) return SampleMeshEmitter(em, s, u);
 #endif

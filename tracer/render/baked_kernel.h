@@ -24,6 +24,11 @@ bool CanBake(const GpuSceneData& scene, std::string* why = nullptr);
 /// The GLSL that declares the scene's constants (the generated "baked_scene.glsl").
 std::string BakedSceneGlsl(const GpuSceneData& scene);
 
+/// The generated "baked_emitters.glsl" (included by shaders/lib/emitters.glsl): a scene with a
+/// single cube or sphere emitter gets its record and its shape's as constants, so that light
+/// sampling and the emitter's MIS density fold them into the code; otherwise only a comment.
+std::string BakedEmittersGlsl(const GpuSceneData& scene);
+
 /// SPIR-V of the megakernel with the scene baked in. Cached in memory and on disk under
 /// $APERTURE_CACHE_DIR (default $XDG_CACHE_HOME/aperture, else ~/.cache/aperture) by a hash
 /// of the generated source; `compileSeconds` gets 0 for a cache hit.

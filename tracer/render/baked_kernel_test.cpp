@@ -57,6 +57,28 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
         << oddGlsl.substr(at, 40);
 }
 
+TEST(BakedKernel, ASingleEmitterIsBakedWithItsShape) {
+    const GpuSceneData scene = SampleScene();  // one light: the cube of OBJECT 8
+    ASSERT_EQ(scene.emitters.size(), 1u);
+    const std::string glsl = BakedEmittersGlsl(scene);
+    EXPECT_NE(glsl.find("#define APERTURE_BAKED_ONE_EMITTER 1"), std::string::npos) << glsl;
+    const uint32_t shape = scene.emitters[0].info.x;
+    const std::string shapeLiteral = BakedSceneGlsl(scene);
+    const size_t at = shapeLiteral.find("kBakedShape" + std::to_string(shape) + " = GpuShape(");
+    ASSERT_NE(at, std::string::npos);
+    const std::string literal = shapeLiteral.substr(at + shapeLiteral.substr(at).find("GpuShape("),
+                                                    shapeLiteral.find(";\n", at) - at -
+                                                        shapeLiteral.substr(at).find("GpuShape("));
+    EXPECT_NE(glsl.find("const GpuShape kBakedEmitterShape = " + literal + ";"), std::string::npos) << glsl;
+    EXPECT_NE(glsl.find("const GpuEmitter kBakedEmitter = GpuEmitter(uvec4(" + std::to_string(shape) + "u, "),
+              std::string::npos)
+        << glsl;
+    // Two emitters: the index is computed, so nothing is baked and the buffers are read.
+    GpuSceneData two = scene;
+    two.emitters.push_back(two.emitters[0]);
+    EXPECT_EQ(BakedEmittersGlsl(two).find("APERTURE_BAKED_ONE_EMITTER"), std::string::npos);
+}
+
 TEST(BakedKernel, SecondRequestComesFromTheCache) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "aperture-bake-test";
     std::filesystem::remove_all(dir);
