@@ -29,9 +29,11 @@ struct KernelFeatures {
 };
 
 /// How the megakernel is built. Generic: one pipeline for every scene. Specialized: the
-/// features the scene does not use compiled out. Baked: specialized, and the scene's shapes,
-/// materials and emitters compiled in as constants (small scenes without meshes, see
-/// baked_kernel.h). Auto: baked when the scene allows it, else specialized.
+/// features the scene does not use compiled out. Baked: specialized, and the scene compiled
+/// in as constants where an index is a constant (small scenes without meshes, see
+/// baked_kernel.h): the shape loops of both traces (axis-aligned boxes as slab tests) and a
+/// single emitter; the hit shape and its material, found at run time, are still read from
+/// the buffers. Auto: baked when the scene allows it, else specialized.
 enum class KernelChoice { Auto, Generic, Specialized, Baked };
 
 /// "auto", "generic", "specialized", "baked"; ParseKernelChoice throws std::invalid_argument.
