@@ -57,6 +57,28 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
         << oddGlsl.substr(at, 40);
 }
 
+TEST(BakedKernel, ASingleEmitterIsBakedWithItsShape) {
+    const GpuSceneData scene = SampleScene();  // one light: the cube of OBJECT 8
+    ASSERT_EQ(scene.emitters.size(), 1u);
+    const std::string glsl = BakedEmittersGlsl(scene);
+    EXPECT_NE(glsl.find("#define APERTURE_BAKED_ONE_EMITTER 1"), std::string::npos) << glsl;
+    const uint32_t shape = scene.emitters[0].info.x;
+    const std::string shapeLiteral = BakedSceneGlsl(scene);
+    const size_t at = shapeLiteral.find("kBakedShape" + std::to_string(shape) + " = GpuShape(");
+    ASSERT_NE(at, std::string::npos);
+    const std::string literal = shapeLiteral.substr(at + shapeLiteral.substr(at).find("GpuShape("),
+                                                    shapeLiteral.find(";\n", at) - at -
+                                                        shapeLiteral.substr(at).find("GpuShape("));
+    EXPECT_NE(glsl.find("const GpuShape kBakedEmitterShape = " + literal + ";"), std::string::npos) << glsl;
+    EXPECT_NE(glsl.find("const GpuEmitter kBakedEmitter = GpuEmitter(uvec4(" + std::to_string(shape) + "u, "),
+              std::string::npos)
+        << glsl;
+    // Two emitters: the index is computed, so nothing is baked and the buffers are read.
+    GpuSceneData two = scene;
+    two.emitters.push_back(two.emitters[0]);
+    EXPECT_EQ(BakedEmittersGlsl(two).find("APERTURE_BAKED_ONE_EMITTER"), std::string::npos);
+}
+
 TEST(BakedKernel, SecondRequestComesFromTheCache) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "aperture-bake-test";
     std::filesystem::remove_all(dir);
@@ -79,8 +101,25 @@ TEST(BakedKernel, SecondRequestComesFromTheCache) {
 
 // Same estimator, same random numbers: the baked pipeline's film equals the specialized one's
 // to rounding (the compiler folds the constants, so the last bits may differ).
-TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
-    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+TEST(BakedKernel, AxisAlignedBoxesAreSlabTestsWithoutATransform) {
+    const GpuSceneData scene = SampleScene();
+    const std::string glsl = BakedSceneGlsl(scene);
+    // OBJECTs 3 and 4, the side walls, have ROTAT 0 0 0: their matrices are exactly diagonal.
+    // The floor (0) is rotated by 90 degrees, which leaves entries of about 4e-8: not snapped.
+    EXPECT_EQ(glsl.find("IntersectShape(kBakedShape3,"), std::string::npos) << glsl;
+    EXPECT_NE(glsl.find("IntersectShape(kBakedShape0,"), std::string::npos) << glsl;
+    const size_t at = glsl.find("IntersectSlabs(o, inv, vec3(");
+    ASSERT_NE(at, std::string::npos) << glsl;
+    const char* p = glsl.c_str() + at + std::string("IntersectSlabs(o, inv, vec3(").size();
+    char* end = nullptr;
+    const float loX = std::strtof(p, &end);
+    EXPECT_EQ(loX, -5.0f - 0.5f * 0.01f);  // OBJECT 3: TRANS -5 5 0, SCALE .01 10 10
+    EXPECT_NE(glsl.find("vec3 inv = SlabInverse(d);"), std::string::npos);
+}
+
+void ExpectBakedRendersLikeSpecialized(const std::string& path) {
+    SCOPED_TRACE(path);
+    const Scene scene = LoadScene(path);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const int res = 24;
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
@@ -101,6 +140,12 @@ TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
         }
     }
     EXPECT_LE(differing, data.sum.size() * 3 / 100) << "of " << data.sum.size() * 3;
+}
+
+TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
+    ExpectBakedRendersLikeSpecialized(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+    // Every cube axis-aligned (slab tests), a single emitter (baked_emitters.glsl).
+    ExpectBakedRendersLikeSpecialized(APERTURE_SOURCE_DIR "/bench/scenes/ceiling_cornell.txt");
 }
 
 TEST(BakedKernel, AskingToBakeAMeshSceneIsAnError) {
