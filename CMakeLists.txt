@@ -73,22 +73,3 @@ add_subdirectory(python)  # the Python package and its pytest tests (after the a
 if(APERTURE_FUZZ)
   add_subdirectory(fuzz)
 endif()
-
-# Reliability tests that drive the whole `aperture` binary (tests/reliability/).
-if(APERTURE_BUILD_TESTS)
-  # kill -9 of `aperture experiment run` at random moments, resumed to the same results (~45 s).
-  add_test(NAME experiment_kill9_resume
-           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/experiment_kill9_test.py
-                   $<TARGET_FILE:aperture> ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
-  set_tests_properties(experiment_kill9_resume PROPERTIES TIMEOUT 600
-                       RESOURCE_LOCK lavapipe_experiments)
-  # Mutated experiment files through `aperture experiment list`, 30 s; the seeds are the
-  # examples (wherever the experiments package keeps them) and the saved failures.
-  file(GLOB_RECURSE _expfile_seeds ${PROJECT_SOURCE_DIR}/validation/experiments/examples/*
-       ${PROJECT_SOURCE_DIR}/python/*/examples/*.toml ${PROJECT_SOURCE_DIR}/python/*/examples/*.json
-       ${PROJECT_SOURCE_DIR}/fuzz/regressions/experiment_file/*)
-  add_test(NAME experiment_file_fuzz
-           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/experiment_file_fuzz.py
-                   $<TARGET_FILE:aperture> ${_expfile_seeds} --seconds 30)
-  set_tests_properties(experiment_file_fuzz PROPERTIES TIMEOUT 300 LABELS fuzz)
-endif()

@@ -44,3 +44,12 @@ aperture_pytest(povray_markers povray_reference/test_markers.py 300 LABELS povra
 aperture_pytest(povray_direct_mode povray_reference/test_direct_mode.py 300 LABELS povray)
 aperture_pytest(povray_gi_mode povray_reference/test_gi_mode.py 600 LABELS povray)
 aperture_pytest(bench_report bench_report/ 300)
+# `aperture convert --to mitsuba` on every shipped scene; rendering the XML in Mitsuba 3 skips
+# with the reason when none starts (APERTURE_MITSUBA points at a working mitsuba.sh).
+aperture_pytest(mitsuba_xml test_mitsuba_xml.py 300)
+# kill -9 of `aperture experiment run` at random moments, resumed to the same results (~45 s).
+aperture_pytest(experiment_kill9_resume reliability/test_experiment_kill9.py 600
+                RESOURCE_LOCK lavapipe_experiments)
+# Mutated experiment files through `aperture experiment list`, 30 s (APERTURE_FUZZ_SECONDS);
+# seeds: validation/experiments/examples/ and fuzz/regressions/experiment_file/.
+aperture_pytest(experiment_file_fuzz reliability/test_experiment_file_fuzz.py 300 LABELS fuzz)

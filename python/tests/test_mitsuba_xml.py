@@ -29,16 +29,19 @@ mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/
 When Mitsuba 3 is found ($APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside
 the checkout), every XML is also rendered at 8x8, 4 spp: it must load, and no pixel may be NaN
 or negative (the upstream sample's medium once failed to load, a zero ABSCOEFF channel once
-gave NaN). Without Mitsuba that part reports SKIPPED.
+gave NaN). Without a Mitsuba that starts, that test reports SKIPPED with the reason.
 """
 import glob
 import os
+import re
 import subprocess
-import sys
-import tempfile
 import xml.etree.ElementTree as ET
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import numpy as np
+import pytest
+
+from aperture_tools import REPOSITORY_ROOT as ROOT
+from aperture_tools.images import read_pfm
 PLUGINS = {
     "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}},
     "sensor": {"perspective": {"fov", "fov_axis", "to_world"},
@@ -56,16 +59,7 @@ PLUGINS = {
 }
 VALUE_TAGS = {"integer", "float", "string", "boolean", "rgb", "point", "transform"}
 
-failures = []
-
-
-def check(cond, msg):
-    if not cond:
-        failures.append(msg)
-        print("FAIL", msg)
-
-
-def walk(elem, where):
+def walk(elem, where, check):
     for child in elem:
         tag = child.tag
         if tag in PLUGINS:
@@ -83,7 +77,7 @@ def walk(elem, where):
                 check(0.0 <= w <= 1.0, "%s: blend weight %g outside [0, 1]" % (where, w))
             if tag == "bsdf" and kind == "twosided":
                 check(len(child.findall("bsdf")) == 1, "%s: twosided needs one nested BSDF" % where)
-            walk(child, where)
+            walk(child, where, check)
         elif tag in VALUE_TAGS or tag in ("ref", "lookat", "matrix", "default"):
             continue
         else:
@@ -175,26 +169,16 @@ def find_mitsuba():
     return p, None
 
 
-def read_pfm(path):
-    """(height, width, 3) float rows top to bottom as lists (PFM stores bottom to top)."""
-    import struct
-    data = open(path, "rb").read()
-    header, dims, scale, rest = data.split(b"\n", 3)
-    w, h = map(int, dims.split())
-    fmt = ("<" if float(scale) < 0 else ">") + "%df" % (w * h * 3)
-    values = struct.unpack(fmt, rest[:w * h * 12])
-    return values
-
-
-def render_check(mitsuba, xml, tmp):
+def render_check(mitsuba, xml):
     """Loads and renders xml at 8x8, 4 spp; returns an error message or None."""
     pfm = xml[:-4] + ".pfm"
     small = xml[:-4] + ".small.xml"
-    text = open(xml).read()
-    import re
+    with open(xml) as f:
+        text = f.read()
     text = re.sub(r'(<integer name="(width|height)" value=")\d+', r"\g<1>8", text)
     text = re.sub(r'(<integer name="sample_count" value=")\d+', r"\g<1>4", text)
-    open(small, "w").write(text)
+    with open(small, "w") as f:
+        f.write(text)
     try:
         r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", small, "-o", pfm],
                            capture_output=True, text=True, timeout=120)
@@ -203,45 +187,74 @@ def render_check(mitsuba, xml, tmp):
     if r.returncode != 0 or not os.path.exists(pfm):
         return "mitsuba failed: " + (r.stdout + r.stderr)[-600:]
     values = read_pfm(pfm)
-    bad = sum(1 for v in values if not (v >= 0.0))  # NaN compares false
-    return None if bad == 0 else "%d of %d values NaN or negative" % (bad, len(values))
+    bad = int(np.count_nonzero(~(values >= 0.0)))  # NaN compares false
+    return None if bad == 0 else "%d of %d values NaN or negative" % (bad, values.size)
 
 
-mitsuba, mitsuba_missing = find_mitsuba()
-aperture = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build-conv/tracer/cli/aperture")
-with tempfile.TemporaryDirectory() as tmp:
+@pytest.fixture(scope="module")
+def converted(aperture_binary, tmp_path_factory):
+    """{scene name: (XML path, convert's CompletedProcess)} for every shipped scene and the
+    features scene."""
+    tmp = str(tmp_path_factory.mktemp("mitsuba_xml"))
     features = os.path.join(tmp, "features.txt")
-    open(features, "w").write(FEATURES)
+    with open(features, "w") as f:
+        f.write(FEATURES)
     scenes = sorted(glob.glob(os.path.join(ROOT, "scenes", "*.txt")) +
                     glob.glob(os.path.join(ROOT, "scenes", "validation", "*.txt"))) + [features]
+    out = {}
     for scene in scenes:
-        out = os.path.join(tmp, os.path.basename(scene) + ".xml")
-        r = subprocess.run([aperture, "convert", scene, "--to", "mitsuba", "-o", out, "--quiet"],
+        xml = os.path.join(tmp, os.path.basename(scene) + ".xml")
+        r = subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", xml, "--quiet"],
                            capture_output=True, text=True)
-        check(r.returncode == 0, "%s: convert failed: %s" % (scene, r.stderr))
+        out[os.path.relpath(scene, ROOT) if scene != features else "features.txt"] = (xml, r)
+    return out
+
+
+def test_every_scene_converts_to_valid_mitsuba_xml(converted):
+    failures = []
+
+    def check(cond, msg):
+        if not cond:
+            failures.append(msg)
+
+    for name, (xml, r) in converted.items():
+        check(r.returncode == 0, "%s: convert failed: %s" % (name, r.stderr))
         if r.returncode != 0:
             continue
         try:
-            root = ET.parse(out).getroot()
+            root = ET.parse(xml).getroot()
         except ET.ParseError as e:
-            check(False, "%s: not well formed: %s" % (out, e))
+            check(False, "%s: not well formed: %s" % (xml, e))
             continue
-        check(root.tag == "scene" and root.get("version", "").startswith("3."), "%s: <scene version=3.x>" % out)
-        walk(root, os.path.basename(scene))
+        check(root.tag == "scene" and root.get("version", "").startswith("3."), "%s: <scene version=3.x>" % xml)
+        walk(root, name, check)
         ids = {e.get("id") for e in root.iter() if e.get("id")}
         for ref in root.iter("ref"):
-            check(ref.get("id") in ids, "%s: dangling ref %s" % (out, ref.get("id")))
-        print("ok  ", os.path.basename(scene), "->", len(list(root.iter())), "elements")
-        if mitsuba:
-            error = render_check(mitsuba, out, tmp)
-            check(error is None, "%s: renders in Mitsuba 3: %s" % (os.path.basename(scene), error))
-    feature_xml = open(os.path.join(tmp, "features.txt.xml")).read()
-    for needle in ("thinlens", "volpath", "roughconductor", "homogeneous", "dielectric", "conductor"):
-        check(needle in feature_xml, "features scene uses %s" % needle)
-print("%d failure(s)" % len(failures))
-if failures:
-    sys.exit(1)
-if not mitsuba:
-    print("SKIPPED: rendering in Mitsuba 3: " + mitsuba_missing)
-    sys.exit(77)
-sys.exit(0)
+            check(ref.get("id") in ids, "%s: dangling ref %s" % (xml, ref.get("id")))
+    assert len(converted) > 1, "no shipped scenes found under scenes/"
+    assert not failures, "\n".join(failures)
+
+
+def test_features_scene_uses_every_mitsuba_feature(converted):
+    xml, r = converted["features.txt"]
+    assert r.returncode == 0, r.stderr
+    with open(xml) as f:
+        text = f.read()
+    missing = [n for n in ("thinlens", "volpath", "roughconductor", "homogeneous", "dielectric", "conductor")
+               if n not in text]
+    assert not missing, "the features scene's XML lacks " + ", ".join(missing)
+
+
+def test_every_scene_renders_in_mitsuba(converted):
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    errors = []
+    for name, (xml, r) in converted.items():
+        if r.returncode != 0:
+            errors.append("%s: convert failed" % name)
+            continue
+        error = render_check(mitsuba, xml)
+        if error is not None:
+            errors.append("%s: renders in Mitsuba 3: %s" % (name, error))
+    assert not errors, "\n".join(errors)

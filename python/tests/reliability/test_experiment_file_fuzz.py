@@ -1,21 +1,23 @@
-#!/usr/bin/python3
 """A bounded mutation fuzzer for experiment files, driven through `aperture experiment list`
 (the CLI, so it does not depend on where the reader's Python module lives). Seeds are a TOML
-and a JSON experiment written here plus any FILE given (each FILE is first checked as it is:
-fuzz/regressions/experiment_file/ holds the inputs that once failed); each round mutates one (lines dropped,
-duplicated or swapped, values replaced by edge cases, bytes inserted, flipped or cut) and
-checks the contract: exit status 0, or 2 with an `error:` line, never a Python traceback, never
-over 20 s. Failing inputs are saved to --artifacts.
+and a JSON experiment written here, the shipped examples (validation/experiments/examples/) and
+the inputs that once failed (fuzz/regressions/experiment_file/), each first checked as it is;
+each round mutates one (lines dropped, duplicated or swapped, values replaced by edge cases,
+bytes inserted, flipped or cut) and checks the contract: exit status 0, or 2 with an `error:`
+line, never a Python traceback, never over 20 s. Failing inputs are saved to
+$APERTURE_FUZZ_ARTIFACTS (default: aperture_expfile_fuzz in the temporary folder).
 
-usage: experiment_file_fuzz.py APERTURE_BINARY [SEED_FILE...] [--seconds S] [--seed N]"""
-import argparse
+30 s by default: APERTURE_FUZZ_SECONDS=S runs longer, APERTURE_FUZZ_SEED=N replays a run's
+mutations (its seed is printed)."""
+import glob
 import os
 import random
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
+
+from aperture_tools import REPOSITORY_ROOT
 
 TOML_SEED = """name = "fuzz"
 description = "a seed"
@@ -85,28 +87,35 @@ def mutate(rng, text):
     return "\n".join(lines).encode("utf-8", "surrogateescape")
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("aperture")
-    ap.add_argument("seeds", nargs="*")
-    ap.add_argument("--seconds", type=float, default=30.0)
-    ap.add_argument("--seed", type=int, default=int(time.time()))
-    ap.add_argument("--artifacts", default=os.path.join(tempfile.gettempdir(), "aperture_expfile_fuzz"))
-    args = ap.parse_args()
-    args.aperture = os.path.abspath(args.aperture)
-    rng = random.Random(args.seed)
-    print(f"expfile fuzz: random seed {args.seed} (rerun with --seed {args.seed})")
+def seed_files():
+    """The shipped examples and the saved failures; the examples must be there (a moved
+    folder would otherwise shrink the fuzzer's seeds without a word)."""
+    examples = sorted(glob.glob(os.path.join(REPOSITORY_ROOT, "validation", "experiments", "examples", "*")))
+    regressions = sorted(glob.glob(os.path.join(REPOSITORY_ROOT, "fuzz", "regressions", "experiment_file", "*")))
+    assert examples, "no experiment examples in validation/experiments/examples/"
+    return [p for p in examples + regressions if os.path.isfile(p)]
+
+
+def test_mutated_experiment_files_are_accepted_or_rejected_cleanly(aperture_binary):
+    aperture = os.path.abspath(aperture_binary)
+    seconds = float(os.environ.get("APERTURE_FUZZ_SECONDS", 30.0))
+    seed = int(os.environ.get("APERTURE_FUZZ_SEED", int(time.time())))
+    artifacts = os.environ.get("APERTURE_FUZZ_ARTIFACTS",
+                               os.path.join(tempfile.gettempdir(), "aperture_expfile_fuzz"))
+    rng = random.Random(seed)
+    print(f"expfile fuzz: random seed {seed} (rerun with APERTURE_FUZZ_SEED={seed})")
     seeds = [(".toml", TOML_SEED), (".json", JSON_SEED)]
-    for path in args.seeds:
+    for path in seed_files():
         with open(path, encoding="utf-8", errors="surrogateescape") as f:
             seeds.append((os.path.splitext(path)[1], f.read()))
     work = tempfile.mkdtemp(prefix="aperture_expfile_fuzz_")
     failures = runs = 0
+    problems = []
     counts = {0: 0, 2: 0}
     try:
         with open(os.path.join(work, "scene.txt"), "w") as f:
             f.write("")  # exists, so the reader gets past the scene check to the rest
-        end = time.time() + args.seconds
+        end = time.time() + seconds
         replay = [(ext, text.encode("utf-8", "surrogateescape")) for ext, text in seeds[2:]]
         while replay or time.time() < end:
             if replay:
@@ -120,7 +129,7 @@ def main():
             runs += 1
             problem = ""
             try:
-                p = subprocess.run([args.aperture, "experiment", "list", path], cwd=work,
+                p = subprocess.run([aperture, "experiment", "list", path], cwd=work,
                                    capture_output=True, timeout=20)
                 err = p.stderr.decode("utf-8", "replace")
                 if "Traceback" in err:
@@ -135,17 +144,14 @@ def main():
                 problem, err = "hang (over 20 s)", ""
             if problem:
                 failures += 1
-                os.makedirs(args.artifacts, exist_ok=True)
-                saved = os.path.join(args.artifacts, f"failure-{args.seed}-{runs}{ext}")
+                os.makedirs(artifacts, exist_ok=True)
+                saved = os.path.join(artifacts, f"failure-{seed}-{runs}{ext}")
                 with open(saved, "wb") as f:
                     f.write(data)
-                print(f"expfile fuzz: {problem} on {saved}\n{err[-2000:]}")
-        print(f"expfile fuzz: {runs} inputs in {args.seconds:.0f} s: {counts[0]} accepted, "
+                problems.append(f"{problem} on {saved}\n{err[-2000:]}")
+        print(f"expfile fuzz: {runs} inputs in {seconds:.0f} s: {counts[0]} accepted, "
               f"{counts[2]} rejected with an error, {failures} failures")
-        return 1 if failures or runs == 0 else 0
+        assert runs > len(seeds) - 2, "no mutated input ran"
+        assert not problems, ("%d failing input(s), seed %d:\n" % (failures, seed)) + "\n".join(problems[:5])
     finally:
         shutil.rmtree(work, ignore_errors=True)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
