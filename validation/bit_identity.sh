@@ -63,6 +63,7 @@ render_all "$after" "$tmp/after" "${EXTRA:-}"
 python3 - "$tmp/before" "$tmp/after" <<'PY'
 import os, struct, sys
 def pixels(path):
+    # The header is skipped by hand on purpose: this runs on the GPU machine, where OpenImageIO cannot travel.
     b = open(path, 'rb').read()
     i = 8  # magic and version; then attributes name\0 type\0 size value, ended by \0
     while b[i] != 0:
