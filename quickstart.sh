@@ -15,7 +15,7 @@ packages=(
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-pytest povray
-  libglfw3-dev xvfb xdotool x11-apps
+  libglfw3-dev xvfb xdotool x11-apps imagemagick
   python3-matplotlib python3-openimageio python3-scipy python3-websocket chromium
   slurm-wlm munge
   clang libclang-rt-14-dev

@@ -10,7 +10,8 @@
 #  5. a window resized from outside (xdotool) gets a new swapchain and a letterboxed image;
 #  6. one batch of 4 spp with seed 0 is bitwise the image of `aperture render --spp 4
 #     --seed 0` (the counter-based RNG makes that exact): the same camera, lens included.
-# Xvfb, xdotool and xwd are required (./quickstart.sh installs xvfb, xdotool, x11-apps).
+# Xvfb, xdotool, xwd and ImageMagick's convert are required (./quickstart.sh installs xvfb,
+# xdotool, x11-apps, imagemagick).
 set -euo pipefail
 aperture=$1 compare=$2 scene=$3
 size=128
@@ -18,6 +19,12 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 for tool in Xvfb xdotool xwd python3; do
   command -v "$tool" >/dev/null || fail "$tool not found (Debian: xvfb, xdotool, x11-apps, python3)"
 done
+# The first convert on PATH that is ImageMagick's (another program may share the name).
+imagemagick=""
+for candidate in $(type -ap convert); do
+  "$candidate" -version 2>/dev/null | grep -q ImageMagick && { imagemagick=$candidate; break; }
+done
+[[ -n $imagemagick ]] || fail "ImageMagick's convert not found (Debian: imagemagick)"
 
 work=$(mktemp -d)
 xvfb_pid="" viewer_pid=""
@@ -97,28 +104,11 @@ grep -q "W: --regenerate on does not work with --integrator-impl wavefront" "$wo
   fail "W with --regenerate on: $(cat "$work/refused.log")"
 
 echo "== the window's pixels"
-python3 - "$work/screen.xwd" "$work/shown.ppm" <<'PY'
-import struct, sys
-
-def read_xwd(path):
-    data = open(path, "rb").read()
-    h = struct.unpack(">25I", data[:100])
-    header_size, width, height, byte_order = h[0], h[4], h[5], h[7]
-    bpp, bytes_per_line, masks, ncolors = h[11], h[12], h[14:17], h[19]
-    if bpp not in (24, 32):
-        sys.exit(f"xwd: {bpp} bits per pixel, expected 24 or 32")
-    pixels = data[header_size + 12 * ncolors:]
-    step = bpp // 8
-    order = "little" if byte_order == 0 else "big"
-    rows = []
-    for y in range(height):
-        row = []
-        for x in range(width):
-            at = y * bytes_per_line + step * x
-            v = int.from_bytes(pixels[at:at + step], order)
-            row.append(tuple((v & m) >> ((m & -m).bit_length() - 1) for m in masks))
-        rows.append(row)
-    return width, height, rows
+# ImageMagick reads the X window dump (-strip: no comment line in the PPM it writes).
+"$imagemagick" "xwd:$work/screen.xwd" -strip -depth 8 "ppm:$work/screen.ppm" ||
+  fail "ImageMagick could not read the window dump"
+python3 - "$work/screen.ppm" "$work/shown.ppm" <<'PY'
+import sys
 
 def read_ppm(path):
     data = open(path, "rb").read()
@@ -127,7 +117,7 @@ def read_ppm(path):
     w, h = int(w), int(h)
     return w, h, [[tuple(rest[3 * (y * w + x):3 * (y * w + x) + 3]) for x in range(w)] for y in range(h)]
 
-sw, sh, screen = read_xwd(sys.argv[1])
+sw, sh, screen = read_ppm(sys.argv[1])
 pw, ph, shown = read_ppm(sys.argv[2])
 if sw < pw or sh < ph:
     sys.exit(f"screen {sw}x{sh} is smaller than the presented {pw}x{ph}")
