@@ -51,6 +51,7 @@ layout(constant_id = 14) const bool kRegeneratePaths = false;
 #include "lib/intersect.glsl"
 #include "lib/medium.glsl"
 #include "lib/rng.glsl"
+#include "lib/sampler.glsl"  // [sampler] every random decision goes through it
 #include "lib/sampling.glsl"
 
 #ifdef APERTURE_BAKED
@@ -168,13 +169,13 @@ struct PathState {
     uint medium;        // material whose interior the path is in (entered by refraction)
     uint bounce;
     uint surfacesHit;   // vertices reached: surface hits and medium scattering events
-    uvec4 rng;
+    Sampler rng;        // [sampler] the sample's random numbers (lib/sampler.glsl)
 };
 
-PathState StartPath(uvec4 rng, uvec2 pixel) {
+PathState StartPath(Sampler rng, uvec2 pixel) {
     PathState st;
-    if (kMotionBlur) gShutterTime = ShutterTime(rng);
-    st.dir = CameraRay(NextRand4(rng), pixel, st.origin);
+    if (kMotionBlur) gShutterTime = SampleShutterTime(rng);  // [sampler]
+    st.dir = CameraRay(SampleCamera(rng), pixel, st.origin);   // [sampler]
     st.radiance = vec3(0.0);
     st.throughput = vec3(1.0);
     st.prevPdf = 0.0;
@@ -196,7 +197,7 @@ bool Bounce(inout PathState st, inout uint rays) {
     bool scattered = false;
     if (kHasMedium && st.medium != kNoMedium) {
         if (t == kNoHit) return false;  // slipped out of a closed object: nothing to add
-        vec4 um = NextRand4(st.rng);
+        vec4 um = SampleMedium(st.rng, st.bounce);  // [sampler] channel, distance, direction
         scattered = SampleMedium(PlacedMaterial(st.medium), t, um.xy, st.throughput, t);
         if (scattered) {
             // Isotropic scattering. No light sample here: every emitter lies beyond the
@@ -206,7 +207,7 @@ bool Bounce(inout PathState st, inout uint rays) {
             st.origin += t * st.dir;
             st.dir = SampleUniformSphere(um.zw);
             st.prevSpecular = true;
-            if (!Survives(st.bounce, NextRand4(st.rng).x, st.throughput)) return false;
+            if (!Survives(st.bounce, SampleRouletteAfterScatter(st.rng, st.bounce), st.throughput)) return false;  // [sampler]
             ++st.bounce;
             return true;
         }
@@ -245,8 +246,8 @@ bool Bounce(inout PathState st, inout uint rays) {
 
     vec3 wo = -st.dir;
     vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
-    vec4 u = NextRand4(st.rng);
-    vec4 uLight = NextRand4(st.rng);
+    vec4 u = SampleSurface(st.rng, st.bounce);     // [sampler] x sub-lobe, yz direction, w lobe
+    vec4 uLight = SampleLight(st.rng, st.bounce);  // [sampler] x emitter, y part, zw point
     if (kHasMirror && u.w < mat.diffuse.a) {
         // Mirror, tinted by SPECRGB.
         st.dir = reflect(st.dir, n);
@@ -310,9 +311,9 @@ bool Bounce(inout PathState st, inout uint rays) {
         st.prevPoint = p;
         st.prevSpecular = false;
     }
-    // uLight.x also chose the light above; the rest of the path never sees it, so the
-    // reuse leaves the estimate unbiased.
-    if (!Survives(st.bounce, uLight.x, st.throughput)) return false;
+    // [sampler] Its own dimension, except that the independent sampler reuses uLight.x (the
+    // emitter choice) as it always did, for bit-identical images (unbiased: lib/sampler.glsl).
+    if (!Survives(st.bounce, SampleRouletteAfterSurface(st.rng, st.bounce, uLight.x), st.throughput)) return false;
     st.origin = OffsetOrigin(p, pError, ng, st.dir);
     ++st.bounce;
     return true;
@@ -353,19 +354,26 @@ void main() {
         vec4 sumSq = filmSumSq[pixelIndex];
         uint rays = 0u;
         uint nonFinite = 0u;
-        uvec4 first = uvec4(pixelIndex, pc.image.z, pc.params.x, 0u);  // sample s: + (0, s, 0, 0)
+        // [sampler] Sample s of this dispatch is the pixel's sample pc.image.z + s.
+        uint samplerKind = pc.mode.z & 0xfu, strataX = pc.mode.z >> 16u;
         if (kRegeneratePaths) {
             uint s = 0u;
             PathState st;
-            if (pc.image.w > 0u) st = StartPath(first, pixel);
+            if (pc.image.w > 0u) {
+                st = StartPath(StartSampler(samplerKind, pc.mode.w, strataX, pixelIndex, pc.image.z, pc.params.x), pixel);
+            }
             while (s < pc.image.w) {
                 if (Bounce(st, rays)) continue;
                 AddSample(st, pc.image.z + s, sum, sumSq, nonFinite);
-                if (++s < pc.image.w) st = StartPath(first + uvec4(0u, s, 0u, 0u), pixel);
+                if (++s < pc.image.w) {
+                    st = StartPath(StartSampler(samplerKind, pc.mode.w, strataX, pixelIndex, pc.image.z + s, pc.params.x),
+                                   pixel);
+                }
             }
         } else {
             for (uint s = 0u; s < pc.image.w; ++s) {
-                PathState st = StartPath(first + uvec4(0u, s, 0u, 0u), pixel);
+                PathState st = StartPath(
+                    StartSampler(samplerKind, pc.mode.w, strataX, pixelIndex, pc.image.z + s, pc.params.x), pixel);
                 while (Bounce(st, rays)) {
                 }
                 AddSample(st, pc.image.z + s, sum, sumSq, nonFinite);

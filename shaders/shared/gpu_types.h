@@ -65,6 +65,14 @@ APERTURE_CONST kNoEmitter = 0xffffffffu;
 APERTURE_CONST kIntegratorPath = 0;
 APERTURE_CONST kIntegratorDirect = 1;
 
+// Samplers and light sampling (--sampler, --light-sampling; shaders/lib/sampler.glsl and
+// lib/light_sampling.glsl), packed into GpuPushConstants::mode.z by PackSamplerMode.
+APERTURE_CONST kSamplerIndependent = 0;  // today's PCG stream (the default)
+APERTURE_CONST kSamplerStratified = 1;   // per-pixel jittered strata, padded per dimension
+APERTURE_CONST kSamplerSobol = 2;        // Owen-scrambled Sobol (Burley 2020), padded
+APERTURE_CONST kLightSamplingArea = 0;        // uniform by area, emitters by power (the default)
+APERTURE_CONST kLightSamplingSolidAngle = 1;  // cones, spherical rectangles, emitters by contribution
+
 // One cube or sphere. Rows of the affine maps (x' = dot(row, vec4(p, 1))).
 struct GpuShape {
     vec4 toObject[3];  // world -> object
@@ -152,7 +160,8 @@ struct GpuPushConstants {
     uvec4 params;     // x: seed, y: max depth, z: shape count, w: emitter count
     vec4 lens;        // x: focus distance, yzw: unused
     uvec4 mode;       // x: kIntegrator*, y: test hook: every y-th sample index is made
-                      // NaN (0 = never), zw: unused
+                      // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling*,
+                      // 16-31 stratified strata along x; w: stratified samples per pixel
 };
 
 #ifdef __cplusplus

@@ -6,6 +6,7 @@
 
 #include "shaders/shared/gpu_types.h"
 #include "tracer/render/kernel_features.h"
+#include "tracer/render/sampler_choice.h"
 
 namespace aperture {
 
@@ -40,6 +41,14 @@ const char* const kRenderUsage =
                          sample at once: auto (default: on for GPUs at --max-depth >= 4, off
                          for CPU devices such as lavapipe, where it costs more than it saves),
                          on or off
+  --sampler NAME         megakernel only: independent (default: a hash per sample and
+                         dimension), stratified (jittered strata of the spp, per pixel and
+                         dimension) or sobol (Owen-scrambled Sobol, padded per dimension);
+                         with stratified or sobol the EXR has no variance layer (per-pixel
+                         variance is no error estimate there: render replicas with --seed)
+  --light-sampling HOW   megakernel only: area (default: uniform points on an emitter chosen
+                         by power) or solid-angle (cones of spheres, spherical rectangles of
+                         box faces, emitters chosen by their estimated contribution)
   --frame N              render only camera frame N (default: every frame in turn)
   --motion-blur          the shutter opens at frame N and closes at frame N + 1: objects'
                          TRS and the camera move linearly in between (the last frame, with
@@ -151,6 +160,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             }
         } else if (a == "--regenerate") {
             o.regenerate = CheckedChoice(a, value(), ParseRegenerateChoice);
+        } else if (a == "--sampler") {
+            o.sampler = CheckedChoice(a, value(), ParseSampler);
+        } else if (a == "--light-sampling") {
+            o.lightSampling = CheckedChoice(a, value(), ParseLightSampling);
         } else if (a == "--integrator-impl") {
             o.integratorImpl = value();
             if (o.integratorImpl != "megakernel" && o.integratorImpl != "wavefront") {
@@ -217,6 +230,10 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
     if (o.integratorImpl == "wavefront" && o.regenerate != "auto") {
         throw UsageError("--regenerate " + o.regenerate +
                          " applies to the megakernel; the wavefront integrator always refills free slots");
+    }
+    if (o.integratorImpl == "wavefront" && (o.sampler != "independent" || o.lightSampling != "area")) {
+        throw UsageError("--sampler " + o.sampler + " and --light-sampling " + o.lightSampling +
+                         ": the wavefront integrator has only the independent sampler and area light sampling");
     }
     if (!o.devices.empty() && !o.device.empty()) throw UsageError("--device and --devices exclude each other");
     if (o.devices.empty() && (o.deterministic || o.chunkSpp > 0)) {

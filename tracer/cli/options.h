@@ -25,6 +25,8 @@ struct RenderOptions {
     std::string kernel = "auto";       // --kernel auto|generic|specialized|baked
     std::string geometry = "auto";     // --geometry auto|storage|uniform|shared (megakernel)
     std::string regenerate = "auto";   // --regenerate auto|on|off (megakernel)
+    std::string sampler = "independent";  // --sampler independent|stratified|sobol (megakernel)
+    std::string lightSampling = "area";   // --light-sampling area|solid-angle (megakernel)
     std::optional<int> frame;          // --frame N; default: every camera frame
     bool motionBlur = false;           // --motion-blur: shutter from frame N to N + 1
     std::string device;                // --device INDEX|NAME (or APERTURE_DEVICE)

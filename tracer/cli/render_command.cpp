@@ -13,6 +13,7 @@
 #include "tracer/render/film.h"
 #include "tracer/render/multi_device_render.h"
 #include "tracer/render/path_tracer.h"
+#include "tracer/render/sampler_choice.h"
 #include "tracer/render/wavefront_tracer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
@@ -62,12 +63,14 @@ std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
     return plans;
 }
 
-void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata) {
+// The variance layer only for the independent sampler: under stratified or QMC sampling the
+// per-pixel sample variance overstates the error of the mean (ExrMetadataFor says so).
+void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata, bool withVariance) {
     const ImageRGB mean = FilmMean(film);
     for (const std::string& path : plan.outputs) {
         if (FormatFromPath(path) == ImageFormat::Exr) {
-            const ImageRGB variance = FilmVarianceOfMean(film);
-            WriteExr(path, mean, &variance, metadata);
+            const ImageRGB variance = withVariance ? FilmVarianceOfMean(film) : ImageRGB{};
+            WriteExr(path, mean, withVariance ? &variance : nullptr, metadata);
         } else {
             WritePng(path, mean);
         }
@@ -146,7 +149,10 @@ int RunRender(const RenderOptions& o) {
                                             gpuScenes[i].materials.size(), ctx->Limits())
                             : ParseGeometryPlacement(o.geometry),
             .regenerate = ParseRegenerateChoice(o.regenerate),
+            .sampler = ParseSampler(o.sampler),
+            .lightSampling = ParseLightSampling(o.lightSampling),
         };
+        settings.samplerSamples = settings.spp;  // the strata span the whole render, all devices
         std::unique_ptr<PathTracer> tracer;
         std::unique_ptr<MultiDeviceRenderer> multi;
         // --integrator-impl wavefront: the kernel-per-stage integrator, one device.
@@ -212,11 +218,12 @@ int RunRender(const RenderOptions& o) {
                           .geometry = GeometryPlacementName(variant.geometry),
                           .geometryRequested = o.geometry,
                           .regeneratePaths = !wavefront && variant.regeneratePaths,
+                          .sampler = o.sampler, .lightSampling = o.lightSampling,
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
                           .devices = shared.devices, .schedule = shared.schedule,
                           .chunkSpp = shared.chunkSpp};
-        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats));
+        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats), o.sampler == "independent");
         if (!plan.stats.empty()) {
             WriteStatsFile(plan.stats, run, film, stats);
             Info("wrote " + plan.stats);

@@ -31,7 +31,14 @@ ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const Rende
         {"aperture:device", run.device},
         {"aperture:seconds", seconds},
         {"aperture:interrupted", run.interrupted ? "true" : "false"},
-        {"aperture:variance", "variance.* = per-pixel variance of the mean (s^2 / n)"},
+        {"aperture:sampler", run.sampler},
+        {"aperture:light_sampling", run.lightSampling},
+        {"aperture:variance",
+         run.sampler == "independent"
+             ? "variance.* = per-pixel variance of the mean (s^2 / n)"
+             : "omitted: under the " + run.sampler +
+                   " sampler the samples of a pixel are not independent, so s^2 / n is no estimate of the "
+                   "error of the mean; render independent replicas (--seed) and use their spread"},
     };
 }
 
@@ -46,6 +53,7 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     json.Field("integrator", run.integrator).Field("kernel_features", run.kernel);
     json.Field("geometry", run.geometry).Field("geometry_requested", run.geometryRequested);
     json.Field("regenerate_paths", run.regeneratePaths);
+    json.Field("sampler", run.sampler).Field("light_sampling", run.lightSampling);
     json.Field("spp", film.spp).Field("seconds", stats.seconds);
     json.Field("samples_per_second", SamplesPerSecond(film, stats));
     json.Field("rays", stats.rays);

@@ -23,6 +23,8 @@ struct RunInfo {
     std::string geometry;           // the placement that ran (after any fallback to storage)
     std::string geometryRequested;  // --geometry as given
     bool regeneratePaths = false;   // the megakernel ran with path regeneration
+    std::string sampler = "independent";  // --sampler
+    std::string lightSampling = "area";   // --light-sampling
     std::string device;
     bool interrupted = false;
     // --devices: what each device rendered, the schedule and its chunk (empty: one device).

@@ -8,7 +8,8 @@ add_library(aperture_render STATIC
   geometry_placement.cpp
   baked_kernel.cpp
   batching.cpp
-  film.cpp)
+  film.cpp
+  sampler_choice.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_scene aperture_io aperture_shaders
   aperture_wavefront_shaders)
@@ -18,7 +19,7 @@ aperture_add_test(render_tests
   SOURCES gpu_scene_test.cpp film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp
     motion_blur_test.cpp
     kernel_features_test.cpp baked_kernel_test.cpp geometry_placement_test.cpp
-    path_regeneration_test.cpp
+    path_regeneration_test.cpp sampler_choice_test.cpp
   LIBS aperture_render aperture_validation)
 
 # The mesh traversal test runs lib/bvh.glsl through its own small kernel.

@@ -10,6 +10,7 @@
 #include "tracer/render/baked_kernel.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
+#include "tracer/render/sampler_choice.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -169,7 +170,13 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     FillCamera(camera, s.width, s.height, pc);
     pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
     pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
-    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, 0u, 0u);
+    // --sampler, --light-sampling (sampler_choice.h): the stratified sampler stratifies the
+    // whole render's samples per pixel, of which this call may be a chunk.
+    const int64_t strata = std::clamp<int64_t>(s.samplerSamples > 0 ? s.samplerSamples : s.firstSample + s.spp, 1,
+                                               int64_t(1) << 31);
+    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery,
+                         PackSamplerMode(s.sampler, s.lightSampling, StrataAlongX(uint64_t(strata))),
+                         uint32_t(strata));
     const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
     const uint32_t groupsY = (uint32_t(s.height) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
 

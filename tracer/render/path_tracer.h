@@ -43,6 +43,12 @@ struct RenderSettings {
     // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
     GeometryPlacement geometry = GeometryPlacement::Storage;
     RegenerateChoice regenerate = RegenerateChoice::Auto;  // megakernel path regeneration
+    // Megakernel only (tracer/render/sampler_choice.h): where the random numbers come from,
+    // how emitters are sampled, and the samples per pixel the stratified sampler stratifies
+    // (0 = firstSample + spp; a multi-device render sets its total).
+    uint32_t sampler = gpu::kSamplerIndependent;
+    uint32_t lightSampling = gpu::kLightSamplingArea;
+    int64_t samplerSamples = 0;
 };
 
 /// Per-pixel sums of a render: sum.rgb radiance, sum.a finite samples; sumSq.rgb squares.

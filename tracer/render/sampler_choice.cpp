@@ -1,0 +1,48 @@
+#include "tracer/render/sampler_choice.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "shaders/shared/gpu_types.h"
+
+namespace aperture {
+
+uint32_t ParseSampler(const std::string& name) {
+    if (name == "independent") return gpu::kSamplerIndependent;
+    if (name == "stratified") return gpu::kSamplerStratified;
+    if (name == "sobol") return gpu::kSamplerSobol;
+    throw std::invalid_argument("expected independent, stratified or sobol, got '" + name + "'");
+}
+
+const char* SamplerName(uint32_t sampler) {
+    switch (sampler) {
+        case gpu::kSamplerStratified: return "stratified";
+        case gpu::kSamplerSobol: return "sobol";
+        default: return "independent";
+    }
+}
+
+uint32_t ParseLightSampling(const std::string& name) {
+    if (name == "area") return gpu::kLightSamplingArea;
+    if (name == "solid-angle") return gpu::kLightSamplingSolidAngle;
+    throw std::invalid_argument("expected area or solid-angle, got '" + name + "'");
+}
+
+const char* LightSamplingName(uint32_t lightSampling) {
+    return lightSampling == gpu::kLightSamplingSolidAngle ? "solid-angle" : "area";
+}
+
+uint32_t StrataAlongX(uint64_t n) {
+    if (n <= 1) return 1;
+    uint64_t x = uint64_t(std::sqrt(double(n)));
+    while (x * x > n) --x;
+    while (n % x != 0) --x;
+    return uint32_t(x);
+}
+
+uint32_t PackSamplerMode(uint32_t sampler, uint32_t lightSampling, uint32_t strataX) {
+    if (strataX > 0xffffu) throw std::invalid_argument("stratified sampler: too many strata");
+    return (sampler & 0xfu) | ((lightSampling & 0xfu) << 4) | (strataX << 16);
+}
+
+}  // namespace aperture

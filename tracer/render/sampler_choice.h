@@ -1,0 +1,27 @@
+// The run-time choices of where a path's random numbers come from (--sampler) and how
+// next-event estimation picks a point on an emitter (--light-sampling); the shaders'
+// lib/sampler.glsl and lib/light_sampling.glsl implement them, these name and pack them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace aperture {
+
+/// "independent", "stratified", "sobol" -> gpu::kSampler*; else std::invalid_argument
+/// listing the choices.
+uint32_t ParseSampler(const std::string& name);
+const char* SamplerName(uint32_t sampler);
+
+/// "area", "solid-angle" -> gpu::kLightSampling*; else std::invalid_argument.
+uint32_t ParseLightSampling(const std::string& name);
+const char* LightSamplingName(uint32_t lightSampling);
+
+/// Strata along x of the stratified sampler's 2D dimensions for n samples per pixel: the
+/// largest divisor of n not above sqrt(n) (16 for 256; 1 for a prime n, strata along y only).
+uint32_t StrataAlongX(uint64_t n);
+
+/// GpuPushConstants::mode.z (shared/gpu_types.h).
+uint32_t PackSamplerMode(uint32_t sampler, uint32_t lightSampling, uint32_t strataX);
+
+}  // namespace aperture
