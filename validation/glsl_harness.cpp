@@ -5,6 +5,7 @@
 
 #include "shaders/bsdf_eval_spv.h"
 #include "shaders/emitter_eval_spv.h"
+#include "shaders/sampler_eval_spv.h"
 #include "shaders/sampling_eval_spv.h"
 #include "tracer/vk/buffer.h"
 
@@ -24,6 +25,7 @@ std::span<const uint32_t> KernelSpirv(TestKernel kernel) {
         case TestKernel::Sampling: return Words(kSamplingEvalSpv);
         case TestKernel::Bsdf: return Words(kBsdfEvalSpv);
         case TestKernel::Emitter: return Words(kEmitterEvalSpv);
+        case TestKernel::Sampler: return Words(kSamplerEvalSpv);
     }
     throw std::invalid_argument("unknown test kernel");
 }

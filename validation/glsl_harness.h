@@ -19,7 +19,7 @@ namespace aperture::validation {
 /// One Vulkan context for the whole test process (device creation costs ~0.1 s on lavapipe).
 vk::Context& TestContext();
 
-enum class TestKernel { Sampling, Bsdf, Emitter };
+enum class TestKernel { Sampling, Bsdf, Emitter, Sampler };
 
 struct KernelCall {
     uint32_t mode = 0;

@@ -4,4 +4,5 @@ aperture_compile_shaders(aperture_test_shaders
   sampling_eval.comp
   bsdf_eval.comp
   emitter_eval.comp
+  sampler_eval.comp
   reintersect_fuzz.comp)
