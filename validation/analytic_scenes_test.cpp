@@ -29,7 +29,10 @@ ImageRGB Constant(int res, double value) {
 }
 
 // tolerance: |image mean - exact mean| per channel, relative to the exact mean.
-void ExpectMatches(const std::string& name, const RenderOutput& r, const ImageRGB& exact, double tolerance) {
+void ExpectMatches(const std::string& scene, const RenderOutput& r, const ImageRGB& exact, double tolerance) {
+    // The scene and the estimator (the test's parameter name, e.g. sobol_area).
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string name = scene + "_" + test.substr(test.find('/') + 1);
     EXPECT_EQ(r.stats.nonFiniteSamples, 0u) << name;
     Estimate truth;
     truth.mean = exact;
@@ -48,37 +51,58 @@ void ExpectMatches(const std::string& name, const RenderOutput& r, const ImageRG
 
 int64_t Spp(int64_t ci) { return TierValue(ci, 16 * ci); }
 
-TEST(AnalyticScenes, DiffuseFurnaceIsItsAlbedoAtAnyDepth) {
+// Every scene with every sampler and light sampling (render_harness.h: the non-independent
+// samplers are tested through independent replicas, as their per-pixel variance is no
+// error estimate).
+class AnalyticScenes : public ::testing::TestWithParam<Estimator> {};
+
+std::string EstimatorLabel(const ::testing::TestParamInfo<Estimator>& info) {
+    std::string name = info.param.Name();
+    for (char& c : name) c = (c == '/' || c == '-') ? '_' : c;
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Estimators, AnalyticScenes,
+                         ::testing::Values(Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingArea},
+                                           Estimator{gpu::kSamplerStratified, gpu::kLightSamplingArea},
+                                           Estimator{gpu::kSamplerSobol, gpu::kLightSamplingArea}),
+                         EstimatorLabel);
+
+TEST_P(AnalyticScenes, DiffuseFurnaceIsItsAlbedoAtAnyDepth) {
     const Scene s = LoadValidationScene("furnace_diffuse.txt");
     for (uint32_t depth : {1u, 8u}) {
-        ExpectMatches("furnace_diffuse_d" + std::to_string(depth), RenderScene(s, 32, Spp(256), 1, depth),
+        ExpectMatches("furnace_diffuse_d" + std::to_string(depth), RenderScene(s, 32, Spp(256), 1, depth, GetParam()),
                       Constant(32, 0.5), 2e-3);
     }
 }
 
-TEST(AnalyticScenes, MirrorFurnaceIsExactlyOne) {
-    const RenderOutput r = RenderScene(LoadValidationScene("furnace_mirror.txt"), 32, 16, 1, 2);
+TEST_P(AnalyticScenes, MirrorFurnaceIsExactlyOne) {
+    const RenderOutput r = RenderScene(LoadValidationScene("furnace_mirror.txt"), 32, 16, 1, 2, GetParam());
     ExpectMatches("furnace_mirror", r, Constant(32, 1.0), 1e-6);
 }
 
-TEST(AnalyticScenes, GlassFurnaceIsOneIncludingTotalInternalReflection) {
-    const RenderOutput r = RenderScene(LoadValidationScene("furnace_glass.txt"), 32, Spp(256), 1, 64);
+TEST_P(AnalyticScenes, GlassFurnaceIsOneIncludingTotalInternalReflection) {
+    // Replicas of 16 spp are too skewed here for a t test (rare long TIR paths, roulette
+    // weights up to 1 / 0.44): 9 of 3072 pixel-channels failed with sobol while the image
+    // mean stayed within 1 standard error; 64 spp per replica make the replica means normal.
+    const int64_t spp = GetParam().sampler == gpu::kSamplerIndependent ? Spp(256) : Spp(1024);
+    const RenderOutput r = RenderScene(LoadValidationScene("furnace_glass.txt"), 32, spp, 1, 64, GetParam());
     ExpectMatches("furnace_glass", r, Constant(32, 1.0), 1e-3);
 }
 
-TEST(AnalyticScenes, MixtureFurnaceIsOne) {
-    const RenderOutput r = RenderScene(LoadValidationScene("furnace_mixture.txt"), 32, Spp(256), 1, 64);
+TEST_P(AnalyticScenes, MixtureFurnaceIsOne) {
+    const RenderOutput r = RenderScene(LoadValidationScene("furnace_mixture.txt"), 32, Spp(256), 1, 64, GetParam());
     ExpectMatches("furnace_mixture", r, Constant(32, 1.0), 1e-3);
 }
 
-TEST(AnalyticScenes, InsideSphereLightMatchesTheTruncatedSeries) {
+TEST_P(AnalyticScenes, InsideSphereLightMatchesTheTruncatedSeries) {
     // L_d = rho Le s sum_{k<d} (rho (1 - s))^k, s = (r / R)^2 (see the scene file).
     const Scene s = LoadValidationScene("inside_sphere_light.txt");
     const double rho = 0.5, le = 25.0, frac = (1.0 / 5.0) * (1.0 / 5.0);
     for (uint32_t depth : {1u, 8u}) {
         double expected = 0.0, term = rho * le * frac;
         for (uint32_t k = 0; k < depth; ++k, term *= rho * (1.0 - frac)) expected += term;
-        ExpectMatches("inside_sphere_light_d" + std::to_string(depth), RenderScene(s, 32, Spp(256), 3, depth),
+        ExpectMatches("inside_sphere_light_d" + std::to_string(depth), RenderScene(s, 32, Spp(256), 3, depth, GetParam()),
                       Constant(32, expected), 5e-3);
     }
 }
@@ -105,7 +129,7 @@ ImageRGB PlaneImage(const Scene& scene, PlaneLights lights) {
     });
 }
 
-TEST(AnalyticScenes, ClosedFormIrradianceAgreesWithQuadrature) {
+TEST(AnalyticSceneFormulas, ClosedFormIrradianceAgreesWithQuadrature) {
     const Scene scene = LoadValidationScene("plane_cube_light.txt");
     const glm::dmat4 box(ObjectToWorld(scene.objects[1].FrameAt(0)));
     for (const glm::dvec3 x : {glm::dvec3(0, 0, 0), glm::dvec3(1.5, 0, -2), glm::dvec3(-3, 0, 1)}) {
@@ -118,26 +142,26 @@ TEST(AnalyticScenes, ClosedFormIrradianceAgreesWithQuadrature) {
     }
 }
 
-TEST(AnalyticScenes, PlaneUnderSphereLight) {
+TEST_P(AnalyticScenes, PlaneUnderSphereLight) {
     const Scene s = LoadValidationScene("plane_sphere_light.txt");
-    ExpectMatches("plane_sphere_light", RenderScene(s, 32, Spp(1024), 5, 2), PlaneImage(s, {.sphere = true}), 5e-3);
+    ExpectMatches("plane_sphere_light", RenderScene(s, 32, Spp(1024), 5, 2, GetParam()), PlaneImage(s, {.sphere = true}), 5e-3);
 }
 
-TEST(AnalyticScenes, PlaneUnderBoxLight) {
+TEST_P(AnalyticScenes, PlaneUnderBoxLight) {
     const Scene s = LoadValidationScene("plane_cube_light.txt");
-    ExpectMatches("plane_cube_light", RenderScene(s, 32, Spp(1024), 6, 2), PlaneImage(s, {.box = true}), 5e-3);
+    ExpectMatches("plane_cube_light", RenderScene(s, 32, Spp(1024), 6, 2, GetParam()), PlaneImage(s, {.box = true}), 5e-3);
 }
 
-TEST(AnalyticScenes, PlaneUnderTwoLights) {
+TEST_P(AnalyticScenes, PlaneUnderTwoLights) {
     const Scene s = LoadValidationScene("plane_two_lights.txt");
-    ExpectMatches("plane_two_lights", RenderScene(s, 32, Spp(1024), 7, 2), PlaneImage(s, {.sphere = true, .box = true}),
+    ExpectMatches("plane_two_lights", RenderScene(s, 32, Spp(1024), 7, 2, GetParam()), PlaneImage(s, {.sphere = true, .box = true}),
                   5e-3);
 }
 
-TEST(AnalyticScenes, BranchChoiceFollowsReflAndRefr) {
+TEST_P(AnalyticScenes, BranchChoiceFollowsReflAndRefr) {
     // See scenes/validation/branch_choice.txt: red counts mirror events exactly.
     const int64_t spp = Spp(256);
-    const RenderOutput r = RenderScene(LoadValidationScene("branch_choice.txt"), 16, spp, 9, 1);
+    const RenderOutput r = RenderScene(LoadValidationScene("branch_choice.txt"), 16, spp, 9, 1, GetParam());
     const double p = 0.3, n = double(spp);
     double total = 0.0, dispersion = 0.0, blue = 0.0, blueVar = 0.0;
     for (size_t i = 0; i < r.film.sum.size(); ++i) {
@@ -158,10 +182,16 @@ TEST(AnalyticScenes, BranchChoiceFollowsReflAndRefr) {
     const double blueZ = (blue - 0.45) / (std::sqrt(blueVar) / pixels);
     std::printf("branch choice: P(mirror) %.5f (z %.2f), per-pixel dispersion p %.3g, diffuse share %.5f (z %.2f)\n",
                 total / trials, z, dispersionP, blue, blueZ);
-    EXPECT_LT(std::abs(z), 4.0);
-    EXPECT_GT(dispersionP, 1e-3);  // over-dispersed: counts not independent per sample
-    EXPECT_LT(dispersionP, 1.0 - 1e-3);  // under-dispersed: samples not independent draws
-    EXPECT_LT(std::abs(blueZ), 4.0);
+    EXPECT_LT(std::abs(z), 4.0);  // binomial variance: conservative under stratification
+    if (GetParam().sampler == gpu::kSamplerIndependent) {
+        EXPECT_GT(dispersionP, 1e-3);  // over-dispersed: counts not independent per sample
+        EXPECT_LT(dispersionP, 1.0 - 1e-3);  // under-dispersed: samples not independent draws
+    } else {
+        // Stratified and QMC samples of a pixel are not independent draws by design: their
+        // counts are under-dispersed, so only the upper tail (correlated excess) is tested.
+        EXPECT_GT(dispersionP, 1e-3);
+    }
+    EXPECT_LT(std::abs(blueZ), 4.0);  // blueVar from the replicas' spread
 }
 
 }  // namespace
