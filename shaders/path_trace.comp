@@ -48,6 +48,7 @@ layout(constant_id = 14) const bool kRegeneratePaths = false;
 #include "lib/bsdf.glsl"
 #include "lib/bvh.glsl"
 #include "lib/emitters.glsl"
+#include "lib/light_sampling.glsl"  // [light-sampling] --light-sampling area|solid-angle
 #include "lib/intersect.glsl"
 #include "lib/medium.glsl"
 #include "lib/rng.glsl"
@@ -233,10 +234,9 @@ bool Bounce(inout PathState st, inout uint rays) {
     if (shape.info.z != kNoEmitter) {
         float weight = 1.0;
         if (!st.prevSpecular) {
-            GpuEmitter em = SceneEmitter(shape.info.z);
-            float cosLight = abs(dot(ng, st.dir));
-            float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, st.prevPoint);
-            float lightPdf = em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
+            // [light-sampling] The density NEE from prevPoint gives this hit (same strategy).
+            float lightPdf = LightHitPdf((pc.mode.z >> 4u) & 0xfu, shape.info.z, shape, p, pObj, hitTriangle,
+                                         st.prevPoint, t, abs(dot(ng, st.dir)), APERTURE_EMITTER_COUNT);
             weight = PowerHeuristic(st.prevPdf, lightPdf);
         }
         st.radiance += st.throughput * mat.emission.rgb * weight;
@@ -273,7 +273,8 @@ bool Bounce(inout PathState st, inout uint rays) {
         bool directOnly = pc.mode.x == kIntegratorDirect;
         uint emitterCount = APERTURE_EMITTER_COUNT;
         if (emitterCount > 0u) {
-            EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw, p);
+            uint lightEmitter;  // [light-sampling] the emitter choice and the point on it
+            EmitterSample ls = SampleLightFrom((pc.mode.z >> 4u) & 0xfu, uLight, emitterCount, p, lightEmitter);
             vec3 toLight = ls.position - p;
             float dist2 = dot(toLight, toLight);
             float dist = sqrt(dist2);

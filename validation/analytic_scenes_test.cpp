@@ -65,7 +65,10 @@ std::string EstimatorLabel(const ::testing::TestParamInfo<Estimator>& info) {
 INSTANTIATE_TEST_SUITE_P(Estimators, AnalyticScenes,
                          ::testing::Values(Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingArea},
                                            Estimator{gpu::kSamplerStratified, gpu::kLightSamplingArea},
-                                           Estimator{gpu::kSamplerSobol, gpu::kLightSamplingArea}),
+                                           Estimator{gpu::kSamplerSobol, gpu::kLightSamplingArea},
+                                           Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingSolidAngle},
+                                           Estimator{gpu::kSamplerStratified, gpu::kLightSamplingSolidAngle},
+                                           Estimator{gpu::kSamplerSobol, gpu::kLightSamplingSolidAngle}),
                          EstimatorLabel);
 
 TEST_P(AnalyticScenes, DiffuseFurnaceIsItsAlbedoAtAnyDepth) {
@@ -102,7 +105,12 @@ TEST_P(AnalyticScenes, InsideSphereLightMatchesTheTruncatedSeries) {
     for (uint32_t depth : {1u, 8u}) {
         double expected = 0.0, term = rho * le * frac;
         for (uint32_t k = 0; k < depth; ++k, term *= rho * (1.0 - frac)) expected += term;
-        ExpectMatches("inside_sphere_light_d" + std::to_string(depth), RenderScene(s, 32, Spp(256), 3, depth, GetParam()),
+        // With cone sampling NEE is almost noise-free here, which leaves Russian roulette's
+        // bimodal weights (survive with 1/8, weight 8) as the noise: a pixel with few survivors
+        // has a low mean and a low variance, so a t test at 256 spp rejected 3 of 1024 pixels
+        // (image mean within 0.7 standard errors); 1024 spp brings the CLT back.
+        const int64_t spp = GetParam().lightSampling == gpu::kLightSamplingArea ? Spp(256) : Spp(1024);
+        ExpectMatches("inside_sphere_light_d" + std::to_string(depth), RenderScene(s, 32, spp, 3, depth, GetParam()),
                       Constant(32, expected), 5e-3);
     }
 }

@@ -88,7 +88,7 @@ float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec
     return MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, triangles[triangle]);
 }
 
-EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
+EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u, float selection) {
     // Smallest k with u.x < cdf[k]: the CDF's last entry is 1, so k < count.
     uint first = floatBitsToUint(em.faceCdf0.x);
     uint lo = 0u, hi = em.info.w - 1u;
@@ -107,7 +107,7 @@ EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u) {
     EmitterSample r;
     r.position = ToWorldPoint(s, pObj);
     r.normal = normalize(ToWorldNormal(s, cross(tri.v1.xyz - tri.v0.xyz, tri.v2.xyz - tri.v0.xyz)));
-    r.pdfArea = em.faceCdf1.w * MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, tri);
+    r.pdfArea = selection * MeshTriangleProbability(em, triangle) / TriangleWorldArea(s, tri);
     r.shape = em.info.x;
     return r;
 }
@@ -117,12 +117,14 @@ float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec
 }
 #endif
 
-// A point on emitter e for light arriving at world position ref.
-EmitterSample SampleEmitter(uint e, vec3 u, vec3 ref) {
+// A point on emitter e for light arriving at world position ref; pdfArea includes the
+// probability `selection` of having chosen e ([light-sampling]: lib/light_sampling.glsl
+// passes its own; SampleEmitter below the power table's).
+EmitterSample SampleEmitterSelected(uint e, vec3 u, vec3 ref, float selection) {
     GpuEmitter em = SceneEmitter(e);
     GpuShape s = SceneShape(em.info.x);
 #ifdef APERTURE_MESHES
-    if (em.info.y == kShapeMesh) return SampleMeshEmitter(em, s, u);
+    if (em.info.y == kShapeMesh) return SampleMeshEmitter(em, s, u, selection);
 #endif
     vec3 pObj;
     vec3 nObj;
@@ -158,9 +160,11 @@ EmitterSample SampleEmitter(uint e, vec3 u, vec3 ref) {
     EmitterSample r;
     r.position = ToWorldPoint(s, pObj);
     r.normal = normalize(ToWorldNormal(s, nObj));
-    r.pdfArea = em.faceCdf1.w * pdfArea;
+    r.pdfArea = selection * pdfArea;
     r.shape = em.info.x;
     return r;
 }
+
+EmitterSample SampleEmitter(uint e, vec3 u, vec3 ref) { return SampleEmitterSelected(e, u, ref, SceneEmitter(e).faceCdf1.w); }
 
 #endif

@@ -136,7 +136,9 @@ struct GpuEmitter {
     vec4 faceCdf0;      // cube: cumulative world areas of faces 0..3 (normalised);
                         // mesh: x = first entry of its triangle CDF (uint bits)
     vec4 faceCdf1;      // cube: faces 4..5 in xy; z: total world area; w: P(select)
-    vec4 selectCdf;     // x: cumulative selection probability up to and including this one
+    vec4 selectCdf;     // x: cumulative selection probability up to and including this one;
+                        // y: luminance of the emitted radiance, z: world surface area (the
+                        // weights of --light-sampling solid-angle, lib/light_sampling.glsl)
 };
 
 // Counters written by the shader with atomics, read back by the host after each batch.

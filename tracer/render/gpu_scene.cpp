@@ -251,6 +251,9 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
             }
             shape.info.z = uint32_t(data.emitters.size());
             power.push_back(area * Luminance(glm::vec3(data.materials[obj.material].emission)));
+            // --light-sampling solid-angle weighs emitters by radiance times solid angle.
+            em.selectCdf.y = Luminance(glm::vec3(data.materials[obj.material].emission));
+            em.selectCdf.z = area;
             data.emitters.push_back(em);
         }
         data.shapes.push_back(shape);
@@ -269,7 +272,7 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
         const float p = totalPower > 0.0f ? power[e] / totalPower : 1.0f / float(power.size());
         running += p;
         data.emitters[e].faceCdf1.w = p;
-        data.emitters[e].selectCdf = glm::vec4(e + 1 == data.emitters.size() ? 1.0f : running, 0, 0, 0);
+        data.emitters[e].selectCdf.x = e + 1 == data.emitters.size() ? 1.0f : running;
     }
 
     // Top level: the shapes' world bounds, so a ray visits only the shapes near it. A node

@@ -1,0 +1,331 @@
+// Next-event estimation's choice of emitter and of a point on it, and the matching density at
+// a BSDF-sampled emitter hit (`aperture render --light-sampling`):
+// - area (the default): lib/emitters.glsl as it always was: an emitter from the power table
+//   (area times luminance), a uniform point on its surface (on a box, on the faces the
+//   shading point sees);
+// - solid-angle: the emitter chosen by an estimate of its contribution at the shading point,
+//   luminance times the solid angle it subtends (clamped to 2 pi); then a direction uniform in
+//   what it subtends: the cone of a sphere (pbrt-v4's Sphere::Sample from a reference
+//   point), the spherical rectangles of a box's visible faces (Urena, Fajardo and King 2013,
+//   "An Area-Preserving Parametrization for Spherical Rectangles"), each face chosen by its
+//   solid angle. Where that is not possible (the point inside the emitter, an unevenly scaled
+//   sphere, a mesh) or not accurate in float (a face of under kMinRectangleSolidAngle), the
+//   area density is used, and the MIS side makes the same choice, so both agree.
+// Every density here is per solid angle at the shading point and includes the selection.
+// Requires what lib/emitters.glsl requires.
+#ifndef APERTURE_LIGHT_SAMPLING_GLSL
+#define APERTURE_LIGHT_SAMPLING_GLSL
+
+#include "lib/emitters.glsl"
+#include "lib/sampling.glsl"
+
+// Below this (steradians) a face's spherical rectangle is sampled by area: the rectangle's
+// solid angle is a difference of angles near 2 pi, whose float error would then dominate.
+const float kMinRectangleSolidAngle = 1e-3;
+const float kTwoPi = 6.28318530717958647692;
+
+vec3 ToWorldVector(GpuShape s, vec3 v) {
+    return vec3(dot(s.toWorld[0].xyz, v), dot(s.toWorld[1].xyz, v), dot(s.toWorld[2].xyz, v));
+}
+
+vec3 ShapeCentre(GpuShape s) { return vec3(s.toWorld[0].w, s.toWorld[1].w, s.toWorld[2].w); }
+
+// ---- Spheres: the cone of directions (pbrt-v4 Sphere::Sample with a reference point).
+
+struct SphereCone {
+    vec3 centre;
+    float radius;
+    float sin2ThetaMax;
+    float cosThetaMax;
+    float solidAngle;  // 0: no cone (the point inside, or an ellipsoid)
+};
+
+SphereCone ConeOf(GpuShape s, vec3 ref) {
+    SphereCone c;
+    c.centre = ShapeCentre(s);
+    // Column lengths of the linear map: its scale along each object axis.
+    vec3 l = vec3(length(ToWorldVector(s, vec3(1, 0, 0))), length(ToWorldVector(s, vec3(0, 1, 0))),
+                  length(ToWorldVector(s, vec3(0, 0, 1))));
+    c.radius = 0.5 * (l.x + l.y + l.z) / 3.0;
+    c.solidAngle = 0.0;
+    c.sin2ThetaMax = 0.0;
+    c.cosThetaMax = 1.0;
+    float dist2 = dot(c.centre - ref, c.centre - ref);
+    bool evenScale = max(l.x, max(l.y, l.z)) - min(l.x, min(l.y, l.z)) <= 1e-5 * max(l.x, max(l.y, l.z));
+    if (!evenScale || dist2 <= c.radius * c.radius * 1.0001) return c;
+    c.sin2ThetaMax = c.radius * c.radius / dist2;
+    c.cosThetaMax = sqrt(max(0.0, 1.0 - c.sin2ThetaMax));
+    // 1 - cos for small cones without cancellation (pbrt-v4: below sin^2 of 1.5 degrees).
+    float oneMinusCos = c.sin2ThetaMax < 0.00068523 ? 0.5 * c.sin2ThetaMax : 1.0 - c.cosThetaMax;
+    c.solidAngle = kTwoPi * oneMinusCos;
+    return c;
+}
+
+// A point on the cap the cone sees, uniform in solid angle; normal outward.
+vec3 SampleCone(SphereCone c, vec3 ref, vec2 u, out vec3 normal) {
+    float sinThetaMax = sqrt(c.sin2ThetaMax);
+    float cosTheta = (c.cosThetaMax - 1.0) * u.x + 1.0;
+    float sin2Theta = 1.0 - cosTheta * cosTheta;
+    if (c.sin2ThetaMax < 0.00068523) {
+        sin2Theta = c.sin2ThetaMax * u.x;
+        cosTheta = sqrt(1.0 - sin2Theta);
+    }
+    // Angle at the centre between the axis (towards ref) and the point.
+    float cosAlpha = sin2Theta / sinThetaMax + cosTheta * sqrt(max(0.0, 1.0 - sin2Theta / c.sin2ThetaMax));
+    float sinAlpha = sqrt(max(0.0, 1.0 - cosAlpha * cosAlpha));
+    float phi = kTwoPi * u.y;
+    vec3 w = vec3(sinAlpha * cos(phi), sinAlpha * sin(phi), cosAlpha);
+    normal = FrameFromNormal(normalize(c.centre - ref)) * -w;
+    return c.centre + c.radius * normal;
+}
+
+// ---- Box faces: spherical rectangles (Urena et al. 2013, section 3).
+
+struct SphericalRectangle {
+    vec3 o, x, y, z;  // the reference point and the rectangle's local frame (z away from it)
+    float x0, x1, y0, y1, z0;
+    float b0, b1, k, solidAngle;
+};
+
+// The rectangle corner + a ex + b ey (a, b in [0, 1]; ex, ey orthogonal) seen from o.
+SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o) {
+    SphericalRectangle r;
+    r.o = o;
+    float exl = length(ex), eyl = length(ey);
+    r.x = ex / exl;
+    r.y = ey / eyl;
+    r.z = cross(r.x, r.y);
+    vec3 d = corner - o;
+    r.z0 = dot(d, r.z);
+    if (r.z0 > 0.0) {
+        r.z = -r.z;
+        r.z0 = -r.z0;
+    }
+    r.x0 = dot(d, r.x);
+    r.y0 = dot(d, r.y);
+    r.x1 = r.x0 + exl;
+    r.y1 = r.y0 + eyl;
+    vec3 v00 = vec3(r.x0, r.y0, r.z0), v01 = vec3(r.x0, r.y1, r.z0);
+    vec3 v10 = vec3(r.x1, r.y0, r.z0), v11 = vec3(r.x1, r.y1, r.z0);
+    vec3 n0 = normalize(cross(v00, v10)), n1 = normalize(cross(v10, v11));
+    vec3 n2 = normalize(cross(v11, v01)), n3 = normalize(cross(v01, v00));
+    float g0 = acos(clamp(-dot(n0, n1), -1.0, 1.0)), g1 = acos(clamp(-dot(n1, n2), -1.0, 1.0));
+    float g2 = acos(clamp(-dot(n2, n3), -1.0, 1.0)), g3 = acos(clamp(-dot(n3, n0), -1.0, 1.0));
+    r.b0 = n0.z;
+    r.b1 = n2.z;
+    r.k = kTwoPi - g2 - g3;
+    r.solidAngle = g0 + g1 - r.k;
+    return r;
+}
+
+vec3 SampleSphericalRectangle(SphericalRectangle r, vec2 u) {
+    float au = u.x * r.solidAngle + r.k;
+    float fu = (cos(au) * r.b0 - r.b1) / sin(au);
+    float cu = clamp((fu > 0.0 ? 1.0 : -1.0) / sqrt(fu * fu + r.b0 * r.b0), -1.0, 1.0);
+    float xu = clamp(-(cu * r.z0) / max(sqrt(1.0 - cu * cu), 1e-7), r.x0, r.x1);
+    float d = sqrt(xu * xu + r.z0 * r.z0);
+    float h0 = r.y0 / sqrt(d * d + r.y0 * r.y0), h1 = r.y1 / sqrt(d * d + r.y1 * r.y1);
+    float hv = h0 + u.y * (h1 - h0), hv2 = hv * hv;
+    float yv = hv2 < 1.0 - 1e-6 ? hv * d / sqrt(1.0 - hv2) : r.y1;
+    return r.o + xu * r.x + yv * r.y + r.z0 * r.z;
+}
+
+// Face f of the canonical cube (axis f >> 1, side (f & 1) ? +0.5 : -0.5) in world space.
+SphericalRectangle CubeFaceRectangle(GpuShape s, uint f, vec3 ref) {
+    uint axis = f >> 1u;
+    vec3 e0 = vec3(0.0), e1 = vec3(0.0), e2 = vec3(0.0);
+    e0[axis] = (f & 1u) == 1u ? 0.5 : -0.5;
+    e1[(axis + 1u) % 3u] = 1.0;
+    e2[(axis + 2u) % 3u] = 1.0;
+    vec3 corner = ToWorldPoint(s, e0 - 0.5 * e1 - 0.5 * e2);
+    return MakeSphericalRectangle(corner, ToWorldVector(s, e1), ToWorldVector(s, e2), ref);
+}
+
+// Choice weights of the faces a point outside the box sees: the rectangle's solid angle, or
+// for a face too small for it (sampled by area) its area's projected solid angle. 0 for the
+// faces it does not see. Returns their sum.
+float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], out bool byRectangle[6]) {
+    float area[6];
+    VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
+    float sum = 0.0;
+    for (uint f = 0u; f < 6u; ++f) {
+        weight[f] = 0.0;
+        byRectangle[f] = false;
+        if (area[f] <= 0.0) continue;
+        SphericalRectangle r = CubeFaceRectangle(s, f, ref);
+        if (r.solidAngle >= kMinRectangleSolidAngle) {
+            weight[f] = r.solidAngle;
+            byRectangle[f] = true;
+        } else {
+            vec3 c = r.o + (0.5 * (r.x0 + r.x1)) * r.x + (0.5 * (r.y0 + r.y1)) * r.y + r.z0 * r.z;
+            float d2 = dot(c - ref, c - ref);
+            weight[f] = max(area[f] * abs(r.z0) / (d2 * sqrt(d2)), 1e-20);
+        }
+        sum += weight[f];
+    }
+    return sum;
+}
+
+bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoint(s, ref)), vec3(0.5))); }
+
+// ---- Emitter choice by estimated contribution.
+
+// Luminance times an estimate of the solid angle emitter e subtends at ref, clamped to 2 pi:
+// exact for a sphere's cone, projected face areas over distance squared for a box, a quarter
+// of the area (a convex body's mean projected area) over the squared distance to the centre
+// otherwise. Any positive weight keeps the estimate unbiased; these make it efficient.
+float ContributionWeight(uint e, vec3 ref) {
+    GpuEmitter em = SceneEmitter(e);
+    GpuShape s = SceneShape(em.info.x);
+    float omega;
+    if (em.info.y == kShapeSphere && ConeOf(s, ref).solidAngle > 0.0) {
+        omega = ConeOf(s, ref).solidAngle;
+    } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
+        vec3 rObj = ToObjectPoint(s, ref);
+        float area[6];
+        VisibleFaceAreas(em, rObj, area);
+        omega = 0.0;
+        for (uint f = 0u; f < 6u; ++f) {
+            if (area[f] <= 0.0) continue;
+            vec3 c = vec3(0.0);
+            c[f >> 1u] = (f & 1u) == 1u ? 0.5 : -0.5;
+            vec3 toFace = ToWorldPoint(s, c) - ref;
+            vec3 n = normalize(ToWorldNormal(s, 2.0 * c));
+            float d2 = dot(toFace, toFace);
+            omega += area[f] * abs(dot(n, toFace)) / (d2 * sqrt(d2));
+        }
+    } else {
+        vec3 toCentre = ShapeCentre(s) - ref;
+        omega = 0.25 * em.selectCdf.z / max(dot(toCentre, toCentre), 1e-30);
+    }
+    return max(em.selectCdf.y, 1e-6) * clamp(omega, 1e-30, kTwoPi);
+}
+
+// Probability that the contribution-weighted choice at ref picks emitter e.
+float ContributionProbability(uint e, uint count, vec3 ref) {
+    if (count <= 1u) return 1.0;
+    float total = 0.0;
+    for (uint i = 0u; i < count; ++i) total += ContributionWeight(i, ref);
+    return ContributionWeight(e, ref) / total;
+}
+
+uint SelectEmitterByContribution(float u, uint count, vec3 ref, out float probability) {
+    probability = 1.0;
+    if (count <= 1u) return 0u;
+    float total = 0.0;
+    for (uint i = 0u; i < count; ++i) total += ContributionWeight(i, ref);
+    float target = u * total, running = 0.0;
+    for (uint i = 0u; i + 1u < count; ++i) {
+        float w = ContributionWeight(i, ref);
+        running += w;
+        if (target < running) {
+            probability = w / total;
+            return i;
+        }
+    }
+    probability = ContributionWeight(count - 1u, ref) / total;
+    return count - 1u;
+}
+
+// ---- Solid-angle sampling of one emitter, and its density at a hit.
+
+// Density per solid angle at ref of sampling world point p (normal cos cosLight to the ray,
+// distance t) on emitter e, without the choice of e.
+float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, float t, float cosLight) {
+    GpuEmitter em = SceneEmitter(e);
+    GpuShape s = SceneShape(em.info.x);
+    if (em.info.y == kShapeSphere) {
+        SphereCone c = ConeOf(s, ref);
+        if (c.solidAngle > 0.0) return 1.0 / c.solidAngle;
+    } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
+        float weight[6];
+        bool byRectangle[6];
+        float sum = CubeFaceWeights(em, s, ref, weight, byRectangle);
+        vec3 q = abs(pObj);
+        uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
+        uint f = 2u * axis + (pObj[axis] > 0.0 ? 1u : 0u);
+        if (weight[f] <= 0.0) return 0.0;  // a face ref does not see: never sampled
+        if (byRectangle[f]) return 1.0 / sum;  // (weight / sum) / weight
+        float area[6];
+        VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
+        return (weight[f] / sum) / area[f] * t * t / max(cosLight, 1e-12);
+    }
+    return EmitterHitAreaPdf(em, s, pObj, triangle, ref) * t * t / max(cosLight, 1e-12);
+}
+
+// A point on emitter e by solid angle from ref (u.x: face or triangle, u.yz: the point),
+// with pdfArea = its solid-angle density (times `selection`) converted to area at the point.
+EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection) {
+    GpuEmitter em = SceneEmitter(e);
+    GpuShape s = SceneShape(em.info.x);
+    EmitterSample r;
+    r.shape = em.info.x;
+    float pdfSolid = 0.0;
+    if (em.info.y == kShapeSphere) {
+        SphereCone c = ConeOf(s, ref);
+        if (c.solidAngle <= 0.0) return SampleEmitterSelected(e, u, ref, selection);
+        r.position = SampleCone(c, ref, u.yz, r.normal);
+        pdfSolid = 1.0 / c.solidAngle;
+    } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
+        float weight[6];
+        bool byRectangle[6];
+        float sum = CubeFaceWeights(em, s, ref, weight, byRectangle);
+        float target = u.x * sum, running = 0.0;
+        uint face = 6u;
+        for (uint f = 0u; f < 6u; ++f) {
+            if (weight[f] <= 0.0) continue;
+            running += weight[f];
+            face = f;  // the last visible face also catches rounding at the top
+            if (target < running) break;
+        }
+        if (face == 6u) return SampleEmitterSelected(e, u, ref, selection);  // sees no face (on it)
+        SphericalRectangle rect = CubeFaceRectangle(s, face, ref);
+        vec3 nObj = vec3(0.0);
+        nObj[face >> 1u] = (face & 1u) == 1u ? 1.0 : -1.0;
+        r.normal = normalize(ToWorldNormal(s, nObj));
+        if (byRectangle[face]) {
+            r.position = SampleSphericalRectangle(rect, u.yz);
+            pdfSolid = 1.0 / sum;
+        } else {
+            r.position = rect.o + (rect.x0 + u.y * (rect.x1 - rect.x0)) * rect.x +
+                         (rect.y0 + u.z * (rect.y1 - rect.y0)) * rect.y + rect.z0 * rect.z;
+            float area[6];
+            VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
+            r.pdfArea = selection * (weight[face] / sum) / area[face];
+            return r;
+        }
+    } else {
+        return SampleEmitterSelected(e, u, ref, selection);
+    }
+    vec3 toLight = r.position - ref;
+    float dist2 = dot(toLight, toLight);
+    r.pdfArea = selection * pdfSolid * abs(dot(r.normal, toLight)) / (dist2 * sqrt(dist2));
+    return r;
+}
+
+// ---- What the path calls: uLight = (emitter choice, part, point), as SampleLight returns it.
+
+EmitterSample SampleLightFrom(uint lightSampling, vec4 uLight, uint count, vec3 ref, out uint emitter) {
+    if (lightSampling == kLightSamplingSolidAngle) {
+        float selection;
+        emitter = SelectEmitterByContribution(uLight.x, count, ref, selection);
+        return SampleEmitterSolidAngle(emitter, uLight.yzw, ref, selection);
+    }
+    emitter = SelectEmitter(uLight.x, count);
+    return SampleEmitter(emitter, uLight.yzw, ref);
+}
+
+// MIS: the density per solid angle with which next-event estimation from `ref` would have
+// produced this emitter hit (emitter e, shape s, world point p, object point pObj, distance
+// t, |cos| at the emitter). The area branch is the megakernel's expression, unchanged.
+float LightHitPdf(uint lightSampling, uint e, GpuShape s, vec3 p, vec3 pObj, uint triangle, vec3 ref, float t,
+                  float cosLight, uint count) {
+    GpuEmitter em = SceneEmitter(e);
+    if (lightSampling == kLightSamplingSolidAngle) {
+        return ContributionProbability(e, count, ref) * EmitterSolidAnglePdf(e, ref, p, pObj, triangle, t, cosLight);
+    }
+    float areaPdf = EmitterHitAreaPdf(em, s, pObj, triangle, ref);
+    return em.faceCdf1.w * areaPdf * t * t / max(cosLight, 1e-12);
+}
+
+#endif
