@@ -24,7 +24,7 @@ using aperture::testing::MaterialBlock;
 using aperture::testing::ObjectBlock;
 
 constexpr double kPi = std::numbers::pi;
-const double kAlpha = SidakAlpha(0.01, 6);  // the chi-square tests of this file
+const double kAlpha = SidakAlpha(0.01, 11);  // the chi-square tests of this file
 
 GpuSceneData BuildScene(const std::string& objects) {
     const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) + MaterialBlock(1, "1 0.5 0.5", 0, 0, 0, 7) +
@@ -48,10 +48,11 @@ struct EmitterSamples {
 };
 
 // Samples as NEE draws them for a shading point at `from` (a cube: only the faces it sees).
-EmitterSamples Sample(const GpuSceneData& scene, uint32_t count, glm::vec3 from) {
+EmitterSamples Sample(const GpuSceneData& scene, uint32_t count, glm::vec3 from,
+                      uint32_t lightSampling = gpu::kLightSamplingArea) {
     KernelCall call;
     call.mode = gpu::kModeSampleEmitter;
-    call.params[0] = glm::vec4(from, 0.0f);
+    call.params[0] = glm::vec4(from, float(lightSampling));
     call.count = count;
     call.outputsPerItem = 2;
     call.selector = uint32_t(scene.emitters.size());
@@ -63,13 +64,14 @@ EmitterSamples Sample(const GpuSceneData& scene, uint32_t count, glm::vec3 from)
 
 // For rays from `origin`: (EmitterAreaPdf at the nearest emitter hit, t, |cos|, emitter) and
 // the selection probability, as the megakernel computes them for MIS.
-std::vector<glm::vec4> Hits(const GpuSceneData& scene, glm::vec3 origin, const std::vector<glm::vec4>& dirs) {
+std::vector<glm::vec4> Hits(const GpuSceneData& scene, glm::vec3 origin, const std::vector<glm::vec4>& dirs,
+                            uint32_t lightSampling = gpu::kLightSamplingArea) {
     KernelCall call;
     call.mode = gpu::kModeEmitterHit;
     call.count = uint32_t(dirs.size());
     call.outputsPerItem = 2;
     call.selector = uint32_t(scene.emitters.size());
-    call.params[0] = glm::vec4(origin, 0.0f);
+    call.params[0] = glm::vec4(origin, float(lightSampling));
     call.inputs = dirs;
     call.binding2 = Bytes(scene.shapes);
     call.binding3 = Bytes(scene.emitters);
@@ -129,12 +131,12 @@ TEST(GlslEmitters, EllipsoidAreaSamplingMatchesEmitterAreaPdf) {
 // Points NEE draws on a box for a shading point at `from` (GPU world), in the domain of its
 // faces: uniform by area over the faces `from` sees (all six from inside), none elsewhere,
 // and the density the MIS side reports at each point (rays from `from`) must agree.
-void ExpectBoxArea(glm::vec3 from, const char* where) {
+void ExpectBoxArea(glm::vec3 from, const char* where, uint32_t lightSampling = gpu::kLightSamplingArea) {
     const GpuSceneData scene = BuildScene(OneShape("cube"));
     const Affine a = ShapeTransform(scene.shapes[0]);
     const glm::dvec3 fromObj = a.inverse * (glm::dvec3(from) - a.offset);
     const uint32_t count = TierValue(1u << 20, 1u << 22);
-    const EmitterSamples s = Sample(scene, count, from);
+    const EmitterSamples s = Sample(scene, count, from, lightSampling);
     // Domain: x in [0, 6) = face index + first in-face coordinate, y = second coordinate.
     const int perFace = 12;
     Chi2Grid grid({0.0, 0.0}, {6.0, 1.0}, 6 * perFace, perFace);
@@ -146,8 +148,19 @@ void ExpectBoxArea(glm::vec3 from, const char* where) {
     };
     for (uint32_t i = 0; i < count; ++i) {
         int face;
-        const glm::dvec2 uv = faceCoords(a.inverse * (glm::dvec3(s.raw[2 * i]) - a.offset), &face);
-        grid.Add({face + std::clamp(uv.x, 0.0, 1.0 - 1e-12), uv.y});
+        glm::dvec2 uv = faceCoords(a.inverse * (glm::dvec3(s.raw[2 * i]) - a.offset), &face);
+        // The face from the sample's normal (M^T n in object space): a point a solid-angle
+        // sampler computes in world space may round past the face's edge.
+        int normalFace;
+        faceCoords(glm::transpose(a.linear) * glm::dvec3(s.raw[2 * i + 1]), &normalFace);
+        if (normalFace != face) {
+            const int axis = normalFace / 2;
+            glm::dvec3 p = a.inverse * (glm::dvec3(s.raw[2 * i]) - a.offset);
+            p[axis] = (normalFace & 1) ? 0.5 : -0.5;
+            uv = faceCoords(glm::clamp(p, glm::dvec3(-0.5), glm::dvec3(0.5)), &face);
+            face = normalFace;
+        }
+        grid.Add({face + std::clamp(uv.x, 0.0, 1.0 - 1e-12), std::clamp(uv.y, 0.0, 1.0 - 1e-12)});
     }
     const bool inside = glm::all(glm::lessThanEqual(glm::abs(fromObj), glm::dvec3(0.5)));
     std::vector<glm::vec4> dirs;
@@ -157,22 +170,24 @@ void ExpectBoxArea(glm::vec3 from, const char* where) {
         const int face = std::min(5, int(p.x)), axis = face / 2;
         glm::dvec3 q(0.0);
         q[axis] = (face & 1) ? 0.5 : -0.5;
-        q[(axis + 1) % 3] = (p.x - face) - 0.5;
-        q[(axis + 2) % 3] = p.y - 0.5;
+        // Nodes on a face's edge aim just inside it, so the hit is on that face.
+        q[(axis + 1) % 3] = std::clamp((p.x - face) - 0.5, -0.4999, 0.4999);
+        q[(axis + 2) % 3] = std::clamp(p.y - 0.5, -0.4999, 0.4999);
         glm::dvec3 n(0.0);
         n[axis] = (face & 1) ? 1.0 : -1.0;
-        dirs.push_back(glm::vec4(glm::vec3(a.linear * q + a.offset - glm::dvec3(from)), 0.0f));
+        // Unit directions: the solid-angle side converts its density with t and cos.
+        dirs.push_back(glm::vec4(glm::vec3(glm::normalize(a.linear * q + a.offset - glm::dvec3(from))), 0.0f));
         faceArea.push_back(Jacobian(a, n));
         seen.push_back(inside || fromObj[axis] * n[axis] > 0.5);
     }
-    const std::vector<glm::vec4> h = Hits(scene, from, dirs);
+    const std::vector<glm::vec4> h = Hits(scene, from, dirs, lightSampling);
     std::vector<double> density;
     for (size_t k = 0; k < dirs.size(); ++k) {
         density.push_back(seen[k] ? h[2 * k + 1].x * h[2 * k].x * faceArea[k] : 0.0);
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("box by area from %s: %s\n", where, r.Describe().c_str());
+    std::printf("box %s from %s: %s\n", lightSampling ? "by solid angle" : "by area", where, r.Describe().c_str());
 }
 
 TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
@@ -190,18 +205,19 @@ TEST(GlslEmitters, BoxAreaSamplingFromOutsideKeepsToTheVisibleFaces) {
 // surface once, or outside a box, where the directions to its visible faces meet them once
 // and NEE samples no other face: SampleEmitter's directions against sel * EmitterAreaPdf *
 // t^2 / cos, the megakernel's MIS density at a BSDF-sampled hit (0 for directions that miss).
-void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool inside) {
-    const GpuSceneData scene = BuildScene(OneShape(type));
+void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool inside,
+                      uint32_t lightSampling = gpu::kLightSamplingArea, const std::string& objects = "") {
+    const GpuSceneData scene = BuildScene(objects.empty() ? OneShape(type) : objects);
     // The GPU scene's world is shifted to put the camera at (0, 0, 0), as are its samples.
     const glm::vec3 from(glm::dvec3(pointInFile) - scene.origin);
     const uint32_t count = TierValue(1u << 20, 1u << 22);
-    const EmitterSamples s = Sample(scene, count, from);
+    const EmitterSamples s = Sample(scene, count, from, lightSampling);
     // The box's MIS density jumps across its edges; fine nodes keep those cells accurate.
     Chi2Grid grid = Chi2Grid::Spherical(101, 51, type == "cube" ? 15 : 5);
     for (uint32_t i = 0; i < count; ++i) grid.AddDirection(glm::dvec3(s.raw[2 * i]) - glm::dvec3(from));
     std::vector<glm::vec4> dirs;
     for (const glm::dvec2& p : grid.Nodes()) dirs.push_back(glm::vec4(glm::vec3(FromSpherical(p)), 0.0f));
-    const std::vector<glm::vec4> h = Hits(scene, from, dirs);
+    const std::vector<glm::vec4> h = Hits(scene, from, dirs, lightSampling);
     std::vector<double> density;
     for (size_t k = 0; k < dirs.size(); ++k) {
         const glm::vec4 hit = h[2 * k];
@@ -210,8 +226,137 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("%s solid angle from %s: %s\n", type.c_str(), inside ? "inside" : "outside",
-                r.Describe().c_str());
+    std::printf("%s %s sampling from %s: %s\n", type.c_str(), lightSampling ? "solid-angle" : "area",
+                inside ? "inside" : "outside", r.Describe().c_str());
+}
+
+// --light-sampling solid-angle (lib/light_sampling.glsl): what NEE draws against the density
+// LightHitPdf gives MIS, for a sphere's cone and a rotated, unevenly scaled box's spherical
+// rectangles from outside, and for the area fall-backs (inside; an ellipsoid).
+const std::string kRoundSphere = ObjectBlock(0, "sphere", 0, "0.5 -1 2", "30 45 10", "3 3 3");
+
+// A sphere's cone from outside: sampled directions uniform in the cone (chi-square in the
+// cone's (phi, (1 - cos theta) / (1 - cos theta_max)) square), every point on the sphere's
+// visible cap, and the MIS density in each sampled direction 1 / (2 pi (1 - cos theta_max)).
+// (A chi-square over all directions cannot resolve the density's jump at the cone's edge.)
+void ExpectCone(glm::dvec3 fromInFile, const char* what) {
+    const GpuSceneData scene = BuildScene(kRoundSphere);
+    const Affine a = ShapeTransform(scene.shapes[0]);
+    const glm::dvec3 c = a.offset, x = fromInFile - scene.origin;
+    const double r = 1.5, d = glm::length(c - x);
+    const double cosMax = std::sqrt(1.0 - r * r / (d * d)), omega = 2.0 * kPi * (1.0 - cosMax);
+    const uint32_t count = TierValue(1u << 20, 1u << 22);
+    const EmitterSamples s = Sample(scene, count, glm::vec3(x), gpu::kLightSamplingSolidAngle);
+    const glm::dvec3 axis = (c - x) / d;
+    const glm::dvec3 t = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 b = glm::cross(axis, t);
+    const int bins = 32;
+    std::vector<double> observed(bins * bins, 0.0);
+    std::vector<glm::vec4> dirs;
+    double worstRadius = 0.0;
+    for (uint32_t i = 0; i < count; ++i) {
+        const glm::dvec3 p(s.raw[2 * i]);
+        worstRadius = std::max(worstRadius, std::abs(glm::length(p - c) - r) / r);
+        const glm::dvec3 w = glm::normalize(p - x);
+        const double v = std::clamp((1.0 - glm::dot(w, axis)) / (1.0 - cosMax), 0.0, 1.0 - 1e-12);
+        const double phi = std::atan2(glm::dot(w, b), glm::dot(w, t)) / (2.0 * kPi) + 0.5;
+        observed[size_t(int(v * bins) * bins + std::min(bins - 1, int(phi * bins)))] += 1.0;
+        if (i < 4096) dirs.push_back(glm::vec4(glm::vec3(w), 0.0f));
+    }
+    EXPECT_LT(worstRadius, 1e-4) << "a sample off the sphere";
+    const std::vector<double> expected(observed.size(), double(count) / (bins * bins));
+    const ChiSquareResult chi = PearsonChiSquare(observed, expected);
+    EXPECT_GE(chi.pValue, kAlpha) << what << ": chi2 " << chi.statistic;
+    const std::vector<glm::vec4> h = Hits(scene, glm::vec3(x), dirs, gpu::kLightSamplingSolidAngle);
+    double worstPdf = 0.0;
+    for (size_t k = 0; k < dirs.size(); ++k) {
+        ASSERT_EQ(h[2 * k].w, 0.0f) << "a sampled direction misses the sphere";
+        const double pdf = h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
+        worstPdf = std::max(worstPdf, std::abs(pdf * omega - 1.0));
+    }
+    EXPECT_LT(worstPdf, 2e-3) << what << ": MIS density differs from 1 / solid angle";
+    std::printf("sphere cone %s (solid angle %.4f sr): chi2 %.1f dof %d p %.3g, MIS density within %.1e\n", what,
+                omega, chi.statistic, chi.dof, chi.pValue, worstPdf);
+}
+
+TEST(GlslLightSampling, SphereConeIsUniformAndMatchesMisDensity) { ExpectCone({4.0, 1.0, 5.0}, "from afar"); }
+
+TEST(GlslLightSampling, NearSphereConeIsUniformAndMatchesMisDensity) {
+    ExpectCone({0.5 + 1.8, -1.0, 2.0}, "from 1.2 radii");  // a wide cone
+}
+
+// The box's faces from outside, in the domain of its faces (as by area above): the density
+// per area that spherical-rectangle sampling produces is the MIS density times cos / t^2.
+TEST(GlslLightSampling, BoxSphericalRectanglesMatchMisDensity) {
+    const GpuSceneData scene = BuildScene(OneShape("cube"));
+    ExpectBoxArea(glm::vec3(glm::dvec3(4.0, 1.0, 5.0) - scene.origin), "outside", gpu::kLightSamplingSolidAngle);
+    ExpectBoxArea(glm::vec3(glm::dvec3(1.5, -0.5, 3.0) - scene.origin), "near", gpu::kLightSamplingSolidAngle);
+}
+
+TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
+    ExpectSolidAngle("cube", {0.6f, -0.2f, 2.0f}, true, gpu::kLightSamplingSolidAngle);
+}
+
+TEST(GlslLightSampling, EllipsoidFallsBackToAreaAndMatchesMisDensity) {
+    ExpectSolidAngle("sphere", {0.9f, -0.3f, 2.1f}, true, gpu::kLightSamplingSolidAngle);
+}
+
+// From outside, every cone or rectangle sample faces the point: the MIS density over all
+// directions integrates to 1 (area sampling of a sphere wastes the far half).
+TEST(GlslLightSampling, SolidAngleDensityIntegratesToOne) {
+    for (const std::string& objects : {kRoundSphere, OneShape("cube")}) {
+        const GpuSceneData scene = BuildScene(objects);
+        const glm::vec3 x(4.0f, 1.0f, 5.0f);
+        const EmitterSamples s = Sample(scene, 1u << 16, x, gpu::kLightSamplingSolidAngle);
+        for (uint32_t i = 0; i < (1u << 16); ++i) {
+            ASSERT_GE(glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])), 0.0f) << "a back-facing sample";
+        }
+        std::vector<glm::vec4> dirs;
+        const int nPhi = 1024, nCos = 1024;
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int j = 0; j < nCos; ++j)
+            for (int i = 0; i < nPhi; ++i)
+                dirs.push_back(glm::vec4(glm::vec3(FromSpherical({-kPi + 2 * kPi * (i + u(rng)) / nPhi, -1.0 + 2.0 * (j + u(rng)) / nCos})), 0));
+        const std::vector<glm::vec4> h = Hits(scene, x, dirs, gpu::kLightSamplingSolidAngle);
+        double sum = 0.0, sumSq = 0.0;
+        for (size_t k = 0; k < dirs.size(); ++k) {
+            const glm::vec4 hit = h[2 * k];
+            const double f = hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
+            sum += f;
+            sumSq += f * f;
+        }
+        const double n = double(dirs.size()), integral = sum / n;
+        const double se = std::sqrt((sumSq / n - integral * integral) / n);
+        EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4) << objects;
+        std::printf("solid-angle density from outside: integral %.5f (se %.1e)\n", integral, se);
+    }
+}
+
+TEST(GlslLightSampling, ChoiceFollowsContributionAtThePoint) {
+    // A dim near sphere, a bright far box, a bright far sphere: from x the choice must follow
+    // the probabilities the MIS side reports, which differ from the power table.
+    const GpuSceneData scene = BuildScene(ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "1 1 1") +
+                                          ObjectBlock(1, "cube", 1, "5 0 0", "10 20 30", "2 1 3") +
+                                          ObjectBlock(2, "sphere", 1, "-5 0 0", "0 0 0", "3 3 3"));
+    const glm::vec3 x(glm::dvec3(0.0, 2.0, 0.5) - scene.origin);
+    KernelCall call{.mode = gpu::kModeContributionProbability, .count = 3, .selector = 3};
+    call.params[0] = glm::vec4(x, float(gpu::kLightSamplingSolidAngle));
+    call.binding2 = Bytes(scene.shapes);
+    call.binding3 = Bytes(scene.emitters);
+    const std::vector<glm::vec4> prob = Harness().Run(call);
+    EXPECT_NEAR(prob[0].x + prob[1].x + prob[2].x, 1.0, 1e-5);
+    EXPECT_GT(prob[0].x, scene.emitters[0].faceCdf1.w) << "the near emitter should gain";
+    const uint32_t count = 1u << 20;
+    const EmitterSamples s = Sample(scene, count, x, gpu::kLightSamplingSolidAngle);
+    std::vector<double> observed(3, 0.0), expected(3);
+    for (uint32_t i = 0; i < count; ++i) observed[size_t(s.raw[2 * i + 1].w)] += 1.0;
+    for (int e = 0; e < 3; ++e) expected[e] = count * prob[e].x;
+    const ChiSquareResult r = PearsonChiSquare(observed, expected);
+    EXPECT_GE(r.pValue, kAlpha) << "chi2 " << r.statistic;
+    std::printf("contribution choice: P = (%.4f, %.4f, %.4f), power table (%.4f, %.4f, %.4f), chi2 %.2f dof %d p %.4g\n",
+                prob[0].x, prob[1].x, prob[2].x, scene.emitters[0].faceCdf1.w, scene.emitters[1].faceCdf1.w,
+                scene.emitters[2].faceCdf1.w, r.statistic, r.dof, r.pValue);
 }
 
 TEST(GlslEmitters, EllipsoidSolidAngleFromInsideMatchesMisDensity) {

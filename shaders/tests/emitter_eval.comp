@@ -16,6 +16,7 @@ layout(push_constant) uniform Push { GpuTestPush pc; };
 
 #include "lib/emitters.glsl"
 #include "lib/intersect.glsl"
+#include "lib/light_sampling.glsl"
 #include "lib/rng.glsl"
 
 void main() {
@@ -23,13 +24,16 @@ void main() {
     if (i >= pc.info.x) return;
     uint count = pc.info.w;
     uint mode = pc.info.y;
-    if (mode == kModeSampleEmitter) {
+    uint lightSampling = uint(pc.params[0].w);
+    if (mode == kModeContributionProbability) {
+        outputs[i] = vec4(ContributionProbability(i, count, pc.params[0].xyz), 0.0, 0.0, 0.0);
+    } else if (mode == kModeSampleEmitter) {
         uvec4 rng = uvec4(i, pc.info.z, floatBitsToUint(pc.params[2].w), 0u);
         // As the megakernel does: x selects the emitter, yzw pick the point, seen from
         // params[0].xyz.
         vec4 u = NextRand4(rng);
-        uint e = SelectEmitter(u.x, count);
-        EmitterSample s = SampleEmitter(e, u.yzw, pc.params[0].xyz);
+        uint e;
+        EmitterSample s = SampleLightFrom(lightSampling, u, count, pc.params[0].xyz, e);
         outputs[2u * i] = vec4(s.position, s.pdfArea);
         outputs[2u * i + 1u] = vec4(s.normal, float(e));
     } else if (mode == kModeEmitterHit) {
@@ -55,6 +59,13 @@ void main() {
         vec3 p = o + tBest * d;
         vec3 pObj = ToObjectPoint(s, p);
         vec3 ng = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
+        float cosLight = abs(dot(ng, d));
+        if (lightSampling == kLightSamplingSolidAngle) {
+            float pdf = EmitterSolidAnglePdf(hit, o, p, pObj, 0u, tBest, cosLight);
+            outputs[2u * i] = vec4(pdf * cosLight / (tBest * tBest), tBest, cosLight, float(hit));
+            outputs[2u * i + 1u] = vec4(ContributionProbability(hit, count, o), 0.0, 0.0, 0.0);
+            return;
+        }
         outputs[2u * i] = vec4(EmitterAreaPdf(em, s, pObj, o), tBest, abs(dot(ng, d)), float(hit));
         outputs[2u * i + 1u] = vec4(em.faceCdf1.w, 0.0, 0.0, 0.0);
     }

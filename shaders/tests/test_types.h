@@ -29,9 +29,12 @@ APERTURE_TEST_CONST kModeSampleRemainder = 0;  // outputs 2 per sample: (wi, ok)
 APERTURE_TEST_CONST kModeEvalRemainder = 1;    // inputs 2 per item: wo, wi; outputs (f, pdf), reversed
 APERTURE_TEST_CONST kModeFresnel = 2;          // inputs[i].xy: (cosI, eta); outputs[i].x: R
 
-// Modes of emitter_eval.comp (emitter count info.w; params[0].xyz: viewpoint).
+// Modes of emitter_eval.comp (emitter count info.w; params[0].xyz: viewpoint, params[0].w:
+// kLightSampling*, lib/light_sampling.glsl).
 APERTURE_TEST_CONST kModeSampleEmitter = 0;  // outputs (position, pdfArea), (normal, emitter)
 APERTURE_TEST_CONST kModeEmitterHit = 1;     // inputs[i].xyz: direction; outputs (pdfArea, t, cos, emitter or -1), (selection prob, 0, 0, 0)
+                                             // (solid-angle: pdfArea = the emitter's solid-angle density * cos / t^2)
+APERTURE_TEST_CONST kModeContributionProbability = 2;  // item e: (P(choose e) at the viewpoint, 0, 0, 0)
 
 // Modes of reintersect_fuzz.comp (cubes and spheres from binding 2, or triangles from
 // binding 3); each item writes kReintersectOutputs vec4s. info.w = 1: the negative control
