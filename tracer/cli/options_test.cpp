@@ -41,6 +41,27 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_EQ(p.integrator, "direct");
 }
 
+TEST(RenderOptions, SamplerAndLightSamplingFlags) {
+    const RenderOptions d = ParseRenderOptions({"s.txt"});
+    EXPECT_EQ(d.sampler, "independent");
+    EXPECT_EQ(d.lightSampling, "area");
+    for (const char* name : {"independent", "stratified", "sobol"}) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--sampler", name}).sampler, name);
+    }
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--light-sampling", "solid-angle"}).lightSampling, "solid-angle");
+    EXPECT_EQ(UsageMessage({"s.txt", "--sampler", "halton"}),
+              "--sampler: expected independent, stratified or sobol, got 'halton'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--light-sampling", "cone"}), "--light-sampling: expected area or solid-angle, got 'cone'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--sampler"}), "--sampler needs a value");
+    // The wavefront kernels draw from today's stream only: an error, not a silent default.
+    EXPECT_NE(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "sobol"}).find("wavefront"),
+              std::string::npos);
+    EXPECT_NE(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--light-sampling", "solid-angle"})
+                  .find("wavefront"),
+              std::string::npos);
+    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "independent"}), "(no error)");
+}
+
 TEST(RenderOptions, GeometryPlacementFlag) {
     EXPECT_EQ(ParseRenderOptions({"s.txt"}).geometry, "auto");
     for (const char* g : {"auto", "storage", "uniform", "shared"}) {

@@ -161,6 +161,30 @@ TEST_F(RenderCli, GeometryPlacementRunsCleanAndIsRecorded) {
     }
 }
 
+// --sampler and --light-sampling reach the stats JSON and the EXR metadata; the EXR of a
+// stratified or Sobol render has no variance layer, and its metadata says why.
+TEST_F(RenderCli, SamplerIsRecordedAndVarianceOmittedUnderQmc) {
+    Write("tiny.txt", kTinyScene);
+    for (const std::string sampler : {"independent", "sobol"}) {
+        const CliRun r = Aperture("render tiny.txt --quiet --frame 0 --spp 4 -o q.exr --stats q.json --sampler " +
+                                  sampler + " --light-sampling solid-angle");
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::stringstream json;
+        json << std::ifstream(dir_ / "q.json").rdbuf();
+        EXPECT_NE(json.str().find("\"sampler\": \"" + sampler + "\""), std::string::npos) << json.str();
+        EXPECT_NE(json.str().find("\"light_sampling\": \"solid-angle\""), std::string::npos) << json.str();
+        const aperture::ExrImage exr = aperture::ReadExr((dir_ / "q.exr").string());
+        EXPECT_EQ(exr.variance.has_value(), sampler == "independent");
+        std::string recorded, variance;
+        for (const auto& [key, value] : exr.metadata) {
+            if (key == "aperture:sampler") recorded = value;
+            if (key == "aperture:variance") variance = value;
+        }
+        EXPECT_EQ(recorded, sampler);
+        EXPECT_EQ(variance.rfind("omitted", 0) == 0, sampler != "independent") << variance;
+    }
+}
+
 TEST_F(RenderCli, GeometryFallbackIsNoticedAndRecorded) {
     // 600 spheres: more than the 512 uniform records and than 64 KiB of shared memory holds.
     std::string scene = kTinyScene;
