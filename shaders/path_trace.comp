@@ -198,7 +198,7 @@ bool Bounce(inout PathState st, inout uint rays) {
     bool scattered = false;
     if (kHasMedium && st.medium != kNoMedium) {
         if (t == kNoHit) return false;  // slipped out of a closed object: nothing to add
-        vec4 um = SampleMedium(st.rng, st.bounce);  // [sampler] channel, distance, direction
+        vec4 um = SampleFreeFlight(st.rng, st.bounce);  // [sampler] channel, distance, direction
         scattered = SampleMedium(PlacedMaterial(st.medium), t, um.xy, st.throughput, t);
         if (scattered) {
             // Isotropic scattering. No light sample here: every emitter lies beyond the

@@ -168,7 +168,7 @@ vec4 SampleLight(inout Sampler s, uint bounce) {
 }
 
 // x: colour channel of the free flight, y: its distance, z, w: scattered direction.
-vec4 SampleMedium(inout Sampler s, uint bounce) {
+vec4 SampleFreeFlight(inout Sampler s, uint bounce) {
     if (s.kind == kSamplerIndependent) return NextRand4(s.rng);
     uint d = BounceDim(bounce);
     return vec4(SampleDim1(s, d + kDimMediumChannel), SampleDim1(s, d + kDimMediumDistance),
