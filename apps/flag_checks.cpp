@@ -38,6 +38,8 @@ void CheckFlagCombinations(const RenderOptions& o) {
     require(support.compaction, o.compaction.has_value(), "--compaction " + o.compaction.value_or(""));
     require(support.materialSort, o.materialSort != "off", "--material-sort " + o.materialSort);
     require(support.motionBlur, o.motionBlur, "--motion-blur");
+    require(support.sampler, o.sampler != "independent", "--sampler " + o.sampler);
+    require(support.lightSampling, o.lightSampling != "area", "--light-sampling " + o.lightSampling);
 
     if (o.materialSort != "off" && o.compaction == "none") {
         throw UsageError("--material-sort " + o.materialSort +

@@ -54,6 +54,8 @@ const std::vector<std::pair<Args, std::string>>& Variants() {
         {{"--compaction", "none"}, "W"},       {{"--compaction", "atomic"}, "W"},
         {{"--compaction", "subgroup"}, "W"},   {{"--compaction", "scan"}, "W"},
         {{"--material-sort", "bin"}, "W"},     {{"--motion-blur"}, "MWD"},
+        {{"--sampler", "stratified"}, "MWD"},  {{"--sampler", "sobol"}, "MWD"},
+        {{"--light-sampling", "solid-angle"}, "MWD"},
     };
     return variants;
 }
@@ -83,7 +85,8 @@ TEST(FlagChecks, EveryVariantFlagWithEveryIntegrator) {
 TEST(FlagChecks, DefaultValuesAskForNothingAndWorkEverywhere) {
     for (const Selector& s : Selectors()) {
         const Args args = Join(Join({"s.txt"}, s.args), {"--kernel", "auto", "--geometry", "auto", "--regenerate",
-                                                         "auto", "--material-sort", "off"});
+                                                         "auto", "--material-sort", "off", "--sampler",
+                                                         "independent", "--light-sampling", "area"});
         EXPECT_EQ(Error(args), "") << ::testing::PrintToString(args);
         EXPECT_EQ(IntegratorKindFor(ParseRenderOptions(args)), s.kind);
     }

@@ -62,12 +62,14 @@ std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
     return plans;
 }
 
-void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata) {
+// The variance layer only for the independent sampler: under stratified or QMC sampling the
+// per-pixel sample variance overstates the error of the mean (ExrMetadataFor says so).
+void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata, bool withVariance) {
     const ImageRGB mean = FilmMean(film);
     for (const std::string& path : plan.outputs) {
         if (FormatFromPath(path) == ImageFormat::Exr) {
-            const ImageRGB variance = FilmVarianceOfMean(film);
-            WriteExr(path, mean, &variance, metadata);
+            const ImageRGB variance = withVariance ? FilmVarianceOfMean(film) : ImageRGB{};
+            WriteExr(path, mean, withVariance ? &variance : nullptr, metadata);
         } else {
             WritePng(path, mean);
         }
@@ -166,11 +168,12 @@ int RunRender(const RenderOptions& o) {
                           .geometry = GeometryPlacementName(report.geometry),
                           .geometryRequested = o.geometry,
                           .regeneratePaths = report.regeneratePaths,
+                          .sampler = o.sampler, .lightSampling = o.lightSampling,
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
                           .devices = report.devices, .schedule = report.schedule,
                           .chunkSpp = report.chunkSpp};
-        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats));
+        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats), o.sampler == "independent");
         if (!plan.stats.empty()) {
             WriteStatsFile(plan.stats, run, film, stats);
             Info("wrote " + plan.stats);

@@ -1,6 +1,7 @@
 #include "apps/render_setup.h"
 
 #include "apps/flag_checks.h"
+#include "tracer/render/sampler_choice.h"
 #include "tracer/render/wavefront_tracer.h"
 
 namespace aperture {
@@ -27,6 +28,9 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         .integrator = o.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath,
         .kernel = ParseKernelChoice(o.kernel),
         .regenerate = ParseRegenerateChoice(o.regenerate),
+        .sampler = ParseSampler(o.sampler),
+        .lightSampling = ParseLightSampling(o.lightSampling),
+        .samplerSamples = spp,  // the strata span the whole render, all devices
     };
     if (o.geometry != "auto") {
         settings.geometry = ParseGeometryPlacement(o.geometry);

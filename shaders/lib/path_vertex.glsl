@@ -10,6 +10,7 @@
 #include "lib/features.glsl"  // first: lib/bsdf.glsl follows its kHasPhong
 #include "lib/bsdf.glsl"
 #include "lib/emitters.glsl"
+#include "lib/light_sampling.glsl"  // [light-sampling] --light-sampling area|solid-angle
 #include "lib/intersect.glsl"
 #include "lib/medium.glsl"
 #include "lib/path_state.glsl"
@@ -37,7 +38,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     bool scattered = false;
     if (kHasMedium && st.medium != kNoMedium) {
         if (t == kNoHit) return false;  // slipped out of a closed object: nothing to add
-        vec4 um = NextRand4(st.rng);
+        vec4 um = SampleFreeFlight(st.rng, st.bounce);  // [sampler] channel, distance, direction
         scattered = SampleMedium(PlacedMaterial(st.medium), t, um.xy, st.throughput, t);
         if (scattered) {
             // Isotropic scattering. No light sample here: every emitter lies beyond the
@@ -47,7 +48,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
             st.origin += t * st.dir;
             st.dir = SampleUniformSphere(um.zw);
             st.prevSpecular = true;
-            if (!Survives(st.bounce, NextRand4(st.rng).x, st.throughput)) return false;
+            if (!Survives(st.bounce, SampleRouletteAfterScatter(st.rng, st.bounce), st.throughput)) return false;  // [sampler]
             ++st.bounce;
             return true;
         }
@@ -73,10 +74,9 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     if (shape.info.z != kNoEmitter) {
         float weight = 1.0;
         if (!st.prevSpecular) {
-            GpuEmitter em = SceneEmitter(shape.info.z);
-            float cosLight = abs(dot(ng, st.dir));
-            float areaPdf = EmitterHitAreaPdf(em, shape, pObj, hitTriangle, st.prevPoint);
-            float lightPdf = SelectionProbability(em) * areaPdf * t * t / max(cosLight, 1e-12);
+            // [light-sampling] The density NEE from prevPoint gives this hit (same strategy).
+            float lightPdf = LightHitPdf(LightSamplingMode(), shape.info.z, shape, p, pObj, hitTriangle,
+                                         st.prevPoint, t, abs(dot(ng, st.dir)), APERTURE_EMITTER_COUNT);
             weight = PowerHeuristic(st.prevPdf, lightPdf);
         }
         st.radiance += st.throughput * mat.emission.rgb * weight;
@@ -86,8 +86,8 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
 
     vec3 wo = -st.dir;
     vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
-    vec4 u = NextRand4(st.rng);
-    vec4 uLight = NextRand4(st.rng);
+    vec4 u = SampleSurface(st.rng, st.bounce);     // [sampler] x sub-lobe, yz direction, w lobe
+    vec4 uLight = SampleLight(st.rng, st.bounce);  // [sampler] x emitter, y part, zw point
     if (kHasMirror && u.w < MirrorProbability(mat)) {
         // Mirror, tinted by SPECRGB.
         st.dir = reflect(st.dir, n);
@@ -113,7 +113,8 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         bool directOnly = pc.mode.x == kIntegratorDirect;
         uint emitterCount = APERTURE_EMITTER_COUNT;
         if (emitterCount > 0u) {
-            EmitterSample ls = SampleEmitter(SelectEmitter(uLight.x, emitterCount), uLight.yzw, p);
+            uint lightEmitter;  // [light-sampling] the emitter choice and the point on it
+            EmitterSample ls = SampleLightFrom(LightSamplingMode(), uLight, emitterCount, p, lightEmitter);
             vec3 toLight = ls.position - p;
             float dist2 = dot(toLight, toLight);
             float dist = sqrt(dist2);
@@ -151,9 +152,9 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         st.prevPoint = p;
         st.prevSpecular = false;
     }
-    // uLight.x also chose the light above; the rest of the path never sees it, so the
-    // reuse leaves the estimate unbiased.
-    if (!Survives(st.bounce, uLight.x, st.throughput)) return false;
+    // [sampler] Its own dimension, except that the independent sampler reuses uLight.x (the
+    // emitter choice) as it always did, for bit-identical images (unbiased: lib/sampler.glsl).
+    if (!Survives(st.bounce, SampleRouletteAfterSurface(st.rng, st.bounce, uLight.x), st.throughput)) return false;
     st.origin = OffsetOrigin(p, pError, ng, st.dir);
     ++st.bounce;
     return true;

@@ -13,7 +13,7 @@
 #include "wavefront/wf_types.h"
 #include "lib/film_bindings.glsl"
 #include "lib/push_constants.glsl"
-// pc as in the megakernel; mode.z: index (0 or 1) of the queue this iteration reads.
+// pc as in the megakernel; mode.z bit 8 (kWfQueueBit): the queue this iteration reads.
 
 layout(std430, binding = kWfBindingOrigin) buffer PathOrigin { vec4 pathOrigin[]; };
 layout(std430, binding = kWfBindingDirection) buffer PathDirection { vec4 pathDirection[]; };
@@ -39,8 +39,8 @@ const bool kNoCompaction = kCompaction == kCompactionNone;
 layout(constant_id = kSpecMaterialSort) const uint kMaterialSort = kMaterialSortOff;
 
 uint PoolSize() { return control.queue.w; }
-uint CurrentQueue() { return pc.mode.z; }
-uint NextQueue() { return 1u - pc.mode.z; }
+uint CurrentQueue() { return (pc.mode.z & kWfQueueBit) != 0u ? 1u : 0u; }
+uint NextQueue() { return 1u - CurrentQueue(); }
 
 // The path slot that dispatch index i of extend or shade works on: without compaction slot
 // i, if its path is alive; with it, entry i of the current queue, or of the sorted queue

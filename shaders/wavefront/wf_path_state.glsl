@@ -47,7 +47,7 @@ PathState LoadPath(uint slot, out uint k) {
     st.medium = info.y;
     st.bounce = PathBounce(bits);
     st.surfacesHit = st.bounce;  // what a vertex that ends the path at once leaves
-    st.rng = PathRng(k, RngBlock(bits));
+    st.rng = PathSampler(PathRng(k, RngBlock(bits)));  // [sampler] the same, resumed at its block
     if (kMotionBlur) gShutterTime = prev.w;
     return st;
 }
@@ -70,7 +70,7 @@ SceneHit LoadHit(uint slot) {
 void StorePath(uint slot, PathState st) {
     pathOrigin[slot] = vec4(st.origin, st.prevPdf);
     pathDirection[slot] = vec4(st.dir, kNoHit);
-    pathThroughput[slot] = vec4(st.throughput, uintBitsToFloat(PackPathBits(st.rng.w, st.bounce, st.prevSpecular)));
+    pathThroughput[slot] = vec4(st.throughput, uintBitsToFloat(PackPathBits(st.rng.rng.w, st.bounce, st.prevSpecular)));
     pathInfo[slot].y = st.medium;
     pathPrevPoint[slot] = vec4(st.prevPoint, gShutterTime);
 }

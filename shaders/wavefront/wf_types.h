@@ -38,6 +38,10 @@ APERTURE_CONST kWfBindingSortKeys = kWfBindingFirst + 12;   // uint per queue po
 APERTURE_CONST kWfBindingSorted = kWfBindingFirst + 13;     // uint[pool]: the current queue's slots, by bin
 APERTURE_CONST kWfBindingCount = kWfBindingFirst + 14;
 
+// GpuPushConstants::mode.z bit that names the queue (0 or 1) an iteration reads; the
+// sampler's bits (shared/gpu_types.h) share the word.
+APERTURE_CONST kWfQueueBit = 1u << 8;
+
 APERTURE_CONST kWfGroupSize = 64;      // threads per workgroup of the 1D kernels
 APERTURE_CONST kWfScanGroupSize = 256; // elements per block of the scan compaction
 APERTURE_CONST kWfTrackedIterations = 256;  // iterations whose queue length is recorded

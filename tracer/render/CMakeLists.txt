@@ -14,7 +14,8 @@ add_library(aperture_render STATIC
   integrator.cpp
   megakernel_integrator.cpp
   wavefront_integrator.cpp
-  multi_device_integrator.cpp)
+  multi_device_integrator.cpp
+  sampler_choice.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_util aperture_shaders
   aperture_wavefront_shaders)
@@ -25,7 +26,7 @@ aperture_add_test(render_tests
     motion_blur_test.cpp
     kernel_features_test.cpp kernel_specialization_test.cpp baked_kernel_test.cpp
     geometry_placement_test.cpp
-    path_regeneration_test.cpp integrator_test.cpp
+    path_regeneration_test.cpp integrator_test.cpp sampler_choice_test.cpp
   LIBS aperture_render aperture_validation)
 
 # The mesh traversal test runs lib/bvh.glsl through its own small kernel.

@@ -36,7 +36,7 @@ const char* IntegratorKindName(IntegratorKind kind);
 /// The settings beyond the common ones (size, samples, time limit, seed, depth, path or
 /// direct) that an integrator honours. A setting it lacks must stay at its default, which asks
 /// for nothing: RenderSettings' kernel Auto, geometry Storage, regenerate Auto; no material
-/// sort; a scene without motion. The compaction has no neutral value, so only the caller
+/// sort; a scene without motion; the independent sampler, area light sampling. The compaction has no neutral value, so only the caller
 /// knows whether one was asked for (the CLI checks the flag).
 struct IntegratorSupport {
     bool kernelChoice = false;       // RenderSettings::kernel (--kernel)
@@ -45,6 +45,8 @@ struct IntegratorSupport {
     bool compaction = false;         // RenderSettings::compaction (--compaction)
     bool materialSort = false;       // IntegratorConfig::materialSort (--material-sort)
     bool motionBlur = false;         // a GpuSceneData with motion (--motion-blur)
+    bool sampler = false;            // RenderSettings::sampler (--sampler)
+    bool lightSampling = false;      // RenderSettings::lightSampling (--light-sampling)
 };
 
 /// Each integrator's table (megakernel_integrator.cpp, wavefront_integrator.cpp,
