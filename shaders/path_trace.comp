@@ -51,19 +51,20 @@ void main() {
         vec4 sumSq = filmSumSq[pixelIndex];
         uint rays = 0u;
         uint nonFinite = 0u;
+        // [sampler] Sample s of this dispatch is the pixel's sample pc.image.z + s.
         uvec4 first = uvec4(pixelIndex, pc.image.z, pc.params.x, 0u);  // sample s: + (0, s, 0, 0)
         if (kRegeneratePaths) {
             uint s = 0u;
             PathState st;
-            if (pc.image.w > 0u) st = StartPath(first, pixel);
+            if (pc.image.w > 0u) st = StartPath(PathSampler(first), pixel);
             while (s < pc.image.w) {
                 if (Bounce(st, rays)) continue;
                 AddSample(st.radiance, st.surfacesHit, pc.image.z + s, sum, sumSq, nonFinite);
-                if (++s < pc.image.w) st = StartPath(first + uvec4(0u, s, 0u, 0u), pixel);
+                if (++s < pc.image.w) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
             }
         } else {
             for (uint s = 0u; s < pc.image.w; ++s) {
-                PathState st = StartPath(first + uvec4(0u, s, 0u, 0u), pixel);
+                PathState st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
                 while (Bounce(st, rays)) {
                 }
                 AddSample(st.radiance, st.surfacesHit, pc.image.z + s, sum, sumSq, nonFinite);

@@ -9,6 +9,7 @@
 #include "lib/features.glsl"
 #include "lib/medium.glsl"
 #include "lib/rng.glsl"
+#include "lib/sampler.glsl"  // [sampler] every random decision goes through it
 
 struct PathState {
     vec3 origin;
@@ -21,15 +22,27 @@ struct PathState {
     uint medium;        // material whose interior the path is in (entered by refraction)
     uint bounce;
     uint surfacesHit;   // vertices reached: surface hits and medium scattering events
-    uvec4 rng;          // (pixel, sample index, seed, next dimension block)
+    Sampler rng;        // [sampler] the sample's random numbers (lib/sampler.glsl)
 };
 
-// The camera path of one sample: rng is the sample's stream at block 0. Sets the shutter
+// [sampler] The sampler --sampler chose (pc.mode.z and w, shared/gpu_types.h) for the sample
+// whose stream is `stream` (pixel index, sample index, seed, next block of the independent
+// sampler): both integrators build it from the same four numbers, so they draw the same.
+Sampler PathSampler(uvec4 stream) {
+    Sampler s = StartSampler(pc.mode.z & 0xfu, pc.mode.w, pc.mode.z >> 16u, stream.x, stream.y, stream.z);
+    s.rng.w = stream.w;
+    return s;
+}
+
+// [light-sampling] --light-sampling's kLightSampling* (pc.mode.z bits 4-7).
+uint LightSamplingMode() { return (pc.mode.z >> 4u) & 0xfu; }
+
+// The camera path of one sample: rng is the sample's sampler at its start. Sets the shutter
 // time (gShutterTime) of the sample first, with motion blur.
-PathState StartPath(uvec4 rng, uvec2 pixel) {
+PathState StartPath(Sampler rng, uvec2 pixel) {
     PathState st;
-    if (kMotionBlur) gShutterTime = ShutterTime(rng);
-    st.dir = CameraRay(NextRand4(rng), pixel, st.origin);
+    if (kMotionBlur) gShutterTime = SampleShutterTime(rng);  // [sampler]
+    st.dir = CameraRay(SampleCamera(rng), pixel, st.origin);   // [sampler]
     st.radiance = vec3(0.0);
     st.throughput = vec3(1.0);
     st.prevPdf = 0.0;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "tracer/render/sampler_choice.h"
+
 namespace aperture {
 
 const char* IntegratorKindName(IntegratorKind kind) {
@@ -34,6 +36,12 @@ std::string UnsupportedSetting(IntegratorKind kind, const RenderSettings& settin
     }
     if (!s.regenerate && settings.regenerate != RegenerateChoice::Auto) {
         return std::string("path regeneration ") + RegenerateChoiceName(settings.regenerate) + by;
+    }
+    if (!s.sampler && settings.sampler != gpu::kSamplerIndependent) {
+        return std::string("the ") + SamplerName(settings.sampler) + " sampler" + by;
+    }
+    if (!s.lightSampling && settings.lightSampling != gpu::kLightSamplingArea) {
+        return std::string("light sampling ") + LightSamplingName(settings.lightSampling) + by;
     }
     if (!s.materialSort && materialSort != 0) return "the material sort" + by;
     if (!s.motionBlur && sceneMoves) return "motion blur" + by;

@@ -15,6 +15,8 @@ IntegratorSupport MegakernelSupport() {
         .compaction = false,    // no queue of paths to compact
         .materialSort = false,  // no queue to sort
         .motionBlur = true,
+        .sampler = true,
+        .lightSampling = true,
     };
 }
 

@@ -1,6 +1,6 @@
 // What one render asks of an integrator: image size, the sample range and budget, the seed,
 // the path depth, and the variant choices (kernel build, geometry placement, regeneration,
-// compaction). Integrator::Support (integrator.h) says which of the choices each one honours.
+// compaction, sampler, light sampling). Integrator::Support (integrator.h) says which of the choices each one honours.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +36,12 @@ struct RenderSettings {
     // often, so that a lost device (vk::DeviceFault) ends the render with that copy instead of
     // nothing. 0: after every batch (tests).
     double checkpointSeconds = 30.0;
+    // Where the random numbers come from and how emitters are sampled (sampler_choice.h;
+    // both integrators), and the samples per pixel the stratified sampler stratifies
+    // (0 = firstSample + spp; a multi-device render sets its total).
+    uint32_t sampler = gpu::kSamplerIndependent;
+    uint32_t lightSampling = gpu::kLightSamplingArea;
+    int64_t samplerSamples = 0;
 };
 
 }  // namespace aperture

@@ -40,6 +40,8 @@ struct Case {
     GeometryPlacement geometry = GeometryPlacement::Storage;
     uint32_t compaction = gpu::kCompactionSubgroup;
     int64_t spp = 8;
+    uint32_t sampler = gpu::kSamplerIndependent;
+    uint32_t lightSampling = gpu::kLightSamplingArea;
 };
 
 Scene SceneFile(const std::string& name) { return LoadScene(APERTURE_SOURCE_DIR "/scenes/" + name); }
@@ -56,6 +58,8 @@ RenderSettings SettingsFor(const Case& c, uint32_t seed) {
     s.compaction = c.compaction;
     s.kernel = c.kernel;
     s.geometry = c.geometry;
+    s.sampler = c.sampler;
+    s.lightSampling = c.lightSampling;
     s.wavefrontPaths = 20000;  // fewer slots than samples: finished paths' slots are refilled
     return s;
 }
@@ -170,6 +174,17 @@ TEST(WavefrontEquality, SeveralEmitters) {
     // one by power), generic kernel, atomic compaction.
     ExpectMatchesTheMegakernel({.scene = SceneFile("validation/plane_two_lights.txt"),
                                 .kernel = KernelChoice::Generic, .compaction = gpu::kCompactionAtomic});
+}
+
+// The sampler's stream travels in the path slots (wf_path_state.glsl) and the light sampling
+// is the shared path step's: each gives the megakernel's bits on lavapipe.
+TEST(WavefrontEquality, SobolSamplerAndSolidAngleLightSampling) {
+    ExpectMatchesTheMegakernel({.scene = SceneFile("validation/plane_two_lights.txt"), .sampler = gpu::kSamplerSobol,
+                                .lightSampling = gpu::kLightSamplingSolidAngle});
+}
+
+TEST(WavefrontEquality, StratifiedSamplerOnMirrorGlassAndPhong) {
+    ExpectMatchesTheMegakernel({.scene = SceneFile("materials.txt"), .sampler = gpu::kSamplerStratified});
 }
 
 TEST(WavefrontEquality, TheTestSeesATenPercentDimmerLight) {

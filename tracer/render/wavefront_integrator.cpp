@@ -18,6 +18,8 @@ IntegratorSupport WavefrontSupport() {
         .compaction = true,
         .materialSort = true,
         .motionBlur = true,
+        .sampler = true,             // the path state keeps the sampler's stream (wf_path_state.glsl)
+        .lightSampling = true,       // lib/path_vertex.glsl's, shared
     };
 }
 

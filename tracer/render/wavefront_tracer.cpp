@@ -12,6 +12,7 @@
 #include "shaders/wavefront/wf_types.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
+#include "tracer/render/sampler_choice.h"
 #include "shaders/wf_accumulate_spv.h"
 #include "shaders/wf_compact_scan_spv.h"
 #include "shaders/wf_compact_spv.h"
@@ -311,7 +312,8 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     FillCamera(camera, s.width, s.height, pc);
     pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
     pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
-    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, 0u, 0u);
+    const glm::uvec2 sampler = SamplerModeFor(s);  // --sampler, --light-sampling
+    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, sampler.x, sampler.y);
 
     // Indirect dispatches: ComputePipeline::Dispatch with no workgroups binds the pipeline,
     // its descriptor set and the push constants; the indirect dispatch then uses them.
@@ -325,7 +327,7 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     const VkDeviceSize scanArgs = offsetof(gpu::GpuWfControl, scanArgs);
     bool captureFirstBatch = capture != nullptr;
     auto recordIteration = [&](VkCommandBuffer cmd, StageTimer& timer, uint32_t iteration) {
-        pc.mode.z = iteration & 1u;
+        pc.mode.z = (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
         pipes.setup->Dispatch(cmd, &pc, 1, 1);
         FullBarrier(cmd);
         if (compacted) {
