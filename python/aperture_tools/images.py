@@ -36,19 +36,28 @@ def _require():
         raise RuntimeError("python3-openimageio is not installed (apt-get install python3-openimageio)")
 
 
-def read_exr(path):
+def _read_pixels(path, format, check=None):
+    """(spec, pixels as an (H, W, C) array) of one image file through OpenImageIO; check(inp,
+    spec) may raise before the pixels are read."""
     _require()
     inp = oiio.ImageInput.open(str(path))
     if inp is None:
         raise RuntimeError("cannot open %s: %s" % (path, oiio.geterror()))
     try:
         spec = inp.spec()
-        pixels = inp.read_image(format="float")
+        if check:
+            check(inp, spec)
+        pixels = inp.read_image(format=format)
     finally:
         inp.close()
     if pixels is None:
         raise RuntimeError("cannot read %s" % path)
-    pixels = np.asarray(pixels, dtype=np.float64).reshape(spec.height, spec.width, spec.nchannels)
+    return spec, np.asarray(pixels).reshape(spec.height, spec.width, spec.nchannels)
+
+
+def read_exr(path):
+    spec, pixels = _read_pixels(path, "float")
+    pixels = pixels.astype(np.float64)
     names = list(spec.channelnames)
     attributes = {a.name: a.value for a in spec.extra_attribs}
 
@@ -78,20 +87,11 @@ def read_pfm(path):
     """An RGB PFM (what Mitsuba 3 writes here) as an (H, W, 3) float32 array, rows top to
     bottom: PFM stores them bottom to top and OpenImageIO flips them on reading (checked in
     tests/references/test_stack_runs.py against a PFM written byte by byte)."""
-    _require()
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        raise RuntimeError("cannot open %s: %s" % (path, oiio.geterror()))
-    try:
-        spec = inp.spec()
+    def is_rgb_pfm(inp, spec):
         if inp.format_name() != "pnm" or spec.nchannels != 3:
             raise RuntimeError("%s: not an RGB PFM" % path)
-        pixels = inp.read_image(format="float")
-    finally:
-        inp.close()
-    if pixels is None:
-        raise RuntimeError("cannot read %s" % path)
-    return np.asarray(pixels, dtype=np.float32).reshape(spec.height, spec.width, 3)
+
+    return _read_pixels(path, "float", is_rgb_pfm)[1].astype(np.float32)
 
 
 def write_exr(path, rgb, variance=None, attributes=None, half=False):
@@ -148,16 +148,7 @@ def write_png(path, rgb8):
 
 def read_png(path):
     """An 8-bit image as an (H, W, C) uint8 array (for tests of the writers)."""
-    _require()
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        raise RuntimeError("cannot open %s: %s" % (path, oiio.geterror()))
-    try:
-        spec = inp.spec()
-        pixels = inp.read_image(format="uint8")
-    finally:
-        inp.close()
-    return np.asarray(pixels, dtype=np.uint8).reshape(spec.height, spec.width, spec.nchannels)
+    return _read_pixels(path, "uint8")[1].astype(np.uint8)
 
 
 def box_downsample(image, factor):
