@@ -27,19 +27,15 @@ vec3 ToWorldNormal(GpuShape s, vec3 n) {
     return n.x * s.toObject[0].xyz + n.y * s.toObject[1].xyz + n.z * s.toObject[2].xyz;
 }
 
-// 1 / d for slab tests. Axis-parallel rays: a zero component would give 0 * inf = NaN for an
-// origin on a slab plane; a tiny one gives huge but ordered slab distances instead.
-vec3 SlabInverse(vec3 d) {
+// Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
+float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
+    // Axis-parallel rays: a zero component would give 0 * inf = NaN for an origin on a slab
+    // plane; a tiny one gives huge but ordered slab distances instead.
     const float kTiny = 1e-30;
     vec3 tinySigned = mix(vec3(kTiny), vec3(-kTiny), lessThan(d, vec3(0.0)));
-    return 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
-}
-
-// Nearest t in (tMin, tMax) of the box [lo, hi] for a ray from o with inv = SlabInverse(d),
-// or tMax when missed.
-float IntersectSlabs(vec3 o, vec3 inv, vec3 lo, vec3 hi, float tMin, float tMax) {
-    vec3 t0 = (lo - o) * inv;
-    vec3 t1 = (hi - o) * inv;
+    vec3 inv = 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
+    vec3 t0 = (vec3(-0.5) - o) * inv;
+    vec3 t1 = (vec3(0.5) - o) * inv;
     vec3 tNear = min(t0, t1);
     vec3 tFar = max(t0, t1);
     float enter = max(max(tNear.x, tNear.y), tNear.z);
@@ -48,11 +44,6 @@ float IntersectSlabs(vec3 o, vec3 inv, vec3 lo, vec3 hi, float tMin, float tMax)
     if (enter > tMin && enter < tMax) return enter;
     if (exit > tMin && exit < tMax) return exit;
     return tMax;
-}
-
-// Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
-float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
-    return IntersectSlabs(o, SlabInverse(d), vec3(-0.5), vec3(0.5), tMin, tMax);
 }
 
 // Nearest t in (tMin, tMax) of the sphere of radius 0.5 at the origin, or tMax when missed.

@@ -53,30 +53,6 @@ std::string ShapeLiteral(const gpu::GpuShape& s) {
            ", " + Vec4(s.toWorld[2]) + "), " + UVec4(s.info) + ")";
 }
 
-std::string Vec3(const glm::vec3& v) {
-    return "vec3(" + FloatLiteral(v.x) + ", " + FloatLiteral(v.y) + ", " + FloatLiteral(v.z) + ")";
-}
-
-// A cube whose transform is exactly a scale and a translation (off-diagonal entries exactly 0,
-// as ROTAT 0 0 0 gives): its world box [lo, hi]. Only exact zeros qualify: a rotation by 90
-// degrees leaves entries of about 4e-8 of the scale, and a slab test of the snapped box would
-// then disagree with the hit point's reprojection and error bound (lib/intersect.glsl) by more
-// than the ray offset, so a ray leaving the surface could hit it again.
-bool AxisAlignedBox(const gpu::GpuShape& s, glm::vec3& lo, glm::vec3& hi) {
-    if (s.info.x != gpu::kShapeCube) return false;
-    for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) {
-            if (r != c && (s.toWorld[r][c] != 0.0f || s.toObject[r][c] != 0.0f)) return false;
-        }
-        if (s.toWorld[r][r] == 0.0f) return false;
-        const float a = s.toWorld[r].w - 0.5f * std::abs(s.toWorld[r][r]);
-        const float b = s.toWorld[r].w + 0.5f * std::abs(s.toWorld[r][r]);
-        lo[r] = a;
-        hi[r] = b;
-    }
-    return true;
-}
-
 std::string EmitterLiteral(const gpu::GpuEmitter& e) {
     return "GpuEmitter(" + UVec4(e.info) + ", " + Vec4(e.faceCdf0) + ", " + Vec4(e.faceCdf1) + ", " +
            Vec4(e.selectCdf) + ")";
@@ -147,27 +123,17 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
         out << "const GpuShape kBakedShape" << i << " = " << ShapeLiteral(scene.shapes[i]) << ";\n";
     }
-    // Written out shape by shape: the compiler sees each shape as a constant. Axis-aligned
-    // boxes are world-space slab tests sharing one 1 / d per ray, with no transform.
-    std::vector<std::string> tests;
-    for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        glm::vec3 lo, hi;
-        tests.push_back(AxisAlignedBox(scene.shapes[i], lo, hi)
-                            ? "IntersectSlabs(o, inv, " + Vec3(lo) + ", " + Vec3(hi) + ", 0.0, "
-                            : "IntersectShape(kBakedShape" + std::to_string(i) + ", o, d, 0.0, ");
-    }
+    // Written out shape by shape: the compiler sees each shape as a constant.
     out << "void BakedNearest(vec3 o, vec3 d, inout float tBest, inout uint hitShape) {\n"
-           "    vec3 inv = SlabInverse(d);\n"
            "    float t;\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        out << "    t = " << tests[i] << "tBest);\n"
+        out << "    t = IntersectShape(kBakedShape" << i << ", o, d, 0.0, tBest);\n"
             << "    if (t < tBest) { tBest = t; hitShape = " << i << "u; }\n";
     }
     out << "}\n";
-    out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n"
-           "    vec3 inv = SlabInverse(d);\n";
+    out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        out << "    if (" << tests[i] << "tMax) < tMax) return true;\n";
+        out << "    if (IntersectShape(kBakedShape" << i << ", o, d, 0.0, tMax) < tMax) return true;\n";
     }
     out << "    return false;\n}\n";
     return out.str();

@@ -101,25 +101,8 @@ TEST(BakedKernel, SecondRequestComesFromTheCache) {
 
 // Same estimator, same random numbers: the baked pipeline's film equals the specialized one's
 // to rounding (the compiler folds the constants, so the last bits may differ).
-TEST(BakedKernel, AxisAlignedBoxesAreSlabTestsWithoutATransform) {
-    const GpuSceneData scene = SampleScene();
-    const std::string glsl = BakedSceneGlsl(scene);
-    // OBJECTs 3 and 4, the side walls, have ROTAT 0 0 0: their matrices are exactly diagonal.
-    // The floor (0) is rotated by 90 degrees, which leaves entries of about 4e-8: not snapped.
-    EXPECT_EQ(glsl.find("IntersectShape(kBakedShape3,"), std::string::npos) << glsl;
-    EXPECT_NE(glsl.find("IntersectShape(kBakedShape0,"), std::string::npos) << glsl;
-    const size_t at = glsl.find("IntersectSlabs(o, inv, vec3(");
-    ASSERT_NE(at, std::string::npos) << glsl;
-    const char* p = glsl.c_str() + at + std::string("IntersectSlabs(o, inv, vec3(").size();
-    char* end = nullptr;
-    const float loX = std::strtof(p, &end);
-    EXPECT_EQ(loX, -5.0f - 0.5f * 0.01f);  // OBJECT 3: TRANS -5 5 0, SCALE .01 10 10
-    EXPECT_NE(glsl.find("vec3 inv = SlabInverse(d);"), std::string::npos);
-}
-
-void ExpectBakedRendersLikeSpecialized(const std::string& path) {
-    SCOPED_TRACE(path);
-    const Scene scene = LoadScene(path);
+TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const int res = 24;
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
@@ -140,12 +123,6 @@ void ExpectBakedRendersLikeSpecialized(const std::string& path) {
         }
     }
     EXPECT_LE(differing, data.sum.size() * 3 / 100) << "of " << data.sum.size() * 3;
-}
-
-TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
-    ExpectBakedRendersLikeSpecialized(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
-    // Every cube axis-aligned (slab tests), a single emitter (baked_emitters.glsl).
-    ExpectBakedRendersLikeSpecialized(APERTURE_SOURCE_DIR "/bench/scenes/ceiling_cornell.txt");
 }
 
 TEST(BakedKernel, AskingToBakeAMeshSceneIsAnError) {
