@@ -47,6 +47,9 @@ endif()
 if(APERTURE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # The C++ sources follow .clang-format (cmake/check_format.sh names the files that do not).
+  find_program(CLANG_FORMAT clang-format REQUIRED)
+  add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/check_format.sh)
 endif()
 
 # aperture_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with CTest.

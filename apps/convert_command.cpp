@@ -7,10 +7,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "apps/options.h"
 #include "converters/mitsuba.h"
 #include "converters/povray.h"
 #include "shaders/shared/gpu_types.h"
-#include "apps/options.h"
 #include "tracer/io/atomic_file.h"
 #include "tracer/scene/parser.h"
 #include "tracer/util/log.h"

@@ -39,16 +39,14 @@ TEST(ConvertOptions, QualityPresetsAndExplicitOverrides) {
     EXPECT_EQ(preview.convert.povQuality, PovQuality::Preview);
     EXPECT_EQ(preview.convert.lightSamples, 3);
     EXPECT_EQ(preview.convert.radiosityCount, 60);
-    const ConvertCommandOptions reference =
-        ParseConvertOptions({"s.txt", "--light-samples", "7", "--to", "pov", "-o", "x",
-                             "--quality", "reference"});
+    const ConvertCommandOptions reference = ParseConvertOptions(
+        {"s.txt", "--light-samples", "7", "--to", "pov", "-o", "x", "--quality", "reference"});
     EXPECT_EQ(reference.convert.povQuality, PovQuality::Reference);
     EXPECT_EQ(reference.convert.lightSamples, 7);  // explicit, although before --quality
     EXPECT_EQ(reference.convert.radiosityCount, 1600);
     EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--quality", "fast"}),
                  UsageError);
-    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--quality"}),
-                 UsageError);
+    EXPECT_THROW(ParseConvertOptions({"s.txt", "--to", "pov", "-o", "x", "--quality"}), UsageError);
     EXPECT_THROW(
         ParseConvertOptions({"s.txt", "--to", "mitsuba", "-o", "x", "--quality", "preview"}),
         UsageError);

@@ -38,8 +38,8 @@ protected:
         fs::remove(dir_ / "out.exr");
         const std::string cmd = "cd '" + dir_.string() + "' && APERTURE_INJECT_FAULT='" + fault +
                                 "' '" APERTURE_BINARY "' render '" APERTURE_SOURCE_DIR
-                                "/scenes/sampleScene.txt' --quiet -o out.exr " + args +
-                                " > /dev/null 2> '" + errPath + "'";
+                                "/scenes/sampleScene.txt' --quiet -o out.exr " +
+                                args + " > /dev/null 2> '" + errPath + "'";
         const int raw = std::system(cmd.c_str());
         CliResult r;
         r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -52,7 +52,8 @@ protected:
     bool Wrote() const { return fs::exists(dir_ / "out.exr"); }
     long long WrittenSpp() const {
         for (const auto& [key, value] : aperture::ReadExr((dir_ / "out.exr").string()).metadata)
-            if (key == "aperture:spp") return std::stoll(value);
+            if (key == "aperture:spp")
+                return std::stoll(value);
         return -1;
     }
 
@@ -67,7 +68,8 @@ TEST_F(DeviceFaultCli, LostDeviceAtEverySubmitEndsCleanlyAndKeepsTheAccumulatedI
     int faulted = 0, withImage = 0;
     for (int n = 1; n <= 200; ++n) {
         const CliResult r = Render("submit:" + std::to_string(n), kArgs);
-        if (r.status == 0) break;  // past the render's last submit: no fault happened
+        if (r.status == 0)
+            break;  // past the render's last submit: no fault happened
         ++faulted;
         ASSERT_EQ(r.status, 1) << "submit " << n << ":\n" << r.err;
         EXPECT_NE(r.err.find("aperture: error: the Vulkan device was lost"), std::string::npos)
@@ -94,7 +96,8 @@ TEST_F(DeviceFaultCli, OutOfMemoryAtEveryAllocationEndsCleanly) {
     int faulted = 0, withImage = 0;
     for (int n = 1; n <= 100; ++n) {
         const CliResult r = Render("alloc:" + std::to_string(n), kArgs);
-        if (r.status == 0) break;
+        if (r.status == 0)
+            break;
         ++faulted;
         ASSERT_EQ(r.status, 1) << "allocation " << n << ":\n" << r.err;
         EXPECT_NE(r.err.find("aperture: error: out of memory allocating "), std::string::npos)

@@ -9,8 +9,8 @@
 #include "apps/experiment_command.h"
 #include "apps/options.h"
 #include "apps/render_command.h"
-#include "tracer/scene/parser.h"
 #include "apps/view_command.h"
+#include "tracer/scene/parser.h"
 #include "tracer/vk/context.h"
 
 namespace {
@@ -29,8 +29,10 @@ commands:
 
 int ListDevicesCommand() {
     const auto devices = aperture::vk::ListDevices();
-    if (devices.empty()) std::printf("no Vulkan devices found\n");
-    for (const auto& d : devices) std::printf("%s\n", d.Describe().c_str());
+    if (devices.empty())
+        std::printf("no Vulkan devices found\n");
+    for (const auto& d : devices)
+        std::printf("%s\n", d.Describe().c_str());
     return 0;
 }
 
@@ -54,10 +56,14 @@ int main(int argc, char** argv) {
             }
             return aperture::RunRender(aperture::ParseRenderOptions(rest));
         }
-        if (command == "convert") return aperture::ConvertMain(rest);
-        if (command == "view") return aperture::viewer::ViewMain(rest);
-        if (command == "experiment") return aperture::ExperimentMain(rest);
-        if (command == "list-devices") return ListDevicesCommand();
+        if (command == "convert")
+            return aperture::ConvertMain(rest);
+        if (command == "view")
+            return aperture::viewer::ViewMain(rest);
+        if (command == "experiment")
+            return aperture::ExperimentMain(rest);
+        if (command == "list-devices")
+            return ListDevicesCommand();
         if (command == "version" || command == "--version") {
             std::printf("aperture %s\n", APERTURE_VERSION);
             return 0;

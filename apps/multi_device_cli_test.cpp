@@ -24,7 +24,8 @@ struct CliRun {
 // APERTURE_DEVICE when it is an index, else device 0 (the only one in CI: lavapipe).
 std::string DeviceIndex() {
     const char* env = std::getenv("APERTURE_DEVICE");
-    if (env && *env && std::strspn(env, "0123456789") == std::strlen(env)) return env;
+    if (env && *env && std::strspn(env, "0123456789") == std::strlen(env))
+        return env;
     return "0";
 }
 
@@ -32,7 +33,8 @@ class MultiDeviceCli : public ::testing::Test {
 protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("aperture_mdcli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("aperture_mdcli_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         std::ofstream(dir_ / "tiny.txt", std::ios::binary) << kScene;
@@ -41,7 +43,8 @@ protected:
 
     CliRun Shell(const std::string& commandLine) {
         const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string cmd = "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" + errPath + "'";
+        const std::string cmd =
+            "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" + errPath + "'";
         CliRun r;
         const int raw = std::system(cmd.c_str());
         r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -61,7 +64,8 @@ protected:
     }
 
     static constexpr const char* kScene =
-        "MATERIAL 0\nRGB 0.5 0.5 0.5\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
+        "MATERIAL 0\nRGB 0.5 0.5 0.5\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER "
+        "0\n"
         "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 0\n\n"
         "MATERIAL 1\nRGB 1 1 1\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
         "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 5\n\n"
@@ -75,8 +79,8 @@ protected:
 
 TEST_F(MultiDeviceCli, DeterministicBitsAreTheSameOnOneAndTwoDevicesAndStatsListBoth) {
     const std::string d = DeviceIndex();
-    const CliRun two = Aperture("render tiny.txt --quiet --spp 40 --seed 9 --devices " + d + "," + d +
-                                " --deterministic --chunk-spp 4 -o two.exr --stats two.json");
+    const CliRun two = Aperture("render tiny.txt --quiet --spp 40 --seed 9 --devices " + d + "," +
+                                d + " --deterministic --chunk-spp 4 -o two.exr --stats two.json");
     ASSERT_EQ(two.status, 0) << two.err;
     const CliRun one = Aperture("render tiny.txt --quiet --spp 40 --seed 9 --devices " + d +
                                 " --deterministic --chunk-spp 4 -o one.exr");
@@ -84,18 +88,23 @@ TEST_F(MultiDeviceCli, DeterministicBitsAreTheSameOnOneAndTwoDevicesAndStatsList
     const aperture::ExrImage a = aperture::ReadExr((dir_ / "two.exr").string());
     const aperture::ExrImage b = aperture::ReadExr((dir_ / "one.exr").string());
     ASSERT_EQ(a.radiance.rgb.size(), b.radiance.rgb.size());
-    EXPECT_EQ(std::memcmp(a.radiance.rgb.data(), b.radiance.rgb.data(), a.radiance.rgb.size() * sizeof(float)), 0);
-    EXPECT_EQ(std::memcmp(a.variance->rgb.data(), b.variance->rgb.data(), a.variance->rgb.size() * sizeof(float)), 0);
+    EXPECT_EQ(std::memcmp(a.radiance.rgb.data(), b.radiance.rgb.data(),
+                          a.radiance.rgb.size() * sizeof(float)),
+              0);
+    EXPECT_EQ(std::memcmp(a.variance->rgb.data(), b.variance->rgb.data(),
+                          a.variance->rgb.size() * sizeof(float)),
+              0);
 
     const std::string json = Read("two.json");
-    for (const char* key : {"\"spp\": 40", "\"schedule\": \"deterministic\"", "\"chunk_spp\": 4", "\"devices\": [",
-                            "\"share\"", "\"chunks\"", "\"samples\""}) {
+    for (const char* key : {"\"spp\": 40", "\"schedule\": \"deterministic\"", "\"chunk_spp\": 4",
+                            "\"devices\": [", "\"share\"", "\"chunks\"", "\"samples\""}) {
         EXPECT_NE(json.find(key), std::string::npos) << key << " in " << json;
     }
     // Two device entries whose spp add up to the total.
     long total = 0;
     int entries = 0;
-    for (size_t at = json.find("\"index\""); at != std::string::npos; at = json.find("\"index\"", at + 1)) {
+    for (size_t at = json.find("\"index\""); at != std::string::npos;
+         at = json.find("\"index\"", at + 1)) {
         const size_t spp = json.find("\"spp\": ", at);
         total += std::stol(json.substr(spp + 7));
         ++entries;
@@ -108,16 +117,20 @@ TEST_F(MultiDeviceCli, CtrlCStopsEveryDeviceAndWritesTheTrueSpp) {
     const std::string d = DeviceIndex();
     // SIGINT once the first progress line is out (a fixed delay can fall in start-up on a loaded
     // machine); the shell exits with aperture's status.
-    const CliRun r = Shell("( '" APERTURE_BINARY "' render tiny.txt --res 128x128 --spp 1000000 -o part.exr"
-                           " --stats part.json --devices " + d + "," + d +
-                           " 2> log.txt & pid=$!; for i in $(seq 600); do grep -q 'spp' log.txt && break;"
-                           " sleep 0.1; done; kill -INT $pid; wait $pid; status=$?; cat log.txt >&2;"
-                           " exit $status )");
+    const CliRun r =
+        Shell("( '" APERTURE_BINARY
+              "' render tiny.txt --res 128x128 --spp 1000000 -o part.exr"
+              " --stats part.json --devices " +
+              d + "," + d +
+              " 2> log.txt & pid=$!; for i in $(seq 600); do grep -q 'spp' log.txt && break;"
+              " sleep 0.1; done; kill -INT $pid; wait $pid; status=$?; cat log.txt >&2;"
+              " exit $status )");
     EXPECT_EQ(r.status, 130) << r.err;
     const aperture::ExrImage exr = aperture::ReadExr((dir_ / "part.exr").string());
     long spp = -1;
     for (const auto& [key, value] : exr.metadata) {
-        if (key == "aperture:spp") spp = std::stol(value);
+        if (key == "aperture:spp")
+            spp = std::stol(value);
     }
     EXPECT_GT(spp, 0);
     EXPECT_LT(spp, 1000000);
@@ -131,8 +144,8 @@ TEST_F(MultiDeviceCli, BadListsAreClearErrors) {
     EXPECT_NE(range.err.find("\n  0: "), std::string::npos) << range.err;  // the devices there are
     EXPECT_FALSE(fs::exists(dir_ / "x.exr"));
 
-    for (const char* bad : {"--devices 0,,1", "--devices gpu", "--devices 0 --device 0", "--deterministic",
-                            "--devices 0 --chunk-spp 4"}) {
+    for (const char* bad : {"--devices 0,,1", "--devices gpu", "--devices 0 --device 0",
+                            "--deterministic", "--devices 0 --chunk-spp 4"}) {
         const CliRun r = Aperture(std::string("render tiny.txt ") + bad);
         EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
     }

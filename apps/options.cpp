@@ -1,11 +1,10 @@
 #include "apps/options.h"
 
-#include "apps/flag_checks.h"
-
 #include <algorithm>
 #include <charconv>
 #include <limits>
 
+#include "apps/flag_checks.h"
 #include "shaders/shared/gpu_types.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/render/sampler_choice.h"
@@ -110,7 +109,8 @@ std::string CheckedChoice(const std::string& flag, const std::string& text, Pars
 
 }  // namespace
 
-int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64_t min, int64_t max) {
+int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64_t min,
+                         int64_t max) {
     int64_t value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
@@ -120,7 +120,8 @@ int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64
     return value;
 }
 
-void ParseResolutionFlag(const std::string& flag, const std::string& text, int* width, int* height) {
+void ParseResolutionFlag(const std::string& flag, const std::string& text, int* width,
+                         int* height) {
     const size_t x = text.find('x');
     if (x == std::string::npos) {
         throw UsageError(flag + " expects WxH (e.g. 800x600), got '" + text + "'");
@@ -134,7 +135,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            if (i + 1 >= args.size())
+                throw UsageError(a + " needs a value");
             return args[++i];
         };
         if (a == "-o" || a == "--output") {
@@ -155,16 +157,19 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
         } else if (a == "--integrator") {
             o.integrator = value();
             if (o.integrator != "path" && o.integrator != "direct") {
-                throw UsageError("--integrator expects 'path' or 'direct', got '" + o.integrator + "'");
+                throw UsageError("--integrator expects 'path' or 'direct', got '" + o.integrator +
+                                 "'");
             }
         } else if (a == "--kernel") {
             o.kernel = CheckedChoice(a, value(), ParseKernelChoice);
         } else if (a == "--geometry") {
             o.geometry = value();
             try {
-                if (o.geometry != "auto") ParseGeometryPlacement(o.geometry);
+                if (o.geometry != "auto")
+                    ParseGeometryPlacement(o.geometry);
             } catch (const std::invalid_argument&) {
-                throw UsageError("--geometry: expected auto, storage, uniform or shared, got '" + o.geometry + "'");
+                throw UsageError("--geometry: expected auto, storage, uniform or shared, got '" +
+                                 o.geometry + "'");
             }
         } else if (a == "--regenerate") {
             o.regenerate = CheckedChoice(a, value(), ParseRegenerateChoice);
@@ -180,15 +185,17 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             }
         } else if (a == "--compaction") {
             o.compaction = value();
-            if (*o.compaction != "none" && *o.compaction != "atomic" && *o.compaction != "subgroup" &&
-                *o.compaction != "scan") {
-                throw UsageError("--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got '" +
-                                 *o.compaction + "'");
+            if (*o.compaction != "none" && *o.compaction != "atomic" &&
+                *o.compaction != "subgroup" && *o.compaction != "scan") {
+                throw UsageError(
+                    "--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got '" +
+                    *o.compaction + "'");
             }
         } else if (a == "--material-sort") {
             o.materialSort = value();
             if (o.materialSort != "off" && o.materialSort != "bin") {
-                throw UsageError("--material-sort expects 'off' or 'bin', got '" + o.materialSort + "'");
+                throw UsageError("--material-sort expects 'off' or 'bin', got '" + o.materialSort +
+                                 "'");
             }
         } else if (a == "--frame") {
             o.frame = ParseInteger<int>(a, value(), 0, std::numeric_limits<int>::max());
@@ -202,13 +209,16 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             bool ok = o.devices == "all";
             for (size_t b = 0; !ok;) {
                 const size_t e = std::min(o.devices.find(',', b), o.devices.size());
-                if (e == b || o.devices.find_first_not_of("0123456789", b) < e) break;
-                if (e == o.devices.size()) ok = true;
+                if (e == b || o.devices.find_first_not_of("0123456789", b) < e)
+                    break;
+                if (e == o.devices.size())
+                    ok = true;
                 b = e + 1;
             }
             if (!ok) {
-                throw UsageError("--devices expects 'all' or comma-separated device indices such as 0,1, got '" +
-                                 o.devices + "'");
+                throw UsageError(
+                    "--devices expects 'all' or comma-separated device indices such as 0,1, got '" +
+                    o.devices + "'");
             }
         } else if (a == "--deterministic") {
             o.deterministic = true;
@@ -232,7 +242,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             throw UsageError("more than one scene file given ('" + o.scene + "', '" + a + "')");
         }
     }
-    if (o.scene.empty()) throw UsageError("no scene file given");
+    if (o.scene.empty())
+        throw UsageError("no scene file given");
     CheckFlagCombinations(o);
     return o;
 }

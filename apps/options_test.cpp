@@ -23,11 +23,10 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_EQ(o.seed, 0u);
     EXPECT_TRUE(o.outputs.empty());
 
-    const RenderOptions p = ParseRenderOptions({"--spp", "64", "-o", "a.exr", "s.txt", "--output",
-                                                "b.png", "--res", "320x200", "--seed", "9",
-                                                "--time-limit", "2.5", "--frame", "1",
-                                                "--max-depth", "0", "--strict", "--quiet",
-                                                "--integrator", "direct"});
+    const RenderOptions p = ParseRenderOptions(
+        {"--spp", "64",          "-o",     "a.exr",    "s.txt",        "--output",     "b.png",
+         "--res", "320x200",     "--seed", "9",        "--time-limit", "2.5",          "--frame",
+         "1",     "--max-depth", "0",      "--strict", "--quiet",      "--integrator", "direct"});
     EXPECT_EQ(*p.spp, 64);
     EXPECT_EQ(p.outputs, (std::vector<std::string>{"a.exr", "b.png"}));
     EXPECT_EQ(*p.width, 320);
@@ -48,17 +47,22 @@ TEST(RenderOptions, SamplerAndLightSamplingFlags) {
     for (const char* name : {"independent", "stratified", "sobol"}) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--sampler", name}).sampler, name);
     }
-    EXPECT_EQ(ParseRenderOptions({"s.txt", "--light-sampling", "solid-angle"}).lightSampling, "solid-angle");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--light-sampling", "solid-angle"}).lightSampling,
+              "solid-angle");
     EXPECT_EQ(UsageMessage({"s.txt", "--sampler", "halton"}),
               "--sampler: expected independent, stratified or sobol, got 'halton'");
-    EXPECT_EQ(UsageMessage({"s.txt", "--light-sampling", "cone"}), "--light-sampling: expected area or solid-angle, got 'cone'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--light-sampling", "cone"}),
+              "--light-sampling: expected area or solid-angle, got 'cone'");
     EXPECT_EQ(UsageMessage({"s.txt", "--sampler"}), "--sampler needs a value");
     // The wavefront shares the megakernel's path step, samplers included (flag_checks_test.cpp
     // holds the table of which integrator takes which flag).
-    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "sobol"}), "(no error)");
-    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--light-sampling", "solid-angle"}),
+    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "sobol"}),
               "(no error)");
-    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "independent"}), "(no error)");
+    EXPECT_EQ(UsageMessage(
+                  {"s.txt", "--integrator-impl", "wavefront", "--light-sampling", "solid-angle"}),
+              "(no error)");
+    EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "independent"}),
+              "(no error)");
 }
 
 TEST(RenderOptions, GeometryPlacementFlag) {
@@ -70,8 +74,10 @@ TEST(RenderOptions, GeometryPlacementFlag) {
               "--geometry: expected auto, storage, uniform or shared, got 'global'");
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value");
     // The wavefront's kernels are built as the megakernel's, placement included.
-    EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"}).geometry,
-              "shared");
+    EXPECT_EQ(
+        ParseRenderOptions({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"})
+            .geometry,
+        "shared");
     EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry, "auto");
 }
 
@@ -80,28 +86,30 @@ TEST(RenderOptions, RegenerateFlag) {
     for (const char* r : {"auto", "on", "off"}) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--regenerate", r}).regenerate, r);
     }
-    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "yes"}), "--regenerate: expected auto, on or off, got 'yes'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "yes"}),
+              "--regenerate: expected auto, on or off, got 'yes'");
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value");
-    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
-              "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator "
-              "does not support it");
+    EXPECT_EQ(
+        UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
+        "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator "
+        "does not support it");
 }
 
 TEST(RenderOptions, BadValuesAreUsageErrors) {
     const std::vector<std::vector<std::string>> bad = {
-        {},                                  // no scene
-        {"a.txt", "b.txt"},                  // two scenes
-        {"s.txt", "--spp"},                  // missing value
-        {"s.txt", "--spp", "0"},             // not positive
-        {"s.txt", "--spp", "12x"},           // trailing junk
-        {"s.txt", "--res", "800"},           // no x
-        {"s.txt", "--res", "0x10"},          // zero width
-        {"s.txt", "--max-depth", "65"},      // over the shader's limit
-        {"s.txt", "--time-limit", "-1"},     // negative
-        {"s.txt", "--time-limit", "soon"},   // not a number
-        {"s.txt", "--seed", "-3"},           // negative seed
-        {"s.txt", "--bogus"},                // unknown flag
-        {"s.txt", "--integrator", "bdpt"},   // no such integrator
+        {},                                 // no scene
+        {"a.txt", "b.txt"},                 // two scenes
+        {"s.txt", "--spp"},                 // missing value
+        {"s.txt", "--spp", "0"},            // not positive
+        {"s.txt", "--spp", "12x"},          // trailing junk
+        {"s.txt", "--res", "800"},          // no x
+        {"s.txt", "--res", "0x10"},         // zero width
+        {"s.txt", "--max-depth", "65"},     // over the shader's limit
+        {"s.txt", "--time-limit", "-1"},    // negative
+        {"s.txt", "--time-limit", "soon"},  // not a number
+        {"s.txt", "--seed", "-3"},          // negative seed
+        {"s.txt", "--bogus"},               // unknown flag
+        {"s.txt", "--integrator", "bdpt"},  // no such integrator
     };
     for (const auto& args : bad) {
         EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);
@@ -109,21 +117,27 @@ TEST(RenderOptions, BadValuesAreUsageErrors) {
 }
 
 TEST(RenderOptions, CompactionIsUnsetUnlessGiven) {
-    EXPECT_FALSE(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).compaction.has_value());
-    EXPECT_EQ(*ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--compaction", "scan"}).compaction,
-              "scan");
+    EXPECT_FALSE(
+        ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).compaction.has_value());
+    EXPECT_EQ(
+        *ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--compaction", "scan"})
+             .compaction,
+        "scan");
     EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--compaction", "sorted"}),
               "--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got 'sorted'");
 }
 
 TEST(RenderOptions, MaterialSortFlag) {
     EXPECT_EQ(ParseRenderOptions({"s.txt"}).materialSort, "off");
-    EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--material-sort", "bin"}).materialSort,
-              "bin");
+    EXPECT_EQ(
+        ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--material-sort", "bin"})
+            .materialSort,
+        "bin");
     const std::vector<std::vector<std::string>> bad = {
         {"s.txt", "--integrator-impl", "wavefront", "--material-sort", "sort"},
         {"s.txt", "--material-sort", "bin"},  // the megakernel has no queue to sort
-        {"s.txt", "--integrator-impl", "wavefront", "--compaction", "none", "--material-sort", "bin"},
+        {"s.txt", "--integrator-impl", "wavefront", "--compaction", "none", "--material-sort",
+         "bin"},
     };
     for (const auto& args : bad) {
         EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);

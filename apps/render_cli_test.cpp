@@ -23,7 +23,8 @@ class RenderCli : public ::testing::Test {
 protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
-               ("aperture_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+               ("aperture_cli_" +
+                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -40,8 +41,8 @@ protected:
     // Runs a command line in the test's folder; stdout is dropped, stderr kept.
     CliRun Shell(const std::string& commandLine) {
         const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string cmd = "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" +
-                                errPath + "'";
+        const std::string cmd =
+            "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" + errPath + "'";
         CliRun r;
         const int raw = std::system(cmd.c_str());
         r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -54,7 +55,8 @@ protected:
 
     size_t FileCount() {
         size_t n = 0;
-        for (const auto& e : fs::directory_iterator(dir_)) n += e.path().filename() != "stderr.txt";
+        for (const auto& e : fs::directory_iterator(dir_))
+            n += e.path().filename() != "stderr.txt";
         return n;
     }
 
@@ -76,8 +78,8 @@ TEST_F(RenderCli, RendersEveryFrameToTheScenesFileName) {
     Write("tiny.txt", kTinyScene);
     const CliRun r = Aperture("render tiny.txt --quiet --stats stats.json");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* f : {"img.0.exr", "img.0.png", "img.1.exr", "img.1.png", "stats.0.json",
-                          "stats.1.json"}) {
+    for (const char* f :
+         {"img.0.exr", "img.0.png", "img.1.exr", "img.1.png", "stats.0.json", "stats.1.json"}) {
         EXPECT_TRUE(fs::exists(dir_ / f)) << f;
     }
     const aperture::ExrImage exr = aperture::ReadExr((dir_ / "img.1.exr").string());
@@ -85,20 +87,23 @@ TEST_F(RenderCli, RendersEveryFrameToTheScenesFileName) {
     EXPECT_EQ(exr.radiance.height, 12);
     ASSERT_TRUE(exr.variance.has_value());
     bool foundSpp = false;
-    for (const auto& [key, value] : exr.metadata) foundSpp |= key == "aperture:spp" && value == "3";
+    for (const auto& [key, value] : exr.metadata)
+        foundSpp |= key == "aperture:spp" && value == "3";
     EXPECT_TRUE(foundSpp);
     std::ifstream stats(dir_ / "stats.0.json");
     std::stringstream s;
     s << stats.rdbuf();
-    for (const char* key : {"\"seconds\"", "\"spp\": 3", "\"samples_per_second\"", "\"rays_per_second\"",
-                            "\"nonfinite_samples\": 0", "\"paths_alive_per_bounce\"", "\"device\""}) {
+    for (const char* key :
+         {"\"seconds\"", "\"spp\": 3", "\"samples_per_second\"", "\"rays_per_second\"",
+          "\"nonfinite_samples\": 0", "\"paths_alive_per_bounce\"", "\"device\""}) {
         EXPECT_NE(s.str().find(key), std::string::npos) << key << " in " << s.str();
     }
 }
 
 TEST_F(RenderCli, ExplicitOutputsAndOneFrame) {
     Write("tiny.txt", kTinyScene);
-    const CliRun r = Aperture("render tiny.txt --quiet --frame 1 --spp 2 --res 8x8 -o out/a.exr -o b.png");
+    const CliRun r =
+        Aperture("render tiny.txt --quiet --frame 1 --spp 2 --res 8x8 -o out/a.exr -o b.png");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir_ / "out/a.exr"));
     EXPECT_TRUE(fs::exists(dir_ / "b.png"));
@@ -109,9 +114,10 @@ TEST_F(RenderCli, ExplicitOutputsAndOneFrame) {
 // it opens a device (a device that does not exist proves none is opened) and writes nothing.
 TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
     Write("tiny.txt", kTinyScene);
-    const CliRun ok = Shell("(APERTURE_DEVICE=no-such-device '" APERTURE_BINARY
-                            "' render tiny.txt --dry-run --stats s.json --integrator-impl wavefront "
-                            "--compaction scan > listing.txt)");
+    const CliRun ok =
+        Shell("(APERTURE_DEVICE=no-such-device '" APERTURE_BINARY
+              "' render tiny.txt --dry-run --stats s.json --integrator-impl wavefront "
+              "--compaction scan > listing.txt)");
     ASSERT_EQ(ok.status, 0) << ok.err;
     std::ifstream listing(dir_ / "listing.txt");
     std::stringstream text;
@@ -121,18 +127,21 @@ TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
               "would write img.1.exr\nwould write img.1.png\nwould write s.1.json\n");
     EXPECT_EQ(FileCount(), 2u);  // tiny.txt and the listing
 
-    const CliRun combination = Aperture("render tiny.txt --dry-run --regenerate off --integrator-impl wavefront");
+    const CliRun combination =
+        Aperture("render tiny.txt --dry-run --regenerate off --integrator-impl wavefront");
     EXPECT_EQ(combination.status, 2);
-    EXPECT_NE(combination.err.find("--regenerate off does not work with --integrator-impl wavefront"),
-              std::string::npos)
+    EXPECT_NE(
+        combination.err.find("--regenerate off does not work with --integrator-impl wavefront"),
+        std::string::npos)
         << combination.err;
     const CliRun frame = Aperture("render tiny.txt --dry-run --frame 7");
     EXPECT_EQ(frame.status, 1);
     EXPECT_NE(frame.err.find("--frame 7 is out of range"), std::string::npos) << frame.err;
-    const CliRun missingObj = Aperture("render " + Write("mesh.txt", std::string(kTinyScene) +
-                                                                         "\nOBJECT 2\nnone.obj\nmaterial 0\nframe 0\n"
-                                                                         "TRANS 0 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n") +
-                                       " --dry-run");
+    const CliRun missingObj = Aperture(
+        "render " +
+        Write("mesh.txt", std::string(kTinyScene) + "\nOBJECT 2\nnone.obj\nmaterial 0\nframe 0\n"
+                                                    "TRANS 0 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n") +
+        " --dry-run");
     EXPECT_EQ(missingObj.status, 1);
     EXPECT_NE(missingObj.err.find("none.obj"), std::string::npos) << missingObj.err;
     EXPECT_EQ(FileCount(), 3u);  // and mesh.txt: nothing written
@@ -141,13 +150,17 @@ TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
 // The viewer's dry run needs no display: the flags, the scene and its OBJ files, --frame.
 TEST_F(RenderCli, ViewDryRunNeedsNoDisplay) {
     Write("tiny.txt", kTinyScene);
-    const CliRun ok = Shell("env -u DISPLAY '" APERTURE_BINARY
-                            "' view tiny.txt --dry-run --integrator-impl wavefront --material-sort bin");
+    const CliRun ok =
+        Shell("env -u DISPLAY '" APERTURE_BINARY
+              "' view tiny.txt --dry-run --integrator-impl wavefront --material-sort bin");
     EXPECT_EQ(ok.status, 0) << ok.err;
-    const CliRun bad = Shell("env -u DISPLAY '" APERTURE_BINARY "' view tiny.txt --dry-run --compaction scan");
+    const CliRun bad =
+        Shell("env -u DISPLAY '" APERTURE_BINARY "' view tiny.txt --dry-run --compaction scan");
     EXPECT_EQ(bad.status, 2);
-    EXPECT_NE(bad.err.find("--compaction scan does not work with --integrator-impl megakernel (the default)"),
-              std::string::npos)
+    EXPECT_NE(
+        bad.err.find(
+            "--compaction scan does not work with --integrator-impl megakernel (the default)"),
+        std::string::npos)
         << bad.err;
     EXPECT_NE(bad.err.find("usage: aperture view"), std::string::npos) << bad.err;
 }
@@ -199,7 +212,8 @@ TEST_F(RenderCli, RunsCleanUnderTheValidationLayer) {
 TEST_F(RenderCli, GeometryPlacementRunsCleanAndIsRecorded) {
     Write("tiny.txt", kTinyScene);
     for (const std::string g : {"uniform", "shared"}) {
-        const CliRun r = Aperture("render tiny.txt --quiet --validate --frame 0 -o g.exr --stats g.json --geometry " + g);
+        const CliRun r = Aperture(
+            "render tiny.txt --quiet --validate --frame 0 -o g.exr --stats g.json --geometry " + g);
         ASSERT_EQ(r.status, 0) << r.err;
         EXPECT_EQ(r.err, "") << g;  // no validation message, no fallback notice
         std::stringstream json;
@@ -213,19 +227,24 @@ TEST_F(RenderCli, GeometryPlacementRunsCleanAndIsRecorded) {
 TEST_F(RenderCli, SamplerIsRecordedAndVarianceOmittedUnderQmc) {
     Write("tiny.txt", kTinyScene);
     for (const std::string sampler : {"independent", "sobol"}) {
-        const CliRun r = Aperture("render tiny.txt --quiet --frame 0 --spp 4 -o q.exr --stats q.json --sampler " +
-                                  sampler + " --light-sampling solid-angle");
+        const CliRun r = Aperture(
+            "render tiny.txt --quiet --frame 0 --spp 4 -o q.exr --stats q.json --sampler " +
+            sampler + " --light-sampling solid-angle");
         ASSERT_EQ(r.status, 0) << r.err;
         std::stringstream json;
         json << std::ifstream(dir_ / "q.json").rdbuf();
-        EXPECT_NE(json.str().find("\"sampler\": \"" + sampler + "\""), std::string::npos) << json.str();
-        EXPECT_NE(json.str().find("\"light_sampling\": \"solid-angle\""), std::string::npos) << json.str();
+        EXPECT_NE(json.str().find("\"sampler\": \"" + sampler + "\""), std::string::npos)
+            << json.str();
+        EXPECT_NE(json.str().find("\"light_sampling\": \"solid-angle\""), std::string::npos)
+            << json.str();
         const aperture::ExrImage exr = aperture::ReadExr((dir_ / "q.exr").string());
         EXPECT_EQ(exr.variance.has_value(), sampler == "independent");
         std::string recorded, variance;
         for (const auto& [key, value] : exr.metadata) {
-            if (key == "aperture:sampler") recorded = value;
-            if (key == "aperture:variance") variance = value;
+            if (key == "aperture:sampler")
+                recorded = value;
+            if (key == "aperture:variance")
+                variance = value;
         }
         EXPECT_EQ(recorded, sampler);
         EXPECT_EQ(variance.rfind("omitted", 0) == 0, sampler != "independent") << variance;
@@ -242,16 +261,21 @@ TEST_F(RenderCli, GeometryFallbackIsNoticedAndRecorded) {
     }
     Write("many.txt", scene);
     for (const std::string g : {"uniform", "shared"}) {
-        const CliRun r = Aperture("render many.txt --quiet --frame 0 --spp 1 -o m.exr --stats m.json --geometry " + g);
+        const CliRun r = Aperture(
+            "render many.txt --quiet --frame 0 --spp 1 -o m.exr --stats m.json --geometry " + g);
         ASSERT_EQ(r.status, 0) << r.err;
         // One line, even with --quiet: what was asked, why not, what ran instead.
-        EXPECT_NE(r.err.find("--geometry " + g + ": 602 shapes and 2 materials"), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find("reading shapes and materials from storage buffers instead\n"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("--geometry " + g + ": 602 shapes and 2 materials"), std::string::npos)
+            << r.err;
+        EXPECT_NE(r.err.find("reading shapes and materials from storage buffers instead\n"),
+                  std::string::npos)
+            << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         std::stringstream json;
         json << std::ifstream(dir_ / "m.json").rdbuf();
         EXPECT_NE(json.str().find("\"geometry\": \"storage\""), std::string::npos) << json.str();
-        EXPECT_NE(json.str().find("\"geometry_requested\": \"" + g + "\""), std::string::npos) << json.str();
+        EXPECT_NE(json.str().find("\"geometry_requested\": \"" + g + "\""), std::string::npos)
+            << json.str();
     }
 }
 
@@ -265,8 +289,10 @@ TEST_F(RenderCli, GeometryAutoIsSilentAndRecordsWhatRan) {
     std::stringstream json;
     json << std::ifstream(dir_ / "a.json").rdbuf();
     const bool cpu = json.str().find("llvmpipe") != std::string::npos;
-    EXPECT_NE(json.str().find(std::string("\"geometry\": \"") + (cpu ? "uniform" : "storage") + "\""),
-              std::string::npos) << json.str();
+    EXPECT_NE(
+        json.str().find(std::string("\"geometry\": \"") + (cpu ? "uniform" : "storage") + "\""),
+        std::string::npos)
+        << json.str();
     EXPECT_NE(json.str().find("\"geometry_requested\": \"auto\""), std::string::npos) << json.str();
 }
 
@@ -275,7 +301,8 @@ TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
     // SIGINT once the first batch has been reported (not after a fixed delay, which a loaded
     // machine can spend in start-up) of a render that would take far longer; the shell exits
     // with aperture's own status and passes its stderr on.
-    const CliRun r = Shell("( '" APERTURE_BINARY "' render tiny.txt --frame 0 --res 256x256 --spp 1000000"
+    const CliRun r = Shell("( '" APERTURE_BINARY
+                           "' render tiny.txt --frame 0 --res 256x256 --spp 1000000"
                            " -o part.exr 2> log.txt & pid=$!; for i in $(seq 600); do"
                            " grep -q 'spp' log.txt && break; sleep 0.1; done; kill -INT $pid;"
                            " wait $pid; status=$?; cat log.txt >&2; exit $status )");
@@ -285,7 +312,8 @@ TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
     long spp = -1;
     bool flagged = false;
     for (const auto& [key, value] : exr.metadata) {
-        if (key == "aperture:spp") spp = std::stol(value);
+        if (key == "aperture:spp")
+            spp = std::stol(value);
         flagged |= key == "aperture:interrupted" && value == "true";
     }
     EXPECT_GT(spp, 0);

@@ -42,8 +42,9 @@ struct FramePlan {
 std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
     const int frameCount = int(scene.camera.frames.size());
     if (o.frame && *o.frame >= frameCount) {
-        throw std::runtime_error("--frame " + std::to_string(*o.frame) + " is out of range: " +
-                                 scene.path + " has " + std::to_string(frameCount) + " camera frame(s)");
+        throw std::runtime_error("--frame " + std::to_string(*o.frame) +
+                                 " is out of range: " + scene.path + " has " +
+                                 std::to_string(frameCount) + " camera frame(s)");
     }
     std::vector<FramePlan> plans;
     const bool several = !o.frame && frameCount > 1;
@@ -53,10 +54,13 @@ std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
             const std::string base = InsertFrameNumber(scene.camera.file, f);
             p.outputs = {ReplaceExtension(base, ".exr"), ReplaceExtension(base, ".png")};
         } else {
-            for (const std::string& out : o.outputs) p.outputs.push_back(several ? InsertFrameNumber(out, f) : out);
+            for (const std::string& out : o.outputs)
+                p.outputs.push_back(several ? InsertFrameNumber(out, f) : out);
         }
-        if (!o.stats.empty()) p.stats = several ? InsertFrameNumber(o.stats, f) : o.stats;
-        for (const std::string& out : p.outputs) FormatFromPath(out);  // throws for bad extensions
+        if (!o.stats.empty())
+            p.stats = several ? InsertFrameNumber(o.stats, f) : o.stats;
+        for (const std::string& out : p.outputs)
+            FormatFromPath(out);  // throws for bad extensions
         plans.push_back(p);
     }
     return plans;
@@ -64,7 +68,8 @@ std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
 
 // The variance layer only for the independent sampler: under stratified or QMC sampling the
 // per-pixel sample variance overstates the error of the mean (ExrMetadataFor says so).
-void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata, bool withVariance) {
+void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata& metadata,
+                  bool withVariance) {
     const ImageRGB mean = FilmMean(film);
     for (const std::string& path : plan.outputs) {
         if (FormatFromPath(path) == ImageFormat::Exr) {
@@ -83,14 +88,17 @@ int RunRender(const RenderOptions& o) {
     SetQuiet(o.quiet);
     // Everything that can fail on bad input fails here, before any file is written.
     const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
-    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "%s\n", w.c_str());
     const std::vector<FramePlan> plans = PlanFrames(scene, o);
     // OBJ files load once for all frames; their errors name the OBJECT that referenced them.
     const auto meshes = LoadSceneMeshes(scene, ObjLoadOptions{.strict = o.strict});
-    for (const std::string& w : meshes->warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    for (const std::string& w : meshes->warnings)
+        std::fprintf(stderr, "%s\n", w.c_str());
     if (!meshes->meshes.empty()) {
         char line[160];
-        std::snprintf(line, sizeof line, "meshes: %zu file(s), %zu triangles, load %.2f s, BVH %.2f s",
+        std::snprintf(line, sizeof line,
+                      "meshes: %zu file(s), %zu triangles, load %.2f s, BVH %.2f s",
                       meshes->meshes.size(), meshes->triangles.size(), meshes->loadSeconds,
                       meshes->buildSeconds);
         Info(line);
@@ -99,14 +107,17 @@ int RunRender(const RenderOptions& o) {
     for (const FramePlan& p : plans) {
         gpuScenes.push_back(BuildGpuScene(scene, p.frame, meshes, MotionBlurFor(o)));
         if (o.motionBlur && !gpuScenes.back().HasMotion()) {
-            Info("frame " + std::to_string(p.frame) + ": nothing moves before the next frame; no motion blur");
+            Info("frame " + std::to_string(p.frame) +
+                 ": nothing moves before the next frame; no motion blur");
         }
     }
     if (o.dryRun) {
         // Everything above is what a render checks before it opens a device.
         for (const FramePlan& p : plans) {
-            for (const std::string& out : p.outputs) std::printf("would write %s\n", out.c_str());
-            if (!p.stats.empty()) std::printf("would write %s\n", p.stats.c_str());
+            for (const std::string& out : p.outputs)
+                std::printf("would write %s\n", out.c_str());
+            if (!p.stats.empty())
+                std::printf("would write %s\n", p.stats.c_str());
         }
         return 0;
     }
@@ -115,13 +126,16 @@ int RunRender(const RenderOptions& o) {
     // (multi_device_render.h); otherwise the one --device.
     std::vector<std::unique_ptr<vk::Context>> contexts;
     if (!o.devices.empty()) {
-        contexts = CreateDeviceContexts(ResolveDeviceList(o.devices, vk::ListDevices()), o.validate);
+        contexts =
+            CreateDeviceContexts(ResolveDeviceList(o.devices, vk::ListDevices()), o.validate);
     } else {
         std::string device = o.device;
         if (device.empty()) {
-            if (const char* env = std::getenv("APERTURE_DEVICE")) device = env;
+            if (const char* env = std::getenv("APERTURE_DEVICE"))
+                device = env;
         }
-        contexts.push_back(vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.validate}));
+        contexts.push_back(
+            vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.validate}));
     }
     std::vector<vk::Context*> contextList;
     std::string deviceNames;
@@ -142,12 +156,14 @@ int RunRender(const RenderOptions& o) {
         for (const std::string& w : EyeInsideObjectWarnings(scene, plan.frame)) {
             std::fprintf(stderr, "%s\n", w.c_str());
         }
-        const RenderSettings settings =
-            RenderSettingsFor(o, ctx, gpuScenes[i], width, height, o.spp.value_or(scene.camera.iterations));
-        const std::unique_ptr<Integrator> integrator = MakeIntegrator(config, contextList, gpuScenes[i]);
+        const RenderSettings settings = RenderSettingsFor(o, ctx, gpuScenes[i], width, height,
+                                                          o.spp.value_or(scene.camera.iterations));
+        const std::unique_ptr<Integrator> integrator =
+            MakeIntegrator(config, contextList, gpuScenes[i]);
         if (integrator->Support().geometryPlacement) {
             const std::string notice = GeometryFallbackNotice(o, ctx, gpuScenes[i], settings);
-            if (!notice.empty()) Warning(notice);
+            if (!notice.empty())
+                Warning(notice);
         }
         ProgressReporter progress("frame " + std::to_string(plan.frame), settings.spp,
                                   settings.timeLimit, stderr, o.quiet);
@@ -157,21 +173,30 @@ int RunRender(const RenderOptions& o) {
         const ProgressFn onProgress = [&](int64_t spp, double seconds) {
             progress.Update(spp, seconds > 0.0 ? double(spp) * pixels / seconds : 0.0);
         };
-        const FilmSums film = integrator->Render(settings, camera, onProgress, &gInterrupted, &stats);
+        const FilmSums film =
+            integrator->Render(settings, camera, onProgress, &gInterrupted, &stats);
         progress.Done();
         const IntegratorReport report = integrator->Report(settings, camera, stats);
-        for (const std::string& line : report.notes) Info(line);
+        for (const std::string& line : report.notes)
+            Info(line);
 
-        const RunInfo run{.scene = o.scene, .frame = plan.frame, .width = width, .height = height,
-                          .seed = o.seed, .maxDepth = o.maxDepth, .integrator = o.integrator,
+        const RunInfo run{.scene = o.scene,
+                          .frame = plan.frame,
+                          .width = width,
+                          .height = height,
+                          .seed = o.seed,
+                          .maxDepth = o.maxDepth,
+                          .integrator = o.integrator,
                           .kernel = report.kernel,
                           .geometry = GeometryPlacementName(report.geometry),
                           .geometryRequested = o.geometry,
                           .regeneratePaths = report.regeneratePaths,
-                          .sampler = o.sampler, .lightSampling = o.lightSampling,
+                          .sampler = o.sampler,
+                          .lightSampling = o.lightSampling,
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
-                          .devices = report.devices, .schedule = report.schedule,
+                          .devices = report.devices,
+                          .schedule = report.schedule,
                           .chunkSpp = report.chunkSpp};
         WriteOutputs(plan, film, ExrMetadataFor(run, film, stats), o.sampler == "independent");
         if (!plan.stats.empty()) {
@@ -183,10 +208,11 @@ int RunRender(const RenderOptions& o) {
                     " non-finite samples were dropped from the film");
         }
         if (!stats.deviceFault.empty()) {  // the film is PathTracer's last checkpoint
-            std::fprintf(stderr,
-                         "aperture: error: %s\naperture: error: frame %d stopped; wrote the %lld spp "
-                         "accumulated before the fault\n",
-                         stats.deviceFault.c_str(), plan.frame, (long long)film.spp);
+            std::fprintf(
+                stderr,
+                "aperture: error: %s\naperture: error: frame %d stopped; wrote the %lld spp "
+                "accumulated before the fault\n",
+                stats.deviceFault.c_str(), plan.frame, (long long)film.spp);
             return 1;
         }
         if (gInterrupted.load()) {
@@ -196,7 +222,8 @@ int RunRender(const RenderOptions& o) {
         }
     }
     uint32_t validationErrors = 0;
-    for (const auto& c : contexts) validationErrors += c->ValidationErrors();
+    for (const auto& c : contexts)
+        validationErrors += c->ValidationErrors();
     if (o.validate && validationErrors > 0) {
         std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n", validationErrors);
         return 1;

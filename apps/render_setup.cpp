@@ -13,10 +13,12 @@ IntegratorConfig IntegratorConfigFor(const RenderOptions& o) {
     return config;
 }
 
-MotionBlur MotionBlurFor(const RenderOptions& o) { return o.motionBlur ? MotionBlur::On : MotionBlur::Off; }
+MotionBlur MotionBlurFor(const RenderOptions& o) {
+    return o.motionBlur ? MotionBlur::On : MotionBlur::Off;
+}
 
-RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx, const GpuSceneData& scene,
-                                 int width, int height, int64_t spp) {
+RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
+                                 const GpuSceneData& scene, int width, int height, int64_t spp) {
     const IntegratorSupport support = SupportOf(IntegratorKindFor(o));
     RenderSettings settings{
         .width = width,
@@ -35,20 +37,25 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
     if (o.geometry != "auto") {
         settings.geometry = ParseGeometryPlacement(o.geometry);
     } else if (support.geometryPlacement) {
-        settings.geometry = AutoPlacement(ctx.Info().type, scene.shapes.size(), scene.materials.size(), ctx.Limits());
+        settings.geometry = AutoPlacement(ctx.Info().type, scene.shapes.size(),
+                                          scene.materials.size(), ctx.Limits());
     }
-    if (support.compaction) ParseCompaction(o.compaction.value_or("subgroup"), &settings.compaction);
+    if (support.compaction)
+        ParseCompaction(o.compaction.value_or("subgroup"), &settings.compaction);
     return settings;
 }
 
-std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx, const GpuSceneData& scene,
-                                   const RenderSettings& settings) {
-    if (o.geometry == "auto") return "";
+std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx,
+                                   const GpuSceneData& scene, const RenderSettings& settings) {
+    if (o.geometry == "auto")
+        return "";
     // The same test PathTracer::VariantFor makes (on the first device, with --devices).
-    const std::string misfit = PlacementMisfit(settings.geometry, scene.shapes.size(), scene.materials.size(),
-                                               ctx.Limits());
-    if (misfit.empty()) return "";
-    return "--geometry " + o.geometry + ": " + misfit + "; reading shapes and materials from storage buffers instead";
+    const std::string misfit = PlacementMisfit(settings.geometry, scene.shapes.size(),
+                                               scene.materials.size(), ctx.Limits());
+    if (misfit.empty())
+        return "";
+    return "--geometry " + o.geometry + ": " + misfit +
+           "; reading shapes and materials from storage buffers instead";
 }
 
 }  // namespace aperture

@@ -21,12 +21,12 @@ MotionBlur MotionBlurFor(const RenderOptions& o);
 /// A frame's settings: `spp` samples at width x height, --time-limit, --seed, --max-depth,
 /// --integrator, and the variant flags of the integrator the flags select (--geometry auto
 /// resolved for this device and scene where the integrator places geometry at all).
-RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx, const GpuSceneData& scene,
-                                 int width, int height, int64_t spp);
+RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
+                                 const GpuSceneData& scene, int width, int height, int64_t spp);
 
 /// The notice for an explicit --geometry the scene does not fit on this device (it then reads
 /// storage buffers, as PathTracer::VariantFor does); empty when it fits or was not asked for.
-std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx, const GpuSceneData& scene,
-                                   const RenderSettings& settings);
+std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx,
+                                   const GpuSceneData& scene, const RenderSettings& settings);
 
 }  // namespace aperture

@@ -37,7 +37,8 @@ ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const Rende
          run.sampler == "independent"
              ? "variance.* = per-pixel variance of the mean (s^2 / n)"
              : "omitted: under the " + run.sampler +
-                   " sampler the samples of a pixel are not independent, so s^2 / n is no estimate of the "
+                   " sampler the samples of a pixel are not independent, so s^2 / n is no estimate "
+                   "of the "
                    "error of the mean; render independent replicas (--seed) and use their spread"},
     };
 }
@@ -67,12 +68,14 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     if (!run.devices.empty()) {
         // --devices: each device's share; its samples/s is over its own busy time.
         json.Field("schedule", run.schedule);
-        if (run.chunkSpp > 0) json.Field("chunk_spp", run.chunkSpp);
+        if (run.chunkSpp > 0)
+            json.Field("chunk_spp", run.chunkSpp);
         json.Key("devices").BeginArray();
         for (const DeviceShare& d : run.devices) {
             json.BeginObject();
             json.Field("index", d.index).Field("name", d.name);
-            json.Field("spp", d.spp).Field("samples", uint64_t(d.spp) * uint64_t(film.width) * uint64_t(film.height));
+            json.Field("spp", d.spp)
+                .Field("samples", uint64_t(d.spp) * uint64_t(film.width) * uint64_t(film.height));
             json.Field("share", film.spp > 0 ? double(d.spp) / double(film.spp) : 0.0);
             json.Field("chunks", d.chunks).Field("seconds", d.seconds);
             json.Field("samples_per_second", d.samplesPerSecond).Field("rays", d.rays);
@@ -81,7 +84,8 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
         json.EndArray();
     }
     json.Key("paths_alive_per_bounce").BeginArray();
-    for (uint64_t n : stats.PathsAlivePerBounce()) json.Value(n);
+    for (uint64_t n : stats.PathsAlivePerBounce())
+        json.Value(n);
     json.EndArray();
     json.EndObject();
     return json.Text();
@@ -93,7 +97,8 @@ void WriteStatsFile(const std::string& path, const RunInfo& run, const FilmSums&
     WriteFileAtomically(path, [&](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
         out << text;
-        if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
+        if (!out.flush())
+            throw std::runtime_error("cannot write " + tmp);
     });
 }
 

@@ -20,10 +20,10 @@ struct RunInfo {
     uint32_t seed = 0;
     uint32_t maxDepth = 0;
     std::string integrator;
-    std::string kernel;  // KernelFeatures::Name() of the pipeline that rendered
-    std::string geometry;           // the placement that ran (after any fallback to storage)
-    std::string geometryRequested;  // --geometry as given
-    bool regeneratePaths = false;   // the megakernel ran with path regeneration
+    std::string kernel;                   // KernelFeatures::Name() of the pipeline that rendered
+    std::string geometry;                 // the placement that ran (after any fallback to storage)
+    std::string geometryRequested;        // --geometry as given
+    bool regeneratePaths = false;         // the megakernel ran with path regeneration
     std::string sampler = "independent";  // --sampler
     std::string lightSampling = "area";   // --light-sampling
     std::string device;

@@ -37,15 +37,20 @@ double Now() {
 }
 
 std::string gGlfwError;
-void OnGlfwError(int, const char* text) { gGlfwError = text ? text : "unknown GLFW error"; }
+void OnGlfwError(int, const char* text) {
+    gGlfwError = text ? text : "unknown GLFW error";
+}
 
 // The distance to orbit about: the focal sphere when the keyframe has one, else how far
 // along the view the objects' centres lie on average (the sample scene's room centre).
 float PivotDistance(const Scene& scene, int frame, const CameraBasis& basis) {
-    if (basis.focusDistance > 0.0f) return basis.focusDistance;
+    if (basis.focusDistance > 0.0f)
+        return basis.focusDistance;
     glm::vec3 centre(0.0f);
-    for (const Object& o : scene.objects) centre += o.FrameAt(frame).translate;
-    if (!scene.objects.empty()) centre /= float(scene.objects.size());
+    for (const Object& o : scene.objects)
+        centre += o.FrameAt(frame).translate;
+    if (!scene.objects.empty())
+        centre /= float(scene.objects.size());
     const float along = glm::dot(centre - basis.eye, basis.forward);
     return along > 0.1f * basis.viewLength ? along : 10.0f * basis.viewLength;
 }
@@ -54,13 +59,24 @@ class Viewer {
 public:
     Viewer(const ViewOptions& o, const Scene& scene, std::shared_ptr<const MeshGeometry> meshes,
            vk::Context& ctx, const GlfwApi& glfw, GLFWwindow* window, int width, int height)
-        : o_(o), flags_(o.render), scene_(scene), ctx_(ctx), glfw_(glfw), window_(window), width_(width),
-          height_(height), presenter_(glfw, window, ctx.Info().name),
-          estimator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect : gpu::kIntegratorPath),
-          exposure_(o.exposure), player_(ParseScript(o.script)),
-          nextSeed_(o.render.seed), firstSeed_(o.render.seed) {
+        : o_(o),
+          flags_(o.render),
+          scene_(scene),
+          ctx_(ctx),
+          glfw_(glfw),
+          window_(window),
+          width_(width),
+          height_(height),
+          presenter_(glfw, window, ctx.Info().name),
+          estimator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect
+                                                     : gpu::kIntegratorPath),
+          exposure_(o.exposure),
+          player_(ParseScript(o.script)),
+          nextSeed_(o.render.seed),
+          firstSeed_(o.render.seed) {
         meshes_ = std::move(meshes);
-        prefix_ = o.savePrefix.empty() ? ReplaceExtension(scene.camera.file, "") + ".view" : o.savePrefix;
+        prefix_ =
+            o.savePrefix.empty() ? ReplaceExtension(scene.camera.file, "") + ".view" : o.savePrefix;
         batchSpp_ = o.batchSpp > 0 ? o.batchSpp : 1;
         SelectFrame(o.render.frame.value_or(0));
         glfw_.glfwSetWindowUserPointer(window_, &input_);
@@ -70,20 +86,26 @@ public:
     void Run() {
         while (!quit_) {
             glfw_.glfwPollEvents();
-            if (glfw_.glfwWindowShouldClose(window_)) break;
+            if (glfw_.glfwWindowShouldClose(window_))
+                break;
             ApplyInput();
             while (!quit_) {
                 int shownWidth = 0, shownHeight = 0;
                 presenter_.LastFrame(&shownWidth, &shownHeight);
-                const std::optional<ScriptStep> step = player_.Next(Now(), acc_.Spp(), shownWidth, shownHeight);
-                if (!step) break;
+                const std::optional<ScriptStep> step =
+                    player_.Next(Now(), acc_.Spp(), shownWidth, shownHeight);
+                if (!step)
+                    break;
                 RunStep(*step);
             }
-            if (quit_) break;
+            if (quit_)
+                break;
             const bool rendering = !o_.render.spp || acc_.Spp() < *o_.render.spp;
-            if (rendering) RenderBatch();
+            if (rendering)
+                RenderBatch();
             if (rendering || dirty_) {
-                presenter_.Present(ToneMap(acc_.Sums(), exposure_, presenter_.Bgra()), width_, height_);
+                presenter_.Present(ToneMap(acc_.Sums(), exposure_, presenter_.Bgra()), width_,
+                                   height_);
                 dirty_ = false;
             } else {
                 // Converged to --spp: refresh now and then (expose, resize) without spinning.
@@ -105,8 +127,10 @@ private:
             integrator_ = MakeIntegrator(IntegratorConfigFor(flags_), {&ctx_}, gpuScene_);
             if (integrator_->Support().geometryPlacement) {
                 const std::string notice = GeometryFallbackNotice(
-                    flags_, ctx_, gpuScene_, RenderSettingsFor(flags_, ctx_, gpuScene_, width_, height_, 1));
-                if (!notice.empty()) Warning(notice);
+                    flags_, ctx_, gpuScene_,
+                    RenderSettingsFor(flags_, ctx_, gpuScene_, width_, height_, 1));
+                if (!notice.empty())
+                    Warning(notice);
             }
         }
         frame_ = frame;
@@ -129,14 +153,16 @@ private:
 
     void RenderBatch() {
         int64_t spp = batchSpp_;
-        if (o_.render.spp) spp = std::min(spp, *o_.render.spp - acc_.Spp());
+        if (o_.render.spp)
+            spp = std::min(spp, *o_.render.spp - acc_.Spp());
         // The flags' settings (variant choices included), this batch's samples and seed.
         RenderSettings settings = RenderSettingsFor(flags_, ctx_, gpuScene_, width_, height_, spp);
         settings.seed = nextSeed_++;  // a new seed each batch: batches are independent
         settings.integrator = estimator_;
         settings.targetBatchSeconds = 0.1;
         RenderStats stats;
-        const FilmSums film = integrator_->Render(settings, camera_->Basis(dof_), nullptr, nullptr, &stats);
+        const FilmSums film =
+            integrator_->Render(settings, camera_->Basis(dof_), nullptr, nullptr, &stats);
         lastSettings_ = settings;
         acc_.Add(film);
         renderSeconds_ += stats.seconds;
@@ -144,43 +170,70 @@ private:
         if (o_.batchSpp == 0 && film.spp > 0 && stats.seconds > 0.0) {
             // About 0.1 s a batch keeps the window responsive; grow at most 2x at a time.
             const double perSpp = stats.seconds / double(film.spp);
-            batchSpp_ = std::clamp<int64_t>(int64_t(0.1 / perSpp), 1, std::min<int64_t>(2 * batchSpp_, 256));
+            batchSpp_ = std::clamp<int64_t>(int64_t(0.1 / perSpp), 1,
+                                            std::min<int64_t>(2 * batchSpp_, 256));
         }
     }
 
     void ApplyInput() {
-        if (input_.orbitX != 0.0f || input_.orbitY != 0.0f) camera_->Orbit(input_.orbitX, input_.orbitY);
-        if (input_.panX != 0.0f || input_.panY != 0.0f) camera_->Pan(input_.panX, input_.panY, height_);
-        if (input_.zoom != 0.0f) camera_->Zoom(input_.zoom);
-        if (input_.orbitX || input_.orbitY || input_.panX || input_.panY || input_.zoom) Restart();
+        if (input_.orbitX != 0.0f || input_.orbitY != 0.0f)
+            camera_->Orbit(input_.orbitX, input_.orbitY);
+        if (input_.panX != 0.0f || input_.panY != 0.0f)
+            camera_->Pan(input_.panX, input_.panY, height_);
+        if (input_.zoom != 0.0f)
+            camera_->Zoom(input_.zoom);
+        if (input_.orbitX || input_.orbitY || input_.panX || input_.panY || input_.zoom)
+            Restart();
         input_.orbitX = input_.orbitY = input_.panX = input_.panY = input_.zoom = 0.0f;
         const std::vector<char> keys = std::move(input_.keys);
         input_.keys.clear();
-        for (char k : keys) Key(k);
+        for (char k : keys)
+            Key(k);
     }
 
     void Key(char key) {
         const int frames = int(scene_.camera.frames.size());
         switch (key) {
             case 'i':
-                estimator_ = estimator_ == gpu::kIntegratorPath ? gpu::kIntegratorDirect : gpu::kIntegratorPath;
+                estimator_ = estimator_ == gpu::kIntegratorPath ? gpu::kIntegratorDirect
+                                                                : gpu::kIntegratorPath;
                 Restart();
                 break;
-            case 'f': dof_ = !dof_; Restart(); break;
-            case 'w': SwitchIntegrator(); break;
-            case 'n': SelectFrame((frame_ + 1) % frames); break;
-            case 'p': SelectFrame((frame_ + frames - 1) % frames); break;
-            case 'r': SelectFrame(frame_); break;
-            case '+': exposure_ += 0.5f; dirty_ = true; break;
-            case '-': exposure_ -= 0.5f; dirty_ = true; break;
+            case 'f':
+                dof_ = !dof_;
+                Restart();
+                break;
+            case 'w':
+                SwitchIntegrator();
+                break;
+            case 'n':
+                SelectFrame((frame_ + 1) % frames);
+                break;
+            case 'p':
+                SelectFrame((frame_ + frames - 1) % frames);
+                break;
+            case 'r':
+                SelectFrame(frame_);
+                break;
+            case '+':
+                exposure_ += 0.5f;
+                dirty_ = true;
+                break;
+            case '-':
+                exposure_ -= 0.5f;
+                dirty_ = true;
+                break;
             case 's': {
                 const std::string base = prefix_ + "." + std::to_string(++saves_);
                 Save(base + ".exr");
                 Save(base + ".png");
                 break;
             }
-            case 'q': quit_ = true; break;
-            default: Warning(std::string("view: no action for key '") + key + "'");
+            case 'q':
+                quit_ = true;
+                break;
+            default:
+                Warning(std::string("view: no action for key '") + key + "'");
         }
     }
 
@@ -204,30 +257,58 @@ private:
     void RunStep(const ScriptStep& s) {
         using K = ScriptStep::Kind;
         switch (s.kind) {
-            case K::Key: Key(s.text[0]); break;
-            case K::Orbit: input_.orbitX += float(s.a); input_.orbitY += float(s.b); ApplyInput(); break;
-            case K::Pan: input_.panX += float(s.a); input_.panY += float(s.b); ApplyInput(); break;
-            case K::Zoom: input_.zoom += float(s.a); ApplyInput(); break;
-            case K::Save: Save(s.text); break;
-            case K::Capture: Capture(s.text); break;
-            case K::Quit: quit_ = true; break;
-            default: break;  // waits are the player's
+            case K::Key:
+                Key(s.text[0]);
+                break;
+            case K::Orbit:
+                input_.orbitX += float(s.a);
+                input_.orbitY += float(s.b);
+                ApplyInput();
+                break;
+            case K::Pan:
+                input_.panX += float(s.a);
+                input_.panY += float(s.b);
+                ApplyInput();
+                break;
+            case K::Zoom:
+                input_.zoom += float(s.a);
+                ApplyInput();
+                break;
+            case K::Save:
+                Save(s.text);
+                break;
+            case K::Capture:
+                Capture(s.text);
+                break;
+            case K::Quit:
+                quit_ = true;
+                break;
+            default:
+                break;  // waits are the player's
         }
     }
 
-    std::string IntegratorName() const { return estimator_ == gpu::kIntegratorDirect ? "direct" : "path"; }
+    std::string IntegratorName() const {
+        return estimator_ == gpu::kIntegratorDirect ? "direct" : "path";
+    }
 
     void Save(const std::string& path) {
         const FilmSums& film = acc_.Sums();
         const ImageRGB mean = FilmMean(film);
         if (FormatFromPath(path) == ImageFormat::Exr) {
-            RunInfo run{.scene = o_.render.scene, .frame = frame_, .width = width_,
-                              .height = height_, .seed = firstSeed_, .maxDepth = o_.render.maxDepth,
-                              .integrator = IntegratorName(), .device = ctx_.Info().name};
+            RunInfo run{.scene = o_.render.scene,
+                        .frame = frame_,
+                        .width = width_,
+                        .height = height_,
+                        .seed = firstSeed_,
+                        .maxDepth = o_.render.maxDepth,
+                        .integrator = IntegratorName(),
+                        .device = ctx_.Info().name};
             RenderStats stats;
             stats.seconds = renderSeconds_;
             if (film.spp > 0) {
-                const IntegratorReport report = integrator_->Report(lastSettings_, camera_->Basis(dof_), stats);
+                const IntegratorReport report =
+                    integrator_->Report(lastSettings_, camera_->Basis(dof_), stats);
                 run.kernel = report.kernel;
                 run.geometry = GeometryPlacementName(report.geometry);
                 run.geometryRequested = flags_.geometry;
@@ -260,10 +341,12 @@ private:
             out << "P6\n" << w << " " << h << "\n255\n";
             for (size_t i = 0; i < size_t(w) * size_t(h); ++i) {
                 const uint8_t* p = &frame[4 * i];
-                const char rgb[3] = {char(bgra ? p[2] : p[0]), char(p[1]), char(bgra ? p[0] : p[2])};
+                const char rgb[3] = {char(bgra ? p[2] : p[0]), char(p[1]),
+                                     char(bgra ? p[0] : p[2])};
                 out.write(rgb, 3);
             }
-            if (!out) throw std::runtime_error("cannot write " + tmp);
+            if (!out)
+                throw std::runtime_error("cannot write " + tmp);
         });
         Info("view: captured " + path);
     }
@@ -272,14 +355,16 @@ private:
         const double samples = double(acc_.Spp()) * double(width_) * double(height_);
         const double rate = renderSeconds_ > 0.0 ? samples / renderSeconds_ : 0.0;
         char title[256];
-        std::snprintf(title, sizeof title,
-                      "aperture view - %s - %lld spp - %.2f M samples/s - %s - frame %d/%d - DOF %s - "
-                      "exposure %+.1f",
-                      scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6,
-                      (IntegratorName() + " " + flags_.integratorImpl).c_str(),
-                      frame_, int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
+        std::snprintf(
+            title, sizeof title,
+            "aperture view - %s - %lld spp - %.2f M samples/s - %s - frame %d/%d - DOF %s - "
+            "exposure %+.1f",
+            scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6,
+            (IntegratorName() + " " + flags_.integratorImpl).c_str(), frame_,
+            int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
         std::string text = title;
-        if (nonFinite_ > 0) text += " - " + std::to_string(nonFinite_) + " non-finite samples dropped";
+        if (nonFinite_ > 0)
+            text += " - " + std::to_string(nonFinite_) + " non-finite samples dropped";
         if (title_ != text) {
             title_ = text;
             glfw_.glfwSetWindowTitle(window_, text.c_str());
@@ -320,7 +405,8 @@ private:
 void DefaultResolution(const Scene& scene, const vk::Context& ctx, int* width, int* height) {
     *width = scene.camera.width;
     *height = scene.camera.height;
-    if (ctx.Info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) return;
+    if (ctx.Info().type != VK_PHYSICAL_DEVICE_TYPE_CPU)
+        return;
     while (std::max(*width, *height) > 400 && std::min(*width, *height) >= 2) {
         *width /= 2;
         *height /= 2;
@@ -332,16 +418,19 @@ void DefaultResolution(const Scene& scene, const vk::Context& ctx, int* width, i
 int RunView(const ViewOptions& o) {
     SetQuiet(o.render.quiet);
     const Scene scene = LoadScene(o.render.scene, ParseOptions{.strict = o.render.strict});
-    for (const std::string& w : scene.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "%s\n", w.c_str());
     const int frames = int(scene.camera.frames.size());
     if (o.render.frame && *o.render.frame >= frames) {
-        throw std::runtime_error("--frame " + std::to_string(*o.render.frame) + " is out of range: " +
-                                 scene.path + " has " + std::to_string(frames) + " camera frame(s)");
+        throw std::runtime_error("--frame " + std::to_string(*o.render.frame) +
+                                 " is out of range: " + scene.path + " has " +
+                                 std::to_string(frames) + " camera frame(s)");
     }
 
     // OBJ files load once for all frames; their errors name the OBJECT that referenced them.
     const auto meshes = LoadSceneMeshes(scene, ObjLoadOptions{.strict = o.render.strict});
-    for (const std::string& w : meshes->warnings) std::fprintf(stderr, "%s\n", w.c_str());
+    for (const std::string& w : meshes->warnings)
+        std::fprintf(stderr, "%s\n", w.c_str());
     if (o.render.dryRun) {
         // What a view checks before it opens a window: flags, scene, OBJ files, --frame.
         BuildGpuScene(scene, o.render.frame.value_or(0), meshes, MotionBlurFor(o.render));
@@ -351,10 +440,11 @@ int RunView(const ViewOptions& o) {
     const GlfwApi& glfw = LoadGlfw();
     glfw.glfwSetErrorCallback(OnGlfwError);
     if (!glfw.glfwInit()) {
-        std::fprintf(stderr,
-                     "aperture: error: no display to open a window on (%s); aperture view needs X11 "
-                     "(DISPLAY), e.g. under Xvfb: xvfb-run aperture view SCENE\n",
-                     gGlfwError.c_str());
+        std::fprintf(
+            stderr,
+            "aperture: error: no display to open a window on (%s); aperture view needs X11 "
+            "(DISPLAY), e.g. under Xvfb: xvfb-run aperture view SCENE\n",
+            gGlfwError.c_str());
         return 1;
     }
     struct GlfwSession {
@@ -362,15 +452,18 @@ int RunView(const ViewOptions& o) {
         ~GlfwSession() { glfw.glfwTerminate(); }
     } session{glfw};
     if (!glfw.glfwVulkanSupported()) {
-        std::fprintf(stderr, "aperture: error: GLFW finds no Vulkan loader for windows (%s)\n", gGlfwError.c_str());
+        std::fprintf(stderr, "aperture: error: GLFW finds no Vulkan loader for windows (%s)\n",
+                     gGlfwError.c_str());
         return 1;
     }
 
     std::string device = o.render.device;
     if (device.empty()) {
-        if (const char* env = std::getenv("APERTURE_DEVICE")) device = env;
+        if (const char* env = std::getenv("APERTURE_DEVICE"))
+            device = env;
     }
-    auto ctx = vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.render.validate});
+    auto ctx =
+        vk::Context::Create(vk::ContextOptions{.device = device, .validation = o.render.validate});
     int width = 0, height = 0;
     DefaultResolution(scene, *ctx, &width, &height);
     if (o.render.width) {
@@ -396,7 +489,8 @@ int RunView(const ViewOptions& o) {
         viewer.Run();
     }
     if (o.render.validate && ctx->ValidationErrors() > 0) {
-        std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n", ctx->ValidationErrors());
+        std::fprintf(stderr, "aperture: error: %u Vulkan validation error(s)\n",
+                     ctx->ValidationErrors());
         return 1;
     }
     return 0;

@@ -43,7 +43,8 @@ ViewOptions ParseViewOptions(const std::vector<std::string>& args) {
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
         auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            if (i + 1 >= args.size())
+                throw UsageError(a + " needs a value");
             return args[++i];
         };
         if (a == "--exposure") {
@@ -62,14 +63,16 @@ ViewOptions ParseViewOptions(const std::vector<std::string>& args) {
         } else if (a == "--script-file") {
             const std::string& path = value();
             std::ifstream in(path);
-            if (!in) throw UsageError("--script-file: cannot read '" + path + "'");
+            if (!in)
+                throw UsageError("--script-file: cannot read '" + path + "'");
             std::stringstream text;
             text << in.rdbuf();
             o.script = text.str();
         } else if (a == "--batch-spp") {
             const std::string& v = value();
             const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), o.batchSpp);
-            if (ec != std::errc() || end != v.data() + v.size() || o.batchSpp < 1 || o.batchSpp > 4096) {
+            if (ec != std::errc() || end != v.data() + v.size() || o.batchSpp < 1 ||
+                o.batchSpp > 4096) {
                 throw UsageError("--batch-spp expects an integer in [1, 4096], got '" + v + "'");
             }
         } else if (a == "--save-prefix") {
@@ -81,13 +84,17 @@ ViewOptions ParseViewOptions(const std::vector<std::string>& args) {
         }
     }
     o.render = ParseRenderOptions(rest);
-    if (!o.render.outputs.empty()) throw UsageError("view writes files with S or a script's save, not -o");
-    if (o.render.timeLimit > 0.0) throw UsageError("--time-limit is a render option; view stops at --spp");
-    if (!o.render.stats.empty()) throw UsageError("--stats is a render option");
+    if (!o.render.outputs.empty())
+        throw UsageError("view writes files with S or a script's save, not -o");
+    if (o.render.timeLimit > 0.0)
+        throw UsageError("--time-limit is a render option; view stops at --spp");
+    if (!o.render.stats.empty())
+        throw UsageError("--stats is a render option");
     // The window presents on one device; --deterministic and --chunk-spp need --devices.
     if (!o.render.devices.empty()) {
-        throw UsageError("--devices does not work with aperture view: it renders on the device it presents "
-                         "on (--device)");
+        throw UsageError(
+            "--devices does not work with aperture view: it renders on the device it presents "
+            "on (--device)");
     }
     // A bad script fails before any window opens, and so does a wait that could never end.
     std::vector<ScriptStep> steps;
@@ -97,7 +104,8 @@ ViewOptions ParseViewOptions(const std::vector<std::string>& args) {
         throw UsageError(e.what());
     }
     for (const ScriptStep& step : steps) {
-        if (step.kind == ScriptStep::Kind::WaitSpp && o.render.spp && step.a > double(*o.render.spp)) {
+        if (step.kind == ScriptStep::Kind::WaitSpp && o.render.spp &&
+            step.a > double(*o.render.spp)) {
             throw UsageError("script step 'wait-spp " + std::to_string(int64_t(step.a)) +
                              "' would never end: --spp is " + std::to_string(*o.render.spp));
         }

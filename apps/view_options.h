@@ -1,5 +1,6 @@
 // Command-line options of `aperture view`: the render flags it shares with `aperture render`
-// are parsed by ParseRenderOptions (same checks, same meaning, flag_checks.h), the viewer's own first.
+// are parsed by ParseRenderOptions (same checks, same meaning, flag_checks.h), the viewer's own
+// first.
 #pragma once
 
 #include <cstdint>
@@ -11,12 +12,12 @@
 namespace aperture::viewer {
 
 struct ViewOptions {
-    RenderOptions render;       // scene, --spp (stop there), --seed, --res, --max-depth, ...
-    float exposure = 0.0f;      // --exposure STOPS, display only
-    std::string script;         // --script TEXT, or the contents of --script-file FILE
-    int64_t batchSpp = 0;       // --batch-spp N: samples per Render call; 0 = adapt to ~0.1 s
-    std::string savePrefix;     // --save-prefix P: the S key writes P.N.exr and P.N.png
-    bool dof = true;            // --no-dof: start without the keyframe's lens
+    RenderOptions render;    // scene, --spp (stop there), --seed, --res, --max-depth, ...
+    float exposure = 0.0f;   // --exposure STOPS, display only
+    std::string script;      // --script TEXT, or the contents of --script-file FILE
+    int64_t batchSpp = 0;    // --batch-spp N: samples per Render call; 0 = adapt to ~0.1 s
+    std::string savePrefix;  // --save-prefix P: the S key writes P.N.exr and P.N.png
+    bool dof = true;         // --no-dof: start without the keyframe's lens
 };
 
 /// Throws UsageError for a bad or render-only flag (-o, --time-limit, --stats).

@@ -6,9 +6,10 @@ namespace aperture::viewer {
 namespace {
 
 TEST(ViewOptions, OwnFlagsAndSharedRenderFlags) {
-    const ViewOptions o = ParseViewOptions({"scene.txt", "--exposure", "-1.5", "--spp", "16", "--batch-spp",
-                                            "4", "--script", "wait-spp 16; quit", "--res", "64x32",
-                                            "--integrator", "direct", "--no-dof", "--save-prefix", "out/v"});
+    const ViewOptions o =
+        ParseViewOptions({"scene.txt", "--exposure", "-1.5", "--spp", "16", "--batch-spp", "4",
+                          "--script", "wait-spp 16; quit", "--res", "64x32", "--integrator",
+                          "direct", "--no-dof", "--save-prefix", "out/v"});
     EXPECT_EQ(o.render.scene, "scene.txt");
     EXPECT_FLOAT_EQ(o.exposure, -1.5f);
     EXPECT_EQ(*o.render.spp, 16);
@@ -22,12 +23,12 @@ TEST(ViewOptions, OwnFlagsAndSharedRenderFlags) {
 
 TEST(ViewOptions, RejectsRenderOnlyAndBadFlags) {
     using Args = std::vector<std::string>;
-    for (const Args& bad : {Args{"s.txt", "-o", "x.exr"}, Args{"s.txt", "--time-limit", "3"},
-                            Args{"s.txt", "--stats", "a.json"}, Args{"s.txt", "--exposure", "bright"},
-                            Args{"s.txt", "--batch-spp", "0"}, Args{"s.txt", "--script-file", "/no/such"},
-                            Args{"--exposure", "1"}, Args{"s.txt", "--frobnicate"},
-                            Args{"s.txt", "--script", "jump"},
-                            Args{"s.txt", "--spp", "8", "--script", "wait-spp 9"}}) {
+    for (const Args& bad :
+         {Args{"s.txt", "-o", "x.exr"}, Args{"s.txt", "--time-limit", "3"},
+          Args{"s.txt", "--stats", "a.json"}, Args{"s.txt", "--exposure", "bright"},
+          Args{"s.txt", "--batch-spp", "0"}, Args{"s.txt", "--script-file", "/no/such"},
+          Args{"--exposure", "1"}, Args{"s.txt", "--frobnicate"}, Args{"s.txt", "--script", "jump"},
+          Args{"s.txt", "--spp", "8", "--script", "wait-spp 9"}}) {
         EXPECT_THROW(ParseViewOptions(bad), UsageError) << bad.back();
     }
 }
@@ -36,8 +37,8 @@ TEST(ViewOptions, RejectsRenderOnlyAndBadFlags) {
 // integrator supports them, else the same error naming both flags; --devices is render's only.
 TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
     using Args = std::vector<std::string>;
-    const ViewOptions w = ParseViewOptions({"s.txt", "--integrator-impl", "wavefront", "--compaction", "scan",
-                                            "--material-sort", "bin"});
+    const ViewOptions w = ParseViewOptions({"s.txt", "--integrator-impl", "wavefront",
+                                            "--compaction", "scan", "--material-sort", "bin"});
     EXPECT_EQ(w.render.integratorImpl, "wavefront");
     EXPECT_EQ(*w.render.compaction, "scan");
     EXPECT_EQ(w.render.materialSort, "bin");
@@ -58,16 +59,20 @@ TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
         return "";
     };
     EXPECT_EQ(error({"s.txt", "--compaction", "atomic"}),
-              "--compaction atomic does not work with --integrator-impl megakernel (the default): the megakernel "
+              "--compaction atomic does not work with --integrator-impl megakernel (the default): "
+              "the megakernel "
               "integrator does not support it");
     EXPECT_EQ(error({"s.txt", "--integrator-impl", "wavefront", "--regenerate", "on"}),
-              "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator does not "
+              "--regenerate on does not work with --integrator-impl wavefront: the wavefront "
+              "integrator does not "
               "support it");
     EXPECT_EQ(error({"s.txt", "--material-sort", "bin"}),
-              "--material-sort bin does not work with --integrator-impl megakernel (the default): the megakernel "
+              "--material-sort bin does not work with --integrator-impl megakernel (the default): "
+              "the megakernel "
               "integrator does not support it");
     EXPECT_EQ(error({"s.txt", "--devices", "0,0"}),
-              "--devices does not work with aperture view: it renders on the device it presents on (--device)");
+              "--devices does not work with aperture view: it renders on the device it presents on "
+              "(--device)");
     EXPECT_EQ(error({"s.txt", "--deterministic"}),
               "--deterministic needs --devices (a one-device render is always deterministic)");
 }

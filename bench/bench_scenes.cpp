@@ -17,7 +17,9 @@ int EnvInt(const char* name, int fallback) {
     return v ? std::atoi(v) : fallback;
 }
 
-Scene SampleClosed() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"); }
+Scene SampleClosed() {
+    return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+}
 
 Scene SampleOpen() {
     Scene scene = SampleClosed();
@@ -29,7 +31,8 @@ Scene SampleOpen() {
 Scene SampleWithMesh(int64_t triangles) {
     // Kept between runs (the same size gives the same file); written under another name
     // first, so that a concurrent run never reads half a file.
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "aperture-bench-meshes";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "aperture-bench-meshes";
     std::filesystem::create_directories(dir);
     const std::string obj = (dir / ("bumpy_" + std::to_string(triangles) + ".obj")).string();
     if (!std::filesystem::exists(obj)) {
@@ -42,8 +45,8 @@ Scene SampleWithMesh(int64_t triangles) {
     }
     std::ifstream in(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
     std::ostringstream text;
-    text << in.rdbuf() << "\n\nOBJECT 9\n" << obj
-         << "\nmaterial 0\nframe 0\nTRANS 1.5 2 3\nROTAT 0 30 0\nSCALE 3 3 3\n";
+    text << in.rdbuf() << "\n\nOBJECT 9\n"
+         << obj << "\nmaterial 0\nframe 0\nTRANS 1.5 2 3\nROTAT 0 30 0\nSCALE 3 3 3\n";
     return ParseSceneText(text.str(), "bench_mesh.txt", dir.string());
 }
 

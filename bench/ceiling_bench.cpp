@@ -9,6 +9,8 @@
 // the project: only its compiled kernel is loaded, as its own host does (host.cpp: bindings
 // 0 = vec4 per pixel, 1 = uint rays per pixel; push constants width, height, frame, depth;
 // 8x8 workgroups; one dispatch per sample).
+#include "bench/ceiling_bench.h"
+
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -18,8 +20,6 @@
 #include <iterator>
 #include <string>
 #include <vector>
-
-#include "bench/ceiling_bench.h"
 
 #include "bench/bench_scenes.h"
 #include "tracer/render/path_tracer.h"
@@ -32,7 +32,8 @@ namespace aperture::bench {
 namespace {
 
 std::string CeilingSpirvPath() {
-    if (const char* env = std::getenv("APERTURE_CEILING_SPV"); env && *env) return env;
+    if (const char* env = std::getenv("APERTURE_CEILING_SPV"); env && *env)
+        return env;
 #ifdef APERTURE_CEILING_SPV
     return APERTURE_CEILING_SPV;
 #else
@@ -42,9 +43,11 @@ std::string CeilingSpirvPath() {
 
 std::vector<uint32_t> LoadSpirv(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
+    if (!in)
+        return {};
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() < 20 || bytes.size() % 4 != 0) return {};
+    if (bytes.size() < 20 || bytes.size() % 4 != 0)
+        return {};
     std::vector<uint32_t> words(bytes.size() / 4);
     std::memcpy(words.data(), bytes.data(), bytes.size());
     return words[0] == 0x07230203u ? words : std::vector<uint32_t>{};
@@ -55,10 +58,13 @@ std::vector<uint32_t> LoadSpirv(const std::string& path) {
 class Ceiling {
 public:
     Ceiling(vk::Context& ctx, const std::vector<uint32_t>& spirv, uint32_t width, uint32_t height)
-        : ctx_(ctx), width_(width), height_(height),
+        : ctx_(ctx),
+          width_(width),
+          height_(height),
           pipeline_(ctx, spirv, 2, 16),
           accum_(ctx, VkDeviceSize(width) * height * 16,
-                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryKind::Device),
+                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                 vk::MemoryKind::Device),
           rays_(ctx, VkDeviceSize(width) * height * 4,
                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -73,30 +79,37 @@ public:
         ctx_.Submit([&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, accum_.Handle(), 0, VK_WHOLE_SIZE, 0);
             vkCmdFillBuffer(cmd, rays_.Handle(), 0, VK_WHOLE_SIZE, 0);
-            VkMemoryBarrier fill{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
-                                 .srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT,
-                                 .dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
-                                 &fill, 0, nullptr, 0, nullptr);
-            if (timer_.Supported()) timer_.Begin(cmd);
-            VkMemoryBarrier between{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
-                                    .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT,
-                                    .dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+            VkMemoryBarrier fill{
+                .sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
+                .srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT,
+                .dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
+            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &fill, 0, nullptr, 0,
+                                 nullptr);
+            if (timer_.Supported())
+                timer_.Begin(cmd);
+            VkMemoryBarrier between{
+                .sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
+                .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT,
+                .dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
             for (uint32_t f = 0; f < spp; ++f) {
                 const uint32_t push[4] = {width_, height_, firstFrame + f, depth};
                 pipeline_.Dispatch(cmd, push, (width_ + 7) / 8, (height_ + 7) / 8);
                 vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &between, 0, nullptr, 0,
-                                     nullptr);
+                                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &between, 0,
+                                     nullptr, 0, nullptr);
             }
-            if (timer_.Supported()) timer_.End(cmd);
+            if (timer_.Supported())
+                timer_.End(cmd);
         });
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (rays) {
             std::vector<uint32_t> perPixel(size_t(width_) * height_);
             vk::DownloadBuffer(ctx_, rays_, perPixel.data(), perPixel.size() * 4);
             *rays = 0;
-            for (uint32_t r : perPixel) *rays += r;
+            for (uint32_t r : perPixel)
+                *rays += r;
         }
         return timer_.Supported() ? timer_.Seconds() : wall;
     }
@@ -116,11 +129,12 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
     const std::string path = CeilingSpirvPath();
     const std::vector<uint32_t> spirv = path.empty() ? std::vector<uint32_t>{} : LoadSpirv(path);
     if (spirv.empty()) {
-        state.SkipWithError(("no ceiling kernel: " +
-                             (path.empty() ? std::string("../shared/reference/ceiling/pt.comp was absent at "
-                                                         "build time and APERTURE_CEILING_SPV is unset")
-                                           : "cannot read SPIR-V from " + path))
-                                .c_str());
+        state.SkipWithError(
+            ("no ceiling kernel: " +
+             (path.empty() ? std::string("../shared/reference/ceiling/pt.comp was absent at "
+                                         "build time and APERTURE_CEILING_SPV is unset")
+                           : "cannot read SPIR-V from " + path))
+                .c_str());
         return;
     }
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
@@ -131,7 +145,8 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // Untimed first renders of both: drivers may compile a pipeline on its first dispatch.
     ceiling.Render(0xffff0000u, 1, depth, nullptr);
-    RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = depth};
+    RenderSettings warmUp{
+        .width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = depth};
     tracer.Render(warmUp, camera, {}, nullptr, nullptr);
     state.SetLabel(tracer.VariantFor(warmUp, camera).Name());
     double ceilingSeconds = 0.0, apertureSeconds = 0.0;
@@ -141,7 +156,8 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
         uint64_t rays = 0;
         const double c = ceiling.Render(seed * uint32_t(spp), uint32_t(spp), depth, &rays);
         ceilingRays += rays;
-        RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = depth};
+        RenderSettings s{
+            .width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = depth};
         RenderStats stats;
         tracer.Render(s, camera, {}, nullptr, &stats);
         const double a = stats.gpuSeconds > 0.0 ? stats.gpuSeconds : stats.seconds;
@@ -160,19 +176,23 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
 
 // The ceiling's own scene in the scene format (bench/scenes/ceiling_cornell.txt): the like
 // for like comparison beside the sample scene's.
-Scene CeilingCornell() { return LoadScene(APERTURE_SOURCE_DIR "/bench/scenes/ceiling_cornell.txt"); }
+Scene CeilingCornell() {
+    return LoadScene(APERTURE_SOURCE_DIR "/bench/scenes/ceiling_cornell.txt");
+}
 
 }  // namespace
 
 void RegisterCeilingBenchmarks() {
     for (uint32_t depth : {8u}) {
         const std::string d = "/depth:" + std::to_string(depth);
-        benchmark::RegisterBenchmark(("BM_CeilingRatio/sample_closed" + d).c_str(),
-                                     [=](benchmark::State& s) { RunCeilingRatio(s, SampleClosed(), depth); })
+        benchmark::RegisterBenchmark(
+            ("BM_CeilingRatio/sample_closed" + d).c_str(),
+            [=](benchmark::State& s) { RunCeilingRatio(s, SampleClosed(), depth); })
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("BM_CeilingRatio/ceiling_cornell" + d).c_str(),
-                                     [=](benchmark::State& s) { RunCeilingRatio(s, CeilingCornell(), depth); })
+        benchmark::RegisterBenchmark(
+            ("BM_CeilingRatio/ceiling_cornell" + d).c_str(),
+            [=](benchmark::State& s) { RunCeilingRatio(s, CeilingCornell(), depth); })
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
     }

@@ -23,16 +23,22 @@
 namespace aperture::bench {
 namespace {
 
-void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth, KernelChoice kernel,
-                   GeometryPlacement geometry = GeometryPlacement::Storage,
+void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth,
+                   KernelChoice kernel, GeometryPlacement geometry = GeometryPlacement::Storage,
                    RegenerateChoice regenerate = RegenerateChoice::Auto) {
     const int res = EnvInt("APERTURE_BENCH_RES", 800);
     const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // One untimed render first: drivers may compile the pipeline on its first dispatch.
-    RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth,
-                          .kernel = kernel, .geometry = geometry, .regenerate = regenerate};
+    RenderSettings warmUp{.width = res,
+                          .height = res,
+                          .spp = 1,
+                          .seed = 0xffffffffu,
+                          .maxDepth = maxDepth,
+                          .kernel = kernel,
+                          .geometry = geometry,
+                          .regenerate = regenerate};
     tracer.Render(warmUp, camera, {}, nullptr, nullptr);
     const KernelVariant variant = tracer.VariantFor(warmUp, camera);
     state.SetLabel(std::string("geometry:") + GeometryPlacementName(variant.geometry) +
@@ -41,8 +47,14 @@ void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDept
     double wall = 0.0, gpu = 0.0;
     uint32_t seed = 0;
     for (auto _ : state) {
-        RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth,
-                         .kernel = kernel, .geometry = geometry, .regenerate = regenerate};
+        RenderSettings s{.width = res,
+                         .height = res,
+                         .spp = spp,
+                         .seed = seed++,
+                         .maxDepth = maxDepth,
+                         .kernel = kernel,
+                         .geometry = geometry,
+                         .regenerate = regenerate};
         RenderStats stats;
         tracer.Render(s, camera, {}, nullptr, &stats);
         // GPU timestamps, the wavefront bench's clock too; the batches' wall time where the
@@ -53,8 +65,10 @@ void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDept
         rays += stats.rays;
         samples += uint64_t(res) * uint64_t(res) * uint64_t(spp);
     }
-    state.counters["samples_per_second"] = benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
-    state.counters["rays_per_second"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+    state.counters["samples_per_second"] =
+        benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
+    state.counters["rays_per_second"] =
+        benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
     state.counters["rays_per_sample"] = double(rays) / double(samples);
     state.counters["gpu_seconds"] = gpu / double(state.iterations());  // 0: no timestamps
     state.counters["wall_seconds"] = wall / double(state.iterations());
@@ -69,7 +83,8 @@ void Register(const std::string& name, KernelChoice kernel, Scene (*scene)(), ui
 }
 
 void RegisterAll() {
-    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
+    for (KernelChoice kernel :
+         {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
         for (uint32_t depth : {1u, 2u, 4u, 8u, 16u, 32u, 64u}) {
             Register("sample_closed/depth:" + std::to_string(depth), kernel, SampleClosed, depth);
             Register("sample_open/depth:" + std::to_string(depth), kernel, SampleOpen, depth);
@@ -81,8 +96,8 @@ void RegisterAll() {
         for (GeometryPlacement geometry :
              {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
             benchmark::RegisterBenchmark(
-                ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/geometry:" +
-                 GeometryPlacementName(geometry) + "/sample_closed/depth:8")
+                ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) +
+                 "/geometry:" + GeometryPlacementName(geometry) + "/sample_closed/depth:8")
                     .c_str(),
                 [=](benchmark::State& s) { RunMegakernel(s, SampleClosed(), 8, kernel, geometry); })
                 ->UseManualTime()
@@ -90,12 +105,14 @@ void RegisterAll() {
         }
     }
     // Path regeneration on and off, closed and open box at depth 8: --benchmark_filter=regenerate:
-    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
+    for (KernelChoice kernel :
+         {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
         for (RegenerateChoice regenerate : {RegenerateChoice::Off, RegenerateChoice::On}) {
             for (bool closed : {true, false}) {
                 benchmark::RegisterBenchmark(
-                    ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/regenerate:" +
-                     RegenerateChoiceName(regenerate) + (closed ? "/sample_closed" : "/sample_open") + "/depth:8")
+                    ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) +
+                     "/regenerate:" + RegenerateChoiceName(regenerate) +
+                     (closed ? "/sample_closed" : "/sample_open") + "/depth:8")
                         .c_str(),
                     [=](benchmark::State& s) {
                         RunMegakernel(s, closed ? SampleClosed() : SampleOpen(), 8, kernel,
@@ -108,11 +125,13 @@ void RegisterAll() {
     }
     for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Baked}) {
         for (int materials : {9, 64, 1024}) {
-            benchmark::RegisterBenchmark(
-                ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/materials:" +
-                 std::to_string(materials))
-                    .c_str(),
-                [=](benchmark::State& s) { RunMegakernel(s, SampleWithMaterials(materials), 8, kernel); })
+            benchmark::RegisterBenchmark(("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) +
+                                          "/materials:" + std::to_string(materials))
+                                             .c_str(),
+                                         [=](benchmark::State& s) {
+                                             RunMegakernel(s, SampleWithMaterials(materials), 8,
+                                                           kernel);
+                                         })
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
         }

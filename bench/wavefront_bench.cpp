@@ -57,22 +57,26 @@ void Run(benchmark::State& state, const Scene& scene, const Row& row, uint32_t m
         s.kernel = row.kernel;
         s.geometry = row.geometry;
         s.wavefrontPaths = uint32_t(EnvInt("APERTURE_BENCH_PATHS", 0));
-        if (mega) return mega->Render(s, camera, {}, nullptr, stats);
+        if (mega)
+            return mega->Render(s, camera, {}, nullptr, stats);
         return wave->Render(s, camera, {}, nullptr, stats);
     };
     // One untimed render first: drivers may compile the pipelines on their first dispatch.
-    RenderSettings warmUp{.width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth};
+    RenderSettings warmUp{
+        .width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = maxDepth};
     render(warmUp, nullptr);
     warmUp.kernel = row.kernel;
     warmUp.geometry = row.geometry;
-    const KernelVariant variant = mega ? mega->VariantFor(warmUp, camera) : wave->VariantFor(warmUp, camera);
+    const KernelVariant variant =
+        mega ? mega->VariantFor(warmUp, camera) : wave->VariantFor(warmUp, camera);
     state.SetLabel(variant.Name() + " geometry:" + GeometryPlacementName(variant.geometry));
     uint64_t rays = 0, samples = 0;
     double wall = 0.0, gpu = 0.0, compact = 0.0, sortSeconds = 0.0, shade = 0.0;
     std::vector<uint64_t> perIteration;
     uint32_t seed = 0;
     for (auto _ : state) {
-        RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth};
+        RenderSettings s{
+            .width = res, .height = res, .spp = spp, .seed = seed++, .maxDepth = maxDepth};
         // One batch for the whole iteration, so each iteration is the same work.
         s.targetBatchSeconds = 1e9;
         RenderStats stats;
@@ -82,17 +86,24 @@ void Run(benchmark::State& state, const Scene& scene, const Row& row, uint32_t m
         wall += stats.seconds;
         gpu += stats.gpuSeconds;
         for (const auto& [name, seconds] : stats.stageSeconds) {
-            if (name == "compact") compact += seconds;
-            if (name == "sort") sortSeconds += seconds;
-            if (name == "shade") shade += seconds;
+            if (name == "compact")
+                compact += seconds;
+            if (name == "sort")
+                sortSeconds += seconds;
+            if (name == "shade")
+                shade += seconds;
         }
-        if (perIteration.size() < stats.pathsPerIteration.size()) perIteration.resize(stats.pathsPerIteration.size());
-        for (size_t i = 0; i < stats.pathsPerIteration.size(); ++i) perIteration[i] += stats.pathsPerIteration[i];
+        if (perIteration.size() < stats.pathsPerIteration.size())
+            perIteration.resize(stats.pathsPerIteration.size());
+        for (size_t i = 0; i < stats.pathsPerIteration.size(); ++i)
+            perIteration[i] += stats.pathsPerIteration[i];
         rays += stats.rays;
         samples += uint64_t(res) * uint64_t(res) * uint64_t(spp);
     }
-    state.counters["samples_per_second"] = benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
-    state.counters["rays_per_second"] = benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
+    state.counters["samples_per_second"] =
+        benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
+    state.counters["rays_per_second"] =
+        benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
     state.counters["rays_per_sample"] = double(rays) / double(samples);
     state.counters["wall_seconds"] = wall / double(state.iterations());
     state.counters["gpu_seconds"] = gpu / double(state.iterations());  // 0: no timestamps
@@ -102,10 +113,12 @@ void Run(benchmark::State& state, const Scene& scene, const Row& row, uint32_t m
         state.counters["sort_share"] = gpu > 0.0 ? sortSeconds / gpu : 0.0;  // the scatter kernel
         state.counters["shade_share"] = gpu > 0.0 ? shade / gpu : 0.0;
         state.counters["bytes_per_path"] =
-            WavefrontTracer::kBytesPerPath + (sort != gpu::kMaterialSortOff ? WavefrontTracer::kSortBytesPerPath : 0);
+            WavefrontTracer::kBytesPerPath +
+            (sort != gpu::kMaterialSortOff ? WavefrontTracer::kSortBytesPerPath : 0);
         // Paths in flight in the first iterations, as a fraction of the first one.
         for (size_t i = 1; i < std::min<size_t>(perIteration.size(), 9); ++i) {
-            state.counters["alive_it" + std::to_string(i)] = double(perIteration[i]) / double(perIteration[0]);
+            state.counters["alive_it" + std::to_string(i)] =
+                double(perIteration[i]) / double(perIteration[0]);
         }
     }
 }
@@ -113,44 +126,58 @@ void Run(benchmark::State& state, const Scene& scene, const Row& row, uint32_t m
 // The scene is made when the row runs: the mesh scene writes an OBJ, which rows filtered
 // out need not pay for.
 void Register(const std::string& name, Scene (*scene)(), const Row& row, uint32_t depth) {
-    benchmark::RegisterBenchmark(name.c_str(), [scene, row, depth](benchmark::State& s) {
-        Run(s, scene(), row, depth);
-    })->UseManualTime()->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+        name.c_str(), [scene, row, depth](benchmark::State& s) { Run(s, scene(), row, depth); })
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
 }
 
-Scene Materials() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/materials.txt"); }
-Scene Mesh100k() { return SampleWithMesh(100000); }
+Scene Materials() {
+    return LoadScene(APERTURE_SOURCE_DIR "/scenes/materials.txt");
+}
+Scene Mesh100k() {
+    return SampleWithMesh(100000);
+}
 
 void RegisterAll() {
-    const std::pair<const char*, Scene (*)()> scenes[] = {
-        {"sample_closed", SampleClosed}, {"sample_open", SampleOpen}, {"materials", Materials}, {"mesh100k", Mesh100k}};
+    const std::pair<const char*, Scene (*)()> scenes[] = {{"sample_closed", SampleClosed},
+                                                          {"sample_open", SampleOpen},
+                                                          {"materials", Materials},
+                                                          {"mesh100k", Mesh100k}};
     for (uint32_t depth : {1u, 8u, 32u}) {
         for (const auto& [sceneName, scene] : scenes) {
             const bool sampleScene = std::string(sceneName).rfind("sample_", 0) == 0;
-            if (!sampleScene && depth != 8) continue;
-            const std::string suffix = std::string("/") + sceneName + "/depth:" + std::to_string(depth);
+            if (!sampleScene && depth != 8)
+                continue;
+            const std::string suffix =
+                std::string("/") + sceneName + "/depth:" + std::to_string(depth);
             Register("BM_MegakernelRef" + suffix, scene, {}, depth);
             for (uint32_t c = 0; c < gpu::kCompactionCount; ++c) {
                 const std::string name = std::string("BM_Wavefront/") + CompactionName(c);
                 Register(name + suffix, scene, {.compaction = int(c)}, depth);
                 if (depth == 8 && c != gpu::kCompactionNone) {
-                    Register(name + "/sort:bin" + suffix, scene, {.compaction = int(c), .sort = gpu::kMaterialSortBin},
-                             depth);
+                    Register(name + "/sort:bin" + suffix, scene,
+                             {.compaction = int(c), .sort = gpu::kMaterialSortBin}, depth);
                 }
             }
         }
     }
     // Geometry placement and kernel build, closed box at depth 8, both integrators.
     const auto closed = SampleClosed;
-    for (GeometryPlacement g : {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
-        const std::string dim = std::string("/geometry:") + GeometryPlacementName(g) + "/sample_closed/depth:8";
+    for (GeometryPlacement g :
+         {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
+        const std::string dim =
+            std::string("/geometry:") + GeometryPlacementName(g) + "/sample_closed/depth:8";
         Register("BM_MegakernelRef" + dim, closed, {.geometry = g}, 8);
-        Register("BM_Wavefront/subgroup" + dim, closed, {.compaction = int(gpu::kCompactionSubgroup), .geometry = g}, 8);
+        Register("BM_Wavefront/subgroup" + dim, closed,
+                 {.compaction = int(gpu::kCompactionSubgroup), .geometry = g}, 8);
     }
     for (KernelChoice k : {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
-        const std::string dim = std::string("/kernel:") + KernelChoiceName(k) + "/sample_closed/depth:8";
+        const std::string dim =
+            std::string("/kernel:") + KernelChoiceName(k) + "/sample_closed/depth:8";
         Register("BM_MegakernelRef" + dim, closed, {.kernel = k}, 8);
-        Register("BM_Wavefront/subgroup" + dim, closed, {.compaction = int(gpu::kCompactionSubgroup), .kernel = k}, 8);
+        Register("BM_Wavefront/subgroup" + dim, closed,
+                 {.compaction = int(gpu::kCompactionSubgroup), .kernel = k}, 8);
     }
 }
 

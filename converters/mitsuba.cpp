@@ -51,11 +51,13 @@ std::string TwoSided(const std::string& inner, const std::string& indent) {
 PhongSplit SplitPhongRemainder(glm::vec3 kd, glm::vec3 ks) {
     const float dMax = std::max({kd.r, kd.g, kd.b}), sMax = std::max({ks.r, ks.g, ks.b});
     PhongSplit split;
-    split.weight = sMax + dMax > 0.0f ? std::clamp(sMax / (sMax + dMax), 1e-6f, 1.0f - 1e-6f) : 0.5f;
+    split.weight =
+        sMax + dMax > 0.0f ? std::clamp(sMax / (sMax + dMax), 1e-6f, 1.0f - 1e-6f) : 0.5f;
     const glm::vec3 d = kd / (1.0f - split.weight), sp = ks / split.weight;
     split.diffuse = glm::min(d, glm::vec3(1.0f));
     split.specular = glm::min(sp, glm::vec3(1.0f));
-    const glm::vec3 lost = (d - split.diffuse) * (1.0f - split.weight) + (sp - split.specular) * split.weight;
+    const glm::vec3 lost =
+        (d - split.diffuse) * (1.0f - split.weight) + (sp - split.specular) * split.weight;
     split.lostEnergy = std::max({lost.r, lost.g, lost.b});
     return split;
 }
@@ -77,8 +79,9 @@ std::string Remainder(const MappedMaterial& m, const std::string& in, NoteList& 
         "the diffuse part");
     const PhongSplit split = SplitPhongRemainder(m.diffuse, m.phong);
     if (split.lostEnergy > 0.0f) {
-        notes.Add("diffuse + Phong albedo above 1 in some channel (maxima of different "
-                  "channels): reflectances clamped, energy lost");
+        notes.Add(
+            "diffuse + Phong albedo above 1 in some channel (maxima of different "
+            "channels): reflectances clamped, energy lost");
     }
     const float w = split.weight;
     const glm::vec3 kd = split.diffuse, ks = split.specular;
@@ -185,7 +188,8 @@ std::string UnitSphereObj() {
         for (int i = 0; i < nu; ++i) {
             // Outward winding; the poles' degenerate halves are left out.
             if (j > 0)
-                out << "f " << vertex(i, j) << " " << vertex(i + 1, j) << " " << vertex(i, j + 1) << "\n";
+                out << "f " << vertex(i, j) << " " << vertex(i + 1, j) << " " << vertex(i, j + 1)
+                    << "\n";
             if (j + 1 < nv) {
                 out << "f " << vertex(i + 1, j) << " " << vertex(i + 1, j + 1) << " "
                     << vertex(i, j + 1) << "\n";
@@ -219,9 +223,9 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
         } else {
             // Mitsuba's sphere allows no non-uniform scale: a tessellated sphere under the
             // object's matrix (Mitsuba transforms its normals by the inverse transpose).
-            notes.Add("ellipsoids (non-uniform sphere SCALE): a " + std::to_string(kSphereSegments) +
-                      "-segment tessellated sphere (" + sphereMesh +
-                      ", smooth vertex normals) under the object's matrix");
+            notes.Add("ellipsoids (non-uniform sphere SCALE): a " +
+                      std::to_string(kSphereSegments) + "-segment tessellated sphere (" +
+                      sphereMesh + ", smooth vertex normals) under the object's matrix");
             *usesSphereMesh = true;
             out << "    <shape type=\"obj\">\n"
                 << in << "<string name=\"filename\" value=\"" << sphereMesh << "\"/>\n"
@@ -300,8 +304,9 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         const float peak = std::max({sigmaT.r, sigmaT.g, sigmaT.b});
         const glm::vec3 colour = glm::max(sigmaT / peak, glm::vec3(1e-6f));
         if (glm::any(glm::lessThan(sigmaT, glm::vec3(1e-6f * peak)))) {
-            notes.Add("media with a zero extinction channel: that channel's sigma_t is 1e-6 of the "
-                      "largest (Mitsuba's volpath returns NaN for 0)");
+            notes.Add(
+                "media with a zero extinction channel: that channel's sigma_t is 1e-6 of the "
+                "largest (Mitsuba's volpath returns NaN for 0)");
         }
         const glm::vec3 albedo = glm::vec3(m.sigmaS) / (colour * peak);
         body << "    <medium type=\"homogeneous\" id=\"medium" << i << "\">\n"
@@ -315,12 +320,13 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         const MappedMaterial& m = materials[obj.material];
         anyEmitter = anyEmitter || m.emitter;
         body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
-                         m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh,
-                         rayStart, notes);
+                         m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh, rayStart,
+                         notes);
     }
     if (anyEmitter)
-        notes.Add("area emitters shine from one side only (outward, or inward around the camera); "
-                  "the tracer's from both");
+        notes.Add(
+            "area emitters shine from one side only (outward, or inward around the camera); "
+            "the tracer's from both");
 
     const CameraBasis& b = cam.basis;
     std::ostringstream out;
@@ -361,7 +367,9 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         << "\"/>\n        </transform>\n"
         << "        <sampler type=\"independent\">\n            <integer name=\"sample_count\" "
            "value=\""
-        << cam.spp << "\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n        <film type=\"hdrfilm\">\n"
+        << cam.spp
+        << "\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n       "
+           " <film type=\"hdrfilm\">\n"
         << "            <integer name=\"width\" value=\"" << cam.width << "\"/>\n"
         << "            <integer name=\"height\" value=\"" << cam.height << "\"/>\n"
         << "            <string name=\"pixel_format\" value=\"rgb\"/>\n"

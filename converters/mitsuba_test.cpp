@@ -68,11 +68,11 @@ TEST(Mitsuba, MediaSwitchToVolpath) {
 
 TEST(Mitsuba, ExtinctionAboveOneAndZeroChannelsStayLoadableAndFinite) {
     // The upstream sample's glass: ABSCOEFF .02 5.1 5.7, and one with a zero channel.
-    const std::string text =
-        MaterialBlock(0, "0 0 0", 0, 1, 2.2f, 0, 0, "1 1 1", ".02 5.1 5.7") +
-        MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0, 0, "1 1 1", "0 1 2") + CameraBlock(kFrame0) +
-        ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2") +
-        ObjectBlock(1, "sphere", 1, "3 0 0", "0 0 0", "2 2 2");
+    const std::string text = MaterialBlock(0, "0 0 0", 0, 1, 2.2f, 0, 0, "1 1 1", ".02 5.1 5.7") +
+                             MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0, 0, "1 1 1", "0 1 2") +
+                             CameraBlock(kFrame0) +
+                             ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2") +
+                             ObjectBlock(1, "sphere", 1, "3 0 0", "0 0 0", "2 2 2");
     const std::string xml = ToMitsuba(ParseText(text), {});
     EXPECT_NE(xml.find("<rgb name=\"sigma_t\" value=\"" + Num(0.02f / 5.7f) + ", " +
                        Num(5.1f / 5.7f) + ", 1\"/>"),

@@ -41,13 +41,17 @@ std::string Shape(const Object& obj, NoteList& notes) {
     // triangles Aperture renders, under the object's matrix; its warnings become notes.
     std::vector<std::string> warnings;
     const TriangleMesh mesh = LoadObj(obj.meshPath, &warnings);
-    for (const std::string& w : warnings) notes.Add(w);
+    for (const std::string& w : warnings)
+        notes.Add(w);
     bool smooth = mesh.HasNormals();
-    for (size_t i = 0; smooth && i < mesh.triangles.size(); ++i) smooth = mesh.TriangleHasNormals(i);
-    notes.Add(smooth ? "OBJ meshes: the file's triangles and vn normals (smooth shading, as the tracer), "
-                       "under the object's matrix"
-                     : "OBJ meshes: the file's triangles, flat-shaded where a face has no vn normals "
-                       "(POV-Ray's mesh2 takes normals for all faces or none), under the object's matrix");
+    for (size_t i = 0; smooth && i < mesh.triangles.size(); ++i)
+        smooth = mesh.TriangleHasNormals(i);
+    notes.Add(
+        smooth
+            ? "OBJ meshes: the file's triangles and vn normals (smooth shading, as the tracer), "
+              "under the object's matrix"
+            : "OBJ meshes: the file's triangles, flat-shaded where a face has no vn normals "
+              "(POV-Ray's mesh2 takes normals for all faces or none), under the object's matrix");
     std::ostringstream out;
     out << "mesh2 {\n  vertex_vectors { " << mesh.positions.size();
     for (const glm::vec3& p : mesh.positions)
@@ -191,7 +195,8 @@ void WriteCamera(std::ostringstream& out, const MappedCamera& cam, PovQuality qu
     if (cam.thinLens) {
         // POV-Ray's lens radius is aperture / 4 (scene-format notes section 5).
         // The preview stops the adaptive focal blur sooner (its noise is part of its bias).
-        const int samples = int(std::clamp<int64_t>(cam.spp, 16, quality == PovQuality::Preview ? 64 : 1024));
+        const int samples =
+            int(std::clamp<int64_t>(cam.spp, 16, quality == PovQuality::Preview ? 64 : 1024));
         out << "  aperture " << Num(4.0f * cam.lensRadius) << "\n  blur_samples " << samples << ", "
             << samples << "\n  confidence 0.9999\n  variance 1e-7\n  focal_point "
             << PovVec(b.eye + b.forward * cam.focusDistance) << "\n";

@@ -68,7 +68,9 @@ std::string AreaLightFace(const glm::mat4& toWorld, glm::vec3 c0, int ua, int va
         }
         return v;
     };
-    auto centreOf = [&](CellRange r) { return cellCentre(0.5 * (r.i0 + r.i1), 0.5 * (r.j0 + r.j1)); };
+    auto centreOf = [&](CellRange r) {
+        return cellCentre(0.5 * (r.i0 + r.i1), 0.5 * (r.j0 + r.j1));
+    };
     std::ostringstream out;
     auto light = [&](CellRange r) {
         const int ni = r.i1 - r.i0 + 1, nj = r.j1 - r.j0 + 1;
@@ -144,11 +146,12 @@ std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::v
     // from far, a point of intensity Le A cos(theta) about the face normal: a POV spotlight
     // with radius = falloff = 90 degrees and tightness 1 has exactly that cos(theta) profile.
     // The midpoint rule on an n x m grid converges as (cell / distance)^2.
-    notes.Add(preview ? "cube emitters light through one adaptive area light of cos-weighted "
-                        "spotlights per face (midpoint quadrature of the Lambertian face, sub-lights "
-                        "skipped where the adaptive test finds the penumbra smooth)"
-                      : "cube emitters light through a grid of cos-weighted spotlights per face "
-                        "(midpoint quadrature of the Lambertian face)");
+    notes.Add(preview
+                  ? "cube emitters light through one adaptive area light of cos-weighted "
+                    "spotlights per face (midpoint quadrature of the Lambertian face, sub-lights "
+                    "skipped where the adaptive test finds the penumbra smooth)"
+                  : "cube emitters light through a grid of cos-weighted spotlights per face "
+                    "(midpoint quadrature of the Lambertian face)");
     for (int axis = 0; axis < 3; ++axis) {
         for (int side = -1; side <= 1; side += 2) {
             const int ua = (axis + 1) % 3, va = (axis + 2) % 3;

@@ -228,8 +228,10 @@ TEST(Povray, MeshNormalsAreTheTracersVnNormals) {
     const Scene scene = ParseSceneText(text, "t.txt", dir.string());
     const std::string pov = ToPovray(scene, {});
     EXPECT_NE(pov.find("normal_vectors { 2, <0, 0, 1>, <0, 1, 0> }"), std::string::npos) << pov;
-    EXPECT_NE(pov.find("face_indices { 3, <4, 0, 1>, <4, 1, 2>, <2, 3, 4> }"), std::string::npos) << pov;
-    EXPECT_NE(pov.find("normal_indices { 3, <1, 0, 0>, <1, 0, 1>, <1, 0, 1> }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("face_indices { 3, <4, 0, 1>, <4, 1, 2>, <2, 3, 4> }"), std::string::npos)
+        << pov;
+    EXPECT_NE(pov.find("normal_indices { 3, <1, 0, 0>, <1, 0, 1>, <1, 0, 1> }"), std::string::npos)
+        << pov;
     std::filesystem::remove_all(dir);
 }
 

@@ -21,13 +21,15 @@ void LoadOnce(std::string_view text, bool strict) {
             if (t.x >= mesh.positions.size() || t.y >= mesh.positions.size() ||
                 t.z >= mesh.positions.size())
                 std::abort();
-        if (mesh.HasNormals() && mesh.triangleNormals.size() != mesh.triangles.size()) std::abort();
+        if (mesh.HasNormals() && mesh.triangleNormals.size() != mesh.triangles.size())
+            std::abort();
         for (const auto& n : mesh.triangleNormals)
             if (n.x >= int(mesh.normals.size()) || n.y >= int(mesh.normals.size()) ||
                 n.z >= int(mesh.normals.size()))
                 std::abort();
     } catch (const aperture::SceneError& e) {
-        if (std::string_view(e.what()).rfind("fuzz.obj:", 0) != 0) std::abort();
+        if (std::string_view(e.what()).rfind("fuzz.obj:", 0) != 0)
+            std::abort();
     }
 }
 

@@ -20,7 +20,8 @@ void ParseOnce(std::string_view text, bool strict) {
         // Every error names a position; an error without one is a bug worth stopping for.
         // OBJ errors name the OBJ file instead of fuzz.txt, so only the shape is checked.
         const std::string_view what = e.what();
-        if (what.find(": error: ") == std::string_view::npos) std::abort();
+        if (what.find(": error: ") == std::string_view::npos)
+            std::abort();
     }
 }
 

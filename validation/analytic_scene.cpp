@@ -51,14 +51,16 @@ double BoxLightIrradiance(glm::dvec3 x, glm::dvec3 n, const glm::dmat4& m, doubl
     double e = 0.0;
     for (int f = 0; f < 6; ++f) {
         const Face face = BoxFace(m, f);
-        if (glm::dot(face.normal, x - face.centre) <= 0.0) continue;  // faces away from x
+        if (glm::dot(face.normal, x - face.centre) <= 0.0)
+            continue;  // faces away from x
         // Lambert: the projected solid angle of a polygon is half the sum, over its edges, of
         // the angle each edge subtends times n . (unit normal of the plane through x and it).
         double sum = 0.0;
         for (int k = 0; k < 4; ++k) {
             const glm::dvec3 a = glm::normalize(face.corner[k] - x);
             const glm::dvec3 b = glm::normalize(face.corner[(k + 1) % 4] - x);
-            sum += std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)) * glm::dot(n, glm::normalize(glm::cross(a, b)));
+            sum += std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)) *
+                   glm::dot(n, glm::normalize(glm::cross(a, b)));
         }
         e += 0.5 * le * std::abs(sum);
     }
@@ -72,13 +74,16 @@ double SphereLightIrradianceNumeric(glm::dvec3 x, glm::dvec3 n, glm::dvec3 c, do
         const double theta = kPi * (i + 0.5) / nTheta;
         for (int j = 0; j < nPhi; ++j) {
             const double phi = 2.0 * kPi * (j + 0.5) / nPhi;
-            const glm::dvec3 ny(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+            const glm::dvec3 ny(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                std::cos(theta));
             const glm::dvec3 y = c + r * ny;
             const glm::dvec3 d = y - x;
             const double dist2 = glm::dot(d, d), dist = std::sqrt(dist2);
             const double cosY = -glm::dot(ny, d) / dist, cosX = glm::dot(n, d) / dist;
-            if (cosY <= 0.0 || cosX <= 0.0) continue;  // the far side is hidden by the near one
-            e += le * cosX * cosY / dist2 * r * r * std::sin(theta) * (kPi / nTheta) * (2.0 * kPi / nPhi);
+            if (cosY <= 0.0 || cosX <= 0.0)
+                continue;  // the far side is hidden by the near one
+            e += le * cosX * cosY / dist2 * r * r * std::sin(theta) * (kPi / nTheta) *
+                 (2.0 * kPi / nPhi);
         }
     }
     return e;
@@ -98,7 +103,8 @@ double BoxLightIrradianceNumeric(glm::dvec3 x, glm::dvec3 n, const glm::dmat4& m
                 const glm::dvec3 d = y - x;
                 const double dist2 = glm::dot(d, d), dist = std::sqrt(dist2);
                 const double cosY = -glm::dot(face.normal, d) / dist, cosX = glm::dot(n, d) / dist;
-                if (cosY <= 0.0 || cosX <= 0.0) continue;
+                if (cosY <= 0.0 || cosX <= 0.0)
+                    continue;
                 e += le * cosX * cosY / dist2 * area;
             }
         }
@@ -116,11 +122,13 @@ ImageRGB AnalyticImage(const Scene& scene, int res, const RadianceFn& radiance, 
                 for (int i = 0; i < sub; ++i) {
                     const glm::vec2 film(x + (i + 0.5f) / sub, y + (j + 0.5f) / sub);
                     const Ray ray = GeneratePrimaryRay(basis, film, glm::vec2(0.0f), res, res);
-                    sum += radiance(glm::dvec3(ray.origin), glm::normalize(glm::dvec3(ray.direction)));
+                    sum +=
+                        radiance(glm::dvec3(ray.origin), glm::normalize(glm::dvec3(ray.direction)));
                 }
             }
             sum /= double(sub * sub);
-            for (int c = 0; c < 3; ++c) image.Pixel(x, y)[c] = float(sum[c]);
+            for (int c = 0; c < 3; ++c)
+                image.Pixel(x, y)[c] = float(sum[c]);
         }
     }
     return image;

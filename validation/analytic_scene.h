@@ -5,7 +5,6 @@
 #pragma once
 
 #include <functional>
-
 #include <glm/glm.hpp>
 
 #include "tracer/io/image.h"

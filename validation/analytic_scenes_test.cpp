@@ -24,12 +24,14 @@ Scene LoadValidationScene(const std::string& name) {
 
 ImageRGB Constant(int res, double value) {
     ImageRGB img = MakeImageRGB(res, res);
-    for (float& v : img.rgb) v = float(value);
+    for (float& v : img.rgb)
+        v = float(value);
     return img;
 }
 
 // tolerance: |image mean - exact mean| per channel, relative to the exact mean.
-void ExpectMatches(const std::string& scene, const RenderOutput& r, const ImageRGB& exact, double tolerance) {
+void ExpectMatches(const std::string& scene, const RenderOutput& r, const ImageRGB& exact,
+                   double tolerance) {
     // The scene and the estimator (the test's parameter name, e.g. sobol_area).
     const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
     const std::string name = scene + "_" + test.substr(test.find('/') + 1);
@@ -41,15 +43,19 @@ void ExpectMatches(const std::string& scene, const RenderOutput& r, const ImageR
     EXPECT_GE(t.passingFraction, 0.9975) << name;
     for (int c = 0; c < 3; ++c) {
         EXPECT_LT(std::abs(t.meanZ[c]), 4.0) << name << " channel " << c;
-        EXPECT_LE(std::abs(t.meanA[c] - t.meanB[c]), tolerance * std::max(1e-3, std::abs(t.meanB[c])))
+        EXPECT_LE(std::abs(t.meanA[c] - t.meanB[c]),
+                  tolerance * std::max(1e-3, std::abs(t.meanB[c])))
             << name << " channel " << c << ": mean " << t.meanA[c] << " vs exact " << t.meanB[c];
     }
     if (!t.passed || ::testing::Test::HasFailure()) {
-        std::printf("wrote %s\n", WriteComparisonImages("validation_output", name, r.estimate, truth, t).c_str());
+        std::printf("wrote %s\n",
+                    WriteComparisonImages("validation_output", name, r.estimate, truth, t).c_str());
     }
 }
 
-int64_t Spp(int64_t ci) { return TierValue(ci, 16 * ci); }
+int64_t Spp(int64_t ci) {
+    return TierValue(ci, 16 * ci);
+}
 
 // Every scene with every sampler and light sampling (render_harness.h: the non-independent
 // samplers are tested through independent replicas, as their per-pixel variance is no
@@ -58,29 +64,32 @@ class AnalyticScenes : public ::testing::TestWithParam<Estimator> {};
 
 std::string EstimatorLabel(const ::testing::TestParamInfo<Estimator>& info) {
     std::string name = info.param.Name();
-    for (char& c : name) c = (c == '/' || c == '-') ? '_' : c;
+    for (char& c : name)
+        c = (c == '/' || c == '-') ? '_' : c;
     return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Estimators, AnalyticScenes,
-                         ::testing::Values(Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingArea},
-                                           Estimator{gpu::kSamplerStratified, gpu::kLightSamplingArea},
-                                           Estimator{gpu::kSamplerSobol, gpu::kLightSamplingArea},
-                                           Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingSolidAngle},
-                                           Estimator{gpu::kSamplerStratified, gpu::kLightSamplingSolidAngle},
-                                           Estimator{gpu::kSamplerSobol, gpu::kLightSamplingSolidAngle}),
-                         EstimatorLabel);
+INSTANTIATE_TEST_SUITE_P(
+    Estimators, AnalyticScenes,
+    ::testing::Values(Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingArea},
+                      Estimator{gpu::kSamplerStratified, gpu::kLightSamplingArea},
+                      Estimator{gpu::kSamplerSobol, gpu::kLightSamplingArea},
+                      Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingSolidAngle},
+                      Estimator{gpu::kSamplerStratified, gpu::kLightSamplingSolidAngle},
+                      Estimator{gpu::kSamplerSobol, gpu::kLightSamplingSolidAngle}),
+    EstimatorLabel);
 
 TEST_P(AnalyticScenes, DiffuseFurnaceIsItsAlbedoAtAnyDepth) {
     const Scene s = LoadValidationScene("furnace_diffuse.txt");
     for (uint32_t depth : {1u, 8u}) {
-        ExpectMatches("furnace_diffuse_d" + std::to_string(depth), RenderScene(s, 32, Spp(256), 1, depth, GetParam()),
-                      Constant(32, 0.5), 2e-3);
+        ExpectMatches("furnace_diffuse_d" + std::to_string(depth),
+                      RenderScene(s, 32, Spp(256), 1, depth, GetParam()), Constant(32, 0.5), 2e-3);
     }
 }
 
 TEST_P(AnalyticScenes, MirrorFurnaceIsExactlyOne) {
-    const RenderOutput r = RenderScene(LoadValidationScene("furnace_mirror.txt"), 32, 16, 1, 2, GetParam());
+    const RenderOutput r =
+        RenderScene(LoadValidationScene("furnace_mirror.txt"), 32, 16, 1, 2, GetParam());
     ExpectMatches("furnace_mirror", r, Constant(32, 1.0), 1e-6);
 }
 
@@ -89,12 +98,14 @@ TEST_P(AnalyticScenes, GlassFurnaceIsOneIncludingTotalInternalReflection) {
     // weights up to 1 / 0.44): 9 of 3072 pixel-channels failed with sobol while the image
     // mean stayed within 1 standard error; 64 spp per replica make the replica means normal.
     const int64_t spp = GetParam().sampler == gpu::kSamplerIndependent ? Spp(256) : Spp(1024);
-    const RenderOutput r = RenderScene(LoadValidationScene("furnace_glass.txt"), 32, spp, 1, 64, GetParam());
+    const RenderOutput r =
+        RenderScene(LoadValidationScene("furnace_glass.txt"), 32, spp, 1, 64, GetParam());
     ExpectMatches("furnace_glass", r, Constant(32, 1.0), 1e-3);
 }
 
 TEST_P(AnalyticScenes, MixtureFurnaceIsOne) {
-    const RenderOutput r = RenderScene(LoadValidationScene("furnace_mixture.txt"), 32, Spp(256), 1, 64, GetParam());
+    const RenderOutput r =
+        RenderScene(LoadValidationScene("furnace_mixture.txt"), 32, Spp(256), 1, 64, GetParam());
     ExpectMatches("furnace_mixture", r, Constant(32, 1.0), 1e-3);
 }
 
@@ -104,14 +115,16 @@ TEST_P(AnalyticScenes, InsideSphereLightMatchesTheTruncatedSeries) {
     const double rho = 0.5, le = 25.0, frac = (1.0 / 5.0) * (1.0 / 5.0);
     for (uint32_t depth : {1u, 8u}) {
         double expected = 0.0, term = rho * le * frac;
-        for (uint32_t k = 0; k < depth; ++k, term *= rho * (1.0 - frac)) expected += term;
+        for (uint32_t k = 0; k < depth; ++k, term *= rho * (1.0 - frac))
+            expected += term;
         // With cone sampling NEE is almost noise-free here, which leaves Russian roulette's
         // bimodal weights (survive with 1/8, weight 8) as the noise: a pixel with few survivors
         // has a low mean and a low variance, so a t test at 256 spp rejected 3 of 1024 pixels
         // (image mean within 0.7 standard errors); 1024 spp brings the CLT back.
-        const int64_t spp = GetParam().lightSampling == gpu::kLightSamplingArea ? Spp(256) : Spp(1024);
-        ExpectMatches("inside_sphere_light_d" + std::to_string(depth), RenderScene(s, 32, spp, 3, depth, GetParam()),
-                      Constant(32, expected), 5e-3);
+        const int64_t spp =
+            GetParam().lightSampling == gpu::kLightSamplingArea ? Spp(256) : Spp(1024);
+        ExpectMatches("inside_sphere_light_d" + std::to_string(depth),
+                      RenderScene(s, 32, spp, 3, depth, GetParam()), Constant(32, expected), 5e-3);
     }
 }
 
@@ -125,14 +138,17 @@ ImageRGB PlaneImage(const Scene& scene, PlaneLights lights) {
     const double rho = 0.5;
     glm::dmat4 box(1.0);
     for (const Object& o : scene.objects) {
-        if (o.type == ShapeType::Cube && scene.materials[o.material].IsEmitter()) box = glm::dmat4(ObjectToWorld(o.FrameAt(0)));
+        if (o.type == ShapeType::Cube && scene.materials[o.material].IsEmitter())
+            box = glm::dmat4(ObjectToWorld(o.FrameAt(0)));
     }
     return AnalyticImage(scene, 32, [&](glm::dvec3 o, glm::dvec3 d) {
         // Camera rays in these scenes all go down to the plane (the lights are out of view).
         const glm::dvec3 x = o + (-o.y / d.y) * d, n(0, 1, 0);
         double e = 0.0;
-        if (lights.sphere) e += SphereLightIrradiance(x, n, {0, 2, 0}, 0.5, 10.0);
-        if (lights.box) e += BoxLightIrradiance(x, n, box, 4.0);
+        if (lights.sphere)
+            e += SphereLightIrradiance(x, n, {0, 2, 0}, 0.5, 10.0);
+        if (lights.box)
+            e += BoxLightIrradiance(x, n, box, 4.0);
         return glm::dvec3(rho * e / std::numbers::pi);
     });
 }
@@ -152,24 +168,27 @@ TEST(AnalyticSceneFormulas, ClosedFormIrradianceAgreesWithQuadrature) {
 
 TEST_P(AnalyticScenes, PlaneUnderSphereLight) {
     const Scene s = LoadValidationScene("plane_sphere_light.txt");
-    ExpectMatches("plane_sphere_light", RenderScene(s, 32, Spp(1024), 5, 2, GetParam()), PlaneImage(s, {.sphere = true}), 5e-3);
+    ExpectMatches("plane_sphere_light", RenderScene(s, 32, Spp(1024), 5, 2, GetParam()),
+                  PlaneImage(s, {.sphere = true}), 5e-3);
 }
 
 TEST_P(AnalyticScenes, PlaneUnderBoxLight) {
     const Scene s = LoadValidationScene("plane_cube_light.txt");
-    ExpectMatches("plane_cube_light", RenderScene(s, 32, Spp(1024), 6, 2, GetParam()), PlaneImage(s, {.box = true}), 5e-3);
+    ExpectMatches("plane_cube_light", RenderScene(s, 32, Spp(1024), 6, 2, GetParam()),
+                  PlaneImage(s, {.box = true}), 5e-3);
 }
 
 TEST_P(AnalyticScenes, PlaneUnderTwoLights) {
     const Scene s = LoadValidationScene("plane_two_lights.txt");
-    ExpectMatches("plane_two_lights", RenderScene(s, 32, Spp(1024), 7, 2, GetParam()), PlaneImage(s, {.sphere = true, .box = true}),
-                  5e-3);
+    ExpectMatches("plane_two_lights", RenderScene(s, 32, Spp(1024), 7, 2, GetParam()),
+                  PlaneImage(s, {.sphere = true, .box = true}), 5e-3);
 }
 
 TEST_P(AnalyticScenes, BranchChoiceFollowsReflAndRefr) {
     // See scenes/validation/branch_choice.txt: red counts mirror events exactly.
     const int64_t spp = Spp(256);
-    const RenderOutput r = RenderScene(LoadValidationScene("branch_choice.txt"), 16, spp, 9, 1, GetParam());
+    const RenderOutput r =
+        RenderScene(LoadValidationScene("branch_choice.txt"), 16, spp, 9, 1, GetParam());
     const double p = 0.3, n = double(spp);
     double total = 0.0, dispersion = 0.0, blue = 0.0, blueVar = 0.0;
     for (size_t i = 0; i < r.film.sum.size(); ++i) {
@@ -188,11 +207,13 @@ TEST_P(AnalyticScenes, BranchChoiceFollowsReflAndRefr) {
     const double dispersionP = ChiSquarePValue(dispersion, pixels);  // counts ~ Binomial(spp, p)
     blue /= pixels;
     const double blueZ = (blue - 0.45) / (std::sqrt(blueVar) / pixels);
-    std::printf("branch choice: P(mirror) %.5f (z %.2f), per-pixel dispersion p %.3g, diffuse share %.5f (z %.2f)\n",
-                total / trials, z, dispersionP, blue, blueZ);
+    std::printf(
+        "branch choice: P(mirror) %.5f (z %.2f), per-pixel dispersion p %.3g, diffuse share %.5f "
+        "(z %.2f)\n",
+        total / trials, z, dispersionP, blue, blueZ);
     EXPECT_LT(std::abs(z), 4.0);  // binomial variance: conservative under stratification
     if (GetParam().sampler == gpu::kSamplerIndependent) {
-        EXPECT_GT(dispersionP, 1e-3);  // over-dispersed: counts not independent per sample
+        EXPECT_GT(dispersionP, 1e-3);        // over-dispersed: counts not independent per sample
         EXPECT_LT(dispersionP, 1.0 - 1e-3);  // under-dispersed: samples not independent draws
     } else {
         // Stratified and QMC samples of a pixel are not independent draws by design: their

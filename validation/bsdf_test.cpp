@@ -50,7 +50,8 @@ GlslHarness& Harness() {
 
 // Closed forms of the remainder lobe in double (red channel), from the README's model.
 double HostEval(const gpu::GpuMaterial& m, glm::dvec3 n, glm::dvec3 wo, glm::dvec3 wi) {
-    if (glm::dot(n, wi) <= 0.0) return 0.0;
+    if (glm::dot(n, wi) <= 0.0)
+        return 0.0;
     double f = m.diffuse.r / kPi;
     if (m.phong.a > 0.0f) {
         const double c = std::max(0.0, glm::dot(glm::reflect(-wo, n), wi));
@@ -60,7 +61,8 @@ double HostEval(const gpu::GpuMaterial& m, glm::dvec3 n, glm::dvec3 wo, glm::dve
 }
 double HostPdf(const gpu::GpuMaterial& m, glm::dvec3 n, glm::dvec3 wo, glm::dvec3 wi) {
     const double cosI = glm::dot(n, wi);
-    if (cosI <= 0.0) return 0.0;
+    if (cosI <= 0.0)
+        return 0.0;
     double pdf = (1.0 - m.lobe.x) * cosI / kPi;
     if (m.lobe.x > 0.0f) {
         const double c = std::max(0.0, glm::dot(glm::reflect(-wo, n), wi));
@@ -74,7 +76,8 @@ struct Samples {
     uint32_t count = 0;
 };
 
-Samples SampleLobe(const gpu::GpuMaterial& m, glm::vec3 n, glm::vec3 wo, uint32_t count, uint32_t seed = 2024) {
+Samples SampleLobe(const gpu::GpuMaterial& m, glm::vec3 n, glm::vec3 wo, uint32_t count,
+                   uint32_t seed = 2024) {
     const std::vector<gpu::GpuMaterial> mats = {m};
     KernelCall call;
     call.mode = gpu::kModeSampleRemainder;
@@ -88,7 +91,8 @@ Samples SampleLobe(const gpu::GpuMaterial& m, glm::vec3 n, glm::vec3 wo, uint32_
 }
 
 // f and pdf of the shipped GLSL at (wo, wi) pairs, and reversed.
-std::vector<glm::vec4> EvalPairs(const gpu::GpuMaterial& m, glm::vec3 n, const std::vector<glm::vec4>& pairs) {
+std::vector<glm::vec4> EvalPairs(const gpu::GpuMaterial& m, glm::vec3 n,
+                                 const std::vector<glm::vec4>& pairs) {
     const std::vector<gpu::GpuMaterial> mats = {m};
     KernelCall call;
     call.mode = gpu::kModeEvalRemainder;
@@ -131,7 +135,8 @@ TEST_P(RemainderLobe, SampleMatchesPdfChiSquare) {
     const double flip = normal_.z;
     for (uint32_t i = 0; i < count; ++i) {
         const glm::vec4 w = s.raw[2 * i];
-        if (w.w > 0.0f) grid.AddDirection({w.x, w.y, flip * w.z});
+        if (w.w > 0.0f)
+            grid.AddDirection({w.x, w.y, flip * w.z});
     }
     std::vector<glm::vec4> pairs;
     pairs.reserve(2 * grid.Nodes().size());
@@ -142,10 +147,12 @@ TEST_P(RemainderLobe, SampleMatchesPdfChiSquare) {
     }
     const std::vector<glm::vec4> fp = EvalPairs(material_, normal_, pairs);
     std::vector<double> density(grid.Nodes().size());
-    for (size_t k = 0; k < density.size(); ++k) density[k] = fp[2 * k].y;  // the GLSL pdf
+    for (size_t k = 0; k < density.size(); ++k)
+        density[k] = fp[2 * k].y;  // the GLSL pdf
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("%s cos(wo)=%.2f n.z=%+.0f: %s\n", lobe_.name, wo_.z * normal_.z, normal_.z, r.Describe().c_str());
+    std::printf("%s cos(wo)=%.2f n.z=%+.0f: %s\n", lobe_.name, wo_.z * normal_.z, normal_.z,
+                r.Describe().c_str());
 }
 
 TEST_P(RemainderLobe, SampleEvalPdfAgreeWithClosedForms) {
@@ -155,7 +162,8 @@ TEST_P(RemainderLobe, SampleEvalPdfAgreeWithClosedForms) {
     double albedo = 0.0;
     for (uint32_t i = 0; i < count; ++i) {
         const glm::vec4 w = s.raw[2 * i], fp = s.raw[2 * i + 1];
-        if (!std::isfinite(w.x + w.y + w.z + fp.x + fp.y)) ++nonFinite;
+        if (!std::isfinite(w.x + w.y + w.z + fp.x + fp.y))
+            ++nonFinite;
         if (w.w <= 0.0f) {
             // Rejected samples lie below the surface, where f and pdf vanish.
             EXPECT_LE(glm::dot(glm::vec3(w), normal_), 0.0f);
@@ -164,14 +172,17 @@ TEST_P(RemainderLobe, SampleEvalPdfAgreeWithClosedForms) {
         ++accepted;
         const glm::dvec3 wi = glm::normalize(glm::dvec3(w));
         EXPECT_NEAR(glm::length(glm::vec3(w)), 1.0f, 1e-5f);
-        const double f = HostEval(material_, normal_, wo_, wi), pdf = HostPdf(material_, normal_, wo_, wi);
+        const double f = HostEval(material_, normal_, wo_, wi),
+                     pdf = HostPdf(material_, normal_, wo_, wi);
         ASSERT_GT(fp.y, 0.0f) << "accepted sample with zero pdf";
         EXPECT_NEAR(fp.x, f, 2e-3 * std::max(1.0, f)) << "eval at sample " << i;
         EXPECT_NEAR(fp.y, pdf, 2e-3 * std::max(1.0, pdf)) << "pdf at sample " << i;
         const double weight = fp.x * glm::dot(wi, glm::dvec3(normal_)) / fp.y;
-        EXPECT_NEAR(weight, f * glm::dot(wi, glm::dvec3(normal_)) / pdf, 2e-3 * std::max(1.0, weight));
+        EXPECT_NEAR(weight, f * glm::dot(wi, glm::dvec3(normal_)) / pdf,
+                    2e-3 * std::max(1.0, weight));
         albedo += weight;
-        if (testing::Test::HasFailure()) return;
+        if (testing::Test::HasFailure())
+            return;
     }
     EXPECT_EQ(nonFinite, 0u);
     albedo /= count;
@@ -185,10 +196,12 @@ TEST_P(RemainderLobe, SampleEvalPdfAgreeWithClosedForms) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LobesAnglesSides, RemainderLobe,
-                         ::testing::Combine(::testing::Range(0, 4), ::testing::Range(0, 4), ::testing::Bool()),
+                         ::testing::Combine(::testing::Range(0, 4), ::testing::Range(0, 4),
+                                            ::testing::Bool()),
                          [](const auto& info) {
                              return std::string(kLobes[std::get<0>(info.param)].name) + "_cos" +
-                                    std::to_string(int(100 * kCosIncident[std::get<1>(info.param)])) +
+                                    std::to_string(
+                                        int(100 * kCosIncident[std::get<1>(info.param)])) +
                                     (std::get<2>(info.param) ? "_below" : "_above");
                          });
 
@@ -200,7 +213,8 @@ TEST(RemainderLobeEnergy, NormalisedPhongHasUnitAlbedoAtNormalIncidence) {
         const Samples s = SampleLobe(m, {0, 0, 1}, {0, 0, 1}, count);
         double sum = 0.0, sumSq = 0.0;
         for (uint32_t i = 0; i < count; ++i) {
-            if (s.raw[2 * i].w <= 0.0f) continue;
+            if (s.raw[2 * i].w <= 0.0f)
+                continue;
             const double w = s.raw[2 * i + 1].x * s.raw[2 * i].z / s.raw[2 * i + 1].y;
             sum += w;
             sumSq += w * w;
@@ -229,7 +243,8 @@ TEST(RemainderLobeReciprocity, EvalIsSymmetricForDiffuseAndPhong) {
     std::vector<glm::vec4> pairs;
     for (int i = 0; i < 4096; ++i) {
         for (int k = 0; k < 2; ++k) {
-            const float z = std::max(1e-3f, u(rng)), phi = 2.0f * float(kPi) * u(rng), r = std::sqrt(1.0f - z * z);
+            const float z = std::max(1e-3f, u(rng)), phi = 2.0f * float(kPi) * u(rng),
+                        r = std::sqrt(1.0f - z * z);
             pairs.push_back({r * std::cos(phi), r * std::sin(phi), z, 0.0f});
         }
     }
@@ -238,11 +253,13 @@ TEST(RemainderLobeReciprocity, EvalIsSymmetricForDiffuseAndPhong) {
         size_t checked = 0;
         for (size_t i = 0; i < out.size() / 2; ++i) {
             const float f = out[2 * i].x, fr = out[2 * i + 1].x;
-            if (f < 1e-6f && fr < 1e-6f) continue;
+            if (f < 1e-6f && fr < 1e-6f)
+                continue;
             EXPECT_NEAR(f, fr, 1e-5f * std::max(1.0f, f)) << c.name << " pair " << i;
             ++checked;
         }
-        EXPECT_GT(checked, 200u) << c.name;  // Phong200 alone is non-zero only near the mirror pairs
+        EXPECT_GT(checked, 200u)
+            << c.name;  // Phong200 alone is non-zero only near the mirror pairs
     }
 }
 
@@ -256,7 +273,8 @@ void HostFresnel(double cosI, double eta, double* r, double* t) {
         return;
     }
     const double cosT = std::sqrt(1.0 - sin2T);
-    const double rs = (cosI - eta * cosT) / (cosI + eta * cosT), rp = (eta * cosI - cosT) / (eta * cosI + cosT);
+    const double rs = (cosI - eta * cosT) / (cosI + eta * cosT),
+                 rp = (eta * cosI - cosT) / (eta * cosI + cosT);
     const double ts = 2.0 * cosI / (cosI + eta * cosT), tp = 2.0 * cosI / (eta * cosI + cosT);
     *r = 0.5 * (rs * rs + rp * rp);
     *t = eta * cosT / cosI * 0.5 * (ts * ts + tp * tp);
@@ -269,14 +287,16 @@ std::vector<float> GpuFresnel(const std::vector<glm::vec4>& in) {
     call.inputs = in;
     const std::vector<glm::vec4> out = Harness().Run(call);
     std::vector<float> r;
-    for (const glm::vec4& o : out) r.push_back(o.x);
+    for (const glm::vec4& o : out)
+        r.push_back(o.x);
     return r;
 }
 
 TEST(Fresnel, ReflectancePlusTransmittanceIsOneIncludingTir) {
     std::vector<glm::vec4> in;
     for (float eta : {1.5f, 1.0f / 1.5f, 1.33f, 2.4f, 1.0f / 2.4f}) {
-        for (int i = 1; i <= 1000; ++i) in.push_back({float(i) / 1000.0f, eta, 0, 0});
+        for (int i = 1; i <= 1000; ++i)
+            in.push_back({float(i) / 1000.0f, eta, 0, 0});
     }
     const std::vector<float> r = GpuFresnel(in);
     size_t tir = 0;
@@ -296,8 +316,10 @@ TEST(Fresnel, ReflectancePlusTransmittanceIsOneIncludingTir) {
 TEST(Fresnel, ClosedFormsAndEdgeCasesAreFinite) {
     std::vector<glm::vec4> in;
     const float etas[] = {1.5f, 1.33f, 2.4f, 1.0f / 1.5f};
-    for (float eta : etas) in.push_back({1.0f, eta, 0, 0});
-    const float critical = std::sqrt(1.0f - 1.0f / (1.5f * 1.5f));  // cos of the critical angle, eta 1/1.5
+    for (float eta : etas)
+        in.push_back({1.0f, eta, 0, 0});
+    const float critical =
+        std::sqrt(1.0f - 1.0f / (1.5f * 1.5f));  // cos of the critical angle, eta 1/1.5
     in.push_back({0.0f, 1.5f, 0, 0});
     in.push_back({0.0f, 1.0f / 1.5f, 0, 0});
     in.push_back({critical, 1.0f / 1.5f, 0, 0});
@@ -306,13 +328,15 @@ TEST(Fresnel, ClosedFormsAndEdgeCasesAreFinite) {
     const std::vector<float> r = GpuFresnel(in);
     for (int i = 0; i < 4; ++i) {
         const double e = etas[i];
-        EXPECT_NEAR(r[i], (e - 1) * (e - 1) / ((e + 1) * (e + 1)), 1e-6) << "normal incidence, eta " << e;
+        EXPECT_NEAR(r[i], (e - 1) * (e - 1) / ((e + 1) * (e + 1)), 1e-6)
+            << "normal incidence, eta " << e;
     }
-    for (float v : r) EXPECT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f) << v;
+    for (float v : r)
+        EXPECT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f) << v;
     EXPECT_FLOAT_EQ(r[4], 1.0f);  // grazing
     EXPECT_FLOAT_EQ(r[5], 1.0f);
-    EXPECT_GT(r[6], 0.99f);  // at the critical angle
-    EXPECT_EQ(r[7], 1.0f);   // just past it
+    EXPECT_GT(r[6], 0.99f);          // at the critical angle
+    EXPECT_EQ(r[7], 1.0f);           // just past it
     EXPECT_NEAR(r[8], 0.0f, 1e-7f);  // index-matched: invisible
 }
 

@@ -25,12 +25,14 @@ glm::dvec3 FromSpherical(glm::dvec2 p) {
 
 Chi2Grid::Chi2Grid(glm::dvec2 lo, glm::dvec2 hi, int resX, int resY, int ires)
     : lo_(lo), hi_(hi), resX_(resX), resY_(resY), ires_(ires | 1) {
-    if (resX < 1 || resY < 1 || ires < 3) throw std::invalid_argument("Chi2Grid: bad resolution");
+    if (resX < 1 || resY < 1 || ires < 3)
+        throw std::invalid_argument("Chi2Grid: bad resolution");
     histogram_.assign(size_t(resX) * size_t(resY), 0.0);
     // Composite Simpson: ires_ (odd) nodes per cell edge, weights h/3 (1 4 2 4 ... 4 1).
     const glm::dvec2 cell = (hi - lo) / glm::dvec2(resX, resY);
     std::vector<double> w1(ires_);
-    for (int k = 0; k < ires_; ++k) w1[k] = (k == 0 || k == ires_ - 1) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    for (int k = 0; k < ires_; ++k)
+        w1[k] = (k == 0 || k == ires_ - 1) ? 1.0 : (k % 2 ? 4.0 : 2.0);
     const glm::dvec2 h = cell / double(ires_ - 1);
     nodes_.reserve(histogram_.size() * ires_ * ires_);
     for (int cy = 0; cy < resY; ++cy) {
@@ -41,10 +43,14 @@ Chi2Grid::Chi2Grid(glm::dvec2 lo, glm::dvec2 hi, int resX, int resY, int ires)
                     // Nudge edge nodes inwards so a density with a jump on a cell edge is
                     // evaluated on the side of the cell being integrated.
                     const glm::dvec2 nudge = 1e-7 * (hi - lo);
-                    if (i == 0) p.x += nudge.x;
-                    if (i == ires_ - 1) p.x -= nudge.x;
-                    if (j == 0) p.y += nudge.y;
-                    if (j == ires_ - 1) p.y -= nudge.y;
+                    if (i == 0)
+                        p.x += nudge.x;
+                    if (i == ires_ - 1)
+                        p.x -= nudge.x;
+                    if (j == 0)
+                        p.y += nudge.y;
+                    if (j == ires_ - 1)
+                        p.y -= nudge.y;
                     nodes_.push_back(p);
                     weights_.push_back(w1[i] * w1[j] * h.x * h.y / 9.0);
                 }
@@ -76,7 +82,8 @@ void Chi2Grid::Add(glm::dvec2 p, double weight) {
 }
 
 Chi2Report Chi2Grid::Test(std::span<const double> density, double sampleCount) const {
-    if (density.size() != nodes_.size()) throw std::invalid_argument("Chi2Grid::Test: density size");
+    if (density.size() != nodes_.size())
+        throw std::invalid_argument("Chi2Grid::Test: density size");
     Chi2Report r;
     r.samples = sampleCount;
     r.binned = binned_;
@@ -87,8 +94,10 @@ Chi2Report Chi2Grid::Test(std::span<const double> density, double sampleCount) c
     for (size_t c = 0; c < expected.size(); ++c) {
         double sum = 0.0;
         for (size_t k = c * perCell; k < (c + 1) * perCell; ++k) {
-            if (!std::isfinite(density[k]) || density[k] < 0.0) ++r.nonFinite;
-            else sum += weights_[k] * density[k];
+            if (!std::isfinite(density[k]) || density[k] < 0.0)
+                ++r.nonFinite;
+            else
+                sum += weights_[k] * density[k];
         }
         r.pdfIntegral += sum;
         expected[c] = sum * sampleCount;

@@ -7,11 +7,10 @@
 #pragma once
 
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "validation/statistics.h"
 

@@ -15,12 +15,17 @@ constexpr double kPi = std::numbers::pi;
 
 std::vector<double> Density(const Chi2Grid& grid, double (*pdf)(glm::dvec3)) {
     std::vector<double> d;
-    for (const glm::dvec2& p : grid.Nodes()) d.push_back(pdf(FromSpherical(p)));
+    for (const glm::dvec2& p : grid.Nodes())
+        d.push_back(pdf(FromSpherical(p)));
     return d;
 }
 
-double CosinePdf(glm::dvec3 w) { return w.z > 0.0 ? w.z / kPi : 0.0; }
-double UniformHemispherePdf(glm::dvec3 w) { return w.z > 0.0 ? 0.5 / kPi : 0.0; }
+double CosinePdf(glm::dvec3 w) {
+    return w.z > 0.0 ? w.z / kPi : 0.0;
+}
+double UniformHemispherePdf(glm::dvec3 w) {
+    return w.z > 0.0 ? 0.5 / kPi : 0.0;
+}
 
 Chi2Grid CosineSamples(int n) {
     std::mt19937_64 rng(3);

@@ -30,7 +30,8 @@ Estimate Load(const std::string& path) {
     e.varianceOfMean = std::move(exr.variance);
     for (const auto& [key, value] : exr.metadata) {
         // The renderer records its sample count; Welch's degrees of freedom need it.
-        if (key == "aperture:spp") e.samplesPerPixel = std::atof(value.c_str());
+        if (key == "aperture:spp")
+            e.samplesPerPixel = std::atof(value.c_str());
     }
     return e;
 }
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
         if (arg == "--alpha" && i + 1 < argc) {
             char* end = nullptr;
             options.alpha = std::strtod(argv[++i], &end);
-            if (*end != '\0' || !(options.alpha > 0.0 && options.alpha < 1.0)) return Usage();
+            if (*end != '\0' || !(options.alpha > 0.0 && options.alpha < 1.0))
+                return Usage();
         } else if (arg == "--out-dir" && i + 1 < argc) {
             outDir = argv[++i];
         } else if (arg == "-h" || arg == "--help") {
@@ -59,20 +61,25 @@ int main(int argc, char** argv) {
             return Usage();
         }
     }
-    if (pathCount != 2) return Usage();
+    if (pathCount != 2)
+        return Usage();
     try {
         const Estimate a = Load(paths[0]);
         const Estimate b = Load(paths[1]);
         if (a.mean.width != b.mean.width || a.mean.height != b.mean.height) {
-            std::fprintf(stderr, "aperture-compare: %s is %dx%d but %s is %dx%d\n", paths[0].c_str(),
-                         a.mean.width, a.mean.height, paths[1].c_str(), b.mean.width, b.mean.height);
+            std::fprintf(stderr, "aperture-compare: %s is %dx%d but %s is %dx%d\n",
+                         paths[0].c_str(), a.mean.width, a.mean.height, paths[1].c_str(),
+                         b.mean.width, b.mean.height);
             return 2;
         }
         const ImageMetrics m = ComputeMetrics(a.mean, b.mean);
-        std::printf("MSE %.6g\nRMSE %.6g\nrelMSE(eps=%.2g) %.6g\nSMAPE(eps=%.2g) %.6g\nMAPE(eps=%.2g) %.6g\n",
-                    m.mse, m.rmse, kRelMseEpsilon, m.relMse, kPercentageEpsilon, m.smape,
-                    kPercentageEpsilon, m.mape);
-        if (m.nonFinite > 0) std::printf("non-finite pixel-channels: %zu (excluded)\n", m.nonFinite);
+        std::printf(
+            "MSE %.6g\nRMSE %.6g\nrelMSE(eps=%.2g) %.6g\nSMAPE(eps=%.2g) %.6g\nMAPE(eps=%.2g) "
+            "%.6g\n",
+            m.mse, m.rmse, kRelMseEpsilon, m.relMse, kPercentageEpsilon, m.smape,
+            kPercentageEpsilon, m.mape);
+        if (m.nonFinite > 0)
+            std::printf("non-finite pixel-channels: %zu (excluded)\n", m.nonFinite);
         if (!a.varianceOfMean && !b.varianceOfMean)
             std::printf("note: neither file has a variance layer; the test treats both as exact\n");
         const PixelTestResult r = PixelTest(a, b, options);

@@ -20,11 +20,14 @@ struct Curve {
     std::vector<double> log2Spp, log2Mse;
 };
 
-Curve MeasureCurve(const std::string& sceneFile, int res, int levels, int seeds, int64_t refSpp, uint32_t depth) {
-    SceneRenderer renderer(LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/validation/" + sceneFile));
+Curve MeasureCurve(const std::string& sceneFile, int res, int levels, int seeds, int64_t refSpp,
+                   uint32_t depth) {
+    SceneRenderer renderer(
+        LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/validation/" + sceneFile));
     const RenderOutput ref = renderer.Render(res, refSpp, 999999, depth);
     double refNoise = 0.0;  // mean variance of the reference's pixel means
-    for (float v : ref.estimate.varianceOfMean->rgb) refNoise += v;
+    for (float v : ref.estimate.varianceOfMean->rgb)
+        refNoise += v;
     refNoise /= double(ref.estimate.varianceOfMean->rgb.size());
     Curve c;
     for (int l = 0; l < levels; ++l) {
@@ -48,22 +51,27 @@ Curve MeasureCurve(const std::string& sceneFile, int res, int levels, int seeds,
 void ExpectSlopeMinusOne(const Curve& c, const char* name) {
     const LineFit all = FitLine(c.log2Spp, c.log2Mse);
     const size_t n = c.log2Spp.size(), tail = 4;
-    const std::vector<double> tx(c.log2Spp.end() - tail, c.log2Spp.end()), ty(c.log2Mse.end() - tail, c.log2Mse.end());
+    const std::vector<double> tx(c.log2Spp.end() - tail, c.log2Spp.end()),
+        ty(c.log2Mse.end() - tail, c.log2Mse.end());
     const LineFit last = FitLine(tx, ty);
-    std::printf("%s: slope %.4f over %zu octaves, last %zu levels %.4f\n", name, all.slope, n - 1, tail, last.slope);
+    std::printf("%s: slope %.4f over %zu octaves, last %zu levels %.4f\n", name, all.slope, n - 1,
+                tail, last.slope);
     EXPECT_NEAR(all.slope, -1.0, 0.05) << name;
-    EXPECT_NEAR(last.slope, all.slope, 0.1) << name << ": the curve flattens (bias or a noisy reference)";
+    EXPECT_NEAR(last.slope, all.slope, 0.1)
+        << name << ": the curve flattens (bias or a noisy reference)";
 }
 
 TEST(Convergence, PlaneUnderSphereLightHasSlopeMinusOne) {
     const int levels = TierValue(9, 12), seeds = TierValue(8, 16);
-    const Curve c = MeasureCurve("plane_sphere_light.txt", 16, levels, seeds, int64_t(64) << (levels - 1), 2);
+    const Curve c =
+        MeasureCurve("plane_sphere_light.txt", 16, levels, seeds, int64_t(64) << (levels - 1), 2);
     ExpectSlopeMinusOne(c, "plane_sphere_light");
 }
 
 TEST(Convergence, InsideSphereLightWithRouletteHasSlopeMinusOne) {
     const int levels = TierValue(9, 12), seeds = TierValue(8, 16);
-    const Curve c = MeasureCurve("inside_sphere_light.txt", 16, levels, seeds, int64_t(64) << (levels - 1), 8);
+    const Curve c =
+        MeasureCurve("inside_sphere_light.txt", 16, levels, seeds, int64_t(64) << (levels - 1), 8);
     ExpectSlopeMinusOne(c, "inside_sphere_light");
 }
 

@@ -19,14 +19,16 @@ constexpr int kRes = 32;
 
 SceneRenderer& Renderer() {
     // Multiple bounces with Russian roulette: every dimension of the stream is exercised.
-    static SceneRenderer r(LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/validation/inside_sphere_light.txt"));
+    static SceneRenderer r(
+        LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/validation/inside_sphere_light.txt"));
     return r;
 }
 
 // Welch z of pixel i (red channel) between two renders.
 double PairZ(const Estimate& a, const Estimate& b, size_t i) {
     const size_t k = 3 * i;
-    return (a.mean.rgb[k] - b.mean.rgb[k]) / std::sqrt(a.varianceOfMean->rgb[k] + b.varianceOfMean->rgb[k]);
+    return (a.mean.rgb[k] - b.mean.rgb[k]) /
+           std::sqrt(a.varianceOfMean->rgb[k] + b.varianceOfMean->rgb[k]);
 }
 
 double Correlation(const std::vector<double>& x, const std::vector<double>& y) {
@@ -47,24 +49,31 @@ double Correlation(const std::vector<double>& x, const std::vector<double>& y) {
 
 TEST(Determinism, SameSeedGivesIdenticalBits) {
     const RenderOutput a = Renderer().Render(kRes, 8, 42, 8);
-    const RenderOutput b = RenderScene(LoadScene(std::string(APERTURE_SOURCE_DIR) +
-                                                 "/scenes/validation/inside_sphere_light.txt"),
-                                       kRes, 8, 42, 8);  // a fresh tracer and buffers
+    const RenderOutput b = RenderScene(
+        LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/validation/inside_sphere_light.txt"),
+        kRes, 8, 42, 8);  // a fresh tracer and buffers
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
-    EXPECT_EQ(std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)), 0);
-    EXPECT_EQ(std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(), a.film.sum.size() * sizeof(glm::vec4)), 0);
+    EXPECT_EQ(
+        std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)),
+        0);
+    EXPECT_EQ(std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(),
+                          a.film.sum.size() * sizeof(glm::vec4)),
+              0);
 }
 
-std::vector<double> SeedPairZ(const std::vector<uint32_t>& seedsA, const std::vector<uint32_t>& seedsB, int64_t spp,
+std::vector<double> SeedPairZ(const std::vector<uint32_t>& seedsA,
+                              const std::vector<uint32_t>& seedsB, int64_t spp,
                               std::vector<std::vector<double>>* perPair = nullptr) {
     std::vector<double> z;
     for (size_t p = 0; p < seedsA.size(); ++p) {
         const Estimate a = Renderer().Render(kRes, spp, seedsA[p], 8).estimate;
         const Estimate b = Renderer().Render(kRes, spp, seedsB[p], 8).estimate;
         std::vector<double> pair;
-        for (size_t i = 0; i < size_t(kRes * kRes); ++i) pair.push_back(PairZ(a, b, i));
+        for (size_t i = 0; i < size_t(kRes * kRes); ++i)
+            pair.push_back(PairZ(a, b, i));
         z.insert(z.end(), pair.begin(), pair.end());
-        if (perPair) perPair->push_back(pair);
+        if (perPair)
+            perPair->push_back(pair);
     }
     return z;
 }
@@ -81,13 +90,15 @@ TEST(Independence, DifferentSeedsGiveStandardNormalZScores) {
     const std::vector<double> z = SeedPairZ(a, b, spp, &perPair);
     const KsResult ks = KolmogorovSmirnov(z, NormalCdf);
     double sumSq = 0.0;
-    for (double v : z) sumSq += v * v;
-    std::printf("%zu z-scores (%d seed pairs, %lld spp): KS D %.4f p %.3f, mean z^2 %.4f\n", z.size(), pairs,
-                (long long)spp, ks.statistic, ks.pValue, sumSq / z.size());
+    for (double v : z)
+        sumSq += v * v;
+    std::printf("%zu z-scores (%d seed pairs, %lld spp): KS D %.4f p %.3f, mean z^2 %.4f\n",
+                z.size(), pairs, (long long)spp, ks.statistic, ks.pValue, sumSq / z.size());
     EXPECT_GT(ks.pValue, 0.001);
     // Pairs of disjoint seeds and neighbouring pixels must not be correlated.
     const double bound = 4.0 / std::sqrt(double(kRes * kRes));
-    for (size_t p = 1; p < perPair.size(); ++p) EXPECT_LT(std::abs(Correlation(perPair[0], perPair[p])), bound) << p;
+    for (size_t p = 1; p < perPair.size(); ++p)
+        EXPECT_LT(std::abs(Correlation(perPair[0], perPair[p])), bound) << p;
     std::vector<double> left, right;
     for (const auto& pair : perPair) {
         for (int y = 0; y < kRes; ++y) {

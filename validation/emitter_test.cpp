@@ -27,7 +27,8 @@ constexpr double kPi = std::numbers::pi;
 const double kAlpha = SidakAlpha(0.01, 11);  // the chi-square tests of this file
 
 GpuSceneData BuildScene(const std::string& objects) {
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) + MaterialBlock(1, "1 0.5 0.5", 0, 0, 0, 7) +
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) +
+                             MaterialBlock(1, "1 0.5 0.5", 0, 0, 0, 7) +
                              CameraBlock(8, 30.0f, "0 0 30", "0 0 -1") + objects;
     return BuildGpuScene(ParseSceneText(text, "emitters.txt", "."), 0);
 }
@@ -64,7 +65,8 @@ EmitterSamples Sample(const GpuSceneData& scene, uint32_t count, glm::vec3 from,
 
 // For rays from `origin`: (EmitterAreaPdf at the nearest emitter hit, t, |cos|, emitter) and
 // the selection probability, as the megakernel computes them for MIS.
-std::vector<glm::vec4> Hits(const GpuSceneData& scene, glm::vec3 origin, const std::vector<glm::vec4>& dirs,
+std::vector<glm::vec4> Hits(const GpuSceneData& scene, glm::vec3 origin,
+                            const std::vector<glm::vec4>& dirs,
                             uint32_t lightSampling = gpu::kLightSamplingArea) {
     KernelCall call;
     call.mode = gpu::kModeEmitterHit;
@@ -86,7 +88,8 @@ struct Affine {
 Affine ShapeTransform(const gpu::GpuShape& s) {
     Affine a;
     for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) a.linear[c][r] = s.toWorld[r][c];
+        for (int c = 0; c < 3; ++c)
+            a.linear[c][r] = s.toWorld[r][c];
         a.offset[r] = s.toWorld[r][3];
     }
     a.inverse = glm::inverse(a.linear);
@@ -116,12 +119,14 @@ TEST(GlslEmitters, EllipsoidAreaSamplingMatchesEmitterAreaPdf) {
     // Expected density over canonical normals: EmitterAreaPdf at the node's surface point
     // (found by a ray from the centre, as a BSDF ray would hit it) times dA_world / dOmega.
     std::vector<glm::vec4> dirs;
-    for (const glm::dvec2& p : grid.Nodes()) dirs.push_back(glm::vec4(glm::vec3(a.linear * FromSpherical(p)), 0.0f));
+    for (const glm::dvec2& p : grid.Nodes())
+        dirs.push_back(glm::vec4(glm::vec3(a.linear * FromSpherical(p)), 0.0f));
     const std::vector<glm::vec4> h = Hits(scene, glm::vec3(a.offset), dirs);
     std::vector<double> density;
     for (size_t k = 0; k < dirs.size(); ++k) {
         ASSERT_EQ(h[2 * k].w, 0.0f) << "ray from the centre missed the emitter";
-        density.push_back(h[2 * k + 1].x * h[2 * k].x * Jacobian(a, FromSpherical(grid.Nodes()[k])) * 0.25);
+        density.push_back(h[2 * k + 1].x * h[2 * k].x *
+                          Jacobian(a, FromSpherical(grid.Nodes()[k])) * 0.25);
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
@@ -131,7 +136,8 @@ TEST(GlslEmitters, EllipsoidAreaSamplingMatchesEmitterAreaPdf) {
 // Points NEE draws on a box for a shading point at `from` (GPU world), in the domain of its
 // faces: uniform by area over the faces `from` sees (all six from inside), none elsewhere,
 // and the density the MIS side reports at each point (rays from `from`) must agree.
-void ExpectBoxArea(glm::vec3 from, const char* where, uint32_t lightSampling = gpu::kLightSamplingArea) {
+void ExpectBoxArea(glm::vec3 from, const char* where,
+                   uint32_t lightSampling = gpu::kLightSamplingArea) {
     const GpuSceneData scene = BuildScene(OneShape("cube"));
     const Affine a = ShapeTransform(scene.shapes[0]);
     const glm::dvec3 fromObj = a.inverse * (glm::dvec3(from) - a.offset);
@@ -176,7 +182,8 @@ void ExpectBoxArea(glm::vec3 from, const char* where, uint32_t lightSampling = g
         glm::dvec3 n(0.0);
         n[axis] = (face & 1) ? 1.0 : -1.0;
         // Unit directions: the solid-angle side converts its density with t and cos.
-        dirs.push_back(glm::vec4(glm::vec3(glm::normalize(a.linear * q + a.offset - glm::dvec3(from))), 0.0f));
+        dirs.push_back(
+            glm::vec4(glm::vec3(glm::normalize(a.linear * q + a.offset - glm::dvec3(from))), 0.0f));
         faceArea.push_back(Jacobian(a, n));
         seen.push_back(inside || fromObj[axis] * n[axis] > 0.5);
     }
@@ -187,7 +194,8 @@ void ExpectBoxArea(glm::vec3 from, const char* where, uint32_t lightSampling = g
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("box %s from %s: %s\n", lightSampling ? "by solid angle" : "by area", where, r.Describe().c_str());
+    std::printf("box %s from %s: %s\n", lightSampling ? "by solid angle" : "by area", where,
+                r.Describe().c_str());
 }
 
 TEST(GlslEmitters, BoxAreaSamplingMatchesEmitterAreaPdf) {
@@ -206,7 +214,8 @@ TEST(GlslEmitters, BoxAreaSamplingFromOutsideKeepsToTheVisibleFaces) {
 // and NEE samples no other face: SampleEmitter's directions against sel * EmitterAreaPdf *
 // t^2 / cos, the megakernel's MIS density at a BSDF-sampled hit (0 for directions that miss).
 void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool inside,
-                      uint32_t lightSampling = gpu::kLightSamplingArea, const std::string& objects = "") {
+                      uint32_t lightSampling = gpu::kLightSamplingArea,
+                      const std::string& objects = "") {
     const GpuSceneData scene = BuildScene(objects.empty() ? OneShape(type) : objects);
     // The GPU scene's world is shifted to put the camera at (0, 0, 0), as are its samples.
     const glm::vec3 from(glm::dvec3(pointInFile) - scene.origin);
@@ -214,20 +223,25 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
     const EmitterSamples s = Sample(scene, count, from, lightSampling);
     // The box's MIS density jumps across its edges; fine nodes keep those cells accurate.
     Chi2Grid grid = Chi2Grid::Spherical(101, 51, type == "cube" ? 15 : 5);
-    for (uint32_t i = 0; i < count; ++i) grid.AddDirection(glm::dvec3(s.raw[2 * i]) - glm::dvec3(from));
+    for (uint32_t i = 0; i < count; ++i)
+        grid.AddDirection(glm::dvec3(s.raw[2 * i]) - glm::dvec3(from));
     std::vector<glm::vec4> dirs;
-    for (const glm::dvec2& p : grid.Nodes()) dirs.push_back(glm::vec4(glm::vec3(FromSpherical(p)), 0.0f));
+    for (const glm::dvec2& p : grid.Nodes())
+        dirs.push_back(glm::vec4(glm::vec3(FromSpherical(p)), 0.0f));
     const std::vector<glm::vec4> h = Hits(scene, from, dirs, lightSampling);
     std::vector<double> density;
     for (size_t k = 0; k < dirs.size(); ++k) {
         const glm::vec4 hit = h[2 * k];
-        if (inside) ASSERT_EQ(hit.w, 0.0f) << "a direction from inside missed the emitter";
-        density.push_back(hit.w < 0.0f ? 0.0 : h[2 * k + 1].x * double(hit.x) * hit.y * hit.y / hit.z);
+        if (inside)
+            ASSERT_EQ(hit.w, 0.0f) << "a direction from inside missed the emitter";
+        density.push_back(hit.w < 0.0f ? 0.0
+                                       : h[2 * k + 1].x * double(hit.x) * hit.y * hit.y / hit.z);
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
-    std::printf("%s %s sampling from %s: %s\n", type.c_str(), lightSampling ? "solid-angle" : "area",
-                inside ? "inside" : "outside", r.Describe().c_str());
+    std::printf("%s %s sampling from %s: %s\n", type.c_str(),
+                lightSampling ? "solid-angle" : "area", inside ? "inside" : "outside",
+                r.Describe().c_str());
 }
 
 // --light-sampling solid-angle (lib/light_sampling.glsl): what NEE draws against the density
@@ -248,7 +262,8 @@ void ExpectCone(glm::dvec3 fromInFile, const char* what) {
     const uint32_t count = TierValue(1u << 20, 1u << 22);
     const EmitterSamples s = Sample(scene, count, glm::vec3(x), gpu::kLightSamplingSolidAngle);
     const glm::dvec3 axis = (c - x) / d;
-    const glm::dvec3 t = glm::normalize(glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 t = glm::normalize(
+        glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
     const glm::dvec3 b = glm::cross(axis, t);
     const int bins = 32;
     std::vector<double> observed(bins * bins, 0.0);
@@ -261,7 +276,8 @@ void ExpectCone(glm::dvec3 fromInFile, const char* what) {
         const double v = std::clamp((1.0 - glm::dot(w, axis)) / (1.0 - cosMax), 0.0, 1.0 - 1e-12);
         const double phi = std::atan2(glm::dot(w, b), glm::dot(w, t)) / (2.0 * kPi) + 0.5;
         observed[size_t(int(v * bins) * bins + std::min(bins - 1, int(phi * bins)))] += 1.0;
-        if (i < 4096) dirs.push_back(glm::vec4(glm::vec3(w), 0.0f));
+        if (i < 4096)
+            dirs.push_back(glm::vec4(glm::vec3(w), 0.0f));
     }
     EXPECT_LT(worstRadius, 1e-4) << "a sample off the sphere";
     const std::vector<double> expected(observed.size(), double(count) / (bins * bins));
@@ -271,15 +287,19 @@ void ExpectCone(glm::dvec3 fromInFile, const char* what) {
     double worstPdf = 0.0;
     for (size_t k = 0; k < dirs.size(); ++k) {
         ASSERT_EQ(h[2 * k].w, 0.0f) << "a sampled direction misses the sphere";
-        const double pdf = h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
+        const double pdf =
+            h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
         worstPdf = std::max(worstPdf, std::abs(pdf * omega - 1.0));
     }
     EXPECT_LT(worstPdf, 2e-3) << what << ": MIS density differs from 1 / solid angle";
-    std::printf("sphere cone %s (solid angle %.4f sr): chi2 %.1f dof %d p %.3g, MIS density within %.1e\n", what,
-                omega, chi.statistic, chi.dof, chi.pValue, worstPdf);
+    std::printf(
+        "sphere cone %s (solid angle %.4f sr): chi2 %.1f dof %d p %.3g, MIS density within %.1e\n",
+        what, omega, chi.statistic, chi.dof, chi.pValue, worstPdf);
 }
 
-TEST(GlslLightSampling, SphereConeIsUniformAndMatchesMisDensity) { ExpectCone({4.0, 1.0, 5.0}, "from afar"); }
+TEST(GlslLightSampling, SphereConeIsUniformAndMatchesMisDensity) {
+    ExpectCone({4.0, 1.0, 5.0}, "from afar");
+}
 
 TEST(GlslLightSampling, NearSphereConeIsUniformAndMatchesMisDensity) {
     ExpectCone({0.5 + 1.8, -1.0, 2.0}, "from 1.2 radii");  // a wide cone
@@ -289,8 +309,10 @@ TEST(GlslLightSampling, NearSphereConeIsUniformAndMatchesMisDensity) {
 // per area that spherical-rectangle sampling produces is the MIS density times cos / t^2.
 TEST(GlslLightSampling, BoxSphericalRectanglesMatchMisDensity) {
     const GpuSceneData scene = BuildScene(OneShape("cube"));
-    ExpectBoxArea(glm::vec3(glm::dvec3(4.0, 1.0, 5.0) - scene.origin), "outside", gpu::kLightSamplingSolidAngle);
-    ExpectBoxArea(glm::vec3(glm::dvec3(1.5, -0.5, 3.0) - scene.origin), "near", gpu::kLightSamplingSolidAngle);
+    ExpectBoxArea(glm::vec3(glm::dvec3(4.0, 1.0, 5.0) - scene.origin), "outside",
+                  gpu::kLightSamplingSolidAngle);
+    ExpectBoxArea(glm::vec3(glm::dvec3(1.5, -0.5, 3.0) - scene.origin), "near",
+                  gpu::kLightSamplingSolidAngle);
 }
 
 TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
@@ -309,7 +331,8 @@ TEST(GlslLightSampling, SolidAngleDensityIntegratesToOne) {
         const glm::vec3 x(4.0f, 1.0f, 5.0f);
         const EmitterSamples s = Sample(scene, 1u << 16, x, gpu::kLightSamplingSolidAngle);
         for (uint32_t i = 0; i < (1u << 16); ++i) {
-            ASSERT_GE(glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])), 0.0f) << "a back-facing sample";
+            ASSERT_GE(glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])), 0.0f)
+                << "a back-facing sample";
         }
         std::vector<glm::vec4> dirs;
         const int nPhi = 1024, nCos = 1024;
@@ -317,12 +340,16 @@ TEST(GlslLightSampling, SolidAngleDensityIntegratesToOne) {
         std::uniform_real_distribution<double> u(0.0, 1.0);
         for (int j = 0; j < nCos; ++j)
             for (int i = 0; i < nPhi; ++i)
-                dirs.push_back(glm::vec4(glm::vec3(FromSpherical({-kPi + 2 * kPi * (i + u(rng)) / nPhi, -1.0 + 2.0 * (j + u(rng)) / nCos})), 0));
+                dirs.push_back(
+                    glm::vec4(glm::vec3(FromSpherical({-kPi + 2 * kPi * (i + u(rng)) / nPhi,
+                                                       -1.0 + 2.0 * (j + u(rng)) / nCos})),
+                              0));
         const std::vector<glm::vec4> h = Hits(scene, x, dirs, gpu::kLightSamplingSolidAngle);
         double sum = 0.0, sumSq = 0.0;
         for (size_t k = 0; k < dirs.size(); ++k) {
             const glm::vec4 hit = h[2 * k];
-            const double f = hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
+            const double f =
+                hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
             sum += f;
             sumSq += f * f;
         }
@@ -350,13 +377,17 @@ TEST(GlslLightSampling, ChoiceFollowsContributionAtThePoint) {
     const uint32_t count = 1u << 20;
     const EmitterSamples s = Sample(scene, count, x, gpu::kLightSamplingSolidAngle);
     std::vector<double> observed(3, 0.0), expected(3);
-    for (uint32_t i = 0; i < count; ++i) observed[size_t(s.raw[2 * i + 1].w)] += 1.0;
-    for (int e = 0; e < 3; ++e) expected[e] = count * prob[e].x;
+    for (uint32_t i = 0; i < count; ++i)
+        observed[size_t(s.raw[2 * i + 1].w)] += 1.0;
+    for (int e = 0; e < 3; ++e)
+        expected[e] = count * prob[e].x;
     const ChiSquareResult r = PearsonChiSquare(observed, expected);
     EXPECT_GE(r.pValue, kAlpha) << "chi2 " << r.statistic;
-    std::printf("contribution choice: P = (%.4f, %.4f, %.4f), power table (%.4f, %.4f, %.4f), chi2 %.2f dof %d p %.4g\n",
-                prob[0].x, prob[1].x, prob[2].x, scene.emitters[0].faceCdf1.w, scene.emitters[1].faceCdf1.w,
-                scene.emitters[2].faceCdf1.w, r.statistic, r.dof, r.pValue);
+    std::printf(
+        "contribution choice: P = (%.4f, %.4f, %.4f), power table (%.4f, %.4f, %.4f), chi2 %.2f "
+        "dof %d p %.4g\n",
+        prob[0].x, prob[1].x, prob[2].x, scene.emitters[0].faceCdf1.w, scene.emitters[1].faceCdf1.w,
+        scene.emitters[2].faceCdf1.w, r.statistic, r.dof, r.pValue);
 }
 
 TEST(GlslEmitters, EllipsoidSolidAngleFromInsideMatchesMisDensity) {
@@ -378,7 +409,8 @@ TEST(GlslEmitters, VisibleSolidAngleDensityIntegratesToTheVisibleFraction) {
         const EmitterSamples s = Sample(scene, count, x);
         double visible = 0.0;
         for (uint32_t i = 0; i < count; ++i) {
-            if (glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])) > 0.0f) visible += 1.0;
+            if (glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])) > 0.0f)
+                visible += 1.0;
         }
         visible /= count;
         // Uniform directions from x (stratified in (phi, cos theta)).
@@ -388,20 +420,26 @@ TEST(GlslEmitters, VisibleSolidAngleDensityIntegratesToTheVisibleFraction) {
         std::uniform_real_distribution<double> u(0.0, 1.0);
         for (int j = 0; j < nCos; ++j)
             for (int i = 0; i < nPhi; ++i)
-                dirs.push_back(glm::vec4(glm::vec3(FromSpherical({-kPi + 2 * kPi * (i + u(rng)) / nPhi, -1.0 + 2.0 * (j + u(rng)) / nCos})), 0));
+                dirs.push_back(
+                    glm::vec4(glm::vec3(FromSpherical({-kPi + 2 * kPi * (i + u(rng)) / nPhi,
+                                                       -1.0 + 2.0 * (j + u(rng)) / nCos})),
+                              0));
         const std::vector<glm::vec4> h = Hits(scene, x, dirs);
         double sum = 0.0, sumSq = 0.0;
         for (size_t k = 0; k < dirs.size(); ++k) {
             const glm::vec4 hit = h[2 * k];
-            const double f = hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
+            const double f =
+                hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
             sum += f;
             sumSq += f * f;
         }
         const double n = double(dirs.size()), integral = sum / n;
-        const double se = std::sqrt((sumSq / n - integral * integral) / n + visible * (1 - visible) / count);
+        const double se =
+            std::sqrt((sumSq / n - integral * integral) / n + visible * (1 - visible) / count);
         EXPECT_NEAR(integral, visible, 4.0 * se + 1e-4) << type;
-        std::printf("%s from outside: visible fraction %.5f, integral of MIS density %.5f (se %.1e)\n",
-                    type.c_str(), visible, integral, se);
+        std::printf(
+            "%s from outside: visible fraction %.5f, integral of MIS density %.5f (se %.1e)\n",
+            type.c_str(), visible, integral, se);
     }
 }
 
@@ -414,12 +452,15 @@ TEST(GlslEmitters, SelectionFollowsPowerTable) {
     const double lum0 = 2.0, lum1 = 7.0 * (0.2126 + 0.7152 * 0.5 + 0.0722 * 0.5);
     const double power[3] = {kPi * lum0, 22.0 * lum1, 9.0 * kPi * lum1};
     const double total = power[0] + power[1] + power[2];
-    for (int e = 0; e < 3; ++e) EXPECT_NEAR(scene.emitters[e].faceCdf1.w, power[e] / total, 2e-5) << e;
+    for (int e = 0; e < 3; ++e)
+        EXPECT_NEAR(scene.emitters[e].faceCdf1.w, power[e] / total, 2e-5) << e;
     const uint32_t count = 1u << 20;
     const EmitterSamples s = Sample(scene, count, glm::vec3(0.0f));
     std::vector<double> observed(3, 0.0), expected(3);
-    for (uint32_t i = 0; i < count; ++i) observed[size_t(s.raw[2 * i + 1].w)] += 1.0;
-    for (int e = 0; e < 3; ++e) expected[e] = count * scene.emitters[e].faceCdf1.w;
+    for (uint32_t i = 0; i < count; ++i)
+        observed[size_t(s.raw[2 * i + 1].w)] += 1.0;
+    for (int e = 0; e < 3; ++e)
+        expected[e] = count * scene.emitters[e].faceCdf1.w;
     const ChiSquareResult r = PearsonChiSquare(observed, expected);
     EXPECT_GE(r.pValue, kAlpha) << "chi2 " << r.statistic;
     std::printf("emitter selection: chi2 %.2f dof %d p %.4g\n", r.statistic, r.dof, r.pValue);

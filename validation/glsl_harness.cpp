@@ -22,10 +22,14 @@ std::span<const uint32_t> Words(const uint32_t (&spv)[N]) {
 
 std::span<const uint32_t> KernelSpirv(TestKernel kernel) {
     switch (kernel) {
-        case TestKernel::Sampling: return Words(kSamplingEvalSpv);
-        case TestKernel::Bsdf: return Words(kBsdfEvalSpv);
-        case TestKernel::Emitter: return Words(kEmitterEvalSpv);
-        case TestKernel::Sampler: return Words(kSamplerEvalSpv);
+        case TestKernel::Sampling:
+            return Words(kSamplingEvalSpv);
+        case TestKernel::Bsdf:
+            return Words(kBsdfEvalSpv);
+        case TestKernel::Emitter:
+            return Words(kEmitterEvalSpv);
+        case TestKernel::Sampler:
+            return Words(kSamplerEvalSpv);
     }
     throw std::invalid_argument("unknown test kernel");
 }
@@ -45,14 +49,20 @@ GlslHarness::GlslHarness(TestKernel kernel)
 GlslHarness::~GlslHarness() = default;
 
 std::vector<glm::vec4> GlslHarness::Run(const KernelCall& call) {
-    if (call.count == 0 || call.count > kMaxItems) throw std::invalid_argument("GlslHarness: bad item count");
+    if (call.count == 0 || call.count > kMaxItems)
+        throw std::invalid_argument("GlslHarness: bad item count");
     vk::Context& ctx = TestContext();
     const size_t outBytes = size_t(call.count) * call.outputsPerItem * sizeof(glm::vec4);
-    vk::Buffer inputs = vk::CreateDeviceBuffer(ctx, call.inputs.data(), call.inputs.size_bytes(), kStorage);
-    vk::Buffer outputs(ctx, outBytes, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryKind::Device);
-    vk::Buffer b2 = vk::CreateDeviceBuffer(ctx, call.binding2.data(), call.binding2.size(), kStorage);
-    vk::Buffer b3 = vk::CreateDeviceBuffer(ctx, call.binding3.data(), call.binding3.size(), kStorage);
-    const VkBuffer bindings[gpu::kTestBindings] = {inputs.Handle(), outputs.Handle(), b2.Handle(), b3.Handle()};
+    vk::Buffer inputs =
+        vk::CreateDeviceBuffer(ctx, call.inputs.data(), call.inputs.size_bytes(), kStorage);
+    vk::Buffer outputs(ctx, outBytes, kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       vk::MemoryKind::Device);
+    vk::Buffer b2 =
+        vk::CreateDeviceBuffer(ctx, call.binding2.data(), call.binding2.size(), kStorage);
+    vk::Buffer b3 =
+        vk::CreateDeviceBuffer(ctx, call.binding3.data(), call.binding3.size(), kStorage);
+    const VkBuffer bindings[gpu::kTestBindings] = {inputs.Handle(), outputs.Handle(), b2.Handle(),
+                                                   b3.Handle()};
     pipeline_->BindBuffers(bindings);
 
     gpu::GpuTestPush pc{};

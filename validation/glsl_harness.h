@@ -4,11 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "shaders/tests/test_types.h"
 #include "tracer/vk/compute_pipeline.h"

@@ -22,8 +22,10 @@ double Variance(const Estimate& e, size_t i) {
 // Welch-Satterthwaite degrees of freedom; an exact side or unknown n contributes no term.
 double WelchDof(double va, double na, double vb, double nb) {
     double denom = 0.0;
-    if (va > 0.0 && na > 1.0) denom += va * va / (na - 1.0);
-    if (vb > 0.0 && nb > 1.0) denom += vb * vb / (nb - 1.0);
+    if (va > 0.0 && na > 1.0)
+        denom += va * va / (na - 1.0);
+    if (vb > 0.0 && nb > 1.0)
+        denom += vb * vb / (nb - 1.0);
     if ((va > 0.0 && na <= 1.0) || (vb > 0.0 && nb <= 1.0) || denom <= 0.0)
         return std::numeric_limits<double>::infinity();
     return (va + vb) * (va + vb) / denom;
@@ -31,13 +33,16 @@ double WelchDof(double va, double na, double vb, double nb) {
 
 // Inferno-like ramp: black, purple, orange, pale yellow.
 void HeatColour(double t, float* rgb) {
-    static const float kStops[5][3] = {
-        {0.0f, 0.0f, 0.02f}, {0.34f, 0.06f, 0.43f}, {0.73f, 0.21f, 0.33f}, {0.98f, 0.55f, 0.04f},
-        {0.99f, 1.0f, 0.64f}};
+    static const float kStops[5][3] = {{0.0f, 0.0f, 0.02f},
+                                       {0.34f, 0.06f, 0.43f},
+                                       {0.73f, 0.21f, 0.33f},
+                                       {0.98f, 0.55f, 0.04f},
+                                       {0.99f, 1.0f, 0.64f}};
     t = std::clamp(t, 0.0, 1.0) * 4.0;
     const int k = std::min(3, int(t));
     const float f = float(t - k);
-    for (int c = 0; c < 3; ++c) rgb[c] = kStops[k][c] + f * (kStops[k + 1][c] - kStops[k][c]);
+    for (int c = 0; c < 3; ++c)
+        rgb[c] = kStops[k][c] + f * (kStops[k + 1][c] - kStops[k][c]);
 }
 
 // The PNG writer applies the sRGB curve; store linear values that encode to the ramp.
@@ -70,10 +75,12 @@ PixelTestResult PixelTest(const Estimate& a, const Estimate& b, const PixelTestO
         const double sigma = std::sqrt(va + vb + floor * floor);
         const double t = (ma - mb) / sigma;
         double p = 0.0;
-        if (std::isfinite(t)) p = StudentTwoSidedP(t, WelchDof(va, a.samplesPerPixel, vb, b.samplesPerPixel));
+        if (std::isfinite(t))
+            p = StudentTwoSidedP(t, WelchDof(va, a.samplesPerPixel, vb, b.samplesPerPixel));
         r.pValues.rgb[i] = float(p);
         r.zScores.rgb[i] = std::isfinite(t) ? float(t) : 1e30f;
-        if (p > r.sidakAlpha) ++r.passing;
+        if (p > r.sidakAlpha)
+            ++r.passing;
         const int c = int(i % 3);
         r.meanA[c] += ma;
         r.meanB[c] += mb;
@@ -86,20 +93,23 @@ PixelTestResult PixelTest(const Estimate& a, const Estimate& b, const PixelTestO
         r.meanB[c] /= perChannel;
         // Pixels are independent, so the variance of the image mean is the sum over pixels.
         const double se = std::sqrt(sumVar[c]) / perChannel;
-        const double floor = o.relativeFloor * std::max({std::abs(r.meanA[c]), std::abs(r.meanB[c]), 1e-3});
+        const double floor =
+            o.relativeFloor * std::max({std::abs(r.meanA[c]), std::abs(r.meanB[c]), 1e-3});
         r.meanZ[c] = (r.meanA[c] - r.meanB[c]) / std::sqrt(se * se + floor * floor);
-        if (!(std::abs(r.meanZ[c]) < o.meanZLimit)) meansOk = false;
+        if (!(std::abs(r.meanZ[c]) < o.meanZLimit))
+            meansOk = false;
     }
     r.passingFraction = r.tested ? double(r.passing) / double(r.tested) : 0.0;
     r.passed = r.tested > 0 && r.passingFraction >= o.passFraction && meansOk;
     return r;
 }
 
-std::string WriteComparisonImages(const std::string& dir, const std::string& name, const Estimate& a,
-                                  const Estimate& b, const PixelTestResult& r) {
+std::string WriteComparisonImages(const std::string& dir, const std::string& name,
+                                  const Estimate& a, const Estimate& b, const PixelTestResult& r) {
     std::filesystem::create_directories(dir);
     const std::string base = (std::filesystem::path(dir) / name).string();
-    WriteExr(base + "_pvalue.exr", r.pValues, nullptr, {{"aperture:content", "two-sided p-value per pixel-channel"}});
+    WriteExr(base + "_pvalue.exr", r.pValues, nullptr,
+             {{"aperture:content", "two-sided p-value per pixel-channel"}});
     ImageRGB heat = MakeImageRGB(r.zScores.width, r.zScores.height);
     ImageRGB fail = MakeImageRGB(r.zScores.width, r.zScores.height);
     for (int y = 0; y < heat.height; ++y) {
@@ -124,13 +134,14 @@ std::string WriteComparisonImages(const std::string& dir, const std::string& nam
 
 std::string Describe(const PixelTestResult& r) {
     char buf[512];
-    std::snprintf(buf, sizeof(buf),
-                  "per-pixel Welch test: %zu of %zu pixel-channels pass (%.4f%%, need >= %.2f%%) at "
-                  "Sidak alpha %.3g\nimage means A = (%.6g, %.6g, %.6g), B = (%.6g, %.6g, %.6g), "
-                  "z = (%.2f, %.2f, %.2f)\nresult: %s\n",
-                  r.passing, r.tested, 100.0 * r.passingFraction, 100.0 * r.requiredFraction, r.sidakAlpha, r.meanA[0],
-                  r.meanA[1], r.meanA[2], r.meanB[0], r.meanB[1], r.meanB[2], r.meanZ[0], r.meanZ[1],
-                  r.meanZ[2], r.passed ? "PASS" : "FAIL");
+    std::snprintf(
+        buf, sizeof(buf),
+        "per-pixel Welch test: %zu of %zu pixel-channels pass (%.4f%%, need >= %.2f%%) at "
+        "Sidak alpha %.3g\nimage means A = (%.6g, %.6g, %.6g), B = (%.6g, %.6g, %.6g), "
+        "z = (%.2f, %.2f, %.2f)\nresult: %s\n",
+        r.passing, r.tested, 100.0 * r.passingFraction, 100.0 * r.requiredFraction, r.sidakAlpha,
+        r.meanA[0], r.meanA[1], r.meanA[2], r.meanB[0], r.meanB[1], r.meanB[2], r.meanZ[0],
+        r.meanZ[1], r.meanZ[2], r.passed ? "PASS" : "FAIL");
     return buf;
 }
 

@@ -29,26 +29,28 @@ struct PixelTestOptions {
 };
 
 struct PixelTestResult {
-    size_t tested = 0;         // pixel-channels
+    size_t tested = 0;  // pixel-channels
     size_t passing = 0;
     double passingFraction = 0.0;
-    double sidakAlpha = 0.0;   // per pixel-channel significance
+    double sidakAlpha = 0.0;  // per pixel-channel significance
     double requiredFraction = 0.0;
     double meanZ[3] = {0, 0, 0};  // image-mean z per channel
     double meanA[3] = {0, 0, 0}, meanB[3] = {0, 0, 0};
     bool passed = false;
-    ImageRGB pValues;     // per pixel-channel two-sided p-value
-    ImageRGB zScores;     // signed (a - b) / sigma
+    ImageRGB pValues;  // per pixel-channel two-sided p-value
+    ImageRGB zScores;  // signed (a - b) / sigma
 };
 
 /// Throws std::invalid_argument when the images differ in size.
-PixelTestResult PixelTest(const Estimate& a, const Estimate& b, const PixelTestOptions& options = {});
+PixelTestResult PixelTest(const Estimate& a, const Estimate& b,
+                          const PixelTestOptions& options = {});
 
 /// Writes <dir>/<name>_pvalue.exr (p-values), <dir>/<name>_error.png (|z| heat map, black
 /// 0 to white >= 8 through an inferno-like ramp), <dir>/<name>_fail.png (failing pixel-channels
 /// set to 1) and <dir>/<name>_a.exr, <dir>/<name>_b.exr. Creates dir. Returns the paths.
-std::string WriteComparisonImages(const std::string& dir, const std::string& name, const Estimate& a,
-                                  const Estimate& b, const PixelTestResult& result);
+std::string WriteComparisonImages(const std::string& dir, const std::string& name,
+                                  const Estimate& a, const Estimate& b,
+                                  const PixelTestResult& result);
 
 /// A short human-readable summary of the result (one line per aspect).
 std::string Describe(const PixelTestResult& result);

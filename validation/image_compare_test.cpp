@@ -3,7 +3,6 @@
 #include "validation/image_compare.h"
 
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cmath>
@@ -20,8 +19,8 @@ namespace fs = std::filesystem;
 
 // A noisy estimate of `truth` (constant per channel) with the stated variance of the mean;
 // `claimedVarianceScale` scales the variance the estimate reports.
-Estimate Noisy(int size, float truth, double variance, uint64_t seed, double claimedVarianceScale = 1.0,
-               double bias = 0.0) {
+Estimate Noisy(int size, float truth, double variance, uint64_t seed,
+               double claimedVarianceScale = 1.0, double bias = 0.0) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> g(0.0, std::sqrt(variance));
     Estimate e;
@@ -38,7 +37,8 @@ Estimate Noisy(int size, float truth, double variance, uint64_t seed, double cla
 Estimate Exact(int size, float value) {
     Estimate e;
     e.mean = MakeImageRGB(size, size);
-    for (float& v : e.mean.rgb) v = value;
+    for (float& v : e.mean.rgb)
+        v = value;
     return e;
 }
 
@@ -75,7 +75,8 @@ TEST(PixelTest, SmallUniformBiasFailsOnlyThroughTheImageMean) {
 TEST(PixelTest, FewSamplesUseStudentTails) {
     Estimate a = Exact(1, 1.0f), b = Exact(1, 1.1f);
     a.varianceOfMean = MakeImageRGB(1, 1);
-    for (float& v : a.varianceOfMean->rgb) v = 0.0009f;  // sigma 0.03: t = 3.33
+    for (float& v : a.varianceOfMean->rgb)
+        v = 0.0009f;  // sigma 0.03: t = 3.33
     a.samplesPerPixel = 4;
     const double pFew = PixelTest(a, b).pValues.rgb[0];
     a.samplesPerPixel = 0;  // unknown: normal tails
@@ -89,7 +90,8 @@ TEST(PixelTest, WritesMapsOnRequest) {
     const Estimate a = Noisy(16, 1.0f, 1e-4, 6, 0.01), b = Exact(16, 1.0f);
     const PixelTestResult r = PixelTest(a, b);
     WriteComparisonImages(dir.string(), "case", a, b, r);
-    for (const char* f : {"case_pvalue.exr", "case_error.png", "case_fail.png", "case_a.exr", "case_b.exr"})
+    for (const char* f :
+         {"case_pvalue.exr", "case_error.png", "case_fail.png", "case_a.exr", "case_b.exr"})
         EXPECT_TRUE(fs::exists(dir / f)) << f;
     const ExrImage p = ReadExr((dir / "case_pvalue.exr").string());
     EXPECT_NEAR(p.radiance.rgb[5], r.pValues.rgb[5], 1e-7);
@@ -97,7 +99,8 @@ TEST(PixelTest, WritesMapsOnRequest) {
 }
 
 int RunCompare(const std::string& args) {
-    const int status = std::system((std::string(APERTURE_COMPARE_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
+    const int status = std::system(
+        (std::string(APERTURE_COMPARE_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -112,8 +115,8 @@ TEST(CompareTool, ExitStatusFollowsTheTest) {
     WriteExr((dir / "c.exr").string(), biased.mean, &*biased.varianceOfMean, {});
     EXPECT_EQ(RunCompare((dir / "a.exr").string() + " " + (dir / "b.exr").string()), 0);
     const fs::path out = dir / "maps";
-    EXPECT_EQ(RunCompare((dir / "a.exr").string() + " " + (dir / "c.exr").string() + " --alpha 0.01 --out-dir " +
-                         out.string()),
+    EXPECT_EQ(RunCompare((dir / "a.exr").string() + " " + (dir / "c.exr").string() +
+                         " --alpha 0.01 --out-dir " + out.string()),
               1);
     EXPECT_TRUE(fs::exists(out / "a_vs_c_error.png"));
     EXPECT_TRUE(fs::exists(out / "a_vs_c_pvalue.exr"));

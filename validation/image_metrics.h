@@ -10,11 +10,11 @@
 namespace aperture::validation {
 
 struct ImageMetrics {
-    double mse = 0.0;     // mean (x - r)^2
-    double rmse = 0.0;    // sqrt(mse)
-    double relMse = 0.0;  // mean (x - r)^2 / (r^2 + eps), eps = kRelMseEpsilon
-    double smape = 0.0;   // mean |x - r| / (|x| + |r| + eps), in [0, 1]
-    double mape = 0.0;    // mean |x - r| / (|r| + eps)
+    double mse = 0.0;      // mean (x - r)^2
+    double rmse = 0.0;     // sqrt(mse)
+    double relMse = 0.0;   // mean (x - r)^2 / (r^2 + eps), eps = kRelMseEpsilon
+    double smape = 0.0;    // mean |x - r| / (|x| + |r| + eps), in [0, 1]
+    double mape = 0.0;     // mean |x - r| / (|r| + eps)
     size_t values = 0;     // finite pixel-channels the means are over
     size_t nonFinite = 0;  // pixel-channels where either image is NaN or infinite (excluded)
 };

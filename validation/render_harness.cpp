@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "tracer/render/film.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/film.h"
 #include "tracer/render/sampler_choice.h"
 #include "tracer/scene/camera.h"
 #include "validation/glsl_harness.h"
@@ -23,10 +23,12 @@ Estimate ToEstimate(const FilmSums& film) {
 }
 
 Estimate ReplicaEstimate(const std::vector<FilmSums>& replicas) {
-    if (replicas.size() < 2) throw std::invalid_argument("ReplicaEstimate: needs at least two replicas");
+    if (replicas.size() < 2)
+        throw std::invalid_argument("ReplicaEstimate: needs at least two replicas");
     const double r = double(replicas.size());
     std::vector<ImageRGB> means;
-    for (const FilmSums& f : replicas) means.push_back(FilmMean(f));
+    for (const FilmSums& f : replicas)
+        means.push_back(FilmMean(f));
     Estimate e;
     e.mean = MakeImageRGB(means[0].width, means[0].height);
     ImageRGB variance = e.mean;
@@ -46,24 +48,35 @@ Estimate ReplicaEstimate(const std::vector<FilmSums>& replicas) {
 }
 
 SceneRenderer::SceneRenderer(const Scene& scene)
-    : scene_(scene), tracer_(std::make_unique<PathTracer>(TestContext(), BuildGpuScene(scene, 0))) {}
+    : scene_(scene),
+      tracer_(std::make_unique<PathTracer>(TestContext(), BuildGpuScene(scene, 0))) {}
 
-RenderOutput SceneRenderer::RenderOnce(int res, int64_t spp, uint32_t seed, uint32_t maxDepth, const Estimator& e) {
-    RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
-                     .sampler = e.sampler, .lightSampling = e.lightSampling};
+RenderOutput SceneRenderer::RenderOnce(int res, int64_t spp, uint32_t seed, uint32_t maxDepth,
+                                       const Estimator& e) {
+    RenderSettings s{.width = res,
+                     .height = res,
+                     .spp = spp,
+                     .seed = seed,
+                     .maxDepth = maxDepth,
+                     .sampler = e.sampler,
+                     .lightSampling = e.lightSampling};
     RenderOutput out;
-    out.film = tracer_->Render(s, ComputeCameraBasis(scene_.camera, 0, res, res), {}, nullptr, &out.stats);
+    out.film =
+        tracer_->Render(s, ComputeCameraBasis(scene_.camera, 0, res, res), {}, nullptr, &out.stats);
     out.estimate = ToEstimate(out.film);
     return out;
 }
 
-RenderOutput SceneRenderer::Render(int res, int64_t spp, uint32_t seed, uint32_t maxDepth, const Estimator& e) {
-    if (e.sampler == gpu::kSamplerIndependent) return RenderOnce(res, spp, seed, maxDepth, e);
+RenderOutput SceneRenderer::Render(int res, int64_t spp, uint32_t seed, uint32_t maxDepth,
+                                   const Estimator& e) {
+    if (e.sampler == gpu::kSamplerIndependent)
+        return RenderOnce(res, spp, seed, maxDepth, e);
     const int64_t each = std::max<int64_t>(1, spp / kReplicas);
     std::vector<FilmSums> films;
     RenderOutput out;
     for (int r = 0; r < kReplicas; ++r) {
-        RenderOutput one = RenderOnce(res, each, seed * uint32_t(kReplicas) + uint32_t(r), maxDepth, e);
+        RenderOutput one =
+            RenderOnce(res, each, seed * uint32_t(kReplicas) + uint32_t(r), maxDepth, e);
         if (r == 0) {
             out.film = one.film;
             out.stats = one.stats;

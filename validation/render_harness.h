@@ -43,10 +43,12 @@ RenderOutput RenderScene(const Scene& scene, int res, int64_t spp, uint32_t seed
 class SceneRenderer {
 public:
     explicit SceneRenderer(const Scene& scene);
-    RenderOutput Render(int res, int64_t spp, uint32_t seed, uint32_t maxDepth, const Estimator& estimator = {});
+    RenderOutput Render(int res, int64_t spp, uint32_t seed, uint32_t maxDepth,
+                        const Estimator& estimator = {});
 
 private:
-    RenderOutput RenderOnce(int res, int64_t spp, uint32_t seed, uint32_t maxDepth, const Estimator& estimator);
+    RenderOutput RenderOnce(int res, int64_t spp, uint32_t seed, uint32_t maxDepth,
+                            const Estimator& estimator);
 
     Scene scene_;
     std::unique_ptr<PathTracer> tracer_;

@@ -17,7 +17,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kChi2Tests = 8;
 const double kAlpha = SidakAlpha(0.01, kChi2Tests);
 
-uint32_t SampleCount() { return TierValue(1u << 20, 1u << 22); }
+uint32_t SampleCount() {
+    return TierValue(1u << 20, 1u << 22);
+}
 
 std::vector<glm::vec4> Warp(uint32_t mode, uint32_t count, float param = 0.0f) {
     static GlslHarness harness(TestKernel::Sampling);
@@ -32,9 +34,11 @@ std::vector<glm::vec4> Warp(uint32_t mode, uint32_t count, float param = 0.0f) {
 template <typename Pdf>
 Chi2Report SphericalTest(const std::vector<glm::vec4>& samples, Pdf pdf) {
     Chi2Grid grid = Chi2Grid::Spherical();
-    for (const glm::vec4& s : samples) grid.AddDirection(glm::dvec3(s));
+    for (const glm::vec4& s : samples)
+        grid.AddDirection(glm::dvec3(s));
     std::vector<double> density;
-    for (const glm::dvec2& p : grid.Nodes()) density.push_back(pdf(FromSpherical(p)));
+    for (const glm::dvec2& p : grid.Nodes())
+        density.push_back(pdf(FromSpherical(p)));
     return grid.Test(density, double(samples.size()));
 }
 
@@ -56,9 +60,9 @@ class GlslPhongLobe : public ::testing::TestWithParam<float> {};
 
 TEST_P(GlslPhongLobe, ChiSquare) {
     const double n = GetParam();
-    const Chi2Report r = SphericalTest(Warp(gpu::kModePhongLobe, SampleCount(), float(n)), [n](glm::dvec3 w) {
-        return w.z > 0 ? (n + 1.0) / (2.0 * kPi) * std::pow(w.z, n) : 0.0;
-    });
+    const Chi2Report r = SphericalTest(
+        Warp(gpu::kModePhongLobe, SampleCount(), float(n)),
+        [n](glm::dvec3 w) { return w.z > 0 ? (n + 1.0) / (2.0 * kPi) * std::pow(w.z, n) : 0.0; });
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
     std::printf("Phong lobe n=%g: %s\n", n, r.Describe().c_str());
 }
@@ -69,7 +73,8 @@ TEST(GlslWarps, ConcentricDiskChiSquare) {
     // dA = 1/2 d(r^2) dphi give 1/(2 pi), and no cell straddles the rim.
     const std::vector<glm::vec4> s = Warp(gpu::kModeConcentricDisk, SampleCount());
     Chi2Grid grid({0.0, -kPi}, {1.0, kPi}, 40, 101);
-    for (const glm::vec4& p : s) grid.Add({double(p.x) * p.x + double(p.y) * p.y, std::atan2(double(p.y), double(p.x))});
+    for (const glm::vec4& p : s)
+        grid.Add({double(p.x) * p.x + double(p.y) * p.y, std::atan2(double(p.y), double(p.x))});
     const std::vector<double> density(grid.Nodes().size(), 0.5 / kPi);
     const Chi2Report r = grid.Test(density, double(s.size()));
     EXPECT_TRUE(r.Passed(kAlpha)) << r.Describe();
@@ -106,7 +111,8 @@ TEST(GlslWarps, FrameFromNormalIsOrthonormalAndRightHanded) {
 
 TEST(GlslWarps, PowerHeuristicValues) {
     static GlslHarness harness(TestKernel::Sampling);
-    const std::vector<glm::vec4> in = {{1, 1, 0, 0}, {3, 1, 0, 0}, {1, 0, 0, 0}, {1e-20f, 1e-20f, 0, 0}};
+    const std::vector<glm::vec4> in = {
+        {1, 1, 0, 0}, {3, 1, 0, 0}, {1, 0, 0, 0}, {1e-20f, 1e-20f, 0, 0}};
     KernelCall call;
     call.mode = gpu::kModePowerHeuristic;
     call.count = uint32_t(in.size());
@@ -154,7 +160,8 @@ TEST(GlslRandom, DimensionsAreUniformAndPairwiseIndependent) {
     const Chi2Report r1 = uw.Test(flat, call.count), r2 = wl.Test(flat, call.count);
     EXPECT_TRUE(r1.Passed(kAlpha)) << r1.Describe();
     EXPECT_TRUE(r2.Passed(kAlpha)) << r2.Describe();
-    std::printf("(u.x, u.w): %s\n(u.w, uLight.x): %s\n", r1.Describe().c_str(), r2.Describe().c_str());
+    std::printf("(u.x, u.w): %s\n(u.w, uLight.x): %s\n", r1.Describe().c_str(),
+                r2.Describe().c_str());
 }
 
 }  // namespace

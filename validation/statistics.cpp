@@ -20,7 +20,8 @@ double GammaSeries(double a, double x) {
     for (int n = 1; n < kMaxIterations; ++n) {
         term *= x / (a + n);
         sum += term;
-        if (std::abs(term) < std::abs(sum) * kEps) break;
+        if (std::abs(term) < std::abs(sum) * kEps)
+            break;
     }
     return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
 }
@@ -32,13 +33,16 @@ double GammaContinuedFraction(double a, double x) {
         const double an = -i * (i - a);
         b += 2.0;
         d = an * d + b;
-        if (std::abs(d) < kTiny) d = kTiny;
+        if (std::abs(d) < kTiny)
+            d = kTiny;
         c = b + an / c;
-        if (std::abs(c) < kTiny) c = kTiny;
+        if (std::abs(c) < kTiny)
+            c = kTiny;
         d = 1.0 / d;
         const double delta = d * c;
         h *= delta;
-        if (std::abs(delta - 1.0) < kEps) break;
+        if (std::abs(delta - 1.0) < kEps)
+            break;
     }
     return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
 }
@@ -47,27 +51,33 @@ double GammaContinuedFraction(double a, double x) {
 double BetaContinuedFraction(double a, double b, double x) {
     const double qab = a + b, qap = a + 1.0, qam = a - 1.0;
     double c = 1.0, d = 1.0 - qab * x / qap;
-    if (std::abs(d) < kTiny) d = kTiny;
+    if (std::abs(d) < kTiny)
+        d = kTiny;
     d = 1.0 / d;
     double h = d;
     for (int m = 1; m < kMaxIterations; ++m) {
         const int m2 = 2 * m;
         double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
         d = 1.0 + aa * d;
-        if (std::abs(d) < kTiny) d = kTiny;
+        if (std::abs(d) < kTiny)
+            d = kTiny;
         c = 1.0 + aa / c;
-        if (std::abs(c) < kTiny) c = kTiny;
+        if (std::abs(c) < kTiny)
+            c = kTiny;
         d = 1.0 / d;
         h *= d * c;
         aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
         d = 1.0 + aa * d;
-        if (std::abs(d) < kTiny) d = kTiny;
+        if (std::abs(d) < kTiny)
+            d = kTiny;
         c = 1.0 + aa / c;
-        if (std::abs(c) < kTiny) c = kTiny;
+        if (std::abs(c) < kTiny)
+            c = kTiny;
         d = 1.0 / d;
         const double delta = d * c;
         h *= delta;
-        if (std::abs(delta - 1.0) < kEps) break;
+        if (std::abs(delta - 1.0) < kEps)
+            break;
     }
     return h;
 }
@@ -75,36 +85,51 @@ double BetaContinuedFraction(double a, double b, double x) {
 }  // namespace
 
 double RegularizedGammaP(double a, double x) {
-    if (x <= 0.0) return 0.0;
-    if (std::isinf(x)) return 1.0;
+    if (x <= 0.0)
+        return 0.0;
+    if (std::isinf(x))
+        return 1.0;
     return x < a + 1.0 ? GammaSeries(a, x) : 1.0 - GammaContinuedFraction(a, x);
 }
 
 double RegularizedGammaQ(double a, double x) {
-    if (x <= 0.0) return 1.0;
-    if (std::isinf(x)) return 0.0;
+    if (x <= 0.0)
+        return 1.0;
+    if (std::isinf(x))
+        return 0.0;
     return x < a + 1.0 ? 1.0 - GammaSeries(a, x) : GammaContinuedFraction(a, x);
 }
 
 double RegularizedBeta(double a, double b, double x) {
-    if (x <= 0.0) return 0.0;
-    if (x >= 1.0) return 1.0;
+    if (x <= 0.0)
+        return 0.0;
+    if (x >= 1.0)
+        return 1.0;
     const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
                                   a * std::log(x) + b * std::log1p(-x));
     // The continued fraction converges fast only on one side of the mean; use symmetry.
-    if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaContinuedFraction(a, b, x) / a;
+    if (x < (a + 1.0) / (a + b + 2.0))
+        return front * BetaContinuedFraction(a, b, x) / a;
     return 1.0 - front * BetaContinuedFraction(b, a, 1.0 - x) / b;
 }
 
-double ChiSquarePValue(double chi2, double dof) { return RegularizedGammaQ(0.5 * dof, 0.5 * chi2); }
+double ChiSquarePValue(double chi2, double dof) {
+    return RegularizedGammaQ(0.5 * dof, 0.5 * chi2);
+}
 
-double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+double NormalCdf(double z) {
+    return 0.5 * std::erfc(-z / std::sqrt(2.0));
+}
 
-double NormalTwoSidedP(double z) { return std::erfc(std::abs(z) / std::sqrt(2.0)); }
+double NormalTwoSidedP(double z) {
+    return std::erfc(std::abs(z) / std::sqrt(2.0));
+}
 
 double StudentTwoSidedP(double t, double dof) {
-    if (!std::isfinite(dof) || dof > 1e7) return NormalTwoSidedP(t);
-    if (!std::isfinite(t)) return 0.0;
+    if (!std::isfinite(dof) || dof > 1e7)
+        return NormalTwoSidedP(t);
+    if (!std::isfinite(t))
+        return 0.0;
     // P(|T| >= t) = I_{dof / (dof + t^2)}(dof / 2, 1 / 2).
     return RegularizedBeta(0.5 * dof, 0.5, dof / (dof + t * t));
 }
@@ -114,7 +139,8 @@ double SidakAlpha(double alpha, double tests) {
 }
 
 KsResult KolmogorovSmirnov(std::vector<double> samples, const std::function<double(double)>& cdf) {
-    if (samples.empty()) throw std::invalid_argument("KolmogorovSmirnov: no samples");
+    if (samples.empty())
+        throw std::invalid_argument("KolmogorovSmirnov: no samples");
     std::sort(samples.begin(), samples.end());
     const double n = double(samples.size());
     double d = 0.0;
@@ -130,9 +156,11 @@ KsResult KolmogorovSmirnov(std::vector<double> samples, const std::function<doub
         q = 1.0;
     } else {
         for (int k = 1; k <= 200; ++k) {
-            const double term = 2.0 * ((k & 1) ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
+            const double term =
+                2.0 * ((k & 1) ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
             q += term;
-            if (std::abs(term) < 1e-16) break;
+            if (std::abs(term) < 1e-16)
+                break;
         }
     }
     return {d, std::clamp(q, 0.0, 1.0)};
@@ -144,7 +172,8 @@ ChiSquareResult PearsonChiSquare(std::span<const double> observed, std::span<con
         throw std::invalid_argument("PearsonChiSquare: observed and expected differ in size");
     std::vector<size_t> order(observed.size());
     std::iota(order.begin(), order.end(), size_t(0));
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return expected[a] < expected[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return expected[a] < expected[b]; });
 
     ChiSquareResult r;
     double poolObs = 0.0, poolExp = 0.0;
@@ -153,7 +182,8 @@ ChiSquareResult PearsonChiSquare(std::span<const double> observed, std::span<con
         const double o = observed[i], e = expected[i];
         if (e <= 0.0) {
             // A sample where the density integrates to nothing: the sampler and pdf disagree.
-            if (o > 0.0) r.sampleInZeroCell = true;
+            if (o > 0.0)
+                r.sampleInZeroCell = true;
             continue;
         }
         if (e < minExpected || poolCount > 0) {
@@ -161,7 +191,8 @@ ChiSquareResult PearsonChiSquare(std::span<const double> observed, std::span<con
             poolObs += o;
             poolExp += e;
             ++poolCount;
-            if (poolExp < minExpected) continue;
+            if (poolExp < minExpected)
+                continue;
             r.statistic += (poolObs - poolExp) * (poolObs - poolExp) / poolExp;
             r.pooledCells += poolCount;
             poolObs = poolExp = 0.0;

@@ -45,7 +45,7 @@ struct ChiSquareResult {
     double statistic = 0.0;
     int dof = 0;
     double pValue = 0.0;
-    int pooledCells = 0;     // cells merged into pools
+    int pooledCells = 0;  // cells merged into pools
     bool sampleInZeroCell = false;
     bool Valid() const { return dof >= 1 && !sampleInZeroCell; }
 };

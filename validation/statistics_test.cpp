@@ -23,7 +23,8 @@ TEST(Statistics, ChiSquareMatchesThePoissonSumForEvenDof) {
     // For dof = 2k, P(X >= x) = exp(-x/2) sum_{i<k} (x/2)^i / i!: checks both branches of
     // the incomplete gamma (series and continued fraction) far into the tails.
     for (int k : {1, 3, 25, 500, 2000}) {
-        for (double x : {0.5, double(k), 2.0 * k, 2.0 * k + 10.0 * std::sqrt(2.0 * k), 4.0 * k + 40}) {
+        for (double x :
+             {0.5, double(k), 2.0 * k, 2.0 * k + 10.0 * std::sqrt(2.0 * k), 4.0 * k + 40}) {
             // Terms in log space: exp(-x/2) alone underflows for x > 1400.
             double logMax = -INFINITY;
             std::vector<double> logTerms;
@@ -32,7 +33,8 @@ TEST(Statistics, ChiSquareMatchesThePoissonSumForEvenDof) {
                 logMax = std::max(logMax, logTerms.back());
             }
             double sum = 0.0;
-            for (double l : logTerms) sum += std::exp(l - logMax);
+            for (double l : logTerms)
+                sum += std::exp(l - logMax);
             sum *= std::exp(logMax);
             EXPECT_NEAR(ChiSquarePValue(x, 2 * k), sum, 1e-10 * std::max(1.0, sum) + 1e-300)
                 << "dof " << 2 * k << " x " << x;

@@ -5,8 +5,8 @@
 #define APERTURE_GPU_TYPES_H
 
 #ifdef __cplusplus
-#include <glm/glm.hpp>
 #include <cstdint>
+#include <glm/glm.hpp>
 namespace aperture::gpu {
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
@@ -24,12 +24,12 @@ APERTURE_CONST kBindingFilmSum = 3;
 APERTURE_CONST kBindingFilmSumSq = 4;
 APERTURE_CONST kBindingCounters = 5;
 // Triangle meshes and the top-level BVH (tracer/model/mesh_upload.h, shaders/lib/bvh.glsl).
-APERTURE_CONST kBindingTopNodes = 6;       // GpuBvhNode: the frame's BVH over all shapes
-APERTURE_CONST kBindingTopShapes = 7;      // uint: shape index of each top-level leaf slot
-APERTURE_CONST kBindingMeshNodes = 8;      // GpuBvhNode: every mesh's BVH, object space
-APERTURE_CONST kBindingTriangles = 9;      // GpuTriangle, in mesh-BVH leaf order
+APERTURE_CONST kBindingTopNodes = 6;          // GpuBvhNode: the frame's BVH over all shapes
+APERTURE_CONST kBindingTopShapes = 7;         // uint: shape index of each top-level leaf slot
+APERTURE_CONST kBindingMeshNodes = 8;         // GpuBvhNode: every mesh's BVH, object space
+APERTURE_CONST kBindingTriangles = 9;         // GpuTriangle, in mesh-BVH leaf order
 APERTURE_CONST kBindingTriangleNormals = 10;  // GpuTriangleNormals, indexed by GpuTriangle
-APERTURE_CONST kBindingEmitterCdf = 11;    // float: per emissive mesh, CDF over its triangles
+APERTURE_CONST kBindingEmitterCdf = 11;       // float: per emissive mesh, CDF over its triangles
 // Motion blur (shaders/lib/motion.glsl): read only by the kernel specialised with kMotionBlur.
 APERTURE_CONST kBindingShapeMotion = 12;   // GpuShapeMotion, one per shape (a dummy when off)
 APERTURE_CONST kBindingCameraMotion = 13;  // GpuCameraMotion (a dummy when off)
@@ -38,10 +38,11 @@ APERTURE_CONST kBindingCount = 14;         // storage buffers 0..13
 APERTURE_CONST kBindingShapesUniform = 14;     // GpuShape[kMaxUniformShapes]
 APERTURE_CONST kBindingMaterialsUniform = 15;  // GpuMaterial[kMaxUniformMaterials]
 APERTURE_CONST kUniformBindingCount = 2;
-APERTURE_CONST kBvhStackSize = 40;  // traversal stack entries; the builder's depth cap (kBvhMaxDepth)
+APERTURE_CONST kBvhStackSize =
+    40;  // traversal stack entries; the builder's depth cap (kBvhMaxDepth)
 
-APERTURE_CONST kWorkgroupSize = 8;  // 8x8 threads per workgroup, one pixel each
-APERTURE_CONST kMaxDepthLimit = 64;       // --max-depth may not exceed this
+APERTURE_CONST kWorkgroupSize = 8;                    // 8x8 threads per workgroup, one pixel each
+APERTURE_CONST kMaxDepthLimit = 64;                   // --max-depth may not exceed this
 APERTURE_CONST kPathLengthBins = kMaxDepthLimit + 2;  // histogram of surfaces hit per path
 
 // Where the megakernel reads shape records and materials (specialization constant 11,
@@ -70,8 +71,9 @@ APERTURE_CONST kIntegratorDirect = 1;
 APERTURE_CONST kSamplerIndependent = 0;  // today's PCG stream (the default)
 APERTURE_CONST kSamplerStratified = 1;   // per-pixel jittered strata, padded per dimension
 APERTURE_CONST kSamplerSobol = 2;        // Owen-scrambled Sobol (Burley 2020), padded
-APERTURE_CONST kLightSamplingArea = 0;        // uniform by area, emitters by power (the default)
-APERTURE_CONST kLightSamplingSolidAngle = 1;  // cones, spherical rectangles, emitters by contribution
+APERTURE_CONST kLightSamplingArea = 0;   // uniform by area, emitters by power (the default)
+APERTURE_CONST kLightSamplingSolidAngle =
+    1;  // cones, spherical rectangles, emitters by contribution
 
 // One cube or sphere. Rows of the affine maps (x' = dot(row, vec4(p, 1))).
 struct GpuShape {
@@ -84,7 +86,8 @@ struct GpuShape {
 // Motion blur: a shape's TRS at shutter open (index 0, frame F) and close (1, frame F + 1),
 // each component interpolated linearly and composed as T * Rx * Ry * Rz * S in the shader.
 struct GpuShapeMotion {
-    vec4 translate[2];  // xyz: TRANSLATE minus GpuSceneData::origin; [0].w: 1 = moves, 0 = use GpuShape
+    vec4 translate[2];  // xyz: TRANSLATE minus GpuSceneData::origin; [0].w: 1 = moves, 0 = use
+                        // GpuShape
     vec4 rotate[2];     // xyz: ROTAT in radians
     vec4 scale[2];      // xyz: SCALE
 };
@@ -121,24 +124,24 @@ struct GpuTriangleNormals {
 
 // A material after the host has resolved the format's probabilities and albedos.
 struct GpuMaterial {
-    vec4 diffuse;    // rgb: diffuse albedo (scaled for energy conservation), a: P(mirror)
-    vec4 specular;   // rgb: SPECRGB (mirror tint), a: P(mirror) + P(dielectric)
-    vec4 phong;      // rgb: Phong albedo (scaled), a: Phong exponent (0 = no lobe)
-    vec4 emission;   // rgb: emitted radiance RGB * EMITTANCE, a: REFRIOR
-    vec4 lobe;       // x: P(Phong | remainder lobe), yzw: unused
-    vec4 medium;     // inside, entered by refraction: rgb: sigma_a (ABSCOEFF), a: sigma_s
-                     // (RSCTCOEFF when SCATTER = 1, else 0); all 0 = no medium
+    vec4 diffuse;   // rgb: diffuse albedo (scaled for energy conservation), a: P(mirror)
+    vec4 specular;  // rgb: SPECRGB (mirror tint), a: P(mirror) + P(dielectric)
+    vec4 phong;     // rgb: Phong albedo (scaled), a: Phong exponent (0 = no lobe)
+    vec4 emission;  // rgb: emitted radiance RGB * EMITTANCE, a: REFRIOR
+    vec4 lobe;      // x: P(Phong | remainder lobe), yzw: unused
+    vec4 medium;    // inside, entered by refraction: rgb: sigma_a (ABSCOEFF), a: sigma_s
+                    // (RSCTCOEFF when SCATTER = 1, else 0); all 0 = no medium
 };
 
 // An emissive shape for next-event estimation.
 struct GpuEmitter {
-    uvec4 info;         // x: shape index, y: kShape*, mesh: z first triangle, w triangle count
-    vec4 faceCdf0;      // cube: cumulative world areas of faces 0..3 (normalised);
-                        // mesh: x = first entry of its triangle CDF (uint bits)
-    vec4 faceCdf1;      // cube: faces 4..5 in xy; z: total world area; w: P(select)
-    vec4 selectCdf;     // x: cumulative selection probability up to and including this one;
-                        // y: luminance of the emitted radiance, z: world surface area (the
-                        // weights of --light-sampling solid-angle, lib/light_sampling.glsl)
+    uvec4 info;      // x: shape index, y: kShape*, mesh: z first triangle, w triangle count
+    vec4 faceCdf0;   // cube: cumulative world areas of faces 0..3 (normalised);
+                     // mesh: x = first entry of its triangle CDF (uint bits)
+    vec4 faceCdf1;   // cube: faces 4..5 in xy; z: total world area; w: P(select)
+    vec4 selectCdf;  // x: cumulative selection probability up to and including this one;
+                     // y: luminance of the emitted radiance, z: world surface area (the
+                     // weights of --light-sampling solid-angle, lib/light_sampling.glsl)
 };
 
 // Named reads of the packed fields above, for the shaders and the host alike (a field that
@@ -150,20 +153,32 @@ struct GpuEmitter {
 #define APERTURE_IN(T) T
 #define APERTURE_FN
 #endif
-APERTURE_FN float MirrorProbability(APERTURE_IN(GpuMaterial) m) { return m.diffuse.a; }
+APERTURE_FN float MirrorProbability(APERTURE_IN(GpuMaterial) m) {
+    return m.diffuse.a;
+}
 // P(mirror) + P(dielectric): u < this and not below P(mirror) picks the dielectric.
-APERTURE_FN float MirrorOrDielectricProbability(APERTURE_IN(GpuMaterial) m) { return m.specular.a; }
-APERTURE_FN float IndexOfRefraction(APERTURE_IN(GpuMaterial) m) { return m.emission.a; }
-APERTURE_FN float PhongExponent(APERTURE_IN(GpuMaterial) m) { return m.phong.a; }  // 0: no lobe
-APERTURE_FN float PhongLobeProbability(APERTURE_IN(GpuMaterial) m) { return m.lobe.x; }  // of the remainder
-APERTURE_FN float SelectionProbability(APERTURE_IN(GpuEmitter) em) { return em.faceCdf1.w; }
+APERTURE_FN float MirrorOrDielectricProbability(APERTURE_IN(GpuMaterial) m) {
+    return m.specular.a;
+}
+APERTURE_FN float IndexOfRefraction(APERTURE_IN(GpuMaterial) m) {
+    return m.emission.a;
+}
+APERTURE_FN float PhongExponent(APERTURE_IN(GpuMaterial) m) {
+    return m.phong.a;
+}  // 0: no lobe
+APERTURE_FN float PhongLobeProbability(APERTURE_IN(GpuMaterial) m) {
+    return m.lobe.x;
+}  // of the remainder
+APERTURE_FN float SelectionProbability(APERTURE_IN(GpuEmitter) em) {
+    return em.faceCdf1.w;
+}
 #undef APERTURE_IN
 #undef APERTURE_FN
 
 // Counters written by the shader with atomics, read back by the host after each batch.
 struct GpuCounters {
-    uint rays;               // extension + shadow rays traced
-    uint nonFiniteSamples;   // samples dropped because a channel was NaN or Inf
+    uint rays;              // extension + shadow rays traced
+    uint nonFiniteSamples;  // samples dropped because a channel was NaN or Inf
     uint pad0;
     uint pad1;
     // pathLength[k]: paths that hit k surfaces before they ended (k = 0: the camera ray
@@ -173,17 +188,17 @@ struct GpuCounters {
 
 // Per-dispatch parameters (push constants, 128 bytes at most).
 struct GpuPushConstants {
-    vec4 eye;         // xyz: eye, w: |VIEW|
-    vec4 forward;     // xyz: forward, w: tan(half fov x)
-    vec4 right;       // xyz: right, w: tan(half fov y)
-    vec4 up;          // xyz: up, w: lens radius (0 = pinhole)
-    uvec4 image;      // x: width, y: height, z: first sample index, w: samples this dispatch
-    uvec4 params;     // x: seed, y: max depth, z: shape count, w: emitter count
-    vec4 lens;        // x: focus distance, yzw: unused
-    uvec4 mode;       // x: kIntegrator*, y: test hook: every y-th sample index is made
-                      // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling*,
-                      // 8: the wavefront's current queue (wavefront/wf_types.h kWfQueueBit),
-                      // 16-31 stratified strata along x; w: stratified samples per pixel
+    vec4 eye;      // xyz: eye, w: |VIEW|
+    vec4 forward;  // xyz: forward, w: tan(half fov x)
+    vec4 right;    // xyz: right, w: tan(half fov y)
+    vec4 up;       // xyz: up, w: lens radius (0 = pinhole)
+    uvec4 image;   // x: width, y: height, z: first sample index, w: samples this dispatch
+    uvec4 params;  // x: seed, y: max depth, z: shape count, w: emitter count
+    vec4 lens;     // x: focus distance, yzw: unused
+    uvec4 mode;    // x: kIntegrator*, y: test hook: every y-th sample index is made
+                   // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling*,
+                   // 8: the wavefront's current queue (wavefront/wf_types.h kWfQueueBit),
+                   // 16-31 stratified strata along x; w: stratified samples per pixel
 };
 
 #ifdef __cplusplus

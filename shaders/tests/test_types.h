@@ -19,22 +19,25 @@ APERTURE_TEST_CONST kTestBindings = 4;
 APERTURE_TEST_CONST kModeConcentricDisk = 0;
 APERTURE_TEST_CONST kModeCosineHemisphere = 1;
 APERTURE_TEST_CONST kModeUniformSphere = 2;
-APERTURE_TEST_CONST kModePhongLobe = 3;      // params[0].x: exponent
-APERTURE_TEST_CONST kModeFrame = 4;          // inputs[i].xyz: normal; outputs 3 columns
-APERTURE_TEST_CONST kModeRandom = 5;         // NextRand4 as the megakernel seeds it
-APERTURE_TEST_CONST kModePowerHeuristic = 6; // inputs[i].xy: pdfs
+APERTURE_TEST_CONST kModePhongLobe = 3;       // params[0].x: exponent
+APERTURE_TEST_CONST kModeFrame = 4;           // inputs[i].xyz: normal; outputs 3 columns
+APERTURE_TEST_CONST kModeRandom = 5;          // NextRand4 as the megakernel seeds it
+APERTURE_TEST_CONST kModePowerHeuristic = 6;  // inputs[i].xy: pdfs
 
 // Modes of bsdf_eval.comp (material index info.w; params[0].xyz: wo, params[1].xyz: n).
 APERTURE_TEST_CONST kModeSampleRemainder = 0;  // outputs 2 per sample: (wi, ok), (f, pdf)
-APERTURE_TEST_CONST kModeEvalRemainder = 1;    // inputs 2 per item: wo, wi; outputs (f, pdf), reversed
-APERTURE_TEST_CONST kModeFresnel = 2;          // inputs[i].xy: (cosI, eta); outputs[i].x: R
+APERTURE_TEST_CONST kModeEvalRemainder =
+    1;                                 // inputs 2 per item: wo, wi; outputs (f, pdf), reversed
+APERTURE_TEST_CONST kModeFresnel = 2;  // inputs[i].xy: (cosI, eta); outputs[i].x: R
 
 // Modes of emitter_eval.comp (emitter count info.w; params[0].xyz: viewpoint, params[0].w:
 // kLightSampling*, lib/light_sampling.glsl).
 APERTURE_TEST_CONST kModeSampleEmitter = 0;  // outputs (position, pdfArea), (normal, emitter)
-APERTURE_TEST_CONST kModeEmitterHit = 1;     // inputs[i].xyz: direction; outputs (pdfArea, t, cos, emitter or -1), (selection prob, 0, 0, 0)
-                                             // (solid-angle: pdfArea = the emitter's solid-angle density * cos / t^2)
-APERTURE_TEST_CONST kModeContributionProbability = 2;  // item e: (P(choose e) at the viewpoint, 0, 0, 0)
+APERTURE_TEST_CONST kModeEmitterHit =
+    1;  // inputs[i].xyz: direction; outputs (pdfArea, t, cos, emitter or -1), (selection prob, 0,
+        // 0, 0) (solid-angle: pdfArea = the emitter's solid-angle density * cos / t^2)
+APERTURE_TEST_CONST kModeContributionProbability =
+    2;  // item e: (P(choose e) at the viewpoint, 0, 0, 0)
 
 // Modes of reintersect_fuzz.comp (cubes and spheres from binding 2, or triangles from
 // binding 3); each item writes kReintersectOutputs vec4s. info.w = 1: the negative control
@@ -51,7 +54,7 @@ struct GpuTestPush {
     glm::uvec4 info;
     glm::vec4 params[3];
 #else
-    uvec4 info;       // x: item count, y: mode, z: sample offset, w: material / emitter count
+    uvec4 info;  // x: item count, y: mode, z: sample offset, w: material / emitter count
     // params[2].w carries the random seed as float bits (uintBitsToFloat on the host side)
     vec4 params[3];
 #endif

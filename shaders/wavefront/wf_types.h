@@ -16,34 +16,45 @@ namespace aperture::gpu {
 // placement's blocks: shared/gpu_types.h); the wavefront's storage buffers follow.
 // Path state, structure of arrays, one entry per path slot (wavefront/wf_path_state.glsl):
 APERTURE_CONST kWfBindingFirst = kBindingCount + kUniformBindingCount;
-APERTURE_CONST kWfBindingOrigin = kWfBindingFirst + 0;      // vec4: ray origin xyz, w: pdf of the last BSDF sample
-APERTURE_CONST kWfBindingDirection = kWfBindingFirst + 1;   // vec4: ray direction xyz, w: nearest hit t (extend)
-APERTURE_CONST kWfBindingThroughput = kWfBindingFirst + 2;  // vec4: rgb, w: packed bits (wf_path_state.glsl)
-APERTURE_CONST kWfBindingInfo = kWfBindingFirst + 3;        // uvec4: sample id, medium, hit shape, hit triangle
-APERTURE_CONST kWfBindingBary = kWfBindingFirst + 4;        // vec2: hit barycentrics (meshes)
-APERTURE_CONST kWfBindingPrevPoint = kWfBindingFirst + 5;   // vec4: xyz: the last BSDF sample's vertex
-                                                            // (MIS), w: the sample's shutter time
+APERTURE_CONST kWfBindingOrigin =
+    kWfBindingFirst + 0;  // vec4: ray origin xyz, w: pdf of the last BSDF sample
+APERTURE_CONST kWfBindingDirection =
+    kWfBindingFirst + 1;  // vec4: ray direction xyz, w: nearest hit t (extend)
+APERTURE_CONST kWfBindingThroughput =
+    kWfBindingFirst + 2;  // vec4: rgb, w: packed bits (wf_path_state.glsl)
+APERTURE_CONST kWfBindingInfo =
+    kWfBindingFirst + 3;  // uvec4: sample id, medium, hit shape, hit triangle
+APERTURE_CONST kWfBindingBary = kWfBindingFirst + 4;  // vec2: hit barycentrics (meshes)
+APERTURE_CONST kWfBindingPrevPoint =
+    kWfBindingFirst + 5;  // vec4: xyz: the last BSDF sample's vertex
+                          // (MIS), w: the sample's shutter time
 // Queues and bookkeeping:
-APERTURE_CONST kWfBindingFlags = kWfBindingFirst + 6;       // uint per dispatch index: 1 = path alive after shade
-APERTURE_CONST kWfBindingQueues = kWfBindingFirst + 7;      // uint[2 * pool]: two queues of slot indices, ping-pong
-APERTURE_CONST kWfBindingFree = kWfBindingFirst + 8;        // uint[pool]: free slots (dead paths) for regeneration
-APERTURE_CONST kWfBindingControl = kWfBindingFirst + 9;     // GpuWfControl
-APERTURE_CONST kWfBindingSamples = kWfBindingFirst + 10;    // vec4 per sample of the batch: rgb radiance, a: bits
-                                                            // of the number of surfaces hit
+APERTURE_CONST kWfBindingFlags =
+    kWfBindingFirst + 6;  // uint per dispatch index: 1 = path alive after shade
+APERTURE_CONST kWfBindingQueues =
+    kWfBindingFirst + 7;  // uint[2 * pool]: two queues of slot indices, ping-pong
+APERTURE_CONST kWfBindingFree =
+    kWfBindingFirst + 8;  // uint[pool]: free slots (dead paths) for regeneration
+APERTURE_CONST kWfBindingControl = kWfBindingFirst + 9;  // GpuWfControl
+APERTURE_CONST kWfBindingSamples =
+    kWfBindingFirst + 10;  // vec4 per sample of the batch: rgb radiance, a: bits
+                           // of the number of surfaces hit
 APERTURE_CONST kWfBindingBlockSums = kWfBindingFirst + 11;  // uint per scan block (scan compaction)
 // Material sort (kMaterialSortBin): extend writes each queue entry's bin, the sort kernel
 // scatters the queue's slots into the sorted queue, grouped by bin; shade and compaction read
 // the sorted queue instead of the current one.
-APERTURE_CONST kWfBindingSortKeys = kWfBindingFirst + 12;   // uint per queue position: bin of its hit (kWfBin*)
-APERTURE_CONST kWfBindingSorted = kWfBindingFirst + 13;     // uint[pool]: the current queue's slots, by bin
+APERTURE_CONST kWfBindingSortKeys =
+    kWfBindingFirst + 12;  // uint per queue position: bin of its hit (kWfBin*)
+APERTURE_CONST kWfBindingSorted =
+    kWfBindingFirst + 13;  // uint[pool]: the current queue's slots, by bin
 APERTURE_CONST kWfBindingCount = kWfBindingFirst + 14;
 
 // GpuPushConstants::mode.z bit that names the queue (0 or 1) an iteration reads; the
 // sampler's bits (shared/gpu_types.h) share the word.
 APERTURE_CONST kWfQueueBit = 1u << 8;
 
-APERTURE_CONST kWfGroupSize = 64;      // threads per workgroup of the 1D kernels
-APERTURE_CONST kWfScanGroupSize = 256; // elements per block of the scan compaction
+APERTURE_CONST kWfGroupSize = 64;           // threads per workgroup of the 1D kernels
+APERTURE_CONST kWfScanGroupSize = 256;      // elements per block of the scan compaction
 APERTURE_CONST kWfTrackedIterations = 256;  // iterations whose queue length is recorded
 
 // Compaction variants (RenderSettings::compaction; specialization constant kSpecCompaction).

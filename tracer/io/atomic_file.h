@@ -10,9 +10,9 @@ namespace aperture {
 
 /// Creates missing parent folders of `path`, then calls `writer` with a temporary name in
 /// the same folder (`<path>.tmp-<pid>-<n>`, unique to this call, so that concurrent writers of
-/// one path, in this process or others, never share a temporary) and renames that file over `path` once `writer`
-/// returns. If `writer` throws, or leaves no file behind, or the rename fails, the temporary
-/// is removed, `path` is left as it was, and the error propagates (writer exceptions are
+/// one path, in this process or others, never share a temporary) and renames that file over `path`
+/// once `writer` returns. If `writer` throws, or leaves no file behind, or the rename fails, the
+/// temporary is removed, `path` is left as it was, and the error propagates (writer exceptions are
 /// rethrown unchanged; our own failures are std::runtime_error naming the path).
 void WriteFileAtomically(const std::string& path,
                          const std::function<void(const std::string& tmpPath)>& writer);

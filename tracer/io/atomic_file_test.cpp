@@ -5,12 +5,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -31,7 +31,8 @@ std::string ReadAll(const std::string& path) {
 void WriteText(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
-    if (!out) throw std::runtime_error("cannot write " + path);
+    if (!out)
+        throw std::runtime_error("cannot write " + path);
 }
 
 TEST_F(AtomicFile, WritesThroughTemporaryInSameFolder) {
@@ -43,7 +44,8 @@ TEST_F(AtomicFile, WritesThroughTemporaryInSameFolder) {
         WriteText(tmp, "hello");
     });
     EXPECT_EQ(seenTmp.rfind(path + ".tmp-" + std::to_string(::getpid()) + "-", 0), 0u) << seenTmp;
-    EXPECT_EQ(std::filesystem::path(seenTmp).parent_path(), std::filesystem::path(path).parent_path());
+    EXPECT_EQ(std::filesystem::path(seenTmp).parent_path(),
+              std::filesystem::path(path).parent_path());
     EXPECT_EQ(ReadAll(path), "hello");
     EXPECT_FALSE(std::filesystem::exists(seenTmp));
     EXPECT_EQ(CountEntries(), 1);
@@ -63,7 +65,8 @@ TEST_F(AtomicFile, ThrowingWriterLeavesNoFileAndNoTemporary) {
 
 TEST_F(AtomicFile, WriterExceptionPropagatesUnchanged) {
     struct Custom {};
-    EXPECT_THROW(WriteFileAtomically(Path("x"), [](const std::string&) { throw Custom{}; }), Custom);
+    EXPECT_THROW(WriteFileAtomically(Path("x"), [](const std::string&) { throw Custom{}; }),
+                 Custom);
     EXPECT_EQ(CountEntries(), 0);
 }
 
@@ -117,22 +120,24 @@ TEST_F(AtomicFile, UncreatableFolderErrorNamesThePath) {
     EXPECT_FALSE(writerRan);
 }
 
-
 // ---- Contention: many writers of one path at once, a reader checking every version it sees.
 
 // Writer w's version k: a header naming both, then 256 KiB of one byte, so that a mix of two
 // versions (or a partly written one) is detectable by any reader.
 std::string Version(int w, int k) {
-    const std::string header = "writer " + std::to_string(w) + " version " + std::to_string(k) + "\n";
+    const std::string header =
+        "writer " + std::to_string(w) + " version " + std::to_string(k) + "\n";
     return header + std::string(256 * 1024, char('a' + (w * 7 + k) % 26));
 }
 
 // "" when `text` is some writer's complete version, else what is wrong with it.
 std::string CheckVersion(const std::string& text) {
     int w = -1, k = -1;
-    if (std::sscanf(text.c_str(), "writer %d version %d", &w, &k) != 2) return "no header";
-    if (text != Version(w, k)) return "torn: header of writer " + std::to_string(w) + " version " +
-                                      std::to_string(k) + ", " + std::to_string(text.size()) + " bytes";
+    if (std::sscanf(text.c_str(), "writer %d version %d", &w, &k) != 2)
+        return "no header";
+    if (text != Version(w, k))
+        return "torn: header of writer " + std::to_string(w) + " version " + std::to_string(k) +
+               ", " + std::to_string(text.size()) + " bytes";
     return "";
 }
 
@@ -141,8 +146,10 @@ void WriteVersion(const std::string& path, int w, int k) {
         std::ofstream out(tmp, std::ios::binary);
         const std::string v = Version(w, k);
         // Written in pieces, so that a shared temporary would interleave.
-        for (size_t at = 0; at < v.size(); at += 4096) out.write(v.data() + at, std::min<size_t>(4096, v.size() - at));
-        if (!out) throw std::runtime_error("cannot write " + tmp);
+        for (size_t at = 0; at < v.size(); at += 4096)
+            out.write(v.data() + at, std::min<size_t>(4096, v.size() - at));
+        if (!out)
+            throw std::runtime_error("cannot write " + tmp);
     });
 }
 
@@ -150,10 +157,12 @@ void WriteVersion(const std::string& path, int w, int k) {
 std::string ReadUntil(const std::string& path, const std::atomic<bool>& stop, int* reads) {
     while (!stop.load()) {
         std::error_code ec;
-        if (!std::filesystem::exists(path, ec)) continue;
+        if (!std::filesystem::exists(path, ec))
+            continue;
         const std::string problem = CheckVersion(ReadAll(path));
         ++*reads;
-        if (!problem.empty()) return problem;
+        if (!problem.empty())
+            return problem;
     }
     return "";
 }
@@ -176,7 +185,8 @@ TEST_F(AtomicFile, ThreadsWritingOnePathNeverLeaveATornFile) {
                 }
             }
         });
-    for (std::thread& t : writers) t.join();
+    for (std::thread& t : writers)
+        t.join();
     stop.store(true);
     reader.join();
     EXPECT_EQ(failures.load(), 0);

@@ -19,8 +19,7 @@ namespace aperture {
 namespace {
 
 constexpr std::array<const char*, 3> kRadianceChannels = {"R", "G", "B"};
-constexpr std::array<const char*, 3> kVarianceChannels = {"variance.R", "variance.G",
-                                                          "variance.B"};
+constexpr std::array<const char*, 3> kVarianceChannels = {"variance.R", "variance.G", "variance.B"};
 
 // Slices of one interleaved RGB buffer whose first pixel is the data window's corner;
 // the strides let OpenEXR read and write our layout directly without a planar copy.
@@ -35,9 +34,8 @@ void InsertSlices(Imf::FrameBuffer& fb, const std::array<const char*, 3>& names,
 void CheckImage(const std::string& path, const ImageRGB& image, const char* what) {
     if (!image.Consistent() || image.width <= 0 || image.height <= 0)
         throw std::runtime_error(path + ": cannot write EXR: " + what + " is " +
-                                 std::to_string(image.width) + "x" +
-                                 std::to_string(image.height) + " with " +
-                                 std::to_string(image.rgb.size()) + " floats");
+                                 std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                 " with " + std::to_string(image.rgb.size()) + " floats");
 }
 
 }  // namespace
@@ -48,16 +46,16 @@ void WriteExr(const std::string& path, const ImageRGB& radiance, const ImageRGB*
     if (varianceOfMean) {
         CheckImage(path, *varianceOfMean, "variance");
         if (varianceOfMean->width != radiance.width || varianceOfMean->height != radiance.height)
-            throw std::runtime_error(path + ": cannot write EXR: variance is " +
-                                     std::to_string(varianceOfMean->width) + "x" +
-                                     std::to_string(varianceOfMean->height) + ", radiance " +
-                                     std::to_string(radiance.width) + "x" +
-                                     std::to_string(radiance.height));
+            throw std::runtime_error(
+                path + ": cannot write EXR: variance is " + std::to_string(varianceOfMean->width) +
+                "x" + std::to_string(varianceOfMean->height) + ", radiance " +
+                std::to_string(radiance.width) + "x" + std::to_string(radiance.height));
     }
 
     Imf::Header header(radiance.width, radiance.height);
     header.compression() = Imf::ZIP_COMPRESSION;
-    for (const char* name : kRadianceChannels) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    for (const char* name : kRadianceChannels)
+        header.channels().insert(name, Imf::Channel(Imf::FLOAT));
     if (varianceOfMean)
         for (const char* name : kVarianceChannels)
             header.channels().insert(name, Imf::Channel(Imf::FLOAT));
@@ -106,20 +104,23 @@ ExrImage ReadExr(const std::string& path) {
             if (!channels.findChannel(name))
                 throw std::runtime_error(std::string("no channel ") + name);
         int varianceCount = 0;
-        for (const char* name : kVarianceChannels) varianceCount += channels.findChannel(name) != nullptr;
+        for (const char* name : kVarianceChannels)
+            varianceCount += channels.findChannel(name) != nullptr;
         if (varianceCount != 0 && varianceCount != 3)
             throw std::runtime_error("only " + std::to_string(varianceCount) +
                                      " of the 3 variance channels");
 
         ExrImage out;
         out.radiance = MakeImageRGB(width, height);
-        if (varianceCount == 3) out.variance = MakeImageRGB(width, height);
+        if (varianceCount == 3)
+            out.variance = MakeImageRGB(width, height);
 
         // Files from other tools may have a data window that does not start at (0, 0); the
         // image keeps only the window.
         Imf::FrameBuffer fb;
         InsertSlices(fb, kRadianceChannels, out.radiance.rgb.data(), dw);
-        if (out.variance) InsertSlices(fb, kVarianceChannels, out.variance->rgb.data(), dw);
+        if (out.variance)
+            InsertSlices(fb, kVarianceChannels, out.variance->rgb.data(), dw);
         file.setFrameBuffer(fb);
         file.readPixels(dw.min.y, dw.max.y);
 

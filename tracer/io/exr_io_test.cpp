@@ -5,7 +5,6 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +29,8 @@ ImageRGB RandomImage(int w, int h, uint32_t seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> mant(0.0f, 1.0f);
     std::uniform_int_distribution<int> expo(-40, 40);
-    for (float& v : img.rgb) v = std::ldexp(mant(rng), expo(rng)) * (rng() & 1 ? -1.0f : 1.0f);
+    for (float& v : img.rgb)
+        v = std::ldexp(mant(rng), expo(rng)) * (rng() & 1 ? -1.0f : 1.0f);
     // Values a lossy or half-float path would change.
     img.rgb[0] = std::numeric_limits<float>::denorm_min();
     img.rgb[1] = -0.0f;
@@ -98,8 +98,8 @@ TEST_F(Exr, FileLayoutIsFloatZipTopRowFirst) {
         names.push_back(it.name());
         EXPECT_EQ(it.channel().type, Imf::FLOAT) << it.name();
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R", "variance.B", "variance.G",
-                                               "variance.R"}));
+    EXPECT_EQ(names,
+              (std::vector<std::string>{"B", "G", "R", "variance.B", "variance.G", "variance.R"}));
     std::set<std::string> layers;
     h.channels().layers(layers);
     EXPECT_EQ(layers, std::set<std::string>{"variance"});
@@ -123,9 +123,11 @@ TEST_F(Exr, ReadsNonZeroDataWindow) {
     const std::string path = Path("offset.exr");
     {
         Imf::Header header(Imath::Box2i({0, 0}, {9, 9}), Imath::Box2i({2, 3}, {4, 4}));
-        for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+        for (const char* c : {"R", "G", "B"})
+            header.channels().insert(c, Imf::Channel(Imf::FLOAT));
         std::vector<float> px(3 * 2 * 3);
-        for (size_t i = 0; i < px.size(); ++i) px[i] = static_cast<float>(i);
+        for (size_t i = 0; i < px.size(); ++i)
+            px[i] = static_cast<float>(i);
         Imf::FrameBuffer fb;
         const size_t xs = 3 * sizeof(float), ys = xs * 3;
         for (int c = 0; c < 3; ++c)

@@ -23,7 +23,7 @@ struct ImageRGB {
                rgb.size() == static_cast<size_t>(width) * static_cast<size_t>(height) * 3;
     }
 
-  private:
+private:
     size_t Offset(int x, int y) const {
         return (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
     }

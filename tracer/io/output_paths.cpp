@@ -22,7 +22,8 @@ SplitName Split(const std::string& path, const char* caller) {
     if (name == "." || name == "..")
         throw std::runtime_error(std::string(caller) + ": \"" + path + "\" names a folder");
     const size_t dot = name.rfind('.');
-    if (dot == std::string_view::npos || dot == 0) return {nameStart, path.size()};
+    if (dot == std::string_view::npos || dot == 0)
+        return {nameStart, path.size()};
     return {nameStart, nameStart + dot};
 }
 
@@ -38,7 +39,8 @@ std::string InsertFrameNumber(const std::string& path, int frame) {
 
 std::string ReplaceExtension(const std::string& path, const std::string& ext) {
     if (!ext.empty() && (ext[0] != '.' || ext.size() == 1 || ext.find('/') != std::string::npos))
-        throw std::runtime_error("ReplaceExtension: \"" + ext + "\" is not an extension like \".exr\"");
+        throw std::runtime_error("ReplaceExtension: \"" + ext +
+                                 "\" is not an extension like \".exr\"");
     const SplitName s = Split(path, "ReplaceExtension");
     return path.substr(0, s.extStart) + ext;
 }
@@ -56,9 +58,12 @@ ImageFormat FormatFromPath(const std::string& path) {
         // Report it as an unsupported name below, with the list of what works.
     }
     for (char& c : ext)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    if (ext == ".exr") return ImageFormat::Exr;
-    if (ext == ".png") return ImageFormat::Png;
+        if (c >= 'A' && c <= 'Z')
+            c = static_cast<char>(c - 'A' + 'a');
+    if (ext == ".exr")
+        return ImageFormat::Exr;
+    if (ext == ".png")
+        return ImageFormat::Png;
     throw std::runtime_error(path + ": unsupported image extension \"" + ext +
                              "\" (supported: .exr, .png)");
 }

@@ -11,7 +11,8 @@
 namespace aperture {
 
 uint8_t LinearToSrgb8(float linear) {
-    if (!std::isfinite(linear)) return 0;
+    if (!std::isfinite(linear))
+        return 0;
     // Double precision keeps values that land near a half code (0.5 -> 187.516) on the
     // correct side of the rounding.
     const double v = std::fmin(std::fmax(static_cast<double>(linear), 0.0), 1.0);
@@ -29,7 +30,8 @@ void WritePng(const std::string& path, const ImageRGB& linear) {
                                  std::to_string(linear.rgb.size()) + " floats");
 
     std::vector<uint8_t> bytes(linear.rgb.size());
-    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = LinearToSrgb8(linear.rgb[i]);
+    for (size_t i = 0; i < bytes.size(); ++i)
+        bytes[i] = LinearToSrgb8(linear.rgb[i]);
 
     WriteFileAtomically(path, [&](const std::string& tmp) {
         png_image image;
@@ -43,7 +45,8 @@ void WritePng(const std::string& path, const ImageRGB& linear) {
                                                 /*colormap=*/nullptr) != 0;
         const std::string message = image.message;
         png_image_free(&image);
-        if (!ok) throw std::runtime_error(path + ": cannot write PNG: " + message);
+        if (!ok)
+            throw std::runtime_error(path + ": cannot write PNG: " + message);
     });
 }
 
@@ -64,8 +67,10 @@ std::vector<uint8_t> ReadPngRgb8(const std::string& path, int* width, int* heigh
         png_image_free(&image);
         throw std::runtime_error(path + ": cannot read PNG: " + message);
     }
-    if (width) *width = static_cast<int>(image.width);
-    if (height) *height = static_cast<int>(image.height);
+    if (width)
+        *width = static_cast<int>(image.width);
+    if (height)
+        *height = static_cast<int>(image.height);
     png_image_free(&image);
     return bytes;
 }

@@ -60,7 +60,8 @@ TEST(LinearToSrgb8, RoundsToNearestAtEveryCode) {
 
 TEST_F(Png, RoundTripMatchesLinearToSrgb8) {
     ImageRGB img = MakeImageRGB(5, 3);
-    for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<float>(i) / 40.0f - 0.1f;
+    for (size_t i = 0; i < img.rgb.size(); ++i)
+        img.rgb[i] = static_cast<float>(i) / 40.0f - 0.1f;
     img.Pixel(4, 2)[1] = std::numeric_limits<float>::quiet_NaN();
     img.Pixel(0, 0)[0] = 1.0f;  // top-left must be the first pixel in the file
     const std::string path = Path("img.png");
@@ -71,7 +72,8 @@ TEST_F(Png, RoundTripMatchesLinearToSrgb8) {
     ASSERT_EQ(w, 5);
     ASSERT_EQ(h, 3);
     ASSERT_EQ(px.size(), img.rgb.size());
-    for (size_t i = 0; i < px.size(); ++i) EXPECT_EQ(px[i], LinearToSrgb8(img.rgb[i])) << i;
+    for (size_t i = 0; i < px.size(); ++i)
+        EXPECT_EQ(px[i], LinearToSrgb8(img.rgb[i])) << i;
     EXPECT_EQ(px[0], 255);
     EXPECT_EQ(px[(2 * 5 + 4) * 3 + 1], 0);
     EXPECT_EQ(CountEntries(), 1) << "temporary left behind";

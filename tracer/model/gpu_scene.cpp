@@ -1,23 +1,22 @@
 #include "tracer/model/gpu_scene.h"
 
-#include "tracer/model/material.h"
-
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <glm/gtc/matrix_access.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 #include <string>
 
-#include <glm/gtc/matrix_access.hpp>
+#include "tracer/model/material.h"
 
 namespace aperture {
 
 namespace {
 
 void SetRows(glm::vec4 rows[3], const glm::mat4& m) {
-    for (int r = 0; r < 3; ++r) rows[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+    for (int r = 0; r < 3; ++r)
+        rows[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
 }
 
 // World area of a canonical face of unit area with object normal n under the linear map m:
@@ -30,18 +29,21 @@ float MappedArea(const glm::mat3& m, glm::vec3 n) {
 // 1.1%). Only used to weight the choice among emitters, so it need not be exact.
 float EllipsoidArea(glm::vec3 a) {
     const float p = 1.6075f;
-    const float ab = std::pow(a.x * a.y, p), ac = std::pow(a.x * a.z, p), bc = std::pow(a.y * a.z, p);
+    const float ab = std::pow(a.x * a.y, p), ac = std::pow(a.x * a.z, p),
+                bc = std::pow(a.y * a.z, p);
     return 4.0f * 3.14159265f * std::pow((ab + ac + bc) / 3.0f, 1.0f / p);
 }
 
 // World bounds of a shape: exact for the ellipsoid (half extent along axis i is 0.5 |row i|
 // of the linear map), the transformed box for cubes and meshes.
-Bounds3 ShapeWorldBounds(const Object& obj, const glm::mat4& toWorld, const MeshGeometry& meshes, int mesh) {
+Bounds3 ShapeWorldBounds(const Object& obj, const glm::mat4& toWorld, const MeshGeometry& meshes,
+                         int mesh) {
     if (obj.type == ShapeType::Sphere) {
         const glm::mat3 m(toWorld);
         const glm::vec3 c(toWorld[3]);
-        const glm::vec3 half = 0.5f * glm::vec3(glm::length(glm::row(m, 0)), glm::length(glm::row(m, 1)),
-                                                glm::length(glm::row(m, 2)));
+        const glm::vec3 half =
+            0.5f * glm::vec3(glm::length(glm::row(m, 0)), glm::length(glm::row(m, 1)),
+                             glm::length(glm::row(m, 2)));
         Bounds3 b;
         b.Extend(c - half);
         b.Extend(c + half);
@@ -61,8 +63,8 @@ Bounds3 ShapeWorldBounds(const Object& obj, const glm::mat4& toWorld, const Mesh
 // `a` to `b`: the translation stays in the box of the two, rotation keeps distances to the
 // object origin, and no scale component exceeds the largest at either end, so the shape stays
 // within the object's bounding radius times that scale of the translation (conservative).
-Bounds3 SweptBounds(const Object& obj, const ObjectFrame& a, const ObjectFrame& b, const glm::dvec3& origin,
-                    const MeshGeometry& meshes, int mesh) {
+Bounds3 SweptBounds(const Object& obj, const ObjectFrame& a, const ObjectFrame& b,
+                    const glm::dvec3& origin, const MeshGeometry& meshes, int mesh) {
     float radius = obj.type == ShapeType::Sphere ? 0.5f : std::sqrt(0.75f);
     if (obj.type == ShapeType::Mesh) {
         const Bounds3& box = meshes.meshes[size_t(mesh)].bounds;
@@ -72,8 +74,8 @@ Bounds3 SweptBounds(const Object& obj, const ObjectFrame& a, const ObjectFrame& 
     const float scale = std::max({sa.x, sa.y, sa.z, sb.x, sb.y, sb.z});
     const glm::vec3 ta(glm::dvec3(a.translate) - origin), tb(glm::dvec3(b.translate) - origin);
     // Widened by a few ulps of its extent: the shader composes the transform in float.
-    const glm::vec3 reach = glm::vec3(radius * scale) * 1.0001f +
-                            1e-6f * glm::max(glm::abs(ta), glm::abs(tb));
+    const glm::vec3 reach =
+        glm::vec3(radius * scale) * 1.0001f + 1e-6f * glm::max(glm::abs(ta), glm::abs(tb));
     Bounds3 bounds;
     bounds.Extend(glm::min(ta, tb) - reach);
     bounds.Extend(glm::max(ta, tb) + reach);
@@ -84,7 +86,8 @@ bool SameFrame(const ObjectFrame& a, const ObjectFrame& b) {
     return a.translate == b.translate && a.rotateDeg == b.rotateDeg && a.scale == b.scale;
 }
 
-gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b, const glm::dvec3& origin) {
+gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b,
+                                const glm::dvec3& origin) {
     gpu::GpuShapeMotion m{};
     const ObjectFrame* frames[2] = {&a, &b};
     for (int i = 0; i < 2; ++i) {
@@ -98,8 +101,8 @@ gpu::GpuShapeMotion ShapeMotion(const ObjectFrame& a, const ObjectFrame& b, cons
 
 // The camera's keyframes `open` and `close` for the shader (lens sizes as ComputeCameraBasis);
 // up[0].w = 1 when they differ.
-gpu::GpuCameraMotion CameraMotion(const Camera& camera, int open, int close, const glm::dvec3& origin,
-                                  bool always) {
+gpu::GpuCameraMotion CameraMotion(const Camera& camera, int open, int close,
+                                  const glm::dvec3& origin, bool always) {
     gpu::GpuCameraMotion m{};
     const int frames[2] = {open, close};
     for (int i = 0; i < 2; ++i) {
@@ -116,14 +119,16 @@ gpu::GpuCameraMotion CameraMotion(const Camera& camera, int open, int close, con
 
 // CDF over the mesh's triangles by world area (this frame's transform) for light sampling;
 // returns the total world area.
-float AppendTriangleCdf(const MeshGeometry& meshes, int mesh, const glm::mat4& toWorld, std::vector<float>& cdf) {
+float AppendTriangleCdf(const MeshGeometry& meshes, int mesh, const glm::mat4& toWorld,
+                        std::vector<float>& cdf) {
     const MeshGeometry::Mesh& m = meshes.meshes[size_t(mesh)];
     const glm::dmat3 linear{glm::mat3(toWorld)};
     std::vector<double> running(m.triangleCount);
     double total = 0.0;
     for (uint32_t i = 0; i < m.triangleCount; ++i) {
         const gpu::GpuTriangle& t = meshes.triangles[m.firstTriangle + i];
-        const glm::dvec3 e1 = linear * glm::dvec3(t.v1 - t.v0), e2 = linear * glm::dvec3(t.v2 - t.v0);
+        const glm::dvec3 e1 = linear * glm::dvec3(t.v1 - t.v0),
+                         e2 = linear * glm::dvec3(t.v2 - t.v0);
         total += 0.5 * glm::length(glm::cross(e1, e2));
         running[i] = total;
     }
@@ -139,8 +144,8 @@ size_t GpuSceneData::Bytes() const {
     return shapes.size() * sizeof(gpu::GpuShape) + materials.size() * sizeof(gpu::GpuMaterial) +
            emitters.size() * sizeof(gpu::GpuEmitter) + topNodes.size() * sizeof(gpu::GpuBvhNode) +
            topShapes.size() * sizeof(uint32_t) + emitterCdf.size() * sizeof(float) +
-           shapeMotion.size() * sizeof(gpu::GpuShapeMotion) + (HasMotion() ? sizeof(cameraMotion) : 0) +
-           (meshes ? meshes->Bytes() : 0);
+           shapeMotion.size() * sizeof(gpu::GpuShapeMotion) +
+           (HasMotion() ? sizeof(cameraMotion) : 0) + (meshes ? meshes->Bytes() : 0);
 }
 
 GpuSceneData BuildGpuScene(const Scene& scene, int frame, MotionBlur motion) {
@@ -157,8 +162,8 @@ glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& f, const glm::dvec3& origin) 
     return glm::scale(m, glm::dvec3(f.scale));
 }
 
-GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes,
-                           MotionBlur motion) {
+GpuSceneData BuildGpuScene(const Scene& scene, int frame,
+                           std::shared_ptr<const MeshGeometry> meshes, MotionBlur motion) {
     GpuSceneData data;
     // The shutter closes at the next camera frame; the last frame has none and stays sharp.
     const int close = frame + 1 < int(scene.camera.frames.size()) ? frame + 1 : frame;
@@ -167,7 +172,8 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
     bool anyMoves = false;
     data.origin = glm::dvec3(scene.camera.frames.at(size_t(frame)).eye);
     data.meshes = std::move(meshes);
-    for (const Material& m : scene.materials) data.materials.push_back(ResolveMaterial(m));
+    for (const Material& m : scene.materials)
+        data.materials.push_back(ResolveMaterial(m));
 
     std::vector<float> power;
     std::vector<Bounds3> worldBounds;
@@ -176,8 +182,9 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
         const int mesh = obj.type == ShapeType::Mesh ? data.meshes->objectMesh.at(i) : -1;
         const glm::dmat4 toWorldExact = ShiftedObjectToWorld(obj.FrameAt(frame), data.origin);
         const glm::mat4 toWorld(toWorldExact);
-        const uint32_t type = mesh >= 0 ? gpu::kShapeMesh
-                                        : (obj.type == ShapeType::Sphere ? gpu::kShapeSphere : gpu::kShapeCube);
+        const uint32_t type =
+            mesh >= 0 ? gpu::kShapeMesh
+                      : (obj.type == ShapeType::Sphere ? gpu::kShapeSphere : gpu::kShapeCube);
         gpu::GpuShape shape{};
         SetRows(shape.toObject, glm::mat4(glm::inverse(toWorldExact)));
         SetRows(shape.toWorld, toWorld);
@@ -217,12 +224,14 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
                     area += faces[f];
                 }
                 float cdf[6], running = 0.0f;
-                for (int f = 0; f < 6; ++f) cdf[f] = (running += faces[f]) / area;
+                for (int f = 0; f < 6; ++f)
+                    cdf[f] = (running += faces[f]) / area;
                 em.faceCdf0 = glm::vec4(cdf[0], cdf[1], cdf[2], cdf[3]);
                 em.faceCdf1 = glm::vec4(cdf[4], 1.0f, area, 0.0f);
             } else {
                 // The shader needs |det M| for the point-wise Jacobian; the area weights selection.
-                const glm::vec3 semiAxes(0.5f * glm::length(linear[0]), 0.5f * glm::length(linear[1]),
+                const glm::vec3 semiAxes(0.5f * glm::length(linear[0]),
+                                         0.5f * glm::length(linear[1]),
                                          0.5f * glm::length(linear[2]));
                 area = EllipsoidArea(semiAxes);
                 em.faceCdf1 = glm::vec4(0.0f, 0.0f, std::abs(glm::determinant(linear)), 0.0f);
@@ -239,12 +248,14 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const 
 
     if (motion != MotionBlur::Off) {
         data.cameraMotion = CameraMotion(scene.camera, frame, close, data.origin, always);
-        if (anyMoves || data.cameraMotion.up[0].w != 0.0f) data.shapeMotion = std::move(shapeMotion);
+        if (anyMoves || data.cameraMotion.up[0].w != 0.0f)
+            data.shapeMotion = std::move(shapeMotion);
     }
 
     // Choose emitters in proportion to their power (uniformly if none has any).
     float totalPower = 0.0f;
-    for (float p : power) totalPower += p;
+    for (float p : power)
+        totalPower += p;
     float running = 0.0f;
     for (size_t e = 0; e < data.emitters.size(); ++e) {
         const float p = totalPower > 0.0f ? power[e] / totalPower : 1.0f / float(power.size());

@@ -32,7 +32,7 @@ struct GpuSceneData {
     std::vector<gpu::GpuEmitter> emitters;
     std::vector<gpu::GpuBvhNode> topNodes;  // BVH over the shapes' world bounds
     std::vector<uint32_t> topShapes;        // shape index of each top-level leaf slot
-    std::vector<float> emitterCdf;          // per emissive mesh, CDF over its triangles' world areas
+    std::vector<float> emitterCdf;  // per emissive mesh, CDF over its triangles' world areas
     std::shared_ptr<const MeshGeometry> meshes;  // never null
     // Motion blur: empty unless it is on and something moves, else one record per shape (its
     // TRS at both frames; topNodes then bound the shapes' swept volumes) and the camera.
@@ -50,7 +50,8 @@ glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& frame, const glm::dvec3& orig
 
 /// Shapes and emitters at camera frame `frame`, with `meshes` from LoadSceneMeshes(scene).
 /// With motion blur, lights keep frame F's choice probabilities (the densities follow the shapes).
-GpuSceneData BuildGpuScene(const Scene& scene, int frame, std::shared_ptr<const MeshGeometry> meshes,
+GpuSceneData BuildGpuScene(const Scene& scene, int frame,
+                           std::shared_ptr<const MeshGeometry> meshes,
                            MotionBlur motion = MotionBlur::Off);
 /// The same, loading the scene's OBJ files first (throws SceneError for a bad one).
 GpuSceneData BuildGpuScene(const Scene& scene, int frame, MotionBlur motion = MotionBlur::Off);

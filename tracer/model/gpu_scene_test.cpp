@@ -31,8 +31,10 @@ TEST(BuildGpuScene, ShapeRowsInvertEachOther) {
     for (const gpu::GpuShape& s : data.shapes) {
         const glm::vec3 p(0.3f, -1.7f, 2.2f);
         glm::vec3 q, r;
-        for (int i = 0; i < 3; ++i) q[i] = glm::dot(s.toWorld[i], glm::vec4(p, 1.0f));
-        for (int i = 0; i < 3; ++i) r[i] = glm::dot(s.toObject[i], glm::vec4(q, 1.0f));
+        for (int i = 0; i < 3; ++i)
+            q[i] = glm::dot(s.toWorld[i], glm::vec4(p, 1.0f));
+        for (int i = 0; i < 3; ++i)
+            r[i] = glm::dot(s.toObject[i], glm::vec4(q, 1.0f));
         EXPECT_LT(glm::length(r - p), 1e-4f);
     }
 }
@@ -43,7 +45,8 @@ TEST(BuildGpuScene, EmittersAreChosenByPower) {
         "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 1\n\n"
         "MATERIAL 1\nRGB 1 1 1\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\nSCATTER 0\n"
         "ABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 3\n\n"
-        "CAMERA\nRES 8 8\nFOVY 30\nITERATIONS 1\nFILE t.png\nframe 0\nEYE 0 0 10\nVIEW 0 0 -1\nUP 0 1 0\n\n"
+        "CAMERA\nRES 8 8\nFOVY 30\nITERATIONS 1\nFILE t.png\nframe 0\nEYE 0 0 10\nVIEW 0 0 -1\nUP "
+        "0 1 0\n\n"
         "OBJECT 0\ncube\nmaterial 0\nframe 0\nTRANS 0 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n\n"
         "OBJECT 1\ncube\nmaterial 1\nframe 0\nTRANS 3 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n";
     const GpuSceneData data = BuildGpuScene(ParseSceneText(text, "t.txt", "."), 0);

@@ -14,7 +14,9 @@
 namespace aperture {
 
 /// Rec. 709 luminance: weighs the Phong lobe against the diffuse one and emitters by power.
-inline float Luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+inline float Luminance(glm::vec3 c) {
+    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
 
 /// The format's material folded into the shader's mixture model.
 gpu::GpuMaterial ResolveMaterial(const Material& material);

@@ -11,10 +11,10 @@ TEST(ResolveMaterial, DiffuseOnlyKeepsAlbedoAndHasNoPhong) {
     m.specRgb = {1, 1, 1};
     const gpu::GpuMaterial g = ResolveMaterial(m);
     EXPECT_EQ(glm::vec3(g.diffuse), m.rgb);
-    EXPECT_EQ(g.phong.a, 0.0f);      // SPECEX 0: SPECRGB tints only the mirror
+    EXPECT_EQ(g.phong.a, 0.0f);  // SPECEX 0: SPECRGB tints only the mirror
     EXPECT_EQ(g.lobe.x, 0.0f);
-    EXPECT_EQ(g.diffuse.a, 0.0f);    // P(mirror)
-    EXPECT_EQ(g.specular.a, 0.0f);   // P(mirror) + P(dielectric)
+    EXPECT_EQ(g.diffuse.a, 0.0f);   // P(mirror)
+    EXPECT_EQ(g.specular.a, 0.0f);  // P(mirror) + P(dielectric)
 }
 
 TEST(ResolveMaterial, ProbabilitiesAccumulate) {

@@ -20,7 +20,7 @@ struct MeshGeometry {
         uint32_t rootNode = 0;       // into nodes
         uint32_t firstTriangle = 0;  // into triangles
         uint32_t triangleCount = 0;
-        Bounds3 bounds;              // object space
+        Bounds3 bounds;  // object space
         int bvhDepth = 0;
     };
     std::vector<gpu::GpuBvhNode> nodes;
@@ -28,7 +28,8 @@ struct MeshGeometry {
     std::vector<gpu::GpuTriangleNormals> normals;
     std::vector<Mesh> meshes;
     std::vector<int> objectMesh;  // per scene object: index into meshes, -1 for cubes and spheres
-    std::vector<std::string> warnings;  // the OBJ files' warnings, each with a note naming its OBJECT
+    std::vector<std::string>
+        warnings;               // the OBJ files' warnings, each with a note naming its OBJECT
     double loadSeconds = 0.0;   // reading and parsing the OBJ files
     double buildSeconds = 0.0;  // building the BVHs and the GPU arrays
 
@@ -41,7 +42,8 @@ uint32_t AppendMesh(const TriangleMesh& mesh, const std::string& path, MeshGeome
 /// Loads the OBJ file of every Mesh object (objects naming the same file share one copy).
 /// OBJ errors keep their own FILE:LINE:COL and gain a note line naming the OBJECT and the
 /// scene line that referenced the file.
-std::shared_ptr<const MeshGeometry> LoadSceneMeshes(const Scene& scene, const ObjLoadOptions& options = {});
+std::shared_ptr<const MeshGeometry> LoadSceneMeshes(const Scene& scene,
+                                                    const ObjLoadOptions& options = {});
 
 /// Flattens a BVH for the GPU: node offsets shifted by nodeBase (interior) or primitiveBase
 /// (leaves).

@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <iterator>
-#include <optional>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,7 +29,8 @@ std::string FloatLiteral(float v) {
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
     std::string s(buf, end);
-    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    if (s.find_first_of(".e") == std::string::npos)
+        s += ".0";
     return s;
 }
 
@@ -54,19 +55,21 @@ std::string ShapeLiteral(const gpu::GpuShape& s) {
 }
 
 std::string EmitterLiteral(const gpu::GpuEmitter& e) {
-    return "GpuEmitter(" + UVec4(e.info) + ", " + Vec4(e.faceCdf0) + ", " + Vec4(e.faceCdf1) + ", " +
-           Vec4(e.selectCdf) + ")";
+    return "GpuEmitter(" + UVec4(e.info) + ", " + Vec4(e.faceCdf0) + ", " + Vec4(e.faceCdf1) +
+           ", " + Vec4(e.selectCdf) + ")";
 }
 
 // FNV-1a, 64 bits: a cache key, not a security measure.
 uint64_t Hash(const std::string& text) {
     uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+    for (unsigned char c : text)
+        h = (h ^ c) * 1099511628211ull;
     return h;
 }
 
 std::filesystem::path CacheDir() {
-    if (const char* dir = std::getenv("APERTURE_CACHE_DIR"); dir && *dir) return dir;
+    if (const char* dir = std::getenv("APERTURE_CACHE_DIR"); dir && *dir)
+        return dir;
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
         return std::filesystem::path(xdg) / "aperture";
     }
@@ -78,19 +81,23 @@ std::filesystem::path CacheDir() {
 
 std::optional<std::string> EmbeddedSource(const std::string& path) {
     for (const shaders::EmbeddedFile& f : shaders::kGlslSources) {
-        if (path == f.path) return std::string(f.text);
+        if (path == f.path)
+            return std::string(f.text);
     }
     return std::nullopt;
 }
 
 std::vector<uint32_t> ReadSpirv(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return {};
+    if (!in)
+        return {};
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() < 20 || bytes.size() % 4 != 0) return {};
+    if (bytes.size() < 20 || bytes.size() % 4 != 0)
+        return {};
     std::vector<uint32_t> words(bytes.size() / 4);
     std::memcpy(words.data(), bytes.data(), bytes.size());
-    if (words[0] != 0x07230203u) return {};  // not SPIR-V: a damaged file is compiled again
+    if (words[0] != 0x07230203u)
+        return {};  // not SPIR-V: a damaged file is compiled again
     return words;
 }
 
@@ -98,18 +105,22 @@ std::vector<uint32_t> ReadSpirv(const std::filesystem::path& path) {
 
 bool CanBake(const GpuSceneData& scene, std::string* why) {
     auto no = [&](const std::string& reason) {
-        if (why) *why = reason;
+        if (why)
+            *why = reason;
         return false;
     };
-    if (!scene.meshes->triangles.empty()) return no("the scene has triangle meshes");
+    if (!scene.meshes->triangles.empty())
+        return no("the scene has triangle meshes");
     if (scene.shapes.size() > kMaxBakedShapes) {
         return no("the scene has " + std::to_string(scene.shapes.size()) + " shapes (at most " +
                   std::to_string(kMaxBakedShapes) + " are baked)");
     }
-    if (scene.shapes.empty()) return no("the scene has no shapes");
+    if (scene.shapes.empty())
+        return no("the scene has no shapes");
     for (const auto& s : scene.shapes) {
         for (int r = 0; r < 3; ++r) {
-            if (!Finite(s.toObject[r]) || !Finite(s.toWorld[r])) return no("a transform is not finite");
+            if (!Finite(s.toObject[r]) || !Finite(s.toWorld[r]))
+                return no("a transform is not finite");
         }
     }
     return true;
@@ -133,7 +144,8 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
     out << "}\n";
     out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        out << "    if (IntersectShape(kBakedShape" << i << ", o, d, 0.0, tMax) < tMax) return true;\n";
+        out << "    if (IntersectShape(kBakedShape" << i
+            << ", o, d, 0.0, tMax) < tMax) return true;\n";
     }
     out << "    return false;\n}\n";
     return out.str();
@@ -149,7 +161,8 @@ std::string BakedEmittersGlsl(const GpuSceneData& scene) {
         const gpu::GpuEmitter& e = scene.emitters[0];
         out << "#define APERTURE_BAKED_ONE_EMITTER 1\n";
         out << "const GpuEmitter kBakedEmitter = " << EmitterLiteral(e) << ";\n";
-        out << "const GpuShape kBakedEmitterShape = " << ShapeLiteral(scene.shapes.at(e.info.x)) << ";\n";
+        out << "const GpuShape kBakedEmitterShape = " << ShapeLiteral(scene.shapes.at(e.info.x))
+            << ";\n";
     }
     return out.str();
 }
@@ -161,40 +174,49 @@ std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeco
 std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& source,
                                   double* compileSeconds) {
     std::string why;
-    if (!CanBake(scene, &why)) throw std::runtime_error("cannot bake the scene into the kernel: " + why);
+    if (!CanBake(scene, &why))
+        throw std::runtime_error("cannot bake the scene into the kernel: " + why);
     const std::string baked = BakedSceneGlsl(scene);
     const std::string bakedEmitters = BakedEmittersGlsl(scene);
     const std::optional<std::string> main = EmbeddedSource(source);
-    if (!main) throw std::logic_error(source + " is not embedded");
+    if (!main)
+        throw std::logic_error(source + " is not embedded");
     // The key covers the generated constants and every embedded source, so a new build with
     // changed shaders never picks up an old kernel.
     std::string keyText = source + "\n" + baked + bakedEmitters;
-    for (const shaders::EmbeddedFile& f : shaders::kGlslSources) keyText += f.text;
+    for (const shaders::EmbeddedFile& f : shaders::kGlslSources)
+        keyText += f.text;
     char key[17];
     std::snprintf(key, sizeof(key), "%016llx", static_cast<unsigned long long>(Hash(keyText)));
 
     static std::mutex mutex;
     static std::map<std::string, std::vector<uint32_t>> memory;
     std::lock_guard<std::mutex> lock(mutex);
-    if (compileSeconds) *compileSeconds = 0.0;
-    if (auto it = memory.find(key); it != memory.end()) return it->second;
+    if (compileSeconds)
+        *compileSeconds = 0.0;
+    if (auto it = memory.find(key); it != memory.end())
+        return it->second;
     const std::filesystem::path dir = CacheDir();
-    const std::filesystem::path file = dir.empty() ? "" : dir / "kernels" / (std::string(key) + ".spv");
+    const std::filesystem::path file =
+        dir.empty() ? "" : dir / "kernels" / (std::string(key) + ".spv");
     if (!file.empty()) {
         if (std::vector<uint32_t> spirv = ReadSpirv(file); !spirv.empty()) {
             return memory[key] = std::move(spirv);
         }
     }
     const auto start = std::chrono::steady_clock::now();
-    std::vector<uint32_t> spirv = vk::CompileGlslCompute(
-        *main, source + " (baked)", "#define APERTURE_BAKED 1\n",
-        [&](const std::string& name) -> std::optional<std::string> {
-            if (name == "baked_scene.glsl") return baked;
-            if (name == "baked_emitters.glsl") return bakedEmitters;
-            return EmbeddedSource(name);
-        });
+    std::vector<uint32_t> spirv =
+        vk::CompileGlslCompute(*main, source + " (baked)", "#define APERTURE_BAKED 1\n",
+                               [&](const std::string& name) -> std::optional<std::string> {
+                                   if (name == "baked_scene.glsl")
+                                       return baked;
+                                   if (name == "baked_emitters.glsl")
+                                       return bakedEmitters;
+                                   return EmbeddedSource(name);
+                               });
     if (compileSeconds) {
-        *compileSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        *compileSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     if (!file.empty()) {
         // A cache that cannot be written (read-only home, full disk) only costs a recompile.
@@ -203,7 +225,8 @@ std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& 
                 std::ofstream out(tmp, std::ios::binary);
                 out.write(reinterpret_cast<const char*>(spirv.data()),
                           std::streamsize(spirv.size() * sizeof(uint32_t)));
-                if (!out) throw std::runtime_error("cannot write " + tmp);
+                if (!out)
+                    throw std::runtime_error("cannot write " + tmp);
             });
         } catch (const std::exception&) {
         }

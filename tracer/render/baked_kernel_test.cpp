@@ -39,8 +39,9 @@ TEST(BakedKernel, MeshesAndLargeScenesDoNot) {
 TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const GpuSceneData scene = SampleScene();
     const std::string glsl = BakedSceneGlsl(scene);
-    EXPECT_NE(glsl.find("const uint kBakedShapeCount = " + std::to_string(scene.shapes.size()) + "u;"),
-              std::string::npos);
+    EXPECT_NE(
+        glsl.find("const uint kBakedShapeCount = " + std::to_string(scene.shapes.size()) + "u;"),
+        std::string::npos);
     const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
     EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
     EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
@@ -66,11 +67,13 @@ TEST(BakedKernel, ASingleEmitterIsBakedWithItsShape) {
     const std::string shapeLiteral = BakedSceneGlsl(scene);
     const size_t at = shapeLiteral.find("kBakedShape" + std::to_string(shape) + " = GpuShape(");
     ASSERT_NE(at, std::string::npos);
-    const std::string literal = shapeLiteral.substr(at + shapeLiteral.substr(at).find("GpuShape("),
-                                                    shapeLiteral.find(";\n", at) - at -
-                                                        shapeLiteral.substr(at).find("GpuShape("));
-    EXPECT_NE(glsl.find("const GpuShape kBakedEmitterShape = " + literal + ";"), std::string::npos) << glsl;
-    EXPECT_NE(glsl.find("const GpuEmitter kBakedEmitter = GpuEmitter(uvec4(" + std::to_string(shape) + "u, "),
+    const std::string literal = shapeLiteral.substr(
+        at + shapeLiteral.substr(at).find("GpuShape("),
+        shapeLiteral.find(";\n", at) - at - shapeLiteral.substr(at).find("GpuShape("));
+    EXPECT_NE(glsl.find("const GpuShape kBakedEmitterShape = " + literal + ";"), std::string::npos)
+        << glsl;
+    EXPECT_NE(glsl.find("const GpuEmitter kBakedEmitter = GpuEmitter(uvec4(" +
+                        std::to_string(shape) + "u, "),
               std::string::npos)
         << glsl;
     // Two emitters: the index is computed, so nothing is baked and the buffers are read.
@@ -84,7 +87,8 @@ TEST(BakedKernel, SecondRequestComesFromTheCache) {
     std::filesystem::remove_all(dir);
     setenv("APERTURE_CACHE_DIR", dir.c_str(), 1);
     GpuSceneData scene = SampleScene();
-    scene.materials[0].diffuse.r = 0.123f;  // a scene no other test bakes, so the first compile is real
+    scene.materials[0].diffuse.r =
+        0.123f;  // a scene no other test bakes, so the first compile is real
     double first = -1.0, second = -1.0;
     const std::vector<uint32_t> a = BakedKernel(scene, &first);
     const std::vector<uint32_t> b = BakedKernel(scene, &second);
@@ -106,7 +110,8 @@ TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const int res = 24;
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
-    RenderSettings s{.width = res, .height = res, .spp = 8, .seed = 5, .kernel = KernelChoice::Baked};
+    RenderSettings s{
+        .width = res, .height = res, .spp = 8, .seed = 5, .kernel = KernelChoice::Baked};
     EXPECT_EQ(tracer.VariantFor(s, camera).Name(), "baked none");
     const FilmSums baked = tracer.Render(s, camera, {}, nullptr, nullptr);
     s.kernel = KernelChoice::Specialized;
@@ -119,7 +124,8 @@ TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
             const double a = baked.sum[i][c], b = data.sum[i][c];
             // A path may turn differently after a rounding difference at a grazing hit, so a
             // few pixels may differ by a whole sample; the image as a whole may not.
-            if (std::abs(a - b) > 1e-4 * std::max(1.0, std::abs(b))) ++differing;
+            if (std::abs(a - b) > 1e-4 * std::max(1.0, std::abs(b)))
+                ++differing;
         }
     }
     EXPECT_LE(differing, data.sum.size() * 3 / 100) << "of " << data.sum.size() * 3;

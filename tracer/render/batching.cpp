@@ -24,7 +24,8 @@ int64_t NextBatchSize(double targetSeconds, double batchSeconds, int64_t count, 
 void AddBatchCounters(const gpu::GpuCounters& c, RenderStats& stats) {
     stats.rays += c.rays;
     stats.nonFiniteSamples += c.nonFiniteSamples;
-    for (uint32_t i = 0; i < gpu::kPathLengthBins; ++i) stats.pathLengthHistogram[i] += c.pathLength[i];
+    for (uint32_t i = 0; i < gpu::kPathLengthBins; ++i)
+        stats.pathLengthHistogram[i] += c.pathLength[i];
     stats.batches++;
 }
 

@@ -21,8 +21,10 @@ ImageRGB FilmMean(const FilmSums& film) {
     ImageRGB image = MakeImage(film);
     for (size_t i = 0; i < film.sum.size(); ++i) {
         const double n = film.sum[i].a;
-        if (n <= 0.0) continue;
-        for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = float(double(film.sum[i][c]) / n);
+        if (n <= 0.0)
+            continue;
+        for (int c = 0; c < 3; ++c)
+            image.rgb[3 * i + c] = float(double(film.sum[i][c]) / n);
     }
     return image;
 }
@@ -45,8 +47,8 @@ ImageRGB FilmVarianceOfMean(const FilmSums& film) {
     return image;
 }
 
-FilmSums DownloadFilmSums(vk::Context& ctx, const vk::Buffer& sum, const vk::Buffer& sumSq, int width,
-                          int height, int64_t spp) {
+FilmSums DownloadFilmSums(vk::Context& ctx, const vk::Buffer& sum, const vk::Buffer& sumSq,
+                          int width, int height, int64_t spp) {
     const size_t pixels = size_t(width) * size_t(height);
     FilmSums film{.width = width, .height = height, .spp = spp};
     film.sum.resize(pixels);

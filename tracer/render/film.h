@@ -16,7 +16,7 @@ ImageRGB FilmVarianceOfMean(const FilmSums& film);
 
 /// Reads back the per-pixel sums a render accumulated on the device (width x height vec4 in
 /// each buffer), for the film of `spp` samples per pixel.
-FilmSums DownloadFilmSums(vk::Context& ctx, const vk::Buffer& sum, const vk::Buffer& sumSq, int width,
-                          int height, int64_t spp);
+FilmSums DownloadFilmSums(vk::Context& ctx, const vk::Buffer& sum, const vk::Buffer& sumSq,
+                          int width, int height, int64_t spp);
 
 }  // namespace aperture

@@ -7,26 +7,31 @@ namespace aperture {
 
 const char* GeometryPlacementName(GeometryPlacement placement) {
     switch (placement) {
-        case GeometryPlacement::Storage: return "storage";
-        case GeometryPlacement::Uniform: return "uniform";
-        case GeometryPlacement::Shared: return "shared";
+        case GeometryPlacement::Storage:
+            return "storage";
+        case GeometryPlacement::Uniform:
+            return "uniform";
+        case GeometryPlacement::Shared:
+            return "shared";
     }
     return "?";
 }
 
 GeometryPlacement ParseGeometryPlacement(const std::string& text) {
-    for (GeometryPlacement p : {GeometryPlacement::Storage, GeometryPlacement::Uniform,
-                                GeometryPlacement::Shared}) {
-        if (text == GeometryPlacementName(p)) return p;
+    for (GeometryPlacement p :
+         {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
+        if (text == GeometryPlacementName(p))
+            return p;
     }
     throw std::invalid_argument("expected storage, uniform or shared, got '" + text + "'");
 }
 
 GeometryPlacement AutoPlacement(VkPhysicalDeviceType type, size_t shapes, size_t materials,
                                 const VkPhysicalDeviceLimits& limits) {
-    const bool uniformFits = PlacementMisfit(GeometryPlacement::Uniform, shapes, materials, limits).empty();
+    const bool uniformFits =
+        PlacementMisfit(GeometryPlacement::Uniform, shapes, materials, limits).empty();
     return type == VK_PHYSICAL_DEVICE_TYPE_CPU && uniformFits ? GeometryPlacement::Uniform
-                                                               : GeometryPlacement::Storage;
+                                                              : GeometryPlacement::Storage;
 }
 
 size_t SharedPlacementBytes(size_t shapes, size_t materials) {
@@ -36,8 +41,8 @@ size_t SharedPlacementBytes(size_t shapes, size_t materials) {
 
 std::string PlacementMisfit(GeometryPlacement placement, size_t shapes, size_t materials,
                             const VkPhysicalDeviceLimits& limits) {
-    const std::string counts = std::to_string(shapes) + " shapes and " + std::to_string(materials) +
-                               " materials";
+    const std::string counts =
+        std::to_string(shapes) + " shapes and " + std::to_string(materials) + " materials";
     switch (placement) {
         case GeometryPlacement::Storage:
             return {};
@@ -46,20 +51,24 @@ std::string PlacementMisfit(GeometryPlacement placement, size_t shapes, size_t m
             const size_t block = std::max(gpu::kMaxUniformShapes * sizeof(gpu::GpuShape),
                                           gpu::kMaxUniformMaterials * sizeof(gpu::GpuMaterial));
             if (block > limits.maxUniformBufferRange) {
-                return "the device's maxUniformBufferRange (" + std::to_string(limits.maxUniformBufferRange) +
+                return "the device's maxUniformBufferRange (" +
+                       std::to_string(limits.maxUniformBufferRange) +
                        " B) is below the kernel's uniform block (" + std::to_string(block) + " B)";
             }
             if (shapes > gpu::kMaxUniformShapes || materials > gpu::kMaxUniformMaterials) {
-                return counts + " exceed the uniform arrays (" + std::to_string(gpu::kMaxUniformShapes) +
-                       " shapes, " + std::to_string(gpu::kMaxUniformMaterials) + " materials)";
+                return counts + " exceed the uniform arrays (" +
+                       std::to_string(gpu::kMaxUniformShapes) + " shapes, " +
+                       std::to_string(gpu::kMaxUniformMaterials) + " materials)";
             }
             return {};
         }
         case GeometryPlacement::Shared: {
-            if (shapes == 0) return "the scene has no shapes";
+            if (shapes == 0)
+                return "the scene has no shapes";
             const size_t need = SharedPlacementBytes(shapes, materials) + kKernelSharedBytes;
             if (need > limits.maxComputeSharedMemorySize) {
-                return counts + " need " + std::to_string(need) + " B of shared memory, the device has " +
+                return counts + " need " + std::to_string(need) +
+                       " B of shared memory, the device has " +
                        std::to_string(limits.maxComputeSharedMemorySize) + " B";
             }
             return {};

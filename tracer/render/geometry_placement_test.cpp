@@ -29,17 +29,21 @@ using testing::ObjectBlock;
 constexpr GeometryPlacement kPlacements[] = {GeometryPlacement::Storage, GeometryPlacement::Uniform,
                                              GeometryPlacement::Shared};
 
-Scene SampleScene() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"); }
+Scene SampleScene() {
+    return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+}
 
 // A light above a floor and `spheres` small grey spheres in a grid: more shape records than a
 // placement holds, and a top-level BVH rather than one leaf.
 Scene ManySpheres(int spheres) {
-    std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 10) + MaterialBlock(1, "0.7 0.7 0.7", 0, 0, 0, 0) +
+    std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 10) +
+                       MaterialBlock(1, "0.7 0.7 0.7", 0, 0, 0, 0) +
                        CameraBlock(16, 35.0f, "0 6 14", "0 -0.3 -1") +
                        ObjectBlock(0, "cube", 0, "0 12 0", "0 0 0", "4 0.2 4") +
                        ObjectBlock(1, "cube", 1, "0 -0.5 0", "0 0 0", "30 1 30");
     for (int i = 0; i < spheres; ++i) {
-        const std::string trans = std::to_string(-12 + 0.8 * (i % 30)) + " 0.4 " + std::to_string(-8 + 0.8 * (i / 30));
+        const std::string trans =
+            std::to_string(-12 + 0.8 * (i % 30)) + " 0.4 " + std::to_string(-8 + 0.8 * (i / 30));
         text += ObjectBlock(2 + i, "sphere", 1, trans, "0 0 0", "0.5 0.5 0.5");
     }
     return ParseSceneText(text, "many_spheres.txt", ".");
@@ -66,8 +70,13 @@ struct Render {
 Render RenderWith(const Scene& scene, const GpuSceneData& data, int res, int64_t spp, uint32_t seed,
                   KernelChoice kernel, GeometryPlacement geometry) {
     PathTracer tracer(vk::DefaultContext(), data);
-    const RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = 8,
-                           .kernel = kernel, .geometry = geometry};
+    const RenderSettings s{.width = res,
+                           .height = res,
+                           .spp = spp,
+                           .seed = seed,
+                           .maxDepth = 8,
+                           .kernel = kernel,
+                           .geometry = geometry};
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     Render r;
     r.variant = tracer.VariantFor(s, camera);
@@ -86,12 +95,15 @@ validation::Estimate ToEstimate(const FilmSums& film) {
 }
 
 TEST(GeometryPlacement, NamesRoundTripAndBadNamesAreNamed) {
-    for (GeometryPlacement p : kPlacements) EXPECT_EQ(ParseGeometryPlacement(GeometryPlacementName(p)), p);
+    for (GeometryPlacement p : kPlacements)
+        EXPECT_EQ(ParseGeometryPlacement(GeometryPlacementName(p)), p);
     try {
         ParseGeometryPlacement("global");
         FAIL() << "no exception";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("storage, uniform or shared, got 'global'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("storage, uniform or shared, got 'global'"),
+                  std::string::npos)
+            << e.what();
     }
 }
 
@@ -100,19 +112,25 @@ TEST(GeometryPlacement, MisfitFollowsTheArraysAndTheDeviceLimits) {
     limits.maxUniformBufferRange = 65536;
     limits.maxComputeSharedMemorySize = 32768;
     EXPECT_EQ(PlacementMisfit(GeometryPlacement::Storage, 100000, 100000, limits), "");
-    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Uniform, gpu::kMaxUniformShapes, gpu::kMaxUniformMaterials, limits), "");
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, gpu::kMaxUniformShapes + 1, 9, limits), "");
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, 9, gpu::kMaxUniformMaterials + 1, limits), "");
+    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Uniform, gpu::kMaxUniformShapes,
+                              gpu::kMaxUniformMaterials, limits),
+              "");
+    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, gpu::kMaxUniformShapes + 1, 9, limits),
+              "");
+    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, 9, gpu::kMaxUniformMaterials + 1, limits),
+              "");
     EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits), "");
     // The sample scene's 9 + 9 records are 1872 B; 32 KiB holds about 150 of each.
     EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 150, 150, limits), "");
     EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 300, 2, limits), "");
     EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 0, 1, limits), "");
     limits.maxUniformBufferRange = 16384;  // the Vulkan minimum: the fixed arrays do not fit
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, 9, 9, limits).find("maxUniformBufferRange"),
-              std::string::npos);
+    EXPECT_NE(
+        PlacementMisfit(GeometryPlacement::Uniform, 9, 9, limits).find("maxUniformBufferRange"),
+        std::string::npos);
     limits.maxComputeSharedMemorySize = 1024;
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits).find("shared memory"), std::string::npos);
+    EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits).find("shared memory"),
+              std::string::npos);
 }
 
 TEST(GeometryPlacement, AutoPicksUniformOnCpuDevicesWhenTheSceneFits) {
@@ -122,8 +140,10 @@ TEST(GeometryPlacement, AutoPicksUniformOnCpuDevicesWhenTheSceneFits) {
     EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, 9, 9, limits), GeometryPlacement::Uniform);
     EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, gpu::kMaxUniformShapes + 1, 9, limits),
               GeometryPlacement::Storage);
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 9, 9, limits), GeometryPlacement::Storage);
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 9, 9, limits), GeometryPlacement::Storage);
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 9, 9, limits),
+              GeometryPlacement::Storage);
+    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 9, 9, limits),
+              GeometryPlacement::Storage);
     limits.maxUniformBufferRange = 16384;
     EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, 9, 9, limits), GeometryPlacement::Storage);
 }
@@ -133,7 +153,8 @@ class PlacementOnSampleScene : public ::testing::TestWithParam<KernelChoice> {};
 TEST_P(PlacementOnSampleScene, SameSeedGivesTheSameBitsAsStorage) {
     const Scene scene = SampleScene();
     const GpuSceneData data = BuildGpuScene(scene, 0);
-    const Render storage = RenderWith(scene, data, 24, 6, 5, GetParam(), GeometryPlacement::Storage);
+    const Render storage =
+        RenderWith(scene, data, 24, 6, 5, GetParam(), GeometryPlacement::Storage);
     ASSERT_EQ(storage.variant.geometry, GeometryPlacement::Storage);
     for (GeometryPlacement p : {GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
         const Render placed = RenderWith(scene, data, 24, 6, 5, GetParam(), p);
@@ -145,26 +166,34 @@ TEST_P(PlacementOnSampleScene, SameSeedGivesTheSameBitsAsStorage) {
 TEST_P(PlacementOnSampleScene, IndependentSeedsAreStatisticallyEqualToStorage) {
     const Scene scene = SampleScene();
     const GpuSceneData data = BuildGpuScene(scene, 0);
-    const Render storage = RenderWith(scene, data, 32, 32, 101, GetParam(), GeometryPlacement::Storage);
+    const Render storage =
+        RenderWith(scene, data, 32, 32, 101, GetParam(), GeometryPlacement::Storage);
     uint32_t seed = 202;
     for (GeometryPlacement p : {GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
         const Render placed = RenderWith(scene, data, 32, 32, seed++, GetParam(), p);
-        const validation::PixelTestResult t = validation::PixelTest(ToEstimate(placed.film), ToEstimate(storage.film));
+        const validation::PixelTestResult t =
+            validation::PixelTest(ToEstimate(placed.film), ToEstimate(storage.film));
         EXPECT_TRUE(t.passed) << GeometryPlacementName(p) << ": " << validation::Describe(t);
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, PlacementOnSampleScene,
-                         ::testing::Values(KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked),
-                         [](const auto& info) { return std::string(KernelChoiceName(info.param)); });
+                         ::testing::Values(KernelChoice::Generic, KernelChoice::Specialized,
+                                           KernelChoice::Baked),
+                         [](const auto& info) {
+                             return std::string(KernelChoiceName(info.param));
+                         });
 
 TEST(GeometryPlacement, SceneTooLargeForEitherFallsBackToStorageAndSaysWhy) {
-    const Scene scene = ManySpheres(600);  // over the 512 uniform records and any 64 KiB of shared memory
+    const Scene scene =
+        ManySpheres(600);  // over the 512 uniform records and any 64 KiB of shared memory
     const GpuSceneData data = BuildGpuScene(scene, 0);
-    const Render storage = RenderWith(scene, data, 16, 2, 9, KernelChoice::Specialized, GeometryPlacement::Storage);
+    const Render storage =
+        RenderWith(scene, data, 16, 2, 9, KernelChoice::Specialized, GeometryPlacement::Storage);
     PathTracer tracer(vk::DefaultContext(), data);
     for (GeometryPlacement p : {GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
-        EXPECT_NE(tracer.GeometryMisfit(p).find("602 shapes"), std::string::npos) << tracer.GeometryMisfit(p);
+        EXPECT_NE(tracer.GeometryMisfit(p).find("602 shapes"), std::string::npos)
+            << tracer.GeometryMisfit(p);
         const Render placed = RenderWith(scene, data, 16, 2, 9, KernelChoice::Specialized, p);
         EXPECT_EQ(placed.variant.geometry, GeometryPlacement::Storage) << GeometryPlacementName(p);
         EXPECT_TRUE(Bitwise(placed.film, storage.film)) << GeometryPlacementName(p);
@@ -180,9 +209,12 @@ TEST(GeometryPlacement, UniformRunsWithATopLevelBvhWhereSharedFallsBack) {
     const Scene scene = ManySpheres(spheres);
     const GpuSceneData data = BuildGpuScene(scene, 0);
     ASSERT_GT(data.topNodes.size(), 1u);
-    const Render storage = RenderWith(scene, data, 16, 2, 3, KernelChoice::Generic, GeometryPlacement::Storage);
-    const Render uniform = RenderWith(scene, data, 16, 2, 3, KernelChoice::Generic, GeometryPlacement::Uniform);
-    const Render fallback = RenderWith(scene, data, 16, 2, 3, KernelChoice::Generic, GeometryPlacement::Shared);
+    const Render storage =
+        RenderWith(scene, data, 16, 2, 3, KernelChoice::Generic, GeometryPlacement::Storage);
+    const Render uniform =
+        RenderWith(scene, data, 16, 2, 3, KernelChoice::Generic, GeometryPlacement::Uniform);
+    const Render fallback =
+        RenderWith(scene, data, 16, 2, 3, KernelChoice::Generic, GeometryPlacement::Shared);
     EXPECT_EQ(uniform.variant.geometry, GeometryPlacement::Uniform);
     EXPECT_EQ(fallback.variant.geometry, GeometryPlacement::Storage);
     EXPECT_TRUE(Bitwise(uniform.film, storage.film));
@@ -193,7 +225,8 @@ TEST(GeometryPlacement, MotionBlurReadsThePlacedRecords) {
     const Scene scene = MovingSphere();
     const GpuSceneData data = BuildGpuScene(scene, 0, MotionBlur::On);
     ASSERT_TRUE(data.HasMotion());
-    const Render storage = RenderWith(scene, data, 16, 8, 4, KernelChoice::Specialized, GeometryPlacement::Storage);
+    const Render storage =
+        RenderWith(scene, data, 16, 8, 4, KernelChoice::Specialized, GeometryPlacement::Storage);
     for (GeometryPlacement p : {GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
         const Render placed = RenderWith(scene, data, 16, 8, 4, KernelChoice::Specialized, p);
         EXPECT_EQ(placed.variant.geometry, p);

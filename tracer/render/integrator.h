@@ -36,8 +36,8 @@ const char* IntegratorKindName(IntegratorKind kind);
 /// The settings beyond the common ones (size, samples, time limit, seed, depth, path or
 /// direct) that an integrator honours. A setting it lacks must stay at its default, which asks
 /// for nothing: RenderSettings' kernel Auto, geometry Storage, regenerate Auto; no material
-/// sort; a scene without motion; the independent sampler, area light sampling. The compaction has no neutral value, so only the caller
-/// knows whether one was asked for (the CLI checks the flag).
+/// sort; a scene without motion; the independent sampler, area light sampling. The compaction has
+/// no neutral value, so only the caller knows whether one was asked for (the CLI checks the flag).
 struct IntegratorSupport {
     bool kernelChoice = false;       // RenderSettings::kernel (--kernel)
     bool geometryPlacement = false;  // RenderSettings::geometry (--geometry)

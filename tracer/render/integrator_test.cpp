@@ -21,7 +21,8 @@ using testing::ObjectBlock;
 
 // A light, a diffuse floor and a sphere; two frames, the sphere moving between them.
 Scene TwoFrameScene() {
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 5) + MaterialBlock(1, "0.8 0.8 0.8", 0, 0, 0, 0) +
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 5) +
+                             MaterialBlock(1, "0.8 0.8 0.8", 0, 0, 0, 0) +
                              CameraBlock(8, 30, "0 0 10", "0 0 -1") +
                              ObjectBlock(0, "cube", 0, "0 4 0", "0 0 0", "3 0.2 3") +
                              ObjectBlock(1, "cube", 1, "0 -3 0", "0 0 0", "10 0.5 10") +
@@ -34,7 +35,8 @@ TEST(IntegratorSupport, EachIntegratorsTable) {
     EXPECT_TRUE(m.kernelChoice && m.geometryPlacement && m.regenerate && m.motionBlur);
     EXPECT_FALSE(m.compaction || m.materialSort);
     const IntegratorSupport w = SupportOf(IntegratorKind::Wavefront);
-    EXPECT_TRUE(w.compaction && w.materialSort && w.kernelChoice && w.geometryPlacement && w.motionBlur);
+    EXPECT_TRUE(w.compaction && w.materialSort && w.kernelChoice && w.geometryPlacement &&
+                w.motionBlur);
     EXPECT_FALSE(w.regenerate);
     const IntegratorSupport d = SupportOf(IntegratorKind::MultiDevice);
     EXPECT_EQ(d.kernelChoice, m.kernelChoice);
@@ -45,17 +47,19 @@ TEST(IntegratorSupport, EachIntegratorsTable) {
 TEST(IntegratorSupport, UnsupportedSettingNamesIt) {
     EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront, RenderSettings{}, false), "");
     EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront,
-                                 RenderSettings{.kernel = KernelChoice::Baked, .geometry = GeometryPlacement::Shared},
+                                 RenderSettings{.kernel = KernelChoice::Baked,
+                                                .geometry = GeometryPlacement::Shared},
                                  true),
               "");
-    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront, RenderSettings{.regenerate = RegenerateChoice::On},
-                                 false),
+    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront,
+                                 RenderSettings{.regenerate = RegenerateChoice::On}, false),
               "path regeneration on is not supported by the wavefront integrator");
     EXPECT_EQ(UnsupportedSetting(IntegratorKind::Megakernel, RenderSettings{}, false, 1),
               "the material sort is not supported by the megakernel integrator");
-    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Megakernel,
-                                 RenderSettings{.kernel = KernelChoice::Baked, .regenerate = RegenerateChoice::On},
-                                 true),
+    EXPECT_EQ(UnsupportedSetting(
+                  IntegratorKind::Megakernel,
+                  RenderSettings{.kernel = KernelChoice::Baked, .regenerate = RegenerateChoice::On},
+                  true),
               "");
 }
 
@@ -64,17 +68,21 @@ TEST(MakeIntegrator, RefusesWhatTheKindLacks) {
     const Scene scene = TwoFrameScene();
     const GpuSceneData moving = BuildGpuScene(scene, 0, MotionBlur::Always);
     ASSERT_TRUE(moving.HasMotion());
-    EXPECT_NO_THROW(MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx}, moving));  // it blurs too
+    EXPECT_NO_THROW(
+        MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx}, moving));  // it blurs too
     const GpuSceneData still = BuildGpuScene(scene, 0);
-    EXPECT_THROW(MakeIntegrator({.kind = IntegratorKind::Megakernel, .materialSort = 1}, {&ctx}, still),
+    EXPECT_THROW(
+        MakeIntegrator({.kind = IntegratorKind::Megakernel, .materialSort = 1}, {&ctx}, still),
+        std::invalid_argument);
+    EXPECT_THROW(MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx, &ctx}, still),
                  std::invalid_argument);
-    EXPECT_THROW(MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx, &ctx}, still), std::invalid_argument);
     EXPECT_THROW(MakeIntegrator({}, {}, still), std::invalid_argument);
     const auto wavefront = MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx}, still);
     RenderStats stats;
-    EXPECT_THROW(wavefront->Render({.width = 8, .height = 8, .regenerate = RegenerateChoice::On},
-                                   ComputeCameraBasis(scene.camera, 0, 8, 8), nullptr, nullptr, &stats),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        wavefront->Render({.width = 8, .height = 8, .regenerate = RegenerateChoice::On},
+                          ComputeCameraBasis(scene.camera, 0, 8, 8), nullptr, nullptr, &stats),
+        std::invalid_argument);
 }
 
 // Through the interface, the film is bit for bit what the integrator renders on its own.
@@ -84,11 +92,12 @@ TEST(MakeIntegrator, RendersWhatTheIntegratorRendersDirectly) {
     const GpuSceneData data = BuildGpuScene(scene, 0);
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 8, 8);
     const RenderSettings settings{.width = 8, .height = 8, .spp = 4, .seed = 7, .maxDepth = 4};
-    for (IntegratorKind kind : {IntegratorKind::Megakernel, IntegratorKind::Wavefront, IntegratorKind::MultiDevice}) {
+    for (IntegratorKind kind :
+         {IntegratorKind::Megakernel, IntegratorKind::Wavefront, IntegratorKind::MultiDevice}) {
         SCOPED_TRACE(IntegratorKindName(kind));
         // One deterministic chunk of all 4 samples: the multi-device film is that chunk's.
-        const auto integrator =
-            MakeIntegrator({.kind = kind, .multi = {.deterministic = true, .chunkSpp = 4}}, {&ctx}, data);
+        const auto integrator = MakeIntegrator(
+            {.kind = kind, .multi = {.deterministic = true, .chunkSpp = 4}}, {&ctx}, data);
         EXPECT_EQ(integrator->Kind(), kind);
         RenderStats stats;
         int64_t lastProgress = 0;
@@ -116,7 +125,8 @@ TEST(MakeIntegrator, RendersWhatTheIntegratorRendersDirectly) {
             WavefrontTracer tracer(ctx, data);
             EXPECT_EQ(report.kernel, "wavefront " + tracer.VariantFor(settings, camera).Name());
             ASSERT_FALSE(report.notes.empty());
-            EXPECT_EQ(report.notes[0].rfind("wavefront, subgroup compaction", 0), 0u) << report.notes[0];
+            EXPECT_EQ(report.notes[0].rfind("wavefront, subgroup compaction", 0), 0u)
+                << report.notes[0];
         } else {
             PathTracer tracer(ctx, data);
             EXPECT_EQ(report.kernel, tracer.VariantFor(settings, camera).Name());

@@ -7,8 +7,10 @@ namespace aperture {
 std::string KernelFeatures::Name() const {
     std::string name;
     auto add = [&](bool on, const char* part) {
-        if (!on) return;
-        if (!name.empty()) name += "+";
+        if (!on)
+            return;
+        if (!name.empty())
+            name += "+";
         name += part;
     };
     add(mirror, "mirror");
@@ -21,10 +23,14 @@ std::string KernelFeatures::Name() const {
 
 const char* KernelChoiceName(KernelChoice choice) {
     switch (choice) {
-        case KernelChoice::Auto: return "auto";
-        case KernelChoice::Generic: return "generic";
-        case KernelChoice::Specialized: return "specialized";
-        case KernelChoice::Baked: return "baked";
+        case KernelChoice::Auto:
+            return "auto";
+        case KernelChoice::Generic:
+            return "generic";
+        case KernelChoice::Specialized:
+            return "specialized";
+        case KernelChoice::Baked:
+            return "baked";
     }
     return "?";
 }
@@ -32,54 +38,64 @@ const char* KernelChoiceName(KernelChoice choice) {
 KernelChoice ParseKernelChoice(const std::string& text) {
     for (KernelChoice c : {KernelChoice::Auto, KernelChoice::Generic, KernelChoice::Specialized,
                            KernelChoice::Baked}) {
-        if (text == KernelChoiceName(c)) return c;
+        if (text == KernelChoiceName(c))
+            return c;
     }
     throw std::invalid_argument("expected auto, generic, specialized or baked, got '" + text + "'");
 }
 
 const char* RegenerateChoiceName(RegenerateChoice choice) {
     switch (choice) {
-        case RegenerateChoice::Auto: return "auto";
-        case RegenerateChoice::On: return "on";
-        case RegenerateChoice::Off: return "off";
+        case RegenerateChoice::Auto:
+            return "auto";
+        case RegenerateChoice::On:
+            return "on";
+        case RegenerateChoice::Off:
+            return "off";
     }
     return "?";
 }
 
 RegenerateChoice ParseRegenerateChoice(const std::string& text) {
-    for (RegenerateChoice c : {RegenerateChoice::Auto, RegenerateChoice::On, RegenerateChoice::Off}) {
-        if (text == RegenerateChoiceName(c)) return c;
+    for (RegenerateChoice c :
+         {RegenerateChoice::Auto, RegenerateChoice::On, RegenerateChoice::Off}) {
+        if (text == RegenerateChoiceName(c))
+            return c;
     }
     throw std::invalid_argument("expected auto, on or off, got '" + text + "'");
 }
 
 bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth) {
-    if (choice != RegenerateChoice::Auto) return choice == RegenerateChoice::On;
+    if (choice != RegenerateChoice::Auto)
+        return choice == RegenerateChoice::On;
     return device != VK_PHYSICAL_DEVICE_TYPE_CPU && maxDepth >= 4;
 }
 
 std::string KernelVariant::Name() const {
-    if (kind == KernelChoice::Generic) return "generic";
+    if (kind == KernelChoice::Generic)
+        return "generic";
     return std::string(KernelChoiceName(kind)) + " " + features.Name();
 }
 
 KernelFeatures FeaturesOf(const GpuSceneData& scene) {
-    KernelFeatures f{.mirror = false, .dielectric = false, .phong = false, .medium = false,
-                     .thinLens = true};
+    KernelFeatures f{
+        .mirror = false, .dielectric = false, .phong = false, .medium = false, .thinLens = true};
     // Only materials some shape uses: the sample scene defines a glass it never applies.
     std::vector<bool> used(scene.materials.size(), false);
     for (const gpu::GpuShape& s : scene.shapes) {
-        if (s.info.y < used.size()) used[s.info.y] = true;
+        if (s.info.y < used.size())
+            used[s.info.y] = true;
     }
     for (size_t i = 0; i < scene.materials.size(); ++i) {
-        if (!used[i]) continue;
+        if (!used[i])
+            continue;
         const gpu::GpuMaterial& m = scene.materials[i];
         const bool glass = gpu::MirrorOrDielectricProbability(m) > gpu::MirrorProbability(m);
         f.mirror |= gpu::MirrorProbability(m) > 0.0f;
         f.dielectric |= glass;
         f.phong |= gpu::PhongExponent(m) > 0.0f || gpu::PhongLobeProbability(m) > 0.0f;
-        const bool medium = m.medium.r > 0.0f || m.medium.g > 0.0f || m.medium.b > 0.0f ||
-                            m.medium.a > 0.0f;
+        const bool medium =
+            m.medium.r > 0.0f || m.medium.g > 0.0f || m.medium.b > 0.0f || m.medium.a > 0.0f;
         f.medium |= glass && medium;
     }
     return f;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/geometry_placement.h"
 #include "shaders/shared/spec_constants.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/geometry_placement.h"
 
 namespace aperture {
 
@@ -68,7 +68,8 @@ struct KernelVariant {
     bool operator==(const KernelVariant&) const = default;
 };
 
-/// The features of the materials the scene's shapes use; thinLens is left on (it depends on the camera).
+/// The features of the materials the scene's shapes use; thinLens is left on (it depends on the
+/// camera).
 KernelFeatures FeaturesOf(const GpuSceneData& scene);
 
 // Values of the specialization constants, indexed by id (shaders/shared/spec_constants.h).

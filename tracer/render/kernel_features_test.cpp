@@ -65,8 +65,8 @@ TEST_P(SpecializedVsGeneric, RendersTheSameFilm) {
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     const int res = 24;
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
-    RenderSettings s{.width = res, .height = res, .spp = 8, .seed = 3,
-                     .kernel = KernelChoice::Specialized};
+    RenderSettings s{
+        .width = res, .height = res, .spp = 8, .seed = 3, .kernel = KernelChoice::Specialized};
     const KernelVariant variant = tracer.VariantFor(s, camera);
     EXPECT_NE(variant.features, KernelFeatures::All()) << variant.Name();
     const FilmSums specialized = tracer.Render(s, camera, {}, nullptr, nullptr);
@@ -78,7 +78,8 @@ TEST_P(SpecializedVsGeneric, RendersTheSameFilm) {
     for (size_t i = 0; i < generic.sum.size(); ++i) {
         for (int c = 0; c < 4; ++c) {
             const double a = specialized.sum[i][c], b = generic.sum[i][c];
-            EXPECT_NEAR(a, b, 1e-4 * std::max(1.0, std::abs(b))) << "pixel " << i << " channel " << c;
+            EXPECT_NEAR(a, b, 1e-4 * std::max(1.0, std::abs(b)))
+                << "pixel " << i << " channel " << c;
         }
         total += generic.sum[i].r;
     }

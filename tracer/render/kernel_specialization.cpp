@@ -29,16 +29,22 @@ std::string KernelSpecialization::GeometryMisfit(GeometryPlacement placement,
 KernelVariant KernelSpecialization::VariantFor(KernelChoice kernel, GeometryPlacement geometry,
                                                bool regeneratePaths, const CameraBasis& camera,
                                                const VkPhysicalDeviceLimits& limits) const {
-    if (!GeometryMisfit(geometry, limits).empty()) geometry = GeometryPlacement::Storage;
+    if (!GeometryMisfit(geometry, limits).empty())
+        geometry = GeometryPlacement::Storage;
     if (kernel == KernelChoice::Generic) {
-        return {.kind = KernelChoice::Generic, .geometry = geometry, .regeneratePaths = regeneratePaths};
+        return {.kind = KernelChoice::Generic,
+                .geometry = geometry,
+                .regeneratePaths = regeneratePaths};
     }
     if (kernel == KernelChoice::Baked && !bakeScene_) {
         throw std::runtime_error("--kernel baked: cannot bake this scene: " + cannotBake_);
     }
-    KernelVariant v{.kind = kernel, .features = features_, .geometry = geometry,
+    KernelVariant v{.kind = kernel,
+                    .features = features_,
+                    .geometry = geometry,
                     .regeneratePaths = regeneratePaths};
-    if (kernel == KernelChoice::Auto) v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
+    if (kernel == KernelChoice::Auto)
+        v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
     v.features.thinLens = camera.lensRadius > 0.0f;
     return v;
 }
@@ -50,14 +56,16 @@ SpecializationValues KernelSpecialization::Values(const KernelVariant& variant) 
     values[gpu::kSpecRegeneratePaths] = variant.regeneratePaths ? 1u : 0u;
     const bool shared = variant.geometry == GeometryPlacement::Shared;
     values[gpu::kSpecGeometry] = uint32_t(variant.geometry);
-    values[gpu::kSpecSharedShapes] = shared ? std::max(shapeCount_, 1u) : 1u;  // arrays of length >= 1
+    values[gpu::kSpecSharedShapes] =
+        shared ? std::max(shapeCount_, 1u) : 1u;  // arrays of length >= 1
     values[gpu::kSpecSharedMaterials] = shared ? std::max(materialCount_, 1u) : 1u;
     SetFeatureConstants(variant.features, values);
     return values;
 }
 
 std::vector<uint32_t> KernelSpecialization::BakedSpirv(const std::string& source) const {
-    if (!bakeScene_) throw std::logic_error("BakedSpirv: cannot bake this scene: " + cannotBake_);
+    if (!bakeScene_)
+        throw std::logic_error("BakedSpirv: cannot bake this scene: " + cannotBake_);
     return BakedKernel(*bakeScene_, source);
 }
 

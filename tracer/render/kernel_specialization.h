@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/geometry_placement.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/geometry_placement.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/scene/camera.h"
 
@@ -26,7 +26,8 @@ public:
     bool HasMeshes() const { return meshes_; }
 
     /// Why this scene cannot use `placement` on a device with these limits (empty: it can).
-    std::string GeometryMisfit(GeometryPlacement placement, const VkPhysicalDeviceLimits& limits) const;
+    std::string GeometryMisfit(GeometryPlacement placement,
+                               const VkPhysicalDeviceLimits& limits) const;
 
     /// The variant for these choices and this camera: `geometry` falls back to storage when
     /// the scene does not fit it; Auto becomes Baked where the scene allows it, else

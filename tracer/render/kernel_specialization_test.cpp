@@ -49,7 +49,8 @@ std::map<uint32_t, std::string> SpecIds(std::span<const uint32_t> words) {
     std::map<uint32_t, uint32_t> specIds;   // result id -> SpecId
     for (size_t i = 5; i < words.size();) {
         const uint32_t count = words[i] >> 16, op = words[i] & 0xffffu;
-        if (count == 0 || i + count > words.size()) break;
+        if (count == 0 || i + count > words.size())
+            break;
         if (op == kOpName) {
             names[words[i + 1]] = reinterpret_cast<const char*>(&words[i + 2]);
         } else if (op == kOpDecorate && words[i + 2] == kDecorationSpecId) {
@@ -58,31 +59,46 @@ std::map<uint32_t, std::string> SpecIds(std::span<const uint32_t> words) {
         i += count;
     }
     std::map<uint32_t, std::string> byId;
-    for (const auto& [target, id] : specIds) byId[id] = names[target];
+    for (const auto& [target, id] : specIds)
+        byId[id] = names[target];
     return byId;
 }
 
 TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
     const std::map<uint32_t, std::string> expected = {
-        {gpu::kSpecTopIsLeaf, "kTopIsLeaf"},       {gpu::kSpecHasMirror, "kHasMirror"},
-        {gpu::kSpecHasDielectric, "kHasDielectric"}, {gpu::kSpecHasPhong, "kHasPhong"},
-        {gpu::kSpecHasMedium, "kHasMedium"},       {gpu::kSpecHasThinLens, "kHasThinLens"},
-        {gpu::kSpecMotionBlur, "kMotionBlur"},     {gpu::kSpecGeometry, "kGeometryPlacement"},
-        {gpu::kSpecSharedShapes, "kSharedShapes"}, {gpu::kSpecSharedMaterials, "kSharedMaterials"},
-        {gpu::kSpecRegeneratePaths, "kRegeneratePaths"}, {gpu::kSpecCompaction, "kCompaction"},
-        {gpu::kSpecMaterialSort, "kMaterialSort"}, {gpu::kSpecScanPhase, "kPhase"}};
+        {gpu::kSpecTopIsLeaf, "kTopIsLeaf"},
+        {gpu::kSpecHasMirror, "kHasMirror"},
+        {gpu::kSpecHasDielectric, "kHasDielectric"},
+        {gpu::kSpecHasPhong, "kHasPhong"},
+        {gpu::kSpecHasMedium, "kHasMedium"},
+        {gpu::kSpecHasThinLens, "kHasThinLens"},
+        {gpu::kSpecMotionBlur, "kMotionBlur"},
+        {gpu::kSpecGeometry, "kGeometryPlacement"},
+        {gpu::kSpecSharedShapes, "kSharedShapes"},
+        {gpu::kSpecSharedMaterials, "kSharedMaterials"},
+        {gpu::kSpecRegeneratePaths, "kRegeneratePaths"},
+        {gpu::kSpecCompaction, "kCompaction"},
+        {gpu::kSpecMaterialSort, "kMaterialSort"},
+        {gpu::kSpecScanPhase, "kPhase"}};
     const std::pair<const char*, std::span<const uint32_t>> kernels[] = {
-        {"path_trace", Spirv(kPathTraceSpv)},       {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},
-        {"wf_setup", Spirv(kWfSetupSpv)},           {"wf_generate", Spirv(kWfGenerateSpv)},
-        {"wf_extend", Spirv(kWfExtendSpv)},         {"wf_extend_meshes", Spirv(kWfExtendMeshesSpv)},
-        {"wf_sort", Spirv(kWfSortSpv)},             {"wf_shade", Spirv(kWfShadeSpv)},
-        {"wf_shade_meshes", Spirv(kWfShadeMeshesSpv)}, {"wf_compact", Spirv(kWfCompactSpv)},
-        {"wf_compact_scan", Spirv(kWfCompactScanSpv)}, {"wf_accumulate", Spirv(kWfAccumulateSpv)}};
+        {"path_trace", Spirv(kPathTraceSpv)},
+        {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},
+        {"wf_setup", Spirv(kWfSetupSpv)},
+        {"wf_generate", Spirv(kWfGenerateSpv)},
+        {"wf_extend", Spirv(kWfExtendSpv)},
+        {"wf_extend_meshes", Spirv(kWfExtendMeshesSpv)},
+        {"wf_sort", Spirv(kWfSortSpv)},
+        {"wf_shade", Spirv(kWfShadeSpv)},
+        {"wf_shade_meshes", Spirv(kWfShadeMeshesSpv)},
+        {"wf_compact", Spirv(kWfCompactSpv)},
+        {"wf_compact_scan", Spirv(kWfCompactScanSpv)},
+        {"wf_accumulate", Spirv(kWfAccumulateSpv)}};
     std::set<uint32_t> seen;
     for (const auto& [name, words] : kernels) {
         for (const auto& [id, constant] : SpecIds(words)) {
             ASSERT_LT(id, gpu::kSpecCount) << name << ": " << constant;
-            ASSERT_TRUE(expected.count(id)) << name << ": id " << id << " (" << constant << ") is undeclared";
+            ASSERT_TRUE(expected.count(id))
+                << name << ": id " << id << " (" << constant << ") is undeclared";
             EXPECT_EQ(constant, expected.at(id)) << name << ": id " << id;
             seen.insert(id);
         }
@@ -96,7 +112,8 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
 }
 
 Scene MirrorScene(const std::string& aperture = "") {
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 5) + MaterialBlock(1, "0.5 0.5 0.5", 1, 0, 0, 0) +
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 5) +
+                             MaterialBlock(1, "0.5 0.5 0.5", 1, 0, 0, 0) +
                              MaterialBlock(2, "0 0 0", 0, 1, 1.5, 0) +  // defined, unused
                              CameraBlock(8, 45.0f, "0 0 5", "0 0 -1") + aperture +
                              ObjectBlock(0, "sphere", 0, "0 3 0", "0 0 0", "1 1 1") +
@@ -109,7 +126,8 @@ TEST(KernelSpecialization, ValuesCarryTheVariant) {
     const KernelSpecialization k(BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 8, 8);
     const VkPhysicalDeviceLimits& limits = vk::DefaultContext().Limits();
-    const KernelVariant v = k.VariantFor(KernelChoice::Specialized, GeometryPlacement::Shared, true, camera, limits);
+    const KernelVariant v =
+        k.VariantFor(KernelChoice::Specialized, GeometryPlacement::Shared, true, camera, limits);
     EXPECT_EQ(v.features.Name(), "mirror");  // the unused glass is not a feature
     const SpecializationValues values = k.Values(v);
     EXPECT_EQ(values[gpu::kSpecTopIsLeaf], 1u);  // two shapes: one leaf
@@ -122,9 +140,10 @@ TEST(KernelSpecialization, ValuesCarryTheVariant) {
     EXPECT_EQ(values[gpu::kSpecSharedMaterials], 3u);
     EXPECT_EQ(values[gpu::kSpecRegeneratePaths], 1u);
     EXPECT_EQ(values[gpu::kSpecCompaction], 0u);  // the wavefront's host sets its own
-    const SpecializationValues generic =
-        k.Values(k.VariantFor(KernelChoice::Generic, GeometryPlacement::Storage, false, camera, limits));
-    for (uint32_t id = gpu::kSpecHasMirror; id <= gpu::kSpecHasThinLens; ++id) EXPECT_EQ(generic[id], 1u) << id;
+    const SpecializationValues generic = k.Values(
+        k.VariantFor(KernelChoice::Generic, GeometryPlacement::Storage, false, camera, limits));
+    for (uint32_t id = gpu::kSpecHasMirror; id <= gpu::kSpecHasThinLens; ++id)
+        EXPECT_EQ(generic[id], 1u) << id;
     EXPECT_EQ(generic[gpu::kSpecSharedShapes], 1u);
 }
 
@@ -134,8 +153,12 @@ TEST(KernelSpecialization, BothIntegratorsPickTheSameBuild) {
     PathTracer mega(vk::DefaultContext(), data);
     WavefrontTracer wave(vk::DefaultContext(), data);
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 8, 8);
-    for (KernelChoice kernel : {KernelChoice::Auto, KernelChoice::Generic, KernelChoice::Specialized}) {
-        RenderSettings s{.width = 8, .height = 8, .kernel = kernel, .geometry = GeometryPlacement::Uniform,
+    for (KernelChoice kernel :
+         {KernelChoice::Auto, KernelChoice::Generic, KernelChoice::Specialized}) {
+        RenderSettings s{.width = 8,
+                         .height = 8,
+                         .kernel = kernel,
+                         .geometry = GeometryPlacement::Uniform,
                          .regenerate = RegenerateChoice::Off};
         const KernelVariant m = mega.VariantFor(s, camera), w = wave.VariantFor(s, camera);
         EXPECT_EQ(m, w) << KernelChoiceName(kernel);
@@ -148,9 +171,10 @@ TEST(KernelSpecialization, MegakernelRecordsGpuTime) {
     const Scene scene = MirrorScene();
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderStats stats;
-    tracer.Render({.width = 8, .height = 8, .spp = 4}, ComputeCameraBasis(scene.camera, 0, 8, 8), {}, nullptr,
-                  &stats);
-    if (vk::DefaultContext().TimestampValidBits() == 0) GTEST_SKIP() << "the queue has no timestamps";
+    tracer.Render({.width = 8, .height = 8, .spp = 4}, ComputeCameraBasis(scene.camera, 0, 8, 8),
+                  {}, nullptr, &stats);
+    if (vk::DefaultContext().TimestampValidBits() == 0)
+        GTEST_SKIP() << "the queue has no timestamps";
     EXPECT_GT(stats.gpuSeconds, 0.0);
     EXPECT_LT(stats.gpuSeconds, 10.0 * stats.seconds + 1.0);
 }

@@ -77,7 +77,8 @@ TEST(Medium, ScatteringWithoutAbsorptionConservesEnergyInAFurnace) {
                              ObjectBlock(1, "sphere", 1, "0 0 0", "0 0 0", "2 2 2");
     glm::dvec3 mean, se;
     ChannelMeans(Render(text, 8, 512, 64), &mean, &se);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], 1.0, 4.0 * se[c] + 2e-3) << "channel " << c;
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(mean[c], 1.0, 4.0 * se[c] + 2e-3) << "channel " << c;
 }
 
 // Independent estimate: the 1D random walk of a ray entering a slab of thickness d at normal
@@ -92,7 +93,8 @@ double SlabEscapeCpu(double d, double sigmaA, double sigmaS, int walks) {
         for (;;) {
             const double s = -std::log(1.0 - uni(gen)) / sigmaT;
             const double zNext = z + s * mu;
-            if (zNext < 0.0 || zNext > d) break;  // leaves the slab and sees the emitter
+            if (zNext < 0.0 || zNext > d)
+                break;  // leaves the slab and sees the emitter
             z = zNext;
             weight *= sigmaS / sigmaT;  // survives the collision
             mu = 2.0 * uni(gen) - 1.0;

@@ -28,15 +28,18 @@ public:
 
     IntegratorKind Kind() const override { return IntegratorKind::Megakernel; }
 
-    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera, const ProgressFn& progress,
-                    const std::atomic<bool>* stop, RenderStats* stats) override {
+    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
+                    const ProgressFn& progress, const std::atomic<bool>* stop,
+                    RenderStats* stats) override {
         return tracer_.Render(settings, camera, progress, stop, stats);
     }
 
     IntegratorReport Report(const RenderSettings& settings, const CameraBasis& camera,
                             const RenderStats&) const override {
         const KernelVariant variant = tracer_.VariantFor(settings, camera);
-        return {.kernel = variant.Name(), .geometry = variant.geometry, .regeneratePaths = variant.regeneratePaths};
+        return {.kernel = variant.Name(),
+                .geometry = variant.geometry,
+                .regeneratePaths = variant.regeneratePaths};
     }
 
 private:

@@ -28,10 +28,15 @@ Mean RenderMean(const std::string& text, int res, int64_t spp, uint32_t maxDepth
                 uint32_t integrator = gpu::kIntegratorPath, uint32_t seed = 1) {
     const Scene scene = testing::ParseMeshScene(text);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, frame));
-    RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
+    RenderSettings s{.width = res,
+                     .height = res,
+                     .spp = spp,
+                     .seed = seed,
+                     .maxDepth = maxDepth,
                      .integrator = integrator};
     RenderStats stats;
-    const FilmSums film = tracer.Render(s, ComputeCameraBasis(scene.camera, frame, res, res), {}, nullptr, &stats);
+    const FilmSums film =
+        tracer.Render(s, ComputeCameraBasis(scene.camera, frame, res, res), {}, nullptr, &stats);
     const ImageRGB m = FilmMean(film), v = FilmVarianceOfMean(film);
     Mean r;
     for (size_t i = 0; i < m.rgb.size(); ++i) {
@@ -49,13 +54,16 @@ Mean RenderMean(const std::string& text, int res, int64_t spp, uint32_t maxDepth
 std::string MeshFurnace(const std::string& objectMaterial, const std::string& object) {
     const std::string lamp = testing::WriteBumpySphereObj(
         "furnace.obj", {.rings = 12, .segments = 24, .bump = 0.2f, .jitter = 0.3f, .seed = 9});
-    return MaterialBlock(0, "1 1 1", 0, 0, 0, 1) + objectMaterial + CameraBlock(8, 5.0f, "0 0 3", "0 0 -1") +
-           ObjectBlock(0, lamp, 0, "0 0.5 0", "20 30 10", "14 25 20") + ObjectBlock(1, object, 1, "0 0 0", "10 20 0", "2 2 2");
+    return MaterialBlock(0, "1 1 1", 0, 0, 0, 1) + objectMaterial +
+           CameraBlock(8, 5.0f, "0 0 3", "0 0 -1") +
+           ObjectBlock(0, lamp, 0, "0 0.5 0", "20 30 10", "14 25 20") +
+           ObjectBlock(1, object, 1, "0 0 0", "10 20 0", "2 2 2");
 }
 
 void ExpectValue(const Mean& m, double expected) {
     EXPECT_EQ(m.nonFinite, 0u);
-    EXPECT_NEAR(m.value, expected, 4.0 * m.standardError + 1e-4) << "standard error " << m.standardError;
+    EXPECT_NEAR(m.value, expected, 4.0 * m.standardError + 1e-4)
+        << "standard error " << m.standardError;
 }
 
 TEST(MeshRender, DiffuseSphereInsideAnEmissiveMeshReflectsItsAlbedo) {
@@ -66,20 +74,22 @@ TEST(MeshRender, DiffuseSphereInsideAnEmissiveMeshReflectsItsAlbedo) {
 
 TEST(MeshRender, DiffuseSphereInsideAnEmissiveMeshWithTheDirectIntegrator) {
     // Light sampling alone (full weight on the triangle CDF's density).
-    ExpectValue(RenderMean(MeshFurnace(MaterialBlock(1, "0.8 0.8 0.8", 0, 0, 0, 0), "sphere"), 8, 256, 8, 0,
-                           gpu::kIntegratorDirect),
+    ExpectValue(RenderMean(MeshFurnace(MaterialBlock(1, "0.8 0.8 0.8", 0, 0, 0, 0), "sphere"), 8,
+                           256, 8, 0, gpu::kIntegratorDirect),
                 0.8);
 }
 
 TEST(MeshRender, DiffuseMeshInsideAnEmissiveMeshReflectsItsAlbedo) {
     // A convex mesh object (the cube OBJ): geometric normals of flat triangles.
     const std::string cube = testing::WriteCubeObj("diffuse_cube.obj");
-    ExpectValue(RenderMean(MeshFurnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), cube), 8, 256, 1), 0.5);
+    ExpectValue(
+        RenderMean(MeshFurnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), cube), 8, 256, 1), 0.5);
 }
 
 TEST(MeshRender, GlassMeshCubeConservesEnergyInAFurnace) {
     const std::string cube = testing::WriteCubeObj("glass_cube.obj");
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 1) + MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0) +
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 1) +
+                             MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0) +
                              CameraBlock(8, 5.0f, "0 0 3", "0 0 -1") +
                              ObjectBlock(0, "sphere", 0, "0 0.5 0", "0 0 0", "20 20 20") +
                              ObjectBlock(1, cube, 1, "0 0 0", "30 40 0", "1.5 1.5 1.5");
@@ -89,8 +99,10 @@ TEST(MeshRender, GlassMeshCubeConservesEnergyInAFurnace) {
 }
 
 TEST(MeshRender, GlassMeshInsideAnEmissiveMeshConservesEnergy) {
-    const std::string gem = testing::WriteBumpySphereObj("gem.obj", {.rings = 10, .segments = 20, .bump = 0.15f, .jitter = 0.2f});
-    ExpectValue(RenderMean(MeshFurnace(MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0), gem), 8, 512, 64), 1.0);
+    const std::string gem = testing::WriteBumpySphereObj(
+        "gem.obj", {.rings = 10, .segments = 20, .bump = 0.15f, .jitter = 0.2f});
+    ExpectValue(RenderMean(MeshFurnace(MaterialBlock(1, "0 0 0", 0, 1, 1.5f, 0), gem), 8, 512, 64),
+                1.0);
 }
 
 TEST(MeshRender, KeyframesMoveMeshesAsTheyMoveCubes) {
@@ -99,17 +111,21 @@ TEST(MeshRender, KeyframesMoveMeshesAsTheyMoveCubes) {
     const std::string cube = testing::WriteCubeObj("moving_cube.obj");
     const auto scene = [&](const std::string& type) {
         return MaterialBlock(0, "0.7 0.6 0.5", 0, 0, 0, 0) + MaterialBlock(1, "1 1 1", 0, 0, 0, 4) +
-               "CAMERA\nRES 16 16\nFOVY 15\nITERATIONS 4\nFILE t.png\nframe 0\nEYE 0 0 8\nVIEW 0 0 -1\nUP 0 1 0\n"
+               "CAMERA\nRES 16 16\nFOVY 15\nITERATIONS 4\nFILE t.png\nframe 0\nEYE 0 0 8\nVIEW 0 0 "
+               "-1\nUP 0 1 0\n"
                "frame 1\nEYE 0 0 8\nVIEW 0 0 -1\nUP 0 1 0\n\n" +
-               "OBJECT 0\n" + type + "\nmaterial 0\nframe 0\nTRANS -30 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n"
+               "OBJECT 0\n" + type +
+               "\nmaterial 0\nframe 0\nTRANS -30 0 0\nROTAT 0 0 0\nSCALE 1 1 1\n"
                "frame 1\nTRANS 1 0.5 0\nROTAT 30 40 10\nSCALE 2 1 1.5\n\n" +
                ObjectBlock(1, "cube", 1, "0 4 0", "0 0 0", "3 0.2 3");
     };
     const Mean analytic = RenderMean(scene("cube"), 16, 64, 2, 1, gpu::kIntegratorPath, 3);
     const Mean mesh = RenderMean(scene(cube), 16, 64, 2, 1, gpu::kIntegratorPath, 3);
     const Mean mesh0 = RenderMean(scene(cube), 16, 64, 2, 0, gpu::kIntegratorPath, 3);
-    EXPECT_NEAR(mesh.value, analytic.value, 4.0 * std::hypot(mesh.standardError, analytic.standardError));
-    EXPECT_GT(std::abs(mesh.value - mesh0.value), 10.0 * std::hypot(mesh.standardError, mesh0.standardError));
+    EXPECT_NEAR(mesh.value, analytic.value,
+                4.0 * std::hypot(mesh.standardError, analytic.standardError));
+    EXPECT_GT(std::abs(mesh.value - mesh0.value),
+              10.0 * std::hypot(mesh.standardError, mesh0.standardError));
 }
 
 }  // namespace

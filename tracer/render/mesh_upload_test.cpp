@@ -17,11 +17,14 @@ using testing::CameraBlock;
 using testing::MaterialBlock;
 using testing::ObjectBlock;
 
-uint32_t Bits(float f) { return std::bit_cast<uint32_t>(f); }
+uint32_t Bits(float f) {
+    return std::bit_cast<uint32_t>(f);
+}
 
 TEST(MeshUpload, MeshObjectsBecomeInstancesInTheTopLevelBvh) {
     const std::string cube = testing::WriteCubeObj("cube_a.obj");
-    const std::string text = MaterialBlock(0, "0.5 0.5 0.5", 0, 0, 0, 0) + CameraBlock(8, 30, "0 0 10", "0 0 -1") +
+    const std::string text = MaterialBlock(0, "0.5 0.5 0.5", 0, 0, 0, 0) +
+                             CameraBlock(8, 30, "0 0 10", "0 0 -1") +
                              ObjectBlock(0, "sphere", 0, "3 0 0", "0 0 0", "1 2 1") +
                              ObjectBlock(1, cube, 0, "-2 1 0", "0 45 0", "1 1 3") +
                              ObjectBlock(2, "cube", 0, "0 -4 0", "0 0 0", "10 1 10") +
@@ -42,7 +45,8 @@ TEST(MeshUpload, MeshObjectsBecomeInstancesInTheTopLevelBvh) {
         for (uint32_t k = offset; k < offset + count; ++k) {
             const uint32_t shape = data.topShapes.at(k);
             ++seen.at(shape);
-            // The mesh at TRANS -2 1 0, SCALE 1 1 3, 45 degrees about y: x from -2 - (0.5 + 1.5) cos45.
+            // The mesh at TRANS -2 1 0, SCALE 1 1 3, 45 degrees about y: x from -2 - (0.5 + 1.5)
+            // cos45.
             if (shape == 1) {
                 EXPECT_LE(n.lo.x, -2.0f - 2.0f * 0.70710678f + 1e-5f);
             }
@@ -56,7 +60,8 @@ TEST(MeshUpload, MeshObjectsBecomeInstancesInTheTopLevelBvh) {
 
 TEST(MeshUpload, MeshTrianglesFollowTheirBvhLeaves) {
     MeshGeometry g;
-    const TriangleMesh m = MakeBumpySphere({.rings = 12, .segments = 24, .jitter = 0.2f, .normals = true});
+    const TriangleMesh m =
+        MakeBumpySphere({.rings = 12, .segments = 24, .jitter = 0.2f, .normals = true});
     AppendMesh(MakeBumpySphere({.rings = 3, .segments = 3}), "first", g);  // offsets must shift
     const uint32_t index = AppendMesh(m, "second", g);
     const MeshGeometry::Mesh& mesh = g.meshes[index];
@@ -88,8 +93,10 @@ TEST(MeshUpload, MeshTrianglesFollowTheirBvhLeaves) {
 }
 
 TEST(MeshUpload, EmissiveMeshesGetACdfOverWorldAreas) {
-    const std::string obj = testing::WriteBumpySphereObj("lamp.obj", {.rings = 6, .segments = 10, .jitter = 0.3f});
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) + CameraBlock(8, 30, "0 0 10", "0 0 -1") +
+    const std::string obj =
+        testing::WriteBumpySphereObj("lamp.obj", {.rings = 6, .segments = 10, .jitter = 0.3f});
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) +
+                             CameraBlock(8, 30, "0 0 10", "0 0 -1") +
                              ObjectBlock(0, "cube", 0, "5 0 0", "0 0 0", "1 1 1") +
                              ObjectBlock(1, obj, 0, "0 0 0", "10 20 30", "1 3 2");
     const GpuSceneData data = BuildGpuScene(testing::ParseMeshScene(text), 0);
@@ -105,7 +112,8 @@ TEST(MeshUpload, EmissiveMeshesGetACdfOverWorldAreas) {
     std::vector<double> areas;
     for (uint32_t i = 0; i < count; ++i) {
         const gpu::GpuTriangle& t = data.meshes->triangles[em.info.z + i];
-        areas.push_back(0.5 * glm::length(glm::cross(linear * glm::vec3(t.v1 - t.v0), linear * glm::vec3(t.v2 - t.v0))));
+        areas.push_back(0.5 * glm::length(glm::cross(linear * glm::vec3(t.v1 - t.v0),
+                                                     linear * glm::vec3(t.v2 - t.v0))));
         total += areas.back();
     }
     EXPECT_NEAR(em.faceCdf1.z, total, 1e-4 * total);
@@ -120,8 +128,10 @@ TEST(MeshUpload, EmissiveMeshesGetACdfOverWorldAreas) {
 }
 
 TEST(MeshUpload, ObjErrorsNameTheObjectThatReferencedTheFile) {
-    const std::string obj = testing::WriteTestFile("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1.5.5 0\nf 1 2 3\n");
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) + CameraBlock(8, 30, "0 0 10", "0 0 -1") +
+    const std::string obj =
+        testing::WriteTestFile("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1.5.5 0\nf 1 2 3\n");
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) +
+                             CameraBlock(8, 30, "0 0 10", "0 0 -1") +
                              ObjectBlock(0, obj, 0, "0 0 0", "0 0 0", "1 1 1");
     const Scene scene = testing::ParseMeshScene(text);
     try {
@@ -129,20 +139,24 @@ TEST(MeshUpload, ObjErrorsNameTheObjectThatReferencedTheFile) {
         FAIL() << "a malformed OBJ loaded";
     } catch (const SceneError& e) {
         const std::string path = (testing::MeshTestDir() / obj).lexically_normal().generic_string();
-        EXPECT_EQ(std::string(e.what()), path + ":3:5: error: malformed number '1.5.5' in vertex\n" +
-                                             "test.txt:" + std::to_string(scene.objects[0].loc.line) +
-                                             ":1: note: in the OBJ file of OBJECT 0");
+        EXPECT_EQ(std::string(e.what()),
+                  path + ":3:5: error: malformed number '1.5.5' in vertex\n" +
+                      "test.txt:" + std::to_string(scene.objects[0].loc.line) +
+                      ":1: note: in the OBJ file of OBJECT 0");
     }
 }
 
 TEST(MeshUpload, ObjWarningsReachTheSceneWithTheirObject) {
-    const std::string obj = testing::WriteTestFile("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2\n");
-    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) + CameraBlock(8, 30, "0 0 10", "0 0 -1") +
+    const std::string obj =
+        testing::WriteTestFile("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 2\n");
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) +
+                             CameraBlock(8, 30, "0 0 10", "0 0 -1") +
                              ObjectBlock(0, "cube", 0, "0 0 0", "0 0 0", "1 1 1") +
                              ObjectBlock(1, obj, 0, "0 0 0", "0 0 0", "1 1 1");
     const auto meshes = LoadSceneMeshes(testing::ParseMeshScene(text));
     ASSERT_EQ(meshes->warnings.size(), 1u);
-    EXPECT_NE(meshes->warnings[0].find(":5:1: warning: 1 line or point element ignored"), std::string::npos);
+    EXPECT_NE(meshes->warnings[0].find(":5:1: warning: 1 line or point element ignored"),
+              std::string::npos);
     EXPECT_NE(meshes->warnings[0].find("note: in the OBJ file of OBJECT 1"), std::string::npos);
     EXPECT_THROW(LoadSceneMeshes(testing::ParseMeshScene(text), {.strict = true}), SceneError);
 }

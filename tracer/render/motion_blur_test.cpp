@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/film.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/film.h"
 #include "tracer/render/mesh_test_util.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"
@@ -38,17 +38,22 @@ struct Keyframe {
 std::string CameraText(const Keyframe& eye, const Keyframe& view = {"0 0 -1", "0 0 -1"}) {
     std::ostringstream s;
     s << "CAMERA\nRES " << kWidth << " " << kHeight << "\nFOVY " << kFovy
-      << "\nITERATIONS 16\nFILE test.png\nframe 0\nEYE " << eye.a << "\nVIEW " << view.a << "\nUP 0 1 0\n";
-    if (!eye.b.empty()) s << "frame 1\nEYE " << eye.b << "\nVIEW " << view.b << "\nUP 0 1 0\n";
+      << "\nITERATIONS 16\nFILE test.png\nframe 0\nEYE " << eye.a << "\nVIEW " << view.a
+      << "\nUP 0 1 0\n";
+    if (!eye.b.empty())
+        s << "frame 1\nEYE " << eye.b << "\nVIEW " << view.b << "\nUP 0 1 0\n";
     return s.str() + "\n";
 }
 
 std::string ObjectText(int id, const std::string& type, int material, const Keyframe& trans,
-                   const Keyframe& rotat = {"0 0 0", "0 0 0"}, const Keyframe& scale = {"1 1 1", "1 1 1"}) {
+                       const Keyframe& rotat = {"0 0 0", "0 0 0"},
+                       const Keyframe& scale = {"1 1 1", "1 1 1"}) {
     std::ostringstream s;
-    s << "OBJECT " << id << "\n" << type << "\nmaterial " << material << "\nframe 0\nTRANS " << trans.a
-      << "\nROTAT " << rotat.a << "\nSCALE " << scale.a << "\n";
-    if (!trans.b.empty()) s << "frame 1\nTRANS " << trans.b << "\nROTAT " << rotat.b << "\nSCALE " << scale.b << "\n";
+    s << "OBJECT " << id << "\n"
+      << type << "\nmaterial " << material << "\nframe 0\nTRANS " << trans.a << "\nROTAT "
+      << rotat.a << "\nSCALE " << scale.a << "\n";
+    if (!trans.b.empty())
+        s << "frame 1\nTRANS " << trans.b << "\nROTAT " << rotat.b << "\nSCALE " << scale.b << "\n";
     return s.str() + "\n";
 }
 
@@ -72,16 +77,20 @@ FilmSums Render(const Scene& scene, MotionBlur motion, int64_t spp, uint32_t see
                 GpuSceneData* built = nullptr) {
     GpuSceneData data = BuildGpuScene(scene, 0, motion);
     PathTracer tracer(vk::DefaultContext(), data);
-    const RenderSettings s{.width = kWidth, .height = kHeight, .spp = spp, .seed = seed, .maxDepth = 4};
-    FilmSums film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, kWidth, kHeight), {}, nullptr, nullptr);
-    if (built) *built = std::move(data);
+    const RenderSettings s{
+        .width = kWidth, .height = kHeight, .spp = spp, .seed = seed, .maxDepth = 4};
+    FilmSums film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, kWidth, kHeight), {},
+                                  nullptr, nullptr);
+    if (built)
+        *built = std::move(data);
     return film;
 }
 
 // Fraction of the shutter during which a sphere whose centre moves linearly from c0 to c1 and
 // whose radius grows linearly from r0 to r1 covers the ray from eye along d (unit): where
 // |offset of the centre from the line|^2 - r^2, a quadratic in t, is negative.
-double CoveredTime(glm::dvec3 eye, glm::dvec3 d, glm::dvec3 c0, glm::dvec3 c1, double r0, double r1) {
+double CoveredTime(glm::dvec3 eye, glm::dvec3 d, glm::dvec3 c0, glm::dvec3 c1, double r0,
+                   double r1) {
     const glm::dvec3 w0 = c0 - eye, motion = c1 - c0;
     const glm::dvec3 p = w0 - glm::dot(w0, d) * d;  // centre's offset from the line at t = 0
     const glm::dvec3 q = motion - glm::dot(motion, d) * d;
@@ -93,7 +102,8 @@ double CoveredTime(glm::dvec3 eye, glm::dvec3 d, glm::dvec3 c0, glm::dvec3 c1, d
     if (a != 0.0 && disc > 0.0) {
         for (double sign : {-1.0, 1.0}) {
             const double t = (-b + sign * std::sqrt(disc)) / (2.0 * a);
-            if (t > 0.0 && t < 1.0) cuts.push_back(t);
+            if (t > 0.0 && t < 1.0)
+                cuts.push_back(t);
         }
     } else if (a == 0.0 && b != 0.0 && -c / b > 0.0 && -c / b < 1.0) {
         cuts.push_back(-c / b);
@@ -102,15 +112,16 @@ double CoveredTime(glm::dvec3 eye, glm::dvec3 d, glm::dvec3 c0, glm::dvec3 c1, d
     double covered = 0.0;
     for (size_t i = 0; i + 1 < cuts.size(); ++i) {
         const double t = 0.5 * (cuts[i] + cuts[i + 1]);
-        if ((a * t + b) * t + c < 0.0) covered += cuts[i + 1] - cuts[i];
+        if ((a * t + b) * t + c < 0.0)
+            covered += cuts[i + 1] - cuts[i];
     }
     return covered;
 }
 
 // Expected mean of each pixel: the covered time averaged over a grid of film points in it,
 // through the frame-0 camera (a camera that only translates is the sphere moving the other way).
-std::vector<double> ExpectedCoverage(const Scene& scene, glm::dvec3 c0, glm::dvec3 c1, double r0 = kRadius,
-                                     double r1 = kRadius) {
+std::vector<double> ExpectedCoverage(const Scene& scene, glm::dvec3 c0, glm::dvec3 c1,
+                                     double r0 = kRadius, double r1 = kRadius) {
     const CameraBasis b = ComputeCameraBasis(scene.camera, 0, kWidth, kHeight);
     constexpr int kGrid = 24;
     std::vector<double> expected(size_t(kWidth) * kHeight);
@@ -119,10 +130,11 @@ std::vector<double> ExpectedCoverage(const Scene& scene, glm::dvec3 c0, glm::dve
             double sum = 0.0;
             for (int j = 0; j < kGrid; ++j) {
                 for (int i = 0; i < kGrid; ++i) {
-                    const glm::vec2 film(float(x) + (float(i) + 0.5f) / kGrid, float(y) + (float(j) + 0.5f) / kGrid);
+                    const glm::vec2 film(float(x) + (float(i) + 0.5f) / kGrid,
+                                         float(y) + (float(j) + 0.5f) / kGrid);
                     const Ray ray = GeneratePrimaryRay(b, film, glm::vec2(0.0f), kWidth, kHeight);
-                    sum += CoveredTime(glm::dvec3(ray.origin), glm::normalize(glm::dvec3(ray.direction)), c0, c1,
-                                       r0, r1);
+                    sum += CoveredTime(glm::dvec3(ray.origin),
+                                       glm::normalize(glm::dvec3(ray.direction)), c0, c1, r0, r1);
                 }
             }
             expected[size_t(y) * kWidth + x] = sum / (kGrid * kGrid);
@@ -144,8 +156,8 @@ void ExpectCoverage(const FilmSums& film, const std::vector<double>& expected) {
         const double p = expected[i], m = mean.rgb[3 * i];
         const double sigma = std::sqrt(std::max(p * (1.0 - p), 0.0) / n);
         if (std::abs(m - p) > 5.0 * sigma + 0.01 && failures++ < 10) {
-            ADD_FAILURE() << "pixel (" << i % kWidth << ", " << i / kWidth << "): mean " << m << ", expected " << p
-                          << " +- " << sigma;
+            ADD_FAILURE() << "pixel (" << i % kWidth << ", " << i / kWidth << "): mean " << m
+                          << ", expected " << p << " +- " << sigma;
         }
         if (p > 0.05 && p < 0.95) {
             chi2 += (m - p) * (m - p) / (sigma * sigma);
@@ -155,14 +167,16 @@ void ExpectCoverage(const FilmSums& film, const std::vector<double>& expected) {
     }
     EXPECT_EQ(failures, 0);
     ASSERT_GT(partial, 200) << "the test scene must blur most of the sphere's pixels";
-    EXPECT_LT(chi2 / partial, 1.5) << partial << " partly covered pixels, mean coverage " << partialSum / partial;
+    EXPECT_LT(chi2 / partial, 1.5)
+        << partial << " partly covered pixels, mean coverage " << partialSum / partial;
 }
 
 const Keyframe kStill{"0 0 10", ""};
 
 std::string MovingSphere(int clutter = 0) {
     return Materials() + CameraText({"0 0 10", "0 0 10"}) +
-           ObjectText(0, "sphere", 0, {"-1.5 0.2 0", "1.5 -0.3 0"}, {"0 0 0", "0 0 0"}, {"2 2 2", "2 2 2"}) +
+           ObjectText(0, "sphere", 0, {"-1.5 0.2 0", "1.5 -0.3 0"}, {"0 0 0", "0 0 0"},
+                      {"2 2 2", "2 2 2"}) +
            Clutter(1, clutter);
 }
 
@@ -185,11 +199,12 @@ TEST(MotionBlur, MovingSphereThroughTheTopLevelBvhSweptBounds) {
 
 TEST(MotionBlur, GrowingSphereWithOrWithoutTurning) {
     // SCALE 1.6 -> 2.6: the radius grows linearly, 0.8 -> 1.3, at a fixed ROTAT or turning.
-    for (const Keyframe& rotat : {Keyframe{"20 30 40", "20 30 40"}, Keyframe{"20 30 40", "-50 80 10"}}) {
-        const Scene scene = ParseSceneText(
-            Materials() + CameraText({"0 0 10", "0 0 10"}) +
-                ObjectText(0, "sphere", 0, {"-1.2 0 0", "1.2 0.3 0"}, rotat, {"1.6 1.6 1.6", "2.6 2.6 2.6"}),
-            "test.txt", ".");
+    for (const Keyframe& rotat :
+         {Keyframe{"20 30 40", "20 30 40"}, Keyframe{"20 30 40", "-50 80 10"}}) {
+        const Scene scene = ParseSceneText(Materials() + CameraText({"0 0 10", "0 0 10"}) +
+                                               ObjectText(0, "sphere", 0, {"-1.2 0 0", "1.2 0.3 0"},
+                                                          rotat, {"1.6 1.6 1.6", "2.6 2.6 2.6"}),
+                                           "test.txt", ".");
         GpuSceneData data;
         const FilmSums film = Render(scene, MotionBlur::On, 256, 9, &data);
         ASSERT_TRUE(data.HasMotion());
@@ -200,9 +215,10 @@ TEST(MotionBlur, GrowingSphereWithOrWithoutTurning) {
 TEST(MotionBlur, MovingCameraBlursAsTheSceneMovingTheOtherWay) {
     // The camera slides from (1.5, -0.2) to (-1.5, 0.3) past a still sphere: seen from its first
     // position, the sphere moves from (0, 0) to (3, -0.5).
-    const Scene scene = ParseSceneText(Materials() + CameraText({"1.5 -0.2 10", "-1.5 0.3 10"}) +
-                                           ObjectText(0, "sphere", 0, {"0 0 0", ""}, {"0 0 0", ""}, {"2 2 2", ""}),
-                                       "test.txt", ".");
+    const Scene scene =
+        ParseSceneText(Materials() + CameraText({"1.5 -0.2 10", "-1.5 0.3 10"}) +
+                           ObjectText(0, "sphere", 0, {"0 0 0", ""}, {"0 0 0", ""}, {"2 2 2", ""}),
+                       "test.txt", ".");
     GpuSceneData data;
     const FilmSums film = Render(scene, MotionBlur::On, 256, 5, &data);
     ASSERT_TRUE(data.HasMotion());
@@ -213,19 +229,27 @@ TEST(MotionBlur, MovingCameraBlursAsTheSceneMovingTheOtherWay) {
 TEST(MotionBlur, WithoutMotionBlurTheImageIsFrameZerosBitForBit) {
     const Scene moving = ParseSceneText(MovingSphere(), "test.txt", ".");
     const Scene frameZero = ParseSceneText(
-        Materials() + CameraText(kStill) + ObjectText(0, "sphere", 0, {"-1.5 0.2 0", ""}, {"0 0 0", ""}, {"2 2 2", ""}),
+        Materials() + CameraText(kStill) +
+            ObjectText(0, "sphere", 0, {"-1.5 0.2 0", ""}, {"0 0 0", ""}, {"2 2 2", ""}),
         "test.txt", ".");
     const FilmSums reference = Render(frameZero, MotionBlur::Off, 16);
-    for (const auto& [scene, motion] : {std::pair{&moving, MotionBlur::Off}, std::pair{&frameZero, MotionBlur::On}}) {
+    for (const auto& [scene, motion] :
+         {std::pair{&moving, MotionBlur::Off}, std::pair{&frameZero, MotionBlur::On}}) {
         const FilmSums film = Render(*scene, motion, 16);
         ASSERT_EQ(film.sum.size(), reference.sum.size());
-        EXPECT_EQ(std::memcmp(film.sum.data(), reference.sum.data(), film.sum.size() * sizeof(glm::vec4)), 0);
-        EXPECT_EQ(std::memcmp(film.sumSq.data(), reference.sumSq.data(), film.sum.size() * sizeof(glm::vec4)), 0);
+        EXPECT_EQ(
+            std::memcmp(film.sum.data(), reference.sum.data(), film.sum.size() * sizeof(glm::vec4)),
+            0);
+        EXPECT_EQ(std::memcmp(film.sumSq.data(), reference.sumSq.data(),
+                              film.sum.size() * sizeof(glm::vec4)),
+                  0);
     }
     // And the sharp frame differs from the blurred one, so the comparison above can fail.
-    const ImageRGB sharp = FilmMean(reference), blurred = FilmMean(Render(moving, MotionBlur::On, 16));
+    const ImageRGB sharp = FilmMean(reference),
+                   blurred = FilmMean(Render(moving, MotionBlur::On, 16));
     double difference = 0.0;
-    for (size_t i = 0; i < sharp.rgb.size(); ++i) difference += std::abs(sharp.rgb[i] - blurred.rgb[i]);
+    for (size_t i = 0; i < sharp.rgb.size(); ++i)
+        difference += std::abs(sharp.rgb[i] - blurred.rgb[i]);
     EXPECT_GT(difference / double(sharp.rgb.size()), 0.05);
 }
 
@@ -250,7 +274,8 @@ TEST(MotionBlur, StillSceneWithMotionBlurIsTheSameRender) {
     const FilmSums with = Render(scene, MotionBlur::On, 8, 6, &data);
     EXPECT_FALSE(data.HasMotion());
     const FilmSums without = Render(scene, MotionBlur::Off, 8, 6);
-    EXPECT_EQ(std::memcmp(with.sum.data(), without.sum.data(), with.sum.size() * sizeof(glm::vec4)), 0);
+    EXPECT_EQ(std::memcmp(with.sum.data(), without.sum.data(), with.sum.size() * sizeof(glm::vec4)),
+              0);
 }
 
 TEST(MotionBlur, InterpolatedTransformsEqualTheParsersComposition) {
@@ -261,7 +286,8 @@ TEST(MotionBlur, InterpolatedTransformsEqualTheParsersComposition) {
     GpuSceneData data;
     const FilmSums forced = Render(scene, MotionBlur::Always, 64, 7, &data);
     ASSERT_TRUE(data.HasMotion());
-    const FilmSums plain = Render(ParseSceneText(StillLitScene(false), "test.txt", "."), MotionBlur::Off, 64, 7);
+    const FilmSums plain =
+        Render(ParseSceneText(StillLitScene(false), "test.txt", "."), MotionBlur::Off, 64, 7);
     const ImageRGB a = FilmMean(forced), b = FilmMean(plain);
     const ImageRGB va = FilmVarianceOfMean(forced), vb = FilmVarianceOfMean(plain);
     int outliers = 0;
@@ -269,7 +295,8 @@ TEST(MotionBlur, InterpolatedTransformsEqualTheParsersComposition) {
     for (size_t i = 0; i < a.rgb.size(); ++i) {
         meanA += a.rgb[i];
         meanB += b.rgb[i];
-        if (std::abs(a.rgb[i] - b.rgb[i]) > 4.0 * std::sqrt(va.rgb[i] + vb.rgb[i]) + 1e-3) ++outliers;
+        if (std::abs(a.rgb[i] - b.rgb[i]) > 4.0 * std::sqrt(va.rgb[i] + vb.rgb[i]) + 1e-3)
+            ++outliers;
     }
     EXPECT_GT(meanB / double(a.rgb.size()), 0.05);  // the scene is lit
     EXPECT_NEAR(meanA, meanB, 1e-3 * std::abs(meanB));
@@ -283,8 +310,10 @@ void ExpectMovingFurnace(const std::string& enclosure) {
     const Scene scene = ParseSceneText(
         MaterialBlock(0, "1 1 1", 0, 0, 0, 1) + MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0) +
             CameraText({"0 0 1.5", "0 0 1.5"}) +  // the object fills the view at all times
-            ObjectText(0, enclosure, 0, {"0 0.5 0", "1 0 0.5"}, {"0 0 0", "20 40 -30"}, {"12 30 20", "30 20 25"}) +
-            ObjectText(1, "sphere", 1, {"0 0 0", "0.2 0.1 -0.3"}, {"0 0 0", "0 0 0"}, {"2 2 2", "2.2 2.2 2.2"}),
+            ObjectText(0, enclosure, 0, {"0 0.5 0", "1 0 0.5"}, {"0 0 0", "20 40 -30"},
+                       {"12 30 20", "30 20 25"}) +
+            ObjectText(1, "sphere", 1, {"0 0 0", "0.2 0.1 -0.3"}, {"0 0 0", "0 0 0"},
+                       {"2 2 2", "2.2 2.2 2.2"}),
         "test.txt", ".");
     GpuSceneData data;
     const FilmSums film = Render(scene, MotionBlur::On, 32, 8, &data);
@@ -299,8 +328,12 @@ void ExpectMovingFurnace(const std::string& enclosure) {
     EXPECT_NEAR(sum / n, 0.5, 4.0 * std::sqrt(var) / n + 1e-4) << enclosure;
 }
 
-TEST(MotionBlur, DiffuseInAMovingCubeFurnaceReflectsItsAlbedo) { ExpectMovingFurnace("cube"); }
-TEST(MotionBlur, DiffuseInAMovingEllipsoidFurnaceReflectsItsAlbedo) { ExpectMovingFurnace("sphere"); }
+TEST(MotionBlur, DiffuseInAMovingCubeFurnaceReflectsItsAlbedo) {
+    ExpectMovingFurnace("cube");
+}
+TEST(MotionBlur, DiffuseInAMovingEllipsoidFurnaceReflectsItsAlbedo) {
+    ExpectMovingFurnace("sphere");
+}
 
 TEST(MotionBlur, MovingMeshBlursAsTheSameAnalyticCube) {
     // The mesh kernel: an OBJ of the format's cube moving and turning through the shutter blurs
@@ -308,7 +341,8 @@ TEST(MotionBlur, MovingMeshBlursAsTheSameAnalyticCube) {
     const std::string obj = testing::WriteCubeObj("motion_cube.obj");
     const auto scene = [&](const std::string& type) {
         return testing::ParseMeshScene(Materials() + CameraText({"0 0 10", "0 0 10"}) +
-                                       ObjectText(0, type, 0, {"-1.5 0.2 0", "1.5 -0.3 0"}, {"10 20 30", "40 -30 90"},
+                                       ObjectText(0, type, 0, {"-1.5 0.2 0", "1.5 -0.3 0"},
+                                                  {"10 20 30", "40 -30 90"},
                                                   {"1.5 1.2 1", "1 1.5 1.2"}));
     };
     GpuSceneData meshData;
@@ -319,8 +353,11 @@ TEST(MotionBlur, MovingMeshBlursAsTheSameAnalyticCube) {
     int differing = 0, blurred = 0;
     for (size_t i = 0; i < a.rgb.size(); i += 3) {
         const double p = 0.5 * (a.rgb[i] + b.rgb[i]);
-        if (p > 0.05 && p < 0.95) ++blurred;
-        if (std::abs(a.rgb[i] - b.rgb[i]) > 4.0 * std::sqrt(std::max(p * (1.0 - p), 0.01) * 2.0 / 128.0)) ++differing;
+        if (p > 0.05 && p < 0.95)
+            ++blurred;
+        if (std::abs(a.rgb[i] - b.rgb[i]) >
+            4.0 * std::sqrt(std::max(p * (1.0 - p), 0.01) * 2.0 / 128.0))
+            ++differing;
     }
     EXPECT_GT(blurred, 200);
     EXPECT_LE(differing, 2) << "of " << a.rgb.size() / 3 << " pixels";
@@ -332,9 +369,10 @@ TEST(MotionBlur, TopLevelBoundsHoldEveryShapeThroughTheShutter) {
     std::string text = Materials() + CameraText({"0 0 30", "0 0 30"});
     for (int i = 0; i < 30; ++i) {
         const std::string a = std::to_string(i % 6 - 3) + " " + std::to_string(i / 6 - 2) + " 0";
-        const std::string b = std::to_string(i % 5 - 2) + " " + std::to_string(i / 5 - 3) + " " + std::to_string(i % 3);
+        const std::string b = std::to_string(i % 5 - 2) + " " + std::to_string(i / 5 - 3) + " " +
+                              std::to_string(i % 3);
         text += ObjectText(i, "cube", 1, {a, b}, {"0 10 20", std::to_string(30 * i) + " 90 -45"},
-                       {"1 0.5 2", "0.3 " + std::to_string(1 + i % 4) + " 1"});
+                           {"1 0.5 2", "0.3 " + std::to_string(1 + i % 4) + " 1"});
     }
     const Scene scene = ParseSceneText(text, "test.txt", ".");
     const GpuSceneData data = BuildGpuScene(scene, 0, MotionBlur::On);
@@ -342,7 +380,8 @@ TEST(MotionBlur, TopLevelBoundsHoldEveryShapeThroughTheShutter) {
     ASSERT_GT(data.topNodes.size(), 1u);
     int checked = 0;
     for (const gpu::GpuBvhNode& node : data.topNodes) {
-        const uint32_t offset = std::bit_cast<uint32_t>(node.lo.w), count = std::bit_cast<uint32_t>(node.hi.w);
+        const uint32_t offset = std::bit_cast<uint32_t>(node.lo.w),
+                       count = std::bit_cast<uint32_t>(node.hi.w);
         for (uint32_t slot = offset; slot < offset + count; ++slot) {
             const Object& obj = scene.objects[data.topShapes[slot]];
             const ObjectFrame &f0 = obj.FrameAt(0), &f1 = obj.FrameAt(1);
@@ -354,7 +393,8 @@ TEST(MotionBlur, TopLevelBoundsHoldEveryShapeThroughTheShutter) {
                 f.scale = glm::mix(f0.scale, f1.scale, t);
                 const glm::dmat4 m = ShiftedObjectToWorld(f, data.origin);
                 for (int c = 0; c < 8; ++c) {
-                    const glm::dvec3 corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+                    const glm::dvec3 corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5,
+                                            c & 4 ? 0.5 : -0.5);
                     const glm::vec3 p(m * glm::dvec4(corner, 1.0));
                     EXPECT_TRUE(glm::all(glm::greaterThanEqual(p, glm::vec3(node.lo))) &&
                                 glm::all(glm::lessThanEqual(p, glm::vec3(node.hi))))

@@ -8,7 +8,9 @@
 namespace aperture {
 
 // Every device runs the megakernel, so this follows MegakernelSupport() (no wavefront yet).
-IntegratorSupport MultiDeviceSupport() { return MegakernelSupport(); }
+IntegratorSupport MultiDeviceSupport() {
+    return MegakernelSupport();
+}
 
 namespace {
 
@@ -20,11 +22,15 @@ public:
 
     IntegratorKind Kind() const override { return IntegratorKind::MultiDevice; }
 
-    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera, const ProgressFn& progress,
-                    const std::atomic<bool>* stop, RenderStats* stats) override {
+    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
+                    const ProgressFn& progress, const std::atomic<bool>* stop,
+                    RenderStats* stats) override {
         MultiDeviceResult result = renderer_.Render(settings, multi_, camera, progress, stop);
-        if (stats) *stats = result.stats;
-        last_ = {.devices = std::move(result.devices), .schedule = result.schedule, .chunkSpp = result.chunkSpp};
+        if (stats)
+            *stats = result.stats;
+        last_ = {.devices = std::move(result.devices),
+                 .schedule = result.schedule,
+                 .chunkSpp = result.chunkSpp};
         return std::move(result.film);
     }
 
@@ -36,13 +42,15 @@ public:
         report.geometry = variant.geometry;
         report.regeneratePaths = variant.regeneratePaths;
         int64_t total = 0;
-        for (const DeviceShare& d : report.devices) total += d.spp;
+        for (const DeviceShare& d : report.devices)
+            total += d.spp;
         for (const DeviceShare& d : report.devices) {
             char line[256];
-            std::snprintf(line, sizeof line, "device %u (%s): %lld spp (%.1f%%) in %d chunk(s), %.2f s, %s",
-                          d.index, d.name.c_str(), (long long)d.spp,
-                          total > 0 ? 100.0 * double(d.spp) / double(total) : 0.0, d.chunks, d.seconds,
-                          FormatSampleRate(d.samplesPerSecond).c_str());
+            std::snprintf(line, sizeof line,
+                          "device %u (%s): %lld spp (%.1f%%) in %d chunk(s), %.2f s, %s", d.index,
+                          d.name.c_str(), (long long)d.spp,
+                          total > 0 ? 100.0 * double(d.spp) / double(total) : 0.0, d.chunks,
+                          d.seconds, FormatSampleRate(d.samplesPerSecond).c_str());
             report.notes.push_back(line);
         }
         return report;

@@ -38,7 +38,8 @@ namespace aperture {
 /// indices into `devices` (as `aperture list-devices` prints them; an index may repeat to open
 /// several logical devices on one physical device). Throws std::runtime_error naming the bad
 /// entry, or the out-of-range index and the available devices.
-std::vector<uint32_t> ResolveDeviceList(const std::string& spec, const std::vector<vk::DeviceInfo>& devices);
+std::vector<uint32_t> ResolveDeviceList(const std::string& spec,
+                                        const std::vector<vk::DeviceInfo>& devices);
 
 /// One context per entry of `indices`, opened in order on this thread (volk's global function
 /// pointers are written while contexts are created). With more than one context, volk's
@@ -51,11 +52,11 @@ std::vector<std::unique_ptr<vk::Context>> CreateDeviceContexts(const std::vector
 int64_t DefaultChunkSpp(int64_t spp);
 
 struct MultiDeviceResult {
-    FilmSums film;             // film.spp = the exact total over all devices
-    RenderStats stats;         // counters summed; seconds = wall time of the whole render
+    FilmSums film;      // film.spp = the exact total over all devices
+    RenderStats stats;  // counters summed; seconds = wall time of the whole render
     std::vector<DeviceShare> devices;
-    std::string schedule;      // "dynamic", "deterministic" or "deterministic-static"
-    int64_t chunkSpp = 0;      // the deterministic grid's chunk (0 in dynamic mode)
+    std::string schedule;  // "dynamic", "deterministic" or "deterministic-static"
+    int64_t chunkSpp = 0;  // the deterministic grid's chunk (0 in dynamic mode)
 };
 
 class MultiDeviceRenderer {

@@ -28,11 +28,13 @@ constexpr int kRes = 16;
 // The default test device (APERTURE_DEVICE when it is an index, else the first CPU device,
 // else device 0), opened twice.
 uint32_t TestDeviceIndex() {
-    if (const char* env = std::getenv("APERTURE_DEVICE"); env && *env && std::strspn(env, "0123456789") == std::strlen(env)) {
+    if (const char* env = std::getenv("APERTURE_DEVICE");
+        env && *env && std::strspn(env, "0123456789") == std::strlen(env)) {
         return uint32_t(std::atoi(env));
     }
     for (const vk::DeviceInfo& d : vk::ListDevices()) {
-        if (d.type == VK_PHYSICAL_DEVICE_TYPE_CPU) return d.index;
+        if (d.type == VK_PHYSICAL_DEVICE_TYPE_CPU)
+            return d.index;
     }
     return 0;
 }
@@ -49,7 +51,8 @@ struct Fixture {
     Fixture() {
         const uint32_t index = TestDeviceIndex();
         contexts = CreateDeviceContexts({index, index}, false);
-        scene = ParseSceneText(MaterialBlock(0, "0.7 0.6 0.5", 0, 0, 0, 0) + MaterialBlock(1, "1 1 1", 0, 0, 0, 5) +
+        scene = ParseSceneText(MaterialBlock(0, "0.7 0.6 0.5", 0, 0, 0, 0) +
+                                   MaterialBlock(1, "1 1 1", 0, 0, 0, 5) +
                                    MaterialBlock(2, "0.2 0.5 0.8", 0, 0, 0, 0) +
                                    CameraBlock(kRes, 40.0f, "0 0 2", "0 0 -1") +
                                    ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "8 8 8") +
@@ -58,7 +61,8 @@ struct Fixture {
                                "multi.txt", ".");
         gpu = BuildGpuScene(scene, 0);
         camera = ComputeCameraBasis(scene.camera, 0, kRes, kRes);
-        pair = std::make_unique<MultiDeviceRenderer>(std::vector<vk::Context*>{contexts[0].get(), contexts[1].get()}, gpu);
+        pair = std::make_unique<MultiDeviceRenderer>(
+            std::vector<vk::Context*>{contexts[0].get(), contexts[1].get()}, gpu);
         single = std::make_unique<PathTracer>(*contexts[0], gpu);
     }
 };
@@ -69,7 +73,11 @@ Fixture& F() {
 }
 
 RenderSettings Settings(int64_t spp, uint32_t seed, double batchSeconds = 1e-4) {
-    return RenderSettings{.width = kRes, .height = kRes, .spp = spp, .seed = seed, .maxDepth = 8,
+    return RenderSettings{.width = kRes,
+                          .height = kRes,
+                          .spp = spp,
+                          .seed = seed,
+                          .maxDepth = 8,
                           .targetBatchSeconds = batchSeconds};
 }
 
@@ -88,7 +96,9 @@ bool SameBits(const FilmSums& a, const FilmSums& b) {
 }
 
 validation::Estimate EstimateOf(const FilmSums& film) {
-    return {.mean = FilmMean(film), .varianceOfMean = FilmVarianceOfMean(film), .samplesPerPixel = double(film.spp)};
+    return {.mean = FilmMean(film),
+            .varianceOfMean = FilmVarianceOfMean(film),
+            .samplesPerPixel = double(film.spp)};
 }
 
 TEST(ResolveDeviceList, AcceptsIndicesRepeatsAndAll) {
@@ -99,11 +109,13 @@ TEST(ResolveDeviceList, AcceptsIndicesRepeatsAndAll) {
     EXPECT_EQ(ResolveDeviceList("0,0", devices), (std::vector<uint32_t>{0, 0}));
     EXPECT_EQ(ResolveDeviceList("2,1", devices), (std::vector<uint32_t>{2, 1}));
     EXPECT_EQ(ResolveDeviceList("all", devices), (std::vector<uint32_t>{1, 2}));  // GPUs only
-    EXPECT_EQ(ResolveDeviceList("all", {devices[0]}), (std::vector<uint32_t>{0}));  // no GPU: the CPU
+    EXPECT_EQ(ResolveDeviceList("all", {devices[0]}),
+              (std::vector<uint32_t>{0}));  // no GPU: the CPU
 }
 
 TEST(ResolveDeviceList, OutOfRangeIndexNamesItAndTheDevices) {
-    const std::vector<vk::DeviceInfo> devices = {{.index = 0, .name = "llvmpipe (LLVM 15.0.6, 256 bits)",
+    const std::vector<vk::DeviceInfo> devices = {{.index = 0,
+                                                  .name = "llvmpipe (LLVM 15.0.6, 256 bits)",
                                                   .type = VK_PHYSICAL_DEVICE_TYPE_CPU}};
     try {
         ResolveDeviceList("0,3", devices);
@@ -116,7 +128,8 @@ TEST(ResolveDeviceList, OutOfRangeIndexNamesItAndTheDevices) {
 }
 
 TEST(ResolveDeviceList, RejectsMalformedLists) {
-    const std::vector<vk::DeviceInfo> devices = {{.index = 0, .name = "llvmpipe"}, {.index = 1, .name = "gpu"}};
+    const std::vector<vk::DeviceInfo> devices = {{.index = 0, .name = "llvmpipe"},
+                                                 {.index = 1, .name = "gpu"}};
     for (const std::string bad : {"", "0,", ",1", "0,,1", "x", "-1", "0;1", "1 ", "ALL"}) {
         EXPECT_THROW(ResolveDeviceList(bad, devices), std::runtime_error) << "'" << bad << "'";
     }
@@ -148,8 +161,11 @@ TEST(MultiDevice, TotalIsExactAndTheSamplesAreThoseOfOneDevice) {
     for (size_t i = 0; i < one.sum.size(); ++i) {
         EXPECT_EQ(m.film.sum[i].a, one.sum[i].a) << "pixel " << i;
         for (int c = 0; c < 3; ++c) {
-            EXPECT_NEAR(m.film.sum[i][c], one.sum[i][c], 2e-5 * std::abs(one.sum[i][c]) + 1e-7) << "pixel " << i;
-            EXPECT_NEAR(m.film.sumSq[i][c], one.sumSq[i][c], 2e-5 * std::abs(one.sumSq[i][c]) + 1e-7) << "pixel " << i;
+            EXPECT_NEAR(m.film.sum[i][c], one.sum[i][c], 2e-5 * std::abs(one.sum[i][c]) + 1e-7)
+                << "pixel " << i;
+            EXPECT_NEAR(m.film.sumSq[i][c], one.sumSq[i][c],
+                        2e-5 * std::abs(one.sumSq[i][c]) + 1e-7)
+                << "pixel " << i;
         }
     }
 }
@@ -161,14 +177,16 @@ TEST(MultiDevice, EverySampleIndexOnceEvenWithTinyChunks) {
     const MultiDeviceResult m = RenderPair(s);
     EXPECT_EQ(m.film.spp, 100);
     EXPECT_EQ(m.stats.nonFiniteSamples, uint64_t(kRes * kRes * 15));
-    for (const glm::vec4& p : m.film.sum) ASSERT_EQ(p.a, 85.0f);
+    for (const glm::vec4& p : m.film.sum)
+        ASSERT_EQ(p.a, 85.0f);
 }
 
 TEST(MultiDevice, ImageIsStatisticallyEqualToAnIndependentOneDeviceRender) {
     const int64_t spp = 256;
     const MultiDeviceResult m = RenderPair(Settings(spp, 21, 2e-3));
     const FilmSums one = RenderOne(Settings(spp, 22, 0.2));
-    const validation::PixelTestResult r = validation::PixelTest(EstimateOf(m.film), EstimateOf(one));
+    const validation::PixelTestResult r =
+        validation::PixelTest(EstimateOf(m.film), EstimateOf(one));
     EXPECT_TRUE(r.passed) << validation::Describe(r);
 }
 
@@ -207,10 +225,12 @@ TEST(MultiDevice, DeterministicScheduleIsBitwiseReproducibleAndAnOrderedMergeOfI
     EXPECT_TRUE(SameBits(a.film, oracle));
 
     // One chunk of the whole budget is exactly a plain one-device render.
-    const MultiDeviceResult whole = RenderPair(Settings(spp, 5), {.deterministic = true, .chunkSpp = spp});
+    const MultiDeviceResult whole =
+        RenderPair(Settings(spp, 5), {.deterministic = true, .chunkSpp = spp});
     EXPECT_TRUE(SameBits(whole.film, RenderOne(Settings(spp, 5, 0.2))));
     // The grid is part of the result: another chunk size sums in another order.
-    EXPECT_FALSE(SameBits(a.film, RenderPair(Settings(spp, 5), {.deterministic = true, .chunkSpp = 9}).film));
+    EXPECT_FALSE(SameBits(
+        a.film, RenderPair(Settings(spp, 5), {.deterministic = true, .chunkSpp = 9}).film));
 }
 
 TEST(MultiDevice, TimeLimitAndStopEndTheRenderWithAnExactCount) {
@@ -222,12 +242,14 @@ TEST(MultiDevice, TimeLimitAndStopEndTheRenderWithAnExactCount) {
     s.timeLimit = 0.4;
     int64_t lastProgress = 0;
     const MultiDeviceResult m = F().pair->Render(
-        s, {}, F().camera, [&](int64_t done, double) { lastProgress = std::max(lastProgress, done); }, nullptr);
+        s, {}, F().camera,
+        [&](int64_t done, double) { lastProgress = std::max(lastProgress, done); }, nullptr);
     EXPECT_LT(m.stats.seconds, 3.0);
     EXPECT_GT(m.film.spp, 0);
     EXPECT_EQ(m.devices[0].spp + m.devices[1].spp, m.film.spp);
     EXPECT_EQ(lastProgress, m.film.spp);
-    for (const glm::vec4& p : m.film.sum) ASSERT_EQ(p.a, float(m.film.spp));  // every pixel, every sample
+    for (const glm::vec4& p : m.film.sum)
+        ASSERT_EQ(p.a, float(m.film.spp));  // every pixel, every sample
 }
 
 }  // namespace

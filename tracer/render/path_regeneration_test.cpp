@@ -34,9 +34,16 @@ Result RenderWith(const Scene& scene, RegenerateChoice regenerate, KernelChoice 
     PathTracer tracer(vk::DefaultContext(), data);
     // A tiny batch target makes the batches 1, 2, 4, ... spp: regeneration spans several
     // samples per lane only within a batch, so both the first and the later batches are covered.
-    const RenderSettings s{.width = 16, .height = 16, .spp = 11, .seed = 3, .maxDepth = 12,
-                           .integrator = integrator, .targetBatchSeconds = 1e9,
-                           .injectNanEvery = injectNanEvery, .kernel = kernel, .regenerate = regenerate};
+    const RenderSettings s{.width = 16,
+                           .height = 16,
+                           .spp = 11,
+                           .seed = 3,
+                           .maxDepth = 12,
+                           .integrator = integrator,
+                           .targetBatchSeconds = 1e9,
+                           .injectNanEvery = injectNanEvery,
+                           .kernel = kernel,
+                           .regenerate = regenerate};
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 16, 16);
     Result r;
     r.variant = tracer.VariantFor(s, camera);
@@ -56,15 +63,17 @@ Scene EveryMaterial() {
     const std::string medium =
         "MATERIAL 4\nRGB 0.9 0.9 0.9\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 1\nREFRIOR 1.5\n"
         "SCATTER 1\nABSCOEFF 0.3 0.5 0.8\nRSCTCOEFF 2\nEMITTANCE 0\n\n";
-    return ParseSceneText(MaterialBlock(0, "1 1 1", 0, 0, 0, 12) + MaterialBlock(1, "0.7 0.6 0.5", 0, 0, 0, 0) +
-           MaterialBlock(2, "0.3 0.5 0.7", 0, 0, 0, 0, 30.0f, "0.8 0.8 0.8") +
-           MaterialBlock(3, "0 0 0", 1, 0, 0, 0, 0.0f, "0.9 0.9 0.9") + medium +
-           CameraBlock(16, 30.0f, "0 3 9", "0 -0.3 -1") +
-           ObjectBlock(0, "cube", 0, "0 6 0", "0 0 0", "2 0.2 2") +
-           ObjectBlock(1, "cube", 1, "0 -0.5 0", "0 0 0", "12 1 12") +
-           ObjectBlock(2, "sphere", 2, "-2 1 0", "0 0 0", "2 2 2") +
-           ObjectBlock(3, "sphere", 3, "0 1 -1", "0 0 0", "2 2 2") +
-           ObjectBlock(4, "sphere", 4, "2 1 0.5", "0 0 0", "2 2 2"), "every_material.txt", ".");
+    return ParseSceneText(MaterialBlock(0, "1 1 1", 0, 0, 0, 12) +
+                              MaterialBlock(1, "0.7 0.6 0.5", 0, 0, 0, 0) +
+                              MaterialBlock(2, "0.3 0.5 0.7", 0, 0, 0, 0, 30.0f, "0.8 0.8 0.8") +
+                              MaterialBlock(3, "0 0 0", 1, 0, 0, 0, 0.0f, "0.9 0.9 0.9") + medium +
+                              CameraBlock(16, 30.0f, "0 3 9", "0 -0.3 -1") +
+                              ObjectBlock(0, "cube", 0, "0 6 0", "0 0 0", "2 0.2 2") +
+                              ObjectBlock(1, "cube", 1, "0 -0.5 0", "0 0 0", "12 1 12") +
+                              ObjectBlock(2, "sphere", 2, "-2 1 0", "0 0 0", "2 2 2") +
+                              ObjectBlock(3, "sphere", 3, "0 1 -1", "0 0 0", "2 2 2") +
+                              ObjectBlock(4, "sphere", 4, "2 1 0.5", "0 0 0", "2 2 2"),
+                          "every_material.txt", ".");
 }
 
 void ExpectSame(const Result& on, const Result& off) {
@@ -78,20 +87,23 @@ void ExpectSame(const Result& on, const Result& off) {
 }
 
 TEST(PathRegeneration, NamesRoundTripAndBadNamesAreNamed) {
-    for (RegenerateChoice c : {RegenerateChoice::Auto, RegenerateChoice::On, RegenerateChoice::Off}) {
+    for (RegenerateChoice c :
+         {RegenerateChoice::Auto, RegenerateChoice::On, RegenerateChoice::Off}) {
         EXPECT_EQ(ParseRegenerateChoice(RegenerateChoiceName(c)), c);
     }
     try {
         ParseRegenerateChoice("yes");
         FAIL() << "no exception";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("auto, on or off, got 'yes'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("auto, on or off, got 'yes'"), std::string::npos)
+            << e.what();
     }
 }
 
 TEST(PathRegeneration, AutoIsOnForGpusFromDepthFourAndNeverForCpuDevices) {
     EXPECT_TRUE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 8));
-    EXPECT_TRUE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 4));
+    EXPECT_TRUE(
+        RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 4));
     EXPECT_FALSE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 2));
     EXPECT_FALSE(RegeneratesPaths(RegenerateChoice::Auto, VK_PHYSICAL_DEVICE_TYPE_CPU, 64));
     EXPECT_TRUE(RegeneratesPaths(RegenerateChoice::On, VK_PHYSICAL_DEVICE_TYPE_CPU, 1));
@@ -100,8 +112,12 @@ TEST(PathRegeneration, AutoIsOnForGpusFromDepthFourAndNeverForCpuDevices) {
 
 TEST(PathRegeneration, AutoFollowsTheDevice) {
     const bool cpu = vk::DefaultContext().Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    EXPECT_EQ(RenderWith(EveryMaterial(), RegenerateChoice::Auto, KernelChoice::Generic).variant.regeneratePaths, !cpu);
-    EXPECT_EQ(RenderWith(EveryMaterial(), RegenerateChoice::Auto, KernelChoice::Baked).variant.regeneratePaths, !cpu);
+    EXPECT_EQ(RenderWith(EveryMaterial(), RegenerateChoice::Auto, KernelChoice::Generic)
+                  .variant.regeneratePaths,
+              !cpu);
+    EXPECT_EQ(RenderWith(EveryMaterial(), RegenerateChoice::Auto, KernelChoice::Baked)
+                  .variant.regeneratePaths,
+              !cpu);
 }
 
 class RegenerationPerKernel : public ::testing::TestWithParam<KernelChoice> {};
@@ -113,21 +129,29 @@ TEST_P(RegenerationPerKernel, EveryMaterialGivesTheSameBitsOnAndOff) {
 
 TEST_P(RegenerationPerKernel, TheSampleSceneGivesTheSameBitsOnAndOff) {
     const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
-    ExpectSame(RenderWith(scene, RegenerateChoice::On, GetParam()), RenderWith(scene, RegenerateChoice::Off, GetParam()));
+    ExpectSame(RenderWith(scene, RegenerateChoice::On, GetParam()),
+               RenderWith(scene, RegenerateChoice::Off, GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, RegenerationPerKernel,
-                         ::testing::Values(KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked),
-                         [](const auto& info) { return std::string(KernelChoiceName(info.param)); });
+                         ::testing::Values(KernelChoice::Generic, KernelChoice::Specialized,
+                                           KernelChoice::Baked),
+                         [](const auto& info) {
+                             return std::string(KernelChoiceName(info.param));
+                         });
 
 TEST(PathRegeneration, DirectIntegratorGivesTheSameBitsOnAndOff) {
-    ExpectSame(RenderWith(EveryMaterial(), RegenerateChoice::On, KernelChoice::Specialized, gpu::kIntegratorDirect),
-               RenderWith(EveryMaterial(), RegenerateChoice::Off, KernelChoice::Specialized, gpu::kIntegratorDirect));
+    ExpectSame(RenderWith(EveryMaterial(), RegenerateChoice::On, KernelChoice::Specialized,
+                          gpu::kIntegratorDirect),
+               RenderWith(EveryMaterial(), RegenerateChoice::Off, KernelChoice::Specialized,
+                          gpu::kIntegratorDirect));
 }
 
 TEST(PathRegeneration, NanGuardCountsTheSameSamples) {
-    const Result on = RenderWith(EveryMaterial(), RegenerateChoice::On, KernelChoice::Specialized, gpu::kIntegratorPath, 3);
-    const Result off = RenderWith(EveryMaterial(), RegenerateChoice::Off, KernelChoice::Specialized, gpu::kIntegratorPath, 3);
+    const Result on = RenderWith(EveryMaterial(), RegenerateChoice::On, KernelChoice::Specialized,
+                                 gpu::kIntegratorPath, 3);
+    const Result off = RenderWith(EveryMaterial(), RegenerateChoice::Off, KernelChoice::Specialized,
+                                  gpu::kIntegratorPath, 3);
     EXPECT_EQ(on.stats.nonFiniteSamples, 16u * 16u * 4u);  // sample indices 0, 3, 6, 9 of 11
     ExpectSame(on, off);
 }
@@ -135,15 +159,18 @@ TEST(PathRegeneration, NanGuardCountsTheSameSamples) {
 TEST(PathRegeneration, MotionBlurDrawsEachSamplesOwnTime) {
     const Scene scene = ParseSceneText(
         MaterialBlock(0, "0.6 0.5 0.4", 0, 0, 0, 0) + MaterialBlock(1, "1 1 1", 0, 0, 0, 5) +
-        "CAMERA\nRES 16 16\nFOVY 30\nITERATIONS 4\nFILE img.bmp\n"
-        "frame 0\nEYE 0 0 6\nVIEW 0 0 -1\nUP 0 1 0\nframe 1\nEYE 0 0 6\nVIEW 0 0 -1\nUP 0 1 0\n\n"
-        "OBJECT 0\nsphere\nmaterial 0\nframe 0\nTRANS -1 0 0\nROTAT 0 0 0\nSCALE 2 2 2\n"
-        "frame 1\nTRANS 1 0.5 0\nROTAT 0 40 0\nSCALE 2 2 2\n\n"
-        "OBJECT 1\ncube\nmaterial 1\nframe 0\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n"
-        "frame 1\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n",
+            "CAMERA\nRES 16 16\nFOVY 30\nITERATIONS 4\nFILE img.bmp\n"
+            "frame 0\nEYE 0 0 6\nVIEW 0 0 -1\nUP 0 1 0\nframe 1\nEYE 0 0 6\nVIEW 0 0 -1\nUP 0 1 "
+            "0\n\n"
+            "OBJECT 0\nsphere\nmaterial 0\nframe 0\nTRANS -1 0 0\nROTAT 0 0 0\nSCALE 2 2 2\n"
+            "frame 1\nTRANS 1 0.5 0\nROTAT 0 40 0\nSCALE 2 2 2\n\n"
+            "OBJECT 1\ncube\nmaterial 1\nframe 0\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n"
+            "frame 1\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n",
         "moving.txt", ".");
-    ExpectSame(RenderWith(scene, RegenerateChoice::On, KernelChoice::Specialized, gpu::kIntegratorPath, 0, MotionBlur::On),
-               RenderWith(scene, RegenerateChoice::Off, KernelChoice::Specialized, gpu::kIntegratorPath, 0, MotionBlur::On));
+    ExpectSame(RenderWith(scene, RegenerateChoice::On, KernelChoice::Specialized,
+                          gpu::kIntegratorPath, 0, MotionBlur::On),
+               RenderWith(scene, RegenerateChoice::Off, KernelChoice::Specialized,
+                          gpu::kIntegratorPath, 0, MotionBlur::On));
 }
 
 }  // namespace

@@ -9,9 +9,9 @@
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
-#include "tracer/vk/gpu_timer.h"
 #include "tracer/render/sampler_choice.h"
 #include "tracer/vk/device_fault.h"
+#include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
 
 namespace aperture {
@@ -22,7 +22,8 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
 // The kernel without triangle code for scenes of cubes and spheres only.
 std::span<const uint32_t> KernelFor(const GpuSceneData& scene) {
-    if (scene.meshes->triangles.empty()) return {kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)};
+    if (scene.meshes->triangles.empty())
+        return {kPathTraceSpv, sizeof(kPathTraceSpv) / sizeof(uint32_t)};
     return {kPathTraceMeshesSpv, sizeof(kPathTraceMeshesSpv) / sizeof(uint32_t)};
 }
 
@@ -60,16 +61,19 @@ KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis&
 
 vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     for (auto& [v, pipeline] : pipelines_) {
-        if (v == variant) return *pipeline;
+        if (v == variant)
+            return *pipeline;
     }
     const SpecializationValues values = kernels_.Values(variant);
     std::vector<uint32_t> baked;
-    if (variant.kind == KernelChoice::Baked) baked = kernels_.BakedSpirv("path_trace.comp");
-    const std::span<const uint32_t> spirv = baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
-    pipelines_.emplace_back(variant, std::make_unique<vk::ComputePipeline>(
-                                         ctx_, spirv, gpu::kBindingCount,
-                                         uint32_t(sizeof(gpu::GpuPushConstants)), values,
-                                         gpu::kUniformBindingCount));
+    if (variant.kind == KernelChoice::Baked)
+        baked = kernels_.BakedSpirv("path_trace.comp");
+    const std::span<const uint32_t> spirv =
+        baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
+    pipelines_.emplace_back(
+        variant, std::make_unique<vk::ComputePipeline>(ctx_, spirv, gpu::kBindingCount,
+                                                       uint32_t(sizeof(gpu::GpuPushConstants)),
+                                                       values, gpu::kUniformBindingCount));
     return *pipelines_.back().second;
 }
 
@@ -115,55 +119,63 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     double lastCheckpoint = 0.0;
     double checkpointSeconds = 0.0;  // read-back, not rendering: kept out of local.seconds
     try {
-    while (done < s.spp && !(stop && stop->load())) {
-        int64_t count = std::min(batch, s.spp - done);
-        if (s.timeLimit > 0.0) {
-            const double elapsed = NowSeconds() - start;
-            if (elapsed >= s.timeLimit) break;
-            // Shrink the last batch so the render ends near the time limit.
-            if (done > 0) {
-                const double perSample = elapsed / double(done);
-                count = std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
+        while (done < s.spp && !(stop && stop->load())) {
+            int64_t count = std::min(batch, s.spp - done);
+            if (s.timeLimit > 0.0) {
+                const double elapsed = NowSeconds() - start;
+                if (elapsed >= s.timeLimit)
+                    break;
+                // Shrink the last batch so the render ends near the time limit.
+                if (done > 0) {
+                    const double perSample = elapsed / double(done);
+                    count =
+                        std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
+                }
+            }
+            pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
+            pc.image.w = uint32_t(count);
+            const double t0 = NowSeconds();
+            ctx_.Submit([&](VkCommandBuffer cmd) {
+                vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
+                ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                batchTimer.Begin(cmd);
+                pipeline.Dispatch(cmd, &pc, groupsX, groupsY);
+                batchTimer.End(cmd);
+                ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+                const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
+                vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
+            });
+            const double batchSeconds = NowSeconds() - t0;
+            if (batchTimer.Supported())
+                local.gpuSeconds += batchTimer.Seconds();
+            countersHost.Invalidate();
+            gpu::GpuCounters c;
+            std::memcpy(&c, countersHost.Mapped(), sizeof(c));
+            AddBatchCounters(c, local);
+            done += count;
+            if (progress)
+                progress(done, NowSeconds() - start);
+            batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
+            if (done < s.spp &&
+                (checkpoint.spp == 0 || NowSeconds() - lastCheckpoint >= s.checkpointSeconds)) {
+                const double t1 = NowSeconds();
+                checkpoint = DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+                lastCheckpoint = NowSeconds();
+                checkpointSeconds += lastCheckpoint - t1;
             }
         }
-        pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
-        pc.image.w = uint32_t(count);
-        const double t0 = NowSeconds();
-        ctx_.Submit([&](VkCommandBuffer cmd) {
-            vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
-            ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
-                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-            batchTimer.Begin(cmd);
-            pipeline.Dispatch(cmd, &pc, groupsX, groupsY);
-            batchTimer.End(cmd);
-            ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-            const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
-            vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
-        });
-        const double batchSeconds = NowSeconds() - t0;
-        if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
-        countersHost.Invalidate();
-        gpu::GpuCounters c;
-        std::memcpy(&c, countersHost.Mapped(), sizeof(c));
-        AddBatchCounters(c, local);
-        done += count;
-        if (progress) progress(done, NowSeconds() - start);
-        batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
-        if (done < s.spp && (checkpoint.spp == 0 || NowSeconds() - lastCheckpoint >= s.checkpointSeconds)) {
-            const double t1 = NowSeconds();
-            checkpoint = DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
-            lastCheckpoint = NowSeconds();
-            checkpointSeconds += lastCheckpoint - t1;
-        }
-    }
-    local.seconds = NowSeconds() - start - checkpointSeconds;
-    if (stats) *stats = local;
-    return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+        local.seconds = NowSeconds() - start - checkpointSeconds;
+        if (stats)
+            *stats = local;
+        return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
     } catch (const vk::DeviceFault& fault) {
-        if (checkpoint.spp == 0) throw;  // nothing accumulated yet: the render just fails
+        if (checkpoint.spp == 0)
+            throw;  // nothing accumulated yet: the render just fails
         local.seconds = NowSeconds() - start - checkpointSeconds;
         local.deviceFault = fault.what();
-        if (stats) *stats = local;
+        if (stats)
+            *stats = local;
         return checkpoint;
     }
 }

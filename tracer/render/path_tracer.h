@@ -4,17 +4,16 @@
 
 #include <atomic>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
-#include <string>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
-#include <glm/glm.hpp>
-
+#include "tracer/model/gpu_scene.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film_sums.h"
-#include "tracer/model/gpu_scene.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/render/kernel_specialization.h"
 #include "tracer/render/render_settings.h"

@@ -12,8 +12,8 @@
 #include <cstring>
 #include <glm/glm.hpp>
 
-#include "tracer/render/film.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/film.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/render/wavefront_tracer.h"
 #include "tracer/scene/parser.h"
@@ -34,8 +34,13 @@ Result Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth, 
               double batchSeconds = 0.2, uint32_t integrator = gpu::kIntegratorPath) {
     const Scene scene = ParseSceneText(text, "test.txt", ".");
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
-    RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = maxDepth,
-                     .integrator = integrator, .targetBatchSeconds = batchSeconds};
+    RenderSettings s{.width = res,
+                     .height = res,
+                     .spp = spp,
+                     .seed = seed,
+                     .maxDepth = maxDepth,
+                     .integrator = integrator,
+                     .targetBatchSeconds = batchSeconds};
     Result r;
     r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, res, res), {}, nullptr, &r.stats);
     return r;
@@ -138,9 +143,8 @@ TEST(PathTracer, PhongLobeInAFurnaceGivesItsClosedForm) {
     // lobe below it is under cos^10(68 deg) = 5e-5 of its peak, its share of the integral far
     // less, within the 1e-4 allowed). The image mean is kd + ks E[cos theta_o] over the
     // camera's rays, computed here on the CPU from the same camera rays and sphere.
-    const std::string text =
-        Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0, 10.0f, "0.5 0.5 0.5"), "sphere",
-                "20 20 20");
+    const std::string text = Furnace(
+        MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0, 10.0f, "0.5 0.5 0.5"), "sphere", "20 20 20");
     const Scene scene = ParseSceneText(text, "test.txt", ".");
     const gpu::GpuMaterial m = ResolveMaterial(scene.materials[1]);
     const CameraBasis basis = ComputeCameraBasis(scene.camera, 0, 8, 8);
@@ -209,18 +213,25 @@ TEST(PathTracer, SameSeedIsBitwiseIdenticalWhateverTheBatches) {
 
 TEST(PathTracer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
     // Every 4th sample index is made NaN inside the shader, after the path is traced.
-    const std::string text = Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20");
+    const std::string text =
+        Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20");
     const Scene scene = ParseSceneText(text, "test.txt", ".");
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
-    RenderSettings s{.width = 8, .height = 8, .spp = 16, .seed = 1, .maxDepth = 1,
-                     .targetBatchSeconds = 1e-9, .injectNanEvery = 4};
+    RenderSettings s{.width = 8,
+                     .height = 8,
+                     .spp = 16,
+                     .seed = 1,
+                     .maxDepth = 1,
+                     .targetBatchSeconds = 1e-9,
+                     .injectNanEvery = 4};
     RenderStats stats;
     const FilmSums film =
         tracer.Render(s, ComputeCameraBasis(scene.camera, 0, 8, 8), {}, nullptr, &stats);
     EXPECT_EQ(stats.nonFiniteSamples, 8u * 8u * 4u);  // indices 0, 4, 8, 12 of each pixel
     for (size_t i = 0; i < film.sum.size(); ++i) {
         EXPECT_EQ(film.sum[i].a, 12.0f);  // finite samples only
-        for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(film.sum[i][c]));
+        for (int c = 0; c < 3; ++c)
+            ASSERT_TRUE(std::isfinite(film.sum[i][c]));
     }
     double mean, se;
     ImageMean(film, &mean, &se);
@@ -230,8 +241,8 @@ TEST(PathTracer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
 TEST(PathTracer, CountsPathsRaysAndDepth) {
     // Closed furnace, max depth 2: every camera ray hits the object; half of them (by MIS and
     // sampling) end at the emitter after one bounce, so all paths are alive at bounce 0 and 1.
-    const Result r = Render(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"),
-                            8, 4, 2);
+    const Result r =
+        Render(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"), 8, 4, 2);
     const std::vector<uint64_t> alive = r.stats.PathsAlivePerBounce();
     ASSERT_GE(alive.size(), 2u);
     EXPECT_EQ(alive[0], 8u * 8u * 4u);
@@ -281,9 +292,9 @@ TEST_P(ThinLens, BlurIsTheAnalyticCircleOfConfusion) {
     auto render = [&](float z, CameraBasis* basisOut) {
         std::string camera = CameraBlock(64, 5.0f, "0 0 0", "0 0 -1", 16);
         camera.insert(camera.find("UP 0 1 0\n") + 9, "DOF 10\nAPERATURE 290\n");
-        const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 100.0f) + camera +
-                                 ObjectBlock(0, "sphere", 0, "0 0 " + std::to_string(-z),
-                                             "0 0 0", "0.04 0.04 0.04");
+        const std::string text =
+            MaterialBlock(0, "1 1 1", 0, 0, 0, 100.0f) + camera +
+            ObjectBlock(0, "sphere", 0, "0 0 " + std::to_string(-z), "0 0 0", "0.04 0.04 0.04");
         const Scene scene = ParseSceneText(text, "test.txt", ".");
         *basisOut = ComputeCameraBasis(scene.camera, 0, 64, 64);
         if (!GetParam())
@@ -304,13 +315,13 @@ TEST_P(ThinLens, BlurIsTheAnalyticCircleOfConfusion) {
 
     const float z = 0.5f * f;
     const ImageRGB blurred = render(z, &b);
-    const double expectedR =
-        b.lensRadius * std::abs(f - z) / (z * (f - b.viewLength)) * pxPerTan;
+    const double expectedR = b.lensRadius * std::abs(f - z) / (z * (f - b.viewLength)) * pxPerTan;
     ASSERT_GT(expectedR, 5.0);  // a blur the 64x64 image resolves
     const double a = emitterDisk(z);
     const double measuredR = std::sqrt(2.0 * (SecondMomentPx2(blurred) - a * a / 2.0 + 1.0 / 6.0));
-    std::printf("%s: circle of confusion: measured %.4f px, analytic %.4f px; in focus: moment %.4f px^2\n",
-                GetParam() ? "wavefront" : "megakernel", measuredR, expectedR, SecondMomentPx2(sharp));
+    std::printf(
+        "%s: circle of confusion: measured %.4f px, analytic %.4f px; in focus: moment %.4f px^2\n",
+        GetParam() ? "wavefront" : "megakernel", measuredR, expectedR, SecondMomentPx2(sharp));
     EXPECT_NEAR(measuredR, expectedR, 0.02 * expectedR)
         << "circle of confusion, pixels (lens radius " << b.lensRadius << ")";
     // The check's power: the blur of a lens 5% wider (or the focal distance off by 5%) lies

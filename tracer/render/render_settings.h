@@ -1,6 +1,7 @@
 // What one render asks of an integrator: image size, the sample range and budget, the seed,
 // the path depth, and the variant choices (kernel build, geometry placement, regeneration,
-// compaction, sampler, light sampling). Integrator::Support (integrator.h) says which of the choices each one honours.
+// compaction, sampler, light sampling). Integrator::Support (integrator.h) says which of the
+// choices each one honours.
 #pragma once
 
 #include <cstdint>
@@ -19,10 +20,10 @@ struct RenderSettings {
                               // larger render (multi-device); the RNG stream is the index
     double timeLimit = 0.0;   // seconds; 0 = none
     uint32_t seed = 0;
-    uint32_t maxDepth = 8;    // scattering events per path
+    uint32_t maxDepth = 8;                       // scattering events per path
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
-    double targetBatchSeconds = 0.2;  // each submit stays well under a second
-    uint32_t injectNanEvery = 0;      // tests only: make every n-th sample index NaN
+    double targetBatchSeconds = 0.2;             // each submit stays well under a second
+    uint32_t injectNanEvery = 0;                 // tests only: make every n-th sample index NaN
     // Wavefront integrator only (tracer/render/wavefront_tracer.h):
     uint32_t compaction = 2;      // gpu::kCompaction* (wavefront/wf_types.h): 0 none,
                                   // 1 atomic, 2 subgroup (default), 3 scan

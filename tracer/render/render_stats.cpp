@@ -10,7 +10,8 @@ std::vector<uint64_t> RenderStats::PathsAlivePerBounce() const {
         running += pathLengthHistogram[k];
         alive.insert(alive.begin(), running);
     }
-    while (!alive.empty() && alive.back() == 0) alive.pop_back();
+    while (!alive.empty() && alive.back() == 0)
+        alive.pop_back();
     return alive;
 }
 

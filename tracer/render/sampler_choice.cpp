@@ -9,23 +9,31 @@
 namespace aperture {
 
 uint32_t ParseSampler(const std::string& name) {
-    if (name == "independent") return gpu::kSamplerIndependent;
-    if (name == "stratified") return gpu::kSamplerStratified;
-    if (name == "sobol") return gpu::kSamplerSobol;
+    if (name == "independent")
+        return gpu::kSamplerIndependent;
+    if (name == "stratified")
+        return gpu::kSamplerStratified;
+    if (name == "sobol")
+        return gpu::kSamplerSobol;
     throw std::invalid_argument("expected independent, stratified or sobol, got '" + name + "'");
 }
 
 const char* SamplerName(uint32_t sampler) {
     switch (sampler) {
-        case gpu::kSamplerStratified: return "stratified";
-        case gpu::kSamplerSobol: return "sobol";
-        default: return "independent";
+        case gpu::kSamplerStratified:
+            return "stratified";
+        case gpu::kSamplerSobol:
+            return "sobol";
+        default:
+            return "independent";
     }
 }
 
 uint32_t ParseLightSampling(const std::string& name) {
-    if (name == "area") return gpu::kLightSamplingArea;
-    if (name == "solid-angle") return gpu::kLightSamplingSolidAngle;
+    if (name == "area")
+        return gpu::kLightSamplingArea;
+    if (name == "solid-angle")
+        return gpu::kLightSamplingSolidAngle;
     throw std::invalid_argument("expected area or solid-angle, got '" + name + "'");
 }
 
@@ -34,22 +42,27 @@ const char* LightSamplingName(uint32_t lightSampling) {
 }
 
 uint32_t StrataAlongX(uint64_t n) {
-    if (n <= 1) return 1;
+    if (n <= 1)
+        return 1;
     uint64_t x = uint64_t(std::sqrt(double(n)));
-    while (x * x > n) --x;
-    while (n % x != 0) --x;
+    while (x * x > n)
+        --x;
+    while (n % x != 0)
+        --x;
     return uint32_t(x);
 }
 
 uint32_t PackSamplerMode(uint32_t sampler, uint32_t lightSampling, uint32_t strataX) {
-    if (strataX > 0xffffu) throw std::invalid_argument("stratified sampler: too many strata");
+    if (strataX > 0xffffu)
+        throw std::invalid_argument("stratified sampler: too many strata");
     return (sampler & 0xfu) | ((lightSampling & 0xfu) << 4) | (strataX << 16);
 }
 
 glm::uvec2 SamplerModeFor(const RenderSettings& s) {
-    const int64_t strata = std::clamp<int64_t>(s.samplerSamples > 0 ? s.samplerSamples : s.firstSample + s.spp, 1,
-                                               int64_t(1) << 31);
-    return {PackSamplerMode(s.sampler, s.lightSampling, StrataAlongX(uint64_t(strata))), uint32_t(strata)};
+    const int64_t strata = std::clamp<int64_t>(
+        s.samplerSamples > 0 ? s.samplerSamples : s.firstSample + s.spp, 1, int64_t(1) << 31);
+    return {PackSamplerMode(s.sampler, s.lightSampling, StrataAlongX(uint64_t(strata))),
+            uint32_t(strata)};
 }
 
 }  // namespace aperture

@@ -4,9 +4,8 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
-
 #include <glm/vec2.hpp>
+#include <string>
 
 #include "tracer/render/render_settings.h"
 

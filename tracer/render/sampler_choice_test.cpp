@@ -10,7 +10,8 @@ namespace aperture {
 namespace {
 
 TEST(SamplerChoice, NamesRoundTrip) {
-    for (const char* name : {"independent", "stratified", "sobol"}) EXPECT_STREQ(SamplerName(ParseSampler(name)), name);
+    for (const char* name : {"independent", "stratified", "sobol"})
+        EXPECT_STREQ(SamplerName(ParseSampler(name)), name);
     for (const char* name : {"area", "solid-angle"}) {
         EXPECT_STREQ(LightSamplingName(ParseLightSampling(name)), name);
     }

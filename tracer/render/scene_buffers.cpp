@@ -20,7 +20,8 @@ template <typename T>
 vk::Buffer UploadUniform(vk::Context& ctx, const std::vector<T>& v, size_t length) {
     std::vector<T> padded(length, T{});
     std::copy_n(v.begin(), std::min(v.size(), length), padded.begin());
-    return vk::CreateDeviceBuffer(ctx, padded.data(), length * sizeof(T), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    return vk::CreateDeviceBuffer(ctx, padded.data(), length * sizeof(T),
+                                  VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
 }
 
 }  // namespace
@@ -36,8 +37,8 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const GpuSceneData& scene)
       triangleNormals(Upload(ctx, scene.meshes->normals)),
       emitterCdf(Upload(ctx, scene.emitterCdf)),
       shapeMotion(Upload(ctx, scene.shapeMotion)),
-      cameraMotion(vk::CreateDeviceBuffer(ctx, &scene.cameraMotion,
-                                          scene.HasMotion() ? sizeof(scene.cameraMotion) : 0, kStorage)),
+      cameraMotion(vk::CreateDeviceBuffer(
+          ctx, &scene.cameraMotion, scene.HasMotion() ? sizeof(scene.cameraMotion) : 0, kStorage)),
       uniformShapes(UploadUniform(ctx, scene.shapes, gpu::kMaxUniformShapes)),
       uniformMaterials(UploadUniform(ctx, scene.materials, gpu::kMaxUniformMaterials)) {}
 

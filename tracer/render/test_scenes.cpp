@@ -24,8 +24,9 @@ std::string CameraBlock(int res, float fovy, const std::string& eye, const std::
 std::string ObjectBlock(int id, const std::string& type, int material, const std::string& trans,
                         const std::string& rotat, const std::string& scale) {
     std::ostringstream s;
-    s << "OBJECT " << id << "\n" << type << "\nmaterial " << material << "\nframe 0\nTRANS "
-      << trans << "\nROTAT " << rotat << "\nSCALE " << scale << "\n\n";
+    s << "OBJECT " << id << "\n"
+      << type << "\nmaterial " << material << "\nframe 0\nTRANS " << trans << "\nROTAT " << rotat
+      << "\nSCALE " << scale << "\n\n";
     return s.str();
 }
 

@@ -8,7 +8,8 @@ namespace aperture::testing {
 
 /// A MATERIAL block with the given values (all ten keys).
 std::string MaterialBlock(int id, const std::string& rgb, float refl, float refr, float ior,
-                          float emittance, float specEx = 0.0f, const std::string& specRgb = "1 1 1");
+                          float emittance, float specEx = 0.0f,
+                          const std::string& specRgb = "1 1 1");
 
 /// A CAMERA block with one frame.
 std::string CameraBlock(int res, float fovy, const std::string& eye, const std::string& view,

@@ -44,7 +44,9 @@ struct Case {
     uint32_t lightSampling = gpu::kLightSamplingArea;
 };
 
-Scene SceneFile(const std::string& name) { return LoadScene(APERTURE_SOURCE_DIR "/scenes/" + name); }
+Scene SceneFile(const std::string& name) {
+    return LoadScene(APERTURE_SOURCE_DIR "/scenes/" + name);
+}
 
 std::string SceneText(const std::string& name) {
     std::ifstream in(APERTURE_SOURCE_DIR "/scenes/" + name);
@@ -69,7 +71,8 @@ FilmSums Render(const Case& c, uint32_t seed, KernelVariant* variant = nullptr) 
     Tracer tracer(vk::DefaultContext(), BuildGpuScene(c.scene, 0, c.motion));
     const RenderSettings s = SettingsFor(c, seed);
     const CameraBasis camera = ComputeCameraBasis(c.scene.camera, 0, s.width, s.height);
-    if (variant) *variant = tracer.VariantFor(s, camera);
+    if (variant)
+        *variant = tracer.VariantFor(s, camera);
     RenderStats stats;
     FilmSums film = tracer.Render(s, camera, {}, nullptr, &stats);
     EXPECT_EQ(stats.nonFiniteSamples, 0u);
@@ -95,11 +98,13 @@ void ExpectMatchesTheMegakernel(const Case& c) {
     EXPECT_EQ(wavefrontVariant.features, megakernelVariant.features);
     EXPECT_EQ(wavefrontVariant.geometry, c.geometry);
     const validation::PixelTestResult t = validation::PixelTest(ToEstimate(w), ToEstimate(m));
-    EXPECT_TRUE(t.passed) << wavefrontVariant.Name() << ", " << GeometryPlacementName(c.geometry) << ", "
-                          << CompactionName(c.compaction) << ":\n" << validation::Describe(t);
+    EXPECT_TRUE(t.passed) << wavefrontVariant.Name() << ", " << GeometryPlacementName(c.geometry)
+                          << ", " << CompactionName(c.compaction) << ":\n"
+                          << validation::Describe(t);
     // A lit image, not two black ones.
     double total = 0.0;
-    for (const glm::vec4& v : w.sum) total += v.r + v.g + v.b;
+    for (const glm::vec4& v : w.sum)
+        total += v.r + v.g + v.b;
     EXPECT_GT(total / double(w.sum.size() * c.spp), 0.01);
 
     const FilmSums sameSeed = Render<PathTracer>(c, 11);
@@ -113,19 +118,22 @@ void ExpectMatchesTheMegakernel(const Case& c) {
 
 TEST(WavefrontEquality, Diffuse) {
     // The sample scene: Lambertian walls and spheres, one box light; the baked kernel.
-    ExpectMatchesTheMegakernel({.scene = SceneFile("sampleScene.txt"), .kernel = KernelChoice::Baked,
+    ExpectMatchesTheMegakernel({.scene = SceneFile("sampleScene.txt"),
+                                .kernel = KernelChoice::Baked,
                                 .geometry = GeometryPlacement::Uniform});
 }
 
 TEST(WavefrontEquality, MirrorGlassPhongAndTwoEmitters) {
     // scenes/materials.txt: diffuse, Phong, mirror, clear and absorbing glass, a mixture and
     // two lights, through the shared-memory placement and the scan compaction.
-    ExpectMatchesTheMegakernel({.scene = SceneFile("materials.txt"), .geometry = GeometryPlacement::Shared,
+    ExpectMatchesTheMegakernel({.scene = SceneFile("materials.txt"),
+                                .geometry = GeometryPlacement::Shared,
                                 .compaction = gpu::kCompactionScan});
 }
 
 TEST(WavefrontEquality, ThinLens) {
-    ExpectMatchesTheMegakernel({.scene = SceneFile("dofScene.txt"), .kernel = KernelChoice::Auto,
+    ExpectMatchesTheMegakernel({.scene = SceneFile("dofScene.txt"),
+                                .kernel = KernelChoice::Auto,
                                 .compaction = gpu::kCompactionAtomic});
 }
 
@@ -144,47 +152,56 @@ TEST(WavefrontEquality, ScatteringAndAbsorbingMedia) {
         ObjectBlock(2, "cube", 1, "0 4 -4", "0 0 0", "14 10 0.02") +
         ObjectBlock(3, "sphere", 2, "-1.5 1.6 0", "0 0 0", "3 3 3") +
         ObjectBlock(4, "cube", 3, "1.8 1.2 0.5", "0 30 0", "2 2.4 2");
-    ExpectMatchesTheMegakernel({.scene = ParseSceneText(text, "media.txt", "."), .kernel = KernelChoice::Generic,
-                                .geometry = GeometryPlacement::Uniform, .compaction = gpu::kCompactionNone,
+    ExpectMatchesTheMegakernel({.scene = ParseSceneText(text, "media.txt", "."),
+                                .kernel = KernelChoice::Generic,
+                                .geometry = GeometryPlacement::Uniform,
+                                .compaction = gpu::kCompactionNone,
                                 .spp = 16});
 }
 
 TEST(WavefrontEquality, Meshes) {
     // scenes/meshes/meshScene.txt: OBJ meshes in a BVH (the triangle kernels).
-    ExpectMatchesTheMegakernel({.scene = SceneFile("meshes/meshScene.txt"), .geometry = GeometryPlacement::Shared});
+    ExpectMatchesTheMegakernel(
+        {.scene = SceneFile("meshes/meshScene.txt"), .geometry = GeometryPlacement::Shared});
 }
 
 TEST(WavefrontEquality, MotionBlur) {
     // The sample scene with a sphere and the camera moving during the shutter.
     std::string text = SceneText("sampleScene.txt");
-    const std::string eye = "frame 0\nEYE         0 4.5 12\nVIEW        0 0 -1\nUP          0 1 0\n";
+    const std::string eye =
+        "frame 0\nEYE         0 4.5 12\nVIEW        0 0 -1\nUP          0 1 0\n";
     const std::string sphere = "TRANS       2 5 2\nROTAT       0 180 0\nSCALE       2.5 2.5 2.5\n";
     ASSERT_NE(text.find(eye), std::string::npos);
     ASSERT_NE(text.find(sphere), std::string::npos);
-    text.replace(text.find(eye), eye.size(), eye + "frame 1\nEYE 0.5 4.5 12\nVIEW 0 0 -1\nUP 0 1 0\n");
+    text.replace(text.find(eye), eye.size(),
+                 eye + "frame 1\nEYE 0.5 4.5 12\nVIEW 0 0 -1\nUP 0 1 0\n");
     text.replace(text.find(sphere), sphere.size(),
                  sphere + "frame 1\nTRANS 0 6 2\nROTAT 0 180 0\nSCALE 2.5 2.5 2.5\n");
     const Scene scene = ParseSceneText(text, "motion.txt", ".");
     ASSERT_TRUE(BuildGpuScene(scene, 0, MotionBlur::On).HasMotion());
-    ExpectMatchesTheMegakernel({.scene = scene, .motion = MotionBlur::On, .geometry = GeometryPlacement::Uniform});
+    ExpectMatchesTheMegakernel(
+        {.scene = scene, .motion = MotionBlur::On, .geometry = GeometryPlacement::Uniform});
 }
 
 TEST(WavefrontEquality, SeveralEmitters) {
     // A Lambertian plane under a sphere light and a box light (next-event estimation picks
     // one by power), generic kernel, atomic compaction.
     ExpectMatchesTheMegakernel({.scene = SceneFile("validation/plane_two_lights.txt"),
-                                .kernel = KernelChoice::Generic, .compaction = gpu::kCompactionAtomic});
+                                .kernel = KernelChoice::Generic,
+                                .compaction = gpu::kCompactionAtomic});
 }
 
 // The sampler's stream travels in the path slots (wf_path_state.glsl) and the light sampling
 // is the shared path step's: each gives the megakernel's bits on lavapipe.
 TEST(WavefrontEquality, SobolSamplerAndSolidAngleLightSampling) {
-    ExpectMatchesTheMegakernel({.scene = SceneFile("validation/plane_two_lights.txt"), .sampler = gpu::kSamplerSobol,
+    ExpectMatchesTheMegakernel({.scene = SceneFile("validation/plane_two_lights.txt"),
+                                .sampler = gpu::kSamplerSobol,
                                 .lightSampling = gpu::kLightSamplingSolidAngle});
 }
 
 TEST(WavefrontEquality, StratifiedSamplerOnMirrorGlassAndPhong) {
-    ExpectMatchesTheMegakernel({.scene = SceneFile("materials.txt"), .sampler = gpu::kSamplerStratified});
+    ExpectMatchesTheMegakernel(
+        {.scene = SceneFile("materials.txt"), .sampler = gpu::kSamplerStratified});
 }
 
 TEST(WavefrontEquality, TheTestSeesATenPercentDimmerLight) {

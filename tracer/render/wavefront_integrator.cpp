@@ -12,14 +12,14 @@ namespace aperture {
 // the CLI's flag checks (apps/flag_checks.cpp) and the viewer follow this table.
 IntegratorSupport WavefrontSupport() {
     return {
-        .kernelChoice = true,        // the stage kernels are built as the megakernel is
+        .kernelChoice = true,  // the stage kernels are built as the megakernel is
         .geometryPlacement = true,
-        .regenerate = false,         // --regenerate: generate always refills free slots
+        .regenerate = false,  // --regenerate: generate always refills free slots
         .compaction = true,
         .materialSort = true,
         .motionBlur = true,
-        .sampler = true,             // the path state keeps the sampler's stream (wf_path_state.glsl)
-        .lightSampling = true,       // lib/path_vertex.glsl's, shared
+        .sampler = true,        // the path state keeps the sampler's stream (wf_path_state.glsl)
+        .lightSampling = true,  // lib/path_vertex.glsl's, shared
     };
 }
 
@@ -34,17 +34,20 @@ public:
 
     IntegratorKind Kind() const override { return IntegratorKind::Wavefront; }
 
-    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera, const ProgressFn& progress,
-                    const std::atomic<bool>* stop, RenderStats* stats) override {
+    FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
+                    const ProgressFn& progress, const std::atomic<bool>* stop,
+                    RenderStats* stats) override {
         const std::string unsupported = UnsupportedSetting(Kind(), settings, false);
-        if (!unsupported.empty()) throw std::invalid_argument(unsupported);
+        if (!unsupported.empty())
+            throw std::invalid_argument(unsupported);
         return tracer_.Render(settings, camera, progress, stop, stats);
     }
 
     IntegratorReport Report(const RenderSettings& settings, const CameraBasis& camera,
                             const RenderStats& stats) const override {
         const KernelVariant variant = tracer_.VariantFor(settings, camera);
-        IntegratorReport report{.kernel = "wavefront " + variant.Name(), .geometry = variant.geometry};
+        IntegratorReport report{.kernel = "wavefront " + variant.Name(),
+                                .geometry = variant.geometry};
         report.notes.push_back(DescribeWavefrontStats(settings, stats));
         if (tracer_.MaterialSort() != gpu::kMaterialSortOff) {
             report.notes.push_back(DescribeBinTotals(tracer_.BinTotals()));

@@ -10,9 +10,6 @@
 
 #include "shaders/shared/gpu_types.h"
 #include "shaders/wavefront/wf_types.h"
-#include "tracer/render/batching.h"
-#include "tracer/render/film.h"
-#include "tracer/render/sampler_choice.h"
 #include "shaders/wf_accumulate_spv.h"
 #include "shaders/wf_compact_scan_spv.h"
 #include "shaders/wf_compact_spv.h"
@@ -20,9 +17,12 @@
 #include "shaders/wf_extend_spv.h"
 #include "shaders/wf_generate_spv.h"
 #include "shaders/wf_setup_spv.h"
-#include "shaders/wf_sort_spv.h"
 #include "shaders/wf_shade_meshes_spv.h"
 #include "shaders/wf_shade_spv.h"
+#include "shaders/wf_sort_spv.h"
+#include "tracer/render/batching.h"
+#include "tracer/render/film.h"
+#include "tracer/render/sampler_choice.h"
 #include "tracer/render/stage_timer.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
@@ -56,12 +56,14 @@ void FullBarrier(VkCommandBuffer cmd) {
                          VK_ACCESS_TRANSFER_WRITE_BIT,
     };
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
-                             VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT |
+                             VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                          0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
-uint32_t Groups(uint64_t n, uint32_t size) { return uint32_t((n + size - 1) / size); }
+uint32_t Groups(uint64_t n, uint32_t size) {
+    return uint32_t((n + size - 1) / size);
+}
 
 }  // namespace
 
@@ -87,9 +89,12 @@ bool ParseMaterialSort(const std::string& name, uint32_t* sort) {
 
 const char* MaterialSortName(uint32_t sort) {
     switch (sort) {
-        case gpu::kMaterialSortOff: return "off";
-        case gpu::kMaterialSortBin: return "bin";
-        default: return "?";
+        case gpu::kMaterialSortOff:
+            return "off";
+        case gpu::kMaterialSortBin:
+            return "bin";
+        default:
+            return "?";
     }
 }
 
@@ -101,11 +106,16 @@ const char* MaterialBinName(uint32_t bin) {
 
 const char* CompactionName(uint32_t compaction) {
     switch (compaction) {
-        case gpu::kCompactionNone: return "none";
-        case gpu::kCompactionAtomic: return "atomic";
-        case gpu::kCompactionSubgroup: return "subgroup";
-        case gpu::kCompactionScan: return "scan";
-        default: return "?";
+        case gpu::kCompactionNone:
+            return "none";
+        case gpu::kCompactionAtomic:
+            return "atomic";
+        case gpu::kCompactionSubgroup:
+            return "subgroup";
+        case gpu::kCompactionScan:
+            return "scan";
+        default:
+            return "?";
     }
 }
 
@@ -120,8 +130,10 @@ std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderS
         std::snprintf(buf, sizeof buf, "GPU %.3f s", stats.gpuSeconds);
         line += buf;
         for (const auto& [name, seconds] : stats.stageSeconds) {
-            if (name == std::string("sort") && seconds == 0.0) continue;  // no material sort
-            std::snprintf(buf, sizeof buf, ", %s %.1f%%", name.c_str(), 100.0 * seconds / stats.gpuSeconds);
+            if (name == std::string("sort") && seconds == 0.0)
+                continue;  // no material sort
+            std::snprintf(buf, sizeof buf, ", %s %.1f%%", name.c_str(),
+                          100.0 * seconds / stats.gpuSeconds);
             line += buf;
         }
     }
@@ -130,18 +142,22 @@ std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderS
         line += ' ';
         line += std::to_string(stats.pathsPerIteration[i]);
     }
-    if (stats.pathsPerIteration.size() > 12) line += " ...";
+    if (stats.pathsPerIteration.size() > 12)
+        line += " ...";
     return line;
 }
 
 std::string DescribeBinTotals(const std::array<uint64_t, 8>& totals) {
     uint64_t all = 0;
-    for (uint64_t t : totals) all += t;
+    for (uint64_t t : totals)
+        all += t;
     std::string line = "material sort: path vertices per bin:";
     char buf[64];
     for (uint32_t b = 0; b < totals.size(); ++b) {
-        if (totals[b] == 0) continue;
-        std::snprintf(buf, sizeof buf, " %s %.1f%%", MaterialBinName(b), 100.0 * double(totals[b]) / double(all));
+        if (totals[b] == 0)
+            continue;
+        std::snprintf(buf, sizeof buf, " %s %.1f%%", MaterialBinName(b),
+                      100.0 * double(totals[b]) / double(all));
         line += buf;
     }
     return line;
@@ -154,12 +170,15 @@ struct WavefrontTracer::Pipelines {
     std::unique_ptr<vk::ComputePipeline> sort;     // material sort only
 
     std::vector<vk::ComputePipeline*> All() {
-        std::vector<vk::ComputePipeline*> all = {setup.get(), generate.get(), extend.get(), shade.get(),
-                                                 accumulate.get()};
-        if (compact) all.push_back(compact.get());
-        if (sort) all.push_back(sort.get());
+        std::vector<vk::ComputePipeline*> all = {setup.get(), generate.get(), extend.get(),
+                                                 shade.get(), accumulate.get()};
+        if (compact)
+            all.push_back(compact.get());
+        if (sort)
+            all.push_back(sort.get());
         for (auto& s : scan) {
-            if (s) all.push_back(s.get());
+            if (s)
+                all.push_back(s.get());
         }
         return all;
     }
@@ -182,7 +201,8 @@ void WavefrontTracer::SetMaterialSort(uint32_t sort) {
     materialSort_ = sort;
 }
 
-KernelVariant WavefrontTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
+KernelVariant WavefrontTracer::VariantFor(const RenderSettings& s,
+                                          const CameraBasis& camera) const {
     return kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits());
 }
 
@@ -199,7 +219,8 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
                                     "subgroup or scan, not none");
     }
     for (auto& [k, pipes] : pipelines_) {
-        if (k == key) return *pipes;
+        if (k == key)
+            return *pipes;
     }
     auto p = std::make_unique<Pipelines>();
     // The megakernel's constants (KernelSpecialization), then the wavefront's own.
@@ -217,14 +238,16 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     p->setup = make(Spirv(kWfSetupSpv));
     p->generate = make(Spirv(kWfGenerateSpv));
     // The baked scene's loops replace the one-leaf loop in extend and in shade's shadow ray.
-    const std::vector<uint32_t> extend = baked ? kernels_.BakedSpirv("wavefront/wf_extend.comp")
-                                               : std::vector<uint32_t>{};
-    const std::vector<uint32_t> shade = baked ? kernels_.BakedSpirv("wavefront/wf_shade.comp")
-                                              : std::vector<uint32_t>{};
-    p->extend = make(baked ? std::span<const uint32_t>(extend)
-                           : meshes ? Spirv(kWfExtendMeshesSpv) : Spirv(kWfExtendSpv));
-    p->shade = make(baked ? std::span<const uint32_t>(shade)
-                          : meshes ? Spirv(kWfShadeMeshesSpv) : Spirv(kWfShadeSpv));
+    const std::vector<uint32_t> extend =
+        baked ? kernels_.BakedSpirv("wavefront/wf_extend.comp") : std::vector<uint32_t>{};
+    const std::vector<uint32_t> shade =
+        baked ? kernels_.BakedSpirv("wavefront/wf_shade.comp") : std::vector<uint32_t>{};
+    p->extend = make(baked    ? std::span<const uint32_t>(extend)
+                     : meshes ? Spirv(kWfExtendMeshesSpv)
+                              : Spirv(kWfExtendSpv));
+    p->shade = make(baked    ? std::span<const uint32_t>(shade)
+                    : meshes ? Spirv(kWfShadeMeshesSpv)
+                             : Spirv(kWfShadeSpv));
     p->accumulate = make(Spirv(kWfAccumulateSpv));
     if (compaction == gpu::kCompactionScan) {
         for (uint32_t phase = 0; phase < 3; ++phase) {
@@ -235,7 +258,8 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     } else {
         p->compact = make(Spirv(kWfCompactSpv));
     }
-    if (sort != gpu::kMaterialSortOff) p->sort = make(Spirv(kWfSortSpv));
+    if (sort != gpu::kMaterialSortOff)
+        p->sort = make(Spirv(kWfSortSpv));
     pipelines_.emplace_back(key, std::move(p));
     return *pipelines_.back().second;
 }
@@ -243,8 +267,8 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
 FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,
                                  const ProgressFn& progress, const std::atomic<bool>* stop,
                                  RenderStats* stats) {
-    Pipelines& pipes = PipelinesFor({.variant = VariantFor(s, camera), .compaction = s.compaction,
-                                     .sort = materialSort_});
+    Pipelines& pipes = PipelinesFor(
+        {.variant = VariantFor(s, camera), .compaction = s.compaction, .sort = materialSort_});
     const bool compacted = s.compaction != gpu::kCompactionNone;
     const bool sorted = materialSort_ != gpu::kMaterialSortOff;
     binTotals_.fill(0);
@@ -252,20 +276,23 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     // Samples of one batch: their radiance is kept until accumulate; the 32-bit ray counter
     // must not wrap (at most 2 rays per bounce plus the camera ray per sample).
     const int64_t maxBatch = std::clamp<int64_t>(
-        std::min(int64_t(kMaxBatchSamples / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)),
-        1, std::max<int64_t>(s.spp, 1));
+        std::min(int64_t(kMaxBatchSamples / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)), 1,
+        std::max<int64_t>(s.spp, 1));
     const uint64_t maxSamples = pixels * uint64_t(maxBatch);
     const uint32_t pool = uint32_t(std::min<uint64_t>(
         s.wavefrontPaths > 0 ? s.wavefrontPaths : kDefaultPathSlots, maxSamples));
 
-    const VkBufferUsageFlags rw = kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    const VkBufferUsageFlags rw =
+        kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     auto device = [&](VkDeviceSize bytes, VkBufferUsageFlags extra = 0) {
-        return vk::Buffer(ctx_, std::max<VkDeviceSize>(bytes, 16), rw | extra, vk::MemoryKind::Device);
+        return vk::Buffer(ctx_, std::max<VkDeviceSize>(bytes, 16), rw | extra,
+                          vk::MemoryKind::Device);
     };
     const VkDeviceSize filmBytes = pixels * sizeof(glm::vec4);
     vk::Buffer sum = device(filmBytes), sumSq = device(filmBytes);
     vk::Buffer counters = device(sizeof(gpu::GpuCounters));
-    vk::Buffer origin = device(VkDeviceSize(pool) * 16), direction = device(VkDeviceSize(pool) * 16);
+    vk::Buffer origin = device(VkDeviceSize(pool) * 16),
+               direction = device(VkDeviceSize(pool) * 16);
     vk::Buffer throughput = device(VkDeviceSize(pool) * 16), info = device(VkDeviceSize(pool) * 16);
     vk::Buffer bary = device(VkDeviceSize(pool) * 8), prevPoint = device(VkDeviceSize(pool) * 16);
     vk::Buffer flags = device(VkDeviceSize(pool) * 4);
@@ -283,8 +310,10 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     if (capture) {
         *capture = SortCapture{.iteration = capture->iteration};
         captureHost = std::make_unique<vk::Buffer>(ctx_, captureControl + sizeof(gpu::GpuWfControl),
-                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryKind::Readback);
-    }    std::vector<uint32_t> identity(pool);
+                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                   vk::MemoryKind::Readback);
+    }
+    std::vector<uint32_t> identity(pool);
     std::iota(identity.begin(), identity.end(), 0u);
     vk::Buffer allSlots = vk::CreateDeviceBuffer(ctx_, identity.data(), identity.size() * 4,
                                                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -297,12 +326,14 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     VkBuffer bindings[gpu::kWfBindingCount];
     std::copy(scene.begin(), scene.end(), bindings);
     static_assert(std::tuple_size_v<decltype(scene)> == gpu::kWfBindingFirst);
-    const vk::Buffer* wavefront[] = {&origin, &direction, &throughput, &info, &bary, &prevPoint,
-                                     &flags, &queues, &freeSlots, &control, &samples, &blockSums,
-                                     &sortKeys, &sortedQueue};
+    const vk::Buffer* wavefront[] = {&origin,    &direction, &throughput, &info,       &bary,
+                                     &prevPoint, &flags,     &queues,     &freeSlots,  &control,
+                                     &samples,   &blockSums, &sortKeys,   &sortedQueue};
     static_assert(std::size(wavefront) == gpu::kWfBindingCount - gpu::kWfBindingFirst);
-    for (size_t b = 0; b < std::size(wavefront); ++b) bindings[gpu::kWfBindingFirst + b] = wavefront[b]->Handle();
-    for (vk::ComputePipeline* p : pipes.All()) p->BindBuffers(bindings);
+    for (size_t b = 0; b < std::size(wavefront); ++b)
+        bindings[gpu::kWfBindingFirst + b] = wavefront[b]->Handle();
+    for (vk::ComputePipeline* p : pipes.All())
+        p->BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
@@ -327,7 +358,8 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     const VkDeviceSize scanArgs = offsetof(gpu::GpuWfControl, scanArgs);
     bool captureFirstBatch = capture != nullptr;
     auto recordIteration = [&](VkCommandBuffer cmd, StageTimer& timer, uint32_t iteration) {
-        pc.mode.z = (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
+        pc.mode.z =
+            (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
         pipes.setup->Dispatch(cmd, &pc, 1, 1);
         FullBarrier(cmd);
         if (compacted) {
@@ -349,9 +381,12 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
             FullBarrier(cmd);
             timer.Mark(cmd, kSort);
             if (captureFirstBatch && iteration == capture->iteration) {
-                const VkBufferCopy q{.size = captureQueues}, k{.dstOffset = captureQueues, .size = captureQueues / 2};
-                const VkBufferCopy o{.dstOffset = captureQueues + captureQueues / 2, .size = captureQueues / 2};
-                const VkBufferCopy c{.dstOffset = captureControl, .size = sizeof(gpu::GpuWfControl)};
+                const VkBufferCopy q{.size = captureQueues},
+                    k{.dstOffset = captureQueues, .size = captureQueues / 2};
+                const VkBufferCopy o{.dstOffset = captureQueues + captureQueues / 2,
+                                     .size = captureQueues / 2};
+                const VkBufferCopy c{.dstOffset = captureControl,
+                                     .size = sizeof(gpu::GpuWfControl)};
                 vkCmdCopyBuffer(cmd, queues.Handle(), captureHost->Handle(), 1, &q);
                 vkCmdCopyBuffer(cmd, sortKeys.Handle(), captureHost->Handle(), 1, &k);
                 vkCmdCopyBuffer(cmd, sortedQueue.Handle(), captureHost->Handle(), 1, &o);
@@ -396,7 +431,8 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         int64_t count = std::min(batch, s.spp - done);
         if (s.timeLimit > 0.0) {
             const double elapsed = NowSeconds() - start;
-            if (elapsed >= s.timeLimit) break;
+            if (elapsed >= s.timeLimit)
+                break;
             if (done > 0) {
                 const double perSample = elapsed / double(done);
                 count = std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
@@ -423,7 +459,8 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         for (int submit = 0; !finished; ++submit) {
             // The rest of the batch may take up to maxDepth + 1 iterations per path started.
             const uint32_t iterations = std::min<uint32_t>(
-                submit == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1) : firstIterations,
+                submit == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1)
+                            : firstIterations,
                 std::max<uint32_t>(firstIterations, 64));
             ctx_.Submit([&](VkCommandBuffer cmd) {
                 if (submit == 0) {
@@ -439,9 +476,11 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
                 FullBarrier(cmd);
                 batchTimer.Begin(cmd);
                 timer.Begin(cmd);
-                for (uint32_t k = 0; k < iterations; ++k) recordIteration(cmd, timer, iteration + k);
+                for (uint32_t k = 0; k < iterations; ++k)
+                    recordIteration(cmd, timer, iteration + k);
                 if (oneWave) {
-                    pipes.accumulate->Dispatch(cmd, &pc, Groups(uint32_t(s.width), gpu::kWorkgroupSize),
+                    pipes.accumulate->Dispatch(cmd, &pc,
+                                               Groups(uint32_t(s.width), gpu::kWorkgroupSize),
                                                Groups(uint32_t(s.height), gpu::kWorkgroupSize));
                     FullBarrier(cmd);
                     timer.Mark(cmd, kAccumulate);
@@ -452,13 +491,15 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
             });
             iteration += iterations;
             timer.Collect(stageSeconds);
-            if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
+            if (batchTimer.Supported())
+                local.gpuSeconds += batchTimer.Seconds();
             controlHost.Invalidate();
             std::memcpy(&c, controlHost.Mapped(), sizeof(c));
             // Survivors of the last iteration are in the queue the next one would read.
             finished = c.samples.x >= c.samples.y && c.queue[iteration & 1u] == 0;
             if (oneWave && !finished) {
-                throw std::logic_error("wavefront: paths still alive after maxDepth + 1 iterations");
+                throw std::logic_error(
+                    "wavefront: paths still alive after maxDepth + 1 iterations");
             }
         }
         ctx_.Submit([&](VkCommandBuffer cmd) {
@@ -476,15 +517,18 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         });
         if (!oneWave) {
             timer.Collect(stageSeconds);
-            if (batchTimer.Supported()) local.gpuSeconds += batchTimer.Seconds();
+            if (batchTimer.Supported())
+                local.gpuSeconds += batchTimer.Seconds();
         }
         const double batchSeconds = NowSeconds() - t0;
         countersHost.Invalidate();
         gpu::GpuCounters counts;
         std::memcpy(&counts, countersHost.Mapped(), sizeof(counts));
         AddBatchCounters(counts, local);
-        for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i) local.pathsPerIteration[i] += c.alive[i];
-        for (uint32_t b = 0; b < gpu::kWfSortBins; ++b) binTotals_[b] += uint64_t(c.sortTotal[b]) + c.sortCount[b];
+        for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i)
+            local.pathsPerIteration[i] += c.alive[i];
+        for (uint32_t b = 0; b < gpu::kWfSortBins; ++b)
+            binTotals_[b] += uint64_t(c.sortTotal[b]) + c.sortCount[b];
         if (captureFirstBatch) {
             captureFirstBatch = false;
             if (capture->captured) {
@@ -493,25 +537,31 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
                 gpu::GpuWfControl cc;
                 std::memcpy(&cc, bytes + captureControl, sizeof(cc));
                 // The kernels' pool size is the batch's slots (queue.w), which may be below pool.
-                const uint32_t cur = capture->iteration & 1u, length = cc.queue[cur], stride = cc.queue.w;
+                const uint32_t cur = capture->iteration & 1u, length = cc.queue[cur],
+                               stride = cc.queue.w;
                 const auto* words = reinterpret_cast<const uint32_t*>(bytes);
-                capture->queue.assign(words + size_t(cur) * stride, words + size_t(cur) * stride + length);
+                capture->queue.assign(words + size_t(cur) * stride,
+                                      words + size_t(cur) * stride + length);
                 capture->keys.assign(words + 2 * size_t(pool), words + 2 * size_t(pool) + length);
                 capture->sorted.assign(words + 3 * size_t(pool), words + 3 * size_t(pool) + length);
-                std::copy(std::begin(cc.sortCount), std::end(cc.sortCount), capture->counts.begin());
+                std::copy(std::begin(cc.sortCount), std::end(cc.sortCount),
+                          capture->counts.begin());
             }
         }
         done += count;
-        if (progress) progress(done, NowSeconds() - start);
+        if (progress)
+            progress(done, NowSeconds() - start);
         batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
     }
     local.seconds = NowSeconds() - start;
     while (!local.pathsPerIteration.empty() && local.pathsPerIteration.back() == 0) {
         local.pathsPerIteration.pop_back();
     }
-    for (int i = 0; i < kStages; ++i) local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
+    for (int i = 0; i < kStages; ++i)
+        local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
 
-    if (stats) *stats = local;
+    if (stats)
+        *stats = local;
     return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
 }
 

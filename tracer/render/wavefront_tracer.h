@@ -63,16 +63,16 @@ public:
     static constexpr uint32_t kSortBins = 8;  // gpu::kWfSortBins
     /// Stage names, in the order of RenderStats::stageSeconds ("sort": the scatter kernel
     /// of the material sort, 0 without it; its counting runs inside extend).
-    static constexpr std::array<const char*, 6> kStageNames = {"generate", "extend", "sort", "shade",
-                                                               "compact", "accumulate"};
+    static constexpr std::array<const char*, 6> kStageNames = {"generate", "extend",  "sort",
+                                                               "shade",    "compact", "accumulate"};
 
     /// A test hook: the queues as the sort of one iteration of the first batch left them.
     struct SortCapture {
-        uint32_t iteration = 0;          // which iteration to capture (0 = the first)
-        bool captured = false;           // false if the first batch ended before it
-        std::vector<uint32_t> queue;     // the current queue's slots, in queue order
-        std::vector<uint32_t> keys;      // the bin of each queue entry (extend)
-        std::vector<uint32_t> sorted;    // the sorted queue shade reads
+        uint32_t iteration = 0;                    // which iteration to capture (0 = the first)
+        bool captured = false;                     // false if the first batch ended before it
+        std::vector<uint32_t> queue;               // the current queue's slots, in queue order
+        std::vector<uint32_t> keys;                // the bin of each queue entry (extend)
+        std::vector<uint32_t> sorted;              // the sorted queue shade reads
         std::array<uint32_t, kSortBins> counts{};  // paths per bin (extend's counts)
     };
 

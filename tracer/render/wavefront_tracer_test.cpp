@@ -6,7 +6,6 @@
 // wavefront_equality_test.cpp covers each scene class at 128x128 under each kernel build.
 // The material sort (MaterialSort tests below) must leave every bit of the image unchanged,
 // and its sorted queue must be the live queue grouped by bin.
-#include "tracer/render/path_tracer.h"
 #include "tracer/render/wavefront_tracer.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +19,7 @@
 #include "shaders/wavefront/wf_types.h"
 #include "tracer/render/film.h"
 #include "tracer/render/mesh_test_util.h"
+#include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 #include "validation/image_compare.h"
@@ -36,7 +36,9 @@ struct Result {
     RenderStats stats;
 };
 
-Scene SampleScene() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"); }
+Scene SampleScene() {
+    return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+}
 
 // Glass sphere, a glass cube with Beer-Lambert absorption, a scattering sphere and a mirror
 // in a closed box with a ceiling light.
@@ -65,14 +67,16 @@ Scene GlassAndMediaScene() {
     return ParseSceneText(text, "glass_media.txt", ".");
 }
 
-RenderSettings Settings(int res, int64_t spp, uint32_t seed, uint32_t compaction, uint32_t paths = 0) {
+RenderSettings Settings(int res, int64_t spp, uint32_t seed, uint32_t compaction,
+                        uint32_t paths = 0) {
     RenderSettings s{.width = res, .height = res, .spp = spp, .seed = seed, .maxDepth = 8};
     s.compaction = compaction;
     s.wavefrontPaths = paths;
     return s;
 }
 
-Result RenderWavefront(const Scene& scene, const RenderSettings& s, uint32_t sort = gpu::kMaterialSortOff,
+Result RenderWavefront(const Scene& scene, const RenderSettings& s,
+                       uint32_t sort = gpu::kMaterialSortOff,
                        WavefrontTracer::SortCapture* capture = nullptr,
                        std::array<uint64_t, WavefrontTracer::kSortBins>* bins = nullptr) {
     WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
@@ -81,7 +85,8 @@ Result RenderWavefront(const Scene& scene, const RenderSettings& s, uint32_t sor
     Result r;
     r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, s.width, s.height), {}, nullptr,
                            &r.stats);
-    if (bins) *bins = tracer.BinTotals();
+    if (bins)
+        *bins = tracer.BinTotals();
     return r;
 }
 
@@ -107,7 +112,8 @@ void ExpectStatisticallyEqual(const Result& wavefront, const Result& megakernel)
 // Per-pixel sample counts: sum.a counts the finite samples of each pixel.
 void ExpectExactSpp(const FilmSums& film, int64_t spp) {
     EXPECT_EQ(film.spp, spp);
-    for (const glm::vec4& v : film.sum) ASSERT_EQ(v.a, float(spp));
+    for (const glm::vec4& v : film.sum)
+        ASSERT_EQ(v.a, float(spp));
 }
 
 class WavefrontVariant : public ::testing::TestWithParam<uint32_t> {};
@@ -153,7 +159,8 @@ TEST_P(WavefrontVariant, SameSeedDrawsTheMegakernelsSamples) {
     for (size_t i = 0; i < w.film.sum.size(); ++i) {
         const glm::vec4 a = w.film.sum[i], b = m.film.sum[i];
         const float scale = std::max(1e-3f, std::max(a.r + a.g + a.b, b.r + b.g + b.b));
-        if (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) <= 1e-3f * scale) ++close;
+        if (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b) <= 1e-3f * scale)
+            ++close;
     }
     EXPECT_GE(double(close), 0.95 * double(w.film.sum.size()));
 }
@@ -167,7 +174,8 @@ TEST_P(WavefrontVariant, FixedSeedIsDeterministic) {
     const Result b = RenderWavefront(scene, s);
     EXPECT_GT(a.stats.batches, 1);
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
-    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(),
+                             a.film.sum.size() * sizeof(glm::vec4)));
     EXPECT_EQ(0, std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(),
                              a.film.sumSq.size() * sizeof(glm::vec4)));
     EXPECT_EQ(a.stats.rays, b.stats.rays);
@@ -198,7 +206,8 @@ TEST_P(WavefrontVariant, MeshesMatchTheMegakernel) {
     ExpectExactSpp(w.film, 48);
     const ImageRGB mean = FilmMean(w.film);
     double total = 0.0;
-    for (float v : mean.rgb) total += v;
+    for (float v : mean.rgb)
+        total += v;
     EXPECT_GT(total / double(mean.rgb.size()), 0.05);  // lit, not a black image
 }
 
@@ -257,7 +266,8 @@ TEST(Wavefront, CountsNonFiniteSamplesLikeTheMegakernel) {
     s.injectNanEvery = 4;  // sample indices 0, 4, 8 of every pixel
     const Result r = RenderWavefront(scene, s);
     EXPECT_EQ(r.stats.nonFiniteSamples, 8u * 8u * 3u);
-    for (const glm::vec4& v : r.film.sum) ASSERT_EQ(v.a, 9.0f);
+    for (const glm::vec4& v : r.film.sum)
+        ASSERT_EQ(v.a, 9.0f);
 }
 
 TEST(Wavefront, DirectIntegratorMatchesTheMegakernel) {
@@ -280,11 +290,14 @@ TEST(Wavefront, RejectsAnUnknownCompaction) {
 
 // The sample scene's box with diffuse, Phong, mirror, clear and absorbing glass, a mixed
 // diffuse + mirror material and two emitters: every bin of the material sort.
-Scene MaterialsScene() { return LoadScene(APERTURE_SOURCE_DIR "/scenes/materials.txt"); }
+Scene MaterialsScene() {
+    return LoadScene(APERTURE_SOURCE_DIR "/scenes/materials.txt");
+}
 
 void ExpectBitwiseEqual(const Result& a, const Result& b) {
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
-    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(),
+                             a.film.sum.size() * sizeof(glm::vec4)));
     EXPECT_EQ(0, std::memcmp(a.film.sumSq.data(), b.film.sumSq.data(),
                              a.film.sumSq.size() * sizeof(glm::vec4)));
     EXPECT_EQ(a.stats.rays, b.stats.rays);
@@ -294,8 +307,10 @@ void ExpectBitwiseEqual(const Result& a, const Result& b) {
 
 // The subgroup size the kernels run at (8 on lavapipe, 32 on NVIDIA), for the log.
 uint32_t SubgroupSize() {
-    VkPhysicalDeviceSubgroupProperties subgroup{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &subgroup};
+    VkPhysicalDeviceSubgroupProperties subgroup{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2,
+                                      .pNext = &subgroup};
     // The context first: it loads the Vulkan entry points (volk), this one among them.
     const VkPhysicalDevice device = vk::DefaultContext().PhysicalDevice();
     vkGetPhysicalDeviceProperties2(device, &props);
@@ -327,7 +342,8 @@ TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
     std::array<uint32_t, WavefrontTracer::kSortBins> binsSeen{};
     for (uint32_t iteration : {0u, 2u, 5u}) {
         WavefrontTracer::SortCapture capture{.iteration = iteration};
-        RenderWavefront(scene, Settings(48, 1, 2, GetParam(), 1000), gpu::kMaterialSortBin, &capture);
+        RenderWavefront(scene, Settings(48, 1, 2, GetParam(), 1000), gpu::kMaterialSortBin,
+                        &capture);
         ASSERT_TRUE(capture.captured) << iteration;
         const size_t n = capture.queue.size();
         ASSERT_GT(n, 0u) << iteration;
@@ -339,7 +355,9 @@ TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
         for (size_t j = 0; j < n; ++j) {
             ASSERT_LT(capture.keys[j], WavefrontTracer::kSortBins);
             ++histogram[capture.keys[j]];
-            ASSERT_TRUE(keyOfSlot.emplace(capture.queue[j], capture.keys[j]).second) << "slot twice in the queue: iteration " << iteration << ", entry " << j << " of " << n;
+            ASSERT_TRUE(keyOfSlot.emplace(capture.queue[j], capture.keys[j]).second)
+                << "slot twice in the queue: iteration " << iteration << ", entry " << j << " of "
+                << n;
         }
         EXPECT_EQ(histogram, capture.counts) << iteration;
         // A permutation of the queue ...
@@ -351,11 +369,13 @@ TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
         uint32_t start = 0;
         for (uint32_t bin = 0; bin < WavefrontTracer::kSortBins; ++bin) {
             for (uint32_t j = start; j < start + histogram[bin]; ++j) {
-                ASSERT_EQ(keyOfSlot.at(capture.sorted[j]), bin) << "iteration " << iteration << ", entry " << j;
+                ASSERT_EQ(keyOfSlot.at(capture.sorted[j]), bin)
+                    << "iteration " << iteration << ", entry " << j;
             }
             start += histogram[bin];
         }
-        for (uint32_t bin = 0; bin < WavefrontTracer::kSortBins; ++bin) binsSeen[bin] += histogram[bin];
+        for (uint32_t bin = 0; bin < WavefrontTracer::kSortBins; ++bin)
+            binsSeen[bin] += histogram[bin];
     }
     // The captures between them sorted most of the bins (the scene has them all).
     EXPECT_GE(std::count_if(binsSeen.begin(), binsSeen.end(), [](uint32_t c) { return c > 0; }), 6);
@@ -363,7 +383,8 @@ TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
 
 TEST_P(MaterialSort, ManyMaterialsMatchTheMegakernel) {
     const Scene scene = MaterialsScene();
-    const Result w = RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000), gpu::kMaterialSortBin);
+    const Result w =
+        RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000), gpu::kMaterialSortBin);
     const Result m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
     ExpectStatisticallyEqual(w, m);
     ExpectExactSpp(w.film, 64);
@@ -381,9 +402,11 @@ TEST(MaterialSortBins, EveryBinSeesPathsAndTheyAddUpToThePathsExtended) {
     std::array<uint64_t, WavefrontTracer::kSortBins> bins{};
     const Result r = RenderWavefront(MaterialsScene(), Settings(32, 8, 4, gpu::kCompactionSubgroup),
                                      gpu::kMaterialSortBin, nullptr, &bins);
-    for (uint32_t b = 0; b < WavefrontTracer::kSortBins; ++b) EXPECT_GT(bins[b], 0u) << MaterialBinName(b);
+    for (uint32_t b = 0; b < WavefrontTracer::kSortBins; ++b)
+        EXPECT_GT(bins[b], 0u) << MaterialBinName(b);
     EXPECT_EQ(std::accumulate(bins.begin(), bins.end(), uint64_t(0)),
-              std::accumulate(r.stats.pathsPerIteration.begin(), r.stats.pathsPerIteration.end(), uint64_t(0)));
+              std::accumulate(r.stats.pathsPerIteration.begin(), r.stats.pathsPerIteration.end(),
+                              uint64_t(0)));
     // The sort's scatter was timed as its own stage.
     if (vk::DefaultContext().TimestampValidBits() > 0) {
         EXPECT_EQ(r.stats.stageSeconds[2].first, "sort");
@@ -391,13 +414,14 @@ TEST(MaterialSortBins, EveryBinSeesPathsAndTheyAddUpToThePathsExtended) {
     }
     // Without the sort the totals stay zero.
     std::array<uint64_t, WavefrontTracer::kSortBins> none{};
-    RenderWavefront(MaterialsScene(), Settings(8, 1, 4, gpu::kCompactionSubgroup), gpu::kMaterialSortOff,
-                    nullptr, &none);
+    RenderWavefront(MaterialsScene(), Settings(8, 1, 4, gpu::kCompactionSubgroup),
+                    gpu::kMaterialSortOff, nullptr, &none);
     EXPECT_EQ(std::accumulate(none.begin(), none.end(), uint64_t(0)), 0u);
 }
 
 TEST(MaterialSortBins, RefusesCompactionNoneAndUnknownModes) {
-    EXPECT_THROW(RenderWavefront(SampleScene(), Settings(4, 1, 0, gpu::kCompactionNone), gpu::kMaterialSortBin),
+    EXPECT_THROW(RenderWavefront(SampleScene(), Settings(4, 1, 0, gpu::kCompactionNone),
+                                 gpu::kMaterialSortBin),
                  std::invalid_argument);
     WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(SampleScene(), 0));
     EXPECT_THROW(tracer.SetMaterialSort(gpu::kMaterialSortCount), std::invalid_argument);

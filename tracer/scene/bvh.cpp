@@ -8,9 +8,11 @@ namespace aperture {
 
 Bounds3 TransformBounds(const Bounds3& b, const glm::mat4& m) {
     Bounds3 out;
-    if (b.Empty()) return out;
+    if (b.Empty())
+        return out;
     for (int c = 0; c < 8; ++c) {
-        const glm::vec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y, (c & 4) ? b.hi.z : b.lo.z);
+        const glm::vec3 p((c & 1) ? b.hi.x : b.lo.x, (c & 2) ? b.hi.y : b.lo.y,
+                          (c & 4) ? b.hi.z : b.lo.z);
         out.Extend(glm::vec3(m * glm::vec4(p, 1.0f)));
     }
     return out;
@@ -19,11 +21,12 @@ Bounds3 TransformBounds(const Bounds3& b, const glm::mat4& m) {
 namespace {
 
 class Builder {
-  public:
+public:
     Builder(std::span<const Bounds3> bounds, const BvhBuildOptions& options, Bvh& out)
         : bounds_(bounds), options_(options), out_(out) {
         centroids_.reserve(bounds.size());
-        for (const Bounds3& b : bounds) centroids_.push_back(b.Centroid());
+        for (const Bounds3& b : bounds)
+            centroids_.push_back(b.Centroid());
     }
 
     void Build(uint32_t node, uint32_t begin, uint32_t end, int depth) {
@@ -36,11 +39,13 @@ class Builder {
         }
         out_.nodes[node].bounds = box;
         const uint32_t count = end - begin;
-        if (count == 1 || depth >= kBvhMaxDepth) return MakeLeaf(node, begin, count);
+        if (count == 1 || depth >= kBvhMaxDepth)
+            return MakeLeaf(node, begin, count);
 
         uint32_t mid = begin + count / 2;
         const glm::vec3 extent = centroidBox.hi - centroidBox.lo;
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        const int axis =
+            extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
         if (extent[axis] > 0.0f) {
             // SAH: a node costs its traversal plus each child's primitives weighted by the
             // chance (area ratio) that a ray through the node enters that child.
@@ -57,7 +62,8 @@ class Builder {
                 };
                 mid = uint32_t(std::partition(prims + begin, prims + end, left) - prims);
             }
-            if (mid == begin || mid == end) mid = begin + count / 2;  // no separating plane: halve
+            if (mid == begin || mid == end)
+                mid = begin + count / 2;  // no separating plane: halve
         } else if (count <= options_.maxLeafSize) {
             return MakeLeaf(node, begin, count);
         }
@@ -70,10 +76,10 @@ class Builder {
         Build(child + 1, mid, end, depth + 1);
     }
 
-  private:
+private:
     struct Split {
         int axis = 0;
-        int bin = 1;  // primitives in bins below go left
+        int bin = 1;                                          // primitives in bins below go left
         float cost = std::numeric_limits<float>::infinity();  // sum of area x count of the children
     };
 
@@ -89,7 +95,8 @@ class Builder {
         for (int axis = 0; axis < 3; ++axis) {
             const float lo = centroidBox.lo[axis];
             const float width = centroidBox.hi[axis] - lo;
-            if (!(width > 0.0f)) continue;
+            if (!(width > 0.0f))
+                continue;
             const float scale = float(bins) / width;
             std::fill(binBounds.begin(), binBounds.end(), Bounds3{});
             std::fill(binCounts.begin(), binCounts.end(), 0u);
@@ -110,10 +117,12 @@ class Builder {
             for (int b = 1; b < bins; ++b) {
                 leftBox.Extend(binBounds[b - 1]);
                 leftCount += binCounts[b - 1];
-                if (leftCount == 0 || leftCount == total) continue;
+                if (leftCount == 0 || leftCount == total)
+                    continue;
                 const float cost = leftBox.SurfaceArea() * float(leftCount) +
                                    rightBounds[b].SurfaceArea() * float(total - leftCount);
-                if (cost < best.cost) best = {axis, b, cost};
+                if (cost < best.cost)
+                    best = {axis, b, cost};
             }
         }
         return best;
@@ -133,10 +142,12 @@ class Builder {
 }  // namespace
 
 Bvh BuildBvh(std::span<const Bounds3> primitiveBounds, const BvhBuildOptions& options) {
-    if (primitiveBounds.empty()) throw std::invalid_argument("BuildBvh: no primitives");
+    if (primitiveBounds.empty())
+        throw std::invalid_argument("BuildBvh: no primitives");
     Bvh bvh;
     bvh.primitives.resize(primitiveBounds.size());
-    for (uint32_t i = 0; i < bvh.primitives.size(); ++i) bvh.primitives[i] = i;
+    for (uint32_t i = 0; i < bvh.primitives.size(); ++i)
+        bvh.primitives[i] = i;
     bvh.nodes.reserve(2 * primitiveBounds.size());
     bvh.nodes.resize(1);
     Builder(primitiveBounds, options, bvh).Build(0, 0, uint32_t(primitiveBounds.size()), 0);
@@ -167,14 +178,16 @@ float TraverseBvh(const Bvh& bvh, glm::vec3 o, glm::vec3 d, float tMax,
                   const std::function<float(uint32_t, float)>& intersect) {
     const glm::vec3 inv = SafeInverse(d);
     float tEnter;
-    if (!IntersectBounds(bvh.nodes[0].bounds, o, inv, tMax, &tEnter)) return tMax;
+    if (!IntersectBounds(bvh.nodes[0].bounds, o, inv, tMax, &tEnter))
+        return tMax;
     uint32_t stack[kBvhMaxDepth];
     int top = 0;
     uint32_t node = 0;
     for (;;) {
         const BvhNode& n = bvh.nodes[node];
         if (n.count > 0) {
-            for (uint32_t i = 0; i < n.count; ++i) tMax = intersect(bvh.primitives[n.offset + i], tMax);
+            for (uint32_t i = 0; i < n.count; ++i)
+                tMax = intersect(bvh.primitives[n.offset + i], tMax);
         } else {
             float t0, t1;
             const bool hit0 = IntersectBounds(bvh.nodes[n.offset].bounds, o, inv, tMax, &t0);
@@ -190,7 +203,8 @@ float TraverseBvh(const Bvh& bvh, glm::vec3 o, glm::vec3 d, float tMax,
                 continue;
             }
         }
-        if (top == 0) break;
+        if (top == 0)
+            break;
         node = stack[--top];
     }
     return tMax;
@@ -202,7 +216,8 @@ bool IntersectTriangle(glm::vec3 o, glm::vec3 d, glm::vec3 v0, glm::vec3 v1, glm
     const glm::vec3 ad = glm::abs(d);
     const int kz = ad.x >= ad.y && ad.x >= ad.z ? 0 : (ad.y >= ad.z ? 1 : 2);
     int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-    if (d[kz] < 0.0f) std::swap(kx, ky);  // keep the winding
+    if (d[kz] < 0.0f)
+        std::swap(kx, ky);  // keep the winding
     const float sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0f / d[kz];
     const glm::vec3 a = v0 - o, b = v1 - o, c = v2 - o;
     const float ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
@@ -213,12 +228,15 @@ bool IntersectTriangle(glm::vec3 o, glm::vec3 d, glm::vec3 v0, glm::vec3 v1, glm
     const float u = cx * by - cy * bx;
     const float v = ax * cy - ay * cx;
     const float w = bx * ay - by * ax;
-    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
+    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f))
+        return false;
     const float det = u + v + w;
-    if (det == 0.0f) return false;
+    if (det == 0.0f)
+        return false;
     const float t = u * (sz * a[kz]) + v * (sz * b[kz]) + w * (sz * c[kz]);
     const float sign = det < 0.0f ? -1.0f : 1.0f;
-    if (t * sign <= 0.0f || t * sign >= tMax * std::abs(det)) return false;
+    if (t * sign <= 0.0f || t * sign >= tMax * std::abs(det))
+        return false;
     const float invDet = 1.0f / det;
     hit->t = t * invDet;
     hit->b1 = v * invDet;

@@ -7,11 +7,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <limits>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace aperture {
 
@@ -30,7 +29,8 @@ struct Bounds3 {
     bool Empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
     glm::vec3 Centroid() const { return 0.5f * (lo + hi); }
     float SurfaceArea() const {
-        if (Empty()) return 0.0f;
+        if (Empty())
+            return 0.0f;
         const glm::vec3 d = hi - lo;
         return 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
     }
@@ -55,9 +55,9 @@ struct BvhNode {
 constexpr int kBvhMaxDepth = 40;
 
 struct BvhBuildOptions {
-    uint32_t maxLeafSize = 4;     // leaves may be larger only where no split separates primitives
-    int bins = 16;                // SAH candidate planes per axis: bins - 1
-    float traversalCost = 1.0f;   // cost of visiting a node, relative to one primitive test
+    uint32_t maxLeafSize = 4;    // leaves may be larger only where no split separates primitives
+    int bins = 16;               // SAH candidate planes per axis: bins - 1
+    float traversalCost = 1.0f;  // cost of visiting a node, relative to one primitive test
 };
 
 struct Bvh {

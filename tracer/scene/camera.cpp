@@ -28,8 +28,8 @@ Ray GeneratePrimaryRay(const CameraBasis& b, glm::vec2 filmPx, glm::vec2 lensDis
                        int height) {
     const float sx = 2.0f * filmPx.x / float(width) - 1.0f;
     const float sy = 1.0f - 2.0f * filmPx.y / float(height);
-    const glm::vec3 onPlane = b.eye + b.viewLength * (b.forward + b.right * (b.tanHalfX * sx) +
-                                                      b.up * (b.tanHalfY * sy));
+    const glm::vec3 onPlane =
+        b.eye + b.viewLength * (b.forward + b.right * (b.tanHalfX * sx) + b.up * (b.tanHalfY * sy));
     Ray ray;
     if (b.lensRadius > 0.0f) {
         const glm::vec3 focus = b.eye + glm::normalize(onPlane - b.eye) * b.focusDistance;

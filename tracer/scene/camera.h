@@ -12,12 +12,12 @@ namespace aperture {
 /// The image plane sits |VIEW| in front of the eye; row 0 is the top of the image.
 struct CameraBasis {
     glm::vec3 eye{0.0f};
-    glm::vec3 forward{0.0f};  // normalize(VIEW)
-    glm::vec3 right{0.0f};    // normalize(cross(forward, UP))
-    glm::vec3 up{0.0f};       // cross(right, forward)
-    float viewLength = 1.0f;  // |VIEW|: distance of the image plane
-    float tanHalfX = 0.0f;    // tan(FOVY) * W / H at the output resolution
-    float tanHalfY = 0.0f;    // tan(FOVY)
+    glm::vec3 forward{0.0f};     // normalize(VIEW)
+    glm::vec3 right{0.0f};       // normalize(cross(forward, UP))
+    glm::vec3 up{0.0f};          // cross(right, forward)
+    float viewLength = 1.0f;     // |VIEW|: distance of the image plane
+    float tanHalfX = 0.0f;       // tan(FOVY) * W / H at the output resolution
+    float tanHalfY = 0.0f;       // tan(FOVY)
     float focusDistance = 0.0f;  // DOF, 0 = pinhole
     float lensRadius = 0.0f;     // world units, in the image plane, 0 = pinhole
 };

@@ -77,8 +77,9 @@ TEST(Camera, ThinLensRaysMeetOnTheFocalSphere) {
     const Ray a = GeneratePrimaryRay(b, film, {0.0f, 0.0f}, 800, 800);
     const Ray c = GeneratePrimaryRay(b, film, {0.7f, -0.5f}, 800, 800);
     // Both rays pass through F = eye + normalize(P - eye) * DOF.
-    const Ray pin = GeneratePrimaryRay(ComputeCameraBasis(MakeCamera(25.0f, {0, 0, -1}), 0, 800, 800),
-                                       film, {0.0f, 0.0f}, 800, 800);
+    const Ray pin =
+        GeneratePrimaryRay(ComputeCameraBasis(MakeCamera(25.0f, {0, 0, -1}), 0, 800, 800), film,
+                           {0.0f, 0.0f}, 800, 800);
     const glm::vec3 focus = cam.frames[0].eye + pin.direction * 12.0f;
     for (const Ray& r : {a, c}) {
         const float t = glm::dot(focus - r.origin, r.direction);

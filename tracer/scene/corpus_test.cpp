@@ -24,7 +24,9 @@ struct Outcome {
     std::string phrase;   // part of the error message
 };
 
-Outcome Loads(int warnings) { return {warnings, "", ""}; }
+Outcome Loads(int warnings) {
+    return {warnings, "", ""};
+}
 Outcome Fails(std::string lineCol, std::string phrase) {
     return {-1, std::move(lineCol), std::move(phrase)};
 }
@@ -48,12 +50,14 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         // "C:\Users\Zhen Gou\...\mineMine.obj": the last token (after the space in "Visual
         // Studio 2010") is the path, and the OBJ was never committed.
         {"pr13-sampleSceneObj.txt",
-         Fails("184:43", "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\mineMine.obj' "
-                         "not found")},
+         Fails("184:43",
+               "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\mineMine.obj' "
+               "not found")},
         // Its Windows OBJ path, like pr13-sampleSceneObj.
         {"pr13-sampleSceneObj2.txt",
-         Fails("171:43", "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\diamondMZH.obj' "
-                         "not found")},
+         Fails("171:43",
+               "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\diamondMZH.obj' "
+               "not found")},
         {"pr13-sampleSceneSSS.txt", Loads(12)},  // as pr13-sampleScene2
         // APERTURE and FOCALLENGTH in the camera: other forks' DOF spellings.
         {"pr14-sampleScene.txt", Loads(2)},
@@ -71,7 +75,7 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         {"pr20-scene1.txt", Loads(1)},       // DEPTH -7.5
         {"pr20-scene2.txt", Loads(0)},
         {"pr20-simpleScene.txt", Loads(0)},
-        {"pr21-sampleScene.txt", Loads(0)},  // CRLF line endings
+        {"pr21-sampleScene.txt", Loads(0)},   // CRLF line endings
         {"pr23-sampleScene2.txt", Loads(2)},  // FOCAL and APERTURE
         {"pr24-sampleScene2.txt", Loads(0)},
         {"pr25-error.txt", Fails("1:1", "empty scene file")},  // zero bytes
@@ -88,7 +92,8 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         {"pr6-myScene1Texture.txt", Fails("136:10", "material -1 does not exist")},
         // As pr6-myScene; a Windows path to hexGem.obj would fail next.
         {"pr6-myScene2.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
-        {"pr6-myScene3.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},  // then crystal1.obj
+        {"pr6-myScene3.txt",
+         Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},  // then crystal1.obj
         {"pr6-mySceneTexture.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
         {"pr6-sampleScene.txt", Loads(2)},  // FOCAL and APERTURE
         // DEPTH, DOF_DIST, DOF_APER, `SPECEX 0 0 0` (extra tokens), +1 REFL+REFR.
@@ -101,7 +106,8 @@ std::vector<std::string> ListCorpus() {
     std::vector<std::string> names;
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(kCorpusDir, ec))
-        if (entry.path().extension() == ".txt") names.push_back(entry.path().filename().string());
+        if (entry.path().extension() == ".txt")
+            names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
 }
@@ -140,8 +146,10 @@ TEST_P(CorpusFile, HasItsExpectedOutcome) {
     int shown = 0, notes = 0;
     for (const std::string& w : scene.warnings) {
         EXPECT_EQ(w.rfind(path + ":", 0), 0u) << w;
-        if (w.find(": warning: ") != std::string::npos) ++shown;
-        if (w.find(": note: ") != std::string::npos) ++notes;
+        if (w.find(": warning: ") != std::string::npos)
+            ++shown;
+        if (w.find(": note: ") != std::string::npos)
+            ++notes;
     }
     EXPECT_EQ(shown + notes, int(scene.warnings.size()));
     EXPECT_EQ(shown + scene.repeatedWarnings, expected.warnings);
@@ -168,7 +176,8 @@ TEST_P(CorpusFile, HasItsExpectedOutcome) {
 std::string TestName(const ::testing::TestParamInfo<std::string>& info) {
     std::string name = info.param;
     for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
     return name;
 }
 

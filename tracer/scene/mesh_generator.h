@@ -11,13 +11,13 @@
 namespace aperture {
 
 struct BumpySphereOptions {
-    int rings = 16;           // latitude bands (>= 2); triangles = 2 * segments * (rings - 1)
-    int segments = 32;        // longitude steps (>= 3)
-    float radius = 0.5f;      // mean radius (the format's unit sphere has 0.5)
-    float bump = 0.1f;        // radial displacement, as a fraction of the radius (smooth bumps)
-    float jitter = 0.0f;      // random per-vertex displacement, as a fraction of an edge
+    int rings = 16;       // latitude bands (>= 2); triangles = 2 * segments * (rings - 1)
+    int segments = 32;    // longitude steps (>= 3)
+    float radius = 0.5f;  // mean radius (the format's unit sphere has 0.5)
+    float bump = 0.1f;    // radial displacement, as a fraction of the radius (smooth bumps)
+    float jitter = 0.0f;  // random per-vertex displacement, as a fraction of an edge
     uint32_t seed = 1;
-    bool normals = false;     // write per-vertex shading normals (the undisplaced sphere's)
+    bool normals = false;  // write per-vertex shading normals (the undisplaced sphere's)
 };
 
 /// A closed, consistently wound (outward counter-clockwise) bumpy sphere.

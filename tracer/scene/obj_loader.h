@@ -17,8 +17,8 @@ namespace aperture {
 /// the front, which is where the geometric normal cross(v1 - v0, v2 - v0) points.
 struct TriangleMesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;          // `vn` lines, normalised (zero ones stay zero)
-    std::vector<glm::uvec3> triangles;       // indices into positions
+    std::vector<glm::vec3> normals;           // `vn` lines, normalised (zero ones stay zero)
+    std::vector<glm::uvec3> triangles;        // indices into positions
     std::vector<glm::ivec3> triangleNormals;  // indices into normals, -1 where the face had none;
                                               // empty when no face has normals
 

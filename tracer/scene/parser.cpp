@@ -13,17 +13,18 @@ namespace {
 
 // Other forks' names for focal distance and aperture (scenes-upstream/README.md): they get a
 // warning that names the two keys Aperture reads, so a user can rename them.
-constexpr std::string_view kForkDofKeys[] = {"APERTURE", "FOCAL", "FOCALLEN", "FOCALLENGTH",
-                                             "APER",     "APTR",  "FOCL",     "DOFL",
+constexpr std::string_view kForkDofKeys[] = {"APERTURE", "FOCAL",    "FOCALLEN", "FOCALLENGTH",
+                                             "APER",     "APTR",     "FOCL",     "DOFL",
                                              "DOFR",     "DOF_DIST", "DOF_APER"};
 // Other known fork extensions (path depth, textures, bump maps, motion blur).
-constexpr std::string_view kForkKeys[] = {"DEPTH",   "DIFFCOE", "MAP", "BUMP", "BUMPMATERIAL",
-                                          "TEXTURE", "texture", "MBV"};
+constexpr std::string_view kForkKeys[] = {"DEPTH",        "DIFFCOE", "MAP",     "BUMP",
+                                          "BUMPMATERIAL", "TEXTURE", "texture", "MBV"};
 
 template <size_t N>
 bool Contains(const std::string_view (&list)[N], std::string_view key) {
     for (std::string_view k : list)
-        if (k == key) return true;
+        if (k == key)
+            return true;
     return false;
 }
 
@@ -52,7 +53,8 @@ SceneParser::SceneParser(std::string_view text, const std::string& fileName,
 
 bool SceneParser::IsBlockHeader(size_t i) const {
     const std::string_view key = lines_[i].Key().text;
-    if (key == "MATERIAL" || key == "CAMERA" || key == "OBJECT") return true;
+    if (key == "MATERIAL" || key == "CAMERA" || key == "OBJECT")
+        return true;
     // pr18's top-level `TEXTURE <id>` block holds a FILE line; pr10 and pr19 use `TEXTURE x` as
     // a key inside MATERIAL blocks. A block ends only at the next header, so the FILE line that
     // follows is what tells the two apart.
@@ -61,7 +63,8 @@ bool SceneParser::IsBlockHeader(size_t i) const {
 
 size_t SceneParser::BlockEnd(size_t begin) const {
     size_t end = begin + 1;
-    while (end < lines_.size() && !IsBlockHeader(end)) ++end;
+    while (end < lines_.size() && !IsBlockHeader(end))
+        ++end;
     return end;
 }
 
@@ -96,22 +99,24 @@ Scene SceneParser::Parse() {
 }
 
 void SceneParser::CheckScene() {
-    if (lines_.empty()) diag_.Error(1, 1, "empty scene file (no CAMERA block)");
-    if (cameraLine_ == 0) diag_.Error(1, 1, "no CAMERA block in the scene");
-    if (scene_.objects.empty()) diag_.Error(1, 1, "no OBJECT blocks in the scene");
+    if (lines_.empty())
+        diag_.Error(1, 1, "empty scene file (no CAMERA block)");
+    if (cameraLine_ == 0)
+        diag_.Error(1, 1, "no CAMERA block in the scene");
+    if (scene_.objects.empty())
+        diag_.Error(1, 1, "no OBJECT blocks in the scene");
     const int materialCount = int(scene_.materials.size());
     const int cameraFrames = int(scene_.camera.frames.size());
     for (size_t k = 0; k < scene_.objects.size(); ++k) {
         const Object& object = scene_.objects[k];
         const ObjectSource& source = objectSources_[k];
         if (object.material < 0 || object.material >= materialCount)
-            diag_.Error(source.material.line, source.material.valueColumn,
-                        "material " + std::to_string(object.material) +
-                            " does not exist (the scene defines " +
-                            Count(materialCount, "material") +
-                            (materialCount > 0
-                                 ? ", ids 0 to " + std::to_string(materialCount - 1) + ")"
-                                 : ")"));
+            diag_.Error(
+                source.material.line, source.material.valueColumn,
+                "material " + std::to_string(object.material) +
+                    " does not exist (the scene defines " + Count(materialCount, "material") +
+                    (materialCount > 0 ? ", ids 0 to " + std::to_string(materialCount - 1) + ")"
+                                       : ")"));
         if (int(object.frames.size()) > cameraFrames)
             diag_.Warn(source.frames[cameraFrames].line, source.frames[cameraFrames].keyColumn,
                        "OBJECT " + std::to_string(k) + " has " +
@@ -124,9 +129,9 @@ void SceneParser::CheckScene() {
 int SceneParser::ReadHeaderId(const Line& header, std::string_view what, int expected) {
     const std::string key(header.Key().text);
     if (header.tokens.size() < 2)
-        diag_.Error(header, header.Key(),
-                    "missing id for " + key + " (expected " + key + " " +
-                        std::to_string(expected) + ")");
+        diag_.Error(
+            header, header.Key(),
+            "missing id for " + key + " (expected " + key + " " + std::to_string(expected) + ")");
     const Token& token = header.tokens[1];
     const std::optional<int> id = ParseInt(token.text);
     if (!id)
@@ -153,9 +158,9 @@ std::array<double, 3> SceneParser::ReadReals(const Line& line, int count) {
         const Token& token = line.tokens[1 + k];
         const std::optional<double> v = ParseReal(token.text);
         if (!v)
-            diag_.Error(line, token,
-                        "malformed number " + Quoted(token.text) + " for " + key + " (" +
-                            expected + ")");
+            diag_.Error(
+                line, token,
+                "malformed number " + Quoted(token.text) + " for " + key + " (" + expected + ")");
         values[k] = *v;
     }
     WarnExtraTokens(line, 1 + count);
@@ -167,7 +172,9 @@ glm::vec3 SceneParser::ReadVec3(const Line& line) {
     return glm::vec3(float(v[0]), float(v[1]), float(v[2]));
 }
 
-float SceneParser::ReadReal(const Line& line) { return float(ReadReals(line, 1)[0]); }
+float SceneParser::ReadReal(const Line& line) {
+    return float(ReadReals(line, 1)[0]);
+}
 
 std::array<int, 2> SceneParser::ReadInts(const Line& line, int count, std::string_view expected) {
     const std::string key(line.Key().text);
@@ -180,8 +187,8 @@ std::array<int, 2> SceneParser::ReadInts(const Line& line, int count, std::strin
         const std::optional<int> v = ParseInt(token.text);
         if (!v)
             diag_.Error(line, token,
-                        "malformed integer " + Quoted(token.text) + " for " + key +
-                            " (expected " + std::string(expected) + ")");
+                        "malformed integer " + Quoted(token.text) + " for " + key + " (expected " +
+                            std::string(expected) + ")");
         values[k] = *v;
     }
     WarnExtraTokens(line, 1 + count);
@@ -189,10 +196,12 @@ std::array<int, 2> SceneParser::ReadInts(const Line& line, int count, std::strin
 }
 
 void SceneParser::WarnExtraTokens(const Line& line, size_t used) {
-    if (line.tokens.size() <= used) return;
+    if (line.tokens.size() <= used)
+        return;
     std::string extra;
     for (size_t k = used; k < line.tokens.size(); ++k) {
-        if (k > used) extra += ' ';
+        if (k > used)
+            extra += ' ';
         extra += line.tokens[k].text;
     }
     const std::string key(line.Key().text);
@@ -216,8 +225,7 @@ void SceneParser::RequireKeys(const KeySet& seen, std::initializer_list<const ch
                               const Line& header, std::string_view block) {
     for (const char* key : keys)
         if (seen.find(std::string_view(key)) == seen.end())
-            diag_.Error(header, header.Key(),
-                        std::string(block) + " is missing " + key);
+            diag_.Error(header, header.Key(), std::string(block) + " is missing " + key);
 }
 
 void SceneParser::IgnoreKey(const Line& line, std::string_view block) {
@@ -250,14 +258,14 @@ Scene LoadScene(const std::string& path, const ParseOptions& options) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         const int err = errno;
-        throw SceneError(FormatDiagnostic(path, 1, 1, "error",
-                                          "cannot open scene file " + Quoted(path) + " (" +
-                                              std::strerror(err) + ")"));
+        throw SceneError(FormatDiagnostic(
+            path, 1, 1, "error",
+            "cannot open scene file " + Quoted(path) + " (" + std::strerror(err) + ")"));
     }
     if (std::filesystem::is_directory(path))
-        throw SceneError(FormatDiagnostic(path, 1, 1, "error",
-                                          "cannot read scene file " + Quoted(path) +
-                                              " (it is a directory)"));
+        throw SceneError(
+            FormatDiagnostic(path, 1, 1, "error",
+                             "cannot read scene file " + Quoted(path) + " (it is a directory)"));
     std::ostringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();

@@ -18,7 +18,7 @@ struct ParseOptions {
 
 /// what() is "FILE:LINE:COL: error: message" (1-based line and column of the offending token).
 class SceneError : public std::runtime_error {
-  public:
+public:
     using std::runtime_error::runtime_error;
 };
 

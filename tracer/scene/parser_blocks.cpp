@@ -17,7 +17,7 @@ enum class Range { Any, NonNegative, Probability };
 
 struct MaterialKey {
     const char* name;
-    float Material::*scalar;      // exactly one of scalar and vector is set
+    float Material::*scalar;  // exactly one of scalar and vector is set
     glm::vec3 Material::*vector;
     Range range;
 };
@@ -37,7 +37,8 @@ constexpr MaterialKey kMaterialKeys[] = {
 
 const MaterialKey* FindMaterialKey(std::string_view key) {
     for (const MaterialKey& k : kMaterialKeys)
-        if (key == k.name) return &k;
+        if (key == k.name)
+            return &k;
     return nullptr;
 }
 
@@ -53,9 +54,11 @@ std::string FormatSum(double v) {
 }
 
 bool EndsWithObj(std::string_view s) {
-    if (s.size() <= 4) return false;
+    if (s.size() <= 4)
+        return false;
     std::string ext(s.substr(s.size() - 4));
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : ext)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
     return ext == ".obj";
 }
 
@@ -78,7 +81,8 @@ void SceneParser::ParseMaterial(size_t begin, size_t end) {
     for (size_t i = begin + 1; i < end; ++i) {
         const Line& line = lines_[i];
         std::string_view key = line.Key().text;
-        if (key == "SPECX") key = "SPECEX";  // the README's spelling; the base code read SPECEX
+        if (key == "SPECX")
+            key = "SPECEX";  // the README's spelling; the base code read SPECEX
         const MaterialKey* spec = FindMaterialKey(key);
         if (!spec) {
             IgnoreKey(line, block);
@@ -149,7 +153,8 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
     float staticDof = 0.0f, staticAperture = 0.0f;
 
     const auto closeFrame = [&] {
-        if (frameHeaders.empty()) return;
+        if (frameHeaders.empty())
+            return;
         const std::string name = FrameName(frameHeaders.size() - 1, "CAMERA");
         const KeySet& keys = frameKeys.back();
         RequireKeys(keys, {"EYE", "VIEW", "UP"}, *frameHeaders.back(), name);
@@ -158,11 +163,12 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
         // VIEW is known to be non-zero here; the basis needs cross(VIEW, UP) != 0.
         const float upLength = glm::length(f.up);
         if (upLength == 0.0f)
-            diag_.Error(up.line, up.keyColumn, "zero-length UP in " + name + " (expected a direction)");
-        if (glm::length(glm::cross(glm::normalize(f.view), f.up / upLength)) < 1e-6f)
             diag_.Error(up.line, up.keyColumn,
-                        "UP is parallel to VIEW in " + name +
-                            " (expected an up direction not along VIEW)");
+                        "zero-length UP in " + name + " (expected a direction)");
+        if (glm::length(glm::cross(glm::normalize(f.view), f.up / upLength)) < 1e-6f)
+            diag_.Error(
+                up.line, up.keyColumn,
+                "UP is parallel to VIEW in " + name + " (expected an up direction not along VIEW)");
     };
 
     for (size_t i = begin + 1; i < end; ++i) {
@@ -174,7 +180,8 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
             const int expected = int(camera.frames.size());
             if (n != expected)
                 diag_.Error(line, line.tokens[1],
-                            "frame " + std::to_string(n) + " out of order in CAMERA (expected frame " +
+                            "frame " + std::to_string(n) +
+                                " out of order in CAMERA (expected frame " +
                                 std::to_string(expected) + ")");
             CameraFrame f;
             f.loc = diag_.Loc(line, line.Key());
@@ -184,7 +191,8 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
             continue;
         }
         const bool inFrame = !camera.frames.empty();
-        const std::string block = inFrame ? FrameName(camera.frames.size() - 1, "CAMERA") : "CAMERA";
+        const std::string block =
+            inFrame ? FrameName(camera.frames.size() - 1, "CAMERA") : "CAMERA";
         if (key == "RES") {
             MarkSeen(statics, line, key, "CAMERA");
             const std::array<int, 2> res = ReadInts(line, 2, "2 integers");
@@ -219,13 +227,16 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
         } else if (key == "EYE" || key == "VIEW" || key == "UP") {
             if (!inFrame)
                 diag_.Error(line, line.Key(),
-                            std::string(key) + " before the first frame of CAMERA (expected "
-                                               "'frame 0' first)");
+                            std::string(key) +
+                                " before the first frame of CAMERA (expected "
+                                "'frame 0' first)");
             MarkSeen(frameKeys.back(), line, key, block);
             CameraFrame& f = camera.frames.back();
             const glm::vec3 v = ReadVec3(line);
-            if (key == "EYE") f.eye = v;
-            if (key == "UP") f.up = v;
+            if (key == "EYE")
+                f.eye = v;
+            if (key == "UP")
+                f.up = v;
             if (key == "VIEW") {
                 if (glm::length(v) == 0.0f)
                     diag_.Error(line, line.Key(),
@@ -240,9 +251,9 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
                 diag_.Error(line, line.tokens[1],
                             "negative " + std::string(key) + " " + Quoted(line.tokens[1].text) +
                                 " in " + block + " (expected a value >= 0; 0 = pinhole)");
-            float& target = inFrame ? (key == "DOF" ? camera.frames.back().dof
-                                                    : camera.frames.back().aperture)
-                                    : (key == "DOF" ? staticDof : staticAperture);
+            float& target =
+                inFrame ? (key == "DOF" ? camera.frames.back().dof : camera.frames.back().aperture)
+                        : (key == "DOF" ? staticDof : staticAperture);
             target = v;
         } else {
             IgnoreKey(line, block);
@@ -254,8 +265,10 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
         diag_.Error(header, header.Key(),
                     "CAMERA has no frames (expected 'frame 0' with EYE, VIEW and UP)");
     for (size_t k = 0; k < camera.frames.size(); ++k) {
-        if (!frameKeys[k].count("DOF")) camera.frames[k].dof = staticDof;
-        if (!frameKeys[k].count("APERATURE")) camera.frames[k].aperture = staticAperture;
+        if (!frameKeys[k].count("DOF"))
+            camera.frames[k].dof = staticDof;
+        if (!frameKeys[k].count("APERATURE"))
+            camera.frames[k].aperture = staticAperture;
     }
 }
 
@@ -267,7 +280,8 @@ void SceneParser::ParseObjectType(const Line& line, Object& object) {
         std::string written(last.text);
         std::replace(written.begin(), written.end(), '\\', '/');
         std::filesystem::path path(written);
-        if (path.is_relative() && !baseDir_.empty()) path = std::filesystem::path(baseDir_) / path;
+        if (path.is_relative() && !baseDir_.empty())
+            path = std::filesystem::path(baseDir_) / path;
         object.type = ShapeType::Mesh;
         object.meshPath = path.lexically_normal().generic_string();
         std::error_code ec;
@@ -298,15 +312,17 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
     size_t i = begin + 1;
     if (i == end || IsObjectKey(lines_[i].Key().text))
         diag_.Error(header, header.Key(),
-                    block + " is missing its type line (expected cube, sphere or a path ending "
-                            "in .obj after the OBJECT line)");
+                    block +
+                        " is missing its type line (expected cube, sphere or a path ending "
+                        "in .obj after the OBJECT line)");
     ParseObjectType(lines_[i++], object);
 
     KeySet objectKeys;
     std::vector<KeySet> frameKeys;
     std::vector<const Line*> frameHeaders;
     const auto closeFrame = [&] {
-        if (frameHeaders.empty()) return;
+        if (frameHeaders.empty())
+            return;
         RequireKeys(frameKeys.back(), {"TRANS", "ROTAT", "SCALE"}, *frameHeaders.back(),
                     FrameName(frameHeaders.size() - 1, block));
     };
@@ -339,8 +355,10 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
             MarkSeen(frameKeys.back(), line, key, where);
             const glm::vec3 v = ReadVec3(line);
             ObjectFrame& f = object.frames.back();
-            if (key == "TRANS") f.translate = v;
-            if (key == "ROTAT") f.rotateDeg = v;
+            if (key == "TRANS")
+                f.translate = v;
+            if (key == "ROTAT")
+                f.rotateDeg = v;
             if (key == "SCALE") {
                 // A zero scale makes the object matrix singular (no inverse for intersection).
                 for (int k = 0; k < 3; ++k)

@@ -17,7 +17,8 @@ using testing_util::Parse;
 using testing_util::WithLine;
 
 std::string Blank(std::string text, std::initializer_list<int> lines) {
-    for (int line : lines) text = WithLine(text, line, "");
+    for (int line : lines)
+        text = WithLine(text, line, "");
     return text;
 }
 
@@ -49,8 +50,8 @@ TEST(ParserErrors, MissingValues) {
 }
 
 TEST(ParserErrors, MissingRequiredKeysPointAtTheHeader) {
-    const char* materialKeys[] = {"RGB",     "SPECEX",   "SPECRGB",   "REFL",     "REFR",
-                                  "REFRIOR", "SCATTER",  "ABSCOEFF",  "RSCTCOEFF", "EMITTANCE"};
+    const char* materialKeys[] = {"RGB",     "SPECEX",  "SPECRGB",  "REFL",      "REFR",
+                                  "REFRIOR", "SCATTER", "ABSCOEFF", "RSCTCOEFF", "EMITTANCE"};
     for (int k = 0; k < 10; ++k)
         EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {2 + k}), "1:1",
                             std::string("MATERIAL 0 is missing ") + materialKeys[k]))
@@ -92,8 +93,8 @@ TEST(ParserErrors, DuplicateKeys) {
 TEST(ParserErrors, IdsOutOfOrder) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10",
                         "MATERIAL 1 out of order (expected MATERIAL 0"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 1, "MATERIAL x"), "1:10",
-                        "malformed material id 'x'"));
+    EXPECT_TRUE(
+        FailsAt(WithLine(kMinimalScene, 1, "MATERIAL x"), "1:10", "malformed material id 'x'"));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 23, "OBJECT 1"), "23:8",
                         "OBJECT 1 out of order (expected OBJECT 0"));
     EXPECT_TRUE(FailsAt(kMinimalScene + "OBJECT 2\ncube\n", "30:8", "expected OBJECT 1"));
@@ -107,8 +108,8 @@ TEST(ParserErrors, IdsOutOfOrder) {
 TEST(ParserErrors, MaterialMustExist) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 25, "material 3"), "25:10",
                         "material 3 does not exist (the scene defines 1 material, ids 0 to 0)"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 25, "material -1"), "25:10",
-                        "material -1 does not exist"));
+    EXPECT_TRUE(
+        FailsAt(WithLine(kMinimalScene, 25, "material -1"), "25:10", "material -1 does not exist"));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 25, "material 0.5"), "25:10",
                         "malformed integer '0.5' for material"));
 }
@@ -130,10 +131,10 @@ TEST(ParserErrors, CameraValues) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 14, "RES 800 -1"), "14:9", "non-positive RES"));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 14, "RES 800.5 600"), "14:5",
                         "malformed integer '800.5' for RES (expected 2 integers)"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 16, "ITERATIONS 0"), "16:12",
-                        "non-positive ITERATIONS"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 16, "ITERATIONS 10.5"), "16:12",
-                        "malformed integer"));
+    EXPECT_TRUE(
+        FailsAt(WithLine(kMinimalScene, 16, "ITERATIONS 0"), "16:12", "non-positive ITERATIONS"));
+    EXPECT_TRUE(
+        FailsAt(WithLine(kMinimalScene, 16, "ITERATIONS 10.5"), "16:12", "malformed integer"));
     for (const char* fovy : {"0", "90", "95", "-5"})
         EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 15, std::string("FOVY ") + fovy), "15:6",
                             "out of range (expected a vertical half-angle in degrees"))
@@ -141,8 +142,8 @@ TEST(ParserErrors, CameraValues) {
     EXPECT_NO_THROW(Parse(WithLine(kMinimalScene, 15, "FOVY 89.9")));
     EXPECT_NO_THROW(Parse(WithLine(kMinimalScene, 15, "FOVY 0.1")));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 20, "VIEW 0 0 0"), "20:1", "zero-length VIEW"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 21, "UP 0 0 -2"), "21:1",
-                        "UP is parallel to VIEW"));
+    EXPECT_TRUE(
+        FailsAt(WithLine(kMinimalScene, 21, "UP 0 0 -2"), "21:1", "UP is parallel to VIEW"));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 21, "UP 0 0 0"), "21:1", "zero-length UP"));
     // UP before VIEW: checked when the frame ends, still at the UP line.
     EXPECT_TRUE(FailsAt(WithLine(WithLine(kMinimalScene, 20, "UP 0 0 3"), 21, "VIEW 0 0 -1"),
@@ -160,14 +161,19 @@ TEST(ParserErrors, DofValues) {
 }
 
 TEST(ParserErrors, ZeroScale) {
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 29, "SCALE 1 0 3"), "29:9",
-                        "SCALE component '0' is zero"));
+    EXPECT_TRUE(
+        FailsAt(WithLine(kMinimalScene, 29, "SCALE 1 0 3"), "29:9", "SCALE component '0' is zero"));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 29, "SCALE -0 2 3"), "29:7", "is zero"));
     EXPECT_NO_THROW(Parse(WithLine(kMinimalScene, 29, "SCALE -1 .001 3")));
 }
 
 TEST(ParserErrors, MaterialValues) {
-    struct Case { int line; const char* text; const char* lineCol; const char* phrase; };
+    struct Case {
+        int line;
+        const char* text;
+        const char* lineCol;
+        const char* phrase;
+    };
     for (const Case& c : {Case{2, "RGB 1 -0.1 1", "2:7", "negative RGB value '-0.1'"},
                           Case{4, "SPECRGB -1 1 1", "4:9", "negative SPECRGB"},
                           Case{9, "ABSCOEFF 0 0 -1", "9:14", "negative ABSCOEFF"},
@@ -175,18 +181,21 @@ TEST(ParserErrors, MaterialValues) {
                           Case{11, "EMITTANCE -1", "11:11", "negative EMITTANCE"},
                           Case{5, "REFL 1.5", "5:6", "REFL '1.5' out of range in MATERIAL 0"},
                           Case{6, "REFR -0.1", "6:6", "REFR '-0.1' out of range"}})
-        EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, c.line, c.text), c.lineCol, c.phrase)) << c.text;
+        EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, c.line, c.text), c.lineCol, c.phrase))
+            << c.text;
     // A sum over 1 is scaled to 1 with a warning at whichever of the two comes later; strict
     // mode makes it an error.
     std::string sum = WithLine(WithLine(kMinimalScene, 5, "REFL .6"), 6, "REFR .5");
     const Scene scaled = Parse(WithLine(sum, 7, "REFRIOR 1.5"));
     ASSERT_EQ(scaled.warnings.size(), 1u);
-    EXPECT_NE(scaled.warnings[0].find(":6:6: warning: REFL + REFR = 1.1 exceeds 1"), std::string::npos)
+    EXPECT_NE(scaled.warnings[0].find(":6:6: warning: REFL + REFR = 1.1 exceeds 1"),
+              std::string::npos)
         << scaled.warnings[0];
     EXPECT_NEAR(scaled.materials[0].refl, 0.6f / 1.1f, 1e-6f);
     EXPECT_NEAR(scaled.materials[0].refl + scaled.materials[0].refr, 1.0f, 1e-6f);
     sum = WithLine(WithLine(kMinimalScene, 5, "REFR .5"), 6, "REFL .6");
-    EXPECT_TRUE(FailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "exceeds 1", ParseOptions{.strict = true}));
+    EXPECT_TRUE(
+        FailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "exceeds 1", ParseOptions{.strict = true}));
     // pr15's .1 + .9 is exactly 1 in decimal and must pass despite float rounding.
     sum = WithLine(WithLine(kMinimalScene, 5, "REFL .1"), 6, "REFR .9");
     EXPECT_NO_THROW(Parse(WithLine(sum, 7, "REFRIOR 1.5")));
@@ -214,8 +223,8 @@ TEST(ParserErrors, SceneStructure) {
                         "no CAMERA block"));
     EXPECT_TRUE(FailsAt(kMinimalScene + "CAMERA\n", "30:1",
                         "second CAMERA block (the first is at line 13"));
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {23, 24, 25, 26, 27, 28, 29}), "1:1",
-                        "no OBJECT blocks"));
+    EXPECT_TRUE(
+        FailsAt(Blank(kMinimalScene, {23, 24, 25, 26, 27, 28, 29}), "1:1", "no OBJECT blocks"));
 }
 
 TEST(ParserErrors, LoadSceneFiles) {

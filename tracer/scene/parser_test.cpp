@@ -83,8 +83,8 @@ TEST(Parser, LineEndingsCrLfAndLoneCr) {
     EXPECT_EQ(Parse(crlf).objects.at(0).frames.at(0).scale, glm::vec3(1, 2, 3));
     EXPECT_EQ(Parse(cr).objects.at(0).frames.at(0).scale, glm::vec3(1, 2, 3));
     // Line numbers still count one per ending.
-    EXPECT_TRUE(FailsAt(ReplaceAll(WithLine(kMinimalScene, 27, "TRANS 1 x 3"), "\n", "\r"),
-                        "27:9", "malformed number 'x'"));
+    EXPECT_TRUE(FailsAt(ReplaceAll(WithLine(kMinimalScene, 27, "TRANS 1 x 3"), "\n", "\r"), "27:9",
+                        "malformed number 'x'"));
     EXPECT_TRUE(FailsAt(ReplaceAll(WithLine(kMinimalScene, 27, "TRANS 1 x 3"), "\n", "\r\n"),
                         "27:9", "malformed number 'x'"));
 }
@@ -102,8 +102,8 @@ TEST(Parser, TabsTrailingSpacesNoFinalNewline) {
 TEST(Parser, Utf8ByteOrderMark) {
     EXPECT_EQ(Parse("\xEF\xBB\xBF" + kMinimalScene).materials.size(), 1u);
     // The mark is not a column: the id of "MATERIAL 1" is still at column 10.
-    EXPECT_TRUE(FailsAt("\xEF\xBB\xBF" + WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10",
-                        "out of order"));
+    EXPECT_TRUE(
+        FailsAt("\xEF\xBB\xBF" + WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10", "out of order"));
 }
 
 TEST(Parser, ColumnsCountCodePoints) {
@@ -184,9 +184,10 @@ TEST(Parser, DofStaticAndPerFrame) {
 }
 
 TEST(Parser, ObjectsWithFewerFramesHoldTheLast) {
-    const std::string text = WithLine(
-        kMinimalScene, 21, "UP 0 1 0\nframe 1\nEYE 0 4.5 11\nVIEW 0 0 -1\nUP 0 1 0\nframe 2\n"
-                           "EYE 0 4.5 10\nVIEW 0 0 -1\nUP 0 1 0");
+    const std::string text =
+        WithLine(kMinimalScene, 21,
+                 "UP 0 1 0\nframe 1\nEYE 0 4.5 11\nVIEW 0 0 -1\nUP 0 1 0\nframe 2\n"
+                 "EYE 0 4.5 10\nVIEW 0 0 -1\nUP 0 1 0");
     const std::string twoFrames = text + "frame 1\nTRANS 5 5 5\nROTAT 0 0 0\nSCALE 1 1 1\n";
     const Scene s = Parse(twoFrames);
     EXPECT_TRUE(s.warnings.empty());
@@ -200,8 +201,9 @@ TEST(Parser, ObjectsWithFewerFramesHoldTheLast) {
 
 TEST(Parser, ObjectWithMoreFramesThanCameraWarns) {
     const std::string text =
-        kMinimalScene + "frame 1\nTRANS 5 5 5\nROTAT 0 0 0\nSCALE 1 1 1\nframe 2\nTRANS 6 6 6\n"
-                        "ROTAT 0 0 0\nSCALE 1 1 1\n";
+        kMinimalScene +
+        "frame 1\nTRANS 5 5 5\nROTAT 0 0 0\nSCALE 1 1 1\nframe 2\nTRANS 6 6 6\n"
+        "ROTAT 0 0 0\nSCALE 1 1 1\n";
     const Scene s = Parse(text);
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_EQ(s.warnings[0],
@@ -227,8 +229,9 @@ TEST(Parser, UnknownKeysWarn) {
     EXPECT_EQ(s.warnings[0], "t.txt:9:3: warning: unknown key 'GLOSS' in MATERIAL 0; ignored");
     const Scene c = Parse(WithLine(kMinimalScene, 19, "EYE 0 4.5 12\nLOOKAT 0 0 0"));
     ASSERT_EQ(c.warnings.size(), 1u);
-    EXPECT_EQ(c.warnings[0], "t.txt:20:1: warning: unknown key 'LOOKAT' in frame 0 of CAMERA; "
-                             "ignored");
+    EXPECT_EQ(c.warnings[0],
+              "t.txt:20:1: warning: unknown key 'LOOKAT' in frame 0 of CAMERA; "
+              "ignored");
     const Scene o = Parse(WithLine(kMinimalScene, 25, "material 0\nshiny"));
     ASSERT_EQ(o.warnings.size(), 1u);
     EXPECT_NE(o.warnings[0].find("t.txt:26:1: warning: unknown key 'shiny' in OBJECT 0"),
@@ -238,7 +241,8 @@ TEST(Parser, UnknownKeysWarn) {
 TEST(Parser, ForkDofSpellingsNameTheSupportedKeys) {
     for (const char* key : {"APERTURE", "FOCAL", "FOCALLEN", "FOCALLENGTH", "APER", "APTR", "FOCL",
                             "DOFL", "DOFR", "DOF_DIST", "DOF_APER"}) {
-        const Scene s = Parse(WithLine(kMinimalScene, 16, std::string("ITERATIONS 16\n") + key + " 3"));
+        const Scene s =
+            Parse(WithLine(kMinimalScene, 16, std::string("ITERATIONS 16\n") + key + " 3"));
         ASSERT_EQ(s.warnings.size(), 1u) << key;
         const std::string& w = s.warnings[0];
         EXPECT_EQ(w.rfind("t.txt:17:1: warning: '" + std::string(key) + "' in CAMERA", 0), 0u) << w;
@@ -249,7 +253,11 @@ TEST(Parser, ForkDofSpellingsNameTheSupportedKeys) {
 }
 
 TEST(Parser, OtherForkKeysAreNotSupported) {
-    struct Case { int line; const char* text; const char* where; };
+    struct Case {
+        int line;
+        const char* text;
+        const char* where;
+    };
     for (const Case& c : {Case{16, "ITERATIONS 16\nDEPTH 8", "CAMERA"},
                           Case{8, "SCATTER 0\nDIFFCOE 1", "MATERIAL 0"},
                           Case{8, "SCATTER 0\nTEXTURE NULL", "MATERIAL 0"},
@@ -263,8 +271,9 @@ TEST(Parser, OtherForkKeysAreNotSupported) {
         const std::string at = "t.txt:" + std::to_string(c.line + 1) + ":1: warning: ";
         EXPECT_EQ(s.warnings[0].rfind(at, 0), 0u) << s.warnings[0];
         EXPECT_NE(s.warnings[0].find(std::string(c.where) + " (a fork's extension) is not "
-                                     "supported and ignored"),
-                  std::string::npos) << s.warnings[0];
+                                                            "supported and ignored"),
+                  std::string::npos)
+            << s.warnings[0];
     }
 }
 
@@ -294,7 +303,8 @@ TEST(Parser, WarningsComeInFileOrder) {
 
 TEST(Parser, StrictTurnsEachWarningIntoTheSameError) {
     for (const std::string& text :
-         {WithLine(kMinimalScene, 8, "SCATTER 0\nFOO 1"), WithLine(kMinimalScene, 27, "TRANS 1 2 3 4"),
+         {WithLine(kMinimalScene, 8, "SCATTER 0\nFOO 1"),
+          WithLine(kMinimalScene, 27, "TRANS 1 2 3 4"),
           WithLine(kMinimalScene, 16, "ITERATIONS 16\nFOCAL 3"), "junk\n" + kMinimalScene,
           WithLine(kMinimalScene, 12, "TEXTURE 0\nFILE a.bmp")}) {
         const Scene lenient = Parse(text);
@@ -312,7 +322,7 @@ TEST(Parser, StrictTurnsEachWarningIntoTheSameError) {
 }
 
 class MeshFiles : public ::testing::Test {
-  protected:
+protected:
     void SetUp() override {
         dir_ = std::filesystem::path(::testing::TempDir()) / "aperture_parser_mesh";
         std::filesystem::create_directories(dir_ / "meshes");
@@ -333,7 +343,8 @@ TEST_F(MeshFiles, PathsResolveAgainstTheSceneFolder) {
         EXPECT_TRUE(s.warnings.empty());
     }
     const Scene win = ParseType("meshes\\gem.obj");  // backslashes become '/'
-    EXPECT_EQ(win.objects[0].meshPath, (dir_ / "meshes/gem.obj").lexically_normal().generic_string());
+    EXPECT_EQ(win.objects[0].meshPath,
+              (dir_ / "meshes/gem.obj").lexically_normal().generic_string());
     const Scene up = ParseType("meshes/../tetra.obj");
     EXPECT_EQ(up.objects[0].meshPath, (dir_ / "tetra.obj").lexically_normal().generic_string());
 }

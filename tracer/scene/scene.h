@@ -44,11 +44,11 @@ struct CameraFrame {
 };
 
 struct Camera {
-    int width = 0;   // RES
-    int height = 0;  // RES
-    float fovyDeg = 0.0f;  // FOVY: vertical HALF-angle in degrees
-    int iterations = 0;    // ITERATIONS: samples per pixel per frame
-    std::string file;      // FILE, as written (e.g. "test.bmp")
+    int width = 0;                    // RES
+    int height = 0;                   // RES
+    float fovyDeg = 0.0f;             // FOVY: vertical HALF-angle in degrees
+    int iterations = 0;               // ITERATIONS: samples per pixel per frame
+    std::string file;                 // FILE, as written (e.g. "test.bmp")
     std::vector<CameraFrame> frames;  // at least one
     SourceLoc loc;
 };
@@ -64,7 +64,8 @@ struct ObjectFrame {
 
 struct Object {
     ShapeType type = ShapeType::Cube;
-    std::string meshPath;  // resolved path of the OBJ file (relative to the scene's folder), Mesh only
+    std::string
+        meshPath;  // resolved path of the OBJ file (relative to the scene's folder), Mesh only
     int material = 0;
     std::vector<ObjectFrame> frames;  // at least one
     SourceLoc loc;                    // the OBJECT header line

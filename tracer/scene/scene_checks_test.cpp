@@ -28,31 +28,32 @@ TEST(EyeInsideObject, SphereAroundTheEye) {
     const Scene s = WithObject("sphere", "0 4.5 12.3", "0 0 0", "1 1 1");
     const std::vector<std::string> w = EyeInsideObjectWarnings(s, 0);
     ASSERT_EQ(w.size(), 1u);
-    EXPECT_EQ(w[0], "t.txt:23:1: warning: the camera eye (0, 4.5, 12) of frame 0 is inside "
-                    "OBJECT 0 (sphere); every primary ray starts inside it");
+    EXPECT_EQ(w[0],
+              "t.txt:23:1: warning: the camera eye (0, 4.5, 12) of frame 0 is inside "
+              "OBJECT 0 (sphere); every primary ray starts inside it");
     // Radius 0.5: 0.6 away is outside, unless the sphere is stretched along z.
-    EXPECT_TRUE(EyeInsideObjectWarnings(WithObject("sphere", "0 4.5 12.6", "0 0 0", "1 1 1"), 0)
-                    .empty());
-    EXPECT_EQ(EyeInsideObjectWarnings(WithObject("sphere", "0 4.5 12.6", "0 0 0", "1 1 1.4"), 0)
-                  .size(),
-              1u);
+    EXPECT_TRUE(
+        EyeInsideObjectWarnings(WithObject("sphere", "0 4.5 12.6", "0 0 0", "1 1 1"), 0).empty());
+    EXPECT_EQ(
+        EyeInsideObjectWarnings(WithObject("sphere", "0 4.5 12.6", "0 0 0", "1 1 1.4"), 0).size(),
+        1u);
 }
 
 TEST(EyeInsideObject, ScaledRotatedCube) {
     // A rod 4 long and 0.2 thick, centred 1.41 from the eye along (1, 1, 0): rotated 45 degrees
     // about z it runs through the eye; rotated -45 degrees it runs across, missing it.
-    EXPECT_EQ(EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 45", "4 .2 .2"), 0)
-                  .size(),
-              1u);
-    EXPECT_TRUE(EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 -45", "4 .2 .2"), 0)
-                    .empty());
+    EXPECT_EQ(
+        EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 45", "4 .2 .2"), 0).size(),
+        1u);
+    EXPECT_TRUE(
+        EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 -45", "4 .2 .2"), 0).empty());
     // Unrotated, the rod lies along x, 1 below the eye.
-    EXPECT_TRUE(EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 0", "4 .2 .2"), 0)
-                    .empty());
+    EXPECT_TRUE(
+        EyeInsideObjectWarnings(WithObject("cube", "-1 3.5 12", "0 0 0", "4 .2 .2"), 0).empty());
     // Negative scale (a mirror) still contains the eye.
-    EXPECT_EQ(EyeInsideObjectWarnings(WithObject("cube", "0 4.5 12", "10 20 30", "-1 1 1"), 0)
-                  .size(),
-              1u);
+    EXPECT_EQ(
+        EyeInsideObjectWarnings(WithObject("cube", "0 4.5 12", "10 20 30", "-1 1 1"), 0).size(),
+        1u);
 }
 
 TEST(EyeInsideObject, OutsideEverything) {
@@ -73,7 +74,8 @@ TEST(EyeInsideObject, MeshesAreSkipped) {
 
 TEST(EyeInsideObject, UsesTheFramesEyeAndTheObjectsHeldFrame) {
     // Camera frame 1 moves the eye into the (single-frame, so held) cube at (1, 2, 3).
-    std::string text = WithLine(kMinimalScene, 21, "UP 0 1 0\nframe 1\nEYE 1 2 3\nVIEW 0 0 -1\nUP 0 1 0");
+    std::string text =
+        WithLine(kMinimalScene, 21, "UP 0 1 0\nframe 1\nEYE 1 2 3\nVIEW 0 0 -1\nUP 0 1 0");
     const Scene s = testing_util::Parse(text);
     EXPECT_TRUE(EyeInsideObjectWarnings(s, 0).empty());
     const std::vector<std::string> w = EyeInsideObjectWarnings(s, 1);

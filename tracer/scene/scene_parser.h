@@ -15,12 +15,12 @@
 namespace aperture {
 
 class SceneParser {
-  public:
+public:
     SceneParser(std::string_view text, const std::string& fileName, const std::string& baseDir,
                 const ParseOptions& options);
     Scene Parse();
 
-  private:
+private:
     // Where a key of a block or frame was first given: for duplicate errors and for checks that
     // can only run when the block ends (REFL + REFR, UP against VIEW).
     struct KeyUse {
@@ -32,7 +32,7 @@ class SceneParser {
 
     // What the whole-scene checks need to know about an object beyond Object itself.
     struct ObjectSource {
-        KeyUse material;              // the `material <id>` line
+        KeyUse material;             // the `material <id>` line
         std::vector<KeyUse> frames;  // each `frame N` line
     };
 

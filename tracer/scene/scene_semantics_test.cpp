@@ -62,7 +62,8 @@ TEST(SceneSemantics, AllThreeRotationsAgainstHandComputedMatrix) {
     // scales its columns; T adds (10,20,30). glm is column-major: m[column][row].
     const float expected[4][4] = {{0, 0, 1, 0}, {0, -2, 0, 0}, {3, 0, 0, 0}, {10, 20, 30, 1}};
     for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) EXPECT_NEAR(m[c][r], expected[c][r], 1e-6f) << c << "," << r;
+        for (int r = 0; r < 4; ++r)
+            EXPECT_NEAR(m[c][r], expected[c][r], 1e-6f) << c << "," << r;
     // (1,1,1): scaled (1,2,3), rotated (3,-2,1), moved (13,18,31). Rz Ry Rx would give (13,22,29).
     const glm::vec3 p = glm::vec3(m * glm::vec4(1, 1, 1, 1));
     EXPECT_NEAR(glm::distance(p, glm::vec3(13, 18, 31)), 0.0f, 1e-5f);
@@ -98,7 +99,8 @@ std::optional<size_t> NearestObject(const Scene& scene, const Ray& ray) {
                 t0 = std::max(t0, std::min(a, b));
                 t1 = std::min(t1, std::max(a, b));
             }
-            if (t0 <= t1) t = t0 > 0.0f ? t0 : t1;
+            if (t0 <= t1)
+                t = t0 > 0.0f ? t0 : t1;
         } else {
             const float qa = glm::dot(d, d), qb = glm::dot(o, d), qc = glm::dot(o, o) - 0.25f;
             const float disc = qb * qb - qa * qc;

@@ -16,30 +16,40 @@ namespace {
 size_t Utf8SequenceLength(std::string_view s, size_t i) {
     const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
     const unsigned char c = byte(i);
-    if (c < 0x80) return 1;
+    if (c < 0x80)
+        return 1;
     size_t n = 0;
     unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
     if (c >= 0xC2 && c <= 0xDF) {
         n = 2;
     } else if (c >= 0xE0 && c <= 0xEF) {
         n = 3;
-        if (c == 0xE0) lo = 0xA0;
-        if (c == 0xED) hi = 0x9F;
+        if (c == 0xE0)
+            lo = 0xA0;
+        if (c == 0xED)
+            hi = 0x9F;
     } else if (c >= 0xF0 && c <= 0xF4) {
         n = 4;
-        if (c == 0xF0) lo = 0x90;
-        if (c == 0xF4) hi = 0x8F;
+        if (c == 0xF0)
+            lo = 0x90;
+        if (c == 0xF4)
+            hi = 0x8F;
     } else {
         return 0;
     }
-    if (i + n > s.size()) return 0;
-    if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+    if (i + n > s.size())
+        return 0;
+    if (byte(i + 1) < lo || byte(i + 1) > hi)
+        return 0;
     for (size_t k = 2; k < n; ++k)
-        if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+        if (byte(i + k) < 0x80 || byte(i + k) > 0xBF)
+            return 0;
     return n;
 }
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+bool IsSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
 
 }  // namespace
 
@@ -68,7 +78,8 @@ void Diagnostics::Error(int line, int column, std::string_view message) const {
 }
 
 void Diagnostics::Warn(int line, int column, std::string_view message, WarningKind kind) {
-    if (strict_) Error(line, column, message);
+    if (strict_)
+        Error(line, column, message);
     warnings_.push_back(
         {line, column, FormatDiagnostic(file_, line, column, "warning", message), std::move(kind)});
 }
@@ -101,7 +112,8 @@ std::vector<std::string> Diagnostics::TakeWarnings(int* repeats) {
     }
     int suppressed = 0;
     for (const Group& g : groups) {
-        if (g.count == 1) continue;
+        if (g.count == 1)
+            continue;
         suppressed += g.count - 1;
         texts.push_back(FormatDiagnostic(
             file_, g.first->line, g.first->column, "note",
@@ -115,12 +127,14 @@ std::vector<std::string> Diagnostics::TakeWarnings(int* repeats) {
                         " not shown (each kind is listed once above; --strict stops at the "
                         "first)");
     warnings_.clear();
-    if (repeats) *repeats = suppressed;
+    if (repeats)
+        *repeats = suppressed;
     return texts;
 }
 
 std::vector<Line> TokenizeSceneText(std::string_view text, const std::string& fileName) {
-    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM (Notepad)
+    if (text.substr(0, 3) == "\xEF\xBB\xBF")
+        text.remove_prefix(3);  // UTF-8 BOM (Notepad)
     std::vector<Line> lines;
     Line current;
     current.number = 1;
@@ -130,13 +144,15 @@ std::vector<Line> TokenizeSceneText(std::string_view text, const std::string& fi
     int tokenColumn = 0;
 
     const auto endToken = [&](size_t end) {
-        if (tokenStart == std::string_view::npos) return;
+        if (tokenStart == std::string_view::npos)
+            return;
         current.tokens.push_back({text.substr(tokenStart, end - tokenStart), tokenColumn});
         tokenStart = std::string_view::npos;
     };
     const auto endLine = [&](size_t end) {
         endToken(end);
-        if (!current.tokens.empty()) lines.push_back(std::move(current));
+        if (!current.tokens.empty())
+            lines.push_back(std::move(current));
         current = Line{};
     };
 
@@ -186,11 +202,13 @@ std::optional<double> ParseReal(std::string_view token) {
     // from_chars takes no '+'; strip one, but not the sign of "+-1".
     if (!token.empty() && token.front() == '+') {
         token.remove_prefix(1);
-        if (token.empty() || token.front() == '+' || token.front() == '-') return std::nullopt;
+        if (token.empty() || token.front() == '+' || token.front() == '-')
+            return std::nullopt;
     }
     double value = 0.0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+    if (ec != std::errc() || end != token.data() + token.size())
+        return std::nullopt;
     if (!std::isfinite(value) || std::fabs(value) > double(std::numeric_limits<float>::max()))
         return std::nullopt;
     return value;
@@ -199,11 +217,13 @@ std::optional<double> ParseReal(std::string_view token) {
 std::optional<int> ParseInt(std::string_view token) {
     if (!token.empty() && token.front() == '+') {
         token.remove_prefix(1);
-        if (token.empty() || token.front() == '+' || token.front() == '-') return std::nullopt;
+        if (token.empty() || token.front() == '+' || token.front() == '-')
+            return std::nullopt;
     }
     int value = 0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || end != token.data() + token.size()) return std::nullopt;
+    if (ec != std::errc() || end != token.data() + token.size())
+        return std::nullopt;
     return value;
 }
 

@@ -47,7 +47,7 @@ struct WarningKind {
 /// Collects warnings for one file and raises errors; in strict mode a warning is an error with
 /// the same text.
 class Diagnostics {
-  public:
+public:
     Diagnostics(std::string fileName, bool strict) : file_(std::move(fileName)), strict_(strict) {}
 
     [[noreturn]] void Error(int line, int column, std::string_view message) const;
@@ -71,7 +71,7 @@ class Diagnostics {
     /// *repeats (if given) receives K.
     std::vector<std::string> TakeWarnings(int* repeats = nullptr);
 
-  private:
+private:
     std::string file_;
     bool strict_ = false;
     struct Warning {

@@ -23,7 +23,8 @@ std::string SceneWithForkKeysInMaterials(int count) {
         "RGB 1 1 1\nMAPID 3\nDIFFCOE 0.5\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\n"
         "SCATTER 0\nABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 0\n";
     std::string text;
-    for (int id = 0; id < count; ++id) text += "MATERIAL " + std::to_string(id) + "\n" + material;
+    for (int id = 0; id < count; ++id)
+        text += "MATERIAL " + std::to_string(id) + "\n" + material;
     return text + kMinimalScene.substr(kMinimalScene.find("CAMERA"));
 }
 
@@ -49,7 +50,8 @@ TEST(WarningGrouping, ASingleWarningHasNoNote) {
     const Scene s = Parse(SceneWithForkKeysInMaterials(1));
     ASSERT_EQ(s.warnings.size(), 2u);
     EXPECT_EQ(s.repeatedWarnings, 0);
-    for (const std::string& w : s.warnings) EXPECT_EQ(w.find("note"), std::string::npos) << w;
+    for (const std::string& w : s.warnings)
+        EXPECT_EQ(w.find("note"), std::string::npos) << w;
 }
 
 TEST(WarningGrouping, WarningsOfOneKeyInDifferentBlockTypesAreDifferentKinds) {
@@ -66,7 +68,8 @@ TEST(WarningGrouping, StrictModeStillStopsAtTheFirst) {
         Parse(SceneWithForkKeysInMaterials(4), {.strict = true});
         FAIL() << "strict mode accepted an unknown key";
     } catch (const SceneError& e) {
-        EXPECT_EQ(std::string(e.what()), "t.txt:3:1: error: unknown key 'MAPID' in MATERIAL 0; ignored");
+        EXPECT_EQ(std::string(e.what()),
+                  "t.txt:3:1: error: unknown key 'MAPID' in MATERIAL 0; ignored");
     }
 }
 
@@ -78,13 +81,16 @@ TEST(WarningGrouping, Upstream2013SceneWithMapLines) {
     ASSERT_EQ(s.warnings.size(), 10u);  // 6 warnings, 3 notes, 1 total
     EXPECT_EQ(s.repeatedWarnings, 24);
     EXPECT_EQ(s.warnings[4],
-              path + ":141:1: warning: 'MAP' in frame 0 of OBJECT 0 (a fork's extension) is not "
-                     "supported and ignored");
+              path +
+                  ":141:1: warning: 'MAP' in frame 0 of OBJECT 0 (a fork's extension) is not "
+                  "supported and ignored");
     EXPECT_EQ(s.warnings[7],
-              path + ":141:1: note: 'MAP' in OBJECT frames ignored 9 times, first here; 8 repeats "
-                     "not shown (last at line 230)");
-    EXPECT_EQ(s.warnings[9], path + ": note: 24 repeated warnings not shown (each kind is listed "
-                                    "once above; --strict stops at the first)");
+              path +
+                  ":141:1: note: 'MAP' in OBJECT frames ignored 9 times, first here; 8 repeats "
+                  "not shown (last at line 230)");
+    EXPECT_EQ(s.warnings[9], path +
+                                 ": note: 24 repeated warnings not shown (each kind is listed "
+                                 "once above; --strict stops at the first)");
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace aperture {
 /// std::logic_error. Output uses 2-space indent, "key": value, and {} / [] for empty
 /// containers; doubles use the shortest text that reads back to the same value.
 class JsonWriter {
-  public:
+public:
     JsonWriter& BeginObject();
     JsonWriter& EndObject();
     JsonWriter& BeginArray();
@@ -33,8 +33,8 @@ class JsonWriter {
     // Other integer types (int, size_t, long long) would be ambiguous between the 64-bit
     // overloads; route them by signedness.
     template <std::integral T>
-        requires(!std::same_as<T, bool> && !std::same_as<T, int64_t> && !std::same_as<T, uint64_t>)
-    JsonWriter& Value(T v) {
+    requires(!std::same_as<T, bool> && !std::same_as<T, int64_t> &&
+             !std::same_as<T, uint64_t>) JsonWriter& Value(T v) {
         if constexpr (std::is_signed_v<T>)
             return Value(static_cast<int64_t>(v));
         else
@@ -58,10 +58,10 @@ class JsonWriter {
     /// `s` as a quoted JSON string literal.
     static std::string Quote(std::string_view s);
 
-  private:
+private:
     struct Level {
         bool isObject;
-        int count = 0;           // values written at this level
+        int count = 0;            // values written at this level
         bool keyPending = false;  // Key() seen, value not yet
     };
 

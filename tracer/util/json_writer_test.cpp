@@ -70,7 +70,12 @@ TEST(JsonWriter, NumbersAreShortestAndNonFiniteIsNull) {
     EXPECT_EQ(one(std::numeric_limits<double>::infinity()), "null\n");
     EXPECT_EQ(one(-std::numeric_limits<double>::infinity()), "null\n");
     JsonWriter w;
-    w.BeginArray().Value(size_t{7}).Value(int64_t{-9223372036854775807 - 1}).Value(true).Null().EndArray();
+    w.BeginArray()
+        .Value(size_t{7})
+        .Value(int64_t{-9223372036854775807 - 1})
+        .Value(true)
+        .Null()
+        .EndArray();
     EXPECT_EQ(w.Text(), "[\n  7,\n  -9223372036854775808,\n  true,\n  null\n]\n");
 }
 

@@ -17,14 +17,21 @@ void WriteLine(const std::string& line) {
 
 }  // namespace
 
-void SetQuiet(bool quiet) { gQuiet.store(quiet, std::memory_order_relaxed); }
+void SetQuiet(bool quiet) {
+    gQuiet.store(quiet, std::memory_order_relaxed);
+}
 
-bool IsQuiet() { return gQuiet.load(std::memory_order_relaxed); }
+bool IsQuiet() {
+    return gQuiet.load(std::memory_order_relaxed);
+}
 
-void Warning(const std::string& message) { WriteLine("warning: " + message + "\n"); }
+void Warning(const std::string& message) {
+    WriteLine("warning: " + message + "\n");
+}
 
 void Info(const std::string& message) {
-    if (!IsQuiet()) WriteLine(message + "\n");
+    if (!IsQuiet())
+        WriteLine(message + "\n");
 }
 
 }  // namespace aperture

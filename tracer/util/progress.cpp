@@ -10,7 +10,8 @@
 namespace aperture {
 
 std::string FormatDuration(double seconds) {
-    if (!std::isfinite(seconds) || seconds < 0.0) seconds = 0.0;
+    if (!std::isfinite(seconds) || seconds < 0.0)
+        seconds = 0.0;
     char buf[32];
     if (seconds < 10.0) {
         std::snprintf(buf, sizeof(buf), "%.1fs", seconds);
@@ -27,7 +28,8 @@ std::string FormatDuration(double seconds) {
 }
 
 std::string FormatSampleRate(double r) {
-    if (!std::isfinite(r) || r < 0.0) r = 0.0;
+    if (!std::isfinite(r) || r < 0.0)
+        r = 0.0;
     char buf[48];
     if (r < 1e3)
         std::snprintf(buf, sizeof(buf), "%.0f samples/s", r);
@@ -78,7 +80,8 @@ std::string ProgressReporter::FormatLine(int64_t spp, double rate, double elapse
     std::optional<double> fraction, eta;
     auto consider = [&](double f, std::optional<double> left) {
         fraction = std::max(fraction.value_or(0.0), f);
-        if (left) eta = std::min(eta.value_or(*left), *left);
+        if (left)
+            eta = std::min(eta.value_or(*left), *left);
     };
     if (totalSpp_ > 0) {
         consider(static_cast<double>(spp) / static_cast<double>(totalSpp_),
@@ -86,23 +89,27 @@ std::string ProgressReporter::FormatLine(int64_t spp, double rate, double elapse
                                                  static_cast<double>(spp))
                          : std::nullopt);
     }
-    if (timeLimit_ > 0.0) consider(elapsed / timeLimit_, std::max(0.0, timeLimit_ - elapsed));
+    if (timeLimit_ > 0.0)
+        consider(elapsed / timeLimit_, std::max(0.0, timeLimit_ - elapsed));
 
     std::string line = title_;
     if (fraction) {
         const double f = std::clamp(*fraction, 0.0, 1.0);
         const int filled = std::min(kBarWidth, static_cast<int>(f * kBarWidth));
         std::string bar(static_cast<size_t>(filled), '=');
-        if (filled < kBarWidth) bar += '>';
+        if (filled < kBarWidth)
+            bar += '>';
         bar.resize(kBarWidth, ' ');
         line.append(" [").append(bar).append("] ");
         line.append(std::to_string(static_cast<int>(f * 100.0))).append("%");
     }
     // Appended piece by piece: "literal" + std::string trips GCC 12's -Wrestrict (PR105329).
     line.append(" ").append(std::to_string(spp));
-    if (totalSpp_ > 0) line.append("/").append(std::to_string(totalSpp_));
+    if (totalSpp_ > 0)
+        line.append("/").append(std::to_string(totalSpp_));
     line.append(" spp");
-    if (rate > 0.0 && std::isfinite(rate)) line.append("  ").append(FormatSampleRate(rate));
+    if (rate > 0.0 && std::isfinite(rate))
+        line.append("  ").append(FormatSampleRate(rate));
     if (final)
         line.append("  done in ").append(FormatDuration(elapsed));
     else if (eta)
@@ -117,8 +124,10 @@ void ProgressReporter::Draw(bool final) {
     const std::string line = FormatLine(spp_, rate_, t - start_, final);
     if (terminal_) {
         std::string out = "\r" + line;
-        if (line.size() < lastLength_) out.append(lastLength_ - line.size(), ' ');
-        if (final) out += '\n';
+        if (line.size() < lastLength_)
+            out.append(lastLength_ - line.size(), ' ');
+        if (final)
+            out += '\n';
         std::fputs(out.c_str(), stream_);
         lastLength_ = line.size();
     } else {
@@ -130,19 +139,23 @@ void ProgressReporter::Draw(bool final) {
 }
 
 void ProgressReporter::Update(int64_t sppDone, double samplesPerSecond) {
-    if (quiet_ || done_) return;
+    if (quiet_ || done_)
+        return;
     spp_ = sppDone;
     rate_ = samplesPerSecond;
     const double interval = terminal_ ? kTerminalInterval : kPlainInterval;
     const bool reachedEnd = totalSpp_ > 0 && sppDone >= totalSpp_;
     // The end is left to Done() in plain mode, so a log gets one final line, not two.
-    if (!drawn_ || now_() - lastDraw_ >= interval || (reachedEnd && terminal_)) Draw(false);
+    if (!drawn_ || now_() - lastDraw_ >= interval || (reachedEnd && terminal_))
+        Draw(false);
 }
 
 void ProgressReporter::Done() {
-    if (done_) return;
+    if (done_)
+        return;
     done_ = true;
-    if (quiet_) return;
+    if (quiet_)
+        return;
     Draw(true);
 }
 

@@ -17,7 +17,7 @@ std::string FormatSampleRate(double samplesPerSecond);
 
 /// Not thread-safe: call it from the thread that drives the render loop.
 class ProgressReporter {
-  public:
+public:
     using Clock = std::function<double()>;  // seconds, monotonic; tests pass a fake
 
     static constexpr double kPlainInterval = 5.0;     // log files: a line every 5 s at most
@@ -48,7 +48,7 @@ class ProgressReporter {
     std::string FormatLine(int64_t sppDone, double samplesPerSecond, double elapsed,
                            bool final) const;
 
-  private:
+private:
     void Draw(bool final);
 
     std::string title_;

@@ -11,7 +11,7 @@ namespace {
 
 // Captures what the reporter writes; a memory stream has no fd, so it is "not a terminal".
 class Capture {
-  public:
+public:
     Capture() { stream_ = open_memstream(&buf_, &size_); }
     ~Capture() {
         std::fclose(stream_);
@@ -27,7 +27,7 @@ class Capture {
         return fresh;
     }
 
-  private:
+private:
     std::FILE* stream_ = nullptr;
     char* buf_ = nullptr;
     size_t size_ = 0;
@@ -85,7 +85,8 @@ TEST(ProgressReporter, TerminalRedrawsInPlaceAndBlanksLeftovers) {
     clock.t = 110.0;
     // Time bound ends first: 10 of 40 s is 25% (7 of 30 cells); ETA min(90 s by spp, 30 s).
     p.Update(100, 2.5e4);
-    const std::string first = "R [=======>" + std::string(22, ' ') + "] 25% 100/1000 spp  25.0 K samples/s  ETA 30s";
+    const std::string first =
+        "R [=======>" + std::string(22, ' ') + "] 25% 100/1000 spp  25.0 K samples/s  ETA 30s";
     EXPECT_EQ(out.Take(), "\r" + first);
 
     clock.t = 110.05;
@@ -95,7 +96,8 @@ TEST(ProgressReporter, TerminalRedrawsInPlaceAndBlanksLeftovers) {
     clock.t = 130.0;
     // Spp bound ends first now: 900/1000 = 90% (27 cells); ETA 30 s * 100 / 900 = 3.3 s.
     p.Update(900, 500.0);
-    const std::string second = "R [===========================>  ] 90% 900/1000 spp  500 samples/s  ETA 3.3s";
+    const std::string second =
+        "R [===========================>  ] 90% 900/1000 spp  500 samples/s  ETA 3.3s";
     ASSERT_LT(second.size(), first.size());
     EXPECT_EQ(out.Take(), "\r" + second + std::string(first.size() - second.size(), ' '));
 

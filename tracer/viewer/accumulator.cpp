@@ -35,7 +35,8 @@ std::vector<uint8_t> ToneMap(const FilmSums& film, float exposureStops, bool bgr
         const glm::vec4 s = film.sum[i];
         uint8_t rgb[3] = {0, 0, 0};
         if (s.a > 0.0f) {
-            for (int c = 0; c < 3; ++c) rgb[c] = LinearToSrgb8(s[c] / s.a * scale);
+            for (int c = 0; c < 3; ++c)
+                rgb[c] = LinearToSrgb8(s[c] / s.a * scale);
         }
         out[4 * i + 0] = bgra ? rgb[2] : rgb[0];
         out[4 * i + 1] = rgb[1];
@@ -48,8 +49,10 @@ std::vector<uint8_t> ToneMap(const FilmSums& film, float exposureStops, bool bgr
 std::vector<uint8_t> FitToExtent(const std::vector<uint8_t>& image, int width, int height,
                                  int dstWidth, int dstHeight) {
     std::vector<uint8_t> out(size_t(dstWidth) * size_t(dstHeight) * 4, 0);
-    if (width <= 0 || height <= 0 || dstWidth <= 0 || dstHeight <= 0) return out;
-    for (size_t i = 3; i < out.size(); i += 4) out[i] = 255;
+    if (width <= 0 || height <= 0 || dstWidth <= 0 || dstHeight <= 0)
+        return out;
+    for (size_t i = 3; i < out.size(); i += 4)
+        out[i] = 255;
     const double scale = std::min(double(dstWidth) / width, double(dstHeight) / height);
     const int w = std::max(1, int(std::lround(width * scale)));
     const int h = std::max(1, int(std::lround(height * scale)));

@@ -42,7 +42,7 @@ TEST(Accumulator, ResetForgetsAndRejectsOtherSizes) {
 
 TEST(ToneMap, ExposureSrgbAndByteOrder) {
     FilmSums f = Batch(2, 1, 1, 0.25f);
-    f.sum[1] = glm::vec4(0.0f);  // no samples: black
+    f.sum[1] = glm::vec4(0.0f);                                 // no samples: black
     const std::vector<uint8_t> rgba = ToneMap(f, 2.0f, false);  // 0.25 * 4 = 1.0 -> 255
     EXPECT_EQ(rgba[0], 255);
     EXPECT_EQ(rgba[3], 255);
@@ -59,17 +59,18 @@ TEST(ToneMap, ExposureSrgbAndByteOrder) {
 
 TEST(FitToExtent, SameSizeIsACopyAndOtherSizesLetterbox) {
     std::vector<uint8_t> image(2 * 1 * 4);
-    for (size_t i = 0; i < image.size(); ++i) image[i] = uint8_t(10 + i);
+    for (size_t i = 0; i < image.size(); ++i)
+        image[i] = uint8_t(10 + i);
     EXPECT_EQ(FitToExtent(image, 2, 1, 2, 1), image);
     // 2x1 into 4x4: scaled 2x to 4x2, centred with a black row above and below.
     const std::vector<uint8_t> out = FitToExtent(image, 2, 1, 4, 4);
     ASSERT_EQ(out.size(), 4u * 4u * 4u);
-    EXPECT_EQ(out[0], 0);                  // row 0: bar
-    EXPECT_EQ(out[3], 255);                // opaque bar
-    EXPECT_EQ(out[(1 * 4 + 0) * 4], 10);   // row 1, x 0: source pixel 0
+    EXPECT_EQ(out[0], 0);                 // row 0: bar
+    EXPECT_EQ(out[3], 255);               // opaque bar
+    EXPECT_EQ(out[(1 * 4 + 0) * 4], 10);  // row 1, x 0: source pixel 0
     EXPECT_EQ(out[(1 * 4 + 1) * 4], 10);
-    EXPECT_EQ(out[(2 * 4 + 3) * 4], 14);   // row 2, x 3: source pixel 1
-    EXPECT_EQ(out[(3 * 4 + 3) * 4], 0);    // row 3: bar
+    EXPECT_EQ(out[(2 * 4 + 3) * 4], 14);  // row 2, x 3: source pixel 1
+    EXPECT_EQ(out[(3 * 4 + 3) * 4], 0);   // row 3: bar
 }
 
 }  // namespace

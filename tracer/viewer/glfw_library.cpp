@@ -18,9 +18,10 @@ GlfwApi Open() {
             std::string(dlerror()));
     }
     GlfwApi api;
-#define APERTURE_GLFW_LOAD(name)                                                                \
-    api.name = reinterpret_cast<decltype(api.name)>(dlsym(lib, #name));                         \
-    if (!api.name) throw std::runtime_error("libglfw.so.3 lacks " #name ": GLFW 3.3 is needed");
+#define APERTURE_GLFW_LOAD(name)                                        \
+    api.name = reinterpret_cast<decltype(api.name)>(dlsym(lib, #name)); \
+    if (!api.name)                                                      \
+        throw std::runtime_error("libglfw.so.3 lacks " #name ": GLFW 3.3 is needed");
     APERTURE_GLFW_FUNCTIONS(APERTURE_GLFW_LOAD)
 #undef APERTURE_GLFW_LOAD
     return api;

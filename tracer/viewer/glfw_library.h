@@ -12,15 +12,34 @@ namespace aperture::viewer {
 
 /// The GLFW 3.3 entry points the viewer calls, filled by LoadGlfw.
 struct GlfwApi {
-#define APERTURE_GLFW_FUNCTIONS(X)                                                     \
-    X(glfwInit) X(glfwTerminate) X(glfwSetErrorCallback) X(glfwWindowHint)             \
-    X(glfwCreateWindow) X(glfwDestroyWindow) X(glfwWindowShouldClose)                  \
-    X(glfwSetWindowShouldClose) X(glfwPollEvents) X(glfwWaitEventsTimeout)             \
-    X(glfwSetWindowTitle) X(glfwGetFramebufferSize) X(glfwSetWindowUserPointer)        \
-    X(glfwGetWindowUserPointer) X(glfwSetKeyCallback) X(glfwSetCursorPosCallback)      \
-    X(glfwSetMouseButtonCallback) X(glfwSetScrollCallback) X(glfwGetMouseButton)       \
-    X(glfwGetKey) X(glfwVulkanSupported) X(glfwGetRequiredInstanceExtensions)          \
-    X(glfwCreateWindowSurface) X(glfwGetPhysicalDevicePresentationSupport)
+// One X per entry: clang-format cannot keep these lists stable.
+// clang-format off
+#define APERTURE_GLFW_FUNCTIONS(X)              \
+    X(glfwInit)                                 \
+    X(glfwTerminate)                            \
+    X(glfwSetErrorCallback)                     \
+    X(glfwWindowHint)                           \
+    X(glfwCreateWindow)                         \
+    X(glfwDestroyWindow)                        \
+    X(glfwWindowShouldClose)                    \
+    X(glfwSetWindowShouldClose)                 \
+    X(glfwPollEvents)                           \
+    X(glfwWaitEventsTimeout)                    \
+    X(glfwSetWindowTitle)                       \
+    X(glfwGetFramebufferSize)                   \
+    X(glfwSetWindowUserPointer)                 \
+    X(glfwGetWindowUserPointer)                 \
+    X(glfwSetKeyCallback)                       \
+    X(glfwSetCursorPosCallback)                 \
+    X(glfwSetMouseButtonCallback)               \
+    X(glfwSetScrollCallback)                    \
+    X(glfwGetMouseButton)                       \
+    X(glfwGetKey)                               \
+    X(glfwVulkanSupported)                      \
+    X(glfwGetRequiredInstanceExtensions)        \
+    X(glfwCreateWindowSurface)                  \
+    X(glfwGetPhysicalDevicePresentationSupport)
+// clang-format on
 #define APERTURE_GLFW_MEMBER(name) decltype(&::name) name = nullptr;
     APERTURE_GLFW_FUNCTIONS(APERTURE_GLFW_MEMBER)
 #undef APERTURE_GLFW_MEMBER

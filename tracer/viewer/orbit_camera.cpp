@@ -13,7 +13,9 @@ constexpr float kMaxPitch = 89.0f * 3.14159265f / 180.0f;
 }  // namespace
 
 OrbitCamera::OrbitCamera(const CameraBasis& initial, glm::vec3 worldUp, float pivotDistance)
-    : initial_(initial), worldUp_(glm::normalize(worldUp)), distance_(std::max(pivotDistance, 1e-3f)) {
+    : initial_(initial),
+      worldUp_(glm::normalize(worldUp)),
+      distance_(std::max(pivotDistance, 1e-3f)) {
     const glm::vec3 f = initial.forward;
     pitch_ = std::asin(std::clamp(glm::dot(f, worldUp_), -1.0f, 1.0f));
     // UP is never parallel to VIEW (the parser rejects that), so the projection is not zero.
@@ -28,7 +30,8 @@ glm::vec3 OrbitCamera::Forward() const {
 }
 
 void OrbitCamera::Orbit(float dxPixels, float dyPixels) {
-    if (dxPixels == 0.0f && dyPixels == 0.0f) return;
+    if (dxPixels == 0.0f && dyPixels == 0.0f)
+        return;
     // The scene follows the hand, as in most model viewers: dragging right turns it to the
     // right (the eye swings left around the pivot); dragging down tips its top towards the
     // viewer (the eye rises and looks down).
@@ -38,7 +41,8 @@ void OrbitCamera::Orbit(float dxPixels, float dyPixels) {
 }
 
 void OrbitCamera::Pan(float dxPixels, float dyPixels, int imageHeight) {
-    if ((dxPixels == 0.0f && dyPixels == 0.0f) || imageHeight <= 0) return;
+    if ((dxPixels == 0.0f && dyPixels == 0.0f) || imageHeight <= 0)
+        return;
     const CameraBasis b = Basis(false);
     // World units per pixel in the plane through the pivot.
     const float scale = 2.0f * distance_ * initial_.tanHalfY / float(imageHeight);
@@ -47,7 +51,8 @@ void OrbitCamera::Pan(float dxPixels, float dyPixels, int imageHeight) {
 }
 
 void OrbitCamera::Zoom(float steps) {
-    if (steps == 0.0f) return;
+    if (steps == 0.0f)
+        return;
     distance_ = std::max(distance_ * std::pow(0.9f, steps), 1e-3f);
     moved_ = true;
 }

@@ -41,8 +41,8 @@ private:
     glm::vec3 side_;        // cross(horizontal_, worldUp_)
     glm::vec3 pivot_;
     float distance_;
-    float yaw_ = 0.0f;      // radians about worldUp_, from horizontal_
-    float pitch_ = 0.0f;    // radians of elevation
+    float yaw_ = 0.0f;    // radians about worldUp_, from horizontal_
+    float pitch_ = 0.0f;  // radians of elevation
     bool moved_ = false;
 };
 

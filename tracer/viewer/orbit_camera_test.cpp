@@ -16,8 +16,8 @@ CameraBasis SampleBasis() {
 }
 
 void ExpectNear(glm::vec3 a, glm::vec3 b) {
-    EXPECT_TRUE(glm::all(glm::epsilonEqual(a, b, 1e-4f))) << a.x << " " << a.y << " " << a.z << " vs "
-                                                          << b.x << " " << b.y << " " << b.z;
+    EXPECT_TRUE(glm::all(glm::epsilonEqual(a, b, 1e-4f)))
+        << a.x << " " << a.y << " " << a.z << " vs " << b.x << " " << b.y << " " << b.z;
 }
 
 TEST(OrbitCamera, UnmovedIsExactlyTheKeyframe) {

@@ -4,8 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "tracer/vk/vk_check.h"
 #include "tracer/viewer/accumulator.h"
+#include "tracer/vk/vk_check.h"
 
 namespace aperture::viewer {
 
@@ -18,7 +18,8 @@ VkInstance CreatePresentInstance(const GlfwApi& glfw) {
     uint32_t count = 0;
     const char** required = glfw.glfwGetRequiredInstanceExtensions(&count);
     if (!required) {
-        throw std::runtime_error("the Vulkan loader offers no surface extension for this window system");
+        throw std::runtime_error(
+            "the Vulkan loader offers no surface extension for this window system");
     }
     const VkApplicationInfo app{
         .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
@@ -107,8 +108,10 @@ Presenter::~Presenter() {
         vd_.vkDestroyCommandPool(device_, pool_, nullptr);
         vd_.vkDestroyDevice(device_, nullptr);
     }
-    if (surface_ != VK_NULL_HANDLE) vi_.vkDestroySurfaceKHR(instance_, surface_, nullptr);
-    if (instance_ != VK_NULL_HANDLE) vi_.vkDestroyInstance(instance_, nullptr);
+    if (surface_ != VK_NULL_HANDLE)
+        vi_.vkDestroySurfaceKHR(instance_, surface_, nullptr);
+    if (instance_ != VK_NULL_HANDLE)
+        vi_.vkDestroyInstance(instance_, nullptr);
 }
 
 void Presenter::PickDevice(const std::string& preferredDevice) {
@@ -125,13 +128,15 @@ void Presenter::PickDevice(const std::string& preferredDevice) {
         const bool swapchain = std::any_of(exts.begin(), exts.end(), [](const auto& e) {
             return std::strcmp(e.extensionName, VK_KHR_SWAPCHAIN_EXTENSION_NAME) == 0;
         });
-        if (!swapchain) continue;
+        if (!swapchain)
+            continue;
         uint32_t familyCount = 0;
         vi_.vkGetPhysicalDeviceQueueFamilyProperties(d, &familyCount, nullptr);
         for (uint32_t f = 0; f < familyCount; ++f) {
             VkBool32 supported = VK_FALSE;
             VK_CHECK(vi_.vkGetPhysicalDeviceSurfaceSupportKHR(d, f, surface_, &supported));
-            if (!supported) continue;
+            if (!supported)
+                continue;
             VkPhysicalDeviceProperties props;
             vi_.vkGetPhysicalDeviceProperties(d, &props);
             // The first presenting device, replaced by the renderer's own if it can present.
@@ -144,7 +149,8 @@ void Presenter::PickDevice(const std::string& preferredDevice) {
             break;
         }
     }
-    if (!found) throw std::runtime_error("no Vulkan device can present to this window");
+    if (!found)
+        throw std::runtime_error("no Vulkan device can present to this window");
 }
 
 void Presenter::CreateSwapchain() {
@@ -160,7 +166,8 @@ void Presenter::CreateSwapchain() {
         extent_.height = std::clamp(uint32_t(std::max(fbHeight, 0)), caps.minImageExtent.height,
                                     caps.maxImageExtent.height);
     }
-    if (extent_.width == 0 || extent_.height == 0) return;  // minimised: try again later
+    if (extent_.width == 0 || extent_.height == 0)
+        return;  // minimised: try again later
     if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT)) {
         throw std::runtime_error("the swapchain of '" + deviceName_ + "' cannot be a copy target");
     }
@@ -176,23 +183,28 @@ void Presenter::CreateSwapchain() {
     const VkSurfaceFormatKHR* chosen = nullptr;
     for (VkFormat want : preferred) {
         for (const VkSurfaceFormatKHR& f : formats) {
-            if (f.format == want && !chosen) chosen = &f;
+            if (f.format == want && !chosen)
+                chosen = &f;
         }
     }
-    if (!chosen) throw std::runtime_error("the window offers no 8-bit RGBA or BGRA swapchain format");
+    if (!chosen)
+        throw std::runtime_error("the window offers no 8-bit RGBA or BGRA swapchain format");
     format_ = chosen->format;
     bgra_ = format_ == VK_FORMAT_B8G8R8A8_UNORM || format_ == VK_FORMAT_B8G8R8A8_SRGB;
 
     VK_CHECK(vi_.vkGetPhysicalDeviceSurfacePresentModesKHR(physical_, surface_, &count, nullptr));
     std::vector<VkPresentModeKHR> modes(count);
-    VK_CHECK(vi_.vkGetPhysicalDeviceSurfacePresentModesKHR(physical_, surface_, &count, modes.data()));
+    VK_CHECK(
+        vi_.vkGetPhysicalDeviceSurfacePresentModesKHR(physical_, surface_, &count, modes.data()));
     // Mailbox or immediate never block the render loop on a vertical blank; FIFO always exists.
     VkPresentModeKHR mode = VK_PRESENT_MODE_FIFO_KHR;
     for (VkPresentModeKHR m : {VK_PRESENT_MODE_IMMEDIATE_KHR, VK_PRESENT_MODE_MAILBOX_KHR}) {
-        if (std::find(modes.begin(), modes.end(), m) != modes.end()) mode = m;
+        if (std::find(modes.begin(), modes.end(), m) != modes.end())
+            mode = m;
     }
     uint32_t imageCount = caps.minImageCount + 1;
-    if (caps.maxImageCount > 0) imageCount = std::min(imageCount, caps.maxImageCount);
+    if (caps.maxImageCount > 0)
+        imageCount = std::min(imageCount, caps.maxImageCount);
 
     VkSwapchainKHR old = swapchain_;
     const VkSwapchainCreateInfoKHR info{
@@ -215,26 +227,32 @@ void Presenter::CreateSwapchain() {
         .oldSwapchain = old,
     };
     VK_CHECK(vd_.vkCreateSwapchainKHR(device_, &info, nullptr, &swapchain_));
-    if (old != VK_NULL_HANDLE) vd_.vkDestroySwapchainKHR(device_, old, nullptr);
+    if (old != VK_NULL_HANDLE)
+        vd_.vkDestroySwapchainKHR(device_, old, nullptr);
     VK_CHECK(vd_.vkGetSwapchainImagesKHR(device_, swapchain_, &count, nullptr));
     images_.resize(count);
     VK_CHECK(vd_.vkGetSwapchainImagesKHR(device_, swapchain_, &count, images_.data()));
     const VkSemaphoreCreateInfo semInfo{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    for (VkSemaphore s : rendered_) vd_.vkDestroySemaphore(device_, s, nullptr);
+    for (VkSemaphore s : rendered_)
+        vd_.vkDestroySemaphore(device_, s, nullptr);
     rendered_.assign(count, VK_NULL_HANDLE);
-    for (VkSemaphore& s : rendered_) VK_CHECK(vd_.vkCreateSemaphore(device_, &semInfo, nullptr, &s));
+    for (VkSemaphore& s : rendered_)
+        VK_CHECK(vd_.vkCreateSemaphore(device_, &semInfo, nullptr, &s));
 }
 
 void Presenter::DestroySwapchain() {
-    for (VkSemaphore s : rendered_) vd_.vkDestroySemaphore(device_, s, nullptr);
+    for (VkSemaphore s : rendered_)
+        vd_.vkDestroySemaphore(device_, s, nullptr);
     rendered_.clear();
     images_.clear();
-    if (swapchain_ != VK_NULL_HANDLE) vd_.vkDestroySwapchainKHR(device_, swapchain_, nullptr);
+    if (swapchain_ != VK_NULL_HANDLE)
+        vd_.vkDestroySwapchainKHR(device_, swapchain_, nullptr);
     swapchain_ = VK_NULL_HANDLE;
 }
 
 void Presenter::EnsureStaging(VkDeviceSize bytes) {
-    if (bytes <= stagingBytes_) return;
+    if (bytes <= stagingBytes_)
+        return;
     if (staging_ != VK_NULL_HANDLE) {
         vd_.vkDestroyBuffer(device_, staging_, nullptr);
         vd_.vkFreeMemory(device_, stagingMemory_, nullptr);
@@ -254,9 +272,11 @@ void Presenter::EnsureStaging(VkDeviceSize bytes) {
         VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     uint32_t type = UINT32_MAX;
     for (uint32_t i = 0; i < mem.memoryTypeCount && type == UINT32_MAX; ++i) {
-        if ((req.memoryTypeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & want) == want) type = i;
+        if ((req.memoryTypeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & want) == want)
+            type = i;
     }
-    if (type == UINT32_MAX) throw std::runtime_error("no host-visible coherent memory for the staging buffer");
+    if (type == UINT32_MAX)
+        throw std::runtime_error("no host-visible coherent memory for the staging buffer");
     const VkMemoryAllocateInfo alloc{
         .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
         .allocationSize = req.size,
@@ -271,14 +291,16 @@ void Presenter::EnsureStaging(VkDeviceSize bytes) {
 bool Presenter::Present(const std::vector<uint8_t>& image, int width, int height) {
     int fbWidth = 0, fbHeight = 0;
     glfw_.glfwGetFramebufferSize(window_, &fbWidth, &fbHeight);
-    if (fbWidth == 0 || fbHeight == 0) return false;
+    if (fbWidth == 0 || fbHeight == 0)
+        return false;
     // The previous copy must be done before the staging buffer or a semaphore is reused.
     VK_CHECK(vd_.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX));
     if (swapchain_ == VK_NULL_HANDLE || uint32_t(fbWidth) != extent_.width ||
         uint32_t(fbHeight) != extent_.height) {
         vd_.vkDeviceWaitIdle(device_);
         CreateSwapchain();
-        if (swapchain_ == VK_NULL_HANDLE || extent_.width == 0) return false;
+        if (swapchain_ == VK_NULL_HANDLE || extent_.width == 0)
+            return false;
     }
     uint32_t index = 0;
     VkResult acquire = vd_.vkAcquireNextImageKHR(device_, swapchain_, UINT64_MAX, acquired_,
@@ -288,7 +310,8 @@ bool Presenter::Present(const std::vector<uint8_t>& image, int width, int height
         CreateSwapchain();
         return false;
     }
-    if (acquire != VK_SUBOPTIMAL_KHR) VK_CHECK(acquire);
+    if (acquire != VK_SUBOPTIMAL_KHR)
+        VK_CHECK(acquire);
 
     lastFrame_ = FitToExtent(image, width, height, int(extent_.width), int(extent_.height));
     lastExtent_ = extent_;

@@ -16,24 +16,59 @@
 
 namespace aperture::viewer {
 
-#define APERTURE_PRESENT_INSTANCE_FUNCTIONS(X)                                             \
-    X(vkDestroyInstance) X(vkEnumeratePhysicalDevices) X(vkGetPhysicalDeviceProperties)    \
-    X(vkGetPhysicalDeviceQueueFamilyProperties) X(vkGetPhysicalDeviceMemoryProperties)     \
-    X(vkEnumerateDeviceExtensionProperties) X(vkCreateDevice) X(vkGetDeviceProcAddr)       \
-    X(vkDestroySurfaceKHR) X(vkGetPhysicalDeviceSurfaceSupportKHR)                         \
-    X(vkGetPhysicalDeviceSurfaceCapabilitiesKHR) X(vkGetPhysicalDeviceSurfaceFormatsKHR)   \
+// One X per entry: clang-format cannot keep these lists stable.
+// clang-format off
+#define APERTURE_PRESENT_INSTANCE_FUNCTIONS(X)   \
+    X(vkDestroyInstance)                         \
+    X(vkEnumeratePhysicalDevices)                \
+    X(vkGetPhysicalDeviceProperties)             \
+    X(vkGetPhysicalDeviceQueueFamilyProperties)  \
+    X(vkGetPhysicalDeviceMemoryProperties)       \
+    X(vkEnumerateDeviceExtensionProperties)      \
+    X(vkCreateDevice)                            \
+    X(vkGetDeviceProcAddr)                       \
+    X(vkDestroySurfaceKHR)                       \
+    X(vkGetPhysicalDeviceSurfaceSupportKHR)      \
+    X(vkGetPhysicalDeviceSurfaceCapabilitiesKHR) \
+    X(vkGetPhysicalDeviceSurfaceFormatsKHR)      \
     X(vkGetPhysicalDeviceSurfacePresentModesKHR)
+// clang-format on
 
-#define APERTURE_PRESENT_DEVICE_FUNCTIONS(X)                                               \
-    X(vkDestroyDevice) X(vkGetDeviceQueue) X(vkDeviceWaitIdle) X(vkCreateSwapchainKHR)     \
-    X(vkDestroySwapchainKHR) X(vkGetSwapchainImagesKHR) X(vkAcquireNextImageKHR)           \
-    X(vkQueuePresentKHR) X(vkQueueSubmit) X(vkCreateCommandPool) X(vkDestroyCommandPool)   \
-    X(vkAllocateCommandBuffers) X(vkBeginCommandBuffer) X(vkEndCommandBuffer)              \
-    X(vkResetCommandBuffer) X(vkCmdPipelineBarrier) X(vkCmdCopyBufferToImage)              \
-    X(vkCreateSemaphore) X(vkDestroySemaphore) X(vkCreateFence) X(vkDestroyFence)          \
-    X(vkWaitForFences) X(vkResetFences) X(vkCreateBuffer) X(vkDestroyBuffer)               \
-    X(vkGetBufferMemoryRequirements) X(vkAllocateMemory) X(vkFreeMemory)                   \
-    X(vkBindBufferMemory) X(vkMapMemory) X(vkUnmapMemory)
+// One X per entry: clang-format cannot keep these lists stable.
+// clang-format off
+#define APERTURE_PRESENT_DEVICE_FUNCTIONS(X) \
+    X(vkDestroyDevice)                       \
+    X(vkGetDeviceQueue)                      \
+    X(vkDeviceWaitIdle)                      \
+    X(vkCreateSwapchainKHR)                  \
+    X(vkDestroySwapchainKHR)                 \
+    X(vkGetSwapchainImagesKHR)               \
+    X(vkAcquireNextImageKHR)                 \
+    X(vkQueuePresentKHR)                     \
+    X(vkQueueSubmit)                         \
+    X(vkCreateCommandPool)                   \
+    X(vkDestroyCommandPool)                  \
+    X(vkAllocateCommandBuffers)              \
+    X(vkBeginCommandBuffer)                  \
+    X(vkEndCommandBuffer)                    \
+    X(vkResetCommandBuffer)                  \
+    X(vkCmdPipelineBarrier)                  \
+    X(vkCmdCopyBufferToImage)                \
+    X(vkCreateSemaphore)                     \
+    X(vkDestroySemaphore)                    \
+    X(vkCreateFence)                         \
+    X(vkDestroyFence)                        \
+    X(vkWaitForFences)                       \
+    X(vkResetFences)                         \
+    X(vkCreateBuffer)                        \
+    X(vkDestroyBuffer)                       \
+    X(vkGetBufferMemoryRequirements)         \
+    X(vkAllocateMemory)                      \
+    X(vkFreeMemory)                          \
+    X(vkBindBufferMemory)                    \
+    X(vkMapMemory)                           \
+    X(vkUnmapMemory)
+// clang-format on
 
 class Presenter {
 public:

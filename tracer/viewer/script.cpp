@@ -11,7 +11,8 @@ namespace {
 
 std::string Trim(const std::string& s) {
     const size_t b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
+    if (b == std::string::npos)
+        return "";
     return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
@@ -27,7 +28,8 @@ double Number(const std::string& word, const std::string& step) {
 ScriptStep ParseStep(const std::string& step) {
     std::istringstream in(step);
     std::vector<std::string> words;
-    for (std::string w; in >> w;) words.push_back(w);
+    for (std::string w; in >> w;)
+        words.push_back(w);
     const std::string& verb = words[0];
     auto expect = [&](size_t n, const char* form) {
         if (words.size() != n + 1) {
@@ -39,7 +41,8 @@ ScriptStep ParseStep(const std::string& step) {
     if (verb == "wait") {
         expect(1, "wait SECONDS");
         s = {K::Wait, Number(words[1], step)};
-        if (s.a < 0) throw std::runtime_error("script step '" + step + "': negative wait");
+        if (s.a < 0)
+            throw std::runtime_error("script step '" + step + "': negative wait");
     } else if (verb == "wait-spp") {
         expect(1, "wait-spp N");
         s = {K::WaitSpp, Number(words[1], step)};
@@ -65,8 +68,9 @@ ScriptStep ParseStep(const std::string& step) {
         expect(0, "quit");
         s = {K::Quit};
     } else {
-        throw std::runtime_error("script step '" + step + "': unknown command '" + verb +
-                                 "' (wait, wait-spp, wait-size, key, orbit, pan, zoom, save, capture, quit)");
+        throw std::runtime_error(
+            "script step '" + step + "': unknown command '" + verb +
+            "' (wait, wait-spp, wait-size, key, orbit, pan, zoom, save, capture, quit)");
     }
     return s;
 }
@@ -79,11 +83,13 @@ std::vector<ScriptStep> ParseScript(const std::string& text) {
     auto flush = [&] {
         const std::string step = Trim(current);
         current.clear();
-        if (!step.empty()) steps.push_back(ParseStep(step));
+        if (!step.empty())
+            steps.push_back(ParseStep(step));
     };
     bool comment = false;
     for (char c : text) {
-        if (c == '\n') comment = false;
+        if (c == '\n')
+            comment = false;
         if (c == ';' || c == '\n') {
             flush();
         } else if (c == '#') {
@@ -96,19 +102,24 @@ std::vector<ScriptStep> ParseScript(const std::string& text) {
     return steps;
 }
 
-std::optional<ScriptStep> ScriptPlayer::Next(double now, int64_t spp, int shownWidth, int shownHeight) {
+std::optional<ScriptStep> ScriptPlayer::Next(double now, int64_t spp, int shownWidth,
+                                             int shownHeight) {
     while (next_ < steps_.size()) {
         const ScriptStep& s = steps_[next_];
         if (s.kind == ScriptStep::Kind::Wait) {
-            if (!waitStart_) waitStart_ = now;
-            if (now - *waitStart_ < s.a) return std::nullopt;
+            if (!waitStart_)
+                waitStart_ = now;
+            if (now - *waitStart_ < s.a)
+                return std::nullopt;
             waitStart_.reset();
             ++next_;
         } else if (s.kind == ScriptStep::Kind::WaitSize) {
-            if (shownWidth != int(s.a) || shownHeight != int(s.b)) return std::nullopt;
+            if (shownWidth != int(s.a) || shownHeight != int(s.b))
+                return std::nullopt;
             ++next_;
         } else if (s.kind == ScriptStep::Kind::WaitSpp) {
-            if (double(spp) < s.a) return std::nullopt;
+            if (double(spp) < s.a)
+                return std::nullopt;
             ++next_;
         } else {
             return steps_[next_++];

@@ -33,7 +33,8 @@ public:
     /// The next action step that is due at time `now` with `spp` samples accumulated and a
     /// frame of shownWidth x shownHeight on screen, or nothing while a wait is pending or
     /// the script is over. Call until it returns nothing.
-    std::optional<ScriptStep> Next(double now, int64_t spp, int shownWidth = 0, int shownHeight = 0);
+    std::optional<ScriptStep> Next(double now, int64_t spp, int shownWidth = 0,
+                                   int shownHeight = 0);
     bool Done() const { return next_ >= steps_.size(); }
     /// True while the script waits for samples: the viewer must keep rendering.
     bool WaitingForSamples() const;

@@ -8,8 +8,9 @@ namespace {
 using K = ScriptStep::Kind;
 
 TEST(Script, ParsesStepsCommentsAndSeparators) {
-    const auto steps = ParseScript("wait 1.5; wait-spp 16\nkey s # save\n  orbit 10 -5;pan 1 2;zoom -1;"
-                                   "save a.exr; capture b.ppm;;\nquit");
+    const auto steps = ParseScript(
+        "wait 1.5; wait-spp 16\nkey s # save\n  orbit 10 -5;pan 1 2;zoom -1;"
+        "save a.exr; capture b.ppm;;\nquit");
     ASSERT_EQ(steps.size(), 9u);
     EXPECT_EQ(steps[0].kind, K::Wait);
     EXPECT_DOUBLE_EQ(steps[0].a, 1.5);
@@ -25,7 +26,8 @@ TEST(Script, ParsesStepsCommentsAndSeparators) {
 }
 
 TEST(Script, ErrorsNameTheStep) {
-    for (const char* bad : {"jump", "wait", "wait x", "key sq", "orbit 1", "save", "quit now", "wait -1", "wait-size 3"}) {
+    for (const char* bad : {"jump", "wait", "wait x", "key sq", "orbit 1", "save", "quit now",
+                            "wait -1", "wait-size 3"}) {
         try {
             ParseScript(std::string("wait 0; ") + bad);
             ADD_FAILURE() << bad;

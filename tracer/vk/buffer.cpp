@@ -32,7 +32,8 @@ void CheckBufferLimits(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags
     };
     if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)
         check(InjectedStorageBufferLimit() > 0  // tests only
-                  ? std::min<uint64_t>(ctx.Limits().maxStorageBufferRange, InjectedStorageBufferLimit())
+                  ? std::min<uint64_t>(ctx.Limits().maxStorageBufferRange,
+                                       InjectedStorageBufferLimit())
                   : ctx.Limits().maxStorageBufferRange,
               "maxStorageBufferRange");
     if (usage & VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT)
@@ -67,9 +68,9 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
             [[fallthrough]];
         case MemoryKind::Upload:
             if (type < 0) {
-                type = ctx.FindMemoryType(req.memoryTypeBits,
-                                          VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                              VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                type = ctx.FindMemoryType(
+                    req.memoryTypeBits,
+                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
             }
             break;
     }
@@ -84,13 +85,14 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
     };
     VkResult result = InjectedFault(FaultSite::Alloc);  // tests only
     const bool injected = result != VK_SUCCESS;
-    if (!injected) result = vkAllocateMemory(ctx.Device(), &alloc, nullptr, &memory_);
+    if (!injected)
+        result = vkAllocateMemory(ctx.Device(), &alloc, nullptr, &memory_);
     if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY) {
         vkDestroyBuffer(ctx.Device(), buffer_, nullptr);
         buffer_ = VK_NULL_HANDLE;
         throw DeviceFault("out of memory allocating " + std::to_string(size) + " bytes (" +
-                              MiB(size) + ") on " + ctx.Info().name + ": vkAllocateMemory returned " +
-                              ResultName(result) +
+                              MiB(size) + ") on " + ctx.Info().name +
+                              ": vkAllocateMemory returned " + ResultName(result) +
                               (injected ? " (injected by APERTURE_INJECT_FAULT)" : ""),
                           result);
     }
@@ -103,9 +105,13 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
     }
 }
 
-Buffer::~Buffer() { Release(); }
+Buffer::~Buffer() {
+    Release();
+}
 
-Buffer::Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+Buffer::Buffer(Buffer&& other) noexcept {
+    *this = std::move(other);
+}
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
     if (this != &other) {
@@ -121,15 +127,18 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 }
 
 void Buffer::Release() {
-    if (ctx_ == nullptr) return;
-    if (mapped_ != nullptr) vkUnmapMemory(ctx_->Device(), memory_);
+    if (ctx_ == nullptr)
+        return;
+    if (mapped_ != nullptr)
+        vkUnmapMemory(ctx_->Device(), memory_);
     vkDestroyBuffer(ctx_->Device(), buffer_, nullptr);
     vkFreeMemory(ctx_->Device(), memory_, nullptr);
     ctx_ = nullptr;
 }
 
 void Buffer::Invalidate() {
-    if (coherent_ || mapped_ == nullptr) return;
+    if (coherent_ || mapped_ == nullptr)
+        return;
     const VkMappedMemoryRange range{
         .sType = VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE,
         .memory = memory_,
@@ -145,7 +154,8 @@ Buffer CreateDeviceBuffer(Context& ctx, const void* data, size_t bytes, VkBuffer
     Buffer device(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryKind::Device);
     Buffer staging(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryKind::Upload);
     std::memset(staging.Mapped(), 0, size);
-    if (bytes > 0) std::memcpy(staging.Mapped(), data, bytes);
+    if (bytes > 0)
+        std::memcpy(staging.Mapped(), data, bytes);
     ctx.Submit([&](VkCommandBuffer cmd) {
         const VkBufferCopy region{.size = size};
         vkCmdCopyBuffer(cmd, staging.Handle(), device.Handle(), 1, &region);

@@ -8,7 +8,9 @@ ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
                                  uint32_t storageBuffers, uint32_t pushConstantBytes,
                                  std::span<const uint32_t> specialization, uint32_t uniformBuffers,
                                  uint32_t trailingStorageBuffers)
-    : ctx_(ctx), pushConstantBytes_(pushConstantBytes), storageBuffers_(storageBuffers),
+    : ctx_(ctx),
+      pushConstantBytes_(pushConstantBytes),
+      storageBuffers_(storageBuffers),
       uniformBuffers_(uniformBuffers) {
     VkDevice device = ctx.Device();
     std::vector<VkDescriptorSetLayoutBinding> bindings;
@@ -69,11 +71,13 @@ ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
                   .pSpecializationInfo = specialization.empty() ? nullptr : &specInfo},
         .layout = layout_,
     };
-    VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline_));
+    VK_CHECK(
+        vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline_));
     vkDestroyShaderModule(device, module, nullptr);
 
     const VkDescriptorPoolSize poolSizes[] = {
-        {.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .descriptorCount = storageBuffers + trailingStorageBuffers},
+        {.type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+         .descriptorCount = storageBuffers + trailingStorageBuffers},
         {.type = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .descriptorCount = uniformBuffers},
     };
     const VkDescriptorPoolCreateInfo poolInfo{

@@ -27,8 +27,9 @@ bool HasLayer(const char* name) {
     VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
     std::vector<VkLayerProperties> layers(count);
     VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
-    return std::any_of(layers.begin(), layers.end(),
-                       [&](const VkLayerProperties& l) { return std::string(l.layerName) == name; });
+    return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) {
+        return std::string(l.layerName) == name;
+    });
 }
 
 VkInstance CreateInstance(bool validation) {
@@ -96,11 +97,16 @@ std::vector<DeviceInfo> EnumerateDevices(VkInstance instance) {
 
 int TypeRank(VkPhysicalDeviceType type) {
     switch (type) {
-        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-        case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
-        default: return 4;
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+            return 0;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+            return 1;
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+            return 2;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU:
+            return 3;
+        default:
+            return 4;
     }
 }
 
@@ -111,7 +117,8 @@ std::string Lower(std::string s) {
 
 const DeviceInfo& PickDevice(const std::vector<DeviceInfo>& devices, const std::string& selector) {
     if (devices.empty()) {
-        throw std::runtime_error("no Vulkan device found (for the CPU: apt-get install mesa-vulkan-drivers)");
+        throw std::runtime_error(
+            "no Vulkan device found (for the CPU: apt-get install mesa-vulkan-drivers)");
     }
     if (selector.empty()) {
         return *std::min_element(devices.begin(), devices.end(), [](const auto& a, const auto& b) {
@@ -126,7 +133,8 @@ const DeviceInfo& PickDevice(const std::vector<DeviceInfo>& devices, const std::
         }
     }
     std::string list;
-    for (const DeviceInfo& d : devices) list += "\n  " + d.Describe();
+    for (const DeviceInfo& d : devices)
+        list += "\n  " + d.Describe();
     throw std::runtime_error("no Vulkan device matches '" + selector + "'; devices:" + list);
 }
 
@@ -161,11 +169,16 @@ VkBool32 VKAPI_CALL OnValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT s
 
 std::string DeviceInfo::TypeName() const {
     switch (type) {
-        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
-        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
-        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
-        case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
-        default: return "other";
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+            return "discrete GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+            return "integrated GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+            return "virtual GPU";
+        case VK_PHYSICAL_DEVICE_TYPE_CPU:
+            return "CPU";
+        default:
+            return "other";
     }
 }
 
@@ -187,7 +200,8 @@ std::vector<DeviceInfo> ListDevices() {
     VkInstance instance = CreateInstance(false);
     std::vector<DeviceInfo> devices = EnumerateDevices(instance);
     vkDestroyInstance(instance, nullptr);
-    for (DeviceInfo& d : devices) d.handle = VK_NULL_HANDLE;
+    for (DeviceInfo& d : devices)
+        d.handle = VK_NULL_HANDLE;
     return devices;
 }
 
@@ -259,13 +273,16 @@ Context::~Context() {
         vkDestroyCommandPool(device_, commandPool_, nullptr);
         vkDestroyDevice(device_, nullptr);
     }
-    if (messenger_ != VK_NULL_HANDLE) vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
-    if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+    if (messenger_ != VK_NULL_HANDLE)
+        vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
+    if (instance_ != VK_NULL_HANDLE)
+        vkDestroyInstance(instance_, nullptr);
 }
 
 int Context::FindMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
     for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i) {
-        if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required) {
+        if ((typeBits & (1u << i)) &&
+            (memory_.memoryTypes[i].propertyFlags & required) == required) {
             return int(i);
         }
     }

@@ -26,7 +26,7 @@ struct DeviceInfo {
 };
 
 struct ContextOptions {
-    std::string device;     // index or a case-insensitive substring of the name; "" = best
+    std::string device;       // index or a case-insensitive substring of the name; "" = best
     bool validation = false;  // enable VK_LAYER_KHRONOS_validation and count its errors
 };
 

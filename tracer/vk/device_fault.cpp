@@ -34,9 +34,12 @@ Injection Parse(std::string_view spec) {
             (name != "alloc" && name != "submit" && name != "max-storage-buffer"))
             throw std::runtime_error("APERTURE_INJECT_FAULT: cannot read '" + std::string(item) +
                                      "' (expected alloc:N, submit:N or max-storage-buffer:BYTES)");
-        if (name == "alloc") in.allocAt = int64_t(n);
-        if (name == "submit") in.submitAt = int64_t(n);
-        if (name == "max-storage-buffer") in.bufferLimit = n;
+        if (name == "alloc")
+            in.allocAt = int64_t(n);
+        if (name == "submit")
+            in.submitAt = int64_t(n);
+        if (name == "max-storage-buffer")
+            in.bufferLimit = n;
     }
     return in;
 }
@@ -45,7 +48,8 @@ Injection Parse(std::string_view spec) {
 Injection& Current() {
     if (!gRead) {
         gRead = true;
-        if (const char* env = std::getenv("APERTURE_INJECT_FAULT")) gInjection = Parse(env);
+        if (const char* env = std::getenv("APERTURE_INJECT_FAULT"))
+            gInjection = Parse(env);
     }
     return gInjection;
 }

@@ -19,7 +19,8 @@ public:
     IncludeResult* includeLocal(const char* headerName, const char* /*includerName*/,
                                 size_t /*depth*/) override {
         std::optional<std::string> text = include_(headerName);
-        if (!text) return nullptr;  // glslang reports the missing file with its location
+        if (!text)
+            return nullptr;  // glslang reports the missing file with its location
         auto* owned = new std::string(std::move(*text));
         return new IncludeResult(headerName, owned->data(), owned->size(), owned);
     }
@@ -28,7 +29,8 @@ public:
         return includeLocal(headerName, includerName, depth);
     }
     void releaseInclude(IncludeResult* result) override {
-        if (!result) return;
+        if (!result)
+            return;
         delete static_cast<std::string*>(result->userData);
         delete result;
     }
@@ -70,7 +72,8 @@ std::vector<uint32_t> CompileGlslCompute(const std::string& source, const std::s
     glslang::SpvOptions options;
     options.validate = true;
     glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), spirv, &options);
-    if (spirv.empty()) throw GlslCompileError(name + ": glslang produced no SPIR-V");
+    if (spirv.empty())
+        throw GlslCompileError(name + ": glslang produced no SPIR-V");
     return spirv;
 }
 

@@ -7,7 +7,8 @@ namespace aperture::vk {
 GpuTimer::GpuTimer(Context& ctx) : ctx_(ctx) {
     const uint32_t bits = ctx.TimestampValidBits();
     supported_ = bits > 0 && ctx.Limits().timestampPeriod > 0.0f;
-    if (!supported_) return;
+    if (!supported_)
+        return;
     period_ = ctx.Limits().timestampPeriod;
     mask_ = bits >= 64 ? ~uint64_t(0) : ((uint64_t(1) << bits) - 1);
     const VkQueryPoolCreateInfo info{
@@ -19,11 +20,13 @@ GpuTimer::GpuTimer(Context& ctx) : ctx_(ctx) {
 }
 
 GpuTimer::~GpuTimer() {
-    if (pool_ != VK_NULL_HANDLE) vkDestroyQueryPool(ctx_.Device(), pool_, nullptr);
+    if (pool_ != VK_NULL_HANDLE)
+        vkDestroyQueryPool(ctx_.Device(), pool_, nullptr);
 }
 
 void GpuTimer::Begin(VkCommandBuffer cmd) {
-    if (!supported_) return;
+    if (!supported_)
+        return;
     vkCmdResetQueryPool(cmd, pool_, 0, 2);
     // Top of pipe: the span starts once earlier commands have been issued, not finished, so
     // a barrier before Begin() keeps earlier work out of the measurement.
@@ -31,15 +34,18 @@ void GpuTimer::Begin(VkCommandBuffer cmd) {
 }
 
 void GpuTimer::End(VkCommandBuffer cmd) {
-    if (!supported_) return;
+    if (!supported_)
+        return;
     vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool_, 1);
 }
 
 double GpuTimer::Seconds() const {
-    if (!supported_) return -1.0;
+    if (!supported_)
+        return -1.0;
     uint64_t ticks[2] = {0, 0};
     VK_CHECK(vkGetQueryPoolResults(ctx_.Device(), pool_, 0, 2, sizeof(ticks), ticks,
-                                   sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+                                   sizeof(uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     return double((ticks[1] - ticks[0]) & mask_) * period_ * 1e-9;
 }
 

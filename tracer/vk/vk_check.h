@@ -13,10 +13,10 @@ const char* ResultName(VkResult result);
 
 }  // namespace aperture::vk
 
-#define VK_CHECK(call)                                                        \
-    do {                                                                      \
-        VkResult vkCheckResult_ = (call);                                     \
-        if (vkCheckResult_ != VK_SUCCESS) {                                   \
+#define VK_CHECK(call)                                                         \
+    do {                                                                       \
+        VkResult vkCheckResult_ = (call);                                      \
+        if (vkCheckResult_ != VK_SUCCESS) {                                    \
             ::aperture::vk::FailVk(#call, vkCheckResult_, __FILE__, __LINE__); \
-        }                                                                     \
+        }                                                                      \
     } while (0)

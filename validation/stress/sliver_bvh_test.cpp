@@ -15,12 +15,11 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <glm/glm.hpp>
 #include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "tracer/scene/bvh.h"
 #include "tracer/scene/obj_loader.h"
@@ -71,9 +70,11 @@ protected:
         std::vector<Bounds3> bounds;
         for (const glm::uvec3& t : mesh_.triangles) {
             Bounds3 b;
-            for (int k = 0; k < 3; ++k) b.Extend(mesh_.positions[t[k]]);
+            for (int k = 0; k < 3; ++k)
+                b.Extend(mesh_.positions[t[k]]);
             bounds.push_back(b);
-            zeroArea_.push_back(ZeroArea(mesh_.positions[t.x], mesh_.positions[t.y], mesh_.positions[t.z]));
+            zeroArea_.push_back(
+                ZeroArea(mesh_.positions[t.x], mesh_.positions[t.y], mesh_.positions[t.z]));
         }
         bvh_ = BuildBvh(bounds);
         bounds_ = bounds;
@@ -81,7 +82,8 @@ protected:
         // edge midpoint, where the watertight test must share rays between neighbours.
         aims_ = mesh_.positions;
         for (const glm::uvec3& t : mesh_.triangles)
-            for (int k = 0; k < 3; ++k) aims_.push_back(0.5f * (mesh_.positions[t[k]] + mesh_.positions[t[(k + 1) % 3]]));
+            for (int k = 0; k < 3; ++k)
+                aims_.push_back(0.5f * (mesh_.positions[t[k]] + mesh_.positions[t[(k + 1) % 3]]));
     }
 
     RawMesh mesh_;
@@ -90,7 +92,8 @@ protected:
     std::vector<glm::vec3> aims_;
     Bvh bvh_;
     // Inside the box, off every symmetry plane.
-    const glm::vec3 origins_[3] = {glm::vec3(0.0f), glm::vec3(0.1f, -0.2f, 0.3f), glm::vec3(-0.37f, 0.41f, -0.05f)};
+    const glm::vec3 origins_[3] = {glm::vec3(0.0f), glm::vec3(0.1f, -0.2f, 0.3f),
+                                   glm::vec3(-0.37f, 0.41f, -0.05f)};
 };
 
 TEST_F(SliverBvh, BuildsOverZeroAreaTrianglesWithEveryTriangleInOneLeaf) {
@@ -108,12 +111,14 @@ TEST_F(SliverBvh, BuildsOverZeroAreaTrianglesWithEveryTriangleInOneLeaf) {
 }
 
 // Nearest hit of (o, d) among `triangles` of `positions` through a BVH over them.
-float Trace(const Bvh& bvh, const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
-            glm::vec3 o, glm::vec3 d, uint32_t* nearest) {
+float Trace(const Bvh& bvh, const std::vector<glm::vec3>& positions,
+            const std::vector<glm::uvec3>& triangles, glm::vec3 o, glm::vec3 d, uint32_t* nearest) {
     return TraverseBvh(bvh, o, d, 1e30f, [&](uint32_t p, float tMax) {
         const glm::uvec3 tri = triangles[p];
         TriangleHit h;
-        if (!IntersectTriangle(o, d, positions[tri.x], positions[tri.y], positions[tri.z], tMax, &h)) return tMax;
+        if (!IntersectTriangle(o, d, positions[tri.x], positions[tri.y], positions[tri.z], tMax,
+                               &h))
+            return tMax;
         *nearest = p;
         return h.t;
     });
@@ -125,7 +130,8 @@ TEST_F(SliverBvh, RaysAtVerticesAndEdgeMidpointsNeverMissTheLoadedBox) {
     std::vector<Bounds3> bounds;
     for (const glm::uvec3& t : loaded.triangles) {
         Bounds3 b;
-        for (int k = 0; k < 3; ++k) b.Extend(loaded.positions[t[k]]);
+        for (int k = 0; k < 3; ++k)
+            b.Extend(loaded.positions[t[k]]);
         bounds.push_back(b);
     }
     const Bvh bvh = BuildBvh(bounds);
@@ -144,7 +150,8 @@ TEST_F(SliverBvh, RaysAtVerticesAndEdgeMidpointsNeverMissTheLoadedBox) {
             // The hit point as the tracer takes it (TriangleHitPoint): from the barycentrics,
             // which stay in the triangle's plane whatever their error, so on the box.
             const glm::uvec3 tri = loaded.triangles[nearest];
-            const glm::vec3 v0 = loaded.positions[tri.x], v1 = loaded.positions[tri.y], v2 = loaded.positions[tri.z];
+            const glm::vec3 v0 = loaded.positions[tri.x], v1 = loaded.positions[tri.y],
+                            v2 = loaded.positions[tri.z];
             TriangleHit h;
             ASSERT_TRUE(IntersectTriangle(o, d, v0, v1, v2, 1e30f, &h));
             const glm::vec3 p = glm::abs((1.0f - h.b1 - h.b2) * v0 + h.b1 * v1 + h.b2 * v2);
@@ -152,13 +159,16 @@ TEST_F(SliverBvh, RaysAtVerticesAndEdgeMidpointsNeverMissTheLoadedBox) {
             // The exact distance to the box along the ray, in double.
             double tExact = 1e300;
             for (int k = 0; k < 3; ++k)
-                if (d[k] != 0.0f) tExact = std::min(tExact, ((d[k] > 0.0f ? 0.5 : -0.5) - double(o[k])) / double(d[k]));
+                if (d[k] != 0.0f)
+                    tExact = std::min(tExact,
+                                      ((d[k] > 0.0f ? 0.5 : -0.5) - double(o[k])) / double(d[k]));
             worstT = std::max(worstT, std::abs(double(t) - tExact) / tExact);
         }
     }
-    std::printf("%zu rays at vertices and edge midpoints: %zu misses, %zu hit points off the box; "
-                "worst relative error of t %.2g (why hit points come from barycentrics)\n",
-                rays, misses, offBox, worstT);
+    std::printf(
+        "%zu rays at vertices and edge midpoints: %zu misses, %zu hit points off the box; "
+        "worst relative error of t %.2g (why hit points come from barycentrics)\n",
+        rays, misses, offBox, worstT);
     EXPECT_EQ(misses, 0u) << "of " << rays << " rays";
     EXPECT_EQ(offBox, 0u) << "of " << rays << " rays";
     EXPECT_GT(rays, 6000u);
@@ -179,11 +189,12 @@ TEST_F(SliverBvh, EveryZeroAreaTriangleTheTestWouldHitIsOneTheLoaderDrops) {
         for (glm::vec3 aim : aims_) {
             const glm::vec3 d = glm::normalize(aim - o);
             for (size_t k = 0; k < mesh_.triangles.size(); ++k) {
-                if (!zeroArea_[k]) continue;
+                if (!zeroArea_[k])
+                    continue;
                 const glm::uvec3 tri = mesh_.triangles[k];
                 TriangleHit h;
-                if (IntersectTriangle(o, d, mesh_.positions[tri.x], mesh_.positions[tri.y], mesh_.positions[tri.z],
-                                      1e30f, &h)) {
+                if (IntersectTriangle(o, d, mesh_.positions[tri.x], mesh_.positions[tri.y],
+                                      mesh_.positions[tri.z], 1e30f, &h)) {
                     ++spurious;
                     hitOnce[k] = true;
                 }
@@ -191,14 +202,17 @@ TEST_F(SliverBvh, EveryZeroAreaTriangleTheTestWouldHitIsOneTheLoaderDrops) {
         }
     }
     for (size_t k = 0; k < mesh_.triangles.size(); ++k) {
-        if (!hitOnce[k]) continue;
-        const std::array<glm::vec3, 3> v = {mesh_.positions[mesh_.triangles[k].x], mesh_.positions[mesh_.triangles[k].y],
+        if (!hitOnce[k])
+            continue;
+        const std::array<glm::vec3, 3> v = {mesh_.positions[mesh_.triangles[k].x],
+                                            mesh_.positions[mesh_.triangles[k].y],
                                             mesh_.positions[mesh_.triangles[k].z]};
         spuriousKept += std::find(kept.begin(), kept.end(), v) != kept.end();
     }
-    std::printf("zero-area triangles fed to IntersectTriangle directly: %zu spurious hits on %zu of them; "
-                "kept by the loader: %zu\n",
-                spurious, size_t(std::count(hitOnce.begin(), hitOnce.end(), true)), spuriousKept);
+    std::printf(
+        "zero-area triangles fed to IntersectTriangle directly: %zu spurious hits on %zu of them; "
+        "kept by the loader: %zu\n",
+        spurious, size_t(std::count(hitOnce.begin(), hitOnce.end(), true)), spuriousKept);
     EXPECT_EQ(spuriousKept, 0u);
     EXPECT_EQ(loaded.triangles.size() + 72u, mesh_.triangles.size());
 }
