@@ -34,10 +34,8 @@ set(SCENE_SOURCES
   tracer/scene/obj_loader.cpp tracer/scene/bvh.cpp tracer/scene/mesh_generator.cpp)
 set(CONVERTER_SOURCES
   converters/scene_mapping.cpp converters/povray.cpp converters/povray_lights.cpp
-  converters/mitsuba.cpp tracer/render/gpu_scene.cpp tracer/render/mesh_upload.cpp)
-if(EXISTS "${APERTURE_ROOT}/converters/obj_reader.cpp")  # goes when the OBJ loaders merge
-  list(APPEND CONVERTER_SOURCES converters/obj_reader.cpp)
-endif()
+  converters/mitsuba.cpp tracer/model/material.cpp tracer/model/gpu_scene.cpp
+  tracer/model/mesh_upload.cpp)
 list(TRANSFORM SCENE_SOURCES PREPEND "${APERTURE_ROOT}/")
 list(TRANSFORM CONVERTER_SOURCES PREPEND "${APERTURE_ROOT}/")
 
