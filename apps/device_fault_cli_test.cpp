@@ -11,43 +11,27 @@
 #include <sstream>
 #include <string>
 
+#include "apps/cli_test_util.h"
 #include "tracer/io/exr_io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-    int status = -1;  // exit status; -1 when killed by a signal (a crash)
-    std::string err;
-};
+using CliResult = aperture::testing::CliRun;
 
 class DeviceFaultCli : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("aperture_fault_" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
+    void SetUp() override { dir_ = aperture::testing::FreshTestFolder("aperture_fault_"); }
     void TearDown() override { fs::remove_all(dir_); }
 
     CliResult Render(const std::string& fault, const std::string& args) {
-        const std::string errPath = (dir_ / "stderr.txt").string();
         fs::remove(dir_ / "out.exr");
-        const std::string cmd = "cd '" + dir_.string() + "' && APERTURE_INJECT_FAULT='" + fault +
-                                "' '" APERTURE_BINARY "' render '" APERTURE_SOURCE_DIR
-                                "/scenes/sampleScene.txt' --quiet -o out.exr " +
-                                args + " > /dev/null 2> '" + errPath + "'";
-        const int raw = std::system(cmd.c_str());
-        CliResult r;
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        std::ifstream in(errPath);
-        std::stringstream s;
-        s << in.rdbuf();
-        r.err = s.str();
-        return r;
+        return aperture::testing::RunInFolder(
+            dir_, "APERTURE_INJECT_FAULT='" + fault +
+                      "' '" APERTURE_BINARY "' render '" APERTURE_SOURCE_DIR
+                      "/scenes/sampleScene.txt' --quiet -o out.exr " +
+                      args);
     }
     bool Wrote() const { return fs::exists(dir_ / "out.exr"); }
     long long WrittenSpp() const {

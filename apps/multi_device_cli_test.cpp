@@ -10,16 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "apps/cli_test_util.h"
 #include "tracer/io/exr_io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string err;
-};
+using aperture::testing::CliRun;
 
 // APERTURE_DEVICE when it is an index, else device 0 (the only one in CI: lavapipe).
 std::string DeviceIndex() {
@@ -32,27 +30,13 @@ std::string DeviceIndex() {
 class MultiDeviceCli : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("aperture_mdcli_" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = aperture::testing::FreshTestFolder("aperture_mdcli_");
         std::ofstream(dir_ / "tiny.txt", std::ios::binary) << kScene;
     }
     void TearDown() override { fs::remove_all(dir_); }
 
     CliRun Shell(const std::string& commandLine) {
-        const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string cmd =
-            "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" + errPath + "'";
-        CliRun r;
-        const int raw = std::system(cmd.c_str());
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        std::ifstream in(errPath);
-        std::stringstream s;
-        s << in.rdbuf();
-        r.err = s.str();
-        return r;
+        return aperture::testing::RunInFolder(dir_, commandLine);
     }
     CliRun Aperture(const std::string& args) { return Shell("'" APERTURE_BINARY "' " + args); }
 

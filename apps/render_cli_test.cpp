@@ -8,26 +8,18 @@
 #include <sstream>
 #include <string>
 
+#include "apps/cli_test_util.h"
 #include "tracer/io/exr_io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CliRun {
-    int status = -1;
-    std::string err;
-};
+using aperture::testing::CliRun;
 
 class RenderCli : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("aperture_cli_" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
+    void SetUp() override { dir_ = aperture::testing::FreshTestFolder("aperture_cli_"); }
     void TearDown() override { fs::remove_all(dir_); }
 
     std::string Write(const std::string& name, const std::string& text) {
@@ -40,17 +32,7 @@ protected:
 
     // Runs a command line in the test's folder; stdout is dropped, stderr kept.
     CliRun Shell(const std::string& commandLine) {
-        const std::string errPath = (dir_ / "stderr.txt").string();
-        const std::string cmd =
-            "cd '" + dir_.string() + "' && " + commandLine + " > /dev/null 2> '" + errPath + "'";
-        CliRun r;
-        const int raw = std::system(cmd.c_str());
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        std::ifstream in(errPath);
-        std::stringstream s;
-        s << in.rdbuf();
-        r.err = s.str();
-        return r;
+        return aperture::testing::RunInFolder(dir_, commandLine);
     }
 
     size_t FileCount() {
