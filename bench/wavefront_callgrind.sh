@@ -4,6 +4,7 @@
 # thread), two spp values, the difference divided by the extra samples (set-up and LLVM
 # compilation cancel). Usage: bench/wavefront_callgrind.sh [BUILD_DIR] [RES] [SPP_LO] [SPP_HI]
 # SCENE=FILE picks the scene (default the sample), ONLY=REGEX the variants by name (grep -E).
+# megakernel_default and the wavefront rows run the default build (baked where the scene allows).
 set -eu
 build=${1:-build-conv}
 res=${2:-64}
@@ -20,7 +21,7 @@ count() {  # spp, name, extra arguments...
     grep -E '^summary:|^totals:' "$out/$name.$spp" | head -1 | awk '{print $2}'
 }
 samples=$(( res * res * (hi - lo) ))
-for variant in "megakernel:--kernel specialized" "megakernel_generic:--kernel generic" \
+for variant in "megakernel_default:--kernel auto" "megakernel:--kernel specialized" "megakernel_generic:--kernel generic" \
                "wavefront_none:--integrator-impl wavefront --compaction none" \
                "wavefront_atomic:--integrator-impl wavefront --compaction atomic" \
                "wavefront_subgroup:--integrator-impl wavefront --compaction subgroup" \
