@@ -25,17 +25,23 @@ struct PathState {
     Sampler rng;        // [sampler] the sample's random numbers (lib/sampler.glsl)
 };
 
-// [sampler] The sampler --sampler chose (pc.mode.z and w, shared/gpu_types.h) for the sample
-// whose stream is `stream` (pixel index, sample index, seed, next block of the independent
-// sampler): both integrators build it from the same four numbers, so they draw the same.
+// [sampler] [light-sampling] The estimator's choices are specialization constants
+// (shared/spec_constants.h), so the driver removes the samplers a render does not use.
+layout(constant_id = kSpecSampler) const uint kSamplerKind = kSamplerIndependent;
+layout(constant_id = kSpecLightSampling) const uint kLightSamplingKind = kLightSamplingArea;
+
+// [sampler] The sampler --sampler chose (kSamplerKind; its strata in pc.mode.z and w,
+// shared/gpu_types.h) for the sample whose stream is `stream` (pixel index, sample index, seed,
+// next block of the independent sampler): both integrators build it from the same four
+// numbers, so they draw the same.
 Sampler PathSampler(uvec4 stream) {
-    Sampler s = StartSampler(pc.mode.z & 0xfu, pc.mode.w, pc.mode.z >> 16u, stream.x, stream.y, stream.z);
+    Sampler s = StartSampler(kSamplerKind, pc.mode.w, pc.mode.z >> 16u, stream.x, stream.y, stream.z);
     s.rng.w = stream.w;
     return s;
 }
 
-// [light-sampling] --light-sampling's kLightSampling* (pc.mode.z bits 4-7).
-uint LightSamplingMode() { return (pc.mode.z >> 4u) & 0xfu; }
+// [light-sampling] --light-sampling's kLightSampling*.
+uint LightSamplingMode() { return kLightSamplingKind; }
 
 // The camera path of one sample: rng is the sample's sampler at its start. Sets the shutter
 // time (gShutterTime) of the sample first, with motion blur.

@@ -67,7 +67,8 @@ APERTURE_CONST kIntegratorPath = 0;
 APERTURE_CONST kIntegratorDirect = 1;
 
 // Samplers and light sampling (--sampler, --light-sampling; shaders/lib/sampler.glsl and
-// lib/light_sampling.glsl), packed into GpuPushConstants::mode.z by PackSamplerMode.
+// lib/light_sampling.glsl): the kernels take them as specialization constants
+// (kSpecSampler, kSpecLightSampling); PackSamplerMode also records them in mode.z.
 APERTURE_CONST kSamplerIndependent = 0;  // today's PCG stream (the default)
 APERTURE_CONST kSamplerStratified = 1;   // per-pixel jittered strata, padded per dimension
 APERTURE_CONST kSamplerSobol = 2;        // Owen-scrambled Sobol (Burley 2020), padded
@@ -196,7 +197,8 @@ struct GpuPushConstants {
     uvec4 params;  // x: seed, y: max depth, z: shape count, w: emitter count
     vec4 lens;     // x: focus distance, yzw: unused
     uvec4 mode;    // x: kIntegrator*, y: test hook: every y-th sample index is made
-                   // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling*,
+                   // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling* (a record:
+                   // the kernels read the specialization constants),
                    // 8: the wavefront's current queue (wavefront/wf_types.h kWfQueueBit),
                    // 16-31 stratified strata along x; w: stratified samples per pixel
 };

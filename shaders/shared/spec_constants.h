@@ -36,7 +36,12 @@ APERTURE_CONST kSpecRegeneratePaths = 14;
 APERTURE_CONST kSpecCompaction = 15;
 APERTURE_CONST kSpecMaterialSort = 16;
 APERTURE_CONST kSpecScanPhase = 17;
-APERTURE_CONST kSpecCount = 18;
+// The estimator (lib/path_state.glsl): --sampler (kSampler*) and --light-sampling
+// (kLightSampling*). Constants, not push constants: lavapipe runs both sides of a branch under
+// a mask, so a run-time choice made every path pay for the Sobol and stratified code (3x).
+APERTURE_CONST kSpecSampler = 18;
+APERTURE_CONST kSpecLightSampling = 19;
+APERTURE_CONST kSpecCount = 20;
 
 #ifdef __cplusplus
 }  // namespace aperture::gpu

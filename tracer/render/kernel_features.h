@@ -62,7 +62,9 @@ struct KernelVariant {
     KernelFeatures features;
     /// Where shapes and materials are read: the one that runs, after any fallback to storage.
     GeometryPlacement geometry = GeometryPlacement::Storage;
-    bool regeneratePaths = false;  // RegenerateChoice resolved for the device
+    bool regeneratePaths = false;                      // RegenerateChoice resolved for the device
+    uint32_t sampler = gpu::kSamplerIndependent;       // --sampler: kSampler*
+    uint32_t lightSampling = gpu::kLightSamplingArea;  // --light-sampling: kLightSampling*
     /// "generic", "specialized glass+medium", "baked glass+medium" (without the placement).
     std::string Name() const;
     bool operator==(const KernelVariant&) const = default;

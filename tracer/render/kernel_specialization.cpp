@@ -28,13 +28,16 @@ std::string KernelSpecialization::GeometryMisfit(GeometryPlacement placement,
 
 KernelVariant KernelSpecialization::VariantFor(KernelChoice kernel, GeometryPlacement geometry,
                                                bool regeneratePaths, const CameraBasis& camera,
-                                               const VkPhysicalDeviceLimits& limits) const {
+                                               const VkPhysicalDeviceLimits& limits,
+                                               uint32_t sampler, uint32_t lightSampling) const {
     if (!GeometryMisfit(geometry, limits).empty())
         geometry = GeometryPlacement::Storage;
     if (kernel == KernelChoice::Generic) {
         return {.kind = KernelChoice::Generic,
                 .geometry = geometry,
-                .regeneratePaths = regeneratePaths};
+                .regeneratePaths = regeneratePaths,
+                .sampler = sampler,
+                .lightSampling = lightSampling};
     }
     if (kernel == KernelChoice::Baked && !bakeScene_) {
         throw std::runtime_error("--kernel baked: cannot bake this scene: " + cannotBake_);
@@ -42,7 +45,9 @@ KernelVariant KernelSpecialization::VariantFor(KernelChoice kernel, GeometryPlac
     KernelVariant v{.kind = kernel,
                     .features = features_,
                     .geometry = geometry,
-                    .regeneratePaths = regeneratePaths};
+                    .regeneratePaths = regeneratePaths,
+                    .sampler = sampler,
+                    .lightSampling = lightSampling};
     if (kernel == KernelChoice::Auto)
         v.kind = bakeScene_ ? KernelChoice::Baked : KernelChoice::Specialized;
     v.features.thinLens = camera.lensRadius > 0.0f;
@@ -54,6 +59,8 @@ SpecializationValues KernelSpecialization::Values(const KernelVariant& variant) 
     values[gpu::kSpecTopIsLeaf] = topIsLeaf_;
     values[gpu::kSpecMotionBlur] = motionBlur_;
     values[gpu::kSpecRegeneratePaths] = variant.regeneratePaths ? 1u : 0u;
+    values[gpu::kSpecSampler] = variant.sampler;
+    values[gpu::kSpecLightSampling] = variant.lightSampling;
     const bool shared = variant.geometry == GeometryPlacement::Shared;
     values[gpu::kSpecGeometry] = uint32_t(variant.geometry);
     values[gpu::kSpecSharedShapes] =

@@ -32,8 +32,11 @@ public:
     /// The variant for these choices and this camera: `geometry` falls back to storage when
     /// the scene does not fit it; Auto becomes Baked where the scene allows it, else
     /// Specialized. Throws std::runtime_error for Baked when the scene cannot be baked.
+    /// `sampler` and `lightSampling` (gpu::kSampler*, kLightSampling*) are constants too.
     KernelVariant VariantFor(KernelChoice kernel, GeometryPlacement geometry, bool regeneratePaths,
-                             const CameraBasis& camera, const VkPhysicalDeviceLimits& limits) const;
+                             const CameraBasis& camera, const VkPhysicalDeviceLimits& limits,
+                             uint32_t sampler = gpu::kSamplerIndependent,
+                             uint32_t lightSampling = gpu::kLightSamplingArea) const;
 
     /// Every specialization constant of the variant; the wavefront-only ones (compaction,
     /// material sort, scan phase) are 0, for its host to set.

@@ -79,7 +79,9 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
         {gpu::kSpecRegeneratePaths, "kRegeneratePaths"},
         {gpu::kSpecCompaction, "kCompaction"},
         {gpu::kSpecMaterialSort, "kMaterialSort"},
-        {gpu::kSpecScanPhase, "kPhase"}};
+        {gpu::kSpecScanPhase, "kPhase"},
+        {gpu::kSpecSampler, "kSamplerKind"},
+        {gpu::kSpecLightSampling, "kLightSamplingKind"}};
     const std::pair<const char*, std::span<const uint32_t>> kernels[] = {
         {"path_trace", Spirv(kPathTraceSpv)},
         {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},
@@ -106,6 +108,9 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
     // The path step's constants reach both integrators' shade kernels.
     const auto shade = SpecIds(Spirv(kWfShadeSpv)), mega = SpecIds(Spirv(kPathTraceSpv));
     for (uint32_t id = gpu::kSpecHasMirror; id <= gpu::kSpecHasMedium; ++id) {
+        EXPECT_TRUE(shade.count(id) && mega.count(id)) << id;
+    }
+    for (uint32_t id : {gpu::kSpecSampler, gpu::kSpecLightSampling}) {
         EXPECT_TRUE(shade.count(id) && mega.count(id)) << id;
     }
     EXPECT_EQ(seen.size(), expected.size());  // every declared id is used somewhere
@@ -145,6 +150,16 @@ TEST(KernelSpecialization, ValuesCarryTheVariant) {
     for (uint32_t id = gpu::kSpecHasMirror; id <= gpu::kSpecHasThinLens; ++id)
         EXPECT_EQ(generic[id], 1u) << id;
     EXPECT_EQ(generic[gpu::kSpecSharedShapes], 1u);
+    EXPECT_EQ(generic[gpu::kSpecSampler], gpu::kSamplerIndependent);  // the defaults
+    EXPECT_EQ(generic[gpu::kSpecLightSampling], gpu::kLightSamplingArea);
+    // The estimator is a constant of every kernel build, generic included.
+    for (KernelChoice kind : {KernelChoice::Generic, KernelChoice::Specialized}) {
+        const SpecializationValues sobol =
+            k.Values(k.VariantFor(kind, GeometryPlacement::Storage, false, camera, limits,
+                                  gpu::kSamplerSobol, gpu::kLightSamplingSolidAngle));
+        EXPECT_EQ(sobol[gpu::kSpecSampler], gpu::kSamplerSobol);
+        EXPECT_EQ(sobol[gpu::kSpecLightSampling], gpu::kLightSamplingSolidAngle);
+    }
 }
 
 TEST(KernelSpecialization, BothIntegratorsPickTheSameBuild) {

@@ -56,7 +56,8 @@ std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
 
 KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
     const bool regenerate = RegeneratesPaths(s.regenerate, ctx_.Info().type, s.maxDepth);
-    return kernels_.VariantFor(s.kernel, s.geometry, regenerate, camera, ctx_.Limits());
+    return kernels_.VariantFor(s.kernel, s.geometry, regenerate, camera, ctx_.Limits(), s.sampler,
+                               s.lightSampling);
 }
 
 vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {

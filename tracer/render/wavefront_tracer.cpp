@@ -203,7 +203,8 @@ void WavefrontTracer::SetMaterialSort(uint32_t sort) {
 
 KernelVariant WavefrontTracer::VariantFor(const RenderSettings& s,
                                           const CameraBasis& camera) const {
-    return kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits());
+    return kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits(), s.sampler,
+                               s.lightSampling);
 }
 
 WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key) {
