@@ -40,6 +40,24 @@ def error_metrics(test, reference):
     return out
 
 
+def reference_noise(reference_rgb, reference_variance):
+    """The MSE and relMSE a reference's own noise adds to every measurement against it, in
+    expectation: for a test image x independent of the reference r, E (x - r)^2 = Var x + Var r
+    + bias^2, so an exact, noise-free render would still measure mean Var r (and relMSE mean
+    Var r / (r^2 + eps), with the noisy r in the denominator, as rel_mse has it). The variance
+    is that of the reference's mean (the EXR's variance layer). Over the pixel-channels where
+    both are finite; (nan, nan) without a variance layer."""
+    if reference_variance is None:
+        return float("nan"), float("nan")
+    r = np.asarray(reference_rgb, dtype=np.float64)
+    v = np.asarray(reference_variance, dtype=np.float64)
+    finite = np.isfinite(r) & np.isfinite(v)
+    if not finite.any():
+        return float("nan"), float("nan")
+    rf, vf = r[finite], v[finite]
+    return float(np.mean(vf)), float(np.mean(vf / (rf * rf + REL_MSE_EPSILON)))
+
+
 def per_pixel_rel_se(test, reference):
     """Relative squared error per pixel (mean over channels), for heat maps; NaN where
     non-finite."""
@@ -131,7 +149,9 @@ def compare(test, reference):
     (both exr.Image). Flat dict of scalars."""
     m = error_metrics(test.rgb, reference.rgb)
     pt = pixel_test(test, reference)
+    ref_mse, ref_rel_mse = reference_noise(reference.rgb, reference.variance)
     return {
+        "reference_mse": ref_mse, "reference_rel_mse": ref_rel_mse,
         "mse": m["mse"], "rmse": m["rmse"], "rel_mse": m["rel_mse"], "smape": m["smape"],
         "mape": m["mape"], "non_finite": m["non_finite"],
         "pixel_pass_fraction": pt["pass_fraction"], "pixel_p_value": pt["family_p"],

@@ -53,6 +53,9 @@ def aggregate(rows):
             vals = np.array([float(r[m]) for r in rs])
             g[m] = float(vals.mean())
             g[m + "_se"] = float(vals.std(ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else 0.0
+        for m in ("reference_mse", "reference_rel_mse"):
+            vals = [v for v in (_num(r.get(m)) for r in rs) if v is not None]
+            g[m] = float(np.mean(vals)) if vals else None
         out.append(g)
     out.sort(key=lambda g: (g["scene"], g["variant"], g["budget_kind"], g["budget"]))
     return out
@@ -164,6 +167,12 @@ def convergence_plot(agg, scene, variants, metric, label, x, path_base):
         # The Monte Carlo rate: error proportional to 1 / samples (or time).
         ax.plot([xmin, xmax], [y_at_min, y_at_min * xmin / xmax], linestyle="--", color="0.6", linewidth=1,
                 label="slope -1")
+    floors = [g.get("reference_" + metric) for g in agg if g["scene"] == scene and g["variant"] in variants]
+    floors = [f for f in floors if f]
+    if metric in ("mse", "rel_mse") and floors:
+        # What the reference's own noise adds to every point (image_metrics.reference_noise):
+        # an unbiased variant's curve flattens here, a biased one's floor lies above it.
+        ax.axhline(float(np.median(floors)), linestyle=":", color="0.3", linewidth=1, label="reference noise")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("samples per pixel" if x == "spp" else "render seconds")

@@ -8,6 +8,8 @@ import os
 import re
 import tomllib
 
+from ..references import manifest as stored_manifest
+
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
 # The renderer's --spp ceiling: time-budget jobs pass it with --time-limit.
 MAX_SPP = 1 << 31
@@ -105,19 +107,48 @@ def _positive_list(where, value, kind):
 
 class Reference:
     """kind 'aperture' (a long render: spp and/or seconds, seed, extra flags, per_variant),
-    'exr' (an existing file, e.g. a POV-Ray render) or 'command' (an argv template that
-    writes {output})."""
+    'exr' (an existing file, e.g. a POV-Ray render), 'stored' (an entry of a manifest of stored
+    independent references, validation/references/manifest.txt: an EXR with its scene,
+    resolution and depth) or 'command' (an argv template that writes {output})."""
 
     def __init__(self, where, table, base_dir):
         if isinstance(table, str):
             table = {"exr": table}
-        _check_keys(where, table, {"spp", "seconds", "seed", "flags", "per_variant", "exr", "command", "label"})
-        kinds = [k for k in ("exr", "command") if k in table]
+        _check_keys(where, table, {"spp", "seconds", "seed", "flags", "per_variant", "exr", "command", "label",
+                                   "stored", "manifest"})
+        kinds = [k for k in ("exr", "command", "stored") if k in table]
         if len(kinds) > 1:
-            _err(where, "give one of 'exr' or 'command', not both")
+            _err(where, "give one of 'exr', 'stored' or 'command', not %s" % " and ".join(kinds))
         self.label = table.get("label")
         self.per_variant = bool(table.get("per_variant", False))
-        if kinds == ["exr"]:
+        self.stored = None
+        if "manifest" in table and kinds != ["stored"]:
+            _err(where + ".manifest", "'manifest' goes with 'stored' only")
+        if kinds == ["stored"]:
+            # Read like the stored-reference CTest: the EXR beside the manifest, and the scene,
+            # resolution and depth it was rendered at, which Scene and Experiment enforce.
+            self.kind = "exr"
+            if set(table) - {"stored", "manifest", "label"}:
+                _err(where, "a 'stored' reference takes only 'manifest' and 'label'")
+            name = table["stored"]
+            if not isinstance(name, str) or not name:
+                _err(where + ".stored", "expected the name of a stored reference, got %r" % (name,))
+            path = _path(where + ".manifest", base_dir, table["manifest"]) if "manifest" in table \
+                else stored_manifest.MANIFEST
+            try:
+                entries = stored_manifest.read(path)
+            except stored_manifest.ManifestError as e:
+                _err(where + ".manifest", str(e))
+            if name not in entries:
+                _err(where + ".stored", "'%s' is not in %s (stored references: %s)" % (
+                    name, path, ", ".join(entries) or "none"))
+            self.stored = entries[name]
+            self.path = self.stored.exr
+            if not os.path.exists(self.path):
+                _err(where + ".stored", "%s (listed in %s:%d) does not exist" % (
+                    self.path, path, self.stored.line))
+            self.label = self.label or self.stored.label
+        elif kinds == ["exr"]:
             self.kind = "exr"
             if set(table) - {"exr", "label"}:
                 _err(where, "an 'exr' reference takes only 'label'")
@@ -159,12 +190,25 @@ class Reference:
 
 class Scene:
     def __init__(self, where, table, base_dir):
-        _check_keys(where, table, {"name", "file", "flags", "reference"}, required=("file",))
-        self.file = _path(where + ".file", base_dir, table["file"])
+        _check_keys(where, table, {"name", "file", "flags", "reference"})
+        self.where = where
+        self.reference = Reference(where + ".reference", table["reference"], base_dir) if "reference" in table else None
+        stored = self.reference.stored if self.reference is not None else None
+        if "file" in table:
+            self.file = _path(where + ".file", base_dir, table["file"])
+            if stored is not None and os.path.realpath(self.file) != os.path.realpath(stored.scene):
+                _err(where + ".file", "%s is not the scene of stored reference '%s' (%s, %s:%d)" % (
+                    self.file, stored.name, stored.scene, stored.manifest, stored.line))
+        elif stored is not None:
+            self.file = stored.scene   # a stored reference names its scene
+        else:
+            _err(where, "missing key 'file'")
         self.name = table.get("name") or os.path.splitext(os.path.basename(self.file))[0]
         _check_name(where + ".name", self.name)
         self.flags = _flags(where + ".flags", table.get("flags"))
-        self.reference = Reference(where + ".reference", table["reference"], base_dir) if "reference" in table else None
+        # A stored reference fixes the resolution (Experiment checks every variant's) and gives
+        # the default depth, below [render]: a variant at another depth is what shows a bias.
+        self.defaults = [] if stored is None else [("res", stored.resolution), ("max-depth", str(stored.max_depth))]
 
 
 class Job:
@@ -237,6 +281,8 @@ class Experiment:
         self.baseline = data.get("baseline", next(iter(self.variants)))
         if self.baseline not in self.variants:
             _err(where + ": baseline", "'%s' is not a variant" % self.baseline)
+        for scene in self.scenes:
+            self._check_stored_resolution(where, scene)
 
         budget = data["budget"]
         _check_keys(where + ": [budget]", budget, {"spp", "seconds", "seeds"})
@@ -255,9 +301,23 @@ class Experiment:
             _err(where + ": budget.seeds", "seeds repeat")
         self.seeds = seeds
 
+    def _check_stored_resolution(self, where, scene):
+        """A stored reference has one resolution: every render of its scene must have it."""
+        ref = scene.reference
+        if ref is None or ref.stored is None:
+            return
+        tables = [(where + ": [render]", self.render_flags), (scene.where + ".flags", scene.flags)] + \
+            [("%s: variant.%s" % (where, v), f) for v, f in self.variants.items()]
+        for table, flags in tables:
+            res = dict(flags).get("res")
+            if res is not None and res != ref.stored.resolution:
+                _err(table, "res = %r, but stored reference '%s' is %s (%s:%d): the renders "
+                     "must have the reference's resolution (leave 'res' out: the runner sets it)" % (
+                         res, ref.stored.name, ref.stored.resolution, ref.stored.manifest, ref.stored.line))
+
     # -- job expansion -------------------------------------------------------------------------
     def base_flags(self, scene, variant):
-        return merge_flags(self.render_flags, scene.flags, self.variants[variant] if variant else [])
+        return merge_flags(scene.defaults, self.render_flags, scene.flags, self.variants[variant] if variant else [])
 
     def reference_job(self, scene, variant=None):
         """The Aperture render that serves as scene's reference (for variant when the

@@ -12,7 +12,7 @@ COLUMNS = [
     "experiment", "scene", "variant", "budget_kind", "budget", "seed", "status",
     "spp", "seconds", "wall_seconds", "samples_per_second", "device", "integrator", "max_depth",
     "width", "height", "reference",
-    "mse", "rmse", "rel_mse", "smape", "mape", "non_finite", "nonfinite_samples",
+    "mse", "rmse", "rel_mse", "smape", "mape", "reference_mse", "reference_rel_mse", "non_finite", "nonfinite_samples",
     "pixel_pass_fraction", "pixel_p_value", "pixel_p_min", "pixel_test_passed", "mean_z_max",
     "concurrency", "job", "image",
 ]
@@ -54,7 +54,8 @@ def job_metrics(layout, job, ref_path):
     """Metrics of job's image against ref_path, cached in the job's metrics.json (keyed by
     both files' path, mtime and size)."""
     image = layout.image_path(job)
-    key = {"image": _file_key(image), "reference": _file_key(ref_path)}
+    # "metrics": bumped when compare() gains a column, so older caches are recomputed.
+    key = {"image": _file_key(image), "reference": _file_key(ref_path), "metrics": 2}
     cache = os.path.join(layout.job_dir(job), "metrics.json")
     try:
         with open(cache) as f:
