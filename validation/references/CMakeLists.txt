@@ -11,4 +11,8 @@ if(TARGET stored_references_tests)
   target_compile_definitions(stored_references_tests PRIVATE
     APERTURE_BINARY="$<TARGET_FILE:aperture>")
   add_dependencies(stored_references_tests aperture)
+  # The test cases are the manifest's lines, read at run time, and CTest lists them by running
+  # the binary after it is linked: an edited manifest rebuilds it, so a new reference is a test.
+  set_property(SOURCE stored_references_test.cpp APPEND PROPERTY OBJECT_DEPENDS
+               ${CMAKE_CURRENT_SOURCE_DIR}/manifest.txt)
 endif()
