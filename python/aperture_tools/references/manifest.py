@@ -46,10 +46,12 @@ class StoredReference:
 def read(path=MANIFEST):
     """{name: StoredReference} in file order; a malformed line is an error naming FILE:LINE."""
     try:
-        with open(path) as f:
+        with open(path, encoding="utf-8") as f:
             text = f.read()
     except OSError as e:
         raise ManifestError("%s: cannot read the manifest of stored references (%s)" % (path, e.strerror)) from None
+    except UnicodeDecodeError as e:
+        raise ManifestError("%s: not a text manifest of stored references (%s)" % (path, e.reason)) from None
     refs = {}
     for i, raw in enumerate(text.splitlines(), 1):
         if not raw.strip() or raw.lstrip().startswith("#"):
