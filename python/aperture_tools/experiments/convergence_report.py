@@ -395,6 +395,9 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
     for scene in experiment.scenes:
         out.append("<h2 id=\"scene-%s\">Scene %s</h2>" % (html.escape(scene.name), html.escape(scene.name)))
         ref_label = scene.reference.label if scene.reference else "none"
+        noise = [g["reference_rel_mse"] for g in agg if g["scene"] == scene.name and g.get("reference_rel_mse")]
+        if noise:
+            ref_label += " (its own noise adds relMSE %.3g to every point: the dotted line)" % float(np.median(noise))
         out.append("<p class=\"muted\"><code>%s</code>; reference: %s</p>" % (
             html.escape(os.path.relpath(scene.file, experiment.base_dir)), html.escape(ref_label)))
         # Plots.
