@@ -107,9 +107,10 @@ def _positive_list(where, value, kind):
 
 class Reference:
     """kind 'aperture' (a long render: spp and/or seconds, seed, extra flags, per_variant),
-    'exr' (an existing file, e.g. a POV-Ray render), 'stored' (an entry of a manifest of stored
-    independent references, validation/references/manifest.txt: an EXR with its scene,
-    resolution and depth) or 'command' (an argv template that writes {output})."""
+    'exr' (an existing file, e.g. a POV-Ray render; also a stored reference, `stored = NAME`:
+    a line of a manifest of independent references, validation/references/manifest.txt, whose
+    scene, resolution and depth are then in .stored) or 'command' (an argv template that
+    writes {output})."""
 
     def __init__(self, where, table, base_dir):
         if isinstance(table, str):
