@@ -164,9 +164,13 @@ std::string PovLightEquivalent(ShapeType shape, const glm::mat4& toWorld, glm::v
             const glm::vec3 normalDir = glm::transpose(glm::inverse(linear)) *
                                         (float(side) * glm::vec3(axis == 0, axis == 1, axis == 2));
             const glm::vec3 normal = glm::normalize(normalDir);
-            const double lu = glm::length(wu), lv = glm::length(wv);
-            const double area = glm::length(glm::cross(wu, wv));
-            if (area <= 0.0)
+            // In double: a face of a cube scaled by 1e21 (legal in the format) squares past
+            // float's range, and an infinite length made the cell count NaN (found by
+            // scene_converter_fuzzer; fuzz/regressions/scene_converter_fuzzer/).
+            const glm::dvec3 du(wu), dv(wv);
+            const double lu = glm::length(du), lv = glm::length(dv);
+            const double area = glm::length(glm::cross(du, dv));
+            if (!(area > 0.0) || !std::isfinite(area) || !std::isfinite(lu) || !std::isfinite(lv))
                 continue;
             const double longest = std::max(lu, lv);
             const int nu = std::max(2, int(std::ceil(samples * lu / longest - 1e-6)));
