@@ -20,6 +20,8 @@ target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_util aperture_shaders
   aperture_wavefront_shaders)
 target_link_libraries(aperture_render PRIVATE aperture_glsl aperture_glsl_sources)
+target_link_libraries(aperture_render PUBLIC aperture_megakernel_glsl_sources
+  aperture_wavefront_glsl_sources)
 
 aperture_add_test(render_tests
   SOURCES film_test.cpp path_tracer_test.cpp medium_test.cpp test_scenes.cpp

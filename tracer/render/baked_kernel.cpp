@@ -15,7 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "shaders/glsl_sources.h"
+#include "shaders/shared_glsl_sources.h"
 #include "tracer/io/atomic_file.h"
 #include "tracer/vk/glsl_compiler.h"
 
@@ -79,10 +79,15 @@ std::filesystem::path CacheDir() {
     return {};
 }
 
-std::optional<std::string> EmbeddedSource(const std::string& path) {
-    for (const shaders::EmbeddedFile& f : shaders::kGlslSources) {
-        if (path == f.path)
-            return std::string(f.text);
+// The kernel's own files first, then the shared path step's.
+std::optional<std::string> EmbeddedSource(std::span<const EmbeddedFile> sources,
+                                          const std::string& path) {
+    for (std::span<const EmbeddedFile> table :
+         {sources, std::span<const EmbeddedFile>(shaders::kSharedGlslSources)}) {
+        for (const EmbeddedFile& f : table) {
+            if (path == f.path)
+                return std::string(f.text);
+        }
     }
     return std::nullopt;
 }
@@ -167,24 +172,22 @@ std::string BakedEmittersGlsl(const GpuSceneData& scene) {
     return out.str();
 }
 
-std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeconds) {
-    return BakedKernel(scene, "path_trace.comp", compileSeconds);
-}
-
-std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& source,
-                                  double* compileSeconds) {
+std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, std::span<const EmbeddedFile> sources,
+                                  const std::string& source, double* compileSeconds) {
     std::string why;
     if (!CanBake(scene, &why))
         throw std::runtime_error("cannot bake the scene into the kernel: " + why);
     const std::string baked = BakedSceneGlsl(scene);
     const std::string bakedEmitters = BakedEmittersGlsl(scene);
-    const std::optional<std::string> main = EmbeddedSource(source);
+    const std::optional<std::string> main = EmbeddedSource(sources, source);
     if (!main)
         throw std::logic_error(source + " is not embedded");
     // The key covers the generated constants and every embedded source, so a new build with
     // changed shaders never picks up an old kernel.
     std::string keyText = source + "\n" + baked + bakedEmitters;
-    for (const shaders::EmbeddedFile& f : shaders::kGlslSources)
+    for (const EmbeddedFile& f : sources)
+        keyText += f.text;
+    for (const EmbeddedFile& f : shaders::kSharedGlslSources)
         keyText += f.text;
     char key[17];
     std::snprintf(key, sizeof(key), "%016llx", static_cast<unsigned long long>(Hash(keyText)));
@@ -212,7 +215,7 @@ std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& 
                                        return baked;
                                    if (name == "baked_emitters.glsl")
                                        return bakedEmitters;
-                                   return EmbeddedSource(name);
+                                   return EmbeddedSource(sources, name);
                                });
     if (compileSeconds) {
         *compileSeconds =

@@ -7,10 +7,12 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "tracer/model/gpu_scene.h"
+#include "tracer/util/embedded_file.h"
 
 namespace aperture {
 
@@ -29,14 +31,13 @@ std::string BakedSceneGlsl(const GpuSceneData& scene);
 /// sampling and the emitter's MIS density fold them into the code; otherwise only a comment.
 std::string BakedEmittersGlsl(const GpuSceneData& scene);
 
-/// SPIR-V of the megakernel with the scene baked in. Cached in memory and on disk under
-/// $APERTURE_CACHE_DIR (default $XDG_CACHE_HOME/aperture, else ~/.cache/aperture) by a hash
-/// of the generated source; `compileSeconds` gets 0 for a cache hit.
-std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, double* compileSeconds = nullptr);
-
-/// The same for another embedded kernel that includes shaders/lib/trace.glsl: the wavefront's
-/// extend and shade stages ("wavefront/wf_extend.comp", "wavefront/wf_shade.comp").
-std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, const std::string& source,
-                                  double* compileSeconds = nullptr);
+/// SPIR-V of the embedded kernel `main` (a path in `sources`, the integrator's own embedded
+/// GLSL, as "path_trace.comp" in the megakernel's) with the scene baked in; its #includes come
+/// from `sources`, then from the shared path step (shaders/lib/, shaders/shared/). Cached in
+/// memory and on disk under $APERTURE_CACHE_DIR (default $XDG_CACHE_HOME/aperture, else
+/// ~/.cache/aperture) by a hash of the generated source and of every embedded file it may
+/// include; `compileSeconds` gets 0 for a cache hit.
+std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, std::span<const EmbeddedFile> sources,
+                                  const std::string& main, double* compileSeconds = nullptr);
 
 }  // namespace aperture

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "shaders/megakernel_glsl_sources.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
@@ -90,8 +91,10 @@ TEST(BakedKernel, SecondRequestComesFromTheCache) {
     scene.materials[0].diffuse.r =
         0.123f;  // a scene no other test bakes, so the first compile is real
     double first = -1.0, second = -1.0;
-    const std::vector<uint32_t> a = BakedKernel(scene, &first);
-    const std::vector<uint32_t> b = BakedKernel(scene, &second);
+    const std::vector<uint32_t> a =
+        BakedKernel(scene, shaders::kMegakernelGlslSources, "path_trace.comp", &first);
+    const std::vector<uint32_t> b =
+        BakedKernel(scene, shaders::kMegakernelGlslSources, "path_trace.comp", &second);
     EXPECT_GT(first, 0.0);
     EXPECT_EQ(second, 0.0);
     EXPECT_EQ(a, b);

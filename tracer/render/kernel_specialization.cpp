@@ -63,10 +63,11 @@ SpecializationValues KernelSpecialization::Values(const KernelVariant& variant) 
     return values;
 }
 
-std::vector<uint32_t> KernelSpecialization::BakedSpirv(const std::string& source) const {
+std::vector<uint32_t> KernelSpecialization::BakedSpirv(std::span<const EmbeddedFile> sources,
+                                                       const std::string& source) const {
     if (!bakeScene_)
         throw std::logic_error("BakedSpirv: cannot bake this scene: " + cannotBake_);
-    return BakedKernel(*bakeScene_, source);
+    return BakedKernel(*bakeScene_, sources, source);
 }
 
 }  // namespace aperture

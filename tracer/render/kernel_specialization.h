@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "tracer/render/geometry_placement.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/scene/camera.h"
+#include "tracer/util/embedded_file.h"
 
 namespace aperture {
 
@@ -39,9 +41,11 @@ public:
     /// material sort, scan phase) are 0, for its host to set.
     SpecializationValues Values(const KernelVariant& variant) const;
 
-    /// SPIR-V of the embedded kernel `source` ("path_trace.comp", "wavefront/wf_extend.comp",
-    /// ...) with the scene baked in (baked_kernel.h). Only for a variant of kind Baked.
-    std::vector<uint32_t> BakedSpirv(const std::string& source) const;
+    /// SPIR-V of the embedded kernel `source` of the integrator's `sources` ("path_trace.comp"
+    /// of the megakernel's, ...) with the scene baked in (baked_kernel.h). Only for a variant of
+    /// kind Baked.
+    std::vector<uint32_t> BakedSpirv(std::span<const EmbeddedFile> sources,
+                                     const std::string& source) const;
 
 private:
     bool meshes_;

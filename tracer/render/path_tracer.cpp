@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "shaders/megakernel_glsl_sources.h"
 #include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/batching.h"
@@ -67,7 +68,7 @@ vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     const SpecializationValues values = kernels_.Values(variant);
     std::vector<uint32_t> baked;
     if (variant.kind == KernelChoice::Baked)
-        baked = kernels_.BakedSpirv("path_trace.comp");
+        baked = kernels_.BakedSpirv(shaders::kMegakernelGlslSources, "path_trace.comp");
     const std::span<const uint32_t> spirv =
         baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
     pipelines_.emplace_back(

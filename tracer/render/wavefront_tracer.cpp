@@ -10,6 +10,7 @@
 
 #include "shaders/shared/gpu_types.h"
 #include "shaders/wavefront/wf_types.h"
+#include "shaders/wavefront_glsl_sources.h"
 #include "shaders/wf_accumulate_spv.h"
 #include "shaders/wf_compact_scan_spv.h"
 #include "shaders/wf_compact_spv.h"
@@ -239,9 +240,11 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     p->generate = make(Spirv(kWfGenerateSpv));
     // The baked scene's loops replace the one-leaf loop in extend and in shade's shadow ray.
     const std::vector<uint32_t> extend =
-        baked ? kernels_.BakedSpirv("wavefront/wf_extend.comp") : std::vector<uint32_t>{};
+        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wavefront/wf_extend.comp")
+              : std::vector<uint32_t>{};
     const std::vector<uint32_t> shade =
-        baked ? kernels_.BakedSpirv("wavefront/wf_shade.comp") : std::vector<uint32_t>{};
+        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wavefront/wf_shade.comp")
+              : std::vector<uint32_t>{};
     p->extend = make(baked    ? std::span<const uint32_t>(extend)
                      : meshes ? Spirv(kWfExtendMeshesSpv)
                               : Spirv(kWfExtendSpv));
