@@ -5,7 +5,7 @@
 #pragma once
 
 #include "apps/options.h"
-#include "tracer/render/integrator.h"
+#include "tracer/render/integrator_factory.h"
 
 namespace aperture {
 

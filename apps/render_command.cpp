@@ -12,7 +12,7 @@
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
-#include "tracer/render/integrator.h"
+#include "tracer/render/integrator_factory.h"
 #include "tracer/render/multi_device_render.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"

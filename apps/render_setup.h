@@ -7,7 +7,7 @@
 
 #include "apps/options.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/integrator.h"
+#include "tracer/render/integrator_factory.h"
 #include "tracer/vk/context.h"
 
 namespace aperture {

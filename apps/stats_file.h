@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "tracer/io/exr_io.h"
+#include "tracer/render/device_share.h"
 #include "tracer/render/film_sums.h"
-#include "tracer/render/multi_device_settings.h"
 #include "tracer/render/render_stats.h"
 
 namespace aperture {

@@ -18,7 +18,7 @@
 #include "tracer/io/png_io.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/film.h"
-#include "tracer/render/integrator.h"
+#include "tracer/render/integrator_factory.h"
 #include "tracer/scene/parser.h"
 #include "tracer/util/log.h"
 #include "tracer/viewer/accumulator.h"

@@ -12,6 +12,7 @@ add_library(aperture_render STATIC
   film.cpp
   render_stats.cpp
   integrator.cpp
+  integrator_factory.cpp
   megakernel_integrator.cpp
   wavefront_integrator.cpp
   multi_device_integrator.cpp

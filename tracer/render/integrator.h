@@ -1,9 +1,10 @@
-// One interface for the three integrators: the megakernel (path_tracer.h), the wavefront
-// (wavefront_tracer.h) and the megakernel on several devices (multi_device_render.h).
-// `aperture render` and `aperture view` make one with MakeIntegrator and check their flags
-// against its IntegratorSupport before any work starts, so a setting an integrator does not
-// honour is an error naming it, never silently ignored. Each integrator's table of what it
-// supports sits in its own *_integrator.cpp: teaching an integrator a feature is one line there.
+// One interface for the three integrators: the megakernel, the wavefront and the megakernel on
+// several devices, each in its own folder under tracer/integrators/. `aperture render` and
+// `aperture view` make one with MakeIntegrator (tracer/integrators/integrator_factory.h, the one
+// place that knows all three) and check their flags against its IntegratorSupport before any
+// work starts, so a setting an integrator does not honour is an error naming it, never silently
+// ignored. Each integrator's table of what it supports sits in its own *_integrator.cpp:
+// teaching an integrator a feature is one line there.
 #pragma once
 
 #include <atomic>
@@ -14,9 +15,9 @@
 
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/batching.h"
+#include "tracer/render/device_share.h"
 #include "tracer/render/film_sums.h"
 #include "tracer/render/geometry_placement.h"
-#include "tracer/render/multi_device_settings.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/render_stats.h"
 #include "tracer/scene/camera.h"
@@ -49,23 +50,12 @@ struct IntegratorSupport {
     bool lightSampling = false;      // RenderSettings::lightSampling (--light-sampling)
 };
 
-/// Each integrator's table (megakernel_integrator.cpp, wavefront_integrator.cpp,
-/// multi_device_integrator.cpp), and the one of `kind`.
-IntegratorSupport MegakernelSupport();
-IntegratorSupport WavefrontSupport();
-IntegratorSupport MultiDeviceSupport();
-IntegratorSupport SupportOf(IntegratorKind kind);
-
-/// The first setting in `settings` or `scene` that `kind` does not honour, as "motion blur is
-/// not supported by the wavefront integrator"; empty when there is none.
-std::string UnsupportedSetting(IntegratorKind kind, const RenderSettings& settings, bool sceneMoves,
+/// The first setting in `settings` or `scene` that an integrator of `kind` with the table
+/// `support` does not honour, as "motion blur is not supported by the wavefront integrator";
+/// empty when there is none.
+std::string UnsupportedSetting(IntegratorKind kind, const IntegratorSupport& support,
+                               const RenderSettings& settings, bool sceneMoves,
                                uint32_t materialSort = 0);
-
-struct IntegratorConfig {
-    IntegratorKind kind = IntegratorKind::Megakernel;
-    uint32_t materialSort = 0;  // wavefront: gpu::kMaterialSort* (WavefrontTracer::SetMaterialSort)
-    MultiDeviceSettings multi;  // multi-device: the schedule
-};
 
 /// What a render ran, for the log, the stats file and the EXR header.
 struct IntegratorReport {
@@ -84,7 +74,8 @@ public:
     virtual ~Integrator() = default;
 
     virtual IntegratorKind Kind() const = 0;
-    IntegratorSupport Support() const { return SupportOf(Kind()); }
+    /// Its table (the same as SupportOf(Kind()) in integrator_factory.h).
+    virtual IntegratorSupport Support() const = 0;
 
     /// Renders one image: sample indices [settings.firstSample, + settings.spp), fewer with a
     /// time limit or when *stop becomes true (checked after each batch; stop may be null).
@@ -98,21 +89,5 @@ public:
     virtual IntegratorReport Report(const RenderSettings& settings, const CameraBasis& camera,
                                     const RenderStats& stats) const = 0;
 };
-
-/// Uploads `scene` for `config.kind`: Megakernel and Wavefront use contexts[0] (and want exactly
-/// one), MultiDevice all of them, which must outlive the integrator. Throws
-/// std::invalid_argument when the scene moves and the kind has no motion blur, or for a material
-/// sort it does not honour.
-std::unique_ptr<Integrator> MakeIntegrator(const IntegratorConfig& config,
-                                           const std::vector<vk::Context*>& contexts,
-                                           const GpuSceneData& scene);
-
-// The three, for MakeIntegrator (each in its own *_integrator.cpp).
-std::unique_ptr<Integrator> MakeMegakernelIntegrator(vk::Context& ctx, const GpuSceneData& scene);
-std::unique_ptr<Integrator> MakeWavefrontIntegrator(vk::Context& ctx, const GpuSceneData& scene,
-                                                    uint32_t materialSort);
-std::unique_ptr<Integrator> MakeMultiDeviceIntegrator(const std::vector<vk::Context*>& contexts,
-                                                      const GpuSceneData& scene,
-                                                      const MultiDeviceSettings& multi);
 
 }  // namespace aperture

@@ -1,12 +1,11 @@
 // The integrator interface: each integrator's table of what it supports, the checks that keep
 // a setting it lacks from being ignored, and one render of each through the interface on the
 // default device (lavapipe in CI), tiny, against the integrator used directly.
-#include "tracer/render/integrator.h"
-
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
+#include "tracer/render/integrator_factory.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/render/wavefront_tracer.h"

@@ -1,7 +1,8 @@
 // The megakernel (PathTracer) behind the Integrator interface.
+#include "tracer/render/megakernel_integrator.h"
+
 #include <stdexcept>
 
-#include "tracer/render/integrator.h"
 #include "tracer/render/path_tracer.h"
 
 namespace aperture {
@@ -27,6 +28,7 @@ public:
     MegakernelIntegrator(vk::Context& ctx, const GpuSceneData& scene) : tracer_(ctx, scene) {}
 
     IntegratorKind Kind() const override { return IntegratorKind::Megakernel; }
+    IntegratorSupport Support() const override { return MegakernelSupport(); }
 
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop,

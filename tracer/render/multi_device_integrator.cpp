@@ -1,7 +1,9 @@
 // The megakernel on several devices (MultiDeviceRenderer) behind the Integrator interface.
+#include "tracer/render/multi_device_integrator.h"
+
 #include <cstdio>
 
-#include "tracer/render/integrator.h"
+#include "tracer/render/megakernel_integrator.h"
 #include "tracer/render/multi_device_render.h"
 #include "tracer/util/progress.h"
 
@@ -21,6 +23,7 @@ public:
         : renderer_(contexts, scene), multi_(multi) {}
 
     IntegratorKind Kind() const override { return IntegratorKind::MultiDevice; }
+    IntegratorSupport Support() const override { return MultiDeviceSupport(); }
 
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop,

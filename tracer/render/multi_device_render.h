@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/device_share.h"
 #include "tracer/render/multi_device_settings.h"
 #include "tracer/render/path_tracer.h"
 #include "tracer/scene/camera.h"

@@ -1,6 +1,5 @@
-// The multi-device renderer's schedule and what each device contributed (multi_device_render.h
-// explains both schedules), apart from the renderer so the integrator interface and the stats
-// file need not include it.
+// The multi-device renderer's schedule (multi_device_render.h explains both schedules), apart
+// from the renderer so that the integrator factory's config need not include it.
 #pragma once
 
 #include <cstdint>
@@ -18,17 +17,6 @@ struct MultiDeviceSettings {
     // long enough that a chunk's read-back and merge cost little, while the share cap still
     // shrinks the last chunks so the devices end together.
     double chunkSeconds = 0.0;
-};
-
-/// What one device contributed.
-struct DeviceShare {
-    uint32_t index = 0;  // as listed by `aperture list-devices`
-    std::string name;
-    int64_t spp = 0;  // samples per pixel it rendered
-    int chunks = 0;
-    double seconds = 0.0;           // busy time: its chunks' wall time, read-back included
-    double samplesPerSecond = 0.0;  // spp * pixels / seconds
-    uint64_t rays = 0;
 };
 
 }  // namespace aperture

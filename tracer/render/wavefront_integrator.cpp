@@ -1,9 +1,10 @@
 // The wavefront integrator (WavefrontTracer) behind the Integrator interface.
+#include "tracer/render/wavefront_integrator.h"
+
 #include <stdexcept>
 
 #include "shaders/shared/gpu_types.h"
 #include "shaders/wavefront/wf_types.h"
-#include "tracer/render/integrator.h"
 #include "tracer/render/wavefront_tracer.h"
 
 namespace aperture {
@@ -33,11 +34,12 @@ public:
     }
 
     IntegratorKind Kind() const override { return IntegratorKind::Wavefront; }
+    IntegratorSupport Support() const override { return WavefrontSupport(); }
 
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop,
                     RenderStats* stats) override {
-        const std::string unsupported = UnsupportedSetting(Kind(), settings, false);
+        const std::string unsupported = UnsupportedSetting(Kind(), Support(), settings, false);
         if (!unsupported.empty())
             throw std::invalid_argument(unsupported);
         return tracer_.Render(settings, camera, progress, stop, stats);
