@@ -11,7 +11,7 @@ add_library(aperture_app STATIC
   view_command.cpp
   experiment_command.cpp)
 target_include_directories(aperture_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_app PUBLIC aperture_render aperture_viewer aperture_converters aperture_util)
+target_link_libraries(aperture_app PUBLIC aperture_integrators aperture_viewer aperture_converters aperture_util)
 # `aperture experiment` runs python3 -m aperture_tools.experiments with python/ on PYTHONPATH.
 set_source_files_properties(experiment_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "APERTURE_PYTHON_PATH=\"${PROJECT_SOURCE_DIR}/python\"")

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "apps/options.h"
-#include "tracer/render/integrator_factory.h"
+#include "tracer/integrators/integrator_factory.h"
 
 namespace aperture {
 

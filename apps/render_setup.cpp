@@ -1,8 +1,8 @@
 #include "apps/render_setup.h"
 
 #include "apps/flag_checks.h"
+#include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/render/sampler_choice.h"
-#include "tracer/render/wavefront_tracer.h"
 
 namespace aperture {
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "apps/options.h"
+#include "tracer/integrators/integrator_factory.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/integrator_factory.h"
 #include "tracer/vk/context.h"
 
 namespace aperture {

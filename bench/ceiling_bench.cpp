@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "bench/bench_scenes.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"

@@ -70,7 +70,7 @@ if $run aperture render --help 2>&1 | grep -q -- --sampler; then
   cat "$out/samplers.csv"
 fi
 echo "== tests"
-for t in wavefront_tests render_tests validation_glsl_tests; do
+for t in wavefront_tests megakernel_tests integrator_tests render_tests validation_glsl_tests; do
   echo "-- $t"; timeout 80 $run $t --gtest_brief=1 2>&1 | tail -8
 done > "$out/tests.txt" 2>&1
 grep -E "^-- |PASSED|FAILED" "$out/tests.txt"

@@ -5,7 +5,7 @@
 # sample scene per variant. Results go to $OUT: wavefront_tests.txt, wavefront.json,
 # wavefront_cli.txt. Pack first (here):
 #   ../shared/gpu/pack.sh .gpu build-conv/tracer/cli/aperture \
-#       build-conv/tracer/render/wavefront_tests build-conv/bench/aperture_wavefront_bench
+#       build-conv/tracer/integrators/wavefront/wavefront_tests build-conv/bench/aperture_wavefront_bench
 set -uo pipefail
 out=${OUT:-out/gpu}
 mkdir -p "$out"

@@ -18,7 +18,7 @@
 
 #include "bench/bench_scenes.h"
 #include "bench/ceiling_bench.h"
-#include "tracer/render/path_tracer.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
 
 namespace aperture::bench {
 namespace {

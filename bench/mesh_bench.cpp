@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/path_tracer.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
 #include "tracer/scene/mesh_generator.h"
 #include "tracer/scene/parser.h"
 

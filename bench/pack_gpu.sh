@@ -4,8 +4,10 @@
 set -euo pipefail
 build=${1:-build}
 bins=(tracer/cli/aperture validation/aperture-compare
-      tracer/render/render_tests tracer/render/mesh_render_tests tracer/render/wavefront_tests
-      tracer/render/multi_device_tests validation/stress/validation_stress_tests
+      tracer/render/render_tests tracer/render/mesh_tests
+      tracer/integrators/megakernel/megakernel_tests tracer/integrators/megakernel/mesh_render_tests
+      tracer/integrators/wavefront/wavefront_tests tracer/integrators/multi_device/multi_device_tests
+      tracer/integrators/integrator_tests validation/stress/validation_stress_tests
       validation/stress/validation_reintersect_tests validation/validation_render_tests
       validation/validation_glsl_tests bench/aperture_bench bench/aperture_wavefront_bench
       bench/aperture_mesh_bench)

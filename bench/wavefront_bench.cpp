@@ -21,9 +21,9 @@
 
 #include "bench/bench_scenes.h"
 #include "shaders/shared/gpu_types.h"
-#include "shaders/wavefront/wf_types.h"
-#include "tracer/render/path_tracer.h"
-#include "tracer/render/wavefront_tracer.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/integrators/wavefront/wavefront_tracer.h"
+#include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/scene/parser.h"
 
 namespace aperture::bench {

@@ -5,5 +5,6 @@ add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(util)
 add_subdirectory(vk)
-add_subdirectory(render)
+add_subdirectory(render)  # the integrators' shared core
+add_subdirectory(integrators)  # one folder each, and the factory that knows all three
 add_subdirectory(viewer)

@@ -16,7 +16,7 @@ add_library(aperture_validation_gpu STATIC
   render_harness.cpp
   analytic_scene.cpp)
 target_include_directories(aperture_validation_gpu PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_validation_gpu PUBLIC aperture_validation aperture_render
+target_link_libraries(aperture_validation_gpu PUBLIC aperture_validation aperture_megakernel
   aperture_test_shaders)
 
 add_executable(aperture-compare compare_main.cpp)
@@ -27,8 +27,7 @@ aperture_add_test(validation_unit_tests
   LIBS aperture_validation)
 aperture_add_test(validation_glsl_tests
   SOURCES sampling_test.cpp bsdf_test.cpp emitter_test.cpp sampler_test.cpp
-          ${PROJECT_SOURCE_DIR}/tracer/render/test_scenes.cpp
-  LIBS aperture_validation_gpu)
+  LIBS aperture_validation_gpu aperture_test_scenes)
 aperture_add_test(validation_render_tests
   SOURCES analytic_scenes_test.cpp determinism_test.cpp convergence_test.cpp
   LIBS aperture_validation_gpu)

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "tracer/render/path_tracer.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
 #include "tracer/scene/scene.h"
 #include "validation/image_compare.h"
 

@@ -1,5 +1,6 @@
 // A camera path in flight, as both integrators keep it: the megakernel in registers, the
-// wavefront in structure-of-arrays buffers between its kernels (wavefront/wf_path_state.glsl).
+// wavefront in structure-of-arrays buffers between its kernels
+// (tracer/integrators/wavefront/wf_path_state.glsl).
 // PathVertex (lib/path_vertex.glsl) advances it by one vertex.
 // Include after lib/scene.glsl.
 #ifndef APERTURE_PATH_STATE_GLSL

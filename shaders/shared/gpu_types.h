@@ -197,7 +197,8 @@ struct GpuPushConstants {
     vec4 lens;     // x: focus distance, yzw: unused
     uvec4 mode;    // x: kIntegrator*, y: test hook: every y-th sample index is made
                    // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling*,
-                   // 8: the wavefront's current queue (wavefront/wf_types.h kWfQueueBit),
+                   // 8: the wavefront's current queue (kWfQueueBit of
+                   // tracer/integrators/wavefront/wf_types.h),
                    // 16-31 stratified strata along x; w: stratified samples per pixel
 };
 

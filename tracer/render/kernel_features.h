@@ -40,13 +40,13 @@ enum class KernelChoice { Auto, Generic, Specialized, Baked };
 const char* KernelChoiceName(KernelChoice choice);
 KernelChoice ParseKernelChoice(const std::string& text);
 
-/// Path regeneration in the megakernel (shaders/path_trace.comp, PathState): a lane whose path
-/// ends starts its pixel's next sample at once. Auto: on for GPUs at max depth >= 4, where
-/// Russian roulette (from bounce 3) spreads path lengths and a subgroup would idle until its
-/// longest path ends (H100, sample scene: +53% samples/s at depth 8, +74% at 16, a tie at 4, but
-/// -24% at depth 2, where every path has the same few vertices); off for CPU devices (lavapipe),
-/// which execute every branch under a mask and so pay the restart code in every iteration
-/// (bench/NOTES.md).
+/// Path regeneration in the megakernel (tracer/integrators/megakernel/path_trace.comp,
+/// PathState): a lane whose path ends starts its pixel's next sample at once. Auto: on for GPUs
+/// at max depth >= 4, where Russian roulette (from bounce 3) spreads path lengths and a subgroup
+/// would idle until its longest path ends (H100, sample scene: +53% samples/s at depth 8, +74% at
+/// 16, a tie at 4, but -24% at depth 2, where every path has the same few vertices); off for CPU
+/// devices (lavapipe), which execute every branch under a mask and so pay the restart code in
+/// every iteration (bench/NOTES.md).
 enum class RegenerateChoice { Auto, On, Off };
 
 /// "auto", "on", "off"; ParseRegenerateChoice throws std::invalid_argument.

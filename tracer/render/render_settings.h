@@ -24,8 +24,8 @@ struct RenderSettings {
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;             // each submit stays well under a second
     uint32_t injectNanEvery = 0;                 // tests only: make every n-th sample index NaN
-    // Wavefront integrator only (tracer/render/wavefront_tracer.h):
-    uint32_t compaction = 2;      // gpu::kCompaction* (wavefront/wf_types.h): 0 none,
+    // Wavefront integrator only (tracer/integrators/wavefront/: wavefront_tracer.h, wf_types.h):
+    uint32_t compaction = 2;      // gpu::kCompaction* (wf_types.h): 0 none,
                                   // 1 atomic, 2 subgroup (default), 3 scan
     uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
     KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)

@@ -36,10 +36,10 @@ REFERENCES = [
     ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
 ]
 # References other tests read directly (validation/stress/stress_test.cpp, the scenes of
-# scenes/stress/; tracer/render/medium_test.cpp), not listed in manifest.txt:
+# scenes/stress/; tracer/integrators/megakernel/medium_test.cpp), not listed in manifest.txt:
 # name, scene, resolution, max depth.
 STRESS = [
-    # tracer/render/medium_test.cpp's upstream SSS scene (16x16, depth 16).
+    # tracer/integrators/megakernel/medium_test.cpp's upstream SSS scene (16x16, depth 16).
     # 4 x the samples: its image mean must resolve 2% (noisy scattering).
     ("pr13_sss", "../shared/scenes-upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
     ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt", "24x24", 8),

@@ -1,0 +1,148 @@
+// The baked kernel: which scenes qualify, the generated constants, the cache, and that the
+// kernel with the scene compiled in renders what the data-driven kernel renders.
+#include "tracer/render/baked_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "shaders/megakernel_glsl_sources.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/render/test_scenes.h"
+#include "tracer/scene/parser.h"
+
+namespace aperture {
+namespace {
+
+GpuSceneData SampleScene() {
+    return BuildGpuScene(LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"), 0);
+}
+
+TEST(BakedKernel, SmallMeshFreeScenesQualify) {
+    std::string why;
+    EXPECT_TRUE(CanBake(SampleScene(), &why)) << why;
+}
+
+TEST(BakedKernel, MeshesAndLargeScenesDoNot) {
+    const Scene meshScene = LoadScene(APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt");
+    std::string why;
+    EXPECT_FALSE(CanBake(BuildGpuScene(meshScene, 0), &why));
+    EXPECT_NE(why.find("mesh"), std::string::npos) << why;
+
+    GpuSceneData big = SampleScene();
+    big.shapes.resize(kMaxBakedShapes + 1, big.shapes[0]);
+    EXPECT_FALSE(CanBake(big, &why));
+    EXPECT_NE(why.find(std::to_string(kMaxBakedShapes + 1) + " shapes"), std::string::npos) << why;
+}
+
+TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
+    const GpuSceneData scene = SampleScene();
+    const std::string glsl = BakedSceneGlsl(scene);
+    EXPECT_NE(
+        glsl.find("const uint kBakedShapeCount = " + std::to_string(scene.shapes.size()) + "u;"),
+        std::string::npos);
+    const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
+    EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
+    EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
+    EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tMax)"), std::string::npos);
+    // A value that needs all nine digits survives the text form.
+    GpuSceneData odd = scene;
+    odd.shapes[0].toWorld[0].x = 0.1f + 1e-8f;
+    const std::string oddGlsl = BakedSceneGlsl(odd);
+    const size_t shape0 = oddGlsl.find("kBakedShape0 = ");
+    const size_t toWorld = oddGlsl.find("vec4[3](", oddGlsl.find("vec4[3](", shape0) + 1);
+    ASSERT_NE(toWorld, std::string::npos);
+    const size_t at = toWorld + std::string("vec4[3](vec4(").size();
+    EXPECT_EQ(std::strtof(oddGlsl.c_str() + at, nullptr), odd.shapes[0].toWorld[0].x)
+        << oddGlsl.substr(at, 40);
+}
+
+TEST(BakedKernel, ASingleEmitterIsBakedWithItsShape) {
+    const GpuSceneData scene = SampleScene();  // one light: the cube of OBJECT 8
+    ASSERT_EQ(scene.emitters.size(), 1u);
+    const std::string glsl = BakedEmittersGlsl(scene);
+    EXPECT_NE(glsl.find("#define APERTURE_BAKED_ONE_EMITTER 1"), std::string::npos) << glsl;
+    const uint32_t shape = scene.emitters[0].info.x;
+    const std::string shapeLiteral = BakedSceneGlsl(scene);
+    const size_t at = shapeLiteral.find("kBakedShape" + std::to_string(shape) + " = GpuShape(");
+    ASSERT_NE(at, std::string::npos);
+    const std::string literal = shapeLiteral.substr(
+        at + shapeLiteral.substr(at).find("GpuShape("),
+        shapeLiteral.find(";\n", at) - at - shapeLiteral.substr(at).find("GpuShape("));
+    EXPECT_NE(glsl.find("const GpuShape kBakedEmitterShape = " + literal + ";"), std::string::npos)
+        << glsl;
+    EXPECT_NE(glsl.find("const GpuEmitter kBakedEmitter = GpuEmitter(uvec4(" +
+                        std::to_string(shape) + "u, "),
+              std::string::npos)
+        << glsl;
+    // Two emitters: the index is computed, so nothing is baked and the buffers are read.
+    GpuSceneData two = scene;
+    two.emitters.push_back(two.emitters[0]);
+    EXPECT_EQ(BakedEmittersGlsl(two).find("APERTURE_BAKED_ONE_EMITTER"), std::string::npos);
+}
+
+TEST(BakedKernel, SecondRequestComesFromTheCache) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "aperture-bake-test";
+    std::filesystem::remove_all(dir);
+    setenv("APERTURE_CACHE_DIR", dir.c_str(), 1);
+    GpuSceneData scene = SampleScene();
+    scene.materials[0].diffuse.r =
+        0.123f;  // a scene no other test bakes, so the first compile is real
+    double first = -1.0, second = -1.0;
+    const std::vector<uint32_t> a =
+        BakedKernel(scene, shaders::kMegakernelGlslSources, "path_trace.comp", &first);
+    const std::vector<uint32_t> b =
+        BakedKernel(scene, shaders::kMegakernelGlslSources, "path_trace.comp", &second);
+    EXPECT_GT(first, 0.0);
+    EXPECT_EQ(second, 0.0);
+    EXPECT_EQ(a, b);
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a[0], 0x07230203u);  // SPIR-V magic
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "kernels"),
+                            std::filesystem::directory_iterator{}),
+              1);
+    unsetenv("APERTURE_CACHE_DIR");
+}
+
+// Same estimator, same random numbers: the baked pipeline's film equals the specialized one's
+// to rounding (the compiler folds the constants, so the last bits may differ).
+TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    const int res = 24;
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
+    RenderSettings s{
+        .width = res, .height = res, .spp = 8, .seed = 5, .kernel = KernelChoice::Baked};
+    EXPECT_EQ(tracer.VariantFor(s, camera).Name(), "baked none");
+    const FilmSums baked = tracer.Render(s, camera, {}, nullptr, nullptr);
+    s.kernel = KernelChoice::Specialized;
+    const FilmSums data = tracer.Render(s, camera, {}, nullptr, nullptr);
+    ASSERT_EQ(baked.sum.size(), data.sum.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < data.sum.size(); ++i) {
+        EXPECT_EQ(baked.sum[i].a, data.sum[i].a) << "pixel " << i;
+        for (int c = 0; c < 3; ++c) {
+            const double a = baked.sum[i][c], b = data.sum[i][c];
+            // A path may turn differently after a rounding difference at a grazing hit, so a
+            // few pixels may differ by a whole sample; the image as a whole may not.
+            if (std::abs(a - b) > 1e-4 * std::max(1.0, std::abs(b)))
+                ++differing;
+        }
+    }
+    EXPECT_LE(differing, data.sum.size() * 3 / 100) << "of " << data.sum.size() * 3;
+}
+
+TEST(BakedKernel, AskingToBakeAMeshSceneIsAnError) {
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt");
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    RenderSettings s{.width = 8, .height = 8, .spp = 1, .kernel = KernelChoice::Baked};
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 8, 8);
+    EXPECT_THROW(tracer.VariantFor(s, camera), std::runtime_error);
+    s.kernel = KernelChoice::Auto;
+    EXPECT_EQ(tracer.VariantFor(s, camera).kind, KernelChoice::Specialized);
+}
+
+}  // namespace
+}  // namespace aperture

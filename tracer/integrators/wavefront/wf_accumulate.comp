@@ -1,0 +1,36 @@
+#version 460
+// After a batch: one thread per pixel adds its samples' radiance to the film sums in sample
+// order with the megakernel's AddSample (lib/sample_accumulation.glsl), so the sums and stats
+// come out in the same shape and do not depend on the order the paths finished in.
+#extension GL_GOOGLE_include_directive : require
+
+#include "wf_common.glsl"
+
+// Before the libraries: they read gl_WorkGroupSize.
+layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
+
+#include "lib/sample_accumulation.glsl"
+
+void main() {
+    uint local = gl_LocalInvocationIndex;
+    ClearWorkgroupCounters(local);
+    barrier();
+    uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (pixel.x < pc.image.x && pixel.y < pc.image.y) {
+        uint pixels = pc.image.x * pc.image.y;
+        uint pixelIndex = pixel.y * pc.image.x + pixel.x;
+        vec4 sum = filmSum[pixelIndex];
+        vec4 sumSq = filmSumSq[pixelIndex];
+        uint nonFinite = 0u;
+        for (uint s = 0u; s < pc.image.w; ++s) {
+            vec4 r = sampleRadiance[s * pixels + pixelIndex];
+            uint surfacesHit = min(floatBitsToUint(r.a), kPathLengthBins - 1u);
+            AddSample(r.rgb, surfacesHit, pc.image.z + s, sum, sumSq, nonFinite);
+        }
+        filmSum[pixelIndex] = sum;
+        filmSumSq[pixelIndex] = sumSq;
+        if (nonFinite > 0u) atomicAdd(sNonFinite, nonFinite);
+    }
+    barrier();
+    FlushWorkgroupCounters(local);
+}
