@@ -61,6 +61,11 @@ struct Accumulator {
 
 void AddStats(RenderStats& into, const RenderStats& s) {
     into.rays += s.rays;
+    // The sum over the devices, not the max: GPU seconds are what the samples cost in device
+    // time (samples per GPU second compare one device's throughput across the integrators, and
+    // N devices that each work T seconds spend N x T), while how long the devices took side by
+    // side is the wall time, stats.seconds. Like rays, it sums over chunks and devices.
+    into.gpuSeconds += s.gpuSeconds;
     into.nonFiniteSamples += s.nonFiniteSamples;
     into.batches += s.batches;
     if (into.pathLengthHistogram.size() < s.pathLengthHistogram.size()) {

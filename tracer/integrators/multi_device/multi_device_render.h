@@ -54,7 +54,7 @@ int64_t DefaultChunkSpp(int64_t spp);
 
 struct MultiDeviceResult {
     FilmSums film;      // film.spp = the exact total over all devices
-    RenderStats stats;  // counters summed; seconds = wall time of the whole render
+    RenderStats stats;  // counters and gpuSeconds summed; seconds = wall time of the whole render
     std::vector<DeviceShare> devices;
     std::string schedule;  // "dynamic", "deterministic" or "deterministic-static"
     int64_t chunkSpp = 0;  // the deterministic grid's chunk (0 in dynamic mode)

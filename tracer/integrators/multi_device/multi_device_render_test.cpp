@@ -170,6 +170,18 @@ TEST(MultiDevice, TotalIsExactAndTheSamplesAreThoseOfOneDevice) {
     }
 }
 
+// GPU seconds (timestamp queries) are the devices' summed: more than nothing, and no more than
+// the devices could have been busy side by side, wall seconds x device count.
+TEST(MultiDevice, GpuSecondsAreTheDevicesTimestampsSummed) {
+    for (const bool deterministic : {false, true}) {
+        const MultiDeviceResult m = RenderPair(Settings(24, 5), {.deterministic = deterministic});
+        ASSERT_EQ(m.film.spp, 24);
+        EXPECT_GT(m.stats.gpuSeconds, 0.0) << "deterministic " << deterministic;
+        EXPECT_LE(m.stats.gpuSeconds, m.stats.seconds * double(m.devices.size()))
+            << "deterministic " << deterministic;
+    }
+}
+
 TEST(MultiDevice, EverySampleIndexOnceEvenWithTinyChunks) {
     // The NaN hook marks sample indices divisible by 7: of [0, 100) that is 15 per pixel.
     RenderSettings s = Settings(100, 3);
