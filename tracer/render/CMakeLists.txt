@@ -24,8 +24,9 @@ if(APERTURE_BUILD_TESTS)
 endif()
 
 aperture_add_test(render_tests
-  SOURCES film_test.cpp sampler_choice_test.cpp
-  LIBS aperture_render)
+  SOURCES film_test.cpp sampler_choice_test.cpp baked_kernel_test.cpp kernel_features_test.cpp
+    geometry_placement_test.cpp
+  LIBS aperture_render aperture_test_scenes)
 
 # The mesh upload, and the traversal of lib/bvh.glsl through its own small kernel.
 aperture_compile_shaders(aperture_mesh_test_shaders mesh_trace_test.comp)

@@ -18,7 +18,8 @@ target_link_libraries(aperture_megakernel PRIVATE aperture_megakernel_shaders
 # placement, path regeneration); ThinLens checks the wavefront beside it.
 aperture_add_test(megakernel_tests
   SOURCES path_tracer_test.cpp medium_test.cpp motion_blur_test.cpp path_regeneration_test.cpp
-    baked_kernel_test.cpp kernel_features_test.cpp geometry_placement_test.cpp
+    baked_kernel_render_test.cpp kernel_features_render_test.cpp
+    geometry_placement_render_test.cpp
   LIBS aperture_megakernel aperture_wavefront aperture_test_scenes aperture_validation
     aperture_megakernel_glsl_sources)
 

@@ -1,7 +1,6 @@
-// The baked kernel: which scenes qualify, the generated constants, the cache, and that the
-// kernel with the scene compiled in renders what the data-driven kernel renders.
-#include "tracer/render/baked_kernel.h"
-
+// The megakernel baked (tracer/render/baked_kernel.h; which scenes qualify and the constants
+// are tested there): the cache, and that the kernel with the scene compiled in renders what
+// the data-driven kernel renders.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +9,7 @@
 
 #include "shaders/megakernel_glsl_sources.h"
 #include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/render/baked_kernel.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 
@@ -18,69 +18,6 @@ namespace {
 
 GpuSceneData SampleScene() {
     return BuildGpuScene(LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"), 0);
-}
-
-TEST(BakedKernel, SmallMeshFreeScenesQualify) {
-    std::string why;
-    EXPECT_TRUE(CanBake(SampleScene(), &why)) << why;
-}
-
-TEST(BakedKernel, MeshesAndLargeScenesDoNot) {
-    const Scene meshScene = LoadScene(APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt");
-    std::string why;
-    EXPECT_FALSE(CanBake(BuildGpuScene(meshScene, 0), &why));
-    EXPECT_NE(why.find("mesh"), std::string::npos) << why;
-
-    GpuSceneData big = SampleScene();
-    big.shapes.resize(kMaxBakedShapes + 1, big.shapes[0]);
-    EXPECT_FALSE(CanBake(big, &why));
-    EXPECT_NE(why.find(std::to_string(kMaxBakedShapes + 1) + " shapes"), std::string::npos) << why;
-}
-
-TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
-    const GpuSceneData scene = SampleScene();
-    const std::string glsl = BakedSceneGlsl(scene);
-    EXPECT_NE(
-        glsl.find("const uint kBakedShapeCount = " + std::to_string(scene.shapes.size()) + "u;"),
-        std::string::npos);
-    const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
-    EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
-    EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
-    EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tMax)"), std::string::npos);
-    // A value that needs all nine digits survives the text form.
-    GpuSceneData odd = scene;
-    odd.shapes[0].toWorld[0].x = 0.1f + 1e-8f;
-    const std::string oddGlsl = BakedSceneGlsl(odd);
-    const size_t shape0 = oddGlsl.find("kBakedShape0 = ");
-    const size_t toWorld = oddGlsl.find("vec4[3](", oddGlsl.find("vec4[3](", shape0) + 1);
-    ASSERT_NE(toWorld, std::string::npos);
-    const size_t at = toWorld + std::string("vec4[3](vec4(").size();
-    EXPECT_EQ(std::strtof(oddGlsl.c_str() + at, nullptr), odd.shapes[0].toWorld[0].x)
-        << oddGlsl.substr(at, 40);
-}
-
-TEST(BakedKernel, ASingleEmitterIsBakedWithItsShape) {
-    const GpuSceneData scene = SampleScene();  // one light: the cube of OBJECT 8
-    ASSERT_EQ(scene.emitters.size(), 1u);
-    const std::string glsl = BakedEmittersGlsl(scene);
-    EXPECT_NE(glsl.find("#define APERTURE_BAKED_ONE_EMITTER 1"), std::string::npos) << glsl;
-    const uint32_t shape = scene.emitters[0].info.x;
-    const std::string shapeLiteral = BakedSceneGlsl(scene);
-    const size_t at = shapeLiteral.find("kBakedShape" + std::to_string(shape) + " = GpuShape(");
-    ASSERT_NE(at, std::string::npos);
-    const std::string literal = shapeLiteral.substr(
-        at + shapeLiteral.substr(at).find("GpuShape("),
-        shapeLiteral.find(";\n", at) - at - shapeLiteral.substr(at).find("GpuShape("));
-    EXPECT_NE(glsl.find("const GpuShape kBakedEmitterShape = " + literal + ";"), std::string::npos)
-        << glsl;
-    EXPECT_NE(glsl.find("const GpuEmitter kBakedEmitter = GpuEmitter(uvec4(" +
-                        std::to_string(shape) + "u, "),
-              std::string::npos)
-        << glsl;
-    // Two emitters: the index is computed, so nothing is baked and the buffers are read.
-    GpuSceneData two = scene;
-    two.emitters.push_back(two.emitters[0]);
-    EXPECT_EQ(BakedEmittersGlsl(two).find("APERTURE_BAKED_ONE_EMITTER"), std::string::npos);
 }
 
 TEST(BakedKernel, SecondRequestComesFromTheCache) {

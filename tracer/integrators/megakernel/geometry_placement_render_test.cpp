@@ -1,12 +1,10 @@
-// Geometry placement (`--geometry`, geometry_placement.h): the uniform and shared placements
-// must render what storage renders. The reads are the same values through another memory and
-// the arithmetic is the same, so the same seed must give the same bits (on lavapipe it does;
-// a stronger test than a statistical one). Independent seeds must also pass the per-pixel
-// Welch test: the criterion that would remain for a driver that compiled the arithmetic of
-// two pipelines differently. Scenes that do not fit must fall back to storage, say why, and
-// match it bitwise.
-#include "tracer/render/geometry_placement.h"
-
+// Geometry placement (`--geometry`, tracer/render/geometry_placement.h) through the megakernel:
+// the uniform and shared placements must render what storage renders. The reads are the same values
+// through another memory and the arithmetic is the same, so the same seed must give the same bits
+// (on lavapipe it does; a stronger test than a statistical one). Independent seeds must also pass
+// the per-pixel Welch test: the criterion that would remain for a driver that compiled the
+// arithmetic of two pipelines differently. Scenes that do not fit must fall back to storage, say
+// why, and match it bitwise.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -15,6 +13,7 @@
 
 #include "tracer/integrators/megakernel/path_tracer.h"
 #include "tracer/render/film.h"
+#include "tracer/render/geometry_placement.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 #include "validation/image_compare.h"
@@ -92,60 +91,6 @@ bool Bitwise(const FilmSums& a, const FilmSums& b) {
 
 validation::Estimate ToEstimate(const FilmSums& film) {
     return {FilmMean(film), FilmVarianceOfMean(film), double(film.spp)};
-}
-
-TEST(GeometryPlacement, NamesRoundTripAndBadNamesAreNamed) {
-    for (GeometryPlacement p : kPlacements)
-        EXPECT_EQ(ParseGeometryPlacement(GeometryPlacementName(p)), p);
-    try {
-        ParseGeometryPlacement("global");
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("storage, uniform or shared, got 'global'"),
-                  std::string::npos)
-            << e.what();
-    }
-}
-
-TEST(GeometryPlacement, MisfitFollowsTheArraysAndTheDeviceLimits) {
-    VkPhysicalDeviceLimits limits{};
-    limits.maxUniformBufferRange = 65536;
-    limits.maxComputeSharedMemorySize = 32768;
-    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Storage, 100000, 100000, limits), "");
-    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Uniform, gpu::kMaxUniformShapes,
-                              gpu::kMaxUniformMaterials, limits),
-              "");
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, gpu::kMaxUniformShapes + 1, 9, limits),
-              "");
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, 9, gpu::kMaxUniformMaterials + 1, limits),
-              "");
-    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits), "");
-    // The sample scene's 9 + 9 records are 1872 B; 32 KiB holds about 150 of each.
-    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 150, 150, limits), "");
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 300, 2, limits), "");
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 0, 1, limits), "");
-    limits.maxUniformBufferRange = 16384;  // the Vulkan minimum: the fixed arrays do not fit
-    EXPECT_NE(
-        PlacementMisfit(GeometryPlacement::Uniform, 9, 9, limits).find("maxUniformBufferRange"),
-        std::string::npos);
-    limits.maxComputeSharedMemorySize = 1024;
-    EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits).find("shared memory"),
-              std::string::npos);
-}
-
-TEST(GeometryPlacement, AutoPicksUniformOnCpuDevicesWhenTheSceneFits) {
-    VkPhysicalDeviceLimits limits{};
-    limits.maxUniformBufferRange = 65536;
-    limits.maxComputeSharedMemorySize = 32768;
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, 9, 9, limits), GeometryPlacement::Uniform);
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, gpu::kMaxUniformShapes + 1, 9, limits),
-              GeometryPlacement::Storage);
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 9, 9, limits),
-              GeometryPlacement::Storage);
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 9, 9, limits),
-              GeometryPlacement::Storage);
-    limits.maxUniformBufferRange = 16384;
-    EXPECT_EQ(AutoPlacement(VK_PHYSICAL_DEVICE_TYPE_CPU, 9, 9, limits), GeometryPlacement::Storage);
 }
 
 class PlacementOnSampleScene : public ::testing::TestWithParam<KernelChoice> {};
