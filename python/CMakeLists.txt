@@ -28,7 +28,7 @@ endfunction()
 aperture_pytest(python_images test_images.py 120)
 # Stacking of Mitsuba runs into the stored references (validation/references/README.md).
 aperture_pytest(references_stack_runs references/test_stack_runs.py 120)
-foreach(t expfile metrics report)
+foreach(t expfile metrics report flag_check)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()
 # Many runs of the stand-in renderer, each paying OpenImageIO's import: 45 s of CPU (9 s with

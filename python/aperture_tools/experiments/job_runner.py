@@ -189,6 +189,59 @@ def run_render(aperture, layout, job, concurrency, timeout=None):
     return True, record
 
 
+def _without_seed(args):
+    """The flags less `--seed N`: a seed never makes a combination bad, so one dry run covers
+    every seed of a scene, variant and budget."""
+    out, i = [], 0
+    while i < len(args):
+        if args[i] == "--seed" and i + 1 < len(args):
+            i += 2
+        else:
+            out.append(args[i])
+            i += 1
+    return tuple(out)
+
+
+def check_job_flags(aperture, jobs, workers=None, timeout=120):
+    """Runs `aperture render SCENE FLAGS --dry-run` once for each distinct command of `jobs` (a
+    dry run checks the flags and the scene and renders nothing, in well under a second), so that
+    a bad flag combination stops the experiment before its first render instead of after hours
+    of other jobs. Raises RuntimeError naming the variant, the scene and aperture's message."""
+    distinct = {}
+    for job in jobs:
+        distinct.setdefault((job.scene.file, _without_seed(job.render_args)), job)
+
+    def dry_run(job):
+        argv = [aperture, "render", job.scene.file] + job.render_args + ["--quiet", "--dry-run"]
+        try:
+            r = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                               timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return job, argv, "timeout", "no answer in %d s" % timeout
+        return job, argv, r.returncode, r.stderr.strip()
+
+    workers = workers or min(8, os.cpu_count() or 1)
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        answers = list(pool.map(dry_run, distinct.values()))
+    # One line per variant and message (its budgets fail alike); aperture's first line is the
+    # error, the usage text after it is left out.
+    failures = {}
+    for job, argv, rc, err in answers:
+        if rc == 0:
+            continue
+        what = "reference of scene %s" % job.scene.name if job.is_reference else \
+            "variant %s, scene %s" % (job.variant, job.scene.name)
+        message = next((line for line in err.splitlines() if line.strip()), "(no message)")
+        failures.setdefault((what, rc, message), []).append(argv)
+    if failures:
+        lines = ["%s: exited %s: %s\n    (%s)" % (what, rc, message, " ".join(argvs[0]))
+                 for (what, rc, message), argvs in failures.items()]
+        bad = sum(len(argvs) for argvs in failures.values())
+        raise RuntimeError("%d of %d distinct render commands fail their dry run, so no job was started:\n  %s"
+                           % (bad, len(answers), "\n  ".join(lines)))
+    return len(answers)
+
+
 def _command_reference_paths(experiment, layout, scene):
     d = layout.command_ref_dir(scene)
     output = os.path.join(d, "reference.exr")
@@ -241,6 +294,21 @@ def run_experiment(experiment, layout, aperture, jobs_at_once=1, dry_run=False, 
     command_reference_key(scene)): a Slurm array task's slice."""
     stream = stream or sys.stderr
     os.makedirs(layout.out, exist_ok=True)
+    all_jobs = [j for j in experiment.reference_jobs() + experiment.jobs_list()
+                if selected is None or j.name in selected]
+    model = CostModel()
+    todo = []
+    for job in all_jobs:
+        r = load_result(layout, job)
+        if r is None:
+            todo.append(job)
+        else:
+            model.add(job, r)
+    # Every command's flags first (a dry run each), before any reference or render starts.
+    checked = check_job_flags(aperture, todo) if todo else 0
+    if checked and not quiet:
+        print("flags checked: %d distinct render commands pass aperture's --dry-run" % checked, file=stream)
+
     # Command references (POV-Ray and the like) run one at a time, before the renders.
     for scene in experiment.scenes:
         if scene.reference is not None and scene.reference.kind == "command" and \
@@ -252,16 +320,6 @@ def run_experiment(experiment, layout, aperture, jobs_at_once=1, dry_run=False, 
         if scene.reference is not None and scene.reference.kind == "exr" and not os.path.exists(scene.reference.path):
             raise RuntimeError("scene %s: reference EXR %s does not exist" % (scene.name, scene.reference.path))
 
-    all_jobs = [j for j in experiment.reference_jobs() + experiment.jobs_list()
-                if selected is None or j.name in selected]
-    model = CostModel()
-    todo = []
-    for job in all_jobs:
-        r = load_result(layout, job)
-        if r is None:
-            todo.append(job)
-        else:
-            model.add(job, r)
     skipped = len(all_jobs) - len(todo)
     if not quiet:
         print("experiment %s: %d jobs, %d finished before, %d to run, %d at a time; aperture = %s; results in %s" % (

@@ -3,17 +3,14 @@
 fixed gradient image, 8x8 unless --res, plus Gaussian noise of variance 0.04/spp; 20% darker
 with --integrator direct, a biased variant) and a stats JSON with the renderer's keys.
 Environment: FAKE_LOG (append one JSON line per call), FAKE_FAIL_SEED (exit 1 for that seed),
-FAKE_SLEEP (seconds to sleep before writing)."""
+FAKE_SLEEP (seconds to sleep before writing). With --dry-run (what the runner calls first for
+every distinct command) it writes and logs nothing and exits 0."""
 import json
 import math
 import os
 import random
 import sys
 import time
-
-import numpy as np
-
-from aperture_tools import images
 
 
 def main(argv):
@@ -22,7 +19,7 @@ def main(argv):
     opts, i = {}, 2
     while i < len(argv):
         a = argv[i]
-        if a in ("--quiet", "--validate", "--strict"):
+        if a in ("--quiet", "--validate", "--strict", "--dry-run"):
             opts[a] = True
             i += 1
         elif a == "-o":
@@ -31,6 +28,11 @@ def main(argv):
         else:
             opts[a] = argv[i + 1]
             i += 2
+    if "--dry-run" in opts:
+        return 0  # before the imports below: OpenImageIO's costs seconds on a loaded machine
+    import numpy as np
+
+    from aperture_tools import images
     seed = int(opts.get("--seed", 0))
     spp = int(opts.get("--spp", 16))
     if "--time-limit" in opts:

@@ -129,6 +129,7 @@ TINY = """
 # Renders through the real binary, except the one job it fails while FLAG exists: work item 8
 # of 9 (direct, 4 spp, seed 1), which with 3 tasks is task 2's alone.
 FLAKY = """#!/bin/sh
+case " $* " in *" --dry-run "*) exec %(binary)s "$@";; esac  # the runner's flag check, not a render
 echo "$*" >> %(log)s
 if [ -e %(flag)s ]; then
   case " $* " in *" --integrator direct "*"--spp 4 "*"--seed 1 "*) echo "flaky: failing on purpose" >&2; exit 3;; esac
