@@ -76,7 +76,7 @@ APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=16 timeout $(cap 200) $run aperture_wa
 echo "== bit identity (megakernel, before vs after)"
 timeout $(cap 120) bash validation/bit_identity.sh /tmp/before /tmp/after | tail -27
 echo "== tests"
-for t in wavefront_tests render_tests validation_glsl_tests; do
+for t in wavefront_tests megakernel_tests integrator_tests render_tests validation_glsl_tests; do
   echo "-- $t"; timeout $(cap 80) $run $t --gtest_brief=1 2>&1 | tail -8
 done > "$out/tests.txt" 2>&1
 grep -E "^-- |PASSED|FAILED" "$out/tests.txt"
