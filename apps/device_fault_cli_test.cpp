@@ -1,8 +1,9 @@
 // Device faults end to end: `aperture render` under APERTURE_INJECT_FAULT (tracer/vk/
-// device_fault.h) on the default device. An out-of-memory allocation or a lost device at ANY
-// point of a render must end it with exit status 1, a message naming the Vulkan result, and no
-// crash; once a batch has been accumulated, the image written holds what was accumulated (as
-// Ctrl-C does). A buffer past the device's limits fails before rendering, naming the limit.
+// device_fault.h) on the default device, with the megakernel, the wavefront and two devices.
+// An out-of-memory allocation or a lost device at ANY point of a render must end it with exit
+// status 1, a message naming the Vulkan result, and no crash; once a batch has been
+// accumulated, the image written holds what was accumulated (as Ctrl-C does). A buffer past
+// the device's limits fails before rendering, naming the limit.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "apps/cli_test_util.h"
 #include "tracer/io/exr_io.h"
@@ -21,7 +23,7 @@ namespace {
 using CliResult = aperture::testing::CliRun;
 
 class DeviceFaultCli : public ::testing::Test {
-protected:
+public:
     void SetUp() override { dir_ = aperture::testing::FreshTestFolder("aperture_fault_"); }
     void TearDown() override { fs::remove_all(dir_); }
 
@@ -46,60 +48,111 @@ protected:
 
 constexpr const char* kArgs = "--res 32x24 --spp 512";
 
-// Every submit of a small render in turn is the one where the device is lost. Before the first
-// batch there is nothing to keep; after it, the image holds the checkpoint taken after batch 1.
-TEST_F(DeviceFaultCli, LostDeviceAtEverySubmitEndsCleanlyAndKeepsTheAccumulatedImage) {
-    int faulted = 0, withImage = 0;
-    for (int n = 1; n <= 200; ++n) {
-        const CliResult r = Render("submit:" + std::to_string(n), kArgs);
+// What one of the loops below saw: renders that faulted, and those of them that wrote an image.
+struct FaultLoop {
+    int faulted = 0;
+    int withImage = 0;
+};
+
+// Renders with the fault injected at call n of `site` ("submit" or "alloc") for n = 1,
+// 1 + stride, ... until a render runs clean (n is past its last such call). Each faulted render
+// must end with status 1 and every text of `expected` in its stderr; an image it wrote must
+// hold between 1 and spp - 1 samples and the message must say how many.
+FaultLoop FaultAtEveryCall(DeviceFaultCli& t, const std::string& site, int stride,
+                           const std::string& args, long long spp,
+                           const std::vector<std::string>& expected) {
+    FaultLoop loop;
+    for (int n = 1; n <= 400; n += stride) {
+        const CliResult r = t.Render(site + ":" + std::to_string(n), args);
         if (r.status == 0)
-            break;  // past the render's last submit: no fault happened
-        ++faulted;
-        ASSERT_EQ(r.status, 1) << "submit " << n << ":\n" << r.err;
-        EXPECT_NE(r.err.find("aperture: error: the Vulkan device was lost"), std::string::npos)
-            << r.err;
-        EXPECT_NE(r.err.find("VK_ERROR_DEVICE_LOST"), std::string::npos) << r.err;
-        if (Wrote()) {
-            ++withImage;
-            const long long spp = WrittenSpp();
-            EXPECT_GE(spp, 1) << "submit " << n;
-            EXPECT_LT(spp, 512) << "submit " << n;
-            EXPECT_NE(r.err.find("frame 0 stopped; wrote the " + std::to_string(spp) +
+            break;  // past the render's last call: no fault happened
+        ++loop.faulted;
+        EXPECT_EQ(r.status, 1) << site << " " << n << ":\n" << r.err;
+        if (r.status != 1)
+            break;
+        for (const std::string& text : expected)
+            EXPECT_NE(r.err.find(text), std::string::npos) << site << " " << n << ":\n" << r.err;
+        if (t.Wrote()) {
+            ++loop.withImage;
+            const long long written = t.WrittenSpp();
+            EXPECT_GE(written, 1) << site << " " << n;
+            EXPECT_LT(written, spp) << site << " " << n;
+            EXPECT_NE(r.err.find("frame 0 stopped; wrote the " + std::to_string(written) +
                                  " spp accumulated before the fault"),
                       std::string::npos)
                 << r.err;
         }
     }
-    EXPECT_GT(faulted, 3);    // the scene upload, the film clear and the first batch at least
-    EXPECT_GT(withImage, 0);  // the fault landed after the first batch at least once
+    return loop;
+}
+
+const std::vector<std::string> kLost = {"aperture: error: the Vulkan device was lost",
+                                        "VK_ERROR_DEVICE_LOST"};
+const std::vector<std::string> kOutOfMemory = {
+    "aperture: error: out of memory allocating ",
+    "VK_ERROR_OUT_OF_DEVICE_MEMORY (injected by APERTURE_INJECT_FAULT)"};
+
+// Every submit of a small render in turn is the one where the device is lost. Before the first
+// batch there is nothing to keep; after it, the image holds the checkpoint taken after batch 1.
+TEST_F(DeviceFaultCli, LostDeviceAtEverySubmitEndsCleanlyAndKeepsTheAccumulatedImage) {
+    const FaultLoop loop = FaultAtEveryCall(*this, "submit", 1, kArgs, 512, kLost);
+    EXPECT_GT(loop.faulted, 3);    // the scene upload, the film clear and the first batch at least
+    EXPECT_GT(loop.withImage, 0);  // the fault landed after the first batch at least once
     EXPECT_EQ(Render("", kArgs).status, 0);  // and without a fault it renders in full
     EXPECT_EQ(WrittenSpp(), 512);
 }
 
+// The render's own buffers all exist before the first batch; the readback buffers of the film
+// checkpoints come after it, and running out there keeps the last checkpoint.
 TEST_F(DeviceFaultCli, OutOfMemoryAtEveryAllocationEndsCleanly) {
-    int faulted = 0, withImage = 0;
-    for (int n = 1; n <= 100; ++n) {
-        const CliResult r = Render("alloc:" + std::to_string(n), kArgs);
-        if (r.status == 0)
-            break;
-        ++faulted;
-        ASSERT_EQ(r.status, 1) << "allocation " << n << ":\n" << r.err;
-        EXPECT_NE(r.err.find("aperture: error: out of memory allocating "), std::string::npos)
-            << r.err;
-        EXPECT_NE(r.err.find("VK_ERROR_OUT_OF_DEVICE_MEMORY (injected by APERTURE_INJECT_FAULT)"),
-                  std::string::npos)
-            << r.err;
-        // The render's own buffers all exist before the first batch; the readback buffers of
-        // the film checkpoints come after it, and running out there keeps the last checkpoint.
-        if (Wrote()) {
-            ++withImage;
-            EXPECT_GE(WrittenSpp(), 1) << "allocation " << n;
-            EXPECT_LT(WrittenSpp(), 512) << "allocation " << n;
-            EXPECT_NE(r.err.find("spp accumulated before the fault"), std::string::npos) << r.err;
-        }
-    }
-    EXPECT_GT(faulted, 3);
-    EXPECT_GT(withImage, 0);
+    const FaultLoop loop = FaultAtEveryCall(*this, "alloc", 1, kArgs, 512, kOutOfMemory);
+    EXPECT_GT(loop.faulted, 3);
+    EXPECT_GT(loop.withImage, 0);
+}
+
+// The wavefront keeps the same checkpoints (film_checkpoint.h): its batches take several
+// submits each (path state set-up, iterations, accumulation), a fault may land in any of them.
+constexpr const char* kWavefrontArgs = "--res 32x24 --spp 16 --integrator-impl wavefront";
+
+TEST_F(DeviceFaultCli, WavefrontLostDeviceAtEverySubmitKeepsTheAccumulatedImage) {
+    const FaultLoop loop = FaultAtEveryCall(*this, "submit", 1, kWavefrontArgs, 16, kLost);
+    EXPECT_GT(loop.faulted, 3);
+    EXPECT_GT(loop.withImage, 0);
+    EXPECT_EQ(Render("", kWavefrontArgs).status, 0);
+    EXPECT_EQ(WrittenSpp(), 16);
+}
+
+TEST_F(DeviceFaultCli, WavefrontOutOfMemoryAtEveryAllocationEndsCleanly) {
+    const FaultLoop loop = FaultAtEveryCall(*this, "alloc", 1, kWavefrontArgs, 16, kOutOfMemory);
+    EXPECT_GT(loop.faulted, 3);
+    EXPECT_GT(loop.withImage, 0);
+}
+
+// Two logical devices of the default device; the injected fault counts the submits and
+// allocations of both, and a lost device stays lost for both. The message names the device
+// whose call failed; the image holds every chunk merged before the fault (and a faulted chunk's
+// own checkpoint). Every second submit, every third allocation: each render past the scene
+// uploads compiles the kernel on both devices (seconds on lavapipe), so this keeps the loops
+// near half a minute; the devices' calls interleave, so the strides still land on both.
+constexpr const char* kTwoDeviceArgs = "--res 32x24 --spp 8 --devices 0,0";
+
+TEST_F(DeviceFaultCli, TwoDevicesLostDeviceEndsCleanlyAndKeepsTheMergedChunks) {
+    const FaultLoop loop = FaultAtEveryCall(
+        *this, "submit", 2, kTwoDeviceArgs, 8,
+        {"aperture: error: device 0 (", "): the Vulkan device was lost", "VK_ERROR_DEVICE_LOST"});
+    EXPECT_GT(loop.faulted, 3);
+    EXPECT_GT(loop.withImage, 0);
+    EXPECT_EQ(Render("", kTwoDeviceArgs).status, 0);
+    EXPECT_EQ(WrittenSpp(), 8);
+}
+
+TEST_F(DeviceFaultCli, TwoDevicesOutOfMemoryEndsCleanly) {
+    const FaultLoop loop =
+        FaultAtEveryCall(*this, "alloc", 3, kTwoDeviceArgs, 8,
+                         {"aperture: error: device 0 (", "): out of memory allocating ",
+                          "VK_ERROR_OUT_OF_DEVICE_MEMORY (injected by APERTURE_INJECT_FAULT)"});
+    EXPECT_GT(loop.faulted, 3);
+    EXPECT_GT(loop.withImage, 0);
 }
 
 // The device's real limits are far above a 32x24 film, so the test lowers them through the

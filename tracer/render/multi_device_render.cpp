@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "tracer/render/batching.h"
+#include "tracer/vk/device_fault.h"
 
 namespace aperture {
 
@@ -68,6 +69,16 @@ void AddStats(RenderStats& into, const RenderStats& s) {
     }
     for (size_t i = 0; i < s.pathLengthHistogram.size(); ++i)
         into.pathLengthHistogram[i] += s.pathLengthHistogram[i];
+}
+
+// "device 1 (NAME): ", the prefix of a device's fault message.
+std::string DeviceLabel(const vk::DeviceInfo& device) {
+    return "device " + std::to_string(device.index) + " (" + device.name + "): ";
+}
+
+// The fault of device `context`, its message naming the device.
+vk::DeviceFault Labelled(const vk::Context& context, const vk::DeviceFault& fault) {
+    return vk::DeviceFault(DeviceLabel(context.Info()) + fault.what(), fault.Result());
 }
 
 bool SameModel(const vk::DeviceInfo& a, const vk::DeviceInfo& b) {
@@ -195,6 +206,24 @@ public:
 
     std::exception_ptr Error() const { return error_; }
 
+    // A device fault (vk::DeviceFault) stops the other devices as an error does, but the
+    // chunks merged so far are kept: the first fault's message, and a fault's exception for a
+    // render that merged nothing (null when the fault came back as a chunk's checkpoint).
+    void Fault(const std::string& message, std::exception_ptr error) {
+        {
+            std::lock_guard lock(mutex_);
+            if (fault_.empty())
+                fault_ = message;
+            if (!faultError_)
+                faultError_ = error;
+            failed_ = true;
+        }
+        wake_.notify_all();
+    }
+
+    const std::string& FaultMessage() const { return fault_; }
+    std::exception_ptr FaultError() const { return faultError_; }
+
     // After every thread has finished: whatever is still pending (only after a failure).
     Accumulator& Result() {
         for (auto& [k, film] : pending_)
@@ -259,6 +288,8 @@ private:
     std::vector<int64_t> nextStatic_;
     bool failed_ = false;
     std::exception_ptr error_;
+    std::string fault_;
+    std::exception_ptr faultError_;
 
     std::mutex progressMutex_;
     std::vector<int64_t> inFlight_;
@@ -272,15 +303,19 @@ private:
     Accumulator acc_;
 };
 
-// Runs fn(0..n-1) on n threads; rethrows the first device's error after all have ended.
+// Runs fn(d) for each context d on its own thread; rethrows the first device's error after
+// all have ended (a fault with the device named).
 template <typename Fn>
-void OnEachDevice(size_t n, const Fn& fn) {
+void OnEachDevice(const std::vector<vk::Context*>& contexts, const Fn& fn) {
+    const size_t n = contexts.size();
     std::vector<std::exception_ptr> errors(n);
     std::vector<std::thread> threads;
     for (size_t d = 0; d < n; ++d) {
         threads.emplace_back([&, d] {
             try {
                 fn(d);
+            } catch (const vk::DeviceFault& fault) {
+                errors[d] = std::make_exception_ptr(Labelled(*contexts[d], fault));
             } catch (...) {
                 errors[d] = std::current_exception();
             }
@@ -365,7 +400,7 @@ MultiDeviceRenderer::MultiDeviceRenderer(const std::vector<vk::Context*>& contex
     : contexts_(contexts), tracers_(contexts.size()) {
     if (contexts.empty())
         throw std::invalid_argument("MultiDeviceRenderer needs at least one device");
-    OnEachDevice(contexts.size(), [&](size_t d) {
+    OnEachDevice(contexts, [&](size_t d) {
         tracers_[d] = std::make_unique<PathTracer>(*contexts[d], scene);
     });
 }
@@ -388,7 +423,7 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings,
     // A tracer builds its pipeline on its first render: a render of 0 samples builds them all
     // in parallel before the clock starts, so seconds and throughput exclude compilation, as
     // a one-device render's do.
-    OnEachDevice(tracers_.size(), [&](size_t d) {
+    OnEachDevice(contexts_, [&](size_t d) {
         RenderSettings warm = settings;
         warm.spp = 0;
         warm.timeLimit = 0.0;
@@ -423,7 +458,15 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings,
                     shares[d].chunks++;
                     shares[d].rays += stats.rays;
                     scheduler.Complete(d, *chunk, std::move(film), stats);
+                    if (!stats.deviceFault.empty()) {  // that film was the chunk's checkpoint
+                        scheduler.Fault(DeviceLabel(contexts_[d]->Info()) + stats.deviceFault,
+                                        nullptr);
+                        break;
+                    }
                 }
+            } catch (const vk::DeviceFault& fault) {
+                const vk::DeviceFault labelled = Labelled(*contexts_[d], fault);
+                scheduler.Fault(labelled.what(), std::make_exception_ptr(labelled));
             } catch (...) {
                 scheduler.Fail(std::current_exception());
             }
@@ -436,6 +479,8 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings,
     const double seconds = NowSeconds() - scheduler.Start();
 
     Accumulator& acc = scheduler.Result();
+    if (acc.spp == 0 && scheduler.FaultError())
+        std::rethrow_exception(scheduler.FaultError());  // a fault before any sample was merged
     MultiDeviceResult r;
     r.film.width = settings.width;
     r.film.height = settings.height;
@@ -448,6 +493,7 @@ MultiDeviceResult MultiDeviceRenderer::Render(const RenderSettings& settings,
     }
     r.stats = acc.stats;
     r.stats.seconds = seconds;
+    r.stats.deviceFault = scheduler.FaultMessage();
     for (DeviceShare& s : shares) {
         s.samplesPerSecond = s.seconds > 0.0 ? double(s.spp) * double(pixels) / s.seconds : 0.0;
     }

@@ -69,7 +69,9 @@ public:
     /// Renders sample indices [0, settings.spp) (fewer with a time limit or *stop). progress
     /// gets the samples per pixel done over all devices (merged chunks plus chunks in flight),
     /// called from the device threads one at a time. A device's error stops the others and is
-    /// rethrown here.
+    /// rethrown here. A device fault (vk::DeviceFault) stops them too, but the result keeps
+    /// the samples merged so far, with stats.deviceFault naming the device and the fault (as
+    /// PathTracer::Render returns its checkpoint); rethrown when nothing was merged.
     MultiDeviceResult Render(const RenderSettings& settings, const MultiDeviceSettings& multi,
                              const CameraBasis& camera, const ProgressFn& progress,
                              const std::atomic<bool>* stop);

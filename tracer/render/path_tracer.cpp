@@ -9,6 +9,7 @@
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
+#include "tracer/render/film_checkpoint.h"
 #include "tracer/render/sampler_choice.h"
 #include "tracer/vk/device_fault.h"
 #include "tracer/vk/gpu_timer.h"
@@ -113,11 +114,8 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     int64_t batch = 1;
     const double start = NowSeconds();
     // The batch loop's error path: a lost device or exhausted memory mid-render returns the
-    // last host checkpoint of the film (taken after the first batch, then every
-    // s.checkpointSeconds), as an interrupted render returns what it has.
-    FilmSums checkpoint;
-    double lastCheckpoint = 0.0;
-    double checkpointSeconds = 0.0;  // read-back, not rendering: kept out of local.seconds
+    // last host checkpoint of the film, as an interrupted render returns what it has.
+    FilmCheckpoint checkpoint;
     try {
         while (done < s.spp && !(stop && stop->load())) {
             int64_t count = std::min(batch, s.spp - done);
@@ -157,26 +155,14 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
             if (progress)
                 progress(done, NowSeconds() - start);
             batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
-            if (done < s.spp &&
-                (checkpoint.spp == 0 || NowSeconds() - lastCheckpoint >= s.checkpointSeconds)) {
-                const double t1 = NowSeconds();
-                checkpoint = DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
-                lastCheckpoint = NowSeconds();
-                checkpointSeconds += lastCheckpoint - t1;
-            }
+            checkpoint.AfterBatch(ctx_, sum, sumSq, s, done, local, NowSeconds() - start);
         }
-        local.seconds = NowSeconds() - start - checkpointSeconds;
+        local.seconds = NowSeconds() - start - checkpoint.CopySeconds();
         if (stats)
             *stats = local;
         return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
     } catch (const vk::DeviceFault& fault) {
-        if (checkpoint.spp == 0)
-            throw;  // nothing accumulated yet: the render just fails
-        local.seconds = NowSeconds() - start - checkpointSeconds;
-        local.deviceFault = fault.what();
-        if (stats)
-            *stats = local;
-        return checkpoint;
+        return checkpoint.Recover(fault, stats);  // rethrows when nothing was accumulated yet
     }
 }
 

@@ -33,9 +33,10 @@ struct RenderSettings {
     // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).
     GeometryPlacement geometry = GeometryPlacement::Storage;
     RegenerateChoice regenerate = RegenerateChoice::Auto;  // megakernel path regeneration
-    // Megakernel: the film is copied to the host after the first batch and then at most this
-    // often, so that a lost device (vk::DeviceFault) ends the render with that copy instead of
-    // nothing. 0: after every batch (tests).
+    // The film is copied to the host after the first batch and then at most this often, so
+    // that a lost device (vk::DeviceFault) ends the render with that copy instead of nothing
+    // (film_checkpoint.h; both integrators, each device of a multi-device render). 0: after
+    // every batch (tests).
     double checkpointSeconds = 30.0;
     // Where the random numbers come from and how emitters are sampled (sampler_choice.h;
     // both integrators), and the samples per pixel the stratified sampler stratifies

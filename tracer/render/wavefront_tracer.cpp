@@ -22,6 +22,7 @@
 #include "shaders/wf_sort_spv.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
+#include "tracer/render/film_checkpoint.h"
 #include "tracer/render/sampler_choice.h"
 #include "tracer/render/stage_timer.h"
 #include "tracer/vk/gpu_timer.h"
@@ -264,9 +265,9 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     return *pipelines_.back().second;
 }
 
-FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,
-                                 const ProgressFn& progress, const std::atomic<bool>* stop,
-                                 RenderStats* stats) {
+FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBasis& camera,
+                                        const ProgressFn& progress, const std::atomic<bool>* stop,
+                                        RenderStats* stats, FilmCheckpoint& checkpoint) {
     Pipelines& pipes = PipelinesFor(
         {.variant = VariantFor(s, camera), .compaction = s.compaction, .sort = materialSort_});
     const bool compacted = s.compaction != gpu::kCompactionNone;
@@ -552,8 +553,9 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
         if (progress)
             progress(done, NowSeconds() - start);
         batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
+        checkpoint.AfterBatch(ctx_, sum, sumSq, s, done, local, NowSeconds() - start);
     }
-    local.seconds = NowSeconds() - start;
+    local.seconds = NowSeconds() - start - checkpoint.CopySeconds();
     while (!local.pathsPerIteration.empty() && local.pathsPerIteration.back() == 0) {
         local.pathsPerIteration.pop_back();
     }
@@ -563,6 +565,19 @@ FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& cam
     if (stats)
         *stats = local;
     return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+}
+
+FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,
+                                 const ProgressFn& progress, const std::atomic<bool>* stop,
+                                 RenderStats* stats) {
+    // As the megakernel: a lost device or exhausted memory mid-render returns the last host
+    // checkpoint of the film, as an interrupted render returns what it has.
+    FilmCheckpoint checkpoint;
+    try {
+        return RenderBatches(s, camera, progress, stop, stats, checkpoint);
+    } catch (const vk::DeviceFault& fault) {
+        return checkpoint.Recover(fault, stats);  // rethrows when nothing was accumulated yet
+    }
 }
 
 }  // namespace aperture

@@ -35,6 +35,8 @@
 
 namespace aperture {
 
+class FilmCheckpoint;
+
 /// "none", "atomic", "subgroup", "scan" to gpu::kCompaction*; false for an unknown name.
 bool ParseCompaction(const std::string& name, uint32_t* compaction);
 const char* CompactionName(uint32_t compaction);
@@ -109,6 +111,10 @@ private:
         bool operator==(const PipelineKey&) const = default;
     };
     Pipelines& PipelinesFor(const PipelineKey& key);
+    // Render's batch loop; Render keeps the checkpoint it returns on a device fault.
+    FilmSums RenderBatches(const RenderSettings& settings, const CameraBasis& camera,
+                           const ProgressFn& progress, const std::atomic<bool>* stop,
+                           RenderStats* stats, FilmCheckpoint& checkpoint);
 
     vk::Context& ctx_;
     glm::dvec3 origin_;
