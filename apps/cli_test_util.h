@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -18,11 +19,13 @@ struct CliRun {
     std::string err;
 };
 
-/// An empty folder named after the running test, under the system's temporary folder.
+/// An empty folder named after the running test and this process, under the system's
+/// temporary folder (the process id: two build trees' suites may run the same test at once).
 inline std::filesystem::path FreshTestFolder(const std::string& prefix) {
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() /
-        (prefix + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        (prefix + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+         "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
