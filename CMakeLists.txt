@@ -10,8 +10,10 @@ endif()
 
 option(APERTURE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APERTURE_STATIC_RUNTIME "Link libstdc++/libgcc statically so binaries travel to the GPU machine" ON)
-# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (README, "Tests"):
-#   cmake -S . -B build-asan -G Ninja -DAPERTURE_SANITIZE=ON && ctest --test-dir build-asan
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (README, "Tests", has
+# the command, its timeouts and the last result):
+#   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAPERTURE_SANITIZE=ON
+#   ctest --test-dir build-asan -j2 --timeout 3600
 option(APERTURE_SANITIZE "Build with -fsanitize=address,undefined (gcc or clang)" OFF)
 # libFuzzer targets of fuzz/ (clang only); fuzz/ also configures on its own: cmake -S fuzz.
 option(APERTURE_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
@@ -22,6 +24,17 @@ if(APERTURE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # cmake/lsan.supp (leaks inside the Vulkan driver) compiled into every executable made
+  # below (__lsan_default_suppressions): pytest's subprocesses and gtest_discover_tests' listing
+  # runs need no LSAN_OPTIONS.
+  file(STRINGS ${PROJECT_SOURCE_DIR}/cmake/lsan.supp _lsan_lines REGEX "^[^#]")
+  list(JOIN _lsan_lines "\\n" APERTURE_LSAN_SUPPRESSIONS)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${PROJECT_SOURCE_DIR}/cmake/lsan.supp)
+  configure_file(cmake/sanitizer_defaults.cpp.in sanitizer_defaults.cpp @ONLY)
+  add_library(aperture_sanitizer_defaults OBJECT
+              ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_defaults.cpp)
+  link_libraries(aperture_sanitizer_defaults)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
