@@ -20,13 +20,12 @@ struct CliRun {
 };
 
 /// An empty folder named after the running test and this process, under the system's
-/// temporary folder: two checkouts running the same test at once must not share it (one's
-/// remove_all emptied the other's folder mid-run).
+/// temporary folder (the process id: two build trees' suites may run the same test at once).
 inline std::filesystem::path FreshTestFolder(const std::string& prefix) {
     const std::filesystem::path dir =
         std::filesystem::temp_directory_path() /
         (prefix + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-         "_" + std::to_string(long(::getpid())));
+         "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
