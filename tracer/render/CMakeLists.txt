@@ -12,7 +12,8 @@ add_library(aperture_render STATIC
   film.cpp
   render_stats.cpp
   integrator.cpp
-  sampler_choice.cpp)
+  sampler_choice.cpp
+  push_constants.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_util)
 target_link_libraries(aperture_render PRIVATE aperture_glsl aperture_glsl_sources)

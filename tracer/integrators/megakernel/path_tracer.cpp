@@ -11,7 +11,7 @@
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
-#include "tracer/render/sampler_choice.h"
+#include "tracer/render/push_constants.h"
 #include "tracer/vk/device_fault.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
@@ -99,12 +99,7 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
         vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
     });
 
-    gpu::GpuPushConstants pc{};
-    FillCamera(camera, s.width, s.height, pc);
-    pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
-    pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
-    const glm::uvec2 sampler = SamplerModeFor(s);  // --sampler, --light-sampling
-    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, sampler.x, sampler.y);
+    gpu::GpuPushConstants pc = RenderPushConstants(camera, s, origin_, shapeCount_, emitterCount_);
     const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
     const uint32_t groupsY = (uint32_t(s.height) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
 

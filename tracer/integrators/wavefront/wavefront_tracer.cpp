@@ -24,7 +24,7 @@
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
-#include "tracer/render/sampler_choice.h"
+#include "tracer/render/push_constants.h"
 #include "tracer/render/stage_timer.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
@@ -344,12 +344,7 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
         vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
     });
 
-    gpu::GpuPushConstants pc{};
-    FillCamera(camera, s.width, s.height, pc);
-    pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin_), pc.eye.w);
-    pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount_, emitterCount_);
-    const glm::uvec2 sampler = SamplerModeFor(s);  // --sampler, --light-sampling
-    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, sampler.x, sampler.y);
+    gpu::GpuPushConstants pc = RenderPushConstants(camera, s, origin_, shapeCount_, emitterCount_);
 
     // Indirect dispatches: ComputePipeline::Dispatch with no workgroups binds the pipeline,
     // its descriptor set and the push constants; the indirect dispatch then uses them.
