@@ -280,6 +280,8 @@ class Experiment:
             _check_name(where + ": variant", vname)
             self.variants[vname] = _flags("%s: variant.%s" % (where, vname), vflags)
         self.baseline = data.get("baseline", next(iter(self.variants)))
+        if not isinstance(self.baseline, str):  # a list or table is unhashable: no traceback
+            _err(where + ": baseline", "give the name of a variant as a string, not %r" % (self.baseline,))
         if self.baseline not in self.variants:
             _err(where + ": baseline", "'%s' is not a variant" % self.baseline)
         for scene in self.scenes:
