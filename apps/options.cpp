@@ -18,6 +18,9 @@ const char* const kRenderUsage =
                          (the camera frame) before the extension
   --spp N                samples per pixel (default: the scene's ITERATIONS)
   --time-limit S         stop after S seconds (with --spp: whichever comes first)
+  --batch-seconds S      how long each GPU submit aims to run (default 0.2); batches
+                         start at 1 spp and at most double, so a large S makes the batch
+                         sizes depend on --spp alone (profiling, bench/kernel_callgrind.sh)
   --seed N               random seed (default 0); same seed + device = identical image
   --res WxH              output resolution (default: the scene's RES)
   --max-depth N          scattering events per path, 0..64 (default 8)
@@ -145,6 +148,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.spp = ParseInteger<int64_t>(a, value(), 1, int64_t(1) << 31);
         } else if (a == "--time-limit") {
             o.timeLimit = ParseSeconds(a, value());
+        } else if (a == "--batch-seconds") {
+            o.batchSeconds = ParseSeconds(a, value());
         } else if (a == "--seed") {
             o.seed = ParseInteger<uint32_t>(a, value(), 0, std::numeric_limits<uint32_t>::max());
         } else if (a == "--res") {

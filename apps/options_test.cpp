@@ -33,6 +33,8 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_EQ(*p.height, 200);
     EXPECT_EQ(p.seed, 9u);
     EXPECT_DOUBLE_EQ(p.timeLimit, 2.5);
+    EXPECT_FALSE(p.batchSeconds.has_value());
+    EXPECT_DOUBLE_EQ(*ParseRenderOptions({"s.txt", "--batch-seconds", "1e6"}).batchSeconds, 1e6);
     EXPECT_EQ(*p.frame, 1);
     EXPECT_EQ(p.maxDepth, 0u);
     EXPECT_TRUE(p.strict);
@@ -107,6 +109,7 @@ TEST(RenderOptions, BadValuesAreUsageErrors) {
         {"s.txt", "--max-depth", "65"},     // over the shader's limit
         {"s.txt", "--time-limit", "-1"},    // negative
         {"s.txt", "--time-limit", "soon"},  // not a number
+        {"s.txt", "--batch-seconds", "0"},  // not positive
         {"s.txt", "--seed", "-3"},          // negative seed
         {"s.txt", "--bogus"},               // unknown flag
         {"s.txt", "--integrator", "bdpt"},  // no such integrator

@@ -204,6 +204,26 @@ TEST_F(RenderCli, GeometryPlacementRunsCleanAndIsRecorded) {
     }
 }
 
+// --batch-seconds: with a target no batch reaches, batches start at 1 spp and double, so
+// 10 spp run as 1 + 2 + 4 + 3 in either integrator (what bench/kernel_callgrind.sh relies
+// on); with a target every batch overshoots, each batch is 1 spp.
+TEST_F(RenderCli, BatchSecondsSetsTheBatchSizes) {
+    Write("tiny.txt", kTinyScene);
+    for (const std::string impl : {"megakernel", "wavefront"}) {
+        for (const auto& [seconds, batches] : {std::pair{"1e6", 4}, std::pair{"1e-9", 10}}) {
+            const CliRun r =
+                Aperture("render tiny.txt --quiet --frame 0 --spp 10 -o b.exr --stats b.json " +
+                         std::string("--batch-seconds ") + seconds + " --integrator-impl " + impl);
+            ASSERT_EQ(r.status, 0) << r.err;
+            std::stringstream json;
+            json << std::ifstream(dir_ / "b.json").rdbuf();
+            EXPECT_NE(json.str().find("\"batches\": " + std::to_string(batches) + ","),
+                      std::string::npos)
+                << impl << " " << seconds << json.str();
+        }
+    }
+}
+
 // --sampler and --light-sampling reach the stats JSON and the EXR metadata; the EXR of a
 // stratified or Sobol render has no variance layer, and its metadata says why.
 TEST_F(RenderCli, SamplerIsRecordedAndVarianceOmittedUnderQmc) {

@@ -34,6 +34,8 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         .lightSampling = ParseLightSampling(o.lightSampling),
         .samplerSamples = spp,  // the strata span the whole render, all devices
     };
+    if (o.batchSeconds)
+        settings.targetBatchSeconds = *o.batchSeconds;
     if (o.geometry != "auto") {
         settings.geometry = ParseGeometryPlacement(o.geometry);
     } else if (support.geometryPlacement) {
