@@ -59,12 +59,15 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     GpuMaterial mat = PlacedMaterial(shape.info.y);
     vec3 pObj, pError;
     vec3 p;
+#ifdef APERTURE_MESHES  // without meshes, lavapipe would still run the masked branch (perf)
     if (shape.info.x == kShapeMesh) {
         // Triangles: from the barycentrics, not o + t d: on slivers t is off by up to
         // 0.4% and o + t d can land on the wrong side (validation/stress, re-intersection).
         GpuTriangle tri = triangles[hitTriangle];
         p = TriangleHitPoint(shape, tri.v0.xyz, tri.v1.xyz, tri.v2.xyz, hitBary, pObj, pError);
-    } else {
+    } else
+#endif
+    {
         p = AnalyticHitPoint(shape, st.origin, st.dir, t, pObj, pError);
     }
     vec3 ns;  // shading normal, on the side of ng
