@@ -147,8 +147,15 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
             << "    if (t < tBest) { tBest = t; hitShape = " << i << "u; }\n";
     }
     out << "}\n";
+    // Occluded's rays end at a point next-event estimation sampled on an emitter (lib/trace.glsl).
+    // A single emitter that is a cube or a sphere cannot block its own sample: the segment
+    // meets a convex body only where it ends (tMax stops 1e-4 of it short), so it is left out.
+    const bool oneConvexEmitter =
+        scene.emitters.size() == 1 && scene.emitters[0].info.y != gpu::kShapeMesh;
     out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
+        if (oneConvexEmitter && i == scene.emitters[0].info.x)
+            continue;
         out << "    if (IntersectShape(kBakedShape" << i
             << ", o, d, 0.0, tMax) < tMax) return true;\n";
     }
