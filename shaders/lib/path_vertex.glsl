@@ -91,6 +91,8 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
     vec4 u = SampleSurface(st.rng, st.bounce);     // [sampler] x sub-lobe, yz direction, w lobe
     vec4 uLight = SampleLight(st.rng, st.bounce);  // [sampler] x emitter, y part, zw point
+    vec3 diffuseOrigin;       // the lobe's branch: the offset origin it shares with NEE
+    bool leftByLobe = false;  // else a mirror or glass: the origin is offset after the branch
     if (kHasMirror && u.w < MirrorProbability(mat)) {
         // Mirror, tinted by SPECRGB.
         st.dir = reflect(st.dir, n);
@@ -111,6 +113,13 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         }
         st.prevSpecular = true;
     } else {
+        // The continuation is sampled first (from u alone), so that one offset origin serves
+        // it and the shadow ray: both leave on wo's side (checked below), and lavapipe runs
+        // every OffsetOrigin call under a mask, taken or not (bench/NOTES.md).
+        vec3 wiNext;
+        bool continues = SampleRemainder(mat, n, wo, u.xyz, wiNext) && dot(wiNext, ng) * dot(wo, ng) > 0.0;
+        float pdfNext = continues ? PdfRemainder(mat, n, wo, wiNext) : 0.0;
+        vec3 o = OffsetOrigin(p, pError, ng, wo);
         // Next-event estimation towards one emitter (with full weight in the direct
         // integrator, which never counts emitters hit by BSDF samples after this vertex).
         bool directOnly = pc.mode.x == kIntegratorDirect;
@@ -127,7 +136,6 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
             // Shading normals must not let light through the geometric surface.
             bool sameSide = dot(wi, ng) * dot(wo, ng) > 0.0;
             if (any(greaterThan(f, vec3(0.0))) && cosLight > 0.0 && sameSide) {
-                vec3 o = OffsetOrigin(p, pError, ng, wi);
                 rays += 1u;
                 // Aim from the offset origin: the direction from p, moved sideways by the
                 // offset, would graze past the sample and hit the light's own surface.
@@ -143,22 +151,21 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
             }
         }
         if (directOnly) return false;
-        // Continue the path by sampling the lobe.
-        vec3 wi;
-        if (!SampleRemainder(mat, n, wo, u.xyz, wi)) return false;
-        if (dot(wi, ng) * dot(wo, ng) <= 0.0) return false;  // below the geometric surface
-        float pdf = PdfRemainder(mat, n, wo, wi);
-        if (pdf <= 0.0) return false;
-        st.throughput *= EvalRemainder(mat, n, wo, wi) * (dot(n, wi) / pdf);
-        st.dir = wi;
-        st.prevPdf = pdf;
+        // Continue the path by the lobe's sample.
+        if (!continues || pdfNext <= 0.0) return false;
+        st.throughput *= EvalRemainder(mat, n, wo, wiNext) * (dot(n, wiNext) / pdfNext);
+        st.dir = wiNext;
+        st.prevPdf = pdfNext;
         st.prevPoint = p;
         st.prevSpecular = false;
+        diffuseOrigin = o;
+        leftByLobe = true;
     }
     // [sampler] Its own dimension, except that the independent sampler reuses uLight.x (the
     // emitter choice) as it always did, for bit-identical images (unbiased: lib/sampler.glsl).
     if (!Survives(st.bounce, SampleRouletteAfterSurface(st.rng, st.bounce, uLight.x), st.throughput)) return false;
-    st.origin = OffsetOrigin(p, pError, ng, st.dir);
+    // Without mirrors and glass leftByLobe folds to true and the second offset drops out.
+    st.origin = leftByLobe ? diffuseOrigin : OffsetOrigin(p, pError, ng, st.dir);
     ++st.bounce;
     return true;
 }
