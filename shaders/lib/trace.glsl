@@ -68,7 +68,7 @@ SceneHit TraceNearest(vec3 origin, vec3 dir) {
 
 // Whether anything blocks a shadow ray. Its rays end (tMax, shortened by 1e-4 of it) at the
 // point next-event estimation sampled on an emitter, which the baked kernel uses: a single
-// convex emitter is left out of BakedOccluded, since it cannot block its own sample.
+// cube emitter is left out of BakedOccluded, since it cannot block its own sample.
 bool Occluded(vec3 origin, vec3 dir, float tMax) {
 #ifndef APERTURE_MESHES
     if (kTopIsLeaf) {

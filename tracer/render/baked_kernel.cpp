@@ -148,13 +148,15 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
     }
     out << "}\n";
     // Occluded's rays end at a point next-event estimation sampled on an emitter (lib/trace.glsl).
-    // A single emitter that is a cube or a sphere cannot block its own sample: the segment
-    // meets a convex body only where it ends (tMax stops 1e-4 of it short), so it is left out.
-    const bool oneConvexEmitter =
-        scene.emitters.size() == 1 && scene.emitters[0].info.y != gpu::kShapeMesh;
+    // A single cube emitter cannot block its own sample: from outside only the faces the
+    // point sees are sampled, and a segment ending on such a face meets the box nowhere else
+    // (tMax stops 1e-4 short of it); from inside it never leaves the box. Not so a sphere:
+    // area sampling picks points on its far side too, which the sphere itself must shadow.
+    const bool oneCubeEmitter =
+        scene.emitters.size() == 1 && scene.emitters[0].info.y == gpu::kShapeCube;
     out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        if (oneConvexEmitter && i == scene.emitters[0].info.x)
+        if (oneCubeEmitter && i == scene.emitters[0].info.x)
             continue;
         out << "    if (IntersectShape(kBakedShape" << i
             << ", o, d, 0.0, tMax) < tMax) return true;\n";

@@ -42,7 +42,16 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
     EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
     EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
-    EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tMax)"), std::string::npos);
+    // Shadow rays skip the one emitter when it is a cube (OBJECT 8, the last shape), which
+    // cannot block a point sampled on its own visible faces; a sphere light can, and stays.
+    ASSERT_EQ(scene.emitters.size(), 1u);
+    ASSERT_EQ(scene.emitters[0].info.x, scene.shapes.size() - 1);
+    EXPECT_EQ(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tMax)"), std::string::npos);
+    EXPECT_NE(glsl.find("IntersectShape(kBakedShape0, o, d, 0.0, tMax)"), std::string::npos);
+    GpuSceneData sphereLight = scene;
+    sphereLight.emitters[0].info.y = gpu::kShapeSphere;
+    EXPECT_NE(BakedSceneGlsl(sphereLight).find("IntersectShape(" + last + ", o, d, 0.0, tMax)"),
+              std::string::npos);
     // A value that needs all nine digits survives the text form.
     GpuSceneData odd = scene;
     odd.shapes[0].toWorld[0].x = 0.1f + 1e-8f;
