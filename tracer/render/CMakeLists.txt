@@ -25,7 +25,7 @@ if(APERTURE_BUILD_TESTS)
 endif()
 
 aperture_add_test(render_tests
-  SOURCES film_test.cpp sampler_choice_test.cpp baked_kernel_test.cpp kernel_features_test.cpp
+  SOURCES batching_test.cpp film_test.cpp sampler_choice_test.cpp baked_kernel_test.cpp kernel_features_test.cpp
     geometry_placement_test.cpp
   LIBS aperture_render aperture_test_scenes)
 

@@ -21,6 +21,18 @@ int64_t NextBatchSize(double targetSeconds, double batchSeconds, int64_t count, 
                                std::max<int64_t>(1, std::min(2 * count, maxBatch)));
 }
 
+int64_t BatchWithinTimeLimit(int64_t count, int64_t done, double elapsed, double timeLimit) {
+    if (timeLimit <= 0.0)
+        return count;
+    if (elapsed >= timeLimit)
+        return 0;
+    if (done == 0)
+        return count;
+    // Compared in double before the cast: a clock that has not moved gives +inf, which fits.
+    const double fits = (timeLimit - elapsed) / (elapsed / double(done));
+    return std::clamp<int64_t>(fits < double(count) ? int64_t(fits) : count, 1, count);
+}
+
 void AddBatchCounters(const gpu::GpuCounters& c, RenderStats& stats) {
     stats.rays += c.rays;
     stats.nonFiniteSamples += c.nonFiniteSamples;

@@ -1,6 +1,7 @@
 // What every renderer's batch loop shares (PathTracer, WavefrontTracer, MultiDeviceRenderer):
-// the clock, the batch cap the shaders' 32-bit counters impose, the adaptive batch size and the
-// accumulation of the per-batch GPU counters into RenderStats.
+// the clock, the batch cap the shaders' 32-bit counters impose, the adaptive batch size, the last
+// batch shrunk to the time limit and the accumulation of the per-batch GPU counters into
+// RenderStats.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,13 @@ int64_t MaxBatchForRayCounter(uint64_t pixels, uint32_t maxDepth);
 /// batch (`count` spp in `batchSeconds`) ran, at most twice the last, so that a slow first
 /// estimate (JIT, caches) cannot overshoot; in [1, maxBatch].
 int64_t NextBatchSize(double targetSeconds, double batchSeconds, int64_t count, int64_t maxBatch);
+
+/// The samples per pixel the next batch takes under a time limit, where the batch loop would take
+/// `count`, `done` spp and `elapsed` seconds into the render: `count` without a limit
+/// (timeLimit <= 0) or before a batch has shown the speed (done == 0); 0 once elapsed reaches
+/// the limit (the render ends); else as many as fit in the time left at the speed so far, in
+/// [1, count], so that the last batch ends the render near the limit.
+int64_t BatchWithinTimeLimit(int64_t count, int64_t done, double elapsed, double timeLimit);
 
 /// Adds one batch's counters (rays, dropped samples, path lengths) to `stats`, whose
 /// pathLengthHistogram has gpu::kPathLengthBins entries.

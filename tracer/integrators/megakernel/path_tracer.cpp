@@ -115,18 +115,10 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     FilmCheckpoint checkpoint;
     try {
         while (done < s.spp && !(stop && stop->load())) {
-            int64_t count = std::min(batch, s.spp - done);
-            if (s.timeLimit > 0.0) {
-                const double elapsed = NowSeconds() - start;
-                if (elapsed >= s.timeLimit)
-                    break;
-                // Shrink the last batch so the render ends near the time limit.
-                if (done > 0) {
-                    const double perSample = elapsed / double(done);
-                    count =
-                        std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
-                }
-            }
+            const int64_t count = BatchWithinTimeLimit(std::min(batch, s.spp - done), done,
+                                                       NowSeconds() - start, s.timeLimit);
+            if (count == 0)
+                break;
             pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
             pc.image.w = uint32_t(count);
             const double t0 = NowSeconds();

@@ -238,6 +238,34 @@ TEST(PathTracer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
     EXPECT_NEAR(mean, 0.5, 4.0 * se + 1e-4);
 }
 
+TEST(PathTracer, TimeLimitEndsTheRenderWithEveryPixelAtTheFilmsCount) {
+    // 2^30 spp would take days: the limit ends the render (BatchWithinTimeLimit, batching.h),
+    // after whole batches, so every pixel holds every sample of the count the film reports.
+    const Scene scene =
+        ParseSceneText(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"),
+                       "test.txt", ".");
+    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    const RenderSettings s{.width = 8,
+                           .height = 8,
+                           .spp = int64_t(1) << 30,
+                           .timeLimit = 0.3,
+                           .seed = 1,
+                           .maxDepth = 2,
+                           .targetBatchSeconds = 0.02};
+    int64_t lastProgress = 0;
+    RenderStats stats;
+    const FilmSums film = tracer.Render(
+        s, ComputeCameraBasis(scene.camera, 0, 8, 8),
+        [&](int64_t done, double) { lastProgress = std::max(lastProgress, done); }, nullptr,
+        &stats);
+    EXPECT_GT(film.spp, 0);
+    EXPECT_LT(film.spp, s.spp);
+    EXPECT_EQ(lastProgress, film.spp);
+    EXPECT_LT(stats.seconds, 5.0);  // ended by the limit, not by a runaway batch
+    for (const glm::vec4& p : film.sum)
+        ASSERT_EQ(p.a, float(film.spp));
+}
+
 TEST(PathTracer, CountsPathsRaysAndDepth) {
     // Closed furnace, max depth 2: every camera ray hits the object; half of them (by MIS and
     // sampling) end at the emitter after one bounce, so all paths are alive at bounce 0 and 1.

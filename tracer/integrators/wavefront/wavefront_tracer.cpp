@@ -428,16 +428,10 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
     int64_t batch = 1;
     const double start = NowSeconds();
     while (done < s.spp && !(stop && stop->load())) {
-        int64_t count = std::min(batch, s.spp - done);
-        if (s.timeLimit > 0.0) {
-            const double elapsed = NowSeconds() - start;
-            if (elapsed >= s.timeLimit)
-                break;
-            if (done > 0) {
-                const double perSample = elapsed / double(done);
-                count = std::clamp<int64_t>(int64_t((s.timeLimit - elapsed) / perSample), 1, count);
-            }
-        }
+        int64_t count = BatchWithinTimeLimit(std::min(batch, s.spp - done), done,
+                                             NowSeconds() - start, s.timeLimit);
+        if (count == 0)
+            break;
         count = std::min(count, maxBatch);
         pc.image.z = uint32_t(s.firstSample + done);  // the sample index of the RNG stream
         pc.image.w = uint32_t(count);

@@ -241,6 +241,19 @@ TEST(Wavefront, ExactSppAcrossBatchesAndAOddPool) {
     EXPECT_GT(r.stats.batches, 2);
 }
 
+TEST(Wavefront, TimeLimitEndsTheRenderWithEveryPixelAtTheFilmsCount) {
+    // 2^30 spp would take days: the limit ends the render (BatchWithinTimeLimit, batching.h),
+    // after whole batches, so every pixel holds every sample of the count the film reports.
+    RenderSettings s = Settings(8, int64_t(1) << 30, 4, gpu::kCompactionSubgroup, 256);
+    s.timeLimit = 0.3;
+    s.targetBatchSeconds = 0.02;
+    const Result r = RenderWavefront(SampleScene(), s);
+    EXPECT_GT(r.film.spp, 0);
+    EXPECT_LT(r.film.spp, s.spp);
+    EXPECT_LT(r.stats.seconds, 5.0);  // ended by the limit, not by a runaway batch
+    ExpectExactSpp(r.film, r.film.spp);
+}
+
 TEST(Wavefront, ChunksOfSampleIndicesAddUpToTheWholeRender) {
     // firstSample selects the random stream (multi-device chunks): samples [0, 4) and [4, 10)
     // together give the sums of [0, 10) up to float rounding of the two partial sums.
