@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/render/render_test_util.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 #include "tracer/vk/context.h"
@@ -20,10 +21,10 @@ namespace {
 using testing::CameraBlock;
 using testing::MaterialBlock;
 using testing::ObjectBlock;
+using testing::RenderAndReadBack;
 
-struct Result {
-    FilmSums film;
-    RenderStats stats;
+// The render and the pipeline variant it ran.
+struct Result : testing::RenderResult {
     KernelVariant variant;
 };
 
@@ -44,11 +45,8 @@ Result RenderWith(const Scene& scene, RegenerateChoice regenerate, KernelChoice 
                            .injectNanEvery = injectNanEvery,
                            .kernel = kernel,
                            .regenerate = regenerate};
-    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 16, 16);
-    Result r;
-    r.variant = tracer.VariantFor(s, camera);
-    r.film = tracer.Render(s, camera, {}, nullptr, &r.stats);
-    return r;
+    const KernelVariant variant = tracer.VariantFor(s, ComputeCameraBasis(scene.camera, 0, 16, 16));
+    return Result{RenderAndReadBack(tracer, scene, s), variant};
 }
 
 bool Bitwise(const FilmSums& a, const FilmSums& b) {

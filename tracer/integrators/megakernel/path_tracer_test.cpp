@@ -15,6 +15,7 @@
 #include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/film.h"
+#include "tracer/render/render_test_util.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 
@@ -24,26 +25,22 @@ namespace {
 using testing::CameraBlock;
 using testing::MaterialBlock;
 using testing::ObjectBlock;
+using testing::RenderAndReadBack;
+using testing::RenderResult;
 
-struct Result {
-    FilmSums film;
-    RenderStats stats;
-};
-
-Result Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth, uint32_t seed = 1,
-              double batchSeconds = 0.2, uint32_t integrator = gpu::kIntegratorPath) {
+RenderResult Render(const std::string& text, int res, int64_t spp, uint32_t maxDepth,
+                    uint32_t seed = 1, double batchSeconds = 0.2,
+                    uint32_t integrator = gpu::kIntegratorPath) {
     const Scene scene = ParseSceneText(text, "test.txt", ".");
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
-    RenderSettings s{.width = res,
-                     .height = res,
-                     .spp = spp,
-                     .seed = seed,
-                     .maxDepth = maxDepth,
-                     .integrator = integrator,
-                     .targetBatchSeconds = batchSeconds};
-    Result r;
-    r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, res, res), {}, nullptr, &r.stats);
-    return r;
+    const RenderSettings s{.width = res,
+                           .height = res,
+                           .spp = spp,
+                           .seed = seed,
+                           .maxDepth = maxDepth,
+                           .integrator = integrator,
+                           .targetBatchSeconds = batchSeconds};
+    return RenderAndReadBack(tracer, scene, s);
 }
 
 // Mean over all pixels and channels, and its standard error from the variance layer.
@@ -72,7 +69,7 @@ std::string Furnace(const std::string& objectMaterial, const std::string& enclos
 
 void ExpectFurnaceValue(const std::string& text, double expected, uint32_t maxDepth, int64_t spp,
                         uint32_t integrator = gpu::kIntegratorPath) {
-    const Result r = Render(text, 8, spp, maxDepth, 1, 0.2, integrator);
+    const RenderResult r = Render(text, 8, spp, maxDepth, 1, 0.2, integrator);
     double mean, se;
     ImageMean(r.film, &mean, &se);
     EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
@@ -167,7 +164,7 @@ TEST(PathTracer, PhongLobeInAFurnaceGivesItsClosedForm) {
     const double meanCos = cosSum / double(kGrid * kGrid);
     ASSERT_GT(cosMin, std::cos(22.0 * 3.14159265358979 / 180.0));  // the premise above
     const double expected = m.diffuse.r + m.phong.r * meanCos;
-    const Result r = Render(text, 8, 1024, 1);
+    const RenderResult r = Render(text, 8, 1024, 1);
     double mean, se;
     ImageMean(r.film, &mean, &se);
     EXPECT_NEAR(mean, expected, 4.0 * se + 1e-4) << "kd " << m.diffuse.r << " ks " << m.phong.r;
@@ -200,9 +197,9 @@ TEST(PathTracer, SameSeedIsBitwiseIdenticalWhateverTheBatches) {
                               CameraBlock(16, 30.0f, "0 0 6", "0 0 -1") +
                               ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "3 3 3") +
                               ObjectBlock(1, "cube", 1, "0 4 0", "0 0 0", "2 0.2 2");
-    const Result a = Render(scene, 16, 12, 8, 7, 1e-9);  // batches of 1 spp
-    const Result b = Render(scene, 16, 12, 8, 7, 1e9);   // batches 1, 2, 4, 5
-    const Result c = Render(scene, 16, 12, 8, 8, 1e9);
+    const RenderResult a = Render(scene, 16, 12, 8, 7, 1e-9);  // batches of 1 spp
+    const RenderResult b = Render(scene, 16, 12, 8, 7, 1e9);   // batches 1, 2, 4, 5
+    const RenderResult c = Render(scene, 16, 12, 8, 8, 1e9);
     EXPECT_EQ(a.stats.batches, 12);
     EXPECT_LT(b.stats.batches, 12);
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
@@ -224,17 +221,15 @@ TEST(PathTracer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
                      .maxDepth = 1,
                      .targetBatchSeconds = 1e-9,
                      .injectNanEvery = 4};
-    RenderStats stats;
-    const FilmSums film =
-        tracer.Render(s, ComputeCameraBasis(scene.camera, 0, 8, 8), {}, nullptr, &stats);
-    EXPECT_EQ(stats.nonFiniteSamples, 8u * 8u * 4u);  // indices 0, 4, 8, 12 of each pixel
-    for (size_t i = 0; i < film.sum.size(); ++i) {
-        EXPECT_EQ(film.sum[i].a, 12.0f);  // finite samples only
+    const RenderResult r = RenderAndReadBack(tracer, scene, s);
+    EXPECT_EQ(r.stats.nonFiniteSamples, 8u * 8u * 4u);  // indices 0, 4, 8, 12 of each pixel
+    for (size_t i = 0; i < r.film.sum.size(); ++i) {
+        EXPECT_EQ(r.film.sum[i].a, 12.0f);  // finite samples only
         for (int c = 0; c < 3; ++c)
-            ASSERT_TRUE(std::isfinite(film.sum[i][c]));
+            ASSERT_TRUE(std::isfinite(r.film.sum[i][c]));
     }
     double mean, se;
-    ImageMean(film, &mean, &se);
+    ImageMean(r.film, &mean, &se);
     EXPECT_NEAR(mean, 0.5, 4.0 * se + 1e-4);
 }
 
@@ -269,7 +264,7 @@ TEST(PathTracer, TimeLimitEndsTheRenderWithEveryPixelAtTheFilmsCount) {
 TEST(PathTracer, CountsPathsRaysAndDepth) {
     // Closed furnace, max depth 2: every camera ray hits the object; half of them (by MIS and
     // sampling) end at the emitter after one bounce, so all paths are alive at bounce 0 and 1.
-    const Result r =
+    const RenderResult r =
         Render(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"), 8, 4, 2);
     const std::vector<uint64_t> alive = r.stats.PathsAlivePerBounce();
     ASSERT_GE(alive.size(), 2u);

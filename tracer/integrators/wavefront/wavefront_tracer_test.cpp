@@ -20,6 +20,7 @@
 #include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/render/film.h"
 #include "tracer/render/mesh_test_util.h"
+#include "tracer/render/render_test_util.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
 #include "validation/image_compare.h"
@@ -30,11 +31,8 @@ namespace {
 using testing::CameraBlock;
 using testing::MaterialBlock;
 using testing::ObjectBlock;
-
-struct Result {
-    FilmSums film;
-    RenderStats stats;
-};
+using testing::RenderAndReadBack;
+using testing::RenderResult;
 
 Scene SampleScene() {
     return LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
@@ -75,34 +73,29 @@ RenderSettings Settings(int res, int64_t spp, uint32_t seed, uint32_t compaction
     return s;
 }
 
-Result RenderWavefront(const Scene& scene, const RenderSettings& s,
-                       uint32_t sort = gpu::kMaterialSortOff,
-                       WavefrontTracer::SortCapture* capture = nullptr,
-                       std::array<uint64_t, WavefrontTracer::kSortBins>* bins = nullptr) {
+RenderResult RenderWavefront(const Scene& scene, const RenderSettings& s,
+                             uint32_t sort = gpu::kMaterialSortOff,
+                             WavefrontTracer::SortCapture* capture = nullptr,
+                             std::array<uint64_t, WavefrontTracer::kSortBins>* bins = nullptr) {
     WavefrontTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     tracer.SetMaterialSort(sort);
     tracer.CaptureSort(capture);
-    Result r;
-    r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, s.width, s.height), {}, nullptr,
-                           &r.stats);
+    RenderResult r = RenderAndReadBack(tracer, scene, s);
     if (bins)
         *bins = tracer.BinTotals();
     return r;
 }
 
-Result RenderMegakernel(const Scene& scene, const RenderSettings& s) {
+RenderResult RenderMegakernel(const Scene& scene, const RenderSettings& s) {
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
-    Result r;
-    r.film = tracer.Render(s, ComputeCameraBasis(scene.camera, 0, s.width, s.height), {}, nullptr,
-                           &r.stats);
-    return r;
+    return RenderAndReadBack(tracer, scene, s);
 }
 
 validation::Estimate ToEstimate(const FilmSums& film) {
     return {FilmMean(film), FilmVarianceOfMean(film), double(film.spp)};
 }
 
-void ExpectStatisticallyEqual(const Result& wavefront, const Result& megakernel) {
+void ExpectStatisticallyEqual(const RenderResult& wavefront, const RenderResult& megakernel) {
     const validation::PixelTestResult t =
         validation::PixelTest(ToEstimate(wavefront.film), ToEstimate(megakernel.film));
     EXPECT_TRUE(t.passed) << validation::Describe(t);
@@ -122,8 +115,8 @@ TEST_P(WavefrontVariant, SampleSceneMatchesTheMegakernel) {
     const Scene scene = SampleScene();
     // 32x32 at 48 spp: 49k samples through a pool of 4096 slots, so most paths run in slots
     // that finished paths freed.
-    const Result w = RenderWavefront(scene, Settings(32, 48, 7, GetParam(), 4096));
-    const Result m = RenderMegakernel(scene, Settings(32, 48, 1001, GetParam()));
+    const RenderResult w = RenderWavefront(scene, Settings(32, 48, 7, GetParam(), 4096));
+    const RenderResult m = RenderMegakernel(scene, Settings(32, 48, 1001, GetParam()));
     ExpectStatisticallyEqual(w, m);
     ExpectExactSpp(w.film, 48);
     // Same histogram total and a comparable number of rays per sample.
@@ -142,8 +135,8 @@ TEST_P(WavefrontVariant, SampleSceneMatchesTheMegakernel) {
 
 TEST_P(WavefrontVariant, GlassAndMediaMatchTheMegakernel) {
     const Scene scene = GlassAndMediaScene();
-    const Result w = RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000));
-    const Result m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
+    const RenderResult w = RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000));
+    const RenderResult m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
     ExpectStatisticallyEqual(w, m);
     ExpectExactSpp(w.film, 64);
 }
@@ -153,8 +146,8 @@ TEST_P(WavefrontVariant, SameSeedDrawsTheMegakernelsSamples) {
     // path code, so pixels agree closely on any device (on lavapipe to the bit, which
     // wavefront_equality_test.cpp asserts); a GPU may round a few paths another way.
     const Scene scene = SampleScene();
-    const Result w = RenderWavefront(scene, Settings(16, 8, 5, GetParam(), 500));
-    const Result m = RenderMegakernel(scene, Settings(16, 8, 5, GetParam()));
+    const RenderResult w = RenderWavefront(scene, Settings(16, 8, 5, GetParam(), 500));
+    const RenderResult m = RenderMegakernel(scene, Settings(16, 8, 5, GetParam()));
     size_t close = 0;
     for (size_t i = 0; i < w.film.sum.size(); ++i) {
         const glm::vec4 a = w.film.sum[i], b = m.film.sum[i];
@@ -170,8 +163,8 @@ TEST_P(WavefrontVariant, FixedSeedIsDeterministic) {
     // Several batches (the first holds one sample per pixel) and heavy regeneration.
     RenderSettings s = Settings(16, 6, 9, GetParam(), 300);
     s.targetBatchSeconds = 1e-6;
-    const Result a = RenderWavefront(scene, s);
-    const Result b = RenderWavefront(scene, s);
+    const RenderResult a = RenderWavefront(scene, s);
+    const RenderResult b = RenderWavefront(scene, s);
     EXPECT_GT(a.stats.batches, 1);
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
     EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(),
@@ -200,8 +193,8 @@ TEST_P(WavefrontVariant, MeshesMatchTheMegakernel) {
         ObjectBlock(4, cube, 3, "1.8 1 0.5", "0 30 10", "1.5 2 1.5");
     const Scene scene = testing::ParseMeshScene(text);
     ASSERT_FALSE(BuildGpuScene(scene, 0).meshes->triangles.empty());
-    const Result w = RenderWavefront(scene, Settings(24, 48, 5, GetParam(), 2000));
-    const Result m = RenderMegakernel(scene, Settings(24, 48, 3003, GetParam()));
+    const RenderResult w = RenderWavefront(scene, Settings(24, 48, 5, GetParam(), 2000));
+    const RenderResult m = RenderMegakernel(scene, Settings(24, 48, 3003, GetParam()));
     ExpectStatisticallyEqual(w, m);
     ExpectExactSpp(w.film, 48);
     const ImageRGB mean = FilmMean(w.film);
@@ -224,10 +217,10 @@ TEST(Wavefront, TheComparisonSeesADifferentEstimator) {
     const Scene scene = SampleScene();
     RenderSettings s = Settings(32, 48, 7, gpu::kCompactionSubgroup, 4096);
     s.maxDepth = 2;
-    const Result w = RenderWavefront(scene, s);
+    const RenderResult w = RenderWavefront(scene, s);
     s.maxDepth = 3;
     s.seed = 1001;
-    const Result m = RenderMegakernel(scene, s);
+    const RenderResult m = RenderMegakernel(scene, s);
     EXPECT_FALSE(validation::PixelTest(ToEstimate(w.film), ToEstimate(m.film)).passed);
 }
 
@@ -236,7 +229,7 @@ TEST(Wavefront, ExactSppAcrossBatchesAndAOddPool) {
     const Scene scene = SampleScene();
     RenderSettings s = Settings(12, 13, 4, gpu::kCompactionSubgroup, 97);
     s.targetBatchSeconds = 1e-6;
-    const Result r = RenderWavefront(scene, s);
+    const RenderResult r = RenderWavefront(scene, s);
     ExpectExactSpp(r.film, 13);
     EXPECT_GT(r.stats.batches, 2);
 }
@@ -247,7 +240,7 @@ TEST(Wavefront, TimeLimitEndsTheRenderWithEveryPixelAtTheFilmsCount) {
     RenderSettings s = Settings(8, int64_t(1) << 30, 4, gpu::kCompactionSubgroup, 256);
     s.timeLimit = 0.3;
     s.targetBatchSeconds = 0.02;
-    const Result r = RenderWavefront(SampleScene(), s);
+    const RenderResult r = RenderWavefront(SampleScene(), s);
     EXPECT_GT(r.film.spp, 0);
     EXPECT_LT(r.film.spp, s.spp);
     EXPECT_LT(r.stats.seconds, 5.0);  // ended by the limit, not by a runaway batch
@@ -263,8 +256,8 @@ TEST(Wavefront, ChunksOfSampleIndicesAddUpToTheWholeRender) {
     first.spp = 4;
     second.spp = 6;
     second.firstSample = 4;
-    const Result a = RenderWavefront(scene, first), b = RenderWavefront(scene, second);
-    const Result w = RenderWavefront(scene, whole);
+    const RenderResult a = RenderWavefront(scene, first), b = RenderWavefront(scene, second);
+    const RenderResult w = RenderWavefront(scene, whole);
     for (size_t i = 0; i < w.film.sum.size(); ++i) {
         const glm::vec4 parts = a.film.sum[i] + b.film.sum[i];
         for (int c = 0; c < 4; ++c) {
@@ -277,7 +270,7 @@ TEST(Wavefront, CountsNonFiniteSamplesLikeTheMegakernel) {
     const Scene scene = SampleScene();
     RenderSettings s = Settings(8, 12, 4, gpu::kCompactionScan);
     s.injectNanEvery = 4;  // sample indices 0, 4, 8 of every pixel
-    const Result r = RenderWavefront(scene, s);
+    const RenderResult r = RenderWavefront(scene, s);
     EXPECT_EQ(r.stats.nonFiniteSamples, 8u * 8u * 3u);
     for (const glm::vec4& v : r.film.sum)
         ASSERT_EQ(v.a, 9.0f);
@@ -307,7 +300,7 @@ Scene MaterialsScene() {
     return LoadScene(APERTURE_SOURCE_DIR "/scenes/materials.txt");
 }
 
-void ExpectBitwiseEqual(const Result& a, const Result& b) {
+void ExpectBitwiseEqual(const RenderResult& a, const RenderResult& b) {
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
     EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(),
                              a.film.sum.size() * sizeof(glm::vec4)));
@@ -340,8 +333,8 @@ TEST_P(MaterialSort, ImagesAreBitForBitTheUnsortedOnes) {
     for (const Scene& scene : {SampleScene(), MaterialsScene()}) {
         RenderSettings s = Settings(16, 6, 9, GetParam(), 300);
         s.targetBatchSeconds = 1e-6;
-        const Result off = RenderWavefront(scene, s, gpu::kMaterialSortOff);
-        const Result bin = RenderWavefront(scene, s, gpu::kMaterialSortBin);
+        const RenderResult off = RenderWavefront(scene, s, gpu::kMaterialSortOff);
+        const RenderResult bin = RenderWavefront(scene, s, gpu::kMaterialSortBin);
         EXPECT_GT(bin.stats.batches, 1);
         ExpectBitwiseEqual(off, bin);
         ExpectExactSpp(bin.film, 6);
@@ -396,9 +389,9 @@ TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
 
 TEST_P(MaterialSort, ManyMaterialsMatchTheMegakernel) {
     const Scene scene = MaterialsScene();
-    const Result w =
+    const RenderResult w =
         RenderWavefront(scene, Settings(24, 64, 3, GetParam(), 3000), gpu::kMaterialSortBin);
-    const Result m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
+    const RenderResult m = RenderMegakernel(scene, Settings(24, 64, 2002, GetParam()));
     ExpectStatisticallyEqual(w, m);
     ExpectExactSpp(w.film, 64);
 }
@@ -413,8 +406,9 @@ INSTANTIATE_TEST_SUITE_P(Compaction, MaterialSort,
 TEST(MaterialSortBins, EveryBinSeesPathsAndTheyAddUpToThePathsExtended) {
     // One wave (every sample in flight at once), so pathsPerIteration covers every iteration.
     std::array<uint64_t, WavefrontTracer::kSortBins> bins{};
-    const Result r = RenderWavefront(MaterialsScene(), Settings(32, 8, 4, gpu::kCompactionSubgroup),
-                                     gpu::kMaterialSortBin, nullptr, &bins);
+    const RenderResult r =
+        RenderWavefront(MaterialsScene(), Settings(32, 8, 4, gpu::kCompactionSubgroup),
+                        gpu::kMaterialSortBin, nullptr, &bins);
     for (uint32_t b = 0; b < WavefrontTracer::kSortBins; ++b)
         EXPECT_GT(bins[b], 0u) << MaterialBinName(b);
     EXPECT_EQ(std::accumulate(bins.begin(), bins.end(), uint64_t(0)),
