@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,24 +11,14 @@
 #include <sstream>
 #include <string>
 
+#include "tracer/util/test_folder.h"  // FreshTestFolder
+
 namespace aperture::testing {
 
 struct CliRun {
     int status = -1;  // exit status; -1 when killed by a signal (a crash)
     std::string err;
 };
-
-/// An empty folder named after the running test and this process, under the system's
-/// temporary folder (the process id: two build trees' suites may run the same test at once).
-inline std::filesystem::path FreshTestFolder(const std::string& prefix) {
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() /
-        (prefix + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-         "_" + std::to_string(getpid()));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
 
 /// Runs commandLine through the shell in dir.
 inline CliRun RunInFolder(const std::filesystem::path& dir, const std::string& commandLine) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "apps/options.h"
+#include "tracer/util/test_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -69,13 +70,7 @@ TEST(ConvertOptions, RejectsWhatMakesNoSense) {
 
 class ConvertCli : public ::testing::Test {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("aperture_convert_" +
-                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
+    void SetUp() override { dir_ = testing::FreshTestFolder("aperture_convert_"); }
     void TearDown() override { fs::remove_all(dir_); }
 
     int Run(const std::string& args, std::string* err = nullptr) {

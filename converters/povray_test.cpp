@@ -9,6 +9,7 @@
 
 #include "converters/povray_lights.h"
 #include "converters/test_util.h"
+#include "tracer/util/test_folder.h"
 
 namespace aperture {
 namespace {
@@ -195,9 +196,7 @@ TEST(Povray, FrameOutOfRangeThrows) {
 }
 
 TEST(Povray, MeshesBecomeMesh2) {
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "aperture-povray-mesh";
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = testing::FreshTestFolder("aperture-povray-");
     std::ofstream(dir / "quad.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 0) + CameraBlock(kFrame0) +
                              ObjectBlock(0, "quad.obj", 0, "0 0 0", "0 0 0", "1 1 1");
@@ -212,9 +211,7 @@ TEST(Povray, MeshesBecomeMesh2) {
 }
 
 TEST(Povray, MeshNormalsAreTheTracersVnNormals) {
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "aperture-povray-mesh-vn";
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = testing::FreshTestFolder("aperture-povray-");
     // A concave pentagon, a square with a notch at vertex 1, numbered so that vertex 0 cannot
     // see vertex 2: a fan from vertex 0 would start with (0, 1, 2), the notch itself. The
     // tracer's ear clipping (TriangulatePolygon) clips the first corner whose triangle is

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "tracer/io/exr_io.h"
+#include "tracer/util/test_folder.h"
 
 namespace aperture::validation {
 namespace {
@@ -85,8 +86,8 @@ TEST(PixelTest, FewSamplesUseStudentTails) {
 }
 
 TEST(PixelTest, WritesMapsOnRequest) {
-    const fs::path dir = fs::temp_directory_path() / "aperture_compare_maps";
-    fs::remove_all(dir);
+    const fs::path folder = testing::FreshTestFolder("aperture_compare_");
+    const fs::path dir = folder / "maps";  // not there yet: the writer makes it
     const Estimate a = Noisy(16, 1.0f, 1e-4, 6, 0.01), b = Exact(16, 1.0f);
     const PixelTestResult r = PixelTest(a, b);
     WriteComparisonImages(dir.string(), "case", a, b, r);
@@ -95,7 +96,7 @@ TEST(PixelTest, WritesMapsOnRequest) {
         EXPECT_TRUE(fs::exists(dir / f)) << f;
     const ExrImage p = ReadExr((dir / "case_pvalue.exr").string());
     EXPECT_NEAR(p.radiance.rgb[5], r.pValues.rgb[5], 1e-7);
-    fs::remove_all(dir);
+    fs::remove_all(folder);
 }
 
 int RunCompare(const std::string& args) {
@@ -105,9 +106,7 @@ int RunCompare(const std::string& args) {
 }
 
 TEST(CompareTool, ExitStatusFollowsTheTest) {
-    const fs::path dir = fs::temp_directory_path() / "aperture_compare_cli";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = testing::FreshTestFolder("aperture_compare_");
     const Estimate a = Noisy(16, 0.5f, 1e-4, 7), b = Noisy(16, 0.5f, 1e-4, 8);
     const Estimate biased = Noisy(16, 0.6f, 1e-4, 9);
     WriteExr((dir / "a.exr").string(), a.mean, &*a.varianceOfMean, {{"aperture:spp", "256"}});

@@ -2,11 +2,12 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <string>
 #include <system_error>
+
+#include "tracer/util/test_folder.h"
 
 namespace aperture {
 
@@ -14,11 +15,7 @@ class TempDirTest : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = std::filesystem::temp_directory_path() /
-               ("aperture-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-                std::to_string(static_cast<long>(::getpid())));
-        std::filesystem::remove_all(dir_);
-        std::filesystem::create_directories(dir_);
+        dir_ = testing::FreshTestFolder("aperture-" + std::string(info->test_suite_name()) + "-");
     }
     void TearDown() override {
         std::error_code ignored;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tracer/io/exr_io.h"
+#include "tracer/util/test_folder.h"
 #include "validation/image_compare.h"
 
 namespace aperture::validation {
@@ -68,8 +69,7 @@ class StoredReference : public ::testing::TestWithParam<Reference> {};
 
 TEST_P(StoredReference, AgreesPerPixelAndFailsWhenScaledBy1p02) {
     const Reference& r = GetParam();
-    const fs::path dir = fs::temp_directory_path() / ("aperture-stored-ref-" + r.name);
-    fs::create_directories(dir);
+    const fs::path dir = testing::FreshTestFolder("aperture-stored-ref-");  // ends in r.name
     const fs::path out = dir / "aperture.exr";
     const std::string cmd = std::string("'") + APERTURE_BINARY + "' render '" +
                             (fs::path(APERTURE_SOURCE_DIR) / r.scene).string() + "' --res " +

@@ -12,6 +12,7 @@
 #include "tracer/render/baked_kernel.h"
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
+#include "tracer/util/test_folder.h"
 
 namespace aperture {
 namespace {
@@ -21,8 +22,7 @@ GpuSceneData SampleScene() {
 }
 
 TEST(BakedKernel, SecondRequestComesFromTheCache) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "aperture-bake-test";
-    std::filesystem::remove_all(dir);
+    const std::filesystem::path dir = testing::FreshTestFolder("aperture-bake-test-");
     setenv("APERTURE_CACHE_DIR", dir.c_str(), 1);
     GpuSceneData scene = SampleScene();
     scene.materials[0].diffuse.r =
@@ -41,6 +41,7 @@ TEST(BakedKernel, SecondRequestComesFromTheCache) {
                             std::filesystem::directory_iterator{}),
               1);
     unsetenv("APERTURE_CACHE_DIR");
+    std::filesystem::remove_all(dir);
 }
 
 // Same estimator, same random numbers: the baked pipeline's film equals the specialized one's
