@@ -12,9 +12,9 @@ namespace aperture {
 
 struct RenderOptions {
     std::string scene;
-    std::vector<std::string> outputs;  // -o, repeatable; empty = derived from the scene's FILE
-    std::optional<int64_t> spp;        // default: the scene's ITERATIONS
-    double timeLimit = 0.0;            // seconds, 0 = none
+    std::vector<std::string> outputs;    // -o, repeatable; empty = derived from the scene's FILE
+    std::optional<int64_t> spp;          // default: the scene's ITERATIONS
+    double timeLimit = 0.0;              // seconds, 0 = none
     std::optional<double> batchSeconds;  // --batch-seconds: RenderSettings::targetBatchSeconds
     uint32_t seed = 0;
     std::optional<int> width, height;  // --res WxH
