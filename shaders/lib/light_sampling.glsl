@@ -6,11 +6,13 @@
 // - solid-angle: the emitter chosen by an estimate of its contribution at the shading point,
 //   luminance times the solid angle it subtends (clamped to 2 pi); then a direction uniform in
 //   what it subtends: the cone of a sphere (pbrt-v4's Sphere::Sample from a reference
-//   point), the spherical rectangles of a box's visible faces (Urena, Fajardo and King 2013,
-//   "An Area-Preserving Parametrization for Spherical Rectangles"), each face chosen by its
-//   solid angle. Where that is not possible (the point inside the emitter, an unevenly scaled
-//   sphere, a mesh) or not accurate in float (a face of under kMinRectangleSolidAngle), the
-//   area density is used, and the MIS side makes the same choice, so both agree.
+//   point; for an ellipsoid uniform in object space, then mapped to the world), the spherical rectangle
+//   (Urena, Fajardo and King 2013, "An Area-Preserving Parametrization for Spherical
+//   Rectangles") of one of a box's visible faces, the face chosen by its projected solid angle
+//   (cheap; only the chosen face's rectangle is built, and at a BSDF hit only the hit face's).
+//   Where that is not possible (the point inside the emitter, a mesh) or not accurate in
+//   float (a face of under kMinRectangleSolidAngle), the area density is used, and the MIS
+//   side makes the same choice, from the same face and point, so both agree.
 // Every density here is per solid angle at the shading point and includes the selection.
 // Requires what lib/emitters.glsl requires.
 #ifndef APERTURE_LIGHT_SAMPLING_GLSL
@@ -30,29 +32,33 @@ vec3 ToWorldVector(GpuShape s, vec3 v) {
 
 vec3 ShapeCentre(GpuShape s) { return vec3(s.toWorld[0].w, s.toWorld[1].w, s.toWorld[2].w); }
 
-// ---- Spheres: the cone of directions (pbrt-v4 Sphere::Sample with a reference point).
+// ---- Spheres and ellipsoids: the cone of directions (pbrt-v4 Sphere::Sample with a
+// reference point). An evenly scaled sphere's cone is built in world space. An ellipsoid's is
+// the canonical sphere's (radius 0.5) seen from the object-space point r = L^-1 (ref - c), L
+// the linear part of toWorld: uniform in object directions w, hence of world density
+// (1 / solidAngle) |L w|^3 / |det L| (the Jacobian of w -> L w / |L w| is |det L| / |L w|^3).
 
 struct SphereCone {
     vec3 centre;
     float radius;
     float sin2ThetaMax;
     float cosThetaMax;
-    float solidAngle;  // 0: no cone (the point inside, or an ellipsoid)
+    float solidAngle;  // in the cone's space; 0: no cone (the point inside)
+    vec3 from;         // the reference point in the cone's space
+    bool objectSpace;  // an ellipsoid's: centre, radius and from in object space
 };
 
-SphereCone ConeOf(GpuShape s, vec3 ref) {
+SphereCone MakeCone(vec3 centre, float radius, vec3 from, bool objectSpace) {
     SphereCone c;
-    c.centre = ShapeCentre(s);
-    // Column lengths of the linear map: its scale along each object axis.
-    vec3 l = vec3(length(ToWorldVector(s, vec3(1, 0, 0))), length(ToWorldVector(s, vec3(0, 1, 0))),
-                  length(ToWorldVector(s, vec3(0, 0, 1))));
-    c.radius = 0.5 * (l.x + l.y + l.z) / 3.0;
+    c.centre = centre;
+    c.radius = radius;
+    c.from = from;
+    c.objectSpace = objectSpace;
     c.solidAngle = 0.0;
     c.sin2ThetaMax = 0.0;
     c.cosThetaMax = 1.0;
-    float dist2 = dot(c.centre - ref, c.centre - ref);
-    bool evenScale = max(l.x, max(l.y, l.z)) - min(l.x, min(l.y, l.z)) <= 1e-5 * max(l.x, max(l.y, l.z));
-    if (!evenScale || dist2 <= c.radius * c.radius * 1.0001) return c;
+    float dist2 = dot(c.centre - from, c.centre - from);
+    if (dist2 <= c.radius * c.radius * 1.0001) return c;
     c.sin2ThetaMax = c.radius * c.radius / dist2;
     c.cosThetaMax = sqrt(max(0.0, 1.0 - c.sin2ThetaMax));
     // 1 - cos for small cones without cancellation (pbrt-v4: below sin^2 of 1.5 degrees).
@@ -61,8 +67,26 @@ SphereCone ConeOf(GpuShape s, vec3 ref) {
     return c;
 }
 
-// A point on the cap the cone sees, uniform in solid angle; normal outward.
-vec3 SampleCone(SphereCone c, vec3 ref, vec2 u, out vec3 normal) {
+SphereCone ConeOf(GpuShape s, vec3 ref) {
+    // Column lengths of the linear map: its scale along each object axis.
+    vec3 l = vec3(length(ToWorldVector(s, vec3(1, 0, 0))), length(ToWorldVector(s, vec3(0, 1, 0))),
+                  length(ToWorldVector(s, vec3(0, 0, 1))));
+    bool evenScale = max(l.x, max(l.y, l.z)) - min(l.x, min(l.y, l.z)) <= 1e-5 * max(l.x, max(l.y, l.z));
+    if (evenScale) return MakeCone(ShapeCentre(s), 0.5 * (l.x + l.y + l.z) / 3.0, ref, false);
+    return MakeCone(vec3(0.0), 0.5, ToObjectPoint(s, ref), true);
+}
+
+// Density per world solid angle of the cone's direction through q (a point of the cap, in the
+// cone's space); detL = |det L| of the shape's linear map.
+float ConeDirectionPdf(SphereCone c, GpuShape s, float detL, vec3 q) {
+    if (!c.objectSpace) return 1.0 / c.solidAngle;
+    float lw = length(ToWorldVector(s, normalize(q - c.from)));
+    return lw * lw * lw / (detL * c.solidAngle);
+}
+
+// A point on the cap the cone sees, uniform in the cone's solid angle, in the cone's space;
+// normal outward.
+vec3 SampleCone(SphereCone c, vec2 u, out vec3 normal) {
     float sinThetaMax = sqrt(c.sin2ThetaMax);
     float cosTheta = (c.cosThetaMax - 1.0) * u.x + 1.0;
     float sin2Theta = 1.0 - cosTheta * cosTheta;
@@ -75,7 +99,7 @@ vec3 SampleCone(SphereCone c, vec3 ref, vec2 u, out vec3 normal) {
     float sinAlpha = sqrt(max(0.0, 1.0 - cosAlpha * cosAlpha));
     float phi = kTwoPi * u.y;
     vec3 w = vec3(sinAlpha * cos(phi), sinAlpha * sin(phi), cosAlpha);
-    normal = FrameFromNormal(normalize(c.centre - ref)) * -w;
+    normal = FrameFromNormal(normalize(c.centre - c.from)) * -w;
     return c.centre + c.radius * normal;
 }
 
@@ -141,26 +165,36 @@ SphericalRectangle CubeFaceRectangle(GpuShape s, uint f, vec3 ref) {
     return MakeSphericalRectangle(corner, ToWorldVector(s, e1), ToWorldVector(s, e2), ref);
 }
 
-// Choice weights of the faces a point outside the box sees: the rectangle's solid angle, or
-// for a face too small for it (sampled by area) its area's projected solid angle. 0 for the
-// faces it does not see. Returns their sum.
-float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], out bool byRectangle[6]) {
-    float area[6];
+// Centre of face f of the canonical cube; twice it is the face's object normal.
+vec3 CubeFaceCentre(uint f) {
+    vec3 c = vec3(0.0);
+    c[f >> 1u] = (f & 1u) == 1u ? 0.5 : -0.5;
+    return c;
+}
+
+// The face of the canonical cube that object-space point pObj (on its surface) lies on.
+uint CubeFaceOf(vec3 pObj) {
+    vec3 q = abs(pObj);
+    uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
+    return 2u * axis + (pObj[axis] > 0.0 ? 1u : 0u);
+}
+
+// Choice weights of the faces a point outside the box sees: each face's projected solid
+// angle A |n . (c - ref)| / d^3 (world area A, unit normal n, centre c at distance d), clamped
+// to [1e-30, 2 pi]; 0 for the faces it does not see, whose world areas `area` are 0 too.
+// Cheap (no spherical rectangle) and positive for every face ref is outside of, which is
+// all unbiasedness needs. Returns their sum.
+float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], out float area[6]) {
     VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
     float sum = 0.0;
     for (uint f = 0u; f < 6u; ++f) {
         weight[f] = 0.0;
-        byRectangle[f] = false;
         if (area[f] <= 0.0) continue;
-        SphericalRectangle r = CubeFaceRectangle(s, f, ref);
-        if (r.solidAngle >= kMinRectangleSolidAngle) {
-            weight[f] = r.solidAngle;
-            byRectangle[f] = true;
-        } else {
-            vec3 c = r.o + (0.5 * (r.x0 + r.x1)) * r.x + (0.5 * (r.y0 + r.y1)) * r.y + r.z0 * r.z;
-            float d2 = dot(c - ref, c - ref);
-            weight[f] = max(area[f] * abs(r.z0) / (d2 * sqrt(d2)), 1e-20);
-        }
+        vec3 c = CubeFaceCentre(f);
+        vec3 toFace = ToWorldPoint(s, c) - ref;
+        vec3 n = normalize(ToWorldNormal(s, 2.0 * c));
+        float d2 = dot(toFace, toFace);
+        weight[f] = clamp(area[f] * abs(dot(n, toFace)) / (d2 * sqrt(d2)), 1e-30, kTwoPi);
         sum += weight[f];
     }
     return sum;
@@ -171,29 +205,21 @@ bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoi
 // ---- Emitter choice by estimated contribution.
 
 // Luminance times an estimate of the solid angle emitter e subtends at ref, clamped to 2 pi:
-// exact for a sphere's cone, projected face areas over distance squared for a box, a quarter
-// of the area (a convex body's mean projected area) over the squared distance to the centre
-// otherwise. Any positive weight keeps the estimate unbiased; these make it efficient.
+// exact for a sphere's cone, an ellipsoid's cone times the Jacobian on its axis, the faces'
+// choice weights (projected areas over distance squared) for a box, a quarter of the area (a
+// convex body's mean projected area) over the squared distance to the centre otherwise. Any
+// positive weight keeps the estimate unbiased; these make it efficient.
 float ContributionWeight(uint e, vec3 ref) {
     GpuEmitter em = SceneEmitter(e);
     GpuShape s = SceneShape(em.info.x);
     float omega;
     if (em.info.y == kShapeSphere && ConeOf(s, ref).solidAngle > 0.0) {
-        omega = ConeOf(s, ref).solidAngle;
+        SphereCone c = ConeOf(s, ref);
+        // An ellipsoid's: as if its world density were the one on the axis everywhere.
+        omega = c.objectSpace ? 1.0 / ConeDirectionPdf(c, s, em.faceCdf1.z, c.centre) : c.solidAngle;
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
-        vec3 rObj = ToObjectPoint(s, ref);
-        float area[6];
-        VisibleFaceAreas(em, rObj, area);
-        omega = 0.0;
-        for (uint f = 0u; f < 6u; ++f) {
-            if (area[f] <= 0.0) continue;
-            vec3 c = vec3(0.0);
-            c[f >> 1u] = (f & 1u) == 1u ? 0.5 : -0.5;
-            vec3 toFace = ToWorldPoint(s, c) - ref;
-            vec3 n = normalize(ToWorldNormal(s, 2.0 * c));
-            float d2 = dot(toFace, toFace);
-            omega += area[f] * abs(dot(n, toFace)) / (d2 * sqrt(d2));
-        }
+        float weight[6], area[6];
+        omega = CubeFaceWeights(em, s, ref, weight, area);
     } else {
         vec3 toCentre = ShapeCentre(s) - ref;
         omega = 0.25 * em.selectCdf.z / max(dot(toCentre, toCentre), 1e-30);
@@ -236,18 +262,16 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
     GpuShape s = SceneShape(em.info.x);
     if (em.info.y == kShapeSphere) {
         SphereCone c = ConeOf(s, ref);
-        if (c.solidAngle > 0.0) return 1.0 / c.solidAngle;
+        // A BSDF ray from ref meets the cap the cone sees first: the hit is in the cone.
+        if (c.solidAngle > 0.0) return ConeDirectionPdf(c, s, em.faceCdf1.z, c.objectSpace ? pObj : p);
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
-        float weight[6];
-        bool byRectangle[6];
-        float sum = CubeFaceWeights(em, s, ref, weight, byRectangle);
-        vec3 q = abs(pObj);
-        uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
-        uint f = 2u * axis + (pObj[axis] > 0.0 ? 1u : 0u);
+        float weight[6], area[6];
+        float sum = CubeFaceWeights(em, s, ref, weight, area);
+        uint f = CubeFaceOf(pObj);
         if (weight[f] <= 0.0) return 0.0;  // a face ref does not see: never sampled
-        if (byRectangle[f]) return 1.0 / sum;  // (weight / sum) / weight
-        float area[6];
-        VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
+        // The hit face's rectangle, as sampling built it for the same face and ref.
+        SphericalRectangle rect = CubeFaceRectangle(s, f, ref);
+        if (rect.solidAngle >= kMinRectangleSolidAngle) return (weight[f] / sum) / rect.solidAngle;
         return (weight[f] / sum) / area[f] * t * t / max(cosLight, 1e-12);
     }
     return EmitterHitAreaPdf(em, s, pObj, triangle, ref) * t * t / max(cosLight, 1e-12);
@@ -264,12 +288,16 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
     if (em.info.y == kShapeSphere) {
         SphereCone c = ConeOf(s, ref);
         if (c.solidAngle <= 0.0) return SampleEmitterSelected(e, u, ref, selection);
-        r.position = SampleCone(c, ref, u.yz, r.normal);
-        pdfSolid = 1.0 / c.solidAngle;
+        vec3 q = SampleCone(c, u.yz, r.normal);
+        pdfSolid = ConeDirectionPdf(c, s, em.faceCdf1.z, q);
+        r.position = q;
+        if (c.objectSpace) {
+            r.position = ToWorldPoint(s, q);
+            r.normal = normalize(ToWorldNormal(s, r.normal));
+        }
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
-        float weight[6];
-        bool byRectangle[6];
-        float sum = CubeFaceWeights(em, s, ref, weight, byRectangle);
+        float weight[6], area[6];
+        float sum = CubeFaceWeights(em, s, ref, weight, area);
         float target = u.x * sum, running = 0.0;
         uint face = 6u;
         for (uint f = 0u; f < 6u; ++f) {
@@ -279,19 +307,17 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
             if (target < running) break;
         }
         if (face == 6u) return SampleEmitterSelected(e, u, ref, selection);  // sees no face (on it)
+        // Only the chosen face's rectangle is built (lavapipe runs every face's for a group).
         SphericalRectangle rect = CubeFaceRectangle(s, face, ref);
-        vec3 nObj = vec3(0.0);
-        nObj[face >> 1u] = (face & 1u) == 1u ? 1.0 : -1.0;
-        r.normal = normalize(ToWorldNormal(s, nObj));
-        if (byRectangle[face]) {
+        r.normal = normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
+        float choice = weight[face] / sum;
+        if (rect.solidAngle >= kMinRectangleSolidAngle) {
             r.position = SampleSphericalRectangle(rect, u.yz);
-            pdfSolid = 1.0 / sum;
+            pdfSolid = choice / rect.solidAngle;
         } else {
             r.position = rect.o + (rect.x0 + u.y * (rect.x1 - rect.x0)) * rect.x +
                          (rect.y0 + u.z * (rect.y1 - rect.y0)) * rect.y + rect.z0 * rect.z;
-            float area[6];
-            VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
-            r.pdfArea = selection * (weight[face] / sum) / area[face];
+            r.pdfArea = selection * choice / area[face];
             return r;
         }
     } else {
