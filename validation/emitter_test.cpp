@@ -24,7 +24,7 @@ using aperture::testing::MaterialBlock;
 using aperture::testing::ObjectBlock;
 
 constexpr double kPi = std::numbers::pi;
-const double kAlpha = SidakAlpha(0.01, 11);  // the chi-square tests of this file
+const double kAlpha = SidakAlpha(0.01, 13);  // the chi-square tests of this file
 
 GpuSceneData BuildScene(const std::string& objects) {
     const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) +
@@ -246,7 +246,8 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
 
 // --light-sampling solid-angle (lib/light_sampling.glsl): what NEE draws against the density
 // LightHitPdf gives MIS, for a sphere's cone and a rotated, unevenly scaled box's spherical
-// rectangles from outside, and for the area fall-backs (inside; an ellipsoid).
+// rectangles from outside, an ellipsoid's object-space cone, and for the area fall-backs
+// (inside a box or an ellipsoid).
 const std::string kRoundSphere = ObjectBlock(0, "sphere", 0, "0.5 -1 2", "30 45 10", "3 3 3");
 
 // A sphere's cone from outside: sampled directions uniform in the cone (chi-square in the
@@ -357,6 +358,184 @@ TEST(GlslLightSampling, SolidAngleDensityIntegratesToOne) {
         const double se = std::sqrt((sumSq / n - integral * integral) / n);
         EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4) << objects;
         std::printf("solid-angle density from outside: integral %.5f (se %.1e)\n", integral, se);
+    }
+}
+
+// An ellipsoid's cone (the rotated, unevenly scaled OneShape("sphere")): the canonical
+// sphere's cone seen from the object-space point r, uniform in object directions w, so of
+// world density |L w|^3 / (|det L| Omega_r) (Omega_r the object cone's solid angle). Its
+// terms in double, from a reference point given in object space.
+struct EllipsoidCone {
+    Affine a;
+    glm::dvec3 r, axis, t, b;  // object-space point, unit axis towards the centre, a frame
+    double cosMax, omega, detL;
+    glm::vec3 from;  // the reference point in (GPU) world space
+    EllipsoidCone(const GpuSceneData& scene, glm::dvec3 rObj) : a(ShapeTransform(scene.shapes[0])), r(rObj) {
+        const double d = glm::length(r);
+        axis = -r / d;
+        t = glm::normalize(
+            glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+        b = glm::cross(axis, t);
+        cosMax = std::sqrt(1.0 - 0.25 / (d * d));
+        omega = 2.0 * kPi * (1.0 - cosMax);
+        detL = std::abs(glm::determinant(a.linear));
+        from = glm::vec3(a.linear * r + a.offset);
+    }
+    // The object direction of world direction d (any length).
+    glm::dvec3 ObjectDirection(glm::dvec3 d) const { return glm::normalize(a.inverse * d); }
+    // World density per solid angle of the direction with object direction w.
+    double Pdf(glm::dvec3 w) const {
+        const double lw = glm::length(a.linear * w);
+        return lw * lw * lw / (detL * omega);
+    }
+    // (1 - cos theta) / (1 - cos theta_max) and phi / (2 pi) + 1/2 of object direction w.
+    glm::dvec2 ConeCoords(glm::dvec3 w) const {
+        return {(1.0 - glm::dot(w, axis)) / (1.0 - cosMax),
+                std::atan2(glm::dot(w, b), glm::dot(w, t)) / (2.0 * kPi) + 0.5};
+    }
+    glm::dvec3 FromConeCoords(glm::dvec2 c) const {
+        const double cosTheta = 1.0 - c.x * (1.0 - cosMax);
+        const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
+        const double phi = 2.0 * kPi * (c.y - 0.5);
+        return cosTheta * axis + sinTheta * (std::cos(phi) * t + std::sin(phi) * b);
+    }
+};
+
+// Object points from afar (2.7 radii, a narrow cone) and from 1.3 radii
+// (a wide one, where |L w| varies most across the cone).
+const glm::dvec3 kEllipsoidFar(2.0, 0.9, 1.6), kEllipsoidNear(0.45, -0.3, 0.35);
+
+// What NEE draws against the density MIS reports, in the object cone's square of
+// (1 - cos theta) / (1 - cos theta_max) and phi: MIS's world density times the solid angle
+// per unit square, (|det L| / |L w|^3) 2 pi (1 - cos theta_max); every sample on the
+// ellipsoid, and NEE's own density per area at each sample the double-precision one.
+void ExpectEllipsoidCone(glm::dvec3 rObj, const char* what) {
+    const GpuSceneData scene = BuildScene(OneShape(kEllipsoid));
+    const EllipsoidCone cone(scene, rObj);
+    const Affine& a = cone.a;
+    const uint32_t count = TierValue(1u << 20, 1u << 22);
+    const EmitterSamples s = Sample(scene, count, cone.from, gpu::kLightSamplingSolidAngle);
+    Chi2Grid grid({0.0, 0.0}, {1.0, 1.0}, 32, 32);
+    double worstRadius = 0.0, worstPdf = 0.0;
+    for (uint32_t i = 0; i < count; ++i) {
+        const glm::dvec3 p(s.raw[2 * i]), q = a.inverse * (p - a.offset);
+        worstRadius = std::max(worstRadius, std::abs(glm::length(q) - 0.5) / 0.5);
+        const glm::dvec3 w = glm::normalize(q - cone.r);
+        const glm::dvec2 c = cone.ConeCoords(w);
+        grid.Add({std::clamp(c.x, 0.0, 1.0 - 1e-12), std::clamp(c.y, 0.0, 1.0 - 1e-12)});
+        // Per area at p: the solid-angle density times |cos| / distance^2.
+        const glm::dvec3 n = glm::normalize(glm::transpose(a.inverse) * q), toP = p - glm::dvec3(cone.from);
+        const double dist = glm::length(toP);
+        const double truth = cone.Pdf(w) * std::abs(glm::dot(n, toP)) / (dist * dist * dist);
+        worstPdf = std::max(worstPdf, std::abs(s.raw[2 * i].w - truth) / truth);
+    }
+    EXPECT_LT(worstRadius, 1e-4) << what << ": a sample off the ellipsoid";
+    EXPECT_LT(worstPdf, 2e-3) << what << ": NEE's pdfArea differs from |L w|^3 / (|det L| Omega)";
+    std::vector<glm::vec4> dirs;
+    std::vector<double> perSquare;
+    for (const glm::dvec2& c : grid.Nodes()) {
+        // Nodes on the cone's edge aim just inside it, where the ray meets the ellipsoid.
+        const glm::dvec3 w = cone.FromConeCoords({std::min(c.x, 0.999), c.y});
+        dirs.push_back(glm::vec4(glm::vec3(glm::normalize(a.linear * w)), 0.0f));
+        const double lw = glm::length(a.linear * w);
+        perSquare.push_back(cone.detL / (lw * lw * lw) * cone.omega);
+    }
+    const std::vector<glm::vec4> h = Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
+    std::vector<double> density;
+    for (size_t k = 0; k < dirs.size(); ++k) {
+        ASSERT_EQ(h[2 * k].w, 0.0f) << what << ": a direction in the cone misses the ellipsoid";
+        density.push_back(h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y /
+                          h[2 * k].z * perSquare[k]);
+    }
+    const Chi2Report r = grid.Test(density, count);
+    EXPECT_TRUE(r.Passed(kAlpha)) << what << ": " << r.Describe();
+    std::printf("ellipsoid cone %s (object solid angle %.4f sr): %s; NEE pdfArea within %.1e\n",
+                what, cone.omega, r.Describe().c_str(), worstPdf);
+}
+
+TEST(GlslLightSampling, EllipsoidConeFollowsMisDensity) {
+    ExpectEllipsoidCone(kEllipsoidFar, "from afar");
+    ExpectEllipsoidCone(kEllipsoidNear, "from 1.3 radii");
+}
+
+// In each direction NEE sampled, a BSDF ray finds the density NEE used (per solid angle:
+// pdfArea t^2 / |cos|), and both are the double-precision one.
+TEST(GlslLightSampling, EllipsoidConeMatchesMisDensity) {
+    const GpuSceneData scene = BuildScene(OneShape(kEllipsoid));
+    for (const glm::dvec3& rObj : {kEllipsoidFar, kEllipsoidNear}) {
+        const EllipsoidCone cone(scene, rObj);
+        const EmitterSamples s = Sample(scene, 4096, cone.from, gpu::kLightSamplingSolidAngle);
+        std::vector<glm::vec4> dirs;
+        std::vector<double> neeSolid;
+        for (uint32_t i = 0; i < 4096; ++i) {
+            const glm::dvec3 toP = glm::dvec3(s.raw[2 * i]) - glm::dvec3(cone.from);
+            const double dist = glm::length(toP);
+            const double cosLight = std::abs(glm::dot(glm::dvec3(s.raw[2 * i + 1]), toP / dist));
+            neeSolid.push_back(s.raw[2 * i].w * dist * dist / cosLight);
+            dirs.push_back(glm::vec4(glm::vec3(toP / dist), 0.0f));
+        }
+        const std::vector<glm::vec4> h = Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
+        double worstNee = 0.0, worstTruth = 0.0;
+        for (size_t k = 0; k < dirs.size(); ++k) {
+            ASSERT_EQ(h[2 * k].w, 0.0f) << "a sampled direction misses the ellipsoid";
+            const double mis =
+                h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
+            const double truth = cone.Pdf(cone.ObjectDirection(glm::dvec3(dirs[k])));
+            worstNee = std::max(worstNee, std::abs(mis - neeSolid[k]) / neeSolid[k]);
+            worstTruth = std::max(worstTruth, std::abs(mis - truth) / truth);
+        }
+        EXPECT_LT(worstNee, 2e-3) << "MIS density differs from NEE's";
+        EXPECT_LT(worstTruth, 2e-3) << "MIS density differs from |L w|^3 / (|det L| Omega)";
+        std::printf("ellipsoid cone (object solid angle %.4f sr): MIS within %.1e of NEE, %.1e of "
+                    "the double-precision density\n",
+                    cone.omega, worstNee, worstTruth);
+    }
+}
+
+// From outside an ellipsoid the MIS density over world directions integrates to 1: directions
+// uniform in the cone of its bounding sphere (radius half its longest axis), which holds it.
+TEST(GlslLightSampling, EllipsoidConeDensityIntegratesToOne) {
+    const GpuSceneData scene = BuildScene(OneShape(kEllipsoid));
+    for (const glm::dvec3& rObj : {kEllipsoidFar, glm::dvec3(0.2, 1.4, 0.0)}) {
+        const EllipsoidCone cone(scene, rObj);
+        const glm::dvec3 toCentre = cone.a.offset - glm::dvec3(cone.from);
+        const double d = glm::length(toCentre), bound = 2.5 * 1.001;
+        ASSERT_GT(d, bound) << "the point must be outside the bounding sphere";
+        const double cosBound = std::sqrt(1.0 - bound * bound / (d * d));
+        const double omegaBound = 2.0 * kPi * (1.0 - cosBound);
+        const glm::dvec3 axis = toCentre / d;
+        const glm::dvec3 t = glm::normalize(
+            glm::cross(axis, std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+        const glm::dvec3 b = glm::cross(axis, t);
+        std::vector<glm::vec4> dirs;
+        const int n1 = 1024;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int j = 0; j < n1; ++j)
+            for (int i = 0; i < n1; ++i) {
+                const double cosTheta = 1.0 - (j + u(rng)) / n1 * (1.0 - cosBound);
+                const double sinTheta = std::sqrt(1.0 - cosTheta * cosTheta);
+                const double phi = 2.0 * kPi * (i + u(rng)) / n1;
+                dirs.push_back(glm::vec4(
+                    glm::vec3(cosTheta * axis + sinTheta * (std::cos(phi) * t + std::sin(phi) * b)),
+                    0.0f));
+            }
+        const std::vector<glm::vec4> h = Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
+        double sum = 0.0, sumSq = 0.0;
+        for (size_t k = 0; k < dirs.size(); ++k) {
+            const glm::vec4 hit = h[2 * k];
+            const double f = hit.w < 0.0f
+                                 ? 0.0
+                                 : omegaBound * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
+            sum += f;
+            sumSq += f * f;
+        }
+        const double n = double(dirs.size()), integral = sum / n;
+        const double se = std::sqrt((sumSq / n - integral * integral) / n);
+        EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4);
+        std::printf("ellipsoid cone density from outside (object solid angle %.4f sr): integral "
+                    "%.5f (se %.1e)\n",
+                    cone.omega, integral, se);
     }
 }
 
