@@ -24,6 +24,26 @@
 GpuEmitter SceneEmitter(uint e) { return emitters[e]; }
 #endif
 
+// Emitter e and its shape as sampling sees them. A baked kernel's only emitter (e is 0) is a
+// constant, so the transforms below fold into the code and so do the branches on its shape
+// (lavapipe runs every branch any lane of a group takes, under a mask); a moving one is read
+// at the shutter time.
+GpuEmitter SamplingEmitter(uint e) {
+#ifdef APERTURE_BAKED_ONE_EMITTER
+    return kMotionBlur ? SceneEmitter(e) : kBakedEmitter;
+#else
+    return SceneEmitter(e);
+#endif
+}
+
+GpuShape SamplingShape(GpuEmitter em) {
+#ifdef APERTURE_BAKED_ONE_EMITTER
+    return kMotionBlur ? SceneShape(em.info.x) : kBakedEmitterShape;
+#else
+    return SceneShape(em.info.x);
+#endif
+}
+
 struct EmitterSample {
     vec3 position;
     vec3 normal;     // unit, outward
@@ -128,15 +148,8 @@ float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec
 // probability `selection` of having chosen e ([light-sampling]: lib/light_sampling.glsl
 // passes its own; SampleEmitter below the power table's).
 EmitterSample SampleEmitterSelected(uint e, vec3 u, vec3 ref, float selection) {
-#ifdef APERTURE_BAKED_ONE_EMITTER
-    // A baked kernel's only emitter (e is 0): its record and its shape's are constants, so
-    // the transforms below fold into the code; a moving one is read at the shutter time.
-    GpuEmitter em = kMotionBlur ? SceneEmitter(e) : kBakedEmitter;
-    GpuShape s = kMotionBlur ? SceneShape(em.info.x) : kBakedEmitterShape;
-#else
-    GpuEmitter em = SceneEmitter(e);
-    GpuShape s = SceneShape(em.info.x);
-#endif
+    GpuEmitter em = SamplingEmitter(e);
+    GpuShape s = SamplingShape(em);
 #ifdef APERTURE_MESHES
     if (em.info.y == kShapeMesh) return SampleMeshEmitter(em, s, u, selection);
 #endif

@@ -72,8 +72,9 @@ SphereCone ConeOf(GpuShape s, vec3 ref) {
     vec3 l = vec3(length(ToWorldVector(s, vec3(1, 0, 0))), length(ToWorldVector(s, vec3(0, 1, 0))),
                   length(ToWorldVector(s, vec3(0, 0, 1))));
     bool evenScale = max(l.x, max(l.y, l.z)) - min(l.x, min(l.y, l.z)) <= 1e-5 * max(l.x, max(l.y, l.z));
-    if (evenScale) return MakeCone(ShapeCentre(s), 0.5 * (l.x + l.y + l.z) / 3.0, ref, false);
-    return MakeCone(vec3(0.0), 0.5, ToObjectPoint(s, ref), true);
+    // One MakeCone on either side: lavapipe would run two under a mask.
+    return MakeCone(evenScale ? ShapeCentre(s) : vec3(0.0), evenScale ? 0.5 * (l.x + l.y + l.z) / 3.0 : 0.5,
+                    evenScale ? ref : ToObjectPoint(s, ref), !evenScale);
 }
 
 // Density per world solid angle of the cone's direction through q (a point of the cap, in the
@@ -210,8 +211,8 @@ bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoi
 // convex body's mean projected area) over the squared distance to the centre otherwise. Any
 // positive weight keeps the estimate unbiased; these make it efficient.
 float ContributionWeight(uint e, vec3 ref) {
-    GpuEmitter em = SceneEmitter(e);
-    GpuShape s = SceneShape(em.info.x);
+    GpuEmitter em = SamplingEmitter(e);
+    GpuShape s = SamplingShape(em);
     float omega;
     if (em.info.y == kShapeSphere && ConeOf(s, ref).solidAngle > 0.0) {
         SphereCone c = ConeOf(s, ref);
@@ -258,8 +259,8 @@ uint SelectEmitterByContribution(float u, uint count, vec3 ref, out float probab
 // Density per solid angle at ref of sampling world point p (normal cos cosLight to the ray,
 // distance t) on emitter e, without the choice of e.
 float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, float t, float cosLight) {
-    GpuEmitter em = SceneEmitter(e);
-    GpuShape s = SceneShape(em.info.x);
+    GpuEmitter em = SamplingEmitter(e);
+    GpuShape s = SamplingShape(em);
     if (em.info.y == kShapeSphere) {
         SphereCone c = ConeOf(s, ref);
         // A BSDF ray from ref meets the cap the cone sees first: the hit is in the cone.
@@ -280,20 +281,25 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
 // A point on emitter e by solid angle from ref (u.x: face or triangle, u.yz: the point),
 // with pdfArea = its solid-angle density (times `selection`) converted to area at the point.
 EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection) {
-    GpuEmitter em = SceneEmitter(e);
-    GpuShape s = SceneShape(em.info.x);
+    GpuEmitter em = SamplingEmitter(e);
+    GpuShape s = SamplingShape(em);
     EmitterSample r;
     r.shape = em.info.x;
     float pdfSolid = 0.0;
+    // Where the cone or the rectangles do not apply, the area sampler, called once below
+    // (lavapipe would run each inlined copy).
+    bool byArea = true;
     if (em.info.y == kShapeSphere) {
         SphereCone c = ConeOf(s, ref);
-        if (c.solidAngle <= 0.0) return SampleEmitterSelected(e, u, ref, selection);
-        vec3 q = SampleCone(c, u.yz, r.normal);
-        pdfSolid = ConeDirectionPdf(c, s, em.faceCdf1.z, q);
-        r.position = q;
-        if (c.objectSpace) {
-            r.position = ToWorldPoint(s, q);
-            r.normal = normalize(ToWorldNormal(s, r.normal));
+        if (c.solidAngle > 0.0) {
+            vec3 q = SampleCone(c, u.yz, r.normal);
+            pdfSolid = ConeDirectionPdf(c, s, em.faceCdf1.z, q);
+            r.position = q;
+            if (c.objectSpace) {
+                r.position = ToWorldPoint(s, q);
+                r.normal = normalize(ToWorldNormal(s, r.normal));
+            }
+            byArea = false;
         }
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
         float weight[6], area[6];
@@ -306,26 +312,29 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
             face = f;  // the last visible face also catches rounding at the top
             if (target < running) break;
         }
-        if (face == 6u) return SampleEmitterSelected(e, u, ref, selection);  // sees no face (on it)
-        // Only the chosen face's rectangle is built (lavapipe runs every face's for a group).
-        SphericalRectangle rect = CubeFaceRectangle(s, face, ref);
-        r.normal = normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
-        float choice = weight[face] / sum;
-        if (rect.solidAngle >= kMinRectangleSolidAngle) {
-            r.position = SampleSphericalRectangle(rect, u.yz);
-            pdfSolid = choice / rect.solidAngle;
-        } else {
-            r.position = rect.o + (rect.x0 + u.y * (rect.x1 - rect.x0)) * rect.x +
-                         (rect.y0 + u.z * (rect.y1 - rect.y0)) * rect.y + rect.z0 * rect.z;
-            r.pdfArea = selection * choice / area[face];
-            return r;
+        if (face < 6u) {  // else it sees no face (it is on one): by area
+            // Only the chosen face's rectangle is built (lavapipe ran every face's for a group).
+            SphericalRectangle rect = CubeFaceRectangle(s, face, ref);
+            r.normal = normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
+            float choice = weight[face] / sum;
+            if (rect.solidAngle >= kMinRectangleSolidAngle) {
+                r.position = SampleSphericalRectangle(rect, u.yz);
+                pdfSolid = choice / rect.solidAngle;
+            } else {
+                r.position = rect.o + (rect.x0 + u.y * (rect.x1 - rect.x0)) * rect.x +
+                             (rect.y0 + u.z * (rect.y1 - rect.y0)) * rect.y + rect.z0 * rect.z;
+                r.pdfArea = selection * choice / area[face];
+                pdfSolid = -1.0;  // by area on the face: pdfArea is set
+            }
+            byArea = false;
         }
-    } else {
-        return SampleEmitterSelected(e, u, ref, selection);
     }
-    vec3 toLight = r.position - ref;
-    float dist2 = dot(toLight, toLight);
-    r.pdfArea = selection * pdfSolid * abs(dot(r.normal, toLight)) / (dist2 * sqrt(dist2));
+    if (byArea) return SampleEmitterSelected(e, u, ref, selection);
+    if (pdfSolid >= 0.0) {
+        vec3 toLight = r.position - ref;
+        float dist2 = dot(toLight, toLight);
+        r.pdfArea = selection * pdfSolid * abs(dot(r.normal, toLight)) / (dist2 * sqrt(dist2));
+    }
     return r;
 }
 
