@@ -268,12 +268,19 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
-        uint f = CubeFaceOf(pObj);
-        if (weight[f] <= 0.0) return 0.0;  // a face ref does not see: never sampled
+        uint hit = CubeFaceOf(pObj);
+        float hitWeight = 0.0, hitArea = 0.0;
+        for (uint f = 0u; f < 6u; ++f) {  // not weight[hit]: a per-lane gather on lavapipe
+            if (f == hit) {
+                hitWeight = weight[f];
+                hitArea = area[f];
+            }
+        }
+        if (hitWeight <= 0.0) return 0.0;  // a face ref does not see: never sampled
         // The hit face's rectangle, as sampling built it for the same face and ref.
-        SphericalRectangle rect = CubeFaceRectangle(s, f, ref);
-        if (rect.solidAngle >= kMinRectangleSolidAngle) return (weight[f] / sum) / rect.solidAngle;
-        return (weight[f] / sum) / area[f] * t * t / max(cosLight, 1e-12);
+        SphericalRectangle rect = CubeFaceRectangle(s, hit, ref);
+        if (rect.solidAngle >= kMinRectangleSolidAngle) return (hitWeight / sum) / rect.solidAngle;
+        return (hitWeight / sum) / hitArea * t * t / max(cosLight, 1e-12);
     }
     return EmitterHitAreaPdf(em, s, pObj, triangle, ref) * t * t / max(cosLight, 1e-12);
 }
@@ -304,26 +311,31 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
-        float target = u.x * sum, running = 0.0;
+        // The last visible face whose interval starts at or below the target (rounding at the
+        // top: the last visible face). No break and no index that differs between lanes:
+        // lavapipe then unrolls the loop, where weight[face] would be a per-lane gather.
+        float target = u.x * sum, running = 0.0, chosenWeight = 0.0, chosenArea = 0.0;
         uint face = 6u;
         for (uint f = 0u; f < 6u; ++f) {
-            if (weight[f] <= 0.0) continue;
+            if (weight[f] > 0.0 && running <= target) {
+                face = f;
+                chosenWeight = weight[f];
+                chosenArea = area[f];
+            }
             running += weight[f];
-            face = f;  // the last visible face also catches rounding at the top
-            if (target < running) break;
         }
         if (face < 6u) {  // else it sees no face (it is on one): by area
             // Only the chosen face's rectangle is built (lavapipe ran every face's for a group).
             SphericalRectangle rect = CubeFaceRectangle(s, face, ref);
             r.normal = normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
-            float choice = weight[face] / sum;
+            float choice = chosenWeight / sum;
             if (rect.solidAngle >= kMinRectangleSolidAngle) {
                 r.position = SampleSphericalRectangle(rect, u.yz);
                 pdfSolid = choice / rect.solidAngle;
             } else {
                 r.position = rect.o + (rect.x0 + u.y * (rect.x1 - rect.x0)) * rect.x +
                              (rect.y0 + u.z * (rect.y1 - rect.y0)) * rect.y + rect.z0 * rect.z;
-                r.pdfArea = selection * choice / area[face];
+                r.pdfArea = selection * choice / chosenArea;
                 pdfSolid = -1.0;  // by area on the face: pdfArea is set
             }
             byArea = false;
