@@ -11,6 +11,8 @@
 # (validation/references/NAME.exr, Mitsuba 3): its manifest line gives the scene, resolution
 # and depth; RES must then be '-' or that width and REF_SPP '-' (nothing is rendered for it),
 # and the table's last column is the relMSE the reference's own noise adds (its variance layer).
+# SCENE=FILE measures another scene than the sample scene (its reference rendered as above), e.g.
+# bench/scenes/plane_ellipsoid_light.txt for an ellipsoid light's cone.
 set -euo pipefail
 out=${1:?usage: bench/sampler_error.sh OUT_DIR [RES] [REF_SPP] [SPPS...]}
 res=${2:-${STORED_REFERENCE:+-}}
@@ -23,7 +25,11 @@ read -r -a spps <<< "${spps[*]}"
 root=$(cd "$(dirname "$0")/.." && pwd)
 aperture=${APERTURE:-$root/build/tracer/cli/aperture}
 compare=${COMPARE:-$root/build/validation/aperture-compare}
-scene=$root/scenes/sampleScene.txt
+scene=${SCENE:-$root/scenes/sampleScene.txt}
+if [ -n "${SCENE:-}" ] && [ -n "${STORED_REFERENCE:-}" ]; then
+    echo "sampler_error.sh: SCENE and STORED_REFERENCE exclude each other (the manifest names the scene)" >&2
+    exit 2
+fi
 mkdir -p "$out"
 ref=$out/ref.exr
 floor=""
