@@ -370,7 +370,8 @@ struct EllipsoidCone {
     glm::dvec3 r, axis, t, b;  // object-space point, unit axis towards the centre, a frame
     double cosMax, omega, detL;
     glm::vec3 from;  // the reference point in (GPU) world space
-    EllipsoidCone(const GpuSceneData& scene, glm::dvec3 rObj) : a(ShapeTransform(scene.shapes[0])), r(rObj) {
+    EllipsoidCone(const GpuSceneData& scene, glm::dvec3 rObj)
+        : a(ShapeTransform(scene.shapes[0])), r(rObj) {
         const double d = glm::length(r);
         axis = -r / d;
         t = glm::normalize(
@@ -424,7 +425,8 @@ void ExpectEllipsoidCone(glm::dvec3 rObj, const char* what) {
         const glm::dvec2 c = cone.ConeCoords(w);
         grid.Add({std::clamp(c.x, 0.0, 1.0 - 1e-12), std::clamp(c.y, 0.0, 1.0 - 1e-12)});
         // Per area at p: the solid-angle density times |cos| / distance^2.
-        const glm::dvec3 n = glm::normalize(glm::transpose(a.inverse) * q), toP = p - glm::dvec3(cone.from);
+        const glm::dvec3 n = glm::normalize(glm::transpose(a.inverse) * q),
+                         toP = p - glm::dvec3(cone.from);
         const double dist = glm::length(toP);
         const double truth = cone.Pdf(w) * std::abs(glm::dot(n, toP)) / (dist * dist * dist);
         worstPdf = std::max(worstPdf, std::abs(s.raw[2 * i].w - truth) / truth);
@@ -474,7 +476,8 @@ TEST(GlslLightSampling, EllipsoidConeMatchesMisDensity) {
             neeSolid.push_back(s.raw[2 * i].w * dist * dist / cosLight);
             dirs.push_back(glm::vec4(glm::vec3(toP / dist), 0.0f));
         }
-        const std::vector<glm::vec4> h = Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
+        const std::vector<glm::vec4> h =
+            Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
         double worstNee = 0.0, worstTruth = 0.0;
         for (size_t k = 0; k < dirs.size(); ++k) {
             ASSERT_EQ(h[2 * k].w, 0.0f) << "a sampled direction misses the ellipsoid";
@@ -486,9 +489,10 @@ TEST(GlslLightSampling, EllipsoidConeMatchesMisDensity) {
         }
         EXPECT_LT(worstNee, 2e-3) << "MIS density differs from NEE's";
         EXPECT_LT(worstTruth, 2e-3) << "MIS density differs from |L w|^3 / (|det L| Omega)";
-        std::printf("ellipsoid cone (object solid angle %.4f sr): MIS within %.1e of NEE, %.1e of "
-                    "the double-precision density\n",
-                    cone.omega, worstNee, worstTruth);
+        std::printf(
+            "ellipsoid cone (object solid angle %.4f sr): MIS within %.1e of NEE, %.1e of "
+            "the double-precision density\n",
+            cone.omega, worstNee, worstTruth);
     }
 }
 
@@ -520,22 +524,23 @@ TEST(GlslLightSampling, EllipsoidConeDensityIntegratesToOne) {
                     glm::vec3(cosTheta * axis + sinTheta * (std::cos(phi) * t + std::sin(phi) * b)),
                     0.0f));
             }
-        const std::vector<glm::vec4> h = Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
+        const std::vector<glm::vec4> h =
+            Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
         double sum = 0.0, sumSq = 0.0;
         for (size_t k = 0; k < dirs.size(); ++k) {
             const glm::vec4 hit = h[2 * k];
-            const double f = hit.w < 0.0f
-                                 ? 0.0
-                                 : omegaBound * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
+            const double f =
+                hit.w < 0.0f ? 0.0 : omegaBound * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
             sum += f;
             sumSq += f * f;
         }
         const double n = double(dirs.size()), integral = sum / n;
         const double se = std::sqrt((sumSq / n - integral * integral) / n);
         EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4);
-        std::printf("ellipsoid cone density from outside (object solid angle %.4f sr): integral "
-                    "%.5f (se %.1e)\n",
-                    cone.omega, integral, se);
+        std::printf(
+            "ellipsoid cone density from outside (object solid angle %.4f sr): integral "
+            "%.5f (se %.1e)\n",
+            cone.omega, integral, se);
     }
 }
 

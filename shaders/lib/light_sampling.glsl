@@ -5,11 +5,11 @@
 //   shading point sees);
 // - solid-angle: the emitter chosen by an estimate of its contribution at the shading point,
 //   luminance times the solid angle it subtends (clamped to 2 pi); then a direction uniform in
-//   what it subtends: the cone of a sphere (pbrt-v4's Sphere::Sample from a reference
-//   point; for an ellipsoid uniform in object space, then mapped to the world), the spherical rectangle
-//   (Urena, Fajardo and King 2013, "An Area-Preserving Parametrization for Spherical
-//   Rectangles") of one of a box's visible faces, the face chosen by its projected solid angle
-//   (cheap; only the chosen face's rectangle is built, and at a BSDF hit only the hit face's).
+//   what it subtends: the cone of a sphere (pbrt-v4's Sphere::Sample from a reference point;
+//   an ellipsoid's uniform in object space, then mapped to the world), the spherical
+//   rectangle (Urena, Fajardo and King 2013, "An Area-Preserving Parametrization for
+//   Spherical Rectangles") of one of a box's visible faces, the face chosen by its projected
+//   solid angle (cheap: only the chosen face's rectangle is built, at a BSDF hit the hit face's).
 //   Where that is not possible (the point inside the emitter, a mesh) or not accurate in
 //   float (a face of under kMinRectangleSolidAngle), the area density is used, and the MIS
 //   side makes the same choice, from the same face and point, so both agree.
@@ -73,7 +73,8 @@ SphereCone ConeOf(GpuShape s, vec3 ref) {
                   length(ToWorldVector(s, vec3(0, 0, 1))));
     bool evenScale = max(l.x, max(l.y, l.z)) - min(l.x, min(l.y, l.z)) <= 1e-5 * max(l.x, max(l.y, l.z));
     // One MakeCone on either side: lavapipe would run two under a mask.
-    return MakeCone(evenScale ? ShapeCentre(s) : vec3(0.0), evenScale ? 0.5 * (l.x + l.y + l.z) / 3.0 : 0.5,
+    return MakeCone(evenScale ? ShapeCentre(s) : vec3(0.0),
+                    evenScale ? 0.5 * (l.x + l.y + l.z) / 3.0 : 0.5,
                     evenScale ? ref : ToObjectPoint(s, ref), !evenScale);
 }
 
@@ -217,7 +218,8 @@ float ContributionWeight(uint e, vec3 ref) {
     if (em.info.y == kShapeSphere && ConeOf(s, ref).solidAngle > 0.0) {
         SphereCone c = ConeOf(s, ref);
         // An ellipsoid's: as if its world density were the one on the axis everywhere.
-        omega = c.objectSpace ? 1.0 / ConeDirectionPdf(c, s, em.faceCdf1.z, c.centre) : c.solidAngle;
+        omega = c.objectSpace ? 1.0 / ConeDirectionPdf(c, s, em.faceCdf1.z, c.centre)
+                              : c.solidAngle;
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
         float weight[6], area[6];
         omega = CubeFaceWeights(em, s, ref, weight, area);
@@ -264,7 +266,8 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
     if (em.info.y == kShapeSphere) {
         SphereCone c = ConeOf(s, ref);
         // A BSDF ray from ref meets the cap the cone sees first: the hit is in the cone.
-        if (c.solidAngle > 0.0) return ConeDirectionPdf(c, s, em.faceCdf1.z, c.objectSpace ? pObj : p);
+        if (c.solidAngle > 0.0)
+            return ConeDirectionPdf(c, s, em.faceCdf1.z, c.objectSpace ? pObj : p);
     } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
