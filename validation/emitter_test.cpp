@@ -24,7 +24,7 @@ using aperture::testing::MaterialBlock;
 using aperture::testing::ObjectBlock;
 
 constexpr double kPi = std::numbers::pi;
-const double kAlpha = SidakAlpha(0.01, 13);  // the chi-square tests of this file
+const double kAlpha = SidakAlpha(0.01, 15);  // the chi-square tests of this file
 
 GpuSceneData BuildScene(const std::string& objects) {
     const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2) +
@@ -314,6 +314,90 @@ TEST(GlslLightSampling, BoxSphericalRectanglesMatchMisDensity) {
                   gpu::kLightSamplingSolidAngle);
     ExpectBoxArea(glm::vec3(glm::dvec3(1.5, -0.5, 3.0) - scene.origin), "near",
                   gpu::kLightSamplingSolidAngle);
+}
+
+// Solid angle of face f of the box (axis f / 2, side f & 1) seen from world point `from`, in
+// double: Van Oosterom and Strackee's formula for the face's two triangles.
+double FaceSolidAngle(const Affine& a, int f, glm::dvec3 from) {
+    const int axis = f / 2;
+    glm::dvec3 corner[4];  // in the face's (u, v) order (-, -), (+, -), (+, +), (-, +)
+    for (int k = 0; k < 4; ++k) {
+        glm::dvec3 q(0.0);
+        q[axis] = (f & 1) ? 0.5 : -0.5;
+        q[(axis + 1) % 3] = (k == 1 || k == 2) ? 0.5 : -0.5;
+        q[(axis + 2) % 3] = k >= 2 ? 0.5 : -0.5;
+        corner[k] = a.linear * q + a.offset - from;
+    }
+    auto triangle = [](glm::dvec3 x, glm::dvec3 y, glm::dvec3 z) {
+        const double lx = glm::length(x), ly = glm::length(y), lz = glm::length(z);
+        return 2.0 * std::atan2(std::abs(glm::dot(x, glm::cross(y, z))),
+                                lx * ly * lz + glm::dot(x, y) * lz + glm::dot(x, z) * ly +
+                                    glm::dot(y, z) * lx);
+    };
+    return triangle(corner[0], corner[1], corner[2]) + triangle(corner[0], corner[2], corner[3]);
+}
+
+// NEE's density per solid angle at each of `n` samples from `from` (pdfArea t^2 / |cos|)
+// against the MIS density a BSDF ray in the same direction finds: the worst relative gap, and
+// the fraction of rays that graze past the sampled face's edge (they miss the box, or meet it
+// on another face; float rounding of the far, edge-on faces).
+struct NeeMisGap {
+    double worst = 0.0, offEdge = 0.0;
+};
+NeeMisGap WorstNeeMisGap(const GpuSceneData& scene, glm::vec3 from, uint32_t n) {
+    const EmitterSamples s = Sample(scene, n, from, gpu::kLightSamplingSolidAngle);
+    std::vector<glm::vec4> dirs;
+    std::vector<double> nee;
+    for (uint32_t i = 0; i < n; ++i) {
+        const glm::dvec3 toP = glm::dvec3(s.raw[2 * i]) - glm::dvec3(from);
+        const double dist = glm::length(toP);
+        const double cosLight = std::abs(glm::dot(glm::dvec3(s.raw[2 * i + 1]), toP / dist));
+        nee.push_back(s.raw[2 * i].w * dist * dist / cosLight);
+        dirs.push_back(glm::vec4(glm::vec3(toP / dist), 0.0f));
+    }
+    const std::vector<glm::vec4> h = Hits(scene, from, dirs, gpu::kLightSamplingSolidAngle);
+    NeeMisGap r;
+    for (size_t k = 0; k < dirs.size(); ++k) {
+        const double mis =
+            h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
+        const double gap = std::abs(mis - nee[k]) / nee[k];
+        // A miss, or another face's density (0 for a face it does not see): off the edge. A
+        // wrong density on a whole face would put far more rays here than the test allows.
+        if (h[2 * k].w < 0.0f || gap > 0.5) {
+            r.offEdge += 1.0 / n;
+            continue;
+        }
+        r.worst = std::max(r.worst, gap);
+    }
+    return r;
+}
+
+// Faces under kMinRectangleSolidAngle (1e-3 sr) are sampled by area on the face, still chosen
+// by their projected solid angle, and MIS must take the same branch for the same face and
+// point: from the first point one visible face is above that solid angle and two below, from
+// the second all three are below. What NEE draws against the MIS density over the faces, and
+// NEE's own density at its samples against MIS's in the same directions.
+TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
+    const GpuSceneData scene = BuildScene(OneShape("cube"));
+    const Affine a = ShapeTransform(scene.shapes[0]);
+    int large = 0;
+    for (const glm::dvec3& file : {glm::dvec3(40.0, 1.0, 50.0), glm::dvec3(3.0, 60.0, 4.0)}) {
+        const glm::dvec3 from = file - scene.origin, fromObj = a.inverse * (from - a.offset);
+        int small = 0;
+        for (int f = 0; f < 6; ++f) {
+            if (fromObj[f / 2] * ((f & 1) ? 1.0 : -1.0) <= 0.5)
+                continue;  // a face it does not see
+            (FaceSolidAngle(a, f, from) < 1e-3 ? small : large) += 1;
+        }
+        EXPECT_GT(small, 0) << "no face below 1e-3 sr: the area branch is not tested";
+        ExpectBoxArea(glm::vec3(from), "afar, small faces", gpu::kLightSamplingSolidAngle);
+        const NeeMisGap gap = WorstNeeMisGap(scene, glm::vec3(from), 4096);
+        EXPECT_LT(gap.worst, 1e-3) << "NEE's density differs from MIS's";
+        EXPECT_LT(gap.offEdge, 2e-3) << "too many sampled directions miss their face";
+        std::printf("NEE density within %.1e of MIS's (%.2f%% of the rays off the face's edge)\n",
+                    gap.worst, 100.0 * gap.offEdge);
+    }
+    EXPECT_GT(large, 0) << "no face above 1e-3 sr: the rectangle branch is not tested";
 }
 
 TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
