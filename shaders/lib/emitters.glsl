@@ -14,6 +14,22 @@
 
 #include "lib/intersect.glsl"
 #include "lib/sampling.glsl"
+#include "lib/features.glsl"  // kHasSphereEmitter, kHasCubeEmitter
+
+// The type tests of an emitter's shape (type = GpuEmitter.info.y), constant where the scene's
+// emitters are of one kind (lib/features.glsl).
+bool EmitterIsCube(uint type) {
+#ifdef APERTURE_MESHES
+    if (type == kShapeMesh) return false;
+#endif
+    return kHasCubeEmitter && (!kHasSphereEmitter || type == kShapeCube);
+}
+bool EmitterIsSphere(uint type) {
+#ifdef APERTURE_MESHES
+    if (type == kShapeMesh) return false;
+#endif
+    return kHasSphereEmitter && (!kHasCubeEmitter || type == kShapeSphere);
+}
 #ifdef APERTURE_BAKED
 #include "baked_emitters.glsl"  // APERTURE_BAKED_ONE_EMITTER (tracer/render/baked_kernel.cpp)
 #endif
@@ -79,7 +95,7 @@ float VisibleFaceAreas(GpuEmitter em, vec3 rObj, out float area[6]) {
 // Density per world area of sampling object-space point pObj on emitter em (without the
 // selection probability), for a shading point at world position ref.
 float EmitterAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, vec3 ref) {
-    if (em.info.y == kShapeCube) {
+    if (EmitterIsCube(em.info.y)) {
         float area[6];
         return 1.0 / VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
     }
@@ -156,7 +172,7 @@ EmitterSample SampleEmitterSelected(uint e, vec3 u, vec3 ref, float selection) {
     vec3 pObj;
     vec3 nObj;
     float pdfArea;
-    if (em.info.y == kShapeCube) {
+    if (EmitterIsCube(em.info.y)) {
         // Pick a visible face by world area, then a uniform point on it.
         float area[6];
         float visible = VisibleFaceAreas(em, ToObjectPoint(s, ref), area);

@@ -11,6 +11,10 @@ layout(constant_id = kSpecHasDielectric) const bool kHasDielectric = true;
 layout(constant_id = kSpecHasPhong) const bool kHasPhong = true;
 layout(constant_id = kSpecHasMedium) const bool kHasMedium = true;
 layout(constant_id = kSpecHasThinLens) const bool kHasThinLens = true;
+// Which analytic shapes emit: with one kind only, the other's light-sampling branches fold away
+// (lavapipe would run them under a mask for every sample). Mesh emitters follow APERTURE_MESHES.
+layout(constant_id = kSpecHasSphereEmitter) const bool kHasSphereEmitter = true;
+layout(constant_id = kSpecHasCubeEmitter) const bool kHasCubeEmitter = true;
 #define APERTURE_HAS_PHONG kHasPhong
 
 #endif

@@ -215,12 +215,12 @@ float ContributionWeight(uint e, vec3 ref) {
     GpuEmitter em = SamplingEmitter(e);
     GpuShape s = SamplingShape(em);
     float omega;
-    if (em.info.y == kShapeSphere && ConeOf(s, ref).solidAngle > 0.0) {
+    if (EmitterIsSphere(em.info.y) && ConeOf(s, ref).solidAngle > 0.0) {
         SphereCone c = ConeOf(s, ref);
         // An ellipsoid's: as if its world density were the one on the axis everywhere.
         omega = c.objectSpace ? 1.0 / ConeDirectionPdf(c, s, em.faceCdf1.z, c.centre)
                               : c.solidAngle;
-    } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
+    } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
         float weight[6], area[6];
         omega = CubeFaceWeights(em, s, ref, weight, area);
     } else {
@@ -263,12 +263,12 @@ uint SelectEmitterByContribution(float u, uint count, vec3 ref, out float probab
 float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, float t, float cosLight) {
     GpuEmitter em = SamplingEmitter(e);
     GpuShape s = SamplingShape(em);
-    if (em.info.y == kShapeSphere) {
+    if (EmitterIsSphere(em.info.y)) {
         SphereCone c = ConeOf(s, ref);
         // A BSDF ray from ref meets the cap the cone sees first: the hit is in the cone.
         if (c.solidAngle > 0.0)
             return ConeDirectionPdf(c, s, em.faceCdf1.z, c.objectSpace ? pObj : p);
-    } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
+    } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
         uint hit = CubeFaceOf(pObj);
@@ -299,7 +299,7 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
     // Where the cone or the rectangles do not apply, the area sampler, called once below
     // (lavapipe would run each inlined copy).
     bool byArea = true;
-    if (em.info.y == kShapeSphere) {
+    if (EmitterIsSphere(em.info.y)) {
         SphereCone c = ConeOf(s, ref);
         if (c.solidAngle > 0.0) {
             vec3 q = SampleCone(c, u.yz, r.normal);
@@ -311,7 +311,7 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
             }
             byArea = false;
         }
-    } else if (em.info.y == kShapeCube && !InsideCube(s, ref)) {
+    } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
         // The last visible face whose interval starts at or below the target (rounding at the

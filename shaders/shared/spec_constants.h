@@ -22,6 +22,8 @@ APERTURE_CONST kSpecHasDielectric = 2;
 APERTURE_CONST kSpecHasPhong = 3;
 APERTURE_CONST kSpecHasMedium = 4;
 APERTURE_CONST kSpecHasThinLens = 5;
+APERTURE_CONST kSpecHasSphereEmitter = 6;
+APERTURE_CONST kSpecHasCubeEmitter = 7;
 // Motion blur (lib/motion.glsl).
 APERTURE_CONST kSpecMotionBlur = 10;
 // Where shapes and materials are read from (lib/placement.glsl): kPlacement*, and the shared

@@ -72,6 +72,8 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
         {gpu::kSpecHasPhong, "kHasPhong"},
         {gpu::kSpecHasMedium, "kHasMedium"},
         {gpu::kSpecHasThinLens, "kHasThinLens"},
+        {gpu::kSpecHasSphereEmitter, "kHasSphereEmitter"},
+        {gpu::kSpecHasCubeEmitter, "kHasCubeEmitter"},
         {gpu::kSpecMotionBlur, "kMotionBlur"},
         {gpu::kSpecGeometry, "kGeometryPlacement"},
         {gpu::kSpecSharedShapes, "kSharedShapes"},
@@ -110,7 +112,8 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
     for (uint32_t id = gpu::kSpecHasMirror; id <= gpu::kSpecHasMedium; ++id) {
         EXPECT_TRUE(shade.count(id) && mega.count(id)) << id;
     }
-    for (uint32_t id : {gpu::kSpecSampler, gpu::kSpecLightSampling}) {
+    for (uint32_t id : {gpu::kSpecSampler, gpu::kSpecLightSampling, gpu::kSpecHasSphereEmitter,
+                        gpu::kSpecHasCubeEmitter}) {
         EXPECT_TRUE(shade.count(id) && mega.count(id)) << id;
     }
     EXPECT_EQ(seen.size(), expected.size());  // every declared id is used somewhere

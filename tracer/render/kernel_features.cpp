@@ -78,8 +78,17 @@ std::string KernelVariant::Name() const {
 }
 
 KernelFeatures FeaturesOf(const GpuSceneData& scene) {
-    KernelFeatures f{
-        .mirror = false, .dielectric = false, .phong = false, .medium = false, .thinLens = true};
+    KernelFeatures f{.mirror = false,
+                     .dielectric = false,
+                     .phong = false,
+                     .medium = false,
+                     .thinLens = true,
+                     .sphereEmitter = false,
+                     .cubeEmitter = false};
+    for (const gpu::GpuEmitter& e : scene.emitters) {
+        f.sphereEmitter |= e.info.y == gpu::kShapeSphere;
+        f.cubeEmitter |= e.info.y == gpu::kShapeCube;
+    }
     // Only materials some shape uses: the sample scene defines a glass it never applies.
     std::vector<bool> used(scene.materials.size(), false);
     for (const gpu::GpuShape& s : scene.shapes) {
@@ -107,6 +116,8 @@ void SetFeatureConstants(const KernelFeatures& features, SpecializationValues& v
     values[gpu::kSpecHasPhong] = features.phong ? 1u : 0u;
     values[gpu::kSpecHasMedium] = features.medium ? 1u : 0u;
     values[gpu::kSpecHasThinLens] = features.thinLens ? 1u : 0u;
+    values[gpu::kSpecHasSphereEmitter] = features.sphereEmitter ? 1u : 0u;
+    values[gpu::kSpecHasCubeEmitter] = features.cubeEmitter ? 1u : 0u;
 }
 
 }  // namespace aperture

@@ -15,11 +15,13 @@
 namespace aperture {
 
 struct KernelFeatures {
-    bool mirror = true;      // some material has P(mirror) > 0
-    bool dielectric = true;  // some material has P(Fresnel glass) > 0
-    bool phong = true;       // some remainder lobe has a Phong part
-    bool medium = true;      // some dielectric encloses absorption or scattering
-    bool thinLens = true;    // the camera has a lens (DOF with APERATURE > 0)
+    bool mirror = true;         // some material has P(mirror) > 0
+    bool dielectric = true;     // some material has P(Fresnel glass) > 0
+    bool phong = true;          // some remainder lobe has a Phong part
+    bool medium = true;         // some dielectric encloses absorption or scattering
+    bool thinLens = true;       // the camera has a lens (DOF with APERATURE > 0)
+    bool sphereEmitter = true;  // some emitter is a sphere (or an ellipsoid)
+    bool cubeEmitter = true;    // some emitter is a cube
 
     /// Every feature on: the generic pipeline, which renders any scene.
     static KernelFeatures All() { return {}; }

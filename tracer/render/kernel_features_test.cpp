@@ -45,6 +45,24 @@ TEST(KernelFeatures, UnusedMaterialsDoNotCount) {
     EXPECT_FALSE(f.dielectric);
 }
 
+// Which shapes emit: the light-sampling code of the other kind is compiled out.
+TEST(KernelFeatures, EmitterShapesTurnOnTheirSampling) {
+    const KernelFeatures none = Features(MaterialBlock(0, "0.5 0.5 0.5", 0, 0, 0, 0));
+    EXPECT_FALSE(none.sphereEmitter);
+    EXPECT_FALSE(none.cubeEmitter);
+    const KernelFeatures sphere = Features(MaterialBlock(0, "1 1 1", 0, 0, 0, 5));
+    EXPECT_TRUE(sphere.sphereEmitter);
+    EXPECT_FALSE(sphere.cubeEmitter);
+    const KernelFeatures box =
+        FeaturesOf(BuildGpuScene(LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"), 0));
+    EXPECT_FALSE(box.sphereEmitter);  // its light is the cube OBJECT 8
+    EXPECT_TRUE(box.cubeEmitter);
+    SpecializationValues values{};
+    SetFeatureConstants(box, values);
+    EXPECT_EQ(values[gpu::kSpecHasSphereEmitter], 0u);
+    EXPECT_EQ(values[gpu::kSpecHasCubeEmitter], 1u);
+}
+
 // The sample scene defines a glass with an absorbing medium (material 5) that no object uses.
 TEST(KernelFeatures, SampleSceneIsDiffuseOnly) {
     const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
