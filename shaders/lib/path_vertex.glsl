@@ -55,7 +55,11 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     }
     if (t == kNoHit) return false;
     st.surfacesHit = st.bounce + 1u;
+#ifdef APERTURE_BAKED  // the record by selects of the baked constants, not a gather (perf)
+    GpuShape shape = kMotionBlur ? SceneShape(shapeIndex) : BakedShapeAt(shapeIndex);
+#else
     GpuShape shape = SceneShape(shapeIndex);  // at the shutter time with motion blur
+#endif
     GpuMaterial mat = PlacedMaterial(shape.info.y);
     vec3 pObj, pError;
     vec3 p;

@@ -154,6 +154,14 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
     // area sampling picks points on its far side too, which the sphere itself must shadow.
     const bool oneCubeEmitter =
         scene.emitters.size() == 1 && scene.emitters[0].info.y == gpu::kShapeCube;
+    // The hit shape's record (lib/path_vertex.glsl) as selects of the constants: lavapipe
+    // turns a buffer read at a per-lane index into a gather of every field, which costs more
+    // than the selects of a small scene (bench/NOTES.md). Not a constant array: indexed at run
+    // time, that would be copied into each invocation's private memory (lib/trace.glsl).
+    out << "GpuShape BakedShapeAt(uint i) {\n    GpuShape s = kBakedShape0;\n";
+    for (size_t i = 1; i < scene.shapes.size(); ++i)
+        out << "    if (i == " << i << "u) s = kBakedShape" << i << ";\n";
+    out << "    return s;\n}\n";
     out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
         if (oneCubeEmitter && i == scene.emitters[0].info.x)

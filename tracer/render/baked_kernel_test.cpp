@@ -42,6 +42,10 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
     EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
     EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
+    // The hit shape's record by index, as selects of the constants (no per-lane load).
+    EXPECT_NE(
+        glsl.find("if (i == " + std::to_string(scene.shapes.size() - 1) + "u) s = " + last + ";"),
+        std::string::npos);
     // Shadow rays skip the one emitter when it is a cube (OBJECT 8, the last shape), which
     // cannot block a point sampled on its own visible faces; a sphere light can, and stays.
     ASSERT_EQ(scene.emitters.size(), 1u);
