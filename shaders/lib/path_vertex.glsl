@@ -55,12 +55,16 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     }
     if (t == kNoHit) return false;
     st.surfacesHit = st.bounce + 1u;
-#ifdef APERTURE_BAKED  // the record by selects of the baked constants, not a gather (perf)
+#ifdef APERTURE_BAKED_SHAPE_RECORDS  // by selects of the baked constants, not a gather (perf)
     GpuShape shape = kMotionBlur ? SceneShape(shapeIndex) : BakedShapeAt(shapeIndex);
 #else
     GpuShape shape = SceneShape(shapeIndex);  // at the shutter time with motion blur
 #endif
+#ifdef APERTURE_BAKED_MATERIAL_RECORDS
+    GpuMaterial mat = BakedMaterialAt(shape.info.y);
+#else
     GpuMaterial mat = PlacedMaterial(shape.info.y);
+#endif
     vec3 pObj, pError;
     vec3 p;
 #ifdef APERTURE_MESHES  // without meshes, lavapipe would still run the masked branch (perf)

@@ -54,6 +54,11 @@ std::string ShapeLiteral(const gpu::GpuShape& s) {
            ", " + Vec4(s.toWorld[2]) + "), " + UVec4(s.info) + ")";
 }
 
+std::string MaterialLiteral(const gpu::GpuMaterial& m) {
+    return "GpuMaterial(" + Vec4(m.diffuse) + ", " + Vec4(m.specular) + ", " + Vec4(m.phong) +
+           ", " + Vec4(m.emission) + ", " + Vec4(m.lobe) + ", " + Vec4(m.medium) + ")";
+}
+
 std::string EmitterLiteral(const gpu::GpuEmitter& e) {
     return "GpuEmitter(" + UVec4(e.info) + ", " + Vec4(e.faceCdf0) + ", " + Vec4(e.faceCdf1) +
            ", " + Vec4(e.selectCdf) + ")";
@@ -154,14 +159,31 @@ std::string BakedSceneGlsl(const GpuSceneData& scene) {
     // area sampling picks points on its far side too, which the sphere itself must shadow.
     const bool oneCubeEmitter =
         scene.emitters.size() == 1 && scene.emitters[0].info.y == gpu::kShapeCube;
-    // The hit shape's record (lib/path_vertex.glsl) as selects of the constants: lavapipe
-    // turns a buffer read at a per-lane index into a gather of every field, which costs more
-    // than the selects of a small scene (bench/NOTES.md). Not a constant array: indexed at run
-    // time, that would be copied into each invocation's private memory (lib/trace.glsl).
-    out << "GpuShape BakedShapeAt(uint i) {\n    GpuShape s = kBakedShape0;\n";
-    for (size_t i = 1; i < scene.shapes.size(); ++i)
-        out << "    if (i == " << i << "u) s = kBakedShape" << i << ";\n";
-    out << "    return s;\n}\n";
+    // The hit shape's record and its material (lib/path_vertex.glsl) as selects of constants:
+    // lavapipe turns a buffer read at a per-lane index into a gather of every field, which
+    // costs more than the selects where there are few records (bench/NOTES.md). Not constant
+    // arrays: indexed at run time, those are copied into each invocation's private memory.
+    if (scene.shapes.size() <= kMaxSelectedRecords) {
+        out << "#define APERTURE_BAKED_SHAPE_RECORDS 1\n";
+        out << "GpuShape BakedShapeAt(uint i) {\n    GpuShape s = kBakedShape0;\n";
+        for (size_t i = 1; i < scene.shapes.size(); ++i)
+            out << "    if (i == " << i << "u) s = kBakedShape" << i << ";\n";
+        out << "    return s;\n}\n";
+    }
+    bool materialsFinite = !scene.materials.empty();
+    for (const gpu::GpuMaterial& m : scene.materials) {
+        materialsFinite &= Finite(m.diffuse) && Finite(m.specular) && Finite(m.phong) &&
+                           Finite(m.emission) && Finite(m.lobe) && Finite(m.medium);
+    }
+    if (materialsFinite && scene.materials.size() <= kMaxSelectedRecords) {
+        out << "#define APERTURE_BAKED_MATERIAL_RECORDS 1\n";
+        out << "GpuMaterial BakedMaterialAt(uint i) {\n    GpuMaterial m = "
+            << MaterialLiteral(scene.materials[0]) << ";\n";
+        for (size_t i = 1; i < scene.materials.size(); ++i)
+            out << "    if (i == " << i << "u) m = " << MaterialLiteral(scene.materials[i])
+                << ";\n";
+        out << "    return m;\n}\n";
+    }
     out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
         if (oneCubeEmitter && i == scene.emitters[0].info.x)

@@ -19,6 +19,9 @@ namespace aperture {
 /// Largest scene baked in: beyond it the BVH kernel is the better choice, and compile time
 /// grows with the unrolled loops.
 inline constexpr size_t kMaxBakedShapes = 64;
+// Up to this many shapes (materials), the hit's record is picked from the constants by
+// selects instead of read from its buffer at a per-lane index (a gather on lavapipe).
+inline constexpr size_t kMaxSelectedRecords = 16;
 
 /// Whether the scene can be baked; if not, `why` says what prevents it.
 bool CanBake(const GpuSceneData& scene, std::string* why = nullptr);

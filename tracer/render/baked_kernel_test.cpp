@@ -42,7 +42,18 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
     EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
     EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
-    // The hit shape's record by index, as selects of the constants (no per-lane load).
+    // The hit shape's record and its material by index, as selects of the constants (no
+    // per-lane load), in scenes of up to kMaxSelectedRecords of each.
+    EXPECT_NE(glsl.find("#define APERTURE_BAKED_SHAPE_RECORDS 1"), std::string::npos);
+    EXPECT_NE(glsl.find("#define APERTURE_BAKED_MATERIAL_RECORDS 1"), std::string::npos);
+    EXPECT_NE(glsl.find("if (i == " + std::to_string(scene.materials.size() - 1) + "u) m = "),
+              std::string::npos);
+    GpuSceneData many = scene;
+    many.shapes.resize(kMaxSelectedRecords + 1, scene.shapes[0]);
+    many.materials.resize(kMaxSelectedRecords + 1, scene.materials[0]);
+    const std::string manyGlsl = BakedSceneGlsl(many);
+    EXPECT_EQ(manyGlsl.find("APERTURE_BAKED_SHAPE_RECORDS"), std::string::npos);
+    EXPECT_EQ(manyGlsl.find("APERTURE_BAKED_MATERIAL_RECORDS"), std::string::npos);
     EXPECT_NE(
         glsl.find("if (i == " + std::to_string(scene.shapes.size() - 1) + "u) s = " + last + ";"),
         std::string::npos);
