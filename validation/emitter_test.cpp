@@ -95,16 +95,7 @@ TEST(GlslEmitters, VisibleSolidAngleDensityIntegratesToTheVisibleFraction) {
         }
         visible /= count;
         // Uniform directions from x (stratified in (phi, cos theta)).
-        std::vector<glm::vec4> dirs;
-        const int nPhi = 1024, nCos = 1024;
-        std::mt19937 rng(3);
-        std::uniform_real_distribution<double> u(0.0, 1.0);
-        for (int j = 0; j < nCos; ++j)
-            for (int i = 0; i < nPhi; ++i)
-                dirs.push_back(
-                    glm::vec4(glm::vec3(FromSpherical({-kPi + 2 * kPi * (i + u(rng)) / nPhi,
-                                                       -1.0 + 2.0 * (j + u(rng)) / nCos})),
-                              0));
+        const std::vector<glm::vec4> dirs = StratifiedDirections(1024, 1024, 3);
         const std::vector<glm::vec4> h = Hits(scene, x, dirs);
         double sum = 0.0, sumSq = 0.0;
         for (size_t k = 0; k < dirs.size(); ++k) {

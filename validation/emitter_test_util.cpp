@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
@@ -169,6 +170,21 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
     std::printf("%s %s sampling from %s: %s\n", type.c_str(),
                 lightSampling ? "solid-angle" : "area", inside ? "inside" : "outside",
                 r.Describe().c_str());
+}
+
+std::vector<glm::vec4> StratifiedDirections(int nPhi, int nCos, unsigned seed) {
+    std::vector<glm::vec4> dirs;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int j = 0; j < nCos; ++j) {
+        for (int i = 0; i < nPhi; ++i) {
+            // Braces: phi's number is drawn before cos theta's, as the tests always drew them.
+            const glm::dvec2 p{-kPi + 2 * kPi * (i + u(rng)) / nPhi,
+                               -1.0 + 2.0 * (j + u(rng)) / nCos};
+            dirs.push_back(glm::vec4(glm::vec3(FromSpherical(p)), 0.0f));
+        }
+    }
+    return dirs;
 }
 
 }  // namespace aperture::validation::emitter_testing

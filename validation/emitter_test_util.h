@@ -48,6 +48,9 @@ Affine ShapeTransform(const gpu::GpuShape& s);
 // World area per canonical area at object normal n: |det M| |M^-T n| (Nanson), in double.
 double Jacobian(const Affine& a, glm::dvec3 n);
 
+// nPhi x nCos directions over the sphere, one uniform in each cell of (phi, cos theta).
+std::vector<glm::vec4> StratifiedDirections(int nPhi, int nCos, unsigned seed);
+
 // Points NEE draws on a box for a shading point at `from` (GPU world), in the domain of its
 // faces: uniform by area over the faces `from` sees (all six from inside), none elsewhere,
 // and the density the MIS side reports at each point (rays from `from`) must agree.
