@@ -3,12 +3,12 @@
 # started): the fold, the perf steps and the samplers on the real GPU, in one device call.
 # Here, before the call:
 #   bench/pack_gpu.sh build                       # .gpu: the current binaries (gzipped)
-#   mkdir -p .gpu-base/bin; echo COMMIT > .gpu-base/COMMIT
-#   cp <pre-fold build>/tracer/cli/aperture .gpu-base/bin/aperture; gzip .gpu-base/bin/aperture
+#   mkdir -p .gpu-base/bin; echo COMMIT > .gpu-base/COMMIT       # optional: a base build to
+#   cp <base build>/tracer/cli/aperture .gpu-base/bin/aperture; gzip .gpu-base/bin/aperture
 #   g++ -O2 -std=c++17 ../shared/reference/ceiling/host.cpp -o .gpu-base/ceiling_host -lvulkan \
 #       -static-libstdc++ -static-libgcc
 #   glslangValidator -V ../shared/reference/ceiling/pt.comp -o .gpu-base/pt.spv
-#   (list /.gpu-base/ in .git/info/exclude, carry .gpu and .gpu-base)
+#   (.gpu and .gpu-base are in .gitignore; carry both)
 # There: bash bench/gpu_fold_session.sh; results in $OUT: throughput.txt (base vs new megakernel,
 # the wavefront, the ceiling; interleaved), ceiling.json (BM_CeilingRatio), fold.json (every
 # aperture_wavefront_bench row, GPU time), samplers.csv (relMSE per sampler x light sampling
@@ -17,11 +17,17 @@ set -uo pipefail
 out=${OUT:-/tmp/out}; mkdir -p "$out"
 exec > >(tee "$out/log.txt") 2>&1
 here=$PWD
-for f in .gpu/bin/*.gz .gpu-base/bin/*.gz; do gunzip -f "$f"; done
-chmod +x .gpu/bin/* .gpu-base/bin/* .gpu-base/ceiling_host
-cp .gpu-base/bin/aperture .gpu/bin/aperture_base
+for f in .gpu/bin/*.gz .gpu-base/bin/*.gz; do [ -e "$f" ] && gunzip -f "$f"; done
+chmod +x .gpu/bin/* .gpu-base/ceiling_host
 cp .gpu-base/ceiling_host .gpu/bin/ceiling_host
-echo "base $(cat .gpu-base/COMMIT) new $(cat .gpu/COMMIT)"
+# The base binary is optional: without it the call measures the new build alone (no before /
+# after rows, no bit-identity section).
+versions=aperture
+if [ -e .gpu-base/bin/aperture ]; then
+  chmod +x .gpu-base/bin/aperture; cp .gpu-base/bin/aperture .gpu/bin/aperture_base
+  versions="aperture_base aperture"
+fi
+echo "base $(cat .gpu-base/COMMIT 2>/dev/null || echo none) new $(cat .gpu/COMMIT)"
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader; date -u
 export APERTURE_CACHE_DIR=$(mktemp -d)
 run=.gpu/run.sh
@@ -36,7 +42,7 @@ cap() { local left=$(( end - $(date +%s) - 5 )); [ "$left" -lt "$1" ] && echo $(
 echo "== throughput: sample 800x800 depth 8 1024 spp, interleaved, + ceiling"
 for i in 1 2 3; do
   for k in baked specialized generic; do
-    for v in aperture_base aperture; do
+    for v in $versions; do
       timeout $(cap 40) $run $v render $s --spp 1024 --seed $i --kernel $k --quiet -o /tmp/t.exr --stats /tmp/t.json &&
         echo "$v $k $(grep -o '"samples_per_second": [0-9.e+]*' /tmp/t.json) $(grep -o '"gpu_seconds": [0-9.e+]*' /tmp/t.json)" >> "$out/throughput.txt"
     done
@@ -73,8 +79,10 @@ echo "== fold bench (GPU time)"
 APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=16 timeout $(cap 200) $run aperture_wavefront_bench \
   --benchmark_out="$out/fold.json" --benchmark_out_format=json --benchmark_repetitions=2 \
   --benchmark_min_time=0.05 2>&1 | grep -E "median" | awk '{print $1, $2, $3, $NF}'
-echo "== bit identity (megakernel, before vs after)"
-timeout $(cap 120) bash validation/bit_identity.sh /tmp/before /tmp/after | tail -27
+if [ "$versions" != aperture ]; then
+  echo "== bit identity (megakernel, before vs after)"
+  timeout $(cap 120) bash validation/bit_identity.sh /tmp/before /tmp/after | tail -27
+fi
 echo "== tests"
 for t in wavefront_tests megakernel_tests integrator_tests render_tests validation_glsl_tests; do
   echo "-- $t"; timeout $(cap 80) $run $t --gtest_brief=1 2>&1 | tail -8
