@@ -4,7 +4,6 @@
 #include <bit>
 #include <cmath>
 #include <glm/gtc/matrix_access.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -152,16 +151,6 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame, MotionBlur motion) {
     return BuildGpuScene(scene, frame, LoadSceneMeshes(scene), motion);
 }
 
-glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& f, const glm::dvec3& origin) {
-    // T * Rx * Ry * Rz * S as in ObjectToWorld, in double, with the shift folded into T so
-    // that a scene far from the origin loses no precision before it reaches float.
-    glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(f.translate) - origin);
-    m = glm::rotate(m, glm::radians(double(f.rotateDeg.x)), glm::dvec3(1, 0, 0));
-    m = glm::rotate(m, glm::radians(double(f.rotateDeg.y)), glm::dvec3(0, 1, 0));
-    m = glm::rotate(m, glm::radians(double(f.rotateDeg.z)), glm::dvec3(0, 0, 1));
-    return glm::scale(m, glm::dvec3(f.scale));
-}
-
 GpuSceneData BuildGpuScene(const Scene& scene, int frame,
                            std::shared_ptr<const MeshGeometry> meshes, MotionBlur motion) {
     GpuSceneData data;
@@ -180,7 +169,7 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame,
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& obj = scene.objects[i];
         const int mesh = obj.type == ShapeType::Mesh ? data.meshes->objectMesh.at(i) : -1;
-        const glm::dmat4 toWorldExact = ShiftedObjectToWorld(obj.FrameAt(frame), data.origin);
+        const glm::dmat4 toWorldExact = ObjectToWorldExact(obj.FrameAt(frame), data.origin);
         const glm::mat4 toWorld(toWorldExact);
         const uint32_t type =
             mesh >= 0 ? gpu::kShapeMesh

@@ -45,9 +45,6 @@ struct GpuSceneData {
     size_t Bytes() const;
 };
 
-/// Object-to-world of a keyframe in double precision, with `origin` moved to (0, 0, 0).
-glm::dmat4 ShiftedObjectToWorld(const ObjectFrame& frame, const glm::dvec3& origin);
-
 /// Shapes and emitters at camera frame `frame`, with `meshes` from LoadSceneMeshes(scene).
 /// With motion blur, lights keep frame F's choice probabilities (the densities follow the shapes).
 GpuSceneData BuildGpuScene(const Scene& scene, int frame,

@@ -86,7 +86,18 @@ struct Scene {
     int repeatedWarnings = 0;           // repeats not in `warnings` (counted in its notes)
 };
 
-/// Object-to-world matrix T * Rx * Ry * Rz * S (angles in degrees).
+/// sin and cos of an angle in degrees; exactly 0 and +-1 at multiples of 90 degrees.
+glm::dvec2 SinCosDegrees(double deg);
+
+/// Rx * Ry * Rz (angles in degrees), exact at quarter turns.
+glm::dmat4 RotationXyzDegrees(const glm::dvec3& deg);
+
+/// Object-to-world matrix T * Rx * Ry * Rz * S (angles in degrees), in double, with `origin`
+/// subtracted from the translation (so a scene far from the origin loses no precision before
+/// it reaches float).
+glm::dmat4 ObjectToWorldExact(const ObjectFrame& frame, const glm::dvec3& origin);
+
+/// ObjectToWorldExact about the world origin, in float.
 glm::mat4 ObjectToWorld(const ObjectFrame& frame);
 
 }  // namespace aperture

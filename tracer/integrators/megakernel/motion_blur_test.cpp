@@ -391,7 +391,7 @@ TEST(MotionBlur, TopLevelBoundsHoldEveryShapeThroughTheShutter) {
                 f.translate = glm::mix(f0.translate, f1.translate, t);
                 f.rotateDeg = glm::mix(f0.rotateDeg, f1.rotateDeg, t);
                 f.scale = glm::mix(f0.scale, f1.scale, t);
-                const glm::dmat4 m = ShiftedObjectToWorld(f, data.origin);
+                const glm::dmat4 m = ObjectToWorldExact(f, data.origin);
                 for (int c = 0; c < 8; ++c) {
                     const glm::dvec3 corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5,
                                             c & 4 ? 0.5 : -0.5);
