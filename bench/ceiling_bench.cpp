@@ -13,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -114,6 +115,8 @@ public:
         return timer_.Supported() ? timer_.Seconds() : wall;
     }
 
+    std::vector<vk::PipelineStatistic> PipelineStatistics() const { return pipeline_.Statistics(); }
+
 private:
     vk::Context& ctx_;
     uint32_t width_, height_;
@@ -121,6 +124,18 @@ private:
     vk::Buffer accum_, rays_;
     vk::GpuTimer timer_;
 };
+
+// The driver's statistics of both kernels as counters ("aperture_register_count", ...), where
+// the device reports them (vk::ComputePipeline::Statistics): register pressure beside the rate.
+void AddStatisticCounters(benchmark::State& state, const std::string& prefix,
+                          const std::vector<vk::PipelineStatistic>& stats) {
+    for (const vk::PipelineStatistic& s : stats) {
+        std::string name = prefix;
+        for (char c : s.name)
+            name += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '_';
+        state.counters[name] = s.value;
+    }
+}
 
 // One iteration: `spp` samples per pixel of the ceiling, then of Aperture's megakernel on
 // `scene` with the default choices (--kernel auto, --geometry auto, --regenerate auto), the
@@ -148,6 +163,8 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
     RenderSettings warmUp{
         .width = res, .height = res, .spp = 1, .seed = 0xffffffffu, .maxDepth = depth};
     tracer.Render(warmUp, camera, {}, nullptr, nullptr);
+    AddStatisticCounters(state, "ceiling_", ceiling.PipelineStatistics());
+    AddStatisticCounters(state, "aperture_", tracer.PipelineStatistics(warmUp, camera));
     state.SetLabel(tracer.VariantFor(warmUp, camera).Name());
     double ceilingSeconds = 0.0, apertureSeconds = 0.0;
     uint64_t ceilingRays = 0, apertureRays = 0;

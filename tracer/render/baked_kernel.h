@@ -6,6 +6,8 @@
 // run time with the scene's arrays as constants, and cached by a hash of the generated source.
 #pragma once
 
+#include <volk.h>
+
 #include <cstdint>
 #include <span>
 #include <string>
@@ -23,11 +25,17 @@ inline constexpr size_t kMaxBakedShapes = 64;
 // selects instead of read from its buffer at a per-lane index (a gather on lavapipe).
 inline constexpr size_t kMaxSelectedRecords = 16;
 
+/// Whether the selects pay on this kind of device: on CPU devices (lavapipe) a per-lane buffer
+/// read is a gather of every field; a GPU reads the record through its cache, while the
+/// selects cost it an instruction per field and shape (bench/NOTES.md, 2026-12-22).
+bool RecordSelectsPay(VkPhysicalDeviceType device);
+
 /// Whether the scene can be baked; if not, `why` says what prevents it.
 bool CanBake(const GpuSceneData& scene, std::string* why = nullptr);
 
-/// The GLSL that declares the scene's constants (the generated "baked_scene.glsl").
-std::string BakedSceneGlsl(const GpuSceneData& scene);
+/// The GLSL that declares the scene's constants (the generated "baked_scene.glsl"), with the
+/// hit's records by selects where `recordSelects` and the scene is small enough.
+std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects = true);
 
 /// The generated "baked_emitters.glsl" (included by shaders/lib/emitters.glsl): a scene with a
 /// single cube or sphere emitter gets its record and its shape's as constants, so that light
@@ -41,6 +49,7 @@ std::string BakedEmittersGlsl(const GpuSceneData& scene);
 /// ~/.cache/aperture) by a hash of the generated source and of every embedded file it may
 /// include; `compileSeconds` gets 0 for a cache hit.
 std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, std::span<const EmbeddedFile> sources,
-                                  const std::string& main, double* compileSeconds = nullptr);
+                                  const std::string& main, double* compileSeconds = nullptr,
+                                  bool recordSelects = true);
 
 }  // namespace aperture

@@ -54,6 +54,14 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const std::string manyGlsl = BakedSceneGlsl(many);
     EXPECT_EQ(manyGlsl.find("APERTURE_BAKED_SHAPE_RECORDS"), std::string::npos);
     EXPECT_EQ(manyGlsl.find("APERTURE_BAKED_MATERIAL_RECORDS"), std::string::npos);
+    // Nor on a GPU, which reads the record through its cache (RecordSelectsPay).
+    const std::string loadsGlsl = BakedSceneGlsl(scene, false);
+    EXPECT_EQ(loadsGlsl.find("APERTURE_BAKED_SHAPE_RECORDS"), std::string::npos);
+    EXPECT_EQ(loadsGlsl.find("APERTURE_BAKED_MATERIAL_RECORDS"), std::string::npos);
+    EXPECT_NE(loadsGlsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
+    EXPECT_TRUE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_CPU));
+    EXPECT_FALSE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
+    EXPECT_FALSE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU));
     EXPECT_NE(
         glsl.find("if (i == " + std::to_string(scene.shapes.size() - 1) + "u) s = " + last + ";"),
         std::string::npos);

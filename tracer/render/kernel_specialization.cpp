@@ -71,10 +71,11 @@ SpecializationValues KernelSpecialization::Values(const KernelVariant& variant) 
 }
 
 std::vector<uint32_t> KernelSpecialization::BakedSpirv(std::span<const EmbeddedFile> sources,
-                                                       const std::string& source) const {
+                                                       const std::string& source,
+                                                       bool recordSelects) const {
     if (!bakeScene_)
         throw std::logic_error("BakedSpirv: cannot bake this scene: " + cannotBake_);
-    return BakedKernel(*bakeScene_, sources, source);
+    return BakedKernel(*bakeScene_, sources, source, nullptr, recordSelects);
 }
 
 }  // namespace aperture

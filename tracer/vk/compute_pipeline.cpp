@@ -64,6 +64,9 @@ ComputePipeline::ComputePipeline(Context& ctx, std::span<const uint32_t> spirv,
     };
     const VkComputePipelineCreateInfo pipelineInfo{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+        .flags = ctx.ReportsPipelineStatistics()
+                     ? VkPipelineCreateFlags(VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR)
+                     : 0u,
         .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                   .stage = VK_SHADER_STAGE_COMPUTE_BIT,
                   .module = module,
@@ -136,6 +139,53 @@ void ComputePipeline::Dispatch(VkCommandBuffer cmd, const void* pushConstants, u
                            pushConstants);
     }
     vkCmdDispatch(cmd, groupsX, groupsY, 1);
+}
+
+std::vector<PipelineStatistic> ComputePipeline::Statistics() const {
+    std::vector<PipelineStatistic> result;
+    if (!ctx_.ReportsPipelineStatistics())
+        return result;
+    const VkPipelineInfoKHR pipelineInfo{.sType = VK_STRUCTURE_TYPE_PIPELINE_INFO_KHR,
+                                         .pipeline = pipeline_};
+    uint32_t executables = 0;
+    VK_CHECK(
+        vkGetPipelineExecutablePropertiesKHR(ctx_.Device(), &pipelineInfo, &executables, nullptr));
+    std::vector<VkPipelineExecutablePropertiesKHR> props(
+        executables, {.sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_PROPERTIES_KHR});
+    VK_CHECK(vkGetPipelineExecutablePropertiesKHR(ctx_.Device(), &pipelineInfo, &executables,
+                                                  props.data()));
+    for (uint32_t e = 0; e < executables; ++e) {
+        const VkPipelineExecutableInfoKHR info{
+            .sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_INFO_KHR,
+            .pipeline = pipeline_,
+            .executableIndex = e};
+        uint32_t count = 0;
+        VK_CHECK(vkGetPipelineExecutableStatisticsKHR(ctx_.Device(), &info, &count, nullptr));
+        std::vector<VkPipelineExecutableStatisticKHR> stats(
+            count, {.sType = VK_STRUCTURE_TYPE_PIPELINE_EXECUTABLE_STATISTIC_KHR});
+        VK_CHECK(vkGetPipelineExecutableStatisticsKHR(ctx_.Device(), &info, &count, stats.data()));
+        for (const VkPipelineExecutableStatisticKHR& s : stats) {
+            double value = 0.0;
+            switch (s.format) {
+                case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_BOOL32_KHR:
+                    value = s.value.b32 ? 1.0 : 0.0;
+                    break;
+                case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_INT64_KHR:
+                    value = double(s.value.i64);
+                    break;
+                case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_UINT64_KHR:
+                    value = double(s.value.u64);
+                    break;
+                case VK_PIPELINE_EXECUTABLE_STATISTIC_FORMAT_FLOAT64_KHR:
+                    value = s.value.f64;
+                    break;
+                default:
+                    continue;
+            }
+            result.push_back({.executable = props[e].name, .name = s.name, .value = value});
+        }
+    }
+    return result;
 }
 
 }  // namespace aperture::vk

@@ -7,11 +7,19 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "tracer/vk/context.h"
 
 namespace aperture::vk {
+
+/// One statistic the driver reports for a compiled pipeline (e.g. NVIDIA's "Register Count").
+struct PipelineStatistic {
+    std::string executable;  // the driver's name for the compiled stage
+    std::string name;
+    double value = 0.0;  // booleans as 0 and 1
+};
 
 class ComputePipeline {
 public:
@@ -30,6 +38,10 @@ public:
     /// Binds pipeline and descriptor set, pushes constants and dispatches.
     void Dispatch(VkCommandBuffer cmd, const void* pushConstants, uint32_t groupsX,
                   uint32_t groupsY) const;
+
+    /// What the driver reports of the compiled pipeline; empty where the device does not
+    /// (Context::ReportsPipelineStatistics; lavapipe of Mesa 22.3 does not).
+    std::vector<PipelineStatistic> Statistics() const;
 
 private:
     VkDescriptorType DescriptorType(uint32_t binding) const;

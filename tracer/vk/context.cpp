@@ -138,6 +138,18 @@ const DeviceInfo& PickDevice(const std::vector<DeviceInfo>& devices, const std::
     throw std::runtime_error("no Vulkan device matches '" + selector + "'; devices:" + list);
 }
 
+bool HasDeviceExtension(VkPhysicalDevice device, const char* name) {
+    uint32_t count = 0;
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
+    std::vector<VkExtensionProperties> extensions(count);
+    VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()));
+    for (const VkExtensionProperties& e : extensions) {
+        if (std::string(e.extensionName) == name)
+            return true;
+    }
+    return false;
+}
+
 uint32_t FindComputeQueueFamily(VkPhysicalDevice device, uint32_t* timestampValidBits) {
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
@@ -246,10 +258,24 @@ std::unique_ptr<Context> Context::Create(const ContextOptions& options) {
         .queueCount = 1,
         .pQueuePriorities = &priority,
     };
+    // Pipeline statistics cost nothing until asked for, and tell register pressure on a GPU.
+    const char* statisticsExtension = VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME;
+    VkPhysicalDevicePipelineExecutablePropertiesFeaturesKHR statisticsFeature{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PIPELINE_EXECUTABLE_PROPERTIES_FEATURES_KHR};
+    if (HasDeviceExtension(ctx->info_.handle, statisticsExtension)) {
+        VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2,
+                                           .pNext = &statisticsFeature};
+        vkGetPhysicalDeviceFeatures2(ctx->info_.handle, &features);
+        ctx->pipelineStatistics_ = statisticsFeature.pipelineExecutableInfo == VK_TRUE;
+    }
+    statisticsFeature.pNext = nullptr;
     const VkDeviceCreateInfo deviceInfo{
         .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
+        .pNext = ctx->pipelineStatistics_ ? &statisticsFeature : nullptr,
         .queueCreateInfoCount = 1,
         .pQueueCreateInfos = &queue,
+        .enabledExtensionCount = ctx->pipelineStatistics_ ? 1u : 0u,
+        .ppEnabledExtensionNames = &statisticsExtension,
     };
     VK_CHECK(vkCreateDevice(ctx->info_.handle, &deviceInfo, nullptr, &ctx->device_));
     volkLoadDevice(ctx->device_);

@@ -48,6 +48,9 @@ public:
     VkQueue Queue() const { return queue_; }
     /// Valid bits of the compute queue's timestamps (0: no timestamps).
     uint32_t TimestampValidBits() const { return timestampValidBits_; }
+    /// Whether the driver reports its compiled pipelines' statistics (registers, spills:
+    /// VK_KHR_pipeline_executable_properties, enabled when the device has it).
+    bool ReportsPipelineStatistics() const { return pipelineStatistics_; }
 
     /// A memory type index with all `required` property bits among `typeBits`, or -1.
     int FindMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -70,6 +73,7 @@ private:
     VkDevice device_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     uint32_t timestampValidBits_ = 0;
+    bool pipelineStatistics_ = false;
     VkQueue queue_ = VK_NULL_HANDLE;
     VkCommandPool commandPool_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;

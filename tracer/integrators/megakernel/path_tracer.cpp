@@ -8,6 +8,7 @@
 #include "shaders/megakernel_glsl_sources.h"
 #include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
+#include "tracer/render/baked_kernel.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
@@ -62,6 +63,11 @@ KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis&
                                s.lightSampling);
 }
 
+std::vector<vk::PipelineStatistic> PathTracer::PipelineStatistics(const RenderSettings& s,
+                                                                  const CameraBasis& camera) {
+    return PipelineFor(VariantFor(s, camera)).Statistics();
+}
+
 vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     for (auto& [v, pipeline] : pipelines_) {
         if (v == variant)
@@ -70,7 +76,8 @@ vk::ComputePipeline& PathTracer::PipelineFor(const KernelVariant& variant) {
     const SpecializationValues values = kernels_.Values(variant);
     std::vector<uint32_t> baked;
     if (variant.kind == KernelChoice::Baked)
-        baked = kernels_.BakedSpirv(shaders::kMegakernelGlslSources, "path_trace.comp");
+        baked = kernels_.BakedSpirv(shaders::kMegakernelGlslSources, "path_trace.comp",
+                                    RecordSelectsPay(ctx_.Info().type));
     const std::span<const uint32_t> spirv =
         baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
     pipelines_.emplace_back(

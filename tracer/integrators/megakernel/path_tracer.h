@@ -37,6 +37,11 @@ public:
     /// Why this scene cannot use `placement` on this device (empty: it can).
     std::string GeometryMisfit(GeometryPlacement placement) const;
 
+    /// What the driver reports of the pipeline Render uses for these settings (registers,
+    /// spills on NVIDIA); empty where the device does not report (vk::ComputePipeline).
+    std::vector<vk::PipelineStatistic> PipelineStatistics(const RenderSettings& settings,
+                                                          const CameraBasis& camera);
+
     /// Renders one image. Stops early, after the current batch, when *stop becomes true.
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop, RenderStats* stats);

@@ -278,6 +278,31 @@ TEST(PathTracer, CountsPathsRaysAndDepth) {
     EXPECT_LT(r.stats.rays, 3 * samples);
 }
 
+TEST(PathTracer, PipelineStatisticsAreTheDriversWhereItReportsThem) {
+    const Scene scene =
+        ParseSceneText(Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20"),
+                       "test.txt", ".");
+    vk::Context& ctx = vk::DefaultContext();
+    PathTracer tracer(ctx, BuildGpuScene(scene, 0));
+    const RenderSettings s{.width = 8, .height = 8, .spp = 1, .maxDepth = 2};
+    const std::vector<vk::PipelineStatistic> stats =
+        tracer.PipelineStatistics(s, ComputeCameraBasis(scene.camera, 0, 8, 8));
+    if (!ctx.ReportsPipelineStatistics()) {
+        // lavapipe of Mesa 22.3 has no VK_KHR_pipeline_executable_properties.
+        EXPECT_TRUE(stats.empty());
+        return;
+    }
+    ASSERT_FALSE(stats.empty());
+    bool anyPositive = false;
+    for (const vk::PipelineStatistic& stat : stats) {
+        std::printf("%s: %s = %g\n", stat.executable.c_str(), stat.name.c_str(), stat.value);
+        EXPECT_TRUE(std::isfinite(stat.value)) << stat.name;
+        EXPECT_FALSE(stat.name.empty());
+        anyPositive |= stat.value > 0.0;
+    }
+    EXPECT_TRUE(anyPositive);  // a compiled kernel has instructions and registers
+}
+
 }  // namespace
 }  // namespace aperture
 

@@ -21,6 +21,7 @@
 #include "shaders/wf_shade_spv.h"
 #include "shaders/wf_sort_spv.h"
 #include "tracer/integrators/wavefront/wf_types.h"
+#include "tracer/render/baked_kernel.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
@@ -241,11 +242,12 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     p->setup = make(Spirv(kWfSetupSpv));
     p->generate = make(Spirv(kWfGenerateSpv));
     // The baked scene's loops replace the one-leaf loop in extend and in shade's shadow ray.
+    const bool selects = RecordSelectsPay(ctx_.Info().type);
     const std::vector<uint32_t> extend =
-        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_extend.comp")
+        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_extend.comp", selects)
               : std::vector<uint32_t>{};
     const std::vector<uint32_t> shade =
-        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_shade.comp")
+        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_shade.comp", selects)
               : std::vector<uint32_t>{};
     p->extend = make(baked    ? std::span<const uint32_t>(extend)
                      : meshes ? Spirv(kWfExtendMeshesSpv)
