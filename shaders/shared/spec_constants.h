@@ -44,7 +44,10 @@ APERTURE_CONST kSpecScanPhase = 17;
 // a mask, so a run-time choice made every path pay for the Sobol and stratified code (3x).
 APERTURE_CONST kSpecSampler = 18;
 APERTURE_CONST kSpecLightSampling = 19;
-APERTURE_CONST kSpecCount = 20;
+// Where the run's counters gather before they reach the buffer (lib/sample_accumulation.glsl):
+// 1 in shared memory, behind barriers (GPUs); 0 in each invocation, by subgroup sums (CPUs).
+APERTURE_CONST kSpecWorkgroupCounters = 20;
+APERTURE_CONST kSpecCount = 21;
 
 #ifdef __cplusplus
 }  // namespace aperture::gpu

@@ -83,7 +83,8 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
         {gpu::kSpecMaterialSort, "kMaterialSort"},
         {gpu::kSpecScanPhase, "kPhase"},
         {gpu::kSpecSampler, "kSamplerKind"},
-        {gpu::kSpecLightSampling, "kLightSamplingKind"}};
+        {gpu::kSpecLightSampling, "kLightSamplingKind"},
+        {gpu::kSpecWorkgroupCounters, "kWorkgroupCounters"}};
     const std::pair<const char*, std::span<const uint32_t>> kernels[] = {
         {"path_trace", Spirv(kPathTraceSpv)},
         {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},
@@ -116,6 +117,9 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
                         gpu::kSpecHasCubeEmitter}) {
         EXPECT_TRUE(shade.count(id) && mega.count(id)) << id;
     }
+    // Both kernels that add samples to the film choose where the counters gather.
+    EXPECT_TRUE(SpecIds(Spirv(kWfAccumulateSpv)).count(gpu::kSpecWorkgroupCounters) &&
+                mega.count(gpu::kSpecWorkgroupCounters));
     EXPECT_EQ(seen.size(), expected.size());  // every declared id is used somewhere
 }
 
@@ -147,7 +151,11 @@ TEST(KernelSpecialization, ValuesCarryTheVariant) {
     EXPECT_EQ(values[gpu::kSpecSharedShapes], 2u);
     EXPECT_EQ(values[gpu::kSpecSharedMaterials], 3u);
     EXPECT_EQ(values[gpu::kSpecRegeneratePaths], 1u);
-    EXPECT_EQ(values[gpu::kSpecCompaction], 0u);  // the wavefront's host sets its own
+    EXPECT_EQ(values[gpu::kSpecCompaction], 0u);         // the wavefront's host sets its own
+    EXPECT_EQ(values[gpu::kSpecWorkgroupCounters], 1u);  // the variant's default
+    KernelVariant cpu = v;
+    cpu.workgroupCounters = false;
+    EXPECT_EQ(k.Values(cpu)[gpu::kSpecWorkgroupCounters], 0u);
     const SpecializationValues generic = k.Values(
         k.VariantFor(KernelChoice::Generic, GeometryPlacement::Storage, false, camera, limits));
     for (uint32_t id = gpu::kSpecHasMirror; id <= gpu::kSpecHasThinLens; ++id)
@@ -180,6 +188,9 @@ TEST(KernelSpecialization, BothIntegratorsPickTheSameBuild) {
                          .regenerate = RegenerateChoice::Off};
         const KernelVariant m = mega.VariantFor(s, camera), w = wave.VariantFor(s, camera);
         EXPECT_EQ(m, w) << KernelChoiceName(kernel);
+        // Counters behind barriers on GPUs only (WorkgroupCountersPay).
+        EXPECT_EQ(m.workgroupCounters,
+                  vk::DefaultContext().Info().type != VK_PHYSICAL_DEVICE_TYPE_CPU);
     }
     EXPECT_EQ(wave.VariantFor({.kernel = KernelChoice::Auto}, camera).kind, KernelChoice::Baked);
 }

@@ -71,6 +71,10 @@ bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint
     return device != VK_PHYSICAL_DEVICE_TYPE_CPU && maxDepth >= 4;
 }
 
+bool WorkgroupCountersPay(VkPhysicalDeviceType device) {
+    return device != VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
 std::string KernelVariant::Name() const {
     if (kind == KernelChoice::Generic)
         return "generic";

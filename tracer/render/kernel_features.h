@@ -58,6 +58,11 @@ RegenerateChoice ParseRegenerateChoice(const std::string& text);
 /// Whether `choice` turns regeneration on for a device of this type at this max depth.
 bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth);
 
+/// Whether the counters should gather in shared memory behind barriers on this device
+/// (kSpecWorkgroupCounters): on GPUs; not on CPU devices, where a barrier costs lavapipe
+/// 8-10% of the megakernel's time and subgroup sums need none (lib/sample_accumulation.glsl).
+bool WorkgroupCountersPay(VkPhysicalDeviceType device);
+
 /// The pipeline a render runs: how it is built and with which features.
 struct KernelVariant {
     KernelChoice kind = KernelChoice::Generic;  // never Auto
@@ -67,6 +72,7 @@ struct KernelVariant {
     bool regeneratePaths = false;                      // RegenerateChoice resolved for the device
     uint32_t sampler = gpu::kSamplerIndependent;       // --sampler: kSampler*
     uint32_t lightSampling = gpu::kLightSamplingArea;  // --light-sampling: kLightSampling*
+    bool workgroupCounters = true;                     // WorkgroupCountersPay of the device
     /// "generic", "specialized glass+medium", "baked glass+medium" (without the placement).
     std::string Name() const;
     bool operator==(const KernelVariant&) const = default;

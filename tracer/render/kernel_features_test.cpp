@@ -73,5 +73,13 @@ TEST(KernelFeatures, SampleSceneIsDiffuseOnly) {
     EXPECT_FALSE(f.medium);
 }
 
+// Counters behind barriers only where they pay: not on CPU devices (lavapipe).
+TEST(KernelFeatures, WorkgroupCountersOnGpusOnly) {
+    EXPECT_FALSE(WorkgroupCountersPay(VK_PHYSICAL_DEVICE_TYPE_CPU));
+    EXPECT_TRUE(WorkgroupCountersPay(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
+    EXPECT_TRUE(WorkgroupCountersPay(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU));
+    EXPECT_TRUE(KernelVariant{}.workgroupCounters);  // the default is the GPUs' choice
+}
+
 }  // namespace
 }  // namespace aperture

@@ -28,8 +28,6 @@ layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
 // end before the next.
 layout(constant_id = kSpecRegeneratePaths) const bool kRegeneratePaths = false;
 
-shared uint sRays;
-
 // One vertex of the path; false when the path has ended (its estimate is then st.radiance).
 bool Bounce(inout PathState st, inout uint rays) {
     SceneHit hit = TraceNearest(st.origin, st.dir);
@@ -39,10 +37,9 @@ bool Bounce(inout PathState st, inout uint rays) {
 
 void main() {
     uint local = gl_LocalInvocationIndex;
-    if (local == 0u) sRays = 0u;
     ClearWorkgroupCounters(local);
-    StageGeometry(local);  // --geometry shared; the barrier below covers it
-    barrier();
+    StageGeometry(local);  // --geometry shared; the wait below covers it
+    WaitForWorkgroup(kGeometryPlacement == kPlacementShared);
 
     uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x < pc.image.x && pixel.y < pc.image.y) {
@@ -72,10 +69,8 @@ void main() {
         }
         filmSum[pixelIndex] = sum;
         filmSumSq[pixelIndex] = sumSq;
-        atomicAdd(sRays, rays);
-        if (nonFinite > 0u) atomicAdd(sNonFinite, nonFinite);
+        CountInvocation(rays, nonFinite);
     }
-    barrier();
-    if (local == 0u) atomicAdd(counters.rays, sRays);
+    WaitForWorkgroup(false);
     FlushWorkgroupCounters(local);
 }

@@ -59,8 +59,10 @@ std::string PathTracer::GeometryMisfit(GeometryPlacement placement) const {
 
 KernelVariant PathTracer::VariantFor(const RenderSettings& s, const CameraBasis& camera) const {
     const bool regenerate = RegeneratesPaths(s.regenerate, ctx_.Info().type, s.maxDepth);
-    return kernels_.VariantFor(s.kernel, s.geometry, regenerate, camera, ctx_.Limits(), s.sampler,
-                               s.lightSampling);
+    KernelVariant v = kernels_.VariantFor(s.kernel, s.geometry, regenerate, camera, ctx_.Limits(),
+                                          s.sampler, s.lightSampling);
+    v.workgroupCounters = WorkgroupCountersPay(ctx_.Info().type);
+    return v;
 }
 
 std::vector<vk::PipelineStatistic> PathTracer::PipelineStatistics(const RenderSettings& s,

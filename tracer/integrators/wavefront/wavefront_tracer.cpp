@@ -206,8 +206,10 @@ void WavefrontTracer::SetMaterialSort(uint32_t sort) {
 
 KernelVariant WavefrontTracer::VariantFor(const RenderSettings& s,
                                           const CameraBasis& camera) const {
-    return kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits(), s.sampler,
-                               s.lightSampling);
+    KernelVariant v = kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits(),
+                                          s.sampler, s.lightSampling);
+    v.workgroupCounters = WorkgroupCountersPay(ctx_.Info().type);
+    return v;
 }
 
 WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key) {

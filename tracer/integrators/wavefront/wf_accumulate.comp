@@ -14,7 +14,7 @@ layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
 void main() {
     uint local = gl_LocalInvocationIndex;
     ClearWorkgroupCounters(local);
-    barrier();
+    WaitForWorkgroup(false);
     uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x < pc.image.x && pixel.y < pc.image.y) {
         uint pixels = pc.image.x * pc.image.y;
@@ -29,8 +29,8 @@ void main() {
         }
         filmSum[pixelIndex] = sum;
         filmSumSq[pixelIndex] = sumSq;
-        if (nonFinite > 0u) atomicAdd(sNonFinite, nonFinite);
+        CountInvocation(0u, nonFinite);
     }
-    barrier();
+    WaitForWorkgroup(false);
     FlushWorkgroupCounters(local);
 }
