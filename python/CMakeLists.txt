@@ -28,6 +28,8 @@ endfunction()
 aperture_pytest(python_images test_images.py 120)
 # Stacking of Mitsuba runs into the stored references (validation/references/README.md).
 aperture_pytest(references_stack_runs references/test_stack_runs.py 120)
+# A Mitsuba install whose symbolic links were flattened (the shared one, 2026-12-22) is repaired.
+aperture_pytest(references_mitsuba_install references/test_mitsuba_install.py 60)
 foreach(t expfile metrics report flag_check)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()

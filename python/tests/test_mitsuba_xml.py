@@ -42,6 +42,7 @@ import pytest
 
 from aperture_tools import REPOSITORY_ROOT as ROOT
 from aperture_tools.images import read_pfm
+from aperture_tools.references.mitsuba_install import usable_launcher
 PLUGINS = {
     "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}},
     "sensor": {"perspective": {"fov", "fov_axis", "to_world"},
@@ -163,6 +164,7 @@ def find_mitsuba():
     p = env or os.path.join(ROOT, "..", "shared", "tools", "mitsuba3", "mitsuba.sh")
     if not os.path.exists(p):
         return None, "no Mitsuba 3 at %s (set APERTURE_MITSUBA to its mitsuba.sh)" % p
+    p = usable_launcher(p)  # a copy that lost its symbolic links is repaired
     r = subprocess.run([p, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if "Mitsuba version" not in r.stdout:
         return None, "%s does not start: %s" % (p, r.stdout.strip()[-300:])

@@ -21,6 +21,7 @@ import time
 
 from aperture_tools import REPOSITORY_ROOT as ROOT
 from aperture_tools.references import stack_runs
+from aperture_tools.references.mitsuba_install import usable_launcher
 
 
 def default_binary(name):
@@ -34,8 +35,9 @@ def default_binary(name):
 def find_mitsuba():
     env = os.environ.get("APERTURE_MITSUBA")
     if env:
-        return env
-    return os.path.normpath(os.path.join(ROOT, "..", "shared", "tools", "mitsuba3", "mitsuba.sh"))
+        return usable_launcher(env)
+    return usable_launcher(
+        os.path.normpath(os.path.join(ROOT, "..", "shared", "tools", "mitsuba3", "mitsuba.sh")))
 
 
 def run(cmd, **kw):
