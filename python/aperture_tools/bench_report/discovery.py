@@ -2,11 +2,13 @@
 name holds a date, or a file on its own), parse each by its name, and say what a run was measured
 on and when."""
 
+import json
 import os
 import re
 
 from .formatting import DATE_RE, InputError, display_path
-from .parsers import parse_gbench, parse_jsonl, parse_pairs_txt, parse_time_error_csv, read_text
+from .parsers import (TIME_ERROR_HEADER, parse_gbench, parse_jsonl, parse_pairs_txt,
+                      parse_time_error_csv, read_text)
 
 
 class Run:
@@ -61,6 +63,23 @@ def classify(path):
     return None
 
 
+def another_kind(kind, text):
+    """Whether a whole file of this extension is plainly some other record: a JSON document
+    that is not Google Benchmark output (a render's --stats file), or a CSV with another header
+    (an experiment's results, a sampler table). Those are listed as not parsed; a cut-off or
+    damaged benchmark file is still an error."""
+    if kind == "gbench":
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError:
+            return False
+        return not (isinstance(data, dict) and "benchmarks" in data)
+    if kind == "time_error":
+        first = next((l for l in text.splitlines() if l.strip()), "")
+        return [c.strip() for c in first.split(",")] != TIME_ERROR_HEADER
+    return False
+
+
 def run_id_for(path):
     parent = os.path.dirname(os.path.abspath(path))
     if DATE_RE.search(os.path.basename(parent)):
@@ -105,6 +124,9 @@ def discover(inputs):
             run.skipped.append(shown)
             continue
         text = read_text(path)
+        if another_kind(kind, text):
+            run.skipped.append(shown)
+            continue
         if kind == "gbench":
             run.files.append(("gbench", shown, parse_gbench(shown, text)))
         elif kind == "jsonl":

@@ -165,10 +165,24 @@ def test_corrupt_benchmark_json(tmp_path):
     _expect_error(str(tmp_path), "wavefront.json", r"wavefront\.json:\d+:\d+: not valid Google Benchmark JSON")
 
 
-def test_json_that_is_not_google_benchmark(tmp_path):
+def test_records_of_another_kind_are_listed_as_not_parsed(tmp_path):
+    # A render's --stats file and a CSV with another header (a sampler table) sit beside the
+    # benchmarks in a device run's folder: listed in the runs index, not read as results.
     run = fixtures.write_results(str(tmp_path))
     with open(os.path.join(run, "stats.json"), "w") as f:
         f.write('{"samples_per_second": 1}\n')
+    with open(os.path.join(run, "samplers.csv"), "w") as f:
+        f.write("sampler,light,spp,seconds,rel_mse\nsobol,area,16,0.1,0.2\n")
+    result = run_report(str(tmp_path), "-o", str(tmp_path / "out"))
+    assert result.returncode == 0, result.stderr
+    line = row(read(str(tmp_path / "out" / "report.md")), f"| `{fixtures.RUN}` |")
+    assert "`stats.json`" in line and "`samplers.csv`" in line, line
+
+
+def test_benchmark_json_without_its_array_is_an_error(tmp_path):
+    run = fixtures.write_results(str(tmp_path))
+    with open(os.path.join(run, "stats.json"), "w") as f:
+        f.write('{"context": {}, "benchmarks": 3}\n')
     _expect_error(str(tmp_path), "stats.json", r"no top-level \"benchmarks\" array")
 
 
