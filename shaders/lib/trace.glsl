@@ -6,9 +6,10 @@
 //
 // With APERTURE_BAKED, a small scene compiled in (tracer/render/baked_kernel.cpp):
 // BakedNearest and BakedOccluded test each shape in turn, written out with the shape as a
-// constant, so each transform folds into the code. Only these loops are baked: lookups by a
-// computed index (the hit shape, its material) still read the buffers, since a constant
-// array indexed at run time would be copied into every invocation's private memory.
+// constant, so each transform folds into the code. Lookups by a computed index (the hit
+// shape, its material) are selects of the constants on CPU devices and buffer reads on GPUs
+// (RecordSelectsPay), never a constant array: indexed at run time, one would be copied into
+// every invocation's private memory.
 // Include after lib/scene.glsl.
 #ifndef APERTURE_TRACE_GLSL
 #define APERTURE_TRACE_GLSL

@@ -45,7 +45,8 @@ APERTURE_CONST kSpecScanPhase = 17;
 APERTURE_CONST kSpecSampler = 18;
 APERTURE_CONST kSpecLightSampling = 19;
 // Where the run's counters gather before they reach the buffer (lib/sample_accumulation.glsl):
-// 1 in shared memory, behind barriers (GPUs); 0 in each invocation, by subgroup sums (CPUs).
+// 1 in shared memory, behind barriers (GPUs); 0 added by each invocation itself, with no
+// barrier (CPU devices).
 APERTURE_CONST kSpecWorkgroupCounters = 20;
 APERTURE_CONST kSpecCount = 21;
 

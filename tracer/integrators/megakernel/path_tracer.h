@@ -37,8 +37,8 @@ public:
     /// Why this scene cannot use `placement` on this device (empty: it can).
     std::string GeometryMisfit(GeometryPlacement placement) const;
 
-    /// What the driver reports of the pipeline Render uses for these settings (registers,
-    /// spills on NVIDIA); empty where the device does not report (vk::ComputePipeline).
+    /// What the driver reports of the pipeline Render uses for these settings (registers, stack
+    /// and shared memory on NVIDIA); empty where the device does not report (vk::ComputePipeline).
     std::vector<vk::PipelineStatistic> PipelineStatistics(const RenderSettings& settings,
                                                           const CameraBasis& camera);
 
