@@ -111,8 +111,9 @@ TEST(GlslWarps, FrameFromNormalIsOrthonormalAndRightHanded) {
 
 TEST(GlslWarps, PowerHeuristicValues) {
     static GlslHarness harness(TestKernel::Sampling);
-    const std::vector<glm::vec4> in = {
-        {1, 1, 0, 0}, {3, 1, 0, 0}, {1, 0, 0, 0}, {1e-20f, 1e-20f, 0, 0}};
+    const std::vector<glm::vec4> in = {{1, 1, 0, 0},           {3, 1, 0, 0},     {1, 0, 0, 0},
+                                       {1e-20f, 1e-20f, 0, 0}, {1, 3, 0, 0},     {0, 1, 0, 0},
+                                       {1e-20f, 3e-20f, 0, 0}, {1e-30f, 1, 0, 0}};
     KernelCall call;
     call.mode = gpu::kModePowerHeuristic;
     call.count = uint32_t(in.size());
@@ -122,6 +123,13 @@ TEST(GlslWarps, PowerHeuristicValues) {
     EXPECT_FLOAT_EQ(out[1].x, 0.9f);
     EXPECT_FLOAT_EQ(out[2].x, 1.0f);
     EXPECT_TRUE(std::isfinite(out[3].x)) << "tiny pdfs underflow to 0/0";
+    EXPECT_FLOAT_EQ(out[3].x, 0.5f);
+    EXPECT_FLOAT_EQ(out[4].x, 0.1f);  // the smaller pdf's weight
+    EXPECT_FLOAT_EQ(out[5].x, 0.0f);
+    // Squared, these are denormals that GPUs flush to zero; the ratio keeps the weights.
+    EXPECT_FLOAT_EQ(out[6].x, 0.1f);
+    EXPECT_GE(out[7].x, 0.0f);
+    EXPECT_LT(out[7].x, 1e-30f);
 }
 
 // The megakernel's random stream, seeded as it seeds a path: each of the eight dimensions of

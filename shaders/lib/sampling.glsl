@@ -52,9 +52,13 @@ mat3 FrameFromNormal(vec3 n) {
 }
 
 float PowerHeuristic(float pdfA, float pdfB) {
-    float a = pdfA * pdfA;
-    float b = pdfB * pdfB;
-    return a / (a + b);
+    // pdfA^2 / (pdfA^2 + pdfB^2) through the ratio of the smaller pdf to the larger, which
+    // cannot underflow: squared pdfs under 1e-19 are denormals, which GPUs flush to zero, and
+    // the direct form then gave 0 / 0 (GlslWarps.PowerHeuristicValues on the H100).
+    float r = min(pdfA, pdfB) / max(pdfA, pdfB);
+    float r2 = r * r;
+    float larger = 1.0 / (1.0 + r2);
+    return pdfA >= pdfB ? larger : r2 * larger;
 }
 
 float Luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
