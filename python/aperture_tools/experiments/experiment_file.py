@@ -13,6 +13,8 @@ from ..references import manifest as stored_manifest
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
 # The renderer's --spp ceiling: time-budget jobs pass it with --time-limit.
 MAX_SPP = 1 << 31
+# The most seeds a count may ask for (each seed is a render per budget and variant).
+MAX_SEED_COUNT = 10000
 
 # Flags the runner sets itself: a variant or scene may not set them.
 RESERVED_FLAGS = {"o", "output", "stats", "spp", "time-limit", "seed", "quiet", "frame"}
@@ -296,10 +298,12 @@ class Experiment:
             _err(where + ": [budget]", "give 'spp' and/or 'seconds'")
         seeds = budget.get("seeds", [0])
         if isinstance(seeds, int) and not isinstance(seeds, bool):
-            seeds = list(range(seeds)) if seeds > 0 else None
+            # A count is expanded to 0..n-1, so it is bounded: 2^31 of them hung `experiment list`.
+            seeds = list(range(seeds)) if 0 < seeds <= MAX_SEED_COUNT else None
         if not isinstance(seeds, list) or not seeds or any(
                 isinstance(s, bool) or not isinstance(s, int) or not 0 <= s < 2**32 for s in seeds):
-            _err(where + ": budget.seeds", "must be a list of integers in [0, 2^32) or a positive count")
+            _err(where + ": budget.seeds", "must be a list of integers in [0, 2^32) or a positive "
+                 "count of at most %d" % MAX_SEED_COUNT)
         if len(set(seeds)) != len(seeds):
             _err(where + ": budget.seeds", "seeds repeat")
         self.seeds = seeds

@@ -137,6 +137,7 @@ def test_per_variant_and_command_references(tmp_path):
     ("[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[0]\n", "positive integer"),
     ("[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[2, 2]\n", "repeat"),
     ("[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1]\nseeds=[-1]\n", "seeds"),
+    ("[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1]\nseeds=2147483648\n", "at most 10000"),
     ("[[scene]]\nfile='scene.txt'\nreference={seed=3}\n[variant.a]\n[budget]\nspp=[1]\n", "needs 'spp'"),
     ("[[scene]]\nfile='scene.txt'\nreference={command=['x']}\n[variant.a]\n[budget]\nspp=[1]\n", "{output}"),
     ("[[scene]]\nfile='scene.txt'\n[variant.a]\nres=[1]\n[budget]\nspp=[1]\n", "string, number or boolean"),
