@@ -83,6 +83,25 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
         }
         json.EndArray();
     }
+    if (!stats.stageSeconds.empty()) {
+        // Wavefront: each stage's GPU time, the bytes its kernels name (wavefront_traffic.h)
+        // and the time those bytes need at the device's copy bandwidth (its roofline).
+        json.Field("bandwidth_bytes_per_second", stats.bandwidth);
+        json.Key("stages").BeginArray();
+        for (size_t i = 0; i < stats.stageSeconds.size(); ++i) {
+            const double bytes = i < stats.stageBytes.size() ? stats.stageBytes[i].second : 0.0;
+            json.BeginObject();
+            json.Field("name", stats.stageSeconds[i].first);
+            json.Field("gpu_seconds", stats.stageSeconds[i].second).Field("bytes", bytes);
+            json.Field("roofline_seconds", stats.bandwidth > 0.0 ? bytes / stats.bandwidth : 0.0);
+            json.EndObject();
+        }
+        json.EndArray();
+        json.Key("paths_per_iteration").BeginArray();
+        for (uint64_t n : stats.pathsPerIteration)
+            json.Value(n);
+        json.EndArray();
+    }
     json.Key("paths_alive_per_bounce").BeginArray();
     for (uint64_t n : stats.PathsAlivePerBounce())
         json.Value(n);

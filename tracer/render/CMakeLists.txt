@@ -9,6 +9,7 @@ add_library(aperture_render STATIC
   geometry_placement.cpp
   baked_kernel.cpp
   batching.cpp
+  batch_loop.cpp
   film.cpp
   render_stats.cpp
   integrator.cpp
@@ -25,7 +26,7 @@ if(APERTURE_BUILD_TESTS)
 endif()
 
 aperture_add_test(render_tests
-  SOURCES batching_test.cpp film_test.cpp sampler_choice_test.cpp baked_kernel_test.cpp kernel_features_test.cpp
+  SOURCES batching_test.cpp batch_loop_test.cpp film_test.cpp sampler_choice_test.cpp baked_kernel_test.cpp kernel_features_test.cpp
     geometry_placement_test.cpp
   LIBS aperture_render aperture_test_scenes)
 

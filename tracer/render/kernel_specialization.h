@@ -26,6 +26,7 @@ public:
     explicit KernelSpecialization(const GpuSceneData& scene);
 
     bool HasMeshes() const { return meshes_; }
+    bool HasMotionBlur() const { return motionBlur_ != 0u; }
 
     /// Why this scene cannot use `placement` on a device with these limits (empty: it can).
     std::string GeometryMisfit(GeometryPlacement placement,

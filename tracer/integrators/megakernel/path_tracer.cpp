@@ -9,6 +9,7 @@
 #include "shaders/path_trace_meshes_spv.h"
 #include "shaders/path_trace_spv.h"
 #include "tracer/render/baked_kernel.h"
+#include "tracer/render/batch_loop.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
@@ -116,46 +117,34 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
     const int64_t maxBatch = MaxBatchForRayCounter(pixels, s.maxDepth);
     vk::GpuTimer batchTimer(ctx_);  // the GPU clock the wavefront's stats use too
-    int64_t done = 0;
-    int64_t batch = 1;
-    const double start = NowSeconds();
+    // One dispatch per batch: every pixel's `count` samples from sample index `done` on.
+    auto runBatch = [&](int64_t done, int64_t count) {
+        pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
+        pc.image.w = uint32_t(count);
+        ctx_.Submit([&](VkCommandBuffer cmd) {
+            vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
+            ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
+                           VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            batchTimer.Begin(cmd);
+            pipeline.Dispatch(cmd, &pc, groupsX, groupsY);
+            batchTimer.End(cmd);
+            ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+            const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
+            vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
+        });
+        if (batchTimer.Supported())
+            local.gpuSeconds += batchTimer.Seconds();
+        countersHost.Invalidate();
+        gpu::GpuCounters c;
+        std::memcpy(&c, countersHost.Mapped(), sizeof(c));
+        AddBatchCounters(c, local);
+    };
     // The batch loop's error path: a lost device or exhausted memory mid-render returns the
     // last host checkpoint of the film, as an interrupted render returns what it has.
     FilmCheckpoint checkpoint;
     try {
-        while (done < s.spp && !(stop && stop->load())) {
-            const int64_t count = BatchWithinTimeLimit(std::min(batch, s.spp - done), done,
-                                                       NowSeconds() - start, s.timeLimit);
-            if (count == 0)
-                break;
-            pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
-            pc.image.w = uint32_t(count);
-            const double t0 = NowSeconds();
-            ctx_.Submit([&](VkCommandBuffer cmd) {
-                vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
-                ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,
-                               VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-                batchTimer.Begin(cmd);
-                pipeline.Dispatch(cmd, &pc, groupsX, groupsY);
-                batchTimer.End(cmd);
-                ComputeBarrier(cmd, VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-                const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
-                vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
-            });
-            const double batchSeconds = NowSeconds() - t0;
-            if (batchTimer.Supported())
-                local.gpuSeconds += batchTimer.Seconds();
-            countersHost.Invalidate();
-            gpu::GpuCounters c;
-            std::memcpy(&c, countersHost.Mapped(), sizeof(c));
-            AddBatchCounters(c, local);
-            done += count;
-            if (progress)
-                progress(done, NowSeconds() - start);
-            batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
-            checkpoint.AfterBatch(ctx_, sum, sumSq, s, done, local, NowSeconds() - start);
-        }
-        local.seconds = NowSeconds() - start - checkpoint.CopySeconds();
+        const int64_t done = RunBatchLoop(ctx_, s, maxBatch, progress, stop, sum, sumSq,
+                                          checkpoint, local, runBatch);
         if (stats)
             *stats = local;
         return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);

@@ -18,6 +18,8 @@ aperture_embed_glsl(aperture_wavefront_glsl_sources wavefront_glsl_sources.h
 
 add_library(aperture_wavefront STATIC
   wavefront_tracer.cpp
+  wavefront_names.cpp
+  wavefront_traffic.cpp
   wavefront_integrator.cpp)
 target_include_directories(aperture_wavefront PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_wavefront PUBLIC aperture_render)
@@ -26,5 +28,5 @@ target_link_libraries(aperture_wavefront PRIVATE aperture_wavefront_shaders
 
 # Against the megakernel (statistical equality, determinism, spp).
 aperture_add_test(wavefront_tests
-  SOURCES wavefront_tracer_test.cpp wavefront_equality_test.cpp
+  SOURCES wavefront_tracer_test.cpp wavefront_equality_test.cpp wavefront_traffic_test.cpp
   LIBS aperture_wavefront aperture_megakernel aperture_test_scenes aperture_validation)

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -22,11 +24,14 @@
 #include "shaders/wf_sort_spv.h"
 #include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/render/baked_kernel.h"
+#include "tracer/integrators/wavefront/wavefront_traffic.h"
+#include "tracer/render/batch_loop.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
 #include "tracer/render/push_constants.h"
 #include "tracer/render/stage_timer.h"
+#include "tracer/vk/bandwidth.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
 
@@ -35,8 +40,6 @@ namespace aperture {
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-// Samples whose radiance one batch keeps (16 bytes each): 64 MiB.
-constexpr uint64_t kMaxBatchSamples = uint64_t(1) << 22;
 constexpr uint32_t kDefaultPathSlots = uint32_t(1) << 20;
 
 enum Stage { kGenerate, kExtend, kSort, kShade, kCompact, kAccumulate, kStages };
@@ -69,102 +72,6 @@ uint32_t Groups(uint64_t n, uint32_t size) {
 }
 
 }  // namespace
-
-bool ParseCompaction(const std::string& name, uint32_t* compaction) {
-    for (uint32_t c = 0; c < gpu::kCompactionCount; ++c) {
-        if (name == CompactionName(c)) {
-            *compaction = c;
-            return true;
-        }
-    }
-    return false;
-}
-
-bool ParseMaterialSort(const std::string& name, uint32_t* sort) {
-    for (uint32_t m = 0; m < gpu::kMaterialSortCount; ++m) {
-        if (name == MaterialSortName(m)) {
-            *sort = m;
-            return true;
-        }
-    }
-    return false;
-}
-
-const char* MaterialSortName(uint32_t sort) {
-    switch (sort) {
-        case gpu::kMaterialSortOff:
-            return "off";
-        case gpu::kMaterialSortBin:
-            return "bin";
-        default:
-            return "?";
-    }
-}
-
-const char* MaterialBinName(uint32_t bin) {
-    static const char* const names[gpu::kWfSortBins] = {"miss",  "emitter", "medium", "diffuse",
-                                                        "phong", "mirror",  "glass",  "mixed"};
-    return bin < gpu::kWfSortBins ? names[bin] : "?";
-}
-
-const char* CompactionName(uint32_t compaction) {
-    switch (compaction) {
-        case gpu::kCompactionNone:
-            return "none";
-        case gpu::kCompactionAtomic:
-            return "atomic";
-        case gpu::kCompactionSubgroup:
-            return "subgroup";
-        case gpu::kCompactionScan:
-            return "scan";
-        default:
-            return "?";
-    }
-}
-
-std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderStats& stats) {
-    std::string line = "wavefront, ";
-    line += CompactionName(settings.compaction);
-    line += " compaction: ";
-    char buf[96];
-    if (stats.gpuSeconds <= 0.0) {
-        line += "no GPU timestamps";
-    } else {
-        std::snprintf(buf, sizeof buf, "GPU %.3f s", stats.gpuSeconds);
-        line += buf;
-        for (const auto& [name, seconds] : stats.stageSeconds) {
-            if (name == std::string("sort") && seconds == 0.0)
-                continue;  // no material sort
-            std::snprintf(buf, sizeof buf, ", %s %.1f%%", name.c_str(),
-                          100.0 * seconds / stats.gpuSeconds);
-            line += buf;
-        }
-    }
-    line += "; paths per iteration:";
-    for (size_t i = 0; i < std::min<size_t>(stats.pathsPerIteration.size(), 12); ++i) {
-        line += ' ';
-        line += std::to_string(stats.pathsPerIteration[i]);
-    }
-    if (stats.pathsPerIteration.size() > 12)
-        line += " ...";
-    return line;
-}
-
-std::string DescribeBinTotals(const std::array<uint64_t, 8>& totals) {
-    uint64_t all = 0;
-    for (uint64_t t : totals)
-        all += t;
-    std::string line = "material sort: path vertices per bin:";
-    char buf[64];
-    for (uint32_t b = 0; b < totals.size(); ++b) {
-        if (totals[b] == 0)
-            continue;
-        std::snprintf(buf, sizeof buf, " %s %.1f%%", MaterialBinName(b),
-                      100.0 * double(totals[b]) / double(all));
-        line += buf;
-    }
-    return line;
-}
 
 // The kernels of one PipelineKey: the variant's build, a compaction and a material sort.
 struct WavefrontTracer::Pipelines {
@@ -273,6 +180,242 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     return *pipelines_.back().second;
 }
 
+// The buffers of one render: the film, the path state (structure of arrays), the queues and
+// the control block, the batch's per-sample radiance, the scan's and the sort's scratch.
+struct WavefrontTracer::Frame {
+    Frame(vk::Context& ctx, uint32_t pool, uint64_t maxSamples, uint64_t pixels, bool sorted)
+        : sum(Device(ctx, pixels * 16)),
+          sumSq(Device(ctx, pixels * 16)),
+          counters(Device(ctx, sizeof(gpu::GpuCounters))),
+          origin(Device(ctx, VkDeviceSize(pool) * 16)),
+          direction(Device(ctx, VkDeviceSize(pool) * 16)),
+          throughput(Device(ctx, VkDeviceSize(pool) * 16)),
+          info(Device(ctx, VkDeviceSize(pool) * 16)),
+          bary(Device(ctx, VkDeviceSize(pool) * 8)),
+          prevPoint(Device(ctx, VkDeviceSize(pool) * 16)),
+          flags(Device(ctx, VkDeviceSize(pool) * 4)),
+          queues(Device(ctx, VkDeviceSize(pool) * 8)),
+          freeSlots(Device(ctx, VkDeviceSize(pool) * 4)),
+          control(Device(ctx, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT)),
+          samples(Device(ctx, maxSamples * 16)),
+          blockSums(Device(ctx, VkDeviceSize(Groups(pool, gpu::kWfScanGroupSize)) * 4)),
+          sortKeys(Device(ctx, sorted ? VkDeviceSize(pool) * 4 : 0)),
+          sortedQueue(Device(ctx, sorted ? VkDeviceSize(pool) * 4 : 0)),
+          allSlots(AllSlots(ctx, pool)),
+          countersHost(ctx, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       vk::MemoryKind::Readback),
+          controlHost(ctx, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                      vk::MemoryKind::Readback) {}
+
+    static vk::Buffer Device(vk::Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags extra = 0) {
+        return vk::Buffer(ctx, std::max<VkDeviceSize>(bytes, 16),
+                          kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                              VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra,
+                          vk::MemoryKind::Device);
+    }
+    // Slots 0..pool-1, copied into the free list at the start of each batch.
+    static vk::Buffer AllSlots(vk::Context& ctx, uint32_t pool) {
+        std::vector<uint32_t> identity(pool);
+        std::iota(identity.begin(), identity.end(), 0u);
+        return vk::CreateDeviceBuffer(ctx, identity.data(), identity.size() * 4,
+                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    }
+
+    // A batch's start: counters cleared, the control block set, every slot free (with a
+    // queue) or dead (without).
+    void Reset(VkCommandBuffer cmd, const gpu::GpuWfControl& init, bool compacted,
+               uint32_t slots) const {
+        vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
+        vkCmdUpdateBuffer(cmd, control.Handle(), 0, sizeof(init), &init);
+        if (compacted) {
+            const VkBufferCopy all{.size = VkDeviceSize(slots) * 4};
+            vkCmdCopyBuffer(cmd, allSlots.Handle(), freeSlots.Handle(), 1, &all);
+        } else {
+            vkCmdFillBuffer(cmd, flags.Handle(), 0, VK_WHOLE_SIZE, 0);
+        }
+    }
+
+    // Every kernel's descriptor set: the scene's bindings, then the wavefront's buffers.
+    std::array<VkBuffer, gpu::kWfBindingCount> Bindings(const SceneBuffers& scene) const {
+        const auto sceneBindings = scene.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle());
+        static_assert(std::tuple_size_v<decltype(sceneBindings)> == gpu::kWfBindingFirst);
+        std::array<VkBuffer, gpu::kWfBindingCount> all{};
+        std::copy(sceneBindings.begin(), sceneBindings.end(), all.begin());
+        const vk::Buffer* wavefront[] = {&origin,    &direction, &throughput, &info,
+                                         &bary,      &prevPoint, &flags,      &queues,
+                                         &freeSlots, &control,   &samples,    &blockSums,
+                                         &sortKeys,  &sortedQueue};
+        static_assert(std::size(wavefront) == gpu::kWfBindingCount - gpu::kWfBindingFirst);
+        for (size_t b = 0; b < std::size(wavefront); ++b)
+            all[gpu::kWfBindingFirst + b] = wavefront[b]->Handle();
+        return all;
+    }
+
+    vk::Buffer sum, sumSq, counters;
+    vk::Buffer origin, direction, throughput, info, bary, prevPoint;
+    vk::Buffer flags, queues, freeSlots, control, samples, blockSums, sortKeys, sortedQueue;
+    vk::Buffer allSlots, countersHost, controlHost;
+};
+
+// What one iteration records, one function a stage, each ending in the barrier the next
+// stage waits on and the timestamp that times it. Without compaction every kernel runs
+// over the batch's slots; with it, over the queue, by the indirect arguments setup wrote.
+struct WavefrontTracer::Stages {
+    Pipelines& pipes;
+    const Frame& frame;
+    StageTimer& timer;
+    gpu::GpuPushConstants& pc;
+    uint32_t compaction;
+    bool sorted;
+    uint32_t slotGroups = 0;  // workgroups over the batch's slots
+
+    bool Compacted() const { return compaction != gpu::kCompactionNone; }
+
+    void Over(VkCommandBuffer cmd, const vk::ComputePipeline& p, VkDeviceSize argsOffset) {
+        if (!Compacted()) {
+            p.Dispatch(cmd, &pc, slotGroups, 1);
+            return;
+        }
+        // Dispatch with no workgroups binds the pipeline, its set and the push constants.
+        p.Dispatch(cmd, &pc, 0, 0);
+        vkCmdDispatchIndirect(cmd, frame.control.Handle(), argsOffset);
+    }
+    void End(VkCommandBuffer cmd, Stage stage) {
+        FullBarrier(cmd);
+        timer.Mark(cmd, stage);
+    }
+
+    // Queue lengths, the slots to regenerate and the indirect arguments, on the GPU.
+    void Setup(VkCommandBuffer cmd, uint32_t iteration) {
+        pc.mode.z =
+            (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
+        pipes.setup->Dispatch(cmd, &pc, 1, 1);
+        FullBarrier(cmd);  // timed with generate
+    }
+    void Generate(VkCommandBuffer cmd) {
+        Over(cmd, *pipes.generate, offsetof(gpu::GpuWfControl, generateArgs));
+        End(cmd, kGenerate);
+    }
+    void Extend(VkCommandBuffer cmd) {
+        Over(cmd, *pipes.extend, offsetof(gpu::GpuWfControl, pathArgs));
+        End(cmd, kExtend);
+    }
+    void Sort(VkCommandBuffer cmd) {
+        Over(cmd, *pipes.sort, offsetof(gpu::GpuWfControl, pathArgs));
+        End(cmd, kSort);
+    }
+    void Shade(VkCommandBuffer cmd) {
+        Over(cmd, *pipes.shade, offsetof(gpu::GpuWfControl, pathArgs));
+        End(cmd, kShade);
+    }
+    // The appending variants compact inside shade: nothing to record.
+    void Compact(VkCommandBuffer cmd) {
+        if (compaction == gpu::kCompactionScan) {
+            const VkDeviceSize blocks = offsetof(gpu::GpuWfControl, scanArgs);
+            Over(cmd, *pipes.scan[0], blocks);
+            FullBarrier(cmd);
+            pipes.scan[1]->Dispatch(cmd, &pc, 1, 1);
+            FullBarrier(cmd);
+            Over(cmd, *pipes.scan[2], blocks);
+            End(cmd, kCompact);
+        } else if (!Compacted()) {
+            pipes.compact->Dispatch(cmd, &pc, slotGroups, 1);
+            End(cmd, kCompact);
+        }
+    }
+    // Each sample's radiance into the film sums, in sample order.
+    void Accumulate(VkCommandBuffer cmd, int width, int height) {
+        pipes.accumulate->Dispatch(cmd, &pc, Groups(uint32_t(width), gpu::kWorkgroupSize),
+                                   Groups(uint32_t(height), gpu::kWorkgroupSize));
+        End(cmd, kAccumulate);
+    }
+    void Iteration(VkCommandBuffer cmd, uint32_t iteration, const std::function<void()>& afterSort) {
+        Setup(cmd, iteration);
+        Generate(cmd);
+        Extend(cmd);
+        if (sorted) {
+            Sort(cmd);
+            afterSort();
+        }
+        Shade(cmd);
+        Compact(cmd);
+    }
+};
+
+// The test hook's copy (CaptureSort): the queues, the bins and the control block as the sort
+// of one iteration of the first batch left them.
+struct WavefrontTracer::CaptureCopy {
+    CaptureCopy(vk::Context& ctx, SortCapture* capture, uint32_t pool)
+        : capture_(capture), queues_(VkDeviceSize(pool) * 8), control_(3 * queues_) {
+        if (!capture_)
+            return;
+        *capture_ = SortCapture{.iteration = capture_->iteration};
+        host_ = std::make_unique<vk::Buffer>(ctx, control_ + sizeof(gpu::GpuWfControl),
+                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                             vk::MemoryKind::Readback);
+    }
+
+    // After the sort of `iteration`: copies if this is the iteration to capture.
+    void Record(VkCommandBuffer cmd, const Frame& frame, uint32_t iteration) {
+        if (!capture_ || collected_ || iteration != capture_->iteration)
+            return;
+        const VkBufferCopy q{.size = queues_}, k{.dstOffset = queues_, .size = queues_ / 2};
+        const VkBufferCopy o{.dstOffset = queues_ + queues_ / 2, .size = queues_ / 2};
+        const VkBufferCopy c{.dstOffset = control_, .size = sizeof(gpu::GpuWfControl)};
+        vkCmdCopyBuffer(cmd, frame.queues.Handle(), host_->Handle(), 1, &q);
+        vkCmdCopyBuffer(cmd, frame.sortKeys.Handle(), host_->Handle(), 1, &k);
+        vkCmdCopyBuffer(cmd, frame.sortedQueue.Handle(), host_->Handle(), 1, &o);
+        vkCmdCopyBuffer(cmd, frame.control.Handle(), host_->Handle(), 1, &c);
+        FullBarrier(cmd);
+        capture_->captured = true;
+    }
+
+    // After the first batch: the copy into the capture, once.
+    void Collect(uint32_t pool) {
+        if (!capture_ || collected_)
+            return;
+        collected_ = true;
+        if (!capture_->captured)
+            return;
+        host_->Invalidate();
+        const auto* bytes = static_cast<const uint8_t*>(host_->Mapped());
+        gpu::GpuWfControl cc;
+        std::memcpy(&cc, bytes + control_, sizeof(cc));
+        // The kernels' pool size is the batch's slots (queue.w), which may be below pool.
+        const uint32_t cur = capture_->iteration & 1u, length = cc.queue[cur],
+                       stride = cc.queue.w;
+        const auto* words = reinterpret_cast<const uint32_t*>(bytes);
+        capture_->queue.assign(words + size_t(cur) * stride, words + size_t(cur) * stride + length);
+        capture_->keys.assign(words + 2 * size_t(pool), words + 2 * size_t(pool) + length);
+        capture_->sorted.assign(words + 3 * size_t(pool), words + 3 * size_t(pool) + length);
+        std::copy(std::begin(cc.sortCount), std::end(cc.sortCount), capture_->counts.begin());
+    }
+
+private:
+    SortCapture* capture_;
+    VkDeviceSize queues_, control_;
+    std::unique_ptr<vk::Buffer> host_;
+    bool collected_ = false;
+};
+
+double WavefrontTracer::Bandwidth() {
+    if (bandwidth_ == 0.0) {
+        const bool cpu = ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+        bandwidth_ = vk::MeasureCopyBandwidth(ctx_, VkDeviceSize(cpu ? 64 : 512) << 20);
+    }
+    return bandwidth_;
+}
+
+uint64_t WavefrontTracer::MaxBatchSamples() const {
+    // CPU devices keep a batch small (a batch is also the film's checkpoint granularity);
+    // GPUs take batches as large as one allocation allows, so that each batch's tail, the
+    // iterations that finish its last paths with few lanes busy, is paid for fewer times.
+    const uint64_t cpu = uint64_t(1) << 22, gpu = uint64_t(1) << 25;
+    if (ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU)
+        return cpu;
+    return std::clamp<uint64_t>(ctx_.MaxMemoryAllocationSize() / 16, cpu, gpu);
+}
+
 FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBasis& camera,
                                         const ProgressFn& progress, const std::atomic<bool>* stop,
                                         RenderStats* stats, FilmCheckpoint& checkpoint) {
@@ -285,214 +428,82 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
     // Samples of one batch: their radiance is kept until accumulate; the 32-bit ray counter
     // must not wrap (at most 2 rays per bounce plus the camera ray per sample).
     const int64_t maxBatch = std::clamp<int64_t>(
-        std::min(int64_t(kMaxBatchSamples / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)), 1,
-        std::max<int64_t>(s.spp, 1));
+        std::min(int64_t(MaxBatchSamples() / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)),
+        1, std::max<int64_t>(s.spp, 1));
     const uint64_t maxSamples = pixels * uint64_t(maxBatch);
     const uint32_t pool = uint32_t(std::min<uint64_t>(
         s.wavefrontPaths > 0 ? s.wavefrontPaths : kDefaultPathSlots, maxSamples));
 
-    const VkBufferUsageFlags rw =
-        kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    auto device = [&](VkDeviceSize bytes, VkBufferUsageFlags extra = 0) {
-        return vk::Buffer(ctx_, std::max<VkDeviceSize>(bytes, 16), rw | extra,
-                          vk::MemoryKind::Device);
-    };
-    const VkDeviceSize filmBytes = pixels * sizeof(glm::vec4);
-    vk::Buffer sum = device(filmBytes), sumSq = device(filmBytes);
-    vk::Buffer counters = device(sizeof(gpu::GpuCounters));
-    vk::Buffer origin = device(VkDeviceSize(pool) * 16),
-               direction = device(VkDeviceSize(pool) * 16);
-    vk::Buffer throughput = device(VkDeviceSize(pool) * 16), info = device(VkDeviceSize(pool) * 16);
-    vk::Buffer bary = device(VkDeviceSize(pool) * 8), prevPoint = device(VkDeviceSize(pool) * 16);
-    vk::Buffer flags = device(VkDeviceSize(pool) * 4);
-    vk::Buffer queues = device(VkDeviceSize(pool) * 8), freeSlots = device(VkDeviceSize(pool) * 4);
-    vk::Buffer control = device(sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-    vk::Buffer samples = device(maxSamples * sizeof(glm::vec4));
-    vk::Buffer blockSums = device(VkDeviceSize(Groups(pool, gpu::kWfScanGroupSize)) * 4);
-    vk::Buffer sortKeys = device(sorted ? VkDeviceSize(pool) * 4 : 0);
-    vk::Buffer sortedQueue = device(sorted ? VkDeviceSize(pool) * 4 : 0);
-    // The test hook's copies of the queues, the bins and the control block.
-    SortCapture* capture = sorted ? capture_ : nullptr;
-    capture_ = nullptr;
-    std::unique_ptr<vk::Buffer> captureHost;
-    const VkDeviceSize captureQueues = VkDeviceSize(pool) * 8, captureControl = 3 * captureQueues;
-    if (capture) {
-        *capture = SortCapture{.iteration = capture->iteration};
-        captureHost = std::make_unique<vk::Buffer>(ctx_, captureControl + sizeof(gpu::GpuWfControl),
-                                                   VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                                   vk::MemoryKind::Readback);
-    }
-    std::vector<uint32_t> identity(pool);
-    std::iota(identity.begin(), identity.end(), 0u);
-    vk::Buffer allSlots = vk::CreateDeviceBuffer(ctx_, identity.data(), identity.size() * 4,
-                                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            vk::MemoryKind::Readback);
-    vk::Buffer controlHost(ctx_, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                           vk::MemoryKind::Readback);
-
-    const auto scene = buffers_.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle());
-    VkBuffer bindings[gpu::kWfBindingCount];
-    std::copy(scene.begin(), scene.end(), bindings);
-    static_assert(std::tuple_size_v<decltype(scene)> == gpu::kWfBindingFirst);
-    const vk::Buffer* wavefront[] = {&origin,    &direction, &throughput, &info,       &bary,
-                                     &prevPoint, &flags,     &queues,     &freeSlots,  &control,
-                                     &samples,   &blockSums, &sortKeys,   &sortedQueue};
-    static_assert(std::size(wavefront) == gpu::kWfBindingCount - gpu::kWfBindingFirst);
-    for (size_t b = 0; b < std::size(wavefront); ++b)
-        bindings[gpu::kWfBindingFirst + b] = wavefront[b]->Handle();
+    Frame frame(ctx_, pool, maxSamples, pixels, sorted);
+    const auto bindings = frame.Bindings(buffers_);
     for (vk::ComputePipeline* p : pipes.All())
         p->BindBuffers(bindings);
     ctx_.Submit([&](VkCommandBuffer cmd) {
-        vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
-        vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
+        vkCmdFillBuffer(cmd, frame.sum.Handle(), 0, VK_WHOLE_SIZE, 0);
+        vkCmdFillBuffer(cmd, frame.sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
     });
+    CaptureCopy capture(ctx_, sorted ? capture_ : nullptr, pool);
+    capture_ = nullptr;
 
     gpu::GpuPushConstants pc = RenderPushConstants(camera, s, origin_, shapeCount_, emitterCount_);
-
-    // Indirect dispatches: ComputePipeline::Dispatch with no workgroups binds the pipeline,
-    // its descriptor set and the push constants; the indirect dispatch then uses them.
-    auto indirect = [&](VkCommandBuffer cmd, const vk::ComputePipeline& p, VkDeviceSize offset) {
-        p.Dispatch(cmd, &pc, 0, 0);
-        vkCmdDispatchIndirect(cmd, control.Handle(), offset);
-    };
-    uint32_t slotGroups = Groups(pool, gpu::kWfGroupSize);  // per batch, below
-    const VkDeviceSize generateArgs = offsetof(gpu::GpuWfControl, generateArgs);
-    const VkDeviceSize pathArgs = offsetof(gpu::GpuWfControl, pathArgs);
-    const VkDeviceSize scanArgs = offsetof(gpu::GpuWfControl, scanArgs);
-    bool captureFirstBatch = capture != nullptr;
-    auto recordIteration = [&](VkCommandBuffer cmd, StageTimer& timer, uint32_t iteration) {
-        pc.mode.z =
-            (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
-        pipes.setup->Dispatch(cmd, &pc, 1, 1);
-        FullBarrier(cmd);
-        if (compacted) {
-            indirect(cmd, *pipes.generate, generateArgs);
-        } else {
-            pipes.generate->Dispatch(cmd, &pc, slotGroups, 1);
-        }
-        FullBarrier(cmd);
-        timer.Mark(cmd, kGenerate);
-        if (compacted) {
-            indirect(cmd, *pipes.extend, pathArgs);
-        } else {
-            pipes.extend->Dispatch(cmd, &pc, slotGroups, 1);
-        }
-        FullBarrier(cmd);
-        timer.Mark(cmd, kExtend);
-        if (sorted) {
-            indirect(cmd, *pipes.sort, pathArgs);
-            FullBarrier(cmd);
-            timer.Mark(cmd, kSort);
-            if (captureFirstBatch && iteration == capture->iteration) {
-                const VkBufferCopy q{.size = captureQueues},
-                    k{.dstOffset = captureQueues, .size = captureQueues / 2};
-                const VkBufferCopy o{.dstOffset = captureQueues + captureQueues / 2,
-                                     .size = captureQueues / 2};
-                const VkBufferCopy c{.dstOffset = captureControl,
-                                     .size = sizeof(gpu::GpuWfControl)};
-                vkCmdCopyBuffer(cmd, queues.Handle(), captureHost->Handle(), 1, &q);
-                vkCmdCopyBuffer(cmd, sortKeys.Handle(), captureHost->Handle(), 1, &k);
-                vkCmdCopyBuffer(cmd, sortedQueue.Handle(), captureHost->Handle(), 1, &o);
-                vkCmdCopyBuffer(cmd, control.Handle(), captureHost->Handle(), 1, &c);
-                FullBarrier(cmd);
-                capture->captured = true;
-            }
-        }
-        if (compacted) {
-            indirect(cmd, *pipes.shade, pathArgs);
-        } else {
-            pipes.shade->Dispatch(cmd, &pc, slotGroups, 1);
-        }
-        FullBarrier(cmd);
-        timer.Mark(cmd, kShade);
-        if (s.compaction == gpu::kCompactionScan) {
-            indirect(cmd, *pipes.scan[0], scanArgs);
-            FullBarrier(cmd);
-            pipes.scan[1]->Dispatch(cmd, &pc, 1, 1);
-            FullBarrier(cmd);
-            indirect(cmd, *pipes.scan[2], scanArgs);
-        } else if (compacted) {
-            indirect(cmd, *pipes.compact, pathArgs);
-        } else {
-            pipes.compact->Dispatch(cmd, &pc, slotGroups, 1);
-        }
-        FullBarrier(cmd);
-        timer.Mark(cmd, kCompact);
-    };
-
     RenderStats local;
     local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
     local.pathsPerIteration.assign(gpu::kWfTrackedIterations, 0);
     double stageSeconds[kStages] = {};
+    WavefrontWork work;
     const uint32_t firstIterations = s.maxDepth + 1;  // every path ends within maxDepth + 1
-    StageTimer timer(ctx_, 8 + 4 * 64 + 16 * std::max<uint32_t>(firstIterations, 64), kStages);
+    const uint32_t maxIterations = std::max<uint32_t>(firstIterations, 64);
+    StageTimer timer(ctx_, 8 + 8 * maxIterations, kStages);
     vk::GpuTimer batchTimer(ctx_);
-    int64_t done = 0;
-    int64_t batch = 1;
-    const double start = NowSeconds();
-    while (done < s.spp && !(stop && stop->load())) {
-        int64_t count = BatchWithinTimeLimit(std::min(batch, s.spp - done), done,
-                                             NowSeconds() - start, s.timeLimit);
-        if (count == 0)
-            break;
-        count = std::min(count, maxBatch);
+    Stages stages{.pipes = pipes, .frame = frame, .timer = timer, .pc = pc,
+                  .compaction = s.compaction, .sorted = sorted};
+
+    auto runBatch = [&](int64_t done, int64_t count) {
         pc.image.z = uint32_t(s.firstSample + done);  // the sample index of the RNG stream
         pc.image.w = uint32_t(count);
         const uint32_t total = uint32_t(pixels * uint64_t(count));
         // Slots this batch uses: no more than it has samples (the no-compaction variant
         // runs every kernel over all of them).
         const uint32_t slots = std::min(pool, total);
-        slotGroups = Groups(slots, gpu::kWfGroupSize);
+        stages.slotGroups = Groups(slots, gpu::kWfGroupSize);
         gpu::GpuWfControl init{};
         init.queue = glm::uvec4(0u, 0u, compacted ? slots : 0u, slots);
         init.samples = glm::uvec4(0u, total, 0u, 0u);
         // All paths fit at once: they all start in the first iteration and end within
         // maxDepth + 1, so the batch is one submit, accumulation included.
         const bool oneWave = total <= slots;
-        const double t0 = NowSeconds();
         uint32_t iteration = 0;
-        bool finished = false;
         gpu::GpuWfControl c{};
-        for (int submit = 0; !finished; ++submit) {
+        for (bool finished = false; !finished;) {
             // The rest of the batch may take up to maxDepth + 1 iterations per path started.
-            const uint32_t iterations = std::min<uint32_t>(
-                submit == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1)
-                            : firstIterations,
-                std::max<uint32_t>(firstIterations, 64));
+            const uint32_t iterations = std::min(
+                iteration == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1)
+                               : firstIterations,
+                maxIterations);
             ctx_.Submit([&](VkCommandBuffer cmd) {
-                if (submit == 0) {
-                    vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
-                    vkCmdUpdateBuffer(cmd, control.Handle(), 0, sizeof(init), &init);
-                    if (compacted) {
-                        const VkBufferCopy all{.size = VkDeviceSize(slots) * 4};
-                        vkCmdCopyBuffer(cmd, allSlots.Handle(), freeSlots.Handle(), 1, &all);
-                    } else {
-                        vkCmdFillBuffer(cmd, flags.Handle(), 0, VK_WHOLE_SIZE, 0);
-                    }
-                }
+                if (iteration == 0)
+                    frame.Reset(cmd, init, compacted, slots);
                 FullBarrier(cmd);
                 batchTimer.Begin(cmd);
                 timer.Begin(cmd);
-                for (uint32_t k = 0; k < iterations; ++k)
-                    recordIteration(cmd, timer, iteration + k);
-                if (oneWave) {
-                    pipes.accumulate->Dispatch(cmd, &pc,
-                                               Groups(uint32_t(s.width), gpu::kWorkgroupSize),
-                                               Groups(uint32_t(s.height), gpu::kWorkgroupSize));
-                    FullBarrier(cmd);
-                    timer.Mark(cmd, kAccumulate);
+                for (uint32_t k = 0; k < iterations; ++k) {
+                    stages.Iteration(cmd, iteration + k,
+                                     [&] { capture.Record(cmd, frame, iteration + k); });
                 }
+                if (oneWave)
+                    stages.Accumulate(cmd, s.width, s.height);
                 batchTimer.End(cmd);
                 const VkBufferCopy region{.size = sizeof(gpu::GpuWfControl)};
-                vkCmdCopyBuffer(cmd, control.Handle(), controlHost.Handle(), 1, &region);
+                vkCmdCopyBuffer(cmd, frame.control.Handle(), frame.controlHost.Handle(), 1,
+                                &region);
             });
             iteration += iterations;
+            work.slotIterations += uint64_t(slots) * iterations;
             timer.Collect(stageSeconds);
             if (batchTimer.Supported())
                 local.gpuSeconds += batchTimer.Seconds();
-            controlHost.Invalidate();
-            std::memcpy(&c, controlHost.Mapped(), sizeof(c));
+            frame.controlHost.Invalidate();
+            std::memcpy(&c, frame.controlHost.Mapped(), sizeof(c));
             // Survivors of the last iteration are in the queue the next one would read.
             finished = c.samples.x >= c.samples.y && c.queue[iteration & 1u] == 0;
             if (oneWave && !finished) {
@@ -503,65 +514,53 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
         ctx_.Submit([&](VkCommandBuffer cmd) {
             batchTimer.Begin(cmd);
             timer.Begin(cmd);
-            if (!oneWave) {
-                pipes.accumulate->Dispatch(cmd, &pc, Groups(uint32_t(s.width), gpu::kWorkgroupSize),
-                                           Groups(uint32_t(s.height), gpu::kWorkgroupSize));
-                FullBarrier(cmd);
-                timer.Mark(cmd, kAccumulate);
-            }
+            if (!oneWave)
+                stages.Accumulate(cmd, s.width, s.height);
             batchTimer.End(cmd);
             const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
-            vkCmdCopyBuffer(cmd, counters.Handle(), countersHost.Handle(), 1, &region);
+            vkCmdCopyBuffer(cmd, frame.counters.Handle(), frame.countersHost.Handle(), 1,
+                            &region);
         });
         if (!oneWave) {
             timer.Collect(stageSeconds);
             if (batchTimer.Supported())
                 local.gpuSeconds += batchTimer.Seconds();
         }
-        const double batchSeconds = NowSeconds() - t0;
-        countersHost.Invalidate();
+        frame.countersHost.Invalidate();
         gpu::GpuCounters counts;
-        std::memcpy(&counts, countersHost.Mapped(), sizeof(counts));
+        std::memcpy(&counts, frame.countersHost.Mapped(), sizeof(counts));
+        // The kernels count their rays in the control block's spread counters.
+        for (uint32_t r : c.rays)
+            counts.rays += r;
         AddBatchCounters(counts, local);
-        for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i)
+        for (uint32_t i = 0; i < gpu::kWfTrackedIterations; ++i) {
             local.pathsPerIteration[i] += c.alive[i];
+            work.extended += c.alive[i];
+        }
         for (uint32_t b = 0; b < gpu::kWfSortBins; ++b)
             binTotals_[b] += uint64_t(c.sortTotal[b]) + c.sortCount[b];
-        if (captureFirstBatch) {
-            captureFirstBatch = false;
-            if (capture->captured) {
-                captureHost->Invalidate();
-                const auto* bytes = static_cast<const uint8_t*>(captureHost->Mapped());
-                gpu::GpuWfControl cc;
-                std::memcpy(&cc, bytes + captureControl, sizeof(cc));
-                // The kernels' pool size is the batch's slots (queue.w), which may be below pool.
-                const uint32_t cur = capture->iteration & 1u, length = cc.queue[cur],
-                               stride = cc.queue.w;
-                const auto* words = reinterpret_cast<const uint32_t*>(bytes);
-                capture->queue.assign(words + size_t(cur) * stride,
-                                      words + size_t(cur) * stride + length);
-                capture->keys.assign(words + 2 * size_t(pool), words + 2 * size_t(pool) + length);
-                capture->sorted.assign(words + 3 * size_t(pool), words + 3 * size_t(pool) + length);
-                std::copy(std::begin(cc.sortCount), std::end(cc.sortCount),
-                          capture->counts.begin());
-            }
-        }
-        done += count;
-        if (progress)
-            progress(done, NowSeconds() - start);
-        batch = NextBatchSize(s.targetBatchSeconds, batchSeconds, count, maxBatch);
-        checkpoint.AfterBatch(ctx_, sum, sumSq, s, done, local, NowSeconds() - start);
-    }
-    local.seconds = NowSeconds() - start - checkpoint.CopySeconds();
+        capture.Collect(pool);
+        work.samples += total;
+        work.pixelBatches += pixels;
+    };
+    const int64_t done = RunBatchLoop(ctx_, s, maxBatch, progress, stop, frame.sum, frame.sumSq,
+                                      checkpoint, local, runBatch);
     while (!local.pathsPerIteration.empty() && local.pathsPerIteration.back() == 0) {
         local.pathsPerIteration.pop_back();
     }
-    for (int i = 0; i < kStages; ++i)
+    const std::array<double, kStages> bytes = WavefrontStageBytes(
+        {.compaction = s.compaction, .sorted = sorted, .meshes = kernels_.HasMeshes(),
+         .motionBlur = kernels_.HasMotionBlur()},
+        work);
+    for (int i = 0; i < kStages; ++i) {
         local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
-
-    if (stats)
+        local.stageBytes.emplace_back(kStageNames[i], bytes[i]);
+    }
+    if (stats) {
+        local.bandwidth = Bandwidth();
         *stats = local;
-    return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+    }
+    return DownloadFilmSums(ctx_, frame.sum, frame.sumSq, s.width, s.height, done);
 }
 
 FilmSums WavefrontTracer::Render(const RenderSettings& s, const CameraBasis& camera,

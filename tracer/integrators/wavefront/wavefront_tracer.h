@@ -104,6 +104,9 @@ public:
 
 private:
     struct Pipelines;
+    struct Frame;        // the buffers of one render
+    struct Stages;       // what one iteration records, a function a stage
+    struct CaptureCopy;  // the sort capture's copies
     struct PipelineKey {
         KernelVariant variant;
         uint32_t compaction = 0;
@@ -116,6 +119,11 @@ private:
                            const ProgressFn& progress, const std::atomic<bool>* stop,
                            RenderStats* stats, FilmCheckpoint& checkpoint);
 
+    /// Samples one batch may keep the radiance of (16 bytes each), by device.
+    uint64_t MaxBatchSamples() const;
+    /// The device's copy bandwidth (vk::MeasureCopyBandwidth), measured once.
+    double Bandwidth();
+
     vk::Context& ctx_;
     glm::dvec3 origin_;
     KernelSpecialization kernels_;
@@ -127,6 +135,7 @@ private:
     uint32_t materialSort_ = 0;
     std::array<uint64_t, kSortBins> binTotals_{};
     SortCapture* capture_ = nullptr;
+    double bandwidth_ = 0.0;
 };
 
 }  // namespace aperture

@@ -53,6 +53,11 @@ bool SlotInFlight(uint i, bool sorted, out uint slot) {
     return true;
 }
 
+// Adds n rays to the batch's count: call from one lane of a subgroup.
+void CountRays(uint n) {
+    if (n > 0u) atomicAdd(control.rays[gl_WorkGroupID.x % kWfRayCounters], n);
+}
+
 // Sample id k of a batch: pixel k mod pixels, sample index (within the batch) k / pixels, so
 // the first wave covers the image once, in pixel order.
 uint PixelOfSample(uint k) { return k % (pc.image.x * pc.image.y); }

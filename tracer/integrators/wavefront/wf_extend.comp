@@ -2,8 +2,8 @@
 // Extension rays: the nearest hit of every path in the queue (or, without compaction, of
 // every live slot), traced by lib/trace.glsl as the megakernel traces (the one-leaf loop,
 // the BVH, or the baked scene's loop) at the sample's shutter time, and stored in the path
-// state for shade. Counts the rays and the paths in flight of this iteration (one atomic
-// each per subgroup).
+// state for shade. Without compaction it counts the rays and the paths in flight of this
+// iteration (one atomic each per subgroup); with a queue, setup knows both from its length.
 // With the material sort, also each entry's bin and the bins' counts (wf_sort.glsl).
 // Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
 // time with APERTURE_BAKED for the baked kernel (tracer/render/baked_kernel.h).
@@ -43,9 +43,11 @@ void main() {
         }
     }
     if (kMaterialSort != kMaterialSortOff) AddToBins(inFlight, bin, false);
+    // With a queue, setup counted this iteration's rays and paths from the queue's length.
+    if (!kNoCompaction) return;
     uint n = subgroupAdd(inFlight ? 1u : 0u);
     if (n > 0u && subgroupElect()) {
-        atomicAdd(counters.rays, n);
+        CountRays(n);
         uint iter = control.iteration.x - 1u;
         if (iter < kWfTrackedIterations) atomicAdd(control.alive[iter], n);
     }

@@ -41,6 +41,9 @@ void main() {
     control.generateArgs = uvec4(Groups(generated, kWfGroupSize), 1u, 1u, 0u);
     alive += generated;
     control.queue[cur] = alive;
+    // Extend traces one ray per queue entry: counted here, not by atomics in extend.
+    control.rays[0] += alive;
+    if (iter < kWfTrackedIterations) control.alive[iter] = alive;
     control.queue[1u - cur] = 0u;
     // The free list is rebuilt by this iteration's compaction. Slots left unused here stay
     // free for good: generated < free only once the batch has no samples left.

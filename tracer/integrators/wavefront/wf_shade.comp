@@ -4,13 +4,15 @@
 // (wf_path_state.glsl). The random stream is the megakernel's (pixel, sample, seed), resumed
 // at the path's block, so both integrators draw the same numbers for the same sample; the
 // shadow ray of next-event estimation is traced inline, as the megakernel traces it.
-// Radiance goes to the sample's entry of the batch; flags[i] says whether the path goes on
-// (compaction reads it).
+// Radiance goes to the sample's entry of the batch. Whether the path goes on: appended to the
+// next queue or the free list here (atomic and subgroup compaction, wf_append.glsl), else
+// flags[i] for the kernel after shade (none: the count; scan: the prefix sum).
 // Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
 // time with APERTURE_BAKED for the baked kernel (tracer/render/baked_kernel.h).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 
 #include "wf_common.glsl"
 
@@ -20,6 +22,7 @@ layout(local_size_x = kWfGroupSize) in;
 #include "lib/scene.glsl"
 #include "lib/path_vertex.glsl"
 #include "wf_path_state.glsl"
+#include "wf_append.glsl"
 
 // Advances the path in `slot` by one vertex; false when it ends. shadowRays: rays traced.
 bool ShadePath(uint slot, inout uint shadowRays) {
@@ -37,7 +40,12 @@ void main() {
     uint slot;
     bool inFlight = SlotInFlight(i, kMaterialSort != kMaterialSortOff, slot);
     uint shadowRays = 0u;
-    if (inFlight) flags[i] = ShadePath(slot, shadowRays) ? 1u : 0u;
+    bool goesOn = inFlight && ShadePath(slot, shadowRays);
+    if (kCompaction == kCompactionAtomic || kCompaction == kCompactionSubgroup) {
+        AppendToQueues(inFlight, goesOn, slot);
+    } else if (inFlight) {
+        flags[i] = goesOn ? 1u : 0u;
+    }
     uint n = subgroupAdd(shadowRays);
-    if (n > 0u && subgroupElect()) atomicAdd(counters.rays, n);
+    if (subgroupElect()) CountRays(n);
 }

@@ -56,11 +56,18 @@ APERTURE_CONST kWfQueueBit = 1u << 8;
 APERTURE_CONST kWfGroupSize = 64;           // threads per workgroup of the 1D kernels
 APERTURE_CONST kWfScanGroupSize = 256;      // elements per block of the scan compaction
 APERTURE_CONST kWfTrackedIterations = 256;  // iterations whose queue length is recorded
+// Counters the kernels add their rays to, each subgroup to the one its workgroup index picks:
+// one counter for all would queue every subgroup's atomic on one address (tens of thousands
+// per iteration on a large GPU). The host adds them up after each batch.
+APERTURE_CONST kWfRayCounters = 32;
 
 // Compaction variants (RenderSettings::compaction; specialization constant kSpecCompaction).
+// Atomic and subgroup append inside shade, which knows whether its path goes on: no kernel
+// of their own, no flags written and read back. Scan needs the whole queue's flags first, so
+// it runs after shade in three kernels of its own.
 APERTURE_CONST kCompactionNone = 0;      // one thread per slot every stage; dead lanes idle
-APERTURE_CONST kCompactionAtomic = 1;    // one atomicAdd per surviving / dead path
-APERTURE_CONST kCompactionSubgroup = 2;  // ballot + one atomicAdd per subgroup
+APERTURE_CONST kCompactionAtomic = 1;    // shade: one atomicAdd per surviving / dead path
+APERTURE_CONST kCompactionSubgroup = 2;  // shade: ballot + one atomicAdd per subgroup
 APERTURE_CONST kCompactionScan = 3;      // prefix sum of the alive flags, then scatter
 APERTURE_CONST kCompactionCount = 4;
 
@@ -102,10 +109,12 @@ struct GpuWfControl {
     uint sortCursor[kWfSortBins];
     uint sortTotal[kWfSortBins];
     uint alive[kWfTrackedIterations];  // paths extended in iteration i (the first ones)
+    uint rays[kWfRayCounters];         // rays traced this batch (kWfRayCounters)
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(GpuWfControl) == 96 + 3 * 4 * kWfSortBins + 4 * kWfTrackedIterations);
+static_assert(sizeof(GpuWfControl) ==
+              96 + 3 * 4 * kWfSortBins + 4 * kWfTrackedIterations + 4 * kWfRayCounters);
 }  // namespace aperture::gpu
 #undef APERTURE_CONST
 #else
