@@ -43,6 +43,8 @@ void CheckFlagCombinations(const RenderOptions& o) {
     require(support.compaction, o.compaction.has_value(),
             "--compaction " + o.compaction.value_or(""));
     require(support.materialSort, o.materialSort != "off", "--material-sort " + o.materialSort);
+    // The path pool belongs to the wavefront alone, as the material sort does.
+    require(support.materialSort, o.pathSlots > 0, "--path-slots " + std::to_string(o.pathSlots));
     require(support.motionBlur, o.motionBlur, "--motion-blur");
     require(support.sampler, o.sampler != "independent", "--sampler " + o.sampler);
     require(support.lightSampling, o.lightSampling != "area",

@@ -64,6 +64,7 @@ const std::vector<std::pair<Args, std::string>>& Variants() {
         {{"--compaction", "subgroup"}, "W"},
         {{"--compaction", "scan"}, "W"},
         {{"--material-sort", "bin"}, "W"},
+        {{"--path-slots", "4096"}, "W"},
         {{"--motion-blur"}, "MWD"},
         {{"--sampler", "stratified"}, "MWD"},
         {{"--sampler", "sobol"}, "MWD"},

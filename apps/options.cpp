@@ -33,6 +33,8 @@ const char* const kRenderUsage =
                          the queue of live paths is rebuilt after each bounce
   --material-sort MODE   wavefront only: off (default) or bin: group the live paths by
                          material class before shading (not with --compaction none)
+  --path-slots N         wavefront only: paths in flight at once (default 2^20, at most
+                         the samples of a batch)
   --kernel KIND          how the kernels are built: auto (default: baked when the scene
                          allows it, else specialized), generic (every material's and the
                          lens's code), specialized (only what the scene uses), baked
@@ -227,6 +229,8 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             }
         } else if (a == "--deterministic") {
             o.deterministic = true;
+        } else if (a == "--path-slots") {
+            o.pathSlots = uint32_t(ParseInteger<int64_t>(a, value(), 1, int64_t(1) << 28));
         } else if (a == "--chunk-spp") {
             o.chunkSpp = ParseInteger<int64_t>(a, value(), 1, int64_t(1) << 31);
         } else if (a == "--stats") {

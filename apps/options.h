@@ -23,6 +23,7 @@ struct RenderOptions {
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
     std::optional<std::string> compaction;  // wavefront: none | atomic | subgroup (default) | scan
     std::string materialSort = "off";       // wavefront: off | bin (--material-sort)
+    uint32_t pathSlots = 0;                 // wavefront: --path-slots; 0 = its default
     std::string kernel = "auto";            // --kernel auto|generic|specialized|baked
     std::string geometry = "auto";          // --geometry auto|storage|uniform|shared (megakernel)
     std::string regenerate = "auto";        // --regenerate auto|on|off (megakernel)

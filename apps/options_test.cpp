@@ -130,6 +130,18 @@ TEST(RenderOptions, CompactionIsUnsetUnlessGiven) {
               "--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got 'sorted'");
 }
 
+TEST(RenderOptions, PathSlotsFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).pathSlots, 0u);
+    EXPECT_EQ(
+        ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--path-slots", "4096"})
+            .pathSlots,
+        4096u);
+    EXPECT_THROW(ParseRenderOptions({"s.txt", "--path-slots", "4096"}), UsageError);
+    EXPECT_THROW(
+        ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--path-slots", "0"}),
+        UsageError);
+}
+
 TEST(RenderOptions, MaterialSortFlag) {
     EXPECT_EQ(ParseRenderOptions({"s.txt"}).materialSort, "off");
     EXPECT_EQ(

@@ -44,6 +44,7 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
     }
     if (support.compaction)
         ParseCompaction(o.compaction.value_or("subgroup"), &settings.compaction);
+    settings.wavefrontPaths = o.pathSlots;
     return settings;
 }
 

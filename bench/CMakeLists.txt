@@ -2,8 +2,8 @@
 # results (bench/results/), never in unit tests.
 find_package(benchmark REQUIRED)
 
-add_executable(aperture_bench megakernel_bench.cpp ceiling_bench.cpp bench_scenes.cpp)
-target_link_libraries(aperture_bench PRIVATE aperture_megakernel benchmark::benchmark)
+add_executable(aperture_bench megakernel_bench.cpp ceiling_bench.cpp bench_scenes.cpp bench_render.cpp)
+target_link_libraries(aperture_bench PRIVATE aperture_megakernel aperture_wavefront benchmark::benchmark)
 target_compile_definitions(aperture_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The hard-coded ceiling kernel (issue 20) for BM_CeilingRatio: reference material outside the
@@ -28,7 +28,7 @@ endif()
 # A smoke test that the benchmark runs at all (one tiny case, no timing asserted).
 if(APERTURE_BUILD_TESTS)
   add_test(NAME bench_smoke
-           COMMAND aperture_bench --benchmark_filter=BM_Megakernel/sample_closed/depth:1/
+           COMMAND aperture_bench --benchmark_filter=BM_Megakernel/defaults/sample_closed/manual_time
                    --benchmark_min_time=0.01)
   set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
 endif()
@@ -43,13 +43,26 @@ if(APERTURE_BUILD_TESTS)
 endif()
 
 # Wavefront integrator per compaction variant, with the megakernel alongside for the ratio.
-add_executable(aperture_wavefront_bench wavefront_bench.cpp bench_scenes.cpp)
+add_executable(aperture_wavefront_bench wavefront_bench.cpp bench_scenes.cpp bench_render.cpp)
 target_link_libraries(aperture_wavefront_bench PRIVATE aperture_wavefront aperture_megakernel
   benchmark::benchmark)
 target_compile_definitions(aperture_wavefront_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(APERTURE_BUILD_TESTS)
   add_test(NAME wavefront_bench_smoke
-           COMMAND aperture_wavefront_bench --benchmark_filter=BM_Wavefront/scan/sample_closed/depth:1/
+           COMMAND aperture_wavefront_bench --benchmark_filter=BM_Wavefront/scan/sample_closed/depth:1/manual_time
                    --benchmark_min_time=0.01)
   set_tests_properties(wavefront_bench_smoke PROPERTIES ENVIRONMENT "APERTURE_BENCH_RES=32")
+endif()
+
+# Benchmark rows against real renders: each row's samples per second within 10% of what
+# `aperture render --stats` reports for the flags in its label (medians of interleaved rounds).
+# Alone, since it compares timings (the comparison is a ratio measured in one run, not a target).
+if(APERTURE_BUILD_TESTS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME bench_agreement
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_agreement.py
+                   --bench $<TARGET_FILE:aperture_wavefront_bench> --aperture $<TARGET_FILE:aperture>
+                   --filter "BM_(MegakernelRef|Wavefront)/defaults/sample_closed/manual_time|BM_Wavefront/scan/sample_closed/depth:8/manual_time"
+                   --rounds 3)
+  set_tests_properties(bench_agreement PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 endif()

@@ -11,6 +11,8 @@
 // 8x8 workgroups; one dispatch per sample).
 #include "bench/ceiling_bench.h"
 
+#include "bench/bench_render.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cctype>
@@ -152,8 +154,9 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
                 .c_str());
         return;
     }
-    const int res = EnvInt("APERTURE_BENCH_RES", 800);
-    const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
+    const Workload workload = DefaultWorkload();  // bench_render.h: a render users run
+    const int res = workload.res;
+    const int spp = int(workload.spp);
     vk::Context& ctx = vk::DefaultContext();
     Ceiling ceiling(ctx, spirv, uint32_t(res), uint32_t(res));
     PathTracer tracer(ctx, BuildGpuScene(scene, 0));

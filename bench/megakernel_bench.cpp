@@ -1,139 +1,80 @@
-// Megakernel throughput on the default Vulkan device: samples/s and rays/s over sweeps of
-// depth, open vs closed scenes and material count, for each way of building the kernel
-// (generic, specialized to the scene's features, scene baked in; kernel_features.h), and where
-// the generic and specialized kernels read shapes and materials from (storage, uniform or
-// shared memory; geometry_placement.h; the label says which ran), and with path regeneration
-// on and off (RegenerateChoice; auto picks on for GPUs). Manual time: the GPU time of the
-// batches from timestamp queries (RenderStats::gpuSeconds, the clock of wavefront_bench.cpp
-// too), their wall time on a device without timestamps; wall_seconds beside it. Run:
+// Megakernel throughput on the default Vulkan device, every row a real render at the workload
+// users run (bench_render.h: 800x800 at 256 spp on GPUs, 400x400 at 16 spp on CPU devices),
+// timed by the render's own clock, so a row's samples_per_second is what
+// `aperture render --stats` reports for the flags in its label (bench/check_agreement.py).
+// Rows:
+//   BM_Megakernel/defaults/SCENE              the CLI's defaults (--kernel auto, --geometry
+//                                             auto, --regenerate auto): what a user gets
+//   BM_Megakernel/defaults/sample_closed/spp:N  N = 1, 16, 256: where launch latency stops
+//                                             mattering
+//   BM_Megakernel/KERNEL/SCENE/depth:D        one variable at a time: the kernel build
+//                                             (generic, specialized, baked) over depth, closed
+//                                             and open box, storage buffers
+//   BM_Megakernel/KERNEL/geometry:G/...       where shapes and materials are read from
+//   BM_Megakernel/KERNEL/regenerate:R/...     path regeneration off and on
+//   BM_Megakernel/KERNEL/materials:N          the material table's size
+//   BM_CeilingRatio/...                       against the hard-coded kernel (ceiling_bench.cpp)
+// Run:
 //   build/bench/aperture_bench --benchmark_out=bench/results/DEVICE_DATE.json
 //       --benchmark_out_format=json
-// APERTURE_BENCH_RES (default 800) sets the square resolution, APERTURE_BENCH_SPP (default 1)
-// the samples per pixel of one iteration.
+// APERTURE_BENCH_RES and APERTURE_BENCH_SPP override the workload.
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
-#include <memory>
 #include <string>
 
-#include "bench/bench_scenes.h"
+#include "bench/bench_render.h"
 #include "bench/ceiling_bench.h"
-#include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/vk/context.h"
 
 namespace aperture::bench {
 namespace {
 
-void RunMegakernel(benchmark::State& state, const Scene& scene, uint32_t maxDepth,
-                   KernelChoice kernel, GeometryPlacement geometry = GeometryPlacement::Storage,
-                   RegenerateChoice regenerate = RegenerateChoice::Auto) {
-    const int res = EnvInt("APERTURE_BENCH_RES", 800);
-    const int spp = EnvInt("APERTURE_BENCH_SPP", 1);
-    PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
-    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
-    // One untimed render first: drivers may compile the pipeline on its first dispatch.
-    RenderSettings warmUp{.width = res,
-                          .height = res,
-                          .spp = 1,
-                          .seed = 0xffffffffu,
-                          .maxDepth = maxDepth,
-                          .kernel = kernel,
-                          .geometry = geometry,
-                          .regenerate = regenerate};
-    tracer.Render(warmUp, camera, {}, nullptr, nullptr);
-    const KernelVariant variant = tracer.VariantFor(warmUp, camera);
-    state.SetLabel(std::string("geometry:") + GeometryPlacementName(variant.geometry) +
-                   " regenerate:" + (variant.regeneratePaths ? "on" : "off"));
-    uint64_t rays = 0, samples = 0;
-    double wall = 0.0, gpu = 0.0;
-    uint32_t seed = 0;
-    for (auto _ : state) {
-        RenderSettings s{.width = res,
-                         .height = res,
-                         .spp = spp,
-                         .seed = seed++,
-                         .maxDepth = maxDepth,
-                         .kernel = kernel,
-                         .geometry = geometry,
-                         .regenerate = regenerate};
-        RenderStats stats;
-        tracer.Render(s, camera, {}, nullptr, &stats);
-        // GPU timestamps, the wavefront bench's clock too; the batches' wall time where the
-        // device has none.
-        state.SetIterationTime(stats.gpuSeconds > 0.0 ? stats.gpuSeconds : stats.seconds);
-        wall += stats.seconds;
-        gpu += stats.gpuSeconds;
-        rays += stats.rays;
-        samples += uint64_t(res) * uint64_t(res) * uint64_t(spp);
-    }
-    state.counters["samples_per_second"] =
-        benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
-    state.counters["rays_per_second"] =
-        benchmark::Counter(double(rays), benchmark::Counter::kIsRate);
-    state.counters["rays_per_sample"] = double(rays) / double(samples);
-    state.counters["gpu_seconds"] = gpu / double(state.iterations());  // 0: no timestamps
-    state.counters["wall_seconds"] = wall / double(state.iterations());
-}
-
-void Register(const std::string& name, KernelChoice kernel, Scene (*scene)(), uint32_t depth) {
-    benchmark::RegisterBenchmark(
-        ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) + "/" + name).c_str(),
-        [=](benchmark::State& s) { RunMegakernel(s, scene(), depth, kernel); })
-        ->UseManualTime()
-        ->Unit(benchmark::kMillisecond);
-}
-
 void RegisterAll() {
+    const std::pair<const char*, BenchScene (*)()> defaults[] = {
+        {"sample_closed", SampleClosedFile}, {"sample_open", SampleOpenFile},
+        {"materials", MaterialsFile},        {"mesh_scene", MeshSceneFile},
+        {"heavy_shading", HeavyShadingFile}};
+    for (const auto& [name, scene] : defaults)
+        RegisterRenderRow(std::string("BM_Megakernel/defaults/") + name, scene, {});
+    for (int64_t spp : {1, 16, 256}) {
+        RegisterRenderRow("BM_Megakernel/defaults/sample_closed/spp:" + std::to_string(spp),
+                          SampleClosedFile, {.spp = spp});
+    }
+    const GeometryPlacement storage = GeometryPlacement::Storage;
     for (KernelChoice kernel :
          {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
+        const std::string k = std::string("BM_Megakernel/") + KernelChoiceName(kernel) + "/";
         for (uint32_t depth : {1u, 2u, 4u, 8u, 16u, 32u, 64u}) {
-            Register("sample_closed/depth:" + std::to_string(depth), kernel, SampleClosed, depth);
-            Register("sample_open/depth:" + std::to_string(depth), kernel, SampleOpen, depth);
+            const std::string d = "/depth:" + std::to_string(depth);
+            const Variant v{.kernel = kernel, .geometry = storage, .maxDepth = depth};
+            RegisterRenderRow(k + "sample_closed" + d, SampleClosedFile, v);
+            RegisterRenderRow(k + "sample_open" + d, SampleOpenFile, v);
         }
-    }
-    // Geometry placement on the closed box at depth 8, storage again so that
-    // --benchmark_filter=geometry: runs the three side by side.
-    for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Specialized}) {
+        for (RegenerateChoice regenerate : {RegenerateChoice::Off, RegenerateChoice::On}) {
+            const std::pair<const char*, BenchScene (*)()> boxes[] = {
+                {"sample_closed", SampleClosedFile}, {"sample_open", SampleOpenFile}};
+            for (const auto& [name, scene] : boxes) {
+                RegisterRenderRow(k + "regenerate:" + RegenerateChoiceName(regenerate) + "/" +
+                                      name + "/depth:8",
+                                  scene,
+                                  {.kernel = kernel, .geometry = storage, .regenerate = regenerate});
+            }
+        }
+        if (kernel == KernelChoice::Baked)
+            continue;  // the baked kernel's geometry is in its code
         for (GeometryPlacement geometry :
              {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
-            benchmark::RegisterBenchmark(
-                ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) +
-                 "/geometry:" + GeometryPlacementName(geometry) + "/sample_closed/depth:8")
-                    .c_str(),
-                [=](benchmark::State& s) { RunMegakernel(s, SampleClosed(), 8, kernel, geometry); })
-                ->UseManualTime()
-                ->Unit(benchmark::kMillisecond);
-        }
-    }
-    // Path regeneration on and off, closed and open box at depth 8: --benchmark_filter=regenerate:
-    for (KernelChoice kernel :
-         {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
-        for (RegenerateChoice regenerate : {RegenerateChoice::Off, RegenerateChoice::On}) {
-            for (bool closed : {true, false}) {
-                benchmark::RegisterBenchmark(
-                    ("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) +
-                     "/regenerate:" + RegenerateChoiceName(regenerate) +
-                     (closed ? "/sample_closed" : "/sample_open") + "/depth:8")
-                        .c_str(),
-                    [=](benchmark::State& s) {
-                        RunMegakernel(s, closed ? SampleClosed() : SampleOpen(), 8, kernel,
-                                      GeometryPlacement::Storage, regenerate);
-                    })
-                    ->UseManualTime()
-                    ->Unit(benchmark::kMillisecond);
-            }
+            RegisterRenderRow(k + "geometry:" + GeometryPlacementName(geometry) +
+                                  "/sample_closed/depth:8",
+                              SampleClosedFile, {.kernel = kernel, .geometry = geometry});
         }
     }
     for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Baked}) {
         for (int materials : {9, 64, 1024}) {
-            benchmark::RegisterBenchmark(("BM_Megakernel/" + std::string(KernelChoiceName(kernel)) +
-                                          "/materials:" + std::to_string(materials))
-                                             .c_str(),
-                                         [=](benchmark::State& s) {
-                                             RunMegakernel(s, SampleWithMaterials(materials), 8,
-                                                           kernel);
-                                         })
-                ->UseManualTime()
-                ->Unit(benchmark::kMillisecond);
+            RegisterRenderRow(std::string("BM_Megakernel/") + KernelChoiceName(kernel) +
+                                  "/materials:" + std::to_string(materials),
+                              [materials] { return MaterialTableFile(materials); },
+                              {.kernel = kernel, .geometry = storage});
         }
     }
 }

@@ -1,0 +1,223 @@
+#include "bench/bench_render.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "bench/bench_scenes.h"
+#include "shaders/shared/gpu_types.h"
+#include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/integrators/wavefront/wavefront_tracer.h"
+#include "tracer/integrators/wavefront/wf_types.h"
+#include "tracer/model/gpu_scene.h"
+#include "tracer/scene/mesh_generator.h"
+#include "tracer/scene/parser.h"
+#include "tracer/vk/context.h"
+
+namespace aperture::bench {
+
+Workload DefaultWorkload() {
+    const bool cpu = vk::DefaultContext().Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    return {.res = EnvInt("APERTURE_BENCH_RES", cpu ? 400 : 800),
+            .spp = EnvInt("APERTURE_BENCH_SPP", cpu ? 16 : 256)};
+}
+
+BenchScene SampleClosedFile() {
+    return {"sample_closed", APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"};
+}
+BenchScene SampleOpenFile() {
+    return {"sample_open", APERTURE_SOURCE_DIR "/bench/scenes/sample_open.txt"};
+}
+BenchScene MaterialsFile() {
+    return {"materials", APERTURE_SOURCE_DIR "/scenes/materials.txt"};
+}
+BenchScene HeavyShadingFile() {
+    return {"heavy_shading", APERTURE_SOURCE_DIR "/bench/scenes/heavy_shading.txt"};
+}
+
+BenchScene MeshSceneFile() {
+    return {"mesh_scene", APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt"};
+}
+
+BenchScene MaterialTableFile(int count) {
+    // The sample with copies of its white wall's material appended: the objects keep theirs,
+    // so the image is the same and only the table (what each hit indexes) grows.
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "aperture-bench-meshes";
+    std::filesystem::create_directories(dir);
+    const std::string name = "materials" + std::to_string(count);
+    const std::filesystem::path file = dir / (name + ".txt");
+    if (!std::filesystem::exists(file)) {
+        std::ifstream in(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+        std::ostringstream text;
+        text << in.rdbuf() << "\n";
+        for (int id = 9; id < count; ++id) {
+            text << "\nMATERIAL " << id
+                 << "\nRGB 1 1 1\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\n"
+                    "SCATTER 0\nABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 0\n";
+        }
+        const std::string partial = file.string() + "." + std::to_string(long(getpid()));
+        std::ofstream(partial) << text.str();
+        std::filesystem::rename(partial, file);
+    }
+    return {name, file.string()};
+}
+
+BenchScene MeshFile(int64_t triangles) {
+    // The scene text of SampleWithMesh, kept beside its OBJ so that the CLI renders the same
+    // file; written under another name first, so that a concurrent run never reads half a file.
+    SampleWithMesh(triangles);  // writes the OBJ
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "aperture-bench-meshes";
+    const std::string name = "mesh" + std::to_string(triangles / 1000) + "k";
+    const std::filesystem::path file = dir / (name + ".txt");
+    if (!std::filesystem::exists(file)) {
+        std::ifstream in(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+        std::ostringstream text;
+        text << in.rdbuf() << "\n\nOBJECT 9\n"
+             << (dir / ("bumpy_" + std::to_string(triangles) + ".obj")).string()
+             << "\nmaterial 0\nframe 0\nTRANS 1.5 2 3\nROTAT 0 30 0\nSCALE 3 3 3\n";
+        const std::string partial = file.string() + "." + std::to_string(long(getpid()));
+        std::ofstream(partial) << text.str();
+        std::filesystem::rename(partial, file);
+    }
+    return {name, file.string()};
+}
+
+std::string CliFlags(const Variant& v, const Workload& w) {
+    const int64_t spp = v.spp.value_or(w.spp);
+    std::string f = "--res " + std::to_string(w.res) + "x" + std::to_string(w.res) + " --spp " +
+                    std::to_string(spp) + " --max-depth " + std::to_string(v.maxDepth);
+    if (v.wavefront) {
+        f += " --integrator-impl wavefront";
+        if (v.compaction)
+            f += std::string(" --compaction ") + CompactionName(*v.compaction);
+        if (v.materialSort)
+            f += " --material-sort bin";
+        if (v.pathSlots > 0)
+            f += " --path-slots " + std::to_string(v.pathSlots);
+    } else if (v.regenerate != RegenerateChoice::Auto) {
+        f += std::string(" --regenerate ") + RegenerateChoiceName(v.regenerate);
+    }
+    if (v.kernel != KernelChoice::Auto)
+        f += std::string(" --kernel ") + KernelChoiceName(v.kernel);
+    if (v.geometry)
+        f += std::string(" --geometry ") + GeometryPlacementName(*v.geometry);
+    return f;
+}
+
+namespace {
+
+// The settings `aperture render` makes of the same flags (apps/render_setup.cpp).
+RenderSettings SettingsFor(const Variant& v, const Workload& w, const GpuSceneData& scene,
+                           uint32_t seed) {
+    const vk::Context& ctx = vk::DefaultContext();
+    const int64_t spp = v.spp.value_or(w.spp);
+    RenderSettings s{.width = w.res,
+                     .height = w.res,
+                     .spp = spp,
+                     .seed = seed,
+                     .maxDepth = v.maxDepth,
+                     .kernel = v.kernel,
+                     .regenerate = v.regenerate,
+                     .samplerSamples = spp};
+    if (v.geometry) {
+        s.geometry = *v.geometry;
+    } else {
+        s.geometry = AutoPlacement(ctx.Info().type, scene.shapes.size(), scene.materials.size(),
+                                   ctx.Limits());
+    }
+    if (v.wavefront) {
+        s.compaction = v.compaction.value_or(gpu::kCompactionSubgroup);
+        s.wavefrontPaths = v.pathSlots;
+    }
+    return s;
+}
+
+}  // namespace
+
+void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant& v) {
+    const Workload w = DefaultWorkload();
+    vk::Context& ctx = vk::DefaultContext();
+    const Scene scene = LoadScene(file.path);
+    const GpuSceneData gpuScene = BuildGpuScene(scene, 0);
+    std::unique_ptr<PathTracer> mega;
+    std::unique_ptr<WavefrontTracer> wave;
+    if (v.wavefront) {
+        wave = std::make_unique<WavefrontTracer>(ctx, gpuScene);
+        wave->SetMaterialSort(v.materialSort ? gpu::kMaterialSortBin : gpu::kMaterialSortOff);
+    } else {
+        mega = std::make_unique<PathTracer>(ctx, gpuScene);
+    }
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, w.res, w.res);
+    auto render = [&](const RenderSettings& s, RenderStats* stats) {
+        if (mega)
+            return mega->Render(s, camera, {}, nullptr, stats);
+        return wave->Render(s, camera, {}, nullptr, stats);
+    };
+    RenderSettings warmUp = SettingsFor(v, w, gpuScene, 0xffffffffu);
+    warmUp.spp = 1;
+    render(warmUp, nullptr);
+    const KernelVariant variant =
+        mega ? mega->VariantFor(warmUp, camera) : wave->VariantFor(warmUp, camera);
+    state.SetLabel("scene=" + file.path + " flags=" + CliFlags(v, w) + " build=" +
+                   variant.Name() + " geometry:" + GeometryPlacementName(variant.geometry));
+    uint64_t rays = 0, samples = 0;
+    double wall = 0.0, gpu = 0.0, bandwidth = 0.0;
+    std::vector<double> stageSeconds, stageBytes;
+    std::vector<std::string> stageNames;
+    uint32_t seed = 0;
+    for (auto _ : state) {
+        const RenderSettings s = SettingsFor(v, w, gpuScene, seed++);
+        RenderStats stats;
+        const FilmSums film = render(s, &stats);
+        state.SetIterationTime(stats.seconds);
+        wall += stats.seconds;
+        gpu += stats.gpuSeconds;
+        rays += stats.rays;
+        samples += uint64_t(w.res) * uint64_t(w.res) * uint64_t(film.spp);
+        bandwidth = stats.bandwidth;
+        stageSeconds.resize(stats.stageSeconds.size());
+        stageBytes.resize(stats.stageSeconds.size());
+        stageNames.resize(stats.stageSeconds.size());
+        for (size_t i = 0; i < stats.stageSeconds.size(); ++i) {
+            stageNames[i] = stats.stageSeconds[i].first;
+            stageSeconds[i] += stats.stageSeconds[i].second;
+            if (i < stats.stageBytes.size())
+                stageBytes[i] += stats.stageBytes[i].second;
+        }
+    }
+    state.counters["samples_per_second"] =
+        benchmark::Counter(double(samples), benchmark::Counter::kIsRate);
+    state.counters["rays_per_sample"] = double(rays) / double(samples);
+    state.counters["wall_seconds"] = wall / double(state.iterations());
+    state.counters["gpu_seconds"] = gpu / double(state.iterations());  // 0: no timestamps
+    if (gpu > 0.0)
+        state.counters["gpu_samples_per_second"] = double(samples) / gpu;
+    if (wave) {
+        state.counters["bandwidth_bytes_per_second"] = bandwidth;
+        for (size_t i = 0; i < stageNames.size(); ++i) {
+            if (stageSeconds[i] <= 0.0)
+                continue;
+            if (gpu > 0.0)
+                state.counters[stageNames[i] + "_share"] = stageSeconds[i] / gpu;
+            // GPU time over the time its bytes need at the copy bandwidth: 1 is memory-bound.
+            if (bandwidth > 0.0 && stageBytes[i] > 0.0)
+                state.counters[stageNames[i] + "_over_roofline"] =
+                    stageSeconds[i] / (stageBytes[i] / bandwidth);
+        }
+    }
+}
+
+void RegisterRenderRow(const std::string& name, std::function<BenchScene()> scene,
+                       const Variant& v) {
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [scene, v](benchmark::State& s) { RunRenderRow(s, scene(), v); })
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace aperture::bench
