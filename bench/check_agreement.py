@@ -2,7 +2,7 @@
 """Checks that benchmark rows agree with real renders: for each row of a Google Benchmark
 executable (bench_render.h rows, whose label names the scene file and the `aperture render`
 flags of the same render), the row's samples per second against the CLI's --stats
-samples_per_second for those flags, in interleaved rounds, medians compared.
+samples_per_second for those flags, in interleaved rounds: the median of the rounds' ratios.
 
   bench/check_agreement.py --bench build/bench/aperture_wavefront_bench \
       --aperture build/aperture --filter 'BM_Wavefront/defaults/sample_closed/' [--rounds 3]
@@ -77,9 +77,11 @@ def main():
         return 2
     bench_rates = {n: [] for n in names}
     cli_rates = {n: [] for n in names}
+    # Each round's two runs are adjacent in time: the median of their ratios cancels the
+    # load of a shared machine that drifts between rounds.
     def ratio_of(n):
-        c = statistics.median(cli_rates[n])
-        return statistics.median(bench_rates[n]) / c if c > 0 else float("inf")
+        return statistics.median(b / c if c > 0 else float("inf")
+                                 for b, c in zip(bench_rates[n], cli_rates[n]))
 
     with tempfile.TemporaryDirectory() as tmp:
         todo = names
@@ -104,8 +106,8 @@ def main():
         results.append({"row": n, "bench_samples_per_second": b, "cli_samples_per_second": c,
                         "ratio": ratio, "bench_runs": bench_rates[n], "cli_runs": cli_rates[n]})
         print(f"{'ok  ' if ok else 'FAIL'} {n}: benchmark {b / 1e6:.3f} M/s, "
-              f"aperture render {c / 1e6:.3f} M/s, ratio {ratio:.3f} "
-              f"(medians of {len(cli_rates[n])})")
+              f"aperture render {c / 1e6:.3f} M/s (medians), ratio {ratio:.3f} "
+              f"(median of {len(cli_rates[n])} paired runs)")
     if a.json:
         with open(a.json, "w") as f:
             json.dump(results, f, indent=1)
