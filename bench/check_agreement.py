@@ -30,13 +30,13 @@ def run(cmd, env=None):
 
 
 def row_names(bench, pattern):
-    out = run([bench, "--benchmark_list_tests", f"--benchmark_filter={pattern}"])
+    out = run([*bench, "--benchmark_list_tests", f"--benchmark_filter={pattern}"])
     return [line.strip() for line in out.splitlines() if line.strip()]
 
 
 def bench_row(bench, name):
     """(samples per second, label) of one run of the row."""
-    out = run([bench, f"--benchmark_filter=^{name}$", "--benchmark_format=json",
+    out = run([*bench, f"--benchmark_filter=^{name}$", "--benchmark_format=json",
                "--benchmark_min_time=0.01"])
     rows = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
     if len(rows) != 1:
@@ -53,7 +53,7 @@ def parse_label(name, label):
 
 def cli_render(aperture, scene, flags, tmp):
     stats = os.path.join(tmp, "stats.json")
-    run([aperture, "render", scene, *flags, "--quiet", "-o", os.path.join(tmp, "r.exr"),
+    run([*aperture, "render", scene, *flags, "--quiet", "-o", os.path.join(tmp, "r.exr"),
          "--stats", stats])
     with open(stats) as f:
         return json.load(f)["samples_per_second"]
@@ -61,8 +61,9 @@ def cli_render(aperture, scene, flags, tmp):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--bench", required=True)
-    ap.add_argument("--aperture", required=True)
+    ap.add_argument("--bench", required=True,
+                    help="the benchmark executable (a command line: '.gpu/run.sh NAME' too)")
+    ap.add_argument("--aperture", required=True, help="the aperture executable, likewise")
     ap.add_argument("--filter", required=True, help="Google Benchmark filter of the rows")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--tolerance", type=float, default=0.10)
@@ -71,6 +72,7 @@ def main():
                          "their medians taken over all runs (a shared machine's noise)")
     ap.add_argument("--json", help="write the rows' medians and ratios here")
     a = ap.parse_args()
+    a.bench, a.aperture = shlex.split(a.bench), shlex.split(a.aperture)
     names = row_names(a.bench, a.filter)
     if not names:
         print(f"check_agreement: no row matches {a.filter!r}", file=sys.stderr)
