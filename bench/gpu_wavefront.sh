@@ -53,6 +53,8 @@ if on cli; then
       for bin in $binaries; do
         for v in "${variants[@]}"; do
           name=${v%%:*}; flags=${v#*:}
+          # The base build once, with the variants that the comparison needs.
+          [[ $bin == aperture_base && ( $round == 2 || $name == *_sort || $name == atomic ) ]] && continue
           # The base build has the variants the new one has, but the new flags.
           timeout 60 $run $bin render $scene --res 800x800 --spp 256 --max-depth 8 --seed $round \
             $flags --quiet -o "$tmp/r.exr" --stats "$tmp/r.json" >/dev/null 2>"$tmp/err" ||

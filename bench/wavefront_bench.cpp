@@ -11,7 +11,7 @@
 //                                     other scenes at 8 (materials, mesh100k, mesh_scene,
 //                                     heavy_shading); the megakernel once per scene and depth
 //   .../COMPACTION/sort:bin/SCENE/depth:8   the material sort
-//   .../subgroup/slots:N/sample_closed/depth:8   the path pool's size
+//   .../subgroup|scan/slots:N/sample_closed/depth:8   the path pool's size
 //   .../geometry:G/sample_closed/depth:8, .../kernel:K/sample_closed/depth:8
 // Run:
 //   build/bench/aperture_wavefront_bench --benchmark_out_format=json
@@ -67,12 +67,13 @@ void RegisterAll() {
             }
         }
     }
-    for (uint32_t slots : {1u << 18, 1u << 19, 1u << 20, 1u << 21}) {
-        RegisterRenderRow("BM_Wavefront/subgroup/slots:" + std::to_string(slots) +
-                              "/sample_closed/depth:8",
-                          SampleClosedFile,
-                          {.wavefront = true, .compaction = gpu::kCompactionSubgroup,
-                           .pathSlots = slots});
+    for (uint32_t c : {gpu::kCompactionSubgroup, gpu::kCompactionScan}) {
+        for (uint32_t slots : {1u << 18, 1u << 19, 1u << 20, 1u << 21, 1u << 22}) {
+            RegisterRenderRow(std::string("BM_Wavefront/") + CompactionName(c) + "/slots:" +
+                                  std::to_string(slots) + "/sample_closed/depth:8",
+                              SampleClosedFile,
+                              {.wavefront = true, .compaction = c, .pathSlots = slots});
+        }
     }
     for (GeometryPlacement g :
          {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {

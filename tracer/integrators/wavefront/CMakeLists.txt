@@ -9,7 +9,8 @@ aperture_compile_shaders(aperture_wavefront_shaders
   wf_compact.comp
   wf_compact_scan.comp
   wf_sort.comp
-  wf_accumulate.comp)
+  wf_accumulate.comp
+  wf_bandwidth.comp)
 # The stages that trace the scene, again, for their kernels compiled at run time with the
 # scene baked in, with the files they include from here.
 file(GLOB wavefront_glsl RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS *.glsl)
@@ -20,6 +21,7 @@ add_library(aperture_wavefront STATIC
   wavefront_tracer.cpp
   wavefront_names.cpp
   wavefront_traffic.cpp
+  bandwidth.cpp
   wavefront_integrator.cpp)
 target_include_directories(aperture_wavefront PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_wavefront PUBLIC aperture_render)

@@ -24,6 +24,7 @@
 #include "shaders/wf_sort_spv.h"
 #include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/render/baked_kernel.h"
+#include "tracer/integrators/wavefront/bandwidth.h"
 #include "tracer/integrators/wavefront/wavefront_traffic.h"
 #include "tracer/render/batch_loop.h"
 #include "tracer/render/batching.h"
@@ -31,7 +32,6 @@
 #include "tracer/render/film_checkpoint.h"
 #include "tracer/render/push_constants.h"
 #include "tracer/render/stage_timer.h"
-#include "tracer/vk/bandwidth.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
 
@@ -222,7 +222,7 @@ struct WavefrontTracer::Frame {
     }
 
     // A batch's start: counters cleared, the control block set, every slot free (with a
-    // queue) or dead (without).
+    // queue) and dead.
     void Reset(VkCommandBuffer cmd, const gpu::GpuWfControl& init, bool compacted,
                uint32_t slots) const {
         vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
@@ -230,9 +230,8 @@ struct WavefrontTracer::Frame {
         if (compacted) {
             const VkBufferCopy all{.size = VkDeviceSize(slots) * 4};
             vkCmdCopyBuffer(cmd, allSlots.Handle(), freeSlots.Handle(), 1, &all);
-        } else {
-            vkCmdFillBuffer(cmd, flags.Handle(), 0, VK_WHOLE_SIZE, 0);
         }
+        vkCmdFillBuffer(cmd, flags.Handle(), 0, VK_WHOLE_SIZE, 0);
     }
 
     // Every kernel's descriptor set: the scene's bindings, then the wavefront's buffers.
@@ -401,7 +400,7 @@ private:
 double WavefrontTracer::Bandwidth() {
     if (bandwidth_ == 0.0) {
         const bool cpu = ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-        bandwidth_ = vk::MeasureCopyBandwidth(ctx_, VkDeviceSize(cpu ? 64 : 512) << 20);
+        bandwidth_ = MeasureCopyBandwidth(ctx_, VkDeviceSize(cpu ? 64 : 512) << 20);
     }
     return bandwidth_;
 }

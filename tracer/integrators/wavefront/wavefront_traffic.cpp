@@ -43,11 +43,11 @@ std::array<double, 6> WavefrontStageBytes(const WavefrontTrafficConfig& c,
     if (c.meshes)
         shadePerPath += kBary;
     const double shade = entries * shadePerPath + slotFlags;
-    // compact: scan reads each flag twice, the queue entry once, and writes the entry; none
-    // reads every slot's flag; the appending variants run inside shade.
+    // compact: scan reads every slot's flag twice and writes its queue or free-list entry;
+    // none reads every slot's flag; the appending variants run inside shade.
     double compact = 0.0;
     if (c.compaction == gpu::kCompactionScan)
-        compact = entries * 4 * kUint;
+        compact = double(w.slotIterations) * 3 * kUint;
     else if (none)
         compact = slotFlags;
     // accumulate: each sample's radiance, each pixel's two film sums read and written.

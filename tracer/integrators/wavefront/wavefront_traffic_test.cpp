@@ -37,9 +37,9 @@ TEST(WavefrontTraffic, NoCompactionReadsEverySlotsFlagInEachKernel) {
 }
 
 TEST(WavefrontTraffic, ScanSortMeshesAndMotionAddTheirBuffers) {
-    const WavefrontWork work{.samples = 1, .extended = 100};
+    const WavefrontWork work{.samples = 1, .extended = 100, .slotIterations = 1000};
     const auto plain = WavefrontStageBytes({.compaction = gpu::kCompactionScan}, work);
-    EXPECT_DOUBLE_EQ(plain[kCompact], 100 * 16.0);
+    EXPECT_DOUBLE_EQ(plain[kCompact], 1000 * 12.0);  // over every slot: two flag reads, a write
     const auto all = WavefrontStageBytes({.compaction = gpu::kCompactionScan, .sorted = true,
                                           .meshes = true, .motionBlur = true},
                                          work);

@@ -34,8 +34,7 @@ layout(std430, binding = kWfBindingSorted) buffer SortedQueue { uint sortedQueue
 // is no queue: every kernel runs over all slots.
 layout(constant_id = kSpecCompaction) const uint kCompaction = kCompactionSubgroup;
 const bool kNoCompaction = kCompaction == kCompactionNone;
-// kMaterialSort*: with the sort, shade and compaction read sortedQueue (wf_sort.comp), and
-// flags[i] belongs to entry i of it.
+// kMaterialSort*: with the sort, shade reads sortedQueue (wf_sort.comp).
 layout(constant_id = kSpecMaterialSort) const uint kMaterialSort = kMaterialSortOff;
 
 uint PoolSize() { return control.queue.w; }

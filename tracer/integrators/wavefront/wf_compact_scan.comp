@@ -1,12 +1,16 @@
 #version 460
-// Scan-based compaction in three dispatches, no inter-workgroup waiting (Vulkan does not
-// promise forward progress between workgroups, so no decoupled look-back):
-//   phase 0: each block of kWfScanGroupSize queue entries counts its survivors;
+// Scan-based compaction over the path slots, in three dispatches, no inter-workgroup waiting
+// (Vulkan does not promise forward progress between workgroups, so no decoupled look-back):
+//   phase 0: each block of kWfScanGroupSize slots counts its live paths (flags[slot], which
+//            shade wrote);
 //   phase 1: one workgroup turns the block counts into exclusive offsets (and writes the
-//            new queue length and the number of dead paths);
-//   phase 2: each block rescans its flags and scatters: a survivor at exclusive rank r
-//            goes to next queue[offset + r], a dead path at position i to free list
-//            [i - offset - r]. Order is kept in both lists.
+//            new queue length and the number of free slots);
+//   phase 2: each block rescans its flags and scatters: a live slot at exclusive rank r goes
+//            to next queue[offset + r], a free one at slot s to free list [s - offset - r].
+// Both lists come out in slot order, so the next iteration's kernels, which read the path
+// state at queue[i], read it nearly in order: an append in arrival order scatters those reads
+// over the whole pool once slots have been recycled a few times, and each vec4 of a path's
+// state costs a memory transaction of its own.
 // The block scan uses subgroupInclusiveAdd and one shared total per subgroup, so it works
 // for any subgroup size (gl_NumSubgroups subgroups, the last possibly partial).
 #extension GL_GOOGLE_include_directive : require
@@ -18,7 +22,6 @@
 layout(local_size_x = kWfScanGroupSize) in;
 
 layout(constant_id = kSpecScanPhase) const uint kPhase = 0u;
-// With the material sort, the flags describe sortedQueue's entries (wf_shade.comp).
 
 shared uint sSubgroupTotals[kWfScanGroupSize];
 shared uint sBlockTotal;
@@ -46,7 +49,7 @@ void main() {
     uint cur = CurrentQueue();
     uint next = NextQueue();
     uint pool = PoolSize();
-    uint count = control.queue[cur];
+    uint count = pool;  // every slot: live or free
     if (kPhase == 1u) {
         // One workgroup: thread j scans blocks [j * per, (j + 1) * per) sequentially.
         uint blocks = (count + kWfScanGroupSize - 1u) / kWfScanGroupSize;
@@ -75,11 +78,10 @@ void main() {
         return;
     }
     if (!valid) return;
-    uint slot = kMaterialSort != kMaterialSortOff ? sortedQueue[i] : queues[cur * pool + i];
     uint aliveBefore = blockSums[gl_WorkGroupID.x] + rank;
     if (alive != 0u) {
-        queues[next * pool + aliveBefore] = slot;
+        queues[next * pool + aliveBefore] = i;
     } else {
-        freeSlots[i - aliveBefore] = slot;
+        freeSlots[i - aliveBefore] = i;
     }
 }

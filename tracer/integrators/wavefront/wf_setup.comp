@@ -49,6 +49,6 @@ void main() {
     // free for good: generated < free only once the batch has no samples left.
     control.queue.z = 0u;
     control.pathArgs = uvec4(Groups(alive, kWfGroupSize), 1u, 1u, 0u);
-    control.scanArgs = uvec4(Groups(alive, kWfScanGroupSize), 1u, 1u, 0u);
+    control.scanArgs = uvec4(Groups(pool, kWfScanGroupSize), 1u, 1u, 0u);  // over every slot
     control.iteration.x = iter + 1u;
 }

@@ -6,7 +6,7 @@
 // shadow ray of next-event estimation is traced inline, as the megakernel traces it.
 // Radiance goes to the sample's entry of the batch. Whether the path goes on: appended to the
 // next queue or the free list here (atomic and subgroup compaction, wf_append.glsl), else
-// flags[i] for the kernel after shade (none: the count; scan: the prefix sum).
+// flags[slot] for the kernel after shade (none: the count; scan: the prefix sum over slots).
 // Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
 // time with APERTURE_BAKED for the baked kernel (tracer/render/baked_kernel.h).
 #extension GL_GOOGLE_include_directive : require
@@ -44,7 +44,7 @@ void main() {
     if (kCompaction == kCompactionAtomic || kCompaction == kCompactionSubgroup) {
         AppendToQueues(inFlight, goesOn, slot);
     } else if (inFlight) {
-        flags[i] = goesOn ? 1u : 0u;
+        flags[slot] = goesOn ? 1u : 0u;  // by slot: none's slot is i; scan scans the slots
     }
     uint n = subgroupAdd(shadowRays);
     if (subgroupElect()) CountRays(n);

@@ -30,7 +30,7 @@ APERTURE_CONST kWfBindingPrevPoint =
                           // (MIS), w: the sample's shutter time
 // Queues and bookkeeping:
 APERTURE_CONST kWfBindingFlags =
-    kWfBindingFirst + 6;  // uint per dispatch index: 1 = path alive after shade
+    kWfBindingFirst + 6;  // uint per slot: 1 = path alive after shade (none, scan)
 APERTURE_CONST kWfBindingQueues =
     kWfBindingFirst + 7;  // uint[2 * pool]: two queues of slot indices, ping-pong
 APERTURE_CONST kWfBindingFree =
@@ -63,12 +63,13 @@ APERTURE_CONST kWfRayCounters = 32;
 
 // Compaction variants (RenderSettings::compaction; specialization constant kSpecCompaction).
 // Atomic and subgroup append inside shade, which knows whether its path goes on: no kernel
-// of their own, no flags written and read back. Scan needs the whole queue's flags first, so
-// it runs after shade in three kernels of its own.
+// of their own, no flags written and read back, but the queue comes out in arrival order.
+// Scan needs every slot's flag first, so it runs after shade in three kernels of its own, and
+// leaves the queue in slot order (wf_compact_scan.comp says why that pays).
 APERTURE_CONST kCompactionNone = 0;      // one thread per slot every stage; dead lanes idle
 APERTURE_CONST kCompactionAtomic = 1;    // shade: one atomicAdd per surviving / dead path
 APERTURE_CONST kCompactionSubgroup = 2;  // shade: ballot + one atomicAdd per subgroup
-APERTURE_CONST kCompactionScan = 3;      // prefix sum of the alive flags, then scatter
+APERTURE_CONST kCompactionScan = 3;      // prefix sum of the slots' flags, then scatter
 APERTURE_CONST kCompactionCount = 4;
 
 // Material sort before shade (WavefrontTracer::SetMaterialSort; kSpecMaterialSort); needs a
