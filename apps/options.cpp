@@ -29,12 +29,13 @@ const char* const kRenderUsage =
                          direct light at the first diffuse or glossy surface
   --integrator-impl NAME megakernel (default): one thread runs whole paths; wavefront:
                          one kernel per stage over queues of paths (extend, shade, ...)
-  --compaction NAME      wavefront only: none, atomic, subgroup (default) or scan: how
-                         the queue of live paths is rebuilt after each bounce
+  --compaction NAME      wavefront only: none, atomic, subgroup or scan: how the queue
+                         of live paths is rebuilt after each bounce (default: scan on
+                         GPUs, subgroup on CPU devices)
   --material-sort MODE   wavefront only: off (default) or bin: group the live paths by
                          material class before shading (not with --compaction none)
-  --path-slots N         wavefront only: paths in flight at once (default 2^20, at most
-                         the samples of a batch)
+  --path-slots N         wavefront only: paths in flight at once (default 2^22 on GPUs,
+                         2^20 on CPU devices, at most the samples of a batch)
   --kernel KIND          how the kernels are built: auto (default: baked when the scene
                          allows it, else specialized), generic (every material's and the
                          lens's code), specialized (only what the scene uses), baked

@@ -21,7 +21,7 @@ struct RenderOptions {
     uint32_t maxDepth = 8;
     std::string integrator = "path";            // path | direct
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
-    std::optional<std::string> compaction;  // wavefront: none | atomic | subgroup (default) | scan
+    std::optional<std::string> compaction;  // wavefront: none | atomic | subgroup | scan; unset: DefaultCompaction
     std::string materialSort = "off";       // wavefront: off | bin (--material-sort)
     uint32_t pathSlots = 0;                 // wavefront: --path-slots; 0 = its default
     std::string kernel = "auto";            // --kernel auto|generic|specialized|baked

@@ -42,8 +42,11 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         settings.geometry = AutoPlacement(ctx.Info().type, scene.shapes.size(),
                                           scene.materials.size(), ctx.Limits());
     }
-    if (support.compaction)
-        ParseCompaction(o.compaction.value_or("subgroup"), &settings.compaction);
+    if (support.compaction) {
+        settings.compaction = DefaultCompaction(ctx.Info().type);
+        if (o.compaction)
+            ParseCompaction(*o.compaction, &settings.compaction);
+    }
     settings.wavefrontPaths = o.pathSlots;
     return settings;
 }

@@ -131,7 +131,7 @@ RenderSettings SettingsFor(const Variant& v, const Workload& w, const GpuSceneDa
                                    ctx.Limits());
     }
     if (v.wavefront) {
-        s.compaction = v.compaction.value_or(gpu::kCompactionSubgroup);
+        s.compaction = v.compaction.value_or(DefaultCompaction(ctx.Info().type));
         s.wavefrontPaths = v.pathSlots;
     }
     return s;

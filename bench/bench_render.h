@@ -41,7 +41,7 @@ BenchScene MaterialTableFile(int count);  // the sample with `count` materials (
 /// What a row varies; everything left unset is the CLI's default.
 struct Variant {
     bool wavefront = false;
-    std::optional<uint32_t> compaction;  // gpu::kCompaction*; unset: the CLI's (subgroup)
+    std::optional<uint32_t> compaction;  // gpu::kCompaction*; unset: DefaultCompaction
     bool materialSort = false;
     KernelChoice kernel = KernelChoice::Auto;
     std::optional<GeometryPlacement> geometry;  // unset: auto, as the CLI picks it

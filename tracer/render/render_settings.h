@@ -25,9 +25,9 @@ struct RenderSettings {
     double targetBatchSeconds = 0.2;             // each submit stays well under a second
     uint32_t injectNanEvery = 0;                 // tests only: make every n-th sample index NaN
     // Wavefront integrator only (tracer/integrators/wavefront/: wavefront_tracer.h, wf_types.h):
-    uint32_t compaction = 2;      // gpu::kCompaction* (wf_types.h): 0 none,
-                                  // 1 atomic, 2 subgroup (default), 3 scan
-    uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = min(samples of a batch, 2^20)
+    uint32_t compaction = 2;      // gpu::kCompaction* (wf_types.h): 0 none, 1 atomic,
+                                  // 2 subgroup, 3 scan; the CLI's default: DefaultCompaction
+    uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = DefaultPathSlots of the device
     KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
     // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that
     // does not fit runs with Storage (VariantFor().geometry, GeometryMisfit say so).

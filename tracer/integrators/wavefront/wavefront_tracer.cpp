@@ -40,7 +40,6 @@ namespace aperture {
 namespace {
 
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-constexpr uint32_t kDefaultPathSlots = uint32_t(1) << 20;
 
 enum Stage { kGenerate, kExtend, kSort, kShade, kCompact, kAccumulate, kStages };
 static_assert(WavefrontTracer::kStageNames.size() == kStages);
@@ -72,6 +71,20 @@ uint32_t Groups(uint64_t n, uint32_t size) {
 }
 
 }  // namespace
+
+uint32_t DefaultCompaction(VkPhysicalDeviceType device) {
+    // Measured on an H100 (docs/performance.md): scan's queue in slot order ran 1.1-1.9x the
+    // appending variants on every benchmark scene; on lavapipe its pass over every slot and
+    // its barriers (run as coroutines there) cost more than the order saves.
+    return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? gpu::kCompactionSubgroup
+                                                 : gpu::kCompactionScan;
+}
+
+uint32_t DefaultPathSlots(VkPhysicalDeviceType device) {
+    // On the H100 the scan variant ran the sample scene 1.17x faster with 2^22 slots than with
+    // 2^20: a quarter of the iterations, each with its fixed cost of seven dispatches.
+    return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? uint32_t(1) << 20 : uint32_t(1) << 22;
+}
 
 // The kernels of one PipelineKey: the variant's build, a compaction and a material sort.
 struct WavefrontTracer::Pipelines {
@@ -409,7 +422,7 @@ uint64_t WavefrontTracer::MaxBatchSamples() const {
     // CPU devices keep a batch small (a batch is also the film's checkpoint granularity);
     // GPUs take batches as large as one allocation allows, so that each batch's tail, the
     // iterations that finish its last paths with few lanes busy, is paid for fewer times.
-    const uint64_t cpu = uint64_t(1) << 22, gpu = uint64_t(1) << 25;
+    const uint64_t cpu = uint64_t(1) << 22, gpu = uint64_t(1) << 26;
     if (ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU)
         return cpu;
     return std::clamp<uint64_t>(ctx_.MaxMemoryAllocationSize() / 16, cpu, gpu);
@@ -431,7 +444,8 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
         1, std::max<int64_t>(s.spp, 1));
     const uint64_t maxSamples = pixels * uint64_t(maxBatch);
     const uint32_t pool = uint32_t(std::min<uint64_t>(
-        s.wavefrontPaths > 0 ? s.wavefrontPaths : kDefaultPathSlots, maxSamples));
+        s.wavefrontPaths > 0 ? s.wavefrontPaths : DefaultPathSlots(ctx_.Info().type),
+        maxSamples));
 
     Frame frame(ctx_, pool, maxSamples, pixels, sorted);
     const auto bindings = frame.Bindings(buffers_);

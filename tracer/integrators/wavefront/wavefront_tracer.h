@@ -41,6 +41,12 @@ class FilmCheckpoint;
 bool ParseCompaction(const std::string& name, uint32_t* compaction);
 const char* CompactionName(uint32_t compaction);
 
+/// The compaction a render gets without --compaction: scan on GPUs, subgroup on CPU devices.
+uint32_t DefaultCompaction(VkPhysicalDeviceType device);
+/// Path slots without --path-slots: 2^22 on GPUs, 2^20 on CPU devices (at most a batch's
+/// samples either way).
+uint32_t DefaultPathSlots(VkPhysicalDeviceType device);
+
 /// "off", "bin" to gpu::kMaterialSort*; false for an unknown name.
 bool ParseMaterialSort(const std::string& name, uint32_t* sort);
 const char* MaterialSortName(uint32_t sort);
