@@ -6,6 +6,7 @@
 
 #include "converters/povray_lights.h"
 #include "converters/scene_mapping.h"
+#include "tracer/scene/gltf_loader.h"
 #include "tracer/scene/obj_loader.h"
 
 namespace aperture {
@@ -40,7 +41,7 @@ std::string Shape(const Object& obj, NoteList& notes) {
     // The tracer's own OBJ loader (ear-clipped n-gons, `vn` normals), so POV-Ray gets the
     // triangles Aperture renders, under the object's matrix; its warnings become notes.
     std::vector<std::string> warnings;
-    const TriangleMesh mesh = LoadObj(obj.meshPath, &warnings);
+    const TriangleMesh mesh = LoadMeshFile(obj.meshPath, &warnings);
     for (const std::string& w : warnings)
         notes.Add(w);
     bool smooth = mesh.HasNormals();

@@ -30,7 +30,11 @@ set(FUZZ_LINK_FLAGS -fsanitize=fuzzer,${FUZZ_SANITIZERS})
 
 set(SCENE_SOURCES
   tracer/scene/scene.cpp tracer/scene/camera.cpp tracer/scene/tokenizer.cpp
-  tracer/scene/parser.cpp tracer/scene/parser_blocks.cpp tracer/scene/scene_checks.cpp
+  tracer/scene/parser.cpp tracer/scene/parser_blocks.cpp tracer/scene/parser_camera.cpp
+  tracer/scene/edition_detect.cpp tracer/scene/tolerant_numbers.cpp
+  tracer/scene/mesh_path_resolver.cpp tracer/scene/json_source_map.cpp
+  tracer/scene/json_materials.cpp tracer/scene/json_scene_reader.cpp
+  tracer/scene/gltf_loader.cpp tracer/scene/scene_checks.cpp
   tracer/scene/obj_loader.cpp tracer/scene/bvh.cpp tracer/scene/mesh_generator.cpp)
 set(CONVERTER_SOURCES
   converters/scene_mapping.cpp converters/povray.cpp converters/povray_lights.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <map>
 
+#include "tracer/scene/gltf_loader.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/tokenizer.h"
 
@@ -94,7 +95,7 @@ std::shared_ptr<const MeshGeometry> LoadSceneMeshes(const Scene& scene,
         std::vector<std::string> warnings;
         TriangleMesh mesh;
         try {
-            mesh = LoadObj(object.meshPath, &warnings, options);
+            mesh = LoadMeshFile(object.meshPath, &warnings, options);
         } catch (const SceneError& e) {
             throw SceneError(std::string(e.what()) + "\n" + ObjectNote(scene, k));
         }

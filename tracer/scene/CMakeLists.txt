@@ -4,6 +4,14 @@ add_library(aperture_scene STATIC
   tokenizer.cpp
   parser.cpp
   parser_blocks.cpp
+  parser_camera.cpp
+  edition_detect.cpp
+  tolerant_numbers.cpp
+  mesh_path_resolver.cpp
+  json_source_map.cpp
+  json_materials.cpp
+  json_scene_reader.cpp
+  gltf_loader.cpp
   scene_checks.cpp
   obj_loader.cpp
   bvh.cpp

@@ -1,5 +1,6 @@
 // The 40 real scene files of ../shared/scenes-upstream/: each loads (with an exact warning
-// count) or fails at an exact line:col. Every outcome below was read and checked against the
+// count) or fails at an exact line:col: 33 load, the empty pr25-error fails, and so do the
+// six whose OBJ files were never committed. Every outcome below was read and checked against the
 // format rules (shared/DESIGN.md, "Semantics of the scene format"), not just recorded.
 #include <gtest/gtest.h>
 
@@ -34,6 +35,8 @@ Outcome Fails(std::string lineCol, std::string phrase) {
 // REFL 1 + REFR 1 is how many forks wrote "glass" (the README called both flags); the pinned
 // semantics make them probabilities of one choice, so a sum above 1 is scaled to 1 with one
 // warning (column 13: the later of the two values). Rows marked "+1 REFL+REFR" count it.
+// In the default tolerant mode every file whose meshes exist loads; what the format does not
+// allow is repaired with a warning, and strict mode stops at the first of them.
 
 const std::map<std::string, Outcome>& ExpectedOutcomes() {
     static const std::map<std::string, Outcome> table = {
@@ -47,22 +50,19 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         {"pr13-sampleScene2.txt", Loads(12)},
         // DIFFCOE in each of 10 materials, FOCALLEN, APER; +2 REFL+REFR (MATERIALs 4 and 5).
         {"pr13-sampleSceneDOF.txt", Loads(14)},
-        // "C:\Users\Zhen Gou\...\mineMine.obj": the last token (after the space in "Visual
-        // Studio 2010") is the path, and the OBJ was never committed.
+        // "C:\Users\Zhen Gou\...\data\mineMine.obj": the whole line is the path (it has spaces);
+        // the OBJ was never committed, and no folder near the scene has it.
         {"pr13-sampleSceneObj.txt",
-         Fails("184:43",
-               "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\mineMine.obj' "
-               "not found")},
-        // Its Windows OBJ path, like pr13-sampleSceneObj.
-        {"pr13-sampleSceneObj2.txt",
-         Fails("171:43",
-               "OBJ file '2010\\Projects\\Project3-Pathtracer\\data\\diamondMZH.obj' "
-               "not found")},
+         Fails("184:1",
+               "OBJ file 'C:\\Users\\Zhen Gou\\Documents\\Visual Studio 2010\\Projects\\"
+               "Project3-Pathtracer\\data\\mineMine.obj' not found")},
+        {"pr13-sampleSceneObj2.txt", Fails("171:1", "data\\diamondMZH.obj' not found")},
         {"pr13-sampleSceneSSS.txt", Loads(12)},  // as pr13-sampleScene2
         // APERTURE and FOCALLENGTH in the camera: other forks' DOF spellings.
         {"pr14-sampleScene.txt", Loads(2)},
-        // The format author's DOF scene, with its typo `TRANS 2 1.5.5 -3` (atof read 1.5).
-        {"pr15-sampleScene.txt", Fails("185:15", "malformed number '1.5.5' for TRANS")},
+        // The format author's DOF scene, with its typo `TRANS 2 1.5.5 -3`: read as 1.5, as
+        // atof did (its author's renders used that), with a warning.
+        {"pr15-sampleScene.txt", Loads(1)},
         {"pr16-sampleScene.txt", Loads(0)},  // comments after values and commented-out blocks
         {"pr17-sampleScene.txt", Loads(0)},
         {"pr17-sampleScene_-_Copy.txt", Loads(0)},
@@ -80,24 +80,29 @@ const std::map<std::string, Outcome>& ExpectedOutcomes() {
         {"pr24-sampleScene2.txt", Loads(0)},
         {"pr25-error.txt", Fails("1:1", "empty scene file")},  // zero bytes
         {"pr25-sampleScene.txt", Loads(0)},
-        {"pr3-CompareScene.txt", Fails("2:13", "malformed number '0.75,' for RGB")},  // commas
+        // `RGB 0.75, 0.5, 0.5` (commas read as separators) in 14 materials and keys; +1
+        // REFL+REFR; DOFL, DOFR; MBV, MAP and BUMP in each of its 14 objects.
+        {"pr3-CompareScene.txt", Loads(46)},
         {"pr3-FinalScene.txt", Fails("189:1", "OBJ file 'obj/tetra.obj' not found")},
         // DOFL and DOFR in frame 0, then MBV, MAP and BUMP in each of its 9 objects.
         {"pr3-FinalScene2.txt", Loads(29)},
         {"pr3-FinalScene3.txt", Loads(30)},  // as pr3-FinalScene2, +1 REFL+REFR
-        // MATERIAL 7: REFR 1 with REFRIOR 0, an index of refraction that means nothing.
-        {"pr6-myScene.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
+        // MATERIAL 7: REFR 1 with REFRIOR 0, read as 1.5; FOCAL, APERTURE; +2 REFL+REFR.
+        {"pr6-myScene.txt", Loads(5)},
         {"pr6-myScene0.txt", Loads(3)},  // FOCAL, APERTURE, +1 REFL+REFR
         {"pr6-myScene1.txt", Loads(3)},  // likewise
-        {"pr6-myScene1Texture.txt", Fails("136:10", "material -1 does not exist")},
-        // As pr6-myScene; a Windows path to hexGem.obj would fail next.
-        {"pr6-myScene2.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
-        {"pr6-myScene3.txt",
-         Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},  // then crystal1.obj
-        {"pr6-mySceneTexture.txt", Fails("91:13", "REFRIOR must be > 0 in MATERIAL 7")},
+        // `material -1` to `-4` in six objects (their author's texture ids?), each used
+        // material 0; FOCAL, APERTURE; +2 REFL+REFR.
+        {"pr6-myScene1Texture.txt", Loads(10)},
+        // As pr6-myScene, but OBJECT 5 is a Windows path to hexGem.obj, never committed.
+        {"pr6-myScene2.txt", Fails("187:1", "data\\scenes\\hexGem.obj' not found")},
+        {"pr6-myScene3.txt", Fails("187:1", "data\\scenes\\crystal1.obj' not found")},
+        // As pr6-myScene, plus `material -1` in OBJECT 8.
+        {"pr6-mySceneTexture.txt", Loads(6)},
         {"pr6-sampleScene.txt", Loads(2)},  // FOCAL and APERTURE
-        // DEPTH, DOF_DIST, DOF_APER, `SPECEX 0 0 0` (extra tokens), +1 REFL+REFR.
-        {"pr8-sampleScene.txt", Loads(5)},
+        // DOF_DIST, DOF_APER, `SPECEX 0 0 0` (extra tokens), +1 REFL+REFR; its DEPTH 16 is
+        // read as the path depth.
+        {"pr8-sampleScene.txt", Loads(4)},
     };
     return table;
 }
@@ -113,6 +118,13 @@ std::vector<std::string> ListCorpus() {
 }
 
 // A silently missing or changed corpus must fail, not shrink the parametrized test to nothing.
+TEST(Corpus, EveryFileWhoseMeshesExistLoads) {
+    int loads = 0;
+    for (const auto& [name, outcome] : ExpectedOutcomes())
+        loads += outcome.warnings >= 0;
+    EXPECT_EQ(loads, 33);
+}
+
 TEST(Corpus, HasTheFortyFilesOfTheTable) {
     const std::vector<std::string> names = ListCorpus();
     EXPECT_EQ(names.size(), 40u) << "corpus folder: " << kCorpusDir;
@@ -158,7 +170,8 @@ TEST_P(CorpusFile, HasItsExpectedOutcome) {
     EXPECT_FALSE(scene.objects.empty());
     // All of them are Cornell-box variants viewed from outside the box's contents.
     EXPECT_TRUE(EyeInsideObjectWarnings(scene, 0).empty());
-    // Strict mode: clean files still load; the others fail at their first warning.
+    // Strict mode: clean files still load; the others fail at their first warning, whose
+    // problem (the warning without what tolerant mode did about it) is the error.
     if (scene.warnings.empty()) {
         EXPECT_NO_THROW(LoadScene(path, {.strict = true}));
     } else {
@@ -168,7 +181,9 @@ TEST_P(CorpusFile, HasItsExpectedOutcome) {
             LoadScene(path, {.strict = true});
             ADD_FAILURE() << "strict mode loaded a file with warnings";
         } catch (const SceneError& e) {
-            EXPECT_EQ(std::string(e.what()), first);
+            const std::string what = e.what();
+            EXPECT_EQ(first.rfind(what, 0), 0u) << what << "\nis not the start of\n" << first;
+            EXPECT_GT(what.size(), path.size() + 20) << what;
         }
     }
 }

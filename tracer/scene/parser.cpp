@@ -1,12 +1,15 @@
 #include "tracer/scene/parser.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "tracer/scene/json_scene_reader.h"
 #include "tracer/scene/scene_parser.h"
+#include "tracer/scene/tolerant_numbers.h"
 
 namespace aperture {
 namespace {
@@ -45,8 +48,8 @@ std::string Count(int n, std::string_view noun) {
 }  // namespace
 
 SceneParser::SceneParser(std::string_view text, const std::string& fileName,
-                         const std::string& baseDir, const ParseOptions& options)
-    : diag_(fileName, options.strict), baseDir_(baseDir) {
+                         const std::string& baseDir, const ParseOptions& options, Edition edition)
+    : diag_(fileName, options.strict), edition_(edition), baseDir_(baseDir) {
     lines_ = TokenizeSceneText(text, fileName);
     scene_.path = fileName;
 }
@@ -95,6 +98,8 @@ Scene SceneParser::Parse() {
     }
     CheckScene();
     scene_.warnings = diag_.TakeWarnings(&scene_.repeatedWarnings);
+    for (std::string& note : diag_.TakeNotes())
+        scene_.notes.push_back(std::move(note));
     return std::move(scene_);
 }
 
@@ -107,16 +112,40 @@ void SceneParser::CheckScene() {
         diag_.Error(1, 1, "no OBJECT blocks in the scene");
     const int materialCount = int(scene_.materials.size());
     const int cameraFrames = int(scene_.camera.frames.size());
+    for (const auto& [id, error] : unreadableMaterials_) {
+        bool used = false;
+        for (const Object& object : scene_.objects)
+            used |= object.material == id;
+        const SourceLoc& loc = scene_.materials[size_t(id)].loc;
+        if (!used)
+            diag_.Warn(loc.line, loc.column,
+                       "MATERIAL " + std::to_string(id) +
+                           " cannot be read, but no object uses it; ignored (" + error + ")");
+    }
     for (size_t k = 0; k < scene_.objects.size(); ++k) {
         const Object& object = scene_.objects[k];
         const ObjectSource& source = objectSources_[k];
-        if (object.material < 0 || object.material >= materialCount)
-            diag_.Error(
-                source.material.line, source.material.valueColumn,
+        if (object.material < 0 || object.material >= materialCount) {
+            const std::string problem =
                 "material " + std::to_string(object.material) +
-                    " does not exist (the scene defines " + Count(materialCount, "material") +
-                    (materialCount > 0 ? ", ids 0 to " + std::to_string(materialCount - 1) + ")"
-                                       : ")"));
+                " does not exist (the scene defines " + Count(materialCount, "material") +
+                (materialCount > 0 ? ", ids 0 to " + std::to_string(materialCount - 1) + ")" : ")");
+            if (materialCount == 0)
+                diag_.Error(source.material.line, source.material.valueColumn, problem);
+            // `material -1` (pr6) meant "no material" to its author; the nearest id is the
+            // one choice that renders something.
+            const int nearest = object.material < 0 ? 0 : materialCount - 1;
+            diag_.Tolerate(source.material.line, source.material.valueColumn, problem,
+                           "used material " + std::to_string(nearest) + ", the nearest id",
+                           {"material-id", "missing material ids replaced by the nearest"});
+            scene_.objects[k].material = nearest;
+        }
+        if (const auto bad = unreadableMaterials_.find(scene_.objects[k].material);
+            bad != unreadableMaterials_.end())
+            throw SceneError(bad->second + "\n" +
+                             FormatDiagnostic(diag_.file(), object.loc.line, object.loc.column,
+                                              "note",
+                                              "the material of OBJECT " + std::to_string(k)));
         if (int(object.frames.size()) > cameraFrames)
             diag_.Warn(source.frames[cameraFrames].line, source.frames[cameraFrames].keyColumn,
                        "OBJECT " + std::to_string(k) + " has " +
@@ -126,7 +155,8 @@ void SceneParser::CheckScene() {
     }
 }
 
-int SceneParser::ReadHeaderId(const Line& header, std::string_view what, int expected) {
+std::optional<int> SceneParser::ReadHeaderId(const Line& header, std::string_view what,
+                                             int expected) {
     const std::string key(header.Key().text);
     if (header.tokens.size() < 2)
         diag_.Error(
@@ -138,33 +168,68 @@ int SceneParser::ReadHeaderId(const Line& header, std::string_view what, int exp
         diag_.Error(header, token,
                     "malformed " + std::string(what) + " " + Quoted(token.text) + " for " + key +
                         " (expected an integer)");
-    if (*id != expected)
-        diag_.Error(header, token,
-                    key + " " + std::to_string(*id) + " out of order (expected " + key + " " +
-                        std::to_string(expected) + "; ids count 0, 1, 2, ... in file order)");
+    if (*id != expected) {
+        // The base code printed "ID does not match" and skipped the header, so the block's
+        // lines fell to its top-level loop and were ignored (one fork defines MATERIAL 9 twice).
+        diag_.Tolerate(header, token,
+                       key + " " + std::to_string(*id) + " out of order (expected " + key + " " +
+                           std::to_string(expected) + "; ids count 0, 1, 2, ... in file order)",
+                       "block ignored, as the base code did");
+        return std::nullopt;
+    }
     WarnExtraTokens(header, 2);
     return *id;
 }
 
-std::array<double, 3> SceneParser::ReadReals(const Line& line, int count) {
+std::array<double, 3> SceneParser::ReadReals(const Line& line, int count,
+                                             std::array<Token, 3>* tokens) {
     const std::string key(line.Key().text);
     const std::string expected = "expected " + Count(count, "number");
-    if (int(line.tokens.size()) - 1 < count)
+    const ValueTokens split = SplitValueTokens(line);
+    if (split.firstCommaColumn != 0) {
+        const Token* withComma = nullptr;
+        for (size_t k = 1; k < line.tokens.size() && !withComma; ++k)
+            if (line.tokens[k].text.find(',') != std::string_view::npos)
+                withComma = &line.tokens[k];
+        diag_.Tolerate(
+            line, *withComma,
+            "malformed number " + Quoted(withComma->text) + " for " + key + " (" + expected + ")",
+            "commas read as separators", {"commas", "commas between values read as separators"});
+    }
+    const std::vector<Token>& values = split.values;
+    if (int(values.size()) < count)
         diag_.Error(line, line.Key(),
                     "missing value for " + key + " (" + expected + ", found " +
-                        std::to_string(line.tokens.size() - 1) + ")");
-    std::array<double, 3> values{};
+                        std::to_string(values.size()) + ")");
+    std::array<double, 3> result{};
     for (int k = 0; k < count; ++k) {
-        const Token& token = line.tokens[1 + k];
-        const std::optional<double> v = ParseReal(token.text);
-        if (!v)
-            diag_.Error(
-                line, token,
-                "malformed number " + Quoted(token.text) + " for " + key + " (" + expected + ")");
-        values[k] = *v;
+        const Token& token = values[size_t(k)];
+        if (tokens)
+            (*tokens)[size_t(k)] = token;
+        std::optional<double> v = ParseReal(token.text);
+        const std::string problem =
+            "malformed number " + Quoted(token.text) + " for " + key + " (" + expected + ")";
+        if (!v) {
+            v = ParseDoubledPoint(token.text);
+            if (!v)
+                diag_.Error(line, token, problem);
+            char read[32];
+            std::snprintf(read, sizeof read, "%g", *v);
+            diag_.Tolerate(
+                line, token, problem,
+                std::string("read as ") + read + ", what atof (the base code's reader) made of it");
+        }
+        result[size_t(k)] = *v;
     }
-    WarnExtraTokens(line, 1 + count);
-    return values;
+    if (values.size() > size_t(count)) {
+        std::string extra;
+        for (size_t k = size_t(count); k < values.size(); ++k)
+            extra += (k > size_t(count) ? " " : "") + std::string(values[k].text);
+        diag_.Warn(line, values[size_t(count)],
+                   "extra tokens after " + key + " ignored: " + Quoted(extra),
+                   {"extra-tokens:" + key, "extra tokens after " + key + " ignored"});
+    }
+    return result;
 }
 
 glm::vec3 SceneParser::ReadVec3(const Line& line) {
@@ -250,8 +315,22 @@ void SceneParser::IgnoreKey(const Line& line, std::string_view block) {
 
 Scene ParseSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir,
                      const ParseOptions& options) {
-    SceneParser parser(text, fileName, baseDir, options);
-    return parser.Parse();
+    EditionGuess guess = DetectEdition(text, fileName);
+    std::string note = guess.reason;
+    if (options.edition) {
+        note = "--edition " + std::string(EditionName(*options.edition)) + ": read as " +
+               EditionTitle(*options.edition) + " (detection alone: " + guess.reason + ")";
+        guess = {*options.edition, note, true};
+    }
+    Scene scene;
+    if (guess.edition == Edition::Json) {
+        scene = ReadJsonScene(text, fileName, baseDir, options);
+    } else {
+        SceneParser parser(text, fileName, baseDir, options, guess.edition);
+        scene = parser.Parse();
+    }
+    scene.notes.insert(scene.notes.begin(), fileName + ": note: " + note);
+    return scene;
 }
 
 Scene LoadScene(const std::string& path, const ParseOptions& options) {

@@ -1,13 +1,15 @@
-// The three block types of the 2014 format. A block runs from its header to the next header
-// (blank lines do not end it); keys may come in any order, each at most once per block or
-// frame, and every key the base code read is required (it had no defaults: missing floats were
-// uninitialised memory).
+// The MATERIAL and OBJECT blocks of the text editions. A block runs from its header to the
+// next header (blank lines do not end it: the 2015 base code ended blocks there, but what it
+// then skipped was only ever stray lines); keys may come in any order, each at most once per
+// block or frame. Every key the edition's base code read is required (it had no defaults:
+// missing floats were uninitialised memory); tolerant mode reads a missing one as 0.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "tracer/scene/mesh_path_resolver.h"
 #include "tracer/scene/scene_parser.h"
 
 namespace aperture {
@@ -42,10 +44,6 @@ const MaterialKey* FindMaterialKey(std::string_view key) {
     return nullptr;
 }
 
-std::string FrameName(size_t index, std::string_view block) {
-    return "frame " + std::to_string(index) + " of " + std::string(block);
-}
-
 // Shortest form of a sum for messages ("1.1", not std::to_string's "1.100000").
 std::string FormatSum(double v) {
     char text[32];
@@ -53,13 +51,9 @@ std::string FormatSum(double v) {
     return text;
 }
 
-bool EndsWithObj(std::string_view s) {
-    if (s.size() <= 4)
-        return false;
-    std::string ext(s.substr(s.size() - 4));
-    for (char& c : ext)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".obj";
+// 2015 forks' mesh keys (docs/scene-editions.md): a `mesh` type line, then the path.
+bool IsForkMeshKey(std::string_view key) {
+    return key == "FILE" || key == "OBJFILE" || key == "FILENAME" || key == "PATH";
 }
 
 // Keys that belong to an OBJECT block after its type line: seeing one of these where the
@@ -73,7 +67,27 @@ bool IsObjectKey(std::string_view key) {
 
 void SceneParser::ParseMaterial(size_t begin, size_t end) {
     const Line& header = lines_[begin];
-    const int id = ReadHeaderId(header, "material id", int(scene_.materials.size()));
+    const std::optional<int> id = ReadHeaderId(header, "material id", int(scene_.materials.size()));
+    if (!id)
+        return;
+    if (diag_.strict()) {
+        ParseMaterialBlock(begin, end, *id);
+        return;
+    }
+    try {
+        ParseMaterialBlock(begin, end, *id);
+    } catch (const SceneError& e) {
+        // Kept as a black placeholder so later ids stay as written; CheckScene raises the
+        // error if an object uses it.
+        Material placeholder;
+        placeholder.loc = diag_.Loc(header, header.Key());
+        unreadableMaterials_.emplace(*id, e.what());
+        scene_.materials.push_back(placeholder);
+    }
+}
+
+void SceneParser::ParseMaterialBlock(size_t begin, size_t end, int id) {
+    const Line& header = lines_[begin];
     const std::string block = "MATERIAL " + std::to_string(id);
     Material m;
     m.loc = diag_.Loc(header, header.Key());
@@ -90,36 +104,62 @@ void SceneParser::ParseMaterial(size_t begin, size_t end) {
         }
         MarkSeen(seen, line, spec->name, block);
         const int count = spec->vector ? 3 : 1;
-        const std::array<double, 3> v = ReadReals(line, count);
+        std::array<Token, 3> tokens;
+        std::array<double, 3> v = ReadReals(line, count, &tokens);
+        const std::string name(line.Key().text);
         for (int k = 0; k < count; ++k) {
-            const Token& token = line.tokens[1 + k];
-            if (spec->range == Range::NonNegative && v[k] < 0.0)
-                diag_.Error(line, token,
-                            "negative " + std::string(line.Key().text) + " value " +
-                                Quoted(token.text) + " in " + block + " (expected values >= 0)");
-            if (spec->range == Range::Probability && (v[k] < 0.0 || v[k] > 1.0))
-                diag_.Error(line, token,
-                            std::string(line.Key().text) + " " + Quoted(token.text) +
-                                " out of range in " + block +
-                                " (expected a probability in [0, 1])");
+            const Token& token = tokens[size_t(k)];
+            if (spec->range == Range::NonNegative && v[k] < 0.0) {
+                diag_.Tolerate(line, token,
+                               "negative " + name + " value " + Quoted(token.text) + " in " +
+                                   block + " (expected values >= 0)",
+                               "clamped to 0");
+                v[k] = 0.0;
+            }
+            if (spec->range == Range::Probability && (v[k] < 0.0 || v[k] > 1.0)) {
+                const double clamped = v[k] < 0.0 ? 0.0 : 1.0;
+                diag_.Tolerate(line, token,
+                               name + " " + Quoted(token.text) + " out of range in " + block +
+                                   " (expected a probability in [0, 1])",
+                               "clamped to " + FormatSum(clamped),
+                               {"probability-range", "REFL or REFR outside [0, 1] clamped"});
+                v[k] = clamped;
+            }
         }
         if (spec->vector)
             m.*(spec->vector) = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
         else
             m.*(spec->scalar) = float(v[0]);
     }
-    RequireKeys(seen,
-                {"RGB", "SPECEX", "SPECRGB", "REFL", "REFR", "REFRIOR", "SCATTER", "ABSCOEFF",
-                 "RSCTCOEFF", "EMITTANCE"},
-                header, block);
+    // 2015 dropped the medium keys (SCATTER, ABSCOEFF, RSCTCOEFF): 7 lines per material.
+    std::vector<const char*> required = {"RGB",  "SPECEX",  "SPECRGB",  "REFL",
+                                         "REFR", "REFRIOR", "EMITTANCE"};
+    if (edition_ == Edition::Cis2014)
+        required.insert(required.end(), {"SCATTER", "ABSCOEFF", "RSCTCOEFF"});
+    for (const char* key : required)
+        if (!seen.count(key))
+            diag_.Tolerate(header, header.Key(), block + " is missing " + key, "read as 0",
+                           {std::string("missing:") + key,
+                            std::string("missing ") + key + " in MATERIAL blocks read as 0"});
+    CheckMaterialProbabilities(seen, header, block, m);
+    scene_.materials.push_back(m);
+}
+
+void SceneParser::CheckMaterialProbabilities(const KeySet& seen, const Line& header,
+                                             const std::string& block, Material& m) {
+    const auto use = [&](const char* key) {
+        const auto it = seen.find(std::string_view(key));
+        return it != seen.end() ? it->second
+                                : KeyUse{header.number, header.Key().column, header.Key().column};
+    };
     // REFL and REFR are probabilities of one choice per hit; the small slack keeps float
     // sums such as .1 + .9 (pr15) legal. Many forks wrote glass as the two flags REFL 1 and
     // REFR 1 (the 2014 README called them booleans): such sums are scaled to 1 with a warning
     // rather than rejected, so those scenes still render.
     const double probabilitySum = double(m.refl) + double(m.refr);
     if (probabilitySum > 1.0 + 1e-6) {
-        const KeyUse& refl = seen.at("REFL");
-        const KeyUse& refr = seen.at("REFR");
+        const KeyUse refl = use("REFL");
+        const KeyUse refr = use("REFR");
         const KeyUse& later = refl.line > refr.line ? refl : refr;
         m.refl = float(m.refl / probabilitySum);
         m.refr = 1.0f - m.refl;
@@ -130,182 +170,71 @@ void SceneParser::ParseMaterial(size_t begin, size_t end) {
                    {"refl-refr-sum", "REFL + REFR above 1 scaled to 1"});
     }
     if (m.refr > 0.0f && m.ior <= 0.0f) {
-        const KeyUse& ior = seen.at("REFRIOR");
-        diag_.Error(ior.line, ior.valueColumn,
-                    "REFRIOR must be > 0 in " + block + " because its REFR is > 0");
-    }
-    scene_.materials.push_back(m);
-}
-
-void SceneParser::ParseCamera(size_t begin, size_t end) {
-    const Line& header = lines_[begin];
-    if (cameraLine_ != 0)
-        diag_.Error(header, header.Key(),
-                    "second CAMERA block (the first is at line " + std::to_string(cameraLine_) +
-                        "; a scene has one camera)");
-    cameraLine_ = header.number;
-    WarnExtraTokens(header, 1);
-    Camera& camera = scene_.camera;
-    camera.loc = diag_.Loc(header, header.Key());
-    KeySet statics;
-    std::vector<KeySet> frameKeys;
-    std::vector<const Line*> frameHeaders;
-    float staticDof = 0.0f, staticAperture = 0.0f;
-
-    const auto closeFrame = [&] {
-        if (frameHeaders.empty())
-            return;
-        const std::string name = FrameName(frameHeaders.size() - 1, "CAMERA");
-        const KeySet& keys = frameKeys.back();
-        RequireKeys(keys, {"EYE", "VIEW", "UP"}, *frameHeaders.back(), name);
-        const CameraFrame& f = camera.frames.back();
-        const KeyUse& up = keys.at("UP");
-        // VIEW is known to be non-zero here; the basis needs cross(VIEW, UP) != 0.
-        const float upLength = glm::length(f.up);
-        if (upLength == 0.0f)
-            diag_.Error(up.line, up.keyColumn,
-                        "zero-length UP in " + name + " (expected a direction)");
-        if (glm::length(glm::cross(glm::normalize(f.view), f.up / upLength)) < 1e-6f)
-            diag_.Error(
-                up.line, up.keyColumn,
-                "UP is parallel to VIEW in " + name + " (expected an up direction not along VIEW)");
-    };
-
-    for (size_t i = begin + 1; i < end; ++i) {
-        const Line& line = lines_[i];
-        const std::string_view key = line.Key().text;
-        if (key == "frame") {
-            closeFrame();
-            const int n = ReadInts(line, 1, "a frame number")[0];
-            const int expected = int(camera.frames.size());
-            if (n != expected)
-                diag_.Error(line, line.tokens[1],
-                            "frame " + std::to_string(n) +
-                                " out of order in CAMERA (expected frame " +
-                                std::to_string(expected) + ")");
-            CameraFrame f;
-            f.loc = diag_.Loc(line, line.Key());
-            camera.frames.push_back(f);
-            frameKeys.emplace_back();
-            frameHeaders.push_back(&line);
-            continue;
-        }
-        const bool inFrame = !camera.frames.empty();
-        const std::string block =
-            inFrame ? FrameName(camera.frames.size() - 1, "CAMERA") : "CAMERA";
-        if (key == "RES") {
-            MarkSeen(statics, line, key, "CAMERA");
-            const std::array<int, 2> res = ReadInts(line, 2, "2 integers");
-            for (int k = 0; k < 2; ++k)
-                if (res[k] <= 0)
-                    diag_.Error(line, line.tokens[1 + k],
-                                "non-positive RES value " + Quoted(line.tokens[1 + k].text) +
-                                    " (expected a positive width and height in pixels)");
-            camera.width = res[0];
-            camera.height = res[1];
-        } else if (key == "FOVY") {
-            MarkSeen(statics, line, key, "CAMERA");
-            camera.fovyDeg = ReadReal(line);
-            if (!(camera.fovyDeg > 0.0f && camera.fovyDeg < 90.0f))
-                diag_.Error(line, line.tokens[1],
-                            "FOVY " + Quoted(line.tokens[1].text) +
-                                " out of range (expected a vertical half-angle in degrees, "
-                                "0 < FOVY < 90)");
-        } else if (key == "ITERATIONS") {
-            MarkSeen(statics, line, key, "CAMERA");
-            camera.iterations = ReadInts(line, 1, "1 integer")[0];
-            if (camera.iterations <= 0)
-                diag_.Error(line, line.tokens[1],
-                            "non-positive ITERATIONS " + Quoted(line.tokens[1].text) +
-                                " (expected a positive number of samples per pixel)");
-        } else if (key == "FILE") {
-            MarkSeen(statics, line, key, "CAMERA");
-            if (line.tokens.size() < 2)
-                diag_.Error(line, line.Key(), "missing value for FILE (expected a file name)");
-            camera.file = std::string(line.tokens[1].text);
-            WarnExtraTokens(line, 2);
-        } else if (key == "EYE" || key == "VIEW" || key == "UP") {
-            if (!inFrame)
-                diag_.Error(line, line.Key(),
-                            std::string(key) +
-                                " before the first frame of CAMERA (expected "
-                                "'frame 0' first)");
-            MarkSeen(frameKeys.back(), line, key, block);
-            CameraFrame& f = camera.frames.back();
-            const glm::vec3 v = ReadVec3(line);
-            if (key == "EYE")
-                f.eye = v;
-            if (key == "UP")
-                f.up = v;
-            if (key == "VIEW") {
-                if (glm::length(v) == 0.0f)
-                    diag_.Error(line, line.Key(),
-                                "zero-length VIEW in " + block + " (expected a view direction)");
-                f.view = v;
-            }
-        } else if (key == "DOF" || key == "APERATURE") {
-            // Per frame (pr15) or in the static part, where it serves every frame without its own.
-            MarkSeen(inFrame ? frameKeys.back() : statics, line, key, block);
-            const float v = ReadReal(line);
-            if (v < 0.0f)
-                diag_.Error(line, line.tokens[1],
-                            "negative " + std::string(key) + " " + Quoted(line.tokens[1].text) +
-                                " in " + block + " (expected a value >= 0; 0 = pinhole)");
-            float& target =
-                inFrame ? (key == "DOF" ? camera.frames.back().dof : camera.frames.back().aperture)
-                        : (key == "DOF" ? staticDof : staticAperture);
-            target = v;
-        } else {
-            IgnoreKey(line, block);
-        }
-    }
-    closeFrame();
-    RequireKeys(statics, {"RES", "FOVY", "ITERATIONS", "FILE"}, header, "CAMERA");
-    if (camera.frames.empty())
-        diag_.Error(header, header.Key(),
-                    "CAMERA has no frames (expected 'frame 0' with EYE, VIEW and UP)");
-    for (size_t k = 0; k < camera.frames.size(); ++k) {
-        if (!frameKeys[k].count("DOF"))
-            camera.frames[k].dof = staticDof;
-        if (!frameKeys[k].count("APERATURE"))
-            camera.frames[k].aperture = staticAperture;
+        const KeyUse ior = use("REFRIOR");
+        diag_.Tolerate(ior.line, ior.valueColumn,
+                       "REFRIOR must be > 0 in " + block + " because its REFR is > 0",
+                       "read as 1.5 (ordinary glass)");
+        m.ior = 1.5f;
     }
 }
 
-void SceneParser::ParseObjectType(const Line& line, Object& object) {
+void SceneParser::SetMeshPath(const Line& line, const Token& first, std::string_view written,
+                              Object& object) {
+    object.type = ShapeType::Mesh;
+    const MeshLookup lookup = FindMeshFile(written, baseDir_);
+    object.meshPath = lookup.path;
+    if (!lookup.found) {
+        const std::string tried = DescribeMeshSearch(lookup);
+        const bool obj = written.size() >= 4 && (written.substr(written.size() - 4) == ".obj" ||
+                                                 written.substr(written.size() - 4) == ".OBJ");
+        diag_.Error(line, first,
+                    std::string(obj ? "OBJ file " : "mesh file ") + Quoted(written) +
+                        " not found (looked for " + tried + ")");
+    }
+    if (!lookup.how.empty())
+        diag_.Note(line.number, first.column,
+                   "mesh " + Quoted(written) + " is not where it says; found " +
+                       Quoted(lookup.path) + " " + lookup.how);
+}
+
+bool SceneParser::ParseObjectType(const Line& line, Object& object) {
+    // The whole rest of the line, so that Windows paths with spaces (C:\Users\Zhen Gou\...)
+    // stay one path.
+    const Token& first = line.Key();
     const Token& last = line.tokens.back();
-    if (EndsWithObj(last.text)) {
-        // The last token, so that `mesh tetra.obj` (the README's form) works; Windows paths
-        // get forward slashes.
-        std::string written(last.text);
-        std::replace(written.begin(), written.end(), '\\', '/');
-        std::filesystem::path path(written);
-        if (path.is_relative() && !baseDir_.empty())
-            path = std::filesystem::path(baseDir_) / path;
-        object.type = ShapeType::Mesh;
-        object.meshPath = path.lexically_normal().generic_string();
-        std::error_code ec;
-        if (!std::filesystem::is_regular_file(path, ec))
-            diag_.Error(line, last,
-                        "OBJ file " + Quoted(last.text) + " not found (looked for " +
-                            Quoted(object.meshPath) + ")");
-        return;
+    const char* lineEnd = last.text.data() + last.text.size();
+    if (HasMeshExtension(last.text)) {
+        // `mesh tetra.obj` (the README's form) names the path after the word mesh.
+        const bool keyword =
+            line.tokens.size() > 1 && (first.text == "mesh" || first.text == "obj");
+        const Token& start = keyword ? line.tokens[1] : first;
+        SetMeshPath(line, start,
+                    std::string_view(start.text.data(), size_t(lineEnd - start.text.data())),
+                    object);
+        return true;
     }
-    const std::string_view type = line.Key().text;
+    const std::string_view type = first.text;
     if (type == "cube" || type == "sphere") {
         object.type = type == "cube" ? ShapeType::Cube : ShapeType::Sphere;
         WarnExtraTokens(line, 1);
-        return;
+        return true;
+    }
+    // 2015 forks: a bare `mesh` (or `obj`) type line, the path in a later FILE-like line.
+    if ((type == "mesh" || type == "obj") && line.tokens.size() == 1) {
+        object.type = ShapeType::Mesh;
+        return false;
     }
     diag_.Error(line, line.Key(),
                 "unknown object type " + Quoted(type) +
-                    " (expected cube, sphere or a path ending in .obj)");
+                    " (expected cube, sphere or a path ending in .obj, .gltf or .glb)");
 }
 
 void SceneParser::ParseObject(size_t begin, size_t end) {
     const Line& header = lines_[begin];
-    const int id = ReadHeaderId(header, "object id", int(scene_.objects.size()));
-    const std::string block = "OBJECT " + std::to_string(id);
+    const std::optional<int> id = ReadHeaderId(header, "object id", int(scene_.objects.size()));
+    if (!id)
+        return;
+    const std::string block = "OBJECT " + std::to_string(*id);
     Object object;
     object.loc = diag_.Loc(header, header.Key());
     ObjectSource source;
@@ -315,27 +244,35 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
                     block +
                         " is missing its type line (expected cube, sphere or a path ending "
                         "in .obj after the OBJECT line)");
-    ParseObjectType(lines_[i++], object);
+    const Line& typeLine = lines_[i];
+    bool hasShape = ParseObjectType(lines_[i++], object);
 
     KeySet objectKeys;
     std::vector<KeySet> frameKeys;
     std::vector<const Line*> frameHeaders;
+    bool explicitFrames = false;
     const auto closeFrame = [&] {
         if (frameHeaders.empty())
             return;
         RequireKeys(frameKeys.back(), {"TRANS", "ROTAT", "SCALE"}, *frameHeaders.back(),
-                    FrameName(frameHeaders.size() - 1, block));
+                    explicitFrames ? FrameName(frameHeaders.size() - 1, block) : block);
     };
     for (; i < end; ++i) {
         const Line& line = lines_[i];
         const std::string_view key = line.Key().text;
         const bool inFrame = !object.frames.empty();
-        const std::string where = inFrame ? FrameName(object.frames.size() - 1, block) : block;
+        const std::string where =
+            inFrame && explicitFrames ? FrameName(object.frames.size() - 1, block) : block;
         if (key == "material") {
             MarkSeen(objectKeys, line, key, block);
             object.material = ReadInts(line, 1, "a material id")[0];
             source.material = KeyUse{line.number, line.Key().column, line.tokens[1].column};
         } else if (key == "frame") {
+            if (inFrame && !explicitFrames)
+                diag_.Error(line, line.Key(),
+                            "frame line after TRANS, ROTAT or SCALE in " + block +
+                                " (keyframes start with 'frame 0')");
+            explicitFrames = true;
             closeFrame();
             const int n = ReadInts(line, 1, "a frame number")[0];
             const int expected = int(object.frames.size());
@@ -348,12 +285,20 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
             frameHeaders.push_back(&line);
             source.frames.push_back(KeyUse{line.number, line.Key().column, line.tokens[1].column});
         } else if (key == "TRANS" || key == "ROTAT" || key == "SCALE") {
-            if (!inFrame)
+            if (!inFrame && TextEditionHasFrames())
                 diag_.Error(line, line.Key(),
                             std::string(key) + " before the first frame of " + block +
                                 " (expected 'frame 0' first)");
+            if (!inFrame) {  // 2015 on: one pose, no frame lines
+                object.frames.emplace_back();
+                frameKeys.emplace_back();
+                frameHeaders.push_back(&header);
+                source.frames.push_back(KeyUse{header.number, header.Key().column, 0});
+            }
             MarkSeen(frameKeys.back(), line, key, where);
-            const glm::vec3 v = ReadVec3(line);
+            std::array<Token, 3> tokens;
+            const std::array<double, 3> d = ReadReals(line, 3, &tokens);
+            const glm::vec3 v{float(d[0]), float(d[1]), float(d[2])};
             ObjectFrame& f = object.frames.back();
             if (key == "TRANS")
                 f.translate = v;
@@ -363,20 +308,40 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
                 // A zero scale makes the object matrix singular (no inverse for intersection).
                 for (int k = 0; k < 3; ++k)
                     if (v[k] == 0.0f)
-                        diag_.Error(line, line.tokens[1 + k],
-                                    "SCALE component " + Quoted(line.tokens[1 + k].text) +
+                        diag_.Error(line, tokens[size_t(k)],
+                                    "SCALE component " + Quoted(tokens[size_t(k)].text) +
                                         " is zero in " + where + " (expected a non-zero scale)");
                 f.scale = v;
             }
+        } else if (!hasShape && IsForkMeshKey(key) && line.tokens.size() > 1) {
+            const Token& last = line.tokens.back();
+            const char* lineEnd = last.text.data() + last.text.size();
+            diag_.Note(line.number, line.Key().column,
+                       "read " + Quoted(key) +
+                           " as the mesh path (a 2015 fork's spelling; the format's is the "
+                           "path itself on the type line)");
+            SetMeshPath(line, line.tokens[1],
+                        std::string_view(line.tokens[1].text.data(),
+                                         size_t(lineEnd - line.tokens[1].text.data())),
+                        object);
+            hasShape = true;
         } else {
             IgnoreKey(line, where);
         }
     }
+    if (!hasShape)
+        diag_.Error(typeLine, typeLine.Key(),
+                    block +
+                        " is a mesh without a path (expected a FILE line, or the path on "
+                        "the type line)");
     closeFrame();
     RequireKeys(objectKeys, {"material"}, header, block);
     if (object.frames.empty())
         diag_.Error(header, header.Key(),
-                    block + " has no frames (expected 'frame 0' with TRANS, ROTAT and SCALE)");
+                    block + (TextEditionHasFrames()
+                                 ? " has no frames (expected 'frame 0' with TRANS, ROTAT and "
+                                   "SCALE)"
+                                 : " has no TRANS, ROTAT and SCALE"));
     scene_.objects.push_back(std::move(object));
     objectSources_.push_back(std::move(source));
 }

@@ -16,6 +16,13 @@ using testing_util::kMinimalScene;
 using testing_util::Parse;
 using testing_util::WithLine;
 
+// The rules that tolerant mode (the default) repairs with a warning are errors in strict
+// mode, with the same text and position as before tolerant mode existed.
+::testing::AssertionResult StrictFailsAt(const std::string& text, const std::string& lineCol,
+                                         const std::string& phrase) {
+    return FailsAt(text, lineCol, phrase, {.strict = true});
+}
+
 std::string Blank(std::string text, std::initializer_list<int> lines) {
     for (int line : lines)
         text = WithLine(text, line, "");
@@ -23,15 +30,16 @@ std::string Blank(std::string text, std::initializer_list<int> lines) {
 }
 
 TEST(ParserErrors, MalformedNumbers) {
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 27, "TRANS 2 1.5.5 -3"), "27:9",
-                        "malformed number '1.5.5' for TRANS (expected 3 numbers)"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 27, "TRANS 2 1.5.5 -3"), "27:9",
+                              "malformed number '1.5.5' for TRANS (expected 3 numbers)"));
     for (const char* bad : {"nan", "inf", "1e", "abc", "1,5", "0x1"})
-        EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 27, std::string("TRANS 1 ") + bad + " 3"),
-                            "27:9", std::string("malformed number '") + bad + "'"))
+        EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 27, std::string("TRANS 1 ") + bad + " 3"),
+                                  "27:9", std::string("malformed number '") + bad + "'"))
             << bad;
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 5, "REFL abc"), "5:6",
-                        "malformed number 'abc' for REFL (expected 1 number)"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 19, "EYE 0 4.5 1e999"), "19:11", "malformed"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 5, "REFL abc"), "5:6",
+                              "malformed number 'abc' for REFL (expected 1 number)"));
+    EXPECT_TRUE(
+        StrictFailsAt(WithLine(kMinimalScene, 19, "EYE 0 4.5 1e999"), "19:11", "malformed"));
 }
 
 TEST(ParserErrors, MissingValues) {
@@ -53,28 +61,31 @@ TEST(ParserErrors, MissingRequiredKeysPointAtTheHeader) {
     const char* materialKeys[] = {"RGB",     "SPECEX",  "SPECRGB",  "REFL",      "REFR",
                                   "REFRIOR", "SCATTER", "ABSCOEFF", "RSCTCOEFF", "EMITTANCE"};
     for (int k = 0; k < 10; ++k)
-        EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {2 + k}), "1:1",
-                            std::string("MATERIAL 0 is missing ") + materialKeys[k]))
+        EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {2 + k}), "1:1",
+                                  std::string("MATERIAL 0 is missing ") + materialKeys[k]))
             << materialKeys[k];
     const char* cameraKeys[] = {"RES", "FOVY", "ITERATIONS", "FILE"};
     for (int k = 0; k < 4; ++k)
-        EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {14 + k}), "13:1",
-                            std::string("CAMERA is missing ") + cameraKeys[k]));
+        EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {14 + k}), "13:1",
+                                  std::string("CAMERA is missing ") + cameraKeys[k]));
     const char* frameKeys[] = {"EYE", "VIEW", "UP"};
     for (int k = 0; k < 3; ++k)
-        EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {19 + k}), "18:1",
-                            std::string("frame 0 of CAMERA is missing ") + frameKeys[k]));
+        EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {19 + k}), "18:1",
+                                  std::string("frame 0 of CAMERA is missing ") + frameKeys[k]));
     const char* objectKeys[] = {"TRANS", "ROTAT", "SCALE"};
     for (int k = 0; k < 3; ++k)
-        EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {27 + k}), "26:1",
-                            std::string("frame 0 of OBJECT 0 is missing ") + objectKeys[k]));
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {25}), "23:1", "OBJECT 0 is missing material"));
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {24}), "23:1", "OBJECT 0 is missing its type line"));
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {18, 19, 20, 21}), "13:1", "CAMERA has no frames"));
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {26, 27, 28, 29}), "23:1", "OBJECT 0 has no frames"));
+        EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {27 + k}), "26:1",
+                                  std::string("frame 0 of OBJECT 0 is missing ") + objectKeys[k]));
+    EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {25}), "23:1", "OBJECT 0 is missing material"));
+    EXPECT_TRUE(
+        StrictFailsAt(Blank(kMinimalScene, {24}), "23:1", "OBJECT 0 is missing its type line"));
+    EXPECT_TRUE(
+        StrictFailsAt(Blank(kMinimalScene, {18, 19, 20, 21}), "13:1", "CAMERA has no frames"));
+    EXPECT_TRUE(
+        StrictFailsAt(Blank(kMinimalScene, {26, 27, 28, 29}), "23:1", "OBJECT 0 has no frames"));
     // Frame keys before the first frame line.
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {18}), "19:1", "EYE before the first frame"));
-    EXPECT_TRUE(FailsAt(Blank(kMinimalScene, {26}), "27:1", "TRANS before the first frame"));
+    EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {18}), "19:1", "EYE before the first frame"));
+    EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {26}), "27:1", "TRANS before the first frame"));
 }
 
 TEST(ParserErrors, DuplicateKeys) {
@@ -91,33 +102,34 @@ TEST(ParserErrors, DuplicateKeys) {
 }
 
 TEST(ParserErrors, IdsOutOfOrder) {
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10",
-                        "MATERIAL 1 out of order (expected MATERIAL 0"));
-    EXPECT_TRUE(
-        FailsAt(WithLine(kMinimalScene, 1, "MATERIAL x"), "1:10", "malformed material id 'x'"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 23, "OBJECT 1"), "23:8",
-                        "OBJECT 1 out of order (expected OBJECT 0"));
-    EXPECT_TRUE(FailsAt(kMinimalScene + "OBJECT 2\ncube\n", "30:8", "expected OBJECT 1"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 18, "frame 1"), "18:7",
-                        "frame 1 out of order in CAMERA (expected frame 0)"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 26, "frame 1"), "26:7",
-                        "frame 1 out of order in OBJECT 0 (expected frame 0)"));
-    EXPECT_TRUE(FailsAt(kMinimalScene + "frame 2\n", "30:7", "expected frame 1"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10",
+                              "MATERIAL 1 out of order (expected MATERIAL 0"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 1, "MATERIAL x"), "1:10",
+                              "malformed material id 'x'"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 23, "OBJECT 1"), "23:8",
+                              "OBJECT 1 out of order (expected OBJECT 0"));
+    EXPECT_TRUE(StrictFailsAt(kMinimalScene + "OBJECT 2\ncube\n", "30:8", "expected OBJECT 1"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 18, "frame 1"), "18:7",
+                              "frame 1 out of order in CAMERA (expected frame 0)"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 26, "frame 1"), "26:7",
+                              "frame 1 out of order in OBJECT 0 (expected frame 0)"));
+    EXPECT_TRUE(StrictFailsAt(kMinimalScene + "frame 2\n", "30:7", "expected frame 1"));
 }
 
 TEST(ParserErrors, MaterialMustExist) {
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 25, "material 3"), "25:10",
-                        "material 3 does not exist (the scene defines 1 material, ids 0 to 0)"));
     EXPECT_TRUE(
-        FailsAt(WithLine(kMinimalScene, 25, "material -1"), "25:10", "material -1 does not exist"));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 25, "material 0.5"), "25:10",
-                        "malformed integer '0.5' for material"));
+        StrictFailsAt(WithLine(kMinimalScene, 25, "material 3"), "25:10",
+                      "material 3 does not exist (the scene defines 1 material, ids 0 to 0)"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 25, "material -1"), "25:10",
+                              "material -1 does not exist"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 25, "material 0.5"), "25:10",
+                              "malformed integer '0.5' for material"));
 }
 
 TEST(ParserErrors, UnknownObjectType) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "box"), "24:1",
                         "unknown object type 'box' (expected cube, sphere or a path ending in "
-                        ".obj)"));
+                        ".obj, .gltf or .glb)"));
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "  Cube"), "24:3", "unknown object type"));
 }
 
@@ -181,7 +193,7 @@ TEST(ParserErrors, MaterialValues) {
                           Case{11, "EMITTANCE -1", "11:11", "negative EMITTANCE"},
                           Case{5, "REFL 1.5", "5:6", "REFL '1.5' out of range in MATERIAL 0"},
                           Case{6, "REFR -0.1", "6:6", "REFR '-0.1' out of range"}})
-        EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, c.line, c.text), c.lineCol, c.phrase))
+        EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, c.line, c.text), c.lineCol, c.phrase))
             << c.text;
     // A sum over 1 is scaled to 1 with a warning at whichever of the two comes later; strict
     // mode makes it an error.
@@ -194,14 +206,13 @@ TEST(ParserErrors, MaterialValues) {
     EXPECT_NEAR(scaled.materials[0].refl, 0.6f / 1.1f, 1e-6f);
     EXPECT_NEAR(scaled.materials[0].refl + scaled.materials[0].refr, 1.0f, 1e-6f);
     sum = WithLine(WithLine(kMinimalScene, 5, "REFR .5"), 6, "REFL .6");
-    EXPECT_TRUE(
-        FailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "exceeds 1", ParseOptions{.strict = true}));
+    EXPECT_TRUE(StrictFailsAt(WithLine(sum, 7, "REFRIOR 1.5"), "6:6", "exceeds 1"));
     // pr15's .1 + .9 is exactly 1 in decimal and must pass despite float rounding.
     sum = WithLine(WithLine(kMinimalScene, 5, "REFL .1"), 6, "REFR .9");
     EXPECT_NO_THROW(Parse(WithLine(sum, 7, "REFRIOR 1.5")));
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 6, "REFR .5"), "7:9", "REFRIOR must be > 0"));
-    EXPECT_TRUE(FailsAt(WithLine(WithLine(kMinimalScene, 6, "REFR 1"), 7, "REFRIOR -1.5"), "7:9",
-                        "REFRIOR must be > 0"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(kMinimalScene, 6, "REFR .5"), "7:9", "REFRIOR must be > 0"));
+    EXPECT_TRUE(StrictFailsAt(WithLine(WithLine(kMinimalScene, 6, "REFR 1"), 7, "REFRIOR -1.5"),
+                              "7:9", "REFRIOR must be > 0"));
     EXPECT_NO_THROW(Parse(WithLine(kMinimalScene, 7, "REFRIOR -1")));  // unused without REFR
 }
 

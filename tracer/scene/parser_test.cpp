@@ -102,8 +102,8 @@ TEST(Parser, TabsTrailingSpacesNoFinalNewline) {
 TEST(Parser, Utf8ByteOrderMark) {
     EXPECT_EQ(Parse("\xEF\xBB\xBF" + kMinimalScene).materials.size(), 1u);
     // The mark is not a column: the id of "MATERIAL 1" is still at column 10.
-    EXPECT_TRUE(
-        FailsAt("\xEF\xBB\xBF" + WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10", "out of order"));
+    EXPECT_TRUE(FailsAt("\xEF\xBB\xBF" + WithLine(kMinimalScene, 1, "MATERIAL 1"), "1:10",
+                        "out of order", {.strict = true}));
 }
 
 TEST(Parser, ColumnsCountCodePoints) {
@@ -227,10 +227,10 @@ TEST(Parser, UnknownKeysWarn) {
     const Scene s = Parse(WithLine(kMinimalScene, 8, "SCATTER 0\n  GLOSS 3"));
     ASSERT_EQ(s.warnings.size(), 1u);
     EXPECT_EQ(s.warnings[0], "t.txt:9:3: warning: unknown key 'GLOSS' in MATERIAL 0; ignored");
-    const Scene c = Parse(WithLine(kMinimalScene, 19, "EYE 0 4.5 12\nLOOKAT 0 0 0"));
+    const Scene c = Parse(WithLine(kMinimalScene, 19, "EYE 0 4.5 12\nTARGET 0 0 0"));
     ASSERT_EQ(c.warnings.size(), 1u);
     EXPECT_EQ(c.warnings[0],
-              "t.txt:20:1: warning: unknown key 'LOOKAT' in frame 0 of CAMERA; "
+              "t.txt:20:1: warning: unknown key 'TARGET' in frame 0 of CAMERA; "
               "ignored");
     const Scene o = Parse(WithLine(kMinimalScene, 25, "material 0\nshiny"));
     ASSERT_EQ(o.warnings.size(), 1u);
@@ -258,7 +258,7 @@ TEST(Parser, OtherForkKeysAreNotSupported) {
         const char* text;
         const char* where;
     };
-    for (const Case& c : {Case{16, "ITERATIONS 16\nDEPTH 8", "CAMERA"},
+    for (const Case& c : {Case{21, "UP 0 1 0\nDEPTH 8", "frame 0 of CAMERA"},
                           Case{8, "SCATTER 0\nDIFFCOE 1", "MATERIAL 0"},
                           Case{8, "SCATTER 0\nTEXTURE NULL", "MATERIAL 0"},
                           Case{25, "material 0\ntexture -1", "OBJECT 0"},
@@ -351,11 +351,14 @@ TEST_F(MeshFiles, PathsResolveAgainstTheSceneFolder) {
 
 TEST_F(MeshFiles, MissingObjIsAnErrorAtTheTypeLine) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "mesh missing.obj"), "24:6",
-                        "OBJ file 'missing.obj' not found", {}, dir_.string()));
-    // A Windows path with spaces: the last token is the path (and is not there).
-    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "C:\\My Files\\gem.obj"), "24:7",
-                        "not found (looked for '" + (dir_ / "Files/gem.obj").generic_string(), {},
-                        dir_.string()));
+                        "OBJ file 'missing.obj' not found (looked for '" +
+                            (dir_ / "missing.obj").generic_string() + "' and 16 more places",
+                        {}, dir_.string()));
+    // A Windows path with spaces is the whole line; what is not there is an error at its start.
+    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "C:\\My Files\\nothere.obj"), "24:1",
+                        "OBJ file 'C:\\My Files\\nothere.obj' not found (looked for '" +
+                            (dir_ / "My Files/nothere.obj").generic_string(),
+                        {}, dir_.string()));
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ struct Camera {
     float fovyDeg = 0.0f;             // FOVY: vertical HALF-angle in degrees
     int iterations = 0;               // ITERATIONS: samples per pixel per frame
     std::string file;                 // FILE, as written (e.g. "test.bmp")
+    int maxDepth = 0;                 // DEPTH (2015 on): bounces per path, which is
+                                      // Aperture's --max-depth; 0 = not given
     std::vector<CameraFrame> frames;  // at least one
     SourceLoc loc;
 };
@@ -64,8 +66,7 @@ struct ObjectFrame {
 
 struct Object {
     ShapeType type = ShapeType::Cube;
-    std::string
-        meshPath;  // resolved path of the OBJ file (relative to the scene's folder), Mesh only
+    std::string meshPath;  // resolved path of the OBJ or glTF file, Mesh only
     int material = 0;
     std::vector<ObjectFrame> frames;  // at least one
     SourceLoc loc;                    // the OBJECT header line
@@ -84,6 +85,8 @@ struct Scene {
     std::vector<std::string> warnings;  // "FILE:LINE:COL: warning: ..." already formatted; each
                                         // kind once, then "note:" lines counting the repeats
     int repeatedWarnings = 0;           // repeats not in `warnings` (counted in its notes)
+    std::vector<std::string> notes;     // "FILE: note: ...": the edition read and why, where
+                                        // meshes were found, which other spellings were read
 };
 
 /// sin and cos of an angle in degrees; exactly 0 and +-1 at multiples of 90 degrees.

@@ -1,10 +1,13 @@
-// Internal to the scene parser: the state shared by parser.cpp (driver, value readers, whole-
-// scene checks) and parser_blocks.cpp (the MATERIAL, CAMERA and OBJECT blocks).
+// Internal to the text scene parser: the state shared by parser.cpp (driver, value readers,
+// whole-scene checks), parser_blocks.cpp (MATERIAL and OBJECT blocks) and parser_camera.cpp.
+// One reader serves the 2014, 2015 and 2016-2023 editions; `edition_` decides what a block
+// must hold (docs/scene-editions.md).
 #pragma once
 
 #include <array>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,10 +17,15 @@
 
 namespace aperture {
 
+/// "frame 2 of OBJECT 1", for messages.
+inline std::string FrameName(size_t index, std::string_view block) {
+    return "frame " + std::to_string(index) + " of " + std::string(block);
+}
+
 class SceneParser {
 public:
     SceneParser(std::string_view text, const std::string& fileName, const std::string& baseDir,
-                const ParseOptions& options);
+                const ParseOptions& options, Edition edition);
     Scene Parse();
 
 private:
@@ -40,15 +48,25 @@ private:
     size_t BlockEnd(size_t begin) const;
 
     void ParseMaterial(size_t begin, size_t end);
+    void ParseMaterialBlock(size_t begin, size_t end, int id);
+    void CheckMaterialProbabilities(const KeySet& seen, const Line& header,
+                                    const std::string& block, Material& m);
     void ParseCamera(size_t begin, size_t end);
     void ParseObject(size_t begin, size_t end);
-    void ParseObjectType(const Line& line, Object& object);
+    // The type line; false when it is `mesh`/`obj` whose path comes in a later key line.
+    bool ParseObjectType(const Line& line, Object& object);
+    void SetMeshPath(const Line& line, const Token& first, std::string_view written,
+                     Object& object);
     void CheckScene();
 
     // Header `NAME <id>` whose id must be `expected` (ids count 0, 1, 2, ... in file order).
-    int ReadHeaderId(const Line& header, std::string_view what, int expected);
-    // `count` numbers after the key; errors name the key and what was expected.
-    std::array<double, 3> ReadReals(const Line& line, int count);
+    // nullopt when it is out of order: tolerated, the block is then skipped as the base did.
+    std::optional<int> ReadHeaderId(const Line& header, std::string_view what, int expected);
+    // `count` numbers after the key; errors name the key and what was expected. Commas between
+    // values and `1.5.5` are repaired in tolerant mode. *tokens (if given) receives the
+    // value tokens, for messages about the values.
+    std::array<double, 3> ReadReals(const Line& line, int count,
+                                    std::array<Token, 3>* tokens = nullptr);
     glm::vec3 ReadVec3(const Line& line);
     float ReadReal(const Line& line);
     // `count` integers after the key.
@@ -63,7 +81,13 @@ private:
     // A key the block does not define: other forks' extensions or typos, warned and skipped.
     void IgnoreKey(const Line& line, std::string_view block);
 
+    bool TextEditionHasFrames() const { return edition_ == Edition::Cis2014; }
+
     Diagnostics diag_;
+    Edition edition_;
+    // Materials that could not be read in tolerant mode: the error, raised only if an object
+    // uses the material (an unused material never stops a file).
+    std::map<int, std::string> unreadableMaterials_;
     std::string baseDir_;
     std::vector<Line> lines_;
     Scene scene_;

@@ -84,6 +84,25 @@ void Diagnostics::Warn(int line, int column, std::string_view message, WarningKi
         {line, column, FormatDiagnostic(file_, line, column, "warning", message), std::move(kind)});
 }
 
+void Diagnostics::Tolerate(int line, int column, std::string_view problem, std::string_view fix,
+                           WarningKind kind) {
+    if (strict_)
+        Error(line, column, problem);
+    std::string text(problem);
+    text += "; ";
+    text += fix;
+    text += " (an error with --strict)";
+    warnings_.push_back(
+        {line, column, FormatDiagnostic(file_, line, column, "warning", text), std::move(kind)});
+}
+
+void Diagnostics::Note(int line, int column, std::string_view message) {
+    if (line <= 0)
+        notes_.push_back(file_ + ": note: " + std::string(message));
+    else
+        notes_.push_back(FormatDiagnostic(file_, line, column, "note", message));
+}
+
 std::vector<std::string> Diagnostics::TakeWarnings(int* repeats) {
     std::stable_sort(warnings_.begin(), warnings_.end(), [](const Warning& a, const Warning& b) {
         return a.line != b.line ? a.line < b.line : a.column < b.column;

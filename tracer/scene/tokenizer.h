@@ -60,6 +60,21 @@ public:
         Warn(line.number, token.column, message, std::move(kind));
     }
 
+    /// What the format does not allow but real files have: in strict mode the error `problem`;
+    /// otherwise a warning "problem; fix (an error with --strict)", where `fix` says what was
+    /// done instead ("clamped to 1").
+    void Tolerate(int line, int column, std::string_view problem, std::string_view fix,
+                  WarningKind kind = {});
+    void Tolerate(const Line& line, const Token& token, std::string_view problem,
+                  std::string_view fix, WarningKind kind = {}) {
+        Tolerate(line.number, token.column, problem, fix, std::move(kind));
+    }
+    /// Information that is no warning (the edition read, where a mesh was found); line 0 gives
+    /// "FILE: note: ...".
+    void Note(int line, int column, std::string_view message);
+    std::vector<std::string> TakeNotes() { return std::move(notes_); }
+    bool strict() const { return strict_; }
+
     SourceLoc Loc(const Line& line, const Token& token) const {
         return SourceLoc{file_, line.number, token.column};
     }
@@ -81,6 +96,7 @@ private:
         WarningKind kind;
     };
     std::vector<Warning> warnings_;
+    std::vector<std::string> notes_;
 };
 
 /// Whole-token number parsing: the token must be a finite decimal number such as `.63`, `-0`,
