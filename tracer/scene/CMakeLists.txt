@@ -23,4 +23,5 @@ aperture_add_test(scene_tests
   SOURCES camera_test.cpp parser_test.cpp parser_errors_test.cpp corpus_test.cpp
           scene_semantics_test.cpp scene_checks_test.cpp warning_grouping_test.cpp
           obj_loader_test.cpp bvh_test.cpp scene_test.cpp
+          edition_detect_test.cpp edition_equivalence_test.cpp tolerant_rules_test.cpp
   LIBS aperture_scene)
