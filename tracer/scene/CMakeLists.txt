@@ -24,4 +24,5 @@ aperture_add_test(scene_tests
           scene_semantics_test.cpp scene_checks_test.cpp warning_grouping_test.cpp
           obj_loader_test.cpp bvh_test.cpp scene_test.cpp
           edition_detect_test.cpp edition_equivalence_test.cpp tolerant_rules_test.cpp
+          json_scene_reader_test.cpp gltf_loader_test.cpp mesh_path_resolver_test.cpp
   LIBS aperture_scene)
