@@ -56,6 +56,13 @@ SceneParser::SceneParser(std::string_view text, const std::string& fileName,
 
 bool SceneParser::IsBlockHeader(size_t i) const {
     const std::string_view key = lines_[i].Key().text;
+    // `MATERIAL 4` followed by TRANS, ROTAT, SCALE or frame is an object's material line
+    // written in capitals (a 2017 fork), not a block.
+    if (key == "MATERIAL" && i + 1 < lines_.size()) {
+        const std::string_view next = lines_[i + 1].Key().text;
+        if (next == "TRANS" || next == "ROTAT" || next == "SCALE" || next == "frame")
+            return false;
+    }
     if (key == "MATERIAL" || key == "CAMERA" || key == "OBJECT")
         return true;
     // pr18's top-level `TEXTURE <id>` block holds a FILE line; pr10 and pr19 use `TEXTURE x` as

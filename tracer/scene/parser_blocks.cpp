@@ -263,8 +263,13 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
         const bool inFrame = !object.frames.empty();
         const std::string where =
             inFrame && explicitFrames ? FrameName(object.frames.size() - 1, block) : block;
-        if (key == "material") {
-            MarkSeen(objectKeys, line, key, block);
+        if (key == "MATERIAL" && !inFrame)
+            diag_.Tolerate(line, line.Key(),
+                           "'MATERIAL' in " + block + " (an object's material line is 'material')",
+                           "read as its material line",
+                           {"capital-material", "'MATERIAL' lines read as 'material'"});
+        if (key == "material" || (key == "MATERIAL" && !inFrame)) {
+            MarkSeen(objectKeys, line, "material", block);
             object.material = ReadInts(line, 1, "a material id")[0];
             source.material = KeyUse{line.number, line.Key().column, line.tokens[1].column};
         } else if (key == "frame") {
@@ -313,6 +318,15 @@ void SceneParser::ParseObject(size_t begin, size_t end) {
                                         " is zero in " + where + " (expected a non-zero scale)");
                 f.scale = v;
             }
+        } else if (!hasShape && !IsForkMeshKey(key) && HasMeshExtension(line.tokens.back().text)) {
+            // A `mesh` type line and the path on the next line (a 2017 fork).
+            const Token& last = line.tokens.back();
+            SetMeshPath(line, line.Key(),
+                        std::string_view(
+                            line.Key().text.data(),
+                            size_t(last.text.data() + last.text.size() - line.Key().text.data())),
+                        object);
+            hasShape = true;
         } else if (!hasShape && IsForkMeshKey(key) && line.tokens.size() > 1) {
             const Token& last = line.tokens.back();
             const char* lineEnd = last.text.data() + last.text.size();

@@ -349,6 +349,18 @@ TEST_F(MeshFiles, PathsResolveAgainstTheSceneFolder) {
     EXPECT_EQ(up.objects[0].meshPath, (dir_ / "tetra.obj").lexically_normal().generic_string());
 }
 
+TEST_F(MeshFiles, ForkMeshLinesAfterABareMeshTypeLine) {
+    // 2015-2017 forks: `mesh`, then the path on its own line or after FILE / OBJFILE.
+    for (const char* lines :
+         {"mesh\ntetra.obj", "mesh\nFILE tetra.obj", "mesh\nOBJFILE tetra.obj"}) {
+        const Scene s = ParseSceneText(WithLine(kMinimalScene, 24, lines), "t.txt", dir_.string());
+        EXPECT_EQ(s.objects[0].type, ShapeType::Mesh) << lines;
+        EXPECT_EQ(s.objects[0].meshPath, (dir_ / "tetra.obj").lexically_normal().generic_string());
+    }
+    EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "mesh"), "24:1",
+                        "OBJECT 0 is a mesh without a path", {}, dir_.string()));
+}
+
 TEST_F(MeshFiles, MissingObjIsAnErrorAtTheTypeLine) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 24, "mesh missing.obj"), "24:6",
                         "OBJ file 'missing.obj' not found (looked for '" +

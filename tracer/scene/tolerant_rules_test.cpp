@@ -156,3 +156,22 @@ TEST(TolerantRules, UnknownKeysWarnAndStrictStops) {
 
 }  // namespace
 }  // namespace aperture
+
+namespace aperture {
+namespace {
+
+TEST(TolerantRules, ACapitalMaterialLineInAnObjectIsItsMaterial) {
+    // A 2017 fork wrote `MATERIAL 4` for an object's material line; followed by TRANS it is
+    // no block header.
+    const std::string text = testing_util::WithLine(testing_util::kMinimalScene, 25, "MATERIAL 0");
+    const Scene s = testing_util::Parse(text);
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].material, 0);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_EQ(s.warnings[0],
+              "t.txt:25:1: warning: 'MATERIAL' in OBJECT 0 (an object's material line is "
+              "'material'); read as its material line (an error with --strict)");
+}
+
+}  // namespace
+}  // namespace aperture
