@@ -106,3 +106,22 @@ TEST(EditionDetect, DepthIsBouncesPerPathOrIgnored) {
 
 }  // namespace
 }  // namespace aperture
+
+namespace aperture {
+namespace {
+
+TEST(EditionDetect, LaterForksDepthOfFieldSpellingsAreReadWithANote) {
+    const std::string text = testing_util::WithLine(LaterEditionScene("LOOKAT 0 5 0"), 14,
+                                                    "DEPTH 8\nFOCALDIST 10.5\nLENSRADIUS 0.25");
+    const Scene s = ParseSceneText(text, "a.txt", "");
+    EXPECT_TRUE(s.warnings.empty());
+    EXPECT_EQ(s.camera.frames[0].dof, 10.5f);
+    // Lens radius 0.25 world units = 0.5 * APERATURE * |VIEW| * tan(45 deg) / 60.
+    EXPECT_FLOAT_EQ(s.camera.frames[0].aperture, 2.0f * 0.25f * 60.0f);
+    ASSERT_EQ(s.notes.size(), 3u);
+    EXPECT_EQ(s.notes[1],
+              "a.txt:15:1: note: read 'FOCALDIST' as the focus distance (Aperture's DOF)");
+}
+
+}  // namespace
+}  // namespace aperture

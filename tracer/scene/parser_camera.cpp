@@ -6,6 +6,19 @@
 #include "tracer/scene/scene_parser.h"
 
 namespace aperture {
+namespace {
+
+// Depth-of-field spellings of two or more forks of the later editions (docs/scene-editions.md):
+// read with a note naming Aperture's key. (The 2014 forks' spellings, APERTURE, FOCAL and
+// the rest, meant different things in different forks and stay warnings.)
+bool IsFocusDistanceSpelling(std::string_view key) {
+    return key == "FOCALDIST" || key == "FOCAL_DISTANCE" || key == "FOCALDISTANCE";
+}
+bool IsLensRadiusSpelling(std::string_view key) {
+    return key == "LENSRADIUS" || key == "LENS_RADIUS";
+}
+
+}  // namespace
 
 void SceneParser::ParseCamera(size_t begin, size_t end) {
     const Line& header = lines_[begin];
@@ -22,7 +35,7 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
     std::vector<const Line*> frameHeaders;
     std::vector<glm::vec3> lookAts;  // per frame, when LOOKAT was given
     bool explicitFrames = false;
-    float staticDof = 0.0f, staticAperture = 0.0f;
+    float staticDof = 0.0f, staticAperture = 0.0f, staticLensRadius = 0.0f;
     const auto frameName = [&] {
         return explicitFrames ? FrameName(camera.frames.size() - 1, "CAMERA")
                               : std::string("CAMERA");
@@ -164,6 +177,20 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
                         "zero-length VIEW in " + frameName() + " (expected a view direction)");
                 f.view = v;
             }
+        } else if (IsFocusDistanceSpelling(key) || IsLensRadiusSpelling(key)) {
+            const bool focus = IsFocusDistanceSpelling(key);
+            MarkSeen(statics, line, focus ? "DOF" : "APERATURE", "CAMERA");
+            const float v = ReadReal(line);
+            if (v < 0.0f)
+                diag_.Error(line, line.tokens[1],
+                            "negative " + std::string(key) + " " + Quoted(line.tokens[1].text) +
+                                " in CAMERA (expected a value >= 0; 0 = pinhole)");
+            (focus ? staticDof : staticLensRadius) = v;
+            diag_.Note(line.number, line.Key().column,
+                       "read " + Quoted(key) +
+                           (focus ? " as the focus distance (Aperture's DOF)"
+                                  : " as the lens radius in world units (Aperture's APERATURE, "
+                                    "converted to its units)"));
         } else if (key == "DOF" || key == "APERATURE") {
             // Per frame (pr15) or in the static part, where it serves every frame without its own.
             MarkSeen(inFrame ? frameKeys.back() : statics, line, key, block);
@@ -192,6 +219,12 @@ void SceneParser::ParseCamera(size_t begin, size_t end) {
             camera.frames[k].dof = staticDof;
         if (!frameKeys[k].count("APERATURE"))
             camera.frames[k].aperture = staticAperture;
+        // The model's aperture is in the format author's units (camera.cpp): lens radius =
+        // 0.5 * APERATURE * |VIEW| * tan(FOVY) / RES_y.
+        if (staticLensRadius > 0.0f && !frameKeys[k].count("APERATURE"))
+            camera.frames[k].aperture =
+                2.0f * staticLensRadius * float(camera.height) /
+                (glm::length(camera.frames[k].view) * std::tan(glm::radians(camera.fovyDeg)));
     }
 }
 
