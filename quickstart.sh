@@ -14,6 +14,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools libglm-dev libopenexr-dev libpng-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libtinygltf-dev
   python3 python3-numpy python3-pytest povray
   libglfw3-dev xvfb xdotool x11-apps imagemagick
   python3-matplotlib python3-openimageio python3-scipy python3-websocket chromium

@@ -1,4 +1,6 @@
-// libFuzzer target: the scene tokenizer and parser, tolerant and --strict, on arbitrary bytes.
+// libFuzzer target: the scene readers of every edition, tolerant and --strict, on arbitrary
+// bytes: each input is read once as a text scene (edition detected from its content) and
+// once under a .json name (the JSON reader).
 // The contract under test: any input either parses or throws SceneError whose text starts
 // with the file name and a position; nothing else may escape, crash, leak or hang. OBJ paths
 // resolve against the tree's scenes/ folder so the seeds' meshes load too.
@@ -11,8 +13,7 @@
 
 namespace {
 
-void ParseOnce(std::string_view text, bool strict) {
-    const std::string fileName = "fuzz.txt";
+void ParseOnce(std::string_view text, bool strict, const std::string& fileName) {
     try {
         aperture::ParseSceneText(text, fileName, APERTURE_FUZZ_SCENE_DIR,
                                  aperture::ParseOptions{.strict = strict});
@@ -29,7 +30,9 @@ void ParseOnce(std::string_view text, bool strict) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
-    ParseOnce(text, /*strict=*/false);
-    ParseOnce(text, /*strict=*/true);
+    for (const char* name : {"fuzz.txt", "fuzz.json"}) {
+        ParseOnce(text, /*strict=*/false, name);
+        ParseOnce(text, /*strict=*/true, name);
+    }
     return 0;
 }

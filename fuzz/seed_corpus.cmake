@@ -1,5 +1,5 @@
 # Seed corpora gathered from the tree at configure time (nothing is copied into fuzz/): every
-# scene of scenes/ and ../shared/scenes-upstream/, every OBJ of scenes/, and the OBJ texts the
+# scene of scenes/ (text and JSON editions) and ../shared/scenes-upstream/, every OBJ of scenes/, and the OBJ texts the
 # loader's unit tests spell out as string literals.
 
 # A file's seed name: its path below `root` with '/' turned into '_', so names never collide.
@@ -11,7 +11,8 @@ function(_aperture_copy_seed root file dest)
 endfunction()
 
 function(aperture_scene_seeds root dest)
-  file(GLOB_RECURSE scenes "${root}/scenes/*.txt" "${root}/../shared/scenes-upstream/*.txt")
+  file(GLOB_RECURSE scenes "${root}/scenes/*.txt" "${root}/scenes/*.json"
+       "${root}/../shared/scenes-upstream/*.txt")
   foreach(f ${scenes})
     _aperture_copy_seed("${root}" "${f}" "${dest}")
   endforeach()
