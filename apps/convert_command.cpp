@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "apps/options.h"
+#include "converters/cis2014_writer.h"
 #include "converters/mitsuba.h"
 #include "converters/povray.h"
 #include "shaders/shared/gpu_types.h"
@@ -18,8 +19,11 @@
 namespace aperture {
 
 const char* const kConvertUsage =
-    R"(usage: aperture convert SCENE --to pov|mitsuba -o OUT [options]
-  --to pov|mitsuba       POV-Ray 3.7 scene (.pov) or Mitsuba 3 XML (.xml)
+    R"(usage: aperture convert SCENE --to pov|mitsuba|cis2014 -o OUT [options]
+  --to pov|mitsuba|cis2014
+                         POV-Ray 3.7 scene (.pov), Mitsuba 3 XML (.xml), or the scene as a
+                         2014-edition scene file (.txt) that parses to the same scene
+                         (any edition in; docs/scene-editions.md)
   -o, --output FILE      the file to write (written whole or not at all)
   --frame N              camera frame (default 0)
   --res WxH              output resolution (default: the scene's RES)
@@ -40,6 +44,8 @@ const char* const kConvertUsage =
   --radiosity Q          POV-Ray gi only: COUNT,ERROR_BOUND,PRETRACE_END (overrides
                          --quality)
   --strict               warnings about the scene file become errors
+  --edition NAME         read SCENE as edition 2013, 2014, 2015, 2016 or json (default:
+                         detected, with a note)
   --quiet                no info messages
 )";
 
@@ -79,8 +85,8 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
         };
         if (a == "--to") {
             o.to = value();
-            if (o.to != "pov" && o.to != "mitsuba") {
-                throw UsageError("--to expects 'pov' or 'mitsuba', got '" + o.to + "'");
+            if (o.to != "pov" && o.to != "mitsuba" && o.to != "cis2014") {
+                throw UsageError("--to expects 'pov', 'mitsuba' or 'cis2014', got '" + o.to + "'");
             }
         } else if (a == "-o" || a == "--output") {
             o.output = value();
@@ -124,6 +130,11 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
             o.convert.radiosityPretraceEnd = pretrace;
         } else if (a == "--strict") {
             o.strict = true;
+        } else if (a == "--edition") {
+            o.edition = value();
+            if (!ParseEditionName(o.edition))
+                throw UsageError("--edition expects " + std::string(kEditionChoices) + ", got '" +
+                                 o.edition + "'");
         } else if (a == "--quiet" || a == "-q") {
             o.quiet = true;
         } else if (!a.empty() && a[0] == '-') {
@@ -137,11 +148,13 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
     if (o.scene.empty())
         throw UsageError("no scene file given");
     if (o.to.empty())
-        throw UsageError("--to pov|mitsuba is required");
+        throw UsageError("--to pov|mitsuba|cis2014 is required");
     if (o.output.empty())
         throw UsageError("-o FILE is required");
-    if (o.to == "mitsuba" && qualityGiven)
+    if (o.to != "pov" && qualityGiven)
         throw UsageError("--quality applies to --to pov only");
+    if (o.to == "cis2014" && o.modeGiven)
+        throw UsageError("--mode applies to --to pov only");
     if (o.to == "mitsuba" && o.modeGiven) {
         throw UsageError(
             "--mode applies to --to pov only (Mitsuba's path integrator has no "
@@ -152,14 +165,19 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
 
 int RunConvert(const ConvertCommandOptions& o) {
     SetQuiet(o.quiet);
-    const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
+    const Scene scene = LoadScene(
+        o.scene, ParseOptions{.strict = o.strict, .edition = ParseEditionName(o.edition)});
+    for (const std::string& note : scene.notes)
+        Info(note);
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
     // Convert fully in memory first: a failure leaves no file behind. Mitsuba's side files
     // (tessellated ellipsoids) go beside the XML, before it, under names it refers to.
     const std::filesystem::path output(o.output);
     MitsubaScene converted;
-    if (o.to == "pov")
+    if (o.to == "cis2014")
+        converted.xml = WriteCis2014(scene, {.outputDir = output.parent_path().string()});
+    else if (o.to == "pov")
         converted.xml = ToPovray(scene, o.convert);
     else
         converted = ToMitsubaScene(scene, o.convert, output.stem().string());

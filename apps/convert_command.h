@@ -1,4 +1,5 @@
-// `aperture convert`: a scene to POV-Ray 3.7 or Mitsuba 3, through the converters library.
+// `aperture convert`: a scene to POV-Ray 3.7, Mitsuba 3 or a 2014 scene file, through the
+// converters library.
 #pragma once
 
 #include <string>
@@ -10,11 +11,12 @@ namespace aperture {
 
 struct ConvertCommandOptions {
     std::string scene;
-    std::string to;      // "pov" | "mitsuba"
+    std::string to;      // "pov" | "mitsuba" | "cis2014"
     std::string output;  // -o
     ConvertOptions convert;
     bool modeGiven = false;
     bool strict = false;
+    std::string edition;  // --edition; empty = detected
     bool quiet = false;
 };
 

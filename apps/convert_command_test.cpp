@@ -104,11 +104,32 @@ TEST_F(ConvertCli, WritesPovAndMitsuba) {
 }
 
 TEST_F(ConvertCli, SceneErrorsNameLineAndColumnAndWriteNothing) {
-    std::ofstream(dir_ / "bad.txt") << "MATERIAL 0\nRGB 1 1.5.5 1\n";
+    // `1..5` has no single reading: an error even without --strict.
+    std::ofstream(dir_ / "bad.txt") << "MATERIAL 0\nRGB 1 1..5 1\n";
     std::string err;
     EXPECT_EQ(Run("bad.txt --to pov -o bad.pov", &err), 1);
     EXPECT_NE(err.find("bad.txt:2:7: error:"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(dir_ / "bad.pov"));
+}
+
+TEST_F(ConvertCli, AnyEditionToCis2014RoundTrips) {
+    const std::string json = APERTURE_SOURCE_DIR "/scenes/editions/cornell.json";
+    std::string err;
+    EXPECT_EQ(Run("'" + json + "' --to cis2014 -o c.txt", &err), 0) << err;
+    EXPECT_NE(err.find("note: a .json file name: the JSON edition (2024 on)"), std::string::npos)
+        << err;
+    EXPECT_EQ(Run("c.txt --to cis2014 -o again.txt --quiet", &err), 0) << err;
+    std::stringstream first, second;
+    first << std::ifstream(dir_ / "c.txt").rdbuf();
+    second << std::ifstream(dir_ / "again.txt").rdbuf();
+    // The same model writes the same text; only the header line names the source.
+    const auto body = [](const std::string& s) { return s.substr(s.find('\n')); };
+    EXPECT_EQ(body(first.str()), body(second.str()));
+    EXPECT_NE(first.str().find("MATERIAL 4\nRGB         0.98 0.98 0.98"), std::string::npos)
+        << first.str();
+    EXPECT_EQ(Run("'" + json + "' --to cis2014 -o c.txt --edition 2031", &err), 2);
+    EXPECT_NE(err.find("--edition expects 2013, 2014, 2015"), std::string::npos) << err;
+    EXPECT_EQ(Run("'" + json + "' --to cis2014 -o c.txt --mode direct", &err), 2);
 }
 
 TEST_F(ConvertCli, FrameOutOfRangeFailsAndWritesNothing) {

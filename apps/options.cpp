@@ -8,6 +8,7 @@
 #include "shaders/shared/gpu_types.h"
 #include "tracer/render/kernel_features.h"
 #include "tracer/render/sampler_choice.h"
+#include "tracer/scene/edition.h"
 
 namespace aperture {
 
@@ -67,6 +68,9 @@ const char* const kRenderUsage =
   --chunk-spp N          with --deterministic: samples per chunk (default: spp / 32)
   --stats FILE.json      timings and counters as JSON
   --strict               warnings about the scene file become errors
+  --edition NAME         read the scene as edition 2013, 2014, 2015, 2016 (2016-2023) or
+                         json (2024 on); default: detected from the file, with a note
+                         (docs/scene-editions.md)
   --validate             enable the Vulkan validation layer
   --quiet                no progress bar, no info messages
   --dry-run              check everything a render would, without a device: the flags and
@@ -233,6 +237,11 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.stats = value();
         } else if (a == "--strict") {
             o.strict = true;
+        } else if (a == "--edition") {
+            o.edition = value();
+            if (!ParseEditionName(o.edition))
+                throw UsageError("--edition expects " + std::string(kEditionChoices) + ", got '" +
+                                 o.edition + "'");
         } else if (a == "--validate") {
             o.validate = true;
         } else if (a == "--quiet" || a == "-q") {

@@ -36,6 +36,7 @@ struct RenderOptions {
     int64_t chunkSpp = 0;        // --chunk-spp N: that grid's chunk; 0 = spp / 32
     std::string stats;           // --stats FILE.json
     bool strict = false;
+    std::string edition;  // --edition: the scene format's edition; empty = detected
     bool validate = false;
     bool quiet = false;
     bool dryRun = false;  // --dry-run: check scene and flags, render nothing

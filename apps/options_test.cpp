@@ -42,6 +42,12 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_EQ(p.integrator, "direct");
 }
 
+TEST(RenderOptions, EditionFlag) {
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).edition, "");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--edition", "2016"}).edition, "2016");
+    EXPECT_EQ(ParseRenderOptions({"s.txt", "--edition", "json"}).edition, "json");
+}
+
 TEST(RenderOptions, SamplerAndLightSamplingFlags) {
     const RenderOptions d = ParseRenderOptions({"s.txt"});
     EXPECT_EQ(d.sampler, "independent");
@@ -113,6 +119,8 @@ TEST(RenderOptions, BadValuesAreUsageErrors) {
         {"s.txt", "--seed", "-3"},          // negative seed
         {"s.txt", "--bogus"},               // unknown flag
         {"s.txt", "--integrator", "bdpt"},  // no such integrator
+        {"s.txt", "--edition", "2012"},     // before the format
+        {"s.txt", "--edition"},             // missing value
     };
     for (const auto& args : bad) {
         EXPECT_THROW(ParseRenderOptions(args), UsageError) << ::testing::PrintToString(args);

@@ -149,7 +149,8 @@ TEST_F(RenderCli, ViewDryRunNeedsNoDisplay) {
 
 TEST_F(RenderCli, SceneErrorNamesLineAndColumnAndWritesNothing) {
     std::string text = kTinyScene;
-    text.replace(text.find("TRANS 0 4 0"), 11, "TRANS 0 1.5.5 0");
+    // `1..5` has no single reading: an error even without --strict (`1.5.5` is repaired).
+    text.replace(text.find("TRANS 0 4 0"), 11, "TRANS 0 1..5 0");
     Write("bad.txt", text);
     const CliRun r = Aperture("render bad.txt -o x.exr");
     EXPECT_EQ(r.status, 1);

@@ -87,7 +87,10 @@ void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata
 int RunRender(const RenderOptions& o) {
     SetQuiet(o.quiet);
     // Everything that can fail on bad input fails here, before any file is written.
-    const Scene scene = LoadScene(o.scene, ParseOptions{.strict = o.strict});
+    const Scene scene = LoadScene(
+        o.scene, ParseOptions{.strict = o.strict, .edition = ParseEditionName(o.edition)});
+    for (const std::string& note : scene.notes)
+        Info(note);
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
     const std::vector<FramePlan> plans = PlanFrames(scene, o);

@@ -417,7 +417,11 @@ void DefaultResolution(const Scene& scene, const vk::Context& ctx, int* width, i
 
 int RunView(const ViewOptions& o) {
     SetQuiet(o.render.quiet);
-    const Scene scene = LoadScene(o.render.scene, ParseOptions{.strict = o.render.strict});
+    const Scene scene = LoadScene(
+        o.render.scene,
+        ParseOptions{.strict = o.render.strict, .edition = ParseEditionName(o.render.edition)});
+    for (const std::string& note : scene.notes)
+        Info(note);
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
     const int frames = int(scene.camera.frames.size());

@@ -1,17 +1,17 @@
 #include "converters/cis2014_writer.h"
 
-#include <cstdio>
+#include <charconv>
 #include <filesystem>
 #include <sstream>
 
 namespace aperture {
 namespace {
 
-// Nine significant digits: the shortest count that reads back every float exactly.
+// The shortest text that reads back as exactly this float (0.35, not 0.349999994).
 std::string Num(float v) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.9g", double(v));
-    return text;
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+    return ec == std::errc() ? std::string(text, end) : std::string("0");
 }
 
 std::string Vec(const glm::vec3& v) {

@@ -1,7 +1,7 @@
 // Any scene, whatever edition it was read from, written as a 2014 scene file: the edition
 // Aperture was built on and the one every other tool of the project reads. Parsing the
-// result gives the same scene model bit for bit (floats are written with 9 significant
-// digits), so it renders the same image.
+// result gives the same scene model bit for bit (each float is written as the shortest text
+// that reads back as it), so it renders the same image.
 #pragma once
 
 #include <string>

@@ -113,6 +113,9 @@ Scene SceneParser::Parse() {
 void SceneParser::CheckScene() {
     if (lines_.empty())
         diag_.Error(1, 1, "empty scene file (no CAMERA block)");
+    // A file that cannot render anyway reports its first error in file order.
+    if ((cameraLine_ == 0 || scene_.objects.empty()) && !unreadableMaterials_.empty())
+        throw SceneError(unreadableMaterials_.begin()->second);
     if (cameraLine_ == 0)
         diag_.Error(1, 1, "no CAMERA block in the scene");
     if (scene_.objects.empty())
