@@ -77,7 +77,8 @@ Material ReadJsonMaterial(JsonReadContext& cx, const nlohmann::json& value,
         family = value.contains("EMITTANCE") ? Family::Emitting : Family::Diffuse;
         cx.Tolerate(pointer, where + " has no TYPE",
                     std::string("read as ") + FamilyText(family) +
-                        (family == Family::Emitting ? " (it has an EMITTANCE)" : ""));
+                        (family == Family::Emitting ? " (it has an EMITTANCE)" : ""),
+                    {"no-type", "materials without a TYPE read by their keys"});
     } else if (!value["TYPE"].is_string()) {
         cx.Error(typePointer, "TYPE of " + where + " is not a string");
     } else {
@@ -126,6 +127,7 @@ Material ReadJsonMaterial(JsonReadContext& cx, const nlohmann::json& value,
     m.specRgb = rgb;
 
     float roughness = 0.0f;
+    float refractFraction = -1.0f, reflectFraction = -1.0f;  // the forks' fraction keys
     for (const auto& [key, v] : value.items()) {
         const std::string keyPointer = JsonPointerChild(pointer, key);
         if (key == "TYPE" || key == "RGB")
@@ -136,6 +138,15 @@ Material ReadJsonMaterial(JsonReadContext& cx, const nlohmann::json& value,
                 cx.Tolerate(keyPointer, "negative EMITTANCE in " + where, "clamped to 0");
                 m.emittance = 0.0f;
             }
+        } else if (In(key, {"REFRACTIVE", "TRANSMISSION", "TRANSMISSIVE", "TRANSPARENCY",
+                            "HAS_REFRACTIVE", "HASREFRACTIVE"})) {
+            // Fractions (or 0/1 flags) of glass, like the text editions' REFR (two or more
+            // forks each).
+            refractFraction = float(cx.Number(v, keyPointer, key + " of " + where));
+            cx.Note(keyPointer, "read " + Quoted(key) + " as REFR, the fraction that is glass");
+        } else if (In(key, {"REFLECTIVE", "HASREFLECTIVE"})) {
+            reflectFraction = float(cx.Number(v, keyPointer, key + " of " + where));
+            cx.Note(keyPointer, "read " + Quoted(key) + " as REFL, the fraction that is mirror");
         } else if (key == "ROUGHNESS") {
             roughness = float(cx.Number(v, keyPointer, "ROUGHNESS of " + where));
         } else if (In(key, {"IOR", "ETA", "INDEXOFREFRACTION", "IOF", "REFRIOR"})) {
@@ -200,6 +211,18 @@ Material ReadJsonMaterial(JsonReadContext& cx, const nlohmann::json& value,
             }
             m.emittance = 0.0f;
             break;
+    }
+    if (family != Family::Emitting && (refractFraction >= 0.0f || reflectFraction >= 0.0f)) {
+        const auto clamp01 = [](float x) { return x < 0.0f ? 0.0f : x > 1.0f ? 1.0f : x; };
+        if (refractFraction >= 0.0f)
+            m.refr = clamp01(refractFraction);
+        if (reflectFraction >= 0.0f)
+            m.refl = clamp01(reflectFraction);
+        if (m.refl + m.refr > 1.0f)  // the glass part first, as REFR 1 on a Specular means
+            m.refl = 1.0f - m.refr;
+        if (m.refr > 0.0f && m.ior <= 0.0f)
+            m.ior = 1.5f;
+        family = m.refr > 0.0f ? Family::Glass : family;
     }
     if (family != Family::Emitting && value.contains("EMITTANCE") && m.emittance > 0.0f)
         cx.Warn(JsonPointerChild(pointer, "EMITTANCE"),

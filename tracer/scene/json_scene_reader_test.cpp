@@ -210,3 +210,24 @@ TEST(JsonScene, MeshesByFileOrAStudentsSpelling) {
 
 }  // namespace
 }  // namespace aperture
+
+namespace aperture {
+namespace {
+
+TEST(JsonScene, TheForksFractionKeysAreReflAndRefr) {
+    // A 2025 fork's glass: "Specular" with HAS_REFRACTIVE 1 and an IOR.
+    const Scene glass = ParseJson(
+        JsonScene(R"("TYPE": "Specular", "RGB": [1, 1, 1], "HAS_REFRACTIVE": 1, "IOR": 1.5)"));
+    EXPECT_EQ(glass.materials[0].refr, 1.0f);
+    EXPECT_EQ(glass.materials[0].refl, 0.0f);
+    EXPECT_EQ(glass.materials[0].ior, 1.5f);
+    EXPECT_TRUE(glass.warnings.empty());
+    const Scene mix = ParseJson(JsonScene(
+        R"("TYPE": "Diffuse", "RGB": [1, 1, 1], "REFLECTIVE": 0.25, "TRANSMISSION": 0.5)"));
+    EXPECT_EQ(mix.materials[0].refl, 0.25f);
+    EXPECT_EQ(mix.materials[0].refr, 0.5f);
+    EXPECT_EQ(mix.materials[0].ior, 1.5f);
+}
+
+}  // namespace
+}  // namespace aperture
