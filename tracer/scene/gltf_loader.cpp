@@ -194,8 +194,8 @@ private:
             // A mirroring transform flips the winding: keep the front faces in front.
             const bool flip = glm::determinant(glm::dmat3(world)) < 0.0;
             for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-                glm::uvec3 tri(uint32_t(indices[t]), uint32_t(indices[t + 1]),
-                               uint32_t(indices[t + 2]));
+                glm::uvec3 tri{uint32_t(indices[t]), uint32_t(indices[t + 1]),
+                               uint32_t(indices[t + 2])};
                 if (tri.x >= count || tri.y >= count || tri.z >= count)
                     Error("mesh " + Quoted(m.name) + " has an index past its vertices");
                 if (flip)
