@@ -132,6 +132,15 @@ TEST_F(ConvertCli, AnyEditionToCis2014RoundTrips) {
     EXPECT_EQ(Run("'" + json + "' --to cis2014 -o c.txt --mode direct", &err), 2);
 }
 
+TEST_F(ConvertCli, JsonScenesWithMeshesConvertToPovRay) {
+    const std::string json = APERTURE_SOURCE_DIR "/scenes/editions/students.json";
+    std::string err;
+    EXPECT_EQ(Run("'" + json + "' --to pov -o s.pov --res 40x30", &err), 0) << err;
+    std::stringstream pov;
+    pov << std::ifstream(dir_ / "s.pov").rdbuf();
+    EXPECT_NE(pov.str().find("mesh2 {"), std::string::npos);  // the gem, found and loaded
+}
+
 TEST_F(ConvertCli, FrameOutOfRangeFailsAndWritesNothing) {
     std::string err;
     EXPECT_EQ(Run("'" + kSample + "' --to pov -o s.pov --frame 3", &err), 1);

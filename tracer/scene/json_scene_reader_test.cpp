@@ -231,3 +231,26 @@ TEST(JsonScene, TheForksFractionKeysAreReflAndRefr) {
 
 }  // namespace
 }  // namespace aperture
+
+namespace aperture {
+namespace {
+
+TEST(JsonScene, TheStudentsSceneOfTheTree) {
+    const std::string path = APERTURE_SOURCE_DIR "/scenes/editions/students.json";
+    const Scene s = LoadScene(path);
+    // Only ROUGHNESS is approximated; everything else the forks wrote has a reading.
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("Phong lobe of exponent 30"), std::string::npos);
+    // Materials in name order: brushed, gem, glass, light, white.
+    EXPECT_EQ(s.materials[1].refr, 1.0f);
+    EXPECT_EQ(s.materials[1].ior, 2.4f);
+    EXPECT_EQ(s.materials[2].refr, 1.0f);
+    EXPECT_EQ(s.camera.maxDepth, 12);
+    EXPECT_EQ(s.camera.frames[0].dof, 14.0f);
+    // The build-folder-relative mesh path is found beside the scene's folder.
+    EXPECT_EQ(s.objects[4].type, ShapeType::Mesh);
+    EXPECT_EQ(s.objects[4].meshPath, APERTURE_SOURCE_DIR "/scenes/meshes/gem.obj");
+}
+
+}  // namespace
+}  // namespace aperture
