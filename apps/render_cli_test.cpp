@@ -147,6 +147,22 @@ TEST_F(RenderCli, ViewDryRunNeedsNoDisplay) {
     EXPECT_NE(bad.err.find("usage: aperture view"), std::string::npos) << bad.err;
 }
 
+// Every edition reaches the renderer through the one loader; the note names the edition.
+TEST_F(RenderCli, DryRunReadsEveryEditionWithANote) {
+    for (const char* name :
+         {"cornell_2015.txt", "cornell_2016.txt", "cornell.json", "students.json"}) {
+        const CliRun r = Aperture(std::string("render '" APERTURE_SOURCE_DIR "/scenes/editions/") +
+                                  name + "' --dry-run");
+        EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+        EXPECT_NE(r.err.find(std::string(name) + ": note: "), std::string::npos) << r.err;
+    }
+    const CliRun forced = Aperture("render '" APERTURE_SOURCE_DIR
+                                   "/scenes/editions/cornell_2016.txt' --dry-run --edition 2014");
+    EXPECT_EQ(forced.status, 1);  // a 2014 camera needs frame lines
+    EXPECT_NE(forced.err.find("before the first frame of CAMERA"), std::string::npos) << forced.err;
+    EXPECT_EQ(Aperture("render x.txt --edition 1999").status, 2);
+}
+
 TEST_F(RenderCli, SceneErrorNamesLineAndColumnAndWritesNothing) {
     std::string text = kTinyScene;
     // `1..5` has no single reading: an error even without --strict (`1.5.5` is repaired).
