@@ -2,6 +2,7 @@
 // them), Camera (LOOKAT point) and Objects, onto the one scene model.
 #include "tracer/scene/json_scene_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -336,11 +337,22 @@ Scene ReadJsonScene(std::string_view text, const std::string& fileName, const st
     json root;
     try {
         root = json::parse(cleaned);
-    } catch (const json::parse_error& e) {
-        const JsonPosition p = PositionOfByte(cleaned, e.byte > 0 ? e.byte - 1 : 0);
+    } catch (const json::exception& e) {
+        // Syntax errors (parse_error) know their byte; a number too large for a double
+        // (out_of_range 406) names its text, which is found in the file.
         std::string message = e.what();
-        if (const size_t colon = message.find(": "); colon != std::string::npos)
-            message = message.substr(colon + 2);
+        if (const size_t bracket = message.find("] "); bracket != std::string::npos)
+            message = message.substr(bracket + 2);
+        if (message.rfind("parse error", 0) == 0)
+            if (const size_t colon = message.find(": "); colon != std::string::npos)
+                message = message.substr(colon + 2);
+        size_t byte = 0;
+        if (const auto* parse = dynamic_cast<const json::parse_error*>(&e))
+            byte = parse->byte > 0 ? parse->byte - 1 : 0;
+        else if (const size_t q = message.find('\''); q != std::string::npos)
+            byte = std::min(cleaned.find(message.substr(q + 1, message.find('\'', q + 1) - q - 1)),
+                            cleaned.size());
+        const JsonPosition p = PositionOfByte(cleaned, byte);
         cx.diag.Error(p.line, p.column, "not valid JSON: " + message);
     }
     JsonSceneReader reader(cx, baseDir);

@@ -166,6 +166,10 @@ TEST(JsonScene, CommentsAndTrailingCommas) {
     // What cannot be repaired is an error at its position.
     EXPECT_TRUE(
         JsonFailsAt(JsonScene(R"("TYPE": "Diffuse", "RGB": [1, 1 1])"), "3:37", "not valid JSON"));
+    // A number past double range is nlohmann's out_of_range, not a parse_error (the
+    // converter fuzzer found it escaping): an error at the number.
+    EXPECT_TRUE(JsonFailsAt(JsonScene(R"("TYPE": "Diffuse", "RGB": [1, 3.5e381, 1])"), "3:35",
+                            "not valid JSON: number overflow parsing '3.5e381'"));
     EXPECT_TRUE(JsonFailsAt(JsonScene(R"("TYPE": "Diffuse", "RGB": [1, "x", 1])"), "3:35",
                             "RGB of material 'm' is not a number"));
 }
