@@ -158,8 +158,10 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
             return mega->Render(s, camera, {}, nullptr, stats);
         return wave->Render(s, camera, {}, nullptr, stats);
     };
-    RenderSettings warmUp = SettingsFor(v, w, gpuScene, 0xffffffffu);
-    warmUp.spp = 1;
+    // One untimed render of the row's own size: drivers may compile on the first dispatch, and
+    // a GPU that idled (or ran a small row) clocks up only under load (on the H100 a 256-spp row
+    // after the 1- and 16-spp rows once ran at a third of its speed after a 1-spp warm-up).
+    const RenderSettings warmUp = SettingsFor(v, w, gpuScene, 0xffffffffu);
     render(warmUp, nullptr);
     const KernelVariant variant =
         mega ? mega->VariantFor(warmUp, camera) : wave->VariantFor(warmUp, camera);

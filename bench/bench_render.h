@@ -54,8 +54,8 @@ struct Variant {
 /// The `aperture render` flags of the same render (without the scene and outputs).
 std::string CliFlags(const Variant& v, const Workload& w);
 
-/// Times renders of `scene` as the variant asks: one untimed render (drivers may compile on
-/// first dispatch), then one render per iteration; manual time = the render's wall time of
+/// Times renders of `scene` as the variant asks: one untimed render of the same size (drivers
+/// may compile on first dispatch, GPUs clock up under load), then one render per iteration; manual time = the render's wall time of
 /// its batches (RenderStats::seconds, what the CLI's samples_per_second divides by), with
 /// samples_per_second, gpu_seconds, rays_per_sample and, for the wavefront, each stage's
 /// share of GPU time and its time over its roofline (bytes at the device's copy bandwidth).

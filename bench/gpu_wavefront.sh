@@ -7,7 +7,8 @@
 # the wavefront's equality tests on the real GPU. Pack first, here:
 #   bench/pack_gpu.sh build                    # .gpu: the new build
 #   ../shared/gpu/pack.sh .gpu-base BASE_BUILD/tracer/cli/aperture; echo COMMIT > .gpu-base/COMMIT
-# then carry .gpu and .gpu-base and run `bash bench/gpu_wavefront.sh`. Results in $OUT:
+# then carry .gpu and .gpu-base and run `bash bench/gpu_wavefront.sh` (SECTIONS, VARIANTS and
+# BENCH_FILTER pick parts). Results in $OUT:
 #   cli.jsonl        one --stats line per render, with "binary", "variant" and "round" added
 #   agreement.txt    benchmark rows against `aperture render --stats` (10% tolerance)
 #   wavefront.json   Google Benchmark JSON of the rows
@@ -46,15 +47,22 @@ scenes="scenes/sampleScene.txt scenes/materials.txt scenes/meshes/meshScene.txt 
 if on cli; then
   stamp "cli"
   wf="--integrator-impl wavefront --compaction"
-  variants=("megakernel:" "none:$wf none" "atomic:$wf atomic" "subgroup:$wf subgroup" "scan:$wf scan"
+  variants=("megakernel:" "wavefront:--integrator-impl wavefront" "none:$wf none"
+            "atomic:$wf atomic" "subgroup:$wf subgroup" "scan:$wf scan"
             "subgroup_sort:$wf subgroup --material-sort bin" "scan_sort:$wf scan --material-sort bin")
+  # VARIANTS="megakernel wavefront scan_sort" picks some by name.
+  if [[ -n ${VARIANTS:-} ]]; then
+    picked=()
+    for v in "${variants[@]}"; do [[ " $VARIANTS " == *" ${v%%:*} "* ]] && picked+=("$v"); done
+    variants=("${picked[@]}")
+  fi
   for round in 1 2; do
     for scene in $scenes; do
       for bin in $binaries; do
         for v in "${variants[@]}"; do
           name=${v%%:*}; flags=${v#*:}
           # The base build once, with the variants that the comparison needs.
-          [[ $bin == aperture_base && ( $round == 2 || $name == *_sort || $name == atomic ) ]] && continue
+          [[ $bin == aperture_base && ( $round == 2 || $name == *_sort || $name == atomic || $name == wavefront ) ]] && continue
           # The base build has the variants the new one has, but the new flags.
           timeout 60 $run $bin render $scene --res 800x800 --spp 256 --max-depth 8 --seed $round \
             $flags --quiet -o "$tmp/r.exr" --stats "$tmp/r.json" >/dev/null 2>"$tmp/err" ||
@@ -86,7 +94,7 @@ fi
 if on bench; then
   stamp "bench"
   timeout 240 $run aperture_wavefront_bench \
-    --benchmark_filter='/defaults/|/slots:|/depth:8/' --benchmark_min_time=0.01 \
+    --benchmark_filter="${BENCH_FILTER:-/defaults/|/slots:|/depth:8/}" --benchmark_min_time=0.01 \
     --benchmark_out="$out/wavefront.json" --benchmark_out_format=json 2>&1 | grep -E "^BM_" | cut -c1-160
 fi
 
