@@ -341,6 +341,26 @@ TEST_P(MaterialSort, ImagesAreBitForBitTheUnsortedOnes) {
     }
 }
 
+TEST(ScanCompaction, QueueIsInSlotOrder) {
+    // Scan compacts over the slots: after it, the queue is the survivors in slot order, then
+    // the slots regenerated this iteration, also in slot order (the free list comes out of the
+    // same scan). An append in arrival order breaks this after the first recycled slots.
+    // 2304 samples through 1000 slots (the first batch); the capture needs the sort.
+    const Scene scene = MaterialsScene();
+    for (uint32_t iteration : {2u, 5u}) {
+        WavefrontTracer::SortCapture capture{.iteration = iteration};
+        RenderWavefront(scene, Settings(48, 1, 2, gpu::kCompactionScan, 1000),
+                        gpu::kMaterialSortBin, &capture);
+        ASSERT_TRUE(capture.captured) << iteration;
+        const std::vector<uint32_t>& q = capture.queue;
+        ASSERT_GT(q.size(), 2u) << iteration;
+        size_t descents = 0;
+        for (size_t j = 1; j < q.size(); ++j)
+            descents += q[j] < q[j - 1];
+        EXPECT_LE(descents, 1u) << "iteration " << iteration << ": " << q.size() << " entries";
+    }
+}
+
 TEST_P(MaterialSort, SortedQueueIsTheLiveQueueGroupedByBin) {
     // Iteration 0 (camera paths), 2 and 5 (survivors plus regenerated paths), read back after
     // the sort kernel, with 2304 samples (the first batch) through an odd pool of 1000 slots.
