@@ -413,7 +413,8 @@ private:
 double WavefrontTracer::Bandwidth() {
     if (bandwidth_ == 0.0) {
         const bool cpu = ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-        bandwidth_ = MeasureCopyBandwidth(ctx_, VkDeviceSize(cpu ? 64 : 512) << 20);
+        // Large enough to leave the caches; small on CPU devices, where the copy costs tens of ms.
+        bandwidth_ = MeasureCopyBandwidth(ctx_, VkDeviceSize(cpu ? 16 : 512) << 20);
     }
     return bandwidth_;
 }
