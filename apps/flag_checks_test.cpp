@@ -51,24 +51,15 @@ const std::vector<Selector>& Selectors() {
 // M megakernel, W wavefront, D multi-device (IntegratorSupport in tracer/render/*_integrator.cpp).
 const std::vector<std::pair<Args, std::string>>& Variants() {
     static const std::vector<std::pair<Args, std::string>> variants = {
-        {{"--kernel", "generic"}, "MWD"},
-        {{"--kernel", "specialized"}, "MWD"},
-        {{"--kernel", "baked"}, "MWD"},
-        {{"--geometry", "storage"}, "MWD"},
-        {{"--geometry", "uniform"}, "MWD"},
-        {{"--geometry", "shared"}, "MWD"},
-        {{"--regenerate", "on"}, "MD"},
-        {{"--regenerate", "off"}, "MD"},
-        {{"--compaction", "none"}, "W"},
-        {{"--compaction", "atomic"}, "W"},
-        {{"--compaction", "subgroup"}, "W"},
-        {{"--compaction", "scan"}, "W"},
-        {{"--material-sort", "bin"}, "W"},
-        {{"--path-slots", "4096"}, "W"},
-        {{"--motion-blur"}, "MWD"},
-        {{"--sampler", "stratified"}, "MWD"},
-        {{"--sampler", "sobol"}, "MWD"},
-        {{"--light-sampling", "solid-angle"}, "MWD"},
+        {{"--kernel", "generic"}, "MWD"},    {{"--kernel", "specialized"}, "MWD"},
+        {{"--kernel", "baked"}, "MWD"},      {{"--geometry", "storage"}, "MWD"},
+        {{"--geometry", "uniform"}, "MWD"},  {{"--geometry", "shared"}, "MWD"},
+        {{"--regenerate", "on"}, "MD"},      {{"--regenerate", "off"}, "MD"},
+        {{"--compaction", "none"}, "W"},     {{"--compaction", "atomic"}, "W"},
+        {{"--compaction", "subgroup"}, "W"}, {{"--compaction", "scan"}, "W"},
+        {{"--material-sort", "bin"}, "W"},   {{"--path-slots", "4096"}, "W"},
+        {{"--motion-blur"}, "MWD"},          {{"--sampler", "stratified"}, "MWD"},
+        {{"--sampler", "sobol"}, "MWD"},     {{"--light-sampling", "solid-angle"}, "MWD"},
     };
     return variants;
 }

@@ -21,17 +21,18 @@ struct RenderOptions {
     uint32_t maxDepth = 8;
     std::string integrator = "path";            // path | direct
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
-    std::optional<std::string> compaction;  // wavefront: none | atomic | subgroup | scan; unset: DefaultCompaction
-    std::string materialSort = "off";       // wavefront: off | bin (--material-sort)
-    uint32_t pathSlots = 0;                 // wavefront: --path-slots; 0 = its default
-    std::string kernel = "auto";            // --kernel auto|generic|specialized|baked
-    std::string geometry = "auto";          // --geometry auto|storage|uniform|shared (megakernel)
-    std::string regenerate = "auto";        // --regenerate auto|on|off (megakernel)
-    std::string sampler = "independent";    // --sampler independent|stratified|sobol (megakernel)
-    std::string lightSampling = "area";     // --light-sampling area|solid-angle (megakernel)
-    std::optional<int> frame;               // --frame N; default: every camera frame
-    bool motionBlur = false;                // --motion-blur: shutter from frame N to N + 1
-    std::string device;                     // --device INDEX|NAME (or APERTURE_DEVICE)
+    std::optional<std::string>
+        compaction;  // wavefront: none | atomic | subgroup | scan; unset: DefaultCompaction
+    std::string materialSort = "off";     // wavefront: off | bin (--material-sort)
+    uint32_t pathSlots = 0;               // wavefront: --path-slots; 0 = its default
+    std::string kernel = "auto";          // --kernel auto|generic|specialized|baked
+    std::string geometry = "auto";        // --geometry auto|storage|uniform|shared (megakernel)
+    std::string regenerate = "auto";      // --regenerate auto|on|off (megakernel)
+    std::string sampler = "independent";  // --sampler independent|stratified|sobol (megakernel)
+    std::string lightSampling = "area";   // --light-sampling area|solid-angle (megakernel)
+    std::optional<int> frame;             // --frame N; default: every camera frame
+    bool motionBlur = false;              // --motion-blur: shutter from frame N to N + 1
+    std::string device;                   // --device INDEX|NAME (or APERTURE_DEVICE)
     std::string devices;         // --devices all|LIST: several devices (multi_device_render.h)
     bool deterministic = false;  // --deterministic: with --devices, a fixed chunk grid
     int64_t chunkSpp = 0;        // --chunk-spp N: that grid's chunk; 0 = spp / 32

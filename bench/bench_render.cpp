@@ -165,8 +165,8 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
     render(warmUp, nullptr);
     const KernelVariant variant =
         mega ? mega->VariantFor(warmUp, camera) : wave->VariantFor(warmUp, camera);
-    state.SetLabel("scene=" + file.path + " flags=" + CliFlags(v, w) + " build=" +
-                   variant.Name() + " geometry:" + GeometryPlacementName(variant.geometry));
+    state.SetLabel("scene=" + file.path + " flags=" + CliFlags(v, w) + " build=" + variant.Name() +
+                   " geometry:" + GeometryPlacementName(variant.geometry));
     uint64_t rays = 0, samples = 0;
     double wall = 0.0, gpu = 0.0, bandwidth = 0.0;
     std::vector<double> stageSeconds, stageBytes;

@@ -30,12 +30,12 @@ struct BenchScene {
     std::string name;  // the row's scene segment
     std::string path;  // the file
 };
-BenchScene SampleClosedFile();   // scenes/sampleScene.txt
-BenchScene SampleOpenFile();     // bench/scenes/sample_open.txt
-BenchScene MaterialsFile();      // scenes/materials.txt
-BenchScene MeshFile(int64_t triangles);  // the sample with a bumpy-sphere OBJ (written once)
-BenchScene HeavyShadingFile();   // bench/scenes/heavy_shading.txt
-BenchScene MeshSceneFile();      // scenes/meshes/meshScene.txt
+BenchScene SampleClosedFile();            // scenes/sampleScene.txt
+BenchScene SampleOpenFile();              // bench/scenes/sample_open.txt
+BenchScene MaterialsFile();               // scenes/materials.txt
+BenchScene MeshFile(int64_t triangles);   // the sample with a bumpy-sphere OBJ (written once)
+BenchScene HeavyShadingFile();            // bench/scenes/heavy_shading.txt
+BenchScene MeshSceneFile();               // scenes/meshes/meshScene.txt
 BenchScene MaterialTableFile(int count);  // the sample with `count` materials (written once)
 
 /// What a row varies; everything left unset is the CLI's default.
@@ -47,7 +47,7 @@ struct Variant {
     std::optional<GeometryPlacement> geometry;  // unset: auto, as the CLI picks it
     RegenerateChoice regenerate = RegenerateChoice::Auto;
     uint32_t maxDepth = 8;
-    uint32_t pathSlots = 0;  // wavefront; 0: its default
+    uint32_t pathSlots = 0;      // wavefront; 0: its default
     std::optional<int64_t> spp;  // unset: the workload's
 };
 
@@ -55,10 +55,11 @@ struct Variant {
 std::string CliFlags(const Variant& v, const Workload& w);
 
 /// Times renders of `scene` as the variant asks: one untimed render of the same size (drivers
-/// may compile on first dispatch, GPUs clock up under load), then one render per iteration; manual time = the render's wall time of
-/// its batches (RenderStats::seconds, what the CLI's samples_per_second divides by), with
-/// samples_per_second, gpu_seconds, rays_per_sample and, for the wavefront, each stage's
-/// share of GPU time and its time over its roofline (bytes at the device's copy bandwidth).
+/// may compile on first dispatch, GPUs clock up under load), then one render per iteration; manual
+/// time = the render's wall time of its batches (RenderStats::seconds, what the CLI's
+/// samples_per_second divides by), with samples_per_second, gpu_seconds, rays_per_sample and, for
+/// the wavefront, each stage's share of GPU time and its time over its roofline (bytes at the
+/// device's copy bandwidth).
 void RunRenderRow(benchmark::State& state, const BenchScene& scene, const Variant& v);
 
 /// Registers RunRenderRow under `name` (manual time, milliseconds).

@@ -11,8 +11,6 @@
 // 8x8 workgroups; one dispatch per sample).
 #include "bench/ceiling_bench.h"
 
-#include "bench/bench_render.h"
-
 #include <benchmark/benchmark.h>
 
 #include <cctype>
@@ -24,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_render.h"
 #include "bench/bench_scenes.h"
 #include "tracer/integrators/megakernel/path_tracer.h"
 #include "tracer/scene/parser.h"

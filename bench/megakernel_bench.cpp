@@ -31,8 +31,10 @@ namespace {
 
 void RegisterAll() {
     const std::pair<const char*, BenchScene (*)()> defaults[] = {
-        {"sample_closed", SampleClosedFile}, {"sample_open", SampleOpenFile},
-        {"materials", MaterialsFile},        {"mesh_scene", MeshSceneFile},
+        {"sample_closed", SampleClosedFile},
+        {"sample_open", SampleOpenFile},
+        {"materials", MaterialsFile},
+        {"mesh_scene", MeshSceneFile},
         {"heavy_shading", HeavyShadingFile}};
     for (const auto& [name, scene] : defaults)
         RegisterRenderRow(std::string("BM_Megakernel/defaults/") + name, scene, {});
@@ -54,19 +56,18 @@ void RegisterAll() {
             const std::pair<const char*, BenchScene (*)()> boxes[] = {
                 {"sample_closed", SampleClosedFile}, {"sample_open", SampleOpenFile}};
             for (const auto& [name, scene] : boxes) {
-                RegisterRenderRow(k + "regenerate:" + RegenerateChoiceName(regenerate) + "/" +
-                                      name + "/depth:8",
-                                  scene,
-                                  {.kernel = kernel, .geometry = storage, .regenerate = regenerate});
+                RegisterRenderRow(
+                    k + "regenerate:" + RegenerateChoiceName(regenerate) + "/" + name + "/depth:8",
+                    scene, {.kernel = kernel, .geometry = storage, .regenerate = regenerate});
             }
         }
         if (kernel == KernelChoice::Baked)
             continue;  // the baked kernel's geometry is in its code
         for (GeometryPlacement geometry :
              {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
-            RegisterRenderRow(k + "geometry:" + GeometryPlacementName(geometry) +
-                                  "/sample_closed/depth:8",
-                              SampleClosedFile, {.kernel = kernel, .geometry = geometry});
+            RegisterRenderRow(
+                k + "geometry:" + GeometryPlacementName(geometry) + "/sample_closed/depth:8",
+                SampleClosedFile, {.kernel = kernel, .geometry = geometry});
         }
     }
     for (KernelChoice kernel : {KernelChoice::Generic, KernelChoice::Baked}) {

@@ -38,8 +38,7 @@ void RegisterAll() {
         {"mesh_scene", MeshSceneFile},       {"heavy_shading", HeavyShadingFile}};
     for (const auto& [name, scene] : scenes) {
         RegisterRenderRow(std::string("BM_MegakernelRef/defaults/") + name, scene, {});
-        RegisterRenderRow(std::string("BM_Wavefront/defaults/") + name, scene,
-                          {.wavefront = true});
+        RegisterRenderRow(std::string("BM_Wavefront/defaults/") + name, scene, {.wavefront = true});
     }
     for (int64_t spp : {1, 16, 256}) {
         const std::string suffix = "/defaults/sample_closed/spp:" + std::to_string(spp);
@@ -60,17 +59,16 @@ void RegisterAll() {
                 RegisterRenderRow(name + suffix, scene,
                                   {.wavefront = true, .compaction = c, .maxDepth = depth});
                 if (depth == 8 && c != gpu::kCompactionNone) {
-                    RegisterRenderRow(
-                        name + "/sort:bin" + suffix, scene,
-                        {.wavefront = true, .compaction = c, .materialSort = true});
+                    RegisterRenderRow(name + "/sort:bin" + suffix, scene,
+                                      {.wavefront = true, .compaction = c, .materialSort = true});
                 }
             }
         }
     }
     for (uint32_t c : {gpu::kCompactionSubgroup, gpu::kCompactionScan}) {
         for (uint32_t slots : {1u << 18, 1u << 19, 1u << 20, 1u << 21, 1u << 22}) {
-            RegisterRenderRow(std::string("BM_Wavefront/") + CompactionName(c) + "/slots:" +
-                                  std::to_string(slots) + "/sample_closed/depth:8",
+            RegisterRenderRow(std::string("BM_Wavefront/") + CompactionName(c) +
+                                  "/slots:" + std::to_string(slots) + "/sample_closed/depth:8",
                               SampleClosedFile,
                               {.wavefront = true, .compaction = c, .pathSlots = slots});
         }
@@ -80,17 +78,16 @@ void RegisterAll() {
         const std::string dim =
             std::string("/geometry:") + GeometryPlacementName(g) + "/sample_closed/depth:8";
         RegisterRenderRow("BM_MegakernelRef" + dim, SampleClosedFile, {.geometry = g});
-        RegisterRenderRow("BM_Wavefront/subgroup" + dim, SampleClosedFile,
-                          {.wavefront = true, .compaction = gpu::kCompactionSubgroup,
-                           .geometry = g});
+        RegisterRenderRow(
+            "BM_Wavefront/subgroup" + dim, SampleClosedFile,
+            {.wavefront = true, .compaction = gpu::kCompactionSubgroup, .geometry = g});
     }
     for (KernelChoice k : {KernelChoice::Generic, KernelChoice::Specialized, KernelChoice::Baked}) {
         const std::string dim =
             std::string("/kernel:") + KernelChoiceName(k) + "/sample_closed/depth:8";
         RegisterRenderRow("BM_MegakernelRef" + dim, SampleClosedFile, {.kernel = k});
         RegisterRenderRow("BM_Wavefront/subgroup" + dim, SampleClosedFile,
-                          {.wavefront = true, .compaction = gpu::kCompactionSubgroup,
-                           .kernel = k});
+                          {.wavefront = true, .compaction = gpu::kCompactionSubgroup, .kernel = k});
     }
 }
 

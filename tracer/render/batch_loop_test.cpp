@@ -17,13 +17,13 @@ struct LoopRun {
 };
 
 LoopRun RunLoop(const RenderSettings& s, int64_t maxBatch, const std::atomic<bool>* stop = nullptr,
-            int stopAfter = -1, std::atomic<bool>* stopFlag = nullptr) {
+                int stopAfter = -1, std::atomic<bool>* stopFlag = nullptr) {
     vk::Context& ctx = vk::DefaultContext();
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    vk::Buffer sum(ctx, 16, usage, vk::MemoryKind::Device), sumSq(ctx, 16, usage,
-                                                                  vk::MemoryKind::Device);
+    vk::Buffer sum(ctx, 16, usage, vk::MemoryKind::Device),
+        sumSq(ctx, 16, usage, vk::MemoryKind::Device);
     ctx.Submit([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);

@@ -143,8 +143,8 @@ FilmSums PathTracer::Render(const RenderSettings& s, const CameraBasis& camera,
     // last host checkpoint of the film, as an interrupted render returns what it has.
     FilmCheckpoint checkpoint;
     try {
-        const int64_t done = RunBatchLoop(ctx_, s, maxBatch, progress, stop, sum, sumSq,
-                                          checkpoint, local, runBatch);
+        const int64_t done = RunBatchLoop(ctx_, s, maxBatch, progress, stop, sum, sumSq, checkpoint,
+                                          local, runBatch);
         if (stats)
             *stats = local;
         return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);

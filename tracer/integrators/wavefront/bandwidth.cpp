@@ -17,7 +17,8 @@ double MeasureCopyBandwidth(vk::Context& ctx, VkDeviceSize bytes) {
                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     vk::Buffer from(ctx, bytes, usage, vk::MemoryKind::Device),
         to(ctx, bytes, usage, vk::MemoryKind::Device);
-    ctx.Submit([&](VkCommandBuffer cmd) { vkCmdFillBuffer(cmd, from.Handle(), 0, VK_WHOLE_SIZE, 0); });
+    ctx.Submit(
+        [&](VkCommandBuffer cmd) { vkCmdFillBuffer(cmd, from.Handle(), 0, VK_WHOLE_SIZE, 0); });
     vk::ComputePipeline copy(ctx, std::span<const uint32_t>(kWfBandwidthSpv), 2, 4);
     const VkBuffer buffers[] = {from.Handle(), to.Handle()};
     copy.BindBuffers(buffers);

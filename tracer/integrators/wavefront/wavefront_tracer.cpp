@@ -22,10 +22,12 @@
 #include "shaders/wf_shade_meshes_spv.h"
 #include "shaders/wf_shade_spv.h"
 #include "shaders/wf_sort_spv.h"
+#include "tracer/integrators/wavefront/bandwidth.h"
+#include "tracer/integrators/wavefront/wavefront_frame.h"
+#include "tracer/integrators/wavefront/wavefront_stages.h"
+#include "tracer/integrators/wavefront/wavefront_traffic.h"
 #include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/render/baked_kernel.h"
-#include "tracer/integrators/wavefront/bandwidth.h"
-#include "tracer/integrators/wavefront/wavefront_traffic.h"
 #include "tracer/render/batch_loop.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
@@ -37,47 +39,11 @@
 
 namespace aperture {
 
-namespace {
-
-constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-
-enum Stage { kGenerate, kExtend, kSort, kShade, kCompact, kAccumulate, kStages };
-static_assert(WavefrontTracer::kStageNames.size() == kStages);
-static_assert(WavefrontTracer::kSortBins == gpu::kWfSortBins);
-
-template <size_t N>
-std::span<const uint32_t> Spirv(const uint32_t (&code)[N]) {
-    return {code, N};
-}
-
-// Every write so far is visible to every later read: shader, transfer and indirect
-// arguments alike. Between all stages: they are few and each depends on the last.
-void FullBarrier(VkCommandBuffer cmd) {
-    const VkMemoryBarrier barrier{
-        .sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER,
-        .srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
-        .dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
-                         VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT |
-                         VK_ACCESS_TRANSFER_WRITE_BIT,
-    };
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT |
-                             VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                         0, 1, &barrier, 0, nullptr, 0, nullptr);
-}
-
-uint32_t Groups(uint64_t n, uint32_t size) {
-    return uint32_t((n + size - 1) / size);
-}
-
-}  // namespace
-
 uint32_t DefaultCompaction(VkPhysicalDeviceType device) {
     // Measured on an H100 (docs/performance.md): scan's queue in slot order ran 1.1-1.9x the
     // appending variants on every benchmark scene; on lavapipe its pass over every slot and
     // its barriers (run as coroutines there) cost more than the order saves.
-    return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? gpu::kCompactionSubgroup
-                                                 : gpu::kCompactionScan;
+    return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? gpu::kCompactionSubgroup : gpu::kCompactionScan;
 }
 
 uint32_t DefaultPathSlots(VkPhysicalDeviceType device) {
@@ -85,27 +51,6 @@ uint32_t DefaultPathSlots(VkPhysicalDeviceType device) {
     // 2^20: a quarter of the iterations, each with its fixed cost of seven dispatches.
     return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? uint32_t(1) << 20 : uint32_t(1) << 22;
 }
-
-// The kernels of one PipelineKey: the variant's build, a compaction and a material sort.
-struct WavefrontTracer::Pipelines {
-    std::unique_ptr<vk::ComputePipeline> setup, generate, extend, shade, compact, accumulate;
-    std::unique_ptr<vk::ComputePipeline> scan[3];  // scan compaction only
-    std::unique_ptr<vk::ComputePipeline> sort;     // material sort only
-
-    std::vector<vk::ComputePipeline*> All() {
-        std::vector<vk::ComputePipeline*> all = {setup.get(), generate.get(), extend.get(),
-                                                 shade.get(), accumulate.get()};
-        if (compact)
-            all.push_back(compact.get());
-        if (sort)
-            all.push_back(sort.get());
-        for (auto& s : scan) {
-            if (s)
-                all.push_back(s.get());
-        }
-        return all;
-    }
-};
 
 WavefrontTracer::WavefrontTracer(vk::Context& ctx, const GpuSceneData& scene)
     : ctx_(ctx),
@@ -193,223 +138,6 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     return *pipelines_.back().second;
 }
 
-// The buffers of one render: the film, the path state (structure of arrays), the queues and
-// the control block, the batch's per-sample radiance, the scan's and the sort's scratch.
-struct WavefrontTracer::Frame {
-    Frame(vk::Context& ctx, uint32_t pool, uint64_t maxSamples, uint64_t pixels, bool sorted)
-        : sum(Device(ctx, pixels * 16)),
-          sumSq(Device(ctx, pixels * 16)),
-          counters(Device(ctx, sizeof(gpu::GpuCounters))),
-          origin(Device(ctx, VkDeviceSize(pool) * 16)),
-          direction(Device(ctx, VkDeviceSize(pool) * 16)),
-          throughput(Device(ctx, VkDeviceSize(pool) * 16)),
-          info(Device(ctx, VkDeviceSize(pool) * 16)),
-          bary(Device(ctx, VkDeviceSize(pool) * 8)),
-          prevPoint(Device(ctx, VkDeviceSize(pool) * 16)),
-          flags(Device(ctx, VkDeviceSize(pool) * 4)),
-          queues(Device(ctx, VkDeviceSize(pool) * 8)),
-          freeSlots(Device(ctx, VkDeviceSize(pool) * 4)),
-          control(Device(ctx, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT)),
-          samples(Device(ctx, maxSamples * 16)),
-          blockSums(Device(ctx, VkDeviceSize(Groups(pool, gpu::kWfScanGroupSize)) * 4)),
-          sortKeys(Device(ctx, sorted ? VkDeviceSize(pool) * 4 : 0)),
-          sortedQueue(Device(ctx, sorted ? VkDeviceSize(pool) * 4 : 0)),
-          allSlots(AllSlots(ctx, pool)),
-          countersHost(ctx, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       vk::MemoryKind::Readback),
-          controlHost(ctx, sizeof(gpu::GpuWfControl), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                      vk::MemoryKind::Readback) {}
-
-    static vk::Buffer Device(vk::Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags extra = 0) {
-        return vk::Buffer(ctx, std::max<VkDeviceSize>(bytes, 16),
-                          kStorage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                              VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra,
-                          vk::MemoryKind::Device);
-    }
-    // Slots 0..pool-1, copied into the free list at the start of each batch.
-    static vk::Buffer AllSlots(vk::Context& ctx, uint32_t pool) {
-        std::vector<uint32_t> identity(pool);
-        std::iota(identity.begin(), identity.end(), 0u);
-        return vk::CreateDeviceBuffer(ctx, identity.data(), identity.size() * 4,
-                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    }
-
-    // A batch's start: counters cleared, the control block set, every slot free (with a
-    // queue) and dead.
-    void Reset(VkCommandBuffer cmd, const gpu::GpuWfControl& init, bool compacted,
-               uint32_t slots) const {
-        vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
-        vkCmdUpdateBuffer(cmd, control.Handle(), 0, sizeof(init), &init);
-        if (compacted) {
-            const VkBufferCopy all{.size = VkDeviceSize(slots) * 4};
-            vkCmdCopyBuffer(cmd, allSlots.Handle(), freeSlots.Handle(), 1, &all);
-        }
-        vkCmdFillBuffer(cmd, flags.Handle(), 0, VK_WHOLE_SIZE, 0);
-    }
-
-    // Every kernel's descriptor set: the scene's bindings, then the wavefront's buffers.
-    std::array<VkBuffer, gpu::kWfBindingCount> Bindings(const SceneBuffers& scene) const {
-        const auto sceneBindings = scene.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle());
-        static_assert(std::tuple_size_v<decltype(sceneBindings)> == gpu::kWfBindingFirst);
-        std::array<VkBuffer, gpu::kWfBindingCount> all{};
-        std::copy(sceneBindings.begin(), sceneBindings.end(), all.begin());
-        const vk::Buffer* wavefront[] = {&origin,    &direction, &throughput, &info,
-                                         &bary,      &prevPoint, &flags,      &queues,
-                                         &freeSlots, &control,   &samples,    &blockSums,
-                                         &sortKeys,  &sortedQueue};
-        static_assert(std::size(wavefront) == gpu::kWfBindingCount - gpu::kWfBindingFirst);
-        for (size_t b = 0; b < std::size(wavefront); ++b)
-            all[gpu::kWfBindingFirst + b] = wavefront[b]->Handle();
-        return all;
-    }
-
-    vk::Buffer sum, sumSq, counters;
-    vk::Buffer origin, direction, throughput, info, bary, prevPoint;
-    vk::Buffer flags, queues, freeSlots, control, samples, blockSums, sortKeys, sortedQueue;
-    vk::Buffer allSlots, countersHost, controlHost;
-};
-
-// What one iteration records, one function a stage, each ending in the barrier the next
-// stage waits on and the timestamp that times it. Without compaction every kernel runs
-// over the batch's slots; with it, over the queue, by the indirect arguments setup wrote.
-struct WavefrontTracer::Stages {
-    Pipelines& pipes;
-    const Frame& frame;
-    StageTimer& timer;
-    gpu::GpuPushConstants& pc;
-    uint32_t compaction;
-    bool sorted;
-    uint32_t slotGroups = 0;  // workgroups over the batch's slots
-
-    bool Compacted() const { return compaction != gpu::kCompactionNone; }
-
-    void Over(VkCommandBuffer cmd, const vk::ComputePipeline& p, VkDeviceSize argsOffset) {
-        if (!Compacted()) {
-            p.Dispatch(cmd, &pc, slotGroups, 1);
-            return;
-        }
-        // Dispatch with no workgroups binds the pipeline, its set and the push constants.
-        p.Dispatch(cmd, &pc, 0, 0);
-        vkCmdDispatchIndirect(cmd, frame.control.Handle(), argsOffset);
-    }
-    void End(VkCommandBuffer cmd, Stage stage) {
-        FullBarrier(cmd);
-        timer.Mark(cmd, stage);
-    }
-
-    // Queue lengths, the slots to regenerate and the indirect arguments, on the GPU.
-    void Setup(VkCommandBuffer cmd, uint32_t iteration) {
-        pc.mode.z =
-            (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
-        pipes.setup->Dispatch(cmd, &pc, 1, 1);
-        FullBarrier(cmd);  // timed with generate
-    }
-    void Generate(VkCommandBuffer cmd) {
-        Over(cmd, *pipes.generate, offsetof(gpu::GpuWfControl, generateArgs));
-        End(cmd, kGenerate);
-    }
-    void Extend(VkCommandBuffer cmd) {
-        Over(cmd, *pipes.extend, offsetof(gpu::GpuWfControl, pathArgs));
-        End(cmd, kExtend);
-    }
-    void Sort(VkCommandBuffer cmd) {
-        Over(cmd, *pipes.sort, offsetof(gpu::GpuWfControl, pathArgs));
-        End(cmd, kSort);
-    }
-    void Shade(VkCommandBuffer cmd) {
-        Over(cmd, *pipes.shade, offsetof(gpu::GpuWfControl, pathArgs));
-        End(cmd, kShade);
-    }
-    // The appending variants compact inside shade: nothing to record.
-    void Compact(VkCommandBuffer cmd) {
-        if (compaction == gpu::kCompactionScan) {
-            const VkDeviceSize blocks = offsetof(gpu::GpuWfControl, scanArgs);
-            Over(cmd, *pipes.scan[0], blocks);
-            FullBarrier(cmd);
-            pipes.scan[1]->Dispatch(cmd, &pc, 1, 1);
-            FullBarrier(cmd);
-            Over(cmd, *pipes.scan[2], blocks);
-            End(cmd, kCompact);
-        } else if (!Compacted()) {
-            pipes.compact->Dispatch(cmd, &pc, slotGroups, 1);
-            End(cmd, kCompact);
-        }
-    }
-    // Each sample's radiance into the film sums, in sample order.
-    void Accumulate(VkCommandBuffer cmd, int width, int height) {
-        pipes.accumulate->Dispatch(cmd, &pc, Groups(uint32_t(width), gpu::kWorkgroupSize),
-                                   Groups(uint32_t(height), gpu::kWorkgroupSize));
-        End(cmd, kAccumulate);
-    }
-    void Iteration(VkCommandBuffer cmd, uint32_t iteration, const std::function<void()>& afterSort) {
-        Setup(cmd, iteration);
-        Generate(cmd);
-        Extend(cmd);
-        if (sorted) {
-            Sort(cmd);
-            afterSort();
-        }
-        Shade(cmd);
-        Compact(cmd);
-    }
-};
-
-// The test hook's copy (CaptureSort): the queues, the bins and the control block as the sort
-// of one iteration of the first batch left them.
-struct WavefrontTracer::CaptureCopy {
-    CaptureCopy(vk::Context& ctx, SortCapture* capture, uint32_t pool)
-        : capture_(capture), queues_(VkDeviceSize(pool) * 8), control_(3 * queues_) {
-        if (!capture_)
-            return;
-        *capture_ = SortCapture{.iteration = capture_->iteration};
-        host_ = std::make_unique<vk::Buffer>(ctx, control_ + sizeof(gpu::GpuWfControl),
-                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                             vk::MemoryKind::Readback);
-    }
-
-    // After the sort of `iteration`: copies if this is the iteration to capture.
-    void Record(VkCommandBuffer cmd, const Frame& frame, uint32_t iteration) {
-        if (!capture_ || collected_ || iteration != capture_->iteration)
-            return;
-        const VkBufferCopy q{.size = queues_}, k{.dstOffset = queues_, .size = queues_ / 2};
-        const VkBufferCopy o{.dstOffset = queues_ + queues_ / 2, .size = queues_ / 2};
-        const VkBufferCopy c{.dstOffset = control_, .size = sizeof(gpu::GpuWfControl)};
-        vkCmdCopyBuffer(cmd, frame.queues.Handle(), host_->Handle(), 1, &q);
-        vkCmdCopyBuffer(cmd, frame.sortKeys.Handle(), host_->Handle(), 1, &k);
-        vkCmdCopyBuffer(cmd, frame.sortedQueue.Handle(), host_->Handle(), 1, &o);
-        vkCmdCopyBuffer(cmd, frame.control.Handle(), host_->Handle(), 1, &c);
-        FullBarrier(cmd);
-        capture_->captured = true;
-    }
-
-    // After the first batch: the copy into the capture, once.
-    void Collect(uint32_t pool) {
-        if (!capture_ || collected_)
-            return;
-        collected_ = true;
-        if (!capture_->captured)
-            return;
-        host_->Invalidate();
-        const auto* bytes = static_cast<const uint8_t*>(host_->Mapped());
-        gpu::GpuWfControl cc;
-        std::memcpy(&cc, bytes + control_, sizeof(cc));
-        // The kernels' pool size is the batch's slots (queue.w), which may be below pool.
-        const uint32_t cur = capture_->iteration & 1u, length = cc.queue[cur],
-                       stride = cc.queue.w;
-        const auto* words = reinterpret_cast<const uint32_t*>(bytes);
-        capture_->queue.assign(words + size_t(cur) * stride, words + size_t(cur) * stride + length);
-        capture_->keys.assign(words + 2 * size_t(pool), words + 2 * size_t(pool) + length);
-        capture_->sorted.assign(words + 3 * size_t(pool), words + 3 * size_t(pool) + length);
-        std::copy(std::begin(cc.sortCount), std::end(cc.sortCount), capture_->counts.begin());
-    }
-
-private:
-    SortCapture* capture_;
-    VkDeviceSize queues_, control_;
-    std::unique_ptr<vk::Buffer> host_;
-    bool collected_ = false;
-};
-
 double WavefrontTracer::Bandwidth() {
     if (bandwidth_ == 0.0) {
         const bool cpu = ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
@@ -441,12 +169,11 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
     // Samples of one batch: their radiance is kept until accumulate; the 32-bit ray counter
     // must not wrap (at most 2 rays per bounce plus the camera ray per sample).
     const int64_t maxBatch = std::clamp<int64_t>(
-        std::min(int64_t(MaxBatchSamples() / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)),
-        1, std::max<int64_t>(s.spp, 1));
+        std::min(int64_t(MaxBatchSamples() / pixels), MaxBatchForRayCounter(pixels, s.maxDepth)), 1,
+        std::max<int64_t>(s.spp, 1));
     const uint64_t maxSamples = pixels * uint64_t(maxBatch);
     const uint32_t pool = uint32_t(std::min<uint64_t>(
-        s.wavefrontPaths > 0 ? s.wavefrontPaths : DefaultPathSlots(ctx_.Info().type),
-        maxSamples));
+        s.wavefrontPaths > 0 ? s.wavefrontPaths : DefaultPathSlots(ctx_.Info().type), maxSamples));
 
     Frame frame(ctx_, pool, maxSamples, pixels, sorted);
     const auto bindings = frame.Bindings(buffers_);
@@ -469,8 +196,12 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
     const uint32_t maxIterations = std::max<uint32_t>(firstIterations, 64);
     StageTimer timer(ctx_, 8 + 8 * maxIterations, kStages);
     vk::GpuTimer batchTimer(ctx_);
-    Stages stages{.pipes = pipes, .frame = frame, .timer = timer, .pc = pc,
-                  .compaction = s.compaction, .sorted = sorted};
+    Stages stages{.pipes = pipes,
+                  .frame = frame,
+                  .timer = timer,
+                  .pc = pc,
+                  .compaction = s.compaction,
+                  .sorted = sorted};
 
     auto runBatch = [&](int64_t done, int64_t count) {
         pc.image.z = uint32_t(s.firstSample + done);  // the sample index of the RNG stream
@@ -490,10 +221,10 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
         gpu::GpuWfControl c{};
         for (bool finished = false; !finished;) {
             // The rest of the batch may take up to maxDepth + 1 iterations per path started.
-            const uint32_t iterations = std::min(
-                iteration == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1)
-                               : firstIterations,
-                maxIterations);
+            const uint32_t iterations =
+                std::min(iteration == 0 ? firstIterations + (oneWave ? 0 : Groups(total, pool) - 1)
+                                        : firstIterations,
+                         maxIterations);
             ctx_.Submit([&](VkCommandBuffer cmd) {
                 if (iteration == 0)
                     frame.Reset(cmd, init, compacted, slots);
@@ -532,8 +263,7 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
                 stages.Accumulate(cmd, s.width, s.height);
             batchTimer.End(cmd);
             const VkBufferCopy region{.size = sizeof(gpu::GpuCounters)};
-            vkCmdCopyBuffer(cmd, frame.counters.Handle(), frame.countersHost.Handle(), 1,
-                            &region);
+            vkCmdCopyBuffer(cmd, frame.counters.Handle(), frame.countersHost.Handle(), 1, &region);
         });
         if (!oneWave) {
             timer.Collect(stageSeconds);
@@ -562,10 +292,12 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
     while (!local.pathsPerIteration.empty() && local.pathsPerIteration.back() == 0) {
         local.pathsPerIteration.pop_back();
     }
-    const std::array<double, kStages> bytes = WavefrontStageBytes(
-        {.compaction = s.compaction, .sorted = sorted, .meshes = kernels_.HasMeshes(),
-         .motionBlur = kernels_.HasMotionBlur()},
-        work);
+    const std::array<double, kStages> bytes =
+        WavefrontStageBytes({.compaction = s.compaction,
+                             .sorted = sorted,
+                             .meshes = kernels_.HasMeshes(),
+                             .motionBlur = kernels_.HasMotionBlur()},
+                            work);
     for (int i = 0; i < kStages; ++i) {
         local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
         local.stageBytes.emplace_back(kStageNames[i], bytes[i]);

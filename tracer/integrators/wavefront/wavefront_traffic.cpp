@@ -15,8 +15,7 @@ constexpr double kStorePath = 4 * kVec4 + kUint;
 
 }  // namespace
 
-std::array<double, 6> WavefrontStageBytes(const WavefrontTrafficConfig& c,
-                                          const WavefrontWork& w) {
+std::array<double, 6> WavefrontStageBytes(const WavefrontTrafficConfig& c, const WavefrontWork& w) {
     const bool none = c.compaction == gpu::kCompactionNone;
     // Without compaction generate, extend and shade each read every slot's flag.
     const double slotFlags = none ? kUint * double(w.slotIterations) : 0.0;
@@ -24,8 +23,8 @@ std::array<double, 6> WavefrontStageBytes(const WavefrontTrafficConfig& c,
 
     // generate: the free slot, StorePath, the whole info, the radiance, the queue entry (a
     // flag write instead without compaction).
-    const double generate = samples * (kUint + kStorePath - kUint + kVec4 + kVec4 + kUint) +
-                            slotFlags;
+    const double generate =
+        samples * (kUint + kStorePath - kUint + kVec4 + kVec4 + kUint) + slotFlags;
     // extend: the queue entry, origin and direction, then direction.w and info.zw written.
     double extendPerPath = kUint + 2 * kVec4 + kUint + 2 * kUint;
     if (c.meshes)

@@ -20,10 +20,10 @@ struct WavefrontTrafficConfig {
 
 /// What a render's stages handled: the counts the bytes are per.
 struct WavefrontWork {
-    uint64_t samples = 0;          // paths generated
-    uint64_t extended = 0;         // queue entries extended (and shaded)
-    uint64_t slotIterations = 0;   // pool slots times iterations (kernels over every slot)
-    uint64_t pixelBatches = 0;     // pixels times batches (accumulate's film sums)
+    uint64_t samples = 0;         // paths generated
+    uint64_t extended = 0;        // queue entries extended (and shaded)
+    uint64_t slotIterations = 0;  // pool slots times iterations (kernels over every slot)
+    uint64_t pixelBatches = 0;    // pixels times batches (accumulate's film sums)
 };
 
 /// Bytes per stage, in WavefrontTracer::kStageNames order (generate, extend, sort, shade,

@@ -12,8 +12,8 @@ namespace {
 enum { kGenerate, kExtend, kSort, kShade, kCompact, kAccumulate };
 
 TEST(WavefrontTraffic, SubgroupAppendMovesTheStateOncePerVertex) {
-    const WavefrontWork work{.samples = 10, .extended = 30, .slotIterations = 1000,
-                             .pixelBatches = 5};
+    const WavefrontWork work{
+        .samples = 10, .extended = 30, .slotIterations = 1000, .pixelBatches = 5};
     const auto bytes = WavefrontStageBytes({.compaction = gpu::kCompactionSubgroup}, work);
     // generate: free slot 4 + StorePath 68 + info 16 + radiance 16 + queue 4 = 104 - 4 (info.y
     // is part of the whole info) = 104 per sample.
@@ -40,9 +40,9 @@ TEST(WavefrontTraffic, ScanSortMeshesAndMotionAddTheirBuffers) {
     const WavefrontWork work{.samples = 1, .extended = 100, .slotIterations = 1000};
     const auto plain = WavefrontStageBytes({.compaction = gpu::kCompactionScan}, work);
     EXPECT_DOUBLE_EQ(plain[kCompact], 1000 * 12.0);  // over every slot: two flag reads, a write
-    const auto all = WavefrontStageBytes({.compaction = gpu::kCompactionScan, .sorted = true,
-                                          .meshes = true, .motionBlur = true},
-                                         work);
+    const auto all = WavefrontStageBytes(
+        {.compaction = gpu::kCompactionScan, .sorted = true, .meshes = true, .motionBlur = true},
+        work);
     EXPECT_DOUBLE_EQ(all[kExtend] - plain[kExtend], 100 * (8.0 + 4.0 + 8.0));
     EXPECT_DOUBLE_EQ(all[kShade] - plain[kShade], 100 * 8.0);
     EXPECT_DOUBLE_EQ(all[kSort], 100 * 12.0);
