@@ -4,10 +4,11 @@ add_library(aperture_converters STATIC
   scene_mapping.cpp
   povray.cpp
   povray_lights.cpp
-  mitsuba.cpp)
+  mitsuba.cpp
+  mitsuba_integrator.cpp)
 target_include_directories(aperture_converters PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_model)
 
 aperture_add_test(converters_tests
-  SOURCES povray_test.cpp mitsuba_test.cpp
+  SOURCES povray_test.cpp mitsuba_test.cpp mitsuba_integrator_test.cpp
   LIBS aperture_converters)

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
+#include "converters/mitsuba_integrator.h"
 #include "converters/scene_mapping.h"
 
 namespace aperture {
@@ -284,16 +285,25 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     std::ostringstream body;
 
     std::vector<MappedMaterial> materials;
-    bool anyMedium = false, anyEmitter = false;
-    for (const Material& mat : scene.materials) {
+    bool anyEmitter = false;
+    for (const Material& mat : scene.materials)
         materials.push_back(MapMaterial(mat));
-        anyMedium = anyMedium || materials.back().HasMedium();
+    // Only the media of materials some object wears pick the integrator (the sample scene
+    // defines an absorbing glass that no object uses).
+    std::vector<bool> worn(materials.size(), false);
+    for (const Object& obj : scene.objects)
+        worn[obj.material] = true;
+    std::vector<MappedMaterial> wornMedia;
+    for (size_t i = 0; i < materials.size(); ++i) {
+        if (worn[i] && materials[i].HasMedium())
+            wornMedia.push_back(materials[i]);
     }
+    const MitsubaIntegrator integrator = ChooseMitsubaIntegrator(wornMedia);
     for (size_t i = 0; i < materials.size(); ++i)
         body << MaterialBsdf(materials[i], int(i), notes);
     for (size_t i = 0; i < materials.size(); ++i) {
         const MappedMaterial& m = materials[i];
-        if (!m.HasMedium())
+        if (!worn[i] || !m.HasMedium())
             continue;
         // sigma_t = scale * rgb: Mitsuba reads an <rgb> as a reflectance (<= 1), so the
         // colour is the extinction over its largest channel and scale that channel.
@@ -346,10 +356,16 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     }
     // The film's format is a parameter (mitsuba -D file_format=pfm) for builds whose EXR
     // writer cannot be used.
+    out << "     Integrator: " << integrator.why << ".\n";
+    // Samples, resolution, seed and film format are parameters with the converted values as
+    // defaults: mitsuba -D spp=4 -D resx=16 -D resy=16 scene.xml renders a preview.
     out << "-->\n<scene version=\"3.0.0\">\n"
+        << "    <default name=\"spp\" value=\"" << cam.spp << "\"/>\n"
+        << "    <default name=\"resx\" value=\"" << cam.width << "\"/>\n"
+        << "    <default name=\"resy\" value=\"" << cam.height << "\"/>\n"
         << "    <default name=\"file_format\" value=\"openexr\"/>\n"
         << "    <default name=\"seed\" value=\"0\"/>\n"
-        << "    <integrator type=\"" << (anyMedium ? "volpath" : "path") << "\">\n"
+        << "    <integrator type=\"" << integrator.type << "\">\n"
         << "        <integer name=\"max_depth\" value=\"" << o.maxDepth + 1
         << "\"/>\n    </integrator>\n"
         << "    <sensor type=\"" << (cam.thinLens ? "thinlens" : "perspective") << "\">\n"
@@ -366,12 +382,10 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         << "\" target=\"" << Triple(b.eye + b.forward) << "\" up=\"" << Triple(b.up)
         << "\"/>\n        </transform>\n"
         << "        <sampler type=\"independent\">\n            <integer name=\"sample_count\" "
-           "value=\""
-        << cam.spp
-        << "\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n       "
+           "value=\"$spp\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n       "
            " <film type=\"hdrfilm\">\n"
-        << "            <integer name=\"width\" value=\"" << cam.width << "\"/>\n"
-        << "            <integer name=\"height\" value=\"" << cam.height << "\"/>\n"
+        << "            <integer name=\"width\" value=\"$resx\"/>\n"
+        << "            <integer name=\"height\" value=\"$resy\"/>\n"
         << "            <string name=\"pixel_format\" value=\"rgb\"/>\n"
         << "            <string name=\"file_format\" value=\"$file_format\"/>\n"
         << "            <string name=\"component_format\" value=\"float32\"/>\n"

@@ -24,7 +24,17 @@ TEST(Mitsuba, SampleSceneCameraAndDepth) {
     EXPECT_NE(xml.find("<string name=\"fov_axis\" value=\"y\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<lookat origin=\"0, 4.5, 12\" target=\"0, 4.5, 11\" up=\"0, 1, 0\"/>"),
               std::string::npos);
-    EXPECT_NE(xml.find("<integer name=\"sample_count\" value=\"64\"/>"), std::string::npos);
+    // Samples and resolution are parameters (mitsuba -D spp=4) defaulting to the converted ones.
+    EXPECT_NE(xml.find("<default name=\"spp\" value=\"64\"/>"), std::string::npos);
+    EXPECT_NE(xml.find("<integer name=\"sample_count\" value=\"$spp\"/>"), std::string::npos);
+    EXPECT_NE(xml.find("<default name=\"resx\" value=\"" + std::to_string(scene.camera.width) +
+                       "\"/>"),
+              std::string::npos);
+    EXPECT_NE(xml.find("<default name=\"resy\" value=\"" + std::to_string(scene.camera.height) +
+                       "\"/>"),
+              std::string::npos);
+    EXPECT_NE(xml.find("<integer name=\"width\" value=\"$resx\"/>"), std::string::npos);
+    EXPECT_NE(xml.find("<integer name=\"height\" value=\"$resy\"/>"), std::string::npos);
     EXPECT_EQ(Count(xml, "<shape type=\"cube\">"), 6);
     EXPECT_EQ(Count(xml, "<emitter type=\"area\">"), 1);
     EXPECT_NE(xml.find("<rgb name=\"radiance\" value=\"15, 15, 15\"/>"), std::string::npos);
@@ -52,12 +62,13 @@ TEST(Mitsuba, MixtureIsNestedBlendsWithConditionalWeights) {
     EXPECT_NE(xml.find("<float name=\"radius\" value=\"0.5\"/>"), std::string::npos);
 }
 
-TEST(Mitsuba, MediaSwitchToVolpath) {
+TEST(Mitsuba, MediaSwitchToAVolumetricIntegrator) {
     const std::string text =
         MaterialBlock(0, "0 0 0", 0, 1, 1.3f, 0, 0, "1 1 1", "0.5 1 2", 1.0f, 3.0f) +
         CameraBlock(kFrame0) + ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2");
     const std::string xml = ToMitsuba(ParseText(text), {});
-    EXPECT_NE(xml.find("<integrator type=\"volpath\">"), std::string::npos);
+    // Chromatic (sigma_a 0.5 1 2): spectral MIS (mitsuba_integrator_test.cpp).
+    EXPECT_NE(xml.find("<integrator type=\"volpathmis\">"), std::string::npos);
     // sigma_t = scale * rgb, the rgb a reflectance <= 1 for Mitsuba's parser.
     EXPECT_NE(xml.find("<rgb name=\"sigma_t\" value=\"0.7, 0.8, 1\"/>"), std::string::npos) << xml;
     EXPECT_NE(xml.find("<float name=\"scale\" value=\"5\"/>"), std::string::npos);

@@ -112,6 +112,24 @@ double BoxLightIrradianceNumeric(glm::dvec3 x, glm::dvec3 n, const glm::dmat4& m
     return e;
 }
 
+double DielectricReflectance(double cosI, double eta, double* cosT) {
+    const double sinT2 = (1.0 - cosI * cosI) / (eta * eta);
+    const double ct = std::sqrt(1.0 - sinT2);
+    const double rs = (cosI - eta * ct) / (cosI + eta * ct);
+    const double rp = (eta * cosI - ct) / (eta * cosI + ct);
+    if (cosT)
+        *cosT = ct;
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+glm::dvec3 AbsorbingSlabTransmittance(double cosI, double thickness, glm::dvec3 sigmaA,
+                                      double eta) {
+    double cosT = 1.0;
+    const double r = DielectricReflectance(cosI, eta, &cosT);
+    const glm::dvec3 tau = glm::exp(-sigmaA * (thickness / cosT));
+    return (1.0 - r) * (1.0 - r) * tau / (1.0 - r * r * tau * tau);
+}
+
 ImageRGB AnalyticImage(const Scene& scene, int res, const RadianceFn& radiance, int sub) {
     const CameraBasis basis = ComputeCameraBasis(scene.camera, 0, res, res);
     ImageRGB image = MakeImageRGB(res, res);

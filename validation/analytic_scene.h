@@ -25,6 +25,15 @@ double BoxLightIrradiance(glm::dvec3 x, glm::dvec3 n, const glm::dmat4& toWorld,
 double SphereLightIrradianceNumeric(glm::dvec3 x, glm::dvec3 n, glm::dvec3 c, double r, double le);
 double BoxLightIrradianceNumeric(glm::dvec3 x, glm::dvec3 n, const glm::dmat4& toWorld, double le);
 
+/// Unpolarized Fresnel reflectance of a smooth dielectric of relative index eta > 1, for light
+/// arriving from outside at cos(theta_i); cosT receives cos(theta_t).
+double DielectricReflectance(double cosI, double eta, double* cosT = nullptr);
+
+/// Transmittance of an absorbing dielectric slab (thickness d, sigma_a per channel) for light
+/// arriving at cos(theta_i), every internal reflection summed:
+/// (1 - R)^2 tau / (1 - R^2 tau^2), tau = exp(-sigma_a d / cos theta_t).
+glm::dvec3 AbsorbingSlabTransmittance(double cosI, double thickness, glm::dvec3 sigmaA, double eta);
+
 /// Radiance along a primary ray (origin, unit direction).
 using RadianceFn = std::function<glm::dvec3(glm::dvec3 origin, glm::dvec3 direction)>;
 

@@ -223,5 +223,37 @@ TEST_P(AnalyticScenes, BranchChoiceFollowsReflAndRefr) {
     EXPECT_LT(std::abs(blueZ), 4.0);  // blueVar from the replicas' spread
 }
 
+TEST(AnalyticSceneFormulas, SlabTransmittanceIsTheSumOfItsPaths) {
+    // The closed form against the explicit sum of the paths with k internal round trips,
+    // (1 - R)^2 tau (R tau)^(2k), and the normal-incidence Fresnel ((eta - 1) / (eta + 1))^2.
+    EXPECT_NEAR(DielectricReflectance(1.0, 2.2), (1.2 / 3.2) * (1.2 / 3.2), 1e-15);
+    const glm::dvec3 sigma(0.02, 5.1, 5.7);
+    for (double cosI : {1.0, 0.9, 0.3}) {
+        double cosT = 0.0;
+        const double r = DielectricReflectance(cosI, 2.2, &cosT);
+        const glm::dvec3 tau = glm::exp(-sigma * (0.2 / cosT));
+        glm::dvec3 sum(0.0), term = (1.0 - r) * (1.0 - r) * tau;
+        for (int k = 0; k < 200; ++k, term *= r * r * tau * tau)
+            sum += term;
+        const glm::dvec3 closed = AbsorbingSlabTransmittance(cosI, 0.2, sigma, 2.2);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(closed[c], sum[c], 1e-12 * sum[c]) << cosI;
+    }
+}
+
+TEST_P(AnalyticScenes, AbsorbingGlassSlabIsItsClosedForm) {
+    // scenes/validation/absorbing_slab.txt: the gem's glass (IOR 2.2, ABSCOEFF .02 5.1 5.7)
+    // as a 0.2-unit slab (x < 0) and a 2-unit slab (x > 0) in front of an emitter of
+    // radiance 1; the camera sits on x = 0, so a ray's slab is the sign of its x. Depth 8
+    // keeps 3 internal round trips; the next term is (R tau)^8 < 2e-7 of the first.
+    const Scene s = LoadValidationScene("absorbing_slab.txt");
+    const glm::dvec3 sigma(0.02, 5.1, 5.7);
+    const ImageRGB exact = AnalyticImage(s, 32, [&](glm::dvec3, glm::dvec3 d) {
+        return AbsorbingSlabTransmittance(std::abs(d.z), d.x < 0.0 ? 0.2 : 2.0, sigma, 2.2);
+    });
+    ExpectMatches("absorbing_slab", RenderScene(s, 32, Spp(1024), 11, 8, GetParam()), exact,
+                  3e-3);
+}
+
 }  // namespace
 }  // namespace aperture::validation

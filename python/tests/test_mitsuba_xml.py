@@ -5,7 +5,8 @@ that exist in Mitsuba 3.
 
 Source of the names: the `.. pluginparameters::` tables at the top of each plugin's source in
 mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/src/generated/):
-  src/integrators/path.cpp, volpath.cpp        max_depth (integer)
+  src/integrators/path.cpp, volpath.cpp,       max_depth (integer)
+  volpathmis.cpp
   src/sensors/perspective.cpp, thinlens.cpp    fov, fov_axis, to_world; thinlens adds
                                                aperture_radius, focus_distance, near_clip
   src/samplers/independent.cpp                 sample_count, seed
@@ -27,9 +28,11 @@ mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/
   <default name= value=> declares a $parameter (docs "Scene file format").
 
 When Mitsuba 3 is found ($APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside
-the checkout), every XML is also rendered at 8x8, 4 spp: it must load, and no pixel may be NaN
-or negative (the upstream sample's medium once failed to load, a zero ABSCOEFF channel once
-gave NaN). Without a Mitsuba that starts, that test reports SKIPPED with the reason.
+the checkout), every XML is also rendered at 8x8, 4 spp through its parameters (`-D spp=4 -D
+resx=8 -D resy=8`): it must load, and no pixel may be NaN or negative (the upstream sample's
+medium once failed to load, a zero ABSCOEFF channel once gave NaN); and the parameters' defaults
+are the converted values. Without a Mitsuba that starts, those tests report SKIPPED with the
+reason.
 """
 import glob
 import os
@@ -44,7 +47,7 @@ from aperture_tools import REPOSITORY_ROOT as ROOT
 from aperture_tools.images import read_pfm
 from aperture_tools.references.mitsuba_install import usable_launcher
 PLUGINS = {
-    "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}},
+    "integrator": {"path": {"max_depth"}, "volpath": {"max_depth"}, "volpathmis": {"max_depth"}},
     "sensor": {"perspective": {"fov", "fov_axis", "to_world"},
                "thinlens": {"fov", "fov_axis", "to_world", "aperture_radius", "focus_distance", "near_clip"}},
     "sampler": {"independent": {"sample_count", "seed"}},
@@ -174,21 +177,16 @@ def find_mitsuba():
 def render_check(mitsuba, xml):
     """Loads and renders xml at 8x8, 4 spp; returns an error message or None."""
     pfm = xml[:-4] + ".pfm"
-    small = xml[:-4] + ".small.xml"
-    with open(xml) as f:
-        text = f.read()
-    text = re.sub(r'(<integer name="(width|height)" value=")\d+', r"\g<1>8", text)
-    text = re.sub(r'(<integer name="sample_count" value=")\d+', r"\g<1>4", text)
-    with open(small, "w") as f:
-        f.write(text)
     try:
-        r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", small, "-o", pfm],
-                           capture_output=True, text=True, timeout=120)
+        r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", "-D", "spp=4", "-D", "resx=8",
+                            "-D", "resy=8", xml, "-o", pfm], capture_output=True, text=True, timeout=120)
     except subprocess.TimeoutExpired:
         return "mitsuba timed out"
     if r.returncode != 0 or not os.path.exists(pfm):
         return "mitsuba failed: " + (r.stdout + r.stderr)[-600:]
     values = read_pfm(pfm)
+    if values.shape[:2] != (8, 8):
+        return "-D resx=8 -D resy=8 gave a %dx%d image" % (values.shape[1], values.shape[0])
     bad = int(np.count_nonzero(~(values >= 0.0)))  # NaN compares false
     return None if bad == 0 else "%d of %d values NaN or negative" % (bad, values.size)
 
@@ -260,3 +258,23 @@ def test_every_scene_renders_in_mitsuba(converted):
         if error is not None:
             errors.append("%s: renders in Mitsuba 3: %s" % (name, error))
     assert not errors, "\n".join(errors)
+
+
+def test_parameters_default_to_the_converted_values(aperture_binary, tmp_path):
+    """`mitsuba x.xml` renders the converted size; -D resx/resy/spp override it (the film's
+    size is the image's; the sample count shows in Mitsuba's log)."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = str(tmp_path / "plane.xml")
+    scene = os.path.join(ROOT, "scenes", "validation", "plane_cube_light.txt")
+    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", xml, "--res", "12x6",
+                    "--spp", "2", "--quiet"], check=True)
+    for defines, size, spp in (([], (6, 12), 2), (["-D", "resx=5", "-D", "resy=3", "-D", "spp=3"], (3, 5), 3)):
+        pfm = str(tmp_path / ("out%d.pfm" % len(defines)))
+        r = subprocess.run([mitsuba, "-D", "file_format=pfm"] + defines + [xml, "-o", pfm],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stdout + r.stderr
+        assert read_pfm(pfm).shape[:2] == size
+        assert re.search(r"\b%d samples?\b|sample_count = %d|%d spp" % (spp, spp, spp), r.stdout + r.stderr), \
+            (r.stdout + r.stderr)[-2000:]
