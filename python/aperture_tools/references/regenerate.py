@@ -34,6 +34,8 @@ REFERENCES = [
     ("sample_scene", "scenes/sampleScene.txt", "48x48", 8, "mirror, glass, absorption (ABSCOEFF), cube emitter"),
     ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
     ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
+    ("mesh_scene", "scenes/meshes/meshScene.txt", "48x48", 8,
+     "OBJ meshes, absorbing glass gem (chromatic medium: volpathmis)"),
     ("dof_far_focus", "validation/references/scenes/dof_far_focus.txt", "32x32", 8,
      "depth of field: lens disk, radius, rays from the image plane (focus at 1e5, not the focus distance)"),
 ]
