@@ -102,8 +102,17 @@ def _welch_dof(va, na, vb, nb):
     return np.where(infinite, np.inf, dof)
 
 
+def _conservative_dof(na, nb):
+    """min(na - 1, nb - 1) over the sides with more than one sample: Welch-Satterthwaite's dof
+    grows where an estimated variance happens to be small, which a few replicas make common (4
+    replicas of a Gaussian pixel: 0.4% of pixel-channels below p = 5e-5, 70x too many; with this
+    rule at or below the nominal rate), so a replica test takes the smaller side's dof instead."""
+    sides = [n - 1.0 for n in (na, nb) if n > 1.0]
+    return min(sides) if sides else np.inf
+
+
 def pixel_test(a, b, alpha=ALPHA, pass_fraction=PASS_FRACTION, mean_z_limit=MEAN_Z_LIMIT,
-               relative_floor=RELATIVE_FLOOR):
+               relative_floor=RELATIVE_FLOOR, conservative_dof=False):
     """Per-pixel-channel Welch t-test of image a against b (exr.Image: rgb, variance or None
     for exact, spp), Sidak-corrected, plus the image-mean z test per channel. Returns a dict:
     tested, passing, pass_fraction, sidak_alpha, p_min, family_p (the Sidak-adjusted smallest
@@ -119,6 +128,8 @@ def pixel_test(a, b, alpha=ALPHA, pass_fraction=PASS_FRACTION, mean_z_limit=MEAN
         sigma = np.sqrt(va + vb + floor * floor)
         t = (ma - mb) / sigma
     dof = _welch_dof(va, a.spp, vb, b.spp)
+    if conservative_dof:
+        dof = np.where(np.isfinite(dof), _conservative_dof(a.spp, b.spp), dof)
     p = student_two_sided_p(np.where(np.isfinite(t), t, np.nan), dof)
     p = np.where(np.isfinite(t), p, 0.0)
     tested = int(p.size)
@@ -144,17 +155,78 @@ def pixel_test(a, b, alpha=ALPHA, pass_fraction=PASS_FRACTION, mean_z_limit=MEAN
     }
 
 
-def compare(test, reference):
+NOT_APPLICABLE = "n/a"
+EXACT_ATTRIBUTE = "reference:exact"  # "1" on an image that is exact (a closed form), not an estimate
+
+
+def missing_variance(image, label):
+    """Why image (images.Image) cannot take part in a per-pixel test, or None when it can: it
+    has a variance layer, or it says it is exact. An image without either is an estimate whose
+    error is unknown (a --sampler sobol or stratified render, POV-Ray, one Mitsuba run), and
+    treating it as exact would fail the test for its own noise, which no renderer earned."""
+    if image.variance is not None:
+        return None
+    attrs = image.attributes or {}
+    if str(attrs.get(EXACT_ATTRIBUTE, "")).lower() in ("1", "true", "yes"):
+        return None
+    note = str(attrs.get("aperture:variance", ""))
+    if note.startswith("omitted"):
+        return "%s has no variance layer (%s sampler: %s); run the test across seed replicas" % (
+            label, attrs.get("aperture:sampler", "?"), note[len("omitted"):].lstrip(": "))
+    return ("%s has no variance layer and does not say it is exact (%s=1): its error is unknown "
+            "(POV-Ray, a Mitsuba run without replicas); stack replicas (aperture_tools.references."
+            "stack_runs) or run the test across seed replicas" % (label, EXACT_ATTRIBUTE))
+
+
+def replica_estimate(replicas):
+    """One estimate from independent replicas (images.Image of one scene, other seeds): the mean
+    of their means, the variance of that mean from their spread, and spp = the replica count
+    (Welch's degrees of freedom count replicas); as validation/render_harness.h's
+    ReplicaEstimate. Needs >= 2."""
+    from .images import Image
+    if len(replicas) < 2:
+        raise ValueError("a replica estimate needs at least 2 replicas, got %d" % len(replicas))
+    stack = np.stack([r.rgb for r in replicas])
+    n = len(replicas)
+    return Image(stack.mean(axis=0), stack.var(axis=0, ddof=1) / n, spp=n,
+                 attributes={"reference:runs": str(n)})
+
+
+def _pixel_columns(pt, prefix="pixel"):
+    return {prefix + "_pass_fraction": pt["pass_fraction"], prefix + "_p_value": pt["family_p"],
+            prefix + "_p_min": pt["p_min"], prefix + "_test_passed": pt["passed"],
+            "mean_z_max" if prefix == "pixel" else prefix + "_mean_z_max": float(np.max(np.abs(pt["mean_z"])))}
+
+
+def not_applicable_columns(why, prefix="pixel"):
+    cols = _pixel_columns({"pass_fraction": 0, "family_p": 0, "p_min": 0, "passed": 0, "mean_z": [0]}, prefix)
+    out = {k: NOT_APPLICABLE for k in cols}
+    out[prefix + "_test_note"] = why
+    return out
+
+
+def pixel_test_columns(test, reference, prefix="pixel", replicas=False):
+    """The pixel test's columns of test against reference, or n/a (with the reason in
+    PREFIX_test_note) where either lacks the variance the test needs. replicas: test is a
+    replica_estimate (few degrees of freedom: the conservative rule)."""
+    why = missing_variance(test, "the test image") or missing_variance(reference, "the reference")
+    if why:
+        return not_applicable_columns(why, prefix)
+    out = _pixel_columns(pixel_test(test, reference, conservative_dof=replicas), prefix)
+    out[prefix + "_test_note"] = ""
+    return out
+
+
+def compare(test, reference, replicas=False):
     """All the numbers of one job: error metrics of test against reference and the pixel test
-    (both exr.Image). Flat dict of scalars."""
+    (both exr.Image). Flat dict of scalars; the pixel test's are "n/a" where an image lacks
+    the variance it needs (pixel_test_note says why). replicas: as pixel_test_columns."""
     m = error_metrics(test.rgb, reference.rgb)
-    pt = pixel_test(test, reference)
     ref_mse, ref_rel_mse = reference_noise(reference.rgb, reference.variance)
-    return {
+    out = {
         "reference_mse": ref_mse, "reference_rel_mse": ref_rel_mse,
         "mse": m["mse"], "rmse": m["rmse"], "rel_mse": m["rel_mse"], "smape": m["smape"],
         "mape": m["mape"], "non_finite": m["non_finite"],
-        "pixel_pass_fraction": pt["pass_fraction"], "pixel_p_value": pt["family_p"],
-        "pixel_p_min": pt["p_min"], "pixel_test_passed": pt["passed"],
-        "mean_z_max": float(np.max(np.abs(pt["mean_z"]))),
     }
+    out.update(pixel_test_columns(test, reference, replicas=replicas))
+    return out

@@ -161,10 +161,26 @@ def _add_slurm_options(p, resubmit=False):
     p.add_argument("--dry-run", action="store_true", help="write the script and print the sbatch command only")
 
 
+# `compare`'s exit status where the pixel test cannot be run (an image without the variance it
+# needs): neither a pass nor a FAIL.
+COMPARE_NOT_APPLICABLE = 3
+
+
 def cmd_compare(args):
+    """Metrics and the pixel test of one test image against the reference; with several test
+    images (seed replicas of one render), of their mean, whose variance is the spread of the
+    replica means: the test for images without a variance layer of their own."""
     from .. import image_metrics, images
-    m = image_metrics.compare(images.read_exr(args.test), images.read_exr(args.reference))
+    *tests, ref_path = [args.test] + args.more
+    reference = images.read_exr(ref_path)
+    replicas = [images.read_exr(t) for t in tests]
+    test = replicas[0] if len(replicas) == 1 else image_metrics.replica_estimate(replicas)
+    m = image_metrics.compare(test, reference, replicas=len(replicas) > 1)
+    m["replicas"] = len(replicas)
     print(json.dumps(m, indent=2, sort_keys=True))
+    if m["pixel_test_passed"] == image_metrics.NOT_APPLICABLE:
+        print("pixel test: n/a: %s" % m["pixel_test_note"], file=sys.stderr)
+        return COMPARE_NOT_APPLICABLE
     return 0 if m["pixel_test_passed"] else 1
 
 
@@ -196,9 +212,11 @@ def main(argv=None):
     p.add_argument("file")
     p.add_argument("--out", "--results", dest="out")
     p.set_defaults(func=cmd_list)
-    p = sub.add_parser("compare", help="metrics and pixel test of TEST.exr against REF.exr (JSON)")
+    p = sub.add_parser("compare", help="metrics and pixel test of TEST.exr against REF.exr (JSON); "
+                       "with several TEST images (seed replicas), of their mean; exit 0 pass, 1 fail, "
+                       "3 n/a (an image without the variance the test needs: the JSON says why)")
     p.add_argument("test")
-    p.add_argument("reference")
+    p.add_argument("more", nargs="+", metavar="... REF.exr")
     p.set_defaults(func=cmd_compare)
     p = sub.add_parser("submit", help="submit the jobs as a Slurm job array (--slurm)")
     _add_slurm_options(p)

@@ -33,6 +33,27 @@ def _num(v):
     return f if math.isfinite(f) else None
 
 
+def _mean_or_none(values):
+    """The mean of the numeric values, None where any is n/a (no per-pixel test possible)."""
+    nums = [_num(v) for v in values]
+    return None if any(v is None for v in nums) else float(np.mean(nums))
+
+
+def _pixel_cells(g):
+    """(pass fraction, seeds passing) cells of the budget table: n/a with the reason where the
+    images have no variance, and then the test across the seed replicas where there is one."""
+    if g["pass_fraction"] is not None:
+        return "%.4f" % g["pass_fraction"], "%d/%d" % (g["passed"], g["seeds"])
+    na = '<span title="%s">n/a</span>' % html.escape(g["pixel_note"] or "no variance", quote=True)
+    rep = g.get("replica") or {}
+    frac = _num(rep.get("pass_fraction"))
+    if frac is None:
+        why = rep.get("test_note") or g["pixel_note"]
+        return na, '<span title="%s">n/a</span>' % html.escape(why or "", quote=True)
+    verdict = "pass" if rep.get("test_passed") in (True, "True", "true") else "FAIL"
+    return na + " (replicas: %.4f)" % frac, "%s across %s seed replicas" % (verdict, g.get("replicas"))
+
+
 def aggregate(rows):
     """Mean over seeds per (scene, variant, budget_kind, budget): a list of dicts with the
     mean and standard error of each metric, mean spp, mean seconds and the seed count."""
@@ -46,8 +67,11 @@ def aggregate(rows):
         g = {"scene": scene, "variant": variant, "budget_kind": kind, "budget": budget, "seeds": len(rs),
              "spp": float(np.mean([float(r["spp"]) for r in rs])),
              "seconds": float(np.mean([float(r["seconds"]) for r in rs])),
-             "pass_fraction": float(np.mean([float(r["pixel_pass_fraction"]) for r in rs])),
+             "pass_fraction": _mean_or_none([r["pixel_pass_fraction"] for r in rs]),
              "passed": sum(1 for r in rs if r["pixel_test_passed"] in (True, "True", "true")),
+             "pixel_note": next((r.get("pixel_test_note") for r in rs if r.get("pixel_test_note")), ""),
+             "replica": {k: rs[0].get("replica_pixel_" + k) for k in ("pass_fraction", "test_passed", "test_note")},
+             "replicas": rs[0].get("replicas"),
              "non_finite": sum(int(r["nonfinite_samples"] or 0) for r in rs)}
         for m, _ in METRICS:
             vals = np.array([float(r[m]) for r in rs])
@@ -467,11 +491,11 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                        "<th>MSE</th><th>SMAPE</th><th>pixel test pass fraction</th><th>seeds passing</th>"
                        "<th>non-finite samples</th></tr>%s</table></details>" % "".join(
                            "<tr><td class=\"l\">%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td>"
-                           "<td>%s</td><td>%.4f</td><td>%d/%d</td><td>%d</td></tr>" % (
+                           "<td>%s</td><td>%s</td><td>%s</td><td>%d</td></tr>" % (
                                html.escape(g["variant"]),
                                ("%d spp" % g["budget"]) if g["budget_kind"] == "spp" else ("%g s" % g["budget"]),
                                _fmt(g["spp"]), _fmt(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
-                               _fmt(g["smape"]), g["pass_fraction"], g["passed"], g["seeds"], g["non_finite"])
+                               _fmt(g["smape"]), *_pixel_cells(g), g["non_finite"])
                            for g in sg))
         out.append("<h3>Images</h3>")
         out.append(scene_images(experiment, layout, scene, assets, exposure))

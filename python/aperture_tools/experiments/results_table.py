@@ -14,6 +14,12 @@ COLUMNS = [
     "width", "height", "reference",
     "mse", "rmse", "rel_mse", "smape", "mape", "reference_mse", "reference_rel_mse", "non_finite", "nonfinite_samples",
     "pixel_pass_fraction", "pixel_p_value", "pixel_p_min", "pixel_test_passed", "mean_z_max",
+    "pixel_test_note",
+    # Where the job's own image has no variance (--sampler sobol or stratified): the pixel test
+    # of the mean of the seed replicas of its scene, variant and budget, with the variance of
+    # that mean from their spread (the same on every row of the group).
+    "replicas", "replica_pixel_pass_fraction", "replica_pixel_p_value", "replica_pixel_p_min",
+    "replica_pixel_test_passed", "replica_pixel_mean_z_max", "replica_pixel_test_note",
     "concurrency", "job", "image",
 ]
 
@@ -55,7 +61,7 @@ def job_metrics(layout, job, ref_path):
     both files' path, mtime and size)."""
     image = layout.image_path(job)
     # "metrics": bumped when compare() gains a column, so older caches are recomputed.
-    key = {"image": _file_key(image), "reference": _file_key(ref_path), "metrics": 2}
+    key = {"image": _file_key(image), "reference": _file_key(ref_path), "metrics": 3}
     cache = os.path.join(layout.job_dir(job), "metrics.json")
     try:
         with open(cache) as f:
@@ -101,7 +107,34 @@ def collect(experiment, layout):
         else:
             row["status"] = "no-reference" if job.scene.reference is None else "reference-pending"
         rows.append(row)
+    _replica_tests(layout, rows, experiment)
     return rows
+
+
+def _replica_tests(layout, rows, experiment):
+    """The pixel test across seed replicas for every (scene, variant, budget) whose images have
+    no variance layer of their own: the only per-pixel test that means something there."""
+    groups = {}
+    for row in rows:
+        if row["status"] == "ok" and row.get("pixel_test_note", "").startswith("the test image"):
+            groups.setdefault((row["scene"], row["variant"], row["budget_kind"], row["budget"]), []).append(row)
+    scenes = {s.name: s for s in experiment.scenes}
+    for (scene, variant, _, _), group in groups.items():
+        for row in group:
+            row["replicas"] = len(group)
+        if len(group) < 2:
+            for row in group:
+                row.update(image_metrics.not_applicable_columns(
+                    "one seed: a replica test needs >= 2 seeds of the same budget", "replica_pixel"))
+            continue
+        ref_path, _ = reference_path(experiment, layout, scenes[scene], variant)
+        if ref_path is None:
+            continue
+        replicas = [images.read_exr(os.path.join(layout.out, row["image"])) for row in group]
+        columns = image_metrics.pixel_test_columns(
+            image_metrics.replica_estimate(replicas), _read_cached(ref_path), "replica_pixel", replicas=True)
+        for row in group:
+            row.update(columns)
 
 
 def write(rows, layout):

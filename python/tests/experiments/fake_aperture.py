@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A stand-in for `aperture render` in the runner's tests: writes an EXR with OpenImageIO (a
 fixed gradient image, 8x8 unless --res, plus Gaussian noise of variance 0.04/spp; 20% darker
-with --integrator direct, a biased variant) and a stats JSON with the renderer's keys.
+with --integrator direct, a biased variant; with --sampler other than independent no variance
+layer, as the renderer) and a stats JSON with the renderer's keys.
 Environment: FAKE_LOG (append one JSON line per call), FAKE_FAIL_SEED (exit 1 for that seed),
 FAKE_SLEEP (seconds to sleep before writing). With --dry-run (what the runner calls first for
 every distinct command) it writes and logs nothing and exits 0."""
@@ -60,7 +61,14 @@ def main(argv):
     rgb = np.stack([np.reshape(ch[c], (h, w)) for c in "RGB"], axis=2)
     for out in opts["-o"]:
         tmp = out + ".tmp.exr"
-        images.write_exr(tmp, rgb, np.full(rgb.shape, 0.04 / spp), {"aperture:spp": spp, "aperture:seed": seed})
+        sampler = opts.get("--sampler", "independent")
+        attrs = {"aperture:spp": spp, "aperture:seed": seed, "aperture:sampler": sampler}
+        if sampler == "independent":
+            images.write_exr(tmp, rgb, np.full(rgb.shape, 0.04 / spp), attrs)
+        else:  # as the renderer: no variance layer, and why
+            attrs["aperture:variance"] = "omitted: under the %s sampler the samples of a pixel are " \
+                                         "not independent" % sampler
+            images.write_exr(tmp, rgb, None, attrs)
         os.replace(tmp, out)
     seconds = spp / 400.0 * (2.0 if opts.get("--integrator", "path") == "path" else 1.0)
     stats = {"scene": scene, "frame": 0, "width": w, "height": h, "device": "fake device", "seed": seed,
