@@ -260,6 +260,13 @@ struct EllipsoidCone {
 // Object points from afar (2.7 radii, a narrow cone) and from 1.3 radii
 // (a wide one, where |L w| varies most across the cone).
 const glm::dvec3 kEllipsoidFar(2.0, 0.9, 1.6), kEllipsoidNear(0.45, -0.3, 0.35);
+// The far point's direction, farther: cones of sin^2 theta_max from 7.5e-4 to 8e-3. Where
+// sin^2 theta = 1 - cos^2 theta (float) came out above sin^2 theta_max near u = 1, the sample
+// was put on the silhouette itself (cos at the light 0, so pdfArea O(1) off); whether it does
+// depends on rounding: on lavapipe these four did (0.23 to 5.7 off), on NVIDIA the far point.
+glm::dvec3 EllipsoidPointAt(double sin2ThetaMax) {
+    return kEllipsoidFar * (0.5 / std::sqrt(sin2ThetaMax) / glm::length(kEllipsoidFar));
+}
 
 // What NEE draws against the density MIS reports, in the object cone's square of
 // (1 - cos theta) / (1 - cos theta_max) and phi: MIS's world density times the solid angle
@@ -313,7 +320,13 @@ void ExpectEllipsoidCone(glm::dvec3 rObj, const char* what) {
 TEST(GlslLightSampling, EllipsoidConeFollowsMisDensity) {
     ExpectEllipsoidCone(kEllipsoidFar, "from afar");
     ExpectEllipsoidCone(kEllipsoidNear, "from 1.3 radii");
+    for (double sin2 : {7.5e-4, 1e-3, 3e-3, 8e-3}) {
+        char what[48];
+        std::snprintf(what, sizeof what, "with sin^2 theta_max %g", sin2);
+        ExpectEllipsoidCone(EllipsoidPointAt(sin2), what);
+    }
 }
+
 
 // In each direction NEE sampled, a BSDF ray finds the density NEE used (per solid angle:
 // pdfArea t^2 / |cos|), and both are the double-precision one.

@@ -61,9 +61,9 @@ SphereCone MakeCone(vec3 centre, float radius, vec3 from, bool objectSpace) {
     if (dist2 <= c.radius * c.radius * 1.0001) return c;
     c.sin2ThetaMax = c.radius * c.radius / dist2;
     c.cosThetaMax = sqrt(max(0.0, 1.0 - c.sin2ThetaMax));
-    // 1 - cos for small cones without cancellation (pbrt-v4: below sin^2 of 1.5 degrees).
-    float oneMinusCos = c.sin2ThetaMax < 0.00068523 ? 0.5 * c.sin2ThetaMax : 1.0 - c.cosThetaMax;
-    c.solidAngle = kTwoPi * oneMinusCos;
+    // 1 - cos = sin^2 / (1 + cos): no cancellation for any cone size (exact, unlike the
+    // small-angle 0.5 sin^2, which is 1.7e-4 off at pbrt's 1.5 degree switch).
+    c.solidAngle = kTwoPi * c.sin2ThetaMax / (1.0 + c.cosThetaMax);
     return c;
 }
 
@@ -90,14 +90,19 @@ float ConeDirectionPdf(SphereCone c, GpuShape s, float detL, vec3 q) {
 // normal outward.
 vec3 SampleCone(SphereCone c, vec2 u, out vec3 normal) {
     float sinThetaMax = sqrt(c.sin2ThetaMax);
-    float cosTheta = (c.cosThetaMax - 1.0) * u.x + 1.0;
-    float sin2Theta = 1.0 - cosTheta * cosTheta;
-    if (c.sin2ThetaMax < 0.00068523) {
-        sin2Theta = c.sin2ThetaMax * u.x;
-        cosTheta = sqrt(1.0 - sin2Theta);
-    }
+    // Every term without cancellation: 1 - cos theta = u (1 - cos theta_max), with
+    // 1 - cos theta_max = sin^2 / (1 + cos); sin^2 theta = (1 - cos)(1 + cos); and
+    // 1 - sin^2 theta / sin^2 theta_max = (cos theta - cos theta_max)(cos theta + cos theta_max)
+    // / sin^2 theta_max = (1 - u)(cos theta + cos theta_max) / (1 + cos theta_max). Computed as
+    // 1 - cos^2 and 1 - ratio, float rounding made sin^2 theta exceed sin^2 theta_max near u = 1,
+    // which put the sample on the silhouette, where pdfArea's cosine is 0 (0.2-5.7 relative
+    // error of NEE's density on lavapipe, 0.49 on NVIDIA).
+    float oneMinusCos = u.x * (c.sin2ThetaMax / (1.0 + c.cosThetaMax));
+    float cosTheta = 1.0 - oneMinusCos;
+    float sin2Theta = oneMinusCos * (2.0 - oneMinusCos);
+    float belowSilhouette = (1.0 - u.x) * (cosTheta + c.cosThetaMax) / (1.0 + c.cosThetaMax);
     // Angle at the centre between the axis (towards ref) and the point.
-    float cosAlpha = sin2Theta / sinThetaMax + cosTheta * sqrt(max(0.0, 1.0 - sin2Theta / c.sin2ThetaMax));
+    float cosAlpha = sin2Theta / sinThetaMax + cosTheta * sqrt(max(0.0, belowSilhouette));
     float sinAlpha = sqrt(max(0.0, 1.0 - cosAlpha * cosAlpha));
     float phi = kTwoPi * u.y;
     vec3 w = vec3(sinAlpha * cos(phi), sinAlpha * sin(phi), cosAlpha);
