@@ -119,6 +119,22 @@ TEST(CompareTool, ExitStatusFollowsTheTest) {
               1);
     EXPECT_TRUE(fs::exists(out / "a_vs_c_error.png"));
     EXPECT_TRUE(fs::exists(out / "a_vs_c_pvalue.exr"));
+    // Without a variance layer: n/a (3) with the reason, unless the file says it is exact;
+    // then the test runs again and fails or passes on the merits.
+    const Estimate exact = Exact(16, 0.5f);
+    WriteExr((dir / "sobol.exr").string(), b.mean, nullptr,
+             {{"aperture:spp", "256"}, {"aperture:sampler", "sobol"},
+              {"aperture:variance", "omitted: under the sobol sampler ..."}});
+    WriteExr((dir / "pov.exr").string(), exact.mean, nullptr, {});
+    WriteExr((dir / "exact.exr").string(), exact.mean, nullptr, {{"reference:exact", "1"}});
+    const std::string a_ = (dir / "a.exr").string() + " ";
+    EXPECT_EQ(RunCompare(a_ + (dir / "sobol.exr").string()), 3);
+    EXPECT_EQ(RunCompare(a_ + (dir / "pov.exr").string()), 3);
+    EXPECT_EQ(RunCompare(a_ + (dir / "exact.exr").string()), 0);
+    EXPECT_EQ(RunCompare(a_ + (dir / "pov.exr").string() + " --assume-exact"), 0);
+    EXPECT_EQ(RunCompare((dir / "c.exr").string() + " " + (dir / "exact.exr").string() +
+                         " --out-dir " + out.string()),
+              1);
     EXPECT_EQ(RunCompare((dir / "a.exr").string() + " " + (dir / "missing.exr").string()), 2);
     EXPECT_EQ(RunCompare((dir / "a.exr").string()), 2);
     fs::remove_all(dir);
