@@ -30,7 +30,7 @@ aperture_pytest(python_images test_images.py 120)
 aperture_pytest(references_stack_runs references/test_stack_runs.py 120)
 # A Mitsuba install whose symbolic links were flattened (the shared one, 2026-12-22) is repaired.
 aperture_pytest(references_mitsuba_install references/test_mitsuba_install.py 60)
-foreach(t expfile metrics report flag_check)
+foreach(t expfile metrics report flag_check not_applicable)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()
 # Many runs of the stand-in renderer, each paying OpenImageIO's import: 45 s of CPU (9 s with

@@ -31,7 +31,10 @@ REFERENCES = [
     ("furnace_glass", "scenes/validation/furnace_glass.txt", "32x32", 64, "glass, total internal reflection"),
     ("furnace_mixture", "scenes/validation/furnace_mixture.txt", "32x32", 8,
      "mirror + glass + diffuse mixture, ellipsoid"),
-    ("sample_scene", "scenes/sampleScene.txt", "48x48", 8, "mirror, glass, absorption (ABSCOEFF), cube emitter"),
+    ("sample_scene", "scenes/sampleScene.txt", "48x48", 8,
+     "diffuse spheres and walls, cube emitter through the ceiling (its absorbing glass is worn by no object)"),
+    ("absorbing_glass_sphere", "validation/references/scenes/absorbing_glass_sphere.txt", "32x32", 8,
+     "absorbing glass sphere (ABSCOEFF .02 5.1 5.7, chromatic: volpathmis) in the sample box"),
     ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
     ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
     ("mesh_scene", "scenes/meshes/meshScene.txt", "48x48", 8,
@@ -45,7 +48,7 @@ REFERENCES = [
 STRESS = [
     # tracer/integrators/megakernel/medium_test.cpp's upstream SSS scene (16x16, depth 16).
     # 4 x the samples: its image mean must resolve 2% (noisy scattering).
-    ("pr13_sss", "../shared/scenes-upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
+    ("pr13_sss", "scenes/upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
     ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt", "24x24", 8),
     ("stress_tir_trap", "scenes/stress/tir_trap.txt", "24x24", 8),
     ("stress_nested_glass", "scenes/stress/nested_glass.txt", "24x24", 8),
