@@ -134,7 +134,7 @@ TEST(Medium, Pr13SubsurfaceSceneAgreesWithMitsuba) {
     // Mitsuba 3's (validation/references/pr13_sss.exr: 16 runs x 512 spp, stored with the
     // variance of its mean; aperture_tools.references.regenerate) within 4 combined standard
     // errors, and a 4% brighter or darker image must not.
-    const Scene scene = LoadScene(APERTURE_SHARED_DIR "/scenes-upstream/pr13-sampleSceneSSS.txt");
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/upstream/pr13-sampleSceneSSS.txt");
     ASSERT_GT(scene.materials[4].scatter, 0.0f);
     PathTracer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
     RenderStats stats;
