@@ -14,6 +14,7 @@
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
+#include "tracer/scene/emitter_checks.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
 #include "tracer/util/log.h"
@@ -156,6 +157,7 @@ int RunRender(const RenderOptions& o) {
         for (const std::string& w : EyeInsideObjectWarnings(scene, plan.frame)) {
             std::fprintf(stderr, "%s\n", w.c_str());
         }
+        for (const std::string& w : BlackImageWarnings(scene, plan.frame)) std::fprintf(stderr, "%s\n", w.c_str());
         const RenderSettings settings = RenderSettingsFor(o, ctx, gpuScenes[i], width, height,
                                                           o.spp.value_or(scene.camera.iterations));
         const std::unique_ptr<Integrator> integrator =

@@ -5,6 +5,7 @@ add_library(aperture_scene STATIC
   parser.cpp
   parser_blocks.cpp
   scene_checks.cpp
+  emitter_checks.cpp
   obj_loader.cpp
   bvh.cpp
   mesh_generator.cpp)
@@ -15,4 +16,9 @@ aperture_add_test(scene_tests
   SOURCES camera_test.cpp parser_test.cpp parser_errors_test.cpp corpus_test.cpp
           scene_semantics_test.cpp scene_checks_test.cpp warning_grouping_test.cpp
           obj_loader_test.cpp bvh_test.cpp scene_test.cpp
+  LIBS aperture_scene)
+
+# Why an image would be black (nothing emits, every emitter shut in an opaque object).
+aperture_add_test(emitter_checks_tests
+  SOURCES emitter_checks_test.cpp
   LIBS aperture_scene)
