@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
+#include "converters/emitter_sides.h"
 #include "converters/mitsuba_integrator.h"
 #include "converters/scene_mapping.h"
 
@@ -200,12 +201,15 @@ std::string UnitSphereObj() {
     return out.str();
 }
 
+// innerShell: the flipped copy just inside an emitter that makes it shine inward too.
 std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toWorld,
                      const MappedMaterial& m, int mediumId, const std::string& sphereMesh,
-                     bool* usesSphereMesh, glm::vec3 rayStart, NoteList& notes) {
+                     bool* usesSphereMesh, glm::vec3 rayStart, NoteList& notes,
+                     bool innerShell = false) {
     const std::string in = "        ";
     std::ostringstream out;
-    out << "    <!-- OBJECT from " << Where(obj.loc) << " -->\n";
+    out << "    <!-- OBJECT from " << Where(obj.loc)
+        << (innerShell ? ": its inward side, a flipped copy just inside it" : "") << " -->\n";
     if (obj.type == ShapeType::Cube) {
         // Mitsuba's cube spans [-1, 1]^3, the format's [-0.5, 0.5]^3.
         out << "    <shape type=\"cube\">\n"
@@ -255,9 +259,10 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
         const bool inside = obj.type == ShapeType::Sphere
                                 ? glm::dot(q, q) < 0.25f
                                 : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
-        if (inside) {
+        if (inside || innerShell) {
             out << in << "<boolean name=\"flip_normals\" value=\"true\"/>\n";
-            notes.Add("an emitter around the camera shines inward only (flip_normals)");
+            if (inside)
+                notes.Add("an emitter around the camera shines inward only (flip_normals)");
         }
     }
     if (m.emitter) {
@@ -285,7 +290,6 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     std::ostringstream body;
 
     std::vector<MappedMaterial> materials;
-    bool anyEmitter = false;
     for (const Material& mat : scene.materials)
         materials.push_back(MapMaterial(mat));
     // Only the media of materials some object wears pick the integrator (the sample scene
@@ -326,17 +330,33 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     // Where camera rays start: the eye, or the image plane for the thin lens (near_clip).
     const glm::vec3 rayStart =
         cam.basis.eye + (cam.thinLens ? cam.basis.viewLength : 0.0f) * cam.basis.forward;
-    for (const Object& obj : scene.objects) {
+    bool anyInnerShell = false;
+    for (size_t k = 0; k < scene.objects.size(); ++k) {
+        const Object& obj = scene.objects[k];
         const MappedMaterial& m = materials[obj.material];
-        anyEmitter = anyEmitter || m.emitter;
-        body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
-                         m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh, rayStart,
-                         notes);
+        const glm::mat4 toWorld = ObjectToWorld(obj.FrameAt(o.frame));
+        body << ShapeXml(scene, obj, toWorld, m, m.HasMedium() ? obj.material : -1, sphereMesh,
+                         &usesSphereMesh, rayStart, notes);
+        if (!m.emitter || obj.type == ShapeType::Mesh)
+            continue;
+        // Both sides, as the tracer's: where something reaches into the emitter, a flipped
+        // copy just inside it shines inward (around the camera the one shape already does).
+        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(rayStart, 1.0f));
+        const bool aroundCamera = obj.type == ShapeType::Sphere
+                                      ? glm::dot(q, q) < 0.25f
+                                      : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
+        if (!aroundCamera && EmitterInsideReachable(scene, k, o.frame)) {
+            body << ShapeXml(scene, obj, glm::scale(toWorld, glm::vec3(kInnerShellScale)), m, -1,
+                             sphereMesh, &usesSphereMesh, rayStart, notes, true);
+            anyInnerShell = true;
+        }
     }
-    if (anyEmitter)
+    if (anyInnerShell) {
         notes.Add(
-            "area emitters shine from one side only (outward, or inward around the camera); "
-            "the tracer's from both");
+            "an emitter that other objects reach into shines inward too through a flipped copy "
+            "1e-4 of its size inside it (Mitsuba's area emitters are one-sided, the tracer's "
+            "two-sided)");
+    }
 
     const CameraBasis& b = cam.basis;
     std::ostringstream out;
