@@ -30,6 +30,8 @@ aperture_pytest(python_images test_images.py 120)
 aperture_pytest(references_stack_runs references/test_stack_runs.py 120)
 # A Mitsuba install whose symbolic links were flattened (the shared one, 2026-12-22) is repaired.
 aperture_pytest(references_mitsuba_install references/test_mitsuba_install.py 60)
+# The corpus cross-check on the upstream scenes copied into scenes/upstream/ (about 30 s).
+aperture_pytest(references_corpus references/test_corpus.py 600)
 foreach(t expfile metrics report flag_check not_applicable)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()
