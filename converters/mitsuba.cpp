@@ -143,6 +143,12 @@ std::string MaterialBsdf(const MappedMaterial& m, int id, NoteList& notes) {
             rest = Blend(m.pGlass / nonMirror, Remainder(m, restIn + "    ", notes),
                          Glass(m, restIn + "    "), restIn);
         }
+        if (m.pMirror > 0.0f && m.pRemainder > 0.0f) {
+            notes.Add(
+                "mirror + diffuse/Phong mixture (REFL with a remainder): Mitsuba's blendbsdf of a "
+                "delta and a smooth lobe is biased (scenes/validation/branch_choice.txt: red "
+                "0.177 where the closed form and the tracer give 0.3)");
+        }
         if (m.pMirror <= 0.0f) {
             bsdf = rest;
         } else if (nonMirror <= 0.0f) {
@@ -303,8 +309,9 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
             wornMedia.push_back(materials[i]);
     }
     const MitsubaIntegrator integrator = ChooseMitsubaIntegrator(wornMedia);
+    NoteList unwornNotes;  // what materials no object wears would need: not this scene's
     for (size_t i = 0; i < materials.size(); ++i)
-        body << MaterialBsdf(materials[i], int(i), notes);
+        body << MaterialBsdf(materials[i], int(i), worn[i] ? notes : unwornNotes);
     for (size_t i = 0; i < materials.size(); ++i) {
         const MappedMaterial& m = materials[i];
         if (!worn[i] || !m.HasMedium())
