@@ -44,3 +44,9 @@ if(TARGET validation_unit_tests)
 endif()
 add_subdirectory(stress)  # numerical stress scenes (scenes/stress/)
 add_subdirectory(references)  # stored Mitsuba 3 references and their CTest
+# The summary logic of the GPU validation script (validation/gpu_validation.sh) on stand-in
+# test binaries: no device, under a second.
+if(APERTURE_BUILD_TESTS)
+  add_test(NAME gpu_validation_script
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gpu_validation_test.sh)
+endif()
