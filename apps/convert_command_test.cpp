@@ -100,7 +100,9 @@ TEST_F(ConvertCli, WritesPovAndMitsuba) {
     EXPECT_EQ(Run("'" + kSample + "' --to mitsuba -o s.xml --spp 7 --quiet"), 0);
     std::stringstream xml;
     xml << std::ifstream(dir_ / "s.xml").rdbuf();
-    EXPECT_NE(xml.str().find("<integer name=\"sample_count\" value=\"7\"/>"), std::string::npos);
+    // --spp is the default of the XML's $spp parameter (mitsuba -D spp=N overrides it).
+    EXPECT_NE(xml.str().find("<default name=\"spp\" value=\"7\"/>"), std::string::npos);
+    EXPECT_NE(xml.str().find("<integer name=\"sample_count\" value=\"$spp\"/>"), std::string::npos);
 }
 
 TEST_F(ConvertCli, SceneErrorsNameLineAndColumnAndWriteNothing) {
