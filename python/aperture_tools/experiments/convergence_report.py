@@ -497,6 +497,10 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                                _fmt(g["spp"]), _fmt(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
                                _fmt(g["smape"]), *_pixel_cells(g), g["non_finite"])
                            for g in sg))
+            # Why a pixel test is n/a, in words (the cells carry it as a tooltip too).
+            notes = sorted({g["pixel_note"] for g in sg if g["pass_fraction"] is None and g["pixel_note"]})
+            for note in notes:
+                out.append('<p class="muted">pixel test n/a: %s</p>' % html.escape(note))
         out.append("<h3>Images</h3>")
         out.append(scene_images(experiment, layout, scene, assets, exposure))
         out.append('<p><img src="%s" alt="heat-map colour scale" style="width:320px"></p>'

@@ -130,6 +130,7 @@ def test_csv_and_report_say_na_and_show_the_replica_test(tmp_path):
         assert row["replica_pixel_test_passed"] == ""
     report = (out / "report" / "index.html").read_text()
     assert "n/a" in report and "pass across 4 seed replicas" in report
+    assert "pixel test n/a: the test image has no variance layer (sobol sampler" in report
     assert "0/4" not in report  # no "seeds passing 0/4" for the sobol variant
 
 
