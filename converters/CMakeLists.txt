@@ -5,8 +5,7 @@ add_library(aperture_converters STATIC
   povray.cpp
   povray_lights.cpp
   mitsuba.cpp
-  mitsuba_integrator.cpp
-  emitter_sides.cpp)
+  mitsuba_integrator.cpp)
 target_include_directories(aperture_converters PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_model)
 

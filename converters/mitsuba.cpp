@@ -7,7 +7,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
-#include "converters/emitter_sides.h"
 #include "converters/mitsuba_integrator.h"
 #include "converters/scene_mapping.h"
 
@@ -207,15 +206,12 @@ std::string UnitSphereObj() {
     return out.str();
 }
 
-// innerShell: the flipped copy just inside an emitter that makes it shine inward too.
 std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toWorld,
                      const MappedMaterial& m, int mediumId, const std::string& sphereMesh,
-                     bool* usesSphereMesh, glm::vec3 rayStart, NoteList& notes,
-                     bool innerShell = false) {
+                     bool* usesSphereMesh, glm::vec3 rayStart, NoteList& notes) {
     const std::string in = "        ";
     std::ostringstream out;
-    out << "    <!-- OBJECT from " << Where(obj.loc)
-        << (innerShell ? ": its inward side, a flipped copy just inside it" : "") << " -->\n";
+    out << "    <!-- OBJECT from " << Where(obj.loc) << " -->\n";
     if (obj.type == ShapeType::Cube) {
         // Mitsuba's cube spans [-1, 1]^3, the format's [-0.5, 0.5]^3.
         out << "    <shape type=\"cube\">\n"
@@ -259,16 +255,20 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
     }
     out << in << "<ref id=\"mat" << obj.material << "\"/>\n";
     if (m.emitter && obj.type != ShapeType::Mesh) {
-        // Mitsuba's area emitters shine on the outward side only, the tracer's on both: an
-        // enclosure around the camera (a furnace) shines inward instead.
+        // Mitsuba's area emitters shine on the outward side only, the tracer's on both. Exact
+        // for a closed emitter all the same: every path that meets an emitter ends there (the
+        // tracer's emitters do not reflect, and neither do the black ones written here), so a
+        // path is inside one only if it starts there. An enclosure around the camera (a
+        // furnace) shines inward instead. (A flipped copy just inside, for both sides, gained
+        // nothing and leaked: Mitsuba's shadow rays stop 1e-3 of their length short, through
+        // the 1e-4 gap: grazing_camera.txt came out 1.3% brighter, z 4.)
         const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(rayStart, 1.0f));
         const bool inside = obj.type == ShapeType::Sphere
                                 ? glm::dot(q, q) < 0.25f
                                 : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
-        if (inside || innerShell) {
+        if (inside) {
             out << in << "<boolean name=\"flip_normals\" value=\"true\"/>\n";
-            if (inside)
-                notes.Add("an emitter around the camera shines inward only (flip_normals)");
+            notes.Add("an emitter around the camera shines inward only (flip_normals)");
         }
     }
     if (m.emitter) {
@@ -337,32 +337,11 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     // Where camera rays start: the eye, or the image plane for the thin lens (near_clip).
     const glm::vec3 rayStart =
         cam.basis.eye + (cam.thinLens ? cam.basis.viewLength : 0.0f) * cam.basis.forward;
-    bool anyInnerShell = false;
-    for (size_t k = 0; k < scene.objects.size(); ++k) {
-        const Object& obj = scene.objects[k];
+    for (const Object& obj : scene.objects) {
         const MappedMaterial& m = materials[obj.material];
-        const glm::mat4 toWorld = ObjectToWorld(obj.FrameAt(o.frame));
-        body << ShapeXml(scene, obj, toWorld, m, m.HasMedium() ? obj.material : -1, sphereMesh,
-                         &usesSphereMesh, rayStart, notes);
-        if (!m.emitter || obj.type == ShapeType::Mesh)
-            continue;
-        // Both sides, as the tracer's: where something reaches into the emitter, a flipped
-        // copy just inside it shines inward (around the camera the one shape already does).
-        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(rayStart, 1.0f));
-        const bool aroundCamera = obj.type == ShapeType::Sphere
-                                      ? glm::dot(q, q) < 0.25f
-                                      : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
-        if (!aroundCamera && EmitterInsideReachable(scene, k, o.frame)) {
-            body << ShapeXml(scene, obj, glm::scale(toWorld, glm::vec3(kInnerShellScale)), m, -1,
-                             sphereMesh, &usesSphereMesh, rayStart, notes, true);
-            anyInnerShell = true;
-        }
-    }
-    if (anyInnerShell) {
-        notes.Add(
-            "an emitter that other objects reach into shines inward too through a flipped copy "
-            "1e-4 of its size inside it (Mitsuba's area emitters are one-sided, the tracer's "
-            "two-sided)");
+        body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
+                         m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh, rayStart,
+                         notes);
     }
 
     const CameraBasis& b = cam.basis;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "converters/emitter_sides.h"
 #include "converters/scene_mapping.h"
 #include "converters/test_util.h"
 
@@ -36,9 +35,8 @@ TEST(Mitsuba, SampleSceneCameraAndDepth) {
               std::string::npos);
     EXPECT_NE(xml.find("<integer name=\"width\" value=\"$resx\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<integer name=\"height\" value=\"$resy\"/>"), std::string::npos);
-    // The light box pierces the ceiling: its flipped inner copy is the seventh cube.
-    EXPECT_EQ(Count(xml, "<shape type=\"cube\">"), 7);
-    EXPECT_EQ(Count(xml, "<emitter type=\"area\">"), 2);
+    EXPECT_EQ(Count(xml, "<shape type=\"cube\">"), 6);
+    EXPECT_EQ(Count(xml, "<emitter type=\"area\">"), 1);
     EXPECT_NE(xml.find("<rgb name=\"radiance\" value=\"15, 15, 15\"/>"), std::string::npos);
     // The red wall: TRANS -5 5 0, SCALE .01 10 10, times Mitsuba's cube half-size 0.5.
     EXPECT_NE(xml.find("<matrix value=\"0.005 0 0 -5 0 5 0 5 0 0 5 0 0 0 0 1\"/>"),
@@ -154,29 +152,20 @@ TEST(Mitsuba, EllipsoidsBecomeATessellatedSphereUnderTheMatrix) {
     EXPECT_TRUE(ToMitsubaScene(ParseText(round), {}, "out").sideFiles.empty());
 }
 
-TEST(Mitsuba, EmittersOthersReachIntoShineFromBothSides) {
-    // A box light through a ceiling slab (the sample scene's): a flipped copy just inside it.
-    const std::string mats = MaterialBlock(0, ".5 .5 .5", 0, 0, 0, 0) + MaterialBlock(1, "1 1 1", 0, 0, 0, 5);
-    const std::string pierced = mats + CameraBlock(kFrame0) +
-                                ObjectBlock(0, "cube", 0, "0 10 0", "0 0 0", "10 .01 10") +
-                                ObjectBlock(1, "cube", 1, "0 10 0", "0 0 0", "3 .3 3");
-    const std::string xml = ToMitsuba(ParseText(pierced), {});
-    EXPECT_EQ(Count(xml, "<emitter type=\"area\">"), 2) << xml;
-    EXPECT_EQ(Count(xml, "<boolean name=\"flip_normals\" value=\"true\"/>"), 1);
-    EXPECT_NE(xml.find("its inward side"), std::string::npos);
-    EXPECT_NE(xml.find("shines inward too through a flipped copy"), std::string::npos);
-    // Mitsuba's cube half-size 0.5 times the inner shell's scale, on the x axis of SCALE 3.
-    EXPECT_NE(xml.find("<matrix value=\"" + Num(3.0f * 0.5f * kInnerShellScale) + " 0 0 0"),
-              std::string::npos)
-        << xml;
-    // Free-standing: its inside is out of every path's reach, one outward shape is exact.
-    const std::string free = mats + CameraBlock(kFrame0) +
-                             ObjectBlock(0, "cube", 0, "0 -1 0", "0 0 0", "10 .01 10") +
-                             ObjectBlock(1, "sphere", 1, "0 3 0", "0 0 0", "1 1 1");
-    const std::string one = ToMitsuba(ParseText(free), {});
-    EXPECT_EQ(Count(one, "<emitter type=\"area\">"), 1);
-    EXPECT_EQ(one.find("flip_normals"), std::string::npos);
-    EXPECT_EQ(one.find("one-sided"), std::string::npos);
+TEST(Mitsuba, ClosedEmittersNeedOneSide) {
+    // A path meets an emitter and ends, so the inside of a closed one is reached only from a
+    // camera inside it: outward (the sample scene's light box, though the ceiling pierces it),
+    // or inward around the camera (a furnace), and no approximation to note.
+    const Scene sample = LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/sampleScene.txt");
+    const std::string xml = ToMitsuba(sample, {});
+    EXPECT_EQ(Count(xml, "<emitter type=\"area\">"), 1);
+    EXPECT_EQ(xml.find("flip_normals"), std::string::npos);
+    EXPECT_EQ(xml.find("one side"), std::string::npos);
+    const Scene furnace =
+        LoadScene(std::string(APERTURE_SOURCE_DIR) + "/scenes/validation/furnace_diffuse.txt");
+    const std::string inward = ToMitsuba(furnace, {});
+    EXPECT_EQ(Count(inward, "<boolean name=\"flip_normals\" value=\"true\"/>"), 1);
+    EXPECT_NE(inward.find("shines inward only"), std::string::npos);
 }
 
 TEST(Mitsuba, PhongBecomesABlendedRoughConductor) {
