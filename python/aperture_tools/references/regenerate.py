@@ -4,8 +4,10 @@ manifest.txt (the CTest `stored_references` reads it).
   PYTHONPATH=python python3 -m aperture_tools.references.regenerate [--only NAME,...] [--threads T]
 
 Each reference: `aperture convert --to mitsuba` at the listed size and depth, RUNS independent
-Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (half float: mean and
-the variance of the mean, so the reference's own noise is part of every test's tolerance).
+Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (float: mean and the
+variance of the mean, so the reference's own noise is part of every test's tolerance; half
+floats flushed variances below 6e-8 to 0, 19% of plane_sphere_light's pixel-channels, which
+then counted as exact).
 Mitsuba is $APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside the checkout.
 """
 import argparse
@@ -62,7 +64,7 @@ def render_one(name, scene, res, depth, threads, spp=SPP):
     with tempfile.TemporaryDirectory() as tmp:
         opts = argparse.Namespace(
             scene=os.path.join(ROOT, scene), out=tmp, spp=spp, runs=RUNS, max_depth=depth,
-            threads=threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
+            threads=threads, half=False, aperture=mitsuba_reference.default_binary("aperture"))
         width, height = map(int, res.split("x"))
         exr, seconds, meta = mitsuba_reference.render_reference(
             opts, width, height, mitsuba_reference.find_mitsuba())
