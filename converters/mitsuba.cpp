@@ -142,11 +142,12 @@ std::string MaterialBsdf(const MappedMaterial& m, int id, NoteList& notes) {
             rest = Blend(m.pGlass / nonMirror, Remainder(m, restIn + "    ", notes),
                          Glass(m, restIn + "    "), restIn);
         }
-        if (m.pMirror > 0.0f && m.pRemainder > 0.0f) {
+        if ((m.pMirror > 0.0f || m.pGlass > 0.0f) && m.pRemainder > 0.0f) {
             notes.Add(
-                "mirror + diffuse/Phong mixture (REFL with a remainder): Mitsuba's blendbsdf of a "
-                "delta and a smooth lobe is biased (scenes/validation/branch_choice.txt: red "
-                "0.177 where the closed form and the tracer give 0.3)");
+                "mirror or glass + diffuse/Phong mixture (REFL or REFR with a remainder): "
+                "Mitsuba's blendbsdf of a delta and a smooth lobe is biased "
+                "(scenes/validation/branch_choice.txt: red 0.177 where the closed form and the "
+                "tracer give 0.3; docs/validation-corpus.md)");
         }
         if (m.pMirror <= 0.0f) {
             bsdf = rest;

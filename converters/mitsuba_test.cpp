@@ -61,12 +61,12 @@ TEST(Mitsuba, MixtureIsNestedBlendsWithConditionalWeights) {
     EXPECT_NE(xml.find("<string name=\"material\" value=\"none\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<float name=\"radius\" value=\"0.5\"/>"), std::string::npos);
     // A mirror with a diffuse remainder is Mitsuba's biased blend: the header says so.
-    EXPECT_NE(xml.find("mirror + diffuse/Phong mixture"), std::string::npos);
+    EXPECT_NE(xml.find("mirror or glass + diffuse/Phong mixture"), std::string::npos);
     // Only for a material some object wears.
     const std::string unworn = MaterialBlock(0, ".5 .5 .5", 0.2f, 0.4f, 1.5f, 0.0f) +
                                MaterialBlock(1, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
                                ObjectBlock(0, "sphere", 1, "0 0 0", "0 0 0", "2 2 2");
-    EXPECT_EQ(ToMitsuba(ParseText(unworn), {}).find("mirror + diffuse/Phong mixture"),
+    EXPECT_EQ(ToMitsuba(ParseText(unworn), {}).find("mirror or glass + diffuse/Phong mixture"),
               std::string::npos);
 }
 
