@@ -5,10 +5,11 @@ add_library(aperture_converters STATIC
   povray.cpp
   povray_lights.cpp
   mitsuba.cpp
-  cis2014_writer.cpp)
+  cis2014_writer.cpp
+  mitsuba_integrator.cpp)
 target_include_directories(aperture_converters PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_model)
 
 aperture_add_test(converters_tests
-  SOURCES povray_test.cpp mitsuba_test.cpp cis2014_writer_test.cpp
+  SOURCES povray_test.cpp mitsuba_test.cpp cis2014_writer_test.cpp mitsuba_integrator_test.cpp
   LIBS aperture_converters)

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
+#include "converters/mitsuba_integrator.h"
 #include "converters/scene_mapping.h"
 
 namespace aperture {
@@ -141,6 +142,13 @@ std::string MaterialBsdf(const MappedMaterial& m, int id, NoteList& notes) {
             rest = Blend(m.pGlass / nonMirror, Remainder(m, restIn + "    ", notes),
                          Glass(m, restIn + "    "), restIn);
         }
+        if ((m.pMirror > 0.0f || m.pGlass > 0.0f) && m.pRemainder > 0.0f) {
+            notes.Add(
+                "mirror or glass + diffuse/Phong mixture (REFL or REFR with a remainder): "
+                "Mitsuba's blendbsdf of a delta and a smooth lobe is biased "
+                "(scenes/validation/branch_choice.txt: red 0.177 where the closed form and the "
+                "tracer give 0.3; docs/validation-corpus.md)");
+        }
         if (m.pMirror <= 0.0f) {
             bsdf = rest;
         } else if (nonMirror <= 0.0f) {
@@ -248,8 +256,13 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
     }
     out << in << "<ref id=\"mat" << obj.material << "\"/>\n";
     if (m.emitter && obj.type != ShapeType::Mesh) {
-        // Mitsuba's area emitters shine on the outward side only, the tracer's on both: an
-        // enclosure around the camera (a furnace) shines inward instead.
+        // Mitsuba's area emitters shine on the outward side only, the tracer's on both. Exact
+        // for a closed emitter all the same: every path that meets an emitter ends there (the
+        // tracer's emitters do not reflect, and neither do the black ones written here), so a
+        // path is inside one only if it starts there. An enclosure around the camera (a
+        // furnace) shines inward instead. (A flipped copy just inside, for both sides, gained
+        // nothing and leaked: Mitsuba's shadow rays stop 1e-3 of their length short, through
+        // the 1e-4 gap: grazing_camera.txt came out 1.3% brighter, z 4.)
         const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(rayStart, 1.0f));
         const bool inside = obj.type == ShapeType::Sphere
                                 ? glm::dot(q, q) < 0.25f
@@ -284,16 +297,25 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     std::ostringstream body;
 
     std::vector<MappedMaterial> materials;
-    bool anyMedium = false, anyEmitter = false;
-    for (const Material& mat : scene.materials) {
+    for (const Material& mat : scene.materials)
         materials.push_back(MapMaterial(mat));
-        anyMedium = anyMedium || materials.back().HasMedium();
+    // Only the media of materials some object wears pick the integrator (the sample scene
+    // defines an absorbing glass that no object uses).
+    std::vector<bool> worn(materials.size(), false);
+    for (const Object& obj : scene.objects)
+        worn[obj.material] = true;
+    std::vector<MappedMaterial> wornMedia;
+    for (size_t i = 0; i < materials.size(); ++i) {
+        if (worn[i] && materials[i].HasMedium())
+            wornMedia.push_back(materials[i]);
     }
+    const MitsubaIntegrator integrator = ChooseMitsubaIntegrator(wornMedia);
+    NoteList unwornNotes;  // what materials no object wears would need: not this scene's
     for (size_t i = 0; i < materials.size(); ++i)
-        body << MaterialBsdf(materials[i], int(i), notes);
+        body << MaterialBsdf(materials[i], int(i), worn[i] ? notes : unwornNotes);
     for (size_t i = 0; i < materials.size(); ++i) {
         const MappedMaterial& m = materials[i];
-        if (!m.HasMedium())
+        if (!worn[i] || !m.HasMedium())
             continue;
         // sigma_t = scale * rgb: Mitsuba reads an <rgb> as a reflectance (<= 1), so the
         // colour is the extinction over its largest channel and scale that channel.
@@ -318,15 +340,10 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         cam.basis.eye + (cam.thinLens ? cam.basis.viewLength : 0.0f) * cam.basis.forward;
     for (const Object& obj : scene.objects) {
         const MappedMaterial& m = materials[obj.material];
-        anyEmitter = anyEmitter || m.emitter;
         body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
                          m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh, rayStart,
                          notes);
     }
-    if (anyEmitter)
-        notes.Add(
-            "area emitters shine from one side only (outward, or inward around the camera); "
-            "the tracer's from both");
 
     const CameraBasis& b = cam.basis;
     std::ostringstream out;
@@ -346,10 +363,16 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     }
     // The film's format is a parameter (mitsuba -D file_format=pfm) for builds whose EXR
     // writer cannot be used.
+    out << "     Integrator: " << integrator.why << ".\n";
+    // Samples, resolution, seed and film format are parameters with the converted values as
+    // defaults: mitsuba -D spp=4 -D resx=16 -D resy=16 scene.xml renders a preview.
     out << "-->\n<scene version=\"3.0.0\">\n"
+        << "    <default name=\"spp\" value=\"" << cam.spp << "\"/>\n"
+        << "    <default name=\"resx\" value=\"" << cam.width << "\"/>\n"
+        << "    <default name=\"resy\" value=\"" << cam.height << "\"/>\n"
         << "    <default name=\"file_format\" value=\"openexr\"/>\n"
         << "    <default name=\"seed\" value=\"0\"/>\n"
-        << "    <integrator type=\"" << (anyMedium ? "volpath" : "path") << "\">\n"
+        << "    <integrator type=\"" << integrator.type << "\">\n"
         << "        <integer name=\"max_depth\" value=\"" << o.maxDepth + 1
         << "\"/>\n    </integrator>\n"
         << "    <sensor type=\"" << (cam.thinLens ? "thinlens" : "perspective") << "\">\n"
@@ -366,12 +389,10 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         << "\" target=\"" << Triple(b.eye + b.forward) << "\" up=\"" << Triple(b.up)
         << "\"/>\n        </transform>\n"
         << "        <sampler type=\"independent\">\n            <integer name=\"sample_count\" "
-           "value=\""
-        << cam.spp
-        << "\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n       "
+           "value=\"$spp\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n       "
            " <film type=\"hdrfilm\">\n"
-        << "            <integer name=\"width\" value=\"" << cam.width << "\"/>\n"
-        << "            <integer name=\"height\" value=\"" << cam.height << "\"/>\n"
+        << "            <integer name=\"width\" value=\"$resx\"/>\n"
+        << "            <integer name=\"height\" value=\"$resy\"/>\n"
         << "            <string name=\"pixel_format\" value=\"rgb\"/>\n"
         << "            <string name=\"file_format\" value=\"$file_format\"/>\n"
         << "            <string name=\"component_format\" value=\"float32\"/>\n"

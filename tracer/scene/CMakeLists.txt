@@ -13,6 +13,7 @@ add_library(aperture_scene STATIC
   json_scene_reader.cpp
   gltf_loader.cpp
   scene_checks.cpp
+  emitter_checks.cpp
   obj_loader.cpp
   bvh.cpp
   mesh_generator.cpp)
@@ -25,4 +26,9 @@ aperture_add_test(scene_tests
           obj_loader_test.cpp bvh_test.cpp scene_test.cpp
           edition_detect_test.cpp edition_equivalence_test.cpp tolerant_rules_test.cpp
           json_scene_reader_test.cpp gltf_loader_test.cpp mesh_path_resolver_test.cpp
+  LIBS aperture_scene)
+
+# Why an image would be black (nothing emits, every emitter shut in an opaque object).
+aperture_add_test(emitter_checks_tests
+  SOURCES emitter_checks_test.cpp
   LIBS aperture_scene)

@@ -4,8 +4,10 @@ manifest.txt (the CTest `stored_references` reads it).
   PYTHONPATH=python python3 -m aperture_tools.references.regenerate [--only NAME,...] [--threads T]
 
 Each reference: `aperture convert --to mitsuba` at the listed size and depth, RUNS independent
-Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (half float: mean and
-the variance of the mean, so the reference's own noise is part of every test's tolerance).
+Mitsuba runs (seeds 0..RUNS-1) of SPP samples each, stacked into NAME.exr (float: mean and the
+variance of the mean, so the reference's own noise is part of every test's tolerance; half
+floats flushed variances below 6e-8 to 0, 19% of plane_sphere_light's pixel-channels, which
+then counted as exact).
 Mitsuba is $APERTURE_MITSUBA, else ../shared/tools/mitsuba3/mitsuba.sh beside the checkout.
 """
 import argparse
@@ -31,9 +33,14 @@ REFERENCES = [
     ("furnace_glass", "scenes/validation/furnace_glass.txt", "32x32", 64, "glass, total internal reflection"),
     ("furnace_mixture", "scenes/validation/furnace_mixture.txt", "32x32", 8,
      "mirror + glass + diffuse mixture, ellipsoid"),
-    ("sample_scene", "scenes/sampleScene.txt", "48x48", 8, "mirror, glass, absorption (ABSCOEFF), cube emitter"),
+    ("sample_scene", "scenes/sampleScene.txt", "48x48", 8,
+     "diffuse spheres and walls, cube emitter through the ceiling (its absorbing glass is worn by no object)"),
+    ("absorbing_glass_sphere", "validation/references/scenes/absorbing_glass_sphere.txt", "32x32", 8,
+     "absorbing glass sphere (ABSCOEFF .02 5.1 5.7, chromatic: volpathmis) in the sample box"),
     ("sss_sphere", "validation/references/scenes/sss_sphere.txt", "32x32", 8, "scattering medium (SSS)"),
     ("mesh_diffuse", "validation/references/scenes/mesh_diffuse.txt", "32x32", 8, "OBJ meshes, cube emitter"),
+    ("mesh_scene", "scenes/meshes/meshScene.txt", "48x48", 8,
+     "OBJ meshes, absorbing glass gem (chromatic medium: volpathmis)"),
     ("dof_far_focus", "validation/references/scenes/dof_far_focus.txt", "32x32", 8,
      "depth of field: lens disk, radius, rays from the image plane (focus at 1e5, not the focus distance)"),
 ]
@@ -43,7 +50,7 @@ REFERENCES = [
 STRESS = [
     # tracer/integrators/megakernel/medium_test.cpp's upstream SSS scene (16x16, depth 16).
     # 4 x the samples: its image mean must resolve 2% (noisy scattering).
-    ("pr13_sss", "../shared/scenes-upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
+    ("pr13_sss", "scenes/upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
     ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt", "24x24", 8),
     ("stress_tir_trap", "scenes/stress/tir_trap.txt", "24x24", 8),
     ("stress_nested_glass", "scenes/stress/nested_glass.txt", "24x24", 8),
@@ -57,7 +64,7 @@ def render_one(name, scene, res, depth, threads, spp=SPP):
     with tempfile.TemporaryDirectory() as tmp:
         opts = argparse.Namespace(
             scene=os.path.join(ROOT, scene), out=tmp, spp=spp, runs=RUNS, max_depth=depth,
-            threads=threads, half=True, aperture=mitsuba_reference.default_binary("aperture"))
+            threads=threads, half=False, aperture=mitsuba_reference.default_binary("aperture"))
         width, height = map(int, res.split("x"))
         exr, seconds, meta = mitsuba_reference.render_reference(
             opts, width, height, mitsuba_reference.find_mitsuba())
