@@ -160,7 +160,8 @@ int RunRender(const RenderOptions& o) {
         for (const std::string& w : EyeInsideObjectWarnings(scene, plan.frame)) {
             std::fprintf(stderr, "%s\n", w.c_str());
         }
-        for (const std::string& w : BlackImageWarnings(scene, plan.frame)) std::fprintf(stderr, "%s\n", w.c_str());
+        for (const std::string& w : BlackImageWarnings(scene, plan.frame))
+            std::fprintf(stderr, "%s\n", w.c_str());
         const RenderSettings settings = RenderSettingsFor(o, ctx, gpuScenes[i], width, height,
                                                           o.spp.value_or(scene.camera.iterations));
         const std::unique_ptr<Integrator> integrator =

@@ -389,7 +389,8 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         << "\" target=\"" << Triple(b.eye + b.forward) << "\" up=\"" << Triple(b.up)
         << "\"/>\n        </transform>\n"
         << "        <sampler type=\"independent\">\n            <integer name=\"sample_count\" "
-           "value=\"$spp\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        </sampler>\n       "
+           "value=\"$spp\"/>\n            <integer name=\"seed\" value=\"$seed\"/>\n        "
+           "</sampler>\n       "
            " <film type=\"hdrfilm\">\n"
         << "            <integer name=\"width\" value=\"$resx\"/>\n"
         << "            <integer name=\"height\" value=\"$resy\"/>\n"

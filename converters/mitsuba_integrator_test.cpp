@@ -13,7 +13,9 @@ using namespace converter_test;
 std::string Integrator(const std::string& xml) {
     const std::string tag = "<integrator type=\"";
     const size_t at = xml.find(tag);
-    return at == std::string::npos ? "" : xml.substr(at + tag.size(), xml.find('"', at + tag.size()) - at - tag.size());
+    return at == std::string::npos
+               ? ""
+               : xml.substr(at + tag.size(), xml.find('"', at + tag.size()) - at - tag.size());
 }
 
 // A glass sphere wearing material 0 and a diffuse floor wearing material 1.
@@ -50,7 +52,8 @@ TEST(MitsubaIntegrator, OnlyWornMediaCount) {
 
 TEST(MitsubaIntegrator, TheHeaderSaysWhy) {
     const std::string xml = ToMitsuba(ParseText(GlassScene(".02 5.1 5.7", 0, 0)), {});
-    EXPECT_NE(xml.find("Integrator: volpathmis (a medium's coefficients differ"), std::string::npos);
+    EXPECT_NE(xml.find("Integrator: volpathmis (a medium's coefficients differ"),
+              std::string::npos);
 }
 
 }  // namespace

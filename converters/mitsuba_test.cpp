@@ -27,12 +27,12 @@ TEST(Mitsuba, SampleSceneCameraAndDepth) {
     // Samples and resolution are parameters (mitsuba -D spp=4) defaulting to the converted ones.
     EXPECT_NE(xml.find("<default name=\"spp\" value=\"64\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<integer name=\"sample_count\" value=\"$spp\"/>"), std::string::npos);
-    EXPECT_NE(xml.find("<default name=\"resx\" value=\"" + std::to_string(scene.camera.width) +
-                       "\"/>"),
-              std::string::npos);
-    EXPECT_NE(xml.find("<default name=\"resy\" value=\"" + std::to_string(scene.camera.height) +
-                       "\"/>"),
-              std::string::npos);
+    EXPECT_NE(
+        xml.find("<default name=\"resx\" value=\"" + std::to_string(scene.camera.width) + "\"/>"),
+        std::string::npos);
+    EXPECT_NE(
+        xml.find("<default name=\"resy\" value=\"" + std::to_string(scene.camera.height) + "\"/>"),
+        std::string::npos);
     EXPECT_NE(xml.find("<integer name=\"width\" value=\"$resx\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<integer name=\"height\" value=\"$resy\"/>"), std::string::npos);
     EXPECT_EQ(Count(xml, "<shape type=\"cube\">"), 6);

@@ -251,8 +251,7 @@ TEST_P(AnalyticScenes, AbsorbingGlassSlabIsItsClosedForm) {
     const ImageRGB exact = AnalyticImage(s, 32, [&](glm::dvec3, glm::dvec3 d) {
         return AbsorbingSlabTransmittance(std::abs(d.z), d.x < 0.0 ? 0.2 : 2.0, sigma, 2.2);
     });
-    ExpectMatches("absorbing_slab", RenderScene(s, 32, Spp(1024), 11, 8, GetParam()), exact,
-                  3e-3);
+    ExpectMatches("absorbing_slab", RenderScene(s, 32, Spp(1024), 11, 8, GetParam()), exact, 3e-3);
 }
 
 }  // namespace

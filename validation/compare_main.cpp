@@ -58,9 +58,10 @@ Loaded Load(const std::string& path, bool assumeExact) {
                            ? path + " has no variance layer (" + sampler +
                                  " sampler): render independent replicas (--seed) and compare "
                                  "their mean (aperture experiment compare A1.exr A2.exr ... B.exr)"
-                           : path + " has no variance layer and does not say it is exact "
-                                    "(reference:exact = 1; or --assume-exact): its error is "
-                                    "unknown (POV-Ray, one Mitsuba run without replicas)";
+                           : path +
+                                 " has no variance layer and does not say it is exact "
+                                 "(reference:exact = 1; or --assume-exact): its error is "
+                                 "unknown (POV-Ray, one Mitsuba run without replicas)";
     }
     return l;
 }

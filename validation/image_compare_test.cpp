@@ -123,7 +123,8 @@ TEST(CompareTool, ExitStatusFollowsTheTest) {
     // then the test runs again and fails or passes on the merits.
     const Estimate exact = Exact(16, 0.5f);
     WriteExr((dir / "sobol.exr").string(), b.mean, nullptr,
-             {{"aperture:spp", "256"}, {"aperture:sampler", "sobol"},
+             {{"aperture:spp", "256"},
+              {"aperture:sampler", "sobol"},
               {"aperture:variance", "omitted: under the sobol sampler ..."}});
     WriteExr((dir / "pov.exr").string(), exact.mean, nullptr, {});
     WriteExr((dir / "exact.exr").string(), exact.mean, nullptr, {{"reference:exact", "1"}});

@@ -327,7 +327,6 @@ TEST(GlslLightSampling, EllipsoidConeFollowsMisDensity) {
     }
 }
 
-
 // In each direction NEE sampled, a BSDF ray finds the density NEE used (per solid angle:
 // pdfArea t^2 / |cos|), and both are the double-precision one.
 TEST(GlslLightSampling, EllipsoidConeMatchesMisDensity) {

@@ -10,7 +10,8 @@ namespace {
 
 // p (world) inside object o's unit shape at frame `frame`.
 bool Inside(const Object& o, int frame, glm::vec3 p) {
-    const glm::vec3 q = glm::vec3(glm::inverse(ObjectToWorld(o.FrameAt(frame))) * glm::vec4(p, 1.0f));
+    const glm::vec3 q =
+        glm::vec3(glm::inverse(ObjectToWorld(o.FrameAt(frame))) * glm::vec4(p, 1.0f));
     return o.type == ShapeType::Cube
                ? std::fabs(q.x) < 0.5f && std::fabs(q.y) < 0.5f && std::fabs(q.z) < 0.5f
                : glm::dot(q, q) < 0.25f;
@@ -21,7 +22,8 @@ bool Inside(const Object& o, int frame, glm::vec3 p) {
 bool Encloses(const Object& o, const Object& e, int frame) {
     const glm::mat4 m = ObjectToWorld(e.FrameAt(frame));
     for (int k = 0; k < 8; ++k) {
-        const glm::vec4 c((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f, (k & 4) ? 0.5f : -0.5f, 1.0f);
+        const glm::vec4 c((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f, (k & 4) ? 0.5f : -0.5f,
+                          1.0f);
         if (!Inside(o, frame, glm::vec3(m * c)))
             return false;
     }
@@ -59,14 +61,17 @@ std::vector<std::string> BlackImageWarnings(const Scene& scene, int frame) {
                               ": nothing lights the scene, the image is black")};
     }
     if (emitters.empty())
-        return {At(whole, "every emitter worn has RGB 0 0 0 (radiance RGB * EMITTANCE = 0): the image is black")};
+        return {At(
+            whole,
+            "every emitter worn has RGB 0 0 0 (radiance RGB * EMITTANCE = 0): the image is black")};
     // Rays start at the eye, or on the image plane with depth of field (DESIGN.md).
     const bool thinLens = camera.dof > 0.0f && camera.aperture > 0.0f;
     const glm::vec3 start = thinLens ? camera.eye + camera.view : camera.eye;
     for (size_t k = 0; k < scene.objects.size(); ++k) {
         const Object& box = scene.objects[k];
         const Material& m = scene.materials[box.material];
-        if (box.type == ShapeType::Mesh || m.IsEmitter() || m.refr > 0.0f || Inside(box, frame, start))
+        if (box.type == ShapeType::Mesh || m.IsEmitter() || m.refr > 0.0f ||
+            Inside(box, frame, start))
             continue;
         bool all = true;
         for (size_t e : emitters) {
@@ -75,7 +80,8 @@ std::vector<std::string> BlackImageWarnings(const Scene& scene, int frame) {
         }
         if (all) {
             return {At(box.loc, "every emitter lies inside OBJECT " + std::to_string(k) +
-                                    " (opaque " + (box.type == ShapeType::Cube ? "cube" : "sphere") +
+                                    " (opaque " +
+                                    (box.type == ShapeType::Cube ? "cube" : "sphere") +
                                     "), which the camera is outside of: no light reaches the "
                                     "camera, the image is black")};
         }
