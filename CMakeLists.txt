@@ -63,6 +63,23 @@ if(APERTURE_BUILD_TESTS)
   # The C++ sources follow .clang-format (cmake/check_format.sh names the files that do not).
   find_program(CLANG_FORMAT clang-format REQUIRED)
   add_test(NAME clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/check_format.sh)
+
+  # The user guide (docs/, mkdocs.yml): the site builds with no warnings, and every relative
+  # link in README.md and docs/ names a file and heading that exist. Without mkdocs the test
+  # fails rather than skips (quickstart.sh installs it).
+  find_program(APERTURE_MKDOCS mkdocs)
+  find_program(APERTURE_PYTHON3 python3 REQUIRED)
+  if(APERTURE_MKDOCS)
+    add_test(NAME docs_site
+      COMMAND ${APERTURE_MKDOCS} build --strict --config-file ${PROJECT_SOURCE_DIR}/mkdocs.yml
+              --site-dir ${CMAKE_BINARY_DIR}/docs-site
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME docs_site COMMAND sh -c "echo 'docs_site: mkdocs not found (apt-get install mkdocs, or ./quickstart.sh)' >&2; exit 1")
+  endif()
+  add_test(NAME docs_links
+    COMMAND ${APERTURE_PYTHON3} ${PROJECT_SOURCE_DIR}/docs/check_links.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_site docs_links PROPERTIES TIMEOUT 120)
 endif()
 
 # aperture_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with CTest.

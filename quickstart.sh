@@ -20,6 +20,7 @@ packages=(
   python3-matplotlib python3-openimageio python3-scipy python3-websocket chromium
   slurm-wlm munge
   clang libclang-rt-14-dev
+  mkdocs
 )
 
 install_missing() {
