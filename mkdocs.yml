@@ -39,3 +39,9 @@ nav:
       - Upstream corpus against Mitsuba 3: validation-corpus.md
   - Notes:
       - Index: notes/index.md
+      - Megakernel on lavapipe, first probes: notes/megakernel-lavapipe.md
+      - Kernel builds, placement, regeneration: notes/kernel-builds.md
+      - Wavefront and material sort: notes/wavefront.md
+      - Media and motion blur: notes/media-motion-blur.md
+      - Light sampling and error per sample: notes/sampling-error.md
+      - Ceiling kernel and H100 break-down: notes/ceiling.md

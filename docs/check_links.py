@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Check every relative link in README.md and docs/**/*.md.
+"""Check every relative link in README.md, bench/NOTES.md and docs/**/*.md.
 
 A link must name a file or folder that exists, relative to the page that holds it. A link with
 an anchor into a Markdown page must name one of that page's headings, as mkdocs (Python-Markdown's
@@ -91,7 +91,7 @@ def links(path):
 
 
 def check(root):
-    pages = [root / 'README.md'] + sorted((root / 'docs').rglob('*.md'))
+    pages = [root / 'README.md', root / 'bench' / 'NOTES.md'] + sorted((root / 'docs').rglob('*.md'))
     errors = 0
     count = 0
     for page in pages:
