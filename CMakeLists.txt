@@ -79,7 +79,11 @@ if(APERTURE_BUILD_TESTS)
   endif()
   add_test(NAME docs_links
     COMMAND ${APERTURE_PYTHON3} ${PROJECT_SOURCE_DIR}/docs/check_links.py ${PROJECT_SOURCE_DIR})
-  set_tests_properties(docs_site docs_links PROPERTIES TIMEOUT 120)
+  # The commands of the pages' ```console blocks marked <!-- run -->, against this build's binary.
+  add_test(NAME docs_commands
+    COMMAND ${APERTURE_PYTHON3} ${PROJECT_SOURCE_DIR}/docs/check_links.py --run ${CMAKE_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs_site docs_links docs_commands PROPERTIES TIMEOUT 120)
 endif()
 
 # aperture_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with CTest.

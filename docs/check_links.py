@@ -7,10 +7,18 @@ toc: lower case, punctuation dropped, runs of spaces and '-' to one '-', repeats
 GitHub (punctuation dropped, each space to '-', repeats get -1, -2) would spell it.
 Links inside fenced code blocks and code spans are not links and are skipped.
 
-Usage: check_links.py [REPO_ROOT]    (default: the folder above this script's folder)
-Exit status: 0 when every link resolves, 1 otherwise (each broken link printed as FILE:LINE).
-Standard library only.
+With --run BUILD_DIR it instead runs the commands shown on the pages that are marked for it: a
+fenced block opened by ```console right after a line `<!-- run -->`; each of its lines that
+starts with `$ ` is run by bash in REPO_ROOT, with BUILD_DIR/tracer/cli (the `aperture` binary)
+first on PATH, and must exit 0 within TIMEOUT seconds (20). Lines without `$ ` are the output
+shown to the reader and are not compared.
+
+Usage: check_links.py [--run BUILD_DIR] [REPO_ROOT]    (default: the folder above this one)
+Exit status: 0 when every link resolves (or every marked command succeeds), 1 otherwise; each
+failure is printed as FILE:LINE. Standard library only.
 """
+import os
+import subprocess
 import pathlib
 import re
 import sys
@@ -121,8 +129,66 @@ def check(root):
     return errors
 
 
+TIMEOUT = 20
+
+
+def marked_commands(path):
+    """(line number, command) of every `$ ` line in a ```console block marked <!-- run -->."""
+    lines = path.read_text(encoding='utf-8').split('\n')
+    for i, line in enumerate(lines):
+        if line.strip() != '<!-- run -->':
+            continue
+        if i + 1 >= len(lines) or not lines[i + 1].strip().startswith('```console'):
+            yield i + 1, None  # a marker with no console block after it
+            continue
+        for j in range(i + 2, len(lines)):
+            if lines[j].strip().startswith('```'):
+                break
+            if lines[j].startswith('$ '):
+                yield j + 1, lines[j][2:]
+
+
+def run_commands(root, build):
+    pages = [root / 'README.md'] + sorted((root / 'docs').rglob('*.md'))
+    binary_dir = build / 'tracer' / 'cli'
+    if not (binary_dir / 'aperture').exists():
+        print('%s: no aperture binary here; build first (cmake --build %s)' % (binary_dir, build))
+        return 1
+    env = dict(os.environ, PATH='%s%s%s' % (binary_dir, os.pathsep, os.environ.get('PATH', '')))
+    errors = count = 0
+    for page in pages:
+        for number, command in marked_commands(page):
+            where = '%s:%d' % (page.relative_to(root), number)
+            if command is None:
+                print('%s: <!-- run --> not followed by a ```console block' % where)
+                errors += 1
+                continue
+            count += 1
+            try:
+                done = subprocess.run(['bash', '-c', command], cwd=root, env=env, timeout=TIMEOUT,
+                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            except subprocess.TimeoutExpired:
+                print('%s: `%s` ran past %d s' % (where, command, TIMEOUT))
+                errors += 1
+                continue
+            if done.returncode != 0:
+                print('%s: `%s` exited %d:\n%s' % (where, command, done.returncode, done.stdout[-2000:]))
+                errors += 1
+    print('%d marked commands run, %d failed' % (count, errors))
+    return errors
+
+
 def main():
-    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent).resolve()
+    args = sys.argv[1:]
+    build = None
+    if args[:1] == ['--run']:
+        if len(args) < 2:
+            sys.exit('usage: check_links.py [--run BUILD_DIR] [REPO_ROOT]')
+        build = pathlib.Path(args[1]).resolve()
+        args = args[2:]
+    root = pathlib.Path(args[0] if args else pathlib.Path(__file__).resolve().parent.parent).resolve()
+    if build is not None:
+        sys.exit(1 if run_commands(root, build) else 0)
     sys.exit(1 if check(root) else 0)
 
 
