@@ -1,5 +1,6 @@
 #include "apps/convert_command.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -101,6 +102,7 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
             o.convert.spp = ParseInt(a, value(), 1, std::numeric_limits<int>::max());
         } else if (a == "--max-depth") {
             o.convert.maxDepth = uint32_t(ParseInt(a, value(), 0, int(gpu::kMaxDepthLimit)));
+            o.maxDepthGiven = true;
         } else if (a == "--mode") {
             const std::string& mode = value();
             if (mode != "direct" && mode != "gi") {
@@ -163,12 +165,20 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
     return o;
 }
 
-int RunConvert(const ConvertCommandOptions& o) {
-    SetQuiet(o.quiet);
-    const Scene scene = LoadScene(
-        o.scene, ParseOptions{.strict = o.strict, .edition = ParseEditionName(o.edition)});
+int RunConvert(const ConvertCommandOptions& given) {
+    SetQuiet(given.quiet);
+    const Scene scene =
+        LoadScene(given.scene,
+                  ParseOptions{.strict = given.strict, .edition = ParseEditionName(given.edition)});
     for (const std::string& note : scene.notes)
         Info(note);
+    ConvertCommandOptions o = given;
+    if (!o.maxDepthGiven && scene.camera.maxDepth > 0) {
+        // As `aperture render` does (WithSceneDepth): DEPTH counts what --max-depth counts.
+        o.convert.maxDepth =
+            std::min<uint32_t>(uint32_t(scene.camera.maxDepth), gpu::kMaxDepthLimit);
+        Info("max depth " + std::to_string(o.convert.maxDepth) + " from the scene's DEPTH");
+    }
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
     // Convert fully in memory first: a failure leaves no file behind. Mitsuba's side files

@@ -15,6 +15,7 @@ struct ConvertCommandOptions {
     std::string output;  // -o
     ConvertOptions convert;
     bool modeGiven = false;
+    bool maxDepthGiven = false;  // else the scene's DEPTH, where it has one
     bool strict = false;
     std::string edition;  // --edition; empty = detected
     bool quiet = false;

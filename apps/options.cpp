@@ -24,7 +24,8 @@ const char* const kRenderUsage =
                          sizes depend on --spp alone (profiling, bench/kernel_callgrind.sh)
   --seed N               random seed (default 0); same seed + device = identical image
   --res WxH              output resolution (default: the scene's RES)
-  --max-depth N          scattering events per path, 0..64 (default 8)
+  --max-depth N          scattering events per path, 0..64 (default: the scene's DEPTH,
+                         else 8)
   --integrator NAME      path (default): full path tracing with NEE and MIS; direct:
                          emitters seen directly or through mirror/glass chains plus
                          direct light at the first diffuse or glossy surface
@@ -166,6 +167,7 @@ RenderOptions ParseRenderOptions(const std::vector<std::string>& args) {
             o.height = h;
         } else if (a == "--max-depth") {
             o.maxDepth = ParseInteger<uint32_t>(a, value(), 0, gpu::kMaxDepthLimit);
+            o.maxDepthGiven = true;
         } else if (a == "--integrator") {
             o.integrator = value();
             if (o.integrator != "path" && o.integrator != "direct") {

@@ -19,7 +19,8 @@ struct RenderOptions {
     uint32_t seed = 0;
     std::optional<int> width, height;  // --res WxH
     uint32_t maxDepth = 8;
-    std::string integrator = "path";            // path | direct
+    bool maxDepthGiven = false;       // --max-depth was given: it wins over the scene's DEPTH
+    std::string integrator = "path";  // path | direct
     std::string integratorImpl = "megakernel";  // megakernel | wavefront
     std::optional<std::string>
         compaction;  // wavefront: none | atomic | subgroup | scan; unset: DefaultCompaction

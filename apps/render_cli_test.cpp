@@ -163,6 +163,30 @@ TEST_F(RenderCli, DryRunReadsEveryEditionWithANote) {
     EXPECT_EQ(Aperture("render x.txt --edition 1999").status, 2);
 }
 
+// DEPTH (2015 on) is the max depth where --max-depth is not given, as ITERATIONS is the spp.
+TEST_F(RenderCli, SceneDepthIsTheMaxDepthUnlessTheFlagIsGiven) {
+    std::stringstream scene;
+    scene << std::ifstream(APERTURE_SOURCE_DIR "/scenes/editions/cornell_2015.txt").rdbuf();
+    std::string text = scene.str();
+    const size_t at = text.find("DEPTH       8");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 13, "DEPTH       3");
+    Write("depth.txt", text);
+    for (const auto& [flags, depth] :
+         {std::pair{std::string(""), 3}, std::pair{std::string("--max-depth 5"), 5}}) {
+        const CliRun r =
+            Aperture("render depth.txt --res 8x8 --spp 1 -o d.exr --stats d.json " + flags);
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::stringstream json;
+        json << std::ifstream(dir_ / "d.json").rdbuf();
+        EXPECT_NE(json.str().find("\"max_depth\": " + std::to_string(depth) + ","),
+                  std::string::npos)
+            << flags << json.str();
+        EXPECT_EQ(r.err.find("from the scene's DEPTH 3") != std::string::npos, flags.empty())
+            << r.err;
+    }
+}
+
 TEST_F(RenderCli, SceneErrorNamesLineAndColumnAndWritesNothing) {
     std::string text = kTinyScene;
     // `1..5` has no single reading: an error even without --strict (`1.5.5` is repaired).

@@ -85,13 +85,18 @@ void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata
 
 }  // namespace
 
-int RunRender(const RenderOptions& o) {
-    SetQuiet(o.quiet);
+int RunRender(const RenderOptions& given) {
+    SetQuiet(given.quiet);
     // Everything that can fail on bad input fails here, before any file is written.
-    const Scene scene = LoadScene(
-        o.scene, ParseOptions{.strict = o.strict, .edition = ParseEditionName(o.edition)});
+    const Scene scene =
+        LoadScene(given.scene,
+                  ParseOptions{.strict = given.strict, .edition = ParseEditionName(given.edition)});
     for (const std::string& note : scene.notes)
         Info(note);
+    std::string depthNote;
+    const RenderOptions o = WithSceneDepth(given, scene, &depthNote);
+    if (!depthNote.empty())
+        Info(depthNote);
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
     const std::vector<FramePlan> plans = PlanFrames(scene, o);

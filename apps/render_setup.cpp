@@ -1,5 +1,7 @@
 #include "apps/render_setup.h"
 
+#include <algorithm>
+
 #include "apps/flag_checks.h"
 #include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/render/sampler_choice.h"
@@ -11,6 +13,19 @@ IntegratorConfig IntegratorConfigFor(const RenderOptions& o) {
                             .multi = {.deterministic = o.deterministic, .chunkSpp = o.chunkSpp}};
     ParseMaterialSort(o.materialSort, &config.materialSort);
     return config;
+}
+
+RenderOptions WithSceneDepth(RenderOptions o, const Scene& scene, std::string* note) {
+    note->clear();
+    if (o.maxDepthGiven || scene.camera.maxDepth <= 0)
+        return o;
+    // DEPTH counts the bounces of a path, which is what --max-depth counts
+    // (docs/scene-editions.md); a value past the shaders' limit is clamped to it.
+    const uint32_t depth = std::min<uint32_t>(uint32_t(scene.camera.maxDepth), gpu::kMaxDepthLimit);
+    o.maxDepth = depth;
+    *note = "max depth " + std::to_string(depth) + " from the scene's DEPTH " +
+            std::to_string(scene.camera.maxDepth) + " (--max-depth overrides it)";
+    return o;
 }
 
 MotionBlur MotionBlurFor(const RenderOptions& o) {

@@ -8,12 +8,17 @@
 #include "apps/options.h"
 #include "tracer/integrators/integrator_factory.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/scene/scene.h"
 #include "tracer/vk/context.h"
 
 namespace aperture {
 
 /// --integrator-impl, --devices, --material-sort, --deterministic and --chunk-spp.
 IntegratorConfig IntegratorConfigFor(const RenderOptions& o);
+
+/// The options with the scene's DEPTH (2015 on) as the max depth where --max-depth was not
+/// given, as its ITERATIONS is the default spp; *note says so (empty when nothing changed).
+RenderOptions WithSceneDepth(RenderOptions o, const Scene& scene, std::string* note);
 
 /// --motion-blur.
 MotionBlur MotionBlurFor(const RenderOptions& o);

@@ -415,13 +415,18 @@ void DefaultResolution(const Scene& scene, const vk::Context& ctx, int* width, i
 
 }  // namespace
 
-int RunView(const ViewOptions& o) {
-    SetQuiet(o.render.quiet);
-    const Scene scene = LoadScene(
-        o.render.scene,
-        ParseOptions{.strict = o.render.strict, .edition = ParseEditionName(o.render.edition)});
+int RunView(const ViewOptions& given) {
+    SetQuiet(given.render.quiet);
+    const Scene scene = LoadScene(given.render.scene,
+                                  ParseOptions{.strict = given.render.strict,
+                                               .edition = ParseEditionName(given.render.edition)});
     for (const std::string& note : scene.notes)
         Info(note);
+    ViewOptions o = given;
+    std::string depthNote;
+    o.render = WithSceneDepth(given.render, scene, &depthNote);
+    if (!depthNote.empty())
+        Info(depthNote);
     for (const std::string& w : scene.warnings)
         std::fprintf(stderr, "%s\n", w.c_str());
     const int frames = int(scene.camera.frames.size());
