@@ -1,6 +1,5 @@
 #include "apps/convert_command.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +8,7 @@
 #include <stdexcept>
 
 #include "apps/options.h"
+#include "apps/scene_input.h"
 #include "converters/cis2014_writer.h"
 #include "converters/mitsuba.h"
 #include "converters/povray.h"
@@ -167,20 +167,13 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) 
 
 int RunConvert(const ConvertCommandOptions& given) {
     SetQuiet(given.quiet);
-    const Scene scene =
-        LoadScene(given.scene,
-                  ParseOptions{.strict = given.strict, .edition = ParseEditionName(given.edition)});
-    for (const std::string& note : scene.notes)
-        Info(note);
+    const Scene scene = LoadSceneReporting(given.scene, given.strict, given.edition);
     ConvertCommandOptions o = given;
-    if (!o.maxDepthGiven && scene.camera.maxDepth > 0) {
-        // As `aperture render` does (WithSceneDepth): DEPTH counts what --max-depth counts.
-        o.convert.maxDepth =
-            std::min<uint32_t>(uint32_t(scene.camera.maxDepth), gpu::kMaxDepthLimit);
-        Info("max depth " + std::to_string(o.convert.maxDepth) + " from the scene's DEPTH");
+    if (const std::optional<SceneDepth> fromScene = SceneDepthDefault(scene);
+        fromScene && !o.maxDepthGiven) {
+        o.convert.maxDepth = fromScene->depth;
+        Info(fromScene->note);
     }
-    for (const std::string& w : scene.warnings)
-        std::fprintf(stderr, "%s\n", w.c_str());
     // Convert fully in memory first: a failure leaves no file behind. Mitsuba's side files
     // (tessellated ellipsoids) go beside the XML, before it, under names it refers to.
     const std::filesystem::path output(o.output);

@@ -7,9 +7,11 @@
 #include <stdexcept>
 
 #include "apps/render_setup.h"
+#include "apps/scene_input.h"
 #include "apps/stats_file.h"
 #include "tracer/integrators/integrator_factory.h"
 #include "tracer/integrators/multi_device/multi_device_render.h"
+#include "tracer/integrators/wavefront/bandwidth.h"
 #include "tracer/io/exr_io.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
@@ -88,17 +90,11 @@ void WriteOutputs(const FramePlan& plan, const FilmSums& film, const ExrMetadata
 int RunRender(const RenderOptions& given) {
     SetQuiet(given.quiet);
     // Everything that can fail on bad input fails here, before any file is written.
-    const Scene scene =
-        LoadScene(given.scene,
-                  ParseOptions{.strict = given.strict, .edition = ParseEditionName(given.edition)});
-    for (const std::string& note : scene.notes)
-        Info(note);
+    const Scene scene = LoadSceneReporting(given.scene, given.strict, given.edition);
     std::string depthNote;
     const RenderOptions o = WithSceneDepth(given, scene, &depthNote);
     if (!depthNote.empty())
         Info(depthNote);
-    for (const std::string& w : scene.warnings)
-        std::fprintf(stderr, "%s\n", w.c_str());
     const std::vector<FramePlan> plans = PlanFrames(scene, o);
     // OBJ files load once for all frames; their errors name the OBJECT that referenced them.
     const auto meshes = LoadSceneMeshes(scene, ObjLoadOptions{.strict = o.strict});
@@ -160,6 +156,7 @@ int RunRender(const RenderOptions& given) {
     const int width = o.width.value_or(scene.camera.width);
     const int height = o.height.value_or(scene.camera.height);
     const IntegratorConfig config = IntegratorConfigFor(o);
+    double bandwidth = 0.0;  // the first device's, for --stats' rooflines (once a run)
     for (size_t i = 0; i < plans.size(); ++i) {
         const FramePlan& plan = plans[i];
         for (const std::string& w : EyeInsideObjectWarnings(scene, plan.frame)) {
@@ -211,6 +208,12 @@ int RunRender(const RenderOptions& given) {
                           .chunkSpp = report.chunkSpp};
         WriteOutputs(plan, film, ExrMetadataFor(run, film, stats), o.sampler == "independent");
         if (!plan.stats.empty()) {
+            if (!stats.stageBytes.empty()) {
+                // The wavefront's rooflines need the device's bandwidth: measured once a run.
+                if (bandwidth == 0.0)
+                    bandwidth = MeasureCopyBandwidth(*contexts[0]);
+                stats.bandwidth = bandwidth;
+            }
             WriteStatsFile(plan.stats, run, film, stats);
             Info("wrote " + plan.stats);
         }

@@ -1,8 +1,9 @@
 #include "apps/render_setup.h"
 
-#include <algorithm>
+#include <optional>
 
 #include "apps/flag_checks.h"
+#include "apps/scene_input.h"
 #include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/render/sampler_choice.h"
 
@@ -17,14 +18,11 @@ IntegratorConfig IntegratorConfigFor(const RenderOptions& o) {
 
 RenderOptions WithSceneDepth(RenderOptions o, const Scene& scene, std::string* note) {
     note->clear();
-    if (o.maxDepthGiven || scene.camera.maxDepth <= 0)
+    const std::optional<SceneDepth> fromScene = SceneDepthDefault(scene);
+    if (o.maxDepthGiven || !fromScene)
         return o;
-    // DEPTH counts the bounces of a path, which is what --max-depth counts
-    // (docs/scene-editions.md); a value past the shaders' limit is clamped to it.
-    const uint32_t depth = std::min<uint32_t>(uint32_t(scene.camera.maxDepth), gpu::kMaxDepthLimit);
-    o.maxDepth = depth;
-    *note = "max depth " + std::to_string(depth) + " from the scene's DEPTH " +
-            std::to_string(scene.camera.maxDepth) + " (--max-depth overrides it)";
+    o.maxDepth = fromScene->depth;
+    *note = fromScene->note;
     return o;
 }
 

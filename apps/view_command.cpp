@@ -11,6 +11,7 @@
 
 #include "apps/flag_checks.h"
 #include "apps/render_setup.h"
+#include "apps/scene_input.h"
 #include "apps/stats_file.h"
 #include "tracer/integrators/integrator_factory.h"
 #include "tracer/io/atomic_file.h"
@@ -417,18 +418,13 @@ void DefaultResolution(const Scene& scene, const vk::Context& ctx, int* width, i
 
 int RunView(const ViewOptions& given) {
     SetQuiet(given.render.quiet);
-    const Scene scene = LoadScene(given.render.scene,
-                                  ParseOptions{.strict = given.render.strict,
-                                               .edition = ParseEditionName(given.render.edition)});
-    for (const std::string& note : scene.notes)
-        Info(note);
+    const Scene scene =
+        LoadSceneReporting(given.render.scene, given.render.strict, given.render.edition);
     ViewOptions o = given;
     std::string depthNote;
     o.render = WithSceneDepth(given.render, scene, &depthNote);
     if (!depthNote.empty())
         Info(depthNote);
-    for (const std::string& w : scene.warnings)
-        std::fprintf(stderr, "%s\n", w.c_str());
     const int frames = int(scene.camera.frames.size());
     if (o.render.frame && *o.render.frame >= frames) {
         throw std::runtime_error("--frame " + std::to_string(*o.render.frame) +

@@ -1,19 +1,14 @@
 #include "bench/bench_render.h"
 
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "bench/bench_scenes.h"
 #include "shaders/shared/gpu_types.h"
 #include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/integrators/wavefront/bandwidth.h"
 #include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/scene/mesh_generator.h"
 #include "tracer/scene/parser.h"
 #include "tracer/vk/context.h"
 
@@ -23,68 +18,6 @@ Workload DefaultWorkload() {
     const bool cpu = vk::DefaultContext().Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
     return {.res = EnvInt("APERTURE_BENCH_RES", cpu ? 400 : 800),
             .spp = EnvInt("APERTURE_BENCH_SPP", cpu ? 16 : 256)};
-}
-
-BenchScene SampleClosedFile() {
-    return {"sample_closed", APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"};
-}
-BenchScene SampleOpenFile() {
-    return {"sample_open", APERTURE_SOURCE_DIR "/bench/scenes/sample_open.txt"};
-}
-BenchScene MaterialsFile() {
-    return {"materials", APERTURE_SOURCE_DIR "/scenes/materials.txt"};
-}
-BenchScene HeavyShadingFile() {
-    return {"heavy_shading", APERTURE_SOURCE_DIR "/bench/scenes/heavy_shading.txt"};
-}
-
-BenchScene MeshSceneFile() {
-    return {"mesh_scene", APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt"};
-}
-
-BenchScene MaterialTableFile(int count) {
-    // The sample with copies of its white wall's material appended: the objects keep theirs,
-    // so the image is the same and only the table (what each hit indexes) grows.
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "aperture-bench-meshes";
-    std::filesystem::create_directories(dir);
-    const std::string name = "materials" + std::to_string(count);
-    const std::filesystem::path file = dir / (name + ".txt");
-    if (!std::filesystem::exists(file)) {
-        std::ifstream in(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
-        std::ostringstream text;
-        text << in.rdbuf() << "\n";
-        for (int id = 9; id < count; ++id) {
-            text << "\nMATERIAL " << id
-                 << "\nRGB 1 1 1\nSPECEX 0\nSPECRGB 1 1 1\nREFL 0\nREFR 0\nREFRIOR 0\n"
-                    "SCATTER 0\nABSCOEFF 0 0 0\nRSCTCOEFF 0\nEMITTANCE 0\n";
-        }
-        const std::string partial = file.string() + "." + std::to_string(long(getpid()));
-        std::ofstream(partial) << text.str();
-        std::filesystem::rename(partial, file);
-    }
-    return {name, file.string()};
-}
-
-BenchScene MeshFile(int64_t triangles) {
-    // The scene text of SampleWithMesh, kept beside its OBJ so that the CLI renders the same
-    // file; written under another name first, so that a concurrent run never reads half a file.
-    SampleWithMesh(triangles);  // writes the OBJ
-    const std::filesystem::path dir =
-        std::filesystem::temp_directory_path() / "aperture-bench-meshes";
-    const std::string name = "mesh" + std::to_string(triangles / 1000) + "k";
-    const std::filesystem::path file = dir / (name + ".txt");
-    if (!std::filesystem::exists(file)) {
-        std::ifstream in(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
-        std::ostringstream text;
-        text << in.rdbuf() << "\n\nOBJECT 9\n"
-             << (dir / ("bumpy_" + std::to_string(triangles) + ".obj")).string()
-             << "\nmaterial 0\nframe 0\nTRANS 1.5 2 3\nROTAT 0 30 0\nSCALE 3 3 3\n";
-        const std::string partial = file.string() + "." + std::to_string(long(getpid()));
-        std::ofstream(partial) << text.str();
-        std::filesystem::rename(partial, file);
-    }
-    return {name, file.string()};
 }
 
 std::string CliFlags(const Variant& v, const Workload& w) {
@@ -168,7 +101,7 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
     state.SetLabel("scene=" + file.path + " flags=" + CliFlags(v, w) + " build=" + variant.Name() +
                    " geometry:" + GeometryPlacementName(variant.geometry));
     uint64_t rays = 0, samples = 0;
-    double wall = 0.0, gpu = 0.0, bandwidth = 0.0;
+    double wall = 0.0, gpu = 0.0;
     std::vector<double> stageSeconds, stageBytes;
     std::vector<std::string> stageNames;
     uint32_t seed = 0;
@@ -181,7 +114,6 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
         gpu += stats.gpuSeconds;
         rays += stats.rays;
         samples += uint64_t(w.res) * uint64_t(w.res) * uint64_t(film.spp);
-        bandwidth = stats.bandwidth;
         stageSeconds.resize(stats.stageSeconds.size());
         stageBytes.resize(stats.stageSeconds.size());
         stageNames.resize(stats.stageSeconds.size());
@@ -200,6 +132,7 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
     if (gpu > 0.0)
         state.counters["gpu_samples_per_second"] = double(samples) / gpu;
     if (wave) {
+        const double bandwidth = MeasureCopyBandwidth(ctx);  // after the timed renders
         state.counters["bandwidth_bytes_per_second"] = bandwidth;
         for (size_t i = 0; i < stageNames.size(); ++i) {
             if (stageSeconds[i] <= 0.0)

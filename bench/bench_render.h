@@ -11,9 +11,9 @@
 #include <optional>
 #include <string>
 
+#include "bench/bench_scenes.h"
 #include "tracer/render/geometry_placement.h"
 #include "tracer/render/kernel_features.h"
-#include "tracer/scene/scene.h"
 
 namespace aperture::bench {
 
@@ -24,19 +24,6 @@ struct Workload {
     int64_t spp = 0;
 };
 Workload DefaultWorkload();
-
-/// A scene file the CLI can render as well, and the scene parsed from it.
-struct BenchScene {
-    std::string name;  // the row's scene segment
-    std::string path;  // the file
-};
-BenchScene SampleClosedFile();            // scenes/sampleScene.txt
-BenchScene SampleOpenFile();              // bench/scenes/sample_open.txt
-BenchScene MaterialsFile();               // scenes/materials.txt
-BenchScene MeshFile(int64_t triangles);   // the sample with a bumpy-sphere OBJ (written once)
-BenchScene HeavyShadingFile();            // bench/scenes/heavy_shading.txt
-BenchScene MeshSceneFile();               // scenes/meshes/meshScene.txt
-BenchScene MaterialTableFile(int count);  // the sample with `count` materials (written once)
 
 /// What a row varies; everything left unset is the CLI's default.
 struct Variant {

@@ -22,8 +22,9 @@ struct RenderStats {
     std::vector<std::pair<std::string, double>> stageSeconds;
     std::vector<uint64_t> pathsPerIteration;
     // Wavefront only: bytes each stage's loads and stores name (wavefront_traffic.h), in the
-    // order of stageSeconds, and the device's copy bandwidth in bytes per second: a stage's
-    // bytes over it is the time the stage would take bound by memory alone.
+    // order of stageSeconds. bandwidth: the device's copy bandwidth in bytes per second, set by
+    // whoever reports the roofline (MeasureCopyBandwidth; 0 = not measured): a stage's bytes
+    // over it is the time the stage would take bound by memory alone.
     std::vector<std::pair<std::string, double>> stageBytes;
     double bandwidth = 0.0;
     // Set when the device failed mid-render (vk::DeviceFault's message): the film returned is

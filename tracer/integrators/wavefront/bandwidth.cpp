@@ -11,7 +11,9 @@
 
 namespace aperture {
 
-double MeasureCopyBandwidth(vk::Context& ctx, VkDeviceSize bytes) {
+double MeasureCopyBandwidth(vk::Context& ctx) {
+    const bool cpu = ctx.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    const VkDeviceSize bytes = VkDeviceSize(cpu ? 16 : 512) << 20;
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_DST_BIT;

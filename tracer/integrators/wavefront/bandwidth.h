@@ -8,10 +8,12 @@
 
 namespace aperture {
 
-/// Bytes per second read plus written by a compute kernel copying `bytes` bytes between two
-/// device-local buffers (the best of three, after one untimed copy), by GPU timestamps where
-/// the queue has them, else by the host's clock around the submit. A large copy (hundreds of
-/// MiB on a GPU) runs from memory, not from the caches.
-double MeasureCopyBandwidth(vk::Context& ctx, VkDeviceSize bytes);
+/// Bytes per second read plus written by a compute kernel copying between two device-local
+/// buffers (the best of three, after one untimed copy), by GPU timestamps where the queue has
+/// them, else by the host's clock around the submit: 512 MiB on GPUs, large enough to leave
+/// the caches, 16 MiB on CPU devices, where the copy costs tens of ms. Costs an allocation of
+/// twice that and a few copies: call it where a roofline is reported (the CLI's --stats file,
+/// the benchmark rows), not per render.
+double MeasureCopyBandwidth(vk::Context& ctx);
 
 }  // namespace aperture

@@ -22,7 +22,6 @@
 #include "shaders/wf_shade_meshes_spv.h"
 #include "shaders/wf_shade_spv.h"
 #include "shaders/wf_sort_spv.h"
-#include "tracer/integrators/wavefront/bandwidth.h"
 #include "tracer/integrators/wavefront/wavefront_frame.h"
 #include "tracer/integrators/wavefront/wavefront_stages.h"
 #include "tracer/integrators/wavefront/wavefront_traffic.h"
@@ -136,15 +135,6 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
         p->sort = make(Spirv(kWfSortSpv));
     pipelines_.emplace_back(key, std::move(p));
     return *pipelines_.back().second;
-}
-
-double WavefrontTracer::Bandwidth() {
-    if (bandwidth_ == 0.0) {
-        const bool cpu = ctx_.Info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-        // Large enough to leave the caches; small on CPU devices, where the copy costs tens of ms.
-        bandwidth_ = MeasureCopyBandwidth(ctx_, VkDeviceSize(cpu ? 16 : 512) << 20);
-    }
-    return bandwidth_;
 }
 
 uint64_t WavefrontTracer::MaxBatchSamples() const {
@@ -302,10 +292,8 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
         local.stageSeconds.emplace_back(kStageNames[i], stageSeconds[i]);
         local.stageBytes.emplace_back(kStageNames[i], bytes[i]);
     }
-    if (stats) {
-        local.bandwidth = Bandwidth();
+    if (stats)
         *stats = local;
-    }
     return DownloadFilmSums(ctx_, frame.sum, frame.sumSq, s.width, s.height, done);
 }
 

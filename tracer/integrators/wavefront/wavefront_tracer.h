@@ -127,8 +127,6 @@ private:
 
     /// Samples one batch may keep the radiance of (16 bytes each), by device.
     uint64_t MaxBatchSamples() const;
-    /// The device's copy bandwidth (vk::MeasureCopyBandwidth), measured once.
-    double Bandwidth();
 
     vk::Context& ctx_;
     glm::dvec3 origin_;
@@ -141,7 +139,6 @@ private:
     uint32_t materialSort_ = 0;
     std::array<uint64_t, kSortBins> binTotals_{};
     SortCapture* capture_ = nullptr;
-    double bandwidth_ = 0.0;
 };
 
 }  // namespace aperture

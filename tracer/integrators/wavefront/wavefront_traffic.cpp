@@ -21,10 +21,10 @@ std::array<double, 6> WavefrontStageBytes(const WavefrontTrafficConfig& c, const
     const double slotFlags = none ? kUint * double(w.slotIterations) : 0.0;
     const double samples = double(w.samples), entries = double(w.extended);
 
-    // generate: the free slot, StorePath, the whole info, the radiance, the queue entry (a
-    // flag write instead without compaction).
-    const double generate =
-        samples * (kUint + kStorePath - kUint + kVec4 + kVec4 + kUint) + slotFlags;
+    // generate: the free slot, the four vectors StorePath writes whole, the whole info (its
+    // .y from StorePath included), the radiance, the queue entry (a flag write instead
+    // without compaction).
+    const double generate = samples * (kUint + 4 * kVec4 + kVec4 + kVec4 + kUint) + slotFlags;
     // extend: the queue entry, origin and direction, then direction.w and info.zw written.
     double extendPerPath = kUint + 2 * kVec4 + kUint + 2 * kUint;
     if (c.meshes)
