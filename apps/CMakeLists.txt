@@ -1,31 +1,48 @@
 # The `aperture` binary and its subcommands: render, convert, view, experiment, list-devices.
 # On top of every library (added last); nothing below includes apps/.
 add_library(aperture_app STATIC
-  options.cpp
-  flag_checks.cpp
+  option_table.cpp
+  render_options.cpp
   render_setup.cpp
   render_command.cpp
   stats_file.cpp
   convert_command.cpp
   view_options.cpp
   view_command.cpp
+  compare_command.cpp
+  version_command.cpp
   experiment_command.cpp)
 target_include_directories(aperture_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_app PUBLIC aperture_integrators aperture_viewer aperture_converters aperture_util)
+target_link_libraries(aperture_app PUBLIC aperture_integrators aperture_viewer aperture_converters aperture_validation aperture_util)
+# `aperture version`'s commit, rewritten at every build when it changes (cmake/VersionInfoScript.cmake).
+add_custom_target(aperture_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version_info.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/VersionInfoScript.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version_info.h)
+add_dependencies(aperture_app aperture_version_info)
+target_include_directories(aperture_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(_build_type "${CMAKE_BUILD_TYPE}")
+if(_build_type STREQUAL "")
+  set(_build_type "none")
+endif()
+set_source_files_properties(version_command.cpp PROPERTIES
+  COMPILE_DEFINITIONS "APERTURE_VERSION=\"${PROJECT_VERSION}\";APERTURE_BUILD_TYPE=\"${_build_type}\"")
 # `aperture experiment` runs python3 -m aperture_tools.experiments with python/ on PYTHONPATH.
 set_source_files_properties(experiment_command.cpp PROPERTIES
   COMPILE_DEFINITIONS "APERTURE_PYTHON_PATH=\"${PROJECT_SOURCE_DIR}/python\"")
 
 add_executable(aperture main.cpp)
 target_link_libraries(aperture PRIVATE aperture_app)
-target_compile_definitions(aperture PRIVATE APERTURE_VERSION="${PROJECT_VERSION}")
-# build/tracer/cli/aperture, where the scripts, the docs, the Python tests and the GPU pack
-# (bench/pack_gpu.sh) have always found it; the experiment launcher's ../../../ fallback too.
-set_target_properties(aperture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tracer/cli)
+# build/aperture; build/tracer/cli/aperture, where scripts and older docs found it, links to it.
+set_target_properties(aperture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_custom_command(TARGET aperture POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/tracer/cli
+  COMMAND ${CMAKE_COMMAND} -E create_symlink ../../aperture ${PROJECT_BINARY_DIR}/tracer/cli/aperture)
 
 # Flag parsing and every flag combination of render and view (no device).
 aperture_add_test(options_tests
-  SOURCES options_test.cpp flag_checks_test.cpp view_options_test.cpp
+  SOURCES option_table_test.cpp options_test.cpp render_option_checks_test.cpp view_options_test.cpp
   LIBS aperture_app)
 
 # The binary end to end: exit codes, messages, what it writes.

@@ -18,20 +18,27 @@ namespace aperture::testing {
 struct CliRun {
     int status = -1;  // exit status; -1 when killed by a signal (a crash)
     std::string err;
+    std::string out;
 };
 
-/// Runs commandLine through the shell in dir.
+/// Runs commandLine through the shell in dir; its stdout and stderr are kept in dir's
+/// stdout.txt and stderr.txt (which tests counting the files they write leave out).
 inline CliRun RunInFolder(const std::filesystem::path& dir, const std::string& commandLine) {
     const std::string errPath = (dir / "stderr.txt").string();
+    const std::string outPath = (dir / "stdout.txt").string();
     const std::string cmd =
-        "cd '" + dir.string() + "' && " + commandLine + " > /dev/null 2> '" + errPath + "'";
+        "cd '" + dir.string() + "' && " + commandLine + " > '" + outPath + "' 2> '" + errPath + "'";
     CliRun r;
     const int raw = std::system(cmd.c_str());
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    std::ifstream in(errPath);
-    std::stringstream s;
-    s << in.rdbuf();
-    r.err = s.str();
+    const auto read = [](const std::string& path) {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    r.err = read(errPath);
+    r.out = read(outPath);
     return r;
 }
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "apps/options.h"
+#include "apps/option_table.h"
 #include "apps/scene_input.h"
 #include "converters/cis2014_writer.h"
 #include "converters/mitsuba.h"
@@ -19,148 +19,179 @@
 
 namespace aperture {
 
-const char* const kConvertUsage =
-    R"(usage: aperture convert SCENE --to pov|mitsuba|cis2014 -o OUT [options]
-  --to pov|mitsuba|cis2014
-                         POV-Ray 3.7 scene (.pov), Mitsuba 3 XML (.xml), or the scene as a
-                         2014-edition scene file (.txt) that parses to the same scene
-                         (any edition in; docs/scene-editions.md)
-  -o, --output FILE      the file to write (written whole or not at all)
-  --frame N              camera frame (default 0)
-  --res WxH              output resolution (default: the scene's RES)
-  --spp N                samples per pixel (Mitsuba's sampler, POV-Ray's focal blur;
-                         default: the scene's ITERATIONS)
-  --max-depth N          Aperture's scattering events per path (default 8): Mitsuba
-                         max_depth N+1, POV-Ray max_trace_level N+1, radiosity levels N-1
-  --mode direct|gi       POV-Ray only: direct = light_source equivalents, no radiosity
-                         (compare with `aperture render --integrator direct`);
-                         gi (default) = the same plus radiosity for indirect light
-  --quality preview|reference
-                         POV-Ray only: preview (default) renders in seconds (one adaptive
-                         area light per emitter face, 3 sub-lights per edge, radiosity
-                         60,0.5,0.04); reference is the validation setting (a spotlight
-                         per cell, 12 per edge, radiosity 1600,0.15,0.005). Measured bias
-                         of both: converters/README.md
-  --light-samples N      POV-Ray only: light grid per emitter edge (overrides --quality)
-  --radiosity Q          POV-Ray gi only: COUNT,ERROR_BOUND,PRETRACE_END (overrides
-                         --quality)
-  --strict               warnings about the scene file become errors
-  --edition NAME         read SCENE as edition 2013, 2014, 2015, 2016 or json (default:
-                         detected, with a note)
-  --quiet                no info messages
-)";
-
 namespace {
 
-int ParseInt(const std::string& flag, const std::string& text, int min, int max) {
-    return int(ParseIntegerFlag(flag, text, min, max));
+enum class Target { Pov, Mitsuba, Cis2014 };
+constexpr std::array<NamedChoice<Target>, 3> kTargetChoices = {{
+    {"pov", Target::Pov},
+    {"mitsuba", Target::Mitsuba},
+    {"cis2014", Target::Cis2014},
+}};
+constexpr std::array<NamedChoice<PovMode>, 2> kPovModeChoices = {{
+    {"direct", PovMode::Direct},
+    {"gi", PovMode::Gi},
+}};
+constexpr std::array<NamedChoice<PovQuality>, 2> kPovQualityChoices = {{
+    {"preview", PovQuality::Preview},
+    {"reference", PovQuality::Reference},
+}};
+
+// What the options set before the POV-Ray preset is applied: --light-samples and --radiosity
+// override --quality's preset wherever they stand on the command line.
+struct ConvertParse {
+    ConvertCommandOptions o;
+    Target target = Target::Pov;
+    bool targetGiven = false;
+    std::optional<PovQuality> quality;
+    std::optional<PovMode> mode;
+    std::optional<int> lightSamples;
+    std::optional<std::array<double, 3>> radiosity;
+};
+
+std::vector<Option> ConvertTable(ConvertParse& p) {
+    std::vector<Option> table;
+    Option to = ChoiceOption("--to", "FORMAT", kTargetChoices, &p.target,
+                             "POV-Ray 3.7 scene (.pov), Mitsuba 3 XML (.xml), or the scene as a\n"
+                             "2014-edition scene file (.txt) that parses to the same scene\n"
+                             "(any edition in; docs/scene-editions.md)",
+                             "none: required");
+    const auto setTarget = to.set;
+    to.set = [&p, setTarget](const std::string& v) {
+        setTarget(v);
+        p.targetGiven = true;
+        p.o.to = v;
+    };
+    table.push_back(to);
+    Option output = TextOption("--output", "FILE", &p.o.output,
+                               "the file to write (written whole or not at all)");
+    output.alias = "-o";
+    table.push_back(output);
+    table.push_back(IntegerOption("--frame", "N", &p.o.convert.frame, 0,
+                                  std::numeric_limits<int>::max(), "camera frame (default 0)"));
+    Option res{
+        .flag = "--res", .metavar = "WxH", .help = "output resolution (default: the scene's RES)"};
+    res.set = [&p](const std::string& v) {
+        int w = 0, h = 0;
+        ParseResolutionFlag("--res", v, &w, &h);
+        p.o.convert.width = w;
+        p.o.convert.height = h;
+    };
+    table.push_back(res);
+    table.push_back(IntegerOption("--spp", "N", &p.o.convert.spp, 1,
+                                  std::numeric_limits<int>::max(),
+                                  "samples per pixel (Mitsuba's sampler, POV-Ray's focal blur;\n"
+                                  "default: the scene's ITERATIONS)"));
+    Option depth{.flag = "--max-depth",
+                 .metavar = "N",
+                 .help =
+                     "Aperture's scattering events per path (default: the scene's DEPTH,\n"
+                     "else 8): Mitsuba max_depth N+1, POV-Ray max_trace_level N+1,\n"
+                     "radiosity levels N-1"};
+    depth.set = [&p](const std::string& v) {
+        p.o.convert.maxDepth = uint32_t(ParseIntegerFlag("--max-depth", v, 0, gpu::kMaxDepthLimit));
+        p.o.maxDepthGiven = true;
+    };
+    table.push_back(depth);
+    table.push_back(ChoiceOption("--mode", "MODE", kPovModeChoices, &p.mode,
+                                 "POV-Ray only: direct = light_source equivalents, no radiosity\n"
+                                 "(compare with `aperture render --integrator direct`);\n"
+                                 "gi = the same plus radiosity for indirect light",
+                                 "gi"));
+    table.push_back(
+        ChoiceOption("--quality", "Q", kPovQualityChoices, &p.quality,
+                     "POV-Ray only: preview renders in seconds (one adaptive area light\n"
+                     "per emitter face, 3 sub-lights per edge, radiosity 60,0.5,0.04);\n"
+                     "reference is the validation setting (a spotlight per cell, 12 per\n"
+                     "edge, radiosity 1600,0.15,0.005). Measured bias of both:\n"
+                     "converters/README.md",
+                     "preview"));
+    Option lights{.flag = "--light-samples",
+                  .metavar = "N",
+                  .help = "POV-Ray only: light grid per emitter edge (overrides --quality)"};
+    lights.set = [&p](const std::string& v) {
+        p.lightSamples = int(ParseIntegerFlag("--light-samples", v, 1, 64));
+    };
+    table.push_back(lights);
+    Option radiosity{.flag = "--radiosity",
+                     .metavar = "Q",
+                     .help =
+                         "POV-Ray gi only: COUNT,ERROR_BOUND,PRETRACE_END (overrides\n"
+                         "--quality)"};
+    radiosity.set = [&p](const std::string& text) {
+        double count = 0.0, error = 0.0, pretrace = 0.0;
+        char extra = 0;
+        if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &count, &error, &pretrace, &extra) != 3 ||
+            count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) || pretrace > 0.08) {
+            throw UsageError(
+                "--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (PRETRACE_END <= 0.08, "
+                "POV-Ray's pretrace_start; e.g. 1600,0.15,0.005), got '" +
+                text + "'");
+        }
+        p.radiosity = std::array<double, 3>{count, error, pretrace};
+    };
+    table.push_back(radiosity);
+    table.push_back(
+        FlagOption("--strict", &p.o.strict, "warnings about the scene file become errors"));
+    Option edition{.flag = "--edition",
+                   .metavar = "NAME",
+                   .help =
+                       "read SCENE as edition 2013, 2014, 2015, 2016 or json (default:\n"
+                       "detected, with a note)"};
+    edition.set = [&p](const std::string& v) {
+        if (!ParseEditionName(v))
+            throw UsageError("--edition expects " + std::string(kEditionChoices) + ", got '" + v +
+                             "'");
+        p.o.edition = v;
+    };
+    table.push_back(edition);
+    Option quiet = FlagOption("--quiet", &p.o.quiet, "no info messages");
+    quiet.alias = "-q";
+    table.push_back(quiet);
+    return table;
 }
 
 }  // namespace
 
+std::string ConvertUsage() {
+    ConvertParse unused;
+    return "usage: aperture convert SCENE --to pov|mitsuba|cis2014 -o OUT [options]\n" +
+           FormatOptions(ConvertTable(unused));
+}
+
 ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args) {
-    ConvertCommandOptions o;
-    // --quality sets the POV-Ray preset first, so --light-samples and --radiosity override it
-    // wherever they stand on the command line.
-    bool qualityGiven = false;
-    PovQuality quality = PovQuality::Preview;
-    for (size_t i = 0; i < args.size(); ++i) {
-        if (args[i] != "--quality")
-            continue;
-        if (i + 1 >= args.size())
-            throw UsageError("--quality needs a value");
-        if (args[i + 1] != "preview" && args[i + 1] != "reference") {
-            throw UsageError("--quality expects 'preview' or 'reference', got '" + args[i + 1] +
-                             "'");
-        }
-        quality = args[i + 1] == "preview" ? PovQuality::Preview : PovQuality::Reference;
-        qualityGiven = true;
-    }
-    ApplyPovQualityPreset(o.convert, quality);
-    for (size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> const std::string& {
-            if (i + 1 >= args.size())
-                throw UsageError(a + " needs a value");
-            return args[++i];
-        };
-        if (a == "--to") {
-            o.to = value();
-            if (o.to != "pov" && o.to != "mitsuba" && o.to != "cis2014") {
-                throw UsageError("--to expects 'pov', 'mitsuba' or 'cis2014', got '" + o.to + "'");
-            }
-        } else if (a == "-o" || a == "--output") {
-            o.output = value();
-        } else if (a == "--frame") {
-            o.convert.frame = ParseInt(a, value(), 0, std::numeric_limits<int>::max());
-        } else if (a == "--res") {
-            int w = 0, h = 0;
-            ParseResolutionFlag(a, value(), &w, &h);
-            o.convert.width = w;
-            o.convert.height = h;
-        } else if (a == "--spp") {
-            o.convert.spp = ParseInt(a, value(), 1, std::numeric_limits<int>::max());
-        } else if (a == "--max-depth") {
-            o.convert.maxDepth = uint32_t(ParseInt(a, value(), 0, int(gpu::kMaxDepthLimit)));
-            o.maxDepthGiven = true;
-        } else if (a == "--mode") {
-            const std::string& mode = value();
-            if (mode != "direct" && mode != "gi") {
-                throw UsageError("--mode expects 'direct' or 'gi', got '" + mode + "'");
-            }
-            o.convert.povMode = mode == "direct" ? PovMode::Direct : PovMode::Gi;
-            o.modeGiven = true;
-        } else if (a == "--quality") {
-            value();  // applied above
-        } else if (a == "--light-samples") {
-            o.convert.lightSamples = ParseInt(a, value(), 1, 64);
-        } else if (a == "--radiosity") {
-            const std::string& text = value();
-            double count = 0.0, error = 0.0, pretrace = 0.0;
-            char extra = 0;
-            if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &count, &error, &pretrace, &extra) !=
-                    3 ||
-                count < 1 || count > 20000 || !(error > 0.0) || !(pretrace > 0.0) ||
-                pretrace > 0.08) {
-                throw UsageError(
-                    "--radiosity expects COUNT,ERROR_BOUND,PRETRACE_END (PRETRACE_END <= 0.08, "
-                    "POV-Ray's pretrace_start; e.g. 1600,0.15,0.005), got '" +
-                    text + "'");
-            }
-            o.convert.radiosityCount = int(count);
-            o.convert.radiosityErrorBound = error;
-            o.convert.radiosityPretraceEnd = pretrace;
-        } else if (a == "--strict") {
-            o.strict = true;
-        } else if (a == "--edition") {
-            o.edition = value();
-            if (!ParseEditionName(o.edition))
-                throw UsageError("--edition expects " + std::string(kEditionChoices) + ", got '" +
-                                 o.edition + "'");
-        } else if (a == "--quiet" || a == "-q") {
-            o.quiet = true;
-        } else if (!a.empty() && a[0] == '-') {
-            throw UsageError("unknown option '" + a + "'");
-        } else if (o.scene.empty()) {
-            o.scene = a;
-        } else {
-            throw UsageError("more than one scene file given ('" + o.scene + "', '" + a + "')");
-        }
-    }
+    ConvertParse p;
+    ParseArguments(ConvertTable(p), args, [&p](const std::string& a) {
+        if (!p.o.scene.empty())
+            throw UsageError("more than one scene file given ('" + p.o.scene + "', '" + a + "')");
+        p.o.scene = a;
+    });
+    ConvertCommandOptions& o = p.o;
     if (o.scene.empty())
         throw UsageError("no scene file given");
-    if (o.to.empty())
+    if (!p.targetGiven)
         throw UsageError("--to pov|mitsuba|cis2014 is required");
     if (o.output.empty())
         throw UsageError("-o FILE is required");
-    if (o.to != "pov" && qualityGiven)
+    if (p.target != Target::Pov && p.quality)
         throw UsageError("--quality applies to --to pov only");
-    if (o.to == "cis2014" && o.modeGiven)
+    if (p.target == Target::Cis2014 && p.mode)
         throw UsageError("--mode applies to --to pov only");
-    if (o.to == "mitsuba" && o.modeGiven) {
+    if (p.target == Target::Mitsuba && p.mode) {
         throw UsageError(
             "--mode applies to --to pov only (Mitsuba's path integrator has no "
             "direct-plus-specular mode)");
+    }
+    ApplyPovQualityPreset(o.convert, p.quality.value_or(PovQuality::Preview));
+    if (p.mode) {
+        o.convert.povMode = *p.mode;
+        o.modeGiven = true;
+    }
+    if (p.lightSamples)
+        o.convert.lightSamples = *p.lightSamples;
+    if (p.radiosity) {
+        o.convert.radiosityCount = int((*p.radiosity)[0]);
+        o.convert.radiosityErrorBound = (*p.radiosity)[1];
+        o.convert.radiosityPretraceEnd = (*p.radiosity)[2];
     }
     return o;
 }
@@ -201,18 +232,15 @@ int RunConvert(const ConvertCommandOptions& given) {
 }
 
 int ConvertMain(const std::vector<std::string>& args) {
-    for (const std::string& a : args) {
-        if (a == "-h" || a == "--help") {
-            std::fputs(kConvertUsage, stdout);
-            return 0;
-        }
+    if (WantsHelp(args)) {
+        std::fputs(ConvertUsage().c_str(), stdout);
+        return 0;
     }
     ConvertCommandOptions options;
     try {
         options = ParseConvertOptions(args);
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "aperture: error: %s\n%s", e.what(), kConvertUsage);
-        return 2;
+        return ReportUsageError("convert", e);
     }
     return RunConvert(options);
 }

@@ -28,10 +28,12 @@ ConvertCommandOptions ParseConvertOptions(const std::vector<std::string>& args);
 /// as SceneError (FILE:LINE:COL), other failures as std::runtime_error; nothing is written then.
 int RunConvert(const ConvertCommandOptions& options);
 
-/// The whole subcommand: --help, usage errors (message + usage, exit 2), then RunConvert.
+/// The whole subcommand: --help, usage errors (one line and a pointer to --help, exit 2), then
+/// RunConvert.
 /// Scene and other errors propagate to main's handlers (message, exit 1).
 int ConvertMain(const std::vector<std::string>& args);
 
-extern const char* const kConvertUsage;
+/// `aperture convert --help`, from its table.
+std::string ConvertUsage();
 
 }  // namespace aperture

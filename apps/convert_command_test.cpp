@@ -153,7 +153,7 @@ TEST_F(ConvertCli, FrameOutOfRangeFailsAndWritesNothing) {
 TEST_F(ConvertCli, UsageErrorsExitTwo) {
     std::string err;
     EXPECT_EQ(Run("'" + kSample + "' --to mitsuba -o s.xml --mode direct", &err), 2);
-    EXPECT_NE(err.find("usage: aperture convert"), std::string::npos);
+    EXPECT_NE(err.find("see 'aperture convert --help'"), std::string::npos) << err;
     EXPECT_EQ(Run("--help"), 0);
 }
 

@@ -13,8 +13,8 @@ namespace aperture {
 int ExperimentMain(const std::vector<std::string>& args) {
     // The experiment runner is Python: `python3 -m aperture_tools.experiments` with python/ on
     // PYTHONPATH: $APERTURE_PYTHON_PATH, else the source path compiled in by apps/CMakeLists.txt,
-    // else ../../../python from this binary (a build tree at the repository root). It renders
-    // with this binary.
+    // else ../python from this binary (build/aperture in a build tree at the repository root). It
+    // renders with this binary.
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
     std::string pythonPath;
@@ -26,7 +26,7 @@ int ExperimentMain(const std::vector<std::string>& args) {
     }
 #endif
     if (pythonPath.empty())
-        pythonPath = (self.parent_path() / "../../../python").lexically_normal().string();
+        pythonPath = (self.parent_path() / "../python").lexically_normal().string();
     if (const char* inherited = std::getenv("PYTHONPATH"); inherited && *inherited) {
         pythonPath += std::string(":") + inherited;
     }

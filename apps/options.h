@@ -1,14 +1,28 @@
-// Command-line options of `aperture render`, parsed by hand (no dependency): every flag's
-// value is checked here so a bad flag fails before any work starts.
+// Command-line options of `aperture render` (and the render options `aperture view` shares):
+// typed fields, filled from one table (render_options.cpp) that also writes the usage text and
+// checks every combination before any work starts.
 #pragma once
 
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "apps/option_table.h"
+#include "shaders/shared/gpu_types.h"
+#include "tracer/integrators/wavefront/wavefront_choices.h"
+#include "tracer/render/geometry_placement.h"
+#include "tracer/render/kernel_features.h"
+
 namespace aperture {
+
+/// How paths are scheduled on a device (--renderer): one thread per path, or one kernel per
+/// stage over queues of paths.
+enum class Renderer { Megakernel, Wavefront };
+inline constexpr std::array<NamedChoice<Renderer>, 2> kRendererChoices = {{
+    {"megakernel", Renderer::Megakernel},
+    {"wavefront", Renderer::Wavefront},
+}};
 
 struct RenderOptions {
     std::string scene;
@@ -17,23 +31,21 @@ struct RenderOptions {
     double timeLimit = 0.0;              // seconds, 0 = none
     std::optional<double> batchSeconds;  // --batch-seconds: RenderSettings::targetBatchSeconds
     uint32_t seed = 0;
-    std::optional<int> width, height;  // --res WxH
-    uint32_t maxDepth = 8;
-    bool maxDepthGiven = false;       // --max-depth was given: it wins over the scene's DEPTH
-    std::string integrator = "path";  // path | direct
-    std::string integratorImpl = "megakernel";  // megakernel | wavefront
-    std::optional<std::string>
-        compaction;  // wavefront: none | atomic | subgroup | scan; unset: DefaultCompaction
-    std::string materialSort = "off";     // wavefront: off | bin (--material-sort)
-    uint32_t pathSlots = 0;               // wavefront: --path-slots; 0 = its default
-    std::string kernel = "auto";          // --kernel auto|generic|specialized|baked
-    std::string geometry = "auto";        // --geometry auto|storage|uniform|shared (megakernel)
-    std::string regenerate = "auto";      // --regenerate auto|on|off (megakernel)
-    std::string sampler = "independent";  // --sampler independent|stratified|sobol (megakernel)
-    std::string lightSampling = "area";   // --light-sampling area|solid-angle (megakernel)
-    std::optional<int> frame;             // --frame N; default: every camera frame
-    bool motionBlur = false;              // --motion-blur: shutter from frame N to N + 1
-    std::string device;                   // --device INDEX|NAME (or APERTURE_DEVICE)
+    std::optional<int> width, height;            // --res WxH
+    std::optional<uint32_t> maxDepth;            // unset: the scene's DEPTH, else kDefaultMaxDepth
+    uint32_t integrator = gpu::kIntegratorPath;  // kIntegratorChoices
+    Renderer renderer = Renderer::Megakernel;
+    std::optional<uint32_t> compaction;  // unset: DefaultCompaction of the device
+    uint32_t materialSort = gpu::kMaterialSortOff;
+    uint32_t pathSlots = 0;  // 0 = DefaultPathSlots of the device
+    KernelChoice kernel = KernelChoice::Auto;
+    std::optional<GeometryPlacement> geometry;  // unset: auto (AutoPlacement)
+    RegenerateChoice regenerate = RegenerateChoice::Auto;
+    uint32_t sampler = gpu::kSamplerIndependent;
+    uint32_t lightSampling = gpu::kLightSamplingArea;
+    std::optional<int> frame;    // --frame N; default: every camera frame
+    bool motionBlur = false;     // --motion-blur: shutter from frame N to N + 1
+    std::string device;          // --device INDEX|NAME (or APERTURE_DEVICE)
     std::string devices;         // --devices all|LIST: several devices (multi_device_render.h)
     bool deterministic = false;  // --deterministic: with --devices, a fixed chunk grid
     int64_t chunkSpp = 0;        // --chunk-spp N: that grid's chunk; 0 = spp / 32
@@ -45,23 +57,29 @@ struct RenderOptions {
     bool dryRun = false;  // --dry-run: check scene and flags, render nothing
 };
 
-/// A usage error: the message says what is wrong; the caller prints usage and exits 2.
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+/// Scattering events per path without --max-depth or a scene DEPTH.
+inline constexpr uint32_t kDefaultMaxDepth = 8;
 
-/// The whole of `text` as an integer in [min, max], else a UsageError naming `flag`.
-int64_t ParseIntegerFlag(const std::string& flag, const std::string& text, int64_t min,
-                         int64_t max);
+/// Every option of `aperture render`, bound to `target`: the one table that parses them,
+/// documents them and knows which renderer supports which.
+std::vector<Option> RenderOptionTable(RenderOptions& target);
 
-/// "WxH" (each 1..16384), else a UsageError naming `flag`.
-void ParseResolutionFlag(const std::string& flag, const std::string& text, int* width, int* height);
-
-/// Parses the arguments after "render" and checks their combinations (CheckFlagCombinations,
-/// flag_checks.h). Throws UsageError.
+/// Parses the arguments after "render" and checks their combinations. Throws UsageError.
 RenderOptions ParseRenderOptions(const std::vector<std::string>& args);
 
-extern const char* const kRenderUsage;
+/// Checks `o` against what its renderer supports and the options that exclude each other
+/// (the table's rules); ParseRenderOptions calls it. Throws UsageError naming both flags.
+void CheckRenderOptions(const RenderOptions& o);
+
+/// `aperture render --help`, from the table.
+std::string RenderUsage();
+
+/// The integrator the options select: the wavefront with --renderer wavefront, else the
+/// megakernel on several devices with --devices, else the megakernel.
+IntegratorKind IntegratorKindFor(const RenderOptions& o);
+
+/// The flag that selects `kind`, as an error message names it: "--renderer wavefront",
+/// "--devices", "--renderer megakernel (the default)".
+std::string IntegratorFlag(IntegratorKind kind);
 
 }  // namespace aperture

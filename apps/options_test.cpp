@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tracer/render/sampler_choice.h"
+
 namespace aperture {
 namespace {
 
@@ -19,7 +21,7 @@ TEST(RenderOptions, DefaultsAndValues) {
     const RenderOptions o = ParseRenderOptions({"scene.txt"});
     EXPECT_EQ(o.scene, "scene.txt");
     EXPECT_FALSE(o.spp.has_value());
-    EXPECT_EQ(o.maxDepth, 8u);
+    EXPECT_FALSE(o.maxDepth.has_value());  // the scene's DEPTH, else kDefaultMaxDepth
     EXPECT_EQ(o.seed, 0u);
     EXPECT_TRUE(o.outputs.empty());
 
@@ -36,10 +38,10 @@ TEST(RenderOptions, DefaultsAndValues) {
     EXPECT_FALSE(p.batchSeconds.has_value());
     EXPECT_DOUBLE_EQ(*ParseRenderOptions({"s.txt", "--batch-seconds", "1e6"}).batchSeconds, 1e6);
     EXPECT_EQ(*p.frame, 1);
-    EXPECT_EQ(p.maxDepth, 0u);
+    EXPECT_EQ(*p.maxDepth, 0u);
     EXPECT_TRUE(p.strict);
     EXPECT_TRUE(p.quiet);
-    EXPECT_EQ(p.integrator, "direct");
+    EXPECT_EQ(p.integrator, gpu::kIntegratorDirect);
 }
 
 TEST(RenderOptions, EditionFlag) {
@@ -50,20 +52,20 @@ TEST(RenderOptions, EditionFlag) {
 
 TEST(RenderOptions, SamplerAndLightSamplingFlags) {
     const RenderOptions d = ParseRenderOptions({"s.txt"});
-    EXPECT_EQ(d.sampler, "independent");
-    EXPECT_EQ(d.lightSampling, "area");
-    for (const char* name : {"independent", "stratified", "sobol"}) {
-        EXPECT_EQ(ParseRenderOptions({"s.txt", "--sampler", name}).sampler, name);
+    EXPECT_EQ(d.sampler, gpu::kSamplerIndependent);
+    EXPECT_EQ(d.lightSampling, gpu::kLightSamplingArea);
+    for (const auto& [name, value] : kSamplerChoices) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--sampler", std::string(name)}).sampler, value);
     }
     EXPECT_EQ(ParseRenderOptions({"s.txt", "--light-sampling", "solid-angle"}).lightSampling,
-              "solid-angle");
+              gpu::kLightSamplingSolidAngle);
     EXPECT_EQ(UsageMessage({"s.txt", "--sampler", "halton"}),
-              "--sampler: expected independent, stratified or sobol, got 'halton'");
+              "--sampler expects independent, stratified or sobol, got 'halton'");
     EXPECT_EQ(UsageMessage({"s.txt", "--light-sampling", "cone"}),
-              "--light-sampling: expected area or solid-angle, got 'cone'");
-    EXPECT_EQ(UsageMessage({"s.txt", "--sampler"}), "--sampler needs a value");
-    // The wavefront shares the megakernel's path step, samplers included (flag_checks_test.cpp
-    // holds the table of which integrator takes which flag).
+              "--light-sampling expects area or solid-angle, got 'cone'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--sampler"}), "--sampler needs a value (NAME)");
+    // The wavefront shares the megakernel's path step, samplers included
+    // (render_option_checks_test.cpp holds the table of which integrator takes which flag).
     EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--sampler", "sobol"}),
               "(no error)");
     EXPECT_EQ(UsageMessage(
@@ -74,33 +76,34 @@ TEST(RenderOptions, SamplerAndLightSamplingFlags) {
 }
 
 TEST(RenderOptions, GeometryPlacementFlag) {
-    EXPECT_EQ(ParseRenderOptions({"s.txt"}).geometry, "auto");
-    for (const char* g : {"auto", "storage", "uniform", "shared"}) {
-        EXPECT_EQ(ParseRenderOptions({"s.txt", "--geometry", g}).geometry, g);
+    EXPECT_FALSE(ParseRenderOptions({"s.txt"}).geometry.has_value());
+    EXPECT_FALSE(ParseRenderOptions({"s.txt", "--geometry", "auto"}).geometry.has_value());
+    for (const auto& [name, value] : kGeometryPlacementChoices) {
+        EXPECT_EQ(*ParseRenderOptions({"s.txt", "--geometry", std::string(name)}).geometry, value);
     }
     EXPECT_EQ(UsageMessage({"s.txt", "--geometry", "global"}),
-              "--geometry: expected auto, storage, uniform or shared, got 'global'");
-    EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value");
+              "--geometry expects auto, storage, uniform or shared, got 'global'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--geometry"}), "--geometry needs a value (WHERE)");
     // The wavefront's kernels are built as the megakernel's, placement included.
     EXPECT_EQ(
         ParseRenderOptions({"s.txt", "--geometry", "shared", "--integrator-impl", "wavefront"})
             .geometry,
-        "shared");
-    EXPECT_EQ(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry, "auto");
+        GeometryPlacement::Shared);
+    EXPECT_FALSE(ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront"}).geometry);
 }
 
 TEST(RenderOptions, RegenerateFlag) {
-    EXPECT_EQ(ParseRenderOptions({"s.txt"}).regenerate, "auto");
-    for (const char* r : {"auto", "on", "off"}) {
-        EXPECT_EQ(ParseRenderOptions({"s.txt", "--regenerate", r}).regenerate, r);
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).regenerate, RegenerateChoice::Auto);
+    for (const auto& [name, value] : kRegenerateChoices) {
+        EXPECT_EQ(ParseRenderOptions({"s.txt", "--regenerate", std::string(name)}).regenerate,
+                  value);
     }
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "yes"}),
-              "--regenerate: expected auto, on or off, got 'yes'");
-    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value");
-    EXPECT_EQ(
-        UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
-        "--regenerate on does not work with --integrator-impl wavefront: the wavefront integrator "
-        "does not support it");
+              "--regenerate expects auto, on or off, got 'yes'");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value (WHEN)");
+    EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
+              "--regenerate on does not work with --renderer wavefront: the wavefront integrator "
+              "does not support it");
 }
 
 TEST(RenderOptions, BadValuesAreUsageErrors) {
@@ -133,9 +136,9 @@ TEST(RenderOptions, CompactionIsUnsetUnlessGiven) {
     EXPECT_EQ(
         *ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--compaction", "scan"})
              .compaction,
-        "scan");
+        gpu::kCompactionScan);
     EXPECT_EQ(UsageMessage({"s.txt", "--integrator-impl", "wavefront", "--compaction", "sorted"}),
-              "--compaction expects 'none', 'atomic', 'subgroup' or 'scan', got 'sorted'");
+              "--compaction expects none, atomic, subgroup or scan, got 'sorted'");
 }
 
 TEST(RenderOptions, PathSlotsFlag) {
@@ -151,11 +154,11 @@ TEST(RenderOptions, PathSlotsFlag) {
 }
 
 TEST(RenderOptions, MaterialSortFlag) {
-    EXPECT_EQ(ParseRenderOptions({"s.txt"}).materialSort, "off");
+    EXPECT_EQ(ParseRenderOptions({"s.txt"}).materialSort, gpu::kMaterialSortOff);
     EXPECT_EQ(
         ParseRenderOptions({"s.txt", "--integrator-impl", "wavefront", "--material-sort", "bin"})
             .materialSort,
-        "bin");
+        gpu::kMaterialSortBin);
     const std::vector<std::vector<std::string>> bad = {
         {"s.txt", "--integrator-impl", "wavefront", "--material-sort", "sort"},
         {"s.txt", "--material-sort", "bin"},  // the megakernel has no queue to sort

@@ -38,7 +38,7 @@ protected:
     size_t FileCount() {
         size_t n = 0;
         for (const auto& e : fs::directory_iterator(dir_))
-            n += e.path().filename() != "stderr.txt";
+            n += e.path().filename() != "stderr.txt" && e.path().filename() != "stdout.txt";
         return n;
     }
 
@@ -112,9 +112,8 @@ TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
     const CliRun combination =
         Aperture("render tiny.txt --dry-run --regenerate off --integrator-impl wavefront");
     EXPECT_EQ(combination.status, 2);
-    EXPECT_NE(
-        combination.err.find("--regenerate off does not work with --integrator-impl wavefront"),
-        std::string::npos)
+    EXPECT_NE(combination.err.find("--regenerate off does not work with --renderer wavefront"),
+              std::string::npos)
         << combination.err;
     const CliRun frame = Aperture("render tiny.txt --dry-run --frame 7");
     EXPECT_EQ(frame.status, 1);
@@ -140,11 +139,10 @@ TEST_F(RenderCli, ViewDryRunNeedsNoDisplay) {
         Shell("env -u DISPLAY '" APERTURE_BINARY "' view tiny.txt --dry-run --compaction scan");
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(
-        bad.err.find(
-            "--compaction scan does not work with --integrator-impl megakernel (the default)"),
+        bad.err.find("--compaction scan does not work with --renderer megakernel (the default)"),
         std::string::npos)
         << bad.err;
-    EXPECT_NE(bad.err.find("usage: aperture view"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("see 'aperture view --help'"), std::string::npos) << bad.err;
 }
 
 // Every edition reaches the renderer through the one loader; the note names the edition.
@@ -210,6 +208,80 @@ TEST_F(RenderCli, UsageErrorsExitTwo) {
     EXPECT_EQ(Aperture("render").status, 2);
     EXPECT_EQ(Aperture("render x.txt --spp zero").status, 2);
     EXPECT_EQ(Aperture("frobnicate").status, 2);
+}
+
+// A mistake gets one line that names the fix and a pointer to the subcommand's help, never
+// the whole usage text.
+TEST_F(RenderCli, UsageErrorsAreOneLineWithTheNearestName) {
+    const std::vector<std::pair<std::string, std::string>> mistakes = {
+        {"render x.txt --sp 4",
+         "aperture: error: unknown option '--sp' (did you mean --spp?)\n"
+         "see 'aperture render --help'\n"},
+        {"rendr x.txt",
+         "aperture: error: unknown command 'rendr' (did you mean render?)\n"
+         "see 'aperture --help'\n"},
+        {"render x.txt --sampler sobl",
+         "aperture: error: --sampler expects independent, stratified or sobol, got 'sobl' (did "
+         "you mean sobol?)\nsee 'aperture render --help'\n"},
+        {"convert x.txt --to mitsba -o x.xml",
+         "aperture: error: --to expects pov, mitsuba or cis2014, got 'mitsba' (did you mean "
+         "mitsuba?)\nsee 'aperture convert --help'\n"},
+        {"view x.txt --exposur 1",
+         "aperture: error: unknown option '--exposur' (did you mean --exposure?)\n"
+         "see 'aperture view --help'\n"},
+        {"version --bogus",
+         "aperture: error: unknown option '--bogus'\nsee 'aperture version --help'\n"},
+        {"list-devices extra",
+         "aperture: error: unexpected argument 'extra'\nsee 'aperture list-devices --help'\n"},
+        {"compare a.exr",
+         "aperture: error: two images are needed: aperture compare A.exr B.exr\n"
+         "see 'aperture compare --help'\n"},
+    };
+    for (const auto& [args, message] : mistakes) {
+        const CliRun r = Aperture(args);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_EQ(r.err, message) << args;
+    }
+    for (const char* help : {"render --help", "convert --help", "view --help", "compare --help",
+                             "version --help", "list-devices --help"}) {
+        EXPECT_EQ(Aperture(help).status, 0) << help;
+    }
+}
+
+TEST_F(RenderCli, VersionNamesTheBuildAndTheDevices) {
+    const CliRun r = Aperture("version");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* line : {"aperture ", "\ncommit: ", "\nbuild: ", "\ncompiler: ",
+                             "\nvulkan loader: ", "\ndevices:"}) {
+        EXPECT_NE(r.out.find(line), std::string::npos) << line << " in " << r.out;
+    }
+    EXPECT_EQ(r.out.find("commit: unknown"), std::string::npos) << r.out;  // a git checkout
+}
+
+// `aperture compare`: metrics and the Welch test of two renders with variance layers; with
+// --json the same as one object; against an image without one the test is n/a (exit 3).
+TEST_F(RenderCli, CompareTwoRendersAndSaysWhyATestIsNotApplicable) {
+    Write("tiny.txt", kTinyScene);
+    ASSERT_EQ(Aperture("render tiny.txt --frame 0 --spp 16 --res 16x16 -o a.exr --quiet").status,
+              0);
+    ASSERT_EQ(
+        Aperture("render tiny.txt --frame 0 --spp 16 --res 16x16 --seed 5 -o b.exr --quiet").status,
+        0);
+    ASSERT_EQ(Aperture("render tiny.txt --frame 0 --spp 16 --res 16x16 --sampler sobol -o s.exr "
+                       "--quiet")
+                  .status,
+              0);
+    const CliRun same = Aperture("compare a.exr b.exr");
+    EXPECT_EQ(same.status, 0) << same.out << same.err;
+    EXPECT_NE(same.out.find("result: PASS"), std::string::npos) << same.out;
+    const CliRun json = Aperture("compare a.exr b.exr --json");
+    EXPECT_EQ(json.status, 0) << json.err;
+    EXPECT_NE(json.out.find("\"welch\": \"pass\""), std::string::npos) << json.out;
+    EXPECT_NE(json.out.find("\"rel_mse\": "), std::string::npos) << json.out;
+    const CliRun qmc = Aperture("compare a.exr s.exr --json");
+    EXPECT_EQ(qmc.status, 3) << qmc.out << qmc.err;
+    EXPECT_NE(qmc.out.find("\"welch\": \"n/a\""), std::string::npos) << qmc.out;
+    EXPECT_NE(qmc.out.find("no variance layer (sobol sampler)"), std::string::npos) << qmc.out;
 }
 
 TEST_F(RenderCli, MissingSceneFileIsAnError) {

@@ -16,6 +16,7 @@
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
+#include "tracer/render/sampler_choice.h"
 #include "tracer/scene/emitter_checks.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
@@ -193,20 +194,21 @@ int RunRender(const RenderOptions& given) {
                           .width = width,
                           .height = height,
                           .seed = o.seed,
-                          .maxDepth = o.maxDepth,
-                          .integrator = o.integrator,
+                          .maxDepth = settings.maxDepth,
+                          .integrator = ChoiceName(kIntegratorChoices, o.integrator),
                           .kernel = report.kernel,
                           .geometry = GeometryPlacementName(report.geometry),
-                          .geometryRequested = o.geometry,
+                          .geometryRequested = GeometryRequested(o),
                           .regeneratePaths = report.regeneratePaths,
-                          .sampler = o.sampler,
-                          .lightSampling = o.lightSampling,
+                          .sampler = SamplerName(o.sampler),
+                          .lightSampling = LightSamplingName(o.lightSampling),
                           .device = deviceNames,
                           .interrupted = gInterrupted.load(),
                           .devices = report.devices,
                           .schedule = report.schedule,
                           .chunkSpp = report.chunkSpp};
-        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats), o.sampler == "independent");
+        WriteOutputs(plan, film, ExrMetadataFor(run, film, stats),
+                     o.sampler == gpu::kSamplerIndependent);
         if (!plan.stats.empty()) {
             if (!stats.stageBytes.empty()) {
                 // The wavefront's rooflines need the device's bandwidth: measured once a run.

@@ -13,7 +13,14 @@
 
 namespace aperture {
 
-/// --integrator-impl, --devices, --material-sort, --deterministic and --chunk-spp.
+/// "auto", or the placement --geometry asked for.
+std::string GeometryRequested(const RenderOptions& o);
+
+}  // namespace aperture
+
+namespace aperture {
+
+/// --renderer, --devices, --material-sort, --deterministic and --chunk-spp.
 IntegratorConfig IntegratorConfigFor(const RenderOptions& o);
 
 /// The options with the scene's DEPTH (2015 on) as the max depth where --max-depth was not

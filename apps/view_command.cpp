@@ -9,7 +9,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "apps/flag_checks.h"
 #include "apps/render_setup.h"
 #include "apps/scene_input.h"
 #include "apps/stats_file.h"
@@ -69,8 +68,7 @@ public:
           width_(width),
           height_(height),
           presenter_(glfw, window, ctx.Info().name),
-          estimator_(o.render.integrator == "direct" ? gpu::kIntegratorDirect
-                                                     : gpu::kIntegratorPath),
+          estimator_(o.render.integrator),
           exposure_(o.exposure),
           player_(ParseScript(o.script)),
           nextSeed_(o.render.seed),
@@ -242,9 +240,10 @@ private:
     // the command line, so the view never runs a variant with a flag silently dropped).
     void SwitchIntegrator() {
         RenderOptions next = flags_;
-        next.integratorImpl = flags_.integratorImpl == "wavefront" ? "megakernel" : "wavefront";
+        next.renderer =
+            flags_.renderer == Renderer::Wavefront ? Renderer::Megakernel : Renderer::Wavefront;
         try {
-            CheckFlagCombinations(next);
+            CheckRenderOptions(next);
         } catch (const UsageError& e) {
             Warning(std::string("view: W: ") + e.what());
             return;
@@ -252,7 +251,7 @@ private:
         flags_ = next;
         integrator_.reset();
         SelectFrame(frame_);
-        Info("view: integrator " + flags_.integratorImpl);
+        Info(std::string("view: renderer ") + ChoiceName(kRendererChoices, flags_.renderer));
     }
 
     void RunStep(const ScriptStep& s) {
@@ -289,9 +288,7 @@ private:
         }
     }
 
-    std::string IntegratorName() const {
-        return estimator_ == gpu::kIntegratorDirect ? "direct" : "path";
-    }
+    std::string IntegratorName() const { return ChoiceName(kIntegratorChoices, estimator_); }
 
     void Save(const std::string& path) {
         const FilmSums& film = acc_.Sums();
@@ -302,7 +299,7 @@ private:
                         .width = width_,
                         .height = height_,
                         .seed = firstSeed_,
-                        .maxDepth = o_.render.maxDepth,
+                        .maxDepth = o_.render.maxDepth.value_or(kDefaultMaxDepth),
                         .integrator = IntegratorName(),
                         .device = ctx_.Info().name};
             RenderStats stats;
@@ -312,7 +309,7 @@ private:
                     integrator_->Report(lastSettings_, camera_->Basis(dof_), stats);
                 run.kernel = report.kernel;
                 run.geometry = GeometryPlacementName(report.geometry);
-                run.geometryRequested = flags_.geometry;
+                run.geometryRequested = GeometryRequested(flags_);
                 run.regeneratePaths = report.regeneratePaths;
             }
             ExrMetadata metadata = ExrMetadataFor(run, film, stats);
@@ -361,8 +358,8 @@ private:
             "aperture view - %s - %lld spp - %.2f M samples/s - %s - frame %d/%d - DOF %s - "
             "exposure %+.1f",
             scene_.path.c_str(), (long long)acc_.Spp(), rate * 1e-6,
-            (IntegratorName() + " " + flags_.integratorImpl).c_str(), frame_,
-            int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
+            (IntegratorName() + " " + ChoiceName(kRendererChoices, flags_.renderer)).c_str(),
+            frame_, int(scene_.camera.frames.size()), dof_ ? "on" : "off", exposure_);
         std::string text = title;
         if (nonFinite_ > 0)
             text += " - " + std::to_string(nonFinite_) + " non-finite samples dropped";
@@ -373,7 +370,7 @@ private:
     }
 
     const ViewOptions& o_;
-    RenderOptions flags_;  // o_.render, with --integrator-impl as the W key last left it
+    RenderOptions flags_;  // o_.render, with --renderer as the W key last left it
     const Scene& scene_;
     vk::Context& ctx_;
     const GlfwApi& glfw_;
@@ -502,18 +499,15 @@ int RunView(const ViewOptions& given) {
 }
 
 int ViewMain(const std::vector<std::string>& args) {
-    for (const std::string& a : args) {
-        if (a == "-h" || a == "--help") {
-            std::fputs(kViewUsage, stdout);
-            return 0;
-        }
+    if (WantsHelp(args)) {
+        std::fputs(ViewUsage().c_str(), stdout);
+        return 0;
     }
     ViewOptions options;
     try {
         options = ParseViewOptions(args);
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "aperture: error: %s\n%s", e.what(), kViewUsage);
-        return 2;
+        return ReportUsageError("view", e);
     }
     return RunView(options);
 }

@@ -1,6 +1,5 @@
-// Command-line options of `aperture view`: the render flags it shares with `aperture render`
-// are parsed by ParseRenderOptions (same checks, same meaning, flag_checks.h), the viewer's own
-// first.
+// Command-line options of `aperture view`: its own table, then the render options it shares
+// with `aperture render` (the same rows, checks and meaning: render_options.cpp).
 #pragma once
 
 #include <cstdint>
@@ -23,6 +22,7 @@ struct ViewOptions {
 /// Throws UsageError for a bad or render-only flag (-o, --time-limit, --stats).
 ViewOptions ParseViewOptions(const std::vector<std::string>& args);
 
-extern const char* const kViewUsage;
+/// `aperture view --help`, from the tables.
+std::string ViewUsage();
 
 }  // namespace aperture::viewer

@@ -16,7 +16,7 @@ TEST(ViewOptions, OwnFlagsAndSharedRenderFlags) {
     EXPECT_EQ(o.batchSpp, 4);
     EXPECT_EQ(o.script, "wait-spp 16; quit");
     EXPECT_EQ(*o.render.width, 64);
-    EXPECT_EQ(o.render.integrator, "direct");
+    EXPECT_EQ(o.render.integrator, gpu::kIntegratorDirect);
     EXPECT_FALSE(o.dof);
     EXPECT_EQ(o.savePrefix, "out/v");
 }
@@ -33,20 +33,21 @@ TEST(ViewOptions, RejectsRenderOnlyAndBadFlags) {
     }
 }
 
-// The view shares render's flag checks (flag_checks.h): the variant flags work where the
-// integrator supports them, else the same error naming both flags; --devices is render's only.
+// The view shares render's option table and checks (render_options.cpp): the variant flags work
+// where the integrator supports them, else the same error naming both flags; --devices is render's
+// only.
 TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
     using Args = std::vector<std::string>;
     const ViewOptions w = ParseViewOptions({"s.txt", "--integrator-impl", "wavefront",
                                             "--compaction", "scan", "--material-sort", "bin"});
-    EXPECT_EQ(w.render.integratorImpl, "wavefront");
-    EXPECT_EQ(*w.render.compaction, "scan");
-    EXPECT_EQ(w.render.materialSort, "bin");
+    EXPECT_EQ(w.render.renderer, Renderer::Wavefront);
+    EXPECT_EQ(*w.render.compaction, gpu::kCompactionScan);
+    EXPECT_EQ(w.render.materialSort, gpu::kMaterialSortBin);
     const ViewOptions m = ParseViewOptions({"s.txt", "--kernel", "generic", "--geometry", "uniform",
                                             "--regenerate", "on", "--motion-blur", "--dry-run"});
-    EXPECT_EQ(m.render.kernel, "generic");
-    EXPECT_EQ(m.render.geometry, "uniform");
-    EXPECT_EQ(m.render.regenerate, "on");
+    EXPECT_EQ(m.render.kernel, KernelChoice::Generic);
+    EXPECT_EQ(m.render.geometry, GeometryPlacement::Uniform);
+    EXPECT_EQ(m.render.regenerate, RegenerateChoice::On);
     EXPECT_TRUE(m.render.motionBlur);
     EXPECT_TRUE(m.render.dryRun);
 
@@ -59,22 +60,24 @@ TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
         return "";
     };
     EXPECT_EQ(error({"s.txt", "--compaction", "atomic"}),
-              "--compaction atomic does not work with --integrator-impl megakernel (the default): "
+              "--compaction atomic does not work with --renderer megakernel (the default): "
               "the megakernel "
               "integrator does not support it");
     EXPECT_EQ(error({"s.txt", "--integrator-impl", "wavefront", "--regenerate", "on"}),
-              "--regenerate on does not work with --integrator-impl wavefront: the wavefront "
+              "--regenerate on does not work with --renderer wavefront: the wavefront "
               "integrator does not "
               "support it");
     EXPECT_EQ(error({"s.txt", "--material-sort", "bin"}),
-              "--material-sort bin does not work with --integrator-impl megakernel (the default): "
+              "--material-sort bin does not work with --renderer megakernel (the default): "
               "the megakernel "
               "integrator does not support it");
-    EXPECT_EQ(error({"s.txt", "--devices", "0,0"}),
-              "--devices does not work with aperture view: it renders on the device it presents on "
-              "(--device)");
+    EXPECT_EQ(
+        error({"s.txt", "--devices", "0,0"}),
+        "--devices is an option of aperture render; aperture view renders on the one device it "
+        "presents on (--device)");
     EXPECT_EQ(error({"s.txt", "--deterministic"}),
-              "--deterministic needs --devices (a one-device render is always deterministic)");
+              "--deterministic is an option of aperture render; aperture view renders on the one "
+              "device it presents on (--device)");
 }
 
 }  // namespace

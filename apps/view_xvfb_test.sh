@@ -94,13 +94,13 @@ echo "== the W key: the viewer switches to the wavefront through the integrator 
 "$aperture" view "$scene" --res ${size}x${size} --spp 16 --batch-spp 4 \
   --script "key w; wait-spp 16; save $work/wavefront.exr; quit" 2>"$work/wavefront.log" ||
   fail "the viewer with the W key exited with status $?"
-grep -q "view: integrator wavefront" "$work/wavefront.log" || fail "W did not switch: $(cat "$work/wavefront.log")"
+grep -q "view: renderer wavefront" "$work/wavefront.log" || fail "W did not switch: $(cat "$work/wavefront.log")"
 "$compare" "$work/wavefront.exr" "$work/render.exr" --out-dir "$work/cmp" ||
   fail "the viewer's wavefront image is not statistically equal to aperture render's"
 # W is refused, with a warning naming both flags, where the other flags need the megakernel.
 "$aperture" view "$scene" --res 16x16 --spp 1 --regenerate on \
   --script "key w; wait-spp 1; quit" 2>"$work/refused.log" || fail "the refused W ended the viewer"
-grep -q "W: --regenerate on does not work with --integrator-impl wavefront" "$work/refused.log" ||
+grep -q "W: --regenerate on does not work with --renderer wavefront" "$work/refused.log" ||
   fail "W with --regenerate on: $(cat "$work/refused.log")"
 
 echo "== the window's pixels"

@@ -20,11 +20,6 @@ IntegratorSupport SupportOf(IntegratorKind kind) {
     throw std::invalid_argument("unknown integrator kind");
 }
 
-std::string UnsupportedSetting(IntegratorKind kind, const RenderSettings& settings, bool sceneMoves,
-                               uint32_t materialSort) {
-    return UnsupportedSetting(kind, SupportOf(kind), settings, sceneMoves, materialSort);
-}
-
 std::unique_ptr<Integrator> MakeIntegrator(const IntegratorConfig& config,
                                            const std::vector<vk::Context*>& contexts,
                                            const GpuSceneData& scene) {
@@ -34,10 +29,6 @@ std::unique_ptr<Integrator> MakeIntegrator(const IntegratorConfig& config,
         throw std::invalid_argument(std::string("the ") + IntegratorKindName(config.kind) +
                                     " integrator renders on one device");
     }
-    const std::string unsupported =
-        UnsupportedSetting(config.kind, RenderSettings{}, scene.HasMotion(), config.materialSort);
-    if (!unsupported.empty())
-        throw std::invalid_argument(unsupported);
     switch (config.kind) {
         case IntegratorKind::Megakernel:
             return MakeMegakernelIntegrator(*contexts[0], scene);

@@ -22,14 +22,9 @@ struct IntegratorConfig {
 /// The table of `kind` (each integrator's own, in its *_integrator.cpp).
 IntegratorSupport SupportOf(IntegratorKind kind);
 
-/// UnsupportedSetting of integrator.h with the table of `kind`.
-std::string UnsupportedSetting(IntegratorKind kind, const RenderSettings& settings, bool sceneMoves,
-                               uint32_t materialSort = 0);
-
 /// Uploads `scene` for `config.kind`: Megakernel and Wavefront use contexts[0] (and want exactly
-/// one), MultiDevice all of them, which must outlive the integrator. Throws
-/// std::invalid_argument when the scene moves and the kind has no motion blur, or for a material
-/// sort it does not honour.
+/// one), MultiDevice all of them, which must outlive the integrator. What the settings ask of
+/// it is checked before (SupportOf by the options table, apps/render_options.cpp).
 std::unique_ptr<Integrator> MakeIntegrator(const IntegratorConfig& config,
                                            const std::vector<vk::Context*>& contexts,
                                            const GpuSceneData& scene);

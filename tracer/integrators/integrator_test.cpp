@@ -1,6 +1,6 @@
-// The integrator interface: each integrator's table of what it supports, the checks that keep
-// a setting it lacks from being ignored, and one render of each through the interface on the
-// default device (lavapipe in CI), tiny, against the integrator used directly.
+// The integrator interface: each integrator's table of what it supports and one render of each
+// through the interface on the default device (lavapipe in CI), tiny, against the integrator used
+// directly.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -43,26 +43,9 @@ TEST(IntegratorSupport, EachIntegratorsTable) {
     EXPECT_EQ(d.compaction, m.compaction);
 }
 
-TEST(IntegratorSupport, UnsupportedSettingNamesIt) {
-    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront, RenderSettings{}, false), "");
-    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront,
-                                 RenderSettings{.kernel = KernelChoice::Baked,
-                                                .geometry = GeometryPlacement::Shared},
-                                 true),
-              "");
-    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Wavefront,
-                                 RenderSettings{.regenerate = RegenerateChoice::On}, false),
-              "path regeneration on is not supported by the wavefront integrator");
-    EXPECT_EQ(UnsupportedSetting(IntegratorKind::Megakernel, RenderSettings{}, false, 1),
-              "the material sort is not supported by the megakernel integrator");
-    EXPECT_EQ(UnsupportedSetting(
-                  IntegratorKind::Megakernel,
-                  RenderSettings{.kernel = KernelChoice::Baked, .regenerate = RegenerateChoice::On},
-                  true),
-              "");
-}
-
-TEST(MakeIntegrator, RefusesWhatTheKindLacks) {
+// What the settings ask of an integrator is the options table's check (apps/render_options.cpp,
+// tested in render_option_checks_test.cpp); the factory checks only the devices it is given.
+TEST(MakeIntegrator, TakesMotionAndRefusesTheWrongDeviceCount) {
     vk::Context& ctx = vk::DefaultContext();
     const Scene scene = TwoFrameScene();
     const GpuSceneData moving = BuildGpuScene(scene, 0, MotionBlur::Always);
@@ -70,18 +53,9 @@ TEST(MakeIntegrator, RefusesWhatTheKindLacks) {
     EXPECT_NO_THROW(
         MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx}, moving));  // it blurs too
     const GpuSceneData still = BuildGpuScene(scene, 0);
-    EXPECT_THROW(
-        MakeIntegrator({.kind = IntegratorKind::Megakernel, .materialSort = 1}, {&ctx}, still),
-        std::invalid_argument);
     EXPECT_THROW(MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx, &ctx}, still),
                  std::invalid_argument);
     EXPECT_THROW(MakeIntegrator({}, {}, still), std::invalid_argument);
-    const auto wavefront = MakeIntegrator({.kind = IntegratorKind::Wavefront}, {&ctx}, still);
-    RenderStats stats;
-    EXPECT_THROW(
-        wavefront->Render({.width = 8, .height = 8, .regenerate = RegenerateChoice::On},
-                          ComputeCameraBasis(scene.camera, 0, 8, 8), nullptr, nullptr, &stats),
-        std::invalid_argument);
 }
 
 // Through the interface, the film is bit for bit what the integrator renders on its own.

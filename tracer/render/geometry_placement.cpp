@@ -6,24 +6,14 @@
 namespace aperture {
 
 const char* GeometryPlacementName(GeometryPlacement placement) {
-    switch (placement) {
-        case GeometryPlacement::Storage:
-            return "storage";
-        case GeometryPlacement::Uniform:
-            return "uniform";
-        case GeometryPlacement::Shared:
-            return "shared";
-    }
-    return "?";
+    return ChoiceName(kGeometryPlacementChoices, placement);
 }
 
 GeometryPlacement ParseGeometryPlacement(const std::string& text) {
-    for (GeometryPlacement p :
-         {GeometryPlacement::Storage, GeometryPlacement::Uniform, GeometryPlacement::Shared}) {
-        if (text == GeometryPlacementName(p))
-            return p;
-    }
-    throw std::invalid_argument("expected storage, uniform or shared, got '" + text + "'");
+    if (const auto p = FindChoice(kGeometryPlacementChoices, text))
+        return *p;
+    throw std::invalid_argument("expected " + JoinChoiceNames(kGeometryPlacementChoices) +
+                                ", got '" + text + "'");
 }
 
 GeometryPlacement AutoPlacement(VkPhysicalDeviceType type, size_t shapes, size_t materials,

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "shaders/shared/gpu_types.h"
+#include "tracer/util/named_choice.h"
 
 namespace aperture {
 
@@ -21,7 +22,13 @@ enum class GeometryPlacement : uint32_t {
     Shared = gpu::kPlacementShared,
 };
 
-/// "storage", "uniform", "shared"; ParseGeometryPlacement throws std::invalid_argument.
+inline constexpr std::array<NamedChoice<GeometryPlacement>, 3> kGeometryPlacementChoices = {{
+    {"storage", GeometryPlacement::Storage},
+    {"uniform", GeometryPlacement::Uniform},
+    {"shared", GeometryPlacement::Shared},
+}};
+
+/// The names of kGeometryPlacementChoices; ParseGeometryPlacement throws std::invalid_argument.
 const char* GeometryPlacementName(GeometryPlacement placement);
 GeometryPlacement ParseGeometryPlacement(const std::string& text);
 

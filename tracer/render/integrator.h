@@ -2,9 +2,10 @@
 // several devices, each in its own folder under tracer/integrators/. `aperture render` and
 // `aperture view` make one with MakeIntegrator (tracer/integrators/integrator_factory.h, the one
 // place that knows all three) and check their flags against its IntegratorSupport before any
-// work starts, so a setting an integrator does not honour is an error naming it, never silently
-// ignored. Each integrator's table of what it supports sits in its own *_integrator.cpp:
-// teaching an integrator a feature is one line there.
+// work starts (the options table, apps/render_options.cpp, is that one check), so a setting an
+// integrator does not honour is an error naming it, never silently ignored. Each integrator's table
+// of what it supports sits in its own *_integrator.cpp: teaching an integrator a feature is one
+// line there.
 #pragma once
 
 #include <atomic>
@@ -45,17 +46,11 @@ struct IntegratorSupport {
     bool regenerate = false;         // RenderSettings::regenerate (--regenerate)
     bool compaction = false;         // RenderSettings::compaction (--compaction)
     bool materialSort = false;       // IntegratorConfig::materialSort (--material-sort)
+    bool pathSlots = false;          // RenderSettings::wavefrontPaths (--path-slots)
     bool motionBlur = false;         // a GpuSceneData with motion (--motion-blur)
     bool sampler = false;            // RenderSettings::sampler (--sampler)
     bool lightSampling = false;      // RenderSettings::lightSampling (--light-sampling)
 };
-
-/// The first setting in `settings` or `scene` that an integrator of `kind` with the table
-/// `support` does not honour, as "motion blur is not supported by the wavefront integrator";
-/// empty when there is none.
-std::string UnsupportedSetting(IntegratorKind kind, const IntegratorSupport& support,
-                               const RenderSettings& settings, bool sceneMoves,
-                               uint32_t materialSort = 0);
 
 /// What a render ran, for the log, the stats file and the EXR header.
 struct IntegratorReport {

@@ -22,47 +22,25 @@ std::string KernelFeatures::Name() const {
 }
 
 const char* KernelChoiceName(KernelChoice choice) {
-    switch (choice) {
-        case KernelChoice::Auto:
-            return "auto";
-        case KernelChoice::Generic:
-            return "generic";
-        case KernelChoice::Specialized:
-            return "specialized";
-        case KernelChoice::Baked:
-            return "baked";
-    }
-    return "?";
+    return ChoiceName(kKernelChoices, choice);
 }
 
 KernelChoice ParseKernelChoice(const std::string& text) {
-    for (KernelChoice c : {KernelChoice::Auto, KernelChoice::Generic, KernelChoice::Specialized,
-                           KernelChoice::Baked}) {
-        if (text == KernelChoiceName(c))
-            return c;
-    }
-    throw std::invalid_argument("expected auto, generic, specialized or baked, got '" + text + "'");
+    if (const auto c = FindChoice(kKernelChoices, text))
+        return *c;
+    throw std::invalid_argument("expected " + JoinChoiceNames(kKernelChoices) + ", got '" + text +
+                                "'");
 }
 
 const char* RegenerateChoiceName(RegenerateChoice choice) {
-    switch (choice) {
-        case RegenerateChoice::Auto:
-            return "auto";
-        case RegenerateChoice::On:
-            return "on";
-        case RegenerateChoice::Off:
-            return "off";
-    }
-    return "?";
+    return ChoiceName(kRegenerateChoices, choice);
 }
 
 RegenerateChoice ParseRegenerateChoice(const std::string& text) {
-    for (RegenerateChoice c :
-         {RegenerateChoice::Auto, RegenerateChoice::On, RegenerateChoice::Off}) {
-        if (text == RegenerateChoiceName(c))
-            return c;
-    }
-    throw std::invalid_argument("expected auto, on or off, got '" + text + "'");
+    if (const auto c = FindChoice(kRegenerateChoices, text))
+        return *c;
+    throw std::invalid_argument("expected " + JoinChoiceNames(kRegenerateChoices) + ", got '" +
+                                text + "'");
 }
 
 bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth) {

@@ -11,6 +11,7 @@
 #include "shaders/shared/spec_constants.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/geometry_placement.h"
+#include "tracer/util/named_choice.h"
 
 namespace aperture {
 
@@ -38,7 +39,14 @@ struct KernelFeatures {
 /// the buffers. Auto: baked when the scene allows it, else specialized.
 enum class KernelChoice { Auto, Generic, Specialized, Baked };
 
-/// "auto", "generic", "specialized", "baked"; ParseKernelChoice throws std::invalid_argument.
+inline constexpr std::array<NamedChoice<KernelChoice>, 4> kKernelChoices = {{
+    {"auto", KernelChoice::Auto},
+    {"generic", KernelChoice::Generic},
+    {"specialized", KernelChoice::Specialized},
+    {"baked", KernelChoice::Baked},
+}};
+
+/// The names of kKernelChoices; ParseKernelChoice throws std::invalid_argument.
 const char* KernelChoiceName(KernelChoice choice);
 KernelChoice ParseKernelChoice(const std::string& text);
 
@@ -51,7 +59,13 @@ KernelChoice ParseKernelChoice(const std::string& text);
 /// every iteration (bench/NOTES.md).
 enum class RegenerateChoice { Auto, On, Off };
 
-/// "auto", "on", "off"; ParseRegenerateChoice throws std::invalid_argument.
+inline constexpr std::array<NamedChoice<RegenerateChoice>, 3> kRegenerateChoices = {{
+    {"auto", RegenerateChoice::Auto},
+    {"on", RegenerateChoice::On},
+    {"off", RegenerateChoice::Off},
+}};
+
+/// The names of kRegenerateChoices; ParseRegenerateChoice throws std::invalid_argument.
 const char* RegenerateChoiceName(RegenerateChoice choice);
 RegenerateChoice ParseRegenerateChoice(const std::string& text);
 

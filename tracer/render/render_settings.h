@@ -4,13 +4,22 @@
 // choices each one honours.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 
 #include "shaders/shared/gpu_types.h"
 #include "tracer/render/geometry_placement.h"
 #include "tracer/render/kernel_features.h"
+#include "tracer/util/named_choice.h"
 
 namespace aperture {
+
+/// The estimator (--integrator): gpu::kIntegrator*.
+inline constexpr std::array<NamedChoice<uint32_t>, 2> kIntegratorChoices = {{
+    {"path", gpu::kIntegratorPath},
+    {"direct", gpu::kIntegratorDirect},
+}};
 
 struct RenderSettings {
     int width = 0;
@@ -25,8 +34,8 @@ struct RenderSettings {
     double targetBatchSeconds = 0.2;             // each submit stays well under a second
     uint32_t injectNanEvery = 0;                 // tests only: make every n-th sample index NaN
     // Wavefront integrator only (tracer/integrators/wavefront/: wavefront_tracer.h, wf_types.h):
-    uint32_t compaction = 2;      // gpu::kCompaction* (wf_types.h): 0 none, 1 atomic,
-                                  // 2 subgroup, 3 scan; the CLI's default: DefaultCompaction
+    // gpu::kCompaction* (wavefront_choices.h); unset: DefaultCompaction of the device.
+    std::optional<uint32_t> compaction;
     uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = DefaultPathSlots of the device
     KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
     // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that

@@ -8,37 +8,31 @@
 
 namespace aperture {
 
+namespace {
+
+template <size_t N>
+uint32_t ParseNamed(const std::array<NamedChoice<uint32_t>, N>& choices, const std::string& name) {
+    if (const std::optional<uint32_t> v = FindChoice(choices, name))
+        return *v;
+    throw std::invalid_argument("expected " + JoinChoiceNames(choices) + ", got '" + name + "'");
+}
+
+}  // namespace
+
 uint32_t ParseSampler(const std::string& name) {
-    if (name == "independent")
-        return gpu::kSamplerIndependent;
-    if (name == "stratified")
-        return gpu::kSamplerStratified;
-    if (name == "sobol")
-        return gpu::kSamplerSobol;
-    throw std::invalid_argument("expected independent, stratified or sobol, got '" + name + "'");
+    return ParseNamed(kSamplerChoices, name);
 }
 
 const char* SamplerName(uint32_t sampler) {
-    switch (sampler) {
-        case gpu::kSamplerStratified:
-            return "stratified";
-        case gpu::kSamplerSobol:
-            return "sobol";
-        default:
-            return "independent";
-    }
+    return ChoiceName(kSamplerChoices, sampler);
 }
 
 uint32_t ParseLightSampling(const std::string& name) {
-    if (name == "area")
-        return gpu::kLightSamplingArea;
-    if (name == "solid-angle")
-        return gpu::kLightSamplingSolidAngle;
-    throw std::invalid_argument("expected area or solid-angle, got '" + name + "'");
+    return ParseNamed(kLightSamplingChoices, name);
 }
 
 const char* LightSamplingName(uint32_t lightSampling) {
-    return lightSampling == gpu::kLightSamplingSolidAngle ? "solid-angle" : "area";
+    return ChoiceName(kLightSamplingChoices, lightSampling);
 }
 
 uint32_t StrataAlongX(uint64_t n) {

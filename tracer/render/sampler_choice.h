@@ -8,15 +8,25 @@
 #include <string>
 
 #include "tracer/render/render_settings.h"
+#include "tracer/util/named_choice.h"
 
 namespace aperture {
 
-/// "independent", "stratified", "sobol" -> gpu::kSampler*; else std::invalid_argument
-/// listing the choices.
+inline constexpr std::array<NamedChoice<uint32_t>, 3> kSamplerChoices = {{
+    {"independent", gpu::kSamplerIndependent},
+    {"stratified", gpu::kSamplerStratified},
+    {"sobol", gpu::kSamplerSobol},
+}};
+inline constexpr std::array<NamedChoice<uint32_t>, 2> kLightSamplingChoices = {{
+    {"area", gpu::kLightSamplingArea},
+    {"solid-angle", gpu::kLightSamplingSolidAngle},
+}};
+
+/// A name of kSamplerChoices -> gpu::kSampler*; else std::invalid_argument listing them.
 uint32_t ParseSampler(const std::string& name);
 const char* SamplerName(uint32_t sampler);
 
-/// "area", "solid-angle" -> gpu::kLightSampling*; else std::invalid_argument.
+/// A name of kLightSamplingChoices -> gpu::kLightSampling*; else std::invalid_argument.
 uint32_t ParseLightSampling(const std::string& name);
 const char* LightSamplingName(uint32_t lightSampling);
 

@@ -208,6 +208,16 @@ Context& DefaultContext() {
     return *ctx;
 }
 
+std::string LoaderVersion() {
+    InitLoader();
+    uint32_t version = VK_API_VERSION_1_0;
+    if (vkEnumerateInstanceVersion)
+        VK_CHECK(vkEnumerateInstanceVersion(&version));
+    return std::to_string(VK_API_VERSION_MAJOR(version)) + "." +
+           std::to_string(VK_API_VERSION_MINOR(version)) + "." +
+           std::to_string(VK_API_VERSION_PATCH(version));
+}
+
 std::vector<DeviceInfo> ListDevices() {
     VkInstance instance = CreateInstance(false);
     std::vector<DeviceInfo> devices = EnumerateDevices(instance);

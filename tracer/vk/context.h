@@ -92,4 +92,7 @@ Context& DefaultContext();
 /// Every Vulkan device the loader sees, in enumeration order.
 std::vector<DeviceInfo> ListDevices();
 
+/// The loader's instance version as "1.3.239"; throws std::runtime_error without a loader.
+std::string LoaderVersion();
+
 }  // namespace aperture::vk

@@ -36,7 +36,7 @@ def test_a_bad_flag_combination_stops_the_run_before_any_render(aperture_binary,
     seconds = time.monotonic() - start
     assert r.returncode == 1, r.stderr
     assert "variant subgroup, scene sample" in r.stderr, r.stderr
-    assert "--compaction subgroup does not work with --integrator-impl megakernel" in r.stderr, r.stderr
+    assert "--compaction subgroup does not work with --renderer megakernel" in r.stderr, r.stderr
     assert "variant path" not in r.stderr  # the good variant passed its dry run
     # One dry run per scene x variant x budget (seeds share one): the reference, 2 budgets of
     # each variant; the bad variant's two fail, reported once with aperture's error line only.

@@ -10,7 +10,7 @@
 namespace aperture {
 
 // What the wavefront honours. When its kernels learn a megakernel feature, flip its line:
-// the CLI's flag checks (apps/flag_checks.cpp) and the viewer follow this table.
+// the options table's checks (apps/render_options.cpp) and the viewer follow this table.
 IntegratorSupport WavefrontSupport() {
     return {
         .kernelChoice = true,  // the stage kernels are built as the megakernel is
@@ -18,6 +18,7 @@ IntegratorSupport WavefrontSupport() {
         .regenerate = false,  // --regenerate: generate always refills free slots
         .compaction = true,
         .materialSort = true,
+        .pathSlots = true,
         .motionBlur = true,
         .sampler = true,        // the path state keeps the sampler's stream (wf_path_state.glsl)
         .lightSampling = true,  // lib/path_vertex.glsl's, shared
@@ -39,9 +40,6 @@ public:
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop,
                     RenderStats* stats) override {
-        const std::string unsupported = UnsupportedSetting(Kind(), Support(), settings, false);
-        if (!unsupported.empty())
-            throw std::invalid_argument(unsupported);
         return tracer_.Render(settings, camera, progress, stop, stats);
     }
 
@@ -50,7 +48,7 @@ public:
         const KernelVariant variant = tracer_.VariantFor(settings, camera);
         IntegratorReport report{.kernel = "wavefront " + variant.Name(),
                                 .geometry = variant.geometry};
-        report.notes.push_back(DescribeWavefrontStats(settings, stats));
+        report.notes.push_back(DescribeWavefrontStats(tracer_.CompactionFor(settings), stats));
         if (tracer_.MaterialSort() != gpu::kMaterialSortOff) {
             report.notes.push_back(DescribeBinTotals(tracer_.BinTotals()));
         }

@@ -10,34 +10,21 @@
 namespace aperture {
 
 bool ParseCompaction(const std::string& name, uint32_t* compaction) {
-    for (uint32_t c = 0; c < gpu::kCompactionCount; ++c) {
-        if (name == CompactionName(c)) {
-            *compaction = c;
-            return true;
-        }
-    }
-    return false;
+    const auto c = FindChoice(kCompactionChoices, name);
+    if (c)
+        *compaction = *c;
+    return c.has_value();
 }
 
 bool ParseMaterialSort(const std::string& name, uint32_t* sort) {
-    for (uint32_t m = 0; m < gpu::kMaterialSortCount; ++m) {
-        if (name == MaterialSortName(m)) {
-            *sort = m;
-            return true;
-        }
-    }
-    return false;
+    const auto m = FindChoice(kMaterialSortChoices, name);
+    if (m)
+        *sort = *m;
+    return m.has_value();
 }
 
 const char* MaterialSortName(uint32_t sort) {
-    switch (sort) {
-        case gpu::kMaterialSortOff:
-            return "off";
-        case gpu::kMaterialSortBin:
-            return "bin";
-        default:
-            return "?";
-    }
+    return ChoiceName(kMaterialSortChoices, sort);
 }
 
 const char* MaterialBinName(uint32_t bin) {
@@ -47,23 +34,12 @@ const char* MaterialBinName(uint32_t bin) {
 }
 
 const char* CompactionName(uint32_t compaction) {
-    switch (compaction) {
-        case gpu::kCompactionNone:
-            return "none";
-        case gpu::kCompactionAtomic:
-            return "atomic";
-        case gpu::kCompactionSubgroup:
-            return "subgroup";
-        case gpu::kCompactionScan:
-            return "scan";
-        default:
-            return "?";
-    }
+    return ChoiceName(kCompactionChoices, compaction);
 }
 
-std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderStats& stats) {
+std::string DescribeWavefrontStats(uint32_t compaction, const RenderStats& stats) {
     std::string line = "wavefront, ";
-    line += CompactionName(settings.compaction);
+    line += CompactionName(compaction);
     line += " compaction: ";
     char buf[96];
     if (stats.gpuSeconds <= 0.0) {

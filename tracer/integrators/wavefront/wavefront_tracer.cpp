@@ -137,6 +137,10 @@ WavefrontTracer::Pipelines& WavefrontTracer::PipelinesFor(const PipelineKey& key
     return *pipelines_.back().second;
 }
 
+uint32_t WavefrontTracer::CompactionFor(const RenderSettings& s) const {
+    return s.compaction.value_or(DefaultCompaction(ctx_.Info().type));
+}
+
 uint64_t WavefrontTracer::MaxBatchSamples() const {
     // CPU devices keep a batch small (a batch is also the film's checkpoint granularity);
     // GPUs take batches as large as one allocation allows, so that each batch's tail, the
@@ -150,9 +154,10 @@ uint64_t WavefrontTracer::MaxBatchSamples() const {
 FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBasis& camera,
                                         const ProgressFn& progress, const std::atomic<bool>* stop,
                                         RenderStats* stats, FilmCheckpoint& checkpoint) {
+    const uint32_t compaction = CompactionFor(s);
     Pipelines& pipes = PipelinesFor(
-        {.variant = VariantFor(s, camera), .compaction = s.compaction, .sort = materialSort_});
-    const bool compacted = s.compaction != gpu::kCompactionNone;
+        {.variant = VariantFor(s, camera), .compaction = compaction, .sort = materialSort_});
+    const bool compacted = compaction != gpu::kCompactionNone;
     const bool sorted = materialSort_ != gpu::kMaterialSortOff;
     binTotals_.fill(0);
     const uint64_t pixels = uint64_t(s.width) * uint64_t(s.height);
@@ -190,7 +195,7 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
                   .frame = frame,
                   .timer = timer,
                   .pc = pc,
-                  .compaction = s.compaction,
+                  .compaction = compaction,
                   .sorted = sorted};
 
     auto runBatch = [&](int64_t done, int64_t count) {
@@ -283,7 +288,7 @@ FilmSums WavefrontTracer::RenderBatches(const RenderSettings& s, const CameraBas
         local.pathsPerIteration.pop_back();
     }
     const std::array<double, kStages> bytes =
-        WavefrontStageBytes({.compaction = s.compaction,
+        WavefrontStageBytes({.compaction = compaction,
                              .sorted = sorted,
                              .meshes = kernels_.HasMeshes(),
                              .motionBlur = kernels_.HasMotionBlur()},

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/integrators/wavefront/wavefront_choices.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film_sums.h"
@@ -37,7 +38,7 @@ namespace aperture {
 
 class FilmCheckpoint;
 
-/// "none", "atomic", "subgroup", "scan" to gpu::kCompaction*; false for an unknown name.
+/// A name of kCompactionChoices to gpu::kCompaction*; false for an unknown name.
 bool ParseCompaction(const std::string& name, uint32_t* compaction);
 const char* CompactionName(uint32_t compaction);
 
@@ -47,7 +48,7 @@ uint32_t DefaultCompaction(VkPhysicalDeviceType device);
 /// samples either way).
 uint32_t DefaultPathSlots(VkPhysicalDeviceType device);
 
-/// "off", "bin" to gpu::kMaterialSort*; false for an unknown name.
+/// A name of kMaterialSortChoices to gpu::kMaterialSort*; false for an unknown name.
 bool ParseMaterialSort(const std::string& name, uint32_t* sort);
 const char* MaterialSortName(uint32_t sort);
 /// Name of material-sort bin gpu::kWfBin* ("miss", "emitter", "medium", "diffuse", ...).
@@ -55,7 +56,7 @@ const char* MaterialBinName(uint32_t bin);
 
 /// One line for the log: GPU time, each stage's share of it (compaction's among them) and
 /// the paths in flight of the first iterations.
-std::string DescribeWavefrontStats(const RenderSettings& settings, const RenderStats& stats);
+std::string DescribeWavefrontStats(uint32_t compaction, const RenderStats& stats);
 
 /// One line for the log: the share of shaded path vertices per material-sort bin.
 std::string DescribeBinTotals(const std::array<uint64_t, 8>& totals);
@@ -91,6 +92,8 @@ public:
     /// PathTracer::VariantFor, without path regeneration). Throws std::runtime_error when
     /// settings.kernel is Baked and the scene cannot be baked.
     KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
+    /// settings.compaction, else DefaultCompaction of this device.
+    uint32_t CompactionFor(const RenderSettings& settings) const;
 
     /// Same contract as PathTracer::Render; also fills stats->stageSeconds, gpuSeconds and
     /// pathsPerIteration. Throws std::invalid_argument for an unknown compaction.

@@ -31,8 +31,9 @@ layout(std430, binding = kWfBindingSortKeys) buffer SortKeys { uint sortKeys[]; 
 layout(std430, binding = kWfBindingSorted) buffer SortedQueue { uint sortedQueue[]; };
 
 // kCompaction*: how the queue of live paths is rebuilt after shade. Without compaction there
-// is no queue: every kernel runs over all slots.
-layout(constant_id = kSpecCompaction) const uint kCompaction = kCompactionSubgroup;
+// is no queue: every kernel runs over all slots. The host always sets it (the default belongs
+// to DefaultCompaction, wavefront_tracer.cpp), so the value here is only GLSL's syntax.
+layout(constant_id = kSpecCompaction) const uint kCompaction = kCompactionNone;
 const bool kNoCompaction = kCompaction == kCompactionNone;
 // kMaterialSort*: with the sort, shade reads sortedQueue (wf_sort.comp).
 layout(constant_id = kSpecMaterialSort) const uint kMaterialSort = kMaterialSortOff;

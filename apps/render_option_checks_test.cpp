@@ -1,11 +1,14 @@
 // Every combination of an integrator-selecting flag with a variant flag: it parses, or it is a
 // usage error naming both flags. The expected table is written out here, not read from
 // IntegratorSupport, so teaching an integrator a feature changes this test on purpose.
-#include "apps/flag_checks.h"
-
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
+
+#include "apps/options.h"
+#include "tracer/integrators/wavefront/wavefront_tracer.h"
+#include "tracer/render/sampler_choice.h"
 
 namespace aperture {
 namespace {
@@ -35,20 +38,20 @@ struct Selector {
 
 const std::vector<Selector>& Selectors() {
     static const std::vector<Selector> selectors = {
-        {{}, "--integrator-impl megakernel (the default)", IntegratorKind::Megakernel},
+        {{}, "--renderer megakernel (the default)", IntegratorKind::Megakernel},
         {{"--integrator-impl", "megakernel"},
-         "--integrator-impl megakernel (the default)",
+         "--renderer megakernel (the default)",
          IntegratorKind::Megakernel},
-        {{"--integrator-impl", "wavefront"},
-         "--integrator-impl wavefront",
-         IntegratorKind::Wavefront},
+        {{"--integrator-impl", "wavefront"}, "--renderer wavefront", IntegratorKind::Wavefront},
+        {{"--renderer", "wavefront"}, "--renderer wavefront", IntegratorKind::Wavefront},
         {{"--devices", "0,0"}, "--devices", IntegratorKind::MultiDevice},
     };
     return selectors;
 }
 
 // Variant flags with a value that asks for something, and which kinds accept them:
-// M megakernel, W wavefront, D multi-device (IntegratorSupport in tracer/render/*_integrator.cpp).
+// M megakernel, W wavefront, D multi-device (IntegratorSupport in
+// tracer/integrators/*/*_integrator.cpp).
 const std::vector<std::pair<Args, std::string>>& Variants() {
     static const std::vector<std::pair<Args, std::string>> variants = {
         {{"--kernel", "generic"}, "MWD"},    {{"--kernel", "specialized"}, "MWD"},
@@ -101,7 +104,7 @@ TEST(FlagChecks, DefaultValuesAskForNothingAndWorkEverywhere) {
 TEST(FlagChecks, FlagsThatOnlyWorkTogether) {
     const std::map<Args, std::string> errors = {
         {{"--integrator-impl", "wavefront", "--devices", "0,1"},
-         "--devices does not work with --integrator-impl wavefront: only the megakernel renders on "
+         "--devices does not work with --renderer wavefront: only the megakernel renders on "
          "several devices"},
         {{"--integrator-impl", "wavefront", "--compaction", "none", "--material-sort", "bin"},
          "--material-sort bin does not work with --compaction none: it sorts the queue of live "
@@ -133,6 +136,52 @@ TEST(FlagChecks, DryRunParsesWithEveryIntegrator) {
         EXPECT_TRUE(ParseRenderOptions(Join({"s.txt", "--dry-run"}, s.args)).dryRun);
     }
     EXPECT_FALSE(ParseRenderOptions({"s.txt"}).dryRun);
+}
+
+// Each option is written once, in the table: the usage text lists every flag, every choice's
+// names and its default from it; --dry-run parses every name to the value the shaders take.
+TEST(RenderOptionTable, UsageDryRunAndShaderValuesAgree) {
+    const std::string usage = RenderUsage();
+    RenderOptions unused;
+    for (const Option& o : RenderOptionTable(unused))
+        EXPECT_NE(usage.find(o.flag + (o.metavar.empty() ? "" : " " + o.metavar)),
+                  std::string::npos)
+            << o.flag;
+    const auto checkChoices = [&](const auto& choices, const std::string& flag, const Args& with,
+                                  auto field, uint32_t count) {
+        std::set<uint32_t> seen;
+        EXPECT_NE(usage.find("choices: " + JoinChoiceNames(choices)), std::string::npos) << flag;
+        for (const auto& [name, value] : choices) {
+            const RenderOptions o = ParseRenderOptions(
+                Join(Join({"s.txt", "--dry-run"}, with), {flag, std::string(name)}));
+            EXPECT_EQ(uint32_t(field(o)), uint32_t(value)) << flag << " " << name;
+            EXPECT_LT(uint32_t(value), count) << flag << " " << name;  // a shader constant
+            seen.insert(uint32_t(value));
+        }
+        EXPECT_EQ(seen.size(), choices.size()) << flag << ": two names for one value";
+    };
+    const Args wavefront = {"--renderer", "wavefront"};
+    checkChoices(
+        kCompactionChoices, "--compaction", wavefront,
+        [](const RenderOptions& o) { return *o.compaction; }, gpu::kCompactionCount);
+    checkChoices(
+        kMaterialSortChoices, "--material-sort", wavefront,
+        [](const RenderOptions& o) { return o.materialSort; }, gpu::kMaterialSortCount);
+    checkChoices(
+        kSamplerChoices, "--sampler", {}, [](const RenderOptions& o) { return o.sampler; }, 3u);
+    checkChoices(
+        kLightSamplingChoices, "--light-sampling", {},
+        [](const RenderOptions& o) { return o.lightSampling; }, 2u);
+    checkChoices(
+        kIntegratorChoices, "--integrator", {}, [](const RenderOptions& o) { return o.integrator; },
+        2u);
+    // The device-dependent defaults are DefaultCompaction's, by name.
+    EXPECT_NE(
+        usage.find(std::string("(default: ") +
+                   CompactionName(DefaultCompaction(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU)) +
+                   " on GPUs, " + CompactionName(DefaultCompaction(VK_PHYSICAL_DEVICE_TYPE_CPU)) +
+                   " on CPU devices)"),
+        std::string::npos);
 }
 
 }  // namespace
