@@ -26,6 +26,7 @@ nav:
       - Validation and references: guide/validation.md
       - Numerical robustness: guide/robustness.md
       - Performance variants: guide/performance.md
+      - How to add a variant: guide/add-a-variant.md
       - Measured throughput: guide/measured.md
       - Architecture and layout: guide/architecture.md
       - Tests: guide/tests.md

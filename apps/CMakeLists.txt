@@ -13,7 +13,7 @@ add_library(aperture_app STATIC
   version_command.cpp
   experiment_command.cpp)
 target_include_directories(aperture_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_app PUBLIC aperture_integrators aperture_viewer aperture_converters aperture_validation aperture_util)
+target_link_libraries(aperture_app PUBLIC aperture_renderers aperture_viewer aperture_converters aperture_validation aperture_util)
 # `aperture version`'s commit, rewritten at every build when it changes (cmake/VersionInfoScript.cmake).
 add_custom_target(aperture_version_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -39,6 +39,9 @@ set_target_properties(aperture PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 add_custom_command(TARGET aperture POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/tracer/cli
   COMMAND ${CMAKE_COMMAND} -E create_symlink ../../aperture ${PROJECT_BINARY_DIR}/tracer/cli/aperture)
+# `cmake --install build --prefix P` puts the binary at P/bin/aperture (its libraries are static;
+# `aperture experiment` finds python/ through the source path compiled in, or APERTURE_PYTHON_PATH).
+install(TARGETS aperture RUNTIME DESTINATION bin COMPONENT cli)
 
 # Flag parsing and every flag combination of render and view (no device).
 aperture_add_test(options_tests

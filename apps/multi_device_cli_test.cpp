@@ -97,6 +97,28 @@ TEST_F(MultiDeviceCli, DeterministicBitsAreTheSameOnOneAndTwoDevicesAndStatsList
     EXPECT_EQ(total, 40) << json;
 }
 
+// The scheduler runs either renderer: the wavefront on two devices gives the bits of the same
+// deterministic grid on one.
+TEST_F(MultiDeviceCli, TheWavefrontRunsOnSeveralDevicesToo) {
+    const std::string d = DeviceIndex();
+    const std::string common =
+        "render tiny.txt --quiet --spp 16 --seed 3 --renderer wavefront --deterministic "
+        "--chunk-spp 4 --devices ";
+    const CliRun two = Aperture(common + d + "," + d + " -o two.exr --stats two.json");
+    ASSERT_EQ(two.status, 0) << two.err;
+    const CliRun one = Aperture(common + d + " -o one.exr");
+    ASSERT_EQ(one.status, 0) << one.err;
+    const aperture::ExrImage a = aperture::ReadExr((dir_ / "two.exr").string());
+    const aperture::ExrImage b = aperture::ReadExr((dir_ / "one.exr").string());
+    ASSERT_EQ(a.radiance.rgb.size(), b.radiance.rgb.size());
+    EXPECT_EQ(std::memcmp(a.radiance.rgb.data(), b.radiance.rgb.data(),
+                          a.radiance.rgb.size() * sizeof(float)),
+              0);
+    const std::string json = Read("two.json");
+    EXPECT_NE(json.find("wavefront"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"schedule\": \"deterministic\""), std::string::npos) << json;
+}
+
 TEST_F(MultiDeviceCli, CtrlCStopsEveryDeviceAndWritesTheTrueSpp) {
     const std::string d = DeviceIndex();
     // SIGINT once the first progress line is out (a fixed delay can fall in start-up on a loaded

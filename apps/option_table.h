@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tracer/render/integrator.h"
+#include "tracer/render/renderer.h"
 #include "tracer/util/named_choice.h"
 
 namespace aperture {
@@ -32,7 +32,7 @@ struct Option {
     std::function<void(const std::string& value)> set;  // value is "" for a bare flag
     // For the render options: the renderer's support the option needs when given(), and the
     // option as an error message shows it ("--kernel baked"). Empty: every renderer honours it.
-    bool IntegratorSupport::*needs = nullptr;
+    bool RendererSupport::*needs = nullptr;
     std::function<bool()> given;
     std::function<std::string()> shown;
     bool renderOnly = false;  // render's, not view's (an output, a device list, a stats file)

@@ -10,19 +10,12 @@
 
 #include "apps/option_table.h"
 #include "shaders/shared/gpu_types.h"
-#include "tracer/integrators/wavefront/wavefront_choices.h"
 #include "tracer/render/geometry_placement.h"
 #include "tracer/render/kernel_features.h"
+#include "tracer/render/renderer.h"
+#include "tracer/renderers/wavefront/wavefront_choices.h"
 
 namespace aperture {
-
-/// How paths are scheduled on a device (--renderer): one thread per path, or one kernel per
-/// stage over queues of paths.
-enum class Renderer { Megakernel, Wavefront };
-inline constexpr std::array<NamedChoice<Renderer>, 2> kRendererChoices = {{
-    {"megakernel", Renderer::Megakernel},
-    {"wavefront", Renderer::Wavefront},
-}};
 
 struct RenderOptions {
     std::string scene;
@@ -34,8 +27,8 @@ struct RenderOptions {
     std::optional<int> width, height;            // --res WxH
     std::optional<uint32_t> maxDepth;            // unset: the scene's DEPTH, else kDefaultMaxDepth
     uint32_t integrator = gpu::kIntegratorPath;  // kIntegratorChoices
-    Renderer renderer = Renderer::Megakernel;
-    std::optional<uint32_t> compaction;  // unset: DefaultCompaction of the device
+    RendererKind renderer = RendererKind::Megakernel;  // kRendererChoices
+    std::optional<uint32_t> compaction;                // unset: DefaultCompaction of the device
     uint32_t materialSort = gpu::kMaterialSortOff;
     uint32_t pathSlots = 0;  // 0 = DefaultPathSlots of the device
     KernelChoice kernel = KernelChoice::Auto;
@@ -46,7 +39,7 @@ struct RenderOptions {
     std::optional<int> frame;    // --frame N; default: every camera frame
     bool motionBlur = false;     // --motion-blur: shutter from frame N to N + 1
     std::string device;          // --device INDEX|NAME (or APERTURE_DEVICE)
-    std::string devices;         // --devices all|LIST: several devices (multi_device_render.h)
+    std::string devices;         // --devices all|LIST: several devices (device_scheduler.h)
     bool deterministic = false;  // --deterministic: with --devices, a fixed chunk grid
     int64_t chunkSpp = 0;        // --chunk-spp N: that grid's chunk; 0 = spp / 32
     std::string stats;           // --stats FILE.json
@@ -74,12 +67,8 @@ void CheckRenderOptions(const RenderOptions& o);
 /// `aperture render --help`, from the table.
 std::string RenderUsage();
 
-/// The integrator the options select: the wavefront with --renderer wavefront, else the
-/// megakernel on several devices with --devices, else the megakernel.
-IntegratorKind IntegratorKindFor(const RenderOptions& o);
-
 /// The flag that selects `kind`, as an error message names it: "--renderer wavefront",
-/// "--devices", "--renderer megakernel (the default)".
-std::string IntegratorFlag(IntegratorKind kind);
+/// "--renderer megakernel (the default)".
+std::string RendererFlag(RendererKind kind);
 
 }  // namespace aperture

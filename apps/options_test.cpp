@@ -102,7 +102,7 @@ TEST(RenderOptions, RegenerateFlag) {
               "--regenerate expects auto, on or off, got 'yes'");
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate"}), "--regenerate needs a value (WHEN)");
     EXPECT_EQ(UsageMessage({"s.txt", "--regenerate", "on", "--integrator-impl", "wavefront"}),
-              "--regenerate on does not work with --renderer wavefront: the wavefront integrator "
+              "--regenerate on does not work with --renderer wavefront: the wavefront renderer "
               "does not support it");
 }
 

@@ -9,14 +9,14 @@
 #include "apps/render_setup.h"
 #include "apps/scene_input.h"
 #include "apps/stats_file.h"
-#include "tracer/integrators/integrator_factory.h"
-#include "tracer/integrators/multi_device/multi_device_render.h"
-#include "tracer/integrators/wavefront/bandwidth.h"
 #include "tracer/io/exr_io.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
 #include "tracer/render/sampler_choice.h"
+#include "tracer/renderers/multi_device/device_scheduler.h"
+#include "tracer/renderers/renderer_factory.h"
+#include "tracer/renderers/wavefront/bandwidth.h"
 #include "tracer/scene/emitter_checks.h"
 #include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
@@ -128,8 +128,8 @@ int RunRender(const RenderOptions& given) {
         return 0;
     }
 
-    // --devices: one context per entry, each driving its own PathTracer on its own thread
-    // (multi_device_render.h); otherwise the one --device.
+    // --devices: one context per entry, each driving its own MegakernelRenderer on its own thread
+    // (device_scheduler.h); otherwise the one --device.
     std::vector<std::unique_ptr<vk::Context>> contexts;
     if (!o.devices.empty()) {
         contexts =
@@ -156,7 +156,7 @@ int RunRender(const RenderOptions& given) {
     std::signal(SIGINT, OnInterrupt);
     const int width = o.width.value_or(scene.camera.width);
     const int height = o.height.value_or(scene.camera.height);
-    const IntegratorConfig config = IntegratorConfigFor(o);
+    const RendererConfig config = RendererConfigFor(o);
     double bandwidth = 0.0;  // the first device's, for --stats' rooflines (once a run)
     for (size_t i = 0; i < plans.size(); ++i) {
         const FramePlan& plan = plans[i];
@@ -167,8 +167,8 @@ int RunRender(const RenderOptions& given) {
             std::fprintf(stderr, "%s\n", w.c_str());
         const RenderSettings settings = RenderSettingsFor(o, ctx, gpuScenes[i], width, height,
                                                           o.spp.value_or(scene.camera.iterations));
-        const std::unique_ptr<Integrator> integrator =
-            MakeIntegrator(config, contextList, gpuScenes[i]);
+        const std::unique_ptr<Renderer> integrator =
+            MakeRenderer(config, contextList, gpuScenes[i]);
         if (integrator->Support().geometryPlacement) {
             const std::string notice = GeometryFallbackNotice(o, ctx, gpuScenes[i], settings);
             if (!notice.empty())
@@ -185,7 +185,7 @@ int RunRender(const RenderOptions& given) {
         const FilmSums film =
             integrator->Render(settings, camera, onProgress, &gInterrupted, &stats);
         progress.Done();
-        const IntegratorReport report = integrator->Report(settings, camera, stats);
+        const RenderReport report = integrator->Report(settings, camera, stats);
         for (const std::string& line : report.notes)
             Info(line);
 
@@ -223,7 +223,7 @@ int RunRender(const RenderOptions& given) {
             Warning(std::to_string(stats.nonFiniteSamples) +
                     " non-finite samples were dropped from the film");
         }
-        if (!stats.deviceFault.empty()) {  // the film is PathTracer's last checkpoint
+        if (!stats.deviceFault.empty()) {  // the film is MegakernelRenderer's last checkpoint
             std::fprintf(
                 stderr,
                 "aperture: error: %s\naperture: error: frame %d stopped; wrote the %lld spp "

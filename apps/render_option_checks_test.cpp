@@ -1,14 +1,14 @@
 // Every combination of an integrator-selecting flag with a variant flag: it parses, or it is a
 // usage error naming both flags. The expected table is written out here, not read from
-// IntegratorSupport, so teaching an integrator a feature changes this test on purpose.
+// RendererSupport, so teaching an integrator a feature changes this test on purpose.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <set>
 
 #include "apps/options.h"
-#include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/render/sampler_choice.h"
+#include "tracer/renderers/wavefront/wavefront_renderer.h"
 
 namespace aperture {
 namespace {
@@ -33,45 +33,48 @@ Args Join(Args a, const Args& b) {
 struct Selector {
     Args args;
     std::string flag;  // how errors name it
-    IntegratorKind kind;
+    RendererKind kind;
 };
 
 const std::vector<Selector>& Selectors() {
     static const std::vector<Selector> selectors = {
-        {{}, "--renderer megakernel (the default)", IntegratorKind::Megakernel},
+        {{}, "--renderer megakernel (the default)", RendererKind::Megakernel},
         {{"--integrator-impl", "megakernel"},
          "--renderer megakernel (the default)",
-         IntegratorKind::Megakernel},
-        {{"--integrator-impl", "wavefront"}, "--renderer wavefront", IntegratorKind::Wavefront},
-        {{"--renderer", "wavefront"}, "--renderer wavefront", IntegratorKind::Wavefront},
-        {{"--devices", "0,0"}, "--devices", IntegratorKind::MultiDevice},
+         RendererKind::Megakernel},
+        {{"--integrator-impl", "wavefront"}, "--renderer wavefront", RendererKind::Wavefront},
+        {{"--renderer", "wavefront"}, "--renderer wavefront", RendererKind::Wavefront},
+        // Several devices run the renderer the flags select, with its table.
+        {{"--devices", "0,0"}, "--renderer megakernel (the default)", RendererKind::Megakernel},
+        {{"--devices", "0,0", "--renderer", "wavefront"},
+         "--renderer wavefront",
+         RendererKind::Wavefront},
     };
     return selectors;
 }
 
-// Variant flags with a value that asks for something, and which kinds accept them:
-// M megakernel, W wavefront, D multi-device (IntegratorSupport in
-// tracer/integrators/*/*_integrator.cpp).
+// Variant flags with a value that asks for something, and which renderers accept them:
+// M megakernel, W wavefront (MegakernelSupport, WavefrontSupport in tracer/renderers/).
 const std::vector<std::pair<Args, std::string>>& Variants() {
     static const std::vector<std::pair<Args, std::string>> variants = {
-        {{"--kernel", "generic"}, "MWD"},    {{"--kernel", "specialized"}, "MWD"},
-        {{"--kernel", "baked"}, "MWD"},      {{"--geometry", "storage"}, "MWD"},
-        {{"--geometry", "uniform"}, "MWD"},  {{"--geometry", "shared"}, "MWD"},
-        {{"--regenerate", "on"}, "MD"},      {{"--regenerate", "off"}, "MD"},
+        {{"--kernel", "generic"}, "MW"},     {{"--kernel", "specialized"}, "MW"},
+        {{"--kernel", "baked"}, "MW"},       {{"--geometry", "storage"}, "MW"},
+        {{"--geometry", "uniform"}, "MW"},   {{"--geometry", "shared"}, "MW"},
+        {{"--regenerate", "on"}, "M"},       {{"--regenerate", "off"}, "M"},
         {{"--compaction", "none"}, "W"},     {{"--compaction", "atomic"}, "W"},
         {{"--compaction", "subgroup"}, "W"}, {{"--compaction", "scan"}, "W"},
         {{"--material-sort", "bin"}, "W"},   {{"--path-slots", "4096"}, "W"},
-        {{"--motion-blur"}, "MWD"},          {{"--sampler", "stratified"}, "MWD"},
-        {{"--sampler", "sobol"}, "MWD"},     {{"--light-sampling", "solid-angle"}, "MWD"},
+        {{"--motion-blur"}, "MW"},           {{"--sampler", "stratified"}, "MW"},
+        {{"--sampler", "sobol"}, "MW"},      {{"--light-sampling", "solid-angle"}, "MW"},
     };
     return variants;
 }
 
-char Letter(IntegratorKind kind) {
-    return kind == IntegratorKind::Megakernel ? 'M' : kind == IntegratorKind::Wavefront ? 'W' : 'D';
+char Letter(RendererKind kind) {
+    return kind == RendererKind::Megakernel ? 'M' : 'W';
 }
 
-TEST(FlagChecks, EveryVariantFlagWithEveryIntegrator) {
+TEST(FlagChecks, EveryVariantFlagWithEveryRenderer) {
     for (const Selector& s : Selectors()) {
         for (const auto& [variant, accepted] : Variants()) {
             const Args args = Join(Join({"s.txt"}, s.args), variant);
@@ -83,7 +86,7 @@ TEST(FlagChecks, EveryVariantFlagWithEveryIntegrator) {
                 EXPECT_EQ(error, "") << ::testing::PrintToString(args);
             } else {
                 EXPECT_EQ(error, shown + " does not work with " + s.flag + ": the " +
-                                     IntegratorKindName(s.kind) + " integrator does not support it")
+                                     RendererKindName(s.kind) + " renderer does not support it")
                     << ::testing::PrintToString(args);
             }
         }
@@ -97,15 +100,12 @@ TEST(FlagChecks, DefaultValuesAskForNothingAndWorkEverywhere) {
                                            "auto", "--material-sort", "off", "--sampler",
                                            "independent", "--light-sampling", "area"});
         EXPECT_EQ(Error(args), "") << ::testing::PrintToString(args);
-        EXPECT_EQ(IntegratorKindFor(ParseRenderOptions(args)), s.kind);
+        EXPECT_EQ(ParseRenderOptions(args).renderer, s.kind);
     }
 }
 
 TEST(FlagChecks, FlagsThatOnlyWorkTogether) {
     const std::map<Args, std::string> errors = {
-        {{"--integrator-impl", "wavefront", "--devices", "0,1"},
-         "--devices does not work with --renderer wavefront: only the megakernel renders on "
-         "several devices"},
         {{"--integrator-impl", "wavefront", "--compaction", "none", "--material-sort", "bin"},
          "--material-sort bin does not work with --compaction none: it sorts the queue of live "
          "paths, which "
@@ -126,12 +126,13 @@ TEST(FlagChecks, FlagsThatOnlyWorkTogether) {
          {Args{"--integrator-impl", "wavefront", "--compaction", "scan", "--material-sort", "bin"},
           Args{"--devices", "0,1", "--deterministic", "--chunk-spp", "4"},
           Args{"--devices", "all", "--kernel", "baked", "--motion-blur"},
+          Args{"--devices", "0,1", "--renderer", "wavefront", "--compaction", "scan"},
           Args{"--integrator-impl", "wavefront", "--integrator", "direct", "--time-limit", "1"}}) {
         EXPECT_EQ(Error(Join({"s.txt"}, ok)), "") << ::testing::PrintToString(ok);
     }
 }
 
-TEST(FlagChecks, DryRunParsesWithEveryIntegrator) {
+TEST(FlagChecks, DryRunParsesWithEveryRenderer) {
     for (const Selector& s : Selectors()) {
         EXPECT_TRUE(ParseRenderOptions(Join({"s.txt", "--dry-run"}, s.args)).dryRun);
     }

@@ -3,9 +3,9 @@
 #include <limits>
 
 #include "apps/options.h"
-#include "tracer/integrators/integrator_factory.h"
-#include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/render/sampler_choice.h"
+#include "tracer/renderers/renderer_factory.h"
+#include "tracer/renderers/wavefront/wavefront_renderer.h"
 #include "tracer/scene/edition.h"
 
 namespace aperture {
@@ -20,7 +20,7 @@ std::function<std::string()> Shown(const std::string& flag,
 }
 
 // An option some renderers lack: given() says whether it asks for anything.
-Option Needs(Option o, bool IntegratorSupport::*support, std::function<bool()> given,
+Option Needs(Option o, bool RendererSupport::*support, std::function<bool()> given,
              std::function<std::string()> shown) {
     o.needs = support;
     o.given = std::move(given);
@@ -45,14 +45,6 @@ struct Rule {
 
 const std::vector<Rule>& Rules() {
     static const std::vector<Rule> rules = {
-        {[](const RenderOptions& o) {
-             return o.renderer == Renderer::Wavefront && !o.devices.empty();
-         },
-         [](const RenderOptions&) {
-             return std::string(
-                 "--devices does not work with --renderer wavefront: only the megakernel "
-                 "renders on several devices");
-         }},
         {[](const RenderOptions& o) {
              return o.materialSort != gpu::kMaterialSortOff && o.compaction == gpu::kCompactionNone;
          },
@@ -178,7 +170,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                 " on GPUs, " +
                 ChoiceName(kCompactionChoices, DefaultCompaction(VK_PHYSICAL_DEVICE_TYPE_CPU)) +
                 " on CPU devices"),
-        &IntegratorSupport::compaction, [&t] { return t.compaction.has_value(); },
+        &RendererSupport::compaction, [&t] { return t.compaction.has_value(); },
         [&t] {
             return "--compaction " + std::string(ChoiceName(kCompactionChoices, *t.compaction));
         }));
@@ -187,7 +179,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "wavefront: bin groups the live paths by material class before\n"
                      "shading (not with --compaction none)",
                      "off"),
-        &IntegratorSupport::materialSort, [&t] { return t.materialSort != gpu::kMaterialSortOff; },
+        &RendererSupport::materialSort, [&t] { return t.materialSort != gpu::kMaterialSortOff; },
         Shown("--material-sort", kMaterialSortChoices, &t.materialSort)));
     table.push_back(Needs(
         IntegerOption(
@@ -198,7 +190,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                 " on GPUs,\n2^" +
                 std::to_string(std::countr_zero(DefaultPathSlots(VK_PHYSICAL_DEVICE_TYPE_CPU))) +
                 " on CPU devices, at most the samples of a batch)"),
-        &IntegratorSupport::pathSlots, [&t] { return t.pathSlots > 0; },
+        &RendererSupport::pathSlots, [&t] { return t.pathSlots > 0; },
         [&t] { return "--path-slots " + std::to_string(t.pathSlots); }));
     table.push_back(Needs(
         ChoiceOption("--kernel", "KIND", kKernelChoices, &t.kernel,
@@ -207,7 +199,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "code), specialized (only what the scene uses), baked (specialized,\n"
                      "with a small mesh-free scene compiled in as constants)",
                      "auto"),
-        &IntegratorSupport::kernelChoice, [&t] { return t.kernel != KernelChoice::Auto; },
+        &RendererSupport::kernelChoice, [&t] { return t.kernel != KernelChoice::Auto; },
         Shown("--kernel", kKernelChoices, &t.kernel)));
     Option geometry{.flag = "--geometry",
                     .metavar = "WHERE",
@@ -232,7 +224,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                          ", got '" + v + "'");
     };
     table.push_back(Needs(
-        geometry, &IntegratorSupport::geometryPlacement, [&t] { return t.geometry.has_value(); },
+        geometry, &RendererSupport::geometryPlacement, [&t] { return t.geometry.has_value(); },
         [&t] { return "--geometry " + std::string(GeometryPlacementName(*t.geometry)); }));
     table.push_back(Needs(
         ChoiceOption("--regenerate", "WHEN", kRegenerateChoices, &t.regenerate,
@@ -240,7 +232,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "sample at once; auto is on for GPUs at --max-depth >= 4, off for\n"
                      "CPU devices such as lavapipe, where it costs more than it saves",
                      "auto"),
-        &IntegratorSupport::regenerate, [&t] { return t.regenerate != RegenerateChoice::Auto; },
+        &RendererSupport::regenerate, [&t] { return t.regenerate != RegenerateChoice::Auto; },
         Shown("--regenerate", kRegenerateChoices, &t.regenerate)));
     table.push_back(Needs(
         ChoiceOption("--sampler", "NAME", kSamplerChoices, &t.sampler,
@@ -250,7 +242,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "sobol the EXR has no variance layer (per-pixel variance is no\n"
                      "error estimate there: render replicas with --seed)",
                      "independent"),
-        &IntegratorSupport::sampler, [&t] { return t.sampler != gpu::kSamplerIndependent; },
+        &RendererSupport::sampler, [&t] { return t.sampler != gpu::kSamplerIndependent; },
         Shown("--sampler", kSamplerChoices, &t.sampler)));
     table.push_back(Needs(
         ChoiceOption("--light-sampling", "HOW", kLightSamplingChoices, &t.lightSampling,
@@ -258,7 +250,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "solid-angle: cones of spheres, spherical rectangles of box faces,\n"
                      "emitters chosen by their estimated contribution",
                      "area"),
-        &IntegratorSupport::lightSampling,
+        &RendererSupport::lightSampling,
         [&t] { return t.lightSampling != gpu::kLightSamplingArea; },
         Shown("--light-sampling", kLightSamplingChoices, &t.lightSampling)));
     Option frame{.flag = "--frame",
@@ -273,7 +265,7 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                    "the shutter opens at frame N and closes at frame N + 1: objects'\n"
                    "TRS and the camera move linearly in between (the last frame, with\n"
                    "no N + 1, stays sharp)"),
-        &IntegratorSupport::motionBlur, [&t] { return t.motionBlur; }, nullptr));
+        &RendererSupport::motionBlur, [&t] { return t.motionBlur; }, nullptr));
     table.push_back(TextOption("--device", "INDEX|NAME", &t.device,
                                "Vulkan device (default: a discrete GPU, else lavapipe);\n"
                                "also APERTURE_DEVICE; see `aperture list-devices`"));
@@ -325,37 +317,24 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
     return table;
 }
 
-IntegratorKind IntegratorKindFor(const RenderOptions& o) {
-    if (o.renderer == Renderer::Wavefront)
-        return IntegratorKind::Wavefront;
-    return o.devices.empty() ? IntegratorKind::Megakernel : IntegratorKind::MultiDevice;
-}
-
-std::string IntegratorFlag(IntegratorKind kind) {
+std::string RendererFlag(RendererKind kind) {
     switch (kind) {
-        case IntegratorKind::Megakernel:
+        case RendererKind::Megakernel:
             return "--renderer megakernel (the default)";
-        case IntegratorKind::Wavefront:
+        case RendererKind::Wavefront:
             return "--renderer wavefront";
-        case IntegratorKind::MultiDevice:
-            return "--devices";
     }
     return "?";
 }
 
 void CheckRenderOptions(const RenderOptions& o) {
-    // The device list's rule first: with it broken, the kind below would be the wavefront's.
-    const Rule& first = Rules().front();
-    if (first.broken(o))
-        throw UsageError(first.message(o));
-    const IntegratorKind kind = IntegratorKindFor(o);
-    const IntegratorSupport support = SupportOf(kind);
+    const RendererKind kind = o.renderer;
+    const RendererSupport support = SupportOf(kind);
     RenderOptions copy = o;  // the table binds to a target; its given() and shown() read it
     for (const Option& option : RenderOptionTable(copy)) {
         if (option.needs && !(support.*option.needs) && option.given()) {
-            throw UsageError(option.shown() + " does not work with " + IntegratorFlag(kind) +
-                             ": the " + IntegratorKindName(kind) +
-                             " integrator does not support it");
+            throw UsageError(option.shown() + " does not work with " + RendererFlag(kind) +
+                             ": the " + RendererKindName(kind) + " renderer does not support it");
         }
     }
     for (const Rule& rule : Rules()) {

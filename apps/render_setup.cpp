@@ -3,16 +3,15 @@
 #include <optional>
 
 #include "apps/scene_input.h"
-#include "tracer/integrators/wavefront/wavefront_tracer.h"
 #include "tracer/render/sampler_choice.h"
+#include "tracer/renderers/wavefront/wavefront_renderer.h"
 
 namespace aperture {
 
-IntegratorConfig IntegratorConfigFor(const RenderOptions& o) {
-    IntegratorConfig config{.kind = IntegratorKindFor(o),
-                            .multi = {.deterministic = o.deterministic, .chunkSpp = o.chunkSpp}};
-    config.materialSort = o.materialSort;
-    return config;
+RendererConfig RendererConfigFor(const RenderOptions& o) {
+    return {.kind = o.renderer,
+            .scheduled = !o.devices.empty(),
+            .multi = {.deterministic = o.deterministic, .chunkSpp = o.chunkSpp}};
 }
 
 RenderOptions WithSceneDepth(RenderOptions o, const Scene& scene, std::string* note) {
@@ -35,7 +34,7 @@ MotionBlur MotionBlurFor(const RenderOptions& o) {
 
 RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
                                  const GpuSceneData& scene, int width, int height, int64_t spp) {
-    const IntegratorSupport support = SupportOf(IntegratorKindFor(o));
+    const RendererSupport support = SupportOf(o.renderer);
     RenderSettings settings{
         .width = width,
         .height = height,
@@ -45,6 +44,7 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         .maxDepth = o.maxDepth.value_or(kDefaultMaxDepth),
         .integrator = o.integrator,
         .compaction = o.compaction,
+        .materialSort = o.materialSort,
         .wavefrontPaths = o.pathSlots,
         .kernel = o.kernel,
         .regenerate = o.regenerate,
@@ -67,7 +67,7 @@ std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ct
                                    const GpuSceneData& scene, const RenderSettings& settings) {
     if (!o.geometry)
         return "";
-    // The same test PathTracer::VariantFor makes (on the first device, with --devices).
+    // The same test MegakernelRenderer::VariantFor makes (on the first device, with --devices).
     const std::string misfit = PlacementMisfit(settings.geometry, scene.shapes.size(),
                                                scene.materials.size(), ctx.Limits());
     if (misfit.empty())

@@ -1,13 +1,13 @@
 // From the flags to what an integrator takes, the same for `aperture render` and `aperture
-// view`: the RenderSettings of a frame and the IntegratorConfig that MakeIntegrator builds.
+// view`: the RenderSettings of a frame and the RendererConfig that MakeRenderer builds.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
 #include "apps/options.h"
-#include "tracer/integrators/integrator_factory.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/renderers/renderer_factory.h"
 #include "tracer/scene/scene.h"
 #include "tracer/vk/context.h"
 
@@ -21,7 +21,7 @@ std::string GeometryRequested(const RenderOptions& o);
 namespace aperture {
 
 /// --renderer, --devices, --material-sort, --deterministic and --chunk-spp.
-IntegratorConfig IntegratorConfigFor(const RenderOptions& o);
+RendererConfig RendererConfigFor(const RenderOptions& o);
 
 /// The options with the scene's DEPTH (2015 on) as the max depth where --max-depth was not
 /// given, as its ITERATIONS is the default spp; *note says so (empty when nothing changed).
@@ -37,7 +37,8 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
                                  const GpuSceneData& scene, int width, int height, int64_t spp);
 
 /// The notice for an explicit --geometry the scene does not fit on this device (it then reads
-/// storage buffers, as PathTracer::VariantFor does); empty when it fits or was not asked for.
+/// storage buffers, as MegakernelRenderer::VariantFor does); empty when it fits or was not asked
+/// for.
 std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx,
                                    const GpuSceneData& scene, const RenderSettings& settings);
 

@@ -12,13 +12,13 @@
 #include "apps/render_setup.h"
 #include "apps/scene_input.h"
 #include "apps/stats_file.h"
-#include "tracer/integrators/integrator_factory.h"
 #include "tracer/io/atomic_file.h"
 #include "tracer/io/exr_io.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/film.h"
+#include "tracer/renderers/renderer_factory.h"
 #include "tracer/scene/parser.h"
 #include "tracer/util/log.h"
 #include "tracer/viewer/accumulator.h"
@@ -123,7 +123,7 @@ private:
         if (!integrator_ || frame != frame_) {
             integrator_.reset();  // the old scene's buffers go before the new ones are made
             gpuScene_ = BuildGpuScene(scene_, frame, meshes_, MotionBlurFor(flags_));
-            integrator_ = MakeIntegrator(IntegratorConfigFor(flags_), {&ctx_}, gpuScene_);
+            integrator_ = MakeRenderer(RendererConfigFor(flags_), {&ctx_}, gpuScene_);
             if (integrator_->Support().geometryPlacement) {
                 const std::string notice = GeometryFallbackNotice(
                     flags_, ctx_, gpuScene_,
@@ -240,8 +240,8 @@ private:
     // the command line, so the view never runs a variant with a flag silently dropped).
     void SwitchIntegrator() {
         RenderOptions next = flags_;
-        next.renderer =
-            flags_.renderer == Renderer::Wavefront ? Renderer::Megakernel : Renderer::Wavefront;
+        next.renderer = flags_.renderer == RendererKind::Wavefront ? RendererKind::Megakernel
+                                                                   : RendererKind::Wavefront;
         try {
             CheckRenderOptions(next);
         } catch (const UsageError& e) {
@@ -305,7 +305,7 @@ private:
             RenderStats stats;
             stats.seconds = renderSeconds_;
             if (film.spp > 0) {
-                const IntegratorReport report =
+                const RenderReport report =
                     integrator_->Report(lastSettings_, camera_->Basis(dof_), stats);
                 run.kernel = report.kernel;
                 run.geometry = GeometryPlacementName(report.geometry);
@@ -380,7 +380,7 @@ private:
     Input input_;
     std::shared_ptr<const MeshGeometry> meshes_;  // the OBJ files, loaded once for every frame
     GpuSceneData gpuScene_;                       // of frame_
-    std::unique_ptr<Integrator> integrator_;      // the flags' integrator for gpuScene_
+    std::unique_ptr<Renderer> integrator_;        // the flags' integrator for gpuScene_
     RenderSettings lastSettings_;
     std::optional<OrbitCamera> camera_;
     Accumulator acc_;

@@ -1,7 +1,7 @@
 // `aperture view SCENE`: a window showing the progressive image of one camera keyframe,
 // with mouse orbit/pan/zoom and keys for the integrator, depth of field, keyframes,
-// exposure and saving (see ViewUsage). Each batch is one Integrator::Render call (the integrator
-// the render flags select, tracer/render/integrator.h) with its own seed, accumulated on the host
+// exposure and saving (see ViewUsage). Each batch is one Renderer::Render call (the integrator
+// the render flags select, tracer/render/renderer.h) with its own seed, accumulated on the host
 // (accumulator.h), tone-mapped for the window only.
 #pragma once
 

@@ -40,7 +40,7 @@ TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
     using Args = std::vector<std::string>;
     const ViewOptions w = ParseViewOptions({"s.txt", "--integrator-impl", "wavefront",
                                             "--compaction", "scan", "--material-sort", "bin"});
-    EXPECT_EQ(w.render.renderer, Renderer::Wavefront);
+    EXPECT_EQ(w.render.renderer, RendererKind::Wavefront);
     EXPECT_EQ(*w.render.compaction, gpu::kCompactionScan);
     EXPECT_EQ(w.render.materialSort, gpu::kMaterialSortBin);
     const ViewOptions m = ParseViewOptions({"s.txt", "--kernel", "generic", "--geometry", "uniform",
@@ -62,15 +62,15 @@ TEST(ViewOptions, VariantFlagsAreCheckedAsForRender) {
     EXPECT_EQ(error({"s.txt", "--compaction", "atomic"}),
               "--compaction atomic does not work with --renderer megakernel (the default): "
               "the megakernel "
-              "integrator does not support it");
+              "renderer does not support it");
     EXPECT_EQ(error({"s.txt", "--integrator-impl", "wavefront", "--regenerate", "on"}),
               "--regenerate on does not work with --renderer wavefront: the wavefront "
-              "integrator does not "
+              "renderer does not "
               "support it");
     EXPECT_EQ(error({"s.txt", "--material-sort", "bin"}),
               "--material-sort bin does not work with --renderer megakernel (the default): "
               "the megakernel "
-              "integrator does not support it");
+              "renderer does not support it");
     EXPECT_EQ(
         error({"s.txt", "--devices", "0,0"}),
         "--devices is an option of aperture render; aperture view renders on the one device it "

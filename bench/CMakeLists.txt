@@ -3,7 +3,8 @@
 find_package(benchmark REQUIRED)
 
 add_executable(aperture_bench megakernel_bench.cpp ceiling_bench.cpp bench_scenes.cpp bench_render.cpp)
-target_link_libraries(aperture_bench PRIVATE aperture_megakernel aperture_wavefront benchmark::benchmark)
+target_link_libraries(aperture_bench PRIVATE aperture_megakernel aperture_wavefront aperture_testing
+  benchmark::benchmark)
 target_compile_definitions(aperture_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The hard-coded ceiling kernel (issue 20) for BM_CeilingRatio: reference material outside the
@@ -36,7 +37,7 @@ endif()
 # Mesh scale: load, BVH build, GPU memory and rays/s for 1k..1M triangles (a plain timing
 # executable; bench/mesh_bench.sh runs it and keeps the results).
 add_executable(aperture_mesh_bench mesh_bench.cpp)
-target_link_libraries(aperture_mesh_bench PRIVATE aperture_megakernel)
+target_link_libraries(aperture_mesh_bench PRIVATE aperture_megakernel aperture_testing)
 target_compile_definitions(aperture_mesh_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(APERTURE_BUILD_TESTS)
   add_test(NAME mesh_bench_smoke COMMAND aperture_mesh_bench --sizes 1000 --res 16 --spp 1)
@@ -44,7 +45,7 @@ endif()
 
 # Wavefront integrator per compaction variant, with the megakernel alongside for the ratio.
 add_executable(aperture_wavefront_bench wavefront_bench.cpp bench_scenes.cpp bench_render.cpp)
-target_link_libraries(aperture_wavefront_bench PRIVATE aperture_wavefront aperture_megakernel
+target_link_libraries(aperture_wavefront_bench PRIVATE aperture_wavefront aperture_megakernel aperture_testing
   benchmark::benchmark)
 target_compile_definitions(aperture_wavefront_bench PRIVATE APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(APERTURE_BUILD_TESTS)

@@ -4,11 +4,11 @@
 
 #include "bench/bench_scenes.h"
 #include "shaders/shared/gpu_types.h"
-#include "tracer/integrators/megakernel/path_tracer.h"
-#include "tracer/integrators/wavefront/bandwidth.h"
-#include "tracer/integrators/wavefront/wavefront_tracer.h"
-#include "tracer/integrators/wavefront/wf_types.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/renderers/megakernel/megakernel_renderer.h"
+#include "tracer/renderers/wavefront/bandwidth.h"
+#include "tracer/renderers/wavefront/wavefront_renderer.h"
+#include "tracer/renderers/wavefront/wf_types.h"
 #include "tracer/scene/parser.h"
 #include "tracer/vk/context.h"
 
@@ -66,6 +66,7 @@ RenderSettings SettingsFor(const Variant& v, const Workload& w, const GpuSceneDa
     if (v.wavefront) {
         s.compaction = v.compaction.value_or(DefaultCompaction(ctx.Info().type));
         s.wavefrontPaths = v.pathSlots;
+        s.materialSort = v.materialSort ? gpu::kMaterialSortBin : gpu::kMaterialSortOff;
     }
     return s;
 }
@@ -77,13 +78,12 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
     vk::Context& ctx = vk::DefaultContext();
     const Scene scene = LoadScene(file.path);
     const GpuSceneData gpuScene = BuildGpuScene(scene, 0);
-    std::unique_ptr<PathTracer> mega;
-    std::unique_ptr<WavefrontTracer> wave;
+    std::unique_ptr<MegakernelRenderer> mega;
+    std::unique_ptr<WavefrontRenderer> wave;
     if (v.wavefront) {
-        wave = std::make_unique<WavefrontTracer>(ctx, gpuScene);
-        wave->SetMaterialSort(v.materialSort ? gpu::kMaterialSortBin : gpu::kMaterialSortOff);
+        wave = std::make_unique<WavefrontRenderer>(ctx, gpuScene);
     } else {
-        mega = std::make_unique<PathTracer>(ctx, gpuScene);
+        mega = std::make_unique<MegakernelRenderer>(ctx, gpuScene);
     }
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, w.res, w.res);
     auto render = [&](const RenderSettings& s, RenderStats* stats) {

@@ -8,8 +8,8 @@
 #include <functional>
 #include <sstream>
 
-#include "tracer/scene/mesh_generator.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/mesh_generator.h"
 
 namespace aperture::bench {
 

@@ -24,7 +24,7 @@
 
 #include "bench/bench_render.h"
 #include "bench/bench_scenes.h"
-#include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
@@ -158,7 +158,7 @@ void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth
     const int spp = int(workload.spp);
     vk::Context& ctx = vk::DefaultContext();
     Ceiling ceiling(ctx, spirv, uint32_t(res), uint32_t(res));
-    PathTracer tracer(ctx, BuildGpuScene(scene, 0));
+    MegakernelRenderer tracer(ctx, BuildGpuScene(scene, 0));
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
     // Untimed first renders of both: drivers may compile a pipeline on its first dispatch.
     ceiling.Render(0xffff0000u, 1, depth, nullptr);

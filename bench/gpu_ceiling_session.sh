@@ -44,14 +44,14 @@ APERTURE_CEILING_SPV=$here/.gpu-base/pt.spv APERTURE_BENCH_RES=800 APERTURE_BENC
   --benchmark_filter=BM_CeilingRatio --benchmark_repetitions=3 --benchmark_out="$out/ceiling.json" \
   --benchmark_out_format=json 2>&1 | grep -E "median" | head -4
 echo "== pipeline statistics (megakernel test)"
-timeout $(cap 60) $run megakernel_tests --gtest_filter='PathTracer.PipelineStatistics*' 2>&1 | tee "$out/stats.txt" | tail -30
+timeout $(cap 60) $run megakernel_tests --gtest_filter='MegakernelRenderer.PipelineStatistics*' 2>&1 | tee "$out/stats.txt" | tail -30
 echo "== bit identity (mid against new)"
 printf '#!/bin/bash\nexec %s/.gpu/run.sh aperture_mid "$@"\n' "$here" > /tmp/mid
 printf '#!/bin/bash\nexec %s/.gpu/run.sh aperture "$@"\n' "$here" > /tmp/new
 chmod +x /tmp/mid /tmp/new
 timeout $(cap 150) bash validation/bit_identity.sh /tmp/mid /tmp/new > "$out/bit_identity.txt" 2>&1; tail -4 "$out/bit_identity.txt"
 echo "== tests"
-for t in megakernel_tests wavefront_tests render_tests integrator_tests validation_glsl_tests; do
+for t in megakernel_tests wavefront_tests render_tests renderer_tests validation_glsl_tests; do
   echo "-- $t"; timeout $(cap 80) $run $t --gtest_brief=1 --gtest_filter=-Medium.Pr13SubsurfaceSceneAgreesWithMitsuba 2>&1 | tail -8
 done > "$out/tests.txt" 2>&1
 grep -E "^-- |PASSED|FAILED" "$out/tests.txt"

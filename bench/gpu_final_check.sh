@@ -13,7 +13,7 @@ for i in 1 2 3; do
   .gpu/run.sh aperture render scenes/sampleScene.txt --spp 1024 --seed $i --quiet -o /tmp/t.exr --stats /tmp/t.json && echo "aperture sample $(grep -o '"samples_per_second": [0-9.e+]*' /tmp/t.json)"
   .gpu/run.sh ceiling_host 800 800 1024 8 .gpu-base/pt.spv 2>&1 | grep "samples/s(gpu)"
 done
-for t in integrator_tests megakernel_tests wavefront_tests render_tests validation_glsl_tests; do
+for t in renderer_tests megakernel_tests wavefront_tests render_tests validation_glsl_tests; do
   echo "-- $t"; timeout 100 .gpu/run.sh $t --gtest_brief=1 --gtest_filter=-Medium.Pr13SubsurfaceSceneAgreesWithMitsuba 2>&1 | grep -E "PASSED|FAILED|tests ran"
 done
 date -u

@@ -84,7 +84,7 @@ if [ "$versions" != aperture ]; then
   timeout $(cap 120) bash validation/bit_identity.sh /tmp/before /tmp/after | tail -27
 fi
 echo "== tests"
-for t in wavefront_tests megakernel_tests integrator_tests render_tests validation_glsl_tests; do
+for t in wavefront_tests megakernel_tests renderer_tests render_tests validation_glsl_tests; do
   echo "-- $t"; timeout $(cap 80) $run $t --gtest_brief=1 2>&1 | tail -8
 done > "$out/tests.txt" 2>&1
 grep -E "^-- |PASSED|FAILED" "$out/tests.txt"

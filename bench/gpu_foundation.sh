@@ -10,7 +10,7 @@ mkdir -p "$out"
 run=.gpu/run.sh
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader || true
 $run aperture list-devices
-$run megakernel_tests --gtest_filter='PathTracer.*' 2>&1 | tail -15
+$run megakernel_tests --gtest_filter='MegakernelRenderer.*' 2>&1 | tail -15
 for i in 1 2 3 4 5; do
   $run aperture render scenes/sampleScene.txt --spp 2048 --seed $i --quiet \
     -o "$tmp/sample_$i.exr" --stats "$tmp/sample_$i.json"

@@ -92,7 +92,7 @@ fi
 if on tests; then
   stamp "tests"
   {
-    for t in render_tests megakernel_tests integrator_tests wavefront_tests validation_render_tests validation_glsl_tests; do
+    for t in render_tests megakernel_tests renderer_tests wavefront_tests validation_render_tests validation_glsl_tests; do
       echo "== $t"
       timeout 90 $run $t --gtest_brief=1 2>&1 | tail -30
     done

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "tracer/integrators/megakernel/path_tracer.h"
-#include "tracer/scene/mesh_generator.h"
+#include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/mesh_generator.h"
 
 namespace aperture {
 namespace {
@@ -38,7 +38,7 @@ struct Measure {
 
 Measure RenderOnce(vk::Context& ctx, const Scene& scene, const GpuSceneData& data,
                    const Options& o) {
-    PathTracer tracer(ctx, data);
+    MegakernelRenderer tracer(ctx, data);
     const RenderSettings s{.width = o.res, .height = o.res, .spp = o.spp, .seed = 1, .maxDepth = 8};
     const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, o.res, o.res);
     // One warm-up batch (pipeline compilation, caches), then the measured render.

@@ -5,9 +5,9 @@ set -euo pipefail
 build=${1:-build}
 bins=(tracer/cli/aperture validation/aperture-compare
       tracer/render/render_tests tracer/render/mesh_tests
-      tracer/integrators/megakernel/megakernel_tests tracer/integrators/megakernel/mesh_render_tests
-      tracer/integrators/wavefront/wavefront_tests tracer/integrators/multi_device/multi_device_tests
-      tracer/integrators/integrator_tests validation/stress/validation_stress_tests
+      tracer/renderers/megakernel/megakernel_tests tracer/renderers/megakernel/mesh_render_tests
+      tracer/renderers/wavefront/wavefront_tests tracer/renderers/multi_device/multi_device_tests
+      tracer/renderers/renderer_tests validation/stress/validation_stress_tests
       validation/stress/validation_reintersect_tests validation/validation_render_tests
       validation/validation_glsl_tests bench/aperture_bench bench/aperture_wavefront_bench
       bench/aperture_mesh_bench)

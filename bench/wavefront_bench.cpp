@@ -24,8 +24,8 @@
 
 #include "bench/bench_render.h"
 #include "shaders/shared/gpu_types.h"
-#include "tracer/integrators/wavefront/wavefront_tracer.h"
-#include "tracer/integrators/wavefront/wf_types.h"
+#include "tracer/renderers/wavefront/wavefront_renderer.h"
+#include "tracer/renderers/wavefront/wf_types.h"
 #include "tracer/vk/context.h"
 
 namespace aperture::bench {

@@ -5,6 +5,7 @@ add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(util)
 add_subdirectory(vk)
-add_subdirectory(render)  # the integrators' shared core
-add_subdirectory(integrators)  # one folder each, and the factory that knows all three
+add_subdirectory(render)  # the renderers' shared core
+add_subdirectory(renderers)  # one folder each, and the factory that knows them all
+add_subdirectory(testing)  # test and benchmark support, never in the binary
 add_subdirectory(viewer)

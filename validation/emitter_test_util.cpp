@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <random>
 
-#include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/test_scenes.h"
 #include "validation/chi2.h"
 #include "validation/statistics.h"
 #include "validation/tier.h"

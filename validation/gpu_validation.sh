@@ -24,7 +24,7 @@ suites=(
   "validation/stress/validation_stress_tests|stress scenes: finite, no leaks, their Mitsuba references"
   "validation/stress/validation_reintersect_tests|re-intersection fuzzing (T7)"
   "validation/references/stored_references_tests|the stored Mitsuba references of manifest.txt"
-  "tracer/integrators/megakernel/megakernel_tests|Medium.* (the pr13 SSS scene's Mitsuba reference)|Medium.*"
+  "tracer/renderers/megakernel/megakernel_tests|Medium.* (the pr13 SSS scene's Mitsuba reference)|Medium.*"
 )
 helpers=(tracer/cli/aperture validation/aperture-compare)
 

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/test_scenes.h"
 #include "validation/chi2.h"
 #include "validation/emitter_test_util.h"
 #include "validation/glsl_harness.h"

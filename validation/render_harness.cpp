@@ -49,7 +49,7 @@ Estimate ReplicaEstimate(const std::vector<FilmSums>& replicas) {
 
 SceneRenderer::SceneRenderer(const Scene& scene)
     : scene_(scene),
-      tracer_(std::make_unique<PathTracer>(TestContext(), BuildGpuScene(scene, 0))) {}
+      tracer_(std::make_unique<MegakernelRenderer>(TestContext(), BuildGpuScene(scene, 0))) {}
 
 RenderOutput SceneRenderer::RenderOnce(int res, int64_t spp, uint32_t seed, uint32_t maxDepth,
                                        const Estimator& e) {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "tracer/integrators/megakernel/path_tracer.h"
+#include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/scene.h"
 #include "validation/image_compare.h"
 
@@ -39,7 +39,7 @@ constexpr int kReplicas = 16;
 RenderOutput RenderScene(const Scene& scene, int res, int64_t spp, uint32_t seed, uint32_t maxDepth,
                          const Estimator& estimator = {});
 
-/// Keeps one PathTracer (pipeline and scene buffers) for many renders of one scene.
+/// Keeps one MegakernelRenderer (pipeline and scene buffers) for many renders of one scene.
 class SceneRenderer {
 public:
     explicit SceneRenderer(const Scene& scene);
@@ -51,7 +51,7 @@ private:
                             const Estimator& estimator);
 
     Scene scene_;
-    std::unique_ptr<PathTracer> tracer_;
+    std::unique_ptr<MegakernelRenderer> tracer_;
 };
 
 /// Mean and variance-of-mean images of a film, with its sample count.

@@ -3,7 +3,7 @@
 // camera's EYE/VIEW/UP are interpolated linearly at that time, component by component, then
 // composed as the parser composes a keyframe (T * Rx * Ry * Rz * S).
 //
-// Everything here is behind the specialization constant kMotionBlur: PathTracer sets it only
+// Everything here is behind the specialization constant kMotionBlur: MegakernelRenderer sets it only
 // when something moves between the two frames, so other renders run none of this code and
 // SceneShape / SceneEmitter / CameraAt fold to plain buffer and push-constant reads.
 //

@@ -1,6 +1,6 @@
 // A camera path in flight, as both integrators keep it: the megakernel in registers, the
 // wavefront in structure-of-arrays buffers between its kernels
-// (tracer/integrators/wavefront/wf_path_state.glsl).
+// (tracer/renderers/wavefront/wf_path_state.glsl).
 // PathVertex (lib/path_vertex.glsl) advances it by one vertex.
 // Include after lib/scene.glsl.
 #ifndef APERTURE_PATH_STATE_GLSL

@@ -1,6 +1,6 @@
 // Geometry placement (`aperture render --geometry storage|uniform|shared`): where the
 // kernels read shape records and materials from. Specialization constant kSpecGeometry picks one, so
-// the driver compiles the other two out; PathTracer falls back to storage when the scene does
+// the driver compiles the other two out; MegakernelRenderer falls back to storage when the scene does
 // not fit (tracer/render/geometry_placement.h). Triangles, BVH nodes and emitters always stay
 // in storage buffers: only the small per-shape and per-material records move.
 //

@@ -200,7 +200,7 @@ struct GpuPushConstants {
                    // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling* (a record:
                    // the kernels read the specialization constants),
                    // 8: the wavefront's current queue (kWfQueueBit of
-                   // tracer/integrators/wavefront/wf_types.h),
+                   // tracer/renderers/wavefront/wf_types.h),
                    // 16-31 stratified strata along x; w: stratified samples per pixel
 };
 

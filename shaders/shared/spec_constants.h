@@ -31,9 +31,9 @@ APERTURE_CONST kSpecMotionBlur = 10;
 APERTURE_CONST kSpecGeometry = 11;
 APERTURE_CONST kSpecSharedShapes = 12;
 APERTURE_CONST kSpecSharedMaterials = 13;
-// Megakernel only: path regeneration (tracer/integrators/megakernel/path_trace.comp).
+// Megakernel only: path regeneration (tracer/renderers/megakernel/path_trace.comp).
 APERTURE_CONST kSpecRegeneratePaths = 14;
-// Wavefront only (tracer/integrators/wavefront/wf_types.h): the compaction variant
+// Wavefront only (tracer/renderers/wavefront/wf_types.h): the compaction variant
 // (kCompaction*), the material sort (kMaterialSort*) and the phase of the scan compaction's
 // kernel (0, 1, 2).
 APERTURE_CONST kSpecCompaction = 15;

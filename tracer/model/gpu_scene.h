@@ -25,7 +25,7 @@ enum class MotionBlur {
 struct GpuSceneData {
     // World space on the GPU is shifted so that this point, the camera eye of the frame the
     // scene was built for, is its origin: float coordinates stay precise near the camera
-    // however far the scene sits from (0, 0, 0). PathTracer shifts cameras to match.
+    // however far the scene sits from (0, 0, 0). MegakernelRenderer shifts cameras to match.
     glm::dvec3 origin{0.0};
     std::vector<gpu::GpuShape> shapes;
     std::vector<gpu::GpuMaterial> materials;

@@ -1,4 +1,4 @@
-// The batch loop both renderers run (PathTracer, WavefrontTracer): batches of samples per
+// The batch loop both renderers run (MegakernelRenderer, WavefrontRenderer): batches of samples per
 // pixel sized towards RenderSettings::targetBatchSeconds, the last one shrunk to the time
 // limit, progress and a film checkpoint after each, until the render's samples are done or
 // *stop is set. Each renderer supplies only what one batch records.

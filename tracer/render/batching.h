@@ -1,4 +1,4 @@
-// What every renderer's batch loop shares (PathTracer, WavefrontTracer, MultiDeviceRenderer):
+// What every renderer's batch loop shares (MegakernelRenderer, WavefrontRenderer, DeviceScheduler):
 // the clock, the batch cap the shaders' 32-bit counters impose, the adaptive batch size, the last
 // batch shrunk to the time limit and the accumulation of the per-batch GPU counters into
 // RenderStats.

@@ -50,7 +50,7 @@ inline constexpr std::array<NamedChoice<KernelChoice>, 4> kKernelChoices = {{
 const char* KernelChoiceName(KernelChoice choice);
 KernelChoice ParseKernelChoice(const std::string& text);
 
-/// Path regeneration in the megakernel (tracer/integrators/megakernel/path_trace.comp,
+/// Path regeneration in the megakernel (tracer/renderers/megakernel/path_trace.comp,
 /// PathState): a lane whose path ends starts its pixel's next sample at once. Auto: on for GPUs
 /// at max depth >= 4, where Russian roulette (from bounce 3) spreads path lengths and a subgroup
 /// would idle until its longest path ends (H100, sample scene: +53% samples/s at depth 8, +74% at

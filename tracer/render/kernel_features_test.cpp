@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "tracer/render/test_scenes.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/test_scenes.h"
 
 namespace aperture {
 namespace {

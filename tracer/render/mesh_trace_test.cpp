@@ -7,8 +7,8 @@
 
 #include "shaders/mesh_trace_test_spv.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/mesh_test_util.h"
-#include "tracer/render/test_scenes.h"
+#include "tracer/testing/mesh_test_util.h"
+#include "tracer/testing/test_scenes.h"
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
 

@@ -1,6 +1,6 @@
 // What one render asks of an integrator: image size, the sample range and budget, the seed,
 // the path depth, and the variant choices (kernel build, geometry placement, regeneration,
-// compaction, sampler, light sampling). Integrator::Support (integrator.h) says which of the
+// compaction, sampler, light sampling). Renderer::Support (integrator.h) says which of the
 // choices each one honours.
 #pragma once
 
@@ -33,9 +33,10 @@ struct RenderSettings {
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;             // each submit stays well under a second
     uint32_t injectNanEvery = 0;                 // tests only: make every n-th sample index NaN
-    // Wavefront integrator only (tracer/integrators/wavefront/: wavefront_tracer.h, wf_types.h):
+    // Wavefront integrator only (tracer/renderers/wavefront/: wavefront_renderer.h, wf_types.h):
     // gpu::kCompaction* (wavefront_choices.h); unset: DefaultCompaction of the device.
     std::optional<uint32_t> compaction;
+    uint32_t materialSort = 0;    // gpu::kMaterialSort* (wavefront_choices.h): 0 off
     uint32_t wavefrontPaths = 0;  // path slots in flight; 0 = DefaultPathSlots of the device
     KernelChoice kernel = KernelChoice::Auto;  // how the megakernel is built (kernel_features.h)
     // Where the megakernel reads shapes and materials (geometry_placement.h); a scene that

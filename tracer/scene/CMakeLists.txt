@@ -15,8 +15,7 @@ add_library(aperture_scene STATIC
   scene_checks.cpp
   emitter_checks.cpp
   obj_loader.cpp
-  bvh.cpp
-  mesh_generator.cpp)
+  bvh.cpp)
 target_include_directories(aperture_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_scene PUBLIC glm::glm)
 
@@ -26,7 +25,7 @@ aperture_add_test(scene_tests
           obj_loader_test.cpp bvh_test.cpp scene_test.cpp
           edition_detect_test.cpp edition_equivalence_test.cpp tolerant_rules_test.cpp
           json_scene_reader_test.cpp gltf_loader_test.cpp mesh_path_resolver_test.cpp
-  LIBS aperture_scene)
+  LIBS aperture_scene aperture_testing)
 
 # Why an image would be black (nothing emits, every emitter shut in an opaque object).
 aperture_add_test(emitter_checks_tests

@@ -8,7 +8,7 @@
 #include <map>
 #include <random>
 
-#include "tracer/scene/mesh_generator.h"
+#include "tracer/testing/mesh_generator.h"
 
 namespace aperture {
 namespace {

@@ -1,5 +1,5 @@
-// Progressive accumulation on the host: each PathTracer::Render call is an independent batch
-// (its own seed), and the sums of independent batches are the sums of one longer render, so
+// Progressive accumulation on the host: each MegakernelRenderer::Render call is an independent
+// batch (its own seed), and the sums of independent batches are the sums of one longer render, so
 // FilmMean and FilmVarianceOfMean of the total are exactly what `aperture render` would write
 // for that many samples. Also the display path: exposure, sRGB and fitting into the window.
 #pragma once

@@ -1,7 +1,7 @@
 // The Vulkan failures a render ends on cleanly instead of aborting: a lost device, memory that
 // ran out, and buffers past the device's limits. DeviceFault carries the VkResult so the batch
-// loop can keep what it accumulated (PathTracer's host checkpoint) and the render command can
-// say what happened. A test-only injection hook makes these happen on any driver (lavapipe).
+// loop can keep what it accumulated (MegakernelRenderer's host checkpoint) and the render command
+// can say what happened. A test-only injection hook makes these happen on any driver (lavapipe).
 #pragma once
 
 #include <volk.h>

@@ -45,10 +45,10 @@ REFERENCES = [
      "depth of field: lens disk, radius, rays from the image plane (focus at 1e5, not the focus distance)"),
 ]
 # References other tests read directly (validation/stress/stress_test.cpp, the scenes of
-# scenes/stress/; tracer/integrators/megakernel/medium_test.cpp), not listed in manifest.txt:
+# scenes/stress/; tracer/renderers/megakernel/medium_test.cpp), not listed in manifest.txt:
 # name, scene, resolution, max depth.
 STRESS = [
-    # tracer/integrators/megakernel/medium_test.cpp's upstream SSS scene (16x16, depth 16).
+    # tracer/renderers/megakernel/medium_test.cpp's upstream SSS scene (16x16, depth 16).
     # 4 x the samples: its image mean must resolve 2% (noisy scattering).
     ("pr13_sss", "scenes/upstream/pr13-sampleSceneSSS.txt", "16x16", 16, 4 * SPP),
     ("stress_glass_ior_4", "scenes/stress/glass_ior_4.txt", "24x24", 8),

@@ -1,0 +1,86 @@
+// The megakernel baked (tracer/render/baked_kernel.h; which scenes qualify and the constants
+// are tested there): the cache, and that the kernel with the scene compiled in renders what
+// the data-driven kernel renders.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "shaders/megakernel_glsl_sources.h"
+#include "tracer/render/baked_kernel.h"
+#include "tracer/renderers/megakernel/megakernel_renderer.h"
+#include "tracer/scene/parser.h"
+#include "tracer/testing/test_scenes.h"
+#include "tracer/util/test_folder.h"
+
+namespace aperture {
+namespace {
+
+GpuSceneData SampleScene() {
+    return BuildGpuScene(LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"), 0);
+}
+
+TEST(BakedKernel, SecondRequestComesFromTheCache) {
+    const std::filesystem::path dir = testing::FreshTestFolder("aperture-bake-test-");
+    setenv("APERTURE_CACHE_DIR", dir.c_str(), 1);
+    GpuSceneData scene = SampleScene();
+    scene.materials[0].diffuse.r =
+        0.123f;  // a scene no other test bakes, so the first compile is real
+    double first = -1.0, second = -1.0;
+    const std::vector<uint32_t> a =
+        BakedKernel(scene, shaders::kMegakernelGlslSources, "path_trace.comp", &first);
+    const std::vector<uint32_t> b =
+        BakedKernel(scene, shaders::kMegakernelGlslSources, "path_trace.comp", &second);
+    EXPECT_GT(first, 0.0);
+    EXPECT_EQ(second, 0.0);
+    EXPECT_EQ(a, b);
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a[0], 0x07230203u);  // SPIR-V magic
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "kernels"),
+                            std::filesystem::directory_iterator{}),
+              1);
+    unsetenv("APERTURE_CACHE_DIR");
+    std::filesystem::remove_all(dir);
+}
+
+// Same estimator, same random numbers: the baked pipeline's film equals the specialized one's
+// to rounding (the compiler folds the constants, so the last bits may differ).
+TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+    MegakernelRenderer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    const int res = 24;
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
+    RenderSettings s{
+        .width = res, .height = res, .spp = 8, .seed = 5, .kernel = KernelChoice::Baked};
+    EXPECT_EQ(tracer.VariantFor(s, camera).Name(), "baked none");
+    const FilmSums baked = tracer.Render(s, camera, {}, nullptr, nullptr);
+    s.kernel = KernelChoice::Specialized;
+    const FilmSums data = tracer.Render(s, camera, {}, nullptr, nullptr);
+    ASSERT_EQ(baked.sum.size(), data.sum.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < data.sum.size(); ++i) {
+        EXPECT_EQ(baked.sum[i].a, data.sum[i].a) << "pixel " << i;
+        for (int c = 0; c < 3; ++c) {
+            const double a = baked.sum[i][c], b = data.sum[i][c];
+            // A path may turn differently after a rounding difference at a grazing hit, so a
+            // few pixels may differ by a whole sample; the image as a whole may not.
+            if (std::abs(a - b) > 1e-4 * std::max(1.0, std::abs(b)))
+                ++differing;
+        }
+    }
+    EXPECT_LE(differing, data.sum.size() * 3 / 100) << "of " << data.sum.size() * 3;
+}
+
+TEST(BakedKernel, AskingToBakeAMeshSceneIsAnError) {
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt");
+    MegakernelRenderer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    RenderSettings s{.width = 8, .height = 8, .spp = 1, .kernel = KernelChoice::Baked};
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 8, 8);
+    EXPECT_THROW(tracer.VariantFor(s, camera), std::runtime_error);
+    s.kernel = KernelChoice::Auto;
+    EXPECT_EQ(tracer.VariantFor(s, camera).kind, KernelChoice::Specialized);
+}
+
+}  // namespace
+}  // namespace aperture
