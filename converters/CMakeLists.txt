@@ -6,10 +6,12 @@ add_library(aperture_converters STATIC
   povray_lights.cpp
   mitsuba.cpp
   cis2014_writer.cpp
-  mitsuba_integrator.cpp)
+  mitsuba_integrator.cpp
+  mitsuba_meshes.cpp)
 target_include_directories(aperture_converters PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_converters PUBLIC aperture_scene aperture_model)
 
 aperture_add_test(converters_tests
   SOURCES povray_test.cpp mitsuba_test.cpp cis2014_writer_test.cpp mitsuba_integrator_test.cpp
+    mitsuba_meshes_test.cpp
   LIBS aperture_converters)

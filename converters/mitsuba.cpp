@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "converters/mitsuba_integrator.h"
+#include "converters/mitsuba_meshes.h"
 #include "converters/scene_mapping.h"
+#include "tracer/scene/gltf_loader.h"
 
 namespace aperture {
 
@@ -169,49 +171,86 @@ bool ObjHasVertexNormals(const std::string& path) {
     return false;
 }
 
-// A UV sphere of radius 0.5 (the format's sphere) with the exact sphere normals at its
-// vertices; under the object's matrix it is the ellipsoid to the tessellation (chord sagitta
-// 0.5 (1 - cos(pi / kSphereSegments)) = 1.3e-4 at 96 segments).
-constexpr int kSphereSegments = 96;
+// What the shapes share: the side files' names and the side files written so far.
+struct ShapeContext {
+    std::string stem;
+    glm::vec3 rayStart{0.0f};  // where camera rays start (the eye, or the lens's image plane)
+    bool usesSphereMesh = false;
+    std::vector<MitsubaSideFile> meshFiles;
+};
 
-std::string UnitSphereObj() {
-    constexpr double kPi = 3.14159265358979323846;
-    const int nu = kSphereSegments, nv = kSphereSegments / 2;
-    std::ostringstream out;
-    out << "# sphere of radius 0.5, " << nu << " x " << nv
-        << " segments, written by `aperture convert --to mitsuba`\n";
-    for (int j = 0; j <= nv; ++j) {
-        const double theta = kPi * j / nv;
-        for (int i = 0; i < nu; ++i) {
-            const double phi = 2.0 * kPi * i / nu;
-            const glm::dvec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
-                               std::sin(theta) * std::sin(phi));
-            out << "v " << Num(0.5 * n.x) << " " << Num(0.5 * n.y) << " " << Num(0.5 * n.z) << "\n"
-                << "vn " << Num(n.x) << " " << Num(n.y) << " " << Num(n.z) << "\n";
-        }
-    }
-    auto index = [&](int i, int j) { return std::to_string(j * nu + (i % nu) + 1); };
-    auto vertex = [&](int i, int j) { return index(i, j) + "//" + index(i, j); };
-    for (int j = 0; j < nv; ++j) {
-        for (int i = 0; i < nu; ++i) {
-            // Outward winding; the poles' degenerate halves are left out.
-            if (j > 0)
-                out << "f " << vertex(i, j) << " " << vertex(i + 1, j) << " " << vertex(i, j + 1)
-                    << "\n";
-            if (j + 1 < nv) {
-                out << "f " << vertex(i + 1, j) << " " << vertex(i + 1, j + 1) << " "
-                    << vertex(i, j + 1) << "\n";
-            }
-        }
-    }
-    return out.str();
+std::string ObjShape(const std::string& file, bool faceNormals, const glm::mat4& toWorld) {
+    const std::string in = "        ";
+    return "    <shape type=\"obj\">\n" + in + "<string name=\"filename\" value=\"" + file +
+           "\"/>\n" + in + "<boolean name=\"face_normals\" value=\"" +
+           (faceNormals ? "true" : "false") + "\"/>\n" + MatrixTransform(toWorld, in);
 }
 
-std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toWorld,
-                     const MappedMaterial& m, int mediumId, const std::string& sphereMesh,
-                     bool* usesSphereMesh, glm::vec3 rayStart, NoteList& notes) {
+std::string AreaEmitter(const MappedMaterial& m, const std::string& in) {
+    return in + "<emitter type=\"area\">\n" + RgbParam("radiance", m.emission, in + "    ") + in +
+           "</emitter>\n";
+}
+
+// A mesh's opening <shape> (and, for an open emissive mesh, a whole second shape in `back`).
+// Mitsuba's obj plugin takes an OBJ file as it is; a glTF mesh is written as one beside the
+// XML. An emitter shines on both sides in the tracer, on the front in Mitsuba: a closed mesh
+// needs only its outside (as for cubes and spheres), an open one its back faces as a second
+// emitter just behind it.
+std::string MeshShape(const Object& obj, int index, const glm::mat4& toWorld,
+                      const MappedMaterial& m, ShapeContext& ctx, NoteList& notes,
+                      std::string* back) {
+    const bool emitter = m.emitter;
+    const bool isObj = std::filesystem::path(obj.meshPath).extension() == ".obj";
+    notes.Add(
+        "OBJ meshes: Mitsuba's obj plugin reads the file under the object's matrix (its vn "
+        "normals where it has them, else flat; faces with only some corners' vn differ)");
+    std::string file = std::filesystem::absolute(obj.meshPath).lexically_normal().generic_string();
+    if (isObj && !emitter) {
+        // The tracer shades with the file's vertex normals where it has them (every corner),
+        // else with the geometric normal; Mitsuba without face_normals would invent smooth ones.
+        return ObjShape(file, !ObjHasVertexNormals(obj.meshPath), toWorld);
+    }
+    std::vector<std::string> warnings;
+    const TriangleMesh mesh = LoadMeshFile(obj.meshPath, &warnings);
+    const std::string stem = ctx.stem + ".mesh" + std::to_string(index);
+    if (!isObj) {
+        file = stem + ".obj";
+        ctx.meshFiles.push_back(
+            {file, MeshToObjText(mesh, "OBJECT from " + Where(obj.loc) + ": " + obj.meshPath)});
+    }
+    if (!emitter)
+        return ObjShape(file, !mesh.HasNormals(), toWorld);
+    // The emitter's BSDF is black, so its normals decide only the side it shines on: the
+    // geometric ones, as the tracer's triangle test.
+    std::string shape = ObjShape(file, true, toWorld);
+    const MeshClosure closure = AnalyzeClosure(mesh);
+    if (closure.closed) {
+        if (!closure.outward)
+            shape += "        <boolean name=\"flip_normals\" value=\"true\"/>\n";
+        notes.Add(
+            "closed emissive meshes shine outward only (exact unless the camera is inside one)");
+        return shape;
+    }
+    const std::string backFile = stem + ".back.obj";
+    ctx.meshFiles.push_back(
+        {backFile, MeshToObjText(OffsetBackFaces(mesh, BackFaceOffset(mesh)),
+                                 "back faces of OBJECT from " + Where(obj.loc) +
+                                     ", 1e-4 of its size behind it: its emission to the back")});
+    notes.Add(
+        "open emissive meshes: the back faces are a second emitter 1e-4 of the mesh's size "
+        "behind it (" +
+        backFile + ")");
+    *back = "    <!-- back faces of OBJECT from " + Where(obj.loc) + " -->\n" +
+            ObjShape(backFile, true, toWorld) + "        <ref id=\"mat" +
+            std::to_string(obj.material) + "\"/>\n" + AreaEmitter(m, "        ") + "    </shape>\n";
+    return shape;
+}
+
+std::string ShapeXml(const Object& obj, int index, const glm::mat4& toWorld,
+                     const MappedMaterial& m, int mediumId, ShapeContext& ctx, NoteList& notes) {
     const std::string in = "        ";
     std::ostringstream out;
+    std::string back;
     out << "    <!-- OBJECT from " << Where(obj.loc) << " -->\n";
     if (obj.type == ShapeType::Cube) {
         // Mitsuba's cube spans [-1, 1]^3, the format's [-0.5, 0.5]^3.
@@ -229,30 +268,19 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
             out << "    <shape type=\"sphere\">\n"
                 << FloatParam("radius", 0.5, in) << MatrixTransform(toWorld, in);
         } else {
-            // Mitsuba's sphere allows no non-uniform scale: a tessellated sphere under the
-            // object's matrix (Mitsuba transforms its normals by the inverse transpose).
+            // Mitsuba's sphere takes no non-uniform scale (it warns and keeps one radius:
+            // python/tests/test_mitsuba_xml.py), so an exact ellipsoid does not exist there:
+            // a tessellated sphere under the object's matrix (Mitsuba transforms its normals
+            // by the inverse transpose).
+            const std::string sphereMesh = ctx.stem + ".unit_sphere.obj";
             notes.Add("ellipsoids (non-uniform sphere SCALE): a " +
-                      std::to_string(kSphereSegments) + "-segment tessellated sphere (" +
+                      std::to_string(kUnitSphereSegments) + "-segment tessellated sphere (" +
                       sphereMesh + ", smooth vertex normals) under the object's matrix");
-            *usesSphereMesh = true;
-            out << "    <shape type=\"obj\">\n"
-                << in << "<string name=\"filename\" value=\"" << sphereMesh << "\"/>\n"
-                << in << "<boolean name=\"face_normals\" value=\"false\"/>\n"
-                << MatrixTransform(toWorld, in);
+            ctx.usesSphereMesh = true;
+            out << ObjShape(sphereMesh, false, toWorld);
         }
     } else {
-        notes.Add(
-            "OBJ meshes: Mitsuba's obj plugin reads the file under the object's matrix (its vn "
-            "normals where it has them, else flat; faces with only some corners' vn differ)");
-        const std::string file =
-            std::filesystem::absolute(obj.meshPath).lexically_normal().generic_string();
-        // The tracer shades with the file's vertex normals where it has them (every corner),
-        // else with the geometric normal; Mitsuba without face_normals would invent smooth ones.
-        out << "    <shape type=\"obj\">\n"
-            << in << "<string name=\"filename\" value=\"" << file << "\"/>\n"
-            << in << "<boolean name=\"face_normals\" value=\""
-            << (ObjHasVertexNormals(obj.meshPath) ? "false" : "true") << "\"/>\n"
-            << MatrixTransform(toWorld, in);
+        out << MeshShape(obj, index, toWorld, m, ctx, notes, &back);
     }
     out << in << "<ref id=\"mat" << obj.material << "\"/>\n";
     if (m.emitter && obj.type != ShapeType::Mesh) {
@@ -263,7 +291,7 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
         // furnace) shines inward instead. (A flipped copy just inside, for both sides, gained
         // nothing and leaked: Mitsuba's shadow rays stop 1e-3 of their length short, through
         // the 1e-4 gap: grazing_camera.txt came out 1.3% brighter, z 4.)
-        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(rayStart, 1.0f));
+        const glm::vec3 q(glm::inverse(toWorld) * glm::vec4(ctx.rayStart, 1.0f));
         const bool inside = obj.type == ShapeType::Sphere
                                 ? glm::dot(q, q) < 0.25f
                                 : glm::all(glm::lessThan(glm::abs(q), glm::vec3(0.5f)));
@@ -272,14 +300,11 @@ std::string ShapeXml(const Scene& scene, const Object& obj, const glm::mat4& toW
             notes.Add("an emitter around the camera shines inward only (flip_normals)");
         }
     }
-    if (m.emitter) {
-        out << in << "<emitter type=\"area\">\n"
-            << RgbParam("radiance", m.emission, in + "    ") << in << "</emitter>\n";
-    }
+    if (m.emitter)
+        out << AreaEmitter(m, in);
     if (mediumId >= 0)
         out << in << "<ref name=\"interior\" id=\"medium" << mediumId << "\"/>\n";
-    out << "    </shape>\n";
-    (void)scene;
+    out << "    </shape>\n" << back;
     return out.str();
 }
 
@@ -290,8 +315,7 @@ std::string ToMitsuba(const Scene& scene, const ConvertOptions& o) {
 }
 
 MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const std::string& stem) {
-    const std::string sphereMesh = stem + ".unit_sphere.obj";
-    bool usesSphereMesh = false;
+    ShapeContext shapes{.stem = stem};
     const MappedCamera cam = MapCamera(scene, o);
     NoteList notes;
     std::ostringstream body;
@@ -338,11 +362,12 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     // Where camera rays start: the eye, or the image plane for the thin lens (near_clip).
     const glm::vec3 rayStart =
         cam.basis.eye + (cam.thinLens ? cam.basis.viewLength : 0.0f) * cam.basis.forward;
-    for (const Object& obj : scene.objects) {
+    shapes.rayStart = rayStart;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& obj = scene.objects[i];
         const MappedMaterial& m = materials[obj.material];
-        body << ShapeXml(scene, obj, ObjectToWorld(obj.FrameAt(o.frame)), m,
-                         m.HasMedium() ? obj.material : -1, sphereMesh, &usesSphereMesh, rayStart,
-                         notes);
+        body << ShapeXml(obj, int(i), ObjectToWorld(obj.FrameAt(o.frame)), m,
+                         m.HasMedium() ? obj.material : -1, shapes, notes);
     }
 
     const CameraBasis& b = cam.basis;
@@ -400,8 +425,10 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
         << "            <rfilter type=\"box\"/>\n        </film>\n    </sensor>\n"
         << body.str() << "</scene>\n";
     MitsubaScene result{.xml = out.str()};
-    if (usesSphereMesh)
-        result.sideFiles.push_back({sphereMesh, UnitSphereObj()});
+    if (shapes.usesSphereMesh)
+        result.sideFiles.push_back({stem + ".unit_sphere.obj", UnitSphereObjText()});
+    result.sideFiles.insert(result.sideFiles.end(), shapes.meshFiles.begin(),
+                            shapes.meshFiles.end());
     return result;
 }
 

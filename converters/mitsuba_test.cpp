@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "converters/scene_mapping.h"
@@ -177,6 +178,79 @@ TEST(Mitsuba, PhongBecomesABlendedRoughConductor) {
     EXPECT_NE(xml.find("<float name=\"alpha\" value=\"" + Num(std::sqrt(2.0 / 20.0)) + "\"/>"),
               std::string::npos);
     EXPECT_NE(xml.find("Approximations"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace aperture
+
+namespace aperture {
+namespace {
+
+using namespace converter_test;
+
+std::string WriteTempFile(const std::string& name, const std::string& text) {
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+TEST(Mitsuba, OpenEmissiveMeshGetsItsBackFacesAsASecondEmitter) {
+    const std::string quad =
+        WriteTempFile("mitsuba_quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n");
+    const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2.0f) +
+                             MaterialBlock(1, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, "cube", 1, "0 0 -3", "0 0 0", "9 .1 9") +
+                             ObjectBlock(1, quad, 0, "0 2 0", "0 0 0", "1 1 1");
+    const MitsubaScene out = ToMitsubaScene(ParseText(text), {}, "out");
+    EXPECT_EQ(Count(out.xml, "<emitter type=\"area\">"), 2) << out.xml;
+    EXPECT_NE(out.xml.find("value=\"out.mesh1.back.obj\""), std::string::npos);
+    EXPECT_NE(out.xml.find("open emissive meshes"), std::string::npos);
+    ASSERT_EQ(out.sideFiles.size(), 1u);
+    EXPECT_EQ(out.sideFiles[0].name, "out.mesh1.back.obj");
+    EXPECT_EQ(Count(out.sideFiles[0].text, "\nf "), 2);
+    // The emitter's side is its geometric normal's, as in the tracer's triangle test.
+    EXPECT_EQ(Count(out.xml, "<boolean name=\"face_normals\" value=\"true\"/>"), 2);
+}
+
+TEST(Mitsuba, ClosedEmissiveMeshShinesOutward) {
+    const std::string outward =
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    const std::string inward =
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n";
+    for (const bool in : {false, true}) {
+        const std::string file =
+            WriteTempFile(in ? "mitsuba_in.obj" : "mitsuba_out.obj", in ? inward : outward);
+        const std::string text = MaterialBlock(0, "1 1 1", 0, 0, 0, 2.0f) + CameraBlock(kFrame0) +
+                                 ObjectBlock(0, file, 0, "0 2 0", "0 0 0", "1 1 1");
+        const MitsubaScene out = ToMitsubaScene(ParseText(text), {}, "out");
+        EXPECT_EQ(Count(out.xml, "<emitter type=\"area\">"), 1);
+        EXPECT_TRUE(out.sideFiles.empty());
+        EXPECT_EQ(out.xml.find("flip_normals") != std::string::npos, in) << out.xml;
+    }
+}
+
+TEST(Mitsuba, GltfMeshIsWrittenAsAnObjBesideTheXml) {
+    // One triangle (0,0,0) (1,0,0) (0,1,0): Mitsuba's obj plugin reads no glTF.
+    const std::string gltf =
+        WriteTempFile("mitsuba_tri.gltf",
+                      R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "buffers": [{"uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA=", "byteLength": 44}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]})");
+    const std::string text = MaterialBlock(0, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, gltf, 0, "0 0 0", "0 0 0", "1 1 1");
+    const MitsubaScene out = ToMitsubaScene(ParseText(text), {}, "out");
+    ASSERT_EQ(out.sideFiles.size(), 1u);
+    EXPECT_EQ(out.sideFiles[0].name, "out.mesh0.obj");
+    EXPECT_NE(out.sideFiles[0].text.find("v 1 0 0\n"), std::string::npos);
+    EXPECT_NE(out.sideFiles[0].text.find("f 1 2 3\n"), std::string::npos);
+    EXPECT_NE(out.xml.find("value=\"out.mesh0.obj\""), std::string::npos);
+    EXPECT_EQ(out.xml.find(".gltf\""), std::string::npos);
 }
 
 }  // namespace

@@ -38,7 +38,8 @@ set(SCENE_SOURCES
   tracer/scene/obj_loader.cpp tracer/scene/bvh.cpp tracer/scene/mesh_generator.cpp)
 set(CONVERTER_SOURCES
   converters/scene_mapping.cpp converters/povray.cpp converters/povray_lights.cpp
-  converters/mitsuba.cpp converters/mitsuba_integrator.cpp tracer/model/material.cpp
+  converters/mitsuba.cpp converters/mitsuba_integrator.cpp converters/mitsuba_meshes.cpp
+  tracer/model/material.cpp
   tracer/model/gpu_scene.cpp
   tracer/model/mesh_upload.cpp)
 list(TRANSFORM SCENE_SOURCES PREPEND "${APERTURE_ROOT}/")
