@@ -278,3 +278,61 @@ def test_parameters_default_to_the_converted_values(aperture_binary, tmp_path):
         assert read_pfm(pfm).shape[:2] == size
         assert re.search(r"\b%d samples?\b|sample_count = %d|%d spp" % (spp, spp, spp), r.stdout + r.stderr), \
             (r.stdout + r.stderr)[-2000:]
+
+
+def test_file_format_parameter_defaults_to_openexr(aperture_binary, tmp_path):
+    """`$file_format` is a parameter too: without -D the film writes OpenEXR (no -t: this build's
+    EXR writer hangs with an explicit thread count, ../shared/tools/mitsuba3/README.md), and
+    -D file_format=pfm with the other overrides writes a PFM of the overridden size."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = str(tmp_path / "plane.xml")
+    scene = os.path.join(ROOT, "scenes", "validation", "plane_cube_light.txt")
+    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", xml, "--res", "6x4",
+                    "--spp", "2", "--quiet"], check=True)
+    assert '<default name="file_format" value="openexr"/>' in open(xml).read()
+    exr = str(tmp_path / "default.exr")
+    r = subprocess.run([mitsuba, xml, "-o", exr], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    with open(exr, "rb") as f:
+        assert f.read(4) == b"\x76\x2f\x31\x01", "not an OpenEXR file"
+    pfm = str(tmp_path / "over.pfm")
+    r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", "-D", "resx=3", "-D", "resy=2",
+                        "-D", "spp=1", xml, "-o", pfm], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert read_pfm(pfm).shape[:2] == (2, 3)
+
+
+def test_mitsuba_sphere_has_no_non_uniform_scale(tmp_path):
+    """Why ellipsoids are a tessellated sphere in the converted XML: Mitsuba's sphere given a
+    non-uniform to_world warns and keeps one radius (so it would render a sphere, not the
+    ellipsoid). If a Mitsuba update ever accepts the scale, this fails and the converter can
+    write the exact shape."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = tmp_path / "ellipsoid.xml"
+    xml.write_text("""<scene version="3.0.0">
+    <integrator type="path"><integer name="max_depth" value="2"/></integrator>
+    <sensor type="orthographic">
+        <transform name="to_world"><scale x="1.2" y="1.2"/><lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
+        <sampler type="independent"><integer name="sample_count" value="4"/></sampler>
+        <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/>
+            <string name="file_format" value="pfm"/><string name="pixel_format" value="rgb"/>
+            <string name="component_format" value="float32"/><rfilter type="box"/></film>
+    </sensor>
+    <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+    <shape type="sphere"><transform name="to_world"><scale x="1" y="0.5" z="0.25"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></shape>
+</scene>
+""")
+    pfm = str(tmp_path / "e.pfm")
+    r = subprocess.run([mitsuba, "-t", "2", str(xml), "-o", pfm], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "non-uniform scaling" in r.stdout + r.stderr
+    # The ellipsoid x in [-1, 1], y in [-0.5, 0.5] would cover pi * 0.5 / 2.4^2 = 27% of the
+    # view; the sphere Mitsuba renders instead covers more than 40%.
+    covered = float((read_pfm(pfm)[..., 0] < 0.5).mean())
+    assert covered > 0.4, covered
