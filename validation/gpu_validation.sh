@@ -6,7 +6,12 @@
 #                                                    $OUT/gpu_validation_summary.txt
 #   validation/gpu_validation.sh --local [BUILD]     here: the same run on BUILD's binaries and
 #                                                    the default Vulkan device (lavapipe)
-#   options of a run: --filter GTEST_FILTER (one filter for every binary), --only a,b (binaries)
+#   options of a run: --filter GTEST_FILTER (one filter for every binary), --only a,b (binaries;
+#   mitsuba_scene_table names the last stage), --table-spp N (Aperture's spp there, 1024)
+#
+# After the suites, mitsuba_scene_table.sh renders every stored Mitsuba reference's scene and
+# prints one line per scene (per-pixel Welch pass fraction, image-mean z, PASS/FAIL) and the
+# pass count: the table of docs/validation.md, on this device.
 #
 # The tests find scenes and references through the source folder compiled into them, and
 # stored_references_tests / validation_unit_tests run the aperture / aperture-compare binaries
@@ -28,14 +33,15 @@ suites=(
 )
 helpers=(tracer/cli/aperture validation/aperture-compare)
 
-mode=gpu build=build filter="" only=""
+mode=gpu build=build filter="" only="" table_spp=1024
 while (($#)); do
   case $1 in
     --pack) mode=pack; [[ ${2:-} && $2 != --* ]] && { build=$2; shift; } ;;
     --local) mode=local; [[ ${2:-} && $2 != --* ]] && { build=$2; shift; } ;;
     --filter) filter=$2; shift ;;
     --only) only=$2; shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --table-spp) table_spp=$2; shift ;;
+    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "gpu_validation.sh: unknown argument $1" >&2; exit 2 ;;
   esac
   shift
@@ -131,8 +137,34 @@ for s in "${suites[@]}"; do
     failures+="## $name: exit $rc before any test"$'\n'"$(tail -12 "$logs/$name.log")"$'\n'
   fi
 done
+# Each stored Mitsuba reference's scene against it: one line per scene and the pass count.
+table=""
+if [[ -z $only || ",$only," == *",mitsuba_scene_table,"* ]]; then
+  what="per-pixel Welch against each stored Mitsuba 3 reference, $table_spp spp (table below)"
+  if [[ $mode == gpu ]]; then
+    apexe=$here/.gpu/bin/aperture cmpexe=$here/.gpu/bin/aperture-compare
+    ap="$here/.gpu/run.sh aperture" cmp="$here/.gpu/run.sh aperture-compare"
+  else
+    apexe=$build/tracer/cli/aperture cmpexe=$build/validation/aperture-compare
+    ap=$apexe cmp=$cmpexe
+  fi
+  if [[ ! -x $apexe || ! -x $cmpexe ]]; then
+    echo "mitsuba_scene_table | MISSING | 0/0 | 0 | $what" >> "$summary"; failed_any=1
+  else
+    start=$(date +%s)
+    bash "$(dirname "$0")/mitsuba_scene_table.sh" --spp "$table_spp" --aperture "$ap" \
+      --compare "$cmp" --out "$out/mitsuba_scene_table" > "$logs/table.txt" 2>&1
+    rc=$?
+    seconds=$(( $(date +%s) - start ))
+    count=$(sed -nE 's/^# ([0-9]+) of ([0-9]+) scenes pass.*/\1\/\2/p' "$logs/table.txt")
+    result=PASS; [[ $rc -eq 0 && -n $count ]] || { result=FAIL; failed_any=1; }
+    echo "mitsuba_scene_table | $result | ${count:-0/0} | $seconds | $what" >> "$summary"
+    table=$(cat "$logs/table.txt")
+  fi
+fi
 {
   echo "# finished $(date -u '+%Y-%m-%d %H:%M:%S UTC'): $([[ $failed_any -eq 0 ]] && echo "every suite passed" || echo "FAILURES below")"
+  [[ -n $table ]] && printf '\n## mitsuba_scene_table: one line per scene\n%s\n' "$table"
   [[ -n $failures ]] && printf '\n%s' "$failures"
 } >> "$summary"
 cat "$summary"

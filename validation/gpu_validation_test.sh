@@ -34,5 +34,6 @@ grep -q '^## validation_glsl_tests: GlslLightSampling.EllipsoidConeFollowsMisDen
 grep -q 'actual: 0.485854 vs 0.002' "$s" || fail "the failed test's message"
 grep -q '^validation_render_tests | NO TESTS | 0/0 |' "$s" || fail "a suite without tests"
 grep -q '^stored_references_tests | MISSING |' "$s" || fail "a missing suite"
+grep -q '^mitsuba_scene_table | MISSING |' "$s" || fail "the scene table without aperture binaries"
 grep -q 'FAILURES below' "$s" || fail "the closing line"
 echo "gpu_validation.sh summary logic: ok"

@@ -43,6 +43,13 @@ REFERENCES = [
      "OBJ meshes, absorbing glass gem (chromatic medium: volpathmis)"),
     ("dof_far_focus", "validation/references/scenes/dof_far_focus.txt", "32x32", 8,
      "depth of field: lens disk, radius, rays from the image plane (focus at 1e5, not the focus distance)"),
+    ("furnace_diffuse", "scenes/validation/furnace_diffuse.txt", "32x32", 8,
+     "diffuse sphere in an emitting box around the camera (inward emission)"),
+    ("furnace_mirror", "scenes/validation/furnace_mirror.txt", "32x32", 8, "mirror (exact 1 in both)"),
+    ("absorbing_slab", "scenes/validation/absorbing_slab.txt", "32x32", 8,
+     "absorbing glass slabs (the gem's ABSCOEFF, chromatic: volpathmis)"),
+    ("two_sided_mesh_light", "validation/references/scenes/two_sided_mesh_light.txt", "32x32", 8,
+     "open emissive OBJ mesh seen from behind (both sides emit: a back-face copy in Mitsuba)"),
 ]
 # References other tests read directly (validation/stress/stress_test.cpp, the scenes of
 # scenes/stress/; tracer/integrators/megakernel/medium_test.cpp), not listed in manifest.txt:
