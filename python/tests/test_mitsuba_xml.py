@@ -336,3 +336,26 @@ def test_mitsuba_sphere_has_no_non_uniform_scale(tmp_path):
     # view; the sphere Mitsuba renders instead covers more than 40%.
     covered = float((read_pfm(pfm)[..., 0] < 0.5).mean())
     assert covered > 0.4, covered
+
+
+def test_mitsuba_blendbsdf_misses_the_branch_choice_closed_form(aperture_binary, tmp_path):
+    """Why scenes/validation/branch_choice.txt has no Mitsuba reference: at max depth 1 its
+    image mean is (0.3, 0, 0.45) in closed form (the scene's comment; Aperture holds it in
+    AnalyticScenes.BranchChoiceFollowsReflAndRefr), and Mitsuba 3 renders the converted
+    blendbsdf of a mirror, an index-matched dielectric and a diffuse lobe far from it (red
+    about 0.21, blue about 0.55). If a Mitsuba update fixes its blend, this fails: store the
+    reference then (validation/references/unreferenced.txt)."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = str(tmp_path / "branch.xml")
+    scene = os.path.join(ROOT, "scenes", "validation", "branch_choice.txt")
+    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", xml, "--res", "16x16",
+                    "--spp", "256", "--max-depth", "1", "--quiet"], check=True)
+    pfm = str(tmp_path / "branch.pfm")
+    r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", xml, "-o", pfm],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    mean = read_pfm(pfm).reshape(-1, 3).mean(axis=0)
+    # 65536 samples: the standard error of the red mean is about 0.002.
+    assert abs(mean[0] - 0.3) > 0.05 and abs(mean[2] - 0.45) > 0.05, mean
