@@ -11,6 +11,7 @@
 #include "converters/mitsuba_meshes.h"
 #include "converters/scene_mapping.h"
 #include "tracer/scene/gltf_loader.h"
+#include "tracer/scene/scene_checks.h"
 
 namespace aperture {
 
@@ -318,6 +319,9 @@ MitsubaScene ToMitsubaScene(const Scene& scene, const ConvertOptions& o, const s
     ShapeContext shapes{.stem = stem};
     const MappedCamera cam = MapCamera(scene, o);
     NoteList notes;
+    // Not an approximation of the converter's, but where the renderers may differ all the same.
+    for (const std::string& w : CoincidentObjectWarnings(scene, o.frame))
+        notes.Add("coincident surfaces: " + w.substr(w.find("warning: ") + 9));
     std::ostringstream body;
 
     std::vector<MappedMaterial> materials;

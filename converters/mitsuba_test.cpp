@@ -253,5 +253,16 @@ TEST(Mitsuba, GltfMeshIsWrittenAsAnObjBesideTheXml) {
     EXPECT_EQ(out.xml.find(".gltf\""), std::string::npos);
 }
 
+TEST(Mitsuba, CoincidentSurfacesAreNamed) {
+    const std::string text = MaterialBlock(0, ".5 .5 .5", 0, 0, 0, 0) +
+                             MaterialBlock(1, ".5 .5 .5", 1, 0, 0, 0) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, "sphere", 0, "0 1 0", "0 0 0", "2 2 2") +
+                             ObjectBlock(1, "sphere", 1, "0 1 0", "0 0 0", "2 2 2");
+    const std::string xml = ToMitsuba(ParseText(text), {});
+    EXPECT_NE(xml.find("coincident surfaces: OBJECT 1 is the same sphere as OBJECT 0"),
+              std::string::npos)
+        << xml;
+}
+
 }  // namespace
 }  // namespace aperture

@@ -8,6 +8,7 @@
 #include "converters/scene_mapping.h"
 #include "tracer/scene/gltf_loader.h"
 #include "tracer/scene/obj_loader.h"
+#include "tracer/scene/scene_checks.h"
 
 namespace aperture {
 
@@ -214,6 +215,9 @@ void WriteCamera(std::ostringstream& out, const MappedCamera& cam, PovQuality qu
 std::string ToPovray(const Scene& scene, const ConvertOptions& o) {
     const MappedCamera cam = MapCamera(scene, o);
     NoteList notes;
+    // Not an approximation of the converter's, but where the renderers may differ all the same.
+    for (const std::string& w : CoincidentObjectWarnings(scene, o.frame))
+        notes.Add("coincident surfaces: " + w.substr(w.find("warning: ") + 9));
     std::ostringstream body;
     std::vector<PovOccluder> occluders;
     for (const Object& obj : scene.objects) {

@@ -232,5 +232,14 @@ TEST(Povray, MeshNormalsAreTheTracersVnNormals) {
     std::filesystem::remove_all(dir);
 }
 
+TEST(Povray, CoincidentSurfacesAreNamed) {
+    const std::string text = MaterialBlock(0, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
+                             ObjectBlock(0, "cube", 0, "0 1 0", "0 0 0", "2 2 2") +
+                             ObjectBlock(1, "cube", 0, "0 1 0", "0 0 0", "2 2 2");
+    const std::string pov = ToPovray(ParseText(text), {});
+    EXPECT_NE(pov.find("coincident surfaces: OBJECT 1 is the same cube as OBJECT 0"),
+              std::string::npos);
+}
+
 }  // namespace
 }  // namespace aperture

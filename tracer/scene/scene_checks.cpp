@@ -1,5 +1,6 @@
 #include "tracer/scene/scene_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -35,6 +36,64 @@ std::vector<std::string> EyeInsideObjectWarnings(const Scene& scene, int frame) 
                 " of frame " + std::to_string(frame) + " is inside OBJECT " + std::to_string(k) +
                 " (" + (object.type == ShapeType::Cube ? "cube" : "sphere") +
                 "); every primary ray starts inside it"));
+    }
+    return warnings;
+}
+
+namespace {
+
+// The surface an object's matrix makes of its unit shape, as numbers to compare: a sphere's
+// is its centre and M M^T (the ellipsoid's quadric, blind to rotations that map it onto
+// itself); a cube's or a mesh's is the whole matrix.
+std::vector<float> SurfaceKey(const Object& object, const glm::mat4& m) {
+    std::vector<float> key;
+    if (object.type == ShapeType::Sphere) {
+        const glm::mat3 l(m);
+        const glm::mat3 q = l * glm::transpose(l);
+        for (int c = 0; c < 3; ++c) {
+            key.push_back(m[3][c]);
+            for (int r = 0; r < 3; ++r)
+                key.push_back(q[c][r]);
+        }
+    } else {
+        for (int c = 0; c < 4; ++c) {
+            for (int r = 0; r < 3; ++r)
+                key.push_back(m[c][r]);
+        }
+    }
+    return key;
+}
+
+}  // namespace
+
+std::vector<std::string> CoincidentObjectWarnings(const Scene& scene, int frame) {
+    (void)scene.camera.frames.at(size_t(frame));
+    std::vector<std::vector<float>> keys;
+    for (const Object& object : scene.objects)
+        keys.push_back(SurfaceKey(object, ObjectToWorld(object.FrameAt(frame))));
+    const char* names[] = {"cube", "sphere", "mesh"};
+    std::vector<std::string> warnings;
+    for (size_t j = 0; j < scene.objects.size(); ++j) {
+        const Object& b = scene.objects[j];
+        for (size_t i = 0; i < j; ++i) {
+            const Object& a = scene.objects[i];
+            if (a.type != b.type || (a.type == ShapeType::Mesh && a.meshPath != b.meshPath))
+                continue;
+            float scale = 0.0f, diff = 0.0f;
+            for (size_t k = 0; k < keys[i].size(); ++k) {
+                scale = std::max({scale, std::fabs(keys[i][k]), std::fabs(keys[j][k])});
+                diff = std::max(diff, std::fabs(keys[i][k] - keys[j][k]));
+            }
+            if (diff > 1e-6f * scale)
+                continue;
+            warnings.push_back(FormatDiagnostic(
+                b.loc.file, b.loc.line, b.loc.column, "warning",
+                "OBJECT " + std::to_string(j) + " is the same " + names[int(b.type)] +
+                    " as OBJECT " + std::to_string(i) + " in frame " + std::to_string(frame) +
+                    " (same place, size and shape): which one a ray meets is the renderer's "
+                    "tie-break, so renderers may disagree there"));
+            break;
+        }
     }
     return warnings;
 }

@@ -106,5 +106,32 @@ TEST(EyeInsideObject, WithDepthOfFieldTheImagePlaneCounts) {
         << warnings[0];
 }
 
+TEST(CoincidentObjects, SameSphereTwiceIsNamedOnceAtTheLaterObject) {
+    const std::string sphere = "\nOBJECT 1\nsphere\nmaterial 0\nframe 0\nTRANS 0 1 0\n";
+    // A sphere rotated is the same sphere; scaled or moved it is not.
+    const std::string text =
+        kMinimalScene + sphere + "ROTAT 0 0 0\nSCALE 2 2 2\n" +
+        "\nOBJECT 2\nsphere\nmaterial 0\nframe 0\nTRANS 0 1 0\n" + "ROTAT 10 20 30\nSCALE 2 2 2\n" +
+        "\nOBJECT 3\nsphere\nmaterial 0\nframe 0\nTRANS 0 1 0\n" + "ROTAT 0 0 0\nSCALE 2 2 2.01\n";
+    const std::vector<std::string> w =
+        CoincidentObjectWarnings(ParseSceneText(text, "t.txt", ""), 0);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(
+        w[0].rfind("t.txt:39:1: warning: OBJECT 2 is the same sphere as OBJECT 1 in frame 0", 0),
+        0u)
+        << w[0];
+}
+
+TEST(CoincidentObjects, CubesCompareTheirWholeMatrix) {
+    const std::string cube = "\nOBJECT 1\ncube\nmaterial 0\nframe 0\nTRANS 1 2 3\n";
+    const Scene same =
+        ParseSceneText(kMinimalScene + cube + "ROTAT 0 0 90\nSCALE 1 2 3\n", "t.txt", "");
+    EXPECT_EQ(CoincidentObjectWarnings(same, 0).size(), 1u);
+    const Scene turned =
+        ParseSceneText(kMinimalScene + cube + "ROTAT 0 0 45\nSCALE 1 2 3\n", "t.txt", "");
+    EXPECT_TRUE(CoincidentObjectWarnings(turned, 0).empty());
+    EXPECT_THROW(CoincidentObjectWarnings(same, 1), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace aperture
