@@ -103,16 +103,35 @@ std::string Remainder(const MappedMaterial& m, const std::string& in, NoteList& 
     return s + in + "</bsdf>\n";
 }
 
-std::string Mirror(const MappedMaterial& m, const std::string& in) {
+// Mitsuba 3.9.1's blendbsdf of a smooth lobe (diffuse, rough) and a delta conductor picks the
+// conductor too rarely: diffuse + mirror at weight 0.3 renders 0.174 / 0.827 where it must be
+// 0.3 / 0.7, while two diffuse lobes, two mirrors, or diffuse + a rough conductor come out
+// right (docs/validation.md). Beside a smooth lobe the mirror is therefore a rough conductor
+// of alpha kBlendedMirrorAlpha, a mirror to 1e-4 rad (0.006 degrees, far below a pixel).
+constexpr double kBlendedMirrorAlpha = 1e-4;
+
+std::string Mirror(const MappedMaterial& m, const std::string& in, bool besideSmoothLobe) {
     const std::string in2 = in + "    ", in3 = in2 + "    ";
-    return TwoSided(in2 + "<bsdf type=\"conductor\">\n" + in3 +
+    const std::string type = besideSmoothLobe ? "roughconductor" : "conductor";
+    return TwoSided(in2 + "<bsdf type=\"" + type + "\">\n" + in3 +
                         "<string name=\"material\" value=\"none\"/>\n" +
+                        (besideSmoothLobe ? FloatParam("alpha", kBlendedMirrorAlpha, in3) : "") +
                         RgbParam("specular_reflectance", m.mirrorTint, in3) + in2 + "</bsdf>\n",
                     in);
 }
 
-std::string Glass(const MappedMaterial& m, const std::string& in) {
+// The same blend fault with a delta dielectric beside a smooth lobe (diffuse + glass of IOR 1.5
+// at weight 0.3: Fresnel red 0.0006 where it must be 0.012), so there the glass is a
+// roughdielectric of the same alpha; that plugin rejects equal indices, so an index-matched
+// glass gets 1 + 1e-4 (reflectance 2.5e-9, bending 1e-4 rad at grazing incidence).
+std::string Glass(const MappedMaterial& m, const std::string& in, bool besideSmoothLobe) {
     const std::string in2 = in + "    ";
+    if (besideSmoothLobe) {
+        return in + "<bsdf type=\"roughdielectric\">\n" +
+               FloatParam("alpha", kBlendedMirrorAlpha, in2) +
+               FloatParam("int_ior", std::max(double(m.ior), 1.0001), in2) +
+               FloatParam("ext_ior", 1.0, in2) + in + "</bsdf>\n";
+    }
     return in + "<bsdf type=\"dielectric\">\n" + FloatParam("int_ior", m.ior, in2) +
            FloatParam("ext_ior", 1.0, in2) + in + "</bsdf>\n";
 }
@@ -140,24 +159,26 @@ std::string MaterialBsdf(const MappedMaterial& m, int id, NoteList& notes) {
         if (m.pGlass <= 0.0f) {
             rest = Remainder(m, restIn, notes);
         } else if (m.pRemainder <= 0.0f) {
-            rest = Glass(m, restIn);
+            rest = Glass(m, restIn, false);
         } else {
             rest = Blend(m.pGlass / nonMirror, Remainder(m, restIn + "    ", notes),
-                         Glass(m, restIn + "    "), restIn);
+                         Glass(m, restIn + "    ", true), restIn);
         }
-        if ((m.pMirror > 0.0f || m.pGlass > 0.0f) && m.pRemainder > 0.0f) {
+        const bool mirrorBesideSmooth = m.pMirror > 0.0f && m.pRemainder > 0.0f;
+        if (mirrorBesideSmooth || (m.pGlass > 0.0f && m.pRemainder > 0.0f)) {
             notes.Add(
-                "mirror or glass + diffuse/Phong mixture (REFL or REFR with a remainder): "
-                "Mitsuba's blendbsdf of a delta and a smooth lobe is biased "
-                "(scenes/validation/branch_choice.txt: red 0.177 where the closed form and the "
-                "tracer give 0.3; docs/validation-corpus.md)");
+                "mirror or glass + diffuse/Phong mixture (REFL or REFR with a remainder): the "
+                "mirror is a roughconductor, the glass a roughdielectric, of alpha 1e-4 (an "
+                "index-matched glass of IOR 1.0001), since Mitsuba's blendbsdf of a delta lobe "
+                "and a smooth one is biased (scenes/validation/branch_choice.txt at depth 1: red "
+                "0.205 with the delta mirror, 0.300 with alpha 1e-4, closed form 0.3)");
         }
         if (m.pMirror <= 0.0f) {
             bsdf = rest;
         } else if (nonMirror <= 0.0f) {
-            bsdf = Mirror(m, in);
+            bsdf = Mirror(m, in, false);
         } else {
-            bsdf = Blend(m.pMirror, rest, Mirror(m, deeper), in);
+            bsdf = Blend(m.pMirror, rest, Mirror(m, deeper, mirrorBesideSmooth), in);
         }
     }
     return bsdf.insert(bsdf.find('>'), " id=\"mat" + std::to_string(id) + "\"");

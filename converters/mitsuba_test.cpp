@@ -61,14 +61,27 @@ TEST(Mitsuba, MixtureIsNestedBlendsWithConditionalWeights) {
     EXPECT_NE(xml.find("<float name=\"ext_ior\" value=\"1\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<string name=\"material\" value=\"none\"/>"), std::string::npos);
     EXPECT_NE(xml.find("<float name=\"radius\" value=\"0.5\"/>"), std::string::npos);
-    // A mirror with a diffuse remainder is Mitsuba's biased blend: the header says so.
+    // A mirror beside a diffuse remainder is a rough conductor of alpha 1e-4 (Mitsuba's blend of
+    // a delta conductor and a smooth lobe is biased), and the header says so.
+    EXPECT_NE(xml.find("<bsdf type=\"roughconductor\">"), std::string::npos);
+    EXPECT_NE(xml.find("<float name=\"alpha\" value=\"0.0001\"/>"), std::string::npos);
+    EXPECT_EQ(xml.find("<bsdf type=\"conductor\">"), std::string::npos);
     EXPECT_NE(xml.find("mirror or glass + diffuse/Phong mixture"), std::string::npos);
+    EXPECT_NE(xml.find("<bsdf type=\"roughdielectric\">"), std::string::npos);
     // Only for a material some object wears.
     const std::string unworn = MaterialBlock(0, ".5 .5 .5", 0.2f, 0.4f, 1.5f, 0.0f) +
                                MaterialBlock(1, ".5 .5 .5", 0, 0, 0, 0) + CameraBlock(kFrame0) +
                                ObjectBlock(0, "sphere", 1, "0 0 0", "0 0 0", "2 2 2");
     EXPECT_EQ(ToMitsuba(ParseText(unworn), {}).find("mirror or glass + diffuse/Phong mixture"),
               std::string::npos);
+    // A mirror beside glass alone stays a delta conductor.
+    const std::string glassy = MaterialBlock(0, ".5 .5 .5", 0.2f, 0.8f, 1.5f, 0.0f) +
+                               CameraBlock(kFrame0) +
+                               ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2");
+    const std::string glassyXml = ToMitsuba(ParseText(glassy), {});
+    EXPECT_NE(glassyXml.find("<bsdf type=\"conductor\">"), std::string::npos);
+    EXPECT_EQ(glassyXml.find("roughconductor"), std::string::npos);
+    EXPECT_NE(glassyXml.find("<bsdf type=\"dielectric\">"), std::string::npos);
 }
 
 TEST(Mitsuba, MediaSwitchToAVolumetricIntegrator) {
