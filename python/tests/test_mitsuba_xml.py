@@ -17,6 +17,7 @@ mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/
   src/bsdfs/conductor.cpp                      material ("none" = 100% reflecting), specular_reflectance
   src/bsdfs/roughconductor.cpp                 material, distribution, alpha, specular_reflectance
   src/bsdfs/dielectric.cpp                     int_ior, ext_ior
+  src/bsdfs/roughdielectric.cpp                distribution, alpha, int_ior, ext_ior
   src/bsdfs/blendbsdf.cpp                      weight; two nested BSDFs
   src/bsdfs/twosided.cpp                       one nested BSDF
   src/shapes/cube.cpp                          to_world, flip_normals (every shape)
@@ -55,7 +56,8 @@ PLUGINS = {
     "rfilter": {"box": set()},
     "bsdf": {"diffuse": {"reflectance"}, "conductor": {"material", "specular_reflectance"},
              "roughconductor": {"material", "distribution", "alpha", "specular_reflectance"},
-             "dielectric": {"int_ior", "ext_ior"}, "blendbsdf": {"weight"}, "twosided": set()},
+             "dielectric": {"int_ior", "ext_ior"},
+             "roughdielectric": {"distribution", "alpha", "int_ior", "ext_ior"}, "blendbsdf": {"weight"}, "twosided": set()},
     "shape": {"cube": {"to_world", "flip_normals"}, "sphere": {"center", "radius", "to_world", "flip_normals"},
               "obj": {"filename", "face_normals", "to_world", "flip_normals"}},
     "emitter": {"area": {"radiance"}},
@@ -338,24 +340,37 @@ def test_mitsuba_sphere_has_no_non_uniform_scale(tmp_path):
     assert covered > 0.4, covered
 
 
-def test_mitsuba_blendbsdf_misses_the_branch_choice_closed_form(aperture_binary, tmp_path):
-    """Why scenes/validation/branch_choice.txt has no Mitsuba reference: at max depth 1 its
-    image mean is (0.3, 0, 0.45) in closed form (the scene's comment; Aperture holds it in
-    AnalyticScenes.BranchChoiceFollowsReflAndRefr), and Mitsuba 3 renders the converted
-    blendbsdf of a mirror, an index-matched dielectric and a diffuse lobe far from it (red
-    about 0.21, blue about 0.55). If a Mitsuba update fixes its blend, this fails: store the
-    reference then (validation/references/unreferenced.txt)."""
+def test_branch_choice_meets_its_closed_form_only_with_rough_blended_lobes(aperture_binary, tmp_path):
+    """scenes/validation/branch_choice.txt at max depth 1 is (0.3, 0, 0.45) in closed form (the
+    scene's comment; Aperture holds it in AnalyticScenes.BranchChoiceFollowsReflAndRefr). Mitsuba
+    3's blendbsdf of a delta lobe and a smooth one is biased: with the mirror a delta conductor
+    it renders red about 0.205. The converter writes a mirror or glass beside a diffuse lobe as
+    a rough conductor / dielectric of alpha 1e-4, and Mitsuba then meets the closed form. If a
+    Mitsuba update fixes its blend, the second assertion fails: the delta lobes can return."""
     mitsuba, missing = find_mitsuba()
     if mitsuba is None:
         pytest.skip("rendering in Mitsuba 3: " + missing)
-    xml = str(tmp_path / "branch.xml")
+    xml = tmp_path / "branch.xml"
     scene = os.path.join(ROOT, "scenes", "validation", "branch_choice.txt")
-    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", xml, "--res", "16x16",
+    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", str(xml), "--res", "16x16",
                     "--spp", "256", "--max-depth", "1", "--quiet"], check=True)
-    pfm = str(tmp_path / "branch.pfm")
-    r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", xml, "-o", pfm],
-                       capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0, r.stdout + r.stderr
-    mean = read_pfm(pfm).reshape(-1, 3).mean(axis=0)
+    text = xml.read_text()
+    assert '<bsdf type="roughconductor">' in text and '<float name="alpha" value="0.0001"/>' in text
+    delta = tmp_path / "delta.xml"
+    delta.write_text(re.sub(r'<bsdf type="roughconductor">\s*<string name="material" value="none"/>\s*'
+                            r'<float name="alpha" value="0.0001"/>',
+                            '<bsdf type="conductor"><string name="material" value="none"/>', text))
+    assert '<bsdf type="conductor">' in delta.read_text()
+
+    def mean(path):
+        pfm = str(tmp_path / (path.stem + ".pfm"))
+        r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", str(path), "-o", pfm],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return read_pfm(pfm).reshape(-1, 3).mean(axis=0)
+
     # 65536 samples: the standard error of the red mean is about 0.002.
-    assert abs(mean[0] - 0.3) > 0.05 and abs(mean[2] - 0.45) > 0.05, mean
+    converted = mean(xml)
+    assert abs(converted[0] - 0.3) < 0.01 and abs(converted[2] - 0.45) < 0.01, converted
+    biased = mean(delta)
+    assert abs(biased[0] - 0.3) > 0.05, biased
