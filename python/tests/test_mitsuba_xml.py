@@ -17,6 +17,7 @@ mitsuba-renderer/mitsuba3 (rendered at https://mitsuba.readthedocs.io/en/stable/
   src/bsdfs/conductor.cpp                      material ("none" = 100% reflecting), specular_reflectance
   src/bsdfs/roughconductor.cpp                 material, distribution, alpha, specular_reflectance
   src/bsdfs/dielectric.cpp                     int_ior, ext_ior
+  src/bsdfs/roughdielectric.cpp                distribution, alpha, int_ior, ext_ior
   src/bsdfs/blendbsdf.cpp                      weight; two nested BSDFs
   src/bsdfs/twosided.cpp                       one nested BSDF
   src/shapes/cube.cpp                          to_world, flip_normals (every shape)
@@ -55,7 +56,8 @@ PLUGINS = {
     "rfilter": {"box": set()},
     "bsdf": {"diffuse": {"reflectance"}, "conductor": {"material", "specular_reflectance"},
              "roughconductor": {"material", "distribution", "alpha", "specular_reflectance"},
-             "dielectric": {"int_ior", "ext_ior"}, "blendbsdf": {"weight"}, "twosided": set()},
+             "dielectric": {"int_ior", "ext_ior"},
+             "roughdielectric": {"distribution", "alpha", "int_ior", "ext_ior"}, "blendbsdf": {"weight"}, "twosided": set()},
     "shape": {"cube": {"to_world", "flip_normals"}, "sphere": {"center", "radius", "to_world", "flip_normals"},
               "obj": {"filename", "face_normals", "to_world", "flip_normals"}},
     "emitter": {"area": {"radiance"}},
@@ -278,3 +280,97 @@ def test_parameters_default_to_the_converted_values(aperture_binary, tmp_path):
         assert read_pfm(pfm).shape[:2] == size
         assert re.search(r"\b%d samples?\b|sample_count = %d|%d spp" % (spp, spp, spp), r.stdout + r.stderr), \
             (r.stdout + r.stderr)[-2000:]
+
+
+def test_file_format_parameter_defaults_to_openexr(aperture_binary, tmp_path):
+    """`$file_format` is a parameter too: without -D the film writes OpenEXR (no -t: this build's
+    EXR writer hangs with an explicit thread count, ../shared/tools/mitsuba3/README.md), and
+    -D file_format=pfm with the other overrides writes a PFM of the overridden size."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = str(tmp_path / "plane.xml")
+    scene = os.path.join(ROOT, "scenes", "validation", "plane_cube_light.txt")
+    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", xml, "--res", "6x4",
+                    "--spp", "2", "--quiet"], check=True)
+    assert '<default name="file_format" value="openexr"/>' in open(xml).read()
+    exr = str(tmp_path / "default.exr")
+    r = subprocess.run([mitsuba, xml, "-o", exr], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    with open(exr, "rb") as f:
+        assert f.read(4) == b"\x76\x2f\x31\x01", "not an OpenEXR file"
+    pfm = str(tmp_path / "over.pfm")
+    r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", "-D", "resx=3", "-D", "resy=2",
+                        "-D", "spp=1", xml, "-o", pfm], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert read_pfm(pfm).shape[:2] == (2, 3)
+
+
+def test_mitsuba_sphere_has_no_non_uniform_scale(tmp_path):
+    """Why ellipsoids are a tessellated sphere in the converted XML: Mitsuba's sphere given a
+    non-uniform to_world warns and keeps one radius (so it would render a sphere, not the
+    ellipsoid). If a Mitsuba update ever accepts the scale, this fails and the converter can
+    write the exact shape."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = tmp_path / "ellipsoid.xml"
+    xml.write_text("""<scene version="3.0.0">
+    <integrator type="path"><integer name="max_depth" value="2"/></integrator>
+    <sensor type="orthographic">
+        <transform name="to_world"><scale x="1.2" y="1.2"/><lookat origin="0,0,5" target="0,0,0" up="0,1,0"/></transform>
+        <sampler type="independent"><integer name="sample_count" value="4"/></sampler>
+        <film type="hdrfilm"><integer name="width" value="24"/><integer name="height" value="24"/>
+            <string name="file_format" value="pfm"/><string name="pixel_format" value="rgb"/>
+            <string name="component_format" value="float32"/><rfilter type="box"/></film>
+    </sensor>
+    <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+    <shape type="sphere"><transform name="to_world"><scale x="1" y="0.5" z="0.25"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></shape>
+</scene>
+""")
+    pfm = str(tmp_path / "e.pfm")
+    r = subprocess.run([mitsuba, "-t", "2", str(xml), "-o", pfm], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "non-uniform scaling" in r.stdout + r.stderr
+    # The ellipsoid x in [-1, 1], y in [-0.5, 0.5] would cover pi * 0.5 / 2.4^2 = 27% of the
+    # view; the sphere Mitsuba renders instead covers more than 40%.
+    covered = float((read_pfm(pfm)[..., 0] < 0.5).mean())
+    assert covered > 0.4, covered
+
+
+def test_branch_choice_meets_its_closed_form_only_with_rough_blended_lobes(aperture_binary, tmp_path):
+    """scenes/validation/branch_choice.txt at max depth 1 is (0.3, 0, 0.45) in closed form (the
+    scene's comment; Aperture holds it in AnalyticScenes.BranchChoiceFollowsReflAndRefr). Mitsuba
+    3's blendbsdf of a delta lobe and a smooth one is biased: with the mirror a delta conductor
+    it renders red about 0.205. The converter writes a mirror or glass beside a diffuse lobe as
+    a rough conductor / dielectric of alpha 1e-4, and Mitsuba then meets the closed form. If a
+    Mitsuba update fixes its blend, the second assertion fails: the delta lobes can return."""
+    mitsuba, missing = find_mitsuba()
+    if mitsuba is None:
+        pytest.skip("rendering in Mitsuba 3: " + missing)
+    xml = tmp_path / "branch.xml"
+    scene = os.path.join(ROOT, "scenes", "validation", "branch_choice.txt")
+    subprocess.run([aperture_binary, "convert", scene, "--to", "mitsuba", "-o", str(xml), "--res", "16x16",
+                    "--spp", "256", "--max-depth", "1", "--quiet"], check=True)
+    text = xml.read_text()
+    assert '<bsdf type="roughconductor">' in text and '<float name="alpha" value="0.0001"/>' in text
+    delta = tmp_path / "delta.xml"
+    delta.write_text(re.sub(r'<bsdf type="roughconductor">\s*<string name="material" value="none"/>\s*'
+                            r'<float name="alpha" value="0.0001"/>',
+                            '<bsdf type="conductor"><string name="material" value="none"/>', text))
+    assert '<bsdf type="conductor">' in delta.read_text()
+
+    def mean(path):
+        pfm = str(tmp_path / (path.stem + ".pfm"))
+        r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", str(path), "-o", pfm],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stdout + r.stderr
+        return read_pfm(pfm).reshape(-1, 3).mean(axis=0)
+
+    # 65536 samples: the standard error of the red mean is about 0.002.
+    converted = mean(xml)
+    assert abs(converted[0] - 0.3) < 0.01 and abs(converted[2] - 0.45) < 0.01, converted
+    biased = mean(delta)
+    assert abs(biased[0] - 0.3) > 0.05, biased
