@@ -5,6 +5,7 @@ add_library(aperture_app STATIC
   flag_checks.cpp
   render_setup.cpp
   render_command.cpp
+  render_session.cpp
   stats_file.cpp
   convert_command.cpp
   view_options.cpp

@@ -1,8 +1,39 @@
-# The Python side, one package: python/aperture_tools (python/README.md). Runs with Debian's
+# The Python side (python/README.md): the package aperture (the renderer in-process, over the
+# extension module built in module/) and the pure-Python aperture_tools, run with Debian's
 # /usr/bin/python3 and the packages quickstart.sh installs (numpy, scipy, matplotlib,
-# OpenImageIO, pytest, websocket); nothing here is built. `aperture experiment ...` runs
+# OpenImageIO, pytest, websocket). `aperture experiment ...` runs
 # `python3 -m aperture_tools.experiments` with this folder on PYTHONPATH (apps/CMakeLists.txt
 # compiles the path into apps/experiment_command.cpp).
+
+# The renderer in-process: the extension module aperture._aperture (python/module/), built
+# where pybind11 (Debian's pybind11-dev) is installed, for one interpreter: Python_EXECUTABLE
+# if given (pip's build, setup.py, passes its own), else the first python3 on the PATH that
+# has numpy, else /usr/bin/python3.
+option(APERTURE_PYTHON_MODULE "Build the Python module aperture._aperture (needs pybind11)" ON)
+if(APERTURE_PYTHON_MODULE AND NOT DEFINED Python_EXECUTABLE)
+  find_program(_aperture_path_python3 python3)
+  foreach(candidate ${_aperture_path_python3} /usr/bin/python3)
+    execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE _numpy_missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(_numpy_missing EQUAL 0)
+      execute_process(COMMAND ${candidate} -c "import sys; print(sys.executable)"
+                      OUTPUT_VARIABLE _resolved OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(Python_EXECUTABLE ${_resolved} CACHE FILEPATH "The interpreter the Python module is for")
+      break()
+    endif()
+  endforeach()
+endif()
+if(APERTURE_PYTHON_MODULE)
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(APERTURE_PYTHON_MODULE AND Python_FOUND AND pybind11_FOUND)
+  add_subdirectory(module)
+else()
+  message(STATUS "Python module: not built (APERTURE_PYTHON_MODULE=${APERTURE_PYTHON_MODULE}, "
+                 "pybind11 found: ${pybind11_FOUND}, Python: ${Python_EXECUTABLE}; "
+                 "apt-get install pybind11-dev python3-dev)")
+endif()
 
 if(NOT APERTURE_BUILD_TESTS)
   return()

@@ -4,7 +4,6 @@ per pixel-channel in linear radiance, non-finite values are excluded and counted
 import math
 
 import numpy as np
-from scipy import special
 
 REL_MSE_EPSILON = 0.01     # relMSE = mean (x - r)^2 / (r^2 + eps)
 PERCENTAGE_EPSILON = 0.01  # SMAPE = mean |x - r| / (|x| + |r| + eps)
@@ -18,7 +17,8 @@ RELATIVE_FLOOR = 1e-5
 
 def error_metrics(test, reference):
     """Dict with mse, rmse, rel_mse, smape, mape, values (finite pixel-channels) and
-    non_finite (pixel-channels where either image is NaN or infinite)."""
+    non_finite (pixel-channels where either image is NaN or infinite). test and reference:
+    images.Image or arrays of the same shape."""
     x = np.asarray(test, dtype=np.float64)
     r = np.asarray(reference, dtype=np.float64)
     if x.shape != r.shape:
@@ -71,6 +71,7 @@ def per_pixel_rel_se(test, reference):
 def student_two_sided_p(t, dof):
     """P(|T| >= |t|) for Student's t (normal where dof is infinite or > 1e7, as the C++ does);
     0 for non-finite t. scipy's regularized incomplete beta: I_{nu/(nu+t^2)}(nu/2, 1/2)."""
+    from scipy import special  # imported here: every other metric needs numpy alone
     t, dof = np.broadcast_arrays(np.asarray(t, np.float64), np.asarray(dof, np.float64))
     p = np.zeros(t.shape)
     finite_t = np.isfinite(t)
@@ -113,11 +114,13 @@ def _conservative_dof(na, nb):
 
 def pixel_test(a, b, alpha=ALPHA, pass_fraction=PASS_FRACTION, mean_z_limit=MEAN_Z_LIMIT,
                relative_floor=RELATIVE_FLOOR, conservative_dof=False):
-    """Per-pixel-channel Welch t-test of image a against b (exr.Image: rgb, variance or None
+    """Per-pixel-channel Welch t-test of image a against b (images.Image: rgb, variance or None
     for exact, spp), Sidak-corrected, plus the image-mean z test per channel. Returns a dict:
     tested, passing, pass_fraction, sidak_alpha, p_min, family_p (the Sidak-adjusted smallest
     p-value: the family-wise p-value of 'every pixel-channel agrees'), mean_z (3), passed,
-    and the arrays p_values and z_scores."""
+    and the arrays p_values and z_scores. An array for a or b is an exact image."""
+    from .images import as_image
+    a, b = as_image(a), as_image(b)
     ma, mb = a.rgb, b.rgb
     if ma.shape != mb.shape:
         raise ValueError("images differ in size: %s vs %s" % (ma.shape, mb.shape))
@@ -219,7 +222,7 @@ def pixel_test_columns(test, reference, prefix="pixel", replicas=False):
 
 def compare(test, reference, replicas=False):
     """All the numbers of one job: error metrics of test against reference and the pixel test
-    (both exr.Image). Flat dict of scalars; the pixel test's are "n/a" where an image lacks
+    (both images.Image). Flat dict of scalars; the pixel test's are "n/a" where an image lacks
     the variance it needs (pixel_test_note says why). replicas: as pixel_test_columns."""
     m = error_metrics(test.rgb, reference.rgb)
     ref_mse, ref_rel_mse = reference_noise(reference.rgb, reference.variance)

@@ -13,14 +13,19 @@ except ImportError:  # pragma: no cover - reported by the caller
 
 
 class Image:
-    """A linear RGB image (H, W, 3) float64, optional variance of the per-pixel mean (same
-    shape; None = exact), samples per pixel (0 = unknown) and the file's string attributes."""
+    """The one image type of the Python side: what read_exr and read_pfm return, what
+    aperture.render returns and what image_metrics takes. A linear RGB image (H, W, 3)
+    float64, optional variance of the per-pixel mean (same shape; None = exact or unknown, see
+    image_metrics.missing_variance), samples per pixel (0 = unknown), the file's string
+    attributes and, for a render, its stats (the --stats JSON as a dict). numpy sees its rgb
+    (np.asarray(image)), so array code takes an Image as it is."""
 
-    def __init__(self, rgb, variance=None, spp=0.0, attributes=None):
+    def __init__(self, rgb, variance=None, spp=0.0, attributes=None, stats=None):
         self.rgb = np.asarray(rgb, dtype=np.float64)
         self.variance = None if variance is None else np.asarray(variance, dtype=np.float64)
         self.spp = float(spp)
         self.attributes = dict(attributes or {})
+        self.stats = dict(stats or {})
 
     @property
     def width(self):
@@ -29,6 +34,22 @@ class Image:
     @property
     def height(self):
         return self.rgb.shape[0]
+
+    @property
+    def shape(self):
+        return self.rgb.shape
+
+    def __array__(self, dtype=None):
+        return self.rgb if dtype is None else self.rgb.astype(dtype)
+
+    def __repr__(self):
+        return "Image(%dx%d, spp=%g, variance=%s)" % (
+            self.width, self.height, self.spp, "yes" if self.variance is not None else "none")
+
+
+def as_image(value):
+    """value if it is an Image, else an Image of the array value (no variance, spp 0)."""
+    return value if isinstance(value, Image) else Image(value)
 
 
 def _require():
@@ -56,6 +77,8 @@ def _read_pixels(path, format, check=None):
 
 
 def read_exr(path):
+    """An EXR as an Image: R, G, B (the first three channels, or grey, without them), the
+    variance.R/G/B layer where present, aperture:spp and every attribute."""
     spec, pixels = _read_pixels(path, "float")
     pixels = pixels.astype(np.float64)
     names = list(spec.channelnames)
@@ -84,14 +107,15 @@ def read_exr(path):
 
 
 def read_pfm(path):
-    """An RGB PFM (what Mitsuba 3 writes here) as an (H, W, 3) float32 array, rows top to
-    bottom: PFM stores them bottom to top and OpenImageIO flips them on reading (checked in
-    tests/references/test_stack_runs.py against a PFM written byte by byte)."""
+    """An RGB PFM (what Mitsuba 3 writes here) as an Image (no variance, spp 0; its float32
+    values exact in rgb), rows top to bottom: PFM stores them bottom to top and OpenImageIO
+    flips them on reading (checked in tests/references/test_stack_runs.py against a PFM written
+    byte by byte)."""
     def is_rgb_pfm(inp, spec):
         if inp.format_name() != "pnm" or spec.nchannels != 3:
             raise RuntimeError("%s: not an RGB PFM" % path)
 
-    return _read_pixels(path, "float", is_rgb_pfm)[1].astype(np.float32)
+    return Image(_read_pixels(path, "float", is_rgb_pfm)[1].astype(np.float32))
 
 
 def write_exr(path, rgb, variance=None, attributes=None, half=False):

@@ -184,7 +184,7 @@ def render_check(mitsuba, xml):
         return "mitsuba timed out"
     if r.returncode != 0 or not os.path.exists(pfm):
         return "mitsuba failed: " + (r.stdout + r.stderr)[-600:]
-    values = read_pfm(pfm)
+    values = read_pfm(pfm).rgb
     if values.shape[:2] != (8, 8):
         return "-D resx=8 -D resy=8 gave a %dx%d image" % (values.shape[1], values.shape[0])
     bad = int(np.count_nonzero(~(values >= 0.0)))  # NaN compares false

@@ -41,7 +41,7 @@ def stack_files(out, run_paths, half=False, meta=None):
     """Reads the PFM runs, stacks them and writes OUT (EXR); returns the attributes written."""
     runs = []
     for p in run_paths:
-        runs.append(images.read_pfm(p))
+        runs.append(images.read_pfm(p).rgb.astype(np.float32))
         if runs[-1].shape != runs[0].shape:
             raise ValueError("%s: size differs from %s" % (p, run_paths[0]))
     mean, variance = stack(runs)

@@ -78,7 +78,7 @@ def test_pfm_rows_are_read_top_to_bottom(tmp_path):
     Mitsuba's PFMs did through the C++ reader this module replaced."""
     path = tmp_path / "two_rows.pfm"
     path.write_bytes(b"PF\n1 2\n-1.0\n" + np.array([1, 1, 1, 2, 2, 2], "<f4").tobytes())
-    rgb = images.read_pfm(str(path))
+    rgb = images.read_pfm(str(path)).rgb
     assert rgb.shape == (2, 1, 3)
     assert np.array_equal(rgb[:, 0, 0], [2.0, 1.0])
 
@@ -87,7 +87,7 @@ def test_a_whole_pfm_reads_back_with_every_pixel_in_place(tmp_path):
     runs, _, _ = three_runs()
     path = tmp_path / "r.pfm"
     write_pfm(path, runs[2])
-    assert np.array_equal(images.read_pfm(str(path)), runs[2].astype(np.float32))
+    assert np.array_equal(images.read_pfm(str(path)).rgb, runs[2].astype(np.float32))
 
 
 def test_runs_of_different_sizes_are_an_error_naming_the_file(tmp_path, run_files, capsys):

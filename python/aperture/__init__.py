@@ -1,0 +1,142 @@
+"""Aperture from Python: the renderer in-process, with the command line's options.
+
+    import aperture
+    img = aperture.render("scenes/sampleScene.txt", spp=16, res=(64, 64), sampler="sobol")
+    img.rgb        # (H, W, 3) numpy array, linear radiance
+    img.variance   # variance of the per-pixel mean (None unless sampler="independent")
+    img.stats      # what `aperture render --stats FILE` writes, as a dict
+
+Every keyword is an `aperture render` flag (`aperture render --help`): `max_depth=3` is
+`--max-depth 3`, `res=(64, 64)` is `--res 64x64`, `motion_blur=True` is `--motion-blur`,
+`output="a.exr"` is `-o a.exr` (a list repeats it). They are parsed by the CLI's own parser, so
+a bad option raises ValueError with the CLI's message. The result is an
+:class:`aperture_tools.images.Image`, the one image type of the Python side, so it goes
+straight into :mod:`aperture_tools.image_metrics`.
+"""
+import glob
+import importlib.machinery
+import importlib.util
+import json
+import os
+import sys
+
+from aperture_tools.images import Image
+
+__all__ = ["render", "options_to_args", "list_devices", "check_options", "SceneError",
+           "TextProgress", "render_usage"]
+
+
+def _load_extension():
+    """The compiled half, _aperture: inside this package (pip install), else in a CMake build's
+    python_module/ folder (APERTURE_MODULE_DIR, else build/ of this repository)."""
+    try:
+        from . import _aperture
+        return _aperture
+    except ImportError:
+        pass
+    here = os.path.dirname(os.path.abspath(__file__))
+    folders = [os.environ.get("APERTURE_MODULE_DIR", ""),
+               os.path.join(os.path.dirname(os.path.dirname(here)), "build", "python_module")]
+    suffixes = importlib.machinery.EXTENSION_SUFFIXES
+    for folder in filter(None, folders):
+        for suffix in suffixes:
+            path = os.path.join(folder, "_aperture" + suffix)
+            if os.path.exists(path):
+                spec = importlib.util.spec_from_file_location("aperture._aperture", path)
+                module = importlib.util.module_from_spec(spec)
+                spec.loader.exec_module(module)
+                sys.modules["aperture._aperture"] = module
+                return module
+    found = sorted(glob.glob(os.path.join(folders[-1], "_aperture*")))
+    raise ImportError(
+        "aperture's compiled module _aperture%s is not built: `pip install --no-build-isolation "
+        "-e python/` builds it, or `ninja -C build aperture_python` (needs pybind11-dev)%s" % (
+            suffixes[0], "; found only %s, built for another Python" % ", ".join(found)
+            if found else ""))
+
+
+_ext = _load_extension()
+SceneError = _ext.SceneError
+render_usage = _ext.render_usage
+
+# Keywords whose flag is not --the-keyword-with-dashes.
+_FLAG_NAMES = {"output": "-o", "o": "-o"}
+
+
+def options_to_args(scene, **options):
+    """The `aperture render` argument list for scene and keyword options: names with
+    underscores become --dashed-flags, True a bare flag, False and None nothing, a (w, h) pair
+    for res WxH, a list a repeated flag."""
+    args = [os.fspath(scene)]
+    for name, value in options.items():
+        flag = _FLAG_NAMES.get(name, "--" + name.replace("_", "-"))
+        if value is None or value is False:
+            continue
+        if value is True:
+            args.append(flag)
+        elif name == "res" and isinstance(value, (tuple, list)):
+            if len(value) != 2:
+                raise ValueError("--res: expected (width, height), got %r" % (value,))
+            args += [flag, "%dx%d" % tuple(value)]
+        elif isinstance(value, (tuple, list)):
+            for v in value:
+                args += [flag, os.fspath(v) if isinstance(v, os.PathLike) else str(v)]
+        else:
+            args += [flag, os.fspath(value) if isinstance(value, os.PathLike) else str(value)]
+    return args
+
+
+class TextProgress:
+    """A progress line on a stream (stderr by default), redrawn in place: what `progress=True`
+    prints; works in a terminal and in a notebook without any extra package."""
+
+    def __init__(self, stream=None, title="render"):
+        self.stream = stream or sys.stderr
+        self.title = title
+
+    def __call__(self, spp, total, seconds):
+        share = " %3.0f%%" % (100.0 * spp / total) if total else ""
+        self.stream.write("\r%s: %d/%s spp%s %.1f s" % (self.title, spp, total or "?", share,
+                                                         seconds))
+        if total and spp >= total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def render(scene, progress=None, **options):
+    """Renders one camera frame of scene (any file `aperture render` reads) in this process.
+
+    options: `aperture render` flags as keywords (see the module's doc; `frame=N` picks the
+    frame, default 0; `device=` the device, as --device). progress: None (quiet), True (a text
+    line on stderr) or a callable progress(spp_done, spp_total, seconds) called after every
+    batch. Ctrl-C stops the render after the batch that is running and raises
+    KeyboardInterrupt; an exception from progress stops it the same way and is raised.
+
+    Returns an aperture_tools.images.Image: rgb (H, W, 3), variance (or None), spp, attributes
+    (the EXR header's), stats (the --stats JSON as a dict), notes (the info lines). Raises
+    ValueError for a bad option (the CLI's message), SceneError (a ValueError) naming the
+    scene's file, line and column, RuntimeError for a device failure.
+    """
+    if progress is True:
+        progress = TextProgress()
+    elif progress is False:
+        progress = None
+    r = _ext.render(options_to_args(scene, **options), progress)
+    if r["device_fault"]:
+        raise RuntimeError("%s; the render stopped after %d spp" % (r["device_fault"], r["spp"]))
+    image = Image(r["image"], r["variance"], spp=r["spp"], attributes=r["metadata"],
+                  stats=json.loads(r["stats_json"]))
+    image.notes = list(r["notes"])
+    return image
+
+
+def check_options(scene, **options):
+    """Raises ValueError where render(scene, **options) would be a usage error, without
+    loading the scene or opening a device."""
+    _ext.check_options(options_to_args(scene, **options))
+
+
+def list_devices():
+    """The Vulkan devices as `aperture list-devices` prints them; `device=` takes an index or a
+    part of a name."""
+    return list(_ext.list_devices())
