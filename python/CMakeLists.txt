@@ -91,3 +91,19 @@ aperture_pytest(experiment_kill9_resume reliability/test_experiment_kill9.py 600
 # Mutated experiment files through `aperture experiment list`, 30 s (APERTURE_FUZZ_SECONDS);
 # seeds: validation/experiments/examples/ and fuzz/regressions/experiment_file/.
 aperture_pytest(experiment_file_fuzz reliability/test_experiment_file_fuzz.py 300 LABELS fuzz)
+
+# The Python module from this build: shapes, the CLI's EXR bit for bit, the CLI's errors,
+# progress and Ctrl-C (python/tests/module/), in the interpreter it was built for.
+if(TARGET aperture_python)
+  add_test(NAME python_module
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/module
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 RESOURCE_LOCK lavapipe_experiments
+    ENVIRONMENT "${_pytest_env};APERTURE_MODULE_DIR=$<TARGET_FILE_DIR:aperture_python>"
+    SKIP_REGULAR_EXPRESSION "SKIPPED \\[")
+  # pip install --no-build-isolation -e into a venv (--system-site-packages), import, render.
+  add_test(NAME python_pip_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${Python_EXECUTABLE}
+            ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
+  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK lavapipe_experiments)
+endif()

@@ -26,33 +26,45 @@ __all__ = ["render", "options_to_args", "list_devices", "check_options", "SceneE
            "TextProgress", "render_usage"]
 
 
+def _load_from(folder):
+    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
+        path = os.path.join(folder, "_aperture" + suffix)
+        if os.path.exists(path):
+            spec = importlib.util.spec_from_file_location("aperture._aperture", path)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+            sys.modules["aperture._aperture"] = module
+            return module
+    return None
+
+
 def _load_extension():
-    """The compiled half, _aperture: inside this package (pip install), else in a CMake build's
-    python_module/ folder (APERTURE_MODULE_DIR, else build/ of this repository)."""
+    """The compiled half, _aperture: from APERTURE_MODULE_DIR where set (a CMake build's
+    python_module/ folder: the tests take the fresh build's), else inside this package (what
+    pip installs), else in build/python_module/ of this repository."""
+    given = os.environ.get("APERTURE_MODULE_DIR")
+    if given:
+        module = _load_from(given)
+        if module is None:
+            raise ImportError("APERTURE_MODULE_DIR=%s holds no _aperture%s" % (
+                given, importlib.machinery.EXTENSION_SUFFIXES[0]))
+        return module
     try:
         from . import _aperture
         return _aperture
     except ImportError:
         pass
     here = os.path.dirname(os.path.abspath(__file__))
-    folders = [os.environ.get("APERTURE_MODULE_DIR", ""),
-               os.path.join(os.path.dirname(os.path.dirname(here)), "build", "python_module")]
-    suffixes = importlib.machinery.EXTENSION_SUFFIXES
-    for folder in filter(None, folders):
-        for suffix in suffixes:
-            path = os.path.join(folder, "_aperture" + suffix)
-            if os.path.exists(path):
-                spec = importlib.util.spec_from_file_location("aperture._aperture", path)
-                module = importlib.util.module_from_spec(spec)
-                spec.loader.exec_module(module)
-                sys.modules["aperture._aperture"] = module
-                return module
-    found = sorted(glob.glob(os.path.join(folders[-1], "_aperture*")))
+    build = os.path.join(os.path.dirname(os.path.dirname(here)), "build", "python_module")
+    module = _load_from(build)
+    if module is not None:
+        return module
+    found = sorted(glob.glob(os.path.join(build, "_aperture*")))
     raise ImportError(
         "aperture's compiled module _aperture%s is not built: `pip install --no-build-isolation "
         "-e python/` builds it, or `ninja -C build aperture_python` (needs pybind11-dev)%s" % (
-            suffixes[0], "; found only %s, built for another Python" % ", ".join(found)
-            if found else ""))
+            importlib.machinery.EXTENSION_SUFFIXES[0],
+            "; found only %s, built for another Python" % ", ".join(found) if found else ""))
 
 
 _ext = _load_extension()
