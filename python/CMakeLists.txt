@@ -63,7 +63,7 @@ aperture_pytest(references_stack_runs references/test_stack_runs.py 120)
 aperture_pytest(references_mitsuba_install references/test_mitsuba_install.py 60)
 # The corpus cross-check on the upstream scenes copied into scenes/upstream/ (about 30 s).
 aperture_pytest(references_corpus references/test_corpus.py 600)
-foreach(t expfile metrics report flag_check not_applicable)
+foreach(t expfile metrics report report_checks flag_check not_applicable)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300)
 endforeach()
 # Many runs of the stand-in renderer, each paying OpenImageIO's import: 45 s of CPU (9 s with

@@ -196,6 +196,44 @@ def check_page(path, screenshot=None, width=1280, height=900, full_page=False, i
         b.close()
 
 
+TICK_LABEL_BOXES = """(function(){
+  var axis = document.getElementById(%s);
+  if (!axis) return JSON.stringify(null);
+  var groups = Array.prototype.slice.call(axis.querySelectorAll('g[id^="xtick_"] > g[id^="text_"], g[id^="ytick_"] > g[id^="text_"]'));
+  return JSON.stringify(groups.map(function(g){var r = g.getBoundingClientRect();
+    return [r.left, r.top, r.right, r.bottom];}).filter(function(b){return b[2] > b[0];}));})()"""
+
+
+def tick_label_boxes(svg_path, axis_id="matplotlib.axis_1", screenshot=None, width=800, height=600):
+    """The screen boxes [left, top, right, bottom] of one axis's tick labels in a matplotlib SVG
+    as Chromium lays it out (matplotlib names each label's group text_N inside xtick_N or
+    ytick_N); optionally a screenshot. None when the SVG has no such axis."""
+    b = Browser(width=width, height=height)
+    try:
+        b.call("Page.enable")
+        b.call("Page.navigate", url="file://" + os.path.abspath(svg_path))
+        b.wait_event("Page.loadEventFired")
+        boxes = json.loads(b.call("Runtime.evaluate", expression=TICK_LABEL_BOXES % json.dumps(axis_id),
+                                  returnByValue=True)["result"]["value"])
+        if screenshot:
+            with open(screenshot, "wb") as f:
+                f.write(base64.b64decode(b.call("Page.captureScreenshot", format="png")["data"]))
+        return boxes
+    finally:
+        b.close()
+
+
+def overlapping_boxes(boxes, gap=1.0):
+    """Index pairs of boxes that overlap or come closer than gap pixels."""
+    pairs = []
+    for i in range(len(boxes)):
+        for j in range(i + 1, len(boxes)):
+            a, c = boxes[i], boxes[j]
+            if a[0] < c[2] + gap and c[0] < a[2] + gap and a[1] < c[3] + gap and c[1] < a[3] + gap:
+                pairs.append((i, j))
+    return pairs
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m aperture_tools.browser", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -16,7 +16,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib import colormaps  # noqa: E402
 
 from .. import image_metrics, images  # noqa: E402
+from . import comparison_stats  # noqa: E402
+from .comparison_stats import first_crossing, loglog_interp  # noqa: E402,F401
 from .job_runner import atomic_write_text, load_result  # noqa: E402
+from .plot_ticks import budget_ticks, readable_log_ticks  # noqa: E402
 from .results_table import reference_path  # noqa: E402
 
 METRICS = [("rel_mse", "relMSE"), ("mse", "MSE"), ("smape", "SMAPE")]
@@ -94,30 +97,6 @@ def series(agg, scene, variant, x, metric, kinds=("spp", "seconds")):
             np.array([g.get(metric + "_se", 0.0) for g in pts]))
 
 
-def loglog_interp(xs, ys, x):
-    """log-log linear interpolation of y at x inside [xs[0], xs[-1]]; None outside."""
-    if len(xs) == 0 or x < xs[0] * (1 - 1e-9) or x > xs[-1] * (1 + 1e-9):
-        return None
-    if len(xs) == 1:
-        return float(ys[0])
-    return float(np.exp(np.interp(np.log(x), np.log(xs), np.log(ys))))
-
-
-def first_crossing(xs, ys, target):
-    """(x, exact): the smallest x (log-log interpolated) where the curve first reaches
-    y <= target, exact False when the first point is already below it (x is then an upper
-    bound); None if it never does inside the measured range."""
-    for i in range(len(xs)):
-        if ys[i] <= target:
-            if i == 0:
-                return float(xs[0]), bool(ys[0] == target)
-            lx0, lx1 = math.log(xs[i - 1]), math.log(xs[i])
-            ly0, ly1 = math.log(ys[i - 1]), math.log(ys[i])
-            f = (math.log(target) - ly0) / (ly1 - ly0) if ly1 != ly0 else 1.0
-            return float(math.exp(lx0 + f * (lx1 - lx0))), True
-    return None
-
-
 def equal_time_table(agg, scene, variants, baseline, metric=MAIN_METRIC, time_budgets=()):
     """Rows of (seconds, {variant: (error, spp or None)}, source). From time-budget jobs where
     there are any; otherwise log-log interpolated on every job's measured seconds at three
@@ -173,12 +152,14 @@ def convergence_plot(agg, scene, variants, metric, label, x, path_base):
     fig, ax = plt.subplots(figsize=(5.0, 3.6), dpi=100)
     plotted = False
     xmin, xmax, y_at_min = None, None, None
+    budgets = set()
     for i, v in enumerate(variants):
         kinds = ("spp",) if x == "spp" else ("spp", "seconds")
         xs, ys, es = series(agg, scene, v, x, metric, kinds=kinds)
         if len(xs) == 0:
             continue
         plotted = True
+        budgets.update(float(v) for v in xs)
         ax.errorbar(xs, ys, yerr=es if np.any(es > 0) else None, marker="o", markersize=4, linewidth=1.5,
                     capsize=2, label=v, color="C%d" % (i % 10))
         if xmin is None or xs[0] < xmin:
@@ -199,6 +180,10 @@ def convergence_plot(agg, scene, variants, metric, label, x, path_base):
         ax.axhline(float(np.median(floors)), linestyle=":", color="0.3", linewidth=1, label="reference noise")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    if x == "spp":
+        budget_ticks(ax.xaxis, budgets)
+    else:
+        readable_log_ticks(ax.xaxis, xmin, xmax)
     ax.set_xlabel("samples per pixel" if x == "spp" else "render seconds")
     ax.set_ylabel(label)
     ax.set_title("%s: %s vs %s" % (scene, label, "spp" if x == "spp" else "time"), fontsize=10)
@@ -241,7 +226,8 @@ body{font-family:system-ui,sans-serif;margin:1.5em auto;max-width:1200px;padding
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
 table{border-collapse:collapse;margin:.6em 0;font-size:.9em}
 th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}th{background:#f3f3f3}
-td.l,th.l{text-align:left}.muted{color:#777}.good{color:#070}.bad{color:#a00}
+td.l,th.l{text-align:left}.muted{color:#777}.good{color:#070}.bad{color:#a00}.warn{color:#a60}
+.verdicts{font-weight:600}
 .plots{display:flex;flex-wrap:wrap;gap:8px}.plots img{width:480px;max-width:100%;border:1px solid #ddd}
 .images{display:flex;flex-wrap:wrap;gap:14px}
 figure{margin:0}figcaption{font-size:.8em;text-align:center;max-width:256px}
@@ -293,12 +279,55 @@ def _fmt(v, digits=3):
     return ("%.*e" % (digits - 1, v)) if (a < 1e-3 or a >= 1e5) else ("%.*g" % (digits, v))
 
 
-def _ratio_cell(base, val, prefix=""):
+def _ratio_cell(base, val, prefix="", interval=None):
+    """The ratio base / val; with the seeds' interval (comparison_stats) under it, coloured
+    only where the interval excludes 1 (with one seed, where the ratio is 5% off 1)."""
     if base is None or val is None or val == 0 or base == 0:
         return "<td>&ndash;</td>"
     r = base / val
+    if interval is not None and interval["low"] is not None:
+        cls = "good" if interval["low"] > 1.0 else "bad" if interval["high"] < 1.0 else ""
+        return '<td class="%s">%s%.2fx<br><small>%.2f&ndash;%.2fx</small></td>' % (
+            cls, prefix, r, interval["low"], interval["high"])
     cls = "good" if r > 1.05 else "bad" if r < 0.95 else ""
     return '<td class="%s">%s%.2fx</td>' % (cls, prefix, r)
+
+
+def _seconds_cell(seconds):
+    if seconds is not None and seconds < comparison_stats.TIMER_NOISE_SECONDS:
+        return '%s <span class="warn" title="under %g s: timer noise">(timer noise)</span>' % (
+            _fmt(seconds), comparison_stats.TIMER_NOISE_SECONDS)
+    return _fmt(seconds)
+
+
+def _verdicts_html(experiment, rows, scene, variants, baseline):
+    """One line per variant against the baseline (comparison_stats.verdict), and the jobs too
+    short to time."""
+    agg = aggregate(rows)
+    et = equal_time_table(agg, scene, variants, baseline, time_budgets=experiment.seconds)
+    ee = equal_error_table(agg, scene, variants, baseline)
+    noisy = comparison_stats.timer_noise_jobs(rows, scene)
+    lines = []
+    for v in variants:
+        if v == baseline:
+            continue
+        t_iv = next((iv for iv in (comparison_stats.equal_time_interval(
+            rows, scene, baseline, v, t, MAIN_METRIC, time_budget=bool(experiment.seconds))
+            for t, _, _ in reversed(et)) if iv is not None), None)
+        e_iv = next((iv for iv in (comparison_stats.equal_error_interval(
+            rows, scene, baseline, v, target, MAIN_METRIC) for target, _ in reversed(ee))
+            if iv is not None), None)
+        n = sum(1 for r in noisy if r.get("variant") in (v, baseline))
+        lines.append("<li>%s</li>" % html.escape(comparison_stats.verdict(v, baseline, t_iv, e_iv, n)))
+    out = '<ul class="verdicts">%s</ul>' % "".join(lines) if lines else ""
+    if noisy:
+        out += ('<p class="warn">%d job(s) rendered in under %g s (%s): their times are timer '
+                'noise, so the time plot and the equal-time and equal-error ratios resting on them '
+                'are not measurements; give them larger budgets.</p>' % (
+                    len(noisy), comparison_stats.TIMER_NOISE_SECONDS,
+                    html.escape(", ".join(sorted({"%s %s %s" % (r["variant"], r["budget"], r["budget_kind"])
+                                                  for r in noisy})))))
+    return out
 
 
 def _bound(crossing):
@@ -424,6 +453,7 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
             ref_label += " (its own noise adds relMSE %.3g to every point: the dotted line)" % float(np.median(noise))
         out.append("<p class=\"muted\"><code>%s</code>; reference: %s</p>" % (
             html.escape(os.path.relpath(scene.file, experiment.base_dir)), html.escape(ref_label)))
+        out.append(_verdicts_html(experiment, rows, scene.name, variants, baseline))
         # Plots.
         plot_html = []
         for x in ("spp", "seconds"):
@@ -447,8 +477,9 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
         if et:
             out.append("<h3>Equal time</h3><p class=\"muted\">relMSE at the same render time (%s); "
                        "the ratio is the baseline's error over the variant's (above 1: the variant is "
-                       "better).</p>" % ("time-budget jobs" if experiment.seconds else
-                                         "log-log interpolated between the spp budgets"))
+                       "better; under it the %d%% interval from the seeds' own ratios).</p>" % (
+                           "time-budget jobs" if experiment.seconds else
+                           "log-log interpolated between the spp budgets", round(comparison_stats.LEVEL * 100)))
             head = "".join("<th>%s relMSE</th><th>spp</th><th>vs %s</th>" % (html.escape(v), html.escape(baseline))
                            for v in variants)
             body = []
@@ -456,8 +487,10 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                 tds = []
                 for v in variants:
                     e, spp = cells[v]
+                    iv = comparison_stats.equal_time_interval(
+                        rows, scene.name, baseline, v, t, MAIN_METRIC, time_budget=bool(experiment.seconds))
                     tds.append("<td>%s</td><td>%s</td>%s" % (_fmt(e), _fmt(spp) if spp else "&ndash;",
-                                                              _ratio_cell(cells[baseline][0], e)))
+                                                              _ratio_cell(cells[baseline][0], e, interval=iv)))
                 body.append("<tr><td>%.3g s</td>%s</tr>" % (t, "".join(tds)))
             out.append("<table class=\"et\"><tr><th>seconds</th>%s</tr>%s</table>" % (head, "".join(body)))
 
@@ -468,7 +501,8 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                        "the relMSE the baseline reaches at its spp budgets (log-log interpolated; &le;: reached "
                        "at the variant's smallest budget already; &ndash;: not reached within the measured "
                        "budgets); the ratio is the baseline's time over the "
-                       "variant's (the speed-up).</p>")
+                       "variant's (the speed-up), under it the %d%% interval from the seeds' own "
+                       "speed-ups.</p>" % round(comparison_stats.LEVEL * 100))
             head = "".join("<th>%s seconds</th><th>spp</th><th>speed-up</th>" % html.escape(v) for v in variants)
             body = []
             for target, cells in ee:
@@ -479,7 +513,9 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                     tds.append("<td>%s</td><td>%s</td>%s" % (
                         _bound(sec), _bound(spp),
                         _ratio_cell(base[0] if base else None, sec[0] if sec else None,
-                                    prefix="" if (sec is None or sec[1]) else "&ge;")))
+                                    prefix="" if (sec is None or sec[1]) else "&ge;",
+                                    interval=comparison_stats.equal_error_interval(
+                                        rows, scene.name, baseline, v, target, MAIN_METRIC))))
                 body.append("<tr><td>%s</td>%s</tr>" % (_fmt(target), "".join(tds)))
             out.append("<table class=\"ee\"><tr><th>relMSE</th>%s</tr>%s</table>" % (head, "".join(body)))
 
@@ -494,7 +530,7 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                            "<td>%s</td><td>%s</td><td>%s</td><td>%d</td></tr>" % (
                                html.escape(g["variant"]),
                                ("%d spp" % g["budget"]) if g["budget_kind"] == "spp" else ("%g s" % g["budget"]),
-                               _fmt(g["spp"]), _fmt(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
+                               _fmt(g["spp"]), _seconds_cell(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
                                _fmt(g["smape"]), *_pixel_cells(g), g["non_finite"])
                            for g in sg))
             # Why a pixel test is n/a, in words (the cells carry it as a tooltip too).
