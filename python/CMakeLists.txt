@@ -106,4 +106,21 @@ if(TARGET aperture_python)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${Python_EXECUTABLE}
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
   set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK lavapipe_experiments)
+  # docs/examples/*.ipynb executed headless (Debian's jupyter-nbconvert and python3-ipykernel):
+  # a cell that raises fails the test; the executed copy lands in the build folder.
+  find_program(APERTURE_NBCONVERT jupyter-nbconvert)
+  file(GLOB _notebooks ${PROJECT_SOURCE_DIR}/docs/examples/*.ipynb)
+  foreach(nb IN LISTS _notebooks)
+    get_filename_component(_nb_name ${nb} NAME_WE)
+    if(APERTURE_NBCONVERT)
+      add_test(NAME docs_notebook_${_nb_name}
+        COMMAND ${APERTURE_NBCONVERT} --to notebook --execute --ExecutePreprocessor.timeout=300
+                --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks ${nb}
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples)
+      set_tests_properties(docs_notebook_${_nb_name} PROPERTIES TIMEOUT 300 RESOURCE_LOCK lavapipe_experiments
+        ENVIRONMENT "${_pytest_env};APERTURE_MODULE_DIR=$<TARGET_FILE_DIR:aperture_python>;PYDEVD_DISABLE_FILE_VALIDATION=1")
+    else()
+      add_test(NAME docs_notebook_${_nb_name} COMMAND sh -c "echo 'jupyter-nbconvert not found (apt-get install jupyter-nbconvert python3-ipykernel, or ./quickstart.sh)' >&2; exit 1")
+    endif()
+  endforeach()
 endif()
