@@ -5,6 +5,23 @@ site_dir: site
 use_directory_urls: false
 theme:
   name: mkdocs
+# The Python API pages (docs/api/) are generated from the docstrings under python/ by
+# mkdocstrings (Debian: mkdocstrings, mkdocstrings-python-handlers); the docstrings are plain
+# prose, so they are not parsed for a docstring style.
+plugins:
+  - search
+  - mkdocstrings:
+      default_handler: python
+      handlers:
+        python:
+          paths: [python]
+          options:
+            docstring_style: null
+            show_source: false
+            show_root_heading: true
+            heading_level: 3
+            members_order: source
+            filters: ["!^_"]
 markdown_extensions:
   - toc:
       permalink: false
@@ -23,6 +40,7 @@ nav:
       - Interactive viewer: guide/viewer.md
       - Multi-device rendering: guide/multi-device.md
       - Experiments: guide/experiments.md
+      - From Python: guide/python.md
       - Validation and references: guide/validation.md
       - Numerical robustness: guide/robustness.md
       - Performance variants: guide/performance.md
@@ -31,6 +49,9 @@ nav:
       - Tests: guide/tests.md
       - Running on the GPU machine: guide/gpu-machine.md
       - Status in full: guide/status.md
+  - Python API:
+      - aperture: api/aperture.md
+      - aperture_tools: api/aperture_tools.md
   - Performance:
       - Stored results: performance.md
       - Every table: charts/report.md

@@ -20,7 +20,9 @@ packages=(
   python3-matplotlib python3-openimageio python3-scipy python3-websocket chromium
   slurm-wlm munge
   clang libclang-rt-14-dev
-  mkdocs
+  mkdocs mkdocstrings mkdocstrings-python-handlers
+  pybind11-dev python3-dev python3-pip python3-venv python3-setuptools python3-wheel
+  jupyter-nbconvert python3-ipykernel python3-nbformat
 )
 
 install_missing() {

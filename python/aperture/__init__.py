@@ -10,8 +10,8 @@ Every keyword is an `aperture render` flag (`aperture render --help`): `max_dept
 `--max-depth 3`, `res=(64, 64)` is `--res 64x64`, `motion_blur=True` is `--motion-blur`,
 `output="a.exr"` is `-o a.exr` (a list repeats it). They are parsed by the CLI's own parser, so
 a bad option raises ValueError with the CLI's message. The result is an
-:class:`aperture_tools.images.Image`, the one image type of the Python side, so it goes
-straight into :mod:`aperture_tools.image_metrics`.
+`aperture_tools.images.Image`, the one image type of the Python side, so it goes
+straight into `aperture_tools.image_metrics`.
 """
 import glob
 import importlib.machinery

@@ -2,7 +2,7 @@
 websocket-client library) and report console errors, uncaught exceptions, failed resource loads
 and what the page's images did; optionally save a screenshot.
 
-  python3 -m aperture_tools.browser PAGE.html [--screenshot OUT.png] [--width W] [--height H] [--full-page]
+    python3 -m aperture_tools.browser PAGE.html [--screenshot OUT.png] [--width W] [--height H] [--full-page]
 
 Prints a JSON summary; exit status 0 when the page loaded with no console error, no exception,
 no failed request and every <img> decoded, 1 otherwise, 2 when Chromium could not be driven."""

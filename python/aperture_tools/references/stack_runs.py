@@ -4,7 +4,7 @@ pixel-channel, written as an EXR the project's comparisons read (R, G, B, varian
 Its aperture:spp (and reference:runs) is N: the Welch test's degrees of freedom come from the
 number of estimates the variance was taken over, not from the samples inside each.
 
-  python3 -m aperture_tools.references.stack_runs OUT.exr [--half] [--meta KEY=VALUE]... RUN.pfm RUN.pfm...
+    python3 -m aperture_tools.references.stack_runs OUT.exr [--half] [--meta KEY=VALUE]... RUN.pfm RUN.pfm...
 
 This replaced the C++ tool aperture-stack-runs (validation/references/stack_runs.cpp) with the same
 output, bit for bit: sums in float64 in run order, the mean and variance rounded to float32,
