@@ -15,6 +15,7 @@
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
 #include "tracer/scene/emitter_checks.h"
+#include "tracer/scene/parser.h"
 #include "tracer/scene/scene_checks.h"
 #include "tracer/util/log.h"
 #include "tracer/vk/context.h"
@@ -39,6 +40,18 @@ std::vector<std::unique_ptr<vk::Context>> OpenDevices(const RenderOptions& o) {
     return contexts;
 }
 
+// LoadSceneReporting's reporting for a scene given as text.
+Scene ParseSceneTextReporting(const std::string& text, const RenderOptions& o) {
+    Scene scene =
+        ParseSceneText(text, o.scene, ".",
+                       ParseOptions{.strict = o.strict, .edition = ParseEditionName(o.edition)});
+    for (const std::string& note : scene.notes)
+        Info(note);
+    for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "%s\n", w.c_str());
+    return scene;
+}
+
 void WriteOutputs(const std::vector<std::string>& outputs, const SessionResult& r) {
     for (const std::string& path : outputs) {
         if (FormatFromPath(path) == ImageFormat::Exr)
@@ -52,14 +65,15 @@ void WriteOutputs(const std::vector<std::string>& outputs, const SessionResult& 
 }  // namespace
 
 SessionResult RenderSession(const RenderOptions& given, const SessionProgress& progress,
-                            const std::atomic<bool>* stop) {
+                            const std::atomic<bool>* stop, const std::string* sceneText) {
     SetQuiet(given.quiet);
     SessionResult result;
     const auto note = [&](const std::string& line) {
         Info(line);
         result.notes.push_back(line);
     };
-    const Scene scene = LoadSceneReporting(given.scene, given.strict, given.edition);
+    const Scene scene = sceneText ? ParseSceneTextReporting(*sceneText, given)
+                                  : LoadSceneReporting(given.scene, given.strict, given.edition);
     std::string depthNote;
     const RenderOptions o = WithSceneDepth(given, scene, &depthNote);
     if (!depthNote.empty())

@@ -35,11 +35,13 @@ struct SessionResult {
 using SessionProgress = std::function<void(int64_t sppDone, int64_t sppTotal, double seconds)>;
 
 /// Renders one frame of o.scene (--frame, default 0) with the options `o`; writes the -o
-/// outputs and --stats as the CLI does (nothing when none are given). The render stops after
-/// the batch in which *stop becomes true (stop may be null). Throws SceneError for a bad scene,
-/// UsageError for an option the scene contradicts, std::runtime_error otherwise.
+/// outputs and --stats as the CLI does (nothing when none are given). With sceneText the scene
+/// is that text instead of the file (any edition; o.scene names it in diagnostics, a `.json`
+/// name reads it as JSON; mesh paths resolve against the working folder). The render stops
+/// after the batch in which *stop becomes true (stop may be null). Throws SceneError for a bad
+/// scene, UsageError for an option the scene contradicts, std::runtime_error otherwise.
 SessionResult RenderSession(const RenderOptions& o, const SessionProgress& progress,
-                            const std::atomic<bool>* stop);
+                            const std::atomic<bool>* stop, const std::string* sceneText = nullptr);
 
 /// The Vulkan devices, as `aperture list-devices` prints them.
 std::vector<std::string> DeviceDescriptions();

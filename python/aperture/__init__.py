@@ -115,8 +115,23 @@ class TextProgress:
         self.stream.flush()
 
 
+# The name a scene given as Python objects goes by in diagnostics and in the stats.
+PYTHON_SCENE_NAME = "python-scene.json"
+
+
+def _scene_source(scene):
+    """(the CLI's scene argument, the scene text or None) for a path or a dict."""
+    if isinstance(scene, dict):
+        # One key or value a line, so that an error's line and column point at it.
+        return PYTHON_SCENE_NAME, json.dumps(scene, indent=1)
+    return os.fspath(scene), None
+
+
 def render(scene, progress=None, **options):
-    """Renders one camera frame of scene (any file `aperture render` reads) in this process.
+    """Renders one camera frame of scene in this process: a path (any file `aperture render`
+    reads) or a dict in the JSON edition's form ({"Materials": {...}, "Camera": {...},
+    "Objects": [...]}, docs/scene-editions.md; its errors name python-scene.json:LINE:COL of
+    the dict written one key a line, and mesh paths resolve against the working folder).
 
     options: `aperture render` flags as keywords (see the module's doc; `frame=N` picks the
     frame, default 0; `device=` the device, as --device). progress: None (quiet), True (a text
@@ -133,7 +148,8 @@ def render(scene, progress=None, **options):
         progress = TextProgress()
     elif progress is False:
         progress = None
-    r = _ext.render(options_to_args(scene, **options), progress)
+    name, text = _scene_source(scene)
+    r = _ext.render(options_to_args(name, **options), progress, text)
     if r["device_fault"]:
         raise RuntimeError("%s; the render stopped after %d spp" % (r["device_fault"], r["spp"]))
     image = Image(r["image"], r["variance"], spp=r["spp"], attributes=r["metadata"],
@@ -145,7 +161,7 @@ def render(scene, progress=None, **options):
 def check_options(scene, **options):
     """Raises ValueError where render(scene, **options) would be a usage error, without
     loading the scene or opening a device."""
-    _ext.check_options(options_to_args(scene, **options))
+    _ext.check_options(options_to_args(_scene_source(scene)[0], **options))
 
 
 def list_devices():

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,8 @@ py::array_t<float> ToArray(const aperture::ImageRGB& image) {
 // progress call takes the GIL, runs the handler (PyErr_CheckSignals) and the user's callback,
 // and an exception from either (KeyboardInterrupt) stops the render after that batch and is
 // raised once Render returns.
-py::dict Render(const std::vector<std::string>& args, const py::object& progress) {
+py::dict Render(const std::vector<std::string>& args, const py::object& progress,
+                const std::optional<std::string>& sceneText) {
     const aperture::RenderOptions options = aperture::ParseRenderOptions(args);
     std::atomic<bool> stop{false};
     std::unique_ptr<py::error_already_set> pending;
@@ -51,7 +53,7 @@ py::dict Render(const std::vector<std::string>& args, const py::object& progress
     aperture::SessionResult r;
     {
         py::gil_scoped_release release;
-        r = aperture::RenderSession(options, onProgress, &stop);
+        r = aperture::RenderSession(options, onProgress, &stop, sceneText ? &*sceneText : nullptr);
     }
     if (pending)
         throw *pending;
@@ -88,7 +90,9 @@ PYBIND11_MODULE(_aperture, m) {
         }
     });
     m.def("render", &Render, py::arg("args"), py::arg("progress") = py::none(),
-          "Renders with `aperture render` arguments; returns a dict of numpy arrays and stats.");
+          py::arg("scene_text") = py::none(),
+          "Renders with `aperture render` arguments (the scene: args[0], or scene_text named "
+          "by it); returns a dict of numpy arrays and stats.");
     m.def(
         "check_options",
         [](const std::vector<std::string>& args) { aperture::ParseRenderOptions(args); },

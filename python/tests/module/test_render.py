@@ -122,3 +122,34 @@ def test_ctrl_c_stops_at_the_next_batch_and_raises_keyboard_interrupt():
     assert r.returncode == 3, r.stdout + r.stderr
     seconds = float(r.stdout.split()[2])
     assert 1.0 <= seconds < 30.0, r.stdout
+
+
+BOX = {
+    "Materials": {"light": {"TYPE": "Emitting", "RGB": [1, 1, 1], "EMITTANCE": 5},
+                  "white": {"TYPE": "Diffuse", "RGB": [0.8, 0.8, 0.8]}},
+    "Camera": {"RES": [16, 16], "FOVY": 45, "ITERATIONS": 8, "DEPTH": 4, "FILE": "box",
+               "EYE": [0, 5, 10.5], "LOOKAT": [0, 5, 0], "UP": [0, 1, 0]},
+    "Objects": [
+        {"TYPE": "cube", "MATERIAL": "light", "TRANS": [0, 10, 0], "ROTAT": [0, 0, 0], "SCALE": [3, 0.3, 3]},
+        {"TYPE": "cube", "MATERIAL": "white", "TRANS": [0, 0, 0], "ROTAT": [0, 0, 0], "SCALE": [10, 0.01, 10]},
+        {"TYPE": "sphere", "MATERIAL": "white", "TRANS": [0, 3, 0], "ROTAT": [0, 0, 0], "SCALE": [3, 3, 3]},
+    ],
+}
+
+
+def test_a_scene_from_python_objects_is_the_json_file_rendered_by_the_cli(tmp_path, aperture_binary):
+    img = aperture.render(BOX, seed=2, quiet=True)
+    assert img.rgb.shape == (16, 16, 3) and img.spp == 8 and img.rgb.max() > 0.0
+    assert img.stats["scene"] == aperture.PYTHON_SCENE_NAME and img.stats["max_depth"] == 4
+    path, exr = tmp_path / "box.json", str(tmp_path / "box.exr")
+    path.write_text(json.dumps(BOX))
+    subprocess.run([aperture_binary, "render", str(path), "--seed", "2", "--quiet", "-o", exr], check=True)
+    assert np.array_equal(img.rgb, images.read_exr(exr).rgb)
+
+
+def test_an_error_in_python_objects_names_its_line():
+    bad = json.loads(json.dumps(BOX))
+    bad["Objects"][2]["MATERIAL"] = "no_such_material"
+    # The CLI's rule: a warning at the typo's line and column, an error with --strict.
+    with pytest.raises(aperture.SceneError, match=r"python-scene\.json:\d+:\d+.*no_such_material"):
+        aperture.render(bad, quiet=True, strict=True)
