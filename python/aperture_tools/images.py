@@ -1,15 +1,14 @@
-"""Every image the Python side reads or writes, through OpenImageIO (python3-openimageio):
-Aperture's EXR files (float32 radiance + variance of the mean) and any RGB EXR (POV-Ray's half
-float `+FE` output, a reference), the sRGB PNGs of the reports. Validation-side only: the
-renderer never links OpenImageIO."""
+"""The Python side's one image type, Image, and every image it reads or writes, through
+OpenImageIO (python3-openimageio): Aperture's EXR files (float32 radiance + variance of the
+mean) and any RGB EXR (POV-Ray's half float `+FE` output, a reference), Mitsuba's PFMs, the
+sRGB PNGs of the reports. Validation-side only: the renderer never links OpenImageIO."""
 import os
 
 import numpy as np
 
-try:
-    import OpenImageIO as oiio
-except ImportError:  # pragma: no cover - reported by the caller
-    oiio = None
+# OpenImageIO, imported on the first file read or written (_require): its import costs seconds
+# on a loaded machine, and rendering or computing metrics needs none of it.
+oiio = None
 
 
 class Image:
@@ -53,8 +52,14 @@ def as_image(value):
 
 
 def _require():
+    global oiio
     if oiio is None:
-        raise RuntimeError("python3-openimageio is not installed (apt-get install python3-openimageio)")
+        try:
+            import OpenImageIO
+        except ImportError:
+            raise RuntimeError("python3-openimageio is not installed (apt-get install "
+                               "python3-openimageio)") from None
+        oiio = OpenImageIO
 
 
 def _read_pixels(path, format, check=None):
