@@ -106,6 +106,11 @@ if(TARGET aperture_python)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${Python_EXECUTABLE}
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
   set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600 RESOURCE_LOCK lavapipe_experiments)
+  # cmake --install --component python into a fresh prefix, import from there, render.
+  add_test(NAME python_cmake_install
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_install_test.sh ${Python_EXECUTABLE}
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scenes/sampleScene.txt)
+  set_tests_properties(python_cmake_install PROPERTIES TIMEOUT 300 RESOURCE_LOCK lavapipe_experiments)
   # docs/examples/*.ipynb executed headless (Debian's jupyter-nbconvert and python3-ipykernel):
   # a cell that raises fails the test; the executed copy lands in the build folder.
   find_program(APERTURE_NBCONVERT jupyter-nbconvert)

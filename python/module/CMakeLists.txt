@@ -41,3 +41,15 @@ set_target_properties(aperture_python PROPERTIES
 # libstdc++, and exports nothing of the static libraries it links.
 set_target_properties(aperture_python PROPERTIES LINK_OPTIONS "")
 target_link_options(aperture_python PRIVATE -Wl,--exclude-libs,ALL)
+
+# `cmake --install build --prefix P --component python`: both packages under
+# P/lib/pythonX.Y/site-packages (APERTURE_PYTHON_INSTALL_DIR, relative to the prefix), the
+# module inside aperture/, so PYTHONPATH=that folder (or a venv of that prefix) imports them.
+set(APERTURE_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where cmake --install puts the Python packages, relative to the prefix")
+install(TARGETS aperture_python LIBRARY DESTINATION ${APERTURE_PYTHON_INSTALL_DIR}/aperture
+        COMPONENT python)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../aperture ${CMAKE_CURRENT_SOURCE_DIR}/../aperture_tools
+        DESTINATION ${APERTURE_PYTHON_INSTALL_DIR} COMPONENT python
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
