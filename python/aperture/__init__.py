@@ -26,45 +26,45 @@ __all__ = ["render", "options_to_args", "list_devices", "check_options", "SceneE
            "TextProgress", "render_usage"]
 
 
-def _load_from(folder):
+def _module_file(folder):
     for suffix in importlib.machinery.EXTENSION_SUFFIXES:
         path = os.path.join(folder, "_aperture" + suffix)
         if os.path.exists(path):
-            spec = importlib.util.spec_from_file_location("aperture._aperture", path)
-            module = importlib.util.module_from_spec(spec)
-            spec.loader.exec_module(module)
-            sys.modules["aperture._aperture"] = module
-            return module
+            return path
     return None
+
+
+def _load_file(path):
+    spec = importlib.util.spec_from_file_location("aperture._aperture", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    sys.modules["aperture._aperture"] = module
+    return module
 
 
 def _load_extension():
     """The compiled half, _aperture: from APERTURE_MODULE_DIR where set (a CMake build's
-    python_module/ folder: the tests take the fresh build's), else inside this package (what
-    pip installs), else in build/python_module/ of this repository."""
+    python_module/ folder: the tests take the fresh build's); else the newer of the copy inside
+    this package (what pip installs) and build/python_module/ of this checkout (what ninja
+    rebuilds, so an editable install never runs a stale copy)."""
     given = os.environ.get("APERTURE_MODULE_DIR")
     if given:
-        module = _load_from(given)
-        if module is None:
+        path = _module_file(given)
+        if path is None:
             raise ImportError("APERTURE_MODULE_DIR=%s holds no _aperture%s" % (
                 given, importlib.machinery.EXTENSION_SUFFIXES[0]))
-        return module
-    try:
-        from . import _aperture
-        return _aperture
-    except ImportError:
-        pass
+        return _load_file(path)
     here = os.path.dirname(os.path.abspath(__file__))
     build = os.path.join(os.path.dirname(os.path.dirname(here)), "build", "python_module")
-    module = _load_from(build)
-    if module is not None:
-        return module
-    found = sorted(glob.glob(os.path.join(build, "_aperture*")))
+    found = [p for p in (_module_file(here), _module_file(build)) if p]
+    if found:
+        return _load_file(max(found, key=os.path.getmtime))
+    others = sorted(glob.glob(os.path.join(build, "_aperture*")) + glob.glob(os.path.join(here, "_aperture*")))
     raise ImportError(
         "aperture's compiled module _aperture%s is not built: `pip install --no-build-isolation "
         "-e python/` builds it, or `ninja -C build aperture_python` (needs pybind11-dev)%s" % (
             importlib.machinery.EXTENSION_SUFFIXES[0],
-            "; found only %s, built for another Python" % ", ".join(found) if found else ""))
+            "; found only %s, built for another Python" % ", ".join(others) if others else ""))
 
 
 _ext = _load_extension()
