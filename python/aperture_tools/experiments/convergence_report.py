@@ -4,42 +4,20 @@ SVG (matplotlib, Agg), equal-time and equal-error tables, and per scene the imag
 with a slider / flip comparison against the reference and relative-error heat maps."""
 import base64
 import html
-import math
 import os
 import time
 
 import numpy as np
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib import colormaps  # noqa: E402
-
-from .. import image_metrics, images  # noqa: E402
-from . import comparison_stats  # noqa: E402
-from .comparison_stats import first_crossing, loglog_interp  # noqa: E402,F401
-from .job_runner import atomic_write_text, load_result  # noqa: E402
-from .plot_ticks import budget_ticks, readable_log_ticks  # noqa: E402
-from .results_table import reference_path  # noqa: E402
-
-METRICS = [("rel_mse", "relMSE"), ("mse", "MSE"), ("smape", "SMAPE")]
-MAIN_METRIC = "rel_mse"
-HEAT_RANGE = (-4.0, 1.0)  # log10 of the per-pixel relative squared error
-
-
-# -- aggregation -------------------------------------------------------------------------------
-def _num(v):
-    try:
-        f = float(v)
-    except (TypeError, ValueError):
-        return None
-    return f if math.isfinite(f) else None
-
-
-def _mean_or_none(values):
-    """The mean of the numeric values, None where any is n/a (no per-pixel test possible)."""
-    nums = [_num(v) for v in values]
-    return None if any(v is None for v in nums) else float(np.mean(nums))
+from .. import image_metrics, images
+from . import comparison_stats
+from .comparison_stats import first_crossing, loglog_interp  # noqa: F401 (the report's API)
+# The numbers and the plots live beside this page's HTML; their names stay importable here.
+from .convergence_data import (MAIN_METRIC, METRICS, _mean_or_none, _num, aggregate,  # noqa: F401
+                               equal_error_table, equal_time_table, series)
+from .convergence_plots import HEAT_RANGE, convergence_plot, heat_colorbar, heat_map  # noqa: F401
+from .job_runner import atomic_write_text, load_result
+from .results_table import reference_path
 
 
 def _pixel_cells(g):
@@ -55,169 +33,6 @@ def _pixel_cells(g):
         return na, '<span title="%s">n/a</span>' % html.escape(why or "", quote=True)
     verdict = "pass" if rep.get("test_passed") in (True, "True", "true") else "FAIL"
     return na + " (replicas: %.4f)" % frac, "%s across %s seed replicas" % (verdict, g.get("replicas"))
-
-
-def aggregate(rows):
-    """Mean over seeds per (scene, variant, budget_kind, budget): a list of dicts with the
-    mean and standard error of each metric, mean spp, mean seconds and the seed count."""
-    groups = {}
-    for r in rows:
-        if r.get("status") != "ok" or _num(r.get(MAIN_METRIC)) is None:
-            continue
-        groups.setdefault((r["scene"], r["variant"], r["budget_kind"], float(r["budget"])), []).append(r)
-    out = []
-    for (scene, variant, kind, budget), rs in groups.items():
-        g = {"scene": scene, "variant": variant, "budget_kind": kind, "budget": budget, "seeds": len(rs),
-             "spp": float(np.mean([float(r["spp"]) for r in rs])),
-             "seconds": float(np.mean([float(r["seconds"]) for r in rs])),
-             "pass_fraction": _mean_or_none([r["pixel_pass_fraction"] for r in rs]),
-             "passed": sum(1 for r in rs if r["pixel_test_passed"] in (True, "True", "true")),
-             "pixel_note": next((r.get("pixel_test_note") for r in rs if r.get("pixel_test_note")), ""),
-             "replica": {k: rs[0].get("replica_pixel_" + k) for k in ("pass_fraction", "test_passed", "test_note")},
-             "replicas": rs[0].get("replicas"),
-             "non_finite": sum(int(r["nonfinite_samples"] or 0) for r in rs)}
-        for m, _ in METRICS:
-            vals = np.array([float(r[m]) for r in rs])
-            g[m] = float(vals.mean())
-            g[m + "_se"] = float(vals.std(ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else 0.0
-        for m in ("reference_mse", "reference_rel_mse"):
-            vals = [v for v in (_num(r.get(m)) for r in rs) if v is not None]
-            g[m] = float(np.mean(vals)) if vals else None
-        out.append(g)
-    out.sort(key=lambda g: (g["scene"], g["variant"], g["budget_kind"], g["budget"]))
-    return out
-
-
-def series(agg, scene, variant, x, metric, kinds=("spp", "seconds")):
-    """Sorted (x, y, yerr) arrays of one variant's curve; x is 'spp' or 'seconds'."""
-    pts = [g for g in agg if g["scene"] == scene and g["variant"] == variant and g["budget_kind"] in kinds
-           and g[metric] > 0 and g[x] > 0]
-    pts.sort(key=lambda g: g[x])
-    return (np.array([g[x] for g in pts]), np.array([g[metric] for g in pts]),
-            np.array([g.get(metric + "_se", 0.0) for g in pts]))
-
-
-def equal_time_table(agg, scene, variants, baseline, metric=MAIN_METRIC, time_budgets=()):
-    """Rows of (seconds, {variant: (error, spp or None)}, source). From time-budget jobs where
-    there are any; otherwise log-log interpolated on every job's measured seconds at three
-    times inside the range all variants cover."""
-    rows = []
-    if time_budgets:
-        for t in time_budgets:
-            cells = {}
-            for v in variants:
-                g = [a for a in agg if a["scene"] == scene and a["variant"] == v and a["budget_kind"] == "seconds"
-                     and a["budget"] == float(t)]
-                cells[v] = (g[0][metric], g[0]["spp"]) if g else (None, None)
-            rows.append((float(t), cells, "time budget"))
-        return rows
-    curves = {v: series(agg, scene, v, "seconds", metric) for v in variants}
-    if any(len(c[0]) == 0 for c in curves.values()):
-        return rows
-    lo = max(c[0][0] for c in curves.values())
-    hi = min(c[0][-1] for c in curves.values())
-    if lo > hi:
-        return rows
-    times = [lo] if hi <= lo * 1.0001 else list(np.geomspace(lo, hi, 3))
-    for t in times:
-        cells = {}
-        for v, (xs, ys, _) in curves.items():
-            e = loglog_interp(xs, ys, t)
-            sxs, sys_, _ = series(agg, scene, v, "seconds", "spp")
-            cells[v] = (e, loglog_interp(sxs, sys_, t) if len(sxs) else None)
-        rows.append((float(t), cells, "interpolated"))
-    return rows
-
-
-def equal_error_table(agg, scene, variants, baseline, metric=MAIN_METRIC):
-    """Rows of (target error, {variant: (seconds, spp)}): the targets are the errors the
-    baseline reaches at its spp budgets; seconds and spp are first_crossing() results, where
-    each variant's curve first reaches the target (None: not inside its measured range)."""
-    bx, by, _ = series(agg, scene, baseline, "spp", metric, kinds=("spp",))
-    rows = []
-    for target in by:
-        cells = {}
-        for v in variants:
-            txs, tys, _ = series(agg, scene, v, "seconds", metric)
-            sxs, sys_, _ = series(agg, scene, v, "spp", metric, kinds=("spp",))
-            cells[v] = (first_crossing(txs, tys, target), first_crossing(sxs, sys_, target))
-        rows.append((float(target), cells))
-    return rows
-
-
-# -- plots -------------------------------------------------------------------------------------
-def convergence_plot(agg, scene, variants, metric, label, x, path_base):
-    """One log-log plot of `metric` against x ('spp' or 'seconds'), one line per variant;
-    written as path_base.png and path_base.svg. Returns False when there is nothing to plot."""
-    fig, ax = plt.subplots(figsize=(5.0, 3.6), dpi=100)
-    plotted = False
-    xmin, xmax, y_at_min = None, None, None
-    budgets = set()
-    for i, v in enumerate(variants):
-        kinds = ("spp",) if x == "spp" else ("spp", "seconds")
-        xs, ys, es = series(agg, scene, v, x, metric, kinds=kinds)
-        if len(xs) == 0:
-            continue
-        plotted = True
-        budgets.update(float(v) for v in xs)
-        ax.errorbar(xs, ys, yerr=es if np.any(es > 0) else None, marker="o", markersize=4, linewidth=1.5,
-                    capsize=2, label=v, color="C%d" % (i % 10))
-        if xmin is None or xs[0] < xmin:
-            xmin, y_at_min = xs[0], ys[0]
-        xmax = xs[-1] if xmax is None else max(xmax, xs[-1])
-    if not plotted:
-        plt.close(fig)
-        return False
-    if metric in ("mse", "rel_mse") and xmax > xmin:
-        # The Monte Carlo rate: error proportional to 1 / samples (or time).
-        ax.plot([xmin, xmax], [y_at_min, y_at_min * xmin / xmax], linestyle="--", color="0.6", linewidth=1,
-                label="slope -1")
-    floors = [g.get("reference_" + metric) for g in agg if g["scene"] == scene and g["variant"] in variants]
-    floors = [f for f in floors if f]
-    if metric in ("mse", "rel_mse") and floors:
-        # What the reference's own noise adds to every point (image_metrics.reference_noise):
-        # an unbiased variant's curve flattens here, a biased one's floor lies above it.
-        ax.axhline(float(np.median(floors)), linestyle=":", color="0.3", linewidth=1, label="reference noise")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    if x == "spp":
-        budget_ticks(ax.xaxis, budgets)
-    else:
-        readable_log_ticks(ax.xaxis, xmin, xmax)
-    ax.set_xlabel("samples per pixel" if x == "spp" else "render seconds")
-    ax.set_ylabel(label)
-    ax.set_title("%s: %s vs %s" % (scene, label, "spp" if x == "spp" else "time"), fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path_base + ".png", dpi=150)
-    fig.savefig(path_base + ".svg")
-    plt.close(fig)
-    return True
-
-
-def heat_colorbar(path):
-    fig, ax = plt.subplots(figsize=(4.0, 0.9), dpi=100)
-    grad = np.linspace(0, 1, 256)[None, :]
-    ax.imshow(grad, aspect="auto", cmap="inferno", extent=[HEAT_RANGE[0], HEAT_RANGE[1], 0, 1])
-    ax.set_yticks([])
-    ax.set_xticks(np.arange(HEAT_RANGE[0], HEAT_RANGE[1] + 1))
-    ax.set_xticklabels(["1e%d" % int(v) for v in np.arange(HEAT_RANGE[0], HEAT_RANGE[1] + 1)], fontsize=7)
-    ax.set_title("per-pixel relative squared error", fontsize=8)
-    fig.subplots_adjust(left=0.04, right=0.96, bottom=0.35, top=0.72)
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-
-
-def heat_map(test_rgb, ref_rgb):
-    e = image_metrics.per_pixel_rel_se(test_rgb, ref_rgb)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        le = np.log10(np.where(np.isfinite(e), np.maximum(e, 1e-30), np.nan))
-    t = np.clip((le - HEAT_RANGE[0]) / (HEAT_RANGE[1] - HEAT_RANGE[0]), 0.0, 1.0)
-    rgba = colormaps["inferno"](np.nan_to_num(t, nan=1.0))
-    rgb = (rgba[:, :, :3] * 255).round().astype(np.uint8)
-    rgb[~np.isfinite(e)] = (0, 255, 0)  # non-finite pixels in green
-    return rgb
 
 
 # -- HTML --------------------------------------------------------------------------------------
