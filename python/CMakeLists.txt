@@ -9,7 +9,15 @@
 # where pybind11 (Debian's pybind11-dev) is installed, for one interpreter: Python_EXECUTABLE
 # if given (pip's build, setup.py, passes its own), else the first python3 on the PATH that
 # has numpy, else /usr/bin/python3.
-option(APERTURE_PYTHON_MODULE "Build the Python module aperture._aperture (needs pybind11)" ON)
+# Off under APERTURE_SANITIZE: an ASan-instrumented extension loads only with the sanitizer's
+# runtime preloaded into the interpreter, so its tests would fail for that alone.
+if(APERTURE_SANITIZE)
+  set(_aperture_module_default OFF)
+else()
+  set(_aperture_module_default ON)
+endif()
+option(APERTURE_PYTHON_MODULE "Build the Python module aperture._aperture (needs pybind11)"
+       ${_aperture_module_default})
 if(APERTURE_PYTHON_MODULE AND NOT DEFINED Python_EXECUTABLE)
   find_program(_aperture_path_python3 python3)
   foreach(candidate ${_aperture_path_python3} /usr/bin/python3)
