@@ -4,39 +4,20 @@ SVG (matplotlib, Agg), equal-time and equal-error tables, and per scene the imag
 with a slider / flip comparison against the reference and relative-error heat maps."""
 import base64
 import html
-import math
 import os
 import time
 
 import numpy as np
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib import colormaps  # noqa: E402
-
-from .. import image_metrics, images  # noqa: E402
-from .job_runner import atomic_write_text, load_result  # noqa: E402
-from .results_table import reference_path  # noqa: E402
-
-METRICS = [("rel_mse", "relMSE"), ("mse", "MSE"), ("smape", "SMAPE")]
-MAIN_METRIC = "rel_mse"
-HEAT_RANGE = (-4.0, 1.0)  # log10 of the per-pixel relative squared error
-
-
-# -- aggregation -------------------------------------------------------------------------------
-def _num(v):
-    try:
-        f = float(v)
-    except (TypeError, ValueError):
-        return None
-    return f if math.isfinite(f) else None
-
-
-def _mean_or_none(values):
-    """The mean of the numeric values, None where any is n/a (no per-pixel test possible)."""
-    nums = [_num(v) for v in values]
-    return None if any(v is None for v in nums) else float(np.mean(nums))
+from .. import image_metrics, images
+from . import comparison_stats
+from .comparison_stats import first_crossing, loglog_interp  # noqa: F401 (the report's API)
+# The numbers and the plots live beside this page's HTML; their names stay importable here.
+from .convergence_data import (MAIN_METRIC, METRICS, _mean_or_none, _num, aggregate,  # noqa: F401
+                               equal_error_table, equal_time_table, series)
+from .convergence_plots import HEAT_RANGE, convergence_plot, heat_colorbar, heat_map  # noqa: F401
+from .job_runner import atomic_write_text, load_result
+from .results_table import reference_path
 
 
 def _pixel_cells(g):
@@ -54,194 +35,14 @@ def _pixel_cells(g):
     return na + " (replicas: %.4f)" % frac, "%s across %s seed replicas" % (verdict, g.get("replicas"))
 
 
-def aggregate(rows):
-    """Mean over seeds per (scene, variant, budget_kind, budget): a list of dicts with the
-    mean and standard error of each metric, mean spp, mean seconds and the seed count."""
-    groups = {}
-    for r in rows:
-        if r.get("status") != "ok" or _num(r.get(MAIN_METRIC)) is None:
-            continue
-        groups.setdefault((r["scene"], r["variant"], r["budget_kind"], float(r["budget"])), []).append(r)
-    out = []
-    for (scene, variant, kind, budget), rs in groups.items():
-        g = {"scene": scene, "variant": variant, "budget_kind": kind, "budget": budget, "seeds": len(rs),
-             "spp": float(np.mean([float(r["spp"]) for r in rs])),
-             "seconds": float(np.mean([float(r["seconds"]) for r in rs])),
-             "pass_fraction": _mean_or_none([r["pixel_pass_fraction"] for r in rs]),
-             "passed": sum(1 for r in rs if r["pixel_test_passed"] in (True, "True", "true")),
-             "pixel_note": next((r.get("pixel_test_note") for r in rs if r.get("pixel_test_note")), ""),
-             "replica": {k: rs[0].get("replica_pixel_" + k) for k in ("pass_fraction", "test_passed", "test_note")},
-             "replicas": rs[0].get("replicas"),
-             "non_finite": sum(int(r["nonfinite_samples"] or 0) for r in rs)}
-        for m, _ in METRICS:
-            vals = np.array([float(r[m]) for r in rs])
-            g[m] = float(vals.mean())
-            g[m + "_se"] = float(vals.std(ddof=1) / math.sqrt(len(vals))) if len(vals) > 1 else 0.0
-        for m in ("reference_mse", "reference_rel_mse"):
-            vals = [v for v in (_num(r.get(m)) for r in rs) if v is not None]
-            g[m] = float(np.mean(vals)) if vals else None
-        out.append(g)
-    out.sort(key=lambda g: (g["scene"], g["variant"], g["budget_kind"], g["budget"]))
-    return out
-
-
-def series(agg, scene, variant, x, metric, kinds=("spp", "seconds")):
-    """Sorted (x, y, yerr) arrays of one variant's curve; x is 'spp' or 'seconds'."""
-    pts = [g for g in agg if g["scene"] == scene and g["variant"] == variant and g["budget_kind"] in kinds
-           and g[metric] > 0 and g[x] > 0]
-    pts.sort(key=lambda g: g[x])
-    return (np.array([g[x] for g in pts]), np.array([g[metric] for g in pts]),
-            np.array([g.get(metric + "_se", 0.0) for g in pts]))
-
-
-def loglog_interp(xs, ys, x):
-    """log-log linear interpolation of y at x inside [xs[0], xs[-1]]; None outside."""
-    if len(xs) == 0 or x < xs[0] * (1 - 1e-9) or x > xs[-1] * (1 + 1e-9):
-        return None
-    if len(xs) == 1:
-        return float(ys[0])
-    return float(np.exp(np.interp(np.log(x), np.log(xs), np.log(ys))))
-
-
-def first_crossing(xs, ys, target):
-    """(x, exact): the smallest x (log-log interpolated) where the curve first reaches
-    y <= target, exact False when the first point is already below it (x is then an upper
-    bound); None if it never does inside the measured range."""
-    for i in range(len(xs)):
-        if ys[i] <= target:
-            if i == 0:
-                return float(xs[0]), bool(ys[0] == target)
-            lx0, lx1 = math.log(xs[i - 1]), math.log(xs[i])
-            ly0, ly1 = math.log(ys[i - 1]), math.log(ys[i])
-            f = (math.log(target) - ly0) / (ly1 - ly0) if ly1 != ly0 else 1.0
-            return float(math.exp(lx0 + f * (lx1 - lx0))), True
-    return None
-
-
-def equal_time_table(agg, scene, variants, baseline, metric=MAIN_METRIC, time_budgets=()):
-    """Rows of (seconds, {variant: (error, spp or None)}, source). From time-budget jobs where
-    there are any; otherwise log-log interpolated on every job's measured seconds at three
-    times inside the range all variants cover."""
-    rows = []
-    if time_budgets:
-        for t in time_budgets:
-            cells = {}
-            for v in variants:
-                g = [a for a in agg if a["scene"] == scene and a["variant"] == v and a["budget_kind"] == "seconds"
-                     and a["budget"] == float(t)]
-                cells[v] = (g[0][metric], g[0]["spp"]) if g else (None, None)
-            rows.append((float(t), cells, "time budget"))
-        return rows
-    curves = {v: series(agg, scene, v, "seconds", metric) for v in variants}
-    if any(len(c[0]) == 0 for c in curves.values()):
-        return rows
-    lo = max(c[0][0] for c in curves.values())
-    hi = min(c[0][-1] for c in curves.values())
-    if lo > hi:
-        return rows
-    times = [lo] if hi <= lo * 1.0001 else list(np.geomspace(lo, hi, 3))
-    for t in times:
-        cells = {}
-        for v, (xs, ys, _) in curves.items():
-            e = loglog_interp(xs, ys, t)
-            sxs, sys_, _ = series(agg, scene, v, "seconds", "spp")
-            cells[v] = (e, loglog_interp(sxs, sys_, t) if len(sxs) else None)
-        rows.append((float(t), cells, "interpolated"))
-    return rows
-
-
-def equal_error_table(agg, scene, variants, baseline, metric=MAIN_METRIC):
-    """Rows of (target error, {variant: (seconds, spp)}): the targets are the errors the
-    baseline reaches at its spp budgets; seconds and spp are first_crossing() results, where
-    each variant's curve first reaches the target (None: not inside its measured range)."""
-    bx, by, _ = series(agg, scene, baseline, "spp", metric, kinds=("spp",))
-    rows = []
-    for target in by:
-        cells = {}
-        for v in variants:
-            txs, tys, _ = series(agg, scene, v, "seconds", metric)
-            sxs, sys_, _ = series(agg, scene, v, "spp", metric, kinds=("spp",))
-            cells[v] = (first_crossing(txs, tys, target), first_crossing(sxs, sys_, target))
-        rows.append((float(target), cells))
-    return rows
-
-
-# -- plots -------------------------------------------------------------------------------------
-def convergence_plot(agg, scene, variants, metric, label, x, path_base):
-    """One log-log plot of `metric` against x ('spp' or 'seconds'), one line per variant;
-    written as path_base.png and path_base.svg. Returns False when there is nothing to plot."""
-    fig, ax = plt.subplots(figsize=(5.0, 3.6), dpi=100)
-    plotted = False
-    xmin, xmax, y_at_min = None, None, None
-    for i, v in enumerate(variants):
-        kinds = ("spp",) if x == "spp" else ("spp", "seconds")
-        xs, ys, es = series(agg, scene, v, x, metric, kinds=kinds)
-        if len(xs) == 0:
-            continue
-        plotted = True
-        ax.errorbar(xs, ys, yerr=es if np.any(es > 0) else None, marker="o", markersize=4, linewidth=1.5,
-                    capsize=2, label=v, color="C%d" % (i % 10))
-        if xmin is None or xs[0] < xmin:
-            xmin, y_at_min = xs[0], ys[0]
-        xmax = xs[-1] if xmax is None else max(xmax, xs[-1])
-    if not plotted:
-        plt.close(fig)
-        return False
-    if metric in ("mse", "rel_mse") and xmax > xmin:
-        # The Monte Carlo rate: error proportional to 1 / samples (or time).
-        ax.plot([xmin, xmax], [y_at_min, y_at_min * xmin / xmax], linestyle="--", color="0.6", linewidth=1,
-                label="slope -1")
-    floors = [g.get("reference_" + metric) for g in agg if g["scene"] == scene and g["variant"] in variants]
-    floors = [f for f in floors if f]
-    if metric in ("mse", "rel_mse") and floors:
-        # What the reference's own noise adds to every point (image_metrics.reference_noise):
-        # an unbiased variant's curve flattens here, a biased one's floor lies above it.
-        ax.axhline(float(np.median(floors)), linestyle=":", color="0.3", linewidth=1, label="reference noise")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("samples per pixel" if x == "spp" else "render seconds")
-    ax.set_ylabel(label)
-    ax.set_title("%s: %s vs %s" % (scene, label, "spp" if x == "spp" else "time"), fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path_base + ".png", dpi=150)
-    fig.savefig(path_base + ".svg")
-    plt.close(fig)
-    return True
-
-
-def heat_colorbar(path):
-    fig, ax = plt.subplots(figsize=(4.0, 0.9), dpi=100)
-    grad = np.linspace(0, 1, 256)[None, :]
-    ax.imshow(grad, aspect="auto", cmap="inferno", extent=[HEAT_RANGE[0], HEAT_RANGE[1], 0, 1])
-    ax.set_yticks([])
-    ax.set_xticks(np.arange(HEAT_RANGE[0], HEAT_RANGE[1] + 1))
-    ax.set_xticklabels(["1e%d" % int(v) for v in np.arange(HEAT_RANGE[0], HEAT_RANGE[1] + 1)], fontsize=7)
-    ax.set_title("per-pixel relative squared error", fontsize=8)
-    fig.subplots_adjust(left=0.04, right=0.96, bottom=0.35, top=0.72)
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-
-
-def heat_map(test_rgb, ref_rgb):
-    e = image_metrics.per_pixel_rel_se(test_rgb, ref_rgb)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        le = np.log10(np.where(np.isfinite(e), np.maximum(e, 1e-30), np.nan))
-    t = np.clip((le - HEAT_RANGE[0]) / (HEAT_RANGE[1] - HEAT_RANGE[0]), 0.0, 1.0)
-    rgba = colormaps["inferno"](np.nan_to_num(t, nan=1.0))
-    rgb = (rgba[:, :, :3] * 255).round().astype(np.uint8)
-    rgb[~np.isfinite(e)] = (0, 255, 0)  # non-finite pixels in green
-    return rgb
-
-
 # -- HTML --------------------------------------------------------------------------------------
 CSS = """
 body{font-family:system-ui,sans-serif;margin:1.5em auto;max-width:1200px;padding:0 1em;color:#222}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
 table{border-collapse:collapse;margin:.6em 0;font-size:.9em}
 th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}th{background:#f3f3f3}
-td.l,th.l{text-align:left}.muted{color:#777}.good{color:#070}.bad{color:#a00}
+td.l,th.l{text-align:left}.muted{color:#777}.good{color:#070}.bad{color:#a00}.warn{color:#a60}
+.verdicts{font-weight:600}
 .plots{display:flex;flex-wrap:wrap;gap:8px}.plots img{width:480px;max-width:100%;border:1px solid #ddd}
 .images{display:flex;flex-wrap:wrap;gap:14px}
 figure{margin:0}figcaption{font-size:.8em;text-align:center;max-width:256px}
@@ -293,12 +94,55 @@ def _fmt(v, digits=3):
     return ("%.*e" % (digits - 1, v)) if (a < 1e-3 or a >= 1e5) else ("%.*g" % (digits, v))
 
 
-def _ratio_cell(base, val, prefix=""):
+def _ratio_cell(base, val, prefix="", interval=None):
+    """The ratio base / val; with the seeds' interval (comparison_stats) under it, coloured
+    only where the interval excludes 1 (with one seed, where the ratio is 5% off 1)."""
     if base is None or val is None or val == 0 or base == 0:
         return "<td>&ndash;</td>"
     r = base / val
+    if interval is not None and interval["low"] is not None:
+        cls = "good" if interval["low"] > 1.0 else "bad" if interval["high"] < 1.0 else ""
+        return '<td class="%s">%s%.2fx<br><small>%.2f&ndash;%.2fx</small></td>' % (
+            cls, prefix, r, interval["low"], interval["high"])
     cls = "good" if r > 1.05 else "bad" if r < 0.95 else ""
     return '<td class="%s">%s%.2fx</td>' % (cls, prefix, r)
+
+
+def _seconds_cell(seconds):
+    if seconds is not None and seconds < comparison_stats.TIMER_NOISE_SECONDS:
+        return '%s <span class="warn" title="under %g s: timer noise">(timer noise)</span>' % (
+            _fmt(seconds), comparison_stats.TIMER_NOISE_SECONDS)
+    return _fmt(seconds)
+
+
+def _verdicts_html(experiment, rows, scene, variants, baseline):
+    """One line per variant against the baseline (comparison_stats.verdict), and the jobs too
+    short to time."""
+    agg = aggregate(rows)
+    et = equal_time_table(agg, scene, variants, baseline, time_budgets=experiment.seconds)
+    ee = equal_error_table(agg, scene, variants, baseline)
+    noisy = comparison_stats.timer_noise_jobs(rows, scene)
+    lines = []
+    for v in variants:
+        if v == baseline:
+            continue
+        t_iv = next((iv for iv in (comparison_stats.equal_time_interval(
+            rows, scene, baseline, v, t, MAIN_METRIC, time_budget=bool(experiment.seconds))
+            for t, _, _ in reversed(et)) if iv is not None), None)
+        e_iv = next((iv for iv in (comparison_stats.equal_error_interval(
+            rows, scene, baseline, v, target, MAIN_METRIC) for target, _ in reversed(ee))
+            if iv is not None), None)
+        n = sum(1 for r in noisy if r.get("variant") in (v, baseline))
+        lines.append("<li>%s</li>" % html.escape(comparison_stats.verdict(v, baseline, t_iv, e_iv, n)))
+    out = '<ul class="verdicts">%s</ul>' % "".join(lines) if lines else ""
+    if noisy:
+        out += ('<p class="warn">%d job(s) rendered in under %g s (%s): their times are timer '
+                'noise, so the time plot and the equal-time and equal-error ratios resting on them '
+                'are not measurements; give them larger budgets.</p>' % (
+                    len(noisy), comparison_stats.TIMER_NOISE_SECONDS,
+                    html.escape(", ".join(sorted({"%s %s %s" % (r["variant"], r["budget"], r["budget_kind"])
+                                                  for r in noisy})))))
+    return out
 
 
 def _bound(crossing):
@@ -424,6 +268,7 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
             ref_label += " (its own noise adds relMSE %.3g to every point: the dotted line)" % float(np.median(noise))
         out.append("<p class=\"muted\"><code>%s</code>; reference: %s</p>" % (
             html.escape(os.path.relpath(scene.file, experiment.base_dir)), html.escape(ref_label)))
+        out.append(_verdicts_html(experiment, rows, scene.name, variants, baseline))
         # Plots.
         plot_html = []
         for x in ("spp", "seconds"):
@@ -447,8 +292,9 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
         if et:
             out.append("<h3>Equal time</h3><p class=\"muted\">relMSE at the same render time (%s); "
                        "the ratio is the baseline's error over the variant's (above 1: the variant is "
-                       "better).</p>" % ("time-budget jobs" if experiment.seconds else
-                                         "log-log interpolated between the spp budgets"))
+                       "better; under it the %d%% interval from the seeds' own ratios).</p>" % (
+                           "time-budget jobs" if experiment.seconds else
+                           "log-log interpolated between the spp budgets", round(comparison_stats.LEVEL * 100)))
             head = "".join("<th>%s relMSE</th><th>spp</th><th>vs %s</th>" % (html.escape(v), html.escape(baseline))
                            for v in variants)
             body = []
@@ -456,8 +302,10 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                 tds = []
                 for v in variants:
                     e, spp = cells[v]
+                    iv = comparison_stats.equal_time_interval(
+                        rows, scene.name, baseline, v, t, MAIN_METRIC, time_budget=bool(experiment.seconds))
                     tds.append("<td>%s</td><td>%s</td>%s" % (_fmt(e), _fmt(spp) if spp else "&ndash;",
-                                                              _ratio_cell(cells[baseline][0], e)))
+                                                              _ratio_cell(cells[baseline][0], e, interval=iv)))
                 body.append("<tr><td>%.3g s</td>%s</tr>" % (t, "".join(tds)))
             out.append("<table class=\"et\"><tr><th>seconds</th>%s</tr>%s</table>" % (head, "".join(body)))
 
@@ -468,7 +316,8 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                        "the relMSE the baseline reaches at its spp budgets (log-log interpolated; &le;: reached "
                        "at the variant's smallest budget already; &ndash;: not reached within the measured "
                        "budgets); the ratio is the baseline's time over the "
-                       "variant's (the speed-up).</p>")
+                       "variant's (the speed-up), under it the %d%% interval from the seeds' own "
+                       "speed-ups.</p>" % round(comparison_stats.LEVEL * 100))
             head = "".join("<th>%s seconds</th><th>spp</th><th>speed-up</th>" % html.escape(v) for v in variants)
             body = []
             for target, cells in ee:
@@ -479,7 +328,9 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                     tds.append("<td>%s</td><td>%s</td>%s" % (
                         _bound(sec), _bound(spp),
                         _ratio_cell(base[0] if base else None, sec[0] if sec else None,
-                                    prefix="" if (sec is None or sec[1]) else "&ge;")))
+                                    prefix="" if (sec is None or sec[1]) else "&ge;",
+                                    interval=comparison_stats.equal_error_interval(
+                                        rows, scene.name, baseline, v, target, MAIN_METRIC))))
                 body.append("<tr><td>%s</td>%s</tr>" % (_fmt(target), "".join(tds)))
             out.append("<table class=\"ee\"><tr><th>relMSE</th>%s</tr>%s</table>" % (head, "".join(body)))
 
@@ -494,7 +345,7 @@ def write_report(experiment, layout, rows, embed=False, exposure=1.0):
                            "<td>%s</td><td>%s</td><td>%s</td><td>%d</td></tr>" % (
                                html.escape(g["variant"]),
                                ("%d spp" % g["budget"]) if g["budget_kind"] == "spp" else ("%g s" % g["budget"]),
-                               _fmt(g["spp"]), _fmt(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
+                               _fmt(g["spp"]), _seconds_cell(g["seconds"]), _fmt(g["rel_mse"]), _fmt(g["mse"]),
                                _fmt(g["smape"]), *_pixel_cells(g), g["non_finite"])
                            for g in sg))
             # Why a pixel test is n/a, in words (the cells carry it as a tooltip too).
