@@ -59,7 +59,7 @@ case "${1:-}" in
   render)
     build
     mkdir -p out
-    build/tracer/cli/aperture render scenes/sampleScene.txt \
+    build/aperture render scenes/sampleScene.txt \
       --time-limit "${APERTURE_RENDER_SECONDS:-60}" \
       -o out/sampleScene.exr -o out/sampleScene.png --stats out/sampleScene.json
     echo "quickstart: wrote out/sampleScene.exr, out/sampleScene.png, out/sampleScene.json" ;;

@@ -8,9 +8,10 @@
 #include "apps/render_setup.h"
 #include "apps/scene_input.h"
 #include "apps/stats_file.h"
-#include "tracer/integrators/integrator_factory.h"
-#include "tracer/integrators/multi_device/multi_device_render.h"
-#include "tracer/integrators/wavefront/bandwidth.h"
+#include "tracer/render/sampler_choice.h"
+#include "tracer/renderers/renderer_factory.h"
+#include "tracer/renderers/multi_device/device_scheduler.h"
+#include "tracer/renderers/wavefront/bandwidth.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/render/film.h"
@@ -112,9 +113,9 @@ SessionResult RenderSession(const RenderOptions& given, const SessionProgress& p
     const int height = o.height.value_or(scene.camera.height);
     const RenderSettings settings =
         RenderSettingsFor(o, ctx, gpuScene, width, height, o.spp.value_or(scene.camera.iterations));
-    const std::unique_ptr<Integrator> integrator =
-        MakeIntegrator(IntegratorConfigFor(o), contextList, gpuScene);
-    if (integrator->Support().geometryPlacement) {
+    const std::unique_ptr<Renderer> renderer =
+        MakeRenderer(RendererConfigFor(o), contextList, gpuScene);
+    if (renderer->Support().geometryPlacement) {
         const std::string notice = GeometryFallbackNotice(o, ctx, gpuScene, settings);
         if (!notice.empty())
             Warning(notice);
@@ -126,8 +127,8 @@ SessionResult RenderSession(const RenderOptions& given, const SessionProgress& p
             progress(spp, total, seconds);
     };
     RenderStats stats;
-    const FilmSums film = integrator->Render(settings, camera, onProgress, stop, &stats);
-    const IntegratorReport report = integrator->Report(settings, camera, stats);
+    const FilmSums film = renderer->Render(settings, camera, onProgress, stop, &stats);
+    const RenderReport report = renderer->Report(settings, camera, stats);
     for (const std::string& line : report.notes)
         note(line);
 
@@ -139,14 +140,14 @@ SessionResult RenderSession(const RenderOptions& given, const SessionProgress& p
                       .width = width,
                       .height = height,
                       .seed = o.seed,
-                      .maxDepth = o.maxDepth,
-                      .integrator = o.integrator,
+                      .maxDepth = settings.maxDepth,
+                      .integrator = ChoiceName(kIntegratorChoices, o.integrator),
                       .kernel = report.kernel,
                       .geometry = GeometryPlacementName(report.geometry),
-                      .geometryRequested = o.geometry,
+                      .geometryRequested = GeometryRequested(o),
                       .regeneratePaths = report.regeneratePaths,
-                      .sampler = o.sampler,
-                      .lightSampling = o.lightSampling,
+                      .sampler = SamplerName(o.sampler),
+                      .lightSampling = LightSamplingName(o.lightSampling),
                       .device = deviceNames,
                       .interrupted = result.interrupted,
                       .devices = report.devices,
@@ -154,7 +155,7 @@ SessionResult RenderSession(const RenderOptions& given, const SessionProgress& p
                       .chunkSpp = report.chunkSpp};
     result.image = FilmMean(film);
     // The variance layer only for the independent sampler, as the CLI's EXR (ExrMetadataFor).
-    if (o.sampler == "independent")
+    if (o.sampler == gpu::kSamplerIndependent)
         result.variance = FilmVarianceOfMean(film);
     result.metadata = ExrMetadataFor(run, film, stats);
     if (!o.stats.empty() && !stats.stageBytes.empty())

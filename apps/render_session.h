@@ -1,6 +1,6 @@
 // One frame rendered in-process, for callers that want the pixels rather than files (the
 // Python module, python/module/): the same steps as `aperture render` (scene load, DEPTH,
-// device choice, RenderSettingsFor, MakeIntegrator, the film's mean and variance, StatsJson),
+// device choice, RenderSettingsFor, MakeRenderer, the film's mean and variance, StatsJson),
 // with the options from the same ParseRenderOptions, so a flag means the same in both.
 #pragma once
 

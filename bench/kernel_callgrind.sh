@@ -5,12 +5,12 @@
 # (its key differs there); set-up and JIT cancel in the difference. `--batch-seconds 1e6` fixes
 # the batch sizes (1, 2, 4, ... spp, whatever the load), so two runs of one build count the same.
 #   bench/kernel_callgrind.sh scenes/sampleScene.txt 2 10 --kernel baked
-# APERTURE (default build/tracer/cli/aperture) names the binary.
+# APERTURE (default build/aperture) names the binary.
 set -euo pipefail
 [[ $# -ge 3 ]] || { echo "usage: $0 SCENE SPP_A SPP_B [render flags]" >&2; exit 2; }
 scene=$1 a=$2 b=$3
 shift 3
-bin=${APERTURE:-build/tracer/cli/aperture}
+bin=${APERTURE:-build/aperture}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run() {

@@ -7,7 +7,7 @@ spp=${1:-16}
 tmp=$(mktemp -d)
 rates=()
 for i in 1 2 3 4 5; do
-  build/tracer/cli/aperture render scenes/sampleScene.txt --spp "$spp" --seed "$i" --quiet \
+  build/aperture render scenes/sampleScene.txt --spp "$spp" --seed "$i" --quiet \
     -o "$tmp/s.exr" --stats "$tmp/s.json"
   rate=$(grep -o '"samples_per_second": [0-9.e+]*' "$tmp/s.json" | awk '{print $2}')
   device=$(grep -o '"device": "[^"]*"' "$tmp/s.json" | cut -d'"' -f4)

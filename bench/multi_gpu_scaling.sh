@@ -9,7 +9,7 @@
 #   bash bench/multi_gpu_scaling.sh [--aperture CMD] [--gpus 0,1,...] [--seconds S] [--res WxH]
 #                                   [--repeats R] [--out FILE.jsonl]
 # Defaults: CMD = ".gpu/run.sh aperture" when packed (see README, "Running on the GPU machine"),
-# else build/tracer/cli/aperture; --gpus = every discrete or integrated GPU that
+# else build/aperture; --gpus = every discrete or integrated GPU that
 # `aperture list-devices` prints; 8 s per run; 800x800; best of 2; results appended to
 # $OUT/multi_gpu.jsonl (else bench/results/multi_gpu_DATE.jsonl), one JSON line per run.
 # A smoke test on lavapipe: --gpus 0,0 (two logical devices sharing the CPU: E ~ 0.5 there).
@@ -34,7 +34,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 if [[ -z $aperture ]]; then
-  if [[ -x .gpu/run.sh ]]; then aperture=".gpu/run.sh aperture"; else aperture=build/tracer/cli/aperture; fi
+  if [[ -x .gpu/run.sh ]]; then aperture=".gpu/run.sh aperture"; else aperture=build/aperture; fi
 fi
 if [[ -z $out ]]; then
   if [[ -n ${OUT:-} ]]; then out=$OUT/multi_gpu.jsonl; else out=bench/results/multi_gpu_$(date +%F).jsonl; fi

@@ -3,7 +3,7 @@
 # binaries stripped and gzipped (the device carry is limited to 64 MiB; the session unpacks).
 set -euo pipefail
 build=${1:-build}
-bins=(tracer/cli/aperture validation/aperture-compare
+bins=(aperture validation/aperture-compare
       tracer/render/render_tests tracer/render/mesh_tests
       tracer/renderers/megakernel/megakernel_tests tracer/renderers/megakernel/mesh_render_tests
       tracer/renderers/wavefront/wavefront_tests tracer/renderers/multi_device/multi_device_tests

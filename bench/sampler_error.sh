@@ -2,7 +2,7 @@
 # Error per sample of each --sampler x --light-sampling on the sample scene (issue 19): relMSE
 # against an independent/area render of REF_SPP samples (another estimator, another seed), at
 # SPPS samples per pixel. Usage: bench/sampler_error.sh OUT_DIR [RES] [REF_SPP] [SPPS...]
-# needs build/tracer/cli/aperture and build/validation/aperture-compare; prints a table.
+# needs build/aperture and build/validation/aperture-compare; prints a table.
 # A reference already at OUT_DIR/ref.exr is used as it is (e.g. one rendered on the H100: the
 # lavapipe time to an error at 800x800 needs one of 65536 spp). ONLY="sampler:light ..." limits
 # the combinations. The last column is the seconds to relMSE TARGET (default 1e-3) extrapolated
@@ -23,7 +23,7 @@ shift $(( $# < 3 ? $# : 3 ))
 spps=("${@:-16 64 256 1024}")
 read -r -a spps <<< "${spps[*]}"
 root=$(cd "$(dirname "$0")/.." && pwd)
-aperture=${APERTURE:-$root/build/tracer/cli/aperture}
+aperture=${APERTURE:-$root/build/aperture}
 compare=${COMPARE:-$root/build/validation/aperture-compare}
 scene=${SCENE:-$root/scenes/sampleScene.txt}
 if [ -n "${SCENE:-}" ] && [ -n "${STORED_REFERENCE:-}" ]; then

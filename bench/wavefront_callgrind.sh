@@ -10,7 +10,7 @@ build=${1:-build-conv}
 res=${2:-64}
 lo=${3:-4}
 hi=${4:-12}
-bin="$build/tracer/cli/aperture"
+bin="$build/aperture"
 scene=${SCENE:-scenes/sampleScene.txt}
 out=$(mktemp -d)
 count() {  # spp, name, extra arguments...

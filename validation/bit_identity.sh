@@ -4,8 +4,8 @@
 # integrator, DOF, meshes, a scattering medium, motion blur, scenes/materials.txt, nested glass)
 # at 64x64, 4 spp, --seed 7 with two binaries and compares the EXRs' pixel bytes (not their
 # headers, which carry the render time). Run it with the binary built before the change:
-#   cp build/tracer/cli/aperture /tmp/aperture_before    # before the change
-#   validation/bit_identity.sh /tmp/aperture_before build/tracer/cli/aperture
+#   cp build/aperture /tmp/aperture_before    # before the change
+#   validation/bit_identity.sh /tmp/aperture_before build/aperture
 # EXTRA="--integrator-impl wavefront" renders the second binary's images with the wavefront
 # (on lavapipe it gives the megakernel's bits; variants its CLI refuses count as missing).
 # Exits 1 when any image differs or is missing.

@@ -31,7 +31,7 @@ suites=(
   "validation/references/stored_references_tests|the stored Mitsuba references of manifest.txt"
   "tracer/renderers/megakernel/megakernel_tests|Medium.* (the pr13 SSS scene's Mitsuba reference)|Medium.*"
 )
-helpers=(tracer/cli/aperture validation/aperture-compare)
+helpers=(aperture validation/aperture-compare)
 
 mode=gpu build=build filter="" only="" table_spp=1024
 while (($#)); do
@@ -145,7 +145,7 @@ if [[ -z $only || ",$only," == *",mitsuba_scene_table,"* ]]; then
     apexe=$here/.gpu/bin/aperture cmpexe=$here/.gpu/bin/aperture-compare
     ap="$here/.gpu/run.sh aperture" cmp="$here/.gpu/run.sh aperture-compare"
   else
-    apexe=$build/tracer/cli/aperture cmpexe=$build/validation/aperture-compare
+    apexe=$build/aperture cmpexe=$build/validation/aperture-compare
     ap=$apexe cmp=$cmpexe
   fi
   if [[ ! -x $apexe || ! -x $cmpexe ]]; then

@@ -13,7 +13,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
-spp=1024 aperture="build/tracer/cli/aperture" compare="build/validation/aperture-compare"
+spp=1024 aperture="build/aperture" compare="build/validation/aperture-compare"
 out=""
 while (($#)); do
   case $1 in

@@ -34,7 +34,7 @@ from . import images
 
 def default_binary(name):
     for build in ("build-conv", "build"):
-        for sub in ("tracer/cli", "converters"):
+        for sub in ("", "tracer/cli", "converters"):
             p = os.path.join(ROOT, build, sub, name)
             if os.path.exists(p):
                 return p

@@ -99,5 +99,5 @@ PYBIND11_MODULE(_aperture, m) {
         py::arg("args"), "Raises ValueError where `aperture render ARGS` would be a usage error.");
     m.def("list_devices", &aperture::DeviceDescriptions,
           "The Vulkan devices, as `aperture list-devices` prints them.");
-    m.attr("render_usage") = aperture::kRenderUsage;
+    m.attr("render_usage") = aperture::RenderUsage();
 }

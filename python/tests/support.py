@@ -12,7 +12,7 @@ def built(name, env):
     path = os.environ.get(env)
     if path and os.path.exists(path):
         return path
-    for sub in ("tracer/cli", "apps/cli", "apps", "validation", "converters"):
+    for sub in ("", "tracer/cli", "apps", "validation", "converters"):
         candidate = os.path.join(REPOSITORY_ROOT, "build", sub, name)
         if os.path.exists(candidate):
             return candidate

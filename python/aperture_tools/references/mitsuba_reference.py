@@ -25,7 +25,7 @@ from aperture_tools.references.mitsuba_install import usable_launcher
 
 
 def default_binary(name):
-    for sub in ("tracer/cli", "apps/cli", "apps", "validation", "converters"):
+    for sub in ("", "tracer/cli", "apps", "validation", "converters"):
         p = os.path.join(ROOT, "build", sub, name)
         if os.path.exists(p):
             return p
