@@ -44,6 +44,12 @@ add_custom_command(TARGET aperture POST_BUILD
 # `aperture experiment` finds python/ through the source path compiled in, or APERTURE_PYTHON_PATH).
 install(TARGETS aperture RUNTIME DESTINATION bin COMPONENT cli)
 
+# `aperture compare` under the name scripts call, at build/validation/aperture-compare as before.
+add_executable(aperture-compare compare_alias_main.cpp)
+target_link_libraries(aperture-compare PRIVATE aperture_app)
+set_target_properties(aperture-compare PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/validation)
+
 # Flag parsing and every flag combination of render and view (no device).
 aperture_add_test(options_tests
   SOURCES option_table_test.cpp options_test.cpp render_option_checks_test.cpp view_options_test.cpp

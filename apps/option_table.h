@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tracer/render/renderer.h"
+#include "tracer/util/did_you_mean.h"
 #include "tracer/util/named_choice.h"
 
 namespace aperture {
@@ -53,13 +54,6 @@ int ReportUsageError(const std::string& command, const UsageError& e);
 
 /// The options as usage lines: "  --flag METAVAR" padded to a column, then the help text.
 std::string FormatOptions(const std::vector<Option>& options);
-
-/// " (did you mean --spp?)" for the candidate nearest `word` by edit distance, when it is
-/// near enough to be a typo; else "".
-std::string DidYouMean(const std::string& word, const std::vector<std::string>& candidates);
-
-/// Levenshtein distance (insertions, deletions, substitutions).
-size_t EditDistance(const std::string& a, const std::string& b);
 
 // Option makers: the value's parsing and its error message, written once for every flag.
 

@@ -16,22 +16,6 @@ std::string Error(const std::vector<Option>& table, const std::vector<std::strin
     return "";
 }
 
-TEST(OptionTable, EditDistanceCountsInsertionsDeletionsAndSubstitutions) {
-    EXPECT_EQ(EditDistance("", ""), 0u);
-    EXPECT_EQ(EditDistance("--sp", "--spp"), 1u);
-    EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
-    EXPECT_EQ(EditDistance("--seed", "--seed"), 0u);
-    EXPECT_EQ(EditDistance("abc", ""), 3u);
-}
-
-TEST(OptionTable, DidYouMeanOnlyForNearWords) {
-    const std::vector<std::string> flags = {"--spp", "--seed", "--sampler"};
-    EXPECT_EQ(DidYouMean("--sp", flags), " (did you mean --spp?)");
-    EXPECT_EQ(DidYouMean("--samplr", flags), " (did you mean --sampler?)");
-    EXPECT_EQ(DidYouMean("--x", flags), "");
-    EXPECT_EQ(DidYouMean("--frobnicate", flags), "");
-}
-
 TEST(OptionTable, ParsesValuesAndBareFlagsAndNamesWhatIsWrong) {
     int64_t n = 0;
     bool on = false;

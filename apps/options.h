@@ -19,7 +19,8 @@ namespace aperture {
 
 struct RenderOptions {
     std::string scene;
-    std::vector<std::string> outputs;    // -o, repeatable; empty = derived from the scene's FILE
+    std::vector<std::string> outputs;    // -o, repeatable; empty = named after the scene file
+    bool sceneOutput = false;            // --scene-output: without -o, the scene's FILE
     std::optional<int64_t> spp;          // default: the scene's ITERATIONS
     double timeLimit = 0.0;              // seconds, 0 = none
     std::optional<double> batchSeconds;  // --batch-seconds: RenderSettings::targetBatchSeconds

@@ -56,9 +56,26 @@ const char* kTinyScene =
     "OBJECT 0\nsphere\nmaterial 0\nframe 0\nTRANS 0 0 0\nROTAT 0 0 0\nSCALE 3 3 3\n\n"
     "OBJECT 1\ncube\nmaterial 1\nframe 0\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n";
 
+// Without -o the outputs are named after the scene file, in the working folder, .N for each
+// frame of several; one frame's are just SCENE.exr and SCENE.png.
+TEST_F(RenderCli, OutputsAreNamedAfterTheSceneFile) {
+    Write("tiny.txt", kTinyScene);
+    const CliRun all = Aperture("render tiny.txt --quiet --spp 1");
+    ASSERT_EQ(all.status, 0) << all.err;
+    for (const char* f : {"tiny.0.exr", "tiny.0.png", "tiny.1.exr", "tiny.1.png"})
+        EXPECT_TRUE(fs::exists(dir_ / f)) << f;
+    const CliRun one = Aperture("render tiny.txt --quiet --spp 1 --frame 1");
+    ASSERT_EQ(one.status, 0) << one.err;
+    EXPECT_TRUE(fs::exists(dir_ / "tiny.exr"));
+    EXPECT_TRUE(fs::exists(dir_ / "tiny.png"));
+    EXPECT_FALSE(fs::exists(dir_ / "img.0.exr"));  // the scene's FILE only with --scene-output
+    EXPECT_EQ(Aperture("render tiny.txt --scene-output -o x.exr").status, 2);
+}
+
+// --scene-output: the 2014 base code's names, the scene's FILE with .N.
 TEST_F(RenderCli, RendersEveryFrameToTheScenesFileName) {
     Write("tiny.txt", kTinyScene);
-    const CliRun r = Aperture("render tiny.txt --quiet --stats stats.json");
+    const CliRun r = Aperture("render tiny.txt --quiet --scene-output --stats stats.json");
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* f :
          {"img.0.exr", "img.0.png", "img.1.exr", "img.1.png", "stats.0.json", "stats.1.json"}) {
@@ -96,10 +113,10 @@ TEST_F(RenderCli, ExplicitOutputsAndOneFrame) {
 // it opens a device (a device that does not exist proves none is opened) and writes nothing.
 TEST_F(RenderCli, DryRunChecksFlagsAndSceneAndWritesNothing) {
     Write("tiny.txt", kTinyScene);
-    const CliRun ok =
-        Shell("(APERTURE_DEVICE=no-such-device '" APERTURE_BINARY
-              "' render tiny.txt --dry-run --stats s.json --integrator-impl wavefront "
-              "--compaction scan > listing.txt)");
+    const CliRun ok = Shell(
+        "(APERTURE_DEVICE=no-such-device '" APERTURE_BINARY
+        "' render tiny.txt --dry-run --scene-output --stats s.json --integrator-impl wavefront "
+        "--compaction scan > listing.txt)");
     ASSERT_EQ(ok.status, 0) << ok.err;
     std::ifstream listing(dir_ / "listing.txt");
     std::stringstream text;
@@ -413,16 +430,23 @@ TEST_F(RenderCli, GeometryAutoIsSilentAndRecordsWhatRan) {
 
 TEST_F(RenderCli, InterruptWritesWhatAccumulatedWithItsTrueSpp) {
     Write("tiny.txt", kTinyScene);
-    // SIGINT once the first batch has been reported (not after a fixed delay, which a loaded
-    // machine can spend in start-up) of a render that would take far longer; the shell exits
-    // with aperture's own status and passes its stderr on.
-    const CliRun r = Shell("( '" APERTURE_BINARY
-                           "' render tiny.txt --frame 0 --res 256x256 --spp 1000000"
-                           " -o part.exr 2> log.txt & pid=$!; for i in $(seq 600); do"
-                           " grep -q 'spp' log.txt && break; sleep 0.1; done; kill -INT $pid;"
-                           " wait $pid; status=$?; cat log.txt >&2; exit $status )");
+    // SIGINT once the render has said how long it would take (not after a fixed delay, which a
+    // loaded machine can spend in start-up): a render of hours announces it once its rate is
+    // known, with the flags that shorten it. The shell exits with aperture's own status and
+    // passes its stderr on.
+    const CliRun r =
+        Shell("( '" APERTURE_BINARY
+              "' render tiny.txt --frame 0 --res 256x256 --spp 1000000"
+              " -o part.exr 2> log.txt & pid=$!; for i in $(seq 600); do"
+              " grep -q 'takes about' log.txt && break; sleep 0.1; done;"
+              " kill -INT $pid; wait $pid; status=$?; cat log.txt >&2; exit $status )");
     EXPECT_EQ(r.status, 130) << r.err;
-    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("note: frame 0 takes about"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(1000000 spp, --spp); --spp N or --time-limit S makes it shorter"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("interrupted after"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("done in"), std::string::npos) << r.err;
     const aperture::ExrImage exr = aperture::ReadExr((dir_ / "part.exr").string());
     long spp = -1;
     bool flagged = false;

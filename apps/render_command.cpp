@@ -4,6 +4,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "apps/render_setup.h"
@@ -42,7 +44,9 @@ struct FramePlan {
 };
 
 // Output names: -o paths as given for one frame, with .N when several frames render; the
-// default is the scene's FILE with .N (as the 2014 base code named them) as .exr and .png.
+// default is the scene file's own name in the working folder (sampleScene.exr and .png, .N
+// with several frames); --scene-output names them after the scene's FILE with .N, as the 2014
+// base code did.
 std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
     const int frameCount = int(scene.camera.frames.size());
     if (o.frame && *o.frame >= frameCount) {
@@ -54,9 +58,13 @@ std::vector<FramePlan> PlanFrames(const Scene& scene, const RenderOptions& o) {
     const bool several = !o.frame && frameCount > 1;
     for (int f = o.frame.value_or(0); f < (o.frame ? *o.frame + 1 : frameCount); ++f) {
         FramePlan p{.frame = f};
-        if (o.outputs.empty()) {
+        if (o.outputs.empty() && o.sceneOutput) {
             const std::string base = InsertFrameNumber(scene.camera.file, f);
             p.outputs = {ReplaceExtension(base, ".exr"), ReplaceExtension(base, ".png")};
+        } else if (o.outputs.empty()) {
+            const std::string stem = std::filesystem::path(scene.path).stem().string() + ".exr";
+            const std::string base = several ? InsertFrameNumber(stem, f) : stem;
+            p.outputs = {base, ReplaceExtension(base, ".png")};
         } else {
             for (const std::string& out : o.outputs)
                 p.outputs.push_back(several ? InsertFrameNumber(out, f) : out);
@@ -179,12 +187,24 @@ int RunRender(const RenderOptions& given) {
         RenderStats stats;
         const double pixels = double(width) * double(height);
         const CameraBasis camera = ComputeCameraBasis(scene.camera, plan.frame, width, height);
+        bool announced = o.quiet;  // a long render says so once, when its rate is known
         const ProgressFn onProgress = [&](int64_t spp, double seconds) {
             progress.Update(spp, seconds > 0.0 ? double(spp) * pixels / seconds : 0.0);
+            if (announced || spp == 0 || seconds < 0.5)
+                return;
+            announced = true;
+            const std::optional<double> total = progress.EstimatedTotalSeconds();
+            if (total && *total > 60.0) {
+                progress.Note("note: frame " + std::to_string(plan.frame) + " takes about " +
+                              FormatDuration(*total) + " at this rate (" +
+                              std::to_string(settings.spp) + " spp, " +
+                              (o.spp ? "--spp" : "the scene's ITERATIONS") +
+                              "); --spp N or --time-limit S makes it shorter");
+            }
         };
         const FilmSums film =
             integrator->Render(settings, camera, onProgress, &gInterrupted, &stats);
-        progress.Done();
+        progress.Done(gInterrupted.load());
         const RenderReport report = integrator->Report(settings, camera, stats);
         for (const std::string& line : report.notes)
             Info(line);

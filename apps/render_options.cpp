@@ -54,6 +54,11 @@ const std::vector<Rule>& Rules() {
                     " does not work with --compaction none: it sorts the queue of live paths, "
                     "which --compaction none does not build; use atomic, subgroup or scan";
          }},
+        {[](const RenderOptions& o) { return o.sceneOutput && !o.outputs.empty(); },
+         [](const RenderOptions&) {
+             return std::string(
+                 "--scene-output does not work with -o: give one way to name the outputs");
+         }},
         {[](const RenderOptions& o) { return !o.devices.empty() && !o.device.empty(); },
          [](const RenderOptions&) {
              return std::string("--device does not work with --devices: give one device or a list");
@@ -101,11 +106,15 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
     Option output =
         TextOption("--output", "FILE", nullptr,
                    "output image, .exr (linear float32 + variance) or .png (sRGB 8-bit);\n"
-                   "repeatable; default: the scene's FILE as .exr and .png, with .N\n"
-                   "(the camera frame) before the extension");
+                   "repeatable; default: the scene file's name in the working folder, as\n"
+                   ".exr and .png (SCENE.exr; SCENE.N.exr for camera frame N of several)");
     output.alias = "-o";
     output.set = [&t](const std::string& v) { t.outputs.push_back(v); };
     table.push_back(RenderOnly(output));
+    table.push_back(RenderOnly(
+        FlagOption("--scene-output", &t.sceneOutput,
+                   "without -o: name the outputs after the scene's FILE with .N before\n"
+                   "the extension (FILE.N.exr and .png), as the format's base code did")));
     Option spp{.flag = "--spp",
                .metavar = "N",
                .help = "samples per pixel (default: the scene's ITERATIONS)"};

@@ -35,7 +35,8 @@ set(SCENE_SOURCES
   tracer/scene/mesh_path_resolver.cpp tracer/scene/json_source_map.cpp
   tracer/scene/json_materials.cpp tracer/scene/json_scene_reader.cpp
   tracer/scene/gltf_loader.cpp tracer/scene/scene_checks.cpp tracer/scene/emitter_checks.cpp
-  tracer/scene/obj_loader.cpp tracer/scene/bvh.cpp tracer/testing/mesh_generator.cpp)
+  tracer/scene/obj_loader.cpp tracer/scene/bvh.cpp tracer/testing/mesh_generator.cpp
+  tracer/util/did_you_mean.cpp)
 set(CONVERTER_SOURCES
   converters/scene_mapping.cpp converters/povray.cpp converters/povray_lights.cpp
   converters/mitsuba.cpp converters/mitsuba_integrator.cpp converters/mitsuba_meshes.cpp

@@ -19,8 +19,7 @@ target_include_directories(aperture_validation_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_validation_gpu PUBLIC aperture_validation aperture_megakernel
   aperture_test_shaders)
 
-add_executable(aperture-compare compare_main.cpp)
-target_link_libraries(aperture-compare PRIVATE aperture_validation)
+# aperture-compare, the scripts' name for `aperture compare`, is built by apps/ (its command).
 
 aperture_add_test(validation_unit_tests
   SOURCES statistics_test.cpp image_metrics_test.cpp image_compare_test.cpp chi2_test.cpp

@@ -17,7 +17,7 @@ add_library(aperture_scene STATIC
   obj_loader.cpp
   bvh.cpp)
 target_include_directories(aperture_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_scene PUBLIC glm::glm)
+target_link_libraries(aperture_scene PUBLIC glm::glm aperture_util)
 
 aperture_add_test(scene_tests
   SOURCES camera_test.cpp parser_test.cpp parser_errors_test.cpp corpus_test.cpp

@@ -10,6 +10,7 @@
 #include "tracer/scene/json_scene_reader.h"
 #include "tracer/scene/scene_parser.h"
 #include "tracer/scene/tolerant_numbers.h"
+#include "tracer/util/did_you_mean.h"
 
 namespace aperture {
 namespace {
@@ -303,7 +304,8 @@ void SceneParser::RequireKeys(const KeySet& seen, std::initializer_list<const ch
             diag_.Error(header, header.Key(), std::string(block) + " is missing " + key);
 }
 
-void SceneParser::IgnoreKey(const Line& line, std::string_view block) {
+void SceneParser::IgnoreKey(const Line& line, std::string_view block,
+                            const std::vector<std::string>& known) {
     const std::string key(line.Key().text);
     const std::string where = " in " + std::string(block);
     const std::string kind = BlockKind(block);
@@ -320,7 +322,9 @@ void SceneParser::IgnoreKey(const Line& line, std::string_view block) {
                    Quoted(key) + where + " (a fork's extension) is not supported and ignored",
                    repeats);
     else
-        diag_.Warn(line, line.Key(), "unknown key " + Quoted(key) + where + "; ignored", repeats);
+        diag_.Warn(line, line.Key(),
+                   "unknown key " + Quoted(key) + where + DidYouMean(key, known) + "; ignored",
+                   repeats);
 }
 
 Scene ParseSceneText(std::string_view text, const std::string& fileName, const std::string& baseDir,

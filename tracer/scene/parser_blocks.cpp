@@ -11,6 +11,7 @@
 
 #include "tracer/scene/mesh_path_resolver.h"
 #include "tracer/scene/scene_parser.h"
+#include "tracer/util/did_you_mean.h"
 
 namespace aperture {
 namespace {
@@ -36,6 +37,16 @@ constexpr MaterialKey kMaterialKeys[] = {
     {"RSCTCOEFF", &Material::rsctCoeff, nullptr, Range::NonNegative},
     {"EMITTANCE", &Material::emittance, nullptr, Range::NonNegative},
 };
+
+const std::vector<std::string>& MaterialKeyNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const MaterialKey& k : kMaterialKeys)
+            n.emplace_back(k.name);
+        return n;
+    }();
+    return names;
+}
 
 const MaterialKey* FindMaterialKey(std::string_view key) {
     for (const MaterialKey& k : kMaterialKeys)
@@ -92,6 +103,7 @@ void SceneParser::ParseMaterialBlock(size_t begin, size_t end, int id) {
     Material m;
     m.loc = diag_.Loc(header, header.Key());
     KeySet seen;
+    std::vector<const Line*> unknown;  // lines whose key is no material key (typos among them)
     for (size_t i = begin + 1; i < end; ++i) {
         const Line& line = lines_[i];
         std::string_view key = line.Key().text;
@@ -99,7 +111,8 @@ void SceneParser::ParseMaterialBlock(size_t begin, size_t end, int id) {
             key = "SPECEX";  // the README's spelling; the base code read SPECEX
         const MaterialKey* spec = FindMaterialKey(key);
         if (!spec) {
-            IgnoreKey(line, block);
+            IgnoreKey(line, block, MaterialKeyNames());
+            unknown.push_back(&line);
             continue;
         }
         MarkSeen(seen, line, spec->name, block);
@@ -136,11 +149,26 @@ void SceneParser::ParseMaterialBlock(size_t begin, size_t end, int id) {
                                          "REFR", "REFRIOR", "EMITTANCE"};
     if (edition_ == Edition::Cis2014)
         required.insert(required.end(), {"SCATTER", "ABSCOEFF", "RSCTCOEFF"});
-    for (const char* key : required)
-        if (!seen.count(key))
-            diag_.Tolerate(header, header.Key(), block + " is missing " + key, "read as 0",
-                           {std::string("missing:") + key,
-                            std::string("missing ") + key + " in MATERIAL blocks read as 0"});
+    for (const char* key : required) {
+        if (seen.count(key))
+            continue;
+        // A misspelt key is the likely cause: the message goes to the typo's line and column.
+        const Line* typo = nullptr;
+        for (const Line* u : unknown) {
+            if (NearestWord(std::string(u->Key().text), {key}) == key)
+                typo = u;
+        }
+        const WarningKind kind{std::string("missing:") + key,
+                               std::string("missing ") + key + " in MATERIAL blocks read as 0"};
+        if (typo) {
+            diag_.Tolerate(*typo, typo->Key(),
+                           block + " is missing " + key + ": " + Quoted(typo->Key().text) +
+                               " here looks like it misspelt",
+                           "read as 0", kind);
+        } else {
+            diag_.Tolerate(header, header.Key(), block + " is missing " + key, "read as 0", kind);
+        }
+    }
     CheckMaterialProbabilities(seen, header, block, m);
     scene_.materials.push_back(m);
 }

@@ -88,6 +88,23 @@ TEST(ParserErrors, MissingRequiredKeysPointAtTheHeader) {
     EXPECT_TRUE(StrictFailsAt(Blank(kMinimalScene, {26}), "27:1", "TRANS before the first frame"));
 }
 
+// A misspelt key is reported at its own line and column with the nearest key, and the key it
+// leaves missing is reported there too, not at the block's header.
+TEST(ParserErrors, AMisspeltKeyIsReportedWhereItIsWritten) {
+    const std::string text = WithLine(kMinimalScene, 11, "EMITANCE 0");
+    const Scene s = Parse(text);
+    ASSERT_EQ(s.warnings.size(), 2u);
+    EXPECT_NE(s.warnings[0].find(":11:1: warning: unknown key 'EMITANCE' in MATERIAL 0 (did you "
+                                 "mean EMITTANCE?); ignored"),
+              std::string::npos)
+        << s.warnings[0];
+    EXPECT_NE(s.warnings[1].find(":11:1: warning: MATERIAL 0 is missing EMITTANCE: 'EMITANCE' "
+                                 "here looks like it misspelt; read as 0"),
+              std::string::npos)
+        << s.warnings[1];
+    EXPECT_TRUE(StrictFailsAt(text, "11:1", "(did you mean EMITTANCE?)"));
+}
+
 TEST(ParserErrors, DuplicateKeys) {
     EXPECT_TRUE(FailsAt(WithLine(kMinimalScene, 2, "RGB 1 1 1\nRGB 0 0 0"), "3:1",
                         "duplicate RGB in MATERIAL 0 (RGB already given at line 2)"));

@@ -79,7 +79,9 @@ private:
     void RequireKeys(const KeySet& seen, std::initializer_list<const char*> keys,
                      const Line& header, std::string_view block);
     // A key the block does not define: other forks' extensions or typos, warned and skipped.
-    void IgnoreKey(const Line& line, std::string_view block);
+    /// Warns that the line's key is ignored; `known` (the block's keys) gives a "did you mean".
+    void IgnoreKey(const Line& line, std::string_view block,
+                   const std::vector<std::string>& known = {});
 
     bool TextEditionHasFrames() const { return edition_ == Edition::Cis2014; }
 

@@ -111,7 +111,8 @@ std::string ProgressReporter::FormatLine(int64_t spp, double rate, double elapse
     if (rate > 0.0 && std::isfinite(rate))
         line.append("  ").append(FormatSampleRate(rate));
     if (final)
-        line.append("  done in ").append(FormatDuration(elapsed));
+        line.append(interrupted_ ? "  interrupted after " : "  done in ")
+            .append(FormatDuration(elapsed));
     else if (eta)
         line.append("  ETA ").append(FormatDuration(*eta));
     else
@@ -139,10 +140,12 @@ void ProgressReporter::Draw(bool final) {
 }
 
 void ProgressReporter::Update(int64_t sppDone, double samplesPerSecond) {
-    if (quiet_ || done_)
+    if (done_)
         return;
-    spp_ = sppDone;
+    spp_ = sppDone;  // kept when quiet too: EstimatedTotalSeconds reads it
     rate_ = samplesPerSecond;
+    if (quiet_)
+        return;
     const double interval = terminal_ ? kTerminalInterval : kPlainInterval;
     const bool reachedEnd = totalSpp_ > 0 && sppDone >= totalSpp_;
     // The end is left to Done() in plain mode, so a log gets one final line, not two.
@@ -150,13 +153,36 @@ void ProgressReporter::Update(int64_t sppDone, double samplesPerSecond) {
         Draw(false);
 }
 
-void ProgressReporter::Done() {
+void ProgressReporter::Done(bool interrupted) {
     if (done_)
         return;
     done_ = true;
+    interrupted_ = interrupted;
     if (quiet_)
         return;
     Draw(true);
+}
+
+void ProgressReporter::Note(const std::string& text) {
+    if (terminal_ && drawn_ && !done_) {
+        // Blank the bar, print the note in its place, and draw the bar again under it.
+        std::fprintf(stream_, "\r%s\r%s\n", std::string(lastLength_, ' ').c_str(), text.c_str());
+        lastLength_ = 0;
+        Draw(false);
+        return;
+    }
+    std::fprintf(stream_, "%s\n", text.c_str());
+    std::fflush(stream_);
+}
+
+std::optional<double> ProgressReporter::EstimatedTotalSeconds() const {
+    const double elapsed = now_() - start_;
+    std::optional<double> total;
+    if (totalSpp_ > 0 && spp_ > 0)
+        total = elapsed * double(totalSpp_) / double(spp_);
+    if (timeLimit_ > 0.0)
+        total = std::min(total.value_or(timeLimit_), timeLimit_);
+    return total;
 }
 
 }  // namespace aperture

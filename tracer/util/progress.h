@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace aperture {
@@ -37,8 +38,17 @@ public:
     /// and the call reaching totalSpp always draw).
     void Update(int64_t sppDone, double samplesPerSecond);
 
-    /// Prints the final line (elapsed time instead of ETA) and a newline. Idempotent.
-    void Done();
+    /// Prints the final line (elapsed time instead of ETA, or "interrupted after" it when the
+    /// render was stopped) and a newline. Idempotent.
+    void Done(bool interrupted = false);
+
+    /// A line of its own (a note, a warning) that leaves the bar intact: on a terminal the bar
+    /// is blanked, the text printed and the bar drawn again below it.
+    void Note(const std::string& text);
+
+    /// The rendering time at the rate so far, by the bound that ends first; nullopt until a
+    /// sample is done (or with no bound).
+    std::optional<double> EstimatedTotalSeconds() const;
 
     /// Overrides the isatty() decision, for tests and for callers that know better.
     void SetTerminal(bool terminal) { terminal_ = terminal; }
@@ -63,6 +73,7 @@ private:
     double lastDraw_ = 0.0;
     bool drawn_ = false;
     bool done_ = false;
+    bool interrupted_ = false;
     size_t lastLength_ = 0;  // of the line on screen, to blank a longer previous one
     int64_t spp_ = 0;
     double rate_ = 0.0;

@@ -158,6 +158,38 @@ TEST(ProgressReporter, DestroyedWithoutDoneEndsTheTerminalLine) {
     EXPECT_EQ(out.Take(), "\n");
 }
 
+// Ctrl-C's final line says so, instead of "done" at a few percent.
+TEST(ProgressReporter, AnInterruptedRenderSaysSo) {
+    Capture out;
+    FakeClock clock;
+    ProgressReporter p("frame 0", 5000, 0.0, out.stream(), false, clock.Fn());
+    clock.t = 101.0;
+    p.Update(50, 1e6);
+    out.Take();
+    clock.t = 108.0;
+    p.Done(true);
+    EXPECT_EQ(out.Take(), "frame 0 [>" + std::string(29, ' ') +
+                              "] 1% 50/5000 spp  1.0 M samples/s  interrupted after 8.0s\n");
+}
+
+// The estimate a long render announces: the spp bound at the rate so far, or the time limit
+// when that ends first.
+TEST(ProgressReporter, EstimatesTheWholeRenderFromTheRateSoFar) {
+    Capture out;
+    FakeClock clock;
+    ProgressReporter bySpp("r", 5000, 0.0, out.stream(), true, clock.Fn());
+    EXPECT_FALSE(bySpp.EstimatedTotalSeconds().has_value());
+    clock.t = 102.0;
+    bySpp.Update(10, 0.0);
+    EXPECT_DOUBLE_EQ(*bySpp.EstimatedTotalSeconds(), 1000.0);  // 2 s per 10 spp, 5000 spp
+    ProgressReporter limited("r", 5000, 30.0, out.stream(), true, clock.Fn());
+    clock.t = 104.0;
+    limited.Update(10, 0.0);
+    EXPECT_DOUBLE_EQ(*limited.EstimatedTotalSeconds(), 30.0);
+    bySpp.Note("note: long");
+    EXPECT_EQ(out.Take(), "note: long\n");  // quiet hides the bar, not notes
+}
+
 TEST(FormatDuration, Units) {
     EXPECT_EQ(FormatDuration(0.0), "0.0s");
     EXPECT_EQ(FormatDuration(3.25), "3.2s");
