@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Packs what bench/gpu_session.sh runs from build folder $1 (default build) into .gpu: the
+# Packs what bench/sessions/gpu_session.sh runs from build folder $1 (default build) into .gpu: the
 # binaries stripped and gzipped (the device carry is limited to 64 MiB; the session unpacks).
 set -euo pipefail
 build=${1:-build}

@@ -1,4 +1,4 @@
-"""Analysis of time to error (time_error.csv, bench/gpu_session.sh) for the bench report: seconds
+"""Analysis of time to error (time_error.csv, bench/sessions/gpu_session.sh) for the bench report: seconds
 to reach a relMSE per variant, interpolated in log-log between the bracketing spp. Returns a list of
 fragments (id, title, markdown, charts {name: svg})."""
 

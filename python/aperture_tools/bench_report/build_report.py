@@ -34,7 +34,7 @@ def build(runs, baseline_kernel, baseline_variant):
                 canonical = {"render": "throughput", "mesh": "mesh", "time_error": "time_error"}.get(kind)
                 odd_name = canonical is not None and stem != canonical and run.path != path
                 if odd_name or fid in fragments or any(name in charts for name in chart_map):
-                    # Not the file name bench/gpu_session.sh writes, or a second file of the
+                    # Not the file name bench/sessions/gpu_session.sh writes, or a second file of the
                     # same kind in one run: name it by its file too.
                     fid = f"{run.id}/{stem}/{local_id}"
                     chart_map = {name.replace(f"{run.id}-", f"{run.id}-{stem}-", 1): svg

@@ -9,7 +9,7 @@ Reads, from the files and directories given (directories are walked, sorted by n
            entries were recovered.
   *.jsonl  one JSON object per line: render stats (`aperture render --stats`, with
            samples_per_second) or mesh-scale records (bench/mesh_bench.cpp, with triangles).
-  *.csv    time to error: header `variant,spp,seconds,rel_mse` (bench/gpu_session.sh).
+  *.csv    time to error: header `variant,spp,seconds,rel_mse` (bench/sessions/gpu_session.sh).
   *pairs*.txt  interleaved CLI rounds: `ROUND VARIANT SAMPLES_PER_SECOND` per line, # comments.
 
 Other files (README.md, log.txt, tests.txt, ...) are listed as not parsed. A run is a directory

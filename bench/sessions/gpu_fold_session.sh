@@ -9,7 +9,7 @@
 #       -static-libstdc++ -static-libgcc
 #   glslangValidator -V ../shared/reference/ceiling/pt.comp -o .gpu-base/pt.spv
 #   (.gpu and .gpu-base are in .gitignore; carry both)
-# There: bash bench/gpu_fold_session.sh; results in $OUT: throughput.txt (base vs new megakernel,
+# There: bash bench/sessions/gpu_fold_session.sh; results in $OUT: throughput.txt (base vs new megakernel,
 # the wavefront, the ceiling; interleaved), ceiling.json (BM_CeilingRatio), fold.json (every
 # aperture_wavefront_bench row, GPU time), samplers.csv (relMSE per sampler x light sampling
 # against independent at 65536 spp; that reference as sample_ref_800_65536.exr.gz), tests.txt, log.txt. Sections are time-boxed to end in 600 s.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Everything the GPU machine is for, in one call (device time is scarce), over a packed build:
 #   bench/pack_gpu.sh build        # here: strips, packs and compresses the binaries into .gpu
-#   bash bench/gpu_session.sh      # there, carrying .gpu
+#   bash bench/sessions/gpu_session.sh      # there, carrying .gpu
 # Results in $OUT (at most 8 files come back):
 #   throughput.jsonl  sample scene 800x800 depth 8, 2 interleaved rounds x 1024 spp of each
 #                     kernel build x --regenerate off|on, and x --geometry uniform|shared
@@ -17,7 +17,7 @@
 #                     none|atomic|subgroup|scan x material sort, geometry storage|uniform|
 #                     shared, kernel generic|specialized|baked, the sample scene closed and
 #                     open at depth 1/8/32, scenes/materials.txt and a 100k-triangle mesh scene
-#                     at depth 8:  SECTIONS="fold" bash bench/gpu_session.sh
+#                     at depth 8:  SECTIONS="fold" bash bench/sessions/gpu_session.sh
 #   log.txt           everything printed
 set -uo pipefail
 out=${OUT:-out/gpu}

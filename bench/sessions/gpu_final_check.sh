@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The closing check on the GPU (2026-12-22): the packed build (bench/pack_gpu.sh build) renders
 # the sample scene beside the ceiling kernel three times and runs the GPU test binaries.
-# There: bash bench/gpu_final_check.sh (carry .gpu and .gpu-base, as bench/gpu_fold_session.sh).
+# There: bash bench/sessions/gpu_final_check.sh (carry .gpu and .gpu-base, as bench/sessions/gpu_fold_session.sh).
 set -uo pipefail
 out=${OUT:-/tmp/out}; mkdir -p "$out"
 exec > >(tee "$out/log.txt") 2>&1

@@ -5,7 +5,7 @@
 # edited shader and stored under the unmodified kernel's cache key, in .gpu-var/NAME/kernels/;
 # with APERTURE_CACHE_DIR pointing there the binary runs the variant (the driver compiles it).
 # "unmodified" must give the normal run's pixels (checked: MSE 0), the others other pixels.
-# There: bash bench/gpu_breakdown_session.sh; results in $OUT: breakdown.txt, log.txt.
+# There: bash bench/sessions/gpu_breakdown_session.sh; results in $OUT: breakdown.txt, log.txt.
 set -uo pipefail
 out=${OUT:-/tmp/out}; mkdir -p "$out"
 exec > >(tee "$out/log.txt") 2>&1

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The sample scene at 800x800, depth 8, five runs of a fixed budget on the default device;
-# prints each run's samples/s and the median. Usage: bench/lavapipe_foundation.sh [SPP]
+# prints each run's samples/s and the median. Usage: bench/sessions/lavapipe_foundation.sh [SPP]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 spp=${1:-16}
 tmp=$(mktemp -d)
 rates=()

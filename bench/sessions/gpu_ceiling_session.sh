@@ -5,8 +5,8 @@
 #   bench/pack_gpu.sh build                           # .gpu: the new build (gzipped)
 #   .gpu-base/bin/aperture.gz, .gpu-base/bin/aperture_mid.gz: the base and an intermediate
 #   build's `aperture` (stripped, gzipped); .gpu-base/COMMITS names them;
-#   .gpu-base/ceiling_host and pt.spv as bench/gpu_fold_session.sh says.
-# There: BUDGET=540 bash bench/gpu_ceiling_session.sh; results in $OUT: throughput.txt,
+#   .gpu-base/ceiling_host and pt.spv as bench/sessions/gpu_fold_session.sh says.
+# There: BUDGET=540 bash bench/sessions/gpu_ceiling_session.sh; results in $OUT: throughput.txt,
 # ceiling.json (BM_CeilingRatio with the drivers' statistics as counters), stats.txt (the
 # megakernel's pipeline statistics), bit_identity.txt (mid against new), tests.txt, log.txt.
 set -uo pipefail
