@@ -95,8 +95,7 @@ function(aperture_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    APERTURE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    APERTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -1,7 +1,7 @@
 // The hard-coded ceiling kernel (../shared/reference/ceiling/pt.comp, a throw-away Cornell box
 // written into the shader) beside Aperture's megakernel in the same process and the same
-// benchmark iteration, so that every results file carries the ratio issue 20 measures:
-// Aperture's samples/s over the ceiling's, on the same device, at the same resolution, spp and
+// benchmark iteration, so that every results file carries the ratio the performance target is set
+// in: Aperture's samples/s over the ceiling's, on the same device, at the same resolution, spp and
 // depth. Each iteration renders with both, one after the other; the counters are the two
 // rates and aperture_over_ceiling. The ceiling's SPIR-V is compiled at build time when the
 // reference is present (bench/CMakeLists.txt), or named by APERTURE_CEILING_SPV at run time;

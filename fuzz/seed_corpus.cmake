@@ -1,5 +1,5 @@
 # Seed corpora gathered from the tree at configure time (nothing is copied into fuzz/): every
-# scene of scenes/ (text and JSON editions) and ../shared/scenes-upstream/, every OBJ of scenes/, and the OBJ texts the
+# scene of scenes/ (text and JSON editions) and scenes/upstream/, every OBJ of scenes/, and the OBJ texts the
 # loader's unit tests spell out as string literals.
 
 # A file's seed name: its path below `root` with '/' turned into '_', so names never collide.
@@ -12,7 +12,7 @@ endfunction()
 
 function(aperture_scene_seeds root dest)
   file(GLOB_RECURSE scenes "${root}/scenes/*.txt" "${root}/scenes/*.json"
-       "${root}/../shared/scenes-upstream/*.txt")
+       "${root}/scenes/upstream/*.txt")
   foreach(f ${scenes})
     _aperture_copy_seed("${root}" "${f}" "${dest}")
   endforeach()

@@ -1,6 +1,6 @@
 // Kernels with a small scene compiled in. A loop over shapes read from a buffer ran 4-8 times
 // slower on lavapipe and 1.5-1.8 times on the H100 than the same scene written into the
-// shader (../shared/reference/performance-anchors.md section 5): with the scene as constants,
+// shader (the ceiling kernel's lesson): with the scene as constants,
 // the compiler unrolls the shape loops and folds each transform into the code. So, as
 // Mitsuba 3's JIT does, the megakernel's own GLSL (embedded in the binary) is compiled again at
 // run time with the scene's arrays as constants, and cached by a hash of the generated source.

@@ -1,7 +1,7 @@
-// The 40 real scene files of ../shared/scenes-upstream/: each loads (with an exact warning
+// The 40 real scene files of scenes/upstream/: each loads (with an exact warning
 // count) or fails at an exact line:col: 33 load, the empty pr25-error fails, and so do the
 // six whose OBJ files were never committed. Every outcome below was read and checked against the
-// format rules (shared/DESIGN.md, "Semantics of the scene format"), not just recorded.
+// format rules (docs/guide/scene-format.md), not just recorded.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +17,7 @@
 namespace aperture {
 namespace {
 
-const std::string kCorpusDir = APERTURE_SHARED_DIR "/scenes-upstream";
+const std::string kCorpusDir = APERTURE_SOURCE_DIR "/scenes/upstream";
 
 struct Outcome {
     int warnings = -1;    // loads with this many warnings; -1: fails

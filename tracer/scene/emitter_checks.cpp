@@ -64,7 +64,8 @@ std::vector<std::string> BlackImageWarnings(const Scene& scene, int frame) {
         return {At(
             whole,
             "every emitter worn has RGB 0 0 0 (radiance RGB * EMITTANCE = 0): the image is black")};
-    // Rays start at the eye, or on the image plane with depth of field (DESIGN.md).
+    // Rays start at the eye, or on the image plane with depth of field
+    // (docs/guide/depth-of-field.md).
     const bool thinLens = camera.dof > 0.0f && camera.aperture > 0.0f;
     const glm::vec3 start = thinLens ? camera.eye + camera.view : camera.eye;
     for (size_t k = 0; k < scene.objects.size(); ++k) {

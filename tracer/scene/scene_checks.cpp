@@ -11,7 +11,7 @@ namespace aperture {
 std::vector<std::string> EyeInsideObjectWarnings(const Scene& scene, int frame) {
     const CameraFrame& camera = scene.camera.frames.at(size_t(frame));
     // Primary rays start at the eye, or with depth of field on the image plane |VIEW| ahead
-    // (DESIGN.md): check the point they start from.
+    // (docs/guide/depth-of-field.md): check the point they start from.
     const bool thinLens = camera.dof > 0.0f && camera.aperture > 0.0f;
     const glm::vec3 eye = thinLens ? camera.eye + camera.view : camera.eye;
     std::vector<std::string> warnings;

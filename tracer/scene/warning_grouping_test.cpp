@@ -76,7 +76,7 @@ TEST(WarningGrouping, StrictModeStillStopsAtTheFirst) {
 // The 2013 scene of the corpus with MAP lines: 30 warnings, of which 24 are the same three
 // fork keys (MBV, MAP, BUMP) in each of its 9 objects.
 TEST(WarningGrouping, Upstream2013SceneWithMapLines) {
-    const std::string path = APERTURE_SHARED_DIR "/scenes-upstream/pr3-FinalScene3.txt";
+    const std::string path = APERTURE_SOURCE_DIR "/scenes/upstream/pr3-FinalScene3.txt";
     const Scene s = LoadScene(path);
     ASSERT_EQ(s.warnings.size(), 10u);  // 6 warnings, 3 notes, 1 total
     EXPECT_EQ(s.repeatedWarnings, 24);

@@ -6,7 +6,7 @@ relMSE, worst block), with the converter's named approximations beside each verd
   python3 -m aperture_tools.references.corpus [SCENE.txt ...] --out DIR [--res 32x32]
       [--spp 1024] [--mitsuba-spp 64] [--runs 8] [--max-depth 8] [--threads 2] [--table FILE.md]
 
-Without scenes: every *.txt of ../shared/scenes-upstream/ beside the checkout. Writes DIR/NAME/
+Without scenes: every *.txt of scenes/upstream/ beside the checkout. Writes DIR/NAME/
 (scene.xml, mitsuba.exr, aperture.exr) and DIR/corpus.json; --table writes the markdown table.
 Verdicts: "agree" (per-pixel test passed, or image means within 0.5% and block relMSE under 1e-3
 where it did not), "differ", "black" (both images black: the scene's warning says why),
@@ -33,7 +33,7 @@ BLACK = 1e-6
 
 
 def default_scenes():
-    folder = os.path.normpath(os.path.join(ROOT, "..", "shared", "scenes-upstream"))
+    folder = os.path.join(ROOT, "scenes", "upstream")
     return sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".txt"))
 
 

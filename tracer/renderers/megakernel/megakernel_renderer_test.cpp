@@ -328,9 +328,9 @@ double SecondMomentPx2(const ImageRGB& image) {
 class ThinLens : public ::testing::TestWithParam<bool> {};  // true: the wavefront integrator
 
 TEST_P(ThinLens, BlurIsTheAnalyticCircleOfConfusion) {
-    // The format's lens (DESIGN.md): a disk of radius r in the image plane at |VIEW| = v, rays
-    // aimed at the focal sphere of radius f = DOF about the eye. A point on the axis at
-    // distance z is then seen by the pixels of a uniform disk of radius
+    // The format's lens (docs/guide/depth-of-field.md): a disk of radius r in the image plane at
+    // |VIEW| = v, rays aimed at the focal sphere of radius f = DOF about the eye. A point on the
+    // axis at distance z is then seen by the pixels of a uniform disk of radius
     //   R = r |f - z| / (z (f - v))   (in image-plane tan units; solve for the ray through it),
     // so its image's second moment is R^2 / 2 plus the emitter's own disk (a^2 / 2), less the
     // 1/6 px^2 that measuring at pixel centres removes from a smooth image (x = centre + a

@@ -1,4 +1,4 @@
-// The wavefront integrator (issue 6): the megakernel's estimator split into kernels that each
+// The wavefront renderer: the megakernel's estimator split into kernels that each
 // run over a queue of paths: setup (queue sizes and indirect dispatch arguments, on the GPU),
 // generate (camera paths into free slots, regenerating finished ones until the batch's
 // samples are all started), extend (nearest hit), shade (the megakernel's path vertex,
