@@ -10,8 +10,8 @@
 
 #include "apps/option_table.h"
 #include "shaders/shared/gpu_types.h"
-#include "tracer/render/geometry_placement.h"
-#include "tracer/render/kernel_features.h"
+#include "tracer/kernels/geometry_placement.h"
+#include "tracer/kernels/kernel_features.h"
 #include "tracer/render/renderer.h"
 #include "tracer/renderers/wavefront/wavefront_choices.h"
 

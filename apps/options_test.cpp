@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 
 namespace aperture {
 namespace {

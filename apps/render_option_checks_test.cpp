@@ -7,7 +7,7 @@
 #include <set>
 
 #include "apps/options.h"
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 
 namespace aperture {

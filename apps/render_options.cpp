@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "apps/options.h"
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 #include "tracer/renderers/renderer_factory.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 #include "tracer/scene/edition.h"

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "apps/scene_input.h"
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 
 namespace aperture {

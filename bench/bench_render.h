@@ -12,8 +12,8 @@
 #include <string>
 
 #include "bench/bench_scenes.h"
-#include "tracer/render/geometry_placement.h"
-#include "tracer/render/kernel_features.h"
+#include "tracer/kernels/geometry_placement.h"
+#include "tracer/kernels/kernel_features.h"
 
 namespace aperture::bench {
 

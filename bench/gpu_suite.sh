@@ -12,7 +12,7 @@ here=$(pwd)
 run=.gpu/run.sh
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader
 {
-  for t in render_tests mesh_tests megakernel_tests mesh_render_tests renderer_tests \
+  for t in render_tests kernels_tests mesh_tests megakernel_tests mesh_render_tests renderer_tests \
            validation_stress_tests validation_render_tests validation_glsl_tests; do
     echo "== $t"
     $run $t --gtest_brief=1 2>&1 | tail -25

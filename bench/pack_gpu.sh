@@ -4,7 +4,7 @@
 set -euo pipefail
 build=${1:-build}
 bins=(aperture validation/aperture-compare
-      tracer/render/render_tests tracer/render/mesh_tests
+      tracer/render/render_tests tracer/kernels/kernels_tests tracer/render/mesh_tests
       tracer/renderers/megakernel/megakernel_tests tracer/renderers/megakernel/mesh_render_tests
       tracer/renderers/wavefront/wavefront_tests tracer/renderers/multi_device/multi_device_tests
       tracer/renderers/renderer_tests validation/stress/validation_stress_tests

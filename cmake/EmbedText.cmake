@@ -1,7 +1,7 @@
 # aperture_embed_glsl(TARGET HEADER VARIABLE FILE...): a header "shaders/HEADER" with the text of
 # each GLSL file (paths relative to the calling folder, which is how an #include names them) in
 # the table aperture::shaders::VARIABLE, so kernels can be compiled again at run time with the
-# scene baked in (tracer/render/baked_kernel.h) without any shader file beside the binary. Each
+# scene baked in (tracer/kernels/baked_kernel.h) without any shader file beside the binary. Each
 # integrator embeds its own kernels; shaders/ embeds the shared lib/ and shared/.
 function(aperture_embed_glsl target header variable)
   set(gen_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")

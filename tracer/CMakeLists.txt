@@ -6,6 +6,7 @@ add_subdirectory(io)
 add_subdirectory(util)
 add_subdirectory(vk)
 add_subdirectory(render)  # the renderers' shared core
+add_subdirectory(kernels)  # how kernels are built from the settings
 add_subdirectory(renderers)  # one folder each, and the factory that knows them all
 add_subdirectory(testing)  # test and benchmark support, never in the binary
 add_subdirectory(viewer)

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
+#include "tracer/kernels/sampler_choice.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/film.h"
-#include "tracer/render/sampler_choice.h"
 #include "tracer/scene/camera.h"
 #include "validation/glsl_harness.h"
 

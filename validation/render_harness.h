@@ -19,7 +19,7 @@ struct RenderOutput {
     Estimate estimate;
 };
 
-/// Which estimator renders: the sampler and the light sampling (tracer/render/sampler_choice.h).
+/// Which estimator renders: the sampler and the light sampling (tracer/kernels/sampler_choice.h).
 struct Estimator {
     uint32_t sampler = gpu::kSamplerIndependent;
     uint32_t lightSampling = gpu::kLightSamplingArea;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "shaders/shared/gpu_types.h"
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 #include "validation/glsl_harness.h"
 #include "validation/statistics.h"
 

@@ -31,7 +31,7 @@ bool EmitterIsSphere(uint type) {
     return kHasSphereEmitter && (!kHasCubeEmitter || type == kShapeSphere);
 }
 #ifdef APERTURE_BAKED
-#include "baked_emitters.glsl"  // APERTURE_BAKED_ONE_EMITTER (tracer/render/baked_kernel.cpp)
+#include "baked_emitters.glsl"  // APERTURE_BAKED_ONE_EMITTER (tracer/kernels/baked_kernel.cpp)
 #endif
 
 // Emitter e as sampling sees it (lib/motion.glsl supplies it at the shutter time).

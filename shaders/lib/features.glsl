@@ -1,4 +1,4 @@
-// The scene's features as specialization constants (tracer/render/kernel_features.h). Each
+// The scene's features as specialization constants (tracer/kernels/kernel_features.h). Each
 // defaults to on, the generic kernel; off, the driver removes that material's or the lens's
 // code from the pipeline. Include before lib/bsdf.glsl (its Phong lobe follows kHasPhong).
 #ifndef APERTURE_FEATURES_GLSL

@@ -1,7 +1,7 @@
 // Geometry placement (`aperture render --geometry storage|uniform|shared`): where the
 // kernels read shape records and materials from. Specialization constant kSpecGeometry picks one, so
 // the driver compiles the other two out; MegakernelRenderer falls back to storage when the scene does
-// not fit (tracer/render/geometry_placement.h). Triangles, BVH nodes and emitters always stay
+// not fit (tracer/kernels/geometry_placement.h). Triangles, BVH nodes and emitters always stay
 // in storage buffers: only the small per-shape and per-material records move.
 //
 // Why: llvmpipe loads a storage (or shared) value lane by lane, a uniform one with one vector

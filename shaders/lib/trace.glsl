@@ -4,7 +4,7 @@
 // skips the node and the shape-index indirection, which cost the sample scene 13% of its
 // instructions on lavapipe (bench/NOTES.md).
 //
-// With APERTURE_BAKED, a small scene compiled in (tracer/render/baked_kernel.cpp):
+// With APERTURE_BAKED, a small scene compiled in (tracer/kernels/baked_kernel.cpp):
 // BakedNearest and BakedOccluded test each shape in turn, written out with the shape as a
 // constant, so each transform folds into the code. Lookups by a computed index (the hit
 // shape, its material) are selects of the constants on CPU devices and buffer reads on GPUs

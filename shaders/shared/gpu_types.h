@@ -46,7 +46,7 @@ APERTURE_CONST kMaxDepthLimit = 64;                   // --max-depth may not exc
 APERTURE_CONST kPathLengthBins = kMaxDepthLimit + 2;  // histogram of surfaces hit per path
 
 // Where the megakernel reads shape records and materials (specialization constant 11,
-// tracer/render/geometry_placement.h). The uniform arrays have fixed sizes (a block's array
+// tracer/kernels/geometry_placement.h). The uniform arrays have fixed sizes (a block's array
 // needs one); each must fit the 64 KiB that maxUniformBufferRange usually is (checked at run
 // time): 512 x 112 B = 56 KiB, 512 x 96 B = 48 KiB.
 APERTURE_CONST kPlacementStorage = 0;

@@ -1,5 +1,5 @@
 // Specialization constant ids of every Aperture kernel, declared once for the C++ host
-// (tracer/render/kernel_specialization.cpp builds the values) and the GLSL that declares
+// (tracer/kernels/kernel_specialization.cpp builds the values) and the GLSL that declares
 // the constants (`layout(constant_id = kSpec...)`), so that no id can mean two things. Both
 // integrators' pipelines get the same map: a kernel ignores the ids it does not declare.
 #ifndef APERTURE_SPEC_CONSTANTS_H
@@ -15,7 +15,7 @@ namespace aperture::gpu {
 
 // The scene (lib/trace.glsl): the top-level BVH is one leaf, so the shapes are looped over.
 APERTURE_CONST kSpecTopIsLeaf = 0;
-// The scene's features (lib/features.glsl, tracer/render/kernel_features.h): each defaults
+// The scene's features (lib/features.glsl, tracer/kernels/kernel_features.h): each defaults
 // to on, the generic kernel; off, the driver removes that material's or the lens's code.
 APERTURE_CONST kSpecHasMirror = 1;
 APERTURE_CONST kSpecHasDielectric = 2;

@@ -9,8 +9,7 @@
 #include <optional>
 
 #include "shaders/shared/gpu_types.h"
-#include "tracer/render/geometry_placement.h"
-#include "tracer/render/kernel_features.h"
+#include "tracer/render/render_choices.h"
 #include "tracer/util/named_choice.h"
 
 namespace aperture {

@@ -20,7 +20,7 @@
 #include "tracer/render/batching.h"
 #include "tracer/render/device_share.h"
 #include "tracer/render/film_sums.h"
-#include "tracer/render/geometry_placement.h"
+#include "tracer/render/render_choices.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/render_stats.h"
 #include "tracer/scene/camera.h"

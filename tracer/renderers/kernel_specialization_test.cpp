@@ -2,7 +2,7 @@
 // specialization constants from, and the ids themselves (shaders/shared/spec_constants.h):
 // every kernel's SPIR-V is read for its SpecId decorations, so an id that two kernels (or
 // two libraries) declared under different names fails here.
-#include "tracer/render/kernel_specialization.h"
+#include "tracer/kernels/kernel_specialization.h"
 
 #include <gtest/gtest.h>
 

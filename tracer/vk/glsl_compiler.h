@@ -1,5 +1,5 @@
 // GLSL compute shaders compiled to SPIR-V at run time (static glslang), for kernels whose
-// source depends on the scene (tracer/render/baked_kernel.h). Build-time kernels do not use it.
+// source depends on the scene (tracer/kernels/baked_kernel.h). Build-time kernels do not use it.
 #pragma once
 
 #include <cstdint>

@@ -9,7 +9,7 @@ aperture_embed_glsl(aperture_megakernel_glsl_sources megakernel_glsl_sources.h
 add_library(aperture_megakernel STATIC
   megakernel_renderer.cpp)
 target_include_directories(aperture_megakernel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_megakernel PUBLIC aperture_render)
+target_link_libraries(aperture_megakernel PUBLIC aperture_kernels)
 target_link_libraries(aperture_megakernel PRIVATE aperture_megakernel_shaders
   aperture_megakernel_glsl_sources)
 

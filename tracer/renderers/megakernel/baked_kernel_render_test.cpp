@@ -1,4 +1,4 @@
-// The megakernel baked (tracer/render/baked_kernel.h; which scenes qualify and the constants
+// The megakernel baked (tracer/kernels/baked_kernel.h; which scenes qualify and the constants
 // are tested there): the cache, and that the kernel with the scene compiled in renders what
 // the data-driven kernel renders.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "shaders/megakernel_glsl_sources.h"
-#include "tracer/render/baked_kernel.h"
+#include "tracer/kernels/baked_kernel.h"
 #include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/testing/test_scenes.h"

@@ -1,4 +1,4 @@
-// Geometry placement (`--geometry`, tracer/render/geometry_placement.h) through the megakernel:
+// Geometry placement (`--geometry`, tracer/kernels/geometry_placement.h) through the megakernel:
 // the uniform and shared placements must render what storage renders. The reads are the same values
 // through another memory and the arithmetic is the same, so the same seed must give the same bits
 // (on lavapipe it does; a stronger test than a statistical one). Independent seeds must also pass
@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tracer/kernels/geometry_placement.h"
 #include "tracer/render/film.h"
-#include "tracer/render/geometry_placement.h"
 #include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/testing/test_scenes.h"

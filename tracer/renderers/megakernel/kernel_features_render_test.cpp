@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "tracer/render/kernel_features.h"
+#include "tracer/kernels/kernel_features.h"
 #include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/parser.h"
 #include "tracer/testing/test_scenes.h"

@@ -23,7 +23,7 @@ add_library(aperture_wavefront STATIC
   wavefront_traffic.cpp
   bandwidth.cpp)
 target_include_directories(aperture_wavefront PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aperture_wavefront PUBLIC aperture_render)
+target_link_libraries(aperture_wavefront PUBLIC aperture_kernels)
 target_link_libraries(aperture_wavefront PRIVATE aperture_wavefront_shaders
   aperture_wavefront_glsl_sources)
 

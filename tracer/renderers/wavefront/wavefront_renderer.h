@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
+#include "tracer/kernels/kernel_specialization.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/render/batching.h"
 #include "tracer/render/film_sums.h"
-#include "tracer/render/kernel_specialization.h"
 #include "tracer/render/render_settings.h"
 #include "tracer/render/render_stats.h"
 #include "tracer/render/renderer.h"

@@ -6,7 +6,7 @@
 // iteration (one atomic each per subgroup); with a queue, setup knows both from its length.
 // With the material sort, also each entry's bin and the bins' counts (wf_sort.glsl).
 // Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
-// time with APERTURE_BAKED for the baked kernel (tracer/render/baked_kernel.h).
+// time with APERTURE_BAKED for the baked kernel (tracer/kernels/baked_kernel.h).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require

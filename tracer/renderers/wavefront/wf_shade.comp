@@ -8,7 +8,7 @@
 // next queue or the free list here (atomic and subgroup compaction, wf_append.glsl), else
 // flags[slot] for the kernel after shade (none: the count; scan: the prefix sum over slots).
 // Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
-// time with APERTURE_BAKED for the baked kernel (tracer/render/baked_kernel.h).
+// time with APERTURE_BAKED for the baked kernel (tracer/kernels/baked_kernel.h).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require

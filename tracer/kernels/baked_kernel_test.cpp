@@ -1,6 +1,6 @@
 // The baked kernel's scene side: which scenes qualify and the generated constants (the
 // megakernel's baked_kernel_render_test.cpp compiles, caches and renders them).
-#include "tracer/render/baked_kernel.h"
+#include "tracer/kernels/baked_kernel.h"
 
 #include <gtest/gtest.h>
 

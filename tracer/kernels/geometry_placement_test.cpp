@@ -1,7 +1,7 @@
 // Geometry placement (`--geometry`, geometry_placement.h): names, which scenes fit each
 // placement on which device limits, and what Auto picks. The megakernel's
 // geometry_placement_render_test.cpp checks that every placement renders what storage renders.
-#include "tracer/render/geometry_placement.h"
+#include "tracer/kernels/geometry_placement.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-#include "tracer/render/push_constants.h"
+#include "tracer/kernels/push_constants.h"
 
+#include "tracer/kernels/sampler_choice.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/sampler_choice.h"
 
 namespace aperture {
 

@@ -1,6 +1,6 @@
 // Scene-driven specialization: the features found in a scene (the megakernel's
 // kernel_features_render_test.cpp renders the specialized pipeline against the generic one).
-#include "tracer/render/kernel_features.h"
+#include "tracer/kernels/kernel_features.h"
 
 #include <gtest/gtest.h>
 

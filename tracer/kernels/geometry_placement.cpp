@@ -1,20 +1,9 @@
-#include "tracer/render/geometry_placement.h"
+#include "tracer/kernels/geometry_placement.h"
 
 #include <algorithm>
 #include <stdexcept>
 
 namespace aperture {
-
-const char* GeometryPlacementName(GeometryPlacement placement) {
-    return ChoiceName(kGeometryPlacementChoices, placement);
-}
-
-GeometryPlacement ParseGeometryPlacement(const std::string& text) {
-    if (const auto p = FindChoice(kGeometryPlacementChoices, text))
-        return *p;
-    throw std::invalid_argument("expected " + JoinChoiceNames(kGeometryPlacementChoices) +
-                                ", got '" + text + "'");
-}
 
 GeometryPlacement AutoPlacement(VkPhysicalDeviceType type, size_t shapes, size_t materials,
                                 const VkPhysicalDeviceLimits& limits) {

@@ -7,28 +7,10 @@
 #include <glm/vec2.hpp>
 #include <string>
 
+#include "tracer/render/render_choices.h"
 #include "tracer/render/render_settings.h"
-#include "tracer/util/named_choice.h"
 
 namespace aperture {
-
-inline constexpr std::array<NamedChoice<uint32_t>, 3> kSamplerChoices = {{
-    {"independent", gpu::kSamplerIndependent},
-    {"stratified", gpu::kSamplerStratified},
-    {"sobol", gpu::kSamplerSobol},
-}};
-inline constexpr std::array<NamedChoice<uint32_t>, 2> kLightSamplingChoices = {{
-    {"area", gpu::kLightSamplingArea},
-    {"solid-angle", gpu::kLightSamplingSolidAngle},
-}};
-
-/// A name of kSamplerChoices -> gpu::kSampler*; else std::invalid_argument listing them.
-uint32_t ParseSampler(const std::string& name);
-const char* SamplerName(uint32_t sampler);
-
-/// A name of kLightSamplingChoices -> gpu::kLightSampling*; else std::invalid_argument.
-uint32_t ParseLightSampling(const std::string& name);
-const char* LightSamplingName(uint32_t lightSampling);
 
 /// Strata along x of the stratified sampler's 2D dimensions for n samples per pixel: the
 /// largest divisor of n not above sqrt(n) (16 for 256; 1 for a prime n, strata along y only).

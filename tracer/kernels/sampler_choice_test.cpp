@@ -1,4 +1,4 @@
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 
 #include <gtest/gtest.h>
 

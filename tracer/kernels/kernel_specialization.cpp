@@ -1,9 +1,9 @@
-#include "tracer/render/kernel_specialization.h"
+#include "tracer/kernels/kernel_specialization.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "tracer/render/baked_kernel.h"
+#include "tracer/kernels/baked_kernel.h"
 
 namespace aperture {
 

@@ -1,4 +1,4 @@
-#include "tracer/render/kernel_features.h"
+#include "tracer/kernels/kernel_features.h"
 
 #include <stdexcept>
 
@@ -19,28 +19,6 @@ std::string KernelFeatures::Name() const {
     add(medium, "medium");
     add(thinLens, "lens");
     return name.empty() ? "none" : name;
-}
-
-const char* KernelChoiceName(KernelChoice choice) {
-    return ChoiceName(kKernelChoices, choice);
-}
-
-KernelChoice ParseKernelChoice(const std::string& text) {
-    if (const auto c = FindChoice(kKernelChoices, text))
-        return *c;
-    throw std::invalid_argument("expected " + JoinChoiceNames(kKernelChoices) + ", got '" + text +
-                                "'");
-}
-
-const char* RegenerateChoiceName(RegenerateChoice choice) {
-    return ChoiceName(kRegenerateChoices, choice);
-}
-
-RegenerateChoice ParseRegenerateChoice(const std::string& text) {
-    if (const auto c = FindChoice(kRegenerateChoices, text))
-        return *c;
-    throw std::invalid_argument("expected " + JoinChoiceNames(kRegenerateChoices) + ", got '" +
-                                text + "'");
 }
 
 bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth) {

@@ -1,4 +1,4 @@
-#include "tracer/render/sampler_choice.h"
+#include "tracer/kernels/sampler_choice.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,33 +7,6 @@
 #include "shaders/shared/gpu_types.h"
 
 namespace aperture {
-
-namespace {
-
-template <size_t N>
-uint32_t ParseNamed(const std::array<NamedChoice<uint32_t>, N>& choices, const std::string& name) {
-    if (const std::optional<uint32_t> v = FindChoice(choices, name))
-        return *v;
-    throw std::invalid_argument("expected " + JoinChoiceNames(choices) + ", got '" + name + "'");
-}
-
-}  // namespace
-
-uint32_t ParseSampler(const std::string& name) {
-    return ParseNamed(kSamplerChoices, name);
-}
-
-const char* SamplerName(uint32_t sampler) {
-    return ChoiceName(kSamplerChoices, sampler);
-}
-
-uint32_t ParseLightSampling(const std::string& name) {
-    return ParseNamed(kLightSamplingChoices, name);
-}
-
-const char* LightSamplingName(uint32_t lightSampling) {
-    return ChoiceName(kLightSamplingChoices, lightSampling);
-}
 
 uint32_t StrataAlongX(uint64_t n) {
     if (n <= 1)

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "tracer/kernels/geometry_placement.h"
+#include "tracer/kernels/kernel_features.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/geometry_placement.h"
-#include "tracer/render/kernel_features.h"
 #include "tracer/scene/camera.h"
 #include "tracer/util/embedded_file.h"
 

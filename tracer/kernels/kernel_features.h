@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "shaders/shared/spec_constants.h"
+#include "tracer/kernels/geometry_placement.h"
 #include "tracer/model/gpu_scene.h"
-#include "tracer/render/geometry_placement.h"
-#include "tracer/util/named_choice.h"
+#include "tracer/render/render_choices.h"
 
 namespace aperture {
 
@@ -30,44 +30,6 @@ struct KernelFeatures {
     std::string Name() const;
     bool operator==(const KernelFeatures&) const = default;
 };
-
-/// How the megakernel is built. Generic: one pipeline for every scene. Specialized: the
-/// features the scene does not use compiled out. Baked: specialized, and the scene compiled
-/// in as constants where an index is a constant (small scenes without meshes, see
-/// baked_kernel.h): the shape loops of both traces (axis-aligned boxes as slab tests) and a
-/// single emitter; the hit shape and its material, found at run time, are still read from
-/// the buffers. Auto: baked when the scene allows it, else specialized.
-enum class KernelChoice { Auto, Generic, Specialized, Baked };
-
-inline constexpr std::array<NamedChoice<KernelChoice>, 4> kKernelChoices = {{
-    {"auto", KernelChoice::Auto},
-    {"generic", KernelChoice::Generic},
-    {"specialized", KernelChoice::Specialized},
-    {"baked", KernelChoice::Baked},
-}};
-
-/// The names of kKernelChoices; ParseKernelChoice throws std::invalid_argument.
-const char* KernelChoiceName(KernelChoice choice);
-KernelChoice ParseKernelChoice(const std::string& text);
-
-/// Path regeneration in the megakernel (tracer/renderers/megakernel/path_trace.comp,
-/// PathState): a lane whose path ends starts its pixel's next sample at once. Auto: on for GPUs
-/// at max depth >= 4, where Russian roulette (from bounce 3) spreads path lengths and a subgroup
-/// would idle until its longest path ends (H100, sample scene: +53% samples/s at depth 8, +74% at
-/// 16, a tie at 4, but -24% at depth 2, where every path has the same few vertices); off for CPU
-/// devices (lavapipe), which execute every branch under a mask and so pay the restart code in
-/// every iteration (bench/NOTES.md).
-enum class RegenerateChoice { Auto, On, Off };
-
-inline constexpr std::array<NamedChoice<RegenerateChoice>, 3> kRegenerateChoices = {{
-    {"auto", RegenerateChoice::Auto},
-    {"on", RegenerateChoice::On},
-    {"off", RegenerateChoice::Off},
-}};
-
-/// The names of kRegenerateChoices; ParseRegenerateChoice throws std::invalid_argument.
-const char* RegenerateChoiceName(RegenerateChoice choice);
-RegenerateChoice ParseRegenerateChoice(const std::string& text);
 
 /// Whether `choice` turns regeneration on for a device of this type at this max depth.
 bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint32_t maxDepth);

@@ -12,25 +12,9 @@
 #include <string>
 
 #include "shaders/shared/gpu_types.h"
-#include "tracer/util/named_choice.h"
+#include "tracer/render/render_choices.h"
 
 namespace aperture {
-
-enum class GeometryPlacement : uint32_t {
-    Storage = gpu::kPlacementStorage,
-    Uniform = gpu::kPlacementUniform,
-    Shared = gpu::kPlacementShared,
-};
-
-inline constexpr std::array<NamedChoice<GeometryPlacement>, 3> kGeometryPlacementChoices = {{
-    {"storage", GeometryPlacement::Storage},
-    {"uniform", GeometryPlacement::Uniform},
-    {"shared", GeometryPlacement::Shared},
-}};
-
-/// The names of kGeometryPlacementChoices; ParseGeometryPlacement throws std::invalid_argument.
-const char* GeometryPlacementName(GeometryPlacement placement);
-GeometryPlacement ParseGeometryPlacement(const std::string& text);
 
 /// Shared memory the megakernel uses besides the placed records: its ray, non-finite and
 /// path-length counters (path_trace.comp), plus room for the driver's alignment.
