@@ -27,15 +27,20 @@ vec3 ToWorldNormal(GpuShape s, vec3 n) {
     return n.x * s.toObject[0].xyz + n.y * s.toObject[1].xyz + n.z * s.toObject[2].xyz;
 }
 
-// Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
-float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
-    // Axis-parallel rays: a zero component would give 0 * inf = NaN for an origin on a slab
-    // plane; a tiny one gives huge but ordered slab distances instead.
+// The ray's reciprocal direction for slab tests, computed once per ray and shared by every
+// box it meets. Axis-parallel rays: a zero component would give 0 * inf = NaN for an origin on
+// a slab plane; a tiny one gives huge but ordered slab distances instead.
+vec3 SlabReciprocal(vec3 d) {
     const float kTiny = 1e-30;
     vec3 tinySigned = mix(vec3(kTiny), vec3(-kTiny), lessThan(d, vec3(0.0)));
-    vec3 inv = 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
-    vec3 t0 = (vec3(-0.5) - o) * inv;
-    vec3 t1 = (vec3(0.5) - o) * inv;
+    return 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
+}
+
+// Nearest t in (tMin, tMax) of the box [lo, hi] for the ray o + t d with inv =
+// SlabReciprocal(d), or tMax when missed.
+float IntersectSlabs(vec3 lo, vec3 hi, vec3 o, vec3 inv, float tMin, float tMax) {
+    vec3 t0 = (lo - o) * inv;
+    vec3 t1 = (hi - o) * inv;
     vec3 tNear = min(t0, t1);
     vec3 tFar = max(t0, t1);
     float enter = max(max(tNear.x, tNear.y), tNear.z);
@@ -44,6 +49,11 @@ float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
     if (enter > tMin && enter < tMax) return enter;
     if (exit > tMin && exit < tMax) return exit;
     return tMax;
+}
+
+// Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
+float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
+    return IntersectSlabs(vec3(-0.5), vec3(0.5), o, SlabReciprocal(d), tMin, tMax);
 }
 
 // Nearest t in (tMin, tMax) of the sphere of radius 0.5 at the origin, or tMax when missed.
@@ -66,7 +76,12 @@ float IntersectSphere(vec3 o, vec3 d, float tMin, float tMax) {
     return tMax;
 }
 
+// A cube with world bounds in its record (BuildGpuScene: axis-aligned and thick against the
+// float spacing of its position) is tested as world slabs, with no transform of the ray; the
+// same test in every kernel build, so baked and specialised kernels agree bit for bit.
 float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) {
+    if (s.info.x == kShapeCube && s.worldLo.w != 0.0)
+        return IntersectSlabs(s.worldLo.xyz, s.worldHi.xyz, origin, SlabReciprocal(dir), tMin, tMax);
     vec3 o = ToObjectPoint(s, origin);
     vec3 d = ToObjectVector(s, dir);
     return s.info.x == kShapeSphere ? IntersectSphere(o, d, tMin, tMax)
@@ -78,6 +93,30 @@ float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) 
 const float kMachineEpsilon = 5.9604645e-8;
 float Gamma(float n) { return n * kMachineEpsilon / (1.0 - n * kMachineEpsilon); }
 
+// The object axis of the face that a world-slab test (IntersectShape) hit at t: the slab
+// whose distance t is (the largest near distance on entry, the smallest far one on exit),
+// mapped through the one non-zero entry of that world column of toObject; -1 when t is
+// neither. Not the largest object coordinate: along a thin axis the world test's t moves
+// the object-space point by a few ulps of the position, a large part of the thickness.
+int WorldSlabObjectAxis(GpuShape s, vec3 origin, vec3 dir, float t) {
+    vec3 inv = SlabReciprocal(dir);
+    vec3 t0 = (s.worldLo.xyz - origin) * inv;
+    vec3 t1 = (s.worldHi.xyz - origin) * inv;
+    vec3 tNear = min(t0, t1);
+    vec3 tFar = max(t0, t1);
+    float enter = max(max(tNear.x, tNear.y), tNear.z);
+    float exit = min(min(tFar.x, tFar.y), tFar.z);
+    int w = -1;
+    if (t == enter) {
+        w = tNear.x == enter ? 0 : (tNear.y == enter ? 1 : 2);
+    } else if (t == exit) {
+        w = tFar.x == exit ? 0 : (tFar.y == exit ? 1 : 2);
+    }
+    if (w < 0) return -1;
+    vec3 column = vec3(s.toObject[0][w], s.toObject[1][w], s.toObject[2][w]);
+    return column.x != 0.0 ? 0 : (column.y != 0.0 ? 1 : 2);
+}
+
 // The hit point of a cube or sphere at distance t, reprojected onto the surface in object
 // space (which removes the error of o + t d along the normal), and a bound on the error of
 // each world coordinate (pbrt-v4's bounds for an affine transform of a reprojected point).
@@ -87,8 +126,15 @@ vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
     if (s.info.x == kShapeSphere) {
         pObj *= 0.5 / length(pObj);
     } else {
-        vec3 a = abs(pObj);
-        int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+        int axis = s.worldLo.w != 0.0 ? WorldSlabObjectAxis(s, origin, dir, t) : -1;
+        if (axis < 0) {
+            vec3 a = abs(pObj);
+            axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+        } else {
+            // The face is known, so the other coordinates stay strictly inside it: the
+            // normal (ObjectNormal) takes the largest coordinate's axis.
+            pObj = clamp(pObj, vec3(-0.49999997), vec3(0.49999997));
+        }
         pObj[axis] = pObj[axis] >= 0.0 ? 0.5 : -0.5;
     }
     vec4 h = vec4(abs(pObj), 1.0);

@@ -56,6 +56,7 @@ GpuShape SceneShape(uint i) {
     mat3 rz = mat3(c.z, n.z, 0.0, -n.z, c.z, 0.0, 0.0, 0.0, 1.0);
     mat3 r = rx * ry * rz;
     GpuShape shape = PlacedShape(i);
+    shape.worldLo.w = 0.0;  // frame F's world bounds do not hold: the object-space test
     // toWorld = [R diag(s) | t]; toObject = [diag(1/s) R^T | -diag(1/s) R^T t].
     for (int k = 0; k < 3; ++k) {
         vec3 worldRow = vec3(r[0][k] * s.x, r[1][k] * s.y, r[2][k] * s.z);

@@ -48,11 +48,11 @@ APERTURE_CONST kPathLengthBins = kMaxDepthLimit + 2;  // histogram of surfaces h
 // Where the megakernel reads shape records and materials (specialization constant 11,
 // tracer/render/geometry_placement.h). The uniform arrays have fixed sizes (a block's array
 // needs one); each must fit the 64 KiB that maxUniformBufferRange usually is (checked at run
-// time): 512 x 112 B = 56 KiB, 512 x 96 B = 48 KiB.
+// time): 448 x 144 B = 63 KiB, 512 x 96 B = 48 KiB.
 APERTURE_CONST kPlacementStorage = 0;
 APERTURE_CONST kPlacementUniform = 1;
 APERTURE_CONST kPlacementShared = 2;
-APERTURE_CONST kMaxUniformShapes = 512;
+APERTURE_CONST kMaxUniformShapes = 448;
 APERTURE_CONST kMaxUniformMaterials = 512;
 
 APERTURE_CONST kShapeCube = 0;
@@ -82,6 +82,11 @@ struct GpuShape {
     vec4 toWorld[3];   // object -> world
     uvec4 info;        // x: kShape*, y: material index, z: emitter index or kNoEmitter,
                        // w: mesh: root of its BVH in the mesh nodes, else 0
+    // An axis-aligned cube thick against the float spacing of its position (BuildGpuScene)
+    // is tested as a world slab with the ray's shared reciprocal (lib/intersect.glsl):
+    // worldLo.w = 1 then, and xyz are its world bounds; else worldLo.w = 0.
+    vec4 worldLo;
+    vec4 worldHi;  // xyz: world bounds' maximum, w: 0
 };
 
 // Motion blur: a shape's TRS at shutter open (index 0, frame F) and close (1, frame F + 1),
@@ -205,7 +210,7 @@ struct GpuPushConstants {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(GpuShape) == 112);
+static_assert(sizeof(GpuShape) == 144);
 static_assert(sizeof(GpuMaterial) == 96);
 static_assert(sizeof(GpuShapeMotion) == 96);
 static_assert(sizeof(GpuCameraMotion) == 96);

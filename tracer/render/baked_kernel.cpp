@@ -51,7 +51,8 @@ bool Finite(const glm::vec4& v) {
 std::string ShapeLiteral(const gpu::GpuShape& s) {
     return "GpuShape(vec4[3](" + Vec4(s.toObject[0]) + ", " + Vec4(s.toObject[1]) + ", " +
            Vec4(s.toObject[2]) + "), vec4[3](" + Vec4(s.toWorld[0]) + ", " + Vec4(s.toWorld[1]) +
-           ", " + Vec4(s.toWorld[2]) + "), " + UVec4(s.info) + ")";
+           ", " + Vec4(s.toWorld[2]) + "), " + UVec4(s.info) + ", " + Vec4(s.worldLo) + ", " +
+           Vec4(s.worldHi) + ")";
 }
 
 std::string MaterialLiteral(const gpu::GpuMaterial& m) {
@@ -148,11 +149,26 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
         out << "const GpuShape kBakedShape" << i << " = " << ShapeLiteral(scene.shapes[i]) << ";\n";
     }
-    // Written out shape by shape: the compiler sees each shape as a constant.
+    // Written out shape by shape: the compiler sees each shape as a constant. World-slab
+    // cubes (lib/intersect.glsl) share one reciprocal of the direction, computed once: the
+    // same arithmetic as IntersectShape's, so the bits match the specialised kernel's.
+    auto slab = [&](size_t i) { return scene.shapes[i].worldLo.w != 0.0f; };
+    bool anySlab = false;
+    for (size_t i = 0; i < scene.shapes.size(); ++i)
+        anySlab |= slab(i);
+    auto test = [&](size_t i, const char* tMax) {
+        const std::string k = "kBakedShape" + std::to_string(i);
+        if (slab(i)) {
+            return "IntersectSlabs(" + k + ".worldLo.xyz, " + k + ".worldHi.xyz, o, inv, 0.0, " +
+                   tMax + ")";
+        }
+        return "IntersectShape(" + k + ", o, d, 0.0, " + tMax + ")";
+    };
+    const char* reciprocal = anySlab ? "    vec3 inv = SlabReciprocal(d);\n" : "";
     out << "void BakedNearest(vec3 o, vec3 d, inout float tBest, inout uint hitShape) {\n"
-           "    float t;\n";
+        << reciprocal << "    float t;\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        out << "    t = IntersectShape(kBakedShape" << i << ", o, d, 0.0, tBest);\n"
+        out << "    t = " << test(i, "tBest") << ";\n"
             << "    if (t < tBest) { tBest = t; hitShape = " << i << "u; }\n";
     }
     out << "}\n";
@@ -188,12 +204,18 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
                 << ";\n";
         out << "    return m;\n}\n";
     }
-    out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
-    for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        if (oneCubeEmitter && i == scene.emitters[0].info.x)
-            continue;
-        out << "    if (IntersectShape(kBakedShape" << i
-            << ", o, d, 0.0, tMax) < tMax) return true;\n";
+    // Any blocker ends the test, so the cheapest tests come first: world slabs, then spheres,
+    // then transformed cubes (the answer does not depend on the order).
+    out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n" << reciprocal;
+    auto rank = [&](size_t i) {
+        return slab(i) ? 0 : (scene.shapes[i].info.x == gpu::kShapeSphere ? 1 : 2);
+    };
+    for (int r = 0; r < 3; ++r) {
+        for (size_t i = 0; i < scene.shapes.size(); ++i) {
+            if (rank(i) != r || (oneCubeEmitter && i == scene.emitters[0].info.x))
+                continue;
+            out << "    if (" << test(i, "tMax") << " < tMax) return true;\n";
+        }
     }
     out << "    return false;\n}\n";
     return out.str();

@@ -16,6 +16,12 @@ GpuSceneData SampleScene() {
     return BuildGpuScene(LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt"), 0);
 }
 
+// A world-slab test of the baked shape k, as BakedSceneGlsl writes it.
+std::string Slab(const std::string& k, const char* tMax) {
+    return "IntersectSlabs(" + k + ".worldLo.xyz, " + k + ".worldHi.xyz, o, inv, 0.0, " + tMax +
+           ")";
+}
+
 TEST(BakedKernel, SmallMeshFreeScenesQualify) {
     std::string why;
     EXPECT_TRUE(CanBake(SampleScene(), &why)) << why;
@@ -41,7 +47,10 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
         std::string::npos);
     const std::string last = "kBakedShape" + std::to_string(scene.shapes.size() - 1);
     EXPECT_NE(glsl.find("const GpuShape " + last + " = GpuShape("), std::string::npos);
-    EXPECT_NE(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
+    // The light and the walls are world slabs sharing one reciprocal; spheres keep theirs.
+    EXPECT_NE(glsl.find(Slab(last, "tBest")), std::string::npos);
+    EXPECT_NE(glsl.find("vec3 inv = SlabReciprocal(d);"), std::string::npos);
+    EXPECT_NE(glsl.find("IntersectShape(kBakedShape5, o, d, 0.0, tBest)"), std::string::npos);
     // The hit shape's record and its material by index, as selects of the constants (no
     // per-lane load), in scenes of up to kMaxSelectedRecords of each.
     EXPECT_NE(glsl.find("#define APERTURE_BAKED_SHAPE_RECORDS 1"), std::string::npos);
@@ -58,7 +67,7 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const std::string loadsGlsl = BakedSceneGlsl(scene, false);
     EXPECT_EQ(loadsGlsl.find("APERTURE_BAKED_SHAPE_RECORDS"), std::string::npos);
     EXPECT_EQ(loadsGlsl.find("APERTURE_BAKED_MATERIAL_RECORDS"), std::string::npos);
-    EXPECT_NE(loadsGlsl.find("IntersectShape(" + last + ", o, d, 0.0, tBest)"), std::string::npos);
+    EXPECT_NE(loadsGlsl.find(Slab(last, "tBest")), std::string::npos);
     EXPECT_TRUE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_CPU));
     EXPECT_FALSE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
     EXPECT_FALSE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU));
@@ -69,12 +78,25 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     // cannot block a point sampled on its own visible faces; a sphere light can, and stays.
     ASSERT_EQ(scene.emitters.size(), 1u);
     ASSERT_EQ(scene.emitters[0].info.x, scene.shapes.size() - 1);
-    EXPECT_EQ(glsl.find("IntersectShape(" + last + ", o, d, 0.0, tMax)"), std::string::npos);
-    EXPECT_NE(glsl.find("IntersectShape(kBakedShape0, o, d, 0.0, tMax)"), std::string::npos);
+    EXPECT_EQ(glsl.find(Slab(last, "tMax")), std::string::npos);
+    // Slabs, the cheapest test, come first in the shadow test, then spheres.
+    const size_t wall = glsl.find(Slab("kBakedShape4", "tMax"));
+    const size_t sphere = glsl.find("IntersectShape(kBakedShape5, o, d, 0.0, tMax)");
+    EXPECT_NE(wall, std::string::npos);
+    EXPECT_NE(sphere, std::string::npos);
+    EXPECT_LT(wall, sphere);
     GpuSceneData sphereLight = scene;
     sphereLight.emitters[0].info.y = gpu::kShapeSphere;
+    sphereLight.shapes.back().info.x = gpu::kShapeSphere;
+    sphereLight.shapes.back().worldLo.w = 0.0f;
     EXPECT_NE(BakedSceneGlsl(sphereLight).find("IntersectShape(" + last + ", o, d, 0.0, tMax)"),
               std::string::npos);
+    // A turned cube (no world bounds) keeps the object-space test, after the spheres.
+    GpuSceneData turned = scene;
+    turned.shapes[0].worldLo.w = 0.0f;
+    const std::string turnedGlsl = BakedSceneGlsl(turned);
+    EXPECT_GT(turnedGlsl.find("IntersectShape(kBakedShape0, o, d, 0.0, tMax)"),
+              turnedGlsl.find("IntersectShape(kBakedShape7, o, d, 0.0, tMax)"));
     // A value that needs all nine digits survives the text form.
     GpuSceneData odd = scene;
     odd.shapes[0].toWorld[0].x = 0.1f + 1e-8f;
