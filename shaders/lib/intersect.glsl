@@ -93,30 +93,6 @@ float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) 
 const float kMachineEpsilon = 5.9604645e-8;
 float Gamma(float n) { return n * kMachineEpsilon / (1.0 - n * kMachineEpsilon); }
 
-// The object axis of the face that a world-slab test (IntersectShape) hit at t: the slab
-// whose distance t is (the largest near distance on entry, the smallest far one on exit),
-// mapped through the one non-zero entry of that world column of toObject; -1 when t is
-// neither. Not the largest object coordinate: along a thin axis the world test's t moves
-// the object-space point by a few ulps of the position, a large part of the thickness.
-int WorldSlabObjectAxis(GpuShape s, vec3 origin, vec3 dir, float t) {
-    vec3 inv = SlabReciprocal(dir);
-    vec3 t0 = (s.worldLo.xyz - origin) * inv;
-    vec3 t1 = (s.worldHi.xyz - origin) * inv;
-    vec3 tNear = min(t0, t1);
-    vec3 tFar = max(t0, t1);
-    float enter = max(max(tNear.x, tNear.y), tNear.z);
-    float exit = min(min(tFar.x, tFar.y), tFar.z);
-    int w = -1;
-    if (t == enter) {
-        w = tNear.x == enter ? 0 : (tNear.y == enter ? 1 : 2);
-    } else if (t == exit) {
-        w = tFar.x == exit ? 0 : (tFar.y == exit ? 1 : 2);
-    }
-    if (w < 0) return -1;
-    vec3 column = vec3(s.toObject[0][w], s.toObject[1][w], s.toObject[2][w]);
-    return column.x != 0.0 ? 0 : (column.y != 0.0 ? 1 : 2);
-}
-
 // The hit point of a cube or sphere at distance t, reprojected onto the surface in object
 // space (which removes the error of o + t d along the normal), and a bound on the error of
 // each world coordinate (pbrt-v4's bounds for an affine transform of a reprojected point).
@@ -126,15 +102,19 @@ vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
     if (s.info.x == kShapeSphere) {
         pObj *= 0.5 / length(pObj);
     } else {
-        int axis = s.worldLo.w != 0.0 ? WorldSlabObjectAxis(s, origin, dir, t) : -1;
-        if (axis < 0) {
-            vec3 a = abs(pObj);
-            axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
-        } else {
-            // The face is known, so the other coordinates stay strictly inside it: the
-            // normal (ObjectNormal) takes the largest coordinate's axis.
+        vec3 a = abs(pObj);
+        if (s.worldLo.w != 0.0) {
+            // A world-slab t (IntersectShape) is off by a few ulps of the world position, a
+            // large part of a thin axis in object units: the face is the one the point is
+            // nearest to (or furthest beyond) in world units, each object axis scaled by its
+            // world extent (one non-zero entry per column). The other coordinates are then
+            // kept inside the face, so the normal (ObjectNormal, the largest coordinate's
+            // axis) is that face's.
+            vec3 extent = abs(s.toWorld[0].xyz) + abs(s.toWorld[1].xyz) + abs(s.toWorld[2].xyz);
+            a = (a - 0.5) * extent;
             pObj = clamp(pObj, vec3(-0.49999997), vec3(0.49999997));
         }
+        int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
         pObj[axis] = pObj[axis] >= 0.0 ? 0.5 : -0.5;
     }
     vec4 h = vec4(abs(pObj), 1.0);
