@@ -42,7 +42,7 @@ aperture_pytest(experiments_runner experiments/test_runner.py 900)
 # The renders share the device: one GPU test at a time keeps their timings honest.
 # stored_reference: an experiment against a stored Mitsuba reference, the biased variant's
 # floor (about 25 s).
-foreach(t end_to_end headless slurm stored_reference)
+foreach(t end_to_end headless slurm stored_reference time_to_error)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300 RESOURCE_LOCK lavapipe_experiments)
 endforeach()
 aperture_pytest(povray_convert_all povray_reference/test_convert_all.py 300 LABELS povray)
