@@ -76,12 +76,38 @@ float IntersectSphere(vec3 o, vec3 d, float tMin, float tMax) {
     return tMax;
 }
 
-// A cube with world bounds in its record (BuildGpuScene: axis-aligned and thick against the
-// float spacing of its position) is tested as world slabs, with no transform of the ray; the
-// same test in every kernel build, so baked and specialised kernels agree bit for bit.
+// Nearest t in (tMin, tMax) of the world sphere |p - center|^2 = r2 for the ray o + t d, with
+// a = dot(d, d) and invA = 1 / a of the ray, computed once and shared by every sphere it
+// meets: IntersectSphere's quadratic, in world space.
+float IntersectWorldSphere(vec3 center, float r2, vec3 o, vec3 d, float a, float invA, float tMin,
+                           float tMax) {
+    vec3 oc = o - center;
+    float b = dot(oc, d);
+    float c = dot(oc, oc) - r2;
+    vec3 l = oc - (b * invA) * d;
+    float disc = a * (r2 - dot(l, l));
+    if (disc < 0.0) return tMax;
+    float q = -(b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc));
+    float tA = q * invA;
+    float tB = q != 0.0 ? c / q : tA;
+    float lo = min(tA, tB);
+    float hi = max(tA, tB);
+    if (lo > tMin && lo < tMax) return lo;
+    if (hi > tMin && hi < tMax) return hi;
+    return tMax;
+}
+
+// A cube or sphere with a world test in its record (SetWorldTest: an axis-aligned cube thick
+// against the float spacing of its position, a sphere scaled alike on every axis) is tested
+// in world space, with no transform of the ray; the same test in every kernel build, so baked
+// and specialised kernels agree bit for bit.
 float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) {
-    if (s.info.x == kShapeCube && s.worldLo.w != 0.0)
-        return IntersectSlabs(s.worldLo.xyz, s.worldHi.xyz, origin, SlabReciprocal(dir), tMin, tMax);
+    if (s.worldLo.w != 0.0) {
+        if (s.info.x == kShapeCube)
+            return IntersectSlabs(s.worldLo.xyz, s.worldHi.xyz, origin, SlabReciprocal(dir), tMin, tMax);
+        float a = dot(dir, dir);
+        return IntersectWorldSphere(s.worldLo.xyz, s.worldHi.x, origin, dir, a, 1.0 / a, tMin, tMax);
+    }
     vec3 o = ToObjectPoint(s, origin);
     vec3 d = ToObjectVector(s, dir);
     return s.info.x == kShapeSphere ? IntersectSphere(o, d, tMin, tMax)
@@ -103,7 +129,7 @@ vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
         pObj *= 0.5 / length(pObj);
     } else {
         vec3 a = abs(pObj);
-        if (s.worldLo.w != 0.0) {
+        if (s.worldLo.w != 0.0) {  // a world slab
             // A world-slab t (IntersectShape) is off by a few ulps of the world position, a
             // large part of a thin axis in object units: the face is the one the point is
             // nearest to (or furthest beyond) in world units, each object axis scaled by its

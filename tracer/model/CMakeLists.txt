@@ -5,10 +5,10 @@ add_library(aperture_model STATIC
   material.cpp
   gpu_scene.cpp
   mesh_upload.cpp
-  world_slab.cpp)
+  world_test.cpp)
 target_include_directories(aperture_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_model PUBLIC aperture_scene glm::glm)
 
 aperture_add_test(model_tests
-  SOURCES material_test.cpp gpu_scene_test.cpp world_slab_test.cpp
+  SOURCES material_test.cpp gpu_scene_test.cpp world_test_test.cpp
   LIBS aperture_model)

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "tracer/model/material.h"
-#include "tracer/model/world_slab.h"
+#include "tracer/model/world_test.h"
 
 namespace aperture {
 
@@ -180,7 +180,7 @@ GpuSceneData BuildGpuScene(const Scene& scene, int frame,
         SetRows(shape.toWorld, toWorld);
         const uint32_t root = mesh >= 0 ? data.meshes->meshes[size_t(mesh)].rootNode : 0u;
         shape.info = glm::uvec4(type, uint32_t(obj.material), gpu::kNoEmitter, root);
-        SetWorldSlab(toWorldExact, shape);
+        SetWorldTest(toWorldExact, shape);
         worldBounds.push_back(ShapeWorldBounds(obj, toWorld, *data.meshes, mesh));
         if (motion != MotionBlur::Off) {
             const ObjectFrame& a = obj.FrameAt(frame);

@@ -150,21 +150,31 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
         out << "const GpuShape kBakedShape" << i << " = " << ShapeLiteral(scene.shapes[i]) << ";\n";
     }
     // Written out shape by shape: the compiler sees each shape as a constant. World-slab
-    // cubes (lib/intersect.glsl) share one reciprocal of the direction, computed once: the
-    // same arithmetic as IntersectShape's, so the bits match the specialised kernel's.
-    auto slab = [&](size_t i) { return scene.shapes[i].worldLo.w != 0.0f; };
-    bool anySlab = false;
-    for (size_t i = 0; i < scene.shapes.size(); ++i)
-        anySlab |= slab(i);
+    // cubes and world spheres (lib/intersect.glsl, SetWorldTest) share the ray's reciprocal
+    // and 1 / dot(d, d), computed once: the same arithmetic as IntersectShape's, so the bits
+    // match the specialised kernel's.
+    auto world = [&](size_t i) { return scene.shapes[i].worldLo.w != 0.0f; };
+    auto sphere = [&](size_t i) { return scene.shapes[i].info.x == gpu::kShapeSphere; };
+    bool anySlab = false, anySphere = false;
+    for (size_t i = 0; i < scene.shapes.size(); ++i) {
+        anySlab |= world(i) && !sphere(i);
+        anySphere |= world(i) && sphere(i);
+    }
     auto test = [&](size_t i, const char* tMax) {
         const std::string k = "kBakedShape" + std::to_string(i);
-        if (slab(i)) {
+        if (world(i) && sphere(i)) {
+            return "IntersectWorldSphere(" + k + ".worldLo.xyz, " + k +
+                   ".worldHi.x, o, d, dd, invDd, 0.0, " + tMax + ")";
+        }
+        if (world(i)) {
             return "IntersectSlabs(" + k + ".worldLo.xyz, " + k + ".worldHi.xyz, o, inv, 0.0, " +
                    tMax + ")";
         }
         return "IntersectShape(" + k + ", o, d, 0.0, " + tMax + ")";
     };
-    const char* reciprocal = anySlab ? "    vec3 inv = SlabReciprocal(d);\n" : "";
+    const std::string reciprocal =
+        std::string(anySlab ? "    vec3 inv = SlabReciprocal(d);\n" : "") +
+        (anySphere ? "    float dd = dot(d, d);\n    float invDd = 1.0 / dd;\n" : "");
     out << "void BakedNearest(vec3 o, vec3 d, inout float tBest, inout uint hitShape) {\n"
         << reciprocal << "    float t;\n";
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
@@ -204,12 +214,10 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
                 << ";\n";
         out << "    return m;\n}\n";
     }
-    // Any blocker ends the test, so the cheapest tests come first: world slabs, then spheres,
-    // then transformed cubes (the answer does not depend on the order).
+    // Any blocker ends the test, so the cheapest tests come first: world slabs, then world
+    // spheres, then the object-space tests (the answer does not depend on the order).
     out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n" << reciprocal;
-    auto rank = [&](size_t i) {
-        return slab(i) ? 0 : (scene.shapes[i].info.x == gpu::kShapeSphere ? 1 : 2);
-    };
+    auto rank = [&](size_t i) { return world(i) ? (sphere(i) ? 1 : 0) : 2; };
     for (int r = 0; r < 3; ++r) {
         for (size_t i = 0; i < scene.shapes.size(); ++i) {
             if (rank(i) != r || (oneCubeEmitter && i == scene.emitters[0].info.x))

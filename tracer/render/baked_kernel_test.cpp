@@ -22,6 +22,12 @@ std::string Slab(const std::string& k, const char* tMax) {
            ")";
 }
 
+// A world-sphere test of the baked shape k, as BakedSceneGlsl writes it.
+std::string Sphere(const std::string& k, const char* tMax) {
+    return "IntersectWorldSphere(" + k + ".worldLo.xyz, " + k +
+           ".worldHi.x, o, d, dd, invDd, 0.0, " + tMax + ")";
+}
+
 TEST(BakedKernel, SmallMeshFreeScenesQualify) {
     std::string why;
     EXPECT_TRUE(CanBake(SampleScene(), &why)) << why;
@@ -50,7 +56,8 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     // The light and the walls are world slabs sharing one reciprocal; spheres keep theirs.
     EXPECT_NE(glsl.find(Slab(last, "tBest")), std::string::npos);
     EXPECT_NE(glsl.find("vec3 inv = SlabReciprocal(d);"), std::string::npos);
-    EXPECT_NE(glsl.find("IntersectShape(kBakedShape5, o, d, 0.0, tBest)"), std::string::npos);
+    EXPECT_NE(glsl.find(Sphere("kBakedShape5", "tBest")), std::string::npos);
+    EXPECT_NE(glsl.find("float invDd = 1.0 / dd;"), std::string::npos);
     // The hit shape's record and its material by index, as selects of the constants (no
     // per-lane load), in scenes of up to kMaxSelectedRecords of each.
     EXPECT_NE(glsl.find("#define APERTURE_BAKED_SHAPE_RECORDS 1"), std::string::npos);
@@ -81,22 +88,20 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     EXPECT_EQ(glsl.find(Slab(last, "tMax")), std::string::npos);
     // Slabs, the cheapest test, come first in the shadow test, then spheres.
     const size_t wall = glsl.find(Slab("kBakedShape4", "tMax"));
-    const size_t sphere = glsl.find("IntersectShape(kBakedShape5, o, d, 0.0, tMax)");
+    const size_t sphere = glsl.find(Sphere("kBakedShape5", "tMax"));
     EXPECT_NE(wall, std::string::npos);
     EXPECT_NE(sphere, std::string::npos);
     EXPECT_LT(wall, sphere);
     GpuSceneData sphereLight = scene;
     sphereLight.emitters[0].info.y = gpu::kShapeSphere;
     sphereLight.shapes.back().info.x = gpu::kShapeSphere;
-    sphereLight.shapes.back().worldLo.w = 0.0f;
-    EXPECT_NE(BakedSceneGlsl(sphereLight).find("IntersectShape(" + last + ", o, d, 0.0, tMax)"),
-              std::string::npos);
+    EXPECT_NE(BakedSceneGlsl(sphereLight).find(Sphere(last, "tMax")), std::string::npos);
     // A turned cube (no world bounds) keeps the object-space test, after the spheres.
     GpuSceneData turned = scene;
     turned.shapes[0].worldLo.w = 0.0f;
     const std::string turnedGlsl = BakedSceneGlsl(turned);
     EXPECT_GT(turnedGlsl.find("IntersectShape(kBakedShape0, o, d, 0.0, tMax)"),
-              turnedGlsl.find("IntersectShape(kBakedShape7, o, d, 0.0, tMax)"));
+              turnedGlsl.find(Sphere("kBakedShape7", "tMax")));
     // A value that needs all nine digits survives the text form.
     GpuSceneData odd = scene;
     odd.shapes[0].toWorld[0].x = 0.1f + 1e-8f;
