@@ -1,5 +1,6 @@
 #include "bench/bench_render.h"
 
+#include <cctype>
 #include <memory>
 
 #include "bench/bench_scenes.h"
@@ -72,6 +73,16 @@ RenderSettings SettingsFor(const Variant& v, const Workload& w, const GpuSceneDa
 
 }  // namespace
 
+void AddStatisticCounters(benchmark::State& state, const std::string& prefix,
+                          const std::vector<vk::PipelineStatistic>& stats) {
+    for (const vk::PipelineStatistic& s : stats) {
+        std::string name = prefix;
+        for (char c : s.name)
+            name += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '_';
+        state.counters[name] = s.value;
+    }
+}
+
 void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant& v) {
     const Workload w = DefaultWorkload();
     vk::Context& ctx = vk::DefaultContext();
@@ -131,6 +142,8 @@ void RunRenderRow(benchmark::State& state, const BenchScene& file, const Variant
     state.counters["gpu_seconds"] = gpu / double(state.iterations());  // 0: no timestamps
     if (gpu > 0.0)
         state.counters["gpu_samples_per_second"] = double(samples) / gpu;
+    if (mega)  // the wavefront's kernels are several pipelines: not reported here
+        AddStatisticCounters(state, "", mega->PipelineStatistics(warmUp, camera));
     if (wave) {
         const double bandwidth = MeasureCopyBandwidth(ctx);  // after the timed renders
         state.counters["bandwidth_bytes_per_second"] = bandwidth;

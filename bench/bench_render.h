@@ -10,10 +10,12 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bench/bench_scenes.h"
 #include "tracer/render/geometry_placement.h"
 #include "tracer/render/kernel_features.h"
+#include "tracer/vk/compute_pipeline.h"
 
 namespace aperture::bench {
 
@@ -48,6 +50,12 @@ std::string CliFlags(const Variant& v, const Workload& w);
 /// the wavefront, each stage's share of GPU time and its time over its roofline (bytes at the
 /// device's copy bandwidth).
 void RunRenderRow(benchmark::State& state, const BenchScene& scene, const Variant& v);
+
+/// The driver's statistics of a kernel as counters (prefix + "register_count", ...), where the
+/// device reports them (vk::ComputePipeline::Statistics, VK_KHR_pipeline_executable_properties):
+/// register pressure beside the rate. Megakernel rows and BM_CeilingRatio carry them.
+void AddStatisticCounters(benchmark::State& state, const std::string& prefix,
+                          const std::vector<vk::PipelineStatistic>& stats);
 
 /// Registers RunRenderRow under `name` (manual time, milliseconds).
 void RegisterRenderRow(const std::string& name, std::function<BenchScene()> scene,

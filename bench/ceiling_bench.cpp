@@ -13,7 +13,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -125,18 +124,6 @@ private:
     vk::Buffer accum_, rays_;
     vk::GpuTimer timer_;
 };
-
-// The driver's statistics of both kernels as counters ("aperture_register_count", ...), where
-// the device reports them (vk::ComputePipeline::Statistics): register pressure beside the rate.
-void AddStatisticCounters(benchmark::State& state, const std::string& prefix,
-                          const std::vector<vk::PipelineStatistic>& stats) {
-    for (const vk::PipelineStatistic& s : stats) {
-        std::string name = prefix;
-        for (char c : s.name)
-            name += std::isalnum(static_cast<unsigned char>(c)) ? char(std::tolower(c)) : '_';
-        state.counters[name] = s.value;
-    }
-}
 
 // One iteration: `spp` samples per pixel of the ceiling, then of Aperture's megakernel on
 // `scene` with the default choices (--kernel auto, --geometry auto, --regenerate auto), the
