@@ -89,7 +89,8 @@ bool TraceMesh(uint root, vec3 o, vec3 d, bool anyHit, inout float tMax, inout u
 }
 #endif
 
-// Nearest (or any) hit in (0, tMax) among all shapes; returns its distance, tMax when none.
+// Nearest (or any) hit in (0, tMax) among all shapes; returns its distance (with anyHit, for a
+// cube or sphere that blocks, 0: ShapeBlocks finds no distance), tMax when none.
 // hitTriangle and hitBary are set for mesh hits.
 float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitShape,
                  out uint hitTriangle, out vec2 hitBary) {
@@ -116,7 +117,10 @@ float TraceScene(vec3 origin, vec3 dir, float tMax, bool anyHit, out uint hitSha
                                     tMax, hitTriangle, hitBary);
                 } else
 #endif
-                {
+                if (anyHit) {  // a shadow ray: the distance is not needed (ShapeBlocks)
+                    hit = ShapeBlocks(s, origin, dir, tMax);
+                    if (hit) tMax = 0.0;
+                } else {
                     float t = IntersectShape(s, origin, dir, 0.0, tMax);
                     hit = t < tMax;
                     if (hit) tMax = t;

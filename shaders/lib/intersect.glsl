@@ -114,6 +114,34 @@ float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) 
                                     : IntersectCube(o, d, tMin, tMax);
 }
 
+// Whether the segment o + t d, t in (0, tMax), meets the world sphere |p - center|^2 = r2, for
+// shadow rays (any hit, not the nearest), with invA = 1 / dot(d, d) of the ray: no square root
+// and no division. f(t) = |o + t d - center|^2 - r2 is a convex quadratic: a root lies in the
+// segment where f changes sign between its ends, or where both ends are outside and f is
+// negative at the closest approach (the test of IntersectWorldSphere's discriminant). An end
+// on the surface (f = 0) counts as outside, as the nearest-hit test's open interval has it.
+bool SegmentMeetsWorldSphere(vec3 center, float r2, vec3 o, vec3 d, float invA, float tMax) {
+    vec3 oc = o - center;
+    bool startOutside = dot(oc, oc) - r2 >= 0.0;
+    vec3 e = oc + tMax * d;
+    bool endOutside = dot(e, e) - r2 >= 0.0;
+    if (startOutside != endOutside) return true;
+    if (!startOutside) return false;  // both inside: f < 0 all along
+    float b = dot(oc, d);
+    float tc = -b * invA;  // the closest approach
+    if (tc <= 0.0 || tc >= tMax) return false;
+    vec3 l = oc - (b * invA) * d;
+    return dot(l, l) < r2;
+}
+
+// Whether shape s blocks the shadow ray o + t d, t in (0, tMax): world spheres by
+// SegmentMeetsWorldSphere, every other shape by its nearest-hit test.
+bool ShapeBlocks(GpuShape s, vec3 origin, vec3 dir, float tMax) {
+    if (s.worldLo.w != 0.0 && s.info.x == kShapeSphere)
+        return SegmentMeetsWorldSphere(s.worldLo.xyz, s.worldHi.x, origin, dir, 1.0 / dot(dir, dir), tMax);
+    return IntersectShape(s, origin, dir, 0.0, tMax) < tMax;
+}
+
 // Machine epsilon of float32 (half an ulp of 1) and pbrt's gamma(n) = n eps / (1 - n eps),
 // the bound on the relative error of n chained float operations.
 const float kMachineEpsilon = 5.9604645e-8;

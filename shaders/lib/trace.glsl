@@ -77,7 +77,7 @@ bool Occluded(vec3 origin, vec3 dir, float tMax) {
         return BakedOccluded(origin, dir, tMax);
 #else
         for (uint i = 0u; i < pc.params.z; ++i) {
-            if (IntersectShape(SceneShape(i), origin, dir, 0.0, tMax) < tMax) return true;
+            if (ShapeBlocks(SceneShape(i), origin, dir, tMax)) return true;
         }
         return false;
 #endif

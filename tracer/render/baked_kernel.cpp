@@ -222,7 +222,13 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
         for (size_t i = 0; i < scene.shapes.size(); ++i) {
             if (rank(i) != r || (oneCubeEmitter && i == scene.emitters[0].info.x))
                 continue;
-            out << "    if (" << test(i, "tMax") << " < tMax) return true;\n";
+            if (world(i) && sphere(i)) {  // any hit: no root needed (SegmentMeetsWorldSphere)
+                const std::string k = "kBakedShape" + std::to_string(i);
+                out << "    if (SegmentMeetsWorldSphere(" << k << ".worldLo.xyz, " << k
+                    << ".worldHi.x, o, d, invDd, tMax)) return true;\n";
+            } else {
+                out << "    if (" << test(i, "tMax") << " < tMax) return true;\n";
+            }
         }
     }
     out << "    return false;\n}\n";

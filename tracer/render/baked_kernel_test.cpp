@@ -88,20 +88,23 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     EXPECT_EQ(glsl.find(Slab(last, "tMax")), std::string::npos);
     // Slabs, the cheapest test, come first in the shadow test, then spheres.
     const size_t wall = glsl.find(Slab("kBakedShape4", "tMax"));
-    const size_t sphere = glsl.find(Sphere("kBakedShape5", "tMax"));
+    const size_t sphere = glsl.find(
+        "SegmentMeetsWorldSphere(kBakedShape5.worldLo.xyz, kBakedShape5.worldHi.x, o, d, invDd, "
+        "tMax)");
     EXPECT_NE(wall, std::string::npos);
     EXPECT_NE(sphere, std::string::npos);
     EXPECT_LT(wall, sphere);
     GpuSceneData sphereLight = scene;
     sphereLight.emitters[0].info.y = gpu::kShapeSphere;
     sphereLight.shapes.back().info.x = gpu::kShapeSphere;
-    EXPECT_NE(BakedSceneGlsl(sphereLight).find(Sphere(last, "tMax")), std::string::npos);
+    EXPECT_NE(BakedSceneGlsl(sphereLight).find("SegmentMeetsWorldSphere(" + last + ".worldLo"),
+              std::string::npos);
     // A turned cube (no world bounds) keeps the object-space test, after the spheres.
     GpuSceneData turned = scene;
     turned.shapes[0].worldLo.w = 0.0f;
     const std::string turnedGlsl = BakedSceneGlsl(turned);
     EXPECT_GT(turnedGlsl.find("IntersectShape(kBakedShape0, o, d, 0.0, tMax)"),
-              turnedGlsl.find(Sphere("kBakedShape7", "tMax")));
+              turnedGlsl.find("SegmentMeetsWorldSphere(kBakedShape7."));
     // A value that needs all nine digits survives the text form.
     GpuSceneData odd = scene;
     odd.shapes[0].toWorld[0].x = 0.1f + 1e-8f;
