@@ -43,7 +43,7 @@ for i in 1 2 3; do
 done
 cat $out/throughput.txt
 echo "== BM_CeilingRatio (new), driver statistics"
-APERTURE_CEILING_SPV=$g/pt.spv APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=64 timeout $(cap 90) $run aperture_bench --benchmark_filter=BM_CeilingRatio --benchmark_repetitions=3 --benchmark_out=$out/ceiling.json --benchmark_out_format=json 2>&1 | grep -E "median"
+APERTURE_CEILING_SPV=$g/pt.spv APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=${BENCH_SPP:-64} timeout $(cap 90) $run aperture_bench --benchmark_filter=BM_CeilingRatio --benchmark_repetitions=3 --benchmark_out=$out/ceiling.json --benchmark_out_format=json 2>&1 | grep -E "median"
 echo "== pipeline statistics"
 timeout $(cap 40) $run megakernel_tests --gtest_filter='*PipelineStatistics*' 2>&1 | tail -25 > $out/stats.txt; cat $out/stats.txt
 echo "== baked vs specialized (new), 64x64 4 spp: pixel bytes"
