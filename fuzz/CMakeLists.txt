@@ -39,7 +39,7 @@ set(SCENE_SOURCES
 set(CONVERTER_SOURCES
   converters/scene_mapping.cpp converters/povray.cpp converters/povray_lights.cpp
   converters/mitsuba.cpp converters/mitsuba_integrator.cpp tracer/model/material.cpp
-  tracer/model/gpu_scene.cpp
+  tracer/model/gpu_scene.cpp tracer/model/world_test.cpp
   tracer/model/mesh_upload.cpp)
 list(TRANSFORM SCENE_SOURCES PREPEND "${APERTURE_ROOT}/")
 list(TRANSFORM CONVERTER_SOURCES PREPEND "${APERTURE_ROOT}/")
