@@ -40,8 +40,9 @@ TEST(GeometryPlacement, MisfitFollowsTheArraysAndTheDeviceLimits) {
     EXPECT_NE(PlacementMisfit(GeometryPlacement::Uniform, 9, gpu::kMaxUniformMaterials + 1, limits),
               "");
     EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 9, 9, limits), "");
-    // The sample scene's 9 + 9 records are 1872 B; 32 KiB holds about 150 of each.
-    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 150, 150, limits), "");
+    // The sample scene's 9 + 9 records are 2160 B; 32 KiB holds about 130 of each.
+    EXPECT_EQ(PlacementMisfit(GeometryPlacement::Shared, 130, 130, limits), "");
+    EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 140, 140, limits), "");
     EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 300, 2, limits), "");
     EXPECT_NE(PlacementMisfit(GeometryPlacement::Shared, 0, 1, limits), "");
     limits.maxUniformBufferRange = 16384;  // the Vulkan minimum: the fixed arrays do not fit
