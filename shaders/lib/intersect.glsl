@@ -27,15 +27,20 @@ vec3 ToWorldNormal(GpuShape s, vec3 n) {
     return n.x * s.toObject[0].xyz + n.y * s.toObject[1].xyz + n.z * s.toObject[2].xyz;
 }
 
-// Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
-float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
-    // Axis-parallel rays: a zero component would give 0 * inf = NaN for an origin on a slab
-    // plane; a tiny one gives huge but ordered slab distances instead.
+// The ray's reciprocal direction for slab tests, computed once per ray and shared by every
+// box it meets. Axis-parallel rays: a zero component would give 0 * inf = NaN for an origin on
+// a slab plane; a tiny one gives huge but ordered slab distances instead.
+vec3 SlabReciprocal(vec3 d) {
     const float kTiny = 1e-30;
     vec3 tinySigned = mix(vec3(kTiny), vec3(-kTiny), lessThan(d, vec3(0.0)));
-    vec3 inv = 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
-    vec3 t0 = (vec3(-0.5) - o) * inv;
-    vec3 t1 = (vec3(0.5) - o) * inv;
+    return 1.0 / mix(d, tinySigned, lessThan(abs(d), vec3(kTiny)));
+}
+
+// Nearest t in (tMin, tMax) of the box [lo, hi] for the ray o + t d with inv =
+// SlabReciprocal(d), or tMax when missed.
+float IntersectSlabs(vec3 lo, vec3 hi, vec3 o, vec3 inv, float tMin, float tMax) {
+    vec3 t0 = (lo - o) * inv;
+    vec3 t1 = (hi - o) * inv;
     vec3 tNear = min(t0, t1);
     vec3 tFar = max(t0, t1);
     float enter = max(max(tNear.x, tNear.y), tNear.z);
@@ -44,6 +49,11 @@ float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
     if (enter > tMin && enter < tMax) return enter;
     if (exit > tMin && exit < tMax) return exit;
     return tMax;
+}
+
+// Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
+float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
+    return IntersectSlabs(vec3(-0.5), vec3(0.5), o, SlabReciprocal(d), tMin, tMax);
 }
 
 // Nearest t in (tMin, tMax) of the sphere of radius 0.5 at the origin, or tMax when missed.
@@ -66,11 +76,70 @@ float IntersectSphere(vec3 o, vec3 d, float tMin, float tMax) {
     return tMax;
 }
 
+// Nearest t in (tMin, tMax) of the world sphere |p - center|^2 = r2 for the ray o + t d, with
+// a = dot(d, d) and invA = 1 / a of the ray, computed once and shared by every sphere it
+// meets: IntersectSphere's quadratic, in world space.
+float IntersectWorldSphere(vec3 center, float r2, vec3 o, vec3 d, float a, float invA, float tMin,
+                           float tMax) {
+    vec3 oc = o - center;
+    float b = dot(oc, d);
+    float c = dot(oc, oc) - r2;
+    vec3 l = oc - (b * invA) * d;
+    float disc = a * (r2 - dot(l, l));
+    if (disc < 0.0) return tMax;
+    float q = -(b + (b >= 0.0 ? 1.0 : -1.0) * sqrt(disc));
+    float tA = q * invA;
+    float tB = q != 0.0 ? c / q : tA;
+    float lo = min(tA, tB);
+    float hi = max(tA, tB);
+    if (lo > tMin && lo < tMax) return lo;
+    if (hi > tMin && hi < tMax) return hi;
+    return tMax;
+}
+
+// A cube or sphere with a world test in its record (SetWorldTest: an axis-aligned cube thick
+// against the float spacing of its position, a sphere scaled alike on every axis) is tested
+// in world space, with no transform of the ray; the same test in every kernel build, so baked
+// and specialised kernels agree bit for bit.
 float IntersectShape(GpuShape s, vec3 origin, vec3 dir, float tMin, float tMax) {
+    if (s.worldLo.w != 0.0) {
+        if (s.info.x == kShapeCube)
+            return IntersectSlabs(s.worldLo.xyz, s.worldHi.xyz, origin, SlabReciprocal(dir), tMin, tMax);
+        float a = dot(dir, dir);
+        return IntersectWorldSphere(s.worldLo.xyz, s.worldHi.x, origin, dir, a, 1.0 / a, tMin, tMax);
+    }
     vec3 o = ToObjectPoint(s, origin);
     vec3 d = ToObjectVector(s, dir);
     return s.info.x == kShapeSphere ? IntersectSphere(o, d, tMin, tMax)
                                     : IntersectCube(o, d, tMin, tMax);
+}
+
+// Whether the segment o + t d, t in (0, tMax), meets the world sphere |p - center|^2 = r2, for
+// shadow rays (any hit, not the nearest), with invA = 1 / dot(d, d) of the ray: no square root
+// and no division. f(t) = |o + t d - center|^2 - r2 is a convex quadratic: a root lies in the
+// segment where f changes sign between its ends, or where both ends are outside and f is
+// negative at the closest approach (the test of IntersectWorldSphere's discriminant). An end
+// on the surface (f = 0) counts as outside, as the nearest-hit test's open interval has it.
+bool SegmentMeetsWorldSphere(vec3 center, float r2, vec3 o, vec3 d, float invA, float tMax) {
+    vec3 oc = o - center;
+    bool startOutside = dot(oc, oc) - r2 >= 0.0;
+    vec3 e = oc + tMax * d;
+    bool endOutside = dot(e, e) - r2 >= 0.0;
+    if (startOutside != endOutside) return true;
+    if (!startOutside) return false;  // both inside: f < 0 all along
+    float b = dot(oc, d);
+    float tc = -b * invA;  // the closest approach
+    if (tc <= 0.0 || tc >= tMax) return false;
+    vec3 l = oc - (b * invA) * d;
+    return dot(l, l) < r2;
+}
+
+// Whether shape s blocks the shadow ray o + t d, t in (0, tMax): world spheres by
+// SegmentMeetsWorldSphere, every other shape by its nearest-hit test.
+bool ShapeBlocks(GpuShape s, vec3 origin, vec3 dir, float tMax) {
+    if (s.worldLo.w != 0.0 && s.info.x == kShapeSphere)
+        return SegmentMeetsWorldSphere(s.worldLo.xyz, s.worldHi.x, origin, dir, 1.0 / dot(dir, dir), tMax);
+    return IntersectShape(s, origin, dir, 0.0, tMax) < tMax;
 }
 
 // Machine epsilon of float32 (half an ulp of 1) and pbrt's gamma(n) = n eps / (1 - n eps),
@@ -88,6 +157,17 @@ vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
         pObj *= 0.5 / length(pObj);
     } else {
         vec3 a = abs(pObj);
+        if (s.worldLo.w != 0.0) {  // a world slab
+            // A world-slab t (IntersectShape) is off by a few ulps of the world position, a
+            // large part of a thin axis in object units: the face is the one the point is
+            // nearest to (or furthest beyond) in world units, each object axis scaled by its
+            // world extent (one non-zero entry per column). The other coordinates are then
+            // kept inside the face, so the normal (ObjectNormal, the largest coordinate's
+            // axis) is that face's.
+            vec3 extent = abs(s.toWorld[0].xyz) + abs(s.toWorld[1].xyz) + abs(s.toWorld[2].xyz);
+            a = (a - 0.5) * extent;
+            pObj = clamp(pObj, vec3(-0.49999997), vec3(0.49999997));
+        }
         int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
         pObj[axis] = pObj[axis] >= 0.0 ? 0.5 : -0.5;
     }

@@ -51,7 +51,8 @@ bool Finite(const glm::vec4& v) {
 std::string ShapeLiteral(const gpu::GpuShape& s) {
     return "GpuShape(vec4[3](" + Vec4(s.toObject[0]) + ", " + Vec4(s.toObject[1]) + ", " +
            Vec4(s.toObject[2]) + "), vec4[3](" + Vec4(s.toWorld[0]) + ", " + Vec4(s.toWorld[1]) +
-           ", " + Vec4(s.toWorld[2]) + "), " + UVec4(s.info) + ")";
+           ", " + Vec4(s.toWorld[2]) + "), " + UVec4(s.info) + ", " + Vec4(s.worldLo) + ", " +
+           Vec4(s.worldHi) + ")";
 }
 
 std::string MaterialLiteral(const gpu::GpuMaterial& m) {
@@ -148,11 +149,36 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
         out << "const GpuShape kBakedShape" << i << " = " << ShapeLiteral(scene.shapes[i]) << ";\n";
     }
-    // Written out shape by shape: the compiler sees each shape as a constant.
-    out << "void BakedNearest(vec3 o, vec3 d, inout float tBest, inout uint hitShape) {\n"
-           "    float t;\n";
+    // Written out shape by shape: the compiler sees each shape as a constant. World-slab
+    // cubes and world spheres (lib/intersect.glsl, SetWorldTest) share the ray's reciprocal
+    // and 1 / dot(d, d), computed once: the same arithmetic as IntersectShape's, so the bits
+    // match the specialised kernel's.
+    auto world = [&](size_t i) { return scene.shapes[i].worldLo.w != 0.0f; };
+    auto sphere = [&](size_t i) { return scene.shapes[i].info.x == gpu::kShapeSphere; };
+    bool anySlab = false, anySphere = false;
     for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        out << "    t = IntersectShape(kBakedShape" << i << ", o, d, 0.0, tBest);\n"
+        anySlab |= world(i) && !sphere(i);
+        anySphere |= world(i) && sphere(i);
+    }
+    auto test = [&](size_t i, const char* tMax) {
+        const std::string k = "kBakedShape" + std::to_string(i);
+        if (world(i) && sphere(i)) {
+            return "IntersectWorldSphere(" + k + ".worldLo.xyz, " + k +
+                   ".worldHi.x, o, d, dd, invDd, 0.0, " + tMax + ")";
+        }
+        if (world(i)) {
+            return "IntersectSlabs(" + k + ".worldLo.xyz, " + k + ".worldHi.xyz, o, inv, 0.0, " +
+                   tMax + ")";
+        }
+        return "IntersectShape(" + k + ", o, d, 0.0, " + tMax + ")";
+    };
+    const std::string reciprocal =
+        std::string(anySlab ? "    vec3 inv = SlabReciprocal(d);\n" : "") +
+        (anySphere ? "    float dd = dot(d, d);\n    float invDd = 1.0 / dd;\n" : "");
+    out << "void BakedNearest(vec3 o, vec3 d, inout float tBest, inout uint hitShape) {\n"
+        << reciprocal << "    float t;\n";
+    for (size_t i = 0; i < scene.shapes.size(); ++i) {
+        out << "    t = " << test(i, "tBest") << ";\n"
             << "    if (t < tBest) { tBest = t; hitShape = " << i << "u; }\n";
     }
     out << "}\n";
@@ -188,12 +214,22 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
                 << ";\n";
         out << "    return m;\n}\n";
     }
-    out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n";
-    for (size_t i = 0; i < scene.shapes.size(); ++i) {
-        if (oneCubeEmitter && i == scene.emitters[0].info.x)
-            continue;
-        out << "    if (IntersectShape(kBakedShape" << i
-            << ", o, d, 0.0, tMax) < tMax) return true;\n";
+    // Any blocker ends the test, so the cheapest tests come first: world slabs, then world
+    // spheres, then the object-space tests (the answer does not depend on the order).
+    out << "bool BakedOccluded(vec3 o, vec3 d, float tMax) {\n" << reciprocal;
+    auto rank = [&](size_t i) { return world(i) ? (sphere(i) ? 1 : 0) : 2; };
+    for (int r = 0; r < 3; ++r) {
+        for (size_t i = 0; i < scene.shapes.size(); ++i) {
+            if (rank(i) != r || (oneCubeEmitter && i == scene.emitters[0].info.x))
+                continue;
+            if (world(i) && sphere(i)) {  // any hit: no root needed (SegmentMeetsWorldSphere)
+                const std::string k = "kBakedShape" + std::to_string(i);
+                out << "    if (SegmentMeetsWorldSphere(" << k << ".worldLo.xyz, " << k
+                    << ".worldHi.x, o, d, invDd, tMax)) return true;\n";
+            } else {
+                out << "    if (" << test(i, "tMax") << " < tMax) return true;\n";
+            }
+        }
     }
     out << "    return false;\n}\n";
     return out.str();
