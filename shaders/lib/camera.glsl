@@ -10,8 +10,8 @@
 vec3 CameraRay(vec4 u, uvec2 pixel, out vec3 origin) {
     CameraState cam = CameraAt();  // the push constants' camera unless it moves (motion.glsl)
     vec2 film = vec2(pixel) + u.xy;
-    float sx = 2.0 * film.x / float(pc.image.x) - 1.0;
-    float sy = 1.0 - 2.0 * film.y / float(pc.image.y);
+    float sx = 2.0 * film.x / float(pc.width) - 1.0;
+    float sy = 1.0 - 2.0 * film.y / float(pc.height);
     vec3 onPlane = cam.eye.xyz + cam.eye.w * (cam.forward.xyz + cam.right.xyz * (cam.forward.w * sx) +
                                               cam.up.xyz * (cam.right.w * sy));
     float lensRadius = cam.up.w;

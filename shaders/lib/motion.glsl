@@ -103,7 +103,7 @@ struct CameraState {
 };
 
 CameraState CameraAt() {
-    CameraState c = CameraState(pc.eye, pc.forward, pc.right, pc.up, pc.lens.x);
+    CameraState c = CameraState(pc.eye, pc.forward, pc.right, pc.up, pc.focusDistance);
     if (!kMotionBlur || cameraMotion.up[0].w == 0.0) return c;
     float u = gShutterTime;
     vec4 eye = mix(cameraMotion.eye[0], cameraMotion.eye[1], u);

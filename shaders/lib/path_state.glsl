@@ -31,12 +31,12 @@ struct PathState {
 layout(constant_id = kSpecSampler) const uint kSamplerKind = kSamplerIndependent;
 layout(constant_id = kSpecLightSampling) const uint kLightSamplingKind = kLightSamplingArea;
 
-// [sampler] The sampler --sampler chose (kSamplerKind; its strata in pc.mode.z and w,
+// [sampler] The sampler --sampler chose (kSamplerKind; its strata in pc.samplerMode and w,
 // shared/gpu_types.h) for the sample whose stream is `stream` (pixel index, sample index, seed,
 // next block of the independent sampler): both integrators build it from the same four
 // numbers, so they draw the same.
 Sampler PathSampler(uvec4 stream) {
-    Sampler s = StartSampler(kSamplerKind, pc.mode.w, pc.mode.z >> 16u, stream.x, stream.y, stream.z);
+    Sampler s = StartSampler(kSamplerKind, pc.strataSamples, pc.samplerMode >> 16u, stream.x, stream.y, stream.z);
     s.rng.w = stream.w;
     return s;
 }

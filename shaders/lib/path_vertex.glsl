@@ -44,7 +44,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
             // Isotropic scattering. No light sample here: every emitter lies beyond the
             // object's smooth (delta) boundary, so only the continued path can reach one.
             st.surfacesHit = st.bounce + 1u;
-            if (st.bounce >= pc.params.y || pc.mode.x == kIntegratorDirect) return false;
+            if (st.bounce >= pc.maxDepth || pc.integrator == kIntegratorDirect) return false;
             st.origin += t * st.dir;
             st.dir = SampleUniformSphere(um.zw);
             st.prevSpecular = true;
@@ -93,7 +93,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         st.radiance += st.throughput * mat.emission.rgb * weight;
         return false;
     }
-    if (st.bounce >= pc.params.y) return false;
+    if (st.bounce >= pc.maxDepth) return false;
 
     vec3 wo = -st.dir;
     vec3 n = dot(wo, ng) >= 0.0 ? ns : -ns;  // shading normal on the side of wo
@@ -130,7 +130,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         vec3 o = OffsetOrigin(p, pError, ng, wo);
         // Next-event estimation towards one emitter (with full weight in the direct
         // integrator, which never counts emitters hit by BSDF samples after this vertex).
-        bool directOnly = pc.mode.x == kIntegratorDirect;
+        bool directOnly = pc.integrator == kIntegratorDirect;
         uint emitterCount = APERTURE_EMITTER_COUNT;
         if (emitterCount > 0u) {
             uint lightEmitter;  // [light-sampling] the emitter choice and the point on it

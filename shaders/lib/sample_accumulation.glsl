@@ -58,7 +58,7 @@ void CountInvocation(uint rays, uint nonFinite) {
 // Radiance l of sample `sampleIndex`, whose path reached `surfacesHit` vertices.
 void AddSample(vec3 l, uint surfacesHit, uint sampleIndex, inout vec4 sum, inout vec4 sumSq,
                inout uint nonFinite) {
-    if (pc.mode.y != 0u && sampleIndex % pc.mode.y == 0u) {
+    if (pc.testNanEvery != 0u && sampleIndex % pc.testNanEvery == 0u) {
         l.y = uintBitsToFloat(0x7fc00000u);  // tests prove the NaN guard below counts
     }
     if (kWorkgroupCounters) {

@@ -23,7 +23,7 @@ layout(constant_id = kSpecTopIsLeaf) const bool kTopIsLeaf = false;
 #include "baked_scene.glsl"
 #define APERTURE_EMITTER_COUNT kBakedEmitterCount
 #else
-#define APERTURE_EMITTER_COUNT pc.params.w
+#define APERTURE_EMITTER_COUNT pc.emitterCount
 #endif
 
 const float kNoHit = 3.0e38;
@@ -47,7 +47,7 @@ float Trace(vec3 origin, vec3 dir, out uint hitShape, out uint hitTriangle, out 
 #ifdef APERTURE_BAKED
         BakedNearest(origin, dir, tBest, hitShape);
 #else
-        for (uint i = 0u; i < pc.params.z; ++i) {
+        for (uint i = 0u; i < pc.shapeCount; ++i) {
             float t = IntersectShape(SceneShape(i), origin, dir, 0.0, tBest);
             if (t < tBest) {
                 tBest = t;
@@ -76,7 +76,7 @@ bool Occluded(vec3 origin, vec3 dir, float tMax) {
 #ifdef APERTURE_BAKED
         return BakedOccluded(origin, dir, tMax);
 #else
-        for (uint i = 0u; i < pc.params.z; ++i) {
+        for (uint i = 0u; i < pc.shapeCount; ++i) {
             if (ShapeBlocks(SceneShape(i), origin, dir, tMax)) return true;
         }
         return false;

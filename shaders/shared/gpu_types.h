@@ -68,7 +68,7 @@ APERTURE_CONST kIntegratorDirect = 1;
 
 // Samplers and light sampling (--sampler, --light-sampling; shaders/lib/sampler.glsl and
 // lib/light_sampling.glsl): the kernels take them as specialization constants
-// (kSpecSampler, kSpecLightSampling); PackSamplerMode also records them in mode.z.
+// (kSpecSampler, kSpecLightSampling); PackSamplerMode also records them in samplerMode.
 APERTURE_CONST kSamplerIndependent = 0;  // today's PCG stream (the default)
 APERTURE_CONST kSamplerStratified = 1;   // per-pixel jittered strata, padded per dimension
 APERTURE_CONST kSamplerSobol = 2;        // Owen-scrambled Sobol (Burley 2020), padded
@@ -198,15 +198,23 @@ struct GpuPushConstants {
     vec4 forward;  // xyz: forward, w: tan(half fov x)
     vec4 right;    // xyz: right, w: tan(half fov y)
     vec4 up;       // xyz: up, w: lens radius (0 = pinhole)
-    uvec4 image;   // x: width, y: height, z: first sample index, w: samples this dispatch
-    uvec4 params;  // x: seed, y: max depth, z: shape count, w: emitter count
-    vec4 lens;     // x: focus distance, yzw: unused
-    uvec4 mode;    // x: kIntegrator*, y: test hook: every y-th sample index is made
-                   // NaN (0 = never), z: bits 0-3 kSampler*, 4-7 kLightSampling* (a record:
-                   // the kernels read the specialization constants),
-                   // 8: the wavefront's current queue (kWfQueueBit of
-                   // tracer/renderers/wavefront/wf_types.h),
-                   // 16-31 stratified strata along x; w: stratified samples per pixel
+    uint width;
+    uint height;
+    uint firstSample;  // the sample index (the RNG stream) of this dispatch's first sample
+    uint sampleCount;  // samples per pixel this dispatch
+    uint seed;
+    uint maxDepth;
+    uint shapeCount;
+    uint emitterCount;
+    float focusDistance;
+    float unused0, unused1, unused2;  // keep the next four on a 16-byte boundary, as std430 does
+    uint integrator;                  // kIntegrator*
+    uint testNanEvery;                // tests only: every n-th sample index is made NaN (0 = never)
+    // bits 0-3 kSampler*, 4-7 kLightSampling* (a record: the kernels read the specialization
+    // constants), 8: the wavefront's current queue (kWfQueueBit of
+    // tracer/renderers/wavefront/wf_types.h), 16-31 stratified strata along x
+    uint samplerMode;
+    uint strataSamples;  // the stratified sampler's samples per pixel
 };
 
 #ifdef __cplusplus

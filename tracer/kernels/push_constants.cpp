@@ -11,9 +11,15 @@ gpu::GpuPushConstants RenderPushConstants(const CameraBasis& camera, const Rende
     gpu::GpuPushConstants pc{};
     FillCamera(camera, s.width, s.height, pc);
     pc.eye = glm::vec4(glm::vec3(glm::dvec3(camera.eye) - origin), pc.eye.w);
-    pc.params = glm::uvec4(s.seed, s.maxDepth, shapeCount, emitterCount);
+    pc.seed = s.seed;
+    pc.maxDepth = s.maxDepth;
+    pc.shapeCount = shapeCount;
+    pc.emitterCount = emitterCount;
     const glm::uvec2 sampler = SamplerModeFor(s);  // --sampler, --light-sampling
-    pc.mode = glm::uvec4(s.integrator, s.injectNanEvery, sampler.x, sampler.y);
+    pc.integrator = s.integrator;
+    pc.testNanEvery = s.injectNanEvery;
+    pc.samplerMode = sampler.x;
+    pc.strataSamples = sampler.y;
     return pc;
 }
 

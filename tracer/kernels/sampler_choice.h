@@ -16,11 +16,11 @@ namespace aperture {
 /// largest divisor of n not above sqrt(n) (16 for 256; 1 for a prime n, strata along y only).
 uint32_t StrataAlongX(uint64_t n);
 
-/// GpuPushConstants::mode.z (shared/gpu_types.h).
+/// GpuPushConstants::samplerMode (shared/gpu_types.h).
 uint32_t PackSamplerMode(uint32_t sampler, uint32_t lightSampling, uint32_t strataX);
 
-/// GpuPushConstants::mode.z and .w of a render with these settings, as both integrators set
-/// them: the stratified sampler stratifies the whole render's samples per pixel
+/// GpuPushConstants::samplerMode and strataSamples of a render with these settings, as both
+/// renderers set them: the stratified sampler stratifies the whole render's samples per pixel
 /// (samplerSamples, else firstSample + spp), of which one call may be a chunk.
 glm::uvec2 SamplerModeFor(const RenderSettings& s);
 

@@ -269,9 +269,9 @@ void FillCamera(const CameraBasis& b, int width, int height, gpu::GpuPushConstan
     pc.forward = glm::vec4(b.forward, b.tanHalfX);
     pc.right = glm::vec4(b.right, b.tanHalfY);
     pc.up = glm::vec4(b.up, b.lensRadius);
-    pc.lens = glm::vec4(b.focusDistance, 0.0f, 0.0f, 0.0f);
-    pc.image.x = uint32_t(width);
-    pc.image.y = uint32_t(height);
+    pc.focusDistance = b.focusDistance;
+    pc.width = uint32_t(width);
+    pc.height = uint32_t(height);
 }
 
 }  // namespace aperture

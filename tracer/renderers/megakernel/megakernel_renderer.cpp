@@ -142,8 +142,8 @@ FilmSums MegakernelRenderer::Render(const RenderSettings& s, const CameraBasis& 
     vk::GpuTimer batchTimer(ctx_);  // the GPU clock the wavefront's stats use too
     // One dispatch per batch: every pixel's `count` samples from sample index `done` on.
     auto runBatch = [&](int64_t done, int64_t count) {
-        pc.image.z = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
-        pc.image.w = uint32_t(count);
+        pc.firstSample = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
+        pc.sampleCount = uint32_t(count);
         ctx_.Submit([&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
             ComputeBarrier(cmd, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT,

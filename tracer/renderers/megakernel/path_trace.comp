@@ -42,29 +42,29 @@ void main() {
     WaitForWorkgroup(kGeometryPlacement == kPlacementShared);
 
     uvec2 pixel = gl_GlobalInvocationID.xy;
-    if (pixel.x < pc.image.x && pixel.y < pc.image.y) {
-        uint pixelIndex = pixel.y * pc.image.x + pixel.x;
+    if (pixel.x < pc.width && pixel.y < pc.height) {
+        uint pixelIndex = pixel.y * pc.width + pixel.x;
         vec4 sum = filmSum[pixelIndex];
         vec4 sumSq = filmSumSq[pixelIndex];
         uint rays = 0u;
         uint nonFinite = 0u;
-        // [sampler] Sample s of this dispatch is the pixel's sample pc.image.z + s.
-        uvec4 first = uvec4(pixelIndex, pc.image.z, pc.params.x, 0u);  // sample s: + (0, s, 0, 0)
+        // [sampler] Sample s of this dispatch is the pixel's sample pc.firstSample + s.
+        uvec4 first = uvec4(pixelIndex, pc.firstSample, pc.seed, 0u);  // sample s: + (0, s, 0, 0)
         if (kRegeneratePaths) {
             uint s = 0u;
             PathState st;
-            if (pc.image.w > 0u) st = StartPath(PathSampler(first), pixel);
-            while (s < pc.image.w) {
+            if (pc.sampleCount > 0u) st = StartPath(PathSampler(first), pixel);
+            while (s < pc.sampleCount) {
                 if (Bounce(st, rays)) continue;
-                AddSample(st.radiance, st.surfacesHit, pc.image.z + s, sum, sumSq, nonFinite);
-                if (++s < pc.image.w) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
+                AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
+                if (++s < pc.sampleCount) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
             }
         } else {
-            for (uint s = 0u; s < pc.image.w; ++s) {
+            for (uint s = 0u; s < pc.sampleCount; ++s) {
                 PathState st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
                 while (Bounce(st, rays)) {
                 }
-                AddSample(st.radiance, st.surfacesHit, pc.image.z + s, sum, sumSq, nonFinite);
+                AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
             }
         }
         filmSum[pixelIndex] = sum;

@@ -220,8 +220,8 @@ FilmSums WavefrontRenderer::RenderBatches(const RenderSettings& s, const CameraB
                   .sorted = sorted};
 
     auto runBatch = [&](int64_t done, int64_t count) {
-        pc.image.z = uint32_t(s.firstSample + done);  // the sample index of the RNG stream
-        pc.image.w = uint32_t(count);
+        pc.firstSample = uint32_t(s.firstSample + done);  // the sample index of the RNG stream
+        pc.sampleCount = uint32_t(count);
         const uint32_t total = uint32_t(pixels * uint64_t(count));
         // Slots this batch uses: no more than it has samples (the no-compaction variant
         // runs every kernel over all of them).

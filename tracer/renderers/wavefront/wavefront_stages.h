@@ -40,8 +40,8 @@ struct WavefrontRenderer::Stages {
 
     // Queue lengths, the slots to regenerate and the indirect arguments, on the GPU.
     void Setup(VkCommandBuffer cmd, uint32_t iteration) {
-        pc.mode.z =
-            (pc.mode.z & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
+        pc.samplerMode =
+            (pc.samplerMode & ~gpu::kWfQueueBit) | ((iteration & 1u) != 0u ? gpu::kWfQueueBit : 0u);
         pipes.setup->Dispatch(cmd, &pc, 1, 1);
         FullBarrier(cmd);  // timed with generate
     }

@@ -16,16 +16,16 @@ void main() {
     ClearWorkgroupCounters(local);
     WaitForWorkgroup(false);
     uvec2 pixel = gl_GlobalInvocationID.xy;
-    if (pixel.x < pc.image.x && pixel.y < pc.image.y) {
-        uint pixels = pc.image.x * pc.image.y;
-        uint pixelIndex = pixel.y * pc.image.x + pixel.x;
+    if (pixel.x < pc.width && pixel.y < pc.height) {
+        uint pixels = pc.width * pc.height;
+        uint pixelIndex = pixel.y * pc.width + pixel.x;
         vec4 sum = filmSum[pixelIndex];
         vec4 sumSq = filmSumSq[pixelIndex];
         uint nonFinite = 0u;
-        for (uint s = 0u; s < pc.image.w; ++s) {
+        for (uint s = 0u; s < pc.sampleCount; ++s) {
             vec4 r = sampleRadiance[s * pixels + pixelIndex];
             uint surfacesHit = min(floatBitsToUint(r.a), kPathLengthBins - 1u);
-            AddSample(r.rgb, surfacesHit, pc.image.z + s, sum, sumSq, nonFinite);
+            AddSample(r.rgb, surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
         }
         filmSum[pixelIndex] = sum;
         filmSumSq[pixelIndex] = sumSq;

@@ -13,7 +13,7 @@
 #include "wf_types.h"
 #include "lib/film_bindings.glsl"
 #include "lib/push_constants.glsl"
-// pc as in the megakernel; mode.z bit 8 (kWfQueueBit): the queue this iteration reads.
+// pc as in the megakernel; samplerMode bit 8 (kWfQueueBit): the queue this iteration reads.
 
 layout(std430, binding = kWfBindingOrigin) buffer PathOrigin { vec4 pathOrigin[]; };
 layout(std430, binding = kWfBindingDirection) buffer PathDirection { vec4 pathDirection[]; };
@@ -39,7 +39,7 @@ const bool kNoCompaction = kCompaction == kCompactionNone;
 layout(constant_id = kSpecMaterialSort) const uint kMaterialSort = kMaterialSortOff;
 
 uint PoolSize() { return control.queue.w; }
-uint CurrentQueue() { return (pc.mode.z & kWfQueueBit) != 0u ? 1u : 0u; }
+uint CurrentQueue() { return (pc.samplerMode & kWfQueueBit) != 0u ? 1u : 0u; }
 uint NextQueue() { return 1u - CurrentQueue(); }
 
 // The path slot that dispatch index i of extend or shade works on: without compaction slot
@@ -60,12 +60,12 @@ void CountRays(uint n) {
 
 // Sample id k of a batch: pixel k mod pixels, sample index (within the batch) k / pixels, so
 // the first wave covers the image once, in pixel order.
-uint PixelOfSample(uint k) { return k % (pc.image.x * pc.image.y); }
-uint SampleIndexOfSample(uint k) { return pc.image.z + k / (pc.image.x * pc.image.y); }
+uint PixelOfSample(uint k) { return k % (pc.width * pc.height); }
+uint SampleIndexOfSample(uint k) { return pc.firstSample + k / (pc.width * pc.height); }
 
 // The megakernel's random stream of (pixel, sample index, seed), resumed at `block`.
 uvec4 PathRng(uint k, uint block) {
-    return uvec4(PixelOfSample(k), SampleIndexOfSample(k), pc.params.x, block);
+    return uvec4(PixelOfSample(k), SampleIndexOfSample(k), pc.seed, block);
 }
 
 #endif

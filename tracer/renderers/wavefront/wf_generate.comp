@@ -23,7 +23,7 @@ layout(local_size_x = kWfGroupSize) in;
 // slots, and dead slots claim sample ids with one atomic per subgroup.
 void GeneratePath(uint slot, uint k) {
     uint pixel = PixelOfSample(k);
-    PathState st = StartPath(PathSampler(PathRng(k, 0u)), uvec2(pixel % pc.image.x, pixel / pc.image.x));
+    PathState st = StartPath(PathSampler(PathRng(k, 0u)), uvec2(pixel % pc.width, pixel / pc.width));
     StorePath(slot, st);
     pathInfo[slot] = uvec4(k, st.medium, 0u, 0u);
     sampleRadiance[k] = vec4(0.0);

@@ -49,7 +49,7 @@ APERTURE_CONST kWfBindingSorted =
     kWfBindingFirst + 13;  // uint[pool]: the current queue's slots, by bin
 APERTURE_CONST kWfBindingCount = kWfBindingFirst + 14;
 
-// GpuPushConstants::mode.z bit that names the queue (0 or 1) an iteration reads; the
+// GpuPushConstants::samplerMode bit that names the queue (0 or 1) an iteration reads; the
 // sampler's bits (shared/gpu_types.h) share the word.
 APERTURE_CONST kWfQueueBit = 1u << 8;
 
