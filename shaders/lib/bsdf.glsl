@@ -5,13 +5,8 @@
 #ifndef APERTURE_BSDF_GLSL
 #define APERTURE_BSDF_GLSL
 
+#include "lib/features.glsl"  // APERTURE_HAS_PHONG: kHasPhong, true unless the host says
 #include "lib/sampling.glsl"
-
-// The megakernel defines this as a specialization constant, false when no material of the
-// scene has a Phong lobe; elsewhere (test kernels) the lobe is always compiled in.
-#ifndef APERTURE_HAS_PHONG
-#define APERTURE_HAS_PHONG true
-#endif
 
 // Unpolarised Fresnel reflectance of a smooth dielectric; eta = n_transmitted / n_incident,
 // cosI in [0, 1]. Returns 1 under total internal reflection.

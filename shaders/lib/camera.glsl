@@ -1,8 +1,9 @@
 // The camera ray of a film position: pinhole, or a thin lens (DOF, kHasThinLens) sampled by
 // the concentric disk, with the camera at the sample's shutter time (lib/motion.glsl).
-// Include after lib/scene.glsl.
 #ifndef APERTURE_CAMERA_GLSL
 #define APERTURE_CAMERA_GLSL
+
+#include "lib/scene.glsl"  // the buffers, push constants and SceneShape it reads
 
 #include "lib/features.glsl"
 #include "lib/sampling.glsl"

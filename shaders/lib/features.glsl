@@ -1,6 +1,6 @@
 // The scene's features as specialization constants (tracer/kernels/kernel_features.h). Each
 // defaults to on, the generic kernel; off, the driver removes that material's or the lens's
-// code from the pipeline. Include before lib/bsdf.glsl (its Phong lobe follows kHasPhong).
+// code from the pipeline. lib/bsdf.glsl includes it (its Phong lobe follows kHasPhong).
 #ifndef APERTURE_FEATURES_GLSL
 #define APERTURE_FEATURES_GLSL
 

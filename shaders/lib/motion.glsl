@@ -7,10 +7,9 @@
 // when something moves between the two frames, so other renders run none of this code and
 // SceneShape / SceneEmitter / CameraAt fold to plain buffer and push-constant reads.
 //
-// Include before lib/intersect.glsl, lib/bvh.glsl and lib/emitters.glsl: it supplies their
-// SceneShape (APERTURE_SCENE_SHAPE) and SceneEmitter (APERTURE_SCENE_EMITTER). Requires
-// lib/placement.glsl (PlacedShape), the including shader's `emitters` buffer and `pc` push
-// constants.
+// It supplies SceneShape (APERTURE_SCENE_SHAPE) and SceneEmitter (APERTURE_SCENE_EMITTER) to
+// lib/intersect.glsl, lib/bvh.glsl and lib/emitters.glsl; lib/scene.glsl, which declares the
+// buffers and push constants it reads, includes it before anything that reads shapes.
 #ifndef APERTURE_MOTION_GLSL
 #define APERTURE_MOTION_GLSL
 

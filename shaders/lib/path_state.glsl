@@ -2,9 +2,10 @@
 // wavefront in structure-of-arrays buffers between its kernels
 // (tracer/renderers/wavefront/wf_path_state.glsl).
 // PathVertex (lib/path_vertex.glsl) advances it by one vertex.
-// Include after lib/scene.glsl.
 #ifndef APERTURE_PATH_STATE_GLSL
 #define APERTURE_PATH_STATE_GLSL
+
+#include "lib/scene.glsl"  // the buffers, push constants and SceneShape it reads
 
 #include "lib/camera.glsl"
 #include "lib/features.glsl"

@@ -3,11 +3,12 @@
 // light and BSDF sampling, against the previous vertex; homogeneous media inside dielectrics;
 // Russian roulette after 3 bounces. The megakernel calls PathVertex after each Trace of its
 // loop, the wavefront's shade kernel once per path and iteration on the hit extend found.
-// Include after lib/scene.glsl.
 #ifndef APERTURE_PATH_VERTEX_GLSL
 #define APERTURE_PATH_VERTEX_GLSL
 
-#include "lib/features.glsl"  // first: lib/bsdf.glsl follows its kHasPhong
+#include "lib/scene.glsl"  // the buffers, push constants and SceneShape it reads
+
+#include "lib/features.glsl"
 #include "lib/bsdf.glsl"
 #include "lib/emitters.glsl"
 #include "lib/light_sampling.glsl"  // [light-sampling] --light-sampling area|solid-angle

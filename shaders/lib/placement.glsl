@@ -8,8 +8,8 @@
 // gather: uniform halves the kernel's instructions there (bench/NOTES.md). On a GPU, uniform
 // and shared memory take other paths (constant cache, on-chip memory) than storage loads.
 //
-// Include before lib/motion.glsl. Requires the including shader's `shapes` and `materials`
-// storage buffers.
+// lib/scene.glsl includes it after declaring the `shapes` and `materials` storage buffers it
+// reads.
 #ifndef APERTURE_PLACEMENT_GLSL
 #define APERTURE_PLACEMENT_GLSL
 

@@ -1,12 +1,14 @@
 // The scene as the path-tracing kernels (the megakernel and the wavefront's generate, extend
 // and shade) read it: its storage buffers at the bindings of shared/gpu_types.h, the push
 // constants, where shape and material records are read from (lib/placement.glsl, --geometry)
-// and the shapes, emitters and camera at the sample's shutter time (lib/motion.glsl). Include
-// before the libraries that read shapes (intersect, bvh, emitters): motion.glsl supplies their
-// SceneShape and SceneEmitter.
+// and the shapes, emitters and camera at the sample's shutter time (lib/motion.glsl). The
+// libraries that read shapes (trace, camera, path_state, path_vertex) include it first, so
+// motion.glsl's SceneShape and SceneEmitter reach intersect, bvh and emitters; only the test
+// kernels, which declare their own shape buffers, use those three without it.
 #ifndef APERTURE_SCENE_GLSL
 #define APERTURE_SCENE_GLSL
 
+#include "shared/gpu_types.h"
 #include "shared/spec_constants.h"
 #include "lib/push_constants.glsl"
 

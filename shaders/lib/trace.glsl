@@ -10,9 +10,10 @@
 // shape, its material) are selects of the constants on CPU devices and buffer reads on GPUs
 // (RecordSelectsPay), never a constant array: indexed at run time, one would be copied into
 // every invocation's private memory.
-// Include after lib/scene.glsl.
 #ifndef APERTURE_TRACE_GLSL
 #define APERTURE_TRACE_GLSL
+
+#include "lib/scene.glsl"  // the buffers, push constants and SceneShape it reads
 
 #include "lib/bvh.glsl"
 #include "lib/intersect.glsl"

@@ -11,7 +11,7 @@ layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
 
 // Built twice: with APERTURE_MESHES (scenes with meshes) and without, so that scenes of cubes
 // and spheres carry no triangle code (on lavapipe its mere presence costs about 40%).
-#include "lib/scene.glsl"  // first: it supplies SceneShape and SceneEmitter to the others
+#include "lib/scene.glsl"
 #include "lib/features.glsl"
 #include "lib/film_bindings.glsl"
 #include "lib/camera.glsl"

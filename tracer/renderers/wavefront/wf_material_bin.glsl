@@ -1,8 +1,10 @@
 // The material-sort bin (kWfBin*, wf_types.h) of a path's next vertex, for extend (wf_sort.glsl
-// sorts by it). Include after lib/scene.glsl and lib/trace.glsl.
+// sorts by it).
 #ifndef APERTURE_WF_MATERIAL_BIN_GLSL
 #define APERTURE_WF_MATERIAL_BIN_GLSL
 
+#include "wf_common.glsl"  // kWfBin*
+#include "lib/scene.glsl"  // PlacedShape, PlacedMaterial
 #include "lib/medium.glsl"
 
 // The branch shade takes for a path at distance t of `shape` (kNoHit: a miss) with the

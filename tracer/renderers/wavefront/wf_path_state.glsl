@@ -9,10 +9,11 @@
 // 88 bytes, plus 4 (flag), 8 (two queues) and 4 (free list) of bookkeeping per slot. The
 // radiance so far lives in the sample's entry of sampleRadiance (a: surfaces hit at the end),
 // the random stream is rebuilt from the sample id and the block.
-// Include after wf_common.glsl, lib/scene.glsl and lib/path_state.glsl.
 #ifndef APERTURE_WF_PATH_STATE_GLSL
 #define APERTURE_WF_PATH_STATE_GLSL
 
+#include "wf_common.glsl"        // the slot buffers
+#include "lib/path_state.glsl"  // PathState
 #include "lib/trace.glsl"
 
 uint PackPathBits(uint rngBlock, uint bounce, bool prevSpecular) {
