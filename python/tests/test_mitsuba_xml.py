@@ -277,7 +277,7 @@ def test_parameters_default_to_the_converted_values(aperture_binary, tmp_path):
         r = subprocess.run([mitsuba, "-D", "file_format=pfm"] + defines + [xml, "-o", pfm],
                            capture_output=True, text=True, timeout=120)
         assert r.returncode == 0, r.stdout + r.stderr
-        assert read_pfm(pfm).shape[:2] == size
+        assert read_pfm(pfm).rgb.shape[:2] == size
         assert re.search(r"\b%d samples?\b|sample_count = %d|%d spp" % (spp, spp, spp), r.stdout + r.stderr), \
             (r.stdout + r.stderr)[-2000:]
 
@@ -303,7 +303,7 @@ def test_file_format_parameter_defaults_to_openexr(aperture_binary, tmp_path):
     r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", "-D", "resx=3", "-D", "resy=2",
                         "-D", "spp=1", xml, "-o", pfm], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert read_pfm(pfm).shape[:2] == (2, 3)
+    assert read_pfm(pfm).rgb.shape[:2] == (2, 3)
 
 
 def test_mitsuba_sphere_has_no_non_uniform_scale(tmp_path):
@@ -336,7 +336,7 @@ def test_mitsuba_sphere_has_no_non_uniform_scale(tmp_path):
     assert "non-uniform scaling" in r.stdout + r.stderr
     # The ellipsoid x in [-1, 1], y in [-0.5, 0.5] would cover pi * 0.5 / 2.4^2 = 27% of the
     # view; the sphere Mitsuba renders instead covers more than 40%.
-    covered = float((read_pfm(pfm)[..., 0] < 0.5).mean())
+    covered = float((read_pfm(pfm).rgb[..., 0] < 0.5).mean())
     assert covered > 0.4, covered
 
 
@@ -367,7 +367,7 @@ def test_branch_choice_meets_its_closed_form_only_with_rough_blended_lobes(apert
         r = subprocess.run([mitsuba, "-t", "2", "-D", "file_format=pfm", str(path), "-o", pfm],
                            capture_output=True, text=True, timeout=120)
         assert r.returncode == 0, r.stdout + r.stderr
-        return read_pfm(pfm).reshape(-1, 3).mean(axis=0)
+        return read_pfm(pfm).rgb.reshape(-1, 3).mean(axis=0)
 
     # 65536 samples: the standard error of the red mean is about 0.002.
     converted = mean(xml)

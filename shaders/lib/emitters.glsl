@@ -153,7 +153,7 @@ EmitterSample SampleMeshEmitter(GpuEmitter em, GpuShape s, vec3 u, float selecti
 #else
 float EmitterHitAreaPdf(GpuEmitter em, GpuShape s, vec3 pObj, uint triangle, vec3 ref) {
 #ifdef APERTURE_BAKED_ONE_EMITTER
-    // The hit emitter is the only one: constants fold its transforms (perf, bench/NOTES.md).
+    // The hit emitter is the only one: constants fold its transforms (perf, docs/notes/ceiling.md).
     if (!kMotionBlur) return EmitterAreaPdf(kBakedEmitter, kBakedEmitterShape, pObj, ref);
 #endif
     return EmitterAreaPdf(em, s, pObj, ref);

@@ -38,7 +38,7 @@ float ShutterTime(uvec4 rng) {
 
 // Shape i at the current shutter time (its frame-F record when it does not move). On lavapipe
 // both sides of these per-shape branches run (masked), so a trigonometry-free path for shapes
-// whose ROTAT stays put made every shape test dearer (bench/NOTES.md): there is one path.
+// whose ROTAT stays put made every shape test dearer (docs/notes/media-motion-blur.md): there is one path.
 #define APERTURE_SCENE_SHAPE
 GpuShape SceneShape(uint i) {
     if (!kMotionBlur) return PlacedShape(i);

@@ -124,7 +124,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
     } else {
         // The continuation is sampled first (from u alone), so that one offset origin serves
         // it and the shadow ray: both leave on wo's side (checked below), and lavapipe runs
-        // every OffsetOrigin call under a mask, taken or not (bench/NOTES.md).
+        // every OffsetOrigin call under a mask, taken or not (docs/notes/ceiling.md).
         vec3 wiNext;
         bool continues = SampleRemainder(mat, n, wo, u.xyz, wiNext) && dot(wiNext, ng) * dot(wo, ng) > 0.0;
         float pdfNext = continues ? PdfRemainder(mat, n, wo, wiNext) : 0.0;

@@ -5,7 +5,7 @@
 // in storage buffers: only the small per-shape and per-material records move.
 //
 // Why: llvmpipe loads a storage (or shared) value lane by lane, a uniform one with one vector
-// gather: uniform halves the kernel's instructions there (bench/NOTES.md). On a GPU, uniform
+// gather: uniform halves the kernel's instructions there (docs/notes/kernel-builds.md). On a GPU, uniform
 // and shared memory take other paths (constant cache, on-chip memory) than storage loads.
 //
 // lib/scene.glsl includes it after declaring the `shapes` and `materials` storage buffers it

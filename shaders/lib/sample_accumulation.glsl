@@ -9,7 +9,7 @@
 // per workgroup, after a barrier, since a global atomic per sample would contend. Otherwise
 // (CPU devices) each invocation adds to the buffer itself, with no barrier: lavapipe runs a
 // kernel that has one as coroutines, which cost the megakernel 10-15% there, while its
-// atomics per sample cost little (bench/NOTES.md, 2026-12-22; per-invocation arrays and
+// atomics per sample cost little (docs/notes/ceiling.md; per-invocation arrays and
 // subgroup sums, tried instead, cost as much as the barrier).
 #ifndef APERTURE_SAMPLE_ACCUMULATION_GLSL
 #define APERTURE_SAMPLE_ACCUMULATION_GLSL

@@ -2,7 +2,7 @@
 // extend and shade kernels. When the top-level BVH is a single leaf (small scenes, see
 // BuildGpuScene; specialization constant kSpecTopIsLeaf), a plain loop over the shapes: it
 // skips the node and the shape-index indirection, which cost the sample scene 13% of its
-// instructions on lavapipe (bench/NOTES.md).
+// instructions on lavapipe (docs/notes/kernel-builds.md).
 //
 // With APERTURE_BAKED, a small scene compiled in (tracer/kernels/baked_kernel.cpp):
 // BakedNearest and BakedOccluded test each shape in turn, written out with the shape as a

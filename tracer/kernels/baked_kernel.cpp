@@ -191,7 +191,7 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects) {
         scene.emitters.size() == 1 && scene.emitters[0].info.y == gpu::kShapeCube;
     // The hit shape's record and its material (lib/path_vertex.glsl) as selects of constants:
     // lavapipe turns a buffer read at a per-lane index into a gather of every field, which
-    // costs more than the selects where there are few records (bench/NOTES.md). Not constant
+    // costs more than the selects where there are few records (docs/notes/ceiling.md). Not constant
     // arrays: indexed at run time, those are copied into each invocation's private memory.
     if (recordSelects && scene.shapes.size() <= kMaxSelectedRecords) {
         out << "#define APERTURE_BAKED_SHAPE_RECORDS 1\n";

@@ -27,7 +27,7 @@ inline constexpr size_t kMaxSelectedRecords = 16;
 
 /// Whether the selects pay on this kind of device: on CPU devices (lavapipe) a per-lane buffer
 /// read is a gather of every field; on the H100 the loads ran 9.5% faster than the selects
-/// (bench/NOTES.md, 2026-12-22).
+/// (docs/notes/ceiling.md).
 bool RecordSelectsPay(VkPhysicalDeviceType device);
 
 /// Whether the scene can be baked; if not, `why` says what prevents it.

@@ -32,7 +32,7 @@ std::string PlacementMisfit(GeometryPlacement placement, size_t shapes, size_t m
 /// `--geometry auto` (the default): uniform buffers on CPU devices when the scene fits them,
 /// else storage. On lavapipe storage and shared loads run lane by lane while a uniform load is
 /// one gather: same images, 0.49-0.61x the instructions, 1.28x the samples/s of the baked
-/// kernel at 800x800 (bench/NOTES.md). GPUs keep storage until measured there.
+/// kernel at 800x800 (docs/notes/kernel-builds.md). GPUs keep storage until measured there.
 GeometryPlacement AutoPlacement(VkPhysicalDeviceType type, size_t shapes, size_t materials,
                                 const VkPhysicalDeviceLimits& limits);
 

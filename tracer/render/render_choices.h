@@ -54,7 +54,7 @@ KernelChoice ParseKernelChoice(const std::string& text);
 /// would idle until its longest path ends (H100, sample scene: +53% samples/s at depth 8, +74% at
 /// 16, a tie at 4, but -24% at depth 2, where every path has the same few vertices); off for CPU
 /// devices (lavapipe), which execute every branch under a mask and so pay the restart code in
-/// every iteration (bench/NOTES.md).
+/// every iteration (docs/notes/kernel-builds.md).
 enum class RegenerateChoice { Auto, On, Off };
 
 inline constexpr std::array<NamedChoice<RegenerateChoice>, 3> kRegenerateChoices = {{

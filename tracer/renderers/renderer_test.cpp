@@ -101,7 +101,9 @@ TEST(MakeRenderer, RendersWhatTheRendererRendersDirectly) {
             WavefrontRenderer tracer(ctx, data);
             EXPECT_EQ(report.kernel, "wavefront " + tracer.VariantFor(settings, camera).Name());
             ASSERT_FALSE(report.notes.empty());
-            EXPECT_EQ(report.notes[0].rfind("wavefront, subgroup compaction", 0), 0u)
+            // The device's default compaction (scan on GPUs, subgroup on CPU devices).
+            const std::string compaction = CompactionName(DefaultCompaction(ctx.Info().type));
+            EXPECT_EQ(report.notes[0].rfind("wavefront, " + compaction + " compaction", 0), 0u)
                 << report.notes[0];
         } else {
             MegakernelRenderer tracer(ctx, data);

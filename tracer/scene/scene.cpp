@@ -7,7 +7,7 @@ namespace aperture {
 
 glm::dvec2 SinCosDegrees(double deg) {
     // Quarter turns exactly: cos(radians(90.0)) is 6e-17, and such entries in an axis-aligned
-    // box's matrix are products no compiler may fold away (bench/NOTES.md, 2026-12-22).
+    // box's matrix are products no compiler may fold away (docs/notes/ceiling.md).
     const double turns = deg / 90.0;
     if (turns == std::floor(turns) && std::abs(turns) < 1e15) {
         static constexpr double kSin[4] = {0.0, 1.0, 0.0, -1.0};

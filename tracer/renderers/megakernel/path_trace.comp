@@ -22,7 +22,7 @@ layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
 
 // Path regeneration: on where idle SIMD lanes cost time (GPUs); off on lavapipe, which runs
 // every branch under a mask and so would pay the restart code in every iteration
-// (bench/NOTES.md). With it, main() starts a lane's next sample as soon as its path ends, so
+// (docs/notes/kernel-builds.md). With it, main() starts a lane's next sample as soon as its path ends, so
 // that a subgroup runs for about the mean of its lanes' path lengths instead of the longest
 // one's (Russian roulette makes these far apart); without, each sample's path runs to its
 // end before the next.
