@@ -6,7 +6,6 @@ add_library(aperture_app STATIC
   render_setup.cpp
   render_command.cpp
   render_session.cpp
-  stats_file.cpp
   convert_command.cpp
   view_options.cpp
   view_command.cpp

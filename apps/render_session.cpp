@@ -7,11 +7,11 @@
 
 #include "apps/render_setup.h"
 #include "apps/scene_input.h"
-#include "apps/stats_file.h"
 #include "tracer/io/output_paths.h"
 #include "tracer/io/png_io.h"
 #include "tracer/kernels/sampler_choice.h"
 #include "tracer/render/film.h"
+#include "tracer/render/stats_file.h"
 #include "tracer/renderers/multi_device/device_scheduler.h"
 #include "tracer/renderers/renderer_factory.h"
 #include "tracer/renderers/wavefront/bandwidth.h"

@@ -9,7 +9,8 @@ add_library(aperture_render STATIC
   batching.cpp
   batch_loop.cpp
   film.cpp
-  render_stats.cpp)
+  render_stats.cpp
+  stats_file.cpp)
 target_include_directories(aperture_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_render PUBLIC aperture_vk aperture_model aperture_scene aperture_io aperture_util)
 

@@ -1,4 +1,4 @@
-#include "apps/stats_file.h"
+#include "tracer/render/stats_file.h"
 
 #include <cstdio>
 #include <fstream>
