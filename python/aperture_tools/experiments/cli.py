@@ -185,9 +185,16 @@ def cmd_compare(args):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv[:1] == ["time-to-error"]:  # its own options (time_to_error.py)
+        from . import time_to_error
+        return time_to_error.main(argv[1:], prog="aperture experiment time-to-error")
     ap = argparse.ArgumentParser(prog="aperture experiment", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
+    sub.add_parser("time-to-error", add_help=False,
+                   help="the time each variant takes to reach a relMSE against a reference, the "
+                        "reference's own noise taken off (aperture experiment time-to-error --help)")
     p = sub.add_parser("run", help="run the jobs that are not finished, then write results and the report")
     p.add_argument("file")
     p.add_argument("--jobs", "-j", type=int, default=None,

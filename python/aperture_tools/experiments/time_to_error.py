@@ -180,8 +180,8 @@ def print_table(result, out=sys.stdout):
                                                    last["samples_per_second"], v["how"]), file=out)
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(prog="time_to_error", description=__doc__.split("\n\n")[0])
+def main(argv=None, prog="time_to_error"):
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     p.add_argument("scene")
     p.add_argument("--reference", required=True, help="reference EXR with a variance layer")
     p.add_argument("--reference-spp", type=int, default=0, help="render the reference at N spp if missing")

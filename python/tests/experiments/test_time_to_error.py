@@ -61,3 +61,14 @@ def test_bad_spp_list_is_a_usage_error(tmp_path):
     r = subprocess.run([sys.executable, "-m", "aperture_tools.experiments.time_to_error", "x.txt",
                         "--reference", "r.exr", "--spp", "16,4"], capture_output=True, text=True, env=env)
     assert r.returncode == 2 and "increasing" in r.stderr
+
+
+def test_the_experiment_runner_runs_it(aperture_binary):
+    """`aperture experiment time-to-error` is the same tool, through the binary."""
+    r = subprocess.run([aperture_binary, "experiment", "time-to-error", "--help"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "aperture experiment time-to-error" in r.stdout and "--reference" in r.stdout
+    listed = subprocess.run([aperture_binary, "experiment", "--help"], capture_output=True,
+                            text=True, timeout=60)
+    assert "time-to-error" in listed.stdout
