@@ -155,21 +155,40 @@ vec3 AnalyticHitPoint(GpuShape s, vec3 origin, vec3 dir, float t, out vec3 pObj,
     pObj = ToObjectPoint(s, origin) + t * ToObjectVector(s, dir);
     if (s.info.x == kShapeSphere) {
         pObj *= 0.5 / length(pObj);
-    } else {
-        vec3 a = abs(pObj);
-        if (s.worldLo.w != 0.0) {  // a world slab
-            // A world-slab t (IntersectShape) is off by a few ulps of the world position, a
-            // large part of a thin axis in object units: the face is the one the point is
-            // nearest to (or furthest beyond) in world units, each object axis scaled by its
-            // world extent (one non-zero entry per column). The other coordinates are then
-            // kept inside the face, so the normal (ObjectNormal, the largest coordinate's
-            // axis) is that face's.
-            vec3 extent = abs(s.toWorld[0].xyz) + abs(s.toWorld[1].xyz) + abs(s.toWorld[2].xyz);
-            a = (a - 0.5) * extent;
-            pObj = clamp(pObj, vec3(-0.49999997), vec3(0.49999997));
-        }
+    } else if (s.worldLo.w != 0.0) {  // a world slab
+        // A world-slab t (IntersectShape) is off by a few ulps of the world position, a
+        // large part of a thin axis in object units: the face is the one the point is
+        // nearest to (or furthest beyond) in world units, each object axis scaled by its
+        // world extent (one non-zero entry per column). The other coordinates are then
+        // kept inside the face, so the normal (ObjectNormal, the largest coordinate's
+        // axis) is that face's.
+        vec3 extent = abs(s.toWorld[0].xyz) + abs(s.toWorld[1].xyz) + abs(s.toWorld[2].xyz);
+        vec3 a = (abs(pObj) - 0.5) * extent;
+        pObj = clamp(pObj, vec3(-0.49999997), vec3(0.49999997));
         int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
         pObj[axis] = pObj[axis] >= 0.0 ? 0.5 : -0.5;
+    } else {
+        // The face the slab test crossed at t: the axis whose slab bound it (entering, the
+        // largest near distance; leaving from inside, the smallest far one), on the side the
+        // ray meets it from. This holds however thin the box: the largest object coordinate
+        // does not, since an axis scaled by 1e6 (a 1e-6 slab) carries the origin's float error
+        // into object space as a whole unit, and an underside hit then took the top face.
+        vec3 o = ToObjectPoint(s, origin);
+        vec3 d = ToObjectVector(s, dir);
+        vec3 inv = SlabReciprocal(d);
+        vec3 t0 = (vec3(-0.5) - o) * inv;
+        vec3 t1 = (vec3(0.5) - o) * inv;
+        vec3 tNear = min(t0, t1);
+        vec3 tFar = max(t0, t1);
+        float enter = max(max(tNear.x, tNear.y), tNear.z);
+        float exit = min(min(tFar.x, tFar.y), tFar.z);
+        bool entering = abs(t - enter) <= abs(t - exit);
+        int axis = entering ? (tNear.x >= tNear.y && tNear.x >= tNear.z ? 0 : (tNear.y >= tNear.z ? 1 : 2))
+                            : (tFar.x <= tFar.y && tFar.x <= tFar.z ? 0 : (tFar.y <= tFar.z ? 1 : 2));
+        float side = entering ? -sign(d[axis]) : sign(d[axis]);
+        if (side == 0.0) side = pObj[axis] >= 0.0 ? 1.0 : -1.0;
+        pObj = clamp(pObj, vec3(-0.49999997), vec3(0.49999997));
+        pObj[axis] = 0.5 * side;
     }
     vec4 h = vec4(abs(pObj), 1.0);
     pError = Gamma(9.0) * vec3(dot(abs(s.toWorld[0]), h), dot(abs(s.toWorld[1]), h),
