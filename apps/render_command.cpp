@@ -209,24 +209,8 @@ int RunRender(const RenderOptions& given) {
         for (const std::string& line : report.notes)
             Info(line);
 
-        const RunInfo run{.scene = o.scene,
-                          .frame = plan.frame,
-                          .width = width,
-                          .height = height,
-                          .seed = o.seed,
-                          .maxDepth = settings.maxDepth,
-                          .integrator = ChoiceName(kIntegratorChoices, o.integrator),
-                          .kernel = report.kernel,
-                          .geometry = GeometryPlacementName(report.geometry),
-                          .geometryRequested = GeometryRequested(o),
-                          .regeneratePaths = report.regeneratePaths,
-                          .sampler = SamplerName(o.sampler),
-                          .lightSampling = LightSamplingName(o.lightSampling),
-                          .device = deviceNames,
-                          .interrupted = gInterrupted.load(),
-                          .devices = report.devices,
-                          .schedule = report.schedule,
-                          .chunkSpp = report.chunkSpp};
+        const RunInfo run =
+            RunInfoFor(o, settings, report, plan.frame, deviceNames, gInterrupted.load());
         WriteOutputs(plan, film, ExrMetadataFor(run, film, stats),
                      o.sampler == gpu::kSamplerIndependent);
         if (!plan.stats.empty()) {

@@ -135,24 +135,8 @@ SessionResult RenderSession(const RenderOptions& given, const SessionProgress& p
     result.spp = film.spp;
     result.interrupted = stop && stop->load();
     result.deviceFault = stats.deviceFault;
-    const RunInfo run{.scene = o.scene,
-                      .frame = result.frame,
-                      .width = width,
-                      .height = height,
-                      .seed = o.seed,
-                      .maxDepth = settings.maxDepth,
-                      .integrator = ChoiceName(kIntegratorChoices, o.integrator),
-                      .kernel = report.kernel,
-                      .geometry = GeometryPlacementName(report.geometry),
-                      .geometryRequested = GeometryRequested(o),
-                      .regeneratePaths = report.regeneratePaths,
-                      .sampler = SamplerName(o.sampler),
-                      .lightSampling = LightSamplingName(o.lightSampling),
-                      .device = deviceNames,
-                      .interrupted = result.interrupted,
-                      .devices = report.devices,
-                      .schedule = report.schedule,
-                      .chunkSpp = report.chunkSpp};
+    const RunInfo run =
+        RunInfoFor(o, settings, report, result.frame, deviceNames, result.interrupted);
     result.image = FilmMean(film);
     // The variance layer only for the independent sampler, as the CLI's EXR (ExrMetadataFor).
     if (o.sampler == gpu::kSamplerIndependent)

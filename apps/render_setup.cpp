@@ -63,6 +63,29 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
     return settings;
 }
 
+RunInfo RunInfoFor(const RenderOptions& o, const RenderSettings& settings,
+                   const RenderReport& report, int frame, const std::string& device,
+                   bool interrupted) {
+    return {.scene = o.scene,
+            .frame = frame,
+            .width = settings.width,
+            .height = settings.height,
+            .seed = o.seed,
+            .maxDepth = settings.maxDepth,
+            .integrator = ChoiceName(kIntegratorChoices, o.integrator),
+            .kernel = report.kernel,
+            .geometry = GeometryPlacementName(report.geometry),
+            .geometryRequested = GeometryRequested(o),
+            .regeneratePaths = report.regeneratePaths,
+            .sampler = SamplerName(o.sampler),
+            .lightSampling = LightSamplingName(o.lightSampling),
+            .device = device,
+            .interrupted = interrupted,
+            .devices = report.devices,
+            .schedule = report.schedule,
+            .chunkSpp = report.chunkSpp};
+}
+
 std::string GeometryFallbackNotice(const RenderOptions& o, const vk::Context& ctx,
                                    const GpuSceneData& scene, const RenderSettings& settings) {
     if (!o.geometry)

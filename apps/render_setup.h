@@ -7,6 +7,7 @@
 
 #include "apps/options.h"
 #include "tracer/model/gpu_scene.h"
+#include "tracer/render/stats_file.h"
 #include "tracer/renderers/renderer_factory.h"
 #include "tracer/scene/scene.h"
 #include "tracer/vk/context.h"
@@ -35,6 +36,12 @@ MotionBlur MotionBlurFor(const RenderOptions& o);
 /// resolved for this device and scene where the integrator places geometry at all).
 RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
                                  const GpuSceneData& scene, int width, int height, int64_t spp);
+
+/// What a frame's render ran, for its EXR header and stats file: the options, the settings
+/// of the frame and the renderer's report.
+RunInfo RunInfoFor(const RenderOptions& o, const RenderSettings& settings,
+                   const RenderReport& report, int frame, const std::string& device,
+                   bool interrupted);
 
 /// The notice for an explicit --geometry the scene does not fit on this device (it then reads
 /// storage buffers, as MegakernelRenderer::VariantFor does); empty when it fits or was not asked
