@@ -1,7 +1,7 @@
 // Adding finished samples to the film sums (lib/film_bindings.glsl), for the megakernel and
-// the wavefront's accumulate kernel: the NaN test hook, the non-finite guard, and the run's
-// counters (rays, non-finite samples, the path-length histogram). Samples of a pixel are added
-// in sample-index order by both, so the sums do not depend on batch sizes, regeneration or the
+// the wavefront's accumulate kernel: the non-finite guard and the run's counters (rays,
+// non-finite samples, the path-length histogram). Samples of a pixel are added in
+// sample-index order by both, so the sums do not depend on batch sizes, regeneration or the
 // order paths finish in. Declare the kernel's local size before including this file
 // (gl_WorkGroupSize is (1, 1, 1) until then).
 //
@@ -55,12 +55,8 @@ void CountInvocation(uint rays, uint nonFinite) {
     }
 }
 
-// Radiance l of sample `sampleIndex`, whose path reached `surfacesHit` vertices.
-void AddSample(vec3 l, uint surfacesHit, uint sampleIndex, inout vec4 sum, inout vec4 sumSq,
-               inout uint nonFinite) {
-    if (pc.testNanEvery != 0u && sampleIndex % pc.testNanEvery == 0u) {
-        l.y = uintBitsToFloat(0x7fc00000u);  // tests prove the NaN guard below counts
-    }
+// Radiance l of a sample whose path reached `surfacesHit` vertices.
+void AddSample(vec3 l, uint surfacesHit, inout vec4 sum, inout vec4 sumSq, inout uint nonFinite) {
     if (kWorkgroupCounters) {
         atomicAdd(sPathLength[surfacesHit], 1u);
     } else {

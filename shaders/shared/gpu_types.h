@@ -209,7 +209,7 @@ struct GpuPushConstants {
     float focusDistance;
     float unused0, unused1, unused2;  // keep the next four on a 16-byte boundary, as std430 does
     uint integrator;                  // kIntegrator*
-    uint testNanEvery;                // tests only: every n-th sample index is made NaN (0 = never)
+    uint unused3;
     // bits 0-3 kSampler*, 4-7 kLightSampling* (a record: the kernels read the specialization
     // constants), 8: the wavefront's current queue (kWfQueueBit of
     // tracer/renderers/wavefront/wf_types.h), 16-31 stratified strata along x

@@ -1,5 +1,6 @@
 #include "tracer/kernels/baked_kernel.h"
 
+#include <bit>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -24,8 +25,11 @@ namespace aperture {
 namespace {
 
 // Shortest text that reads back as the same float (std::to_chars), always with a '.' or an
-// exponent so GLSL takes it as a float.
+// exponent so GLSL takes it as a float. GLSL has no literal for an infinity or a NaN (an
+// EMITTANCE past the float range is one), so those are written as their bits.
 std::string FloatLiteral(float v) {
+    if (!std::isfinite(v))
+        return "uintBitsToFloat(" + std::to_string(std::bit_cast<uint32_t>(v)) + "u)";
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
     std::string s(buf, end);

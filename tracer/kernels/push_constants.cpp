@@ -17,7 +17,6 @@ gpu::GpuPushConstants RenderPushConstants(const CameraBasis& camera, const Rende
     pc.emitterCount = emitterCount;
     const glm::uvec2 sampler = SamplerModeFor(s);  // --sampler, --light-sampling
     pc.integrator = s.integrator;
-    pc.testNanEvery = s.injectNanEvery;
     pc.samplerMode = sampler.x;
     pc.strataSamples = sampler.y;
     return pc;

@@ -31,7 +31,6 @@ struct RenderSettings {
     uint32_t maxDepth = 8;                       // scattering events per path
     uint32_t integrator = gpu::kIntegratorPath;  // gpu::kIntegrator*
     double targetBatchSeconds = 0.2;             // each submit stays well under a second
-    uint32_t injectNanEvery = 0;                 // tests only: make every n-th sample index NaN
     // Wavefront integrator only (tracer/renderers/wavefront/: wavefront_renderer.h, wf_types.h):
     // gpu::kCompaction* (wavefront_choices.h); unset: DefaultCompaction of the device.
     std::optional<uint32_t> compaction;

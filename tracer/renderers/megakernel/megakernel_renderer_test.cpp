@@ -16,6 +16,7 @@
 #include "tracer/render/film.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/nan_scene.h"
 #include "tracer/testing/render_test_util.h"
 #include "tracer/testing/test_scenes.h"
 
@@ -208,30 +209,41 @@ TEST(MegakernelRenderer, SameSeedIsBitwiseIdenticalWhateverTheBatches) {
     EXPECT_NE(std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * 16), 0);
 }
 
-TEST(MegakernelRenderer, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
-    // Every 4th sample index is made NaN inside the shader, after the path is traced.
-    const std::string text =
-        Furnace(MaterialBlock(1, "0.5 0.5 0.5", 0, 0, 0, 0), "sphere", "20 20 20");
-    const Scene scene = ParseSceneText(text, "test.txt", ".");
-    MegakernelRenderer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
-    RenderSettings s{.width = 8,
-                     .height = 8,
-                     .spp = 16,
-                     .seed = 1,
-                     .maxDepth = 1,
-                     .targetBatchSeconds = 1e-9,
-                     .injectNanEvery = 4};
+class NanGuardPerKernel : public ::testing::TestWithParam<KernelChoice> {};
+
+TEST_P(NanGuardPerKernel, NonFiniteSamplesAreCountedAndKeptOutOfTheFilm) {
+    // The left wall's emission is NaN (nan_scene.h): every sample of the left half is NaN,
+    // every sample of the right half 0.5.
+    const Scene scene = testing::SplitWallsScene(8);
+    MegakernelRenderer tracer(vk::DefaultContext(), testing::NanLeftWall(scene));
+    const RenderSettings s{.width = 8,
+                           .height = 8,
+                           .spp = 16,
+                           .seed = 1,
+                           .maxDepth = 1,
+                           .targetBatchSeconds = 1e-9,  // several batches
+                           .kernel = GetParam()};
     const RenderResult r = RenderAndReadBack(tracer, scene, s);
-    EXPECT_EQ(r.stats.nonFiniteSamples, 8u * 8u * 4u);  // indices 0, 4, 8, 12 of each pixel
-    for (size_t i = 0; i < r.film.sum.size(); ++i) {
-        EXPECT_EQ(r.film.sum[i].a, 12.0f);  // finite samples only
-        for (int c = 0; c < 3; ++c)
-            ASSERT_TRUE(std::isfinite(r.film.sum[i][c]));
+    EXPECT_EQ(tracer.VariantFor(s, ComputeCameraBasis(scene.camera, 0, 8, 8)).kind, GetParam());
+    EXPECT_EQ(r.stats.nonFiniteSamples, 4u * 8u * 16u);
+    EXPECT_GT(r.stats.batches, 1);
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 8; ++x) {
+            const glm::vec4 sum = r.film.sum[y * 8 + x], sumSq = r.film.sumSq[y * 8 + x];
+            const bool left = x < 4;
+            ASSERT_EQ(sum, left ? glm::vec4(0.0f) : glm::vec4(8.0f, 8.0f, 8.0f, 16.0f))
+                << "pixel " << x << ", " << y;  // finite samples only: 16 x 0.5 on the right
+            ASSERT_EQ(glm::vec3(sumSq), glm::vec3(left ? 0.0f : 4.0f));
+        }
     }
-    double mean, se;
-    ImageMean(r.film, &mean, &se);
-    EXPECT_NEAR(mean, 0.5, 4.0 * se + 1e-4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, NanGuardPerKernel,
+                         ::testing::Values(KernelChoice::Generic, KernelChoice::Specialized,
+                                           KernelChoice::Baked),
+                         [](const auto& info) {
+                             return std::string(KernelChoiceName(info.param));
+                         });
 
 TEST(MegakernelRenderer, TimeLimitEndsTheRenderWithEveryPixelAtTheFilmsCount) {
     // 2^30 spp would take days: the limit ends the render (BatchWithinTimeLimit, batching.h),

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -28,10 +30,13 @@ struct Result : testing::RenderResult {
     KernelVariant variant;
 };
 
+// `edit` changes the GPU scene before the render (a test's NaN, for one).
 Result RenderWith(const Scene& scene, RegenerateChoice regenerate, KernelChoice kernel,
-                  uint32_t integrator = gpu::kIntegratorPath, uint32_t injectNanEvery = 0,
-                  MotionBlur motion = MotionBlur::Off) {
-    const GpuSceneData data = BuildGpuScene(scene, 0, motion);
+                  uint32_t integrator = gpu::kIntegratorPath, MotionBlur motion = MotionBlur::Off,
+                  const std::function<void(GpuSceneData&)>& edit = {}) {
+    GpuSceneData data = BuildGpuScene(scene, 0, motion);
+    if (edit)
+        edit(data);
     MegakernelRenderer tracer(vk::DefaultContext(), data);
     // A tiny batch target makes the batches 1, 2, 4, ... spp: regeneration spans several
     // samples per lane only within a batch, so both the first and the later batches are covered.
@@ -42,7 +47,6 @@ Result RenderWith(const Scene& scene, RegenerateChoice regenerate, KernelChoice 
                            .maxDepth = 12,
                            .integrator = integrator,
                            .targetBatchSeconds = 1e9,
-                           .injectNanEvery = injectNanEvery,
                            .kernel = kernel,
                            .regenerate = regenerate};
     const KernelVariant variant = tracer.VariantFor(s, ComputeCameraBasis(scene.camera, 0, 16, 16));
@@ -146,11 +150,26 @@ TEST(PathRegeneration, DirectIntegratorGivesTheSameBitsOnAndOff) {
 }
 
 TEST(PathRegeneration, NanGuardCountsTheSameSamples) {
+    // The Phong sphere's albedo is NaN: every path that meets it, seen or after bounces, ends
+    // as a NaN sample, among finite paths of every length.
+    const auto poisonPhong = [](GpuSceneData& data) {
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        for (gpu::GpuMaterial& m : data.materials) {
+            if (m.phong.a == 30.0f)
+                m.diffuse = glm::vec4(nan, nan, nan, m.diffuse.a);
+        }
+    };
     const Result on = RenderWith(EveryMaterial(), RegenerateChoice::On, KernelChoice::Specialized,
-                                 gpu::kIntegratorPath, 3);
+                                 gpu::kIntegratorPath, MotionBlur::Off, poisonPhong);
     const Result off = RenderWith(EveryMaterial(), RegenerateChoice::Off, KernelChoice::Specialized,
-                                  gpu::kIntegratorPath, 3);
-    EXPECT_EQ(on.stats.nonFiniteSamples, 16u * 16u * 4u);  // sample indices 0, 3, 6, 9 of 11
+                                  gpu::kIntegratorPath, MotionBlur::Off, poisonPhong);
+    // Each NaN sample is counted once and kept out of its pixel's count of finite samples.
+    uint64_t missing = 0;
+    for (const glm::vec4& p : on.film.sum)
+        missing += uint64_t(11.0f - p.a);
+    EXPECT_GT(on.stats.nonFiniteSamples, 0u);
+    EXPECT_LT(on.stats.nonFiniteSamples, 16u * 16u * 11u / 2u);
+    EXPECT_EQ(on.stats.nonFiniteSamples, missing);
     ExpectSame(on, off);
 }
 
@@ -166,9 +185,9 @@ TEST(PathRegeneration, MotionBlurDrawsEachSamplesOwnTime) {
             "frame 1\nTRANS 0 4 0\nROTAT 0 0 0\nSCALE 2 0.2 2\n",
         "moving.txt", ".");
     ExpectSame(RenderWith(scene, RegenerateChoice::On, KernelChoice::Specialized,
-                          gpu::kIntegratorPath, 0, MotionBlur::On),
+                          gpu::kIntegratorPath, MotionBlur::On),
                RenderWith(scene, RegenerateChoice::Off, KernelChoice::Specialized,
-                          gpu::kIntegratorPath, 0, MotionBlur::On));
+                          gpu::kIntegratorPath, MotionBlur::On));
 }
 
 }  // namespace

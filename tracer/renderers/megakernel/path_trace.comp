@@ -56,7 +56,7 @@ void main() {
             if (pc.sampleCount > 0u) st = StartPath(PathSampler(first), pixel);
             while (s < pc.sampleCount) {
                 if (Bounce(st, rays)) continue;
-                AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
+                AddSample(st.radiance, st.surfacesHit, sum, sumSq, nonFinite);
                 if (++s < pc.sampleCount) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
             }
         } else {
@@ -64,7 +64,7 @@ void main() {
                 PathState st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
                 while (Bounce(st, rays)) {
                 }
-                AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
+                AddSample(st.radiance, st.surfacesHit, sum, sumSq, nonFinite);
             }
         }
         filmSum[pixelIndex] = sum;

@@ -15,6 +15,7 @@
 #include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/nan_scene.h"
 #include "tracer/testing/test_scenes.h"
 #include "validation/image_compare.h"
 
@@ -187,15 +188,24 @@ TEST(MultiDevice, GpuSecondsAreTheDevicesTimestampsSummed) {
     }
 }
 
-TEST(MultiDevice, EverySampleIndexOnceEvenWithTinyChunks) {
-    // The NaN hook marks sample indices divisible by 7: of [0, 100) that is 15 per pixel.
-    RenderSettings s = Settings(100, 3);
-    s.injectNanEvery = 7;
-    const MultiDeviceResult m = RenderPair(s);
+TEST(MultiDevice, NonFiniteSamplesAreCountedOnceAcrossDevicesEvenWithTinyChunks) {
+    // The left wall's emission is NaN (nan_scene.h): every sample of the left half is NaN, so
+    // the merged count is exact only if each sample index ran once, on one device.
+    const Scene scene = testing::SplitWallsScene(kRes);
+    const GpuSceneData gpu = testing::NanLeftWall(scene);
+    DeviceScheduler pair({F().contexts[0].get(), F().contexts[1].get()}, gpu,
+                         [](vk::Context& ctx, const GpuSceneData& s) {
+                             return std::make_unique<MegakernelRenderer>(ctx, s);
+                         });
+    const MultiDeviceResult m = pair.Schedule(
+        Settings(100, 3), {}, ComputeCameraBasis(scene.camera, 0, kRes, kRes), {}, nullptr);
     EXPECT_EQ(m.film.spp, 100);
-    EXPECT_EQ(m.stats.nonFiniteSamples, uint64_t(kRes * kRes * 15));
-    for (const glm::vec4& p : m.film.sum)
-        ASSERT_EQ(p.a, 85.0f);
+    EXPECT_GT(m.devices[0].chunks + m.devices[1].chunks, 2);
+    EXPECT_EQ(m.stats.nonFiniteSamples, uint64_t(kRes / 2 * kRes * 100));
+    for (int i = 0; i < kRes * kRes; ++i) {
+        ASSERT_EQ(m.film.sum[i], i % kRes < kRes / 2 ? glm::vec4(0.0f) : glm::vec4(50, 50, 50, 100))
+            << "pixel " << i;
+    }
 }
 
 TEST(MultiDevice, ImageIsStatisticallyEqualToAnIndependentOneDeviceRender) {

@@ -21,6 +21,7 @@
 #include "tracer/renderers/wavefront/wf_types.h"
 #include "tracer/scene/parser.h"
 #include "tracer/testing/mesh_test_util.h"
+#include "tracer/testing/nan_scene.h"
 #include "tracer/testing/render_test_util.h"
 #include "tracer/testing/test_scenes.h"
 #include "validation/image_compare.h"
@@ -268,13 +269,18 @@ TEST(Wavefront, ChunksOfSampleIndicesAddUpToTheWholeRender) {
 }
 
 TEST(Wavefront, CountsNonFiniteSamplesLikeTheMegakernel) {
-    const Scene scene = SampleScene();
-    RenderSettings s = Settings(8, 12, 4, gpu::kCompactionScan);
-    s.injectNanEvery = 4;  // sample indices 0, 4, 8 of every pixel
-    const RenderResult r = RenderWavefront(scene, s);
-    EXPECT_EQ(r.stats.nonFiniteSamples, 8u * 8u * 3u);
-    for (const glm::vec4& v : r.film.sum)
-        ASSERT_EQ(v.a, 9.0f);
+    // The left wall's emission is NaN (nan_scene.h): every sample of the left half is NaN.
+    const Scene scene = testing::SplitWallsScene(8);
+    for (const uint32_t compaction : {gpu::kCompactionScan, gpu::kCompactionAtomic}) {
+        WavefrontRenderer tracer(vk::DefaultContext(), testing::NanLeftWall(scene));
+        // 8x8 at 12 spp through 64 path slots: the samples reach the film in many iterations.
+        const RenderResult r = RenderAndReadBack(tracer, scene, Settings(8, 12, 4, compaction, 64));
+        EXPECT_EQ(r.stats.nonFiniteSamples, 4u * 8u * 12u) << "compaction " << compaction;
+        for (int i = 0; i < 64; ++i) {
+            ASSERT_EQ(r.film.sum[i], i % 8 < 4 ? glm::vec4(0.0f) : glm::vec4(6, 6, 6, 12))
+                << "pixel " << i << ", compaction " << compaction;
+        }
+    }
 }
 
 TEST(Wavefront, DirectIntegratorMatchesTheMegakernel) {

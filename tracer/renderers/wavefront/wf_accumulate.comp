@@ -25,7 +25,7 @@ void main() {
         for (uint s = 0u; s < pc.sampleCount; ++s) {
             vec4 r = sampleRadiance[s * pixels + pixelIndex];
             uint surfacesHit = min(floatBitsToUint(r.a), kPathLengthBins - 1u);
-            AddSample(r.rgb, surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
+            AddSample(r.rgb, surfacesHit, sum, sumSq, nonFinite);
         }
         filmSum[pixelIndex] = sum;
         filmSumSq[pixelIndex] = sumSq;
