@@ -1,6 +1,5 @@
 #include "tracer/kernels/baked_kernel.h"
 
-#include <bit>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -25,11 +24,14 @@ namespace aperture {
 namespace {
 
 // Shortest text that reads back as the same float (std::to_chars), always with a '.' or an
-// exponent so GLSL takes it as a float. GLSL has no literal for an infinity or a NaN (an
-// EMITTANCE past the float range is one), so those are written as their bits.
+// exponent so GLSL takes it as a float. GLSL has no literal for an infinity or a NaN (RGB x
+// EMITTANCE past the float range makes one), so those are written as divisions the compiler
+// folds: bit casts are not constant expressions to glslang, and the emitters are constants.
 std::string FloatLiteral(float v) {
-    if (!std::isfinite(v))
-        return "uintBitsToFloat(" + std::to_string(std::bit_cast<uint32_t>(v)) + "u)";
+    if (std::isnan(v))
+        return "(0.0 / 0.0)";
+    if (std::isinf(v))
+        return v > 0.0f ? "(1.0 / 0.0)" : "(-1.0 / 0.0)";
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
     std::string s(buf, end);

@@ -82,5 +82,29 @@ TEST(BakedKernel, AskingToBakeAMeshSceneIsAnError) {
     EXPECT_EQ(tracer.VariantFor(s, camera).kind, KernelChoice::Specialized);
 }
 
+// GLSL has no literal for an infinity or a NaN: a light whose RGB x EMITTANCE overflows the float
+// range (the emitter table holds an infinite luminance) still bakes, and the baked kernel counts
+// the same non-finite samples as the data-driven one.
+TEST(BakedKernel, BakesAnEmissionPastTheFloatRange) {
+    const Scene scene =
+        ParseSceneText(testing::MaterialBlock(0, "0.5 0.5 0.5", 0, 0, 0, 0) +
+                           testing::MaterialBlock(1, "4 4 4", 0, 0, 0, 3e38f) +
+                           testing::CameraBlock(8, 40.0f, "0 0 3", "0 0 -1") +
+                           testing::ObjectBlock(0, "cube", 0, "0 -1 0", "0 0 0", "6 0.2 6") +
+                           testing::ObjectBlock(1, "sphere", 1, "0 1 -1", "0 0 0", "1 1 1"),
+                       "overflowing_light.txt", ".");
+    const GpuSceneData data = BuildGpuScene(scene, 0);
+    ASSERT_TRUE(std::isinf(data.emitters.at(0).selectCdf.y));  // the luminance: a constant
+    MegakernelRenderer tracer(vk::DefaultContext(), data);
+    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, 8, 8);
+    RenderSettings s{.width = 8, .height = 8, .spp = 4, .seed = 2, .kernel = KernelChoice::Baked};
+    RenderStats baked, generic;
+    tracer.Render(s, camera, {}, nullptr, &baked);
+    s.kernel = KernelChoice::Generic;
+    tracer.Render(s, camera, {}, nullptr, &generic);
+    EXPECT_GT(baked.nonFiniteSamples, 0u);
+    EXPECT_EQ(baked.nonFiniteSamples, generic.nonFiniteSamples);
+}
+
 }  // namespace
 }  // namespace aperture
