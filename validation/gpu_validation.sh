@@ -7,11 +7,14 @@
 #   validation/gpu_validation.sh --local [BUILD]     here: the same run on BUILD's binaries and
 #                                                    the default Vulkan device (lavapipe)
 #   options of a run: --filter GTEST_FILTER (one filter for every binary), --only a,b (binaries;
-#   mitsuba_scene_table names the last stage), --table-spp N (Aperture's spp there, 1024)
+#   mitsuba_scene_table and gpu_reference_check name the last stages), --table-spp N
+#   (Aperture's spp in mitsuba_scene_table, 1024)
 #
 # After the suites, mitsuba_scene_table.sh renders every stored Mitsuba reference's scene and
 # prints one line per scene (per-pixel Welch pass fraction, image-mean z, PASS/FAIL) and the
-# pass count: the table of docs/validation.md, on this device.
+# pass count: the table of docs/validation.md, on this device. Then gpu_reference_check
+# (gpu_references.sh check) renders each scene of validation/references/gpu/manifest.txt at
+# 1/16 of its GPU reference's spp and compares the two: a test that resolves ~0.1%.
 #
 # The tests find scenes and references through the source folder compiled into them, and
 # stored_references_tests / validation_unit_tests run the aperture / aperture-compare binaries
@@ -31,7 +34,7 @@ suites=(
   "validation/references/stored_references_tests|the stored Mitsuba references of manifest.txt"
   "tracer/renderers/megakernel/megakernel_tests|Medium.* (the pr13 SSS scene's Mitsuba reference)|Medium.*"
 )
-helpers=(aperture validation/aperture-compare)
+helpers=(aperture validation/aperture-compare validation/references/aperture-gpu-reference)
 
 mode=gpu build=build filter="" only="" table_spp=1024
 while (($#)); do
@@ -162,9 +165,30 @@ if [[ -z $only || ",$only," == *",mitsuba_scene_table,"* ]]; then
     table=$(cat "$logs/table.txt")
   fi
 fi
+# Each GPU reference (validation/references/gpu/) against a fresh render on this device.
+check=""
+if [[ -z $only || ",$only," == *",gpu_reference_check,"* ]]; then
+  what="a fresh render at 1/16 of each GPU reference's spp against it (table below)"
+  if [[ $mode == gpu ]]; then apexe=$here/.gpu/bin/aperture toolexe=$here/.gpu/bin/aperture-gpu-reference
+  else apexe=$build/aperture toolexe=$build/validation/references/aperture-gpu-reference; fi
+  if [[ ! -s $(dirname "$0")/references/gpu/manifest.txt || ! -x $apexe || ! -x $toolexe ]]; then
+    echo "gpu_reference_check | MISSING | 0/0 | 0 | $what" >> "$summary"; failed_any=1
+  else
+    start=$(date +%s)
+    local_args=(); [[ $mode == local ]] && local_args=(--local "$build")
+    OUT=$out bash "$(dirname "$0")/gpu_references.sh" check "${local_args[@]}" > "$logs/check.txt" 2>&1
+    rc=$?
+    seconds=$(( $(date +%s) - start ))
+    count=$(sed -nE 's/^# ([0-9]+) of ([0-9]+) scenes pass.*/\1\/\2/p' "$logs/check.txt")
+    result=PASS; [[ $rc -eq 0 && -n $count ]] || { result=FAIL; failed_any=1; }
+    echo "gpu_reference_check | $result | ${count:-0/0} | $seconds | $what" >> "$summary"
+    check=$(cat "$logs/check.txt")
+  fi
+fi
 {
   echo "# finished $(date -u '+%Y-%m-%d %H:%M:%S UTC'): $([[ $failed_any -eq 0 ]] && echo "every suite passed" || echo "FAILURES below")"
   [[ -n $table ]] && printf '\n## mitsuba_scene_table: one line per scene\n%s\n' "$table"
+  [[ -n $check ]] && printf '\n## gpu_reference_check: one line per scene\n%s\n' "$check"
   [[ -n $failures ]] && printf '\n%s' "$failures"
 } >> "$summary"
 cat "$summary"

@@ -16,3 +16,8 @@ if(TARGET stored_references_tests)
   set_property(SOURCE stored_references_test.cpp APPEND PROPERTY OBJECT_DEPENDS
                ${CMAKE_CURRENT_SOURCE_DIR}/manifest.txt)
 endif()
+
+# The GPU references (gpu/, made by validation/gpu_references.sh on an NVIDIA GPU): the tool
+# that stacks their super-sampled replicas and compares fresh renders with them.
+add_executable(aperture-gpu-reference gpu_reference_tool.cpp)
+target_link_libraries(aperture-gpu-reference PRIVATE aperture_validation)
