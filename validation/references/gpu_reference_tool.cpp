@@ -129,10 +129,10 @@ int Stack(int k, const std::string& out, const ExrMetadata& extra,
     meta.insert(meta.end(), extra.begin(), extra.end());
     const ImageRGB varImage = ToImage(var, w, h);
     WriteExr(out, ToImage(mean, w, h), &varImage, meta);
-    std::printf("%s: %dx%d, %d replicas x %.0f spp x %d^2 sub-pixels = %.0f spp per pixel; "
-                "replica spread / own variance = %.4f\n",
-                out.c_str(), w, h, int(r), sppEach, k, totalSpp,
-                ownSum > 0.0 ? spreadSum / ownSum : 0.0);
+    std::printf(
+        "%s: %dx%d, %d replicas x %.0f spp x %d^2 sub-pixels = %.0f spp per pixel; "
+        "replica spread / own variance = %.4f\n",
+        out.c_str(), w, h, int(r), sppEach, k, totalSpp, ownSum > 0.0 ? spreadSum / ownSum : 0.0);
     return 0;
 }
 
