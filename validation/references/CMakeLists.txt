@@ -18,6 +18,16 @@ if(TARGET stored_references_tests)
 endif()
 
 # The GPU references (gpu/, made by validation/gpu_references.sh on an NVIDIA GPU): the tool
-# that stacks their super-sampled replicas and compares fresh renders with them.
+# that stacks their super-sampled replicas and compares fresh renders with them, and the CTest
+# that checks each against the Mitsuba reference of its scene (two files per scene, no
+# rendering, seconds).
 add_executable(aperture-gpu-reference gpu_reference_tool.cpp)
 target_link_libraries(aperture-gpu-reference PRIVATE aperture_validation)
+aperture_add_test(gpu_references_tests
+  SOURCES gpu_references_test.cpp
+  LIBS aperture_validation)
+if(TARGET gpu_references_tests)
+  # The cases are gpu/manifest.txt's lines, read when CTest lists them: an edit relinks.
+  set_property(SOURCE gpu_references_test.cpp APPEND PROPERTY OBJECT_DEPENDS
+               ${CMAKE_CURRENT_SOURCE_DIR}/gpu/manifest.txt)
+endif()
