@@ -26,14 +26,14 @@
 # then the same render scaled by 0.998, 1.002 and 1.005, and prints the relative image-mean
 # difference the test resolves (4 sigma). Exit status of check: 0 when every scene passes.
 set -uo pipefail
-cd "$(dirname "$0")/.."
+root=$(cd "$(dirname "$0")/.." && pwd) || exit 2
 
 mode="" build="" max_spp=1048576 replicas=8 budget=240 divisor=16 only=""
 while (($#)); do
   case $1 in
-    --pack) mode=pack; [[ ${2:-} && $2 != --* ]] && { build=$2; shift; } ;;
+    --pack) mode=pack; [[ ${2:-} && $2 != --* ]] && { build=$(cd "$2" && pwd) || exit 2; shift; } ;;
     make|check) mode=$1 ;;
-    --local) build=$2; shift ;;
+    --local) build=$(cd "$2" && pwd) || exit 2; shift ;;
     --spp) max_spp=$2; shift ;;
     --replicas) replicas=$2; shift ;;
     --budget) budget=$2; shift ;;
@@ -45,7 +45,10 @@ while (($#)); do
   shift
 done
 [[ -n $mode ]] || { echo "gpu_references.sh: say --pack, make or check (--help)" >&2; exit 2; }
+# Scenes, references and .gpu are found from the repository root (BUILD was resolved above).
+cd "$root" || exit 2
 if [[ $mode == pack ]]; then
+  # .gpu lands in the repository root, where the run's carry names it.
   exec bash validation/gpu_validation.sh --pack "${build:-build}"
 fi
 
@@ -150,7 +153,7 @@ summary=$out/gpu_reference_check.txt
   echo "# name | per-pixel pass | image-mean z (R, G, B) | relative mean difference resolved (4 sigma, worst channel) | result | the render scaled by 0.998, 1.002, 1.005"
 } > "$summary"
 passed=0 total=0
-while IFS='|' read -r name scene res depth spp reps each _; do
+while IFS='|' read -r name scene res depth spp _replicas each _; do
   name=$(echo $name) scene=$(echo $scene) res=$(echo $res) depth=$(echo $depth) spp=$(echo $spp)
   [[ -z $name || $name == \#* ]] && continue
   wanted "$name" || continue
