@@ -62,7 +62,7 @@ TEST(RenderOptions, SamplerAndLightSamplingFlags) {
     EXPECT_EQ(UsageMessage({"s.txt", "--sampler", "halton"}),
               "--sampler expects independent, stratified or sobol, got 'halton'");
     EXPECT_EQ(UsageMessage({"s.txt", "--light-sampling", "cone"}),
-              "--light-sampling expects area or solid-angle, got 'cone'");
+              "--light-sampling expects area, solid-angle or mixed, got 'cone'");
     EXPECT_EQ(UsageMessage({"s.txt", "--sampler"}), "--sampler needs a value (NAME)");
     // The wavefront shares the megakernel's path step, samplers included
     // (render_option_checks_test.cpp holds the table of which integrator takes which flag).

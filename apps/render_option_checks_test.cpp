@@ -172,7 +172,7 @@ TEST(RenderOptionTable, UsageDryRunAndShaderValuesAgree) {
         kSamplerChoices, "--sampler", {}, [](const RenderOptions& o) { return o.sampler; }, 3u);
     checkChoices(
         kLightSamplingChoices, "--light-sampling", {},
-        [](const RenderOptions& o) { return o.lightSampling; }, 2u);
+        [](const RenderOptions& o) { return o.lightSampling; }, gpu::kLightSamplingCount);
     checkChoices(
         kIntegratorChoices, "--integrator", {}, [](const RenderOptions& o) { return o.integrator; },
         2u);

@@ -257,7 +257,9 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
         ChoiceOption("--light-sampling", "HOW", kLightSamplingChoices, &t.lightSampling,
                      "area: uniform points on an emitter chosen by power;\n"
                      "solid-angle: cones of spheres, spherical rectangles of box faces,\n"
-                     "emitters chosen by their estimated contribution",
+                     "emitters chosen by their estimated contribution;\n"
+                     "mixed: cones of spheres, uniform points on the other emitters,\n"
+                     "emitters chosen by power",
                      "area"),
         &RendererSupport::lightSampling,
         [&t] { return t.lightSampling != gpu::kLightSamplingArea; },

@@ -57,9 +57,10 @@ int64_t Spp(int64_t ci) {
     return TierValue(ci, 16 * ci);
 }
 
-// Every scene with every sampler and light sampling (render_harness.h: the non-independent
-// samplers are tested through independent replicas, as their per-pixel variance is no
-// error estimate).
+// Every scene with every sampler and light sampling, and mixed light sampling (the cones of
+// solid-angle and the area sampler, by power) with the independent sampler (render_harness.h:
+// the non-independent samplers are tested through independent replicas, as their per-pixel
+// variance is no error estimate).
 class AnalyticScenes : public ::testing::TestWithParam<Estimator> {};
 
 std::string EstimatorLabel(const ::testing::TestParamInfo<Estimator>& info) {
@@ -76,7 +77,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Estimator{gpu::kSamplerSobol, gpu::kLightSamplingArea},
                       Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingSolidAngle},
                       Estimator{gpu::kSamplerStratified, gpu::kLightSamplingSolidAngle},
-                      Estimator{gpu::kSamplerSobol, gpu::kLightSamplingSolidAngle}),
+                      Estimator{gpu::kSamplerSobol, gpu::kLightSamplingSolidAngle},
+                      Estimator{gpu::kSamplerIndependent, gpu::kLightSamplingMixed}),
     EstimatorLabel);
 
 TEST_P(AnalyticScenes, DiffuseFurnaceIsItsAlbedoAtAnyDepth) {

@@ -167,8 +167,10 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(Alpha())) << r.Describe();
-    std::printf("%s %s sampling from %s: %s\n", type.c_str(),
-                lightSampling ? "solid-angle" : "area", inside ? "inside" : "outside",
+    const char* how = lightSampling == gpu::kLightSamplingArea         ? "area"
+                      : lightSampling == gpu::kLightSamplingSolidAngle ? "solid-angle"
+                                                                       : "mixed";
+    std::printf("%s %s sampling from %s: %s\n", type.c_str(), how, inside ? "inside" : "outside",
                 r.Describe().c_str());
 }
 

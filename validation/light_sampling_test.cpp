@@ -2,6 +2,7 @@
 // beside the area sampling of emitter_test.cpp (whose helpers, emitter_test_util.h, both use).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -186,6 +187,68 @@ TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
 
 TEST(GlslLightSampling, EllipsoidFallsBackToAreaAndMatchesMisDensity) {
     ExpectSolidAngle("sphere", {0.9f, -0.3f, 2.1f}, true, gpu::kLightSamplingSolidAngle);
+}
+
+// --light-sampling mixed: spheres by their cone, the other emitters by area, the emitter by
+// power. A round sphere, an ellipsoid (its object-space cone) and a box, apart as seen from the
+// point, so each sampled direction meets the emitter it was drawn on first. The samplers are
+// the ones the tests above check by chi-square (the cones) and emitter_test.cpp (by area);
+// here: every sample's own density is what LightHitPdf gives MIS in its direction, and that
+// density integrates to 1 over the sphere of directions (the power choice included).
+TEST(GlslLightSampling, MixedConesForSpheresAreaForTheRestMatchMisDensity) {
+    const GpuSceneData scene =
+        BuildScene(ObjectBlock(0, "sphere", 0, "0 0 0", "0 0 0", "2 2 2") +
+                   ObjectBlock(1, "sphere", 1, "6 0 0", "30 45 10", "1 3 2") +
+                   ObjectBlock(2, "cube", 0, "0 6 0", "30 45 10", "2 1 1.5"));
+    const glm::vec3 x(glm::dvec3(2.0, 2.0, 6.0) - scene.origin);
+    const uint32_t count = 1u << 14;
+    const EmitterSamples s = Sample(scene, count, x, gpu::kLightSamplingMixed);
+    std::vector<glm::vec4> dirs;
+    std::vector<double> ownDensity;
+    std::array<uint32_t, 3> drawn{};
+    for (uint32_t i = 0; i < count; ++i) {
+        const glm::dvec3 p(s.raw[2 * i]), n(s.raw[2 * i + 1]);
+        const glm::dvec3 toLight = p - glm::dvec3(x);
+        const double d2 = glm::dot(toLight, toLight);
+        const glm::dvec3 w = toLight / std::sqrt(d2);
+        ASSERT_LT(glm::dot(n, w), 0.0) << "sample " << i << " faces away from the point";
+        ownDensity.push_back(double(s.raw[2 * i].w) * d2 / std::abs(glm::dot(n, w)));
+        dirs.push_back(glm::vec4(glm::vec3(w), 0.0f));
+        ++drawn.at(size_t(s.raw[2 * i + 1].w));
+    }
+    for (uint32_t e = 0; e < 3; ++e)
+        EXPECT_GT(drawn[e], count / 20) << "emitter " << e;
+    const std::vector<glm::vec4> h = Hits(scene, x, dirs, gpu::kLightSamplingMixed);
+    double worst = 0.0;
+    for (uint32_t i = 0; i < count; ++i) {
+        ASSERT_EQ(h[2 * i].w, s.raw[2 * i + 1].w) << "sample " << i << " hits another emitter";
+        const double mis =
+            h[2 * i + 1].x * double(h[2 * i].x) * h[2 * i].y * h[2 * i].y / h[2 * i].z;
+        worst = std::max(worst, std::abs(mis / ownDensity[i] - 1.0));
+    }
+    EXPECT_LT(worst, 2e-3) << "NEE's density and MIS's differ";
+
+    const std::vector<glm::vec4> all = StratifiedDirections(1024, 1024, 7);
+    const std::vector<glm::vec4> hit = Hits(scene, x, all, gpu::kLightSamplingMixed);
+    double sum = 0.0, sumSq = 0.0;
+    for (size_t k = 0; k < all.size(); ++k) {
+        const glm::vec4 q = hit[2 * k];
+        const double f = q.w < 0.0f ? 0.0 : 4.0 * kPi * hit[2 * k + 1].x * q.x * q.y * q.y / q.z;
+        sum += f;
+        sumSq += f * f;
+    }
+    const double n = double(all.size()), integral = sum / n;
+    const double se = std::sqrt((sumSq / n - integral * integral) / n);
+    EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4);
+    std::printf(
+        "mixed from outside: drawn %u / %u / %u, NEE vs MIS density within %.1e, "
+        "integral %.5f (se %.1e)\n",
+        drawn[0], drawn[1], drawn[2], worst, integral, se);
+}
+
+// Inside a sphere it has no cone: mixed samples it by area, and MIS sees the same density.
+TEST(GlslLightSampling, MixedInsideASphereFallsBackToAreaAndMatchesMisDensity) {
+    ExpectSolidAngle("sphere", {0.9f, -0.8f, 2.3f}, true, gpu::kLightSamplingMixed, kRoundSphere);
 }
 
 // From outside, every cone or rectangle sample faces the point: the MIS density over all

@@ -265,14 +265,20 @@ uint SelectEmitterByContribution(float u, uint count, vec3 ref, out float probab
 
 // Density per solid angle at ref of sampling world point p (normal cos cosLight to the ray,
 // distance t) on emitter e, without the choice of e.
+// The density per solid angle with which SampleSphereCone, or the area sampler where ref is
+// inside the sphere, draws world point p (object point pObj) of sphere emitter em with shape s.
+float SphereSolidAnglePdf(GpuEmitter em, GpuShape s, vec3 ref, vec3 p, vec3 pObj, float t, float cosLight) {
+    SphereCone c = ConeOf(s, ref);
+    // A BSDF ray from ref meets the cap the cone sees first: the hit is in the cone.
+    if (c.solidAngle > 0.0) return ConeDirectionPdf(c, s, em.faceCdf1.z, c.objectSpace ? pObj : p);
+    return EmitterHitAreaPdf(em, s, pObj, 0u, ref) * t * t / max(cosLight, 1e-12);
+}
+
 float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, float t, float cosLight) {
     GpuEmitter em = SamplingEmitter(e);
     GpuShape s = SamplingShape(em);
     if (EmitterIsSphere(em.info.y)) {
-        SphereCone c = ConeOf(s, ref);
-        // A BSDF ray from ref meets the cap the cone sees first: the hit is in the cone.
-        if (c.solidAngle > 0.0)
-            return ConeDirectionPdf(c, s, em.faceCdf1.z, c.objectSpace ? pObj : p);
+        return SphereSolidAnglePdf(em, s, ref, p, pObj, t, cosLight);
     } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
@@ -293,6 +299,25 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
     return EmitterHitAreaPdf(em, s, pObj, triangle, ref) * t * t / max(cosLight, 1e-12);
 }
 
+// A point on sphere (or ellipsoid) emitter em with shape s, uniform in the cone it subtends at
+// ref, with pdfSolid its density per world solid angle (without the emitter's choice); false
+// where ref is inside it (no cone): the caller samples by area instead, as
+// SphereSolidAnglePdf assumes.
+bool SampleSphereCone(GpuEmitter em, GpuShape s, vec2 u, vec3 ref, inout EmitterSample r,
+                      out float pdfSolid) {
+    pdfSolid = 0.0;
+    SphereCone c = ConeOf(s, ref);
+    if (c.solidAngle <= 0.0) return false;
+    vec3 q = SampleCone(c, u, r.normal);
+    pdfSolid = ConeDirectionPdf(c, s, em.faceCdf1.z, q);
+    r.position = q;
+    if (c.objectSpace) {
+        r.position = ToWorldPoint(s, q);
+        r.normal = normalize(ToWorldNormal(s, r.normal));
+    }
+    return true;
+}
+
 // A point on emitter e by solid angle from ref (u.x: face or triangle, u.yz: the point),
 // with pdfArea = its solid-angle density (times `selection`) converted to area at the point.
 EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection) {
@@ -305,17 +330,7 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
     // (lavapipe would run each inlined copy).
     bool byArea = true;
     if (EmitterIsSphere(em.info.y)) {
-        SphereCone c = ConeOf(s, ref);
-        if (c.solidAngle > 0.0) {
-            vec3 q = SampleCone(c, u.yz, r.normal);
-            pdfSolid = ConeDirectionPdf(c, s, em.faceCdf1.z, q);
-            r.position = q;
-            if (c.objectSpace) {
-                r.position = ToWorldPoint(s, q);
-                r.normal = normalize(ToWorldNormal(s, r.normal));
-            }
-            byArea = false;
-        }
+        byArea = !SampleSphereCone(em, s, u.yz, ref, r, pdfSolid);
     } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
         float weight[6], area[6];
         float sum = CubeFaceWeights(em, s, ref, weight, area);
@@ -367,6 +382,23 @@ EmitterSample SampleLightFrom(uint lightSampling, vec4 uLight, uint count, vec3 
         return SampleEmitterSolidAngle(emitter, uLight.yzw, ref, selection);
     }
     emitter = SelectEmitter(uLight.x, count);
+    if (lightSampling == kLightSamplingMixed) {
+        // Spheres by their cone (far less noise than by area where a sphere is small or near,
+        // for the cost of one cone), the rest as the area sampler does: the choice by power
+        // stays, so a scene without sphere emitters renders as with area.
+        GpuEmitter em = SamplingEmitter(emitter);
+        GpuShape s = SamplingShape(em);
+        EmitterSample r;
+        r.shape = em.info.x;
+        float pdfSolid;
+        if (EmitterIsSphere(em.info.y) && SampleSphereCone(em, s, uLight.zw, ref, r, pdfSolid)) {
+            vec3 toLight = r.position - ref;
+            float dist2 = dot(toLight, toLight);
+            r.pdfArea = SelectionProbability(SceneEmitter(emitter)) * pdfSolid *
+                        abs(dot(r.normal, toLight)) / (dist2 * sqrt(dist2));
+            return r;
+        }
+    }
     return SampleEmitter(emitter, uLight.yzw, ref);
 }
 
@@ -378,6 +410,11 @@ float LightHitPdf(uint lightSampling, uint e, GpuShape s, vec3 p, vec3 pObj, uin
     GpuEmitter em = SceneEmitter(e);
     if (lightSampling == kLightSamplingSolidAngle) {
         return ContributionProbability(e, count, ref) * EmitterSolidAnglePdf(e, ref, p, pObj, triangle, t, cosLight);
+    }
+    if (lightSampling == kLightSamplingMixed && EmitterIsSphere(em.info.y)) {
+        GpuEmitter sampling = SamplingEmitter(e);
+        return SelectionProbability(em) *
+               SphereSolidAnglePdf(sampling, SamplingShape(sampling), ref, p, pObj, t, cosLight);
     }
     float areaPdf = EmitterHitAreaPdf(em, s, pObj, triangle, ref);
     return SelectionProbability(em) * areaPdf * t * t / max(cosLight, 1e-12);

@@ -74,7 +74,9 @@ APERTURE_CONST kSamplerStratified = 1;   // per-pixel jittered strata, padded pe
 APERTURE_CONST kSamplerSobol = 2;        // Owen-scrambled Sobol (Burley 2020), padded
 APERTURE_CONST kLightSamplingArea = 0;   // uniform by area, emitters by power (the default)
 APERTURE_CONST kLightSamplingSolidAngle =
-    1;  // cones, spherical rectangles, emitters by contribution
+    1;                                   // cones, spherical rectangles, emitters by contribution
+APERTURE_CONST kLightSamplingMixed = 2;  // spheres by their cone, the rest by area, by power
+APERTURE_CONST kLightSamplingCount = 3;
 
 // One cube or sphere. Rows of the affine maps (x' = dot(row, vec4(p, 1))).
 struct GpuShape {

@@ -60,6 +60,12 @@ void main() {
         vec3 pObj = ToObjectPoint(s, p);
         vec3 ng = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
         float cosLight = abs(dot(ng, d));
+        if (lightSampling == kLightSamplingMixed) {  // the whole MIS density, choice included
+            float pdf = LightHitPdf(lightSampling, hit, s, p, pObj, 0u, o, tBest, cosLight, count);
+            outputs[2u * i] = vec4(pdf * cosLight / (tBest * tBest), tBest, cosLight, float(hit));
+            outputs[2u * i + 1u] = vec4(1.0, 0.0, 0.0, 0.0);
+            return;
+        }
         if (lightSampling == kLightSamplingSolidAngle) {
             float pdf = EmitterSolidAnglePdf(hit, o, p, pObj, 0u, tBest, cosLight);
             outputs[2u * i] = vec4(pdf * cosLight / (tBest * tBest), tBest, cosLight, float(hit));

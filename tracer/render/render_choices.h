@@ -72,9 +72,10 @@ inline constexpr std::array<NamedChoice<uint32_t>, 3> kSamplerChoices = {{
     {"stratified", gpu::kSamplerStratified},
     {"sobol", gpu::kSamplerSobol},
 }};
-inline constexpr std::array<NamedChoice<uint32_t>, 2> kLightSamplingChoices = {{
+inline constexpr std::array<NamedChoice<uint32_t>, 3> kLightSamplingChoices = {{
     {"area", gpu::kLightSamplingArea},
     {"solid-angle", gpu::kLightSamplingSolidAngle},
+    {"mixed", gpu::kLightSamplingMixed},
 }};
 
 /// A name of kSamplerChoices -> gpu::kSampler*; else std::invalid_argument listing them.

@@ -245,6 +245,21 @@ INSTANTIATE_TEST_SUITE_P(Kernels, NanGuardPerKernel,
                              return std::string(KernelChoiceName(info.param));
                          });
 
+// --light-sampling mixed changes only how sphere emitters are sampled: the sample scene's
+// lights are boxes, so it renders the area sampler's bits (emitters by power, points by area).
+TEST(MegakernelRenderer, MixedLightSamplingWithoutSphereEmittersIsTheAreaSampler) {
+    const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/sampleScene.txt");
+    MegakernelRenderer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));
+    RenderSettings s{.width = 24, .height = 24, .spp = 4, .seed = 3};
+    const RenderResult area = RenderAndReadBack(tracer, scene, s);
+    s.lightSampling = gpu::kLightSamplingMixed;
+    const RenderResult mixed = RenderAndReadBack(tracer, scene, s);
+    ASSERT_EQ(area.film.sum.size(), mixed.film.sum.size());
+    EXPECT_EQ(std::memcmp(area.film.sum.data(), mixed.film.sum.data(), area.film.sum.size() * 16),
+              0);
+    EXPECT_EQ(area.stats.rays, mixed.stats.rays);
+}
+
 TEST(MegakernelRenderer, TimeLimitEndsTheRenderWithEveryPixelAtTheFilmsCount) {
     // 2^30 spp would take days: the limit ends the render (BatchWithinTimeLimit, batching.h),
     // after whole batches, so every pixel holds every sample of the count the film reports.
