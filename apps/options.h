@@ -36,7 +36,7 @@ struct RenderOptions {
     std::optional<GeometryPlacement> geometry;  // unset: auto (AutoPlacement)
     RegenerateChoice regenerate = RegenerateChoice::Auto;
     uint32_t sampler = gpu::kSamplerIndependent;
-    uint32_t lightSampling = gpu::kLightSamplingArea;
+    uint32_t lightSampling = gpu::kLightSamplingMixed;
     std::optional<int> frame;    // --frame N; default: every camera frame
     bool motionBlur = false;     // --motion-blur: shutter from frame N to N + 1
     std::string device;          // --device INDEX|NAME (or APERTURE_DEVICE)

@@ -53,7 +53,7 @@ TEST(RenderOptions, EditionFlag) {
 TEST(RenderOptions, SamplerAndLightSamplingFlags) {
     const RenderOptions d = ParseRenderOptions({"s.txt"});
     EXPECT_EQ(d.sampler, gpu::kSamplerIndependent);
-    EXPECT_EQ(d.lightSampling, gpu::kLightSamplingArea);
+    EXPECT_EQ(d.lightSampling, gpu::kLightSamplingMixed);
     for (const auto& [name, value] : kSamplerChoices) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--sampler", std::string(name)}).sampler, value);
     }

@@ -259,10 +259,11 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "solid-angle: cones of spheres, spherical rectangles of box faces,\n"
                      "emitters chosen by their estimated contribution;\n"
                      "mixed: cones of spheres, uniform points on the other emitters,\n"
-                     "emitters chosen by power",
-                     "area"),
+                     "emitters chosen by power (the least error per second measured:\n"
+                     "area's on box lights, the cone's on spheres)",
+                     "mixed"),
         &RendererSupport::lightSampling,
-        [&t] { return t.lightSampling != gpu::kLightSamplingArea; },
+        [&t] { return t.lightSampling != gpu::kLightSamplingMixed; },
         Shown("--light-sampling", kLightSamplingChoices, &t.lightSampling)));
     Option frame{.flag = "--frame",
                  .metavar = "N",
