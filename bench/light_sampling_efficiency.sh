@@ -3,6 +3,7 @@
 #
 #   bench/light_sampling_efficiency.sh render APERTURE OUT RES SPP SEEDS   renders (any device)
 #   bench/light_sampling_efficiency.sh report OUT                          the table (here)
+#   bench/light_sampling_efficiency.sh pairs OUT APERTURE                  the table, anywhere
 #
 # render: the sample scene (box lights), plane_sphere_light (one sphere) and plane_two_lights
 # (a sphere and a box), each mode with SEEDS seeds, modes interleaved within a seed so a
@@ -12,6 +13,9 @@
 # channels of the variance of the mean over mean^2 + 1e-4, the mixed render's mean as every
 # mode's denominator), of the render's seconds, and of their product, the error-time product
 # whose inverse is the efficiency; lower is better. Needs python3 with numpy and OpenImageIO.
+# pairs (for a machine without OpenImageIO, the GPU's): needs SEEDS = 2; half the relMSE between
+# the two seeds' images (`aperture compare`, seed 2's mean as the denominator), which estimates
+# one render's relMSE, and the mean of their seconds. Needs python3 alone.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 scenes=(sample_scene:scenes/sampleScene.txt plane_sphere_light:scenes/validation/plane_sphere_light.txt
@@ -68,5 +72,29 @@ for scene, modes in runs.items():
             print(f"| {scene} | {mode} | {r:.3g} | {s:.3g} | {rs:.3g} | {rows['area'][2] / rs:.3g}x |")
 PY
     ;;
-  *) sed -n '2,15p' "$0"; exit 2 ;;
+  pairs)
+    out=$2
+    read -r -a aperture <<< "$3"
+    echo "| scene | mode | relMSE (seed pair / 2) | seconds | relMSE x s | vs area |"
+    echo "| --- | --- | --- | --- | --- | --- |"
+    for entry in "${scenes[@]}"; do
+      name=${entry%%:*}
+      for mode in "${modes[@]}"; do
+        "${aperture[@]}" compare "$out/${name}__${mode}__1.exr" "$out/${name}__${mode}__2.exr" \
+          --json > "$out/${name}__${mode}__pair.json" 2>/dev/null || true
+      done
+      python3 - "$out" "$name" "${modes[@]}" <<'PY'
+import json, sys
+out, name, modes = sys.argv[1], sys.argv[2], sys.argv[3:]
+rows = {}
+for m in modes:
+    rel = json.load(open(f"{out}/{name}__{m}__pair.json"))["rel_mse"] / 2
+    sec = sum(json.load(open(f"{out}/{name}__{m}__{k}.json"))["seconds"] for k in (1, 2)) / 2
+    rows[m] = (rel, sec, rel * sec)
+for m in modes:
+    r, s, rs = rows[m]
+    print(f"| {name} | {m} | {r:.3g} | {s:.3g} | {rs:.3g} | {rows['area'][2] / rs:.3g}x |")
+PY
+    done ;;
+  *) sed -n '2,19p' "$0"; exit 2 ;;
 esac
