@@ -38,6 +38,11 @@ APERTURE_CONST kBindingCount = 14;         // storage buffers 0..13
 APERTURE_CONST kBindingShapesUniform = 14;     // GpuShape[kMaxUniformShapes]
 APERTURE_CONST kBindingMaterialsUniform = 15;  // GpuMaterial[kMaxUniformMaterials]
 APERTURE_CONST kUniformBindingCount = 2;
+// The megakernel's one storage buffer after the uniform ones: uint per pixel, the sample index
+// its samples end at under --adaptive (tracer/renderers/megakernel/adaptive_sampling.h); bound
+// to a dummy otherwise. The wavefront's own bindings start at the same number: it has no
+// adaptive sampling, and the two never share a pipeline.
+APERTURE_CONST kBindingSampleEnd = kBindingCount + kUniformBindingCount;
 APERTURE_CONST kBvhStackSize =
     40;  // traversal stack entries; the builder's depth cap (kBvhMaxDepth)
 

@@ -48,7 +48,10 @@ APERTURE_CONST kSpecLightSampling = 19;
 // 1 in shared memory, behind barriers (GPUs); 0 added by each invocation itself, with no
 // barrier (CPU devices).
 APERTURE_CONST kSpecWorkgroupCounters = 20;
-APERTURE_CONST kSpecCount = 21;
+// Megakernel only (--adaptive, path_trace.comp): each pixel stops at its own sample end, read
+// from kBindingSampleEnd. Off, the kernel and its images are those of a render without it.
+APERTURE_CONST kSpecAdaptive = 21;
+APERTURE_CONST kSpecCount = 22;
 
 #ifdef __cplusplus
 }  // namespace aperture::gpu

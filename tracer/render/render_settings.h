@@ -53,6 +53,9 @@ struct RenderSettings {
     uint32_t sampler = gpu::kSamplerIndependent;
     uint32_t lightSampling = gpu::kLightSamplingArea;
     int64_t samplerSamples = 0;
+    // Megakernel only (--adaptive, tracer/renderers/megakernel/adaptive_sampling.h): a pilot
+    // of part of spp, then the rest spread by the pilot's per-pixel relative variance.
+    bool adaptive = false;
 };
 
 }  // namespace aperture

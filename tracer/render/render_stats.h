@@ -8,6 +8,15 @@
 
 namespace aperture {
 
+/// An adaptive render's split (--adaptive): the pilot's samples per pixel, dropped from the
+/// image, and the samples each pixel got after it. pilotSpp 0: not adaptive.
+struct AdaptiveStats {
+    int64_t pilotSpp = 0;
+    uint32_t minCount = 0;
+    uint32_t medianCount = 0;
+    uint32_t maxCount = 0;
+};
+
 struct RenderStats {
     double seconds = 0.0;  // wall time of the batches, excluding set-up and read-back
     uint64_t rays = 0;
@@ -30,6 +39,7 @@ struct RenderStats {
     // Set when the device failed mid-render (vk::DeviceFault's message): the film returned is
     // the last host checkpoint, with its own spp.
     std::string deviceFault;
+    AdaptiveStats adaptive;
 
     /// Paths alive at bounce b: those that hit more than b surfaces.
     std::vector<uint64_t> PathsAlivePerBounce() const;

@@ -48,8 +48,9 @@ inline const char* RendererKindName(RendererKind kind) {
 /// The settings beyond the common ones (size, samples, time limit, seed, depth, path or
 /// direct) that a renderer honours. A setting it lacks must stay at its default, which asks
 /// for nothing: RenderSettings' kernel Auto, geometry Storage, regenerate Auto; no material
-/// sort; a scene without motion; the independent sampler, area light sampling. The compaction has
-/// no neutral value, so only the caller knows whether one was asked for (the CLI checks the flag).
+/// sort; a scene without motion; the independent sampler, area light sampling; no adaptive
+/// sampling. The compaction has no neutral value, so only the caller knows whether one was
+/// asked for (the CLI checks the flag).
 struct RendererSupport {
     bool kernelChoice = false;       // RenderSettings::kernel (--kernel)
     bool geometryPlacement = false;  // RenderSettings::geometry (--geometry)
@@ -60,6 +61,7 @@ struct RendererSupport {
     bool motionBlur = false;         // a GpuSceneData with motion (--motion-blur)
     bool sampler = false;            // RenderSettings::sampler (--sampler)
     bool lightSampling = false;      // RenderSettings::lightSampling (--light-sampling)
+    bool adaptive = false;           // RenderSettings::adaptive (--adaptive)
 };
 
 /// What a render ran, for the log, the stats file and the EXR header.

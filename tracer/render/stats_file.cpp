@@ -21,7 +21,7 @@ double SamplesPerSecond(const FilmSums& film, const RenderStats& stats) {
 ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const RenderStats& stats) {
     char seconds[32];
     std::snprintf(seconds, sizeof(seconds), "%.3f", stats.seconds);
-    return {
+    ExrMetadata metadata = {
         {"aperture:scene", run.scene},
         {"aperture:frame", std::to_string(run.frame)},
         {"aperture:spp", std::to_string(film.spp)},
@@ -41,6 +41,15 @@ ExrMetadata ExrMetadataFor(const RunInfo& run, const FilmSums& film, const Rende
                    "of the "
                    "error of the mean; render independent replicas (--seed) and use their spread"},
     };
+    if (const AdaptiveStats& a = stats.adaptive; a.pilotSpp > 0) {
+        metadata.push_back(
+            {"aperture:adaptive", "pilot " + std::to_string(a.pilotSpp) +
+                                      " spp not in the image; per-pixel samples min " +
+                                      std::to_string(a.minCount) + ", median " +
+                                      std::to_string(a.medianCount) + ", max " +
+                                      std::to_string(a.maxCount)});
+    }
+    return metadata;
 }
 
 std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStats& stats) {
@@ -65,6 +74,15 @@ std::string StatsJson(const RunInfo& run, const FilmSums& film, const RenderStat
     json.Field("nonfinite_samples", stats.nonFiniteSamples);
     json.Field("batches", stats.batches);
     json.Field("interrupted", run.interrupted);
+    if (const AdaptiveStats& a = stats.adaptive; a.pilotSpp > 0) {
+        // --adaptive: spp above is the budget spent, pilot included; the image holds the
+        // samples after the pilot, these many per pixel.
+        json.Key("adaptive").BeginObject();
+        json.Field("pilot_spp", a.pilotSpp);
+        json.Field("min_count", a.minCount).Field("median_count", a.medianCount);
+        json.Field("max_count", a.maxCount);
+        json.EndObject();
+    }
     if (!run.devices.empty()) {
         // --devices: each device's share; its samples/s is over its own busy time.
         json.Field("schedule", run.schedule);

@@ -84,7 +84,8 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
         {gpu::kSpecScanPhase, "kPhase"},
         {gpu::kSpecSampler, "kSamplerKind"},
         {gpu::kSpecLightSampling, "kLightSamplingKind"},
-        {gpu::kSpecWorkgroupCounters, "kWorkgroupCounters"}};
+        {gpu::kSpecWorkgroupCounters, "kWorkgroupCounters"},
+        {gpu::kSpecAdaptive, "kAdaptive"}};
     const std::pair<const char*, std::span<const uint32_t>> kernels[] = {
         {"path_trace", Spirv(kPathTraceSpv)},
         {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},

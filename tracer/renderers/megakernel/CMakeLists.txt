@@ -7,7 +7,7 @@ aperture_embed_glsl(aperture_megakernel_glsl_sources megakernel_glsl_sources.h
   kMegakernelGlslSources path_trace.comp)
 
 add_library(aperture_megakernel STATIC
-  megakernel_renderer.cpp)
+  megakernel_renderer.cpp adaptive_sampling.cpp)
 target_include_directories(aperture_megakernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aperture_megakernel PUBLIC aperture_kernels)
 target_link_libraries(aperture_megakernel PRIVATE aperture_megakernel_shaders
@@ -24,4 +24,9 @@ aperture_add_test(megakernel_tests
 
 aperture_add_test(mesh_render_tests
   SOURCES mesh_render_test.cpp
+  LIBS aperture_megakernel aperture_testing)
+
+# --adaptive: the allocation on made-up pilots, and the renders on the device.
+aperture_add_test(adaptive_sampling_tests
+  SOURCES adaptive_sampling_test.cpp adaptive_render_test.cpp
   LIBS aperture_megakernel aperture_testing)

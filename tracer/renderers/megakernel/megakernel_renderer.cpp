@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "shaders/megakernel_glsl_sources.h"
 #include "shaders/path_trace_meshes_spv.h"
@@ -14,6 +15,7 @@
 #include "tracer/render/batching.h"
 #include "tracer/render/film.h"
 #include "tracer/render/film_checkpoint.h"
+#include "tracer/renderers/megakernel/adaptive_sampling.h"
 #include "tracer/vk/device_fault.h"
 #include "tracer/vk/gpu_timer.h"
 #include "tracer/vk/vk_check.h"
@@ -31,15 +33,24 @@ RendererSupport MegakernelSupport() {
         .motionBlur = true,
         .sampler = true,
         .lightSampling = true,
+        .adaptive = true,
     };
 }
 
 RenderReport MegakernelRenderer::Report(const RenderSettings& settings, const CameraBasis& camera,
-                                        const RenderStats&) const {
+                                        const RenderStats& stats) const {
     const KernelVariant variant = VariantFor(settings, camera);
-    return {.kernel = variant.Name(),
-            .geometry = variant.geometry,
-            .regeneratePaths = variant.regeneratePaths};
+    RenderReport report{.kernel = variant.Name(),
+                        .geometry = variant.geometry,
+                        .regeneratePaths = variant.regeneratePaths};
+    if (const AdaptiveStats& a = stats.adaptive; a.pilotSpp > 0) {
+        report.notes.push_back("adaptive: a pilot of " + std::to_string(a.pilotSpp) +
+                               " spp (not in the image), then " + std::to_string(a.minCount) +
+                               " / " + std::to_string(a.medianCount) + " / " +
+                               std::to_string(a.maxCount) +
+                               " samples per pixel (min / median / max)");
+    }
+    return report;
 }
 
 namespace {
@@ -74,7 +85,8 @@ MegakernelRenderer::MegakernelRenderer(vk::Context& ctx, const GpuSceneData& sce
       materialCount_(uint32_t(scene.materials.size())),
       emitterCount_(uint32_t(scene.emitters.size())),
       buffers_(ctx, scene),
-      kernel_(KernelFor(scene)) {}
+      kernel_(KernelFor(scene)),
+      noSampleEnd_(ctx, sizeof(uint32_t), kStorage, vk::MemoryKind::Device) {}
 
 std::string MegakernelRenderer::GeometryMisfit(GeometryPlacement placement) const {
     return kernels_.GeometryMisfit(placement, ctx_.Limits());
@@ -91,31 +103,52 @@ KernelVariant MegakernelRenderer::VariantFor(const RenderSettings& s,
 
 std::vector<vk::PipelineStatistic> MegakernelRenderer::PipelineStatistics(
     const RenderSettings& s, const CameraBasis& camera) {
-    return PipelineFor(VariantFor(s, camera)).Statistics();
+    return PipelineFor(VariantFor(s, camera), s.adaptive).Statistics();
 }
 
-vk::ComputePipeline& MegakernelRenderer::PipelineFor(const KernelVariant& variant) {
-    for (auto& [v, pipeline] : pipelines_) {
-        if (v == variant)
-            return *pipeline;
+vk::ComputePipeline& MegakernelRenderer::PipelineFor(const KernelVariant& variant, bool adaptive) {
+    for (CachedPipeline& c : pipelines_) {
+        if (c.variant == variant && c.adaptive == adaptive)
+            return *c.pipeline;
     }
-    const SpecializationValues values = kernels_.Values(variant);
+    SpecializationValues values = kernels_.Values(variant);
+    values[gpu::kSpecAdaptive] = adaptive ? 1u : 0u;
     std::vector<uint32_t> baked;
     if (variant.kind == KernelChoice::Baked)
         baked = kernels_.BakedSpirv(shaders::kMegakernelGlslSources, "path_trace.comp",
                                     RecordSelectsPay(ctx_.Info().type));
     const std::span<const uint32_t> spirv =
         baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
-    pipelines_.emplace_back(
-        variant, std::make_unique<vk::ComputePipeline>(ctx_, spirv, gpu::kBindingCount,
-                                                       uint32_t(sizeof(gpu::GpuPushConstants)),
-                                                       values, gpu::kUniformBindingCount));
-    return *pipelines_.back().second;
+    // The sample ends are the one storage buffer after the uniform ones (kBindingSampleEnd).
+    pipelines_.push_back(
+        {variant, adaptive,
+         std::make_unique<vk::ComputePipeline>(ctx_, spirv, gpu::kBindingCount,
+                                               uint32_t(sizeof(gpu::GpuPushConstants)), values,
+                                               gpu::kUniformBindingCount, 1u)});
+    return *pipelines_.back().pipeline;
+}
+
+void MegakernelRenderer::Bind(vk::ComputePipeline& pipeline, const vk::Buffer& sum,
+                              const vk::Buffer& sumSq, const vk::Buffer& counters,
+                              const vk::Buffer& sampleEnd) const {
+    static_assert(gpu::kBindingSampleEnd == gpu::kBindingCount + gpu::kUniformBindingCount);
+    std::array<VkBuffer, gpu::kBindingSampleEnd + 1> b{};
+    const auto scene = buffers_.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle());
+    std::copy(scene.begin(), scene.end(), b.begin());
+    b[gpu::kBindingSampleEnd] = sampleEnd.Handle();
+    pipeline.BindBuffers(b);
 }
 
 FilmSums MegakernelRenderer::Render(const RenderSettings& s, const CameraBasis& camera,
                                     const ProgressFn& progress, const std::atomic<bool>* stop,
                                     RenderStats* stats) {
+    const int64_t pilotSpp = s.adaptive ? AdaptivePilotSpp(s.spp) : 0;
+    if (s.adaptive && pilotSpp == 0)
+        throw std::invalid_argument("--adaptive needs at least " + std::to_string(kMinAdaptiveSpp) +
+                                    " samples per pixel, got " + std::to_string(s.spp));
+    if (s.adaptive && s.timeLimit > 0.0)
+        throw std::invalid_argument(
+            "--adaptive does not work with --time-limit: the counts are fixed for the budget");
     const size_t pixels = size_t(s.width) * size_t(s.height);
     const VkDeviceSize filmBytes = pixels * sizeof(glm::vec4);
     const VkBufferUsageFlags filmUsage =
@@ -125,12 +158,23 @@ FilmSums MegakernelRenderer::Render(const RenderSettings& s, const CameraBasis& 
     vk::Buffer counters(ctx_, sizeof(gpu::GpuCounters), filmUsage, vk::MemoryKind::Device);
     vk::Buffer countersHost(ctx_, sizeof(gpu::GpuCounters), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             vk::MemoryKind::Readback);
-    vk::ComputePipeline& pipeline = PipelineFor(VariantFor(s, camera));
-    pipeline.BindBuffers(buffers_.Bindings(sum.Handle(), sumSq.Handle(), counters.Handle()));
-    ctx_.Submit([&](VkCommandBuffer cmd) {
-        vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
-        vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
-    });
+    // Adaptive: the pilot's dispatches stop every pixel at the pilot's end; after it, each at
+    // its own count's (the kernel reads the ends in both phases).
+    vk::Buffer sampleEnd;
+    if (s.adaptive) {
+        const std::vector<uint32_t> pilotEnd(pixels, uint32_t(s.firstSample + pilotSpp));
+        sampleEnd =
+            vk::CreateDeviceBuffer(ctx_, pilotEnd.data(), pixels * sizeof(uint32_t), kStorage);
+    }
+    vk::ComputePipeline& pipeline = PipelineFor(VariantFor(s, camera), s.adaptive);
+    Bind(pipeline, sum, sumSq, counters, s.adaptive ? sampleEnd : noSampleEnd_);
+    auto clearFilm = [&] {
+        ctx_.Submit([&](VkCommandBuffer cmd) {
+            vkCmdFillBuffer(cmd, sum.Handle(), 0, VK_WHOLE_SIZE, 0);
+            vkCmdFillBuffer(cmd, sumSq.Handle(), 0, VK_WHOLE_SIZE, 0);
+        });
+    };
+    clearFilm();
 
     gpu::GpuPushConstants pc = RenderPushConstants(camera, s, origin_, shapeCount_, emitterCount_);
     const uint32_t groupsX = (uint32_t(s.width) + gpu::kWorkgroupSize - 1) / gpu::kWorkgroupSize;
@@ -139,10 +183,12 @@ FilmSums MegakernelRenderer::Render(const RenderSettings& s, const CameraBasis& 
     RenderStats local;
     local.pathLengthHistogram.assign(gpu::kPathLengthBins, 0);
     const int64_t maxBatch = MaxBatchForRayCounter(pixels, s.maxDepth);
-    vk::GpuTimer batchTimer(ctx_);  // the GPU clock the wavefront's stats use too
-    // One dispatch per batch: every pixel's `count` samples from sample index `done` on.
+    vk::GpuTimer batchTimer(ctx_);       // the GPU clock the wavefront's stats use too
+    int64_t phaseFirst = s.firstSample;  // adaptive: the pilot's first index, then the rest's
+    // One dispatch per batch: every pixel's `count` samples from sample index `done` on (under
+    // --adaptive, those below the pixel's end).
     auto runBatch = [&](int64_t done, int64_t count) {
-        pc.firstSample = uint32_t(s.firstSample + done);  // the shader's sample index (32-bit)
+        pc.firstSample = uint32_t(phaseFirst + done);  // the shader's sample index (32-bit)
         pc.sampleCount = uint32_t(count);
         ctx_.Submit([&](VkCommandBuffer cmd) {
             vkCmdFillBuffer(cmd, counters.Handle(), 0, VK_WHOLE_SIZE, 0);
@@ -165,14 +211,74 @@ FilmSums MegakernelRenderer::Render(const RenderSettings& s, const CameraBasis& 
     // The batch loop's error path: a lost device or exhausted memory mid-render returns the
     // last host checkpoint of the film, as an interrupted render returns what it has.
     FilmCheckpoint checkpoint;
+    // Adaptive: the counts after the pilot, and the samples per pixel spent (pilot included,
+    // averaged over the pixels) once the rest's batches reach sample `done` of its phase.
+    std::vector<uint32_t> counts;
+    bool restPhase = false;
+    auto SppSpent = [&](int64_t done) {
+        uint64_t samples = 0;
+        for (uint32_t c : counts)
+            samples += uint64_t(std::min<int64_t>(c, done));
+        return pilotSpp + int64_t(samples / pixels);
+    };
     try {
-        const int64_t done = RunBatchLoop(ctx_, s, maxBatch, progress, stop, sum, sumSq, checkpoint,
-                                          local, runBatch);
+        if (!s.adaptive) {
+            const int64_t done = RunBatchLoop(ctx_, s, maxBatch, progress, stop, sum, sumSq,
+                                              checkpoint, local, runBatch);
+            if (stats)
+                *stats = local;
+            return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+        }
+        // Adaptive, the pilot: sample indices [first, first + pilot) of every pixel, spent on
+        // the counts alone (adaptive_sampling.h says why they are not in the image).
+        RenderSettings phase = s;
+        phase.spp = pilotSpp;
+        const int64_t pilotDone = RunBatchLoop(ctx_, phase, maxBatch, progress, stop, sum, sumSq,
+                                               checkpoint, local, runBatch);
+        if (pilotDone < pilotSpp) {  // stopped: the pilot is a plain image of pilotDone spp
+            if (stats)
+                *stats = local;
+            return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, pilotDone);
+        }
+        const double pilotSeconds = local.seconds;
+        const double t0 = NowSeconds();
+        counts = AllocateAdaptiveSamples(
+            DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, pilotSpp), s.spp - pilotSpp);
+        std::vector<uint32_t> ends(pixels);
+        int64_t maxCount = 0;
+        for (size_t i = 0; i < pixels; ++i) {
+            ends[i] = uint32_t(s.firstSample + pilotSpp + counts[i]);
+            maxCount = std::max<int64_t>(maxCount, counts[i]);
+        }
+        sampleEnd = vk::CreateDeviceBuffer(ctx_, ends.data(), pixels * sizeof(uint32_t), kStorage);
+        Bind(pipeline, sum, sumSq, counters, sampleEnd);
+        clearFilm();
+        checkpoint = FilmCheckpoint();  // the pilot's copy is not this image
+        local.adaptive = SummarizeAdaptive(pilotSpp, counts);
+        const double setupSeconds = NowSeconds() - t0;  // the read-back and the counts: paid
+        // The rest: indices from first + pilot on, each pixel up to its end, in batches until
+        // the largest count is done.
+        phase.firstSample = s.firstSample + pilotSpp;
+        phase.spp = maxCount;
+        phaseFirst = phase.firstSample;
+        restPhase = true;
+        ProgressFn restProgress;
+        if (progress) {
+            restProgress = [&](int64_t done, double seconds) {
+                progress(SppSpent(done), pilotSeconds + setupSeconds + seconds);
+            };
+        }
+        const int64_t restDone = RunBatchLoop(ctx_, phase, maxBatch, restProgress, stop, sum, sumSq,
+                                              checkpoint, local, runBatch);
+        local.seconds += pilotSeconds + setupSeconds;
         if (stats)
             *stats = local;
-        return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, done);
+        return DownloadFilmSums(ctx_, sum, sumSq, s.width, s.height, SppSpent(restDone));
     } catch (const vk::DeviceFault& fault) {
-        return checkpoint.Recover(fault, stats);  // rethrows when nothing was accumulated yet
+        FilmSums film = checkpoint.Recover(fault, stats);  // rethrows when nothing was copied yet
+        if (restPhase)
+            film.spp = SppSpent(film.spp);
+        return film;
     }
 }
 

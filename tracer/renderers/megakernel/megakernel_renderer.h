@@ -28,7 +28,8 @@
 
 namespace aperture {
 
-/// What the megakernel honours: every variant choice except the wavefront's queues.
+/// What the megakernel honours: every variant choice except the wavefront's queues, and
+/// adaptive sampling (adaptive_sampling.h).
 RendererSupport MegakernelSupport();
 
 class MegakernelRenderer final : public Renderer {
@@ -53,12 +54,19 @@ public:
                                                           const CameraBasis& camera);
 
     /// Renders one image. Stops early, after the current batch, when *stop becomes true.
+    /// settings.adaptive: a pilot, then the rest of the budget by its counts
+    /// (adaptive_sampling.h); the film holds the samples after the pilot only, sum.a counting
+    /// them per pixel, and film.spp is the budget spent, pilot included. Throws
+    /// std::invalid_argument for adaptive with a time limit or below kMinAdaptiveSpp.
     FilmSums Render(const RenderSettings& settings, const CameraBasis& camera,
                     const ProgressFn& progress, const std::atomic<bool>* stop,
                     RenderStats* stats) override;
 
 private:
-    vk::ComputePipeline& PipelineFor(const KernelVariant& variant);
+    vk::ComputePipeline& PipelineFor(const KernelVariant& variant, bool adaptive);
+    // Binds the scene, the film and the per-pixel sample ends (kBindingSampleEnd).
+    void Bind(vk::ComputePipeline& pipeline, const vk::Buffer& sum, const vk::Buffer& sumSq,
+              const vk::Buffer& counters, const vk::Buffer& sampleEnd) const;
 
     vk::Context& ctx_;
     glm::dvec3 origin_;  // GpuSceneData::origin: cameras are shifted by it
@@ -68,8 +76,17 @@ private:
     uint32_t emitterCount_;
     SceneBuffers buffers_;
     std::span<const uint32_t> kernel_;
-    // Built on first use: a render with and one without a lens need different pipelines.
-    std::vector<std::pair<KernelVariant, std::unique_ptr<vk::ComputePipeline>>> pipelines_;
+    // What the kernel's sample-end binding reads without --adaptive: nothing, but the binding
+    // is declared in every build, so something must be bound.
+    vk::Buffer noSampleEnd_;
+    // Built on first use: a render with and one without a lens (or --adaptive) need different
+    // pipelines.
+    struct CachedPipeline {
+        KernelVariant variant;
+        bool adaptive = false;
+        std::unique_ptr<vk::ComputePipeline> pipeline;
+    };
+    std::vector<CachedPipeline> pipelines_;
 };
 
 }  // namespace aperture

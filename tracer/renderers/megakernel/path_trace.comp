@@ -28,6 +28,18 @@ layout(local_size_x = kWorkgroupSize, local_size_y = kWorkgroupSize) in;
 // end before the next.
 layout(constant_id = kSpecRegeneratePaths) const bool kRegeneratePaths = false;
 
+// --adaptive: a pixel's samples end at sampleEnd[pixel] (the pilot's counts, fixed before any
+// of them is drawn), so a dispatch of pc.sampleCount samples from pc.firstSample renders only
+// those below it. Off, every pixel takes the dispatch's samples.
+layout(constant_id = kSpecAdaptive) const bool kAdaptive = false;
+layout(std430, binding = kBindingSampleEnd) readonly buffer SampleEnd { uint sampleEnd[]; };
+
+uint PixelSampleCount(uint pixelIndex) {
+    if (!kAdaptive) return pc.sampleCount;
+    uint end = sampleEnd[pixelIndex];
+    return end > pc.firstSample ? min(pc.sampleCount, end - pc.firstSample) : 0u;
+}
+
 // One vertex of the path; false when the path has ended (its estimate is then st.radiance).
 bool Bounce(inout PathState st, inout uint rays) {
     SceneHit hit = TraceNearest(st.origin, st.dir);
@@ -50,17 +62,18 @@ void main() {
         uint nonFinite = 0u;
         // [sampler] Sample s of this dispatch is the pixel's sample pc.firstSample + s.
         uvec4 first = uvec4(pixelIndex, pc.firstSample, pc.seed, 0u);  // sample s: + (0, s, 0, 0)
+        uint samples = PixelSampleCount(pixelIndex);
         if (kRegeneratePaths) {
             uint s = 0u;
             PathState st;
-            if (pc.sampleCount > 0u) st = StartPath(PathSampler(first), pixel);
-            while (s < pc.sampleCount) {
+            if (samples > 0u) st = StartPath(PathSampler(first), pixel);
+            while (s < samples) {
                 if (Bounce(st, rays)) continue;
                 AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
-                if (++s < pc.sampleCount) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
+                if (++s < samples) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
             }
         } else {
-            for (uint s = 0u; s < pc.sampleCount; ++s) {
+            for (uint s = 0u; s < samples; ++s) {
                 PathState st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
                 while (Bounce(st, rays)) {
                 }

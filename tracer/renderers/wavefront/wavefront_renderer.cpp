@@ -74,6 +74,7 @@ RendererSupport WavefrontSupport() {
         .motionBlur = true,
         .sampler = true,        // the path state keeps the sampler's stream (wf_path_state.glsl)
         .lightSampling = true,  // lib/path_vertex.glsl's, shared
+        .adaptive = false,      // the queues have no per-pixel sample end (megakernel only)
     };
 }
 

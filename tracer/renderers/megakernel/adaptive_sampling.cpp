@@ -1,0 +1,128 @@
+#include "tracer/renderers/megakernel/adaptive_sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace aperture {
+
+namespace {
+
+// relMSE = mean (x - r)^2 / (r^2 + eps): python/aperture_tools/image_metrics.py's epsilon, so
+// the weights minimise the error the experiments report.
+constexpr double kRelMseEpsilon = 0.01;
+
+// The pilot's relative variance of one sample, summed over the channels; negative where the
+// pilot has fewer than 2 finite samples and so no estimate.
+double RelativeVariance(const glm::vec4& sum, const glm::vec4& sumSq) {
+    const double n = sum.a;
+    if (n < 2.0)
+        return -1.0;
+    double a = 0.0;
+    for (int c = 0; c < 3; ++c) {
+        const double mean = double(sum[c]) / n;
+        const double var = std::max(0.0, (double(sumSq[c]) - n * mean * mean) / (n - 1.0));
+        a += var / (mean * mean + kRelMseEpsilon);
+    }
+    return a;
+}
+
+}  // namespace
+
+int64_t AdaptivePilotSpp(int64_t spp) {
+    if (spp < kMinAdaptiveSpp)
+        return 0;
+    return std::min<int64_t>(std::max(spp / 8, std::min<int64_t>(8, spp / 2)), 64);
+}
+
+std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t restSpp,
+                                              const AdaptiveBounds& bounds) {
+    const size_t pixels = pilot.sum.size();
+    if (restSpp < 1 || pilot.sumSq.size() != pixels)
+        throw std::invalid_argument("AllocateAdaptiveSamples: no samples to allocate");
+    const double mean = double(restSpp);
+    const double lo = std::ceil(std::max(1.0, bounds.floorFraction * mean));
+    const double hi = std::max(lo, std::floor(std::min(bounds.capFactor * mean, 2147483647.0)));
+    if (lo > mean || hi < mean)
+        throw std::invalid_argument("AllocateAdaptiveSamples: bounds exclude the mean count");
+
+    std::vector<double> w(pixels);
+    double known = 0.0, knownSum = 0.0;
+    for (size_t i = 0; i < pixels; ++i) {
+        const double a = RelativeVariance(pilot.sum[i], pilot.sumSq[i]);
+        w[i] = a < 0.0 ? -1.0 : std::sqrt(a);
+        if (a >= 0.0) {
+            known += 1.0;
+            knownSum += w[i];
+        }
+    }
+    if (knownSum <= 0.0)
+        return std::vector<uint32_t>(pixels, uint32_t(restSpp));
+    // A pixel without an estimate gets the average weight; a zero weight becomes a tiny one so
+    // that the clamped sum below rises to hi x pixels and any budget can be spent.
+    const double average = knownSum / known;
+    for (double& x : w)
+        x = x < 0.0 ? average : std::max(x, 1e-9 * average);
+
+    // n_i = clamp(lambda w_i, lo, hi) with lambda such that the n_i add up to the budget:
+    // the sum grows with lambda, from lo x pixels (<= budget) to hi x pixels (>= budget).
+    const double budget = mean * double(pixels);
+    auto total = [&](double lambda) {
+        double t = 0.0;
+        for (double x : w)
+            t += std::clamp(lambda * x, lo, hi);
+        return t;
+    };
+    double a = 0.0, b = hi / *std::min_element(w.begin(), w.end());
+    for (int it = 0; it < 200 && b - a > 1e-12 * b; ++it) {
+        const double m = 0.5 * (a + b);
+        (total(m) < budget ? a : b) = m;
+    }
+    std::vector<uint32_t> counts(pixels);
+    std::vector<double> fraction(pixels);
+    int64_t assigned = 0;
+    for (size_t i = 0; i < pixels; ++i) {
+        const double t = std::clamp(b * w[i], lo, hi);
+        counts[i] = uint32_t(std::floor(t));
+        fraction[i] = t - std::floor(t);
+        assigned += counts[i];
+    }
+    // Rounding: the remainder goes one sample at a time to the largest fractional parts (or is
+    // taken from the smallest), pixel order breaking ties, so the total is exact.
+    int64_t remainder = restSpp * int64_t(pixels) - assigned;
+    std::vector<size_t> order(pixels);
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        return remainder > 0 ? fraction[x] > fraction[y] : fraction[x] < fraction[y];
+    });
+    while (remainder != 0) {
+        for (size_t i : order) {
+            if (remainder > 0 && counts[i] < uint32_t(hi)) {
+                ++counts[i];
+                --remainder;
+            } else if (remainder < 0 && counts[i] > uint32_t(lo)) {
+                --counts[i];
+                ++remainder;
+            }
+            if (remainder == 0)
+                break;
+        }
+    }
+    return counts;
+}
+
+AdaptiveStats SummarizeAdaptive(int64_t pilotSpp, const std::vector<uint32_t>& counts) {
+    AdaptiveStats s{.pilotSpp = pilotSpp};
+    if (counts.empty())
+        return s;
+    std::vector<uint32_t> sorted = counts;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    s.medianCount = sorted[sorted.size() / 2];
+    const auto [mn, mx] = std::minmax_element(counts.begin(), counts.end());
+    s.minCount = *mn;
+    s.maxCount = *mx;
+    return s;
+}
+
+}  // namespace aperture
