@@ -37,6 +37,7 @@ struct RenderOptions {
     RegenerateChoice regenerate = RegenerateChoice::Auto;
     uint32_t sampler = gpu::kSamplerIndependent;
     uint32_t lightSampling = gpu::kLightSamplingArea;
+    bool adaptive = false;       // --adaptive: RenderSettings::adaptive
     std::optional<int> frame;    // --frame N; default: every camera frame
     bool motionBlur = false;     // --motion-blur: shutter from frame N to N + 1
     std::string device;          // --device INDEX|NAME (or APERTURE_DEVICE)

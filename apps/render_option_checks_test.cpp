@@ -132,6 +132,45 @@ TEST(FlagChecks, FlagsThatOnlyWorkTogether) {
     }
 }
 
+// --adaptive is not in Variants(): the megakernel has it on one device only, so it fails with
+// the --devices selectors for a reason of its own (a rule, not the renderer's table).
+TEST(FlagChecks, AdaptiveWantsTheMegakernelOneDeviceIndependentSamplesAndABudget) {
+    const std::map<Args, std::string> errors = {
+        {{"--renderer", "wavefront"},
+         "--adaptive does not work with --renderer wavefront: the wavefront renderer does not "
+         "support it"},
+        {{"--devices", "0,0", "--renderer", "wavefront"},
+         "--adaptive does not work with --renderer wavefront: the wavefront renderer does not "
+         "support it"},
+        {{"--devices", "0,0"},
+         "--adaptive does not work with --devices: the pilot's counts are for the whole image "
+         "on one device"},
+        {{"--time-limit", "5"},
+         "--adaptive does not work with --time-limit: the counts are fixed for the --spp "
+         "budget"},
+        {{"--sampler", "stratified"},
+         "--adaptive does not work with --sampler stratified: its samples of a pixel are not "
+         "independent, so the pilot's variance is no estimate and counts chosen from it bias "
+         "the rest; use independent"},
+        {{"--sampler", "sobol"},
+         "--adaptive does not work with --sampler sobol: its samples of a pixel are not "
+         "independent, so the pilot's variance is no estimate and counts chosen from it bias "
+         "the rest; use independent"},
+        {{"--spp", "3"}, "--adaptive needs --spp 4 or more (a pilot of 2 and the rest), got 3"},
+    };
+    for (const auto& [args, message] : errors) {
+        EXPECT_EQ(Error(Join({"s.txt", "--adaptive"}, args)), message)
+            << ::testing::PrintToString(args);
+    }
+    for (const Args& ok : {Args{}, Args{"--spp", "4"}, Args{"--sampler", "independent"},
+                           Args{"--light-sampling", "solid-angle", "--kernel", "baked"},
+                           Args{"--regenerate", "on", "--integrator", "direct"}}) {
+        EXPECT_EQ(Error(Join({"s.txt", "--adaptive"}, ok)), "") << ::testing::PrintToString(ok);
+    }
+    EXPECT_TRUE(ParseRenderOptions({"s.txt", "--adaptive"}).adaptive);
+    EXPECT_FALSE(ParseRenderOptions({"s.txt"}).adaptive);
+}
+
 TEST(FlagChecks, DryRunParsesWithEveryRenderer) {
     for (const Selector& s : Selectors()) {
         EXPECT_TRUE(ParseRenderOptions(Join({"s.txt", "--dry-run"}, s.args)).dryRun);

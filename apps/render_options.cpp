@@ -4,6 +4,7 @@
 
 #include "apps/options.h"
 #include "tracer/kernels/sampler_choice.h"
+#include "tracer/renderers/megakernel/adaptive_sampling.h"
 #include "tracer/renderers/renderer_factory.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 #include "tracer/scene/edition.h"
@@ -69,6 +70,32 @@ const std::vector<Rule>& Rules() {
          [](const RenderOptions& o) {
              return std::string(o.deterministic ? "--deterministic" : "--chunk-spp") +
                     " needs --devices (a one-device render is always deterministic)";
+         }},
+        // --adaptive: its counts come from a pilot over the whole film and are fixed before
+        // the rest is drawn, so the rest cannot be cut into chunks of spp or by a clock, and
+        // only independent samples give the pilot a variance and the rest an unbiased mean.
+        {[](const RenderOptions& o) {
+             return o.adaptive &&
+                    (!o.devices.empty() || o.timeLimit > 0.0 ||
+                     o.sampler != gpu::kSamplerIndependent || (o.spp && *o.spp < kMinAdaptiveSpp));
+         },
+         [](const RenderOptions& o) {
+             if (!o.devices.empty())
+                 return std::string(
+                     "--adaptive does not work with --devices: the pilot's counts are for the "
+                     "whole image on one device");
+             if (o.timeLimit > 0.0)
+                 return std::string(
+                     "--adaptive does not work with --time-limit: the counts are fixed for the "
+                     "--spp budget");
+             if (o.sampler != gpu::kSamplerIndependent)
+                 return "--adaptive does not work with --sampler " +
+                        std::string(ChoiceName(kSamplerChoices, o.sampler)) +
+                        ": its samples of a pixel are not independent, so the pilot's variance "
+                        "is no estimate and counts chosen from it bias the rest; use "
+                        "independent";
+             return "--adaptive needs --spp " + std::to_string(kMinAdaptiveSpp) +
+                    " or more (a pilot of 2 and the rest), got " + std::to_string(*o.spp);
          }},
         {[](const RenderOptions& o) { return o.chunkSpp > 0 && !o.deterministic; },
          [](const RenderOptions&) {
@@ -262,6 +289,14 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
         &RendererSupport::lightSampling,
         [&t] { return t.lightSampling != gpu::kLightSamplingArea; },
         Shown("--light-sampling", kLightSamplingChoices, &t.lightSampling)));
+    table.push_back(RenderOnly(Needs(
+        FlagOption("--adaptive", &t.adaptive,
+                   "megakernel: a pilot of spp/8 (8 to 64) estimates each pixel's\n"
+                   "relative variance, and the rest of the budget goes to the pixels\n"
+                   "in proportion to its square root; the image is the mean of the\n"
+                   "samples after the pilot, which is unbiased (independent sampler,\n"
+                   "one device, --spp 4 or more, no --time-limit)"),
+        &RendererSupport::adaptive, [&t] { return t.adaptive; }, nullptr)));
     Option frame{.flag = "--frame",
                  .metavar = "N",
                  .help = "render only camera frame N (default: every frame in turn)"};

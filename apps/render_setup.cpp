@@ -51,6 +51,7 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         .sampler = o.sampler,
         .lightSampling = o.lightSampling,
         .samplerSamples = spp,  // the strata span the whole render, all devices
+        .adaptive = o.adaptive,
     };
     if (o.batchSeconds)
         settings.targetBatchSeconds = *o.batchSeconds;

@@ -66,8 +66,10 @@ std::vector<Option> ViewTable(ViewOptions& o) {
             r.set = [flag = r.flag](const std::string&) {
                 throw UsageError(flag + " is an option of aperture render; aperture view " +
                                  (flag == "--output" ? "writes files with S or a script's save"
-                                  : flag == "--time-limit"
-                                      ? "stops at --spp"
+                                  : flag == "--time-limit" ? "stops at --spp"
+                                  : flag == "--adaptive"
+                                      ? "adds batches of every pixel alike, while its counts "
+                                        "need the whole budget first"
                                       : "renders on the one device it presents on (--device)"));
             };
         }

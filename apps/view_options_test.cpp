@@ -28,8 +28,15 @@ TEST(ViewOptions, RejectsRenderOnlyAndBadFlags) {
           Args{"s.txt", "--stats", "a.json"}, Args{"s.txt", "--exposure", "bright"},
           Args{"s.txt", "--batch-spp", "0"}, Args{"s.txt", "--script-file", "/no/such"},
           Args{"--exposure", "1"}, Args{"s.txt", "--frobnicate"}, Args{"s.txt", "--script", "jump"},
-          Args{"s.txt", "--spp", "8", "--script", "wait-spp 9"}}) {
+          Args{"s.txt", "--spp", "8", "--script", "wait-spp 9"}, Args{"s.txt", "--adaptive"}}) {
         EXPECT_THROW(ParseViewOptions(bad), UsageError) << bad.back();
+    }
+    try {
+        ParseViewOptions({"s.txt", "--adaptive"});
+    } catch (const UsageError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "--adaptive is an option of aperture render; aperture view adds batches of "
+                  "every pixel alike, while its counts need the whole budget first");
     }
 }
 
