@@ -1,4 +1,4 @@
-"""Time to a given relMSE, per variant (sampler x light sampling), on whatever device
+"""Time to a given relMSE, per variant (sampler x light sampling, optionally adaptive), on whatever device
 `aperture render` picks: renders the scene at increasing spp, measures each render's relMSE
 against a reference EXR with the reference's own noise taken off (its variance layer,
 image_metrics.reference_noise), and interpolates the render time at which the target is
@@ -6,12 +6,17 @@ reached, in log-log between the two renders around it.
 
   python3 -m aperture_tools.experiments.time_to_error SCENE --reference REF.exr
       [--target 1e-3] [--spp 64,256,1024] [--variant independent/area ...] [--res WxH]
-      [--aperture 'CMD'] [--flags '--kernel baked'] [--json OUT.json] [--work DIR]
+      [--repeat N] [--aperture 'CMD'] [--flags '--kernel baked'] [--json OUT.json] [--work DIR]
+  A variant is SAMPLER/LIGHT_SAMPLING, or SAMPLER/LIGHT_SAMPLING/adaptive for --adaptive
+  (independent only). --repeat N measures each variant N times with other seeds and reports
+  the median time; the table gives each variant's median over the first variant's, so one run
+  measures the ratio.
   --reference-spp N renders the reference first (independent/area, seed 1000003) when
   REF.exr does not exist.
 
 A render's time is its samples over its measured rate (the --stats samples_per_second: the
-batches, not start-up or kernel compilation). Where no render reaches the target the time is
+batches, not start-up or kernel compilation; with --adaptive, the pilot and the counts' read-back
+too, since spp there is the whole budget, pilot included). Where no render reaches the target the time is
 extrapolated from the nearest render by relMSE ~ 1 / time and marked so. Runs where
 OpenImageIO is missing (the GPU machine): the renderer's own EXRs (ZIP, float) are then read
 by a small reader here. Exit status: 0 done, 1 a render failed, 2 bad usage."""
@@ -20,6 +25,7 @@ import json
 import math
 import os
 import shlex
+import statistics
 import struct
 import subprocess
 import sys
@@ -138,46 +144,73 @@ class Renderer:
 
 
 def variant_flags(variant):
-    sampler, _, light = variant.partition("/")
-    flags = ["--sampler", sampler]
-    if light:
-        flags += ["--light-sampling", light]
+    """SAMPLER[/LIGHT_SAMPLING[/adaptive]] as render flags; ValueError for anything else."""
+    parts = variant.split("/")
+    if not parts[0] or len(parts) > 3 or (len(parts) == 3 and parts[2] != "adaptive"):
+        raise ValueError("variant %r: expected SAMPLER/LIGHT_SAMPLING[/adaptive]" % variant)
+    flags = ["--sampler", parts[0]]
+    if len(parts) > 1 and parts[1]:
+        flags += ["--light-sampling", parts[1]]
+    if len(parts) == 3:
+        flags.append("--adaptive")
     return flags
 
 
-def measure(renderer, reference_path, variants, spps, target, seed=1):
+def measure(renderer, reference_path, variants, spps, target, seed=1, repeat=1):
+    """Each variant's renders at every spp, `repeat` times with other seeds (repetition r adds
+    100003 r to every seed; r = 0 is the single run's seeds); time_to_target is the median of
+    the repetitions' times, ratio its quotient by the first variant's."""
     ref_rgb, ref_var = read_exr(reference_path)
     _, noise_rel = image_metrics.reference_noise(ref_rgb, ref_var)
     if not math.isfinite(noise_rel):
         raise RuntimeError("%s has no variance layer: its own noise cannot be taken off" % reference_path)
     results = []
     for v, variant in enumerate(variants):
-        rows = []
-        for k, spp in enumerate(spps):
-            name = "%s_%d" % (variant.replace("/", "_"), spp)
-            exr, stats = renderer.render(name, spp, seed + 1000 * v + k, variant_flags(variant))
-            rgb, _ = read_exr(exr)
-            rel = image_metrics.error_metrics(rgb, ref_rgb)["rel_mse"] - noise_rel
-            samples = float(stats["width"]) * float(stats["height"]) * spp
-            rows.append({"spp": spp, "rel_mse": rel, "rel_mse_x_spp": rel * spp,
-                         "samples_per_second": stats["samples_per_second"],
-                         "seconds": samples / stats["samples_per_second"],
-                         "wall_seconds": stats["seconds"], "device": stats.get("device", "")})
-        t, how = time_to_target([(r["seconds"], r["rel_mse"]) for r in rows], target)
-        results.append({"variant": variant, "time_to_target": t, "how": how, "renders": rows})
+        flags = variant_flags(variant)
+        rows, times = [], []
+        for r in range(repeat):
+            reps = []
+            for k, spp in enumerate(spps):
+                name = "%s_%d" % (variant.replace("/", "_"), spp) + ("_r%d" % r if r else "")
+                exr, stats = renderer.render(name, spp, seed + 1000 * v + k + 100003 * r, flags)
+                rgb, _ = read_exr(exr)
+                rel = image_metrics.error_metrics(rgb, ref_rgb)["rel_mse"] - noise_rel
+                samples = float(stats["width"]) * float(stats["height"]) * spp
+                reps.append({"spp": spp, "repeat": r, "rel_mse": rel, "rel_mse_x_spp": rel * spp,
+                             "samples_per_second": stats["samples_per_second"],
+                             "seconds": samples / stats["samples_per_second"],
+                             "wall_seconds": stats["seconds"], "device": stats.get("device", "")})
+                if "adaptive" in stats:
+                    reps[-1]["adaptive"] = stats["adaptive"]
+            times.append(time_to_target([(x["seconds"], x["rel_mse"]) for x in reps], target))
+            rows += reps
+        finite = [t for t, _ in times if math.isfinite(t)]
+        t = statistics.median(finite) if finite else float("nan")
+        hows = sorted(set(h for _, h in times))
+        results.append({"variant": variant, "time_to_target": t, "how": "/".join(hows),
+                        "times": [x for x, _ in times], "renders": rows})
+    for v in results:
+        base = results[0]["time_to_target"]
+        v["ratio"] = v["time_to_target"] / base if base > 0 else float("nan")
     return {"target_rel_mse": target, "reference": reference_path, "reference_noise_rel_mse": noise_rel,
-            "variants": results}
+            "repeat": repeat, "variants": results}
 
 
 def print_table(result, out=sys.stdout):
     device = next((r["device"] for v in result["variants"] for r in v["renders"]), "?")
     print("time to relMSE %g on %s (reference noise %.3g taken off)" % (
         result["target_rel_mse"], device, result["reference_noise_rel_mse"]), file=out)
-    print("%-26s %12s %14s %14s  %s" % ("variant", "seconds", "relMSE x spp", "samples/s", "how"), file=out)
+    repeat = result.get("repeat", 1)
+    print("%-30s %12s %10s %14s %14s  %s" % ("variant", "seconds" if repeat == 1 else "median s", "ratio",
+                                             "relMSE x spp", "samples/s", "how"), file=out)
     for v in result["variants"]:
         last = v["renders"][-1]
-        print("%-26s %12.4g %14.3g %14.4g  %s" % (v["variant"], v["time_to_target"], last["rel_mse_x_spp"],
-                                                   last["samples_per_second"], v["how"]), file=out)
+        print("%-30s %12.4g %10.3f %14.3g %14.4g  %s" % (v["variant"], v["time_to_target"], v["ratio"],
+                                                         last["rel_mse_x_spp"], last["samples_per_second"],
+                                                         v["how"]), file=out)
+    if repeat > 1:
+        for v in result["variants"]:
+            print("  %s: %s s" % (v["variant"], ", ".join("%.4g" % t for t in v["times"])), file=out)
 
 
 def main(argv=None, prog="time_to_error"):
@@ -187,7 +220,8 @@ def main(argv=None, prog="time_to_error"):
     p.add_argument("--reference-spp", type=int, default=0, help="render the reference at N spp if missing")
     p.add_argument("--target", type=float, default=1e-3)
     p.add_argument("--spp", default="64,256,1024", help="comma-separated, increasing")
-    p.add_argument("--variant", action="append", help="SAMPLER/LIGHT_SAMPLING (repeatable)")
+    p.add_argument("--variant", action="append", help="SAMPLER/LIGHT_SAMPLING[/adaptive] (repeatable)")
+    p.add_argument("--repeat", type=int, default=1, help="runs per variant, other seeds; the median time")
     p.add_argument("--res", default="")
     p.add_argument("--aperture", default="", help="command that runs aperture (default: the build's)")
     p.add_argument("--flags", default="", help="extra render flags for every render")
@@ -202,6 +236,13 @@ def main(argv=None, prog="time_to_error"):
         p.error("--spp: positive and increasing, got %r" % args.spp)
     if args.target <= 0:
         p.error("--target must be positive")
+    if args.repeat < 1:
+        p.error("--repeat must be at least 1")
+    for variant in args.variant or []:
+        try:
+            variant_flags(variant)
+        except ValueError as e:
+            p.error(str(e))
     if args.aperture:
         command = shlex.split(args.aperture)
     else:
@@ -216,7 +257,8 @@ def main(argv=None, prog="time_to_error"):
                 p.error("%s does not exist (pass --reference-spp N to render it)" % args.reference)
             exr, _ = renderer.render("reference", args.reference_spp, 1000003, variant_flags("independent/area"))
             os.replace(exr, args.reference)
-        result = measure(renderer, args.reference, args.variant or DEFAULT_VARIANTS, spps, args.target)
+        result = measure(renderer, args.reference, args.variant or DEFAULT_VARIANTS, spps, args.target,
+                         repeat=args.repeat)
     except RuntimeError as e:
         print("time_to_error: %s" % e, file=sys.stderr)
         return 1

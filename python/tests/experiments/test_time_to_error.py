@@ -56,6 +56,50 @@ def test_tiny_run_on_the_default_device(aperture_binary, tmp_path):
         assert np.array_equal(rgb, img.rgb) and np.array_equal(var, img.variance)
 
 
+def test_variants_name_sampler_light_sampling_and_adaptive():
+    assert time_to_error.variant_flags("independent/area") == [
+        "--sampler", "independent", "--light-sampling", "area"]
+    assert time_to_error.variant_flags("sobol") == ["--sampler", "sobol"]
+    assert time_to_error.variant_flags("independent/solid-angle/adaptive") == [
+        "--sampler", "independent", "--light-sampling", "solid-angle", "--adaptive"]
+    for bad in ("independent/area/fast", "a/b/adaptive/c", "/area"):
+        with pytest.raises(ValueError):
+            time_to_error.variant_flags(bad)
+
+
+def test_adaptive_against_plain_with_repeats_on_the_default_device(aperture_binary, tmp_path):
+    scene = os.path.join(ROOT, "scenes", "sampleScene.txt")
+    out = str(tmp_path / "tte.json")
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+    r = subprocess.run([sys.executable, "-m", "aperture_tools.experiments.time_to_error", scene,
+                        "--reference", str(tmp_path / "ref.exr"), "--reference-spp", "256", "--res", "8x8",
+                        "--spp", "4,16", "--target", "0.05", "--repeat", "3", "--variant", "independent/area",
+                        "--variant", "independent/area/adaptive", "--aperture", aperture_binary,
+                        "--json", out, "--work", str(tmp_path / "work")],
+                       capture_output=True, text=True, env=env, timeout=240)
+    assert r.returncode == 0, r.stderr
+    result = json.load(open(out))
+    assert result["repeat"] == 3
+    plain, adaptive = result["variants"]
+    assert plain["ratio"] == 1.0
+    for v in (plain, adaptive):
+        assert len(v["times"]) == 3 and len(v["renders"]) == 6
+        assert v["time_to_target"] == sorted(v["times"])[1]  # the median of three
+        assert len(set(x["rel_mse"] for x in v["renders"])) == 6  # other seeds, other images
+    assert adaptive["ratio"] == pytest.approx(adaptive["time_to_target"] / plain["time_to_target"])
+    # The adaptive renders say how they split the budget (pilots of 2 and 8 spp).
+    assert [x["adaptive"]["pilot_spp"] for x in adaptive["renders"]] == [2, 8] * 3
+    assert all("adaptive" not in x for x in plain["renders"])
+
+
+def test_bad_variant_is_a_usage_error(tmp_path):
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+    r = subprocess.run([sys.executable, "-m", "aperture_tools.experiments.time_to_error", "x.txt",
+                        "--reference", "r.exr", "--variant", "independent/area/quick"],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 2 and "adaptive" in r.stderr
+
+
 def test_bad_spp_list_is_a_usage_error(tmp_path):
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
     r = subprocess.run([sys.executable, "-m", "aperture_tools.experiments.time_to_error", "x.txt",
