@@ -291,11 +291,11 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
         Shown("--light-sampling", kLightSamplingChoices, &t.lightSampling)));
     table.push_back(RenderOnly(Needs(
         FlagOption("--adaptive", &t.adaptive,
-                   "megakernel: a pilot of spp/8 (8 to 64) estimates each pixel's\n"
-                   "relative variance, and the rest of the budget goes to the pixels\n"
-                   "in proportion to its square root; the image is the mean of the\n"
-                   "samples after the pilot, which is unbiased (independent sampler,\n"
-                   "one device, --spp 4 or more, no --time-limit)"),
+                   "megakernel: a pilot of spp/16 (2 to 32) estimates the relative\n"
+                   "variance of each 8x8 tile, and the rest of the budget goes to the\n"
+                   "tiles in proportion to its square root; the image is the mean of\n"
+                   "the samples after the pilot, which is unbiased (independent\n"
+                   "sampler, one device, --spp 4 or more, no --time-limit)"),
         &RendererSupport::adaptive, [&t] { return t.adaptive; }, nullptr)));
     Option frame{.flag = "--frame",
                  .metavar = "N",

@@ -33,7 +33,7 @@ double RelativeVariance(const glm::vec4& sum, const glm::vec4& sumSq) {
 int64_t AdaptivePilotSpp(int64_t spp) {
     if (spp < kMinAdaptiveSpp)
         return 0;
-    return std::min<int64_t>(std::max(spp / 8, std::min<int64_t>(8, spp / 2)), 64);
+    return std::min<int64_t>(std::max(spp / 16, std::min<int64_t>(4, spp / 2)), 32);
 }
 
 std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t restSpp,
@@ -47,23 +47,42 @@ std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t res
     if (lo > mean || hi < mean)
         throw std::invalid_argument("AllocateAdaptiveSamples: bounds exclude the mean count");
 
-    std::vector<double> w(pixels);
-    double known = 0.0, knownSum = 0.0;
+    // Each tile's weight: the square root of its pixels' mean relative variance, over those
+    // with an estimate; -1 for a tile without any.
+    const int width = pilot.width, height = int(pixels / size_t(std::max(pilot.width, 1)));
+    const int tile = std::max(bounds.tile, 1);
+    const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
+    std::vector<double> tileSum(size_t(tilesX) * size_t(tilesY), 0.0);
+    std::vector<double> tileKnown(tileSum.size(), 0.0);
+    auto TileOf = [&](size_t i) {
+        return size_t(int(i) / width / tile) * size_t(tilesX) + size_t(int(i) % width / tile);
+    };
     for (size_t i = 0; i < pixels; ++i) {
         const double a = RelativeVariance(pilot.sum[i], pilot.sumSq[i]);
-        w[i] = a < 0.0 ? -1.0 : std::sqrt(a);
         if (a >= 0.0) {
-            known += 1.0;
-            knownSum += w[i];
+            tileSum[TileOf(i)] += a;
+            tileKnown[TileOf(i)] += 1.0;
+        }
+    }
+    double known = 0.0, knownSum = 0.0;
+    std::vector<double> tileWeight(tileSum.size(), -1.0);
+    for (size_t t = 0; t < tileSum.size(); ++t) {
+        if (tileKnown[t] > 0.0) {
+            tileWeight[t] = std::sqrt(tileSum[t] / tileKnown[t]);
+            known += tileKnown[t];
+            knownSum += tileKnown[t] * tileWeight[t];
         }
     }
     if (knownSum <= 0.0)
         return std::vector<uint32_t>(pixels, uint32_t(restSpp));
-    // A pixel without an estimate gets the average weight; a zero weight becomes a tiny one so
-    // that the clamped sum below rises to hi x pixels and any budget can be spent.
+    // A tile without an estimate gets the pixels' average weight; a zero weight becomes a tiny
+    // one so that the clamped sum below rises to hi x pixels and any budget can be spent.
     const double average = knownSum / known;
-    for (double& x : w)
-        x = x < 0.0 ? average : std::max(x, 1e-9 * average);
+    std::vector<double> w(pixels);
+    for (size_t i = 0; i < pixels; ++i) {
+        const double x = tileWeight[TileOf(i)];
+        w[i] = x < 0.0 ? average : std::max(x, 1e-9 * average);
+    }
 
     // n_i = clamp(lambda w_i, lo, hi) with lambda such that the n_i add up to the budget:
     // the sum grows with lambda, from lo x pixels (<= budget) to hi x pixels (>= budget).

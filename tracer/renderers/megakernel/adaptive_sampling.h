@@ -1,7 +1,12 @@
 // Adaptive sampling (--adaptive, megakernel): a pilot pass estimates each pixel's relative
-// variance, then the rest of the budget is spread so that pixel i gets samples in proportion
-// to its relative standard deviation, the allocation that minimises the image's relMSE for a
-// given number of samples (minimise sum a_i / n_i subject to sum n_i = B: n_i ~ sqrt(a_i)).
+// variance a_i, then the rest of the budget is spread so that pixel i gets samples in
+// proportion to a relative standard deviation, the allocation that minimises the image's relMSE
+// for a given number of samples (minimise sum a_i / n_i subject to sum n_i = B: n_i ~
+// sqrt(a_i)). The deviation is that of the pixel's tile (the kernel's 8x8 workgroup), sqrt of
+// the tile's mean a_i, so that a tile's pixels get the same count (within one): the lanes of a
+// SIMD group run as long as their longest pixel, and per-pixel counts left most lanes idle
+// (docs/notes/adaptive-sampling.md has the numbers). A tile's mean is also a far steadier
+// estimate than one pixel's few pilot samples give.
 //
 // Unbiased by construction: the counts are a function of the pilot's samples alone, and the
 // image is the mean of the samples drawn after the pilot only. Given the pilot, a pixel's
@@ -20,10 +25,10 @@
 
 namespace aperture {
 
-/// The pilot's samples per pixel for a budget of `spp`: an eighth of it, at least min(8, spp/2)
-/// so that the variance estimate has a few samples and at least half the budget is left, and
-/// at most 64, past which the estimate improves little and the dropped samples cost more.
-/// 0 when spp < kMinAdaptiveSpp (too few samples to split).
+/// The pilot's samples per pixel for a budget of `spp`: a sixteenth of it, at least
+/// min(4, spp/2) so that each pixel has a variance and at least half the budget is left, and at
+/// most 32, past which the tile's estimate (of 64 pixels' samples) improves little and the
+/// dropped samples cost more. 0 when spp < kMinAdaptiveSpp (too few samples to split).
 int64_t AdaptivePilotSpp(int64_t spp);
 
 /// The smallest budget --adaptive accepts: 2 pilot samples (a variance needs 2) and 2 more.
@@ -37,13 +42,16 @@ struct AdaptiveBounds {
     // ... and at most capFactor x (mean count): pixels the pilot saw as near black but noisy
     // have a huge relative deviation that more samples barely reduce in relMSE terms.
     double capFactor = 8.0;
+    // The side of the square tiles whose pixels share a weight: the kernel's workgroup.
+    int tile = 8;
 };
 
 /// The samples each pixel gets after the pilot (row-major, as the film): they add up to
-/// exactly restSpp x pixels, each is within the bounds, and they grow with the pilot's
-/// relative standard deviation sqrt(sum_c var_c / (mean_c^2 + 0.01)) (the relMSE metric's
-/// epsilon, python/aperture_tools/image_metrics.py). A pilot that sees no variance anywhere
-/// gives every pixel restSpp. Deterministic: the same pilot gives the same counts.
+/// exactly restSpp x pixels, each is within the bounds, and they grow with the square root of
+/// the pilot's relative variance sum_c var_c / (mean_c^2 + 0.01) (the relMSE metric's epsilon,
+/// python/aperture_tools/image_metrics.py) averaged over the pixel's tile. A pilot that sees
+/// no variance anywhere gives every pixel restSpp. Deterministic: the same pilot gives the same
+/// counts.
 std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t restSpp,
                                               const AdaptiveBounds& bounds = {});
 

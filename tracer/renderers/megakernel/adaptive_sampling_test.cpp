@@ -28,15 +28,16 @@ int64_t Total(const std::vector<uint32_t>& c) {
     return std::accumulate(c.begin(), c.end(), int64_t(0));
 }
 
-TEST(AdaptivePilot, AnEighthBetweenItsBounds) {
+TEST(AdaptivePilot, ASixteenthBetweenItsBounds) {
     EXPECT_EQ(AdaptivePilotSpp(3), 0);  // below kMinAdaptiveSpp: no split
     EXPECT_EQ(AdaptivePilotSpp(4), 2);  // half, so that half is left
-    EXPECT_EQ(AdaptivePilotSpp(12), 6);
-    EXPECT_EQ(AdaptivePilotSpp(16), 8);
-    EXPECT_EQ(AdaptivePilotSpp(64), 8);
-    EXPECT_EQ(AdaptivePilotSpp(256), 32);
-    EXPECT_EQ(AdaptivePilotSpp(1024), 64);
-    EXPECT_EQ(AdaptivePilotSpp(int64_t(1) << 31), 64);
+    EXPECT_EQ(AdaptivePilotSpp(6), 3);
+    EXPECT_EQ(AdaptivePilotSpp(16), 4);
+    EXPECT_EQ(AdaptivePilotSpp(64), 4);
+    EXPECT_EQ(AdaptivePilotSpp(256), 16);
+    EXPECT_EQ(AdaptivePilotSpp(512), 32);
+    EXPECT_EQ(AdaptivePilotSpp(4096), 32);
+    EXPECT_EQ(AdaptivePilotSpp(int64_t(1) << 31), 32);
 }
 
 TEST(AdaptiveAllocation, SpendsTheBudgetExactlyWithinTheBounds) {
@@ -72,7 +73,8 @@ TEST(AdaptiveAllocation, CountsFollowTheRelativeDeviation) {
     for (int i = 20; i < 30; ++i)
         var[i] = 9.0 * (100.0 + 0.01);
     const int64_t rest = 40;
-    const std::vector<uint32_t> c = AllocateAdaptiveSamples(Pilot(mean, var, 16), rest);
+    const std::vector<uint32_t> c =
+        AllocateAdaptiveSamples(Pilot(mean, var, 16), rest, {.tile = 1});
     EXPECT_EQ(Total(c), rest * 30);
     for (int i = 0; i < 10; ++i)
         EXPECT_EQ(c[i], 10u) << i;  // floorFraction 0.25 x 40
@@ -87,7 +89,7 @@ TEST(AdaptiveAllocation, TheCapHoldsAndItsExcessGoesToTheOthers) {
     // One pixel far noisier than the rest would take most of the budget; it stops at the cap.
     std::vector<double> mean(100, 1.0), var(100, 0.1);
     var[7] = 1e6;
-    const std::vector<uint32_t> c = AllocateAdaptiveSamples(Pilot(mean, var, 8), 10);
+    const std::vector<uint32_t> c = AllocateAdaptiveSamples(Pilot(mean, var, 8), 10, {.tile = 1});
     EXPECT_EQ(c[7], 80u);  // capFactor 8 x 10
     EXPECT_EQ(Total(c), 1000);
     for (int i = 0; i < 100; ++i) {
@@ -108,12 +110,33 @@ TEST(AdaptiveAllocation, APixelWithoutAnEstimateGetsTheAverageWeight) {
     // to it and 11.25 to each of pixels 2 and 3.
     FilmSums p = Pilot({1.0, 1.0, 1.0, 1.0}, {0.0, 1.0, 1.0, 1.0}, 8);
     p.sum[1].a = 1.0f;
-    const std::vector<uint32_t> c = AllocateAdaptiveSamples(p, 8);
+    const std::vector<uint32_t> c = AllocateAdaptiveSamples(p, 8, {.tile = 1});
     EXPECT_EQ(c[0], 2u);
     EXPECT_NEAR(c[1], 7.5, 0.5);
     EXPECT_NEAR(c[2], 11.25, 1.0);
     EXPECT_NEAR(c[3], 11.25, 1.0);
     EXPECT_EQ(Total(c), 32);
+}
+
+TEST(AdaptiveAllocation, ATilesPixelsShareTheSquareRootOfItsMeanRelativeVariance) {
+    // A 16x8 film, two 8x8 tiles. Left: one pixel of relative variance 64 x 3, the rest none
+    // (mean 3 per pixel); right: 4 x 3 everywhere. Weights sqrt(3) : sqrt(12), 1 : 2.
+    std::vector<double> mean(128, 10.0), var(128, 0.0);
+    var[3 * 16 + 2] = 64.0 * 100.01;
+    for (int y = 0; y < 8; ++y)
+        for (int x = 8; x < 16; ++x)
+            var[y * 16 + x] = 4.0 * 100.01;
+    FilmSums p = Pilot(mean, var, 8);
+    p.width = 16;
+    p.height = 8;
+    const std::vector<uint32_t> c = AllocateAdaptiveSamples(p, 30);
+    EXPECT_EQ(Total(c), 30 * 128);
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 16; ++x) {
+            // 3840 samples = 64 (n + 2n): n = 20 on the left, 40 on the right (within one).
+            EXPECT_NEAR(c[y * 16 + x], x < 8 ? 20.0 : 40.0, 1.0) << x << "," << y;
+        }
+    }
 }
 
 TEST(AdaptiveAllocation, SummaryIsMinMedianMax) {
