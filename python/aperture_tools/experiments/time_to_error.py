@@ -164,15 +164,16 @@ def measure(renderer, reference_path, variants, spps, target, seed=1, repeat=1):
     _, noise_rel = image_metrics.reference_noise(ref_rgb, ref_var)
     if not math.isfinite(noise_rel):
         raise RuntimeError("%s has no variance layer: its own noise cannot be taken off" % reference_path)
-    results = []
-    for v, variant in enumerate(variants):
-        flags = variant_flags(variant)
-        rows, times = [], []
-        for r in range(repeat):
+    rows = {variant: [] for variant in variants}
+    times = {variant: [] for variant in variants}
+    # Repetition by repetition, every variant in each, so that a change in the device's load
+    # (a shared CPU) falls on all variants alike rather than on the last one.
+    for r in range(repeat):
+        for v, variant in enumerate(variants):
             reps = []
             for k, spp in enumerate(spps):
                 name = "%s_%d" % (variant.replace("/", "_"), spp) + ("_r%d" % r if r else "")
-                exr, stats = renderer.render(name, spp, seed + 1000 * v + k + 100003 * r, flags)
+                exr, stats = renderer.render(name, spp, seed + 1000 * v + k + 100003 * r, variant_flags(variant))
                 rgb, _ = read_exr(exr)
                 rel = image_metrics.error_metrics(rgb, ref_rgb)["rel_mse"] - noise_rel
                 samples = float(stats["width"]) * float(stats["height"]) * spp
@@ -182,13 +183,15 @@ def measure(renderer, reference_path, variants, spps, target, seed=1, repeat=1):
                              "wall_seconds": stats["seconds"], "device": stats.get("device", "")})
                 if "adaptive" in stats:
                     reps[-1]["adaptive"] = stats["adaptive"]
-            times.append(time_to_target([(x["seconds"], x["rel_mse"]) for x in reps], target))
-            rows += reps
-        finite = [t for t, _ in times if math.isfinite(t)]
+            times[variant].append(time_to_target([(x["seconds"], x["rel_mse"]) for x in reps], target))
+            rows[variant] += reps
+    results = []
+    for variant in variants:
+        finite = [t for t, _ in times[variant] if math.isfinite(t)]
         t = statistics.median(finite) if finite else float("nan")
-        hows = sorted(set(h for _, h in times))
+        hows = sorted(set(h for _, h in times[variant]))
         results.append({"variant": variant, "time_to_target": t, "how": "/".join(hows),
-                        "times": [x for x, _ in times], "renders": rows})
+                        "times": [x for x, _ in times[variant]], "renders": rows[variant]})
     for v in results:
         base = results[0]["time_to_target"]
         v["ratio"] = v["time_to_target"] / base if base > 0 else float("nan")

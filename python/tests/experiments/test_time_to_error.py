@@ -87,8 +87,8 @@ def test_adaptive_against_plain_with_repeats_on_the_default_device(aperture_bina
         assert v["time_to_target"] == sorted(v["times"])[1]  # the median of three
         assert len(set(x["rel_mse"] for x in v["renders"])) == 6  # other seeds, other images
     assert adaptive["ratio"] == pytest.approx(adaptive["time_to_target"] / plain["time_to_target"])
-    # The adaptive renders say how they split the budget (pilots of 2 and 8 spp).
-    assert [x["adaptive"]["pilot_spp"] for x in adaptive["renders"]] == [2, 8] * 3
+    # The adaptive renders say how they split the budget (pilots of 2 and 4 spp).
+    assert [x["adaptive"]["pilot_spp"] for x in adaptive["renders"]] == [2, 4] * 3
     assert all("adaptive" not in x for x in plain["renders"])
 
 
