@@ -84,6 +84,8 @@ aperture_pytest(experiments_runner experiments/test_runner.py 900)
 foreach(t end_to_end headless slurm stored_reference time_to_error)
   aperture_pytest(experiments_${t} experiments/test_${t}.py 300 RESOURCE_LOCK lavapipe_experiments)
 endforeach()
+# The gain an exact allocation by variance could reach (--adaptive's ceiling), no renders.
+aperture_pytest(experiments_adaptive_bound experiments/test_adaptive_bound.py 60)
 aperture_pytest(povray_convert_all povray_reference/test_convert_all.py 300 LABELS povray)
 aperture_pytest(povray_markers povray_reference/test_markers.py 300 LABELS povray)
 aperture_pytest(povray_direct_mode povray_reference/test_direct_mode.py 300 LABELS povray)
