@@ -67,3 +67,4 @@ nav:
       - Media and motion blur: notes/media-motion-blur.md
       - Light sampling and error per sample: notes/sampling-error.md
       - Ceiling kernel and H100 break-down: notes/ceiling.md
+      - Adaptive sampling: notes/adaptive-sampling.md

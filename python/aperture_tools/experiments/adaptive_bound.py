@@ -53,6 +53,8 @@ def main(argv=None):
         print("adaptive_bound: %s has no variance layer" % args.exr, file=sys.stderr)
         return 1
     a = relative_variance(rgb, variance, args.spp)
+    q = np.percentile(a, [50, 90, 99])
+    print("relative variance of a sample per pixel: median %.3g, 90th percentile %.3g, 99th %.3g" % tuple(q))
     for t in tiles:
         print("tile %dx%d: relMSE gain at most %.3f" % (t, t, gain(a, t)))
     return 0
