@@ -25,15 +25,24 @@ def relative_variance(rgb, variance, spp):
     return (per_sample / (mean * mean + image_metrics.REL_MSE_EPSILON)).sum(axis=2)
 
 
-def gain(a, tile=1):
-    """relMSE of uniform sampling over that of sampling each tile by sqrt(its mean a)."""
+def _tile_roots(a, tile):
     h, w = a.shape[0] // tile * tile, a.shape[1] // tile * tile
     a = a[:h, :w]
-    tiles = a.reshape(h // tile, tile, w // tile, tile).mean(axis=(1, 3))
-    root = np.sqrt(tiles)
+    return a, np.sqrt(a.reshape(h // tile, tile, w // tile, tile).mean(axis=(1, 3)))
+
+
+def gain(a, tile=1):
+    """relMSE of uniform sampling over that of sampling each tile by sqrt(its mean a)."""
+    a, root = _tile_roots(a, tile)
     if root.mean() == 0:
         return 1.0
     return float(a.mean() / root.mean() ** 2)
+
+
+def largest_count(a, tile=1):
+    """The largest tile's count in that allocation, over the mean count (no cap, no floor)."""
+    _, root = _tile_roots(a, tile)
+    return float(root.max() / root.mean()) if root.mean() > 0 else 1.0
 
 
 def main(argv=None):
@@ -56,7 +65,8 @@ def main(argv=None):
     q = np.percentile(a, [50, 90, 99])
     print("relative variance of a sample per pixel: median %.3g, 90th percentile %.3g, 99th %.3g" % tuple(q))
     for t in tiles:
-        print("tile %dx%d: relMSE gain at most %.3f" % (t, t, gain(a, t)))
+        print("tile %dx%d: relMSE gain at most %.3f; largest count %.2fx the mean" % (
+            t, t, gain(a, t), largest_count(a, t)))
     return 0
 
 

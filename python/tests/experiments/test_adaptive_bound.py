@@ -23,6 +23,7 @@ def test_half_the_pixels_noiseless_gains_two():
     a[:, 2:] = 4.0
     assert adaptive_bound.gain(a) == pytest.approx(2.0)
     assert adaptive_bound.gain(a, 2) == pytest.approx(2.0)  # tiles of 2 keep the halves apart
+    assert adaptive_bound.largest_count(a) == pytest.approx(2.0)  # all to the noisy half
 
 
 def test_tiles_that_average_the_contrast_away_gain_nothing():

@@ -39,9 +39,11 @@ struct AdaptiveBounds {
     // samples can miss a rare bright path, and a pixel it wrongly calls smooth would otherwise
     // be left with one sample.
     double floorFraction = 0.25;
-    // ... and at most capFactor x (mean count): pixels the pilot saw as near black but noisy
-    // have a huge relative deviation that more samples barely reduce in relMSE terms.
-    double capFactor = 8.0;
+    // ... and at most capFactor x (mean count): on a GPU a tile's threads run its count in
+    // series, so the largest count bounds the render's time once the other tiles are done;
+    // a tile the pilot saw as near black but noisy would otherwise take far more. With exact
+    // variances no shipped scene's tiles need more than 2.5x (docs/notes/adaptive-sampling.md).
+    double capFactor = 4.0;
     // The side of the square tiles whose pixels share a weight: the kernel's workgroup.
     int tile = 8;
 };

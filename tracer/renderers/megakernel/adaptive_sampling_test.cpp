@@ -90,11 +90,11 @@ TEST(AdaptiveAllocation, TheCapHoldsAndItsExcessGoesToTheOthers) {
     std::vector<double> mean(100, 1.0), var(100, 0.1);
     var[7] = 1e6;
     const std::vector<uint32_t> c = AllocateAdaptiveSamples(Pilot(mean, var, 8), 10, {.tile = 1});
-    EXPECT_EQ(c[7], 80u);  // capFactor 8 x 10
+    EXPECT_EQ(c[7], 40u);  // capFactor 4 x 10
     EXPECT_EQ(Total(c), 1000);
     for (int i = 0; i < 100; ++i) {
         if (i != 7)
-            EXPECT_NEAR(c[i], 920.0 / 99.0, 1.0) << i;
+            EXPECT_NEAR(c[i], 960.0 / 99.0, 1.0) << i;
     }
 }
 
