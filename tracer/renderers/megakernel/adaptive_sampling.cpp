@@ -47,30 +47,40 @@ std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t res
     if (lo > mean || hi < mean)
         throw std::invalid_argument("AllocateAdaptiveSamples: bounds exclude the mean count");
 
-    // Each tile's weight: the square root of its pixels' mean relative variance, over those
-    // with an estimate; -1 for a tile without any.
+    // Each tile's sum of its pixels' relative variances, and how many have an estimate.
     const int width = pilot.width, height = int(pixels / size_t(std::max(pilot.width, 1)));
     const int tile = std::max(bounds.tile, 1);
     const int tilesX = (width + tile - 1) / tile, tilesY = (height + tile - 1) / tile;
     std::vector<double> tileSum(size_t(tilesX) * size_t(tilesY), 0.0);
     std::vector<double> tileKnown(tileSum.size(), 0.0);
-    auto TileOf = [&](size_t i) {
-        return size_t(int(i) / width / tile) * size_t(tilesX) + size_t(int(i) % width / tile);
-    };
+    // Every pixel's tile, once: the loops below run over all pixels of an 800x800 film and
+    // stay within a few milliseconds, which the render's time includes.
+    std::vector<uint32_t> tileOf(pixels);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x)
+            tileOf[size_t(y) * size_t(width) + size_t(x)] =
+                uint32_t((y / tile) * tilesX + x / tile);
+    }
     for (size_t i = 0; i < pixels; ++i) {
         const double a = RelativeVariance(pilot.sum[i], pilot.sumSq[i]);
         if (a >= 0.0) {
-            tileSum[TileOf(i)] += a;
-            tileKnown[TileOf(i)] += 1.0;
+            tileSum[tileOf[i]] += a;
+            tileKnown[tileOf[i]] += 1.0;
         }
     }
+    // From here on per tile, which keeps the search below cheap at any resolution: a tile's
+    // pixels share its weight and target, and their counts differ by the rounding alone.
+    const size_t tiles = tileSum.size();
+    std::vector<double> size(tiles, 0.0);  // pixels per tile (smaller at the border)
+    for (size_t i = 0; i < pixels; ++i)
+        size[tileOf[i]] += 1.0;
     double known = 0.0, knownSum = 0.0;
-    std::vector<double> tileWeight(tileSum.size(), -1.0);
-    for (size_t t = 0; t < tileSum.size(); ++t) {
+    std::vector<double> w(tiles, -1.0);
+    for (size_t t = 0; t < tiles; ++t) {
         if (tileKnown[t] > 0.0) {
-            tileWeight[t] = std::sqrt(tileSum[t] / tileKnown[t]);
+            w[t] = std::sqrt(tileSum[t] / tileKnown[t]);
             known += tileKnown[t];
-            knownSum += tileKnown[t] * tileWeight[t];
+            knownSum += tileKnown[t] * w[t];
         }
     }
     if (knownSum <= 0.0)
@@ -78,19 +88,16 @@ std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t res
     // A tile without an estimate gets the pixels' average weight; a zero weight becomes a tiny
     // one so that the clamped sum below rises to hi x pixels and any budget can be spent.
     const double average = knownSum / known;
-    std::vector<double> w(pixels);
-    for (size_t i = 0; i < pixels; ++i) {
-        const double x = tileWeight[TileOf(i)];
-        w[i] = x < 0.0 ? average : std::max(x, 1e-9 * average);
-    }
+    for (double& x : w)
+        x = x < 0.0 ? average : std::max(x, 1e-9 * average);
 
-    // n_i = clamp(lambda w_i, lo, hi) with lambda such that the n_i add up to the budget:
-    // the sum grows with lambda, from lo x pixels (<= budget) to hi x pixels (>= budget).
+    // n = clamp(lambda w, lo, hi) with lambda such that the counts add up to the budget: the
+    // sum grows with lambda, from lo x pixels (<= budget) to hi x pixels (>= budget).
     const double budget = mean * double(pixels);
     auto total = [&](double lambda) {
         double t = 0.0;
-        for (double x : w)
-            t += std::clamp(lambda * x, lo, hi);
+        for (size_t k = 0; k < tiles; ++k)
+            t += size[k] * std::clamp(lambda * w[k], lo, hi);
         return t;
     };
     double a = 0.0, b = hi / *std::min_element(w.begin(), w.end());
@@ -98,34 +105,43 @@ std::vector<uint32_t> AllocateAdaptiveSamples(const FilmSums& pilot, int64_t res
         const double m = 0.5 * (a + b);
         (total(m) < budget ? a : b) = m;
     }
-    std::vector<uint32_t> counts(pixels);
-    std::vector<double> fraction(pixels);
+    std::vector<uint32_t> tileCount(tiles);
+    std::vector<double> fraction(tiles);
     int64_t assigned = 0;
-    for (size_t i = 0; i < pixels; ++i) {
-        const double t = std::clamp(b * w[i], lo, hi);
-        counts[i] = uint32_t(std::floor(t));
-        fraction[i] = t - std::floor(t);
-        assigned += counts[i];
+    for (size_t t = 0; t < tiles; ++t) {
+        const double target = std::clamp(b * w[t], lo, hi);
+        tileCount[t] = uint32_t(std::floor(target));
+        fraction[t] = target - std::floor(target);
+        assigned += int64_t(tileCount[t]) * int64_t(size[t]);
     }
-    // Rounding: the remainder goes one sample at a time to the largest fractional parts (or is
-    // taken from the smallest), pixel order breaking ties, so the total is exact.
+    std::vector<uint32_t> counts(pixels);
+    for (size_t i = 0; i < pixels; ++i)
+        counts[i] = tileCount[tileOf[i]];
+    // Rounding: the remainder goes one sample at a time to the pixels of the tiles with the
+    // largest fractional parts (or is taken from the smallest), tile and then pixel order
+    // breaking ties, so the total is exact.
     int64_t remainder = restSpp * int64_t(pixels) - assigned;
-    std::vector<size_t> order(pixels);
+    std::vector<size_t> order(tiles);
     std::iota(order.begin(), order.end(), size_t(0));
     std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
         return remainder > 0 ? fraction[x] > fraction[y] : fraction[x] < fraction[y];
     });
     while (remainder != 0) {
-        for (size_t i : order) {
-            if (remainder > 0 && counts[i] < uint32_t(hi)) {
-                ++counts[i];
-                --remainder;
-            } else if (remainder < 0 && counts[i] > uint32_t(lo)) {
-                --counts[i];
-                ++remainder;
+        for (size_t t = 0; t < tiles && remainder != 0; ++t) {
+            const int x0 = int(order[t] % size_t(tilesX)) * tile;
+            const int y0 = int(order[t] / size_t(tilesX)) * tile;
+            for (int y = y0; y < std::min(y0 + tile, height) && remainder != 0; ++y) {
+                for (int x = x0; x < std::min(x0 + tile, width) && remainder != 0; ++x) {
+                    uint32_t& c = counts[size_t(y) * size_t(width) + size_t(x)];
+                    if (remainder > 0 && c < uint32_t(hi)) {
+                        ++c;
+                        --remainder;
+                    } else if (remainder < 0 && c > uint32_t(lo)) {
+                        --c;
+                        ++remainder;
+                    }
+                }
             }
-            if (remainder == 0)
-                break;
         }
     }
     return counts;
