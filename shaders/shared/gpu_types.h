@@ -79,7 +79,9 @@ APERTURE_CONST kSamplerStratified = 1;   // per-pixel jittered strata, padded pe
 APERTURE_CONST kSamplerSobol = 2;        // Owen-scrambled Sobol (Burley 2020), padded
 APERTURE_CONST kLightSamplingArea = 0;   // uniform by area, emitters by power (the default)
 APERTURE_CONST kLightSamplingSolidAngle =
-    1;  // cones, spherical rectangles, emitters by contribution
+    1;                                   // cones, spherical rectangles, emitters by contribution
+APERTURE_CONST kLightSamplingMixed = 2;  // spheres by their cone, the rest by area, by power
+APERTURE_CONST kLightSamplingCount = 3;
 
 // One cube or sphere. Rows of the affine maps (x' = dot(row, vec4(p, 1))).
 struct GpuShape {
@@ -214,7 +216,7 @@ struct GpuPushConstants {
     float focusDistance;
     float unused0, unused1, unused2;  // keep the next four on a 16-byte boundary, as std430 does
     uint integrator;                  // kIntegrator*
-    uint testNanEvery;                // tests only: every n-th sample index is made NaN (0 = never)
+    uint unused3;
     // bits 0-3 kSampler*, 4-7 kLightSampling* (a record: the kernels read the specialization
     // constants), 8: the wavefront's current queue (kWfQueueBit of
     // tracer/renderers/wavefront/wf_types.h), 16-31 stratified strata along x

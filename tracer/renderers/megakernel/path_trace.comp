@@ -69,7 +69,7 @@ void main() {
             if (samples > 0u) st = StartPath(PathSampler(first), pixel);
             while (s < samples) {
                 if (Bounce(st, rays)) continue;
-                AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
+                AddSample(st.radiance, st.surfacesHit, sum, sumSq, nonFinite);
                 if (++s < samples) st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
             }
         } else {
@@ -77,7 +77,7 @@ void main() {
                 PathState st = StartPath(PathSampler(first + uvec4(0u, s, 0u, 0u)), pixel);
                 while (Bounce(st, rays)) {
                 }
-                AddSample(st.radiance, st.surfacesHit, pc.firstSample + s, sum, sumSq, nonFinite);
+                AddSample(st.radiance, st.surfacesHit, sum, sumSq, nonFinite);
             }
         }
         filmSum[pixelIndex] = sum;
