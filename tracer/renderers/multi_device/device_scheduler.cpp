@@ -416,6 +416,12 @@ MultiDeviceResult DeviceScheduler::Schedule(const RenderSettings& settings,
                                             const MultiDeviceSettings& multi,
                                             const CameraBasis& camera, const ProgressFn& progress,
                                             const std::atomic<bool>* stop) {
+    // Each chunk would run its own pilot and counts (the CLI refuses --adaptive --devices).
+    if (settings.adaptive) {
+        throw std::invalid_argument(
+            "adaptive sampling needs the whole image on one device: its counts come from one "
+            "pilot of every pixel");
+    }
     const int n = int(renderers_.size());
     const size_t pixels = size_t(settings.width) * size_t(settings.height);
     bool sameModel = true;

@@ -208,6 +208,12 @@ TEST(MultiDevice, NonFiniteSamplesAreCountedOnceAcrossDevicesEvenWithTinyChunks)
     }
 }
 
+TEST(MultiDevice, RefusesAdaptiveSampling) {
+    RenderSettings s = Settings(16, 3);
+    s.adaptive = true;
+    EXPECT_THROW(RenderPair(s), std::invalid_argument);
+}
+
 TEST(MultiDevice, ImageIsStatisticallyEqualToAnIndependentOneDeviceRender) {
     const int64_t spp = 256;
     const MultiDeviceResult m = RenderPair(Settings(spp, 21, 2e-3));

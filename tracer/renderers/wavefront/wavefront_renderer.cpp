@@ -327,6 +327,12 @@ FilmSums WavefrontRenderer::RenderBatches(const RenderSettings& s, const CameraB
 FilmSums WavefrontRenderer::Render(const RenderSettings& s, const CameraBasis& camera,
                                    const ProgressFn& progress, const std::atomic<bool>* stop,
                                    RenderStats* stats) {
+    // The CLI refuses --adaptive here (WavefrontSupport); a library caller is told, not ignored.
+    if (s.adaptive) {
+        throw std::invalid_argument(
+            "adaptive sampling is the megakernel's: the wavefront's queues have no per-pixel "
+            "sample end");
+    }
     // As the megakernel: a lost device or exhausted memory mid-render returns the last host
     // checkpoint of the film, as an interrupted render returns what it has.
     FilmCheckpoint checkpoint;

@@ -292,6 +292,12 @@ TEST(Wavefront, DirectIntegratorMatchesTheMegakernel) {
     ExpectStatisticallyEqual(RenderWavefront(scene, s), RenderMegakernel(scene, sm));
 }
 
+TEST(Wavefront, RefusesAdaptiveSampling) {
+    RenderSettings s = Settings(4, 8, 0, gpu::kCompactionScan);
+    s.adaptive = true;
+    EXPECT_THROW(RenderWavefront(SampleScene(), s), std::invalid_argument);
+}
+
 TEST(Wavefront, RejectsAnUnknownCompaction) {
     RenderSettings s = Settings(4, 1, 0, 17);
     EXPECT_THROW(RenderWavefront(SampleScene(), s), std::invalid_argument);
