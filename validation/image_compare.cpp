@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -12,6 +13,24 @@
 #include "validation/statistics.h"
 
 namespace aperture::validation {
+
+Estimate ReadEstimate(const std::string& path) {
+    ExrImage exr = ReadExr(path);
+    Estimate e{.mean = std::move(exr.radiance), .varianceOfMean = std::move(exr.variance)};
+    for (const auto& [key, value] : exr.metadata)
+        if (key == "aperture:spp")
+            e.samplesPerPixel = std::atof(value.c_str());
+    return e;
+}
+
+Estimate Scaled(Estimate e, double s) {
+    for (float& v : e.mean.rgb)
+        v = float(v * s);
+    if (e.varianceOfMean)
+        for (float& v : e.varianceOfMean->rgb)
+            v = float(v * s * s);
+    return e;
+}
 
 namespace {
 

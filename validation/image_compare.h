@@ -42,6 +42,14 @@ struct PixelTestResult {
 };
 
 /// Throws std::invalid_argument when the images differ in size.
+/// An EXR as an estimate: its RGB, its variance layer (absent: none) and its `aperture:spp`
+/// (Welch's degrees of freedom; 0 when absent). Throws as ReadExr does.
+Estimate ReadEstimate(const std::string& path);
+
+/// e times s: the mean by s, the variance of the mean by s^2 (an image biased by a known
+/// factor, the comparisons' proof of power).
+Estimate Scaled(Estimate e, double s);
+
 PixelTestResult PixelTest(const Estimate& a, const Estimate& b,
                           const PixelTestOptions& options = {});
 

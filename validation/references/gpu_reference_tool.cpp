@@ -39,19 +39,6 @@
 namespace aperture::validation {
 namespace {
 
-struct Loaded {
-    ExrImage exr;
-    double spp = 0.0;
-};
-
-Loaded Load(const std::string& path) {
-    Loaded l{.exr = ReadExr(path)};
-    for (const auto& [key, value] : l.exr.metadata)
-        if (key == "aperture:spp")
-            l.spp = std::atof(value.c_str());
-    return l;
-}
-
 // The mean of each K x K block, in double (sums of K^2 values).
 std::vector<double> BlockMean(const ImageRGB& image, int k, int width, int height) {
     std::vector<double> out(size_t(width) * size_t(height) * 3, 0.0);
@@ -87,19 +74,19 @@ int Stack(int k, const std::string& out, const ExrMetadata& extra,
     std::vector<std::vector<double>> means;
     std::vector<double> ownVariance;  // the replicas' own variance layers, block-summed
     for (const std::string& path : inputs) {
-        const Loaded l = Load(path);
-        CheckSize(l.exr.radiance, k, path);
+        const Estimate l = ReadEstimate(path);
+        CheckSize(l.mean, k, path);
         if (means.empty()) {
-            w = l.exr.radiance.width / k, h = l.exr.radiance.height / k, sppEach = l.spp;
+            w = l.mean.width / k, h = l.mean.height / k, sppEach = l.samplesPerPixel;
             ownVariance.assign(size_t(w) * h * 3, 0.0);
-        } else if (l.exr.radiance.width != w * k || l.exr.radiance.height != h * k ||
-                   l.spp != sppEach) {
+        } else if (l.mean.width != w * k || l.mean.height != h * k ||
+                   l.samplesPerPixel != sppEach) {
             throw std::runtime_error(path + ": another size or spp than the first replica");
         }
-        means.push_back(BlockMean(l.exr.radiance, k, w, h));
-        if (l.exr.variance) {
+        means.push_back(BlockMean(l.mean, k, w, h));
+        if (l.varianceOfMean) {
             // Var(block mean) = sum of the sub-pixel variances / K^4 = BlockMean / K^2.
-            const std::vector<double> v = BlockMean(*l.exr.variance, k, w, h);
+            const std::vector<double> v = BlockMean(*l.varianceOfMean, k, w, h);
             for (size_t i = 0; i < v.size(); ++i)
                 ownVariance[i] += v[i] / (double(k) * k);
         }
@@ -137,25 +124,19 @@ int Stack(int k, const std::string& out, const ExrMetadata& extra,
 }
 
 int Block(int k, const std::string& out, const std::string& in) {
-    const Loaded l = Load(in);
-    CheckSize(l.exr.radiance, k, in);
-    if (!l.exr.variance)
+    const Estimate l = ReadEstimate(in);
+    CheckSize(l.mean, k, in);
+    if (!l.varianceOfMean)
         throw std::runtime_error(in + " has no variance layer");
-    const int w = l.exr.radiance.width / k, h = l.exr.radiance.height / k;
-    std::vector<double> var = BlockMean(*l.exr.variance, k, w, h);
+    const int w = l.mean.width / k, h = l.mean.height / k;
+    std::vector<double> var = BlockMean(*l.varianceOfMean, k, w, h);
     for (double& v : var)
         v /= double(k) * k;
     const ImageRGB varImage = ToImage(var, w, h);
-    ExrMetadata meta = {{"aperture:spp", std::to_string(int64_t(l.spp * k * k))},
+    ExrMetadata meta = {{"aperture:spp", std::to_string(int64_t(l.samplesPerPixel * k * k))},
                         {"reference:supersampling", std::to_string(k)}};
-    WriteExr(out, ToImage(BlockMean(l.exr.radiance, k, w, h), w, h), &varImage, meta);
+    WriteExr(out, ToImage(BlockMean(l.mean, k, w, h), w, h), &varImage, meta);
     return 0;
-}
-
-Estimate ToEstimate(Loaded l) {
-    return {.mean = std::move(l.exr.radiance),
-            .varianceOfMean = std::move(l.exr.variance),
-            .samplesPerPixel = l.spp};
 }
 
 // The relative image-mean difference the z-test resolves at |z| = 4, per channel: its
@@ -172,20 +153,14 @@ double Resolved(const PixelTestResult& r, const Estimate& a, const Estimate& b, 
 
 int Compare(const std::string& pathA, const std::string& pathB, const std::vector<double>& scales,
             const std::string& label) {
-    const Estimate a = ToEstimate(Load(pathA)), b = ToEstimate(Load(pathB));
+    const Estimate a = ReadEstimate(pathA), b = ReadEstimate(pathB);
     const PixelTestResult r = PixelTest(a, b);
     const double res = std::max({Resolved(r, a, b, 0), Resolved(r, a, b, 1), Resolved(r, a, b, 2)});
     std::printf("%s | %.4f%% (%zu of %zu) | %.2f, %.2f, %.2f | resolves %.2e | %s", label.c_str(),
                 100.0 * r.passingFraction, r.passing, r.tested, r.meanZ[0], r.meanZ[1], r.meanZ[2],
                 res, r.passed ? "PASS" : "FAIL");
     for (double s : scales) {
-        Estimate scaled = a;
-        for (float& v : scaled.mean.rgb)
-            v = float(v * s);
-        if (scaled.varianceOfMean)
-            for (float& v : scaled.varianceOfMean->rgb)
-                v = float(v * s * s);
-        const PixelTestResult q = PixelTest(scaled, b);
+        const PixelTestResult q = PixelTest(Scaled(a, s), b);
         std::printf(" | x%g: %s (z %.1f, %.1f, %.1f)", s, q.passed ? "passes" : "fails", q.meanZ[0],
                     q.meanZ[1], q.meanZ[2]);
     }

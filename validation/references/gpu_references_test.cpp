@@ -11,14 +11,12 @@
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "tracer/io/exr_io.h"
 #include "validation/image_compare.h"
+#include "validation/references/reference_table.h"
 
 namespace aperture::validation {
 namespace {
@@ -38,50 +36,21 @@ void PrintTo(const GpuReference& r, std::ostream* os) {
     *os << r.name;
 }
 
-std::string Trim(const std::string& s) {
-    const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t\r");
-    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
-std::vector<std::vector<std::string>> ReadTable(const fs::path& path) {
-    std::vector<std::vector<std::string>> rows;
-    std::ifstream in(path);
-    for (std::string line; std::getline(in, line);) {
-        if (Trim(line).empty() || line[0] == '#')
-            continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        for (std::string field; std::getline(ss, field, '|');)
-            f.push_back(Trim(field));
-        rows.push_back(f);
-    }
-    return rows;
-}
-
 // gpu/manifest.txt: name | scene | res | depth | spp per pixel | replicas | ...
 std::vector<GpuReference> ReadGpuManifest() {
     std::vector<GpuReference> refs;
-    for (const auto& f : ReadTable(kHere / "gpu" / "manifest.txt"))
+    for (const auto& f : ReadReferenceTable(kHere / "gpu" / "manifest.txt"))
         if (f.size() >= 6)
             refs.push_back({f[0], f[1], std::atoll(f[4].c_str()), std::atoi(f[5].c_str())});
     return refs;
-}
-
-Estimate Load(const fs::path& path) {
-    ExrImage exr = ReadExr(path.string());
-    Estimate e{.mean = std::move(exr.radiance), .varianceOfMean = std::move(exr.variance)};
-    for (const auto& [key, value] : exr.metadata)
-        if (key == "aperture:spp")
-            e.samplesPerPixel = std::atof(value.c_str());
-    return e;
 }
 
 class GpuAgainstMitsuba : public ::testing::TestWithParam<GpuReference> {};
 
 TEST_P(GpuAgainstMitsuba, AgreesPerPixelAndFailsWhenScaledBy1p02) {
     const GpuReference& r = GetParam();
-    const Estimate gpu = Load(kHere / "gpu" / (r.name + ".exr"));
-    const Estimate mitsuba = Load(kHere / (r.name + ".exr"));
+    const Estimate gpu = ReadEstimate((kHere / "gpu" / (r.name + ".exr")).string());
+    const Estimate mitsuba = ReadEstimate((kHere / (r.name + ".exr")).string());
     ASSERT_TRUE(gpu.varianceOfMean) << "a GPU reference must carry its variance";
     ASSERT_TRUE(mitsuba.varianceOfMean);
     // Its degrees of freedom count replicas, as the Mitsuba references' count runs.
@@ -89,12 +58,7 @@ TEST_P(GpuAgainstMitsuba, AgreesPerPixelAndFailsWhenScaledBy1p02) {
     const PixelTestResult result = PixelTest(gpu, mitsuba);
     EXPECT_TRUE(result.passed) << r.name << "\n" << Describe(result);
 
-    Estimate scaled = gpu;
-    for (auto& v : scaled.mean.rgb)
-        v *= 1.02f;
-    for (auto& v : scaled.varianceOfMean->rgb)
-        v *= 1.02f * 1.02f;
-    const PixelTestResult biased = PixelTest(scaled, mitsuba);
+    const PixelTestResult biased = PixelTest(Scaled(gpu, 1.02), mitsuba);
     EXPECT_FALSE(biased.passed) << r.name << ": a 2% brighter image passes\n" << Describe(biased);
 }
 
@@ -113,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(Manifest, GpuAgainstMitsuba, ::testing::ValuesIn(ReadGp
 // Mitsuba's 2048 samples' variance), so there both sides' noise sets the tolerance.
 TEST(GpuReferences, CoverTheManifestAtGpuSampleCounts) {
     const std::vector<GpuReference> gpu = ReadGpuManifest();
-    for (const auto& f : ReadTable(kHere / "manifest.txt")) {
+    for (const auto& f : ReadReferenceTable(kHere / "manifest.txt")) {
         ASSERT_GE(f.size(), 2u);
         const auto it = std::find_if(gpu.begin(), gpu.end(),
                                      [&](const GpuReference& g) { return g.name == f[0]; });

@@ -7,15 +7,13 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "tracer/io/exr_io.h"
 #include "tracer/util/test_folder.h"
 #include "validation/image_compare.h"
+#include "validation/references/reference_table.h"
 
 namespace aperture::validation {
 namespace {
@@ -34,35 +32,12 @@ void PrintTo(const Reference& r, std::ostream* os) {
     *os << r.name;
 }
 
-std::string Trim(const std::string& s) {
-    const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t\r");
-    return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
 std::vector<Reference> ReadManifest() {
     std::vector<Reference> refs;
-    std::ifstream in(kHere / "manifest.txt");
-    for (std::string line; std::getline(in, line);) {
-        if (Trim(line).empty() || line[0] == '#')
-            continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        for (std::string field; std::getline(ss, field, '|');)
-            f.push_back(Trim(field));
-        if (f.size() < 5)
-            continue;
-        refs.push_back({f[0], f[1], f[2], std::stoi(f[3]), std::stoi(f[4])});
-    }
+    for (const auto& f : ReadReferenceTable(kHere / "manifest.txt"))
+        if (f.size() >= 5)
+            refs.push_back({f[0], f[1], f[2], std::stoi(f[3]), std::stoi(f[4])});
     return refs;
-}
-
-Estimate Load(const fs::path& path) {
-    ExrImage exr = ReadExr(path.string());
-    Estimate e{.mean = std::move(exr.radiance), .varianceOfMean = std::move(exr.variance)};
-    for (const auto& [key, value] : exr.metadata)
-        if (key == "aperture:spp")
-            e.samplesPerPixel = std::atof(value.c_str());
-    return e;
 }
 
 class StoredReference : public ::testing::TestWithParam<Reference> {};
@@ -77,18 +52,13 @@ TEST_P(StoredReference, AgreesPerPixelAndFailsWhenScaledBy1p02) {
                             std::to_string(r.maxDepth) + " --seed 7 -o '" + out.string() +
                             "' --quiet";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    const Estimate reference = Load(kHere / (r.name + ".exr"));
+    const Estimate reference = ReadEstimate((kHere / (r.name + ".exr")).string());
     ASSERT_TRUE(reference.varianceOfMean) << "the stored reference must carry its variance";
-    const Estimate render = Load(out);
+    const Estimate render = ReadEstimate(out.string());
     const PixelTestResult result = PixelTest(render, reference);
     EXPECT_TRUE(result.passed) << r.name << "\n" << Describe(result);
 
-    Estimate scaled = render;
-    for (auto& v : scaled.mean.rgb)
-        v *= 1.02f;
-    for (auto& v : scaled.varianceOfMean->rgb)
-        v *= 1.02f * 1.02f;
-    const PixelTestResult biased = PixelTest(scaled, reference);
+    const PixelTestResult biased = PixelTest(Scaled(render, 1.02), reference);
     EXPECT_FALSE(biased.passed) << r.name << ": a 2% brighter image passes\n" << Describe(biased);
     fs::remove_all(dir);
 }

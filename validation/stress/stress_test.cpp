@@ -64,22 +64,15 @@ class StressReference : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StressReference, AgreesWithItsStoredMitsubaRender) {
     const std::string name = GetParam();
-    ExrImage exr = ReadExr(APERTURE_SOURCE_DIR "/validation/references/stress_" + name + ".exr");
-    ASSERT_TRUE(exr.variance);
-    Estimate reference{.mean = std::move(exr.radiance), .varianceOfMean = std::move(exr.variance)};
-    for (const auto& [key, value] : exr.metadata)
-        if (key == "aperture:spp")
-            reference.samplesPerPixel = std::atof(value.c_str());
+    const Estimate reference =
+        ReadEstimate(APERTURE_SOURCE_DIR "/validation/references/stress_" + name + ".exr");
+    ASSERT_TRUE(reference.varianceOfMean);
     const RenderOutput out =
         RenderScene(LoadScene(kStressDir + "/" + name + ".txt"), 24, 512, 11, 8);
     const PixelTestResult r = PixelTest(out.estimate, reference);
     EXPECT_TRUE(r.passed) << name << ": " << Describe(r);
-    Estimate scaled = out.estimate;
-    for (float& v : scaled.mean.rgb)
-        v *= 1.02f;
-    for (float& v : scaled.varianceOfMean->rgb)
-        v *= 1.02f * 1.02f;
-    EXPECT_FALSE(PixelTest(scaled, reference).passed) << name << ": 2% too bright passes";
+    EXPECT_FALSE(PixelTest(Scaled(out.estimate, 1.02), reference).passed)
+        << name << ": 2% too bright passes";
 }
 
 INSTANTIATE_TEST_SUITE_P(Mitsuba, StressReference,
