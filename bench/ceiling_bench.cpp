@@ -28,6 +28,7 @@
 #include "tracer/vk/buffer.h"
 #include "tracer/vk/compute_pipeline.h"
 #include "tracer/vk/gpu_timer.h"
+#include "tracer/vk/spirv_file.h"
 
 namespace aperture::bench {
 namespace {
@@ -40,18 +41,6 @@ std::string CeilingSpirvPath() {
 #else
     return {};
 #endif
-}
-
-std::vector<uint32_t> LoadSpirv(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return {};
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() < 20 || bytes.size() % 4 != 0)
-        return {};
-    std::vector<uint32_t> words(bytes.size() / 4);
-    std::memcpy(words.data(), bytes.data(), bytes.size());
-    return words[0] == 0x07230203u ? words : std::vector<uint32_t>{};
 }
 
 // The ceiling kernel's pipeline and film; Render returns its seconds for `spp` samples per
@@ -130,7 +119,8 @@ private:
 // build a user gets.
 void RunCeilingRatio(benchmark::State& state, const Scene& scene, uint32_t depth) {
     const std::string path = CeilingSpirvPath();
-    const std::vector<uint32_t> spirv = path.empty() ? std::vector<uint32_t>{} : LoadSpirv(path);
+    const std::vector<uint32_t> spirv =
+        path.empty() ? std::vector<uint32_t>{} : vk::ReadSpirvFile(path);
     if (spirv.empty()) {
         state.SkipWithError(
             ("no ceiling kernel: " +

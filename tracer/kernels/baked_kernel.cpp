@@ -18,6 +18,7 @@
 #include "shaders/shared_glsl_sources.h"
 #include "tracer/io/atomic_file.h"
 #include "tracer/vk/glsl_compiler.h"
+#include "tracer/vk/spirv_file.h"
 
 namespace aperture {
 
@@ -102,20 +103,6 @@ std::optional<std::string> EmbeddedSource(std::span<const EmbeddedFile> sources,
         }
     }
     return std::nullopt;
-}
-
-std::vector<uint32_t> ReadSpirv(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return {};
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() < 20 || bytes.size() % 4 != 0)
-        return {};
-    std::vector<uint32_t> words(bytes.size() / 4);
-    std::memcpy(words.data(), bytes.data(), bytes.size());
-    if (words[0] != 0x07230203u)
-        return {};  // not SPIR-V: a damaged file is compiled again
-    return words;
 }
 
 }  // namespace
@@ -289,7 +276,7 @@ std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, std::span<const Emb
     const std::filesystem::path file =
         dir.empty() ? "" : dir / "kernels" / (std::string(key) + ".spv");
     if (!file.empty()) {
-        if (std::vector<uint32_t> spirv = ReadSpirv(file); !spirv.empty()) {
+        if (std::vector<uint32_t> spirv = vk::ReadSpirvFile(file); !spirv.empty()) {
             return memory[key] = std::move(spirv);
         }
     }

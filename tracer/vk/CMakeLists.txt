@@ -6,6 +6,7 @@ add_library(aperture_vk STATIC
   buffer.cpp
   compute_pipeline.cpp
   gpu_timer.cpp
+  spirv_file.cpp
   /usr/include/volk.c)
 target_include_directories(aperture_vk PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(aperture_vk PUBLIC VK_NO_PROTOTYPES)
