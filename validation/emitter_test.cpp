@@ -95,19 +95,11 @@ TEST(GlslEmitters, VisibleSolidAngleDensityIntegratesToTheVisibleFraction) {
         }
         visible /= count;
         // Uniform directions from x (stratified in (phi, cos theta)).
-        const std::vector<glm::vec4> dirs = StratifiedDirections(1024, 1024, 3);
-        const std::vector<glm::vec4> h = Hits(scene, x, dirs);
-        double sum = 0.0, sumSq = 0.0;
-        for (size_t k = 0; k < dirs.size(); ++k) {
-            const glm::vec4 hit = h[2 * k];
-            const double f =
-                hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
-            sum += f;
-            sumSq += f * f;
-        }
-        const double n = double(dirs.size()), integral = sum / n;
+        const Integral i =
+            MisDensityIntegral(scene, x, StratifiedDirections(1024, 1024, 3), 4.0 * kPi);
+        const double integral = i.value;
         const double se =
-            std::sqrt((sumSq / n - integral * integral) / n + visible * (1 - visible) / count);
+            std::sqrt(i.standardError * i.standardError + visible * (1 - visible) / count);
         EXPECT_NEAR(integral, visible, 4.0 * se + 1e-4) << type;
         std::printf(
             "%s from outside: visible fraction %.5f, integral of MIS density %.5f (se %.1e)\n",

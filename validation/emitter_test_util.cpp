@@ -162,8 +162,7 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
         if (inside) {
             ASSERT_EQ(hit.w, 0.0f) << "a direction from inside missed the emitter";
         }
-        density.push_back(hit.w < 0.0f ? 0.0
-                                       : h[2 * k + 1].x * double(hit.x) * hit.y * hit.y / hit.z);
+        density.push_back(MisDensity(h, k));
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(Alpha())) << r.Describe();
@@ -172,6 +171,25 @@ void ExpectSolidAngle(const std::string& type, glm::vec3 pointInFile, bool insid
                                                                        : "mixed";
     std::printf("%s %s sampling from %s: %s\n", type.c_str(), how, inside ? "inside" : "outside",
                 r.Describe().c_str());
+}
+
+double MisDensity(const std::vector<glm::vec4>& hits, size_t k) {
+    const glm::vec4 hit = hits[2 * k];
+    return hit.w < 0.0f ? 0.0 : double(hits[2 * k + 1].x) * hit.x * hit.y * hit.y / hit.z;
+}
+
+Integral MisDensityIntegral(const GpuSceneData& scene, glm::vec3 from,
+                            const std::vector<glm::vec4>& dirs, double solidAngle,
+                            uint32_t lightSampling) {
+    const std::vector<glm::vec4> h = Hits(scene, from, dirs, lightSampling);
+    double sum = 0.0, sumSq = 0.0;
+    for (size_t k = 0; k < dirs.size(); ++k) {
+        const double f = solidAngle * MisDensity(h, k);
+        sum += f;
+        sumSq += f * f;
+    }
+    const double n = double(dirs.size()), mean = sum / n;
+    return {.value = mean, .standardError = std::sqrt((sumSq / n - mean * mean) / n)};
 }
 
 std::vector<glm::vec4> StratifiedDirections(int nPhi, int nCos, unsigned seed) {

@@ -39,6 +39,20 @@ std::vector<glm::vec4> Hits(const GpuSceneData& scene, glm::vec3 origin,
                             const std::vector<glm::vec4>& dirs,
                             uint32_t lightSampling = gpu::kLightSamplingArea);
 
+// The MIS density per solid angle of entry k of Hits (selection x EmitterAreaPdf x t^2 / cos at
+// the nearest emitter hit; 0 for a direction that misses every emitter).
+double MisDensity(const std::vector<glm::vec4>& hits, size_t k);
+
+struct Integral {
+    double value = 0.0, standardError = 0.0;
+};
+// The MIS density integrated over a domain of `solidAngle` steradians that `dirs` cover
+// uniformly (their mean times solidAngle) and its Monte Carlo standard error: 1 where NEE
+// samples only directions of the domain.
+Integral MisDensityIntegral(const GpuSceneData& scene, glm::vec3 from,
+                            const std::vector<glm::vec4>& dirs, double solidAngle,
+                            uint32_t lightSampling = gpu::kLightSamplingArea);
+
 struct Affine {
     glm::dmat3 linear;  // object -> world
     glm::dvec3 offset;

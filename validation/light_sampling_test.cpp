@@ -69,8 +69,7 @@ void ExpectCone(glm::dvec3 fromInFile, const char* what) {
     double worstPdf = 0.0;
     for (size_t k = 0; k < dirs.size(); ++k) {
         ASSERT_EQ(h[2 * k].w, 0.0f) << "a sampled direction misses the sphere";
-        const double pdf =
-            h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
+        const double pdf = MisDensity(h, k);
         worstPdf = std::max(worstPdf, std::abs(pdf * omega - 1.0));
     }
     EXPECT_LT(worstPdf, 2e-3) << what << ": MIS density differs from 1 / solid angle";
@@ -222,28 +221,17 @@ TEST(GlslLightSampling, MixedConesForSpheresAreaForTheRestMatchMisDensity) {
     double worst = 0.0;
     for (uint32_t i = 0; i < count; ++i) {
         ASSERT_EQ(h[2 * i].w, s.raw[2 * i + 1].w) << "sample " << i << " hits another emitter";
-        const double mis =
-            h[2 * i + 1].x * double(h[2 * i].x) * h[2 * i].y * h[2 * i].y / h[2 * i].z;
-        worst = std::max(worst, std::abs(mis / ownDensity[i] - 1.0));
+        worst = std::max(worst, std::abs(MisDensity(h, i) / ownDensity[i] - 1.0));
     }
     EXPECT_LT(worst, 2e-3) << "NEE's density and MIS's differ";
 
-    const std::vector<glm::vec4> all = StratifiedDirections(1024, 1024, 7);
-    const std::vector<glm::vec4> hit = Hits(scene, x, all, gpu::kLightSamplingMixed);
-    double sum = 0.0, sumSq = 0.0;
-    for (size_t k = 0; k < all.size(); ++k) {
-        const glm::vec4 q = hit[2 * k];
-        const double f = q.w < 0.0f ? 0.0 : 4.0 * kPi * hit[2 * k + 1].x * q.x * q.y * q.y / q.z;
-        sum += f;
-        sumSq += f * f;
-    }
-    const double n = double(all.size()), integral = sum / n;
-    const double se = std::sqrt((sumSq / n - integral * integral) / n);
-    EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4);
+    const Integral all = MisDensityIntegral(scene, x, StratifiedDirections(1024, 1024, 7),
+                                            4.0 * kPi, gpu::kLightSamplingMixed);
+    EXPECT_NEAR(all.value, 1.0, 4.0 * all.standardError + 1e-4);
     std::printf(
         "mixed from outside: drawn %u / %u / %u, NEE vs MIS density within %.1e, "
         "integral %.5f (se %.1e)\n",
-        drawn[0], drawn[1], drawn[2], worst, integral, se);
+        drawn[0], drawn[1], drawn[2], worst, all.value, all.standardError);
 }
 
 // Inside a sphere it has no cone: mixed samples it by area, and MIS sees the same density.
@@ -262,20 +250,11 @@ TEST(GlslLightSampling, SolidAngleDensityIntegratesToOne) {
             ASSERT_GE(glm::dot(glm::vec3(s.raw[2 * i + 1]), x - glm::vec3(s.raw[2 * i])), 0.0f)
                 << "a back-facing sample";
         }
-        const std::vector<glm::vec4> dirs = StratifiedDirections(1024, 1024, 5);
-        const std::vector<glm::vec4> h = Hits(scene, x, dirs, gpu::kLightSamplingSolidAngle);
-        double sum = 0.0, sumSq = 0.0;
-        for (size_t k = 0; k < dirs.size(); ++k) {
-            const glm::vec4 hit = h[2 * k];
-            const double f =
-                hit.w < 0.0f ? 0.0 : 4.0 * kPi * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
-            sum += f;
-            sumSq += f * f;
-        }
-        const double n = double(dirs.size()), integral = sum / n;
-        const double se = std::sqrt((sumSq / n - integral * integral) / n);
-        EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4) << objects;
-        std::printf("solid-angle density from outside: integral %.5f (se %.1e)\n", integral, se);
+        const Integral i = MisDensityIntegral(scene, x, StratifiedDirections(1024, 1024, 5),
+                                              4.0 * kPi, gpu::kLightSamplingSolidAngle);
+        EXPECT_NEAR(i.value, 1.0, 4.0 * i.standardError + 1e-4) << objects;
+        std::printf("solid-angle density from outside: integral %.5f (se %.1e)\n", i.value,
+                    i.standardError);
     }
 }
 
@@ -371,8 +350,7 @@ void ExpectEllipsoidCone(glm::dvec3 rObj, const char* what) {
     std::vector<double> density;
     for (size_t k = 0; k < dirs.size(); ++k) {
         ASSERT_EQ(h[2 * k].w, 0.0f) << what << ": a direction in the cone misses the ellipsoid";
-        density.push_back(h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y /
-                          h[2 * k].z * perSquare[k]);
+        density.push_back(MisDensity(h, k) * perSquare[k]);
     }
     const Chi2Report r = grid.Test(density, count);
     EXPECT_TRUE(r.Passed(kAlpha)) << what << ": " << r.Describe();
@@ -411,8 +389,7 @@ TEST(GlslLightSampling, EllipsoidConeMatchesMisDensity) {
         double worstNee = 0.0, worstTruth = 0.0;
         for (size_t k = 0; k < dirs.size(); ++k) {
             ASSERT_EQ(h[2 * k].w, 0.0f) << "a sampled direction misses the ellipsoid";
-            const double mis =
-                h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
+            const double mis = MisDensity(h, k);
             const double truth = cone.Pdf(cone.ObjectDirection(glm::dvec3(dirs[k])));
             worstNee = std::max(worstNee, std::abs(mis - neeSolid[k]) / neeSolid[k]);
             worstTruth = std::max(worstTruth, std::abs(mis - truth) / truth);
@@ -454,23 +431,13 @@ TEST(GlslLightSampling, EllipsoidConeDensityIntegratesToOne) {
                     glm::vec3(cosTheta * axis + sinTheta * (std::cos(phi) * t + std::sin(phi) * b)),
                     0.0f));
             }
-        const std::vector<glm::vec4> h =
-            Hits(scene, cone.from, dirs, gpu::kLightSamplingSolidAngle);
-        double sum = 0.0, sumSq = 0.0;
-        for (size_t k = 0; k < dirs.size(); ++k) {
-            const glm::vec4 hit = h[2 * k];
-            const double f =
-                hit.w < 0.0f ? 0.0 : omegaBound * h[2 * k + 1].x * hit.x * hit.y * hit.y / hit.z;
-            sum += f;
-            sumSq += f * f;
-        }
-        const double n = double(dirs.size()), integral = sum / n;
-        const double se = std::sqrt((sumSq / n - integral * integral) / n);
-        EXPECT_NEAR(integral, 1.0, 4.0 * se + 1e-4);
+        const Integral i =
+            MisDensityIntegral(scene, cone.from, dirs, omegaBound, gpu::kLightSamplingSolidAngle);
+        EXPECT_NEAR(i.value, 1.0, 4.0 * i.standardError + 1e-4);
         std::printf(
             "ellipsoid cone density from outside (object solid angle %.4f sr): integral "
             "%.5f (se %.1e)\n",
-            cone.omega, integral, se);
+            cone.omega, i.value, i.standardError);
     }
 }
 
