@@ -299,6 +299,14 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
     return EmitterHitAreaPdf(em, s, pObj, triangle, ref) * t * t / max(cosLight, 1e-12);
 }
 
+// A density per solid angle at ref as a density per area at an emitter point (position, unit
+// normal): pdf |cos| / distance^2.
+float SolidAngleToAreaPdf(float pdf, vec3 position, vec3 normal, vec3 ref) {
+    vec3 toLight = position - ref;
+    float dist2 = dot(toLight, toLight);
+    return pdf * abs(dot(normal, toLight)) / (dist2 * sqrt(dist2));
+}
+
 // A point on sphere (or ellipsoid) emitter em with shape s, uniform in the cone it subtends at
 // ref, with pdfSolid its density per world solid angle (without the emitter's choice); false
 // where ref is inside it (no cone): the caller samples by area instead, as
@@ -365,11 +373,7 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
         }
     }
     if (byArea) return SampleEmitterSelected(e, u, ref, selection);
-    if (pdfSolid >= 0.0) {
-        vec3 toLight = r.position - ref;
-        float dist2 = dot(toLight, toLight);
-        r.pdfArea = selection * pdfSolid * abs(dot(r.normal, toLight)) / (dist2 * sqrt(dist2));
-    }
+    if (pdfSolid >= 0.0) r.pdfArea = SolidAngleToAreaPdf(selection * pdfSolid, r.position, r.normal, ref);
     return r;
 }
 
@@ -392,10 +396,8 @@ EmitterSample SampleLightFrom(uint lightSampling, vec4 uLight, uint count, vec3 
         r.shape = em.info.x;
         float pdfSolid;
         if (EmitterIsSphere(em.info.y) && SampleSphereCone(em, s, uLight.zw, ref, r, pdfSolid)) {
-            vec3 toLight = r.position - ref;
-            float dist2 = dot(toLight, toLight);
-            r.pdfArea = SelectionProbability(SceneEmitter(emitter)) * pdfSolid *
-                        abs(dot(r.normal, toLight)) / (dist2 * sqrt(dist2));
+            float selection = SelectionProbability(SceneEmitter(emitter));
+            r.pdfArea = SolidAngleToAreaPdf(selection * pdfSolid, r.position, r.normal, ref);
             return r;
         }
     }
