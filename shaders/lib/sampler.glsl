@@ -50,15 +50,27 @@ uint NestedUniformScramble(uint x, uint seed) {
 }
 
 // Sobol's second dimension (primitive polynomial x + 1, direction numbers m = 1, 3, 5, 15,
-// ...: v_k = v_{k-1} ^ (v_{k-1} >> 1)), Kollig and Keller 2002's closed form; the first
-// dimension is the van der Corput sequence, bitfieldReverse(i). validation/sampler_test.cpp
-// checks that the pair is a (0, m, 2)-net for every 2^m prefix.
-uint SobolSecondDimension(uint i) {
-    uint r = 0u;
-    for (uint v = 0x80000000u; i != 0u; i >>= 1u, v ^= v >> 1u) {
-        if ((i & 1u) != 0u) r ^= v;
-    }
-    return r;
+// ...: v_k = v_{k-1} ^ (v_{k-1} >> 1)), returned bit-reversed (its most significant fraction
+// bit in bit 0), the order the Owen scramble below works in; the first dimension is the van der
+// Corput sequence, bitfieldReverse(i), which is i itself in that order. The m_k are the rows of
+// Pascal's triangle mod 2, so by Lucas' theorem fraction bit a is the XOR of the index bits b
+// whose positions are supersets of a's (a & ~b == 0): a superset XOR over the five bits of a
+// position, five shift-and-mask steps instead of a loop over the scrambled index's 32 bits
+// (which made the sobol sampler 1.9x slower per sample than independent on lavapipe).
+// validation/sampler_test.cpp checks that the pair is a (0, m, 2)-net for every 2^m prefix.
+uint SobolSecondDimensionReversed(uint i) {
+    i ^= (i >> 1u) & 0x55555555u;
+    i ^= (i >> 2u) & 0x33333333u;
+    i ^= (i >> 4u) & 0x0f0f0f0fu;
+    i ^= (i >> 8u) & 0x00ff00ffu;
+    i ^= (i >> 16u) & 0x0000ffffu;
+    return i;
+}
+
+// NestedUniformScramble(x, seed) for an x given bit-reversed (as the Sobol points above are):
+// the two reversals of the scramble's input cancel.
+uint ScrambleReversed(uint reversedX, uint seed) {
+    return bitfieldReverse(LaineKarrasPermutation(reversedX, seed));
 }
 
 // Kensler 2013, "Correlated Multi-Jittered Sampling": element i of a permutation of [0, n)
@@ -94,7 +106,7 @@ float SampleDim1(inout Sampler s, uint dim) {
     if (s.kind == kSamplerSobol) {
         uvec4 seeds = DimensionSeeds(s, dim);
         uint index = NestedUniformScramble(s.rng.y, seeds.x);
-        return UnitFloat(NestedUniformScramble(bitfieldReverse(index), seeds.y));
+        return UnitFloat(ScrambleReversed(index, seeds.y));
     }
     if (s.kind == kSamplerStratified) {
         float jitter = UnitFloat(SampleJitter(s, dim).x);
@@ -107,8 +119,8 @@ vec2 SampleDim2(inout Sampler s, uint dim) {
     if (s.kind == kSamplerSobol) {
         uvec4 seeds = DimensionSeeds(s, dim);
         uint index = NestedUniformScramble(s.rng.y, seeds.x);
-        return vec2(UnitFloat(NestedUniformScramble(bitfieldReverse(index), seeds.y)),
-                    UnitFloat(NestedUniformScramble(SobolSecondDimension(index), seeds.z)));
+        return vec2(UnitFloat(ScrambleReversed(index, seeds.y)),
+                    UnitFloat(ScrambleReversed(SobolSecondDimensionReversed(index), seeds.z)));
     }
     if (s.kind == kSamplerStratified) {
         uint stratum = Stratum(s, dim, s.count);
