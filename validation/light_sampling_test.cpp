@@ -127,12 +127,13 @@ struct NeeMisGap {
 NeeMisGap WorstNeeMisGap(const GpuSceneData& scene, glm::vec3 from, uint32_t n) {
     const EmitterSamples s = Sample(scene, n, from, gpu::kLightSamplingSolidAngle);
     std::vector<glm::vec4> dirs;
-    std::vector<double> nee;
+    std::vector<double> nee, neeCos;
     for (uint32_t i = 0; i < n; ++i) {
         const glm::dvec3 toP = glm::dvec3(s.raw[2 * i]) - glm::dvec3(from);
         const double dist = glm::length(toP);
         const double cosLight = std::abs(glm::dot(glm::dvec3(s.raw[2 * i + 1]), toP / dist));
         nee.push_back(s.raw[2 * i].w * dist * dist / cosLight);
+        neeCos.push_back(cosLight);
         dirs.push_back(glm::vec4(glm::vec3(toP / dist), 0.0f));
     }
     const std::vector<glm::vec4> h = Hits(scene, from, dirs, gpu::kLightSamplingSolidAngle);
@@ -141,9 +142,12 @@ NeeMisGap WorstNeeMisGap(const GpuSceneData& scene, glm::vec3 from, uint32_t n) 
         const double mis =
             h[2 * k + 1].x * double(h[2 * k].x) * h[2 * k].y * h[2 * k].y / h[2 * k].z;
         const double gap = std::abs(mis - nee[k]) / nee[k];
-        // A miss, or another face's density (0 for a face it does not see): off the edge. A
-        // wrong density on a whole face would put far more rays here than the test allows.
-        if (h[2 * k].w < 0.0f || gap > 0.5) {
+        // A miss, or another face's density (0 for a face it does not see; near an edge the
+        // neighbour's, a few percent off, told apart by its cosine, as the faces are at right
+        // angles): off the edge. A wrong density on a whole face would put far more rays here
+        // than the test allows.
+        const bool otherFace = std::abs(h[2 * k].z - neeCos[k]) > 1e-3 * neeCos[k] + 1e-5;
+        if (h[2 * k].w < 0.0f || otherFace || gap > 0.5) {
             r.offEdge += 1.0 / n;
             continue;
         }

@@ -115,8 +115,37 @@ vec3 SampleCone(SphereCone c, vec2 u, out vec3 normal) {
 struct SphericalRectangle {
     vec3 o, x, y, z;  // the reference point and the rectangle's local frame (z away from it)
     float x0, x1, y0, y1, z0;
-    float b0, b1, k, solidAngle;
+    float b0, b1, solidAngle;
+    vec2 startAngle;  // (cos k, sin k) of the paper's k = 2 pi - g2 - g3
 };
+
+// The angle of v in (-pi, pi], with the relative precision of v near 0: a reflection and
+// rotations by pi/2, pi/4 and pi/8 bring it below pi/8, where an odd polynomial of degree 9
+// (fitted to atan's relative error, 1.2e-7 at worst in float) gives it. Cheaper than GLSL's
+// atan on lavapipe, and the same arithmetic on every device.
+float AngleOf(vec2 v) {
+    bool below = v.y < 0.0;
+    v.y = abs(v.y);
+    float angle = 0.0;
+    if (v.x < 0.0) {
+        v = vec2(v.y, -v.x);
+        angle = 0.5 * kPi;
+    }
+    if (v.y > v.x) {
+        v = vec2(v.x + v.y, v.y - v.x);
+        angle += 0.25 * kPi;
+    }
+    const float kTanEighthPi = 0.41421356, kCosEighthPi = 0.92387953, kSinEighthPi = 0.38268343;
+    if (v.y > kTanEighthPi * v.x) {
+        v = vec2(kCosEighthPi * v.x + kSinEighthPi * v.y, kCosEighthPi * v.y - kSinEighthPi * v.x);
+        angle += 0.125 * kPi;
+    }
+    float t = v.y / v.x, t2 = t * t;
+    angle += t * (1.0 + t2 * (-0.333328992 + t2 * (0.199777827 + t2 * (-0.138867497 + t2 * 0.0809815824))));
+    return below ? -angle : angle;
+}
+
+vec2 ComplexProduct(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
 
 // The rectangle corner + a ex + b ey (a, b in [0, 1]; ex, ey orthogonal) seen from o.
 SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o) {
@@ -136,22 +165,42 @@ SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o)
     r.y0 = dot(d, r.y);
     r.x1 = r.x0 + exl;
     r.y1 = r.y0 + eyl;
-    vec3 v00 = vec3(r.x0, r.y0, r.z0), v01 = vec3(r.x0, r.y1, r.z0);
-    vec3 v10 = vec3(r.x1, r.y0, r.z0), v11 = vec3(r.x1, r.y1, r.z0);
-    vec3 n0 = normalize(cross(v00, v10)), n1 = normalize(cross(v10, v11));
-    vec3 n2 = normalize(cross(v11, v01)), n3 = normalize(cross(v01, v00));
-    float g0 = acos(clamp(-dot(n0, n1), -1.0, 1.0)), g1 = acos(clamp(-dot(n1, n2), -1.0, 1.0));
-    float g2 = acos(clamp(-dot(n2, n3), -1.0, 1.0)), g3 = acos(clamp(-dot(n3, n0), -1.0, 1.0));
-    r.b0 = n0.z;
-    r.b1 = n2.z;
-    r.k = kTwoPi - g2 - g3;
-    r.solidAngle = g0 + g1 - r.k;
+    // The solid angle of [x0, x1] x [y0, y1] at height h = -z0 is the signed sum over the
+    // corners of atan(x y / (h l)), l the corner's distance; each term is the angle of the
+    // complex number (h l, x y), so the sum is the angle of their product (the negative terms
+    // conjugated): four square roots and one angle, where the paper's four plane normals and
+    // four acos were 13% of an NVIDIA H100's time with --light-sampling solid-angle
+    // (bench/results/h100_2026-12-25_sampler_cost); and more precise in float (4e-5 relative
+    // error at worst above kMinRectangleSolidAngle against 2e-3). The terms are products of up
+    // to eight coordinates, so they are taken in units of the largest one.
+    float unit = 1.0 / max(max(max(abs(r.x0), abs(r.x1)), max(abs(r.y0), abs(r.y1))), -r.z0);
+    float x0 = r.x0 * unit, x1 = r.x1 * unit, y0 = r.y0 * unit, y1 = r.y1 * unit, h = -r.z0 * unit;
+    float h2 = h * h;
+    vec2 c00 = vec2(h * sqrt(x0 * x0 + y0 * y0 + h2), x0 * y0), c01 = vec2(h * sqrt(x0 * x0 + y1 * y1 + h2), x0 * y1);
+    vec2 c10 = vec2(h * sqrt(x1 * x1 + y0 * y0 + h2), x1 * y0), c11 = vec2(h * sqrt(x1 * x1 + y1 * y1 + h2), x1 * y1);
+    vec2 minus = ComplexProduct(c01, c10);
+    float angle = AngleOf(ComplexProduct(ComplexProduct(c11, c00), vec2(minus.x, -minus.y)));
+    // In (0, 2 pi): an angle below -kMinRectangleSolidAngle is past pi. Just below 0 it is either
+    // a tiny solid angle rounded or the point all but on the face; either is sampled by area.
+    r.solidAngle = h > 0.0 ? (angle < -kMinRectangleSolidAngle ? angle + kTwoPi : angle) : 0.0;
+    // The sampler's k = 2 pi - g2 - g3, by its cosine and sine: g2 and g3, the interior angles
+    // at corners (x0, y1) and (x0, y0) between the planes through o and the edges, have
+    // (cos, sin) proportional to (x0 y1, h l01) and (-x0 y0, h l00); k is the angle of the
+    // conjugate of their product.
+    vec2 g23 = ComplexProduct(vec2(c01.y, c01.x), vec2(-c00.y, c00.x));
+    r.startAngle = vec2(g23.x, -g23.y) * inversesqrt(dot(g23, g23));
+    r.b0 = -y0 * inversesqrt(y0 * y0 + h2);  // n0.z: n0 = (0, z0, -y0) / its length
+    r.b1 = y1 * inversesqrt(y1 * y1 + h2);   // n2.z: n2 = (0, -z0, y1) / its length
     return r;
 }
 
 vec3 SampleSphericalRectangle(SphericalRectangle r, vec2 u) {
-    float au = u.x * r.solidAngle + r.k;
-    float fu = (cos(au) * r.b0 - r.b1) / sin(au);
+    // au = u solidAngle + k, by the angle-sum formulas from k's cosine and sine.
+    float phi = u.x * r.solidAngle;
+    float cosPhi = cos(phi), sinPhi = sin(phi);
+    float cosAu = cosPhi * r.startAngle.x - sinPhi * r.startAngle.y;
+    float sinAu = sinPhi * r.startAngle.x + cosPhi * r.startAngle.y;
+    float fu = (cosAu * r.b0 - r.b1) / sinAu;
     float cu = clamp((fu > 0.0 ? 1.0 : -1.0) / sqrt(fu * fu + r.b0 * r.b0), -1.0, 1.0);
     float xu = clamp(-(cu * r.z0) / max(sqrt(1.0 - cu * cu), 1e-7), r.x0, r.x1);
     float d = sqrt(xu * xu + r.z0 * r.z0);
