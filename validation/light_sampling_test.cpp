@@ -184,47 +184,6 @@ TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
     EXPECT_GT(large, 0) << "no face above 1e-3 sr: the rectangle branch is not tested";
 }
 
-// MIS at a BSDF hit of the box face that NEE sampled from the same point takes NEE's density
-// (lib/light_face_density.glsl) instead of building the face's rectangle again. It must be
-// what LightHitPdf computes without it, to the bit, wherever it is taken; and it must be taken
-// for most samples, else this checks nothing. Points outside, near and afar (whose small
-// faces are sampled by area and leave nothing), with one box and with a box and a sphere (the
-// emitter chosen by contribution).
-TEST(GlslLightSampling, ReusedBoxFaceDensityIsLightHitPdfBitForBit) {
-    const std::string boxAndSphere = ObjectBlock(0, "cube", 0, "0.5 -1 2", "30 45 10", "2 5 1") +
-                                     ObjectBlock(1, "sphere", 0, "-4 0 2", "0 0 0", "1 1 1");
-    for (const std::string& objects : {OneShape("cube"), boxAndSphere}) {
-        const GpuSceneData scene = BuildScene(objects);
-        for (const glm::dvec3& file :
-             {glm::dvec3(4.0, 1.0, 5.0), glm::dvec3(1.5, -0.5, 3.0), glm::dvec3(40.0, 1.0, 50.0)}) {
-            KernelCall call;
-            call.mode = gpu::kModeReusedLightDensity;
-            call.params[0] =
-                glm::vec4(glm::vec3(file - scene.origin), float(gpu::kLightSamplingSolidAngle));
-            call.count = 4096;
-            call.outputsPerItem = 1;
-            call.selector = uint32_t(scene.emitters.size());
-            call.seed = 91;
-            call.binding2 = Bytes(scene.shapes);
-            call.binding3 = Bytes(scene.emitters);
-            const std::vector<glm::vec4> r = Harness().Run(call);
-            int taken = 0, differ = 0;
-            for (const glm::vec4& v : r) {
-                if (v.z == 0.0f || v.w < 0.0f)
-                    continue;  // nothing left to reuse, or the ray missed
-                ++taken;
-                differ += v.x != v.y;
-            }
-            EXPECT_EQ(differ, 0) << "from " << file.x << " " << file.y << " " << file.z;
-            EXPECT_GT(taken, int(call.count) / 4)
-                << "from " << file.x << " " << file.y << " " << file.z;
-            std::printf(
-                "from (%g, %g, %g), %zu emitters: %d of %u samples left a density, %d differ\n",
-                file.x, file.y, file.z, scene.emitters.size(), taken, call.count, differ);
-        }
-    }
-}
-
 TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
     ExpectSolidAngle("cube", {0.6f, -0.2f, 2.0f}, true, gpu::kLightSamplingSolidAngle);
 }

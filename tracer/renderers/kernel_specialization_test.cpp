@@ -85,8 +85,7 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
         {gpu::kSpecSampler, "kSamplerKind"},
         {gpu::kSpecLightSampling, "kLightSamplingKind"},
         {gpu::kSpecWorkgroupCounters, "kWorkgroupCounters"},
-        {gpu::kSpecAdaptive, "kAdaptive"},
-        {gpu::kSpecReuseLightDensity, "kReuseLightDensity"}};
+        {gpu::kSpecAdaptive, "kAdaptive"}};
     const std::pair<const char*, std::span<const uint32_t>> kernels[] = {
         {"path_trace", Spirv(kPathTraceSpv)},
         {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},
