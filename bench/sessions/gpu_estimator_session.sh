@@ -7,7 +7,7 @@
 #   2. time to relMSE 1e-3 with the build TTE_BUILD for TTE_VARIANTS, TTE_REPEAT runs each
 #      (tte.json, tte.txt);
 #   3. bench/light_sampling_efficiency.sh with TTE_BUILD, 512x512, 1024 spp, two seeds
-#      (light_sampling.md);
+#      (light_sampling.md; LIGHT_SAMPLING_TABLE=0 leaves it out);
 #   4. the test binaries of TESTS with GTEST filters of FILTERS (tests.txt).
 # Each step has its own time limit so a slow one cannot take the others' time.
 set -uo pipefail
@@ -39,8 +39,10 @@ timeout "${TTE_SECONDS:-200}" python3 -m aperture_tools.experiments.time_to_erro
   --reference /tmp/ref.exr --reference-spp 65536 --res 800x800 --spp 256,1024,4096 --target 1e-3 \
   --repeat "${TTE_REPEAT:-2}" "${args[@]}" --aperture ".gpu-var/run.sh $tte" \
   --json "$out/tte.json" --work /tmp/tte 2>&1 | tail -12 | tee "$out/tte.txt"
-timeout 100 bench/light_sampling_efficiency.sh render ".gpu-var/run.sh $tte" /tmp/lse 512x512 1024 2 \
-  && bench/light_sampling_efficiency.sh pairs /tmp/lse ".gpu-var/run.sh $tte" | tee "$out/light_sampling.md"
+if [[ ${LIGHT_SAMPLING_TABLE:-1} == 1 ]]; then
+  timeout 100 bench/light_sampling_efficiency.sh render ".gpu-var/run.sh $tte" /tmp/lse 512x512 1024 2 \
+    && bench/light_sampling_efficiency.sh pairs /tmp/lse ".gpu-var/run.sh $tte" | tee "$out/light_sampling.md"
+fi
 : > "$out/tests.txt"
 read -r -a filters <<< "${FILTERS:-}"
 i=0
