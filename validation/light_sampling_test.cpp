@@ -184,6 +184,67 @@ TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
     EXPECT_GT(large, 0) << "no face above 1e-3 sr: the rectangle branch is not tested";
 }
 
+// The spherical rectangle's solid angle in float (four corner angles in one complex product,
+// lib/light_sampling.glsl) against the double formula above, from points all around the box,
+// near and far, for every face each sees: within 5e-4 relatively wherever the rectangle is
+// sampled (at or above kMinRectangleSolidAngle, 1e-3 sr; lavapipe 1.7e-4 at worst); numpy's
+// float32 emulation of the same arithmetic is within 4e-5, the acos form it replaced 2e-3.
+TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
+    const GpuSceneData scene = BuildScene(OneShape("cube"));
+    const Affine a = ShapeTransform(scene.shapes[0]);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> logDistance(std::log(1.2), std::log(200.0));
+    const glm::dvec3 centre = a.offset;
+    std::vector<glm::vec4> inputs;
+    std::vector<double> exact;
+    std::uniform_real_distribution<double> onFace(-0.45, 0.45),
+        logHeight(std::log(1e-3), std::log(0.5));
+    for (int k = 0; inputs.size() < 20000; ++k) {
+        glm::dvec3 from;
+        if (k % 2 == 0) {  // around the box, 3.6 to 600 from its centre
+            const glm::dvec3 dir(normal(rng), normal(rng), normal(rng));
+            from = centre + glm::normalize(dir) * 3.0 * std::exp(logDistance(rng));
+        } else {  // over one face, 1e-3 to 0.5 (object units) above it: up to nearly 2 pi sr
+            glm::dvec3 q(onFace(rng), onFace(rng), onFace(rng));
+            const int f = k / 2 % 6;
+            q[f / 2] = ((f & 1) ? 1.0 : -1.0) * (0.5 + std::exp(logHeight(rng)));
+            from = a.linear * q + a.offset;
+        }
+        const glm::dvec3 fromObj = a.inverse * (from - a.offset);
+        for (int f = 0; f < 6; ++f) {
+            if (fromObj[f / 2] * ((f & 1) ? 1.0 : -1.0) <= 0.5)
+                continue;  // a face it does not see
+            inputs.push_back(glm::vec4(glm::vec3(from), float(f)));
+            exact.push_back(FaceSolidAngle(a, f, glm::dvec3(glm::vec3(from))));
+        }
+    }
+    KernelCall call;
+    call.mode = gpu::kModeRectangleSolidAngle;
+    call.count = uint32_t(inputs.size());
+    call.outputsPerItem = 1;
+    call.selector = uint32_t(scene.emitters.size());
+    call.inputs = inputs;
+    call.binding2 = Bytes(scene.shapes);
+    call.binding3 = Bytes(scene.emitters);
+    const std::vector<glm::vec4> r = Harness().Run(call);
+    double worst = 0.0, largest = 0.0;
+    int sampled = 0;
+    for (size_t k = 0; k < exact.size(); ++k) {
+        if (exact[k] < 1e-3)
+            continue;
+        ++sampled;
+        largest = std::max(largest, exact[k]);
+        worst = std::max(worst, std::abs(double(r[k].x) - exact[k]) / exact[k]);
+    }
+    EXPECT_GT(sampled, 5000);
+    EXPECT_GT(largest, 3.2) << "no face seen at more than pi sr: the branch past pi is not tested";
+    EXPECT_LT(worst, 2e-4);
+    std::printf(
+        "%d face rectangles of 1e-3 sr or more (up to %.2f sr): worst relative error %.1e\n",
+        sampled, largest, worst);
+}
+
 TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
     ExpectSolidAngle("cube", {0.6f, -0.2f, 2.0f}, true, gpu::kLightSamplingSolidAngle);
 }

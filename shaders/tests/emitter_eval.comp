@@ -36,6 +36,9 @@ void main() {
         EmitterSample s = SampleLightFrom(lightSampling, u, count, pc.params[0].xyz, e);
         outputs[2u * i] = vec4(s.position, s.pdfArea);
         outputs[2u * i + 1u] = vec4(s.normal, float(e));
+    } else if (mode == kModeRectangleSolidAngle) {
+        GpuShape s = shapes[emitters[0].info.x];
+        outputs[i] = vec4(CubeFaceRectangle(s, uint(inputs[i].w), inputs[i].xyz).solidAngle, 0.0, 0.0, 0.0);
     } else if (mode == kModeEmitterHit) {
         // The nearest emitter along the ray and the terms of the megakernel's light pdf there.
         vec3 o = pc.params[0].xyz;

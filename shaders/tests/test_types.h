@@ -38,6 +38,8 @@ APERTURE_TEST_CONST kModeEmitterHit =
         // 0, 0) (solid-angle: pdfArea = the emitter's solid-angle density * cos / t^2)
 APERTURE_TEST_CONST kModeContributionProbability =
     2;  // item e: (P(choose e) at the viewpoint, 0, 0, 0)
+APERTURE_TEST_CONST kModeRectangleSolidAngle =
+    3;  // inputs[i]: (viewpoint, face of emitter 0, a box); outputs (its solid angle, 0, 0, 0)
 
 // Modes of reintersect_fuzz.comp (cubes and spheres from binding 2, or triangles from
 // binding 3); each item writes kReintersectOutputs vec4s. info.w = 1: the negative control
