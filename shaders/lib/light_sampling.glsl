@@ -170,9 +170,10 @@ SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o)
     // complex number (h l, x y), so the sum is the angle of their product (the negative terms
     // conjugated): four square roots and one angle, where the paper's four plane normals and
     // four acos were 13% of an NVIDIA H100's time with --light-sampling solid-angle
-    // (bench/results/h100_2026-12-25_sampler_cost); and more precise in float (4e-5 relative
-    // error at worst above kMinRectangleSolidAngle against 2e-3). The terms are products of up
-    // to eight coordinates, so they are taken in units of the largest one.
+    // (bench/results/h100_2026-12-25_sampler_cost); and more precise in float: 1.7e-4 relative
+    // error at worst above kMinRectangleSolidAngle on lavapipe, the acos form 2e-3 in a float32
+    // emulation (GlslLightSampling.RectangleSolidAngleIsTheExactOneInFloat). The terms are
+    // products of up to eight coordinates, so they are taken in units of the largest one.
     float unit = 1.0 / max(max(max(abs(r.x0), abs(r.x1)), max(abs(r.y0), abs(r.y1))), -r.z0);
     float x0 = r.x0 * unit, x1 = r.x1 * unit, y0 = r.y0 * unit, y1 = r.y1 * unit, h = -r.z0 * unit;
     float h2 = h * h;
