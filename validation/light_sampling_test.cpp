@@ -186,7 +186,7 @@ TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
 
 // The spherical rectangle's solid angle in float (four corner angles in one complex product,
 // lib/light_sampling.glsl) against the double formula above, from points all around the box,
-// near and far, for every face each sees: within 5e-4 relatively wherever the rectangle is
+// near and far, for every face each sees: within 2e-4 relatively wherever the rectangle is
 // sampled (at or above kMinRectangleSolidAngle, 1e-3 sr; lavapipe 1.7e-4 at worst); numpy's
 // float32 emulation of the same arithmetic is within 4e-5, the acos form it replaced 2e-3.
 TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
@@ -243,6 +243,47 @@ TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
     std::printf(
         "%d face rectangles of 1e-3 sr or more (up to %.2f sr): worst relative error %.1e\n",
         sampled, largest, worst);
+}
+
+// MIS at a BSDF hit of the box face that NEE sampled from the same point takes NEE's density
+// (lib/light_face_density.glsl) instead of building the face's rectangle again. It must be
+// what LightHitPdf computes without it, to the bit, wherever it is taken; and it must be taken
+// for most samples, else this checks nothing. Points outside, near and afar (whose small
+// faces are sampled by area and leave nothing), with one box and with a box and a sphere (the
+// emitter chosen by contribution).
+TEST(GlslLightSampling, ReusedBoxFaceDensityIsLightHitPdfBitForBit) {
+    const std::string boxAndSphere = ObjectBlock(0, "cube", 0, "0.5 -1 2", "30 45 10", "2 5 1") +
+                                     ObjectBlock(1, "sphere", 0, "-4 0 2", "0 0 0", "1 1 1");
+    for (const std::string& objects : {OneShape("cube"), boxAndSphere}) {
+        const GpuSceneData scene = BuildScene(objects);
+        for (const glm::dvec3& file :
+             {glm::dvec3(4.0, 1.0, 5.0), glm::dvec3(1.5, -0.5, 3.0), glm::dvec3(40.0, 1.0, 50.0)}) {
+            KernelCall call;
+            call.mode = gpu::kModeReusedLightDensity;
+            call.params[0] =
+                glm::vec4(glm::vec3(file - scene.origin), float(gpu::kLightSamplingSolidAngle));
+            call.count = 4096;
+            call.outputsPerItem = 1;
+            call.selector = uint32_t(scene.emitters.size());
+            call.seed = 91;
+            call.binding2 = Bytes(scene.shapes);
+            call.binding3 = Bytes(scene.emitters);
+            const std::vector<glm::vec4> r = Harness().Run(call);
+            int taken = 0, differ = 0;
+            for (const glm::vec4& v : r) {
+                if (v.z == 0.0f || v.w < 0.0f)
+                    continue;  // nothing left to reuse, or the ray missed
+                ++taken;
+                differ += v.x != v.y;
+            }
+            EXPECT_EQ(differ, 0) << "from " << file.x << " " << file.y << " " << file.z;
+            EXPECT_GT(taken, int(call.count) / 4)
+                << "from " << file.x << " " << file.y << " " << file.z;
+            std::printf(
+                "from (%g, %g, %g), %zu emitters: %d of %u samples left a density, %d differ\n",
+                file.x, file.y, file.z, scene.emitters.size(), taken, call.count, differ);
+        }
+    }
 }
 
 TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {

@@ -19,6 +19,7 @@
 #define APERTURE_LIGHT_SAMPLING_GLSL
 
 #include "lib/emitters.glsl"
+#include "lib/light_face_density.glsl"
 #include "lib/sampling.glsl"
 
 // Below this (steradians) a face's spherical rectangle is sampled by area: the rectangle's
@@ -378,7 +379,9 @@ bool SampleSphereCone(GpuEmitter em, GpuShape s, vec2 u, vec3 ref, inout Emitter
 
 // A point on emitter e by solid angle from ref (u.x: face or triangle, u.yz: the point),
 // with pdfArea = its solid-angle density (times `selection`) converted to area at the point.
-EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection) {
+EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection, out LightFaceDensity reuse) {
+    reuse.face = kNoLightFace;
+    reuse.pdf = 0.0;
     GpuEmitter em = SamplingEmitter(e);
     GpuShape s = SamplingShape(em);
     EmitterSample r;
@@ -413,6 +416,8 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
             if (rect.solidAngle >= kMinRectangleSolidAngle) {
                 r.position = SampleSphericalRectangle(rect, u.yz);
                 pdfSolid = choice / rect.solidAngle;
+                reuse.face = LightFaceKey(e, face);
+                reuse.pdf = selection * pdfSolid;
             } else {
                 r.position = rect.o + (rect.x0 + u.y * (rect.x1 - rect.x0)) * rect.x +
                              (rect.y0 + u.z * (rect.y1 - rect.y0)) * rect.y + rect.z0 * rect.z;
@@ -429,11 +434,15 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection)
 
 // ---- What the path calls: uLight = (emitter choice, part, point), as SampleLight returns it.
 
-EmitterSample SampleLightFrom(uint lightSampling, vec4 uLight, uint count, vec3 ref, out uint emitter) {
+// reuse: what a later MIS at an emitter hit from ref may take instead of LightHitPdf.
+EmitterSample SampleLightFrom(uint lightSampling, vec4 uLight, uint count, vec3 ref, out uint emitter,
+                              out LightFaceDensity reuse) {
+    reuse.face = kNoLightFace;
+    reuse.pdf = 0.0;
     if (lightSampling == kLightSamplingSolidAngle) {
         float selection;
         emitter = SelectEmitterByContribution(uLight.x, count, ref, selection);
-        return SampleEmitterSolidAngle(emitter, uLight.yzw, ref, selection);
+        return SampleEmitterSolidAngle(emitter, uLight.yzw, ref, selection, reuse);
     }
     emitter = SelectEmitter(uLight.x, count);
     if (lightSampling == kLightSamplingMixed) {
@@ -458,8 +467,13 @@ EmitterSample SampleLightFrom(uint lightSampling, vec4 uLight, uint count, vec3 
 // produced this emitter hit (emitter e, shape s, world point p, object point pObj, distance
 // t, |cos| at the emitter). The area branch is the megakernel's expression, unchanged.
 float LightHitPdf(uint lightSampling, uint e, GpuShape s, vec3 p, vec3 pObj, uint triangle, vec3 ref, float t,
-                  float cosLight, uint count) {
+                  float cosLight, uint count, LightFaceDensity reuse) {
     GpuEmitter em = SceneEmitter(e);
+    // Only the solid-angle sampler leaves a density to reuse, and only for a box face.
+    if (kReuseLightDensity && lightSampling == kLightSamplingSolidAngle && reuse.face != kNoLightFace &&
+        reuse.face == LightFaceKey(e, CubeFaceOf(pObj))) {
+        return reuse.pdf;
+    }
     if (lightSampling == kLightSamplingSolidAngle) {
         return ContributionProbability(e, count, ref) * EmitterSolidAnglePdf(e, ref, p, pObj, triangle, t, cosLight);
     }

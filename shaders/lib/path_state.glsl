@@ -9,6 +9,7 @@
 
 #include "lib/camera.glsl"
 #include "lib/features.glsl"
+#include "lib/light_face_density.glsl"  // [light-sampling] what MIS may reuse
 #include "lib/medium.glsl"
 #include "lib/rng.glsl"
 #include "lib/sampler.glsl"  // [sampler] every random decision goes through it
@@ -21,6 +22,9 @@ struct PathState {
     float prevPdf;      // solid-angle density of the last BSDF sample
     vec3 prevPoint;     // where that sample was drawn: light pdfs depend on it
     bool prevSpecular;  // camera rays and delta lobes: no MIS on the next emitter hit
+    // [light-sampling] what NEE at prevPoint leaves MIS at the next emitter hit
+    // (lib/light_face_density.glsl): kept by the megakernel on GPUs only.
+    LightFaceDensity prevLight;
     uint medium;        // material whose interior the path is in (entered by refraction)
     uint bounce;
     uint surfacesHit;   // vertices reached: surface hits and medium scattering events
@@ -56,6 +60,7 @@ PathState StartPath(Sampler rng, uvec2 pixel) {
     st.prevPdf = 0.0;
     st.prevPoint = vec3(0.0);
     st.prevSpecular = true;
+    st.prevLight = NoLightFaceDensity();
     st.medium = kNoMedium;
     st.bounce = 0u;
     st.surfacesHit = 0u;

@@ -88,7 +88,8 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         if (!st.prevSpecular) {
             // [light-sampling] The density NEE from prevPoint gives this hit (same strategy).
             float lightPdf = LightHitPdf(LightSamplingMode(), shape.info.z, shape, p, pObj, hitTriangle,
-                                         st.prevPoint, t, abs(dot(ng, st.dir)), APERTURE_EMITTER_COUNT);
+                                         st.prevPoint, t, abs(dot(ng, st.dir)), APERTURE_EMITTER_COUNT,
+                                         st.prevLight);
             weight = PowerHeuristic(st.prevPdf, lightPdf);
         }
         st.radiance += st.throughput * mat.emission.rgb * weight;
@@ -133,9 +134,10 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         // integrator, which never counts emitters hit by BSDF samples after this vertex).
         bool directOnly = pc.integrator == kIntegratorDirect;
         uint emitterCount = APERTURE_EMITTER_COUNT;
+        LightFaceDensity lightReuse = NoLightFaceDensity();  // [light-sampling] for the next hit's MIS
         if (emitterCount > 0u) {
             uint lightEmitter;  // [light-sampling] the emitter choice and the point on it
-            EmitterSample ls = SampleLightFrom(LightSamplingMode(), uLight, emitterCount, p, lightEmitter);
+            EmitterSample ls = SampleLightFrom(LightSamplingMode(), uLight, emitterCount, p, lightEmitter, lightReuse);
             vec3 toLight = ls.position - p;
             float dist2 = dot(toLight, toLight);
             float dist = sqrt(dist2);
@@ -166,6 +168,7 @@ bool PathVertex(inout PathState st, SceneHit hit, inout uint rays) {
         st.dir = wiNext;
         st.prevPdf = pdfNext;
         st.prevPoint = p;
+        st.prevLight = KeptLightFaceDensity(lightReuse);
         st.prevSpecular = false;
         diffuseOrigin = o;
         leftByLobe = true;

@@ -51,7 +51,11 @@ APERTURE_CONST kSpecWorkgroupCounters = 20;
 // Megakernel only (--adaptive, path_trace.comp): each pixel stops at its own sample end, read
 // from kBindingSampleEnd. Off, the kernel and its images are those of a render without it.
 APERTURE_CONST kSpecAdaptive = 21;
-APERTURE_CONST kSpecCount = 22;
+// Megakernel only (lib/light_face_density.glsl): MIS at an emitter hit takes the density the
+// light sample of the same vertex left (GPUs); 0 computes it again (CPU devices, where the
+// recomputation runs under a mask anyway and the kept state costs more than it saves).
+APERTURE_CONST kSpecReuseLightDensity = 22;
+APERTURE_CONST kSpecCount = 23;
 
 #ifdef __cplusplus
 }  // namespace aperture::gpu

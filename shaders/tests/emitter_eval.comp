@@ -33,12 +33,40 @@ void main() {
         // params[0].xyz.
         vec4 u = NextRand4(rng);
         uint e;
-        EmitterSample s = SampleLightFrom(lightSampling, u, count, pc.params[0].xyz, e);
+        LightFaceDensity reuse;
+        EmitterSample s = SampleLightFrom(lightSampling, u, count, pc.params[0].xyz, e, reuse);
         outputs[2u * i] = vec4(s.position, s.pdfArea);
         outputs[2u * i + 1u] = vec4(s.normal, float(e));
     } else if (mode == kModeRectangleSolidAngle) {
         GpuShape s = shapes[emitters[0].info.x];
         outputs[i] = vec4(CubeFaceRectangle(s, uint(inputs[i].w), inputs[i].xyz).solidAngle, 0.0, 0.0, 0.0);
+    } else if (mode == kModeReusedLightDensity) {
+        // NEE's sample and what it leaves for MIS, then MIS at the ray's hit, with and without it.
+        uvec4 rng = uvec4(i, pc.info.z, floatBitsToUint(pc.params[2].w), 0u);
+        vec4 u = NextRand4(rng);
+        vec3 o = pc.params[0].xyz;
+        uint e;
+        LightFaceDensity reuse;
+        EmitterSample ls = SampleLightFrom(lightSampling, u, count, o, e, reuse);
+        vec3 d = normalize(ls.position - o);
+        float tBest = 3.0e38;
+        uint hit = kNoEmitter;
+        for (uint k = 0u; k < count; ++k) {
+            float t = IntersectShape(shapes[emitters[k].info.x], o, d, 0.0, tBest);
+            if (t < tBest) {
+                tBest = t;
+                hit = k;
+            }
+        }
+        outputs[i] = vec4(0.0, 0.0, reuse.face == kNoLightFace ? 0.0 : 1.0, -1.0);
+        if (hit == kNoEmitter) return;
+        GpuShape s = shapes[emitters[hit].info.x];
+        vec3 p = o + tBest * d;
+        vec3 pObj = ToObjectPoint(s, p);
+        float cosLight = abs(dot(normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj))), d));
+        outputs[i].x = LightHitPdf(lightSampling, hit, s, p, pObj, 0u, o, tBest, cosLight, count, reuse);
+        outputs[i].y = LightHitPdf(lightSampling, hit, s, p, pObj, 0u, o, tBest, cosLight, count, NoLightFaceDensity());
+        outputs[i].w = float(hit);
     } else if (mode == kModeEmitterHit) {
         // The nearest emitter along the ray and the terms of the megakernel's light pdf there.
         vec3 o = pc.params[0].xyz;
@@ -64,7 +92,7 @@ void main() {
         vec3 ng = normalize(ToWorldNormal(s, ObjectNormal(s.info.x, pObj)));
         float cosLight = abs(dot(ng, d));
         if (lightSampling == kLightSamplingMixed) {  // the whole MIS density, choice included
-            float pdf = LightHitPdf(lightSampling, hit, s, p, pObj, 0u, o, tBest, cosLight, count);
+            float pdf = LightHitPdf(lightSampling, hit, s, p, pObj, 0u, o, tBest, cosLight, count, NoLightFaceDensity());
             outputs[2u * i] = vec4(pdf * cosLight / (tBest * tBest), tBest, cosLight, float(hit));
             outputs[2u * i + 1u] = vec4(1.0, 0.0, 0.0, 0.0);
             return;

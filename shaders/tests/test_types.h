@@ -40,6 +40,9 @@ APERTURE_TEST_CONST kModeContributionProbability =
     2;  // item e: (P(choose e) at the viewpoint, 0, 0, 0)
 APERTURE_TEST_CONST kModeRectangleSolidAngle =
     3;  // inputs[i]: (viewpoint, face of emitter 0, a box); outputs (its solid angle, 0, 0, 0)
+APERTURE_TEST_CONST kModeReusedLightDensity =
+    4;  // item i: sample i as kModeSampleEmitter, then the ray to it: (LightHitPdf with the
+        // sample's LightFaceDensity, without it, 1 if it left one, emitter hit or -1)
 
 // Modes of reintersect_fuzz.comp (cubes and spheres from binding 2, or triangles from
 // binding 3); each item writes kReintersectOutputs vec4s. info.w = 1: the negative control

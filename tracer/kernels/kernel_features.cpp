@@ -31,6 +31,10 @@ bool WorkgroupCountersPay(VkPhysicalDeviceType device) {
     return device != VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
+bool LightDensityReusePays(VkPhysicalDeviceType device) {
+    return device != VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
 std::string KernelVariant::Name() const {
     if (kind == KernelChoice::Generic)
         return "generic";

@@ -38,6 +38,9 @@ bool RegeneratesPaths(RegenerateChoice choice, VkPhysicalDeviceType device, uint
 /// (kSpecWorkgroupCounters): on GPUs; not on CPU devices, where a barrier costs lavapipe
 /// 8-10% of the megakernel's time and subgroup sums need none (lib/sample_accumulation.glsl).
 bool WorkgroupCountersPay(VkPhysicalDeviceType device);
+/// Whether the megakernel's MIS should reuse the light sample's density of a box face
+/// (kSpecReuseLightDensity): on GPUs, not on CPU devices.
+bool LightDensityReusePays(VkPhysicalDeviceType device);
 
 /// The pipeline a render runs: how it is built and with which features.
 struct KernelVariant {
@@ -49,6 +52,7 @@ struct KernelVariant {
     uint32_t sampler = gpu::kSamplerIndependent;       // --sampler: kSampler*
     uint32_t lightSampling = gpu::kLightSamplingArea;  // --light-sampling: kLightSampling*
     bool workgroupCounters = true;                     // WorkgroupCountersPay of the device
+    bool reuseLightDensity = false;                    // LightDensityReusePays (megakernel)
     /// "generic", "specialized glass+medium", "baked glass+medium" (without the placement).
     std::string Name() const;
     bool operator==(const KernelVariant&) const = default;

@@ -81,5 +81,13 @@ TEST(KernelFeatures, WorkgroupCountersOnGpusOnly) {
     EXPECT_TRUE(KernelVariant{}.workgroupCounters);  // the default is the GPUs' choice
 }
 
+// MIS reuses the light sample's box-face density only where it pays: not on CPU devices
+// (lavapipe: 7% slower with it on the sample scene, docs/notes/sampling-error.md).
+TEST(KernelFeatures, LightDensityReuseOnGpusOnly) {
+    EXPECT_FALSE(LightDensityReusePays(VK_PHYSICAL_DEVICE_TYPE_CPU));
+    EXPECT_TRUE(LightDensityReusePays(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
+    EXPECT_FALSE(KernelVariant{}.reuseLightDensity);  // the wavefront's: it keeps no density
+}
+
 }  // namespace
 }  // namespace aperture

@@ -62,6 +62,7 @@ SpecializationValues KernelSpecialization::Values(const KernelVariant& variant) 
     values[gpu::kSpecSampler] = variant.sampler;
     values[gpu::kSpecLightSampling] = variant.lightSampling;
     values[gpu::kSpecWorkgroupCounters] = variant.workgroupCounters ? 1u : 0u;
+    values[gpu::kSpecReuseLightDensity] = variant.reuseLightDensity ? 1u : 0u;
     const bool shared = variant.geometry == GeometryPlacement::Shared;
     values[gpu::kSpecGeometry] = uint32_t(variant.geometry);
     values[gpu::kSpecSharedShapes] =

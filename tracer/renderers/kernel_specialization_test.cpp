@@ -85,7 +85,8 @@ TEST(SpecConstants, EachIdMeansOneThingInEveryKernel) {
         {gpu::kSpecSampler, "kSamplerKind"},
         {gpu::kSpecLightSampling, "kLightSamplingKind"},
         {gpu::kSpecWorkgroupCounters, "kWorkgroupCounters"},
-        {gpu::kSpecAdaptive, "kAdaptive"}};
+        {gpu::kSpecAdaptive, "kAdaptive"},
+        {gpu::kSpecReuseLightDensity, "kReuseLightDensity"}};
     const std::pair<const char*, std::span<const uint32_t>> kernels[] = {
         {"path_trace", Spirv(kPathTraceSpv)},
         {"path_trace_meshes", Spirv(kPathTraceMeshesSpv)},

@@ -98,6 +98,7 @@ KernelVariant MegakernelRenderer::VariantFor(const RenderSettings& s,
     KernelVariant v = kernels_.VariantFor(s.kernel, s.geometry, regenerate, camera, ctx_.Limits(),
                                           s.sampler, s.lightSampling);
     v.workgroupCounters = WorkgroupCountersPay(ctx_.Info().type);
+    v.reuseLightDensity = LightDensityReusePays(ctx_.Info().type);
     return v;
 }
 

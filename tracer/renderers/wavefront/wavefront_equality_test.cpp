@@ -192,7 +192,9 @@ TEST(WavefrontEquality, SeveralEmitters) {
 }
 
 // The sampler's stream travels in the path slots (wf_path_state.glsl) and the light sampling
-// is the shared path step's: each gives the megakernel's bits on lavapipe.
+// is the shared path step's: each gives the megakernel's bits on lavapipe. On GPUs the
+// megakernel's MIS reuses NEE's box-face densities, which the wavefront computes again
+// (lib/light_face_density.glsl): the Welch test compares the two there.
 TEST(WavefrontEquality, SobolSamplerAndSolidAngleLightSampling) {
     ExpectMatchesTheMegakernel({.scene = SceneFile("validation/plane_two_lights.txt"),
                                 .sampler = gpu::kSamplerSobol,

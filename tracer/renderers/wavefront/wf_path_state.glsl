@@ -45,6 +45,7 @@ PathState LoadPath(uint slot, out uint k) {
     st.prevPdf = o4.w;
     st.prevPoint = prev.xyz;
     st.prevSpecular = PrevSpecular(bits);
+    st.prevLight = NoLightFaceDensity();  // not kept: the MIS density is computed again
     st.medium = info.y;
     st.bounce = PathBounce(bits);
     st.surfacesHit = st.bounce;  // what a vertex that ends the path at once leaves
