@@ -51,6 +51,17 @@ float IntersectSlabs(vec3 lo, vec3 hi, vec3 o, vec3 inv, float tMin, float tMax)
     return tMax;
 }
 
+// Whether the ray o + t d, t in (0, tMax), may meet the slab [lo, hi] of one axis (o, inv that
+// axis's origin and SlabReciprocal component): false only where IntersectSlabs of a box with
+// this slab misses, by the same products, so a shadow test that skips the box on false keeps its
+// bits. A wall's thin axis is the one to ask: a segment between two points of a room never
+// crosses it, and the answer costs two products instead of six.
+bool SlabAxisMayMeet(float lo, float hi, float o, float inv, float tMax) {
+    float t0 = (lo - o) * inv;
+    float t1 = (hi - o) * inv;
+    return max(t0, t1) > 0.0 && min(t0, t1) < tMax;
+}
+
 // Nearest t in (tMin, tMax) of the cube [-0.5, 0.5]^3, or tMax when missed.
 float IntersectCube(vec3 o, vec3 d, float tMin, float tMax) {
     return IntersectSlabs(vec3(-0.5), vec3(0.5), o, SlabReciprocal(d), tMin, tMax);

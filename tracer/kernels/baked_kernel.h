@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tracer/kernels/kernel_features.h"
 #include "tracer/model/gpu_scene.h"
 #include "tracer/util/embedded_file.h"
 
@@ -25,17 +26,12 @@ inline constexpr size_t kMaxBakedShapes = 64;
 // selects instead of read from its buffer at a per-lane index (a gather on lavapipe).
 inline constexpr size_t kMaxSelectedRecords = 16;
 
-/// Whether the selects pay on this kind of device: on CPU devices (lavapipe) a per-lane buffer
-/// read is a gather of every field; on the H100 the loads ran 9.5% faster than the selects
-/// (docs/notes/ceiling.md).
-bool RecordSelectsPay(VkPhysicalDeviceType device);
-
 /// Whether the scene can be baked; if not, `why` says what prevents it.
 bool CanBake(const GpuSceneData& scene, std::string* why = nullptr);
 
 /// The GLSL that declares the scene's constants (the generated "baked_scene.glsl"), with the
-/// hit's records by selects where `recordSelects` and the scene is small enough.
-std::string BakedSceneGlsl(const GpuSceneData& scene, bool recordSelects = true);
+/// hit's records by selects where `choices.recordSelects` and the scene is small enough.
+std::string BakedSceneGlsl(const GpuSceneData& scene, const BakeChoices& choices = {});
 
 /// The generated "baked_emitters.glsl" (included by shaders/lib/emitters.glsl): a scene with a
 /// single cube or sphere emitter gets its record and its shape's as constants, so that light
@@ -50,6 +46,6 @@ std::string BakedEmittersGlsl(const GpuSceneData& scene);
 /// include; `compileSeconds` gets 0 for a cache hit.
 std::vector<uint32_t> BakedKernel(const GpuSceneData& scene, std::span<const EmbeddedFile> sources,
                                   const std::string& main, double* compileSeconds = nullptr,
-                                  bool recordSelects = true);
+                                  const BakeChoices& choices = {});
 
 }  // namespace aperture

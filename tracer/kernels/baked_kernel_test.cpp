@@ -70,14 +70,14 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const std::string manyGlsl = BakedSceneGlsl(many);
     EXPECT_EQ(manyGlsl.find("APERTURE_BAKED_SHAPE_RECORDS"), std::string::npos);
     EXPECT_EQ(manyGlsl.find("APERTURE_BAKED_MATERIAL_RECORDS"), std::string::npos);
-    // Nor on a GPU, which reads the record through its cache (RecordSelectsPay).
-    const std::string loadsGlsl = BakedSceneGlsl(scene, false);
+    // Nor on a GPU, which reads the record through its cache (BakeChoicesFor).
+    const std::string loadsGlsl = BakedSceneGlsl(scene, {.recordSelects = false});
     EXPECT_EQ(loadsGlsl.find("APERTURE_BAKED_SHAPE_RECORDS"), std::string::npos);
     EXPECT_EQ(loadsGlsl.find("APERTURE_BAKED_MATERIAL_RECORDS"), std::string::npos);
     EXPECT_NE(loadsGlsl.find(Slab(last, "tBest")), std::string::npos);
-    EXPECT_TRUE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_CPU));
-    EXPECT_FALSE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
-    EXPECT_FALSE(RecordSelectsPay(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU));
+    EXPECT_TRUE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_CPU).recordSelects);
+    EXPECT_FALSE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU).recordSelects);
+    EXPECT_FALSE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU).recordSelects);
     EXPECT_NE(
         glsl.find("if (i == " + std::to_string(scene.shapes.size() - 1) + "u) s = " + last + ";"),
         std::string::npos);
@@ -115,6 +115,37 @@ TEST(BakedKernel, GeneratedConstantsCarryEveryShapeExactly) {
     const size_t at = toWorld + std::string("vec4[3](vec4(").size();
     EXPECT_EQ(std::strtof(oddGlsl.c_str() + at, nullptr), odd.shapes[0].toWorld[0].x)
         << oddGlsl.substr(at, 40);
+}
+
+// On GPUs a world box is asked along its thinnest axis before its slab test (SlabAxisMayMeet)
+// in shadow rays, not before nearest hits: the sample scene's walls, thin in y (the floor,
+// turned about z) and in x (the left wall); on CPU devices, where that only adds work, never.
+TEST(BakedKernel, GpusAskWallsAlongTheirThinAxisFirst) {
+    const GpuSceneData scene = SampleScene();
+    const BakeChoices gpu = BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU);
+    EXPECT_TRUE(gpu.slabAxisFirst);
+    EXPECT_TRUE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU).slabAxisFirst);
+    EXPECT_FALSE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_CPU).slabAxisFirst);
+    const std::string glsl = BakedSceneGlsl(scene, gpu);
+    for (const char* tMax : {"tMax"}) {
+        const std::string floor =
+            "SlabAxisMayMeet(kBakedShape0.worldLo.y, kBakedShape0.worldHi.y, o.y, inv.y, " +
+            std::string(tMax) + ")";
+        const std::string left =
+            "SlabAxisMayMeet(kBakedShape3.worldLo.x, kBakedShape3.worldHi.x, o.x, inv.x, " +
+            std::string(tMax) + ")";
+        EXPECT_NE(glsl.find(floor), std::string::npos) << floor;
+        EXPECT_NE(glsl.find(left), std::string::npos) << left;
+    }
+    EXPECT_NE(
+        glsl.find("o.y, inv.y, tMax) && " + Slab("kBakedShape0", "tMax") + " < tMax) return true;"),
+        std::string::npos);
+    EXPECT_EQ(glsl.find(", tBest)) {"), std::string::npos) << "asked before a nearest hit";
+    // Spheres keep their own test.
+    EXPECT_EQ(glsl.find("SlabAxisMayMeet(kBakedShape5"), std::string::npos);
+    EXPECT_EQ(
+        BakedSceneGlsl(scene, BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_CPU)).find("SlabAxisMayMeet"),
+        std::string::npos);
 }
 
 TEST(BakedKernel, ASingleEmitterIsBakedWithItsShape) {

@@ -35,6 +35,11 @@ bool LightDensityReusePays(VkPhysicalDeviceType device) {
     return device != VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
+BakeChoices BakeChoicesFor(VkPhysicalDeviceType device) {
+    const bool cpu = device == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    return {.recordSelects = cpu, .slabAxisFirst = !cpu};
+}
+
 std::string KernelVariant::Name() const {
     if (kind == KernelChoice::Generic)
         return "generic";

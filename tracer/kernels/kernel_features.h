@@ -3,6 +3,8 @@
 // does not use (a scene with no glass runs no glass code), instead of branching around it.
 #pragma once
 
+#include <volk.h>
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -42,6 +44,26 @@ bool WorkgroupCountersPay(VkPhysicalDeviceType device);
 /// (kSpecReuseLightDensity): on GPUs, not on CPU devices.
 bool LightDensityReusePays(VkPhysicalDeviceType device);
 
+/// How a baked kernel is written for the kind of device that runs it. lavapipe runs every
+/// branch under a mask, taken or not, and turns a per-lane buffer read into a gather of every
+/// field; a GPU skips a branch that no lane of a subgroup takes and reads records through its
+/// cache (docs/notes/ceiling.md).
+struct BakeChoices {
+    /// The hit's records picked from the constants by selects, not read from their buffers:
+    /// on CPU devices (on the H100 the loads ran 9.5% faster than the selects).
+    bool recordSelects = true;
+    /// Each box asked first along its thinnest axis (lib/intersect.glsl, SlabAxisMayMeet)
+    /// before its slab test in shadow rays: on GPUs, where a wall that no lane's segment
+    /// crosses then costs two products; on lavapipe, which runs the test anyway, it only adds
+    /// them (3% slower there).
+    bool slabAxisFirst = false;
+
+    bool operator==(const BakeChoices&) const = default;
+};
+
+/// The choices that pay on this kind of device.
+BakeChoices BakeChoicesFor(VkPhysicalDeviceType device);
+
 /// The pipeline a render runs: how it is built and with which features.
 struct KernelVariant {
     KernelChoice kind = KernelChoice::Generic;  // never Auto
@@ -53,6 +75,7 @@ struct KernelVariant {
     uint32_t lightSampling = gpu::kLightSamplingArea;  // --light-sampling: kLightSampling*
     bool workgroupCounters = true;                     // WorkgroupCountersPay of the device
     bool reuseLightDensity = false;                    // LightDensityReusePays (megakernel)
+    BakeChoices bake;                                  // BakeChoicesFor the device (kind Baked)
     /// "generic", "specialized glass+medium", "baked glass+medium" (without the placement).
     std::string Name() const;
     bool operator==(const KernelVariant&) const = default;

@@ -74,10 +74,10 @@ SpecializationValues KernelSpecialization::Values(const KernelVariant& variant) 
 
 std::vector<uint32_t> KernelSpecialization::BakedSpirv(std::span<const EmbeddedFile> sources,
                                                        const std::string& source,
-                                                       bool recordSelects) const {
+                                                       const BakeChoices& choices) const {
     if (!bakeScene_)
         throw std::logic_error("BakedSpirv: cannot bake this scene: " + cannotBake_);
-    return BakedKernel(*bakeScene_, sources, source, nullptr, recordSelects);
+    return BakedKernel(*bakeScene_, sources, source, nullptr, choices);
 }
 
 }  // namespace aperture

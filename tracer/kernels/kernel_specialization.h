@@ -47,9 +47,9 @@ public:
 
     /// SPIR-V of the embedded kernel `source` of the integrator's `sources` ("path_trace.comp"
     /// of the megakernel's, ...) with the scene baked in (baked_kernel.h). Only for a variant of
-    /// kind Baked; `recordSelects` as BakedSceneGlsl (RecordSelectsPay of the device).
+    /// kind Baked; `choices` as BakedSceneGlsl's (BakeChoicesFor the device).
     std::vector<uint32_t> BakedSpirv(std::span<const EmbeddedFile> sources,
-                                     const std::string& source, bool recordSelects) const;
+                                     const std::string& source, const BakeChoices& choices) const;
 
 private:
     bool meshes_;

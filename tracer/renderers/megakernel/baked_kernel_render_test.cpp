@@ -72,6 +72,35 @@ TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
     EXPECT_LE(differing, data.sum.size() * 3 / 100) << "of " << data.sum.size() * 3;
 }
 
+// Walls asked along their thin axis first (BakeChoices::slabAxisFirst, on GPUs) render the same
+// bits as without: SlabAxisMayMeet says no only where the slab test would miss, by the same
+// products. (Record selects against loads may differ in the last bits on a GPU, whose
+// compiler folds the selected constants into its arithmetic.)
+TEST(BakedKernel, WallsAskedAlongTheirThinAxisFirstRenderTheSameBits) {
+    for (const char* file : {"/scenes/sampleScene.txt", "/bench/scenes/ceiling_cornell.txt"}) {
+        const Scene scene = LoadScene(std::string(APERTURE_SOURCE_DIR) + file);
+        const GpuSceneData data = BuildGpuScene(scene, 0);
+        MegakernelRenderer plain(vk::DefaultContext(), data), asking(vk::DefaultContext(), data);
+        BakeChoices with = BakeChoicesFor(vk::DefaultContext().Info().type), without = with;
+        with.slabAxisFirst = true;
+        without.slabAxisFirst = false;
+        plain.SetBakeChoices(without);
+        asking.SetBakeChoices(with);
+        const int res = 32;
+        const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
+        const RenderSettings s{
+            .width = res, .height = res, .spp = 8, .seed = 3, .kernel = KernelChoice::Baked};
+        ASSERT_NE(plain.VariantFor(s, camera), asking.VariantFor(s, camera)) << "one kernel twice";
+        const FilmSums a = plain.Render(s, camera, {}, nullptr, nullptr);
+        const FilmSums b = asking.Render(s, camera, {}, nullptr, nullptr);
+        ASSERT_EQ(a.sum.size(), b.sum.size());
+        size_t differing = 0;
+        for (size_t i = 0; i < a.sum.size(); ++i)
+            differing += a.sum[i] != b.sum[i] || a.sumSq[i] != b.sumSq[i];
+        EXPECT_EQ(differing, 0u) << file;
+    }
+}
+
 TEST(BakedKernel, AskingToBakeAMeshSceneIsAnError) {
     const Scene scene = LoadScene(APERTURE_SOURCE_DIR "/scenes/meshes/meshScene.txt");
     MegakernelRenderer tracer(vk::DefaultContext(), BuildGpuScene(scene, 0));

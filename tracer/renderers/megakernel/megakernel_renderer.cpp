@@ -99,6 +99,7 @@ KernelVariant MegakernelRenderer::VariantFor(const RenderSettings& s,
                                           s.sampler, s.lightSampling);
     v.workgroupCounters = WorkgroupCountersPay(ctx_.Info().type);
     v.reuseLightDensity = LightDensityReusePays(ctx_.Info().type);
+    v.bake = bakeChoices_.value_or(BakeChoicesFor(ctx_.Info().type));
     return v;
 }
 
@@ -116,8 +117,8 @@ vk::ComputePipeline& MegakernelRenderer::PipelineFor(const KernelVariant& varian
     values[gpu::kSpecAdaptive] = adaptive ? 1u : 0u;
     std::vector<uint32_t> baked;
     if (variant.kind == KernelChoice::Baked)
-        baked = kernels_.BakedSpirv(shaders::kMegakernelGlslSources, "path_trace.comp",
-                                    RecordSelectsPay(ctx_.Info().type));
+        baked =
+            kernels_.BakedSpirv(shaders::kMegakernelGlslSources, "path_trace.comp", variant.bake);
     const std::span<const uint32_t> spirv =
         baked.empty() ? kernel_ : std::span<const uint32_t>(baked);
     // The sample ends are the one storage buffer after the uniform ones (kBindingSampleEnd).

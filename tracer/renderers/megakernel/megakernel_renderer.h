@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -44,6 +45,10 @@ public:
     /// The pipeline Render uses for these settings and this camera. Throws std::runtime_error
     /// when settings.kernel is Baked and the scene cannot be baked (CanBake says why).
     KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
+
+    /// Bakes kernels with `choices` instead of BakeChoicesFor this device: tests and benchmarks
+    /// compare another kind of device's choices on this one (the images must not change).
+    void SetBakeChoices(const BakeChoices& choices) { bakeChoices_ = choices; }
 
     /// Why this scene cannot use `placement` on this device (empty: it can).
     std::string GeometryMisfit(GeometryPlacement placement) const;
@@ -87,6 +92,7 @@ private:
         std::unique_ptr<vk::ComputePipeline> pipeline;
     };
     std::vector<CachedPipeline> pipelines_;
+    std::optional<BakeChoices> bakeChoices_;  // SetBakeChoices
 };
 
 }  // namespace aperture

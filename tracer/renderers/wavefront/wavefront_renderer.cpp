@@ -93,6 +93,7 @@ KernelVariant WavefrontRenderer::VariantFor(const RenderSettings& s,
     KernelVariant v = kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits(),
                                           s.sampler, s.lightSampling);
     v.workgroupCounters = WorkgroupCountersPay(ctx_.Info().type);
+    v.bake = BakeChoicesFor(ctx_.Info().type);
     return v;
 }
 
@@ -130,13 +131,14 @@ WavefrontRenderer::Pipelines& WavefrontRenderer::PipelinesFor(const PipelineKey&
     p->setup = make(Spirv(kWfSetupSpv));
     p->generate = make(Spirv(kWfGenerateSpv));
     // The baked scene's loops replace the one-leaf loop in extend and in shade's shadow ray.
-    const bool selects = RecordSelectsPay(ctx_.Info().type);
     const std::vector<uint32_t> extend =
-        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_extend.comp", selects)
+        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_extend.comp",
+                                    key.variant.bake)
               : std::vector<uint32_t>{};
     const std::vector<uint32_t> shade =
-        baked ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_shade.comp", selects)
-              : std::vector<uint32_t>{};
+        baked
+            ? kernels_.BakedSpirv(shaders::kWavefrontGlslSources, "wf_shade.comp", key.variant.bake)
+            : std::vector<uint32_t>{};
     p->extend = make(baked    ? std::span<const uint32_t>(extend)
                      : meshes ? Spirv(kWfExtendMeshesSpv)
                               : Spirv(kWfExtendSpv));
