@@ -66,7 +66,9 @@ if [ "${TTE:-1}" = 1 ]; then
   timeout $(cap 40) python3 -m aperture_tools.experiments.time_to_error $s --reference /tmp/ref.exr --res 800x800 --spp 256,1024,4096 --variant independent/area --aperture "$run aperture_base" --json $out/tte_base.json --work /tmp/tteb
 fi
 echo "== GPU tests"
-timeout $(cap 120) $run validation_glsl_tests --gtest_brief=1 2>&1 | tail -6 > $out/tests.txt
-timeout $(cap 150) $run megakernel_tests --gtest_brief=1 2>&1 | tail -8 >> $out/tests.txt
+# The summary lines and every test that did not pass (brief output names only those).
+keep='^\[ +(FAILED|SKIPPED|PASSED) +\]|tests? from .* ran|Failure|Skipped'
+timeout $(cap 120) $run validation_glsl_tests --gtest_brief=1 2>&1 | grep -E "$keep" > $out/tests.txt
+timeout $(cap 150) $run megakernel_tests --gtest_brief=1 2>&1 | grep -E "$keep" >> $out/tests.txt
 cat $out/tests.txt
 date -u
