@@ -207,7 +207,7 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, const BakeChoices& choices
     // (SlabAxisMayMeet): where that says no, its slab test would have missed, so the bits stay.
     // Shadow rays only: a room's walls never meet a segment between two of its points, and on
     // an NVIDIA H100 that made the sample scene 3.9% faster, while the same question before
-    // nearest hits made it 4.6% slower (bench/results/h100_2026-12-25_shadow_axis).
+    // nearest hits made it 4.6% slower (bench/results/h100_2026-12-25_shadow_axis, _final).
     auto axisFirst = [&](size_t i) {
         const glm::vec3 extent =
             glm::vec3(scene.shapes[i].worldHi) - glm::vec3(scene.shapes[i].worldLo);
@@ -231,8 +231,10 @@ std::string BakedSceneGlsl(const GpuSceneData& scene, const BakeChoices& choices
                 out << "    if (SegmentMeetsWorldSphere(" << k << ".worldLo.xyz, " << k
                     << ".worldHi.x, o, d, invDd, tMax)) return true;\n";
             } else if (asksAxisFirst(i)) {
-                out << "    if (" << axisFirst(i) << " && " << test(i, "tMax")
-                    << " < tMax) return true;\n";
+                // [[branch]]: keep the jump over the slab test (1.3% faster on the H100 than
+                // leaving the choice to the compiler).
+                out << "    [[branch]] if (" << axisFirst(i) << ") { if (" << test(i, "tMax")
+                    << " < tMax) return true; }\n";
             } else {
                 out << "    if (" << test(i, "tMax") << " < tMax) return true;\n";
             }

@@ -137,10 +137,11 @@ TEST(BakedKernel, GpusAskWallsAlongTheirThinAxisFirst) {
         EXPECT_NE(glsl.find(floor), std::string::npos) << floor;
         EXPECT_NE(glsl.find(left), std::string::npos) << left;
     }
-    EXPECT_NE(
-        glsl.find("o.y, inv.y, tMax) && " + Slab("kBakedShape0", "tMax") + " < tMax) return true;"),
-        std::string::npos);
-    EXPECT_EQ(glsl.find(", tBest)) {"), std::string::npos) << "asked before a nearest hit";
+    EXPECT_NE(glsl.find("[[branch]] if (SlabAxisMayMeet(kBakedShape0.worldLo.y, "
+                        "kBakedShape0.worldHi.y, o.y, inv.y, tMax)) { if (" +
+                        Slab("kBakedShape0", "tMax") + " < tMax) return true; }"),
+              std::string::npos);
+    EXPECT_EQ(glsl.find(", tBest))"), std::string::npos) << "asked before a nearest hit";
     // Spheres keep their own test.
     EXPECT_EQ(glsl.find("SlabAxisMayMeet(kBakedShape5"), std::string::npos);
     EXPECT_EQ(

@@ -4,6 +4,8 @@
 // estimator is lib/path_vertex.glsl's, shared with the wavefront integrator; this kernel is
 // only its scheduling: trace, vertex, repeat.
 #extension GL_GOOGLE_include_directive : require
+// [[branch]] in the baked scene's shadow test (tracer/kernels/baked_kernel.cpp)
+#extension GL_EXT_control_flow_attributes : require
 
 #include "shared/gpu_types.h"
 

@@ -8,6 +8,8 @@
 // Built twice, like the megakernel: with APERTURE_MESHES and without; compiled again at run
 // time with APERTURE_BAKED for the baked kernel (tracer/kernels/baked_kernel.h).
 #extension GL_GOOGLE_include_directive : require
+// [[branch]] in the baked scene's shadow test (tracer/kernels/baked_kernel.cpp)
+#extension GL_EXT_control_flow_attributes : require
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 
