@@ -11,6 +11,7 @@
 #include "tracer/kernels/baked_kernel.h"
 #include "tracer/renderers/megakernel/megakernel_renderer.h"
 #include "tracer/scene/parser.h"
+#include "tracer/testing/render_test_util.h"
 #include "tracer/testing/test_scenes.h"
 #include "tracer/util/test_folder.h"
 
@@ -94,10 +95,7 @@ TEST(BakedKernel, WallsAskedAlongTheirThinAxisFirstRenderTheSameBits) {
         const FilmSums a = plain.Render(s, camera, {}, nullptr, nullptr);
         const FilmSums b = asking.Render(s, camera, {}, nullptr, nullptr);
         ASSERT_EQ(a.sum.size(), b.sum.size());
-        size_t differing = 0;
-        for (size_t i = 0; i < a.sum.size(); ++i)
-            differing += a.sum[i] != b.sum[i] || a.sumSq[i] != b.sumSq[i];
-        EXPECT_EQ(differing, 0u) << file;
+        EXPECT_EQ(testing::DifferingPixels(a, b), 0u) << file;
     }
 }
 

@@ -93,7 +93,7 @@ KernelVariant WavefrontRenderer::VariantFor(const RenderSettings& s,
     KernelVariant v = kernels_.VariantFor(s.kernel, s.geometry, false, camera, ctx_.Limits(),
                                           s.sampler, s.lightSampling);
     v.workgroupCounters = WorkgroupCountersPay(ctx_.Info().type);
-    v.bake = BakeChoicesFor(ctx_.Info().type);
+    v.bake = bakeChoices_.value_or(BakeChoicesFor(ctx_.Info().type));
     return v;
 }
 

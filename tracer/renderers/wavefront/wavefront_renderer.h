@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,9 @@ public:
     /// MegakernelRenderer::VariantFor, without path regeneration). Throws std::runtime_error when
     /// settings.kernel is Baked and the scene cannot be baked.
     KernelVariant VariantFor(const RenderSettings& settings, const CameraBasis& camera) const;
+    /// Bakes kernels with `choices` instead of BakeChoicesFor this device (as
+    /// MegakernelRenderer::SetBakeChoices: another kind of device's choices, on this one).
+    void SetBakeChoices(const BakeChoices& choices) { bakeChoices_ = choices; }
     /// settings.compaction, else DefaultCompaction of this device.
     uint32_t CompactionFor(const RenderSettings& settings) const;
 
@@ -146,6 +150,7 @@ private:
     std::vector<std::pair<PipelineKey, std::unique_ptr<Pipelines>>> pipelines_;
     std::array<uint64_t, kSortBins> binTotals_{};
     SortCapture* capture_ = nullptr;
+    std::optional<BakeChoices> bakeChoices_;  // SetBakeChoices
 };
 
 }  // namespace aperture
