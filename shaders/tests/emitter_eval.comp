@@ -19,6 +19,21 @@ layout(push_constant) uniform Push { GpuTestPush pc; };
 #include "lib/light_sampling.glsl"
 #include "lib/rng.glsl"
 
+// The nearest of the `count` emitters along o + t d (t in (0, tBest)), or kNoEmitter; tBest
+// becomes its distance.
+uint NearestEmitter(vec3 o, vec3 d, uint count, out float tBest) {
+    tBest = 3.0e38;
+    uint hit = kNoEmitter;
+    for (uint e = 0u; e < count; ++e) {
+        float t = IntersectShape(shapes[emitters[e].info.x], o, d, 0.0, tBest);
+        if (t < tBest) {
+            tBest = t;
+            hit = e;
+        }
+    }
+    return hit;
+}
+
 void main() {
     uint i = gl_GlobalInvocationID.x;
     if (i >= pc.info.x) return;
@@ -49,15 +64,8 @@ void main() {
         LightFaceDensity reuse;
         EmitterSample ls = SampleLightFrom(lightSampling, u, count, o, e, reuse);
         vec3 d = normalize(ls.position - o);
-        float tBest = 3.0e38;
-        uint hit = kNoEmitter;
-        for (uint k = 0u; k < count; ++k) {
-            float t = IntersectShape(shapes[emitters[k].info.x], o, d, 0.0, tBest);
-            if (t < tBest) {
-                tBest = t;
-                hit = k;
-            }
-        }
+        float tBest;
+        uint hit = NearestEmitter(o, d, count, tBest);
         outputs[i] = vec4(0.0, 0.0, reuse.face == kNoLightFace ? 0.0 : 1.0, -1.0);
         if (hit == kNoEmitter) return;
         GpuShape s = shapes[emitters[hit].info.x];
@@ -71,15 +79,8 @@ void main() {
         // The nearest emitter along the ray and the terms of the megakernel's light pdf there.
         vec3 o = pc.params[0].xyz;
         vec3 d = inputs[i].xyz;
-        float tBest = 3.0e38;
-        uint hit = kNoEmitter;
-        for (uint e = 0u; e < count; ++e) {
-            float t = IntersectShape(shapes[emitters[e].info.x], o, d, 0.0, tBest);
-            if (t < tBest) {
-                tBest = t;
-                hit = e;
-            }
-        }
+        float tBest;
+        uint hit = NearestEmitter(o, d, count, tBest);
         if (hit == kNoEmitter) {
             outputs[2u * i] = vec4(0.0, 0.0, 0.0, -1.0);
             outputs[2u * i + 1u] = vec4(0.0);

@@ -127,16 +127,12 @@ TEST(BakedKernel, GpusAskWallsAlongTheirThinAxisFirst) {
     EXPECT_TRUE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU).slabAxisFirst);
     EXPECT_FALSE(BakeChoicesFor(VK_PHYSICAL_DEVICE_TYPE_CPU).slabAxisFirst);
     const std::string glsl = BakedSceneGlsl(scene, gpu);
-    for (const char* tMax : {"tMax"}) {
-        const std::string floor =
-            "SlabAxisMayMeet(kBakedShape0.worldLo.y, kBakedShape0.worldHi.y, o.y, inv.y, " +
-            std::string(tMax) + ")";
-        const std::string left =
-            "SlabAxisMayMeet(kBakedShape3.worldLo.x, kBakedShape3.worldHi.x, o.x, inv.x, " +
-            std::string(tMax) + ")";
-        EXPECT_NE(glsl.find(floor), std::string::npos) << floor;
-        EXPECT_NE(glsl.find(left), std::string::npos) << left;
-    }
+    const std::string floor =
+        "SlabAxisMayMeet(kBakedShape0.worldLo.y, kBakedShape0.worldHi.y, o.y, inv.y, tMax)";
+    const std::string left =
+        "SlabAxisMayMeet(kBakedShape3.worldLo.x, kBakedShape3.worldHi.x, o.x, inv.x, tMax)";
+    EXPECT_NE(glsl.find(floor), std::string::npos) << floor;
+    EXPECT_NE(glsl.find(left), std::string::npos) << left;
     EXPECT_NE(glsl.find("[[branch]] if (SlabAxisMayMeet(kBakedShape0.worldLo.y, "
                         "kBakedShape0.worldHi.y, o.y, inv.y, tMax)) { if (" +
                         Slab("kBakedShape0", "tMax") + " < tMax) return true; }"),

@@ -80,22 +80,9 @@ TEST(BakedKernel, RendersWhatTheDataDrivenKernelRenders) {
 TEST(BakedKernel, WallsAskedAlongTheirThinAxisFirstRenderTheSameBits) {
     for (const char* file : {"/scenes/sampleScene.txt", "/bench/scenes/ceiling_cornell.txt"}) {
         const Scene scene = LoadScene(std::string(APERTURE_SOURCE_DIR) + file);
-        const GpuSceneData data = BuildGpuScene(scene, 0);
-        MegakernelRenderer plain(vk::DefaultContext(), data), asking(vk::DefaultContext(), data);
-        BakeChoices with = BakeChoicesFor(vk::DefaultContext().Info().type), without = with;
-        with.slabAxisFirst = true;
-        without.slabAxisFirst = false;
-        plain.SetBakeChoices(without);
-        asking.SetBakeChoices(with);
-        const int res = 32;
-        const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, res, res);
-        const RenderSettings s{
-            .width = res, .height = res, .spp = 8, .seed = 3, .kernel = KernelChoice::Baked};
-        ASSERT_NE(plain.VariantFor(s, camera), asking.VariantFor(s, camera)) << "one kernel twice";
-        const FilmSums a = plain.Render(s, camera, {}, nullptr, nullptr);
-        const FilmSums b = asking.Render(s, camera, {}, nullptr, nullptr);
-        ASSERT_EQ(a.sum.size(), b.sum.size());
-        EXPECT_EQ(testing::DifferingPixels(a, b), 0u) << file;
+        const RenderSettings s{.width = 32, .height = 32, .spp = 8, .seed = 3};
+        EXPECT_EQ(testing::PixelsThatSlabAxisFirstChanges<MegakernelRenderer>(scene, s), 0u)
+            << file;
     }
 }
 

@@ -295,22 +295,9 @@ TEST(Wavefront, DirectIntegratorMatchesTheMegakernel) {
 // Its shade stage's shadow test with walls asked along their thin axis first (a GPU's
 // BakeChoices::slabAxisFirst) renders the same bits as without, as the megakernel's does.
 TEST(Wavefront, WallsAskedAlongTheirThinAxisFirstRenderTheSameBits) {
-    const Scene scene = SampleScene();
-    const GpuSceneData data = BuildGpuScene(scene, 0);
-    WavefrontRenderer plain(vk::DefaultContext(), data), asking(vk::DefaultContext(), data);
-    BakeChoices with = BakeChoicesFor(vk::DefaultContext().Info().type), without = with;
-    with.slabAxisFirst = true;
-    without.slabAxisFirst = false;
-    plain.SetBakeChoices(without);
-    asking.SetBakeChoices(with);
-    RenderSettings s = Settings(24, 4, 3, gpu::kCompactionAtomic);
-    s.kernel = KernelChoice::Baked;
-    const CameraBasis camera = ComputeCameraBasis(scene.camera, 0, s.width, s.height);
-    ASSERT_NE(plain.VariantFor(s, camera), asking.VariantFor(s, camera)) << "one kernel twice";
-    const FilmSums a = plain.Render(s, camera, {}, nullptr, nullptr);
-    const FilmSums b = asking.Render(s, camera, {}, nullptr, nullptr);
-    ASSERT_EQ(a.sum.size(), b.sum.size());
-    EXPECT_EQ(testing::DifferingPixels(a, b), 0u);
+    EXPECT_EQ(testing::PixelsThatSlabAxisFirstChanges<WavefrontRenderer>(
+                  SampleScene(), Settings(24, 4, 3, gpu::kCompactionAtomic)),
+              0u);
 }
 
 TEST(Wavefront, RefusesAdaptiveSampling) {
