@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tracer/util/test_folder.h"
+
 namespace aperture {
 namespace {
 
@@ -14,8 +16,8 @@ namespace fs = std::filesystem;
 class MeshSearch : public ::testing::Test {
 protected:
     void SetUp() override {
-        root_ = fs::temp_directory_path() / "aperture_mesh_search";
-        fs::remove_all(root_);
+        // A folder of the test's own: CTest runs these cases as processes at once.
+        root_ = testing::FreshTestFolder("aperture_mesh_search_");
         fs::create_directories(root_ / "scenes" / "meshes");
         fs::create_directories(root_ / "models");
         Touch(root_ / "scenes" / "beside.obj");
