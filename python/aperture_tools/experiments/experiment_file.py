@@ -11,6 +11,8 @@ import tomllib
 from ..references import manifest as stored_manifest
 
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
+MAX_FILE_NAME_BYTES = 255    # NAME_MAX on Linux, macOS and Windows file systems
+MAX_NAME_CHARACTERS = 100    # a scene or variant name, with a job's suffixes, stays under it
 # The renderer's --spp ceiling: time-budget jobs pass it with --time-limit.
 MAX_SPP = 1 << 31
 # The most seeds a count may ask for (each seed is a render per budget and variant).
@@ -44,12 +46,21 @@ def _path(where, base_dir, value):
     an error naming the key (the fuzzer found a list here ending in a TypeError traceback)."""
     if not isinstance(value, str) or not value or "\0" in value:
         _err(where, "expected a path (a non-empty string), got %r" % (value,))
+    # A folder name longer than the file system takes failed only when the runner made it, as an
+    # OSError (exit 1) after the file had been read as good (the fuzzer found it).
+    for part in value.replace("\\", "/").split("/"):
+        if len(os.fsencode(part)) > MAX_FILE_NAME_BYTES:
+            _err(where, "a path component of %d bytes (at most %d): %r..." %
+                 (len(os.fsencode(part)), MAX_FILE_NAME_BYTES, part[:40]))
     return os.path.normpath(os.path.join(base_dir, value))
 
 
 def _check_name(where, name):
     if not isinstance(name, str) or not NAME_RE.match(name):
         _err(where, "name %r must be letters, digits, '_', '.', '+', '-' (no spaces or '/')" % (name,))
+    if len(name) > MAX_NAME_CHARACTERS:
+        _err(where, "a name of %d characters (at most %d: names become file names, with suffixes)" %
+             (len(name), MAX_NAME_CHARACTERS))
 
 
 def _flags(where, table):

@@ -143,6 +143,9 @@ def test_per_variant_and_command_references(tmp_path):
     ("[[scene]]\nfile='scene.txt'\n[variant.a]\nres=[1]\n[budget]\nspp=[1]\n", "string, number or boolean"),
     ("baseline='zz'\n[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1]\n", "not a variant"),
     ("[variant.a]\n[budget]\nspp=[1]\n", "missing key 'scene'"),
+    ("output='%s'\n[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1]\n" % ("a" * 256),
+     "a path component of 256 bytes"),
+    ("[[scene]]\nfile='scene.txt'\n[variant.%s]\n[budget]\nspp=[1]\n" % ("v" * 101), "a name of 101"),
     ("[[scene]]\nfile='scene.txt'\n[variant.a]\n[budget]\nspp=[1\n", "exp.toml"),
 ])
 def test_errors_name_the_problem(tmp_path, body, message):
