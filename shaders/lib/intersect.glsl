@@ -22,6 +22,9 @@ vec3 ToWorldPoint(GpuShape s, vec3 p) {
     vec4 h = vec4(p, 1.0);
     return vec3(dot(s.toWorld[0], h), dot(s.toWorld[1], h), dot(s.toWorld[2], h));
 }
+vec3 ToWorldVector(GpuShape s, vec3 v) {
+    return vec3(dot(s.toWorld[0].xyz, v), dot(s.toWorld[1].xyz, v), dot(s.toWorld[2].xyz, v));
+}
 // Normals map by the inverse transpose: transpose(toObject) * n.
 vec3 ToWorldNormal(GpuShape s, vec3 n) {
     return n.x * s.toObject[0].xyz + n.y * s.toObject[1].xyz + n.z * s.toObject[2].xyz;

@@ -18,18 +18,10 @@
 #ifndef APERTURE_LIGHT_SAMPLING_GLSL
 #define APERTURE_LIGHT_SAMPLING_GLSL
 
+#include "lib/box_faces.glsl"
 #include "lib/emitters.glsl"
 #include "lib/light_face_density.glsl"
 #include "lib/sampling.glsl"
-
-// Below this (steradians) a face's spherical rectangle is sampled by area: the rectangle's
-// solid angle is a difference of angles near 2 pi, whose float error would then dominate.
-const float kMinRectangleSolidAngle = 1e-3;
-const float kTwoPi = 6.28318530717958647692;
-
-vec3 ToWorldVector(GpuShape s, vec3 v) {
-    return vec3(dot(s.toWorld[0].xyz, v), dot(s.toWorld[1].xyz, v), dot(s.toWorld[2].xyz, v));
-}
 
 vec3 ShapeCentre(GpuShape s) { return vec3(s.toWorld[0].w, s.toWorld[1].w, s.toWorld[2].w); }
 
@@ -110,155 +102,6 @@ vec3 SampleCone(SphereCone c, vec2 u, out vec3 normal) {
     normal = FrameFromNormal(normalize(c.centre - c.from)) * -w;
     return c.centre + c.radius * normal;
 }
-
-// ---- Box faces: spherical rectangles (Urena et al. 2013, section 3).
-
-struct SphericalRectangle {
-    vec3 o, x, y, z;  // the reference point and the rectangle's local frame (z away from it)
-    float x0, x1, y0, y1, z0;
-    float b0, b1, solidAngle;
-    vec2 startAngle;  // (cos k, sin k) of the paper's k = 2 pi - g2 - g3
-};
-
-// The angle of v in (-pi, pi], with the relative precision of v near 0: a reflection and
-// rotations by pi/2, pi/4 and pi/8 bring it below pi/8, where an odd polynomial of degree 9
-// (fitted to atan's relative error, 1.2e-7 at worst in float) gives it. Cheaper than GLSL's
-// atan on lavapipe, and the same arithmetic on every device.
-float AngleOf(vec2 v) {
-    bool below = v.y < 0.0;
-    v.y = abs(v.y);
-    float angle = 0.0;
-    if (v.x < 0.0) {
-        v = vec2(v.y, -v.x);
-        angle = 0.5 * kPi;
-    }
-    if (v.y > v.x) {
-        v = vec2(v.x + v.y, v.y - v.x);
-        angle += 0.25 * kPi;
-    }
-    const float kTanEighthPi = 0.41421356, kCosEighthPi = 0.92387953, kSinEighthPi = 0.38268343;
-    if (v.y > kTanEighthPi * v.x) {
-        v = vec2(kCosEighthPi * v.x + kSinEighthPi * v.y, kCosEighthPi * v.y - kSinEighthPi * v.x);
-        angle += 0.125 * kPi;
-    }
-    float t = v.y / v.x, t2 = t * t;
-    angle += t * (1.0 + t2 * (-0.333328992 + t2 * (0.199777827 + t2 * (-0.138867497 + t2 * 0.0809815824))));
-    return below ? -angle : angle;
-}
-
-vec2 ComplexProduct(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
-
-// The rectangle corner + a ex + b ey (a, b in [0, 1]; ex, ey orthogonal) seen from o.
-SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o) {
-    SphericalRectangle r;
-    r.o = o;
-    float exl = length(ex), eyl = length(ey);
-    r.x = ex / exl;
-    r.y = ey / eyl;
-    r.z = cross(r.x, r.y);
-    vec3 d = corner - o;
-    r.z0 = dot(d, r.z);
-    if (r.z0 > 0.0) {
-        r.z = -r.z;
-        r.z0 = -r.z0;
-    }
-    r.x0 = dot(d, r.x);
-    r.y0 = dot(d, r.y);
-    r.x1 = r.x0 + exl;
-    r.y1 = r.y0 + eyl;
-    // The solid angle of [x0, x1] x [y0, y1] at height h = -z0 is the signed sum over the
-    // corners of atan(x y / (h l)), l the corner's distance; each term is the angle of the
-    // complex number (h l, x y), so the sum is the angle of their product (the negative terms
-    // conjugated): four square roots and one angle, where the paper's four plane normals and
-    // four acos were 13% of an NVIDIA H100's time with --light-sampling solid-angle
-    // (bench/results/h100_2026-12-25_sampler_cost); and more precise in float: 1.7e-4 relative
-    // error at worst above kMinRectangleSolidAngle on lavapipe, the acos form 2e-3 in a float32
-    // emulation (GlslLightSampling.RectangleSolidAngleIsTheExactOneInFloat). The terms are
-    // products of up to eight coordinates, so they are taken in units of the largest one.
-    float unit = 1.0 / max(max(max(abs(r.x0), abs(r.x1)), max(abs(r.y0), abs(r.y1))), -r.z0);
-    float x0 = r.x0 * unit, x1 = r.x1 * unit, y0 = r.y0 * unit, y1 = r.y1 * unit, h = -r.z0 * unit;
-    float h2 = h * h;
-    vec2 c00 = vec2(h * sqrt(x0 * x0 + y0 * y0 + h2), x0 * y0), c01 = vec2(h * sqrt(x0 * x0 + y1 * y1 + h2), x0 * y1);
-    vec2 c10 = vec2(h * sqrt(x1 * x1 + y0 * y0 + h2), x1 * y0), c11 = vec2(h * sqrt(x1 * x1 + y1 * y1 + h2), x1 * y1);
-    vec2 minus = ComplexProduct(c01, c10);
-    float angle = AngleOf(ComplexProduct(ComplexProduct(c11, c00), vec2(minus.x, -minus.y)));
-    // In (0, 2 pi): an angle below -kMinRectangleSolidAngle is past pi. Just below 0 it is either
-    // a tiny solid angle rounded or the point all but on the face; either is sampled by area.
-    r.solidAngle = h > 0.0 ? (angle < -kMinRectangleSolidAngle ? angle + kTwoPi : angle) : 0.0;
-    // The sampler's k = 2 pi - g2 - g3, by its cosine and sine: g2 and g3, the interior angles
-    // at corners (x0, y1) and (x0, y0) between the planes through o and the edges, have
-    // (cos, sin) proportional to (x0 y1, h l01) and (-x0 y0, h l00); k is the angle of the
-    // conjugate of their product.
-    vec2 g23 = ComplexProduct(vec2(c01.y, c01.x), vec2(-c00.y, c00.x));
-    r.startAngle = vec2(g23.x, -g23.y) * inversesqrt(dot(g23, g23));
-    r.b0 = -y0 * inversesqrt(y0 * y0 + h2);  // n0.z: n0 = (0, z0, -y0) / its length
-    r.b1 = y1 * inversesqrt(y1 * y1 + h2);   // n2.z: n2 = (0, -z0, y1) / its length
-    return r;
-}
-
-vec3 SampleSphericalRectangle(SphericalRectangle r, vec2 u) {
-    // au = u solidAngle + k, by the angle-sum formulas from k's cosine and sine.
-    float phi = u.x * r.solidAngle;
-    float cosPhi = cos(phi), sinPhi = sin(phi);
-    float cosAu = cosPhi * r.startAngle.x - sinPhi * r.startAngle.y;
-    float sinAu = sinPhi * r.startAngle.x + cosPhi * r.startAngle.y;
-    float fu = (cosAu * r.b0 - r.b1) / sinAu;
-    float cu = clamp((fu > 0.0 ? 1.0 : -1.0) / sqrt(fu * fu + r.b0 * r.b0), -1.0, 1.0);
-    float xu = clamp(-(cu * r.z0) / max(sqrt(1.0 - cu * cu), 1e-7), r.x0, r.x1);
-    float d = sqrt(xu * xu + r.z0 * r.z0);
-    float h0 = r.y0 / sqrt(d * d + r.y0 * r.y0), h1 = r.y1 / sqrt(d * d + r.y1 * r.y1);
-    float hv = h0 + u.y * (h1 - h0), hv2 = hv * hv;
-    float yv = hv2 < 1.0 - 1e-6 ? hv * d / sqrt(1.0 - hv2) : r.y1;
-    return r.o + xu * r.x + yv * r.y + r.z0 * r.z;
-}
-
-// Face f of the canonical cube (axis f >> 1, side (f & 1) ? +0.5 : -0.5) in world space.
-SphericalRectangle CubeFaceRectangle(GpuShape s, uint f, vec3 ref) {
-    uint axis = f >> 1u;
-    vec3 e0 = vec3(0.0), e1 = vec3(0.0), e2 = vec3(0.0);
-    e0[axis] = (f & 1u) == 1u ? 0.5 : -0.5;
-    e1[(axis + 1u) % 3u] = 1.0;
-    e2[(axis + 2u) % 3u] = 1.0;
-    vec3 corner = ToWorldPoint(s, e0 - 0.5 * e1 - 0.5 * e2);
-    return MakeSphericalRectangle(corner, ToWorldVector(s, e1), ToWorldVector(s, e2), ref);
-}
-
-// Centre of face f of the canonical cube; twice it is the face's object normal.
-vec3 CubeFaceCentre(uint f) {
-    vec3 c = vec3(0.0);
-    c[f >> 1u] = (f & 1u) == 1u ? 0.5 : -0.5;
-    return c;
-}
-
-// The face of the canonical cube that object-space point pObj (on its surface) lies on.
-uint CubeFaceOf(vec3 pObj) {
-    vec3 q = abs(pObj);
-    uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
-    return 2u * axis + (pObj[axis] > 0.0 ? 1u : 0u);
-}
-
-// Choice weights of the faces a point outside the box sees: each face's projected solid
-// angle A |n . (c - ref)| / d^3 (world area A, unit normal n, centre c at distance d), clamped
-// to [1e-30, 2 pi]; 0 for the faces it does not see, whose world areas `area` are 0 too.
-// Cheap (no spherical rectangle) and positive for every face ref is outside of, which is
-// all unbiasedness needs. Returns their sum.
-float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], out float area[6]) {
-    VisibleFaceAreas(em, ToObjectPoint(s, ref), area);
-    float sum = 0.0;
-    for (uint f = 0u; f < 6u; ++f) {
-        weight[f] = 0.0;
-        if (area[f] <= 0.0) continue;
-        vec3 c = CubeFaceCentre(f);
-        vec3 toFace = ToWorldPoint(s, c) - ref;
-        vec3 n = normalize(ToWorldNormal(s, 2.0 * c));
-        float d2 = dot(toFace, toFace);
-        weight[f] = clamp(area[f] * abs(dot(n, toFace)) / (d2 * sqrt(d2)), 1e-30, kTwoPi);
-        sum += weight[f];
-    }
-    return sum;
-}
-
-bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoint(s, ref)), vec3(0.5))); }
 
 // ---- Emitter choice by estimated contribution.
 
