@@ -80,8 +80,9 @@ double Jacobian(const Affine& a, glm::dvec3 n) {
     return std::abs(glm::determinant(a.linear)) * glm::length(glm::transpose(a.inverse) * n);
 }
 
-void ExpectBoxArea(glm::vec3 from, const char* where, uint32_t lightSampling) {
-    const GpuSceneData scene = BuildScene(OneShape("cube"));
+void ExpectBoxArea(glm::vec3 from, const char* where, uint32_t lightSampling,
+                   const std::string& objects) {
+    const GpuSceneData scene = BuildScene(objects.empty() ? OneShape("cube") : objects);
     const Affine a = ShapeTransform(scene.shapes[0]);
     const glm::dvec3 fromObj = a.inverse * (glm::dvec3(from) - a.offset);
     const uint32_t count = TierValue(1u << 20, 1u << 22);

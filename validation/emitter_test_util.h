@@ -67,9 +67,11 @@ std::vector<glm::vec4> StratifiedDirections(int nPhi, int nCos, unsigned seed);
 
 // Points NEE draws on a box for a shading point at `from` (GPU world), in the domain of its
 // faces: uniform by area over the faces `from` sees (all six from inside), none elsewhere,
-// and the density the MIS side reports at each point (rays from `from`) must agree.
+// and the density the MIS side reports at each point (rays from `from`) must agree. `objects`:
+// the box's OBJECT block (default OneShape("cube")).
 void ExpectBoxArea(glm::vec3 from, const char* where,
-                   uint32_t lightSampling = gpu::kLightSamplingArea);
+                   uint32_t lightSampling = gpu::kLightSamplingArea,
+                   const std::string& objects = "");
 // Solid-angle density from a point inside the emitter, where each direction meets the
 // surface once, or outside a box, where the directions to its visible faces meet them once
 // and NEE samples no other face: SampleEmitter's directions against sel * EmitterAreaPdf *

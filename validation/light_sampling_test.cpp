@@ -31,6 +31,16 @@ const double kAlpha = Alpha();
 // rectangles from outside, an ellipsoid's object-space cone, and for the area fall-backs
 // (inside a box or an ellipsoid).
 const std::string kRoundSphere = ObjectBlock(0, "sphere", 0, "0.5 -1 2", "30 45 10", "3 3 3");
+// OneShape("cube") turned a quarter about y: axis-aligned, so solid-angle sampling takes it by
+// its world bounds and world faces (lib/box_faces.glsl), as the sample scene's light.
+const std::string kWorldBox = ObjectBlock(0, "cube", 0, "0.5 -1 2", "0 90 0", "2 5 1");
+
+// The boxes the rectangle tests run on: one of each kind, and a check that the world box is one.
+std::vector<std::string> Boxes() {
+    EXPECT_EQ(BuildScene(kWorldBox).shapes[0].worldLo.w, 1.0f) << "the world box is not a world slab";
+    EXPECT_EQ(BuildScene(OneShape("cube")).shapes[0].worldLo.w, 0.0f);
+    return {OneShape("cube"), kWorldBox};
+}
 
 // A sphere's cone from outside: sampled directions uniform in the cone (chi-square in the
 // cone's (phi, (1 - cos theta) / (1 - cos theta_max)) square), every point on the sphere's
@@ -90,11 +100,13 @@ TEST(GlslLightSampling, NearSphereConeIsUniformAndMatchesMisDensity) {
 // The box's faces from outside, in the domain of its faces (as by area above): the density
 // per area that spherical-rectangle sampling produces is the MIS density times cos / t^2.
 TEST(GlslLightSampling, BoxSphericalRectanglesMatchMisDensity) {
-    const GpuSceneData scene = BuildScene(OneShape("cube"));
-    ExpectBoxArea(glm::vec3(glm::dvec3(4.0, 1.0, 5.0) - scene.origin), "outside",
-                  gpu::kLightSamplingSolidAngle);
-    ExpectBoxArea(glm::vec3(glm::dvec3(1.5, -0.5, 3.0) - scene.origin), "near",
-                  gpu::kLightSamplingSolidAngle);
+    for (const std::string& box : Boxes()) {
+        const GpuSceneData scene = BuildScene(box);
+        ExpectBoxArea(glm::vec3(glm::dvec3(4.0, 1.0, 5.0) - scene.origin), "outside",
+                      gpu::kLightSamplingSolidAngle, box);
+        ExpectBoxArea(glm::vec3(glm::dvec3(1.5, -0.5, 3.0) - scene.origin), "near",
+                      gpu::kLightSamplingSolidAngle, box);
+    }
 }
 
 // Solid angle of face f of the box (axis f / 2, side f & 1) seen from world point `from`, in
@@ -157,16 +169,11 @@ NeeMisGap WorstNeeMisGap(const GpuSceneData& scene, glm::vec3 from, uint32_t n) 
     return r;
 }
 
-// Faces under kMinRectangleSolidAngle (1e-3 sr) are sampled by area on the face, still chosen
-// by their projected solid angle, and MIS must take the same branch for the same face and
-// point: from the first point one visible face is above that solid angle and two below, from
-// the second all three are below. What NEE draws against the MIS density over the faces, and
-// NEE's own density at its samples against MIS's in the same directions.
-TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
-    const GpuSceneData scene = BuildScene(OneShape("cube"));
+void ExpectSmallFacesFallBackToArea(const std::string& box, const std::vector<glm::dvec3>& points) {
+    const GpuSceneData scene = BuildScene(box);
     const Affine a = ShapeTransform(scene.shapes[0]);
     int large = 0;
-    for (const glm::dvec3& file : {glm::dvec3(40.0, 1.0, 50.0), glm::dvec3(3.0, 60.0, 4.0)}) {
+    for (const glm::dvec3& file : points) {
         const glm::dvec3 from = file - scene.origin, fromObj = a.inverse * (from - a.offset);
         int small = 0;
         for (int f = 0; f < 6; ++f) {
@@ -175,7 +182,7 @@ TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
             (FaceSolidAngle(a, f, from) < 1e-3 ? small : large) += 1;
         }
         EXPECT_GT(small, 0) << "no face below 1e-3 sr: the area branch is not tested";
-        ExpectBoxArea(glm::vec3(from), "afar, small faces", gpu::kLightSamplingSolidAngle);
+        ExpectBoxArea(glm::vec3(from), "afar, small faces", gpu::kLightSamplingSolidAngle, box);
         const NeeMisGap gap = WorstNeeMisGap(scene, glm::vec3(from), 4096);
         EXPECT_LT(gap.worst, 1e-3) << "NEE's density differs from MIS's";
         EXPECT_LT(gap.offEdge, 2e-3) << "too many sampled directions miss their face";
@@ -185,6 +192,17 @@ TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
     EXPECT_GT(large, 0) << "no face above 1e-3 sr: the rectangle branch is not tested";
 }
 
+// Faces under kMinRectangleSolidAngle (1e-3 sr) are sampled by area on the face, still chosen
+// by their projected solid angle, and MIS must take the same branch for the same face and
+// point: from the first point one visible face is above that solid angle and two below, from
+// the second all three are below. What NEE draws against the MIS density over the faces, and
+// NEE's own density at its samples against MIS's in the same directions.
+TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
+    const std::vector<std::string> boxes = Boxes();
+    ExpectSmallFacesFallBackToArea(boxes[0], {{40.0, 1.0, 50.0}, {3.0, 60.0, 4.0}});
+    ExpectSmallFacesFallBackToArea(boxes[1], {{30.0, 40.0, 1.0}, {3.0, 60.0, 4.0}});  // the world box
+}
+
 // The spherical rectangle's solid angle in float (four corner angles in one complex product,
 // lib/light_sampling.glsl) against the double formula above, from points all around the box,
 // near and far, for every face each sees: within 2e-4 relatively wherever the rectangle is
@@ -192,8 +210,21 @@ TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
 // float32 emulation of the same arithmetic is within 4e-5, the acos form it replaced 2e-3.
 constexpr double kRectangleSolidAngleTolerance = 2e-4;  // relative, in float on the device
 
-TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
-    const GpuSceneData scene = BuildScene(OneShape("cube"));
+// The face index the shader gives object face f of the box: f itself, or for a world box
+// (lib/box_faces.glsl) 2 * world axis + side of the face's world normal.
+int ShaderFace(const gpu::GpuShape& shape, const Affine& a, int f) {
+    if (shape.worldLo.w == 0.0f)
+        return f;
+    glm::dvec3 n(0.0);
+    n[f / 2] = (f & 1) ? 1.0 : -1.0;
+    const glm::dvec3 w = glm::transpose(a.inverse) * n;
+    const glm::dvec3 q = glm::abs(w);
+    const int axis = q.x >= q.y && q.x >= q.z ? 0 : (q.y >= q.z ? 1 : 2);
+    return 2 * axis + (w[axis] > 0.0 ? 1 : 0);
+}
+
+void ExpectRectangleSolidAngleInFloat(const std::string& box) {
+    const GpuSceneData scene = BuildScene(box);
     const Affine a = ShapeTransform(scene.shapes[0]);
     std::mt19937 rng(5);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -218,7 +249,7 @@ TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
         for (int f = 0; f < 6; ++f) {
             if (fromObj[f / 2] * ((f & 1) ? 1.0 : -1.0) <= 0.5)
                 continue;  // a face it does not see
-            inputs.push_back(glm::vec4(glm::vec3(from), float(f)));
+            inputs.push_back(glm::vec4(glm::vec3(from), float(ShaderFace(scene.shapes[0], a, f))));
             exact.push_back(FaceSolidAngle(a, f, glm::dvec3(glm::vec3(from))));
         }
     }
@@ -248,6 +279,12 @@ TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
         sampled, largest, worst);
 }
 
+TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
+    for (const std::string& box : Boxes()) {
+        ExpectRectangleSolidAngleInFloat(box);
+    }
+}
+
 // MIS at a BSDF hit of the box face that NEE sampled from the same point takes NEE's density
 // (lib/light_face_density.glsl) instead of building the face's rectangle again. It must be
 // what LightHitPdf computes without it, wherever it is taken: to the bit on a CPU device. On a
@@ -260,7 +297,7 @@ TEST(GlslLightSampling, RectangleSolidAngleIsTheExactOneInFloat) {
 TEST(GlslLightSampling, ReusedBoxFaceDensityIsLightHitPdf) {
     const std::string boxAndSphere = ObjectBlock(0, "cube", 0, "0.5 -1 2", "30 45 10", "2 5 1") +
                                      ObjectBlock(1, "sphere", 0, "-4 0 2", "0 0 0", "1 1 1");
-    for (const std::string& objects : {OneShape("cube"), boxAndSphere}) {
+    for (const std::string& objects : {OneShape("cube"), kWorldBox, boxAndSphere}) {
         const GpuSceneData scene = BuildScene(objects);
         for (const glm::dvec3& file :
              {glm::dvec3(4.0, 1.0, 5.0), glm::dvec3(1.5, -0.5, 3.0), glm::dvec3(40.0, 1.0, 50.0)}) {
@@ -300,6 +337,7 @@ TEST(GlslLightSampling, ReusedBoxFaceDensityIsLightHitPdf) {
 
 TEST(GlslLightSampling, InsideBoxFallsBackToAreaAndMatchesMisDensity) {
     ExpectSolidAngle("cube", {0.6f, -0.2f, 2.0f}, true, gpu::kLightSamplingSolidAngle);
+    ExpectSolidAngle("cube", {0.6f, -0.2f, 2.0f}, true, gpu::kLightSamplingSolidAngle, kWorldBox);
 }
 
 TEST(GlslLightSampling, EllipsoidFallsBackToAreaAndMatchesMisDensity) {
@@ -360,7 +398,7 @@ TEST(GlslLightSampling, MixedInsideASphereFallsBackToAreaAndMatchesMisDensity) {
 // From outside, every cone or rectangle sample faces the point: the MIS density over all
 // directions integrates to 1 (area sampling of a sphere wastes the far half).
 TEST(GlslLightSampling, SolidAngleDensityIntegratesToOne) {
-    for (const std::string& objects : {kRoundSphere, OneShape("cube")}) {
+    for (const std::string& objects : {kRoundSphere, OneShape("cube"), kWorldBox}) {
         const GpuSceneData scene = BuildScene(objects);
         const glm::vec3 x(4.0f, 1.0f, 5.0f);
         const EmitterSamples s = Sample(scene, 1u << 16, x, gpu::kLightSamplingSolidAngle);

@@ -54,6 +54,8 @@ float AngleOf(vec2 v) {
 
 vec2 ComplexProduct(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
 
+void FinishSphericalRectangle(inout SphericalRectangle r);
+
 // The rectangle corner + a ex + b ey (a, b in [0, 1]; ex, ey orthogonal) seen from o.
 SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o) {
     SphericalRectangle r;
@@ -72,6 +74,12 @@ SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o)
     r.y0 = dot(d, r.y);
     r.x1 = r.x0 + exl;
     r.y1 = r.y0 + eyl;
+    FinishSphericalRectangle(r);
+    return r;
+}
+
+// The solid angle and the sampler's constants of r, whose frame and bounds are set.
+void FinishSphericalRectangle(inout SphericalRectangle r) {
     // The solid angle of [x0, x1] x [y0, y1] at height h = -z0 is the signed sum over the
     // corners of atan(x y / (h l)), l the corner's distance; each term is the angle of the
     // complex number (h l, x y), so the sum is the angle of their product (the negative terms
@@ -99,7 +107,6 @@ SphericalRectangle MakeSphericalRectangle(vec3 corner, vec3 ex, vec3 ey, vec3 o)
     r.startAngle = vec2(g23.x, -g23.y) * inversesqrt(dot(g23, g23));
     r.b0 = -y0 * inversesqrt(y0 * y0 + h2);  // n0.z: n0 = (0, z0, -y0) / its length
     r.b1 = y1 * inversesqrt(y1 * y1 + h2);   // n2.z: n2 = (0, -z0, y1) / its length
-    return r;
 }
 
 vec3 SampleSphericalRectangle(SphericalRectangle r, vec2 u) {
@@ -166,5 +173,99 @@ float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], 
 }
 
 bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoint(s, ref)), vec3(0.5))); }
+
+// ---- World boxes: an axis-aligned box thick against the float spacing of its position (the
+// slab test's, GpuShape.worldLo.w = 1) by its world bounds and its world faces, 2 * axis + side
+// (side 1: the upper bound). Their rectangles' frames are the world's axes, so no transform
+// and no normalisation is left, and a sampled point lies on its face's plane exactly.
+
+bool IsWorldBox(GpuShape s) { return s.info.x == kShapeCube && s.worldLo.w != 0.0; }
+
+// CubeFaceWeights' weights and areas for the world faces of [lo, hi].
+float WorldBoxFaceWeights(vec3 lo, vec3 hi, vec3 ref, out float weight[6], out float area[6]) {
+    vec3 extent = hi - lo, centre = 0.5 * (lo + hi);
+    vec3 faceArea = vec3(extent.y * extent.z, extent.z * extent.x, extent.x * extent.y);
+    float sum = 0.0;
+    for (uint a = 0u; a < 3u; ++a) {
+        bool below = ref[a] < lo[a], above = ref[a] > hi[a];
+        vec3 toFace = centre - ref;
+        toFace[a] = (above ? hi[a] : lo[a]) - ref[a];
+        float inverseDistance = inversesqrt(dot(toFace, toFace));
+        float w = below || above ? clamp(faceArea[a] * abs(toFace[a]) *
+                                             (inverseDistance * inverseDistance * inverseDistance),
+                                         1e-30, kTwoPi)
+                                 : 0.0;
+        weight[2u * a] = below ? w : 0.0;
+        weight[2u * a + 1u] = above ? w : 0.0;
+        area[2u * a] = below ? faceArea[a] : 0.0;
+        area[2u * a + 1u] = above ? faceArea[a] : 0.0;
+        sum += w;
+    }
+    return sum;
+}
+
+// World face `face` of [lo, hi] seen from ref: MakeSphericalRectangle's rectangle, with the
+// face's two other axes (in cyclic order, so that x cross y is the face's axis) as x and y.
+SphericalRectangle WorldBoxFaceRectangle(vec3 lo, vec3 hi, uint face, vec3 ref) {
+    uint a = face >> 1u, b = (a + 1u) % 3u, c = (a + 2u) % 3u;
+    vec3 toLo = lo - ref, toHi = hi - ref;
+    float toPlane = (face & 1u) == 1u ? toHi[a] : toLo[a];
+    SphericalRectangle r;
+    r.o = ref;
+    r.x = vec3(0.0);
+    r.x[b] = 1.0;
+    r.y = vec3(0.0);
+    r.y[c] = 1.0;
+    r.z = vec3(0.0);
+    r.z[a] = toPlane > 0.0 ? -1.0 : 1.0;  // away from ref
+    r.z0 = -abs(toPlane);
+    r.x0 = toLo[b];
+    r.x1 = toHi[b];
+    r.y0 = toLo[c];
+    r.y1 = toHi[c];
+    FinishSphericalRectangle(r);
+    return r;
+}
+
+// The world face of [lo, hi] that world point p (on its surface) lies on.
+uint WorldBoxFaceOf(vec3 lo, vec3 hi, vec3 p) {
+    vec3 q = abs(2.0 * p - (lo + hi)) / (hi - lo);  // 1 on the faces
+    uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
+    return 2u * axis + (2.0 * p[axis] > lo[axis] + hi[axis] ? 1u : 0u);
+}
+
+// ---- What solid-angle sampling asks of a box emitter: a world box by its world faces,
+// another by the canonical cube's (object) faces. An emitter is always the one or the other,
+// so its light samples, its MIS densities and the density they reuse name the same faces.
+
+bool OutsideBox(GpuShape s, vec3 ref) {
+    if (IsWorldBox(s)) return any(lessThan(ref, s.worldLo.xyz)) || any(greaterThan(ref, s.worldHi.xyz));
+    return !InsideCube(s, ref);
+}
+
+float BoxFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], out float area[6]) {
+    if (IsWorldBox(s)) return WorldBoxFaceWeights(s.worldLo.xyz, s.worldHi.xyz, ref, weight, area);
+    return CubeFaceWeights(em, s, ref, weight, area);
+}
+
+SphericalRectangle BoxFaceRectangle(GpuShape s, uint face, vec3 ref) {
+    if (IsWorldBox(s)) return WorldBoxFaceRectangle(s.worldLo.xyz, s.worldHi.xyz, face, ref);
+    return CubeFaceRectangle(s, face, ref);
+}
+
+// The unit outward normal of the face, in the world.
+vec3 BoxFaceNormal(GpuShape s, uint face) {
+    if (IsWorldBox(s)) {
+        vec3 n = vec3(0.0);
+        n[face >> 1u] = (face & 1u) == 1u ? 1.0 : -1.0;
+        return n;
+    }
+    return normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
+}
+
+// The face that a point on the box lies on (world point p, object point pObj).
+uint BoxFaceOf(GpuShape s, vec3 p, vec3 pObj) {
+    return IsWorldBox(s) ? WorldBoxFaceOf(s.worldLo.xyz, s.worldHi.xyz, p) : CubeFaceOf(pObj);
+}
 
 #endif

@@ -119,9 +119,9 @@ float ContributionWeight(uint e, vec3 ref) {
         // An ellipsoid's: as if its world density were the one on the axis everywhere.
         omega = c.objectSpace ? 1.0 / ConeDirectionPdf(c, s, em.faceCdf1.z, c.centre)
                               : c.solidAngle;
-    } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
+    } else if (EmitterIsCube(em.info.y) && OutsideBox(s, ref)) {
         float weight[6], area[6];
-        omega = CubeFaceWeights(em, s, ref, weight, area);
+        omega = BoxFaceWeights(em, s, ref, weight, area);
     } else {
         vec3 toCentre = ShapeCentre(s) - ref;
         omega = 0.25 * em.selectCdf.z / max(dot(toCentre, toCentre), 1e-30);
@@ -173,10 +173,10 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
     GpuShape s = SamplingShape(em);
     if (EmitterIsSphere(em.info.y)) {
         return SphereSolidAnglePdf(em, s, ref, p, pObj, t, cosLight);
-    } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
+    } else if (EmitterIsCube(em.info.y) && OutsideBox(s, ref)) {
         float weight[6], area[6];
-        float sum = CubeFaceWeights(em, s, ref, weight, area);
-        uint hit = CubeFaceOf(pObj);
+        float sum = BoxFaceWeights(em, s, ref, weight, area);
+        uint hit = BoxFaceOf(s, p, pObj);
         float hitWeight = 0.0, hitArea = 0.0;
         for (uint f = 0u; f < 6u; ++f) {  // not weight[hit]: a per-lane gather on lavapipe
             if (f == hit) {
@@ -186,7 +186,7 @@ float EmitterSolidAnglePdf(uint e, vec3 ref, vec3 p, vec3 pObj, uint triangle, f
         }
         if (hitWeight <= 0.0) return 0.0;  // a face ref does not see: never sampled
         // The hit face's rectangle, as sampling built it for the same face and ref.
-        SphericalRectangle rect = CubeFaceRectangle(s, hit, ref);
+        SphericalRectangle rect = BoxFaceRectangle(s, hit, ref);
         if (rect.solidAngle >= kMinRectangleSolidAngle) return (hitWeight / sum) / rect.solidAngle;
         return (hitWeight / sum) / hitArea * t * t / max(cosLight, 1e-12);
     }
@@ -235,9 +235,9 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection,
     bool byArea = true;
     if (EmitterIsSphere(em.info.y)) {
         byArea = !SampleSphereCone(em, s, u.yz, ref, r, pdfSolid);
-    } else if (EmitterIsCube(em.info.y) && !InsideCube(s, ref)) {
+    } else if (EmitterIsCube(em.info.y) && OutsideBox(s, ref)) {
         float weight[6], area[6];
-        float sum = CubeFaceWeights(em, s, ref, weight, area);
+        float sum = BoxFaceWeights(em, s, ref, weight, area);
         // The last visible face whose interval starts at or below the target (rounding at the
         // top: the last visible face). No break and no index that differs between lanes:
         // lavapipe then unrolls the loop, where weight[face] would be a per-lane gather.
@@ -253,8 +253,8 @@ EmitterSample SampleEmitterSolidAngle(uint e, vec3 u, vec3 ref, float selection,
         }
         if (face < 6u) {  // else it sees no face (it is on one): by area
             // Only the chosen face's rectangle is built (lavapipe ran every face's for a group).
-            SphericalRectangle rect = CubeFaceRectangle(s, face, ref);
-            r.normal = normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
+            SphericalRectangle rect = BoxFaceRectangle(s, face, ref);
+            r.normal = BoxFaceNormal(s, face);
             float choice = chosenWeight / sum;
             if (rect.solidAngle >= kMinRectangleSolidAngle) {
                 r.position = SampleSphericalRectangle(rect, u.yz);
@@ -314,7 +314,7 @@ float LightHitPdf(uint lightSampling, uint e, GpuShape s, vec3 p, vec3 pObj, uin
     GpuEmitter em = SceneEmitter(e);
     // Only the solid-angle sampler leaves a density to reuse, and only for a box face.
     if (kReuseLightDensity && lightSampling == kLightSamplingSolidAngle && reuse.face != kNoLightFace &&
-        reuse.face == LightFaceKey(e, CubeFaceOf(pObj))) {
+        reuse.face == LightFaceKey(e, BoxFaceOf(SamplingShape(SamplingEmitter(e)), p, pObj))) {
         return reuse.pdf;
     }
     if (lightSampling == kLightSamplingSolidAngle) {

@@ -54,7 +54,7 @@ void main() {
         outputs[2u * i + 1u] = vec4(s.normal, float(e));
     } else if (mode == kModeRectangleSolidAngle) {
         GpuShape s = shapes[emitters[0].info.x];
-        outputs[i] = vec4(CubeFaceRectangle(s, uint(inputs[i].w), inputs[i].xyz).solidAngle, 0.0, 0.0, 0.0);
+        outputs[i] = vec4(BoxFaceRectangle(s, uint(inputs[i].w), inputs[i].xyz).solidAngle, 0.0, 0.0, 0.0);
     } else if (mode == kModeReusedLightDensity) {
         // NEE's sample and what it leaves for MIS, then MIS at the ray's hit, with and without it.
         uvec4 rng = uvec4(i, pc.info.z, floatBitsToUint(pc.params[2].w), 0u);
