@@ -37,7 +37,8 @@ const std::string kWorldBox = ObjectBlock(0, "cube", 0, "0.5 -1 2", "0 90 0", "2
 
 // The boxes the rectangle tests run on: one of each kind, and a check that the world box is one.
 std::vector<std::string> Boxes() {
-    EXPECT_EQ(BuildScene(kWorldBox).shapes[0].worldLo.w, 1.0f) << "the world box is not a world slab";
+    EXPECT_EQ(BuildScene(kWorldBox).shapes[0].worldLo.w, 1.0f)
+        << "the world box is not a world slab";
     EXPECT_EQ(BuildScene(OneShape("cube")).shapes[0].worldLo.w, 0.0f);
     return {OneShape("cube"), kWorldBox};
 }
@@ -200,7 +201,8 @@ void ExpectSmallFacesFallBackToArea(const std::string& box, const std::vector<gl
 TEST(GlslLightSampling, BoxSmallFacesFallBackToAreaAndMatchMisDensity) {
     const std::vector<std::string> boxes = Boxes();
     ExpectSmallFacesFallBackToArea(boxes[0], {{40.0, 1.0, 50.0}, {3.0, 60.0, 4.0}});
-    ExpectSmallFacesFallBackToArea(boxes[1], {{30.0, 40.0, 1.0}, {3.0, 60.0, 4.0}});  // the world box
+    ExpectSmallFacesFallBackToArea(boxes[1],
+                                   {{30.0, 40.0, 1.0}, {3.0, 60.0, 4.0}});  // the world box
 }
 
 // The spherical rectangle's solid angle in float (four corner angles in one complex product,
