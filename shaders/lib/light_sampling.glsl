@@ -9,7 +9,8 @@
 //   an ellipsoid's uniform in object space, then mapped to the world), the spherical
 //   rectangle (Urena, Fajardo and King 2013, "An Area-Preserving Parametrization for
 //   Spherical Rectangles") of one of a box's visible faces, the face chosen by its projected
-//   solid angle (cheap: only the chosen face's rectangle is built, at a BSDF hit the hit face's).
+//   solid angle (cheap: only the chosen face's rectangle is built, at a BSDF hit the hit face's;
+//   an axis-aligned box by its world faces, lib/box_faces.glsl).
 //   Where that is not possible (the point inside the emitter, a mesh) or not accurate in
 //   float (a face of under kMinRectangleSolidAngle), the area density is used, and the MIS
 //   side makes the same choice, from the same face and point, so both agree.
