@@ -36,11 +36,11 @@ struct RenderOptions {
     std::optional<GeometryPlacement> geometry;  // unset: auto (AutoPlacement)
     RegenerateChoice regenerate = RegenerateChoice::Auto;
     uint32_t sampler = gpu::kSamplerIndependent;
-    uint32_t lightSampling = gpu::kLightSamplingMixed;
-    bool adaptive = false;       // --adaptive: RenderSettings::adaptive
-    std::optional<int> frame;    // --frame N; default: every camera frame
-    bool motionBlur = false;     // --motion-blur: shutter from frame N to N + 1
-    std::string device;          // --device INDEX|NAME (or APERTURE_DEVICE)
+    std::optional<uint32_t> lightSampling;  // unset: DefaultLightSampling of the device
+    bool adaptive = false;                  // --adaptive: RenderSettings::adaptive
+    std::optional<int> frame;               // --frame N; default: every camera frame
+    bool motionBlur = false;                // --motion-blur: shutter from frame N to N + 1
+    std::string device;                     // --device INDEX|NAME (or APERTURE_DEVICE)
     std::string devices;         // --devices all|LIST: several devices (device_scheduler.h)
     bool deterministic = false;  // --deterministic: with --devices, a fixed chunk grid
     int64_t chunkSpp = 0;        // --chunk-spp N: that grid's chunk; 0 = spp / 32

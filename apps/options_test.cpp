@@ -53,11 +53,11 @@ TEST(RenderOptions, EditionFlag) {
 TEST(RenderOptions, SamplerAndLightSamplingFlags) {
     const RenderOptions d = ParseRenderOptions({"s.txt"});
     EXPECT_EQ(d.sampler, gpu::kSamplerIndependent);
-    EXPECT_EQ(d.lightSampling, gpu::kLightSamplingMixed);
+    EXPECT_FALSE(d.lightSampling.has_value()) << "left out: the device's default";
     for (const auto& [name, value] : kSamplerChoices) {
         EXPECT_EQ(ParseRenderOptions({"s.txt", "--sampler", std::string(name)}).sampler, value);
     }
-    EXPECT_EQ(ParseRenderOptions({"s.txt", "--light-sampling", "solid-angle"}).lightSampling,
+    EXPECT_EQ(*ParseRenderOptions({"s.txt", "--light-sampling", "solid-angle"}).lightSampling,
               gpu::kLightSamplingSolidAngle);
     EXPECT_EQ(UsageMessage({"s.txt", "--sampler", "halton"}),
               "--sampler expects independent, stratified or sobol, got 'halton'");

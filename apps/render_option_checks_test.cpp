@@ -211,7 +211,7 @@ TEST(RenderOptionTable, UsageDryRunAndShaderValuesAgree) {
         kSamplerChoices, "--sampler", {}, [](const RenderOptions& o) { return o.sampler; }, 3u);
     checkChoices(
         kLightSamplingChoices, "--light-sampling", {},
-        [](const RenderOptions& o) { return o.lightSampling; }, gpu::kLightSamplingCount);
+        [](const RenderOptions& o) { return *o.lightSampling; }, gpu::kLightSamplingCount);
     checkChoices(
         kIntegratorChoices, "--integrator", {}, [](const RenderOptions& o) { return o.integrator; },
         2u);
@@ -220,6 +220,13 @@ TEST(RenderOptionTable, UsageDryRunAndShaderValuesAgree) {
         usage.find(std::string("(default: ") +
                    CompactionName(DefaultCompaction(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU)) +
                    " on GPUs, " + CompactionName(DefaultCompaction(VK_PHYSICAL_DEVICE_TYPE_CPU)) +
+                   " on CPU devices)"),
+        std::string::npos);
+    EXPECT_NE(
+        usage.find(std::string("(default: ") +
+                   LightSamplingName(DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU)) +
+                   " on GPUs, " +
+                   LightSamplingName(DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_CPU)) +
                    " on CPU devices)"),
         std::string::npos);
 }

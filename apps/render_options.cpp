@@ -286,12 +286,15 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
                      "solid-angle: cones of spheres, spherical rectangles of box faces,\n"
                      "emitters chosen by their estimated contribution;\n"
                      "mixed: cones of spheres, uniform points on the other emitters,\n"
-                     "emitters chosen by power (the least error per second measured:\n"
-                     "area's on box lights, the cone's on spheres)",
-                     "mixed"),
-        &RendererSupport::lightSampling,
-        [&t] { return t.lightSampling != gpu::kLightSamplingMixed; },
-        Shown("--light-sampling", kLightSamplingChoices, &t.lightSampling)));
+                     "emitters chosen by power. The defaults are the least time to a\n"
+                     "given error measured on each kind of device",
+                     std::string(LightSamplingName(
+                         DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU))) +
+                         " on GPUs, " +
+                         LightSamplingName(DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_CPU)) +
+                         " on CPU devices"),
+        &RendererSupport::lightSampling, [&t] { return t.lightSampling.has_value(); },
+        [&t] { return "--light-sampling " + std::string(LightSamplingName(*t.lightSampling)); }));
     table.push_back(RenderOnly(Needs(
         FlagOption("--adaptive", &t.adaptive,
                    "megakernel: a pilot of spp/16 (2 to 32) estimates the relative\n"

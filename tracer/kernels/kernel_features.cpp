@@ -35,6 +35,11 @@ bool LightDensityReusePays(VkPhysicalDeviceType device) {
     return device != VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
+uint32_t DefaultLightSampling(VkPhysicalDeviceType device) {
+    return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? gpu::kLightSamplingMixed
+                                                 : gpu::kLightSamplingSolidAngle;
+}
+
 BakeChoices BakeChoicesFor(VkPhysicalDeviceType device) {
     const bool cpu = device == VK_PHYSICAL_DEVICE_TYPE_CPU;
     return {.recordSelects = cpu, .slabAxisFirst = !cpu};

@@ -43,6 +43,12 @@ bool WorkgroupCountersPay(VkPhysicalDeviceType device);
 /// Whether the megakernel's MIS should reuse the light sample's density of a box face
 /// (kSpecReuseLightDensity): on GPUs, not on CPU devices.
 bool LightDensityReusePays(VkPhysicalDeviceType device);
+/// --light-sampling left out: the estimator fastest to a given error measured on each kind of
+/// device (time to relMSE 1e-3 on the sample scene, docs/notes/sampling-error.md): solid-angle
+/// on GPUs (NVIDIA H100: 0.88x mixed's time since box lights on the world's axes are sampled by
+/// their world faces), mixed on CPU devices (lavapipe: solid-angle costs 1.6-1.8x per sample
+/// for 1.54x less error).
+uint32_t DefaultLightSampling(VkPhysicalDeviceType device);
 
 /// How a baked kernel is written for the kind of device that runs it. lavapipe runs every
 /// branch under a mask, taken or not, and turns a per-lane buffer read into a gather of every

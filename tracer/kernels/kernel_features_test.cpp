@@ -89,5 +89,15 @@ TEST(KernelFeatures, LightDensityReuseOnGpusOnly) {
     EXPECT_FALSE(KernelVariant{}.reuseLightDensity);  // the wavefront's: it keeps no density
 }
 
+// The default light sampling is the one measured fastest to a given error on each kind of
+// device: solid-angle on GPUs (NVIDIA H100), mixed on CPU devices (lavapipe).
+TEST(KernelFeatures, DefaultLightSamplingByDevice) {
+    EXPECT_EQ(DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_CPU), gpu::kLightSamplingMixed);
+    EXPECT_EQ(DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU),
+              gpu::kLightSamplingSolidAngle);
+    EXPECT_EQ(DefaultLightSampling(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU),
+              gpu::kLightSamplingSolidAngle);
+}
+
 }  // namespace
 }  // namespace aperture
