@@ -17,6 +17,11 @@
 const float kMinRectangleSolidAngle = 1e-3;
 const float kTwoPi = 6.28318530717958647692;
 
+// v[axis] and the unit vector along axis, by selects: a vector indexed by a value that differs
+// between lanes may be kept in local memory instead of registers.
+float AxisComponent(vec3 v, uint axis) { return axis == 0u ? v.x : (axis == 1u ? v.y : v.z); }
+vec3 AxisVector(uint axis) { return vec3(axis == 0u ? 1.0 : 0.0, axis == 1u ? 1.0 : 0.0, axis == 2u ? 1.0 : 0.0); }
+
 // ---- Spherical rectangles.
 
 struct SphericalRectangle {
@@ -128,10 +133,8 @@ vec3 SampleSphericalRectangle(SphericalRectangle r, vec2 u) {
 // Face f of the canonical cube (axis f >> 1, side (f & 1) ? +0.5 : -0.5) in world space.
 SphericalRectangle CubeFaceRectangle(GpuShape s, uint f, vec3 ref) {
     uint axis = f >> 1u;
-    vec3 e0 = vec3(0.0), e1 = vec3(0.0), e2 = vec3(0.0);
-    e0[axis] = (f & 1u) == 1u ? 0.5 : -0.5;
-    e1[(axis + 1u) % 3u] = 1.0;
-    e2[(axis + 2u) % 3u] = 1.0;
+    vec3 e0 = ((f & 1u) == 1u ? 0.5 : -0.5) * AxisVector(axis);
+    vec3 e1 = AxisVector((axis + 1u) % 3u), e2 = AxisVector((axis + 2u) % 3u);
     vec3 corner = ToWorldPoint(s, e0 - 0.5 * e1 - 0.5 * e2);
     return MakeSphericalRectangle(corner, ToWorldVector(s, e1), ToWorldVector(s, e2), ref);
 }
@@ -147,7 +150,7 @@ vec3 CubeFaceCentre(uint f) {
 uint CubeFaceOf(vec3 pObj) {
     vec3 q = abs(pObj);
     uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
-    return 2u * axis + (pObj[axis] > 0.0 ? 1u : 0u);
+    return 2u * axis + (AxisComponent(pObj, axis) > 0.0 ? 1u : 0u);
 }
 
 // Choice weights of the faces a point outside the box sees: each face's projected solid
@@ -181,6 +184,7 @@ bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoi
 
 bool IsWorldBox(GpuShape s) { return s.info.x == kShapeCube && s.worldLo.w != 0.0; }
 
+
 // CubeFaceWeights' weights and areas for the world faces of [lo, hi].
 float WorldBoxFaceWeights(vec3 lo, vec3 hi, vec3 ref, out float weight[6], out float area[6]) {
     vec3 extent = hi - lo, centre = 0.5 * (lo + hi);
@@ -209,20 +213,17 @@ float WorldBoxFaceWeights(vec3 lo, vec3 hi, vec3 ref, out float weight[6], out f
 SphericalRectangle WorldBoxFaceRectangle(vec3 lo, vec3 hi, uint face, vec3 ref) {
     uint a = face >> 1u, b = (a + 1u) % 3u, c = (a + 2u) % 3u;
     vec3 toLo = lo - ref, toHi = hi - ref;
-    float toPlane = (face & 1u) == 1u ? toHi[a] : toLo[a];
+    float toPlane = AxisComponent((face & 1u) == 1u ? toHi : toLo, a);
     SphericalRectangle r;
     r.o = ref;
-    r.x = vec3(0.0);
-    r.x[b] = 1.0;
-    r.y = vec3(0.0);
-    r.y[c] = 1.0;
-    r.z = vec3(0.0);
-    r.z[a] = toPlane > 0.0 ? -1.0 : 1.0;  // away from ref
+    r.x = AxisVector(b);
+    r.y = AxisVector(c);
+    r.z = (toPlane > 0.0 ? -1.0 : 1.0) * AxisVector(a);  // away from ref
     r.z0 = -abs(toPlane);
-    r.x0 = toLo[b];
-    r.x1 = toHi[b];
-    r.y0 = toLo[c];
-    r.y1 = toHi[c];
+    r.x0 = AxisComponent(toLo, b);
+    r.x1 = AxisComponent(toHi, b);
+    r.y0 = AxisComponent(toLo, c);
+    r.y1 = AxisComponent(toHi, c);
     FinishSphericalRectangle(r);
     return r;
 }
@@ -231,7 +232,7 @@ SphericalRectangle WorldBoxFaceRectangle(vec3 lo, vec3 hi, uint face, vec3 ref) 
 uint WorldBoxFaceOf(vec3 lo, vec3 hi, vec3 p) {
     vec3 q = abs(2.0 * p - (lo + hi)) / (hi - lo);  // 1 on the faces
     uint axis = q.x >= q.y && q.x >= q.z ? 0u : (q.y >= q.z ? 1u : 2u);
-    return 2u * axis + (2.0 * p[axis] > lo[axis] + hi[axis] ? 1u : 0u);
+    return 2u * axis + (2.0 * AxisComponent(p, axis) > AxisComponent(lo + hi, axis) ? 1u : 0u);
 }
 
 // ---- What solid-angle sampling asks of a box emitter: a world box by its world faces,
@@ -256,9 +257,7 @@ SphericalRectangle BoxFaceRectangle(GpuShape s, uint face, vec3 ref) {
 // The unit outward normal of the face, in the world.
 vec3 BoxFaceNormal(GpuShape s, uint face) {
     if (IsWorldBox(s)) {
-        vec3 n = vec3(0.0);
-        n[face >> 1u] = (face & 1u) == 1u ? 1.0 : -1.0;
-        return n;
+        return ((face & 1u) == 1u ? 1.0 : -1.0) * AxisVector(face >> 1u);
     }
     return normalize(ToWorldNormal(s, 2.0 * CubeFaceCentre(face)));
 }
