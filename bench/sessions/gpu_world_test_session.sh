@@ -28,16 +28,19 @@ export APERTURE_CACHE_DIR=$(mktemp -d)
 s=$g/scenes/sampleScene.txt; c=$g/scenes/bench/ceiling_cornell.txt
 end=$(( $(date +%s) + ${BUDGET:-420} ))
 cap() { local left=$(( end - $(date +%s) - 5 )); [ "$left" -lt "$1" ] && echo $(( left > 1 ? left : 1 )) || echo "$1"; }
+# The ceiling kernel samples its light by area: compare the estimator that does the same on box
+# lights (mixed; the GPUs' default became solid-angle on 2026-12-25, sixth session).
+ls="--light-sampling mixed"
 rate() { grep -o '"samples_per_second": [0-9.e+]*' "$1" | awk '{print $2}'; }
 # warm the kernels (compile) once
 variants=$(cd $g/bin && ls aperture aperture_* | grep -v aperture_bench | tr '\n' ' ')
 echo "variants: $variants"
-for v in $variants; do for sc in $s $c; do timeout 60 $run $v render $sc --res 800x800 --spp 16 --kernel baked --quiet -o /tmp/w.exr; done; done
+for v in $variants; do for sc in $s $c; do timeout 60 $run $v render $sc --res 800x800 --spp 16 --kernel baked $ls --quiet -o /tmp/w.exr; done; done
 echo "== throughput 800x800 depth 8 1024 spp baked, 3 interleaved rounds + ceiling"
 for i in 1 2 3; do
   for v in $variants; do
-    timeout $(cap 40) $run $v render $s --res 800x800 --spp 1024 --seed $i --kernel baked --quiet -o /tmp/t.exr --stats /tmp/t.json && echo "$v sample $(rate /tmp/t.json)" >> $out/throughput.txt
-    timeout $(cap 40) $run $v render $c --res 800x800 --spp 1024 --seed $i --kernel baked --quiet -o /tmp/t.exr --stats /tmp/t.json && echo "$v cornell $(rate /tmp/t.json)" >> $out/throughput.txt
+    timeout $(cap 40) $run $v render $s --res 800x800 --spp 1024 --seed $i --kernel baked $ls --quiet -o /tmp/t.exr --stats /tmp/t.json && echo "$v sample $(rate /tmp/t.json)" >> $out/throughput.txt
+    timeout $(cap 40) $run $v render $c --res 800x800 --spp 1024 --seed $i --kernel baked $ls --quiet -o /tmp/t.exr --stats /tmp/t.json && echo "$v cornell $(rate /tmp/t.json)" >> $out/throughput.txt
   done
   timeout $(cap 40) $run ceiling_host 800 800 1024 8 $g/pt.spv 2>&1 | grep "samples/s(gpu)" | sed 's/^/ceiling /' >> $out/throughput.txt
 done
@@ -47,7 +50,7 @@ APERTURE_CEILING_SPV=$g/pt.spv APERTURE_BENCH_RES=800 APERTURE_BENCH_SPP=${BENCH
 echo "== pipeline statistics"
 timeout $(cap 40) $run megakernel_tests --gtest_filter='*PipelineStatistics*' 2>&1 | tail -25 > $out/stats.txt; cat $out/stats.txt
 echo "== baked vs specialized (new), 64x64 4 spp: pixel bytes"
-for k in baked specialized generic; do timeout $(cap 30) $run aperture render $s --res 64x64 --spp 4 --seed 7 --kernel $k --quiet -o /tmp/k_$k.exr; done
+for k in baked specialized generic; do timeout $(cap 30) $run aperture render $s --res 64x64 --spp 4 --seed 7 --kernel $k $ls --quiet -o /tmp/k_$k.exr; done
 python3 - <<'PY'
 import struct
 def px(p):
@@ -61,7 +64,7 @@ PY
 if [ "${TTE:-1}" = 1 ]; then
   echo "== time to relMSE 1e-3, sample scene 800x800"
   export PYTHONPATH=$g/python PYTHONUNBUFFERED=1
-  timeout $(cap 60) $run aperture render $s --res 800x800 --spp 65536 --seed 1000003 --kernel baked --quiet -o /tmp/ref.exr --stats /tmp/ref.json; echo "reference $(rate /tmp/ref.json)"
+  timeout $(cap 60) $run aperture render $s --res 800x800 --spp 65536 --seed 1000003 --kernel baked $ls --quiet -o /tmp/ref.exr --stats /tmp/ref.json; echo "reference $(rate /tmp/ref.json)"
   timeout $(cap 120) python3 -m aperture_tools.experiments.time_to_error $s --reference /tmp/ref.exr --res 800x800 --spp 256,1024,4096 --aperture "$run aperture" --json $out/tte.json --work /tmp/tte
   timeout $(cap 40) python3 -m aperture_tools.experiments.time_to_error $s --reference /tmp/ref.exr --res 800x800 --spp 256,1024,4096 --variant independent/area --aperture "$run aperture_base" --json $out/tte_base.json --work /tmp/tteb
 fi
