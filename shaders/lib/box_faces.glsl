@@ -1,10 +1,10 @@
 // The faces of box emitters as solid-angle light sampling sees them: each face's spherical
 // rectangle (Urena, Fajardo and King 2013, "An Area-Preserving Parametrization for Spherical
 // Rectangles", section 3), the faces a point outside sees and their choice weights.
-// Square roots and divisions run on an NVIDIA GPU's special-function units, at an eighth of
-// the rate of its multiply-adds, and solid-angle sampling cost 1.53x area per sample on an H100
-// (bench/results/h100_2026-12-25_final): where one reciprocal square root gives a quotient, it
-// replaces a square root and a division.
+// Where one reciprocal square root gives a quotient, it replaces a square root and a division
+// (fewer special-function operations; the NVIDIA H100 ran no faster for it, nor slower). What
+// made solid-angle sampling 13% faster there is the world boxes' form below
+// (bench/results/h100_2026-12-25_world_faces).
 // Requires what lib/emitters.glsl requires.
 #ifndef APERTURE_BOX_FACES_GLSL
 #define APERTURE_BOX_FACES_GLSL
@@ -183,7 +183,6 @@ bool InsideCube(GpuShape s, vec3 ref) { return all(lessThanEqual(abs(ToObjectPoi
 // and no normalisation is left, and a sampled point lies on its face's plane exactly.
 
 bool IsWorldBox(GpuShape s) { return s.info.x == kShapeCube && s.worldLo.w != 0.0; }
-
 
 // CubeFaceWeights' weights and areas for the world faces of [lo, hi].
 float WorldBoxFaceWeights(vec3 lo, vec3 hi, vec3 ref, out float weight[6], out float area[6]) {
