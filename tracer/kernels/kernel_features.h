@@ -45,7 +45,7 @@ bool WorkgroupCountersPay(VkPhysicalDeviceType device);
 bool LightDensityReusePays(VkPhysicalDeviceType device);
 /// --light-sampling left out: the estimator fastest to a given error measured on each kind of
 /// device (time to relMSE 1e-3 on the sample scene, docs/notes/sampling-error.md): solid-angle
-/// on GPUs (NVIDIA H100: 0.88x mixed's time since box lights on the world's axes are sampled by
+/// on GPUs (NVIDIA H100: 0.85x mixed's time since box lights on the world's axes are sampled by
 /// their world faces), mixed on CPU devices (lavapipe: solid-angle costs 1.6-1.8x per sample
 /// for 1.54x less error).
 uint32_t DefaultLightSampling(VkPhysicalDeviceType device);
