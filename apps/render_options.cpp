@@ -157,9 +157,10 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
     Option batch{.flag = "--batch-seconds",
                  .metavar = "S",
                  .help =
-                     "how long each GPU submit aims to run (default 0.2); batches\n"
-                     "start at 1 spp and at most double, so a large S makes the batch\n"
-                     "sizes depend on --spp alone (profiling, bench/kernel_callgrind.sh)"};
+                     "how long each submit aims to run (default 0.2 on GPUs, 1 on\n"
+                     "CPU devices; 0.2 with --devices); batches start at 1 spp and at\n"
+                     "most double, so a large S makes the batch sizes depend on --spp\n"
+                     "alone (profiling, bench/kernel_callgrind.sh)"};
     batch.set = [&t](const std::string& v) {
         t.batchSeconds = ParseSecondsFlag("--batch-seconds", v);
     };

@@ -4,6 +4,7 @@
 
 #include "apps/scene_input.h"
 #include "tracer/kernels/sampler_choice.h"
+#include "tracer/render/batching.h"
 #include "tracer/renderers/wavefront/wavefront_renderer.h"
 
 namespace aperture {
@@ -53,8 +54,11 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         .samplerSamples = spp,  // the strata span the whole render, all devices
         .adaptive = o.adaptive,
     };
-    if (o.batchSeconds)
-        settings.targetBatchSeconds = *o.batchSeconds;
+    // With --devices the GPUs' batch length holds: the scheduler's chunks are four batches long,
+    // and lavapipe's one-second batches would make them coarse.
+    settings.targetBatchSeconds = o.batchSeconds.value_or(
+        o.devices.empty() ? DefaultBatchSeconds(ctx.Info().type)
+                          : DefaultBatchSeconds(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
     if (o.geometry) {
         settings.geometry = *o.geometry;
     } else if (support.geometryPlacement) {

@@ -15,6 +15,10 @@ int64_t MaxBatchForRayCounter(uint64_t pixels, uint32_t maxDepth) {
     return std::max<int64_t>(1, int64_t(((uint64_t(1) << 32) - 1) / raysPerSpp));
 }
 
+double DefaultBatchSeconds(VkPhysicalDeviceType device) {
+    return device == VK_PHYSICAL_DEVICE_TYPE_CPU ? 1.0 : 0.2;
+}
+
 int64_t NextBatchSize(double targetSeconds, double batchSeconds, int64_t count, int64_t maxBatch) {
     const double perSample = batchSeconds / double(count);
     return std::clamp<int64_t>(int64_t(targetSeconds / std::max(perSample, 1e-9)), 1,

@@ -40,6 +40,14 @@ TEST(NextBatchSize, TowardsTheTargetAtMostTwiceTheLastWithinTheCap) {
     EXPECT_EQ(NextBatchSize(0.001, 0.125, 4, 1000), 1);    // under one sample: still 1
 }
 
+// Left out, --batch-seconds is 0.2 s on GPUs (well under a display watchdog) and 1 s on CPU
+// devices (lavapipe pays a fixed cost per submit).
+TEST(DefaultBatchSeconds, LongerOnCpuDevices) {
+    EXPECT_EQ(DefaultBatchSeconds(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU), 0.2);
+    EXPECT_EQ(DefaultBatchSeconds(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU), 0.2);
+    EXPECT_EQ(DefaultBatchSeconds(VK_PHYSICAL_DEVICE_TYPE_CPU), 1.0);
+}
+
 TEST(MaxBatchForRayCounter, KeepsTheBatchsRaysUnder2To32) {
     // 64x64 pixels at depth 8: 4096 * (2 * 8 + 2) = 73728 rays a sample; (2^32 - 1) / 73728.
     EXPECT_EQ(MaxBatchForRayCounter(64 * 64, 8), 58254);
