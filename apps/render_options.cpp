@@ -157,8 +157,8 @@ std::vector<Option> RenderOptionTable(RenderOptions& t) {
     Option batch{.flag = "--batch-seconds",
                  .metavar = "S",
                  .help =
-                     "how long each submit aims to run (default 0.2 on GPUs, 1 on\n"
-                     "CPU devices; 0.2 with --devices); batches start at 1 spp and at\n"
+                     "how long each submit aims to run (default 0.2; 1 for the\n"
+                     "megakernel on one CPU device); batches start at 1 spp and at\n"
                      "most double, so a large S makes the batch sizes depend on --spp\n"
                      "alone (profiling, bench/kernel_callgrind.sh)"};
     batch.set = [&t](const std::string& v) {

@@ -54,11 +54,12 @@ RenderSettings RenderSettingsFor(const RenderOptions& o, const vk::Context& ctx,
         .samplerSamples = spp,  // the strata span the whole render, all devices
         .adaptive = o.adaptive,
     };
-    // With --devices the GPUs' batch length holds: the scheduler's chunks are four batches long,
-    // and lavapipe's one-second batches would make them coarse.
-    settings.targetBatchSeconds = o.batchSeconds.value_or(
-        o.devices.empty() ? DefaultBatchSeconds(ctx.Info().type)
-                          : DefaultBatchSeconds(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
+    // The device's batch length for the megakernel on one device. The wavefront keeps the GPUs'
+    // 0.2 s (a longer batch outgrows its path slots: 10% slower on lavapipe at 400x400), and so
+    // does --devices (the scheduler's chunks are four batches long).
+    const bool deviceBatches = o.renderer == RendererKind::Megakernel && o.devices.empty();
+    settings.targetBatchSeconds = o.batchSeconds.value_or(DefaultBatchSeconds(
+        deviceBatches ? ctx.Info().type : VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU));
     if (o.geometry) {
         settings.geometry = *o.geometry;
     } else if (support.geometryPlacement) {

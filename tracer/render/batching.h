@@ -20,10 +20,11 @@ using ProgressFn = std::function<void(int64_t sppDone, double seconds)>;
 /// Seconds on a monotonic clock.
 double NowSeconds();
 
-/// How long a batch aims to run where --batch-seconds is left out: 0.2 s on GPUs, well under a
-/// display watchdog; 1 s on CPU devices, which have none and pay a fixed cost per submit
-/// (lavapipe, sample scene at 800x800: 6.3 M samples/s in the 1-spp batches that 0.2 s gave,
-/// 7.9-8.0 M in batches of 1 s; docs/notes/sampling-error.md).
+/// How long a megakernel batch aims to run where --batch-seconds is left out: 0.2 s on GPUs, well
+/// under a display watchdog; 1 s on CPU devices, which have none and pay a fixed cost per submit
+/// (lavapipe, sample scene at 800x800: 6.3-7.1 M samples/s in the 1-spp batches that 0.2 s
+/// gave, 8.0 M in batches of 1 s; docs/notes/sampling-error.md). The CLI gives the wavefront
+/// and --devices the GPUs' length (apps/render_setup.cpp).
 double DefaultBatchSeconds(VkPhysicalDeviceType device);
 
 /// Most samples per pixel one batch may take so that its rays (at most 2 per bounce plus the
