@@ -25,7 +25,7 @@ aperture_add_test(validation_unit_tests
   SOURCES statistics_test.cpp image_metrics_test.cpp image_compare_test.cpp chi2_test.cpp
   LIBS aperture_validation)
 aperture_add_test(validation_glsl_tests
-  SOURCES sampling_test.cpp bsdf_test.cpp emitter_test.cpp emitter_test_util.cpp light_sampling_test.cpp sampler_test.cpp
+  SOURCES sampling_test.cpp bsdf_test.cpp emitter_test.cpp emitter_test_util.cpp light_sampling_test.cpp box_face_sampling_test.cpp sampler_test.cpp
   LIBS aperture_validation_gpu aperture_testing)
 aperture_add_test(validation_render_tests
   SOURCES analytic_scenes_test.cpp determinism_test.cpp convergence_test.cpp

@@ -33,6 +33,10 @@ std::string OneShape(const std::string& type) {
     return ObjectBlock(0, type, 0, "0.5 -1 2", "30 45 10", "2 5 1");
 }
 
+std::string WorldBox() {
+    return ObjectBlock(0, "cube", 0, "0.5 -1 2", "0 90 0", "2 5 1");
+}
+
 GlslHarness& Harness() {
     static GlslHarness h(TestKernel::Emitter);
     return h;

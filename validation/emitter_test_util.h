@@ -25,6 +25,9 @@ GpuSceneData BuildScene(const std::string& objects);
 // An ellipsoid (kEllipsoid) or a box, rotated and scaled unevenly, so the area Jacobian varies.
 inline const char* const kEllipsoid = "sphere";
 std::string OneShape(const std::string& type);
+// OneShape("cube") turned a quarter about y: axis-aligned, so solid-angle sampling takes it by
+// its world bounds and world faces (lib/box_faces.glsl), as the sample scene's light.
+std::string WorldBox();
 GlslHarness& Harness();
 
 struct EmitterSamples {

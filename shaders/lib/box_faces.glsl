@@ -153,9 +153,15 @@ uint CubeFaceOf(vec3 pObj) {
     return 2u * axis + (AxisComponent(pObj, axis) > 0.0 ? 1u : 0u);
 }
 
-// Choice weights of the faces a point outside the box sees: each face's projected solid
-// angle A |n . (c - ref)| / d^3 (world area A, unit normal n, centre c at distance d), clamped
-// to [1e-30, 2 pi]; 0 for the faces it does not see, whose world areas `area` are 0 too.
+// A face's choice weight: its projected solid angle A |n . (c - ref)| / d^3 from ref (world
+// area A, alongNormal = n . (c - ref), toFace = c - ref of length d), clamped to [1e-30, 2 pi].
+float FaceChoiceWeight(float area, float alongNormal, vec3 toFace) {
+    float inverseDistance = inversesqrt(dot(toFace, toFace));
+    return clamp(area * abs(alongNormal) * (inverseDistance * inverseDistance * inverseDistance), 1e-30, kTwoPi);
+}
+
+// Choice weights of the faces a point outside the box sees (FaceChoiceWeight); 0 for the faces
+// it does not see, whose world areas `area` are 0 too.
 // Cheap (no spherical rectangle) and positive for every face ref is outside of, which is
 // all unbiasedness needs. Returns their sum.
 float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], out float area[6]) {
@@ -167,9 +173,7 @@ float CubeFaceWeights(GpuEmitter em, GpuShape s, vec3 ref, out float weight[6], 
         vec3 c = CubeFaceCentre(f);
         vec3 toFace = ToWorldPoint(s, c) - ref;
         vec3 n = normalize(ToWorldNormal(s, 2.0 * c));
-        float inverseDistance = inversesqrt(dot(toFace, toFace));
-        weight[f] = clamp(area[f] * abs(dot(n, toFace)) * (inverseDistance * inverseDistance * inverseDistance),
-                          1e-30, kTwoPi);
+        weight[f] = FaceChoiceWeight(area[f], dot(n, toFace), toFace);
         sum += weight[f];
     }
     return sum;
@@ -193,11 +197,7 @@ float WorldBoxFaceWeights(vec3 lo, vec3 hi, vec3 ref, out float weight[6], out f
         bool below = ref[a] < lo[a], above = ref[a] > hi[a];
         vec3 toFace = centre - ref;
         toFace[a] = (above ? hi[a] : lo[a]) - ref[a];
-        float inverseDistance = inversesqrt(dot(toFace, toFace));
-        float w = below || above ? clamp(faceArea[a] * abs(toFace[a]) *
-                                             (inverseDistance * inverseDistance * inverseDistance),
-                                         1e-30, kTwoPi)
-                                 : 0.0;
+        float w = below || above ? FaceChoiceWeight(faceArea[a], toFace[a], toFace) : 0.0;
         weight[2u * a] = below ? w : 0.0;
         weight[2u * a + 1u] = above ? w : 0.0;
         area[2u * a] = below ? faceArea[a] : 0.0;

@@ -11,7 +11,7 @@
 
 // Off, nothing is kept: CPU devices (tracer/kernels/kernel_features.h, LightDensityReusePays)
 // and the wavefront, whose kernels do not keep it between them; the renderers always set it.
-// On by default for the GLSL tests (validation/light_sampling_test.cpp).
+// On by default for the GLSL tests (validation/box_face_sampling_test.cpp).
 layout(constant_id = kSpecReuseLightDensity) const bool kReuseLightDensity = true;
 
 const uint kNoLightFace = 0xffffffffu;
